@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(squashpose VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(SQUASHPOSE_BUILD_VIEWER "Build the OpenGL viewer" ON)
+option(SQUASHPOSE_BUILD_TESTS "Build the test suite" ON)
+option(SQUASHPOSE_BUILD_BENCH "Build the benchmarks" ON)
+option(SQUASHPOSE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+find_package(OpenSubdiv REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings as errors for the project's own targets only; third-party headers are
+# included as SYSTEM so their warnings do not break the build.
+function(squashpose_target_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  if(SQUASHPOSE_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+add_compile_definitions(SQUASHPOSE_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(cage)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/deformer/CMakeLists.txt")
+  add_subdirectory(deformer)
+endif()
+add_subdirectory(cli)
+if(SQUASHPOSE_BUILD_VIEWER AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt")
+  add_subdirectory(viewer)
+endif()
+if(SQUASHPOSE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SQUASHPOSE_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+  add_subdirectory(bench)
+endif()

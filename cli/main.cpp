@@ -1,0 +1,2 @@
+// placeholder until the commands land
+int main() { return 0; }
