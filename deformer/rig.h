@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,10 @@ namespace squashpose::deformer {
 using cage::Points3f;
 
 struct RigOptions {
-  bool buildRefiner = true;  ///< false: cage-only rig (pose, α, cage positions); default true
+  bool buildRefiner = true;     ///< false: cage-only rig (pose, α, cage positions); default true
+  std::optional<int> level;     ///< overrides scene.output.level; default: the scene's
+  std::optional<bool> limit;    ///< overrides scene.output.limit; default: the scene's
+  bool triangulate = false;     ///< refiner output as triangles (GLB needs them); default false
 };
 
 /// What one layer's pose space is, for reports (`squashpose inspect`, the viewer).
