@@ -1,0 +1,53 @@
+// loadCage: the one entry point that picks a reader by extension and always
+// validates what it read.
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "cage/cage_io.h"
+#include "cage/error.h"
+
+namespace squashpose::cage {
+namespace {
+
+std::string readWholeFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw InputError(path + ": is a directory, not a cage file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open (" + std::strerror(errno) + ")");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path + ": read failed");
+  return text;
+}
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+}  // namespace
+
+Cage loadCage(const std::string& path, Scheme scheme, LoadReport* report) {
+  const std::string ext = lowerExtension(path);
+  if (ext == ".obj") return parseObj(readWholeFile(path), path, scheme, report);
+  if (ext == ".off" || ext == ".ply") {
+    readWholeFile(path);  // the same clear message as for OBJ when missing or unreadable
+    Cage cage = readMeshWithOpenMesh(path, report);
+    cage.scheme = scheme;
+    validateCage(cage, path, report);
+    return cage;
+  }
+  throw InputError(path + ": unknown cage file type '" + ext + "' (expected .obj, .off or .ply)");
+}
+
+Cage loadCage(const std::string& path, LoadReport* report) {
+  return loadCage(path, Scheme::CatmullClark, report);
+}
+
+}  // namespace squashpose::cage
