@@ -2,7 +2,8 @@
 """Generates the three bundled examples of Roberts & Mallett §IV into assets/.
 
     scripts/make_examples.py            # (re)writes assets/ball, assets/walk, assets/punch
-    scripts/make_examples.py --report   # also prints each layer's pose-space facts
+    scripts/make_examples.py --report   # also prints each layer's α over the shot
+    scripts/make_examples.py --check    # writes nothing; exit 1 if any file differs
 
 Everything is built from code (no hand-edited files) so that a change of idea
 is a change here, and the bytes are reproducible: numbers are rounded to six
@@ -43,14 +44,21 @@ def num(x):
     return s
 
 
+CHECK_ONLY = False   # --check: compare instead of writing
+DIFFERENT = []       # files that are not what this script writes
+
+
 def write_text(path, text):
     """Writes only when the bytes differ, through a temporary file and rename,
     so regenerating leaves unchanged files untouched (and git quiet)."""
-    os.makedirs(os.path.dirname(path), exist_ok=True)
     if os.path.exists(path):
-        with open(path, "r", encoding="utf-8") as f:
+        with open(path, "r", encoding="utf-8", newline="") as f:
             if f.read() == text:
                 return
+    if CHECK_ONLY:
+        DIFFERENT.append(path)
+        return
+    os.makedirs(os.path.dirname(path), exist_ok=True)
     tmp = path + ".tmp"
     with open(tmp, "w", encoding="utf-8", newline="\n") as f:
         f.write(text)
@@ -371,8 +379,6 @@ def make_ball():
     first, last = BALL_FRAMES
     keys = [{"frame": f, "translate": [x, y, 0]} for f, (x, y) in zip(range(first, last + 1), traj)]
     c0 = BALL_CONTACTS[0]
-    c1 = BALL_CONTACTS[1]
-    apex1 = (c0 + c1) // 2
     scene = {
         "squashpose": 1,
         "cage": "ball.obj",
@@ -394,11 +400,9 @@ def make_ball():
              "sigma": BALL_SIGMA, "lambda": 0.0,
              "carrier": "cage",
              "instances": [
-                 {"name": "drop-start", "frame": first, "null": True},
                  {"name": "stretch-before", "frame": c0 - 1, "sculpt": "ball_stretch_before.obj"},
                  {"name": "squash", "frame": c0, "sculpt": "ball_squash.obj"},
                  {"name": "stretch-after", "frame": c0 + 1, "sculpt": "ball_stretch_after.obj"},
-                 {"name": "apex", "frame": apex1, "null": True},
                  {"name": "at-rest", "frame": last, "null": True}]},
             {"name": "wobble", "enabled": True,
              "pose": {"tracker": "origin",
@@ -410,9 +414,7 @@ def make_ball():
              "instances": [
                  {"name": "impact", "frame": c0, "null": True},
                  {"name": "wobble", "frame": c0 + WOBBLE_DELAY, "sculpt": "ball_wobble.obj"},
-                 {"name": "settled", "frame": c0 + 2 * WOBBLE_DELAY + 1, "null": True},
-                 {"name": "falling", "frame": first, "null": True},
-                 {"name": "at-rest", "frame": last, "null": True}]},
+                 {"name": "settled", "frame": c0 + 2 * WOBBLE_DELAY + 1, "null": True}]},
         ],
         "output": {"level": 2, "limit": True, "formats": ["glb", "csv", "png"], "name": "ball"},
     }
@@ -599,7 +601,10 @@ def make_walk():
         if name.startswith("walk_") and name.endswith(".obj"):
             n = int(name[5:9])
             if not first <= n <= last:
-                os.remove(os.path.join(fdir, name))
+                if CHECK_ONLY:
+                    DIFFERENT.append(os.path.join(fdir, name))
+                else:
+                    os.remove(os.path.join(fdir, name))
     instances = []
     for name, frame, kind, side in WALK_INSTANCES:
         file = "walk_%s.obj" % name
@@ -935,15 +940,24 @@ def punch_report(scene, cage, fist):
 
 
 def main(argv):
-    if any(a not in ("--report",) for a in argv):
+    global CHECK_ONLY
+    if any(a not in ("--report", "--check") for a in argv):
         print(__doc__.strip().splitlines()[0])
-        print("usage: scripts/make_examples.py [--report]")
+        print("usage: scripts/make_examples.py [--report] [--check]")
         return 2
+    CHECK_ONLY = "--check" in argv
     ball = make_ball()
     walk, frames, hand = make_walk()
     punch, cage, fist = make_punch()
-    print("make_examples: wrote assets/ball, assets/walk (%d frames), assets/punch"
-          % (WALK_FRAMES[1] - WALK_FRAMES[0] + 1))
+    if CHECK_ONLY:
+        for path in DIFFERENT:
+            print("make_examples: differs from what the script writes: " + os.path.relpath(path, ROOT))
+        if DIFFERENT:
+            return 1
+        print("make_examples: assets are up to date")
+    else:
+        print("make_examples: wrote assets/ball, assets/walk (%d frames), assets/punch"
+              % (WALK_FRAMES[1] - WALK_FRAMES[0] + 1))
     if "--report" in argv:
         ball_report(ball)
         walk_report(walk, frames, hand)
