@@ -488,7 +488,7 @@ def walk_cage():
         axis = [0, 0, -sx]  # turning "out" towards "down"
         reg = m.faces_where(faces, lambda p, sx=sx: abs(p[0] - sx * W / 2) < eps and
                             p[1] >= y0 + 2 * dy - eps)
-        limb(reg, out, [segment(out, 0.05, 0.9),
+        limb(reg, out, [segment(out, 0.1, 0.9),
                         segment(out, 0.06, 0.9, axis, math.radians(45)),
                         segment(rot_axis(out, axis, math.radians(45)), 0.06, 1.0, axis, math.radians(45)),
                         segment(down, 0.12, 0.9), segment(down, 0.12, 0.95),
@@ -661,7 +661,7 @@ def punch_cage():
     for seg in [segment(x, 0.06, 0.97), segment(x, 0.06, 0.95), segment(x, 0.06, 0.93),
                 segment(x, 0.06, 0.9), segment(x, 0.05, 0.88),              # forearm to wrist
                 segment(x, 0.025, 0.95),                                    # wrist
-                segment(x, 0.03, 1.55), segment(x, 0.035, 1.05),            # fist
+                segment(x, 0.03, 1.9), segment(x, 0.035, 1.05),             # fist
                 segment(x, 0.035, 1.0), segment(x, 0.03, 0.95),
                 segment(x, 0.012, 0.75)]:                                   # knuckles
         ring, _ = m.extrude(reg, seg)
