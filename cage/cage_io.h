@@ -43,7 +43,9 @@ Cage parseObj(std::string_view text, const std::string& name, Scheme scheme,
 /// whose vertices or faces OpenMesh could not keep exactly as written (it drops
 /// faces with repeated vertices and splits non-manifold faces off onto copied
 /// vertices); such a cage can be converted to OBJ, which keeps any topology.
-/// Not validated: loadCage does that.
+/// OpenMesh 9 reads coordinates as floats, so an ASCII or double-precision file
+/// loses digits: report gets a warning saying so (binary float PLY is exact).
+/// Its OFF reader accepts no `#` comments. Not validated: loadCage does that.
 Cage readMeshWithOpenMesh(const std::string& path, LoadReport* report = nullptr);
 
 /// OBJ text of a cage with its tags; parseObj(writeObjText(c)) == c (the scheme

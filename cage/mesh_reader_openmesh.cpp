@@ -4,6 +4,10 @@
 // would renumber the degrees of freedom silently, so the counts OpenMesh ends
 // up with are compared with the counts the file's header declares, and any
 // difference is refused.
+// GCC 12 with sanitizers warns about OpenMesh's property vectors
+// (maybe-uninitialized inside the standard library); not our code to fix.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
@@ -16,6 +20,7 @@
 
 #include "cage/cage_io.h"
 #include "cage/error.h"
+#pragma GCC diagnostic pop
 
 namespace squashpose::cage {
 namespace {
@@ -30,6 +35,7 @@ using DoubleMesh = OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits>;
 struct DeclaredCounts {
   long long vertices = -1;
   long long faces = -1;
+  bool floatCoordinates = false;  // binary float x/y/z: OpenMesh's float reading is exact
 };
 
 std::string lowerExtension(const std::string& path) {
@@ -83,6 +89,7 @@ DeclaredCounts plyCounts(std::istream& in, const std::string& path) {
     throw InputError(path + ":1: not a PLY file (no 'ply' magic line)");
   DeclaredCounts counts;
   counts.faces = 0;
+  bool binary = false, doubleCoordinates = false, inVertexElement = false;
   int lineNumber = 1;
   while (std::getline(in, line)) {
     ++lineNumber;
@@ -92,13 +99,23 @@ DeclaredCounts plyCounts(std::istream& in, const std::string& path) {
     words >> first;
     if (first == "end_header") {
       if (counts.vertices < 0) throw InputError(path + ": PLY header has no 'element vertex'");
+      counts.floatCoordinates = binary && !doubleCoordinates;
       return counts;
+    }
+    if (first == "format") {
+      words >> second;
+      binary = second.rfind("binary", 0) == 0;
+    }
+    if (first == "property" && inVertexElement) {
+      words >> second;
+      doubleCoordinates |= second == "double" || second == "float64";
     }
     if (first != "element") continue;
     long long n = -1;
     words >> second >> n;
     if (!words || n < 0)
       throw InputError(path + ":" + std::to_string(lineNumber) + ": bad PLY element line '" + line + "'");
+    inVertexElement = second == "vertex";
     if (second == "vertex") counts.vertices = n;
     if (second == "face") counts.faces = n;
   }
@@ -107,7 +124,7 @@ DeclaredCounts plyCounts(std::istream& in, const std::string& path) {
 
 }  // namespace
 
-Cage readMeshWithOpenMesh(const std::string& path, LoadReport* /*report*/) {
+Cage readMeshWithOpenMesh(const std::string& path, LoadReport* report) {
   const std::string ext = lowerExtension(path);
   DeclaredCounts declared;
   {
@@ -127,6 +144,9 @@ Cage readMeshWithOpenMesh(const std::string& path, LoadReport* /*report*/) {
   OpenMesh::IO::Options options;
   if (!OpenMesh::IO::read_mesh(mesh, path, options))
     throw InputError(path + ": OpenMesh could not read this " + ext + " file");
+  if (mesh.n_vertices() == 0)
+    throw InputError(path + ": OpenMesh read no vertices from it (its OFF reader accepts no comments and "
+                            "wants the counts on the line after OFF)");
   if (static_cast<long long>(mesh.n_vertices()) != declared.vertices ||
       static_cast<long long>(mesh.n_faces()) != declared.faces)
     throw InputError(path + ": the file declares " + std::to_string(declared.vertices) + " vertices and " +
@@ -134,6 +154,10 @@ Cage readMeshWithOpenMesh(const std::string& path, LoadReport* /*report*/) {
                      std::to_string(mesh.n_vertices()) + " and " + std::to_string(mesh.n_faces()) +
                      ": it drops faces with repeated vertices and copies the vertices of non-manifold "
                      "faces; save the cage as OBJ, which keeps any topology");
+
+  if (report != nullptr && !declared.floatCoordinates)
+    report->warnings.push_back(path + ": OpenMesh reads coordinates in single precision; save the cage as "
+                                      "OBJ to keep them exactly");
 
   Cage cage;
   cage.restPositions.resize(static_cast<Eigen::Index>(mesh.n_vertices()), 3);
