@@ -8,10 +8,12 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "cage/refiner.h"
+#include "deformer/lattice.h"
 #include "deformer/scene.h"
 
 namespace squashpose::deformer {
@@ -49,9 +51,22 @@ class Rig {
   static Rig compile(const Scene& scene, const RigOptions& options = {});
 
   /// After an edit of layer `layerIndex` (instances added/removed/re-sculpted,
-  /// σ, λ, pose space): redoes only that layer's pose features and N×N solve.
-  /// The refiner and the other layers are untouched. Same errors as compile().
+  /// σ, λ, pose space, carrier): redoes only that layer's pose features, N×N
+  /// solve and instance deltas; the lattice weights only if the lattice spec
+  /// changed. The refiner and the other layers are untouched. The scene's cage,
+  /// animation and number of layers must be those compiled (otherwise compile
+  /// again; a mismatch in frames, vertex count or layer count is an InputError).
+  /// Same errors as compile(); on an error the rig is unchanged.
   void recompileLayer(const Scene& scene, int layerIndex);
+
+  /// The same, when the caller knows which instances' shapes were edited in
+  /// place: `editedInstances` are indices into scene.layers[layerIndex].instances.
+  /// Every other instance keeps its compiled delta when its name, frame, kind and
+  /// shape size are unchanged (instances added, removed, reordered, moved in time
+  /// or disabled are detected without being listed), which makes an edit of one
+  /// instance cost one delta instead of N. An unlisted in-place shape edit is
+  /// not seen: list it, or call the overload above.
+  void recompileLayer(const Scene& scene, int layerIndex, std::span<const int> editedInstances);
 
   Rig(Rig&&) noexcept;
   Rig& operator=(Rig&&) noexcept;
@@ -64,6 +79,7 @@ class Rig {
   int instanceCount(int layer) const;              ///< enabled instances, in scene order
   const std::string& instanceName(int layer, int i) const;
   int instanceFrame(int layer, int i) const;
+  int instanceSceneIndex(int layer, int i) const;  ///< index in scene.layers[layer].instances
   const PoseSpaceInfo& poseSpace(int layer) const;
   const LayerDiagnostics& diagnostics(int layer) const;
 
@@ -82,17 +98,37 @@ class Rig {
   /// Instance i of layer's delta on the cage vertices (lattice deltas mapped
   /// through the lattice weights), object-local, #V by 3. For exporters.
   const Points3d& instanceCageDelta(int layer, int i) const;
+  /// The layer's lattice (rest points, weights), or nullptr for a cage layer.
+  const Lattice* lattice(int layer) const;
 
   /// Only when compiled with buildRefiner.
   const cage::Refiner& refiner() const;
 
-  /// Per-caller scratch for the per-frame path.
-  struct Workspace;
+  bool hasRefiner() const;
+
+  /// Per-caller scratch for the per-frame path. A workspace made before a
+  /// recompileLayer() that changed the layer's instance count still works; its
+  /// next use resizes it once (the only allocation on the per-frame path).
+  /// (Complete here, with opaque contents, so that callers can own and destroy it.)
+  class Workspace {
+   public:
+    ~Workspace();
+    Workspace(Workspace&&) noexcept;
+    Workspace& operator=(Workspace&&) noexcept;
+
+   private:
+    friend class Rig;
+    Workspace();
+    struct Scratch;
+    std::unique_ptr<Scratch> scratch_;
+  };
   std::unique_ptr<Workspace> makeWorkspace() const;
 
   /// World-space deformed cage M(t)·(base(t) + Σ_layers Σ_i α_i d_i). out: #V by 3.
+  /// A frame outside the shot is clamped to it. Allocation-free.
   void evaluateCage(int frame, Workspace& ws, Eigen::Ref<Points3d> worldCage) const;
   /// Deformed cage, then refined/limit positions and normals (refiner().outputVertexCount() by 3).
+  /// Allocation-free.
   void evaluate(int frame, Workspace& ws, Eigen::Ref<Points3f> positions,
                 Eigen::Ref<Points3f> normals) const;
 

@@ -1,0 +1,162 @@
+#include "deformer/layer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "cage/error.h"
+#include "deformer/per_vertex.h"
+
+namespace squashpose::deformer {
+namespace {
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+bool sameLatticeSpec(const LatticeSpec& a, const LatticeSpec& b) {
+  return a.points == b.points && a.padding == b.padding && a.basis == b.basis;
+}
+
+}  // namespace
+
+CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContext& ctx,
+                           const CompiledLayer* previous, const std::vector<int>* edited) {
+  const std::string where = "layers[" + std::to_string(layerIndex) + "] \"" + layer.name + "\"";
+  CompiledLayer out;
+  out.name = layer.name;
+  out.enabled = layer.enabled;
+  out.carrier = layer.carrier;
+  // A disabled layer contributes nothing and is not checked, so that switching a
+  // broken layer off is a way to get the rest of the shot working.
+  if (!layer.enabled) return out;
+
+  if (layer.sigma && !(*layer.sigma > 0 && std::isfinite(*layer.sigma)))
+    throw InputError(where + ": sigma must be > 0, got " + num(*layer.sigma));
+  if (!(layer.lambda >= 0 && std::isfinite(layer.lambda)))
+    throw InputError(where + ": lambda must be >= 0, got " + num(layer.lambda));
+
+  const Animation& anim = ctx.animation;
+  PoseTrack track = computePoseTrack(layer.poseSpace, ctx.transforms, anim, ctx.rest, where);
+  out.info.dimensionNames = std::move(track.names);
+  out.info.scales = track.scales;
+  out.raw = std::move(track.raw);
+  out.normalised = std::move(track.normalised);
+  out.diagnostics.warnings = std::move(track.warnings);
+
+  // Lattice: the carrier's rest shape, and the map of its deltas onto the cage.
+  if (layer.carrier == CarrierKind::Lattice) {
+    if (previous && previous->lattice && sameLatticeSpec(previous->lattice->spec, layer.lattice))
+      out.lattice = previous->lattice;
+    else
+      out.lattice = std::make_shared<const Lattice>(buildLattice(ctx.rest, layer.lattice, where));
+  }
+  const Eigen::Index dofs = out.lattice ? out.lattice->pointCount() : ctx.rest.rows();
+  const char* dofWhat = out.lattice ? "lattice points" : "cage vertices";
+
+  // Instances: validate, and gather their poses (recomputed from the current
+  // animation and pose space — never taken from anywhere stored).
+  std::vector<RbfLabel> labels;
+  for (std::size_t i = 0; i < layer.instances.size(); ++i) {
+    const PoseInstance& inst = layer.instances[i];
+    if (!inst.enabled) continue;
+    const std::string iwhere =
+        where + ": instances[" + std::to_string(i) + "] \"" + inst.name + "\"";
+    if (inst.frame < anim.range.first || inst.frame > anim.range.last)
+      throw InputError(iwhere + ": frame " + std::to_string(inst.frame) +
+                       " is outside the shot (" + std::to_string(anim.range.first) + ".." +
+                       std::to_string(anim.range.last) + ")");
+    if (inst.kind != InstanceShape::Null) {
+      if (inst.shape.rows() != dofs)
+        throw InputError(iwhere + ": " +
+                         (inst.kind == InstanceShape::Sculpt ? "sculpt" : "delta") + " has " +
+                         std::to_string(inst.shape.rows()) + " rows, the carrier has " +
+                         std::to_string(dofs) + " " + dofWhat);
+      if (!inst.shape.allFinite())
+        throw InputError(iwhere + ": shape contains NaN or infinity");
+    }
+    CompiledInstance ci;
+    ci.sceneIndex = static_cast<int>(i);
+    ci.name = inst.name;
+    ci.frame = inst.frame;
+    ci.kind = inst.kind;
+    ci.shapeRows = inst.shape.rows();
+    out.instances.push_back(std::move(ci));
+    labels.push_back({static_cast<int>(i), inst.name, inst.frame});
+  }
+
+  const Eigen::Index n = static_cast<Eigen::Index>(out.instances.size());
+  Eigen::MatrixXd poses(n, out.normalised.cols());
+  for (Eigen::Index k = 0; k < n; ++k)
+    poses.row(k) = out.normalised.row(out.instances[static_cast<std::size_t>(k)].frame - anim.range.first);
+
+  out.diagnostics.suggestedSigma = suggestSigma(poses);
+  out.diagnostics.sigma = layer.sigma.value_or(out.diagnostics.suggestedSigma);
+  out.rbf = GaussianRbf(poses, out.diagnostics.sigma, layer.lambda, labels, where);
+  out.diagnostics.conditionEstimate = out.rbf.conditionEstimate();
+  out.diagnostics.poseDistances = out.rbf.distances();
+  if (out.rbf.conditionEstimate() > 1e8)
+    out.diagnostics.warnings.push_back(
+        where + ": the RBF system is ill-conditioned (condition ~" +
+        num(out.rbf.conditionEstimate()) +
+        "), so the deformation between instances may overshoot: set lambda > 0, reduce sigma, "
+        "or remove instances with nearly the same pose");
+  if (layer.sigma && n >= 2) {
+    const double ratio = *layer.sigma / out.diagnostics.suggestedSigma;
+    if (ratio > 10 || ratio < 0.1)
+      out.diagnostics.warnings.push_back(
+          where + ": sigma " + num(*layer.sigma) + " is far from the suggested " +
+          num(out.diagnostics.suggestedSigma) +
+          (ratio > 10 ? " (every instance will bleed into every frame)"
+                      : " (each instance will act only at its own frame)"));
+  }
+
+  // Deltas. Nothing below throws an InputError, so reuse cannot leave a half state.
+  std::vector<bool> used(previous ? previous->instances.size() : 0, false);
+  const bool latticeReused = previous && out.lattice && previous->lattice == out.lattice;
+  for (std::size_t k = 0; k < out.instances.size(); ++k) {
+    CompiledInstance& ci = out.instances[k];
+    if (ci.kind == InstanceShape::Null) continue;
+    const PoseInstance& inst = layer.instances[static_cast<std::size_t>(ci.sceneIndex)];
+
+    if (previous && edited && previous->carrier == out.carrier &&
+        std::find(edited->begin(), edited->end(), ci.sceneIndex) == edited->end()) {
+      for (std::size_t p = 0; p < previous->instances.size(); ++p) {
+        const CompiledInstance& old = previous->instances[p];
+        if (used[p] || old.name != ci.name || old.frame != ci.frame || old.kind != ci.kind ||
+            old.shapeRows != ci.shapeRows || !old.carrierDelta)
+          continue;
+        used[p] = true;
+        ci.carrierDelta = old.carrierDelta;
+        if (!out.lattice || latticeReused) ci.cageDelta = old.cageDelta;
+        break;
+      }
+    }
+    if (!ci.carrierDelta) {
+      // Sculpt: delta = sculpt − the carrier's original shape at the instance's
+      // frame, object-local. For a lattice that is the rest lattice (it rides with
+      // the object transform); for the cage, base(frame).
+      if (inst.kind == InstanceShape::Delta) {
+        ci.carrierDelta = std::make_shared<const Points3d>(inst.shape);
+      } else if (out.lattice) {
+        ci.carrierDelta = std::make_shared<const Points3d>(inst.shape - out.lattice->restPoints);
+      } else {
+        ci.carrierDelta = std::make_shared<const Points3d>(
+            inst.shape - baseCageAt(anim.perVertex, ctx.rest, ci.frame));
+      }
+    }
+    if (!ci.cageDelta) {
+      // A lattice delta maps onto the cage through the rest-cage weights; with
+      // per-vertex animation the same mapped delta is added to every frame's base.
+      ci.cageDelta = out.lattice
+                         ? std::make_shared<const Points3d>(applyLattice(*out.lattice, *ci.carrierDelta))
+                         : ci.carrierDelta;
+    }
+    out.active.push_back(static_cast<int>(k));
+  }
+  return out;
+}
+
+}  // namespace squashpose::deformer

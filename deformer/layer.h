@@ -1,0 +1,62 @@
+#pragma once
+// One compiled layer: its pose space sampled over the shot, the RBF of its
+// enabled instances, and every instance's delta on the cage. Internal to the
+// rig (rig.cpp), kept in its own file so the per-layer work — which is what
+// recompileLayer redoes — reads in one place.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "deformer/lattice.h"
+#include "deformer/pose_features.h"
+#include "deformer/rbf.h"
+#include "deformer/rig.h"
+#include "deformer/scene.h"
+
+namespace squashpose::deformer {
+
+struct CompiledInstance {
+  int sceneIndex = 0;  ///< index in Layer::instances
+  std::string name;
+  int frame = 0;
+  InstanceShape kind = InstanceShape::Null;
+  Eigen::Index shapeRows = 0;  ///< rows of the scene's shape (for reuse matching)
+  /// Shared so that a recompile can keep an unedited instance's deltas without copying.
+  std::shared_ptr<const Points3d> carrierDelta;  ///< carrier dofs by 3; null for Null
+  std::shared_ptr<const Points3d> cageDelta;     ///< #V by 3; null for Null
+};
+
+struct CompiledLayer {
+  std::string name;
+  bool enabled = false;
+  CarrierKind carrier = CarrierKind::Cage;
+  PoseSpaceInfo info;
+  PoseTable raw;         ///< frames by D
+  PoseTable normalised;  ///< frames by D
+  std::vector<CompiledInstance> instances;  ///< enabled instances, scene order
+  std::vector<int> active;                  ///< instances with a delta (not Null)
+  GaussianRbf rbf;
+  std::shared_ptr<const Lattice> lattice;   ///< Lattice carrier only
+  LayerDiagnostics diagnostics;
+};
+
+/// What a layer compile reads besides the layer itself (fixed at Rig::compile).
+struct LayerContext {
+  const Animation& animation;
+  const Points3d& rest;                            ///< #V by 3
+  const std::vector<Eigen::Affine3d>& transforms;  ///< one per frame of the shot
+};
+
+/// Compiles `layer` (the scene's layers[layerIndex]). With `previous` (the same
+/// layer compiled before), the lattice is reused if its spec is unchanged, and —
+/// only when `edited` is given — every instance not listed in it keeps its deltas
+/// when its name, frame, kind and shape size match a previous instance; `edited`
+/// lists scene indices of instances whose shapes changed in place. Everything
+/// that can throw happens before anything of `previous` is reused, and
+/// `previous` is never modified. Throws InputError as Rig::compile documents.
+CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContext& ctx,
+                           const CompiledLayer* previous, const std::vector<int>* edited);
+
+}  // namespace squashpose::deformer

@@ -1,0 +1,72 @@
+#pragma once
+// Gaussian radial basis interpolation in pose space (DESIGN §3, "Kernel",
+// "Solve", "Coefficient form"). Only the N×N system of the instance poses is
+// factorised — once per layer — because Φ is shared by every degree of freedom;
+// what is kept is the coefficient operator (Φ+λI)⁻¹, so that per frame
+// α(p) = (Φ+λI)⁻¹ φ(p) and delta(p) = Σ α_i d_i. The two are the same result.
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace squashpose::deformer {
+
+/// φ(r) = exp(−r² / 2σ²), the true Gaussian (not exp(−r/σ²)).
+inline double gaussian(double r2, double sigma) { return std::exp(-r2 / (2 * sigma * sigma)); }
+
+/// A σ that suits the instance poses (N by D, normalised units): the mean
+/// distance from each pose to its nearest neighbour. A neighbour then sits at
+/// φ = e^{-1/2} ≈ 0.61 — wide enough that the deformation blends between
+/// neighbouring instances, narrow enough that Φ stays well conditioned.
+/// With fewer than two poses, or all poses coincident: 1 (one standard deviation
+/// under the default normalisation).
+double suggestSigma(const Eigen::Ref<const Eigen::MatrixXd>& poses);
+
+/// How an instance is named in messages: `instances[2] "squash" (frame 12)`.
+struct RbfLabel {
+  int index = 0;  ///< index in the scene layer's instance list
+  std::string name;
+  int frame = 0;
+};
+
+class GaussianRbf {
+ public:
+  GaussianRbf() = default;
+
+  /// poses: N by D (normalised). Factorises (Φ+λI) once (LLT) and keeps its inverse.
+  /// Throws InputError, prefixed by `where`, if the system is singular or nearly so
+  /// (reciprocal condition below 1e-12) — naming the closest pair of instances and
+  /// what to do. labels: N entries.
+  GaussianRbf(const Eigen::MatrixXd& poses, double sigma, double lambda,
+              const std::vector<RbfLabel>& labels, const std::string& where);
+
+  int size() const { return static_cast<int>(poses_.rows()); }
+  int dimensions() const { return static_cast<int>(poses_.cols()); }
+  double sigma() const { return sigma_; }
+  double lambda() const { return lambda_; }
+  /// 1-norm condition estimate of (Φ+λI) from the factorisation; 1 when N <= 1.
+  double conditionEstimate() const { return condition_; }
+  const Eigen::MatrixXd& distances() const { return distances_; }  ///< N by N
+  const Eigen::MatrixXd& coefficientOperator() const { return inverse_; }  ///< (Φ+λI)⁻¹
+
+  /// out = (Φ+λI)⁻¹ φ(pose), φ_k = φ(‖pose − p_k‖). pose: D entries; out: N.
+  /// Allocation-free.
+  void alphas(const double* pose, Eigen::Ref<Eigen::VectorXd> out) const;
+
+ private:
+  Eigen::MatrixXd poses_;
+  Eigen::MatrixXd distances_;
+  Eigen::MatrixXd inverse_;
+  double sigma_ = 1.0;
+  double lambda_ = 0.0;
+  double condition_ = 1.0;
+};
+
+namespace detail {
+/// Number of N×N factorisations performed so far in this process (tests use it
+/// to check that one layer costs one factorisation, whatever its dofs).
+std::uint64_t rbfFactorisationCount();
+}  // namespace detail
+
+}  // namespace squashpose::deformer

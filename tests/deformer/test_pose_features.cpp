@@ -1,0 +1,165 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cage/error.h"
+#include "deformer/animation.h"
+#include "deformer/pose_features.h"
+#include "fixtures.h"
+
+using namespace squashpose;
+using namespace squashpose::deformer;
+
+namespace {
+
+std::vector<Eigen::Affine3d> transformsOf(const Scene& s) {
+  std::vector<Eigen::Affine3d> m;
+  for (int f = s.animation.range.first; f <= s.animation.range.last; ++f)
+    m.push_back(evaluateTransform(s.animation.transform, f));
+  return m;
+}
+
+PoseTrack track(const Scene& s, const PoseSpaceSpec& spec) {
+  return computePoseTrack(spec, transformsOf(s), s.animation, s.cage.restPositions, "layers[0] \"l\"");
+}
+
+Eigen::Vector3d quad(double t) { return {1 + 2 * t - 3 * t * t, -t * t, 4 * t}; }
+Eigen::Vector3d dquad(double t) { return {2 - 6 * t, -2 * t, 4}; }
+Eigen::Vector3d ddquad(double) { return {-6, -2, 0}; }
+
+}  // namespace
+
+TEST(Differentiate, ExactForQuadraticsInsideAndAtTheEnds) {
+  const double fps = 24;
+  for (int n : {3, 4, 7}) {
+    Trajectory x(n, 3), v, a;
+    for (int i = 0; i < n; ++i) x.row(i) = quad(i / fps).transpose();
+    differentiate(x, fps, v, a);
+    for (int i = 0; i < n; ++i) {
+      EXPECT_NEAR((v.row(i).transpose() - dquad(i / fps)).norm(), 0, 1e-10) << n << " " << i;
+      EXPECT_NEAR((a.row(i).transpose() - ddquad(i / fps)).norm(), 0, 1e-8) << n << " " << i;
+    }
+  }
+}
+
+TEST(Differentiate, EndsAreSecondOrderNotFirst) {
+  // A cubic: the 4-point one-sided acceleration is exact for cubics, the
+  // first-order (x0-2x1+x2)/dt² is not, so this tells the two apart.
+  const double fps = 10;
+  Trajectory x(6, 3), v, a;
+  for (int i = 0; i < 6; ++i) {
+    const double t = i / fps;
+    x.row(i) << t * t * t, 0, 0;
+  }
+  differentiate(x, fps, v, a);
+  EXPECT_NEAR(a(0, 0), 0.0, 1e-9);
+  EXPECT_NEAR(a(5, 0), 6 * 0.5, 1e-9);
+}
+
+TEST(Differentiate, ShortShots) {
+  Trajectory x(2, 3), v, a;
+  x << 0, 0, 0, 1, 2, 3;
+  differentiate(x, 2, v, a);
+  EXPECT_DOUBLE_EQ(v(0, 2), 6);
+  EXPECT_DOUBLE_EQ(v(1, 1), 4);
+  EXPECT_EQ(a.norm(), 0);
+  Trajectory one(1, 3);
+  one.setOnes();
+  differentiate(one, 2, v, a);
+  EXPECT_EQ(v.norm() + a.norm(), 0);
+}
+
+TEST(PoseTrack, FeaturesMasksAndNames) {
+  const double fps = 24;
+  Scene s = test::makeScene(1, 20, [&](int f) { return quad((f - 1) / fps); }, fps);
+  PoseSpaceSpec spec;
+  spec.normalisation = Normalisation::None;
+  spec.features = {{FeatureKind::Position, {false, true, false}, ""},
+                   {FeatureKind::Velocity, {true, false, true}, ""},
+                   {FeatureKind::Acceleration, {true, true, true}, ""},
+                   {FeatureKind::Speed, {true, true, true}, ""},
+                   {FeatureKind::Direction, {false, true, false}, ""}};
+  const PoseTrack t = track(s, spec);
+  const std::vector<std::string> names = {"position.y", "velocity.x", "velocity.z",
+                                          "acceleration.x", "acceleration.y", "acceleration.z",
+                                          "speed", "direction.y"};
+  EXPECT_EQ(t.names, names);
+  ASSERT_EQ(t.raw.cols(), 8);
+  for (int i = 0; i < 20; ++i) {
+    const double tt = i / fps;
+    EXPECT_NEAR(t.raw(i, 0), quad(tt).y(), 1e-12);
+    EXPECT_NEAR(t.raw(i, 1), dquad(tt).x(), 1e-9);
+    EXPECT_NEAR(t.raw(i, 2), dquad(tt).z(), 1e-9);
+    EXPECT_NEAR(t.raw(i, 3), -6, 1e-6);
+    EXPECT_NEAR(t.raw(i, 6), dquad(tt).norm(), 1e-9);
+    // direction restricted to Y: the sign of vy (0 at t = 0 where vy = 0)
+    EXPECT_NEAR(t.raw(i, 7), i == 0 ? 0.0 : -1.0, 1e-9) << i;
+  }
+  EXPECT_TRUE(t.scales.isOnes());
+}
+
+TEST(PoseTrack, StdDevScalesAreTheStandardDeviations) {
+  Scene s = test::makeScene(0, 9, [](int f) { return Eigen::Vector3d(f, f * f, 2.0); });
+  PoseSpaceSpec spec;
+  spec.features = {{FeatureKind::Position, {true, true, true}, ""}};
+  const PoseTrack t = track(s, spec);
+  for (int d = 0; d < 2; ++d) {
+    const Eigen::VectorXd c = t.raw.col(d);
+    const double sd = std::sqrt((c.array() - c.mean()).square().mean());
+    EXPECT_NEAR(t.scales[d], sd, 1e-12);
+    EXPECT_NEAR(t.normalised(4, d), t.raw(4, d) / sd, 1e-12);
+  }
+  EXPECT_EQ(t.scales[2], 1.0);  // z is constant: scale 1 and a warning
+  ASSERT_EQ(t.warnings.size(), 1u);
+  EXPECT_NE(t.warnings[0].find("position.z"), std::string::npos);
+
+  spec.normalisation = Normalisation::Explicit;
+  spec.scales = {2, 4, 8};
+  EXPECT_DOUBLE_EQ(track(s, spec).normalised(3, 1), 9.0 / 4);
+  spec.scales = {2, 4};
+  EXPECT_THROW(track(s, spec), InputError);
+  spec.scales = {2, 0, 1};
+  EXPECT_THROW(track(s, spec), InputError);
+}
+
+TEST(PoseTrack, TrackersAndChannels) {
+  Scene s = test::makeScene(1, 5, [](int f) { return Eigen::Vector3d(f, 0, 0); });
+  ScalarCurve exhale;
+  exhale.interpolation = Interpolation::Linear;
+  exhale.keys = {{1, 0, {}, {}}, {5, 8, {}, {}}};
+  s.animation.channels["exhale"] = exhale;
+  PoseSpaceSpec spec;
+  spec.normalisation = Normalisation::None;
+  spec.tracker = {TrackerKind::Vertex, {7}};
+  spec.features = {{FeatureKind::Position, {true, true, true}, ""},
+                   {FeatureKind::Channel, {true, true, true}, "exhale"}};
+  PoseTrack t = track(s, spec);
+  EXPECT_EQ(t.names.back(), "exhale");
+  EXPECT_NEAR(t.raw(2, 0), 3 + 0.5, 1e-12);  // vertex 7 is (+.5,+.5,+.5)
+  EXPECT_NEAR(t.raw(2, 3), 4, 1e-12);
+  spec.tracker = {TrackerKind::Centroid, {0, 7}};
+  t = track(s, spec);
+  EXPECT_NEAR(t.raw(2, 0), 3, 1e-12);
+  EXPECT_NEAR(t.raw(2, 1), 0, 1e-12);
+}
+
+TEST(PoseTrack, Errors) {
+  Scene s = test::makeScene(1, 5, [](int f) { return Eigen::Vector3d(f, 0, 0); });
+  PoseSpaceSpec spec;
+  auto message = [&] {
+    try {
+      track(s, spec);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(), "layers[0] \"l\": poseSpace.features: at least one feature is needed");
+  spec.features = {{FeatureKind::Channel, {true, true, true}, "exhale"}};
+  EXPECT_EQ(message(), "layers[0] \"l\": poseSpace.features[0]: channel \"exhale\" not found in animation.channels");
+  spec.features = {{FeatureKind::Velocity, {false, false, false}, ""}};
+  EXPECT_NE(message().find("mask selects no axis"), std::string::npos);
+  spec.features = {{FeatureKind::Position, {true, true, true}, ""}};
+  spec.tracker = {TrackerKind::Vertex, {8}};
+  EXPECT_EQ(message(), "layers[0] \"l\": poseSpace.tracker.vertices[0]: vertex 8 out of range (0..7)");
+}
