@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "deformer/rig.h"
 #include "deformer/scene.h"
 
 namespace squashpose::test {
