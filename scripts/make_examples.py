@@ -741,11 +741,11 @@ def punch_lattice_deltas(lat, dims, lo, hi):
     inflate = per_slab(lambda p, i: widen(p, [1.0, 1.0, 1.08, 1.45, 1.6][i]))
     # Stretch: the far slabs pulled forward and thinned, a volume-keeping
     # elongation growing towards the fist.
-    stretch = per_slab(lambda p, i: widen([p[0] + [0, 0.02, 0.05, 0.09, 0.13][i], p[1], p[2]],
-                                          [1.0, 0.97, 0.92, 0.85, 0.82][i]))
+    stretch = per_slab(lambda p, i: widen([p[0] + [0, 0.03, 0.08, 0.14, 0.2][i], p[1], p[2]],
+                                          [1.0, 0.95, 0.88, 0.8, 0.75][i]))
     # Squash: the knuckle slab pushed back into the fist, which bulges.
-    squash = per_slab(lambda p, i: widen([p[0] - [0, 0, 0.01, 0.04, 0.08][i], p[1], p[2]],
-                                         [1.0, 1.0, 1.08, 1.3, 1.4][i]))
+    squash = per_slab(lambda p, i: widen([p[0] - [0, 0, 0.02, 0.06, 0.11][i], p[1], p[2]],
+                                         [1.0, 1.0, 1.1, 1.4, 1.55][i]))
     return inflate, stretch, squash
 
 
