@@ -1,0 +1,286 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cage/atomic_write.h"
+#include "session_fixtures.h"
+#include "viewer/session.h"
+
+using namespace squashpose;
+using namespace squashpose::viewer;
+
+namespace {
+const Viewport kView{0, 0, 800, 600};
+
+OrbitCamera frontCamera(const Session& s) {
+  OrbitCamera c;
+  c.yaw = 0;
+  c.pitch = 0;
+  c.frame(s.currentBounds(), kView.aspect());
+  return c;
+}
+
+// Grabs the selection by a typed distance along an axis, as G, Y, 0.2, Enter do.
+void grab(Session& s, Axis axis, const std::string& typed) {
+  const OrbitCamera cam = frontCamera(s);
+  s.beginTransform(TransformMode::Grab, {400, 300}, cam, kView);
+  ASSERT_TRUE(s.tool().active());
+  s.tool().toggleAxis(axis);
+  for (char c : typed) s.tool().typeCharacter(c);
+  s.updateTransform();
+  s.confirmTransform();
+}
+
+int topVertex(const Session& s) {
+  int best = 0;
+  for (int i = 0; i < s.carrierWorld().rows(); ++i)
+    if (s.carrierWorld()(i, 1) > s.carrierWorld()(best, 1)) best = i;
+  return best;
+}
+}  // namespace
+
+TEST(ViewerSession, BrokenSceneIsAnErrorAndKeepsWhatWasOpen) {
+  Session s;
+  EXPECT_FALSE(s.open("/nonexistent/scene.json"));
+  EXPECT_FALSE(s.hasScene());
+  EXPECT_NE(s.error().find("scene.json"), std::string::npos) << s.error();
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  EXPECT_TRUE(s.error().empty());
+  const std::string broken = (std::filesystem::temp_directory_path() / "squashpose-broken.json").string();
+  squashpose::writeFileAtomically(broken, "{\"squashpose\": 1, \"cage\": 12");
+  EXPECT_FALSE(s.open(broken));
+  EXPECT_NE(s.error().find("squashpose-broken.json"), std::string::npos) << s.error();
+  EXPECT_TRUE(s.hasScene());
+  EXPECT_EQ(s.scene().layers.size(), 1u);
+}
+
+TEST(ViewerSession, UneditedFrameIsTheRigsEvaluation) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  s.setFrame(5);
+  auto ws = s.rig().makeWorkspace();
+  Points3d cage(s.rig().cageVertexCount(), 3);
+  s.rig().evaluateCage(5, *ws, cage);
+  EXPECT_TRUE(s.output().worldCage.isApprox(cage, 1e-12));
+  EXPECT_EQ(s.output().positions.rows(), s.refiner().outputVertexCount());
+  EXPECT_FALSE(s.editPending());
+  EXPECT_NEAR(s.output().volumeRatio, 1.0, 1e-9);
+}
+
+TEST(ViewerSession, GrabStoreUndoRedo) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  s.setFrame(9);
+  const int v = topVertex(s);
+  const Eigen::Vector3d before = s.carrierWorld().row(v);
+  s.changeSelection([&](Selection& sel) { sel.selectOnly(v); });
+  grab(s, Axis::Y, "-0.3");
+  EXPECT_TRUE(s.editPending());
+  EXPECT_NEAR(s.carrierWorld()(v, 1), before.y() - 0.3, 1e-9);
+  EXPECT_NEAR(s.output().worldCage(v, 1), before.y() - 0.3, 1e-9);
+  EXPECT_LT(s.output().volumeRatio, 1.0);
+
+  ASSERT_TRUE(s.storeInstance()) << s.error();
+  EXPECT_FALSE(s.editPending());
+  ASSERT_EQ(s.scene().layers[0].instances.size(), 2u);
+  EXPECT_EQ(s.scene().layers[0].instances[1].frame, 9);
+  EXPECT_EQ(s.rig().instanceCount(0), 2);
+  // λ = 0: the re-solved layer gives the sculpt back exactly at its frame.
+  EXPECT_NEAR(s.output().worldCage(v, 1), before.y() - 0.3, 1e-9);
+  EXPECT_TRUE(s.modified());
+
+  // The deformation comes back when the pose comes back, fades away elsewhere.
+  s.setFrame(1);
+  EXPECT_NEAR(s.output().worldCage(v, 1), s.undeformed().worldCage(v, 1), 1e-9);
+
+  ASSERT_TRUE(s.undo());  // the store (and back to frame 9 with the sculpt pending)
+  EXPECT_EQ(s.scene().layers[0].instances.size(), 1u);
+  EXPECT_EQ(s.frame(), 9);
+  EXPECT_TRUE(s.editPending());
+  EXPECT_NEAR(s.carrierWorld()(v, 1), before.y() - 0.3, 1e-9);
+  ASSERT_TRUE(s.undo());  // the grab
+  EXPECT_FALSE(s.editPending());
+  EXPECT_NEAR(s.carrierWorld()(v, 1), before.y(), 1e-9);
+  ASSERT_TRUE(s.redo());
+  ASSERT_TRUE(s.redo());
+  EXPECT_EQ(s.scene().layers[0].instances.size(), 2u);
+  EXPECT_EQ(s.frame(), 1);  // redo returns to where the store was undone
+  s.setFrame(9);
+  EXPECT_NEAR(s.output().worldCage(v, 1), before.y() - 0.3, 1e-9);
+}
+
+TEST(ViewerSession, CancelledGrabChangesNothing) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  s.changeSelection([](Selection& sel) { sel.selectAll(); });
+  const Points3d before = s.carrierWorld();
+  const OrbitCamera cam = frontCamera(s);
+  s.beginTransform(TransformMode::Scale, {500, 300}, cam, kView);
+  s.tool().setMouse({600, 300});
+  s.updateTransform();
+  EXPECT_FALSE(s.carrierWorld().isApprox(before));
+  s.cancelTransform();
+  EXPECT_TRUE(s.carrierWorld().isApprox(before));
+  EXPECT_FALSE(s.editPending());
+}
+
+TEST(ViewerSession, LeavingAnUnstoredSculptIsUndoable) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  s.setFrame(9);
+  s.changeSelection([&](Selection& sel) { sel.selectOnly(topVertex(s)); });
+  grab(s, Axis::X, "0.5");
+  const Points3d sculpt = s.carrierWorld();
+  s.setFrame(10);
+  EXPECT_FALSE(s.editPending());
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.frame(), 9);
+  EXPECT_TRUE(s.editPending());
+  EXPECT_TRUE(s.carrierWorld().isApprox(sculpt));
+}
+
+TEST(ViewerSession, UnsolvableEditIsRefusedAndRolledBack) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  // Frame 17 has the same height as frame 1; with velocity masked out it has the same pose.
+  ASSERT_TRUE(s.editLayer(0, [](deformer::Layer& l) { l.poseSpace.features.resize(1); }, "drop velocity"))
+      << s.error();
+  s.setFrame(17);
+  EXPECT_FALSE(s.storeNullInstance());
+  EXPECT_NE(s.error().find("top"), std::string::npos) << s.error();
+  EXPECT_EQ(s.scene().layers[0].instances.size(), 1u);
+  EXPECT_EQ(s.rig().instanceCount(0), 1);
+  // The layer is still solvable and editable.
+  s.setFrame(9);
+  EXPECT_TRUE(s.storeNullInstance()) << s.error();
+}
+
+TEST(ViewerSession, InstanceListEdits) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  s.setFrame(5);
+  ASSERT_TRUE(s.storeNullInstance());
+  EXPECT_TRUE(s.renameInstance(1, "falling"));
+  EXPECT_FALSE(s.renameInstance(1, "top"));
+  EXPECT_FALSE(s.retimeInstance(1, 1));
+  EXPECT_TRUE(s.retimeInstance(1, 6));
+  EXPECT_EQ(s.scene().layers[0].instances[1].frame, 6);
+  EXPECT_TRUE(s.setInstanceEnabled(1, false));
+  EXPECT_EQ(s.rig().instanceCount(0), 1);
+  EXPECT_TRUE(s.removeInstance(1));
+  EXPECT_EQ(s.scene().layers[0].instances.size(), 1u);
+  while (s.canUndo()) s.undo();
+  EXPECT_EQ(s.scene().layers[0].instances.size(), 1u);
+  EXPECT_EQ(s.frame(), 5);
+}
+
+TEST(ViewerSession, ContinuousEditIsOneUndoStep) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  s.beginContinuousEdit("sigma");
+  for (double sigma : {0.5, 0.7, 0.9})
+    ASSERT_TRUE(s.editLayer(0, [&](deformer::Layer& l) { l.sigma = sigma; }, "sigma"));
+  s.endContinuousEdit();
+  EXPECT_EQ(s.rig().diagnostics(0).sigma, 0.9);
+  ASSERT_TRUE(s.undo());
+  EXPECT_FALSE(s.scene().layers[0].sigma.has_value());
+  EXPECT_FALSE(s.canUndo());
+}
+
+TEST(ViewerSession, SaveAndReloadKeepTheNewInstance) {
+  const std::filesystem::path dir = fixtures::copyAsset("ball", "save");
+  const std::string path = (dir / "ball.json").string();
+  Session s;
+  ASSERT_TRUE(s.open(path)) << s.error();
+  s.setFrame(40);
+  const int v = topVertex(s);
+  s.changeSelection([&](Selection& sel) { sel.selectOnly(v); });
+  grab(s, Axis::Y, "0.25");
+  const Eigen::Vector3d moved = s.carrierWorld().row(v);
+  ASSERT_TRUE(s.storeInstance()) << s.error();
+  ASSERT_TRUE(s.save()) << s.error();
+  EXPECT_FALSE(s.modified());
+
+  Session again;
+  ASSERT_TRUE(again.open(path)) << again.error();
+  const auto& inst = again.scene().layers[0].instances;
+  ASSERT_EQ(inst.size(), s.scene().layers[0].instances.size());
+  EXPECT_EQ(inst.back().frame, 40);
+  again.setFrame(40);
+  EXPECT_NEAR(again.output().worldCage(v, 1), moved.y(), 1e-9);
+  EXPECT_TRUE(again.output().worldCage.isApprox(s.output().worldCage, 1e-9));
+}
+
+TEST(ViewerSession, AutosaveIsSelfContained) {
+  const std::filesystem::path dir = fixtures::copyAsset("ball", "autosave");
+  Session s;
+  ASSERT_TRUE(s.open((dir / "ball.json").string())) << s.error();
+  EXPECT_EQ(s.autosavePath(), (dir / "ball.autosave.json").string());
+  EXPECT_FALSE(s.autosave());  // nothing to save yet
+  s.setFrame(30);
+  ASSERT_TRUE(s.storeNullInstance());
+  const auto filesBefore = std::distance(std::filesystem::directory_iterator(dir), {});
+  ASSERT_TRUE(s.autosave()) << s.error();
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), filesBefore + 1);
+  Session restored;
+  ASSERT_TRUE(restored.open(s.autosavePath())) << restored.error();
+  restored.setFrame(15);
+  s.setFrame(15);
+  EXPECT_TRUE(restored.output().worldCage.isApprox(s.output().worldCage, 1e-9));
+}
+
+TEST(ViewerSession, LatticeLayerEditsLatticePoints) {
+  Session s;
+  ASSERT_TRUE(s.open(fixtures::sourceDir() + "/assets/punch/punch.json")) << s.error();
+  int lattice = -1;
+  for (int l = 0; l < static_cast<int>(s.scene().layers.size()); ++l)
+    if (s.scene().layers[l].carrier == deformer::CarrierKind::Lattice) lattice = l;
+  ASSERT_GE(lattice, 0);
+  s.setActiveLayer(lattice);
+  ASSERT_TRUE(s.activeIsLattice());
+  EXPECT_EQ(s.carrierPointCount(), s.activeLattice()->pointCount());
+  const Points3d cageBefore = s.output().worldCage;
+  s.changeSelection([](Selection& sel) { sel.selectOnly(0); });
+  grab(s, Axis::Z, "0.2");
+  EXPECT_FALSE(s.output().worldCage.isApprox(cageBefore));
+  EXPECT_TRUE(s.storeInstance()) << s.error();
+}
+
+TEST(ViewerSession, GhostsAreTheNearestInstancesInPoseSpace) {
+  Session s;
+  ASSERT_TRUE(s.open(fixtures::sourceDir() + "/assets/ball/ball.json")) << s.error();
+  s.setFrame(15);
+  const auto all = s.ghosts(0);
+  EXPECT_EQ(static_cast<int>(all.size()), s.rig().instanceCount(0));
+  const auto two = s.ghosts(2);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].frame, 15);  // the squash itself
+  EXPECT_NEAR(two[0].poseDistance, 0.0, 1e-12);
+  EXPECT_LE(two[0].poseDistance, two[1].poseDistance);
+  EXPECT_EQ(two[0].positions->rows(), s.refiner().outputVertexCount());
+}
+
+TEST(ViewerSession, PlotPathAndVolumeCurve) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  const PosePlotData& p = s.posePlot();
+  EXPECT_EQ(p.dimensionNames.size(), 2u);
+  EXPECT_EQ(p.normalised.rows(), 17);
+  EXPECT_EQ(p.alphas.cols(), 1);
+  const auto& path = s.trackerPath();
+  ASSERT_EQ(path.size(), 17u);
+  EXPECT_NEAR(path[8].y(), 0.5, 1e-12);
+  while (s.advanceVolumeCurve(1000)) {
+  }
+  for (double r : s.volumeCurve()) EXPECT_NEAR(r, 1.0, 1e-5);  // float surface  // a null deforms nothing
+}
+
+TEST(ViewerSession, DisplayLevelRebuildsTheRefiner) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  const int before = s.refiner().outputVertexCount();
+  ASSERT_TRUE(s.setDisplay({2, true}));
+  EXPECT_GT(s.refiner().outputVertexCount(), before);
+  EXPECT_EQ(s.output().positions.rows(), s.refiner().outputVertexCount());
+  EXPECT_EQ(s.triangles().size() % 3, 0u);
+}

@@ -1,0 +1,61 @@
+#pragma once
+// Undo by snapshots of the edited state (Blender's global undo works the same
+// way): before every edit the caller pushes the state as it was; undo swaps the
+// current state with the previous one, redo swaps it back. The authoring data of
+// a shot is small (a cage's worth of deltas per instance), so whole snapshots are
+// simpler and safer than inverse operations. Bounded: the oldest steps go first.
+#include <cstddef>
+#include <deque>
+#include <string>
+#include <utility>
+
+namespace squashpose::viewer {
+
+template <typename State>
+class UndoStack {
+ public:
+  explicit UndoStack(std::size_t limit = 128) : limit_(limit < 1 ? 1 : limit) {}
+
+  /// Records `before` (the state just before an edit named `label`); clears redo.
+  void push(State before, std::string label) {
+    undo_.push_back({std::move(before), std::move(label)});
+    if (undo_.size() > limit_) undo_.pop_front();
+    redo_.clear();
+  }
+
+  bool canUndo() const { return !undo_.empty(); }
+  bool canRedo() const { return !redo_.empty(); }
+  const std::string& undoLabel() const { return undo_.back().label; }
+  const std::string& redoLabel() const { return redo_.back().label; }
+  std::size_t undoCount() const { return undo_.size(); }
+
+  /// Replaces `current` with the previous state; returns the undone step's label
+  /// (empty if there was nothing to undo).
+  std::string undo(State& current) { return swapTop(undo_, redo_, current); }
+  std::string redo(State& current) { return swapTop(redo_, undo_, current); }
+
+  void clear() {
+    undo_.clear();
+    redo_.clear();
+  }
+
+ private:
+  struct Step {
+    State state;
+    std::string label;
+  };
+  static std::string swapTop(std::deque<Step>& from, std::deque<Step>& to, State& current) {
+    if (from.empty()) return {};
+    Step step = std::move(from.back());
+    from.pop_back();
+    std::swap(step.state, current);
+    std::string label = step.label;
+    to.push_back(std::move(step));
+    return label;
+  }
+
+  std::size_t limit_;
+  std::deque<Step> undo_, redo_;
+};
+
+}  // namespace squashpose::viewer
