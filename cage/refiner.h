@@ -20,7 +20,9 @@ struct RefinerOptions {
   bool triangulate = false; ///< output faces as triangles (each quad split on a fixed
                             ///< diagonal) instead of the scheme's native faces. Default false.
   int adaptiveIsolation = 6;  ///< isolation level of the limit patches (and of the
-                              ///< Bfr approximation they are checked against). Default 6.
+                              ///< Bfr approximation they are checked against), 0..10. Default 6.
+  int threads = 2;            ///< threads evaluate() uses, counting the caller, 1..64.
+                              ///< Output bytes do not depend on it. Default 2.
 };
 
 /// A point on the limit surface given as a base face and (u,v) in that face's
@@ -46,17 +48,37 @@ class Refiner {
 
   /// Output faces: vertices per face (all 3 or all 4 when triangulated / Loop /
   /// quad-only output), and their 0-based vertex indices into evaluate()'s output.
+  /// They are the level-L faces in OpenSubdiv's order, without holes and without
+  /// faces that have no limit surface (boundary faces under BoundaryInterpolation::None).
+  /// Level 0 of a cage with mixed face sizes is fan-triangulated. Triangulation
+  /// splits quad (a,b,c,d) into (a,b,c) and (a,c,d).
   int outputVerticesPerFace() const;
   const std::vector<int>& outputFaceIndices() const;
 
   /// cagePositions: cageVertexCount() by 3. positions, normals: must already be
-  /// outputVertexCount() by 3 (they are written, never resized). Thread-safe for
-  /// distinct outputs; allocation-free.
+  /// outputVertexCount() by 3 (they are written, never resized); rows are the
+  /// level-L vertices in OpenSubdiv's order. Refined normals are the normalised sum
+  /// of the incident output faces' area vectors (quads: cross of the diagonals);
+  /// limit normals are the normalised cross product of the limit tangents dP/du,
+  /// dP/dv. A vertex that belongs to no output face gets its refined position and
+  /// a zero normal; a degenerate normal is written as zero.
+  /// Allocation-free and const. Concurrent calls on one Refiner are safe: they
+  /// share the internal workspace and worker threads, so they run one after the
+  /// other. The same inputs give the same bytes whatever `threads` is.
   void evaluate(const Eigen::Ref<const Points3d>& cagePositions,
                 Eigen::Ref<Points3f> positions, Eigen::Ref<Points3f> normals) const;
 
+  /// Where each output vertex lies on the limit surface, as a sample in the
+  /// parametrisation evaluateLimitAt() takes (face = -1 for a vertex that belongs
+  /// to no output face). evaluate() with limit=true equals evaluateLimitAt() at
+  /// these samples, up to float rounding. Allocates; for tests and tools.
+  std::vector<SurfaceSample> outputVertexSamples() const;
+
   /// Limit position and unit normal at each sample. positions, normals: samples.size() by 3.
-  /// Throws InputError for a face out of range or (u,v) outside the face.
+  /// Throws InputError for a face out of range, (u,v) outside the face, or a face
+  /// without limit surface (a hole). Double precision throughout; allocates, so
+  /// it is meant for tools and tests, not the per-frame loop. Const and safe to
+  /// call concurrently.
   void evaluateLimitAt(const Eigen::Ref<const Points3d>& cagePositions,
                        std::span<const SurfaceSample> samples,
                        Eigen::Ref<Points3d> positions, Eigen::Ref<Points3d> normals) const;

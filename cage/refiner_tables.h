@@ -1,0 +1,121 @@
+#pragma once
+// Internal: the precomputed tables evaluate() runs on, and the kernels that run
+// on them. Built once by refiner.cpp from OpenSubdiv's topology; nothing here
+// refers to OpenSubdiv, so the per-frame code is plain loops over arrays.
+//
+// Per frame, evaluate() does:
+//  1. control points: the cage (as float) followed by every point the limit
+//     patches need that is not a cage vertex (adaptively refined vertices and
+//     Gregory local points), each a flat stencil over the cage;
+//  2. grid patches: for each regular bicubic B-spline patch whose domain is a
+//     whole level-d face with d <= L, the (2^(L-d)+1)^2 output vertices inside it
+//     come out of two passes of a shared 1D table (limit basis and derivative,
+//     or the 1D subdivision matrix for refined output), boundary masks folded in;
+//  3. generic points: every other limit vertex from its own precomputed patch
+//     basis weights; every other refined vertex from level-by-level stencil rows
+//     recorded from OpenSubdiv's own refinement (pruned to what is needed);
+//  4. refined normals that the grid cannot see whole (near boundaries, irregular
+//     vertices) from the incident level-L faces.
+// Every output vertex has exactly one writer per quantity, so the output does not
+// depend on how the work is split between threads.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace squashpose::cage::detail {
+
+constexpr int kMaxGridDepth = 6;  // 2^6+1 vertices per side; matches the level limit
+
+/// 1D tables indexed [k][fold], fold bit 0: phantom before the first control
+/// point, bit 1: phantom after the last. Each row holds 4 weights.
+struct Basis1D {
+  std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> value;  ///< (2^k+1) rows, B(i/2^k)
+  std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> deriv;  ///< (2^k+1) rows, B'(i/2^k)
+  std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> refine; ///< (2^k+3) rows: 1D subdivision, positions -1..2^k+1
+  void build();
+};
+
+struct GridPatch {
+  std::int32_t cv[16];      ///< control point indices, row-major, row = v
+  std::int32_t owned;       ///< offset into Tables::gridOwned of (2^k+1)^2 output indices (-1: not owned)
+  std::uint8_t k;           ///< L - patch depth
+  std::uint8_t ufold;       ///< phantom folds along u
+  std::uint8_t vfold;       ///< phantom folds along v
+};
+
+/// Half-open range per thread.
+struct Range {
+  int begin = 0;
+  int end = 0;
+};
+
+struct Tables {
+  bool limit = false;
+  int cageVertices = 0;
+  int controlPoints = 0;  ///< cage + stencil points
+  int scratchPoints = 0;  ///< refined intermediate points after the control points
+
+  // 1. control point rows, in order: point cpDst[r] = sum w * point[idx], where
+  // idx is a cage vertex or the destination of an earlier row.
+  std::vector<int> cpDst;
+  std::vector<int> cpOffsets;  ///< rows + 1
+  std::vector<int> cpIndices;
+  std::vector<double> cpWeights;
+
+  // 2. grid patches
+  Basis1D basis;
+  std::vector<GridPatch> grids;
+  std::vector<int> gridOwned;
+
+  // 3a. generic limit points
+  std::vector<int> genOut;      ///< output index per point
+  std::vector<int> genOffsets;  ///< points + 1
+  std::vector<int> genIndices;  ///< control point indices
+  std::vector<double> genWeights;  ///< 3 per index: P, dP/du, dP/dv
+
+  // 3b. refined stencil rows, in OpenSubdiv's order (a row may read rows above it).
+  // Encoded point: >= 0 is a control/scratch point, < 0 is output vertex -1-x.
+  std::vector<int> rowDst;
+  std::vector<int> rowOffsets;  ///< rows + 1
+  std::vector<int> rowSrc;
+  std::vector<double> rowWeights;
+
+  // 4. normals from incident faces
+  int facesPerNormal = 4;        ///< vertices per incident face (4 quads, 3 triangles)
+  std::vector<int> nrmOut;       ///< output vertex
+  std::vector<int> nrmOffsets;   ///< entries + 1, in faces
+  std::vector<int> nrmFaces;     ///< facesPerNormal vertex indices per face
+  std::vector<int> zeroNormal;   ///< vertices in no output face
+
+  // Work split, one range per thread (chosen once; output does not depend on it).
+  std::vector<Range> gridSplit, genSplit, nrmSplit;
+
+  std::size_t bytes() const;
+};
+
+/// Raw output views: row i at data + i * stride.
+struct OutView {
+  float* pos;
+  std::ptrdiff_t posStride;
+  float* nrm;
+  std::ptrdiff_t nrmStride;
+};
+
+// Kernels; `points` is the control point buffer (controlPoints + scratchPoints by 3).
+// It is double: control points of deeply isolated patches lie 2^-6 of a cage
+// edge apart, closer than float resolves far from the origin, and their
+// differences are the tangents. Grids convert their 16 points to float relative
+// to the first, so the bulk of the work stays float.
+void copyCage(const Tables& t, const double* cage, std::ptrdiff_t cageStride, Range r, double* points);
+void runControlStencils(const Tables& t, double* points);
+void runRows(const Tables& t, double* points, const OutView& out);
+void runGrids(const Tables& t, Range r, const double* points, const OutView& out, float* scratch);
+void runGeneric(const Tables& t, Range r, const double* points, const OutView& out);
+void runFaceNormals(const Tables& t, Range r, const OutView& out);
+void runZeroNormals(const Tables& t, const OutView& out);
+
+/// Floats of per-thread scratch runGrids needs.
+std::size_t gridScratchFloats();
+
+}  // namespace squashpose::cage::detail

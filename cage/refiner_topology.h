@@ -1,0 +1,24 @@
+#pragma once
+// Internal: conversion of a Cage into OpenSubdiv's topology. Not installed, not
+// included by public headers, so OpenSubdiv types stay out of the public API.
+#include <memory>
+#include <string>
+
+#include <opensubdiv/far/topologyRefiner.h>
+#include <opensubdiv/sdc/options.h>
+#include <opensubdiv/sdc/types.h>
+
+#include "cage/cage.h"
+
+namespace squashpose::cage::detail {
+
+namespace Osd = OpenSubdiv::OPENSUBDIV_VERSION;
+
+Osd::Sdc::SchemeType sdcScheme(Scheme scheme);
+Osd::Sdc::Options sdcOptions(const Cage& cage);
+
+/// Checks the cage's indices and tags and builds an unrefined TopologyRefiner.
+/// Throws InputError with OpenSubdiv's own message when it refuses the mesh.
+std::unique_ptr<Osd::Far::TopologyRefiner> makeTopologyRefiner(const Cage& cage);
+
+}  // namespace squashpose::cage::detail
