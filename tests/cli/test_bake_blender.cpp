@@ -10,6 +10,7 @@
 
 #include "cli/test_bake_support.h"
 #include "deformer/bake.h"
+#include "deformer/scene_io.h"
 
 namespace sp = squashpose;
 namespace fs = std::filesystem;
@@ -90,4 +91,17 @@ TEST(BakeBlender, CubeImportsWithShapeKeysAndAnimation) {
   // The lattice layer adds two more instances; frames where several act at once.
   const Scene scene = sp::test::makeExportScene(48, true);
   expectBlenderMatches(scene, "cube", {1, 20, 26, 37}, 5);
+}
+
+TEST(BakeBlender, BallExampleImportsWithShapeKeysAndAnimation) {
+  if (!haveBlender()) GTEST_SKIP() << "blender is not installed (scripts/bootstrap installs it)";
+  const fs::path path = fs::path(SQUASHPOSE_SOURCE_DIR) / "assets/ball/ball.json";
+  if (!fs::exists(path)) GTEST_SKIP() << "assets/ball is not there";
+  const Scene scene = loadScene(path.string());
+  int instances = 0;
+  for (const Layer& layer : scene.layers)
+    if (layer.enabled)
+      for (const PoseInstance& i : layer.instances) instances += i.enabled;
+  const int last = scene.animation.range.last;
+  expectBlenderMatches(scene, "ball", {scene.animation.range.first, 15, 33, last}, instances);
 }

@@ -100,6 +100,17 @@ inline std::filesystem::path writeCubeScene(const std::filesystem::path& dir, co
                   10.0 * std::sin(f * 0.2), 1.0 + 0.1 * std::sin(f * 0.3));
     keys << key;
   }
+  // Like makeExportScene, a short shot keeps only the instances inside it.
+  std::string instances;
+  const std::pair<int, const char*> all[] = {
+      {20, R"({"name": "stretch", "frame": 20, "sculpt": "cube_stretch.obj"})"},
+      {25, R"({"name": "squash", "frame": 25, "sculpt": "cube_squash.obj"})"},
+      {13, R"({"name": "rest-high", "frame": 13, "null": true})"}};
+  for (const auto& [frame, text] : all)
+    if (frame <= o.frames) {
+      if (!instances.empty()) instances += ",\n                   ";
+      instances += text;
+    }
   std::ostringstream json;
   json << R"({
   "squashpose": 1,
@@ -117,9 +128,7 @@ inline std::filesystem::path writeCubeScene(const std::filesystem::path& dir, co
               "features": [{"type": "position", "mask": "y"}, {"type": "speed"}],
               "normalise": "stddev"},
      "sigma": 1.0, "lambda": 0.0, "carrier": "cage",
-     "instances": [{"name": "stretch", "frame": 20, "sculpt": "cube_stretch.obj"},
-                   {"name": "squash", "frame": 25, "sculpt": "cube_squash.obj"},
-                   {"name": "rest-high", "frame": 13, "null": true}]}
+     "instances": [)" << instances << R"(]}
   ],
   "output": {"level": )" << o.level << R"(, "limit": true, "formats": )" << o.formats << R"(, "name": "cube"}
 }
