@@ -55,9 +55,12 @@ void printError(const std::string& message) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h") {
+  if (argv.empty()) {  // a usage error: the usage goes where errors go
+    printUsage(std::cerr);
+    return kInputErrorExit;
+  }
+  if (argv[0] == "--help" || argv[0] == "-h") {
     printUsage(std::cout);
-    if (argv.empty()) return kInputErrorExit;
     return 0;
   }
   if (argv[0] == "--version") {

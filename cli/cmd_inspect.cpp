@@ -1,0 +1,219 @@
+// squashpose inspect SCENE: what each layer's pose space is and how well its
+// instances sit in it — the numbers behind "why does this instance bleed into
+// that frame", printed before anything is baked.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cli/args.h"
+#include "cli/cage_options.h"
+#include "cli/command.h"
+#include "deformer/rig.h"
+#include "deformer/scene_io.h"
+
+namespace squashpose::cli {
+namespace {
+
+using deformer::Layer;
+using deformer::Rig;
+using deformer::Scene;
+
+/// Instances closer than this many σ are reported: φ > 0.995 there, so the two
+/// rows of Φ are nearly equal and the solve amplifies their difference.
+constexpr double kTooCloseInSigma = 0.1;
+
+ArgParser inspectParser() {
+  ArgParser p("inspect", "SCENE",
+              "Prints each layer's pose space (dimensions, masks, scales), every instance's raw\n"
+              "and normalised pose, the distances between instance poses, the condition\n"
+              "estimate of the RBF system, the suggested sigma against the one used, and\n"
+              "warnings (instances too close, sigma far from the suggestion, instance frames\n"
+              "outside the animation). Nothing is written.");
+  p.positional("SCENE", "the scene file (JSON)");
+  return p;
+}
+
+std::string num(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", x);
+  return buffer;
+}
+
+std::string vectorText(const Eigen::VectorXd& v) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + num(v[i]);
+  return out + "]";
+}
+
+/// "[3]": built by appending, since GCC 12 misreports `"[" + std::to_string(i)` (-Wrestrict).
+std::string bracketed(int i) {
+  std::string out = "[";
+  out += std::to_string(i);
+  out += ']';
+  return out;
+}
+
+std::string pad(const std::string& s, std::size_t width) {
+  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
+}
+
+std::string featureText(const deformer::Feature& f) {
+  static const char* names[] = {"position", "velocity", "acceleration", "speed", "direction",
+                                "channel"};
+  std::string out = names[static_cast<int>(f.kind)];
+  if (f.kind == deformer::FeatureKind::Channel) return out + " \"" + f.channel + "\"";
+  if (f.kind == deformer::FeatureKind::Speed) return out;
+  out += " (mask ";
+  for (int k = 0; k < 3; ++k)
+    if (f.mask[k]) out += "xyz"[k];
+  return out + ")";
+}
+
+std::string trackerText(const deformer::Tracker& t) {
+  if (t.kind == deformer::TrackerKind::Origin) return "the object's origin";
+  std::string list;
+  for (int v : t.vertices) list += (list.empty() ? "" : ", ") + std::to_string(v);
+  return t.kind == deformer::TrackerKind::Vertex ? "cage vertex " + list
+                                                 : "centroid of vertices " + list;
+}
+
+std::string normalisationText(const deformer::PoseSpaceSpec& p) {
+  switch (p.normalisation) {
+    case deformer::Normalisation::StdDev: return "standard deviation over the shot";
+    case deformer::Normalisation::None: return "none (raw units)";
+    case deformer::Normalisation::Explicit: return "explicit scales";
+  }
+  return "";
+}
+
+/// Instances whose frame is outside the shot cannot be given a pose; they are
+/// left out of a copy of the scene (with a warning) so the rest can be inspected.
+std::vector<std::vector<std::string>> leaveOutOfShot(Scene& scene) {
+  std::vector<std::vector<std::string>> warnings(scene.layers.size());
+  const deformer::FrameRange r = scene.animation.range;
+  for (std::size_t l = 0; l < scene.layers.size(); ++l)
+    for (deformer::PoseInstance& i : scene.layers[l].instances)
+      if (i.frame < r.first || i.frame > r.last) {
+        warnings[l].push_back("instance \"" + i.name + "\" is at frame " + std::to_string(i.frame) +
+                              ", outside the animation (" + std::to_string(r.first) + ".." +
+                              std::to_string(r.last) + ")" +
+                              (i.enabled ? ": left out here; compile and bake refuse it" : ""));
+        i.enabled = false;
+      }
+  return warnings;
+}
+
+void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
+                std::vector<std::string> warnings) {
+  const Layer& layer = scene.layers[static_cast<std::size_t>(l)];
+  const deformer::PoseSpaceInfo& space = rig.poseSpace(l);
+  const deformer::LayerDiagnostics& d = rig.diagnostics(l);
+  const int n = rig.instanceCount(l);
+
+  out << "\nlayer " << l << " \"" << layer.name << "\"" << (layer.enabled ? "" : " (disabled)")
+      << ": "
+      << (layer.carrier == deformer::CarrierKind::Cage
+              ? std::string("cage carrier")
+              : "lattice carrier " + std::to_string(layer.lattice.points[0]) + "x" +
+                    std::to_string(layer.lattice.points[1]) + "x" +
+                    std::to_string(layer.lattice.points[2]) +
+                    (layer.lattice.basis == deformer::LatticeBasis::Bernstein ? " bernstein"
+                                                                              : " bspline"))
+      << ", " << n << " of " << layer.instances.size() << " instances enabled\n";
+  out << "  tracker: " << trackerText(layer.poseSpace.tracker) << "\n  features:";
+  for (const deformer::Feature& f : layer.poseSpace.features) out << " " << featureText(f) << ";";
+  out << "\n  pose space: " << space.dimensionNames.size() << " dimensions, normalised by "
+      << normalisationText(layer.poseSpace) << "\n";
+  for (std::size_t k = 0; k < space.dimensionNames.size(); ++k)
+    out << "    " << pad(space.dimensionNames[k], 22) << "scale "
+        << num(space.scales[static_cast<Eigen::Index>(k)]) << "\n";
+
+  out << "  instances (pose at the instance's frame, raw and normalised):\n";
+  std::size_t nameWidth = 8;
+  for (int i = 0; i < n; ++i) nameWidth = std::max(nameWidth, rig.instanceName(l, i).size() + 2);
+  for (int i = 0; i < n; ++i) {
+    const int frame = rig.instanceFrame(l, i);
+    const auto& inst = layer.instances[static_cast<std::size_t>(rig.instanceSceneIndex(l, i))];
+    const char* kind = inst.kind == deformer::InstanceShape::Null     ? "null  "
+                       : inst.kind == deformer::InstanceShape::Sculpt ? "sculpt"
+                                                                      : "deltas";
+    out << "    " << pad(rig.instanceName(l, i), nameWidth) << kind << "  frame "
+        << pad(std::to_string(frame), 5) << "raw " << vectorText(rig.rawPose(l, frame))
+        << "  normalised " << vectorText(rig.normalisedPose(l, frame)) << "\n";
+  }
+  for (const auto& inst : layer.instances)
+    if (!inst.enabled) out << "    " << pad(inst.name, nameWidth) << "(disabled)\n";
+
+  if (n >= 2 && d.poseDistances.rows() == n) {
+    out << "  distances between instance poses (normalised units):\n    " << pad("", nameWidth + 5);
+    for (int j = 0; j < n; ++j) out << pad(bracketed(j), 9);
+    out << "\n";
+    for (int i = 0; i < n; ++i) {
+      out << "    " << pad(bracketed(i) + " " + rig.instanceName(l, i), nameWidth + 5);
+      for (int j = 0; j < n; ++j) out << pad(i == j ? "-" : num(d.poseDistances(i, j)), 9);
+      out << "\n";
+    }
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        if (d.poseDistances(i, j) < kTooCloseInSigma * d.sigma)
+          warnings.push_back("instances \"" + rig.instanceName(l, i) + "\" (frame " +
+                             std::to_string(rig.instanceFrame(l, i)) + ") and \"" +
+                             rig.instanceName(l, j) + "\" (frame " +
+                             std::to_string(rig.instanceFrame(l, j)) + ") are " +
+                             num(d.poseDistances(i, j)) + " apart, under " + num(kTooCloseInSigma) +
+                             " sigma: nearly the same pose (remove one, add a pose dimension, "
+                             "or set lambda)");
+  }
+  out << "  condition estimate of (Phi + lambda I): " << num(d.conditionEstimate)
+      << (layer.lambda > 0 ? "  (lambda " + num(layer.lambda) + ")" : "") << "\n";
+  out << "  sigma: " << num(d.sigma) << (layer.sigma ? " (given)" : " (suggested, none given)")
+      << ", suggested " << num(d.suggestedSigma);
+  if (layer.sigma && d.suggestedSigma > 0)
+    out << " (used/suggested = " << num(d.sigma / d.suggestedSigma) << ")";
+  out << "\n";
+  for (const std::string& w : d.warnings) warnings.push_back(w);
+  if (warnings.empty()) {
+    out << "  warnings: none\n";
+  } else {
+    out << "  warnings:\n";
+    for (const std::string& w : warnings) out << "    - " << w << "\n";
+  }
+}
+
+int runInspect(Args args) {
+  const ArgParser parser = inspectParser();
+  const ParsedArgs parsed = parser.parse(args);
+  if (parsed.helpRequested) {
+    std::cout << parser.help();
+    return 0;
+  }
+  Scene scene = deformer::loadScene(parsed.positional[0]);
+  const std::vector<std::vector<std::string>> outOfShot = leaveOutOfShot(scene);
+  deformer::RigOptions options;
+  options.buildRefiner = false;
+  const Rig rig = Rig::compile(scene, options);
+
+  std::ostringstream out;
+  const auto& a = scene.animation;
+  out << "scene " << scene.path << "\n";
+  out << "cage " << scene.cagePath << ": " << scene.cage.vertexCount() << " vertices, "
+      << scene.cage.faceCount() << " faces, " << schemeName(scene.cage.scheme) << "\n";
+  out << "animation: frames " << a.range.first << ".." << a.range.last << " at " << num(a.fps)
+      << " fps; " << a.transform.keys.size() << " transform keys"
+      << (a.perVertex.empty() ? std::string("")
+                              : "; per-vertex frames " + a.perVertex.pattern)
+      << "; " << a.channels.size() << " channels\n";
+  for (int l = 0; l < rig.layerCount(); ++l)
+    printLayer(out, scene, rig, l, outOfShot[static_cast<std::size_t>(l)]);
+  std::cout << out.str();
+  return 0;
+}
+
+}  // namespace
+
+SQUASHPOSE_COMMAND("inspect", "print a scene's pose spaces, instance poses and warnings",
+                   runInspect);
+
+}  // namespace squashpose::cli

@@ -1,0 +1,107 @@
+// squashpose refine CAGE: the cage's subdivision surface at one level, as OBJ.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "cage/refiner.h"
+#include "cli/args.h"
+#include "cli/cage_options.h"
+#include "cli/command.h"
+
+namespace squashpose::cli {
+namespace {
+
+ArgParser refineParser() {
+  ArgParser p("refine", "CAGE [options]",
+              "Refines a cage (OBJ with OpenSubdiv tags, OFF or PLY) uniformly and writes the\n"
+              "refined mesh as OBJ: positions (v), normals (vn) and faces (f a//a ...).");
+  p.positional("CAGE", "the control cage");
+  addSchemeOption(p);
+  p.option("--level", "L", "refinement level 0..6 (default 2)");
+  p.flag("--limit", "positions and normals on the limit surface (default: level-L vertices)");
+  p.flag("--triangulate", "write triangles instead of the scheme's native faces");
+  p.option("--output", "OUT.obj",
+           "where to write (default <cage stem>_L<level>.obj in the current folder)", "-o");
+  return p;
+}
+
+std::string refinedObjText(const cage::Refiner& refiner, const cage::Points3f& positions,
+                           const cage::Points3f& normals, const std::string& header) {
+  std::string out = header;
+  out.reserve(out.size() + static_cast<size_t>(positions.rows()) * 80);
+  auto rows = [&](const char* tag, const cage::Points3f& m) {
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      out += tag;
+      for (int k = 0; k < 3; ++k) {
+        out += ' ';
+        appendNumber(out, m(i, k));
+      }
+      out += '\n';
+    }
+  };
+  rows("v", positions);
+  rows("vn", normals);
+  const int n = refiner.outputVerticesPerFace();
+  const std::vector<int>& indices = refiner.outputFaceIndices();
+  for (size_t f = 0; f + n <= indices.size(); f += n) {
+    out += 'f';
+    for (int k = 0; k < n; ++k) {
+      const std::string one = std::to_string(indices[f + k] + 1);
+      out += ' ';
+      out += one;
+      out += "//";
+      out += one;
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+int runRefine(Args args) {
+  const ArgParser parser = refineParser();
+  const ParsedArgs parsed = parser.parse(args);
+  if (parsed.helpRequested) {
+    std::cout << parser.help();
+    return 0;
+  }
+  const std::string& cagePath = parsed.positional[0];
+  cage::RefinerOptions options;
+  options.level = parser.intValue(parsed, "--level", 2, 0, 6);
+  options.limit = parsed.has("--limit");
+  options.triangulate = parsed.has("--triangulate");
+  const std::string output = parsed.value("--output").value_or(
+      std::filesystem::path(cagePath).stem().string() + "_L" + std::to_string(options.level) +
+      ".obj");
+
+  const auto start = std::chrono::steady_clock::now();
+  const cage::Cage cage = loadCageWithScheme(parser, parsed, cagePath);
+  const cage::Refiner refiner(cage, options);
+  cage::Points3f positions(refiner.outputVertexCount(), 3);
+  cage::Points3f normals(refiner.outputVertexCount(), 3);
+  refiner.evaluate(cage.restPositions, positions, normals);
+
+  const std::string header = "# squashpose refine " + cagePath + " --scheme " +
+                             std::string(schemeName(cage.scheme)) + " --level " +
+                             std::to_string(options.level) + (options.limit ? " --limit" : "") +
+                             (options.triangulate ? " --triangulate" : "") + "\n";
+  writeOutputFile(output, refinedObjText(refiner, positions, normals, header));
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  const size_t faces = refiner.outputFaceIndices().size() /
+                       static_cast<size_t>(std::max(1, refiner.outputVerticesPerFace()));
+  char timing[32];
+  std::snprintf(timing, sizeof timing, "%.1f ms", ms);
+  std::cout << "refine: wrote " << output << ": " << faces << " faces, "
+            << refiner.outputVertexCount() << " vertices (" << schemeName(cage.scheme)
+            << ", level " << options.level << (options.limit ? ", limit" : "") << ") in "
+            << timing << "\n";
+  return 0;
+}
+
+}  // namespace
+
+SQUASHPOSE_COMMAND("refine", "refine a cage into its subdivision surface (OBJ)", runRefine);
+
+}  // namespace squashpose::cli

@@ -1,0 +1,73 @@
+#include "cli/samples_csv.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "cage/error.h"
+
+namespace squashpose::cli {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> splitFields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    fields.push_back(trim(line.substr(start, comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return fields;
+}
+
+template <typename T>
+bool parseWhole(std::string_view s, T& out) {
+  if (s.empty()) return false;
+  if (s.front() == '+') s.remove_prefix(1);  // from_chars refuses a leading '+'
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+}  // namespace
+
+std::vector<SampleRow> parseSamplesCsv(std::string_view text, const std::string& name) {
+  std::vector<SampleRow> rows;
+  int lineNumber = 0;
+  bool seenContent = false;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = trim(text.substr(start, end - start));
+    start = end + 1;
+    ++lineNumber;
+    if (line.empty()) continue;
+    const std::vector<std::string_view> f = splitFields(line);
+    const bool first = !seenContent;
+    seenContent = true;
+    if (first && f.size() == 3 && f[0] == "face" && f[1] == "u" && f[2] == "v") continue;
+    const std::string where = name + ":" + std::to_string(lineNumber) + ": ";
+    if (f.size() != 3)
+      throw InputError(where + "expected 3 fields face,u,v, got " + std::to_string(f.size()) +
+                       " in '" + std::string(line.substr(0, 60)) + "'");
+    SampleRow row;
+    row.line = lineNumber;
+    if (!parseWhole(f[0], row.sample.face) || row.sample.face < 0)
+      throw InputError(where + "face: expected a 0-based face index, got '" + std::string(f[0]) +
+                       "'");
+    if (!parseWhole(f[1], row.sample.u) || !std::isfinite(row.sample.u))
+      throw InputError(where + "u: expected a number, got '" + std::string(f[1]) + "'");
+    if (!parseWhole(f[2], row.sample.v) || !std::isfinite(row.sample.v))
+      throw InputError(where + "v: expected a number, got '" + std::string(f[2]) + "'");
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace squashpose::cli
