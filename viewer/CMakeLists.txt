@@ -21,12 +21,14 @@ squashpose_target_options(squashpose_viewer_core)
 find_package(glfw3 3.3 QUIET CONFIG)
 find_path(SQUASHPOSE_IMGUI_INCLUDE imgui.h PATH_SUFFIXES imgui)
 find_library(SQUASHPOSE_IMGUI_LIB imgui)
+# Debian's libimgui is built against the system stb (its font packing).
+find_library(SQUASHPOSE_STB_LIB stb)
 find_path(SQUASHPOSE_GLCOREARB_INCLUDE GL/glcorearb.h)
 find_path(SQUASHPOSE_STB_WRITE_INCLUDE stb_image_write.h PATHS /usr/include/stb)
 # Debian ships the ImGui GLFW and OpenGL3 backends only as example sources.
 find_path(SQUASHPOSE_IMGUI_BACKENDS imgui_impl_glfw.cpp
   PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH)
-if(NOT TARGET glfw OR NOT SQUASHPOSE_IMGUI_INCLUDE OR NOT SQUASHPOSE_IMGUI_LIB
+if(NOT TARGET glfw OR NOT SQUASHPOSE_IMGUI_INCLUDE OR NOT SQUASHPOSE_IMGUI_LIB OR NOT SQUASHPOSE_STB_LIB
    OR NOT SQUASHPOSE_GLCOREARB_INCLUDE OR NOT SQUASHPOSE_STB_WRITE_INCLUDE
    OR NOT SQUASHPOSE_IMGUI_BACKENDS)
   message(STATUS "viewer: GLFW, Dear ImGui (libimgui-dev), GL headers or stb missing "
@@ -42,7 +44,7 @@ target_include_directories(squashpose_imgui_backends SYSTEM PUBLIC
   ${SQUASHPOSE_IMGUI_INCLUDE} ${SQUASHPOSE_IMGUI_INCLUDE}/backends)
 # Our backend objects come first on the link line, so the copies inside
 # Debian's libimgui.a are never pulled in.
-target_link_libraries(squashpose_imgui_backends PUBLIC ${SQUASHPOSE_IMGUI_LIB} glfw ${CMAKE_DL_LIBS})
+target_link_libraries(squashpose_imgui_backends PUBLIC ${SQUASHPOSE_IMGUI_LIB} ${SQUASHPOSE_STB_LIB} glfw ${CMAKE_DL_LIBS})
 
 file(GLOB VIEWER_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
 add_library(squashpose_viewer_gl STATIC ${VIEWER_GL_SOURCES})

@@ -103,6 +103,8 @@ class Session {
   /// Triangles of the display surface (3 indices each), fixed per refiner.
   const std::vector<std::uint32_t>& triangles() const { return triangles_; }
   std::uint64_t topologyVersion() const { return topologyVersion_; }
+  /// Bumps whenever the rig is re-solved (ghosts, plots and paths follow it).
+  std::uint64_t rigVersion() const { return rigVersion_; }
 
   // ----------------------------------------------------------------- time
   Timeline& timeline() { return timeline_; }

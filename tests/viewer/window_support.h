@@ -1,0 +1,179 @@
+#pragma once
+// Helpers for the tests that drive the real squashpose-viewer under Xvfb:
+// running it, reading its PNGs, talking to it with xdotool.
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace window {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;  // 3 bytes per pixel, top row first
+  const unsigned char* at(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
+};
+
+/// Reads a PNG (defined in window_support.cpp with stb_image).
+bool readPng(const std::string& path, Image& out);
+
+/// Runs a command through the shell; returns its exit status (or -1).
+inline int run(const std::string& command) {
+  const int rc = std::system(command.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+/// Output of a command (xdotool search).
+inline std::string capture(const std::string& command) {
+  std::string out;
+  if (FILE* p = popen(command.c_str(), "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out;
+}
+
+/// The surface of a clay-coloured object on the viewer's grey background:
+/// warm pixels (red well above blue, green between), which excludes the grey
+/// grid, the red X axis, the cyan path, the white cage wire and the green marks.
+inline bool isSurface(const unsigned char* p) {
+  const int r = p[0], g = p[1], b = p[2];
+  return r > 50 && r - b > 30 && g > r * 45 / 100 && g < r * 88 / 100;
+}
+
+struct SurfaceStats {
+  long count = 0;
+  int minX = 1 << 30, minY = 1 << 30, maxX = -1, maxY = -1;
+  double cx = 0, cy = 0;
+  int width() const { return maxX - minX + 1; }
+  int height() const { return maxY - minY + 1; }
+};
+
+inline SurfaceStats surfaceStats(const Image& im) {
+  SurfaceStats s;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      if (isSurface(im.at(x, y))) {
+        ++s.count;
+        s.cx += x;
+        s.cy += y;
+        s.minX = std::min(s.minX, x), s.maxX = std::max(s.maxX, x);
+        s.minY = std::min(s.minY, y), s.maxY = std::max(s.maxY, y);
+      }
+  if (s.count) s.cx /= s.count, s.cy /= s.count;
+  return s;
+}
+
+/// Standard deviation of the luminance: ~0 for a blank image.
+inline double luminanceSpread(const Image& im) {
+  double sum = 0, sum2 = 0;
+  const std::size_t n = static_cast<std::size_t>(im.width) * im.height;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double l = 0.3 * im.rgb[3 * i] + 0.59 * im.rgb[3 * i + 1] + 0.11 * im.rgb[3 * i + 2];
+    sum += l;
+    sum2 += l * l;
+  }
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
+/// A running viewer whose stdout (the --test-hooks lines) is read line by line.
+class ViewerProcess {
+ public:
+  bool start(const std::vector<std::string>& args) {
+    int fds[2];
+    if (pipe(fds) != 0) return false;
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(fds[1], 1);
+      close(fds[0]);
+      close(fds[1]);
+      std::vector<char*> argv;
+      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    close(fds[1]);
+    fd_ = fds[0];
+    return pid_ > 0;
+  }
+  ~ViewerProcess() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+    if (fd_ >= 0) close(fd_);
+  }
+
+  /// Waits for a state line containing every one of `needles`; returns it, or "" on timeout.
+  std::string waitFor(const std::vector<std::string>& needles, double seconds = 20.0) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    for (;;) {
+      // The newest complete line first: state lines describe the whole state.
+      for (auto it = lines_.rbegin(); it != lines_.rend(); ++it) {
+        bool all = true;
+        for (const std::string& n : needles) all = all && it->find(n) != std::string::npos;
+        if (all) return *it;
+        break;
+      }
+      const auto left = std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count();
+      if (left <= 0) return {};
+      pollfd p{fd_, POLLIN, 0};
+      if (poll(&p, 1, static_cast<int>(left * 1000) + 1) <= 0) continue;
+      char buf[4096];
+      const ssize_t n = read(fd_, buf, sizeof buf);
+      if (n <= 0) return {};
+      pending_.append(buf, static_cast<std::size_t>(n));
+      std::size_t nl;
+      while ((nl = pending_.find('\n')) != std::string::npos) {
+        lines_.push_back(pending_.substr(0, nl));
+        pending_.erase(0, nl + 1);
+      }
+    }
+  }
+  const std::string& last() const {
+    static const std::string none;
+    return lines_.empty() ? none : lines_.back();
+  }
+  /// Waits for the process to exit; returns its exit code, or -1 on timeout.
+  int waitExit(double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      usleep(50000);
+    }
+    return -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int fd_ = -1;
+  std::string pending_;
+  std::vector<std::string> lines_;
+};
+
+/// The value of `key=` in a state line ("frame=40" -> "40").
+inline std::string field(const std::string& line, const std::string& key) {
+  const std::size_t at = line.find(" " + key + "=");
+  if (at == std::string::npos) return {};
+  const std::size_t start = at + key.size() + 2;
+  return line.substr(start, line.find(' ', start) - start);
+}
+
+}  // namespace window

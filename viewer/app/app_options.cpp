@@ -1,0 +1,80 @@
+#include "viewer/app/app_options.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+
+namespace squashpose::viewer {
+
+const char* appUsage() {
+  return "usage: squashpose-viewer [SCENE.json] [options]\n"
+         "  --frame N             start at frame N\n"
+         "  --screenshot OUT.png  render one frame (offscreen) to OUT.png and exit\n"
+         "  --size WxH            window or capture size (default 1280x800)\n"
+         "  --no-ui               capture/show the 3D viewport only\n"
+         "  --level L             display refinement level 0..5 (default: the scene's)\n"
+         "  --ghosts              show the ghosts of the nearest pose instances\n"
+         "  --side-by-side        compare with and without the deformation\n"
+         "  --samples N           multisampling (default 4, 0 = off)\n"
+         "  --test-hooks          print state lines on stdout for scripted tests\n";
+}
+
+std::string parseAppOptions(int argc, char** argv, AppOptions& o) {
+  auto intArg = [](std::string_view s, int* out) {
+    char* end = nullptr;
+    const std::string str(s);
+    const long v = std::strtol(str.c_str(), &end, 10);
+    if (end == str.c_str() || *end) return false;
+    *out = static_cast<int>(v);
+    return true;
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (a == "--help" || a == "-h") return "help";
+    if (a == "--screenshot") {
+      const char* v = next();
+      if (!v) return "--screenshot needs a file name";
+      o.screenshot = v;
+    } else if (a == "--frame") {
+      const char* v = next();
+      int f = 0;
+      if (!v || !intArg(v, &f)) return "--frame needs an integer";
+      o.frame = f;
+    } else if (a == "--size") {
+      const char* v = next();
+      int w = 0, h = 0;
+      if (!v || std::sscanf(v, "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192)
+        return "--size needs WxH (64..8192), e.g. 1280x800";
+      o.width = w;
+      o.height = h;
+    } else if (a == "--level") {
+      const char* v = next();
+      int l = 0;
+      if (!v || !intArg(v, &l) || l < 0 || l > 5) return "--level needs 0..5";
+      o.level = l;
+    } else if (a == "--samples") {
+      const char* v = next();
+      int s = 0;
+      if (!v || !intArg(v, &s) || s < 0 || s > 16) return "--samples needs 0..16";
+      o.samples = s;
+    } else if (a == "--no-ui") {
+      o.ui = false;
+    } else if (a == "--ghosts") {
+      o.ghosts = true;
+    } else if (a == "--side-by-side") {
+      o.sideBySide = true;
+    } else if (a == "--test-hooks") {
+      o.testHooks = true;
+    } else if (!a.empty() && a[0] == '-') {
+      return "unknown option " + std::string(a) + " (see --help)";
+    } else if (o.scenePath.empty()) {
+      o.scenePath = a;
+    } else {
+      return "only one scene can be opened (got " + o.scenePath + " and " + std::string(a) + ")";
+    }
+  }
+  return {};
+}
+
+}  // namespace squashpose::viewer

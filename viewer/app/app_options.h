@@ -1,0 +1,26 @@
+#pragma once
+// Command line of squashpose-viewer.
+#include <optional>
+#include <string>
+
+namespace squashpose::viewer {
+
+struct AppOptions {
+  std::string scenePath;                 ///< may be empty: start with no scene
+  std::optional<std::string> screenshot; ///< render one frame to this PNG and exit
+  std::optional<int> frame;              ///< frame to show first
+  int width = 1280, height = 800;        ///< window / capture size
+  bool ui = true;                        ///< false: the 3D viewport only (--no-ui)
+  bool testHooks = false;                ///< print state lines for scripted tests
+  int samples = 4;                       ///< multisampling of the viewport; 0 = off
+  std::optional<int> level;              ///< display level override
+  bool ghosts = false;                   ///< start with ghosts shown
+  bool sideBySide = false;               ///< start in side-by-side comparison
+};
+
+/// Parses argv. Returns an error message, or "" (and fills options). "--help"
+/// returns "help".
+std::string parseAppOptions(int argc, char** argv, AppOptions& options);
+const char* appUsage();
+
+}  // namespace squashpose::viewer

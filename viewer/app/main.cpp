@@ -1,0 +1,20 @@
+// squashpose-viewer: the authoring viewer. A thin shell: options, then the app.
+#include <cstdio>
+
+#include "viewer/app/app_options.h"
+#include "viewer/app/viewer_app.h"
+
+int main(int argc, char** argv) {
+  squashpose::viewer::AppOptions options;
+  const std::string err = squashpose::viewer::parseAppOptions(argc, argv, options);
+  if (err == "help") {
+    std::fputs(squashpose::viewer::appUsage(), stdout);
+    return 0;
+  }
+  if (!err.empty()) {
+    std::fprintf(stderr, "squashpose-viewer: error: %s\n", err.c_str());
+    return 2;
+  }
+  squashpose::viewer::ViewerApp app(options);
+  return app.run();
+}

@@ -1,0 +1,336 @@
+#include "viewer/app/viewer_app.h"
+
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "cage/error.h"
+#include "viewer/app/key_map.h"
+#include "viewer/gl/gl_api.h"
+#include "viewer/gl/png_file.h"
+
+namespace squashpose::viewer {
+
+namespace {
+ViewerApp* appOf(GLFWwindow* w) { return static_cast<ViewerApp*>(glfwGetWindowUserPointer(w)); }
+constexpr double kAutosaveSeconds = 60.0;
+}  // namespace
+
+ViewerApp::ViewerApp(const AppOptions& options)
+    : options_(options), controller_(session_, camera_, view_) {
+  view_.ghosts = options.ghosts;
+  if (options.sideBySide) view_.comparison = Comparison::SideBySide;
+  camera_.yaw = 0.45;
+  camera_.pitch = 0.22;
+}
+
+ViewerApp::~ViewerApp() {
+  renderer_.reset();
+  target_.reset();
+  if (imgui_) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  if (window_) glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+bool ViewerApp::initWindow(std::string* error) {
+  glfwSetErrorCallback([](int code, const char* what) { std::fprintf(stderr, "squashpose-viewer: GLFW %d: %s\n", code, what); });
+  if (!glfwInit()) {
+    *error = "cannot initialise GLFW (is there a display? try xvfb-run)";
+    return false;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 0);  // multisampling happens in the offscreen target
+  glfwWindowHint(GLFW_VISIBLE, options_.screenshot ? GLFW_FALSE : GLFW_TRUE);
+  window_ = glfwCreateWindow(options_.width, options_.height, "squashpose-viewer", nullptr, nullptr);
+  if (!window_) {
+    *error = "cannot create an OpenGL 3.3 core window";
+    return false;
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(options_.screenshot ? 0 : 1);
+  if (const char* missing = sqgl::loadFunctions(reinterpret_cast<sqgl::GetProcAddress>(glfwGetProcAddress))) {
+    *error = std::string("OpenGL function missing: ") + missing;
+    return false;
+  }
+  glfwSetWindowUserPointer(window_, this);
+  // Ours first: ImGui's GLFW backend chains to the callbacks installed before it.
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int k, int, int a, int m) { appOf(w)->onKey(k, a, m); });
+  glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned c) { appOf(w)->onChar(c); });
+  glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int b, int a, int m) { appOf(w)->onMouseButton(b, a, m); });
+  glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) { appOf(w)->onCursor(x, y); });
+  glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) { appOf(w)->onScroll(dy); });
+  glfwSetDropCallback(window_, [](GLFWwindow* w, int n, const char** paths) {
+    if (n > 0) appOf(w)->onDrop(paths[0]);
+  });
+  glfwSetWindowCloseCallback(window_, [](GLFWwindow* w) { appOf(w)->onClose(); });
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is fixed; nothing to remember between runs
+  ImGui::StyleColorsDark();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 0.0f;
+  style.FrameRounding = 3.0f;
+  style.GrabRounding = 3.0f;
+  style.WindowBorderSize = 0.0f;
+  style.Colors[ImGuiCol_WindowBg] = ImVec4(0.14f, 0.145f, 0.16f, 1.0f);
+  style.Colors[ImGuiCol_Header] = ImVec4(0.26f, 0.30f, 0.38f, 1.0f);
+  style.Colors[ImGuiCol_HeaderHovered] = ImVec4(0.30f, 0.36f, 0.48f, 1.0f);
+  style.Colors[ImGuiCol_FrameBg] = ImVec4(0.20f, 0.21f, 0.24f, 1.0f);
+  style.Colors[ImGuiCol_CheckMark] = ImVec4(1.0f, 0.62f, 0.20f, 1.0f);
+  style.Colors[ImGuiCol_SliderGrab] = ImVec4(1.0f, 0.62f, 0.20f, 1.0f);
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  imgui_ = true;
+
+  renderer_ = std::make_unique<gl::GlRenderer>();
+  if (std::string err = renderer_->init(); !err.empty()) {
+    *error = err;
+    return false;
+  }
+  target_ = std::make_unique<gl::FrameTarget>();
+  return true;
+}
+
+void ViewerApp::openScene(const std::string& path) {
+  if (session_.open(path)) {
+    if (options_.level) session_.setDisplay({*options_.level, session_.display().limit});
+    controller_.chosenInstance = -1;
+    layout(options_.width, options_.height);
+    controller_.frameObject();
+  }
+}
+
+bool ViewerApp::uiWantsMouse() const { return imgui_ && options_.ui && ImGui::GetIO().WantCaptureMouse; }
+bool ViewerApp::uiWantsKeyboard() const { return imgui_ && options_.ui && ImGui::GetIO().WantCaptureKeyboard; }
+
+void ViewerApp::onKey(int key, int action, int mods) {
+  if (action == GLFW_RELEASE) return;
+  if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) {
+    onClose();
+    return;
+  }
+  if (uiWantsKeyboard() && !session_.tool().active()) return;
+  controller_.key(keyFromGlfw(key), modifiersFromGlfw(mods));
+}
+
+void ViewerApp::onChar(unsigned codepoint) {
+  if (uiWantsKeyboard() && !session_.tool().active()) return;
+  controller_.character(codepoint);
+}
+
+void ViewerApp::onMouseButton(int button, int action, int mods) {
+  const bool pressed = action == GLFW_PRESS;
+  // A press over a panel belongs to the panel; a release always reaches the
+  // controller so a drag that ends over a panel still ends.
+  if (pressed && uiWantsMouse() && !session_.tool().active()) return;
+  const MouseButton b = button == GLFW_MOUSE_BUTTON_LEFT ? MouseButton::Left
+                        : button == GLFW_MOUSE_BUTTON_MIDDLE ? MouseButton::Middle : MouseButton::Right;
+  if (pressed && !viewport_.contains(cursor_) && !rightViewport_.contains(cursor_) && !session_.tool().active()) return;
+  controller_.mouseButton(b, pressed, cursor_, modifiersFromGlfw(mods));
+}
+
+void ViewerApp::onCursor(double x, double y) {
+  cursor_ = Eigen::Vector2d(x, y);
+  controller_.mouseMove(cursor_);
+}
+
+void ViewerApp::onScroll(double dy) {
+  if (uiWantsMouse() && !session_.tool().active()) return;
+  controller_.scroll(dy, {});
+}
+
+void ViewerApp::onDrop(const char* path) { panels_.requestOpen(path); }
+
+void ViewerApp::onClose() {
+  if (panels_.requestClose(session_)) {
+    quit_ = true;
+  } else if (!options_.ui) {
+    quit_ = true;  // no UI to ask with
+  }
+  glfwSetWindowShouldClose(window_, GLFW_FALSE);
+}
+
+void ViewerApp::layout(int width, int height) {
+  const bool ui = options_.ui;
+  const float top = ui ? std::max(panels_.menuHeight(), 19.0f) : 0.0f;
+  const float left = ui ? Panels::kSidebarWidth : 0.0f;
+  const float bottom = ui ? Panels::kBottomHeight : 0.0f;
+  Viewport full{left, top, std::max(64.0, width - left + 0.0), std::max(64.0, height - top - bottom + 0.0)};
+  if (view_.comparison == Comparison::SideBySide) {
+    viewport_ = full;
+    viewport_.width = std::floor(full.width / 2);
+    rightViewport_ = viewport_;
+    rightViewport_.x = full.x + viewport_.width;
+    rightViewport_.width = full.width - viewport_.width;
+  } else {
+    viewport_ = full;
+    rightViewport_ = Viewport{0, 0, 0, 0};
+  }
+  controller_.setViewport(viewport_);
+}
+
+void ViewerApp::renderFrame(int width, int height) {
+  target_->resize(width, height, options_.samples);
+  target_->bindForDrawing();
+  renderer_->beginFrame(width, height);
+  const bool side = view_.comparison == Comparison::SideBySide;
+  painter_.paint(*renderer_, session_, view_, camera_, viewport_, view_.comparison != Comparison::Without, true);
+  if (side) painterRight_.paint(*renderer_, session_, view_, camera_, rightViewport_, false, false);
+  sqgl::glDisable(GL_SCISSOR_TEST);
+  sqgl::glViewport(0, 0, width, height);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  target_->resolve();
+}
+
+void ViewerApp::printHooks() {
+  // One line per change of state, so a script can wait for the effect of what it sent.
+  char line[512];
+  int pickIndex = -1;
+  Eigen::Vector2d pick = Eigen::Vector2d::Zero();
+  if (session_.hasScene()) {
+    // The pickable point nearest the viewport centre: a deterministic target to click.
+    const std::vector<PickablePoint> pts = session_.pickablePoints(camera_, viewport_, view_.xray);
+    const Eigen::Vector2d centre(viewport_.x + viewport_.width / 2, viewport_.y + viewport_.height / 2);
+    double best = 1e300;
+    for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
+      if (!pts[i].pickable || !viewport_.contains(pts[i].pixel)) continue;
+      // Prefer points well clear of their neighbours' pick radius: none nearer than 14 px.
+      bool clear = true;
+      for (int j = 0; j < static_cast<int>(pts.size()) && clear; ++j)
+        if (j != i && (pts[j].pixel - pts[i].pixel).norm() < 14.0) clear = false;
+      const double d = (pts[i].pixel - centre).norm();
+      if (clear && d < best) {
+        best = d;
+        pickIndex = i;
+        pick = pts[i].pixel;
+      }
+    }
+  }
+  const std::vector<int> sel = session_.hasScene() ? session_.selection().indices() : std::vector<int>{};
+  std::string selText;
+  for (std::size_t i = 0; i < sel.size() && i < 8; ++i) {
+    if (i) selText += ',';
+    selText += std::to_string(sel[i]);
+  }
+  std::snprintf(line, sizeof line,
+                "state scene=%d frame=%d selected=%s instances=%d pending=%d modified=%d tool=%d pick=%d,%.0f,%.0f error=%s",
+                session_.hasScene() ? 1 : 0, session_.frame(), selText.empty() ? "-" : selText.c_str(),
+                session_.hasScene() ? static_cast<int>(session_.scene().layers[session_.activeLayer()].instances.size()) : 0,
+                session_.editPending() ? 1 : 0, session_.modified() ? 1 : 0, session_.tool().active() ? 1 : 0, pickIndex,
+                pick.x(), pick.y(), session_.error().empty() ? "-" : "yes");
+  if (line != lastHook_) {
+    lastHook_ = line;
+    std::printf("%s\n", line);
+    std::fflush(stdout);
+  }
+}
+
+int ViewerApp::run() {
+  std::string error;
+  if (!initWindow(&error)) {
+    std::fprintf(stderr, "squashpose-viewer: error: %s\n", error.c_str());
+    return 2;
+  }
+  layout(options_.width, options_.height);
+  if (!options_.scenePath.empty()) {
+    openScene(options_.scenePath);
+    if (!session_.hasScene()) std::fprintf(stderr, "squashpose-viewer: error: %s\n", session_.error().c_str());
+  }
+  if (options_.frame && session_.hasScene()) {
+    session_.setFrame(*options_.frame);
+    controller_.frameObject();
+  }
+
+  FrameStats stats;
+  double last = glfwGetTime();
+  lastAutosave_ = last;
+  int framesDrawn = 0;
+  double lastEvaluateMs = 0, lastUploadMs = 0;
+  std::uint64_t shownVersion = 0;
+  while (!quit_) {
+    if (options_.screenshot)
+      glfwPollEvents();
+    else if (session_.timeline().playing() || session_.tool().active())
+      glfwPollEvents();
+    else
+      glfwWaitEventsTimeout(1.0 / 30.0);  // idle: keep the volume curve and autosave going, cheaply
+    const double now = glfwGetTime();
+    const double dt = now - last;
+    last = now;
+    stats.fps = stats.fps * 0.9 + (dt > 0 ? 0.1 / dt : 0.0);
+
+    controller_.update(dt);
+    session_.evaluate();
+    session_.advanceVolumeCurve(session_.timeline().playing() ? 1.0 : 6.0);
+    if (now - lastAutosave_ > kAutosaveSeconds) {
+      session_.autosave();
+      lastAutosave_ = now;
+    }
+    const std::string open = panels_.takeOpenRequest();
+    if (!open.empty()) openScene(open);
+    if (controller_.saveRequested) {
+      controller_.saveRequested = false;
+      session_.save();
+    }
+
+    int fbw = 0, fbh = 0;
+    glfwGetFramebufferSize(window_, &fbw, &fbh);
+    if (fbw <= 0 || fbh <= 0) continue;  // minimised
+    layout(fbw, fbh);
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    if (session_.output().positionsVersion != shownVersion) {
+      lastEvaluateMs = session_.output().evaluateMs;
+      shownVersion = session_.output().positionsVersion;
+    }
+    stats.evaluateMs = lastEvaluateMs;
+    stats.uploadMs = lastUploadMs;
+    panels_.draw(session_, controller_, view_, camera_, stats, viewport_, rightViewport_, options_.ui);
+    if (panels_.closeConfirmed()) quit_ = true;
+    session_.evaluate();  // the panels may have edited
+
+    renderFrame(fbw, fbh);
+    if (painter_.lastUploadMs() > 0) lastUploadMs = painter_.lastUploadMs();
+    target_->blitToWindow(fbw, fbh);
+    glfwSwapBuffers(window_);
+    ++framesDrawn;
+    if (options_.testHooks) printHooks();
+
+    // A few frames first, so the panels have laid themselves out (and the
+    // volume curve is complete in the capture).
+    if (options_.screenshot && framesDrawn == 1)
+      while (session_.advanceVolumeCurve(1000.0)) {
+      }
+    if (options_.screenshot && framesDrawn >= 3) {
+      try {
+        writePng(*options_.screenshot, target_->readPixels(), target_->width(), target_->height());
+      } catch (const InputError& e) {
+        std::fprintf(stderr, "squashpose-viewer: error: %s\n", e.what());
+        return 2;
+      }
+      return session_.hasScene() || options_.scenePath.empty() ? 0 : 2;
+    }
+  }
+  return 0;
+}
+
+}  // namespace squashpose::viewer

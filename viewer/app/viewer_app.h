@@ -1,0 +1,64 @@
+#pragma once
+// The squashpose-viewer window: GLFW, an OpenGL 3.3 core context, Dear ImGui.
+// It owns the editing session and forwards input to the controller; all the
+// editing rules live in the GPU-free viewer core.
+#include <memory>
+#include <string>
+
+#include "viewer/app/app_options.h"
+#include "viewer/app/panels.h"
+#include "viewer/controller.h"
+#include "viewer/gl/frame_target.h"
+#include "viewer/gl/gl_renderer.h"
+#include "viewer/session.h"
+#include "viewer/view_options.h"
+#include "viewer/viewport_painter.h"
+
+struct GLFWwindow;
+
+namespace squashpose::viewer {
+
+class ViewerApp {
+ public:
+  explicit ViewerApp(const AppOptions& options);
+  ~ViewerApp();
+  /// Runs until the window closes (or the screenshot is written). Exit code.
+  int run();
+
+  // GLFW callbacks (static trampolines find the app through the window's user pointer).
+  void onKey(int key, int action, int mods);
+  void onChar(unsigned codepoint);
+  void onMouseButton(int button, int action, int mods);
+  void onCursor(double x, double y);
+  void onScroll(double dy);
+  void onDrop(const char* path);
+  void onClose();
+
+ private:
+  bool initWindow(std::string* error);
+  void openScene(const std::string& path);
+  void layout(int width, int height);
+  void renderFrame(int width, int height);
+  void printHooks();
+  bool uiWantsMouse() const;
+  bool uiWantsKeyboard() const;
+
+  AppOptions options_;
+  Session session_;
+  OrbitCamera camera_;
+  ViewOptions view_;
+  Controller controller_;
+  ViewportPainter painter_, painterRight_;
+  std::unique_ptr<gl::GlRenderer> renderer_;
+  std::unique_ptr<gl::FrameTarget> target_;
+  Panels panels_;
+  GLFWwindow* window_ = nullptr;
+  bool imgui_ = false;
+  bool quit_ = false;
+  Viewport viewport_, rightViewport_;
+  double lastAutosave_ = 0.0;
+  std::string lastHook_;
+  Eigen::Vector2d cursor_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace squashpose::viewer
