@@ -58,6 +58,24 @@ CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContex
 
   // Instances: validate, and gather their poses (recomputed from the current
   // animation and pose space — never taken from anywhere stored).
+  // An unedited instance keeps its compiled deltas (see layer.h for the rule).
+  const bool latticeReused = previous && out.lattice && previous->lattice == out.lattice;
+  std::vector<bool> used(previous ? previous->instances.size() : 0, false);
+  auto reusable = [&](const CompiledInstance& ci) -> int {
+    if (!previous || !edited || previous->carrier != out.carrier ||
+        std::find(edited->begin(), edited->end(), ci.sceneIndex) != edited->end())
+      return -1;
+    for (std::size_t p = 0; p < previous->instances.size(); ++p) {
+      const CompiledInstance& old = previous->instances[p];
+      if (used[p] || old.name != ci.name || old.frame != ci.frame || old.kind != ci.kind ||
+          old.shapeRows != ci.shapeRows || !old.carrierDelta)
+        continue;
+      used[p] = true;
+      return static_cast<int>(p);
+    }
+    return -1;
+  };
+  std::vector<int> reuseFrom;  // per compiled instance: index into previous->instances, or -1
   std::vector<RbfLabel> labels;
   for (std::size_t i = 0; i < layer.instances.size(); ++i) {
     const PoseInstance& inst = layer.instances[i];
@@ -68,21 +86,26 @@ CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContex
       throw InputError(iwhere + ": frame " + std::to_string(inst.frame) +
                        " is outside the shot (" + std::to_string(anim.range.first) + ".." +
                        std::to_string(anim.range.last) + ")");
-    if (inst.kind != InstanceShape::Null) {
-      if (inst.shape.rows() != dofs)
-        throw InputError(iwhere + ": " +
-                         (inst.kind == InstanceShape::Sculpt ? "sculpt" : "delta") + " has " +
-                         std::to_string(inst.shape.rows()) + " rows, the carrier has " +
-                         std::to_string(dofs) + " " + dofWhat);
-      if (!inst.shape.allFinite())
-        throw InputError(iwhere + ": shape contains NaN or infinity");
-    }
     CompiledInstance ci;
     ci.sceneIndex = static_cast<int>(i);
     ci.name = inst.name;
     ci.frame = inst.frame;
     ci.kind = inst.kind;
     ci.shapeRows = inst.shape.rows();
+    int from = -1;
+    if (inst.kind != InstanceShape::Null) {
+      if (inst.shape.rows() != dofs)
+        throw InputError(iwhere + ": " +
+                         (inst.kind == InstanceShape::Sculpt ? "sculpt" : "delta") + " has " +
+                         std::to_string(inst.shape.rows()) + " rows, the carrier has " +
+                         std::to_string(dofs) + " " + dofWhat);
+      from = reusable(ci);
+      // A reused delta's shape was checked when it was compiled; reading every
+      // shape again would cost more than the whole edit.
+      if (from < 0 && !inst.shape.allFinite())
+        throw InputError(iwhere + ": shape contains NaN or infinity");
+    }
+    reuseFrom.push_back(from);
     out.instances.push_back(std::move(ci));
     labels.push_back({static_cast<int>(i), inst.name, inst.frame});
   }
@@ -114,24 +137,16 @@ CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContex
   }
 
   // Deltas. Nothing below throws an InputError, so reuse cannot leave a half state.
-  std::vector<bool> used(previous ? previous->instances.size() : 0, false);
-  const bool latticeReused = previous && out.lattice && previous->lattice == out.lattice;
   for (std::size_t k = 0; k < out.instances.size(); ++k) {
     CompiledInstance& ci = out.instances[k];
     if (ci.kind == InstanceShape::Null) continue;
     const PoseInstance& inst = layer.instances[static_cast<std::size_t>(ci.sceneIndex)];
-
-    if (previous && edited && previous->carrier == out.carrier &&
-        std::find(edited->begin(), edited->end(), ci.sceneIndex) == edited->end()) {
-      for (std::size_t p = 0; p < previous->instances.size(); ++p) {
-        const CompiledInstance& old = previous->instances[p];
-        if (used[p] || old.name != ci.name || old.frame != ci.frame || old.kind != ci.kind ||
-            old.shapeRows != ci.shapeRows || !old.carrierDelta)
-          continue;
-        used[p] = true;
-        ci.carrierDelta = old.carrierDelta;
-        if (!out.lattice || latticeReused) ci.cageDelta = old.cageDelta;
-        break;
+    if (reuseFrom[k] >= 0) {
+      const CompiledInstance& old = previous->instances[static_cast<std::size_t>(reuseFrom[k])];
+      ci.carrierDelta = old.carrierDelta;
+      if (!out.lattice || latticeReused) {
+        ci.cageDelta = old.cageDelta;
+        ci.maxAbs = old.maxAbs;
       }
     }
     if (!ci.carrierDelta) {
@@ -148,12 +163,14 @@ CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContex
       }
     }
     if (!ci.cageDelta) {
+      ci.maxAbs = -1;  // computed below
       // A lattice delta maps onto the cage through the rest-cage weights; with
       // per-vertex animation the same mapped delta is added to every frame's base.
       ci.cageDelta = out.lattice
                          ? std::make_shared<const Points3d>(applyLattice(*out.lattice, *ci.carrierDelta))
                          : ci.carrierDelta;
     }
+    if (ci.maxAbs < 0) ci.maxAbs = ci.cageDelta->cwiseAbs().maxCoeff();
     out.active.push_back(static_cast<int>(k));
   }
   return out;

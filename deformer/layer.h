@@ -26,6 +26,7 @@ struct CompiledInstance {
   /// Shared so that a recompile can keep an unedited instance's deltas without copying.
   std::shared_ptr<const Points3d> carrierDelta;  ///< carrier dofs by 3; null for Null
   std::shared_ptr<const Points3d> cageDelta;     ///< #V by 3; null for Null
+  double maxAbs = 0.0;  ///< largest |component| of cageDelta: bounds what α·delta can add
 };
 
 struct CompiledLayer {

@@ -20,6 +20,11 @@ struct Rig::Impl {
   std::vector<CompiledLayer> layers;
   std::optional<cage::Refiner> refiner;
   Points3d zero;  ///< what a Null instance's delta is
+  /// A term α_i·d_i whose every component is below this is skipped per frame:
+  /// 1e-15 of the cage's largest coordinate, under double rounding of the
+  /// result, so skipping is exact to double precision. Gaussian weights of far
+  /// instances fall below it, and then their deltas need not be read at all.
+  double negligible = 0.0;
 
   int frameIndex(int frame) const {
     return std::clamp(frame, range.first, range.last) - range.first;
@@ -93,6 +98,9 @@ Rig Rig::compile(const Scene& scene, const RigOptions& options) {
   r.rest = scene.cage.restPositions;
   r.perVertex = anim.perVertex;
   r.zero = Points3d::Zero(r.rest.rows(), 3);
+  double magnitude = r.rest.cwiseAbs().maxCoeff();
+  for (const Points3d& p : r.perVertex.positions) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+  r.negligible = 1e-15 * std::max(magnitude, 1e-300);
   r.transforms.reserve(static_cast<std::size_t>(r.range.count()));
   for (int f = r.range.first; f <= r.range.last; ++f) {
     r.transforms.push_back(evaluateTransform(anim.transform, f));
@@ -223,8 +231,11 @@ void Rig::evaluateCage(int frame, Workspace& workspace, Eigen::Ref<Points3d> wor
     const CompiledLayer& L = r.layers[l];
     if (L.active.empty()) continue;
     L.rbf.alphas(L.normalised.row(fi).data(), ws.alpha[l]);
-    for (int k : L.active)
-      ws.terms.push_back({ws.alpha[l][k], L.instances[static_cast<std::size_t>(k)].cageDelta->data()});
+    for (int k : L.active) {
+      const CompiledInstance& ci = L.instances[static_cast<std::size_t>(k)];
+      const double a = ws.alpha[l][k];
+      if (std::abs(a) * ci.maxAbs > r.negligible) ws.terms.push_back({a, ci.cageDelta->data()});
+    }
   }
 
   // local = base + Σ α_i d_i, four deltas per sweep so the sum is read and

@@ -96,7 +96,10 @@ class Rig {
   /// Object-local base cage at frame: rest cage, or the per-vertex animation frame.
   const Points3d& baseCage(int frame) const;
   /// Instance i of layer's delta on the cage vertices (lattice deltas mapped
-  /// through the lattice weights), object-local, #V by 3. For exporters.
+  /// through the lattice weights), object-local, #V by 3. For exporters. With
+  /// per-vertex animation a lattice delta is mapped through the weights of the
+  /// rest cage and added to every frame's base alike (the lattice is built
+  /// around the rest cage and moves with the object transform).
   const Points3d& instanceCageDelta(int layer, int i) const;
   /// The layer's lattice (rest points, weights), or nullptr for a cage layer.
   const Lattice* lattice(int layer) const;

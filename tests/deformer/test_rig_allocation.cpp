@@ -1,0 +1,105 @@
+// The per-frame path allocates nothing: every operator new in this executable
+// is counted, and the count must not move while frames are evaluated.
+// GCC pairs the replaced operators below with std::free and warns, wrongly:
+// they are a matched malloc/free pair by construction.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "deformer/rig.h"
+#include "fixtures.h"
+
+namespace {
+std::atomic<long> gAllocations{0};
+}
+
+void* operator new(std::size_t n) {
+  ++gAllocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  ++gAllocations;
+  if (void* p = std::aligned_alloc(static_cast<std::size_t>(a), (n + static_cast<std::size_t>(a) - 1) &
+                                                                 ~(static_cast<std::size_t>(a) - 1)))
+    return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace squashpose;
+using namespace squashpose::deformer;
+
+namespace {
+
+Scene twoLayers() {
+  Scene s = test::makeScene(1, 30, [](int f) { return Eigen::Vector3d(std::sin(0.3 * f), 0.1 * f, 0); });
+  Layer cageLayer = test::positionLayer("cage", 0.6);
+  for (int i = 0; i < 6; ++i) {
+    std::string name = "s";
+    name += std::to_string(i);  // not "s" + …: GCC 12's -Wrestrict misfires on that
+    cageLayer.instances.push_back(test::sculpt(name, 2 + 5 * i,
+                                               test::scaledCube(1 + 0.1 * i, 1 - 0.05 * i, 1)));
+  }
+  cageLayer.instances.push_back(test::nullInstance("calm", 29));
+  Layer lattice = test::positionLayer("lattice", 0.6);
+  lattice.carrier = CarrierKind::Lattice;
+  lattice.lattice.basis = LatticeBasis::BSpline;
+  const Lattice lat = buildLattice(s.cage.restPositions, lattice.lattice, "l");
+  Points3d bent = lat.restPoints;
+  bent.col(0) += 0.2 * bent.col(1);
+  lattice.instances = {test::sculpt("bend", 10, bent)};
+  s.layers = {cageLayer, lattice};
+  return s;
+}
+
+}  // namespace
+
+TEST(Allocation, EvaluateCageAndAlphasAllocateNothing) {
+  RigOptions o;
+  o.buildRefiner = false;
+  const Rig rig = Rig::compile(twoLayers(), o);
+  auto ws = rig.makeWorkspace();
+  Points3d world(rig.cageVertexCount(), 3);
+  Eigen::VectorXd a(rig.instanceCount(0));
+  rig.evaluateCage(1, *ws, world);
+  const long before = gAllocations.load();
+  double checksum = 0;
+  for (int f = 1; f <= 30; ++f) {
+    rig.evaluateCage(f, *ws, world);
+    rig.alphas(0, f, a);
+    checksum += world.sum() + a.sum();
+  }
+  EXPECT_EQ(gAllocations.load() - before, 0);
+  EXPECT_TRUE(std::isfinite(checksum));
+  // The counter does count: compiling allocates.
+  Rig::compile(twoLayers(), o);
+  EXPECT_GT(gAllocations.load() - before, 0);
+}
+
+TEST(Allocation, EvaluateWithRefinementAllocatesNothing) {
+  Scene s = twoLayers();
+  s.output.level = 2;
+  s.output.limit = true;
+  const Rig rig = Rig::compile(s);
+  auto ws = rig.makeWorkspace();
+  const int n = rig.refiner().outputVertexCount();
+  Points3f p(n, 3), nrm(n, 3);
+  rig.evaluate(1, *ws, p, nrm);
+  const long before = gAllocations.load();
+  for (int f = 1; f <= 30; ++f) rig.evaluate(f, *ws, p, nrm);
+  EXPECT_EQ(gAllocations.load() - before, 0);
+  EXPECT_TRUE(p.allFinite());
+}
