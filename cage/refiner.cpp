@@ -494,6 +494,13 @@ void Refiner::Impl::build(const Cage& cage) {
     std::vector<int> levelOffset(L + 2, 0);
     for (int l = 0; l <= L; ++l) levelOffset[l + 1] = levelOffset[l] + uniform->GetLevel(l).GetNumVertices();
     Recorder rec;
+    // About 5 entries per refined vertex; growing the arrays instead costs more
+    // than the recording itself.
+    const std::size_t refinedVertices = static_cast<std::size_t>(levelOffset[L + 1] - levelOffset[1]);
+    rec.dst.reserve(refinedVertices);
+    rec.offsets.reserve(refinedVertices + 1);
+    rec.src.reserve(6 * refinedVertices);
+    rec.weights.reserve(6 * refinedVertices);
     std::vector<std::vector<RecordedVertex>> vs(L + 1);
     for (int l = 0; l <= L; ++l) {
       vs[l].resize(uniform->GetLevel(l).GetNumVertices());

@@ -1,0 +1,23 @@
+# Benchmarks of the reference workload (DESIGN.md §6), kept out of the test
+# suite. Run them with `make bench` (scripts/bench). One executable per
+# bench_*.cpp, named squashpose_bench_<name>; all share the reference cage.
+find_package(benchmark REQUIRED)
+
+add_library(squashpose_bench_support STATIC reference_cage.cpp)
+target_include_directories(squashpose_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(squashpose_bench_support PUBLIC squashpose::cage)
+squashpose_target_options(squashpose_bench_support)
+
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  string(REGEX REPLACE "^bench_" "" short ${name})
+  set(target squashpose_bench_${short})
+  add_executable(${target} ${src})
+  target_link_libraries(${target} PRIVATE squashpose_bench_support squashpose::cage
+                        OpenSubdiv::osdCPU benchmark::benchmark Threads::Threads)
+  if(TARGET squashpose::deformer)
+    target_link_libraries(${target} PRIVATE squashpose::deformer)
+  endif()
+  squashpose_target_options(${target})
+endforeach()

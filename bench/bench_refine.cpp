@@ -1,0 +1,259 @@
+// Per-frame refinement on the reference workload (DESIGN.md §6): quad sphere
+// k = 41, level 3 (645,506 output vertices), a cage that moves every frame.
+//
+// Every figure comes with the baselines measured in the same process, because
+// these machines are shared and noisy: a bare time means little, a ratio to the
+// memcpy floor or to OpenSubdiv's own evaluators measured a moment earlier
+// means a lot. Times are the best of the repetitions (the least disturbed).
+//
+//   Evaluate/limit, Evaluate/refined   Refiner::evaluate, positions + normals
+//     ms                 best per-frame time
+//     ms_mean            mean per-frame time
+//     memcpy_ms          memcpy of the same output bytes (positions + normals)
+//     ratio_to_memcpy    ms / memcpy_ms
+//     evalstencils_ms    Far::StencilTable + Osd::CpuEvaluator::EvalStencils, positions only
+//     ratio_to_evalstencils  ms / evalstencils_ms (below 1: faster than OpenSubdiv's path)
+//     primvar_ms         Far::PrimvarRefiner level by level, positions only
+//     setup_ms, table_MB one-time construction cost and Refiner::tableBytes()
+//   Baseline/*           the baselines on their own
+#include <benchmark/benchmark.h>
+
+#include <opensubdiv/far/primvarRefiner.h>
+#include <opensubdiv/far/stencilTable.h>
+#include <opensubdiv/far/stencilTableFactory.h>
+#include <opensubdiv/far/topologyDescriptor.h>
+#include <opensubdiv/far/topologyRefinerFactory.h>
+#include <opensubdiv/osd/bufferDescriptor.h>
+#include <opensubdiv/osd/cpuEvaluator.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "bench/reference_cage.h"
+#include "cage/refiner.h"
+
+namespace {
+
+namespace Osd = OpenSubdiv::OPENSUBDIV_VERSION;
+using namespace squashpose;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kSphereK = 41;
+constexpr int kLevel = 3;
+constexpr int kFrames = 8;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+template <class F>
+double bestMs(F&& f, int reps) {
+  double best = 1e300;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    f();
+    best = std::min(best, msSince(t0));
+  }
+  return best;
+}
+
+/// Squash and stretch along y, volume kept, different every frame.
+cage::Points3d frameCage(const cage::Points3d& rest, int frame) {
+  const double s = 1.0 + 0.25 * std::sin(0.7 * frame);
+  const double side = 1.0 / std::sqrt(s);
+  cage::Points3d p = rest;
+  p.col(0) *= side;
+  p.col(1) *= s;
+  p.col(2) *= side;
+  p.col(1).array() += 0.1 * frame;
+  return p;
+}
+
+std::unique_ptr<Osd::Far::TopologyRefiner> uniformRefiner(const cage::Cage& c, int level) {
+  using namespace Osd;
+  Far::TopologyDescriptor d;
+  d.numVertices = c.vertexCount();
+  d.numFaces = c.faceCount();
+  d.numVertsPerFace = c.faceVertexCounts.data();
+  d.vertIndicesPerFace = c.faceVertexIndices.data();
+  Sdc::Options so;
+  so.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
+  std::unique_ptr<Far::TopologyRefiner> r(Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Create(
+      d, Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Options(Sdc::SCHEME_CATMARK, so)));
+  r->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
+  return r;
+}
+
+struct FloatVertex {
+  float p[3];
+  void Clear() { p[0] = p[1] = p[2] = 0.0f; }
+  void AddWithWeight(const FloatVertex& s, float w) {
+    p[0] += w * s.p[0];
+    p[1] += w * s.p[1];
+    p[2] += w * s.p[2];
+  }
+};
+
+// Everything built once for the whole run.
+struct Workload {
+  cage::Cage cage = bench::makeQuadSphere(kSphereK);
+  std::vector<cage::Points3d> frames;
+  std::vector<std::vector<float>> framesFloat;
+  std::unique_ptr<cage::Refiner> limit, refined;
+  double limitSetupMs = 0, refinedSetupMs = 0;
+  cage::Points3f pos, nrm;
+  std::vector<float> copyDst;
+
+  std::unique_ptr<Osd::Far::TopologyRefiner> uniform;
+  std::unique_ptr<const Osd::Far::StencilTable> flat;
+  std::vector<float> stencilDst;
+  std::vector<std::vector<FloatVertex>> levels;
+
+  Workload() {
+    for (int f = 0; f < kFrames; ++f) {
+      frames.push_back(frameCage(cage.restPositions, f));
+      std::vector<float> ff(static_cast<std::size_t>(frames.back().size()));
+      for (std::size_t i = 0; i < ff.size(); ++i) ff[i] = static_cast<float>(frames.back().data()[i]);
+      framesFloat.push_back(std::move(ff));
+    }
+    auto t0 = Clock::now();
+    limit = std::make_unique<cage::Refiner>(cage, cage::RefinerOptions{.level = kLevel, .limit = true});
+    limitSetupMs = msSince(t0);
+    t0 = Clock::now();
+    refined = std::make_unique<cage::Refiner>(cage, cage::RefinerOptions{.level = kLevel, .limit = false});
+    refinedSetupMs = msSince(t0);
+    pos.resize(limit->outputVertexCount(), 3);
+    nrm.resize(limit->outputVertexCount(), 3);
+    pos.setZero();
+    nrm.setZero();
+    copyDst.assign(static_cast<std::size_t>(pos.size() + nrm.size()), 1.0f);
+
+    uniform = uniformRefiner(cage, kLevel);
+    Osd::Far::StencilTableFactory::Options so;
+    so.generateIntermediateLevels = false;
+    so.factorizeIntermediateLevels = true;
+    so.generateOffsets = true;
+    flat.reset(Osd::Far::StencilTableFactory::Create(*uniform, so));
+    stencilDst.assign(static_cast<std::size_t>(flat->GetNumStencils()) * 3, 0.0f);
+    for (int l = 0; l <= kLevel; ++l) levels.emplace_back(uniform->GetLevel(l).GetNumVertices());
+  }
+
+  void memcpyOutput() {
+    std::memcpy(copyDst.data(), pos.data(), sizeof(float) * pos.size());
+    std::memcpy(copyDst.data() + pos.size(), nrm.data(), sizeof(float) * nrm.size());
+    benchmark::DoNotOptimize(copyDst.data());
+    benchmark::ClobberMemory();
+  }
+  void evalStencils(int frame) {
+    const Osd::Osd::BufferDescriptor desc(0, 3, 3);
+    Osd::Osd::CpuEvaluator::EvalStencils(framesFloat[frame % kFrames].data(), desc, stencilDst.data(), desc,
+                                         flat->GetSizes().data(), flat->GetOffsets().data(),
+                                         flat->GetControlIndices().data(), flat->GetWeights().data(), 0,
+                                         flat->GetNumStencils());
+    benchmark::DoNotOptimize(stencilDst.data());
+    benchmark::ClobberMemory();
+  }
+  void primvar(int frame) {
+    const float* src = framesFloat[frame % kFrames].data();
+    for (std::size_t v = 0; v < levels[0].size(); ++v)
+      for (int c = 0; c < 3; ++c) levels[0][v].p[c] = src[3 * v + c];
+    Osd::Far::PrimvarRefiner pr(*uniform);
+    for (int l = 1; l <= kLevel; ++l) {
+      FloatVertex* s = levels[l - 1].data();
+      FloatVertex* d = levels[l].data();
+      pr.Interpolate(l, s, d);
+    }
+    benchmark::DoNotOptimize(levels[kLevel].data());
+    benchmark::ClobberMemory();
+  }
+};
+
+Workload& workload() {
+  static Workload w;
+  return w;
+}
+
+void Evaluate(benchmark::State& state, bool limit) {
+  Workload& w = workload();
+  const cage::Refiner& r = limit ? *w.limit : *w.refined;
+  int frame = 0;
+  double best = 1e300, sum = 0;
+  long long n = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    r.evaluate(w.frames[frame++ % kFrames], w.pos, w.nrm);
+    benchmark::ClobberMemory();
+    const double ms = msSince(t0);
+    best = std::min(best, ms);
+    sum += ms;
+    ++n;
+  }
+  // Baselines, measured now, in this process, on the same data sizes.
+  const double memcpyMs = bestMs([&] { w.memcpyOutput(); }, 30);
+  int f = 0;
+  const double stencilMs = bestMs([&] { w.evalStencils(f++); }, 8);
+  const double primvarMs = bestMs([&] { w.primvar(f++); }, 8);
+  state.counters["ms"] = best;
+  state.counters["ms_mean"] = n ? sum / n : 0.0;
+  state.counters["memcpy_ms"] = memcpyMs;
+  state.counters["ratio_to_memcpy"] = best / memcpyMs;
+  state.counters["evalstencils_ms"] = stencilMs;
+  state.counters["ratio_to_evalstencils"] = best / stencilMs;
+  state.counters["primvar_ms"] = primvarMs;
+  state.counters["ratio_to_primvar"] = best / primvarMs;
+  state.counters["setup_ms"] = limit ? w.limitSetupMs : w.refinedSetupMs;
+  state.counters["table_MB"] = static_cast<double>(r.tableBytes()) / 1e6;
+  state.counters["out_vertices"] = r.outputVertexCount();
+}
+
+void EvaluateLimit(benchmark::State& s) { Evaluate(s, true); }
+void EvaluateRefined(benchmark::State& s) { Evaluate(s, false); }
+
+void BaselineMemcpy(benchmark::State& state) {
+  Workload& w = workload();
+  for (auto _ : state) w.memcpyOutput();
+  state.counters["MB"] = static_cast<double>(sizeof(float) * (w.pos.size() + w.nrm.size())) / 1e6;
+}
+
+void BaselineEvalStencils(benchmark::State& state) {
+  Workload& w = workload();
+  int f = 0;
+  for (auto _ : state) w.evalStencils(f++);
+  state.counters["stencil_entries"] = static_cast<double>(w.flat->GetControlIndices().size());
+}
+
+void BaselinePrimvarRefiner(benchmark::State& state) {
+  Workload& w = workload();
+  int f = 0;
+  for (auto _ : state) w.primvar(f++);
+}
+
+void Setup(benchmark::State& state, bool limit) {
+  Workload& w = workload();
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    cage::Refiner r(w.cage, {.level = kLevel, .limit = limit});
+    bytes = r.tableBytes();
+    benchmark::DoNotOptimize(bytes);
+  }
+  state.counters["table_MB"] = static_cast<double>(bytes) / 1e6;
+}
+
+void SetupLimit(benchmark::State& s) { Setup(s, true); }
+void SetupRefined(benchmark::State& s) { Setup(s, false); }
+
+BENCHMARK(EvaluateLimit)->Name("Evaluate/limit")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(EvaluateRefined)->Name("Evaluate/refined")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BaselineMemcpy)->Name("Baseline/memcpy")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BaselineEvalStencils)->Name("Baseline/EvalStencils")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BaselinePrimvarRefiner)->Name("Baseline/PrimvarRefiner")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(SetupLimit)->Name("Setup/limit")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(SetupRefined)->Name("Setup/refined")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();
