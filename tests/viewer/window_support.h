@@ -45,11 +45,12 @@ inline std::string capture(const std::string& command) {
 }
 
 /// The surface of a clay-coloured object on the viewer's grey background:
-/// warm pixels (red well above blue, green between), which excludes the grey
+/// warm pixels (red well above green, green above blue), which excludes the grey
 /// grid, the red X axis, the cyan path, the white cage wire and the green marks.
 inline bool isSurface(const unsigned char* p) {
   const int r = p[0], g = p[1], b = p[2];
-  return r > 50 && r - b > 30 && g > r * 45 / 100 && g < r * 88 / 100;
+  // Green clearly above blue tells the clay from the red axis blended into the grey.
+  return r > 50 && r - b > 30 && g > r * 45 / 100 && g < r * 88 / 100 && (g - b) * 100 > r * 8;
 }
 
 struct SurfaceStats {
@@ -118,28 +119,23 @@ class ViewerProcess {
   }
 
   /// Waits for a state line containing every one of `needles`; returns it, or "" on timeout.
-  std::string waitFor(const std::vector<std::string>& needles, double seconds = 20.0) {
+  /// Only the newest line counts: each line describes the whole state.
+  /// `absent`: strings the line must not contain.
+  std::string waitFor(const std::vector<std::string>& needles, double seconds = 20.0,
+                      const std::vector<std::string>& absent = {}) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     for (;;) {
-      // The newest complete line first: state lines describe the whole state.
-      for (auto it = lines_.rbegin(); it != lines_.rend(); ++it) {
+      while (readSome(0)) {
+      }
+      if (!lines_.empty()) {
         bool all = true;
-        for (const std::string& n : needles) all = all && it->find(n) != std::string::npos;
-        if (all) return *it;
-        break;
+        for (const std::string& n : needles) all = all && lines_.back().find(n) != std::string::npos;
+        for (const std::string& n : absent) all = all && lines_.back().find(n) == std::string::npos;
+        if (all) return lines_.back();
       }
       const auto left = std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count();
-      if (left <= 0) return {};
-      pollfd p{fd_, POLLIN, 0};
-      if (poll(&p, 1, static_cast<int>(left * 1000) + 1) <= 0) continue;
-      char buf[4096];
-      const ssize_t n = read(fd_, buf, sizeof buf);
-      if (n <= 0) return {};
-      pending_.append(buf, static_cast<std::size_t>(n));
-      std::size_t nl;
-      while ((nl = pending_.find('\n')) != std::string::npos) {
-        lines_.push_back(pending_.substr(0, nl));
-        pending_.erase(0, nl + 1);
+      if (left <= 0 || !readSome(static_cast<int>(left * 1000) + 1)) {
+        if (std::chrono::steady_clock::now() >= end) return {};
       }
     }
   }
@@ -162,6 +158,26 @@ class ViewerProcess {
   }
 
  private:
+  // Reads what is available within timeoutMs; false if nothing came.
+  bool readSome(int timeoutMs) {
+    pollfd p{fd_, POLLIN, 0};
+    if (poll(&p, 1, timeoutMs) <= 0) return false;
+    char buf[4096];
+    const ssize_t n = read(fd_, buf, sizeof buf);
+    if (n <= 0) {
+      usleep(10000);  // the viewer closed its output; nothing more will come
+      return false;
+    }
+    pending_.append(buf, static_cast<std::size_t>(n));
+    std::size_t nl;
+    while ((nl = pending_.find('\n')) != std::string::npos) {
+      // Only the hook lines: anything else a library prints is not state.
+      if (pending_.compare(0, 6, "state ") == 0) lines_.push_back(pending_.substr(0, nl));
+      pending_.erase(0, nl + 1);
+    }
+    return true;
+  }
+
   pid_t pid_ = -1;
   int fd_ = -1;
   std::string pending_;

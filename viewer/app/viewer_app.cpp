@@ -211,10 +211,10 @@ void ViewerApp::printHooks() {
     double best = 1e300;
     for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
       if (!pts[i].pickable || !viewport_.contains(pts[i].pixel)) continue;
-      // Prefer points well clear of their neighbours' pick radius: none nearer than 14 px.
+      // Not drawn over another point: a click on it picks exactly it.
       bool clear = true;
       for (int j = 0; j < static_cast<int>(pts.size()) && clear; ++j)
-        if (j != i && (pts[j].pixel - pts[i].pixel).norm() < 14.0) clear = false;
+        if (j != i && pts[j].pickable && (pts[j].pixel - pts[i].pixel).norm() < 3.0) clear = false;
       const double d = (pts[i].pixel - centre).norm();
       if (clear && d < best) {
         best = d;
