@@ -217,10 +217,13 @@ BakeResult bake(const Scene& scene, const BakeOptions& options) {
   rigOptions.buildRefiner = glb || obj;
   rigOptions.level = plan.level;
   rigOptions.limit = plan.limit;
+  const Clock::time_point compileStart = Clock::now();
   const Rig rig = Rig::compile(scene, rigOptions);
+  const double compileSeconds = std::chrono::duration<double>(Clock::now() - compileStart).count();
   if (glb) planGlb(rig, plan.frames, perVertex);  // size check before anything is written
 
   BakeResult result;
+  result.compileSeconds = compileSeconds;
   for (int l = 0; l < rig.layerCount(); ++l)
     for (const std::string& warning : rig.diagnostics(l).warnings) result.warnings.push_back(warning);
   result.frames = plan.frames.count();

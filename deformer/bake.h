@@ -46,6 +46,7 @@ struct BakeResult {
   int frames = 0;                     ///< frames baked
   std::uint64_t bytes = 0;            ///< total size of the files
   double seconds = 0.0;               ///< wall time of the whole bake
+  double compileSeconds = 0.0;        ///< of which Rig::compile (refiner tables, solves)
 };
 
 /// Bakes `scene`. Throws InputError (nothing written) for a bad scene (any
