@@ -1,0 +1,101 @@
+// `squashpose inspect`: the bundled scenes, and the warnings it exists to give.
+#include <gtest/gtest.h>
+
+#include "cli_process.h"
+#include "deformer/scene_io.h"
+
+namespace squashpose {
+namespace {
+
+namespace fs = std::filesystem;
+using clitest::runSquashpose;
+using clitest::ScratchFolder;
+
+const fs::path kSource = SQUASHPOSE_SOURCE_DIR;
+
+TEST(Inspect, BundledScenesShowEveryLayerAndEnabledInstance) {
+  ScratchFolder dir("inspect_examples");
+  for (const char* name : {"ball/ball.json", "walk/walk.json", "punch/punch.json"}) {
+    SCOPED_TRACE(name);
+    const std::string path = (kSource / "assets" / name).string();
+    const auto r = runSquashpose({"inspect", path}, dir.path());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const deformer::Scene scene = deformer::loadScene(path);
+    for (size_t l = 0; l < scene.layers.size(); ++l) {
+      EXPECT_NE(r.out.find("layer " + std::to_string(l) + " \"" + scene.layers[l].name + "\""),
+                std::string::npos);
+      for (const auto& i : scene.layers[l].instances)
+        EXPECT_NE(r.out.find(i.name), std::string::npos) << i.name;
+    }
+    for (const char* part : {"pose space:", "scale ", "raw [", "normalised [",
+                             "condition estimate of (Phi + lambda I): ", "suggested ", "warnings"})
+      EXPECT_NE(r.out.find(part), std::string::npos) << part;
+  }
+  EXPECT_TRUE(dir.entries().empty());  // inspect writes nothing
+}
+
+// A ball dropping along y at constant speed, with instances chosen to trip
+// each warning.
+std::string droppingBall(const std::string& cage, const std::string& sigma,
+                         const std::string& instances) {
+  return R"({"squashpose": 1, "cage": ")" + cage + R"(",
+    "animation": {"fps": 24, "frames": [1, 48], "transform": {"interpolation": "linear",
+       "keys": [{"frame": 1, "translate": [0, 2, 0]}, {"frame": 48, "translate": [0, 0, 0]}]}},
+    "layers": [{"name": "drop", "pose": {"features": [{"type": "position", "mask": "y"}],
+                                          "normalise": "none"},
+                )" + sigma + R"( "instances": [)" + instances + "]}]}";
+}
+
+TEST(Inspect, WarnsAboutCloseInstancesFarSigmaAndFramesOutsideTheShot) {
+  ScratchFolder dir("inspect_warnings");
+  const std::string cage = (kSource / "assets/cages/ball.obj").string();
+  clitest::writeFileForTest(dir / "close.json",
+      droppingBall(cage, R"("sigma": 1, "lambda": 0.01,)",
+                   R"({"name": "a", "frame": 10, "null": true},
+                      {"name": "b", "frame": 11, "null": true},
+                      {"name": "c", "frame": 40, "null": true})"));
+  auto r = runSquashpose({"inspect", "close.json"}, dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("instances \"a\" (frame 10) and \"b\" (frame 11) are "), std::string::npos)
+      << r.out;
+
+  clitest::writeFileForTest(dir / "far.json",
+      droppingBall(cage, R"("sigma": 1000,)",
+                   R"({"name": "a", "frame": 5, "null": true},
+                      {"name": "b", "frame": 40, "null": true})"));
+  r = runSquashpose({"inspect", "far.json"}, dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("is far from the suggested"), std::string::npos) << r.out;
+
+  clitest::writeFileForTest(dir / "outside.json",
+      droppingBall(cage, "",
+                   R"({"name": "a", "frame": 5, "null": true},
+                      {"name": "late", "frame": 60, "null": true},
+                      {"name": "b", "frame": 40, "null": true})"));
+  r = runSquashpose({"inspect", "outside.json"}, dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("instance \"late\" is at frame 60, outside the animation (1..48)"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(suggested, none given)"), std::string::npos) << r.out;
+}
+
+TEST(Inspect, BadSceneExitsTwoNamingTheJsonPath) {
+  ScratchFolder dir("inspect_bad");
+  const std::string cage = (kSource / "assets/cages/ball.obj").string();
+  clitest::writeFileForTest(dir / "bad.json",
+      droppingBall(cage, R"("sigma": -1,)", R"({"name": "a", "frame": "5", "null": true})"));
+  const auto r = runSquashpose({"inspect", "bad.json"}, dir.path());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err,
+            "squashpose: error: bad.json: layers[0].sigma: must be > 0, got -1 (omit it to use the "
+            "suggested σ)\n"
+            "squashpose: error: bad.json: layers[0].instances[0].frame: expected an integer, got "
+            "\"5\"\n");
+  EXPECT_TRUE(r.out.empty());
+  const auto missing = runSquashpose({"inspect", "nope.json"}, dir.path());
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_EQ(missing.err, "squashpose: error: nope.json: scene file not found\n");
+}
+
+}  // namespace
+}  // namespace squashpose
