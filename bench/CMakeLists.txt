@@ -21,3 +21,14 @@ foreach(src ${BENCH_SOURCES})
   endif()
   squashpose_target_options(${target})
 endforeach()
+
+# The viewer's benchmark needs its GL renderer (and so GLFW); without it the
+# target is left out of the build.
+if(TARGET squashpose_bench_viewer)
+  if(TARGET squashpose::viewer_gl)
+    target_link_libraries(squashpose_bench_viewer PRIVATE squashpose::viewer_gl)
+    target_compile_definitions(squashpose_bench_viewer PRIVATE SQUASHPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  else()
+    set_target_properties(squashpose_bench_viewer PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+endif()

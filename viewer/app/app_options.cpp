@@ -15,7 +15,8 @@ const char* appUsage() {
          "  --level L             display refinement level 0..5 (default: the scene's)\n"
          "  --ghosts              show the ghosts of the nearest pose instances\n"
          "  --side-by-side        compare with and without the deformation\n"
-         "  --samples N           multisampling (default 4, 0 = off)\n"
+         "  --samples N           multisampling (default 4; off when interactive on\n"
+         "                        software GL such as llvmpipe; 0 = off)\n"
          "  --test-hooks          print state lines on stdout for scripted tests\n";
 }
 

@@ -12,7 +12,8 @@ struct AppOptions {
   int width = 1280, height = 800;        ///< window / capture size
   bool ui = true;                        ///< false: the 3D viewport only (--no-ui)
   bool testHooks = false;                ///< print state lines for scripted tests
-  int samples = 4;                       ///< multisampling of the viewport; 0 = off
+  int samples = -1;                      ///< multisampling; 0 = off; -1 = auto (4, but off
+                                         ///< when interactive on a software renderer)
   std::optional<int> level;              ///< display level override
   bool ghosts = false;                   ///< start with ghosts shown
   bool sideBySide = false;               ///< start in side-by-side comparison

@@ -104,6 +104,8 @@ bool ViewerApp::initWindow(std::string* error) {
     return false;
   }
   target_ = std::make_unique<gl::FrameTarget>();
+  if (options_.samples < 0)
+    options_.samples = options_.screenshot || !sqgl::isSoftwareRenderer() ? 4 : 0;
   return true;
 }
 

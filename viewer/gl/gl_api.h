@@ -84,4 +84,8 @@ using GetProcAddress = void* (*)(const char* name);
 /// first one missing, or nullptr when all are there.
 const char* loadFunctions(GetProcAddress getProcAddress);
 
+/// True on a CPU rasteriser (Mesa llvmpipe, softpipe, swrast), where
+/// multisampling costs several times the frame.
+bool isSoftwareRenderer();
+
 }  // namespace sqgl

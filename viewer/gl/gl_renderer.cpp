@@ -22,6 +22,22 @@ void main() {
   gl_Position = uViewProj * vec4(aPosition, 1.0);
 })";
 
+// Without the wireframe no geometry stage runs (it is costly on software GL):
+// this vertex shader feeds the fragment shader directly.
+const char* kMeshPlainVs = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+uniform mat4 uViewProj;
+out vec3 vWorld;
+out vec3 vNormal;
+out vec3 vBary;
+void main() {
+  vWorld = aPosition;
+  vNormal = aNormal;
+  vBary = vec3(1.0);
+  gl_Position = uViewProj * vec4(aPosition, 1.0);
+})";
+
 // Passes barycentric coordinates on, for the optional wireframe over the shading.
 const char* kMeshGs = R"(#version 330 core
 layout(triangles) in;
@@ -195,7 +211,8 @@ GlRenderer::~GlRenderer() {
 }
 
 std::string GlRenderer::init() {
-  std::string err = meshProgram_.build(kMeshVs, kMeshGs, kMeshFs);
+  std::string err = meshProgram_.build(kMeshPlainVs, nullptr, kMeshFs);
+  if (err.empty()) err = meshWireProgram_.build(kMeshVs, kMeshGs, kMeshFs);
   if (err.empty()) err = lineProgram_.build(kOverlayVs, kLineGs, kLineFs);
   if (err.empty()) err = pointProgram_.build(kPointVs, nullptr, kPointFs);
   if (err.empty()) err = backgroundProgram_.build(kBackgroundVs, nullptr, kBackgroundFs);
@@ -310,11 +327,12 @@ void GlRenderer::drawMesh(int slot, const MeshStyle& style) {
   } else {
     glDisable(GL_BLEND);
   }
-  meshProgram_.use();
-  glUniformMatrix4fv(meshProgram_.uniform("uViewProj"), 1, GL_FALSE, viewProj_);
-  glUniform3f(meshProgram_.uniform("uEye"), eye_.x(), eye_.y(), eye_.z());
-  glUniform4f(meshProgram_.uniform("uColour"), style.colour.r, style.colour.g, style.colour.b, style.colour.a);
-  glUniform1f(meshProgram_.uniform("uWire"), style.wireframeOver ? 1.0f : 0.0f);
+  const Program& program = style.wireframeOver ? meshWireProgram_ : meshProgram_;
+  program.use();
+  glUniformMatrix4fv(program.uniform("uViewProj"), 1, GL_FALSE, viewProj_);
+  glUniform3f(program.uniform("uEye"), eye_.x(), eye_.y(), eye_.z());
+  glUniform4f(program.uniform("uColour"), style.colour.r, style.colour.g, style.colour.b, style.colour.a);
+  glUniform1f(program.uniform("uWire"), style.wireframeOver ? 1.0f : 0.0f);
   glBindVertexArray(it->second.vao);
   glDrawElements(GL_TRIANGLES, it->second.indexCount, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);

@@ -42,7 +42,7 @@ class GlRenderer final : public Renderer {
   Mesh& mesh(int slot);
   void streamOverlay(std::span<const OverlayVertex> vertices);
 
-  Program meshProgram_, lineProgram_, pointProgram_, backgroundProgram_;
+  Program meshProgram_, meshWireProgram_, lineProgram_, pointProgram_, backgroundProgram_;
   std::map<int, Mesh> meshes_;
   GLuint overlayVao_ = 0, overlayVbo_ = 0, emptyVao_ = 0;
   GLsizeiptr overlayCapacity_ = 0;
