@@ -64,7 +64,7 @@ TEST(ViewerSession, UneditedFrameIsTheRigsEvaluation) {
   EXPECT_TRUE(s.output().worldCage.isApprox(cage, 1e-12));
   EXPECT_EQ(s.output().positions.rows(), s.refiner().outputVertexCount());
   EXPECT_FALSE(s.editPending());
-  EXPECT_NEAR(s.output().volumeRatio, 1.0, 1e-9);
+  EXPECT_NEAR(s.output().volumeRatio, 1.0, 1e-6);  // float surface
 }
 
 TEST(ViewerSession, GrabStoreUndoRedo) {
