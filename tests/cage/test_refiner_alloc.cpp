@@ -51,15 +51,16 @@ TEST(RefinerAllocations, EvaluateAllocatesNothing) {
   for (const char* name : {"catmark_nonquads", "catmark_hole_test1", "catmark_cube_creases1", "loop_xord_interior",
                            "bilinear_nonquads0", "catmark_edgenone"}) {
     for (const RegressionShape& s : regressionShapes())
-      if (s.name == name && s.loadable) cages.push_back({s.name, cage::loadCage(s.path, s.scheme)});
+      if (s.name == name && s.loadable) cages.push_back({s.name, s.path, s.scheme});
   }
   ASSERT_FALSE(cages.empty());
   for (const auto& nc : cages) {
+    const cage::Cage cg = nc.load();
     for (bool limit : {false, true}) {
       for (int threads : {1, 2}) {
-        cage::Refiner r(nc.cage, {.level = 2, .limit = limit, .threads = threads});
+        cage::Refiner r(cg, {.level = 2, .limit = limit, .threads = threads});
         cage::Points3f pos(r.outputVertexCount(), 3), nrm(r.outputVertexCount(), 3);
-        cage::Points3d cagePos = nc.cage.restPositions * 1.1;
+        cage::Points3d cagePos = cg.restPositions * 1.1;
         r.evaluate(cagePos, pos, nrm);  // warm: first use of the workers
         g_allocations = 0;
         g_counting = true;

@@ -73,10 +73,11 @@ TEST(RefinerCounts, TriangulateAndLoop) {
   EXPECT_EQ(r.outputVerticesPerFace(), 3);
   EXPECT_EQ(r.outputFaceIndices().size(), 3u * 2u * 9u * 16u);
   for (const auto& nc : assetCages()) {
-    if (nc.cage.scheme != cage::Scheme::Loop) continue;
-    Refiner loop(nc.cage, {.level = 2});
+    if (nc.scheme != cage::Scheme::Loop) continue;
+    const cage::Cage lc = nc.load();
+    Refiner loop(lc, {.level = 2});
     EXPECT_EQ(loop.outputVerticesPerFace(), 3);
-    EXPECT_EQ(loop.outputFaceIndices().size(), 3u * nc.cage.faceCount() * 16u);
+    EXPECT_EQ(loop.outputFaceIndices().size(), 3u * lc.faceCount() * 16u);
   }
 }
 
@@ -248,7 +249,7 @@ std::string shapeName(const ::testing::TestParamInfo<NamedCage>& info) { return 
 // Refined output equals OpenSubdiv's own uniform refinement; normals equal the
 // normalised sum of the incident faces' area vectors computed from it.
 TEST_P(EveryShape, RefinedMatchesPrimvarRefiner) {
-  const cage::Cage& c = GetParam().cage;
+  const cage::Cage c = GetParam().load();
   const double size = bboxSize(c.restPositions);
   const Points3d cagePos = deformed(c.restPositions, 0.3);
   for (int level = 1; level <= 3; ++level) {
@@ -299,7 +300,7 @@ TEST_P(EveryShape, RefinedMatchesPrimvarRefiner) {
 }
 
 TEST_P(EveryShape, FiniteAtLevels1To3BothModes) {
-  const cage::Cage& c = GetParam().cage;
+  const cage::Cage c = GetParam().load();
   for (int level = 1; level <= 3; ++level)
     for (bool limit : {false, true}) {
       Refiner r(c, {.level = level, .limit = limit});
@@ -314,7 +315,7 @@ TEST_P(EveryShape, FiniteAtLevels1To3BothModes) {
 
 // The per-frame tables and the per-sample path agree at the output vertices.
 TEST_P(EveryShape, LimitEvaluateMatchesEvaluateLimitAt) {
-  const cage::Cage& c = GetParam().cage;
+  const cage::Cage c = GetParam().load();
   const double size = bboxSize(c.restPositions);
   const Points3d cagePos = deformed(c.restPositions, 0.5);
   Refiner r(c, {.level = 2, .limit = true});
@@ -342,7 +343,7 @@ TEST_P(EveryShape, LimitEvaluateMatchesEvaluateLimitAt) {
 }
 
 TEST_P(EveryShape, SameBytesWhateverTheThreads) {
-  const cage::Cage& c = GetParam().cage;
+  const cage::Cage c = GetParam().load();
   for (bool limit : {false, true}) {
     Refiner one(c, {.level = 2, .limit = limit, .threads = 1});
     Refiner two(c, {.level = 2, .limit = limit, .threads = 2});

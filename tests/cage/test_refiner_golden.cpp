@@ -58,7 +58,7 @@ class Golden : public ::testing::TestWithParam<NamedCage> {};
 std::string shapeName(const ::testing::TestParamInfo<NamedCage>& info) { return info.param.name; }
 
 TEST_P(Golden, LimitPositionsAndNormals) {
-  const cage::Cage& c = GetParam().cage;
+  const cage::Cage c = GetParam().load();
   cage::Refiner r(c, {.level = 1, .limit = true, .adaptiveIsolation = 6});
   const auto samples = goldenSamples(c);
   Points3d p(samples.size(), 3), n(samples.size(), 3);

@@ -26,9 +26,13 @@ namespace squashpose::testing {
 
 namespace Osd = OpenSubdiv::OPENSUBDIV_VERSION;
 
+/// A cage by name and file; loaded when a test runs, not when tests are
+/// registered (ctest starts one process per test).
 struct NamedCage {
   std::string name;
-  cage::Cage cage;
+  std::string path;
+  cage::Scheme scheme = cage::Scheme::CatmullClark;
+  cage::Cage load() const { return cage::loadCage(path, scheme); }
 };
 
 /// The bundled asset cages (tri_cage as Loop and as Catmull-Clark).
@@ -47,7 +51,7 @@ inline std::vector<NamedCage> assetCages() {
                        {"tri_cage.obj", cage::Scheme::CatmullClark, "tri_cage_catmark"}};
   for (const E& e : entries) {
     if (!std::filesystem::exists(dir + e.file)) continue;
-    out.push_back({e.name, cage::loadCage(dir + e.file, e.scheme)});
+    out.push_back({e.name, dir + e.file, e.scheme});
   }
   return out;
 }
@@ -57,7 +61,7 @@ inline std::vector<NamedCage> regressionCages() {
   std::vector<NamedCage> out;
   for (const RegressionShape& s : regressionShapes()) {
     if (!s.loadable) continue;
-    out.push_back({s.name, cage::loadCage(s.path, s.scheme)});
+    out.push_back({s.name, s.path, s.scheme});
   }
   return out;
 }
@@ -145,6 +149,10 @@ class BfrReference {
     Osd::Bfr::RefinerSurfaceFactory<>::Options o;
     o.SetApproxLevelSmooth(approxLevel);
     o.SetApproxLevelSharp(approxLevel);
+    // OpenSubdiv 3.5 shares cached irregular patches between faces around
+    // valence-2 interior vertices wrongly (fixed upstream in PR #1353: memory
+    // overwrites or a wrong limit surface); every face builds its own here.
+    o.EnableCaching(false);
     factory_ = std::make_unique<Osd::Bfr::RefinerSurfaceFactory<>>(*refiner_, o);
   }
   /// False if the face has no limit surface. regular: Bfr's surface is one
