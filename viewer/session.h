@@ -92,6 +92,7 @@ class Session {
   void clearError() { error_.clear(); }
   /// The last informational message ("stored pose-10", "saved ball.json").
   const std::string& message() const { return message_; }
+  void setMessage(const std::string& message) { message_ = message; }
   /// Solver diagnostics of every layer (one line each).
   std::vector<std::string> warnings() const;
 

@@ -54,6 +54,8 @@ class TransformTool {
   void toggleProportional();
   const ProportionalSettings& proportional() const { return proportional_; }
 
+  /// World centre of the selection at the start of the move (scale pivot).
+  const Eigen::Vector3d& centre() const { return centre_; }
   /// All #P points where they would be if confirmed now.
   const Points3d& current() const { return current_; }
   /// Grab: the world displacement of the selection. Scale: (f, f, f) or per axis.

@@ -12,6 +12,7 @@
 
 namespace fs = std::filesystem;
 using namespace squashpose;
+using squashpose::viewer::Session;
 
 namespace {
 
@@ -103,4 +104,22 @@ TEST(ViewerWindowInput, BrokenSceneKeepsRunningAndQuitsCleanly) {
   usleep(300000);
   keys(wid, "ctrl+q");
   EXPECT_EQ(viewer.waitExit(20), 0);
+}
+
+TEST(ViewerWindowInput, QuittingWithUnsavedChangesAsks) {
+  const fs::path dir = fixtures::copyAsset("ball", "quit");
+  window::ViewerProcess viewer;
+  ASSERT_TRUE(viewer.start({kViewer, (dir / "ball.json").string(), "--size", "1280x800", "--test-hooks"}));
+  const std::string first = viewer.waitFor({"scene=1"});
+  ASSERT_FALSE(first.empty()) << viewer.last();
+  const std::size_t before = static_cast<std::size_t>(std::stoi(window::field(first, "instances")));
+  const std::string wid = window::capture("xdotool search --sync --onlyvisible --name squashpose-viewer | head -1");
+  keys(wid, "Right shift+i");
+  ASSERT_FALSE(viewer.waitFor({"modified=1"}).empty()) << viewer.last();
+  keys(wid, "ctrl+q");
+  EXPECT_EQ(viewer.waitExit(2.0), -1) << "closed without asking about the unsaved edit";
+  // The question is on screen; nothing was written.
+  Session untouched;
+  ASSERT_TRUE(untouched.open((dir / "ball.json").string())) << untouched.error();
+  EXPECT_EQ(untouched.scene().layers[0].instances.size(), before);
 }

@@ -75,6 +75,7 @@ bool Panels::requestClose(const Session& session) {
 
 void Panels::draw(Session& s, Controller& c, ViewOptions& v, OrbitCamera& cam, const FrameStats& stats,
                   const Viewport& viewport, const Viewport& right, bool showUi) {
+  camera_ = &cam;
   if (showUi) {
     menuBar(s, c, v, cam);
     sidebar(s, c, v);
@@ -126,6 +127,8 @@ void Panels::menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera&) {
     if (ImGui::MenuItem("Side by side", "Shift+W", v.comparison == Comparison::SideBySide))
       v.comparison = v.comparison == Comparison::SideBySide ? Comparison::With : Comparison::SideBySide;
     if (ImGui::MenuItem("X-ray", "Alt+Z", v.xray)) v.xray = !v.xray;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save screenshot", "F12")) captureRequest_ = true;
     ImGui::EndMenu();
   }
   if (s.hasScene()) {
@@ -708,6 +711,19 @@ void Panels::overlays(Session& s, Controller& c, ViewOptions& v, const FrameStat
     shadowText(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + vp.height - 40)), IM_COL32(255, 200, 90, 255),
                "solver warnings: see Pose space");
     break;
+  }
+  // Proportional editing: the radius around the selection, as Blender draws it.
+  const TransformTool& tool = s.tool();
+  if (tool.active() && tool.proportional().enabled) {
+    const ScreenPoint centre = camera_->project(tool.centre(), vp);
+    if (centre.inFront) {
+      const double px = tool.proportional().radius / camera_->worldPerPixel(centre.depth, vp);
+      dl->PushClipRect(ImVec2(static_cast<float>(vp.x), static_cast<float>(vp.y)),
+                       ImVec2(static_cast<float>(vp.x + vp.width), static_cast<float>(vp.y + vp.height)));
+      dl->AddCircle(ImVec2(static_cast<float>(centre.pixel.x()), static_cast<float>(centre.pixel.y())),
+                    static_cast<float>(px), IM_COL32(255, 255, 255, 110), 64, 1.5f);
+      dl->PopClipRect();
+    }
   }
   if (c.boxActive()) {
     const Eigen::Vector2d a = c.boxStart(), b = c.mouse();

@@ -36,6 +36,12 @@ class Panels {
   /// A path the user asked to open (menu, dialog, dropped file); consumed by the app.
   std::string takeOpenRequest();
   void requestOpen(const std::string& path) { openRequest_ = path; }
+  /// View > Save screenshot was chosen; consumed by the app.
+  bool takeCaptureRequest() {
+    const bool r = captureRequest_;
+    captureRequest_ = false;
+    return r;
+  }
 
  private:
   void menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera& cam);
@@ -52,9 +58,10 @@ class Panels {
                 const Viewport& right);
   void dialogs(Session& s);
 
+  const OrbitCamera* camera_ = nullptr;
   float menuHeight_ = 0.0f;
   bool closeAsked_ = false, closeConfirmed_ = false;
-  bool openDialog_ = false, saveAsDialog_ = false;
+  bool openDialog_ = false, saveAsDialog_ = false, captureRequest_ = false;
   std::string openRequest_;
   char pathBuffer_[1024] = {};
   char renameBuffer_[256] = {};

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 #include "cage/error.h"
 #include "viewer/app/key_map.h"
@@ -125,6 +126,10 @@ void ViewerApp::onKey(int key, int action, int mods) {
   if (action == GLFW_RELEASE) return;
   if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) {
     onClose();
+    return;
+  }
+  if (key == GLFW_KEY_F12) {
+    captureRequested_ = true;  // written after the next frame is drawn
     return;
   }
   if (uiWantsKeyboard() && !session_.tool().active()) return;
@@ -244,6 +249,27 @@ void ViewerApp::printHooks() {
   }
 }
 
+void ViewerApp::saveWindowCapture() {
+  // "<scene stem>-<frame>.png" in the working directory, never over an existing file.
+  std::string stem = "squashpose";
+  if (session_.hasScene() && !session_.scene().path.empty())
+    stem = std::filesystem::path(session_.scene().path).stem().string();
+  std::string path;
+  for (int k = 0;; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, k ? "-%d-%d.png" : "-%d.png", session_.frame(), k);
+    path = stem;
+    path += name;
+    if (!std::filesystem::exists(path)) break;
+  }
+  try {
+    writePng(path, target_->readPixels(), target_->width(), target_->height());
+    session_.setMessage("screenshot saved to " + path);
+  } catch (const InputError& e) {
+    session_.setMessage(e.what());
+  }
+}
+
 int ViewerApp::run() {
   std::string error;
   if (!initWindow(&error)) {
@@ -310,11 +336,23 @@ int ViewerApp::run() {
     if (panels_.closeConfirmed()) quit_ = true;
     session_.evaluate();  // the panels may have edited
 
+    // The title says which scene and whether it has unsaved edits.
+    const std::string title = session_.hasScene() && !session_.scene().path.empty()
+                                  ? session_.scene().path + (session_.modified() ? " * " : " ") + "- squashpose-viewer"
+                                  : std::string("squashpose-viewer");
+    if (title != title_) {
+      glfwSetWindowTitle(window_, title.c_str());
+      title_ = title;
+    }
     renderFrame(fbw, fbh);
     if (painter_.lastUploadMs() > 0) lastUploadMs = painter_.lastUploadMs();
     target_->blitToWindow(fbw, fbh);
     glfwSwapBuffers(window_);
     ++framesDrawn;
+    if (captureRequested_ || panels_.takeCaptureRequest()) {
+      captureRequested_ = false;
+      saveWindowCapture();
+    }
     if (options_.testHooks) printHooks();
 
     // A few frames first, so the panels have laid themselves out (and the

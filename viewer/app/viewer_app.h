@@ -40,6 +40,7 @@ class ViewerApp {
   void layout(int width, int height);
   void renderFrame(int width, int height);
   void printHooks();
+  void saveWindowCapture();
   bool uiWantsMouse() const;
   bool uiWantsKeyboard() const;
 
@@ -55,9 +56,10 @@ class ViewerApp {
   GLFWwindow* window_ = nullptr;
   bool imgui_ = false;
   bool quit_ = false;
+  bool captureRequested_ = false;
   Viewport viewport_, rightViewport_;
   double lastAutosave_ = 0.0;
-  std::string lastHook_;
+  std::string lastHook_, title_;
   Eigen::Vector2d cursor_ = Eigen::Vector2d::Zero();
 };
 
