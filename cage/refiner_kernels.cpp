@@ -90,8 +90,8 @@ void Basis1D::build() {
 }
 
 std::size_t gridScratchFloats() {
-  // R: 4 rows x kMaxExt x 3, E: kMaxExt^2 x 3, cell normals: (kMaxExt-1)^2 x 3
-  return static_cast<std::size_t>(4 * kMaxExt * 3 + kMaxExt * kMaxExt * 3 + (kMaxExt - 1) * (kMaxExt - 1) * 3);
+  // R: 3 x 4 x kMaxExt, E: 3 x kMaxExt^2, cell area vectors: 3 x (kMaxExt-1)^2
+  return static_cast<std::size_t>(3 * 4 * kMaxExt + 3 * kMaxExt * kMaxExt + 3 * (kMaxExt - 1) * (kMaxExt - 1));
 }
 
 void copyCage(const Tables&, const double* cage, std::ptrdiff_t stride, Range r, double* points) {
@@ -187,109 +187,111 @@ void gridLimit(const Tables& t, const GridPatch& g, const double* points, const 
   loadRelative(g, points, P, origin);
   // Basis weights sum to one, so offsets in, offsets out.
   const float ox = static_cast<float>(origin[0]), oy = static_cast<float>(origin[1]), oz = static_cast<float>(origin[2]);
-  // First pass along u for each of the 4 control rows: value and u-derivative.
-  float Q[4][kMaxN + 1][3], dQ[4][kMaxN + 1][3];
-  for (int r = 0; r < 4; ++r) {
-    const float* p0 = P[4 * r];
-    const float* p1 = P[4 * r + 1];
-    const float* p2 = P[4 * r + 2];
-    const float* p3 = P[4 * r + 3];
-    for (int i = 0; i < m; ++i) {
-      const float* b = bu + 4 * i;
-      const float* d = du + 4 * i;
-      for (int c = 0; c < 3; ++c) {
-        Q[r][i][c] = b[0] * p0[c] + b[1] * p1[c] + b[2] * p2[c] + b[3] * p3[c];
-        dQ[r][i][c] = d[0] * p0[c] + d[1] * p1[c] + d[2] * p2[c] + d[3] * p3[c];
+  // First pass along u for each of the 4 control rows: value Q and u-derivative
+  // dQ, in planes per coordinate so the loops over i are contiguous.
+  float Q[3][4][kMaxN + 1], dQ[3][4][kMaxN + 1];
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 4; ++r) {
+      const float p0 = P[4 * r][c], p1 = P[4 * r + 1][c], p2 = P[4 * r + 2][c], p3 = P[4 * r + 3][c];
+      float* q = Q[c][r];
+      float* dq = dQ[c][r];
+      for (int i = 0; i < m; ++i) {
+        q[i] = bu[4 * i] * p0 + bu[4 * i + 1] * p1 + bu[4 * i + 2] * p2 + bu[4 * i + 3] * p3;
+        dq[i] = du[4 * i] * p0 + du[4 * i + 1] * p1 + du[4 * i + 2] * p2 + du[4 * i + 3] * p3;
       }
     }
-  }
   const int* owned = t.gridOwned.data() + g.owned;
+  float p[3][kMaxN + 1], pu[3][kMaxN + 1], pv[3][kMaxN + 1];
   for (int j = 0; j < m; ++j) {
-    const float* b = bv + 4 * j;
-    const float* d = dv + 4 * j;
+    const float b0 = bv[4 * j], b1 = bv[4 * j + 1], b2 = bv[4 * j + 2], b3 = bv[4 * j + 3];
+    const float d0 = dv[4 * j], d1 = dv[4 * j + 1], d2 = dv[4 * j + 2], d3 = dv[4 * j + 3];
+    for (int c = 0; c < 3; ++c)
+      for (int i = 0; i < m; ++i) {
+        p[c][i] = b0 * Q[c][0][i] + b1 * Q[c][1][i] + b2 * Q[c][2][i] + b3 * Q[c][3][i];
+        pu[c][i] = b0 * dQ[c][0][i] + b1 * dQ[c][1][i] + b2 * dQ[c][2][i] + b3 * dQ[c][3][i];
+        pv[c][i] = d0 * Q[c][0][i] + d1 * Q[c][1][i] + d2 * Q[c][2][i] + d3 * Q[c][3][i];
+      }
     for (int i = 0; i < m; ++i) {
       const int o = owned[j * m + i];
       if (o < 0) continue;
-      float p[3], pu[3], pv[3];
-      for (int c = 0; c < 3; ++c) {
-        p[c] = b[0] * Q[0][i][c] + b[1] * Q[1][i][c] + b[2] * Q[2][i][c] + b[3] * Q[3][i][c];
-        pu[c] = b[0] * dQ[0][i][c] + b[1] * dQ[1][i][c] + b[2] * dQ[2][i][c] + b[3] * dQ[3][i][c];
-        pv[c] = d[0] * Q[0][i][c] + d[1] * Q[1][i][c] + d[2] * Q[2][i][c] + d[3] * Q[3][i][c];
-      }
       float* dp = out.pos + o * out.posStride;
-      dp[0] = p[0] + ox;
-      dp[1] = p[1] + oy;
-      dp[2] = p[2] + oz;
-      normalizeInto(pu[1] * pv[2] - pu[2] * pv[1], pu[2] * pv[0] - pu[0] * pv[2], pu[0] * pv[1] - pu[1] * pv[0],
-                    out.nrm + o * out.nrmStride);
+      dp[0] = p[0][i] + ox;
+      dp[1] = p[1][i] + oy;
+      dp[2] = p[2][i] + oz;
+      normalizeInto(pu[1][i] * pv[2][i] - pu[2][i] * pv[1][i], pu[2][i] * pv[0][i] - pu[0][i] * pv[2][i],
+                    pu[0][i] * pv[1][i] - pu[1][i] * pv[0][i], out.nrm + o * out.nrmStride);
     }
   }
 }
 
 void gridRefined(const Tables& t, const GridPatch& g, const double* points, const OutView& out, float* scratch) {
-  const int n = 1 << g.k, m = n + 1, e = n + 3;
+  const int n = 1 << g.k, m = n + 1, e = n + 3, ce = e - 1;
   const float* mu = t.basis.refine[g.k][g.ufold].data();
   const float* mv = t.basis.refine[g.k][g.vfold].data();
-  float* R = scratch;              // [4][e][3]
-  float* E = R + 4 * kMaxExt * 3;  // [e][e][3]
-  float* C = E + kMaxExt * kMaxExt * 3;  // [e-1][e-1][3] cell area vectors
+  // Planes per coordinate (x, y, z) so the loops over a row are contiguous and
+  // vectorise: R[c][r][i] rows refined along u, E[c][j][i] the extended grid of
+  // level-L points, C[c][j][i] the area vectors of its cells.
+  float* R = scratch;                          // 3 x 4 x e
+  float* E = R + 3 * 4 * kMaxExt;              // 3 x e x e
+  float* C = E + 3 * kMaxExt * kMaxExt;        // 3 x ce x ce
+  const int rs = 4 * e, es = e * e, cs = ce * ce;
   float P[16][3];
   double origin[3];
   loadRelative(g, points, P, origin);
   const float ox = static_cast<float>(origin[0]), oy = static_cast<float>(origin[1]), oz = static_cast<float>(origin[2]);
-  for (int r = 0; r < 4; ++r) {
-    const float* p0 = P[4 * r];
-    const float* p1 = P[4 * r + 1];
-    const float* p2 = P[4 * r + 2];
-    const float* p3 = P[4 * r + 3];
-    for (int i = 0; i < e; ++i) {
-      const float* b = mu + 4 * i;
-      float* d = R + (r * e + i) * 3;
-      for (int c = 0; c < 3; ++c) d[c] = b[0] * p0[c] + b[1] * p1[c] + b[2] * p2[c] + b[3] * p3[c];
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 4; ++r) {
+      const float p0 = P[4 * r][c], p1 = P[4 * r + 1][c], p2 = P[4 * r + 2][c], p3 = P[4 * r + 3][c];
+      float* d = R + c * rs + r * e;
+      for (int i = 0; i < e; ++i) d[i] = mu[4 * i] * p0 + mu[4 * i + 1] * p1 + mu[4 * i + 2] * p2 + mu[4 * i + 3] * p3;
+    }
+  for (int c = 0; c < 3; ++c) {
+    const float* r0 = R + c * rs;
+    const float* r1 = r0 + e;
+    const float* r2 = r1 + e;
+    const float* r3 = r2 + e;
+    for (int j = 0; j < e; ++j) {
+      const float b0 = mv[4 * j], b1 = mv[4 * j + 1], b2 = mv[4 * j + 2], b3 = mv[4 * j + 3];
+      float* d = E + c * es + j * e;
+      for (int i = 0; i < e; ++i) d[i] = b0 * r0[i] + b1 * r1[i] + b2 * r2[i] + b3 * r3[i];
     }
   }
-  for (int j = 0; j < e; ++j) {
-    const float* b = mv + 4 * j;
-    for (int i = 0; i < e; ++i) {
-      float* d = E + (j * e + i) * 3;
-      for (int c = 0; c < 3; ++c)
-        d[c] = b[0] * R[(0 * e + i) * 3 + c] + b[1] * R[(1 * e + i) * 3 + c] + b[2] * R[(2 * e + i) * 3 + c] +
-               b[3] * R[(3 * e + i) * 3 + c];
-    }
-  }
-  // Area vector of each level-L quad: cross of its diagonals.
-  for (int j = 0; j + 1 < e; ++j) {
-    for (int i = 0; i + 1 < e; ++i) {
-      const float* a = E + (j * e + i) * 3;
-      const float* b = a + 3;
-      const float* c = a + 3 * e + 3;
-      const float* d = a + 3 * e;
-      const float d1[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      const float d2[3] = {d[0] - b[0], d[1] - b[1], d[2] - b[2]};
-      float* o = C + (j * (e - 1) + i) * 3;
-      o[0] = d1[1] * d2[2] - d1[2] * d2[1];
-      o[1] = d1[2] * d2[0] - d1[0] * d2[2];
-      o[2] = d1[0] * d2[1] - d1[1] * d2[0];
+  // Area vector of each level-L quad (a, b, c, d counter-clockwise from (i, j)):
+  // cross of its diagonals c - a and d - b.
+  const float* ex = E;
+  const float* ey = E + es;
+  const float* ez = E + 2 * es;
+  for (int j = 0; j < ce; ++j) {
+    float* cx = C + j * ce;
+    float* cy = cx + cs;
+    float* cz = cy + cs;
+    const int r0 = j * e, r1 = (j + 1) * e;
+    for (int i = 0; i < ce; ++i) {
+      const float d1x = ex[r1 + i + 1] - ex[r0 + i], d1y = ey[r1 + i + 1] - ey[r0 + i], d1z = ez[r1 + i + 1] - ez[r0 + i];
+      const float d2x = ex[r1 + i] - ex[r0 + i + 1], d2y = ey[r1 + i] - ey[r0 + i + 1], d2z = ez[r1 + i] - ez[r0 + i + 1];
+      cx[i] = d1y * d2z - d1z * d2y;
+      cy[i] = d1z * d2x - d1x * d2z;
+      cz[i] = d1x * d2y - d1y * d2x;
     }
   }
   const int* owned = t.gridOwned.data() + g.owned;
-  const int ce = e - 1;
   for (int j = 0; j < m; ++j) {
     for (int i = 0; i < m; ++i) {
       const int o = owned[j * m + i];
       if (o < 0) continue;
-      const float* p = E + ((j + 1) * e + (i + 1)) * 3;
+      const int pe = (j + 1) * e + (i + 1);
       float* dp = out.pos + o * out.posStride;
-      dp[0] = p[0] + ox;
-      dp[1] = p[1] + oy;
-      dp[2] = p[2] + oz;
+      dp[0] = ex[pe] + ox;
+      dp[1] = ey[pe] + oy;
+      dp[2] = ez[pe] + oz;
       // The four cells around ext vertex (i+1, j+1) have lower corners (i..i+1, j..j+1).
-      const float* c00 = C + (j * ce + i) * 3;
-      const float* c10 = c00 + 3;
-      const float* c01 = c00 + 3 * ce;
-      const float* c11 = c01 + 3;
-      normalizeInto(c00[0] + c10[0] + c01[0] + c11[0], c00[1] + c10[1] + c01[1] + c11[1],
-                    c00[2] + c10[2] + c01[2] + c11[2], out.nrm + o * out.nrmStride);
+      const int c00 = j * ce + i, c01 = c00 + ce;
+      float sum[3];
+      for (int c = 0; c < 3; ++c) {
+        const float* cc = C + c * cs;
+        sum[c] = cc[c00] + cc[c00 + 1] + cc[c01] + cc[c01 + 1];
+      }
+      normalizeInto(sum[0], sum[1], sum[2], out.nrm + o * out.nrmStride);
     }
   }
 }
