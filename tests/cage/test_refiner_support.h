@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct NamedCage {
   cage::Scheme scheme = cage::Scheme::CatmullClark;
   cage::Cage load() const { return cage::loadCage(path, scheme); }
 };
+
+/// For GoogleTest's names of parameterised tests (ctest lists them by this).
+inline void PrintTo(const NamedCage& cage, std::ostream* out) { *out << cage.name; }
 
 /// The bundled asset cages (tri_cage as Loop and as Catmull-Clark).
 inline std::vector<NamedCage> assetCages() {
