@@ -1,43 +1,10 @@
 // The per-frame path allocates nothing: every operator new in this executable
 // is counted, and the count must not move while frames are evaluated.
-// GCC pairs the replaced operators below with std::free and warns, wrongly:
-// they are a matched malloc/free pair by construction.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "deformer/rig.h"
+#include "support/allocation_counter.h"
 #include "fixtures.h"
-
-namespace {
-std::atomic<long> gAllocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++gAllocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  ++gAllocations;
-  if (void* p = std::aligned_alloc(static_cast<std::size_t>(a), (n + static_cast<std::size_t>(a) - 1) &
-                                                                 ~(static_cast<std::size_t>(a) - 1)))
-    return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 using namespace squashpose;
 using namespace squashpose::deformer;
@@ -75,18 +42,18 @@ TEST(Allocation, EvaluateCageAndAlphasAllocateNothing) {
   Points3d world(rig.cageVertexCount(), 3);
   Eigen::VectorXd a(rig.instanceCount(0));
   rig.evaluateCage(1, *ws, world);
-  const long before = gAllocations.load();
+  const long before = squashpose::testing::allocationCount();
   double checksum = 0;
   for (int f = 1; f <= 30; ++f) {
     rig.evaluateCage(f, *ws, world);
     rig.alphas(0, f, a);
     checksum += world.sum() + a.sum();
   }
-  EXPECT_EQ(gAllocations.load() - before, 0);
+  EXPECT_EQ(squashpose::testing::allocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(checksum));
   // The counter does count: compiling allocates.
   Rig::compile(twoLayers(), o);
-  EXPECT_GT(gAllocations.load() - before, 0);
+  EXPECT_GT(squashpose::testing::allocationCount() - before, 0);
 }
 
 TEST(Allocation, EvaluateWithRefinementAllocatesNothing) {
@@ -98,8 +65,8 @@ TEST(Allocation, EvaluateWithRefinementAllocatesNothing) {
   const int n = rig.refiner().outputVertexCount();
   Points3f p(n, 3), nrm(n, 3);
   rig.evaluate(1, *ws, p, nrm);
-  const long before = gAllocations.load();
+  const long before = squashpose::testing::allocationCount();
   for (int f = 1; f <= 30; ++f) rig.evaluate(f, *ws, p, nrm);
-  EXPECT_EQ(gAllocations.load() - before, 0);
+  EXPECT_EQ(squashpose::testing::allocationCount() - before, 0);
   EXPECT_TRUE(p.allFinite());
 }
