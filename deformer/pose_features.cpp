@@ -11,18 +11,6 @@ namespace {
 
 const char* kAxis[3] = {"x", "y", "z"};
 
-const char* featureName(FeatureKind k) {
-  switch (k) {
-    case FeatureKind::Position: return "position";
-    case FeatureKind::Velocity: return "velocity";
-    case FeatureKind::Acceleration: return "acceleration";
-    case FeatureKind::Speed: return "speed";
-    case FeatureKind::Direction: return "direction";
-    case FeatureKind::Channel: return "channel";
-  }
-  return "?";
-}
-
 Eigen::Vector3d masked(const Eigen::Vector3d& v, const std::array<bool, 3>& m) {
   return {m[0] ? v.x() : 0.0, m[1] ? v.y() : 0.0, m[2] ? v.z() : 0.0};
 }
@@ -107,7 +95,7 @@ PoseTrack computePoseTrack(const PoseSpaceSpec& spec, const std::vector<Eigen::A
     const std::string fwhere = where + ": poseSpace.features[" + std::to_string(fi) + "]";
     const bool vectorFeature = f.kind != FeatureKind::Channel;
     if (vectorFeature && !f.mask[0] && !f.mask[1] && !f.mask[2])
-      throw InputError(fwhere + ": the " + std::string(featureName(f.kind)) +
+      throw InputError(fwhere + ": the " + std::string(featureKindName(f.kind)) +
                        " mask selects no axis");
     switch (f.kind) {
       case FeatureKind::Position:
@@ -117,7 +105,7 @@ PoseTrack computePoseTrack(const PoseSpaceSpec& spec, const std::vector<Eigen::A
                                 : f.kind == FeatureKind::Velocity ? v : a;
         for (int ax = 0; ax < 3; ++ax) {
           if (!f.mask[ax]) continue;
-          track.names.push_back(std::string(featureName(f.kind)) + "." + kAxis[ax]);
+          track.names.push_back(std::string(featureKindName(f.kind)) + "." + kAxis[ax]);
           columns.push_back(src.col(ax));
         }
         break;

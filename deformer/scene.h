@@ -97,6 +97,19 @@ struct Tracker {
 
 enum class FeatureKind { Position, Velocity, Acceleration, Speed, Direction, Channel };
 
+/// The feature's name as the scene file spells it and pose dimensions are named.
+inline const char* featureKindName(FeatureKind kind) {
+  switch (kind) {
+    case FeatureKind::Position: return "position";
+    case FeatureKind::Velocity: return "velocity";
+    case FeatureKind::Acceleration: return "acceleration";
+    case FeatureKind::Speed: return "speed";
+    case FeatureKind::Direction: return "direction";
+    case FeatureKind::Channel: return "channel";
+  }
+  return "position";
+}
+
 /// One pose feature. Vector features contribute one dimension per enabled axis.
 struct Feature {
   FeatureKind kind = FeatureKind::Position;

@@ -36,18 +36,6 @@ const char* schemeName(cage::Scheme s) {
   return "catmark";
 }
 
-const char* featureName(FeatureKind k) {
-  switch (k) {
-    case FeatureKind::Position: return "position";
-    case FeatureKind::Velocity: return "velocity";
-    case FeatureKind::Acceleration: return "acceleration";
-    case FeatureKind::Speed: return "speed";
-    case FeatureKind::Direction: return "direction";
-    case FeatureKind::Channel: return "channel";
-  }
-  return "position";
-}
-
 Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
 std::string slug(const std::string& name) {
@@ -141,7 +129,7 @@ Json poseJson(const PoseSpaceSpec& p) {
   }
   Json features = Json::array();
   for (const Feature& f : p.features) {
-    Json feature = {{"type", featureName(f.kind)}};
+    Json feature = {{"type", featureKindName(f.kind)}};
     if (f.kind == FeatureKind::Channel) {
       feature["name"] = f.channel;
     } else if (f.kind != FeatureKind::Speed) {
