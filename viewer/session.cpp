@@ -468,23 +468,18 @@ void Session::restore(EditState state) {
   autosaved_ = false;
 }
 
-bool Session::undo() {
-  if (!rig_ || !undo_.canUndo()) return false;
-  if (tool_.active()) cancelTransform();
-  EditState current = snapshot();
-  const std::string label = undo_.undo(current);
-  restore(std::move(current));
-  message_ = "undo " + label;
-  return true;
-}
+bool Session::undo() { return stepHistory(/*forward=*/false); }
+bool Session::redo() { return stepHistory(/*forward=*/true); }
 
-bool Session::redo() {
-  if (!rig_ || !undo_.canRedo()) return false;
+// Undo and redo differ only in the direction they walk the history: both put
+// the current state on the other stack and restore the one they take off.
+bool Session::stepHistory(bool forward) {
+  if (!rig_ || !(forward ? undo_.canRedo() : undo_.canUndo())) return false;
   if (tool_.active()) cancelTransform();
   EditState current = snapshot();
-  const std::string label = undo_.redo(current);
+  const std::string label = forward ? undo_.redo(current) : undo_.undo(current);
   restore(std::move(current));
-  message_ = "redo " + label;
+  message_ = (forward ? "redo " : "undo ") + label;
   return true;
 }
 

@@ -215,6 +215,7 @@ class Session {
   Eigen::AlignedBox3d shotBounds() const;
 
  private:
+  bool stepHistory(bool forward);  ///< undo (false) or redo (true)
   struct Caches;
   EditState snapshot() const;
   void restore(EditState state);
