@@ -12,37 +12,49 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(SQUASHPOSE_BUILD_VIEWER "Build the OpenGL viewer" ON)
 option(SQUASHPOSE_BUILD_TESTS "Build the test suite" ON)
 option(SQUASHPOSE_BUILD_BENCH "Build the benchmarks" ON)
+option(SQUASHPOSE_WERROR "Treat the project's warnings as errors (on in CI)" OFF)
 option(SQUASHPOSE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+include(GNUInstallDirs)
+include(SquashposeTargets)
 
 find_package(OpenSubdiv REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(TinyGLTF REQUIRED CONFIG)
 
-# Warnings as errors for the project's own targets only; third-party headers are
-# included as SYSTEM so their warnings do not break the build.
-function(squashpose_target_options target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
-  if(SQUASHPOSE_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
-  endif()
-endfunction()
+# The libraries, bottom up: each folder is one target and uses only those above it.
+add_subdirectory(base)      # errors, file I/O, number text, parallelFor, did-you-mean
+add_subdirectory(cage)      # cage, OBJ/OFF/PLY, validation, refinement
+add_subdirectory(scene)     # the authoring data and its JSON
+add_subdirectory(deformer)  # compile a scene into a Rig; evaluate per frame
+add_subdirectory(bake)      # the bake and its writers (GLB, OBJ, CSV, PNG)
 
-add_compile_definitions(SQUASHPOSE_VERSION="${PROJECT_VERSION}")
-
-add_subdirectory(cage)
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/deformer/CMakeLists.txt")
-  add_subdirectory(deformer)
-endif()
+# Programs on top of the libraries.
 add_subdirectory(cli)
-if(SQUASHPOSE_BUILD_VIEWER AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt")
+if(SQUASHPOSE_BUILD_VIEWER)
   add_subdirectory(viewer)
 endif()
 if(SQUASHPOSE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tutorials)
 endif()
-if(SQUASHPOSE_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+if(SQUASHPOSE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The installable package: headers, libraries, squashposeConfig.cmake.
+include(CMakePackageConfigHelpers)
+set(SQUASHPOSE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/squashpose)
+install(EXPORT squashposeTargets NAMESPACE squashpose:: DESTINATION ${SQUASHPOSE_CMAKE_DIR})
+configure_package_config_file(cmake/squashposeConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/squashposeConfig.cmake INSTALL_DESTINATION ${SQUASHPOSE_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/squashposeConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/squashposeConfig.cmake
+              ${PROJECT_BINARY_DIR}/squashposeConfigVersion.cmake
+              cmake/FindOpenSubdiv.cmake
+        DESTINATION ${SQUASHPOSE_CMAKE_DIR})

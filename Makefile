@@ -3,6 +3,10 @@
 BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+# CI treats warnings as errors; a user's newer compiler only warns.
+ifeq ($(CI),true)
+CMAKE_FLAGS += -DSQUASHPOSE_WERROR=ON
+endif
 
 .PHONY: all bootstrap configure build test demo bench clean
 
@@ -12,7 +16,7 @@ bootstrap:
 	@scripts/bootstrap
 
 configure: bootstrap
-	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) >/dev/null
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
 
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)

@@ -1,4 +1,4 @@
-# Benchmarks of the reference workload (DESIGN.md §6), kept out of the test
+# Benchmarks of the reference workload (docs/design.md §6), kept out of the test
 # suite. Run them with `make bench` (scripts/bench). One executable per
 # bench_*.cpp, named squashpose_bench_<name>; all share the reference cage.
 find_package(benchmark REQUIRED)
@@ -16,19 +16,14 @@ foreach(src ${BENCH_SOURCES})
   add_executable(${target} ${src})
   target_link_libraries(${target} PRIVATE squashpose_bench_support squashpose::cage
                         OpenSubdiv::osdCPU benchmark::benchmark Threads::Threads)
-  if(TARGET squashpose::deformer)
-    target_link_libraries(${target} PRIVATE squashpose::deformer)
-  endif()
+  target_link_libraries(${target} PRIVATE squashpose::bake)
   squashpose_target_options(${target})
 endforeach()
 
-# The viewer's benchmark needs its GL renderer (and so GLFW); without it the
-# target is left out of the build.
-if(TARGET squashpose_bench_viewer)
-  if(TARGET squashpose::viewer_gl)
-    target_link_libraries(squashpose_bench_viewer PRIVATE squashpose::viewer_gl)
-    target_compile_definitions(squashpose_bench_viewer PRIVATE SQUASHPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  else()
-    set_target_properties(squashpose_bench_viewer PROPERTIES EXCLUDE_FROM_ALL ON)
-  endif()
+# The viewer's benchmark needs its GL renderer (and so GLFW).
+if(SQUASHPOSE_BUILD_VIEWER)
+  target_link_libraries(squashpose_bench_viewer PRIVATE squashpose::viewer_gl)
+  target_compile_definitions(squashpose_bench_viewer PRIVATE SQUASHPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+else()
+  set_target_properties(squashpose_bench_viewer PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()

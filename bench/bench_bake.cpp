@@ -1,5 +1,5 @@
 // Bake throughput per output format (Rig::compile excluded), for the bouncing ball (assets/ball) at
-// level 3 and for the reference workload of DESIGN §6 (quad sphere 41, 8
+// level 3 and for the reference workload of docs/design.md §6 (quad sphere 41, 8
 // instances, level 3). Reported as ratios measured in the same run — each
 // format's time per frame over the bare Rig::evaluate loop's (the work every
 // format but CSV/PNG must do anyway) — plus frames/s, and the GLB's size
@@ -19,13 +19,15 @@
 #include <random>
 
 #include "bench/reference_cage.h"
-#include "deformer/bake.h"
+#include "bake/bake.h"
 #include "deformer/rig.h"
-#include "deformer/scene_io.h"
+#include "scene/scene_io.h"
 
 namespace fs = std::filesystem;
 using namespace squashpose;
 using namespace squashpose::deformer;
+using namespace squashpose::scene;
+using namespace squashpose::bake;
 
 namespace {
 
@@ -123,7 +125,7 @@ double evaluateSecondsPerFrame(const Scene& scene) {
 }
 
 // Seconds per frame to memcpy the frame's output positions and normals: the
-// physical floor of any per-frame output (DESIGN §6).
+// physical floor of any per-frame output (docs/design.md §6).
 double memcpySecondsPerFrame(const Scene& scene) {
   static std::map<const Scene*, double> cache;
   if (auto it = cache.find(&scene); it != cache.end()) return it->second;
@@ -153,7 +155,7 @@ void BM_Bake(benchmark::State& state, int workload, std::string format) {
   BakeResult result;
   double seconds = 0;
   for (auto _ : state) {
-    result = bake(w.scene, options);
+    result = bake::bake(w.scene, options);
     seconds += result.seconds - result.compileSeconds;
   }
   // Wall time without Rig::compile (done once per shot, whatever the format):
@@ -178,9 +180,9 @@ void BM_GlbVersusObjSize(benchmark::State& state, int workload) {
   std::uint64_t glb = 0, obj = 0;
   for (auto _ : state) {
     options.formats = std::vector<std::string>{"glb"};
-    glb = bake(w.scene, options).bytes;
+    glb = bake::bake(w.scene, options).bytes;
     options.formats = std::vector<std::string>{"obj"};
-    obj = bake(w.scene, options).bytes;
+    obj = bake::bake(w.scene, options).bytes;
   }
   state.counters["glb_MB"] = glb / 1e6;
   state.counters["obj_MB"] = obj / 1e6;

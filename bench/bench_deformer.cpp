@@ -1,5 +1,5 @@
 // Per-frame deformer cost and recompile cost on the reference workload
-// (DESIGN §6): quad-sphere cage k = 41 (10,088 vertices), one cage layer of N
+// (docs/design.md §6): quad-sphere cage k = 41 (10,088 vertices), one cage layer of N
 // pose instances, refinement level 3 to the limit surface.
 //
 // Reported as counters, never as bare times alone (these machines are shared):
@@ -21,6 +21,7 @@ namespace {
 
 using namespace squashpose;
 using namespace squashpose::deformer;
+using namespace squashpose::scene;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kFrames = 300;

@@ -1,4 +1,4 @@
-// Per-frame refinement on the reference workload (DESIGN.md §6): quad sphere
+// Per-frame refinement on the reference workload (docs/design.md §6): quad sphere
 // k = 41, level 3 (645,506 output vertices), a cage that moves every frame.
 //
 // Every figure comes with the baselines measured in the same process, because

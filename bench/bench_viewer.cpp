@@ -1,5 +1,5 @@
 // The viewer's interactive paths under the machine's OpenGL (llvmpipe here):
-//   BM_GrabToUpload    reference workload (DESIGN §6: quad sphere k = 41, 8
+//   BM_GrabToUpload    reference workload (docs/design.md §6: quad sphere k = 41, 8
 //                      instances) at level 2: a grab-move event → sculpt delta →
 //                      composed cage → refined limit surface → vertices uploaded
 //                      (glFinish). grab_ms per event; x_memcpy = grab_ms over a
@@ -29,8 +29,8 @@
 #include "viewer/gl/frame_target.h"
 #include "viewer/gl/gl_api.h"
 #include "viewer/gl/gl_renderer.h"
-#include "viewer/session.h"
-#include "viewer/viewport_painter.h"
+#include "viewer/core/session.h"
+#include "viewer/core/viewport_painter.h"
 
 namespace {
 
@@ -43,32 +43,32 @@ constexpr int kFrames = 96;
 
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 
-deformer::Scene referenceScene() {
-  deformer::Scene s;
+scene::Scene referenceScene() {
+  scene::Scene s;
   s.cage = bench::makeQuadSphere(41);
   s.output.level = 2;
   s.output.limit = true;
   s.animation.fps = 24;
   s.animation.range = {1, kFrames};
-  s.animation.transform.interpolation = deformer::Interpolation::Linear;
+  s.animation.transform.interpolation = scene::Interpolation::Linear;
   for (int f = 1; f <= kFrames; ++f) {
-    deformer::TransformKey k;
+    scene::TransformKey k;
     k.frame = f;
     const double t = f / 24.0;
     k.translation = Eigen::Vector3d(2 * std::sin(0.9 * t), 1.2 + std::abs(std::sin(2.1 * t)) * 1.5, 0.3 * t);
     s.animation.transform.keys.push_back(k);
   }
-  deformer::Layer l;
+  scene::Layer l;
   l.name = "squash-stretch";
-  l.poseSpace.features = {{deformer::FeatureKind::Position, {true, true, true}, ""},
-                          {deformer::FeatureKind::Speed, {true, true, true}, ""}};
+  l.poseSpace.features = {{scene::FeatureKind::Position, {true, true, true}, ""},
+                          {scene::FeatureKind::Speed, {true, true, true}, ""}};
   l.lambda = 1e-9;
   const Points3d& rest = s.cage.restPositions;
   for (int i = 0; i < 8; ++i) {
-    deformer::PoseInstance inst;
+    scene::PoseInstance inst;
     inst.name = "i" + std::to_string(i);
     inst.frame = 1 + i * (kFrames - 1) / 7;
-    inst.kind = deformer::InstanceShape::Delta;
+    inst.kind = scene::InstanceShape::Delta;
     Points3d d = Points3d::Zero(rest.rows(), 3);
     const Eigen::RowVector3d axis(std::cos(i), std::sin(0.7 * i), std::cos(1.3 * i));
     for (Eigen::Index v = 0; v < rest.rows(); ++v) {
@@ -132,7 +132,7 @@ struct Editing {
   Viewport viewport{0, 0, kWidth, kHeight};
   bool ok = false;
 
-  explicit Editing(deformer::Scene scene) {
+  explicit Editing(scene::Scene scene) {
     if (std::getenv("SQUASHPOSE_BENCH_BARE")) view.grid = view.cage = view.path = false;
     ok = session.setScene(std::move(scene));
     if (!ok) return;

@@ -1,5 +1,5 @@
 #pragma once
-// The reference cage of DESIGN.md §6, shared by the benchmarks.
+// The reference cage of docs/design.md §6, shared by the benchmarks.
 #include "cage/cage.h"
 
 namespace squashpose::bench {

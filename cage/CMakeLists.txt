@@ -1,10 +1,23 @@
-# squashpose::cage — cage topology, OBJ/OFF/PLY I/O, validation, refinement.
-# Knows nothing of OpenGL, windows or the command line.
-file(GLOB CAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(squashpose_cage STATIC ${CAGE_SOURCES})
-add_library(squashpose::cage ALIAS squashpose_cage)
-target_include_directories(squashpose_cage PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(squashpose_cage
-  PUBLIC Eigen3::Eigen
-  PRIVATE OpenSubdiv::osdCPU OpenMeshCore Threads::Threads)
-squashpose_target_options(squashpose_cage)
+# squashpose::cage — cage topology, OBJ/OFF/PLY I/O with OpenSubdiv tags,
+# validation, refinement and limit evaluation. OpenSubdiv and OpenMesh stay
+# inside the .cpp files; the public headers speak Eigen and plain structs.
+squashpose_add_library(cage
+  SOURCES
+    cage_io.cpp
+    cage_validation.cpp
+    mesh_reader_openmesh.cpp
+    obj_reader.cpp
+    obj_writer.cpp
+    refiner.cpp
+    refiner_kernels.cpp
+    refiner_topology.cpp
+    # private headers
+    refiner_pool.h
+    refiner_tables.h
+    refiner_topology.h
+  PUBLIC_HEADERS
+    cage.h
+    cage_io.h
+    refiner.h
+  PUBLIC_LIBS squashpose::base Eigen3::Eigen
+  PRIVATE_LIBS OpenSubdiv::osdCPU OpenMeshCore Threads::Threads)

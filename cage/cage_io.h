@@ -61,7 +61,7 @@ std::string writeObjText(const Cage& cage);
 /// destination cannot be written (the temporary file is removed).
 void saveObj(const Cage& cage, const std::string& path);
 
-/// Checks everything DESIGN.md §5 lists (indices, repeated vertices, tags,
+/// Checks what a cage must satisfy (indices, repeated vertices, tags,
 /// sharpness, Loop on non-triangles, empty mesh, NaN). Throws InputError naming
 /// `name`; fills report with non-fatal findings (non-manifold edges/vertices).
 void validateCage(const Cage& cage, const std::string& name, LoadReport* report = nullptr);

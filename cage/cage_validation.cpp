@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cage/cage_io.h"
-#include "cage/error.h"
+#include "base/error.h"
 
 namespace squashpose::cage {
 namespace {

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "cage/cage_io.h"
-#include "cage/error.h"
+#include "base/error.h"
 #pragma GCC diagnostic pop
 
 namespace squashpose::cage {

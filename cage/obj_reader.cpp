@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "cage/cage_io.h"
-#include "cage/error.h"
+#include "base/error.h"
 
 namespace squashpose::cage {
 namespace {

@@ -19,7 +19,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "cage/error.h"
+#include "base/error.h"
 #include "cage/refiner_pool.h"
 #include "cage/refiner_tables.h"
 #include "cage/refiner_topology.h"

@@ -8,7 +8,7 @@
 #include <cstdarg>
 #include <mutex>
 
-#include "cage/error.h"
+#include "base/error.h"
 
 namespace squashpose::cage::detail {
 

@@ -1,6 +1,19 @@
-# The `squashpose` command: a thin shell over the libraries.
-file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(squashpose ${CLI_SOURCES})
-target_link_libraries(squashpose PRIVATE squashpose::cage
-  $<$<TARGET_EXISTS:squashpose::deformer>:squashpose::deformer>)
+# The `squashpose` command: a thin shell over the libraries. It parses the
+# arguments, names its flags in messages, calls the libraries and prints.
+add_executable(squashpose
+  args.cpp
+  cage_options.cpp
+  cmd_bake.cpp
+  cmd_inspect.cpp
+  cmd_limit.cpp
+  cmd_refine.cpp
+  command.cpp
+  main.cpp
+  samples_csv.cpp
+  args.h
+  cage_options.h
+  command.h
+  samples_csv.h)
+target_link_libraries(squashpose PRIVATE squashpose::bake)
 squashpose_target_options(squashpose)
+install(TARGETS squashpose RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,7 +3,7 @@
 #include <charconv>
 #include <sstream>
 
-#include "deformer/did_you_mean.h"
+#include "base/did_you_mean.h"
 
 namespace squashpose::cli {
 

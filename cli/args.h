@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "cage/error.h"
+#include "base/error.h"
 #include "cli/command.h"
 
 namespace squashpose::cli {

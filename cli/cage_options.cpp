@@ -5,9 +5,9 @@
 #include <iostream>
 #include <system_error>
 
-#include "cage/atomic_write.h"
+#include "base/file_io.h"
 #include "cage/cage_io.h"
-#include "cage/error.h"
+#include "base/error.h"
 
 namespace squashpose::cli {
 

@@ -1,4 +1,4 @@
-// `squashpose bake SCENE`: a thin shell over deformer::bake — arguments in,
+// `squashpose bake SCENE`: a thin shell over bake::bake — arguments in,
 // a progress bar on a terminal, one summary line out.
 #include <unistd.h>
 
@@ -9,8 +9,8 @@
 
 #include "cli/args.h"
 #include "cli/command.h"
-#include "deformer/bake.h"
-#include "deformer/scene_io.h"
+#include "bake/bake.h"
+#include "scene/scene_io.h"
 
 namespace squashpose::cli {
 
@@ -36,7 +36,7 @@ std::string megabytes(std::uint64_t bytes) {
 // done, rate, time left. Only used when stderr is a terminal.
 class ProgressBar {
  public:
-  void update(const deformer::BakeProgress& p) {
+  void update(const bake::BakeProgress& p) {
     const auto now = std::chrono::steady_clock::now();
     const bool last = p.done == p.total;
     if (!last && drawn_ && now - lastDraw_ < std::chrono::milliseconds(100)) return;
@@ -94,24 +94,24 @@ int runBake(Args args) {
   }
   if (parsed.has("--limit") && parsed.has("--no-limit")) parser.fail("--limit and --no-limit contradict each other");
 
-  deformer::BakeOptions options;
+  bake::BakeOptions options;
   options.outDir = parsed.value("--output").value_or(".");
-  if (const auto frames = parsed.value("--frames")) options.frames = deformer::parseFrameRange(*frames);
+  if (const auto frames = parsed.value("--frames")) options.frames = bake::parseFrameRange(*frames);
   if (parsed.has("--level")) options.level = parser.intValue(parsed, "--level", 2, 0, 6);
   if (parsed.has("--limit")) options.limit = true;
   if (parsed.has("--no-limit")) options.limit = false;
-  if (const auto formats = parsed.value("--formats")) options.formats = deformer::parseFormats(*formats);
+  if (const auto formats = parsed.value("--formats")) options.formats = bake::parseFormats(*formats);
   options.name = parsed.value("--name").value_or("");
   options.threads = parser.intValue(parsed, "--threads", 2, 1, 64);
   const bool quiet = parsed.has("--quiet");
 
-  const deformer::Scene scene = deformer::loadScene(parsed.positional[0]);
+  const scene::Scene scene = scene::loadScene(parsed.positional[0]);
   ProgressBar bar;
   if (!quiet && isatty(STDERR_FILENO))
-    options.progress = [&bar](const deformer::BakeProgress& p) { bar.update(p); };
-  deformer::BakeResult result;
+    options.progress = [&bar](const bake::BakeProgress& p) { bar.update(p); };
+  bake::BakeResult result;
   try {
-    result = deformer::bake(scene, options);
+    result = bake::bake(scene, options);
   } catch (...) {
     bar.finish();
     throw;

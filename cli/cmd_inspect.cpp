@@ -11,14 +11,14 @@
 #include "cli/cage_options.h"
 #include "cli/command.h"
 #include "deformer/rig.h"
-#include "deformer/scene_io.h"
+#include "scene/scene_io.h"
 
 namespace squashpose::cli {
 namespace {
 
-using deformer::Layer;
+using scene::Layer;
 using deformer::Rig;
-using deformer::Scene;
+using scene::Scene;
 
 /// Instances closer than this many σ are reported: φ > 0.995 there, so the two
 /// rows of Φ are nearly equal and the solve amplifies their difference.
@@ -59,31 +59,31 @@ std::string pad(const std::string& s, std::size_t width) {
   return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
 }
 
-std::string featureText(const deformer::Feature& f) {
+std::string featureText(const scene::Feature& f) {
   static const char* names[] = {"position", "velocity", "acceleration", "speed", "direction",
                                 "channel"};
   std::string out = names[static_cast<int>(f.kind)];
-  if (f.kind == deformer::FeatureKind::Channel) return out + " \"" + f.channel + "\"";
-  if (f.kind == deformer::FeatureKind::Speed) return out;
+  if (f.kind == scene::FeatureKind::Channel) return out + " \"" + f.channel + "\"";
+  if (f.kind == scene::FeatureKind::Speed) return out;
   out += " (mask ";
   for (int k = 0; k < 3; ++k)
     if (f.mask[k]) out += "xyz"[k];
   return out + ")";
 }
 
-std::string trackerText(const deformer::Tracker& t) {
-  if (t.kind == deformer::TrackerKind::Origin) return "the object's origin";
+std::string trackerText(const scene::Tracker& t) {
+  if (t.kind == scene::TrackerKind::Origin) return "the object's origin";
   std::string list;
   for (int v : t.vertices) list += (list.empty() ? "" : ", ") + std::to_string(v);
-  return t.kind == deformer::TrackerKind::Vertex ? "cage vertex " + list
+  return t.kind == scene::TrackerKind::Vertex ? "cage vertex " + list
                                                  : "centroid of vertices " + list;
 }
 
-std::string normalisationText(const deformer::PoseSpaceSpec& p) {
+std::string normalisationText(const scene::PoseSpaceSpec& p) {
   switch (p.normalisation) {
-    case deformer::Normalisation::StdDev: return "standard deviation over the shot";
-    case deformer::Normalisation::None: return "none (raw units)";
-    case deformer::Normalisation::Explicit: return "explicit scales";
+    case scene::Normalisation::StdDev: return "standard deviation over the shot";
+    case scene::Normalisation::None: return "none (raw units)";
+    case scene::Normalisation::Explicit: return "explicit scales";
   }
   return "";
 }
@@ -92,9 +92,9 @@ std::string normalisationText(const deformer::PoseSpaceSpec& p) {
 /// left out of a copy of the scene (with a warning) so the rest can be inspected.
 std::vector<std::vector<std::string>> leaveOutOfShot(Scene& scene) {
   std::vector<std::vector<std::string>> warnings(scene.layers.size());
-  const deformer::FrameRange r = scene.animation.range;
+  const scene::FrameRange r = scene.animation.range;
   for (std::size_t l = 0; l < scene.layers.size(); ++l)
-    for (deformer::PoseInstance& i : scene.layers[l].instances)
+    for (scene::PoseInstance& i : scene.layers[l].instances)
       if (i.frame < r.first || i.frame > r.last) {
         warnings[l].push_back("instance \"" + i.name + "\" is at frame " + std::to_string(i.frame) +
                               ", outside the animation (" + std::to_string(r.first) + ".." +
@@ -114,16 +114,16 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
 
   out << "\nlayer " << l << " \"" << layer.name << "\"" << (layer.enabled ? "" : " (disabled)")
       << ": "
-      << (layer.carrier == deformer::CarrierKind::Cage
+      << (layer.carrier == scene::CarrierKind::Cage
               ? std::string("cage carrier")
               : "lattice carrier " + std::to_string(layer.lattice.points[0]) + "x" +
                     std::to_string(layer.lattice.points[1]) + "x" +
                     std::to_string(layer.lattice.points[2]) +
-                    (layer.lattice.basis == deformer::LatticeBasis::Bernstein ? " bernstein"
+                    (layer.lattice.basis == scene::LatticeBasis::Bernstein ? " bernstein"
                                                                               : " bspline"))
       << ", " << n << " of " << layer.instances.size() << " instances enabled\n";
   out << "  tracker: " << trackerText(layer.poseSpace.tracker) << "\n  features:";
-  for (const deformer::Feature& f : layer.poseSpace.features) out << " " << featureText(f) << ";";
+  for (const scene::Feature& f : layer.poseSpace.features) out << " " << featureText(f) << ";";
   out << "\n  pose space: " << space.dimensionNames.size() << " dimensions, normalised by "
       << normalisationText(layer.poseSpace) << "\n";
   for (std::size_t k = 0; k < space.dimensionNames.size(); ++k)
@@ -136,8 +136,8 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
   for (int i = 0; i < n; ++i) {
     const int frame = rig.instanceFrame(l, i);
     const auto& inst = layer.instances[static_cast<std::size_t>(rig.instanceSceneIndex(l, i))];
-    const char* kind = inst.kind == deformer::InstanceShape::Null     ? "null  "
-                       : inst.kind == deformer::InstanceShape::Sculpt ? "sculpt"
+    const char* kind = inst.kind == scene::InstanceShape::Null     ? "null  "
+                       : inst.kind == scene::InstanceShape::Sculpt ? "sculpt"
                                                                       : "deltas";
     out << "    " << pad(rig.instanceName(l, i), nameWidth) << kind << "  frame "
         << pad(std::to_string(frame), 5) << "raw " << vectorText(rig.rawPose(l, frame))
@@ -189,7 +189,7 @@ int runInspect(Args args) {
     std::cout << parser.help();
     return 0;
   }
-  Scene scene = deformer::loadScene(parsed.positional[0]);
+  Scene scene = scene::loadScene(parsed.positional[0]);
   const std::vector<std::vector<std::string>> outOfShot = leaveOutOfShot(scene);
   deformer::RigOptions options;
   options.buildRefiner = false;

@@ -3,8 +3,8 @@
 #include <iostream>
 #include <vector>
 
-#include "cage/atomic_write.h"
-#include "cage/error.h"
+#include "base/file_io.h"
+#include "base/error.h"
 #include "cage/refiner.h"
 #include "cli/args.h"
 #include "cli/cage_options.h"

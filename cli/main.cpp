@@ -8,10 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "cage/error.h"
+#include "base/error.h"
+#include "base/version.h"
 #include "cli/args.h"
 #include "cli/command.h"
-#include "deformer/did_you_mean.h"
+#include "base/did_you_mean.h"
 
 namespace {
 
@@ -64,7 +65,7 @@ int run(const std::vector<std::string>& argv) {
     return 0;
   }
   if (argv[0] == "--version") {
-    std::cout << "squashpose " << SQUASHPOSE_VERSION << "\n";
+    std::cout << "squashpose " << squashpose::kVersion << "\n";
     return 0;
   }
   if (argv[0] == "help") {

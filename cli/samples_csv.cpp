@@ -3,7 +3,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "cage/error.h"
+#include "base/error.h"
 
 namespace squashpose::cli {
 namespace {

@@ -35,7 +35,7 @@ Value hermite(const Value& v0, const Value& m0, const Value& v1, const Value& m1
 // Shared by scalar curves and the vector components of transforms. `value`
 // reads a key's value; `slopes` gives a segment's (out of i, in of i+1).
 template <class Value, class Keys, class GetValue, class GetSlopes>
-Value interpolate(const Keys& keys, Interpolation mode, double frame, GetValue value,
+Value interpolate(const Keys& keys, scene::Interpolation mode, double frame, GetValue value,
                   GetSlopes bezierSlopes) {
   if (frame <= keys.front().frame || keys.size() == 1) return value(keys.front());
   if (frame >= keys.back().frame) return value(keys.back());
@@ -45,14 +45,14 @@ Value interpolate(const Keys& keys, Interpolation mode, double frame, GetValue v
   const double h = keys[i + 1].frame - keys[i].frame;
   const double s = (frame - keys[i].frame) / h;
   switch (mode) {
-    case Interpolation::Step:
+    case scene::Interpolation::Step:
       return v0;
-    case Interpolation::Linear:
+    case scene::Interpolation::Linear:
       return (1 - s) * v0 + s * v1;
-    case Interpolation::CatmullRom:
+    case scene::Interpolation::CatmullRom:
       return hermite<Value>(v0, autoSlope<Value>(keys, i, value), v1,
                             autoSlope<Value>(keys, i + 1, value), h, s);
-    case Interpolation::Bezier: {
+    case scene::Interpolation::Bezier: {
       const auto [m0, m1] = bezierSlopes(i);
       return hermite<Value>(v0, m0, v1, m1, h, s);
     }
@@ -62,10 +62,10 @@ Value interpolate(const Keys& keys, Interpolation mode, double frame, GetValue v
 
 }  // namespace
 
-double evaluateCurve(const ScalarCurve& curve, double frame) {
+double evaluateCurve(const scene::ScalarCurve& curve, double frame) {
   const auto& keys = curve.keys;
   if (keys.empty()) return 0.0;
-  auto value = [](const ScalarKey& k) { return k.value; };
+  auto value = [](const scene::ScalarKey& k) { return k.value; };
   auto slopes = [&](std::size_t i) {
     const double out = keys[i].outSlope ? *keys[i].outSlope : autoSlope<double>(keys, i, value);
     const double in =
@@ -75,7 +75,7 @@ double evaluateCurve(const ScalarCurve& curve, double frame) {
   return interpolate<double>(keys, curve.interpolation, frame, value, slopes);
 }
 
-Eigen::Quaterniond toQuaternion(const Rotation& rotation) {
+Eigen::Quaterniond toQuaternion(const scene::Rotation& rotation) {
   if (rotation.quaternion) return rotation.quaternion->normalized();
   if (rotation.eulerXyzDegrees) {
     const Eigen::Vector3d r = *rotation.eulerXyzDegrees * (M_PI / 180.0);
@@ -86,7 +86,7 @@ Eigen::Quaterniond toQuaternion(const Rotation& rotation) {
   return Eigen::Quaterniond::Identity();
 }
 
-Eigen::Affine3d evaluateTransform(const TransformTrack& track, double frame) {
+Eigen::Affine3d evaluateTransform(const scene::TransformTrack& track, double frame) {
   const auto& keys = track.keys;
   if (keys.empty()) return Eigen::Affine3d::Identity();
   using V = Eigen::Vector3d;
@@ -96,8 +96,8 @@ Eigen::Affine3d evaluateTransform(const TransformTrack& track, double frame) {
       return std::pair<V, V>(autoSlope<V>(keys, i, value), autoSlope<V>(keys, i + 1, value));
     };
   };
-  auto tr = [](const TransformKey& k) -> V { return k.translation; };
-  auto sc = [](const TransformKey& k) -> V { return k.scale; };
+  auto tr = [](const scene::TransformKey& k) -> V { return k.translation; };
+  auto sc = [](const scene::TransformKey& k) -> V { return k.scale; };
   const V t = interpolate<V>(keys, track.interpolation, frame, tr, vecSlopes(tr));
   const V s = interpolate<V>(keys, track.interpolation, frame, sc, vecSlopes(sc));
 
@@ -110,7 +110,7 @@ Eigen::Affine3d evaluateTransform(const TransformTrack& track, double frame) {
     const std::size_t i = segmentOf(keys, frame);
     const Eigen::Quaterniond q0 = toQuaternion(keys[i].rotation);
     const double u = (frame - keys[i].frame) / (keys[i + 1].frame - keys[i].frame);
-    q = track.interpolation == Interpolation::Step
+    q = track.interpolation == scene::Interpolation::Step
             ? q0
             : q0.slerp(u, toQuaternion(keys[i + 1].rotation));  // Eigen takes the shortest arc
   }

@@ -5,9 +5,11 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "deformer/scene.h"
+#include "scene/scene.h"
 
 namespace squashpose::deformer {
+
+using cage::Points3d;
 
 /// Value of `curve` at `frame`. Before the first key / after the last the end
 /// value holds (no extrapolation, so a channel never runs away off its keys).
@@ -19,16 +21,16 @@ namespace squashpose::deformer {
 /// - Bezier: cubic Hermite with each key's in/out slope (value per frame),
 ///   the Catmull-Rom slope where a slope is absent. A Bézier segment with
 ///   control values v0, v0+out0·h/3, v1-in1·h/3, v1 over h frames is exactly this.
-double evaluateCurve(const ScalarCurve& curve, double frame);
+double evaluateCurve(const scene::ScalarCurve& curve, double frame);
 
 /// The authored rotation as a unit quaternion. Euler XYZ degrees mean rotate
 /// about X first, then Y, then Z (R = Rz·Ry·Rx, Blender's "XYZ Euler").
 /// A quaternion wins if both are present; neither is the identity.
-Eigen::Quaterniond toQuaternion(const Rotation& rotation);
+Eigen::Quaterniond toQuaternion(const scene::Rotation& rotation);
 
 /// M(frame) = T·R·S. Translation and scale follow the track's interpolation
 /// per component; rotation slerps (shortest arc) between the bracketing keys,
 /// or holds for Step. No keys: identity.
-Eigen::Affine3d evaluateTransform(const TransformTrack& track, double frame);
+Eigen::Affine3d evaluateTransform(const scene::TransformTrack& track, double frame);
 
 }  // namespace squashpose::deformer

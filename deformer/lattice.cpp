@@ -4,14 +4,14 @@
 #include <cmath>
 #include <vector>
 
-#include "cage/error.h"
+#include "base/error.h"
 
 namespace squashpose::deformer {
 
-void latticeBasis1d(LatticeBasis basis, int count, double s, double* out) {
+void latticeBasis1d(scene::LatticeBasis basis, int count, double s, double* out) {
   s = std::clamp(s, 0.0, 1.0);
   std::fill(out, out + count, 0.0);
-  if (basis == LatticeBasis::Bernstein) {
+  if (basis == scene::LatticeBasis::Bernstein) {
     // B_i(s) = C(n,i) s^i (1-s)^(n-i), built by de Casteljau-style recurrence,
     // which stays accurate for the degrees allowed here.
     const int n = count - 1;
@@ -37,14 +37,14 @@ void latticeBasis1d(LatticeBasis basis, int count, double s, double* out) {
   out[k + 3] = u3 / 6;
 }
 
-Lattice buildLattice(const Points3d& restCage, const LatticeSpec& spec, const std::string& where) {
-  const int minPoints = spec.basis == LatticeBasis::BSpline ? 4 : 2;
+Lattice buildLattice(const Points3d& restCage, const scene::LatticeSpec& spec, const std::string& where) {
+  const int minPoints = spec.basis == scene::LatticeBasis::BSpline ? 4 : 2;
   for (int a = 0; a < 3; ++a) {
     const int n = spec.points[static_cast<std::size_t>(a)];
     if (n < minPoints || n > 64)
       throw InputError(where + ": lattice.points[" + std::to_string(a) + "]: must be " +
                        std::to_string(minPoints) + ".." + "64" +
-                       (spec.basis == LatticeBasis::BSpline ? " for a B-spline lattice" : "") +
+                       (spec.basis == scene::LatticeBasis::BSpline ? " for a B-spline lattice" : "") +
                        ", got " + std::to_string(n));
   }
   if (!(spec.padding >= 0) || !std::isfinite(spec.padding))
@@ -63,7 +63,7 @@ Lattice buildLattice(const Points3d& restCage, const LatticeSpec& spec, const st
   lat.boxSize = (hi - lo).array() + 2 * pad;
 
   const int l = spec.points[0], m = spec.points[1], n = spec.points[2];
-  const bool bspline = spec.basis == LatticeBasis::BSpline;
+  const bool bspline = spec.basis == scene::LatticeBasis::BSpline;
   auto coord = [&](int axis, int i) {
     const int count = spec.points[static_cast<std::size_t>(axis)];
     // Bernstein: i/(count-1) over the box; B-spline: grid of count-3 cells over the box,

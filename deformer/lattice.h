@@ -8,12 +8,14 @@
 #include <string>
 
 #include "cage/cage.h"
-#include "deformer/scene.h"
+#include "scene/scene.h"
 
 namespace squashpose::deformer {
 
+using cage::Points3d;
+
 struct Lattice {
-  LatticeSpec spec;
+  scene::LatticeSpec spec;
   Eigen::Vector3d boxMin;   ///< the parametric box (rest bbox + padding): (s,t,u) = 0 here
   Eigen::Vector3d boxSize;  ///< its extent; (s,t,u) = 1 at boxMin + boxSize
   /// #P by 3 rest positions, object-local. Point (i,j,k) is row i + l·(j + m·k)
@@ -31,12 +33,12 @@ struct Lattice {
 
 /// 1-D basis of `count` points at s ∈ [0,1] (clamped to it): Bernstein of degree
 /// count−1, or uniform cubic B-spline over count−3 spans. Writes `count` weights.
-void latticeBasis1d(LatticeBasis basis, int count, double s, double* out);
+void latticeBasis1d(scene::LatticeBasis basis, int count, double s, double* out);
 
 /// Builds the lattice around `restCage` (#V by 3). Throws InputError, prefixed by
 /// `where`, for fewer than 2 points per axis (4 for B-spline), more than 64,
 /// a negative or non-finite padding, or a cage with no extent.
-Lattice buildLattice(const Points3d& restCage, const LatticeSpec& spec, const std::string& where);
+Lattice buildLattice(const Points3d& restCage, const scene::LatticeSpec& spec, const std::string& where);
 
 /// weights · latticeValues: #P by 3 lattice positions (or deltas) to #V by 3 cage
 /// positions (or deltas).

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cage/error.h"
+#include "base/error.h"
 #include "deformer/per_vertex.h"
 
 namespace squashpose::deformer {
@@ -16,13 +16,13 @@ std::string num(double v) {
   return buf;
 }
 
-bool sameLatticeSpec(const LatticeSpec& a, const LatticeSpec& b) {
+bool sameLatticeSpec(const scene::LatticeSpec& a, const scene::LatticeSpec& b) {
   return a.points == b.points && a.padding == b.padding && a.basis == b.basis;
 }
 
 }  // namespace
 
-CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContext& ctx,
+CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const LayerContext& ctx,
                            const CompiledLayer* previous, const std::vector<int>* edited) {
   const std::string where = "layers[" + std::to_string(layerIndex) + "] \"" + layer.name + "\"";
   CompiledLayer out;
@@ -38,7 +38,7 @@ CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContex
   if (!(layer.lambda >= 0 && std::isfinite(layer.lambda)))
     throw InputError(where + ": lambda must be >= 0, got " + num(layer.lambda));
 
-  const Animation& anim = ctx.animation;
+  const scene::Animation& anim = ctx.animation;
   PoseTrack track = computePoseTrack(layer.poseSpace, ctx.transforms, anim, ctx.rest, where);
   out.info.dimensionNames = std::move(track.names);
   out.info.scales = track.scales;
@@ -47,7 +47,7 @@ CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContex
   out.diagnostics.warnings = std::move(track.warnings);
 
   // Lattice: the carrier's rest shape, and the map of its deltas onto the cage.
-  if (layer.carrier == CarrierKind::Lattice) {
+  if (layer.carrier == scene::CarrierKind::Lattice) {
     if (previous && previous->lattice && sameLatticeSpec(previous->lattice->spec, layer.lattice))
       out.lattice = previous->lattice;
     else
@@ -78,7 +78,7 @@ CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContex
   std::vector<int> reuseFrom;  // per compiled instance: index into previous->instances, or -1
   std::vector<RbfLabel> labels;
   for (std::size_t i = 0; i < layer.instances.size(); ++i) {
-    const PoseInstance& inst = layer.instances[i];
+    const scene::PoseInstance& inst = layer.instances[i];
     if (!inst.enabled) continue;
     const std::string iwhere =
         where + ": instances[" + std::to_string(i) + "] \"" + inst.name + "\"";
@@ -93,10 +93,10 @@ CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContex
     ci.kind = inst.kind;
     ci.shapeRows = inst.shape.rows();
     int from = -1;
-    if (inst.kind != InstanceShape::Null) {
+    if (inst.kind != scene::InstanceShape::Null) {
       if (inst.shape.rows() != dofs)
         throw InputError(iwhere + ": " +
-                         (inst.kind == InstanceShape::Sculpt ? "sculpt" : "delta") + " has " +
+                         (inst.kind == scene::InstanceShape::Sculpt ? "sculpt" : "delta") + " has " +
                          std::to_string(inst.shape.rows()) + " rows, the carrier has " +
                          std::to_string(dofs) + " " + dofWhat);
       from = reusable(ci);
@@ -139,8 +139,8 @@ CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContex
   // Deltas. Nothing below throws an InputError, so reuse cannot leave a half state.
   for (std::size_t k = 0; k < out.instances.size(); ++k) {
     CompiledInstance& ci = out.instances[k];
-    if (ci.kind == InstanceShape::Null) continue;
-    const PoseInstance& inst = layer.instances[static_cast<std::size_t>(ci.sceneIndex)];
+    if (ci.kind == scene::InstanceShape::Null) continue;
+    const scene::PoseInstance& inst = layer.instances[static_cast<std::size_t>(ci.sceneIndex)];
     if (reuseFrom[k] >= 0) {
       const CompiledInstance& old = previous->instances[static_cast<std::size_t>(reuseFrom[k])];
       ci.carrierDelta = old.carrierDelta;
@@ -153,7 +153,7 @@ CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContex
       // Sculpt: delta = sculpt − the carrier's original shape at the instance's
       // frame, object-local. For a lattice that is the rest lattice (it rides with
       // the object transform); for the cage, base(frame).
-      if (inst.kind == InstanceShape::Delta) {
+      if (inst.kind == scene::InstanceShape::Delta) {
         ci.carrierDelta = std::make_shared<const Points3d>(inst.shape);
       } else if (out.lattice) {
         ci.carrierDelta = std::make_shared<const Points3d>(inst.shape - out.lattice->restPoints);

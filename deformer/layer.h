@@ -13,15 +13,17 @@
 #include "deformer/pose_features.h"
 #include "deformer/rbf.h"
 #include "deformer/rig.h"
-#include "deformer/scene.h"
+#include "scene/scene.h"
 
 namespace squashpose::deformer {
+
+using cage::Points3d;
 
 struct CompiledInstance {
   int sceneIndex = 0;  ///< index in Layer::instances
   std::string name;
   int frame = 0;
-  InstanceShape kind = InstanceShape::Null;
+  scene::InstanceShape kind = scene::InstanceShape::Null;
   Eigen::Index shapeRows = 0;  ///< rows of the scene's shape (for reuse matching)
   /// Shared so that a recompile can keep an unedited instance's deltas without copying.
   std::shared_ptr<const Points3d> carrierDelta;  ///< carrier dofs by 3; null for Null
@@ -32,7 +34,7 @@ struct CompiledInstance {
 struct CompiledLayer {
   std::string name;
   bool enabled = false;
-  CarrierKind carrier = CarrierKind::Cage;
+  scene::CarrierKind carrier = scene::CarrierKind::Cage;
   PoseSpaceInfo info;
   PoseTable raw;         ///< frames by D
   PoseTable normalised;  ///< frames by D
@@ -45,7 +47,7 @@ struct CompiledLayer {
 
 /// What a layer compile reads besides the layer itself (fixed at Rig::compile).
 struct LayerContext {
-  const Animation& animation;
+  const scene::Animation& animation;
   const Points3d& rest;                            ///< #V by 3
   const std::vector<Eigen::Affine3d>& transforms;  ///< one per frame of the shot
 };
@@ -57,7 +59,7 @@ struct LayerContext {
 /// lists scene indices of instances whose shapes changed in place. Everything
 /// that can throw happens before anything of `previous` is reused, and
 /// `previous` is never modified. Throws InputError as Rig::compile documents.
-CompiledLayer compileLayer(const Layer& layer, int layerIndex, const LayerContext& ctx,
+CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const LayerContext& ctx,
                            const CompiledLayer* previous, const std::vector<int>* edited);
 
 }  // namespace squashpose::deformer

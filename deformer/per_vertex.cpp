@@ -1,10 +1,10 @@
 #include "deformer/per_vertex.h"
 
-#include "cage/error.h"
+#include "base/error.h"
 
 namespace squashpose::deformer {
 
-void validatePerVertex(const PerVertexAnimation& perVertex, const FrameRange& range,
+void validatePerVertex(const scene::PerVertexAnimation& perVertex, const scene::FrameRange& range,
                        int vertexCount) {
   if (perVertex.empty()) return;
   const int last = perVertex.firstFrame + static_cast<int>(perVertex.positions.size()) - 1;
@@ -23,7 +23,7 @@ void validatePerVertex(const PerVertexAnimation& perVertex, const FrameRange& ra
   }
 }
 
-const Points3d& baseCageAt(const PerVertexAnimation& perVertex, const Points3d& rest,
+const Points3d& baseCageAt(const scene::PerVertexAnimation& perVertex, const Points3d& rest,
                            int frame) {
   if (perVertex.empty()) return rest;
   return perVertex.positions[static_cast<std::size_t>(frame - perVertex.firstFrame)];

@@ -6,32 +6,20 @@
 #include <string>
 
 #include "cage/cage.h"
-#include "deformer/scene.h"
+#include "scene/scene.h"
 
 namespace squashpose::deformer {
 
-/// `pattern` with its one printf-style frame field (%d or %0Nd; %% is a literal
-/// percent) replaced by `frame`: ("walk_%04d.obj", 7) -> "walk_0007.obj".
-/// Throws InputError if the pattern has no frame field, or more than one.
-std::string formatFramePath(const std::string& pattern, int frame);
-
-/// Loads frames firstFrame..lastFrame (inclusive) of `pattern`, relative to
-/// `sceneDir` unless absolute, through cage::loadCage (so OBJ/OFF/PLY by
-/// extension). Each frame must have the cage's vertex count and faces; any
-/// difference is an InputError naming the file. Result: pattern as given,
-/// firstFrame, one #V by 3 position set per frame (object-local).
-PerVertexAnimation loadPerVertexSequence(const std::string& pattern, int firstFrame,
-                                         int lastFrame, const cage::Cage& cage,
-                                         const std::string& sceneDir);
+using cage::Points3d;
 
 /// Checks a loaded per-vertex animation against a shot: every frame of `range`
 /// present, every frame #V by 3 and finite. Throws InputError ("animation.perVertex: ...").
-void validatePerVertex(const PerVertexAnimation& perVertex, const FrameRange& range,
+void validatePerVertex(const scene::PerVertexAnimation& perVertex, const scene::FrameRange& range,
                        int vertexCount);
 
-/// base(t) of DESIGN §3: the per-vertex frame if there is per-vertex animation,
+/// base(t) of docs/design.md §3: the per-vertex frame if there is per-vertex animation,
 /// else the rest cage. `frame` must be covered (validatePerVertex).
-const Points3d& baseCageAt(const PerVertexAnimation& perVertex, const Points3d& rest,
+const Points3d& baseCageAt(const scene::PerVertexAnimation& perVertex, const Points3d& rest,
                            int frame);
 
 }  // namespace squashpose::deformer

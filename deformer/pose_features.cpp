@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "cage/error.h"
+#include "base/error.h"
 #include "deformer/animation.h"
 #include "deformer/per_vertex.h"
 
@@ -45,16 +45,16 @@ void differentiate(const Trajectory& x, double fps, Trajectory& velocity,
   }
 }
 
-Trajectory trackerTrajectory(const Tracker& tracker, const std::vector<Eigen::Affine3d>& transforms,
-                             const Animation& animation, const Points3d& rest,
+Trajectory trackerTrajectory(const scene::Tracker& tracker, const std::vector<Eigen::Affine3d>& transforms,
+                             const scene::Animation& animation, const Points3d& rest,
                              const std::string& where) {
   const int nv = static_cast<int>(rest.rows());
-  if (tracker.kind == TrackerKind::Vertex && tracker.vertices.size() != 1)
+  if (tracker.kind == scene::TrackerKind::Vertex && tracker.vertices.size() != 1)
     throw InputError(where + ": poseSpace.tracker: a vertex tracker needs exactly one vertex, got " +
                      std::to_string(tracker.vertices.size()));
-  if (tracker.kind == TrackerKind::Centroid && tracker.vertices.empty())
+  if (tracker.kind == scene::TrackerKind::Centroid && tracker.vertices.empty())
     throw InputError(where + ": poseSpace.tracker: a centroid tracker needs at least one vertex");
-  if (tracker.kind != TrackerKind::Origin) {
+  if (tracker.kind != scene::TrackerKind::Origin) {
     for (std::size_t i = 0; i < tracker.vertices.size(); ++i) {
       const int v = tracker.vertices[i];
       if (v < 0 || v >= nv)
@@ -68,7 +68,7 @@ Trajectory trackerTrajectory(const Tracker& tracker, const std::vector<Eigen::Af
   for (int t = 0; t < frames; ++t) {
     const Eigen::Affine3d& m = transforms[static_cast<std::size_t>(t)];
     Eigen::Vector3d local = Eigen::Vector3d::Zero();
-    if (tracker.kind != TrackerKind::Origin) {
+    if (tracker.kind != scene::TrackerKind::Origin) {
       const Points3d& base = baseCageAt(animation.perVertex, rest, animation.range.first + t);
       for (int v : tracker.vertices) local += base.row(v).transpose();
       local /= static_cast<double>(tracker.vertices.size());
@@ -78,8 +78,8 @@ Trajectory trackerTrajectory(const Tracker& tracker, const std::vector<Eigen::Af
   return x;
 }
 
-PoseTrack computePoseTrack(const PoseSpaceSpec& spec, const std::vector<Eigen::Affine3d>& transforms,
-                           const Animation& animation, const Points3d& rest,
+PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<Eigen::Affine3d>& transforms,
+                           const scene::Animation& animation, const Points3d& rest,
                            const std::string& where) {
   if (spec.features.empty())
     throw InputError(where + ": poseSpace.features: at least one feature is needed");
@@ -91,30 +91,30 @@ PoseTrack computePoseTrack(const PoseSpaceSpec& spec, const std::vector<Eigen::A
   PoseTrack track;
   std::vector<Eigen::VectorXd> columns;
   for (std::size_t fi = 0; fi < spec.features.size(); ++fi) {
-    const Feature& f = spec.features[fi];
+    const scene::Feature& f = spec.features[fi];
     const std::string fwhere = where + ": poseSpace.features[" + std::to_string(fi) + "]";
-    const bool vectorFeature = f.kind != FeatureKind::Channel;
+    const bool vectorFeature = f.kind != scene::FeatureKind::Channel;
     if (vectorFeature && !f.mask[0] && !f.mask[1] && !f.mask[2])
-      throw InputError(fwhere + ": the " + std::string(featureKindName(f.kind)) +
+      throw InputError(fwhere + ": the " + std::string(scene::featureKindName(f.kind)) +
                        " mask selects no axis");
     switch (f.kind) {
-      case FeatureKind::Position:
-      case FeatureKind::Velocity:
-      case FeatureKind::Acceleration: {
-        const Trajectory& src = f.kind == FeatureKind::Position ? x
-                                : f.kind == FeatureKind::Velocity ? v : a;
+      case scene::FeatureKind::Position:
+      case scene::FeatureKind::Velocity:
+      case scene::FeatureKind::Acceleration: {
+        const Trajectory& src = f.kind == scene::FeatureKind::Position ? x
+                                : f.kind == scene::FeatureKind::Velocity ? v : a;
         for (int ax = 0; ax < 3; ++ax) {
           if (!f.mask[ax]) continue;
-          track.names.push_back(std::string(featureKindName(f.kind)) + "." + kAxis[ax]);
+          track.names.push_back(std::string(scene::featureKindName(f.kind)) + "." + kAxis[ax]);
           columns.push_back(src.col(ax));
         }
         break;
       }
-      case FeatureKind::Speed:
-      case FeatureKind::Direction: {
+      case scene::FeatureKind::Speed:
+      case scene::FeatureKind::Direction: {
         Eigen::VectorXd speed(frames);
         for (int t = 0; t < frames; ++t) speed[t] = masked(v.row(t).transpose(), f.mask).norm();
-        if (f.kind == FeatureKind::Speed) {
+        if (f.kind == scene::FeatureKind::Speed) {
           track.names.push_back("speed");
           columns.push_back(speed);
           break;
@@ -129,7 +129,7 @@ PoseTrack computePoseTrack(const PoseSpaceSpec& spec, const std::vector<Eigen::A
         }
         break;
       }
-      case FeatureKind::Channel: {
+      case scene::FeatureKind::Channel: {
         auto it = animation.channels.find(f.channel);
         if (it == animation.channels.end())
           throw InputError(fwhere + ": channel \"" + f.channel + "\" not found in animation.channels");
@@ -150,9 +150,9 @@ PoseTrack computePoseTrack(const PoseSpaceSpec& spec, const std::vector<Eigen::A
 
   track.scales = Eigen::VectorXd::Ones(dims);
   switch (spec.normalisation) {
-    case Normalisation::None:
+    case scene::Normalisation::None:
       break;
-    case Normalisation::Explicit:
+    case scene::Normalisation::Explicit:
       if (static_cast<Eigen::Index>(spec.scales.size()) != dims)
         throw InputError(where + ": poseSpace.scales: " + std::to_string(spec.scales.size()) +
                          " scales for " + std::to_string(dims) + " pose dimensions");
@@ -164,7 +164,7 @@ PoseTrack computePoseTrack(const PoseSpaceSpec& spec, const std::vector<Eigen::A
         track.scales[d] = s;
       }
       break;
-    case Normalisation::StdDev:
+    case scene::Normalisation::StdDev:
       for (Eigen::Index d = 0; d < dims; ++d) {
         const auto col = track.raw.col(d);
         const double mean = col.mean();

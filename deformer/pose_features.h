@@ -1,5 +1,5 @@
 #pragma once
-// Tracker and pose features (DESIGN §3): the motion attributes a layer's pose
+// Tracker and pose features (docs/design.md §3): the motion attributes a layer's pose
 // space is made of, sampled at every frame of the shot. Everything here runs at
 // compile time; the rig keeps the resulting per-frame table, so evaluation does
 // no finite differencing.
@@ -8,9 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "deformer/scene.h"
+#include "scene/scene.h"
 
 namespace squashpose::deformer {
+
+using cage::Points3d;
 
 /// frames by 3: one point per row.
 using Trajectory = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
@@ -31,8 +33,8 @@ void differentiate(const Trajectory& x, double fps, Trajectory& velocity,
 /// M(t)·base(t). The tracker follows the *undeformed* animation: the pose drives
 /// the deformation, so it must not depend on it. `transforms` has one M per frame;
 /// `where` prefixes messages. Throws InputError for vertex indices out of range.
-Trajectory trackerTrajectory(const Tracker& tracker, const std::vector<Eigen::Affine3d>& transforms,
-                             const Animation& animation, const Points3d& rest,
+Trajectory trackerTrajectory(const scene::Tracker& tracker, const std::vector<Eigen::Affine3d>& transforms,
+                             const scene::Animation& animation, const Points3d& rest,
                              const std::string& where);
 
 /// A layer's pose space sampled over the shot.
@@ -56,8 +58,8 @@ struct PoseTrack {
 /// shot's frames (a constant dimension gets scale 1 and a warning); None by 1;
 /// Explicit by spec.scales. Throws InputError (prefixed by `where`) for no
 /// features, a mask with no axis, an unknown channel, or bad explicit scales.
-PoseTrack computePoseTrack(const PoseSpaceSpec& spec, const std::vector<Eigen::Affine3d>& transforms,
-                           const Animation& animation, const Points3d& rest,
+PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<Eigen::Affine3d>& transforms,
+                           const scene::Animation& animation, const Points3d& rest,
                            const std::string& where);
 
 }  // namespace squashpose::deformer

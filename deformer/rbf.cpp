@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "cage/error.h"
+#include "base/error.h"
 
 namespace squashpose::deformer {
 namespace {

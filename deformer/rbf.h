@@ -1,5 +1,5 @@
 #pragma once
-// Gaussian radial basis interpolation in pose space (DESIGN §3, "Kernel",
+// Gaussian radial basis interpolation in pose space (docs/design.md §3, "Kernel",
 // "Solve", "Coefficient form"). Only the N×N system of the instance poses is
 // factorised — once per layer — because Φ is shared by every degree of freedom;
 // what is kept is the coefficient operator (Φ+λI)⁻¹, so that per frame

@@ -4,7 +4,7 @@
 #include <cassert>
 #include <cmath>
 
-#include "cage/error.h"
+#include "base/error.h"
 #include "deformer/animation.h"
 #include "deformer/layer.h"
 #include "deformer/per_vertex.h"
@@ -12,10 +12,10 @@
 namespace squashpose::deformer {
 
 struct Rig::Impl {
-  FrameRange range;
+  scene::FrameRange range;
   double fps = 24.0;
   Points3d rest;
-  PerVertexAnimation perVertex;
+  scene::PerVertexAnimation perVertex;
   std::vector<Eigen::Affine3d> transforms;  ///< one per frame of the shot
   std::vector<CompiledLayer> layers;
   std::optional<cage::Refiner> refiner;
@@ -29,7 +29,7 @@ struct Rig::Impl {
   int frameIndex(int frame) const {
     return std::clamp(frame, range.first, range.last) - range.first;
   }
-  void recompile(const Scene& scene, int layerIndex, const std::vector<int>* edited);
+  void recompile(const scene::Scene& scene, int layerIndex, const std::vector<int>* edited);
 };
 
 /// One weighted delta of the per-frame sum.
@@ -79,8 +79,8 @@ Rig::Rig(Rig&&) noexcept = default;
 Rig& Rig::operator=(Rig&&) noexcept = default;
 Rig::~Rig() = default;
 
-Rig Rig::compile(const Scene& scene, const RigOptions& options) {
-  const Animation& anim = scene.animation;
+Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
+  const scene::Animation& anim = scene.animation;
   if (!(anim.fps > 0) || !std::isfinite(anim.fps))
     throw InputError("animation.fps: must be > 0, got " + std::to_string(anim.fps));
   if (anim.range.last < anim.range.first)
@@ -123,7 +123,7 @@ Rig Rig::compile(const Scene& scene, const RigOptions& options) {
   return rig;
 }
 
-void Rig::Impl::recompile(const Scene& scene, int layerIndex, const std::vector<int>* edited) {
+void Rig::Impl::recompile(const scene::Scene& scene, int layerIndex, const std::vector<int>* edited) {
   if (layerIndex < 0 || layerIndex >= static_cast<int>(layers.size()))
     throw InputError("layers[" + std::to_string(layerIndex) + "]: no such layer in the compiled rig");
   if (scene.layers.size() != layers.size() || scene.animation.range.first != range.first ||
@@ -137,16 +137,16 @@ void Rig::Impl::recompile(const Scene& scene, int layerIndex, const std::vector<
   layers[l] = std::move(fresh);
 }
 
-void Rig::recompileLayer(const Scene& scene, int layerIndex) {
+void Rig::recompileLayer(const scene::Scene& scene, int layerIndex) {
   impl_->recompile(scene, layerIndex, nullptr);
 }
 
-void Rig::recompileLayer(const Scene& scene, int layerIndex, std::span<const int> editedInstances) {
+void Rig::recompileLayer(const scene::Scene& scene, int layerIndex, std::span<const int> editedInstances) {
   const std::vector<int> edited(editedInstances.begin(), editedInstances.end());
   impl_->recompile(scene, layerIndex, &edited);
 }
 
-FrameRange Rig::frames() const { return impl_->range; }
+scene::FrameRange Rig::frames() const { return impl_->range; }
 double Rig::fps() const { return impl_->fps; }
 int Rig::cageVertexCount() const { return static_cast<int>(impl_->rest.rows()); }
 int Rig::layerCount() const { return static_cast<int>(impl_->layers.size()); }

@@ -14,9 +14,11 @@
 
 #include "cage/refiner.h"
 #include "deformer/lattice.h"
-#include "deformer/scene.h"
+#include "scene/scene.h"
 
 namespace squashpose::deformer {
+
+using cage::Points3d;
 
 using cage::Points3f;
 
@@ -48,7 +50,7 @@ class Rig {
   /// Compiles the whole scene. Throws InputError for bad data (bad σ or λ, a
   /// sculpt of the wrong size, coincident instance poses — naming both
   /// instances and frames and what to do).
-  static Rig compile(const Scene& scene, const RigOptions& options = {});
+  static Rig compile(const scene::Scene& scene, const RigOptions& options = {});
 
   /// After an edit of layer `layerIndex` (instances added/removed/re-sculpted,
   /// σ, λ, pose space, carrier): redoes only that layer's pose features, N×N
@@ -57,7 +59,7 @@ class Rig {
   /// animation and number of layers must be those compiled (otherwise compile
   /// again; a mismatch in frames, vertex count or layer count is an InputError).
   /// Same errors as compile(); on an error the rig is unchanged.
-  void recompileLayer(const Scene& scene, int layerIndex);
+  void recompileLayer(const scene::Scene& scene, int layerIndex);
 
   /// The same, when the caller knows which instances' shapes were edited in
   /// place: `editedInstances` are indices into scene.layers[layerIndex].instances.
@@ -66,13 +68,13 @@ class Rig {
   /// or disabled are detected without being listed), which makes an edit of one
   /// instance cost one delta instead of N. An unlisted in-place shape edit is
   /// not seen: list it, or call the overload above.
-  void recompileLayer(const Scene& scene, int layerIndex, std::span<const int> editedInstances);
+  void recompileLayer(const scene::Scene& scene, int layerIndex, std::span<const int> editedInstances);
 
   Rig(Rig&&) noexcept;
   Rig& operator=(Rig&&) noexcept;
   ~Rig();
 
-  FrameRange frames() const;
+  scene::FrameRange frames() const;
   double fps() const;
   int cageVertexCount() const;
   int layerCount() const;

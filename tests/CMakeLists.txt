@@ -18,8 +18,18 @@ function(squashpose_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(area cage deformer cli viewer)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
-    add_subdirectory(${area})
-  endif()
+# squashpose_add_folder_tests(AREA LIBS...): one executable per test_*.cpp of
+# the folder, named AREA_test_<name>, each linking LIBS.
+function(squashpose_add_folder_tests area)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+  foreach(src ${tests})
+    get_filename_component(name ${src} NAME_WE)
+    squashpose_add_test(${area}_${name} SOURCES ${src} LIBS ${ARGN})
+    target_include_directories(${area}_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  endforeach()
+endfunction()
+
+# The folders mirror the libraries, bottom up.
+foreach(area base cage scene deformer bake cli viewer install)
+  add_subdirectory(${area})
 endforeach()

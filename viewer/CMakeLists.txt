@@ -1,40 +1,28 @@
 # squashpose-viewer, the authoring viewer. Three layers, one folder each:
-#   viewer/*.cpp      squashpose_viewer_core: camera, selection, tools, undo,
+#   viewer/core/*.cpp squashpose_viewer_core: camera, selection, tools, undo,
 #                     timeline, the editing session. No GL, no window: unit-tested
 #                     without a GPU.
 #   viewer/gl/*.cpp   squashpose_viewer_gl: the OpenGL 3.3 core renderer behind
 #                     the small interface of viewer/renderer.h, and PNG capture.
 #   viewer/app/*.cpp  the executable: GLFW window, Dear ImGui panels, input mapping.
-if(NOT TARGET squashpose::deformer)
-  message(STATUS "viewer: squashpose::deformer not available yet, viewer skipped")
-  return()
-endif()
-
-file(GLOB VIEWER_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB VIEWER_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(squashpose_viewer_core STATIC ${VIEWER_CORE_SOURCES})
 add_library(squashpose::viewer_core ALIAS squashpose_viewer_core)
 target_include_directories(squashpose_viewer_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(squashpose_viewer_core PUBLIC squashpose::deformer squashpose::cage Eigen3::Eigen)
+target_link_libraries(squashpose_viewer_core PUBLIC squashpose::bake squashpose::deformer Eigen3::Eigen)
 squashpose_target_options(squashpose_viewer_core)
 
-# Window, GL and UI libraries, all from Debian packages.
-find_package(glfw3 3.3 QUIET CONFIG)
-find_path(SQUASHPOSE_IMGUI_INCLUDE imgui.h PATH_SUFFIXES imgui)
-find_library(SQUASHPOSE_IMGUI_LIB imgui)
+# Window, GL and UI libraries, all from Debian packages (scripts/bootstrap).
+find_package(glfw3 3.3 REQUIRED CONFIG)
+find_path(SQUASHPOSE_IMGUI_INCLUDE imgui.h PATH_SUFFIXES imgui REQUIRED)
+find_library(SQUASHPOSE_IMGUI_LIB imgui REQUIRED)
 # Debian's libimgui is built against the system stb (its font packing).
-find_library(SQUASHPOSE_STB_LIB stb)
-find_path(SQUASHPOSE_GLCOREARB_INCLUDE GL/glcorearb.h)
-find_path(SQUASHPOSE_STB_WRITE_INCLUDE stb_image_write.h PATHS /usr/include/stb)
+find_library(SQUASHPOSE_STB_LIB stb REQUIRED)
+find_path(SQUASHPOSE_GLCOREARB_INCLUDE GL/glcorearb.h REQUIRED)
+find_path(SQUASHPOSE_STB_WRITE_INCLUDE stb_image_write.h PATHS /usr/include/stb REQUIRED)
 # Debian ships the ImGui GLFW and OpenGL3 backends only as example sources.
 find_path(SQUASHPOSE_IMGUI_BACKENDS imgui_impl_glfw.cpp
-  PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH)
-if(NOT TARGET glfw OR NOT SQUASHPOSE_IMGUI_INCLUDE OR NOT SQUASHPOSE_IMGUI_LIB OR NOT SQUASHPOSE_STB_LIB
-   OR NOT SQUASHPOSE_GLCOREARB_INCLUDE OR NOT SQUASHPOSE_STB_WRITE_INCLUDE
-   OR NOT SQUASHPOSE_IMGUI_BACKENDS)
-  message(STATUS "viewer: GLFW, Dear ImGui (libimgui-dev), GL headers or stb missing "
-                 "(run scripts/bootstrap); only the viewer core library is built")
-  return()
-endif()
+  PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH REQUIRED)
 
 # Third-party sources: compiled as they are, without the project's -Werror.
 add_library(squashpose_imgui_backends STATIC
@@ -55,9 +43,8 @@ target_link_libraries(squashpose_viewer_gl PUBLIC squashpose::viewer_core glfw)
 squashpose_target_options(squashpose_viewer_gl)
 
 file(GLOB VIEWER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-if(VIEWER_APP_SOURCES)
-  add_executable(squashpose-viewer ${VIEWER_APP_SOURCES})
-  target_link_libraries(squashpose-viewer PRIVATE squashpose::viewer_gl squashpose_imgui_backends
-    Threads::Threads)
-  squashpose_target_options(squashpose-viewer)
-endif()
+add_executable(squashpose-viewer ${VIEWER_APP_SOURCES})
+target_link_libraries(squashpose-viewer PRIVATE squashpose::viewer_gl squashpose_imgui_backends
+  Threads::Threads)
+squashpose_target_options(squashpose-viewer)
+install(TARGETS squashpose-viewer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cage/cage_io.h"
-#include "cage/error.h"
+#include "base/error.h"
 
 namespace squashpose::cage {
 namespace {

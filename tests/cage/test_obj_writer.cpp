@@ -12,7 +12,7 @@
 #include <unistd.h>
 
 #include "cage/cage_io.h"
-#include "cage/error.h"
+#include "base/error.h"
 
 namespace squashpose::cage {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <Eigen/Geometry>
 
-#include "cage/error.h"
+#include "base/error.h"
 #include "cage/refiner.h"
 #include "test_refiner_support.h"
 

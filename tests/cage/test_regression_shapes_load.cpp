@@ -6,7 +6,7 @@
 #include <set>
 
 #include "cage/cage_io.h"
-#include "cage/error.h"
+#include "base/error.h"
 #include "support/regression_shapes.h"
 
 namespace squashpose::cage {

@@ -8,7 +8,7 @@ foreach(src ${CLI_TESTS})
   set(target cli_${name})
   if(name MATCHES "blender")
     add_executable(${target} ${src})
-    target_link_libraries(${target} PRIVATE squashpose::deformer GTest::gtest GTest::gtest_main)
+    target_link_libraries(${target} PRIVATE squashpose::bake GTest::gtest GTest::gtest_main)
     target_compile_definitions(${target} PRIVATE
       SQUASHPOSE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       SQUASHPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -16,7 +16,7 @@ foreach(src ${CLI_TESTS})
     squashpose_target_options(${target})
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS blender)
   else()
-    squashpose_add_test(${target} SOURCES ${src} LIBS squashpose::deformer)
+    squashpose_add_test(${target} SOURCES ${src} LIBS squashpose::bake)
   endif()
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${target} PRIVATE SQUASHPOSE_CLI="$<TARGET_FILE:squashpose>")

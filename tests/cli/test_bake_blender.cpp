@@ -9,12 +9,14 @@
 #include <fstream>
 
 #include "cli/test_bake_support.h"
-#include "deformer/bake.h"
-#include "deformer/scene_io.h"
+#include "bake/bake.h"
+#include "scene/scene_io.h"
 
 namespace sp = squashpose;
 namespace fs = std::filesystem;
 using namespace squashpose::deformer;
+using namespace squashpose::scene;
+using namespace squashpose::bake;
 
 namespace {
 

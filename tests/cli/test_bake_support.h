@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "deformer/test_export_scene.h"
+#include "bake/test_export_scene.h"
 
 namespace squashpose::test {
 

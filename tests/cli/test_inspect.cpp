@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_process.h"
-#include "deformer/scene_io.h"
+#include "scene/scene_io.h"
 
 namespace squashpose {
 namespace {
@@ -20,7 +20,7 @@ TEST(Inspect, BundledScenesShowEveryLayerAndEnabledInstance) {
     const std::string path = (kSource / "assets" / name).string();
     const auto r = runSquashpose({"inspect", path}, dir.path());
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    const deformer::Scene scene = deformer::loadScene(path);
+    const scene::Scene scene = scene::loadScene(path);
     for (size_t l = 0; l < scene.layers.size(); ++l) {
       EXPECT_NE(r.out.find("layer " + std::to_string(l) + " \"" + scene.layers[l].name + "\""),
                 std::string::npos);

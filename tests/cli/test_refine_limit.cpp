@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cage/cage_io.h"
+#include "base/version.h"
 #include "cage/refiner.h"
 #include "cli_process.h"
 
@@ -276,7 +277,7 @@ TEST(Help, VersionUnknownCommandAndNoArguments) {
   ScratchFolder dir("help_misc");
   const auto version = runSquashpose({"--version"}, dir.path());
   EXPECT_EQ(version.exitCode, 0);
-  EXPECT_EQ(version.out, std::string("squashpose ") + SQUASHPOSE_VERSION + "\n");
+  EXPECT_EQ(version.out, std::string("squashpose ") + squashpose::kVersion + "\n");
   const auto unknown = runSquashpose({"refin"}, dir.path());
   expectInputError(unknown);
   EXPECT_EQ(unknown.err, "squashpose: error: unknown command 'refin' (did you mean refine?)\n");

@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "deformer/scene.h"
+#include "scene/scene.h"
 
 namespace squashpose::test {
 
@@ -20,16 +20,16 @@ inline cage::Cage makeCube(double half = 0.5) {
 }
 
 /// Scene over frames first..last whose object origin follows `path(frame)`.
-inline deformer::Scene makeScene(int first, int last,
+inline scene::Scene makeScene(int first, int last,
                                  const std::function<Eigen::Vector3d(int)>& path,
                                  double fps = 24.0) {
-  deformer::Scene s;
+  scene::Scene s;
   s.cage = makeCube();
   s.animation.fps = fps;
   s.animation.range = {first, last};
-  s.animation.transform.interpolation = deformer::Interpolation::Linear;
+  s.animation.transform.interpolation = scene::Interpolation::Linear;
   for (int f = first; f <= last; ++f) {
-    deformer::TransformKey k;
+    scene::TransformKey k;
     k.frame = f;
     k.translation = path(f);
     s.animation.transform.keys.push_back(k);
@@ -38,28 +38,28 @@ inline deformer::Scene makeScene(int first, int last,
 }
 
 /// A layer on the origin tracker's position (all axes), StdDev normalisation.
-inline deformer::Layer positionLayer(const std::string& name, double sigma) {
-  deformer::Layer l;
+inline scene::Layer positionLayer(const std::string& name, double sigma) {
+  scene::Layer l;
   l.name = name;
   l.sigma = sigma;
-  l.poseSpace.features.push_back({deformer::FeatureKind::Position, {true, true, true}, ""});
+  l.poseSpace.features.push_back({scene::FeatureKind::Position, {true, true, true}, ""});
   return l;
 }
 
-inline deformer::PoseInstance sculpt(const std::string& name, int frame, const cage::Points3d& shape) {
-  deformer::PoseInstance i;
+inline scene::PoseInstance sculpt(const std::string& name, int frame, const cage::Points3d& shape) {
+  scene::PoseInstance i;
   i.name = name;
   i.frame = frame;
-  i.kind = deformer::InstanceShape::Sculpt;
+  i.kind = scene::InstanceShape::Sculpt;
   i.shape = shape;
   return i;
 }
 
-inline deformer::PoseInstance nullInstance(const std::string& name, int frame) {
-  deformer::PoseInstance i;
+inline scene::PoseInstance nullInstance(const std::string& name, int frame) {
+  scene::PoseInstance i;
   i.name = name;
   i.frame = frame;
-  i.kind = deformer::InstanceShape::Null;
+  i.kind = scene::InstanceShape::Null;
   return i;
 }
 

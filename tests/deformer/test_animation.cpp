@@ -5,6 +5,7 @@
 #include "deformer/animation.h"
 
 using namespace squashpose::deformer;
+using namespace squashpose::scene;
 
 namespace {
 

@@ -12,6 +12,7 @@
 
 using namespace squashpose;
 using namespace squashpose::deformer;
+using namespace squashpose::scene;
 
 namespace {
 

@@ -15,15 +15,15 @@
 #include <vector>
 
 #include "deformer/rig.h"
-#include "deformer/scene.h"
-#include "deformer/scene_io.h"
+#include "scene/scene.h"
+#include "scene/scene_io.h"
 
 namespace {
 
 using squashpose::deformer::Points3d;
 using squashpose::deformer::Rig;
 using squashpose::deformer::RigOptions;
-using squashpose::deformer::Scene;
+using squashpose::scene::Scene;
 
 std::string assetPath(const std::string& relative) {
   return std::string(SQUASHPOSE_SOURCE_DIR) + "/assets/" + relative;
@@ -96,7 +96,7 @@ double extentOf(const Points3d& points, const std::vector<int>& vertices, int ax
 class BallExample : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scene_ = new Scene(squashpose::deformer::loadScene(assetPath("ball/ball.json")));
+    scene_ = new Scene(squashpose::scene::loadScene(assetPath("ball/ball.json")));
     rig_ = new Rig(Rig::compile(*scene_, cageOnly()));
   }
   static void TearDownTestSuite() {
@@ -195,7 +195,7 @@ TEST_F(BallExample, LaterBouncesDeformLessAndTheBallEndsAtRest) {
     rig_->alphas(ss, f, a);
     for (int i = 0; i < a.size(); ++i) {
       if (scene_->layers[ss].instances[rig_->instanceSceneIndex(ss, i)].kind !=
-          squashpose::deformer::InstanceShape::Null) {
+          squashpose::scene::InstanceShape::Null) {
         EXPECT_NEAR(a[i], 0.0, 1e-9) << "frame " << f << " " << rig_->instanceName(ss, i);
       }
     }
@@ -248,7 +248,7 @@ TEST_F(BallExample, RefinedSurfaceSquashesToo) {
 class WalkExample : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scene_ = new Scene(squashpose::deformer::loadScene(assetPath("walk/walk.json")));
+    scene_ = new Scene(squashpose::scene::loadScene(assetPath("walk/walk.json")));
     rig_ = new Rig(Rig::compile(*scene_, cageOnly()));
   }
   static void TearDownTestSuite() {
@@ -267,7 +267,7 @@ TEST_F(WalkExample, HasTheAgreedShape) {
   EXPECT_EQ(rig_->instanceCount(0), 6);
   EXPECT_FALSE(scene_->animation.perVertex.empty());
   EXPECT_EQ(scene_->animation.range.count(), 2 * kCycle);
-  EXPECT_EQ(scene_->layers[0].poseSpace.tracker.kind, squashpose::deformer::TrackerKind::Centroid);
+  EXPECT_EQ(scene_->layers[0].poseSpace.tracker.kind, squashpose::scene::TrackerKind::Centroid);
   const auto& names = rig_->poseSpace(0).dimensionNames;
   ASSERT_EQ(names.size(), 2u);
   EXPECT_EQ(names[0], "position.x");
@@ -339,7 +339,7 @@ TEST_F(WalkExample, SquashAndStretchRepeatOnEveryStep) {
 class PunchExample : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scene_ = new Scene(squashpose::deformer::loadScene(assetPath("punch/punch.json")));
+    scene_ = new Scene(squashpose::scene::loadScene(assetPath("punch/punch.json")));
     rig_ = new Rig(Rig::compile(*scene_, cageOnly()));
   }
   static void TearDownTestSuite() {

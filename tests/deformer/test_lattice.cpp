@@ -1,10 +1,11 @@
 #include <gtest/gtest.h>
 
-#include "cage/error.h"
+#include "base/error.h"
 #include "deformer/lattice.h"
 
 using namespace squashpose;
 using namespace squashpose::deformer;
+using namespace squashpose::scene;
 
 namespace {
 

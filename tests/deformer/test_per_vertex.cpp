@@ -4,12 +4,14 @@
 #include <fstream>
 
 #include "cage/cage_io.h"
-#include "cage/error.h"
+#include "base/error.h"
 #include "deformer/per_vertex.h"
+#include "scene/per_vertex_files.h"
 #include "fixtures.h"
 
 using namespace squashpose;
 using namespace squashpose::deformer;
+using namespace squashpose::scene;
 namespace fs = std::filesystem;
 
 namespace {

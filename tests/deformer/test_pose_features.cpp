@@ -2,13 +2,14 @@
 
 #include <cmath>
 
-#include "cage/error.h"
+#include "base/error.h"
 #include "deformer/animation.h"
 #include "deformer/pose_features.h"
 #include "fixtures.h"
 
 using namespace squashpose;
 using namespace squashpose::deformer;
+using namespace squashpose::scene;
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 
-#include "cage/error.h"
+#include "base/error.h"
 #include "deformer/rbf.h"
 
 using namespace squashpose;

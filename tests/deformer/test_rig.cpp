@@ -2,13 +2,14 @@
 
 #include <cmath>
 
-#include "cage/error.h"
+#include "base/error.h"
 #include "deformer/rbf.h"
 #include "deformer/rig.h"
 #include "fixtures.h"
 
 using namespace squashpose;
 using namespace squashpose::deformer;
+using namespace squashpose::scene;
 using test::makeScene;
 using test::nullInstance;
 using test::positionLayer;

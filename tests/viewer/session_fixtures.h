@@ -6,7 +6,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "deformer/scene_io.h"
+#include "scene/scene_io.h"
 
 namespace fixtures {
 
@@ -31,8 +31,8 @@ inline const char* kBounceScene = R"({
   "output": {"level": 1, "limit": false}
 })";
 
-inline squashpose::deformer::Scene bounceScene() {
-  return squashpose::deformer::parseScene(kBounceScene, sourceDir() + "/assets/cages/bounce.json");
+inline squashpose::scene::Scene bounceScene() {
+  return squashpose::scene::parseScene(kBounceScene, sourceDir() + "/assets/cages/bounce.json");
 }
 
 /// A fresh temporary folder holding a copy of assets/<name>/.

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "viewer/camera.h"
+#include "viewer/core/camera.h"
 
 using namespace squashpose::viewer;
 

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "session_fixtures.h"
-#include "viewer/controller.h"
+#include "viewer/core/controller.h"
 
 using namespace squashpose;
 using namespace squashpose::viewer;

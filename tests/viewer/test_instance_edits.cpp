@@ -1,20 +1,20 @@
 #include <gtest/gtest.h>
 
-#include "viewer/instance_edits.h"
+#include "viewer/core/instance_edits.h"
 
 using namespace squashpose;
 using namespace squashpose::viewer;
 
 namespace {
-deformer::Points3d ones(int n, double v) { return deformer::Points3d::Constant(n, 3, v); }
+cage::Points3d ones(int n, double v) { return cage::Points3d::Constant(n, 3, v); }
 }  // namespace
 
 TEST(ViewerInstanceEdits, StoreCreatesThenUpdatesTheFramesInstance) {
-  deformer::Layer layer;
+  scene::Layer layer;
   layer.name = "ss";
   EXPECT_EQ(storeInstance(layer, 10, ones(4, 0.1), ones(4, 0)), 0);
   EXPECT_EQ(layer.instances[0].name, "pose-10");
-  EXPECT_EQ(layer.instances[0].kind, deformer::InstanceShape::Sculpt);
+  EXPECT_EQ(layer.instances[0].kind, scene::InstanceShape::Sculpt);
   EXPECT_TRUE(layer.instances[0].sculptFile.empty());
   EXPECT_EQ(storeInstance(layer, 20, ones(4, 0.2), ones(4, 1.0)), 1);
   EXPECT_DOUBLE_EQ(layer.instances[1].shape(0, 0), 1.2);  // original + delta
@@ -24,38 +24,38 @@ TEST(ViewerInstanceEdits, StoreCreatesThenUpdatesTheFramesInstance) {
 }
 
 TEST(ViewerInstanceEdits, StoreIntoASculptKeepsItsFile) {
-  deformer::Layer layer;
-  deformer::PoseInstance p;
+  scene::Layer layer;
+  scene::PoseInstance p;
   p.name = "stretch";
   p.frame = 5;
-  p.kind = deformer::InstanceShape::Sculpt;
+  p.kind = scene::InstanceShape::Sculpt;
   p.sculptFile = "stretch.obj";
   p.shape = ones(3, 1.0);
   layer.instances.push_back(p);
   storeInstance(layer, 5, ones(3, 0.5), ones(3, 2.0));
-  EXPECT_EQ(layer.instances[0].kind, deformer::InstanceShape::Sculpt);
+  EXPECT_EQ(layer.instances[0].kind, scene::InstanceShape::Sculpt);
   EXPECT_EQ(layer.instances[0].sculptFile, "stretch.obj");
   EXPECT_DOUBLE_EQ(layer.instances[0].shape(0, 0), 2.5);
 }
 
 TEST(ViewerInstanceEdits, StoreIntoAnInlineDeltaKeepsItInline) {
-  deformer::Layer layer;
-  deformer::PoseInstance p;
+  scene::Layer layer;
+  scene::PoseInstance p;
   p.name = "nudge";
   p.frame = 3;
-  p.kind = deformer::InstanceShape::Delta;
+  p.kind = scene::InstanceShape::Delta;
   p.shape = ones(3, 0.1);
   layer.instances.push_back(p);
   storeInstance(layer, 3, ones(3, 0.5), ones(3, 2.0));
-  EXPECT_EQ(layer.instances[0].kind, deformer::InstanceShape::Delta);
+  EXPECT_EQ(layer.instances[0].kind, scene::InstanceShape::Delta);
   EXPECT_DOUBLE_EQ(layer.instances[0].shape(0, 0), 0.5);
 }
 
 TEST(ViewerInstanceEdits, NullReplacesAShapeAndNamesAreUnique) {
-  deformer::Layer layer;
+  scene::Layer layer;
   storeInstance(layer, 7, ones(2, 1), ones(2, 0));
   EXPECT_EQ(storeNullInstance(layer, 7), 0);
-  EXPECT_EQ(layer.instances[0].kind, deformer::InstanceShape::Null);
+  EXPECT_EQ(layer.instances[0].kind, scene::InstanceShape::Null);
   EXPECT_EQ(layer.instances[0].shape.rows(), 0);
   layer.instances[0].frame = 8;  // frees frame 7, keeps the name "pose-7"
   storeNullInstance(layer, 7);
@@ -63,7 +63,7 @@ TEST(ViewerInstanceEdits, NullReplacesAShapeAndNamesAreUnique) {
 }
 
 TEST(ViewerInstanceEdits, RenameAndRetimeRefuseConflicts) {
-  deformer::Layer layer;
+  scene::Layer layer;
   layer.name = "ss";
   storeNullInstance(layer, 1);
   storeNullInstance(layer, 9);

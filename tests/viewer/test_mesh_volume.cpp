@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "viewer/mesh_volume.h"
+#include "viewer/core/mesh_volume.h"
 
 using namespace squashpose;
 

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "viewer/selection.h"
+#include "viewer/core/selection.h"
 
 using namespace squashpose::viewer;
 

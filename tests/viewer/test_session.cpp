@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "cage/atomic_write.h"
+#include "base/file_io.h"
 #include "session_fixtures.h"
-#include "viewer/session.h"
+#include "viewer/core/session.h"
 
 using namespace squashpose;
 using namespace squashpose::viewer;
@@ -143,7 +143,7 @@ TEST(ViewerSession, UnsolvableEditIsRefusedAndRolledBack) {
   Session s;
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
   // Frame 17 has the same height as frame 1; with velocity masked out it has the same pose.
-  ASSERT_TRUE(s.editLayer(0, [](deformer::Layer& l) { l.poseSpace.features.resize(1); }, "drop velocity"))
+  ASSERT_TRUE(s.editLayer(0, [](scene::Layer& l) { l.poseSpace.features.resize(1); }, "drop velocity"))
       << s.error();
   s.setFrame(17);
   EXPECT_FALSE(s.storeNullInstance());
@@ -179,7 +179,7 @@ TEST(ViewerSession, ContinuousEditIsOneUndoStep) {
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
   s.beginContinuousEdit("sigma");
   for (double sigma : {0.5, 0.7, 0.9})
-    ASSERT_TRUE(s.editLayer(0, [&](deformer::Layer& l) { l.sigma = sigma; }, "sigma"));
+    ASSERT_TRUE(s.editLayer(0, [&](scene::Layer& l) { l.sigma = sigma; }, "sigma"));
   s.endContinuousEdit();
   EXPECT_EQ(s.rig().diagnostics(0).sigma, 0.9);
   ASSERT_TRUE(s.undo());
@@ -234,7 +234,7 @@ TEST(ViewerSession, LatticeLayerEditsLatticePoints) {
   ASSERT_TRUE(s.open(fixtures::sourceDir() + "/assets/punch/punch.json")) << s.error();
   int lattice = -1;
   for (int l = 0; l < static_cast<int>(s.scene().layers.size()); ++l)
-    if (s.scene().layers[l].carrier == deformer::CarrierKind::Lattice) lattice = l;
+    if (s.scene().layers[l].carrier == scene::CarrierKind::Lattice) lattice = l;
   ASSERT_GE(lattice, 0);
   s.setActiveLayer(lattice);
   ASSERT_TRUE(s.activeIsLattice());

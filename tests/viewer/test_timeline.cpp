@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "viewer/timeline.h"
+#include "viewer/core/timeline.h"
 
 using namespace squashpose::viewer;
 

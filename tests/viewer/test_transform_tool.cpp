@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "viewer/transform_tool.h"
+#include "viewer/core/transform_tool.h"
 
 using namespace squashpose::viewer;
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "viewer/undo_stack.h"
+#include "viewer/core/undo_stack.h"
 
 using squashpose::viewer::UndoStack;
 

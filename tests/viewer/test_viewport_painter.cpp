@@ -4,7 +4,7 @@
 #include <map>
 
 #include "session_fixtures.h"
-#include "viewer/viewport_painter.h"
+#include "viewer/core/viewport_painter.h"
 
 using namespace squashpose;
 using namespace squashpose::viewer;

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "session_fixtures.h"
-#include "viewer/session.h"
+#include "viewer/core/session.h"
 #include "window_support.h"
 
 namespace fs = std::filesystem;

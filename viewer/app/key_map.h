@@ -1,6 +1,6 @@
 #pragma once
 // GLFW key codes and modifier bits to the controller's keys.
-#include "viewer/controller.h"
+#include "viewer/core/controller.h"
 
 namespace squashpose::viewer {
 

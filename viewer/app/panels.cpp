@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "viewer/instance_edits.h"
+#include "viewer/core/instance_edits.h"
 
 namespace squashpose::viewer {
 
@@ -24,26 +24,26 @@ ImU32 seriesColour(int i, float alpha = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], alpha));
 }
 
-const char* featureName(deformer::FeatureKind k) {
+const char* featureName(scene::FeatureKind k) {
   switch (k) {
-    case deformer::FeatureKind::Position: return "position";
-    case deformer::FeatureKind::Velocity: return "velocity";
-    case deformer::FeatureKind::Acceleration: return "acceleration";
-    case deformer::FeatureKind::Speed: return "speed";
-    case deformer::FeatureKind::Direction: return "direction";
-    case deformer::FeatureKind::Channel: return "channel";
+    case scene::FeatureKind::Position: return "position";
+    case scene::FeatureKind::Velocity: return "velocity";
+    case scene::FeatureKind::Acceleration: return "acceleration";
+    case scene::FeatureKind::Speed: return "speed";
+    case scene::FeatureKind::Direction: return "direction";
+    case scene::FeatureKind::Channel: return "channel";
   }
   return "?";
 }
 
-bool isVectorFeature(deformer::FeatureKind k) {
-  return k == deformer::FeatureKind::Position || k == deformer::FeatureKind::Velocity ||
-         k == deformer::FeatureKind::Acceleration || k == deformer::FeatureKind::Direction;
+bool isVectorFeature(scene::FeatureKind k) {
+  return k == scene::FeatureKind::Position || k == scene::FeatureKind::Velocity ||
+         k == scene::FeatureKind::Acceleration || k == scene::FeatureKind::Direction;
 }
 
-bool hasSculptedInstances(const deformer::Layer& l) {
+bool hasSculptedInstances(const scene::Layer& l) {
   for (const auto& i : l.instances)
-    if (i.kind != deformer::InstanceShape::Null) return true;
+    if (i.kind != scene::InstanceShape::Null) return true;
   return false;
 }
 
@@ -200,10 +200,10 @@ void Panels::layersSection(Session& s) {
     ImGui::PushID(l);
     bool enabled = layers[l].enabled;
     if (ImGui::Checkbox("##on", &enabled))
-      s.editLayer(l, [&](deformer::Layer& x) { x.enabled = enabled; }, (enabled ? "enable " : "disable ") + layers[l].name);
+      s.editLayer(l, [&](scene::Layer& x) { x.enabled = enabled; }, (enabled ? "enable " : "disable ") + layers[l].name);
     ImGui::SameLine();
     const std::string label = layers[l].name + "  (" + std::to_string(layers[l].instances.size()) + " instances, " +
-                              (layers[l].carrier == deformer::CarrierKind::Lattice ? "lattice" : "cage") + ")";
+                              (layers[l].carrier == scene::CarrierKind::Lattice ? "lattice" : "cage") + ")";
     if (ImGui::Selectable(label.c_str(), s.activeLayer() == l)) s.setActiveLayer(l);
     ImGui::PopID();
   }
@@ -211,8 +211,8 @@ void Panels::layersSection(Session& s) {
 
 void Panels::poseSpaceSection(Session& s) {
   const int li = s.activeLayer();
-  const deformer::Layer& layer = s.scene().layers[li];
-  const deformer::PoseSpaceSpec& ps = layer.poseSpace;
+  const scene::Layer& layer = s.scene().layers[li];
+  const scene::PoseSpaceSpec& ps = layer.poseSpace;
   const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
 
   // Tracker.
@@ -220,13 +220,13 @@ void Panels::poseSpaceSection(Session& s) {
   const char* trackers[] = {"origin", "vertex", "centroid"};
   ImGui::SetNextItemWidth(110);
   if (ImGui::Combo("tracker", &tracker, trackers, 3)) {
-    edit("tracker", [&](deformer::Layer& x) {
-      x.poseSpace.tracker.kind = static_cast<deformer::TrackerKind>(tracker);
+    edit("tracker", [&](scene::Layer& x) {
+      x.poseSpace.tracker.kind = static_cast<scene::TrackerKind>(tracker);
       if (tracker != 0 && x.poseSpace.tracker.vertices.empty()) x.poseSpace.tracker.vertices = {0};
       if (tracker == 1) x.poseSpace.tracker.vertices.resize(1);
     });
   }
-  if (ps.tracker.kind != deformer::TrackerKind::Origin) {
+  if (ps.tracker.kind != scene::TrackerKind::Origin) {
     ImGui::SameLine();
     std::string verts;
     for (std::size_t i = 0; i < ps.tracker.vertices.size() && i < 6; ++i) {
@@ -240,8 +240,8 @@ void Panels::poseSpaceSection(Session& s) {
     ImGui::SameLine();
     if (ImGui::SmallButton("track selection")) {
       const std::vector<int> sel = s.selection().indices();
-      edit("track the selection", [&](deformer::Layer& x) {
-        x.poseSpace.tracker.kind = sel.size() == 1 ? deformer::TrackerKind::Vertex : deformer::TrackerKind::Centroid;
+      edit("track the selection", [&](scene::Layer& x) {
+        x.poseSpace.tracker.kind = sel.size() == 1 ? scene::TrackerKind::Vertex : scene::TrackerKind::Centroid;
         x.poseSpace.tracker.vertices = sel;
       });
     }
@@ -250,16 +250,16 @@ void Panels::poseSpaceSection(Session& s) {
   // Features with their X/Y/Z masks.
   int remove = -1;
   for (int f = 0; f < static_cast<int>(ps.features.size()); ++f) {
-    const deformer::Feature& feat = ps.features[f];
+    const scene::Feature& feat = ps.features[f];
     ImGui::PushID(f);
     int kind = static_cast<int>(feat.kind);
     const char* kinds[] = {"position", "velocity", "acceleration", "speed", "direction", "channel"};
     ImGui::SetNextItemWidth(110);
     if (ImGui::Combo("##kind", &kind, kinds, 6)) {
-      edit(std::string("feature ") + kinds[kind], [&](deformer::Layer& x) {
-        deformer::Feature& g = x.poseSpace.features[f];
-        g.kind = static_cast<deformer::FeatureKind>(kind);
-        if (g.kind == deformer::FeatureKind::Channel && g.channel.empty() && !s.scene().animation.channels.empty())
+      edit(std::string("feature ") + kinds[kind], [&](scene::Layer& x) {
+        scene::Feature& g = x.poseSpace.features[f];
+        g.kind = static_cast<scene::FeatureKind>(kind);
+        if (g.kind == scene::FeatureKind::Channel && g.channel.empty() && !s.scene().animation.channels.empty())
           g.channel = s.scene().animation.channels.begin()->first;
       });
     }
@@ -274,18 +274,18 @@ void Panels::poseSpaceSection(Session& s) {
           if (!m[0] && !m[1] && !m[2]) {
             s.clearError();
           } else {
-            edit(std::string(featureName(feat.kind)) + " mask", [&](deformer::Layer& x) { x.poseSpace.features[f].mask = m; });
+            edit(std::string(featureName(feat.kind)) + " mask", [&](scene::Layer& x) { x.poseSpace.features[f].mask = m; });
           }
         }
       }
-    } else if (feat.kind == deformer::FeatureKind::Channel) {
+    } else if (feat.kind == scene::FeatureKind::Channel) {
       ImGui::SameLine();
       ImGui::SetNextItemWidth(110);
       if (ImGui::BeginCombo("##channel", feat.channel.c_str())) {
         for (const auto& [name, curve] : s.scene().animation.channels)
           if (ImGui::Selectable(name.c_str(), name == feat.channel)) {
             const std::string n = name;
-            edit("channel " + n, [&](deformer::Layer& x) { x.poseSpace.features[f].channel = n; });
+            edit("channel " + n, [&](scene::Layer& x) { x.poseSpace.features[f].channel = n; });
           }
         ImGui::EndCombo();
       }
@@ -297,11 +297,11 @@ void Panels::poseSpaceSection(Session& s) {
     ImGui::PopID();
   }
   if (remove >= 0)
-    edit("remove a feature", [&](deformer::Layer& x) { x.poseSpace.features.erase(x.poseSpace.features.begin() + remove); });
+    edit("remove a feature", [&](scene::Layer& x) { x.poseSpace.features.erase(x.poseSpace.features.begin() + remove); });
   if (ImGui::SmallButton("+ feature"))
-    edit("add a feature", [&](deformer::Layer& x) {
-      deformer::Feature f;
-      f.kind = deformer::FeatureKind::Speed;
+    edit("add a feature", [&](scene::Layer& x) {
+      scene::Feature f;
+      f.kind = scene::FeatureKind::Speed;
       x.poseSpace.features.push_back(f);
     });
 
@@ -311,19 +311,19 @@ void Panels::poseSpaceSection(Session& s) {
   ImGui::SetNextItemWidth(160);
   if (ImGui::Combo("normalise", &norm, norms, 3)) {
     const deformer::PoseSpaceInfo& info = s.rig().poseSpace(li);
-    edit(std::string("normalise by ") + norms[norm], [&](deformer::Layer& x) {
-      x.poseSpace.normalisation = static_cast<deformer::Normalisation>(norm);
+    edit(std::string("normalise by ") + norms[norm], [&](scene::Layer& x) {
+      x.poseSpace.normalisation = static_cast<scene::Normalisation>(norm);
       if (norm == 2) x.poseSpace.scales.assign(info.scales.data(), info.scales.data() + info.scales.size());
     });
   }
   const deformer::PoseSpaceInfo& info = s.rig().poseSpace(li);
   for (int d = 0; d < static_cast<int>(info.dimensionNames.size()); ++d) {
     ImGui::PushID(1000 + d);
-    if (ps.normalisation == deformer::Normalisation::Explicit && d < static_cast<int>(ps.scales.size())) {
+    if (ps.normalisation == scene::Normalisation::Explicit && d < static_cast<int>(ps.scales.size())) {
       float scale = static_cast<float>(ps.scales[d]);
       ImGui::SetNextItemWidth(110);
       if (ImGui::DragFloat(info.dimensionNames[d].c_str(), &scale, 0.005f, 1e-4f, 1e4f, "%.4g", ImGuiSliderFlags_Logarithmic))
-        edit("scale of " + info.dimensionNames[d], [&](deformer::Layer& x) { x.poseSpace.scales[d] = scale; });
+        edit("scale of " + info.dimensionNames[d], [&](scene::Layer& x) { x.poseSpace.scales[d] = scale; });
       if (ImGui::IsItemActivated()) s.beginContinuousEdit("scale of " + info.dimensionNames[d]);
       if (ImGui::IsItemDeactivated()) s.endContinuousEdit();
     } else {
@@ -340,7 +340,7 @@ void Panels::poseSpaceSection(Session& s) {
   const bool changed = ImGui::SliderFloat("sigma", &sigma, lo, hi, "%.3f", ImGuiSliderFlags_Logarithmic);
   const ImVec2 smin = ImGui::GetItemRectMin(), smax = ImGui::GetItemRectMax();
   if (ImGui::IsItemActivated()) s.beginContinuousEdit("sigma");
-  if (changed) edit("sigma", [&](deformer::Layer& x) { x.sigma = sigma; });
+  if (changed) edit("sigma", [&](scene::Layer& x) { x.sigma = sigma; });
   if (ImGui::IsItemDeactivated()) s.endContinuousEdit();
   if (diag.suggestedSigma > 0) {
     // Where the suggestion sits on the logarithmic slider (the widget's own mapping).
@@ -352,7 +352,7 @@ void Panels::poseSpaceSection(Session& s) {
   }
   char sugg[64];
   std::snprintf(sugg, sizeof sugg, "use suggested %.3g", diag.suggestedSigma);
-  if (ImGui::SmallButton(sugg)) edit("sigma suggested", [&](deformer::Layer& x) { x.sigma.reset(); });
+  if (ImGui::SmallButton(sugg)) edit("sigma suggested", [&](scene::Layer& x) { x.sigma.reset(); });
   if (!layer.sigma) {
     ImGui::SameLine();
     ImGui::TextDisabled("(following it)");
@@ -361,7 +361,7 @@ void Panels::poseSpaceSection(Session& s) {
   ImGui::SetNextItemWidth(200);
   const bool lchanged = ImGui::DragFloat("lambda", &lambda, 0.001f, 0.0f, 10.0f, "%.4f");
   if (ImGui::IsItemActivated()) s.beginContinuousEdit("lambda");
-  if (lchanged) edit("lambda", [&](deformer::Layer& x) { x.lambda = std::max(0.0f, lambda); });
+  if (lchanged) edit("lambda", [&](scene::Layer& x) { x.lambda = std::max(0.0f, lambda); });
   if (ImGui::IsItemDeactivated()) s.endContinuousEdit();
   helpMarker("lambda > 0 regularises the RBF solve: instances are then approximated, not matched, "
              "which tames overshoot between instances with nearly the same pose.");
@@ -375,7 +375,7 @@ void Panels::poseSpaceSection(Session& s) {
 
 void Panels::carrierSection(Session& s) {
   const int li = s.activeLayer();
-  const deformer::Layer& layer = s.scene().layers[li];
+  const scene::Layer& layer = s.scene().layers[li];
   const bool locked = hasSculptedInstances(layer);
   if (locked) {
     ImGui::TextWrapped("The sculpted instances' deltas belong to this carrier; remove them (or add a "
@@ -387,22 +387,22 @@ void Panels::carrierSection(Session& s) {
   ImGui::SameLine();
   change |= ImGui::RadioButton("lattice", &carrier, 1);
   if (change && carrier != static_cast<int>(layer.carrier))
-    s.editLayer(li, [&](deformer::Layer& x) { x.carrier = static_cast<deformer::CarrierKind>(carrier); },
+    s.editLayer(li, [&](scene::Layer& x) { x.carrier = static_cast<scene::CarrierKind>(carrier); },
                 carrier ? "lattice carrier" : "cage carrier");
-  if (layer.carrier == deformer::CarrierKind::Lattice) {
+  if (layer.carrier == scene::CarrierKind::Lattice) {
     int pts[3] = {layer.lattice.points[0], layer.lattice.points[1], layer.lattice.points[2]};
     ImGui::SetNextItemWidth(160);
     if (ImGui::InputInt3("points", pts, ImGuiInputTextFlags_EnterReturnsTrue))
-      s.editLayer(li, [&](deformer::Layer& x) { x.lattice.points = {pts[0], pts[1], pts[2]}; }, "lattice divisions");
+      s.editLayer(li, [&](scene::Layer& x) { x.lattice.points = {pts[0], pts[1], pts[2]}; }, "lattice divisions");
     float padding = static_cast<float>(layer.lattice.padding);
     ImGui::SetNextItemWidth(160);
     if (ImGui::InputFloat("padding", &padding, 0.01f, 0.1f, "%.3f", ImGuiInputTextFlags_EnterReturnsTrue))
-      s.editLayer(li, [&](deformer::Layer& x) { x.lattice.padding = padding; }, "lattice padding");
+      s.editLayer(li, [&](scene::Layer& x) { x.lattice.padding = padding; }, "lattice padding");
     int basis = static_cast<int>(layer.lattice.basis);
     const char* bases[] = {"bernstein", "b-spline"};
     ImGui::SetNextItemWidth(160);
     if (ImGui::Combo("basis", &basis, bases, 2))
-      s.editLayer(li, [&](deformer::Layer& x) { x.lattice.basis = static_cast<deformer::LatticeBasis>(basis); },
+      s.editLayer(li, [&](scene::Layer& x) { x.lattice.basis = static_cast<scene::LatticeBasis>(basis); },
                   "lattice basis");
   }
   if (locked) ImGui::EndDisabled();
@@ -410,7 +410,7 @@ void Panels::carrierSection(Session& s) {
 
 void Panels::instancesSection(Session& s, Controller& c) {
   const int li = s.activeLayer();
-  const deformer::Layer& layer = s.scene().layers[li];
+  const scene::Layer& layer = s.scene().layers[li];
   // α of each enabled instance at this frame, by scene index.
   std::vector<double> alpha(layer.instances.size(), 0.0);
   Eigen::VectorXd a(s.rig().instanceCount(li));
@@ -425,7 +425,7 @@ void Panels::instancesSection(Session& s, Controller& c) {
     ImGui::TableSetupColumn("alpha");
     ImGui::TableHeadersRow();
     for (int i = 0; i < static_cast<int>(layer.instances.size()); ++i) {
-      const deformer::PoseInstance& inst = layer.instances[i];
+      const scene::PoseInstance& inst = layer.instances[i];
       ImGui::PushID(i);
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
@@ -442,8 +442,8 @@ void Panels::instancesSection(Session& s, Controller& c) {
       ImGui::TableNextColumn();
       ImGui::Text("%d", inst.frame);
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(inst.kind == deformer::InstanceShape::Null ? "null"
-                             : inst.kind == deformer::InstanceShape::Delta ? "delta" : "sculpt");
+      ImGui::TextUnformatted(inst.kind == scene::InstanceShape::Null ? "null"
+                             : inst.kind == scene::InstanceShape::Delta ? "delta" : "sculpt");
       ImGui::TableNextColumn();
       if (inst.enabled)
         ImGui::Text("%.3f", std::abs(alpha[i]) < 5e-4 ? 0.0 : alpha[i]);  // no "-0.000"
@@ -458,7 +458,7 @@ void Panels::instancesSection(Session& s, Controller& c) {
   const int chosen = c.chosenInstance >= 0 && c.chosenInstance < static_cast<int>(layer.instances.size())
                          ? c.chosenInstance : instanceAtFrame(layer, s.frame());
   if (chosen < 0) return;
-  const deformer::PoseInstance& inst = layer.instances[chosen];
+  const scene::PoseInstance& inst = layer.instances[chosen];
   ImGui::Separator();
   if (renameFor_ != chosen) {
     std::snprintf(renameBuffer_, sizeof renameBuffer_, "%s", inst.name.c_str());
@@ -630,10 +630,10 @@ void Panels::timeline(Session& s) {
     dl->AddLine(ImVec2(x, p0.y + h - (labelled ? 9 : 5)), ImVec2(x, p0.y + h), IM_COL32(110, 110, 115, 255));
     if (labelled) dl->AddText(ImVec2(x + 2, p0.y + 1), IM_COL32(130, 130, 135, 255), std::to_string(f).c_str());
   }
-  for (const deformer::PoseInstance& inst : s.scene().layers[s.activeLayer()].instances) {
+  for (const scene::PoseInstance& inst : s.scene().layers[s.activeLayer()].instances) {
     const float x = xOf(inst.frame), y = p0.y + h * 0.5f;
     const ImU32 c = !inst.enabled ? IM_COL32(100, 100, 105, 255)
-                    : inst.kind == deformer::InstanceShape::Null ? IM_COL32(190, 190, 200, 255)
+                    : inst.kind == scene::InstanceShape::Null ? IM_COL32(190, 190, 200, 255)
                                                                  : IM_COL32(90, 240, 115, 255);
     dl->AddQuadFilled(ImVec2(x, y - 6), ImVec2(x + 5, y), ImVec2(x, y + 6), ImVec2(x - 5, y), c);
   }

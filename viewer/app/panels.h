@@ -5,10 +5,10 @@
 // re-evaluates and is undoable exactly as the keyboard's edits are.
 #include <string>
 
-#include "viewer/camera.h"
-#include "viewer/controller.h"
-#include "viewer/session.h"
-#include "viewer/view_options.h"
+#include "viewer/core/camera.h"
+#include "viewer/core/controller.h"
+#include "viewer/core/session.h"
+#include "viewer/core/view_options.h"
 
 namespace squashpose::viewer {
 

@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cage/error.h"
+#include "base/error.h"
 #include "viewer/app/key_map.h"
 #include "viewer/gl/gl_api.h"
 #include "viewer/gl/png_file.h"

@@ -7,12 +7,12 @@
 
 #include "viewer/app/app_options.h"
 #include "viewer/app/panels.h"
-#include "viewer/controller.h"
+#include "viewer/core/controller.h"
 #include "viewer/gl/frame_target.h"
 #include "viewer/gl/gl_renderer.h"
-#include "viewer/session.h"
-#include "viewer/view_options.h"
-#include "viewer/viewport_painter.h"
+#include "viewer/core/session.h"
+#include "viewer/core/view_options.h"
+#include "viewer/core/viewport_painter.h"
 
 struct GLFWwindow;
 

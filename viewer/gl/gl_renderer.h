@@ -10,7 +10,7 @@
 
 #include "viewer/gl/gl_api.h"
 #include "viewer/gl/shader.h"
-#include "viewer/renderer.h"
+#include "viewer/core/renderer.h"
 
 namespace squashpose::viewer::gl {
 

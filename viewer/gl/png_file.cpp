@@ -1,7 +1,7 @@
 #include "viewer/gl/png_file.h"
 
-#include "cage/atomic_write.h"
-#include "cage/error.h"
+#include "base/file_io.h"
+#include "base/error.h"
 
 // The implementation is private to this file (static), so it cannot clash with
 // another copy of stb_image_write linked into the program.

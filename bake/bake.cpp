@@ -1,0 +1,273 @@
+#include "bake/bake.h"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "base/file_io.h"
+#include "base/error.h"
+#include "bake/export_csv.h"
+#include "bake/export_glb.h"
+#include "bake/export_obj_sequence.h"
+#include "bake/export_plot.h"
+#include "deformer/shot_samples.h"
+#include "bake/text_fields.h"
+#include "base/number_text.h"
+#include "deformer/rig.h"
+
+namespace squashpose::bake {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kFormats = {"glb", "obj", "csv", "png"};
+
+using Clock = std::chrono::steady_clock;
+
+bool wants(const std::vector<std::string>& formats, const char* format) {
+  return std::find(formats.begin(), formats.end(), format) != formats.end();
+}
+
+int parseInt(std::string_view text, std::string_view whole) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  const auto result = std::from_chars(text.data(), end, value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != end)
+    throw InputError("--frames: expected A:B with integer frames, got '" + std::string(whole) + "'");
+  return value;
+}
+
+// Everything checked before a file is touched.
+struct Plan {
+  scene::FrameRange frames;
+  std::vector<std::string> formats;
+  std::string name;
+  fs::path outDir;
+  int level = 2;
+  bool limit = true;
+};
+
+Plan makePlan(const scene::Scene& scene, const BakeOptions& options) {
+  Plan plan;
+  plan.formats = options.formats ? *options.formats : scene.output.formats;
+  if (plan.formats.empty()) throw InputError("formats: nothing to bake (give some of glb, obj, csv, png)");
+  for (const std::string& format : plan.formats)
+    if (!wants(kFormats, format.c_str()))
+      throw InputError("formats: unknown format '" + format + "' (expected glb, obj, csv or png)");
+
+  const scene::FrameRange shot = scene.animation.range;
+  plan.frames = options.frames.value_or(shot);
+  if (plan.frames.first > plan.frames.last)
+    throw InputError("--frames " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
+                     ": the first frame is after the last");
+  if (plan.frames.first < shot.first || plan.frames.last > shot.last)
+    throw InputError("--frames " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
+                     ": outside the shot's frames " + std::to_string(shot.first) + ":" + std::to_string(shot.last));
+
+  plan.level = options.level.value_or(scene.output.level);
+  if (plan.level < 0 || plan.level > 6)
+    throw InputError("level " + std::to_string(plan.level) + ": expected 0..6");
+  plan.limit = options.limit.value_or(scene.output.limit);
+
+  plan.name = options.name.empty() ? defaultBakeName(scene) : options.name;
+  if (plan.name.empty() || plan.name == "." || plan.name == ".." ||
+      plan.name.find_first_of("/\\") != std::string::npos || plan.name.find('\0') != std::string::npos)
+    throw InputError("output name '" + plan.name + "': expected a file name without folders");
+
+  plan.outDir = options.outDir.empty() ? fs::path(".") : fs::path(options.outDir);
+  std::error_code ec;
+  if (fs::exists(plan.outDir, ec) && !fs::is_directory(plan.outDir, ec))
+    throw InputError(plan.outDir.string() + ": output path exists and is not a folder");
+  return plan;
+}
+
+// Shared by the progress reports of all threads.
+class ProgressReporter {
+ public:
+  ProgressReporter(const BakeOptions& options, int framesTotal, Clock::time_point start)
+      : callback_(options.progress), framesTotal_(framesTotal), start_(start) {}
+
+  void report(std::string_view stage, int done, int total, bool frame) {
+    if (!callback_) {
+      if (frame) ++framesDone_;
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (frame) ++framesDone_;
+    BakeProgress progress;
+    progress.stage = stage;
+    progress.done = done;
+    progress.total = total;
+    progress.framesDone = framesDone_;
+    progress.framesTotal = framesTotal_;
+    progress.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    callback_(progress);
+  }
+
+ private:
+  std::function<void(const BakeProgress&)> callback_;
+  std::mutex mutex_;
+  std::atomic<int> framesDone_{0};
+  int framesTotal_;
+  Clock::time_point start_;
+};
+
+// The OBJ sequence, frames shared out over threads. Each frame's bytes depend
+// only on the frame, so the files do not depend on the thread count.
+void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, ProgressReporter& reporter,
+                      std::vector<std::string>& files, std::uint64_t& bytes) {
+  const int count = plan.frames.count();
+  std::vector<std::string> paths(count);
+  std::vector<std::uint64_t> sizes(count, 0);
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  const cage::Refiner& refiner = rig.refiner();
+  const std::string kind = plan.limit ? "limit surface" : "level-" + std::to_string(plan.level) + " vertices";
+
+  auto worker = [&] {
+    try {
+      auto workspace = rig.makeWorkspace();
+      cage::Points3f positions(refiner.outputVertexCount(), 3), normals(refiner.outputVertexCount(), 3);
+      std::string text;
+      for (int k = next++; k < count; k = next++) {
+        const int frame = plan.frames.first + k;
+        rig.evaluate(frame, *workspace, positions, normals);
+        objFrameText(positions, normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(),
+                     "squashpose " + plan.name + " frame " + std::to_string(frame) + ", level " +
+                         std::to_string(plan.level) + " " + kind + ", world space",
+                     text);
+        paths[k] = (plan.outDir / objFrameFileName(plan.name, frame)).string();
+        writeFileAtomically(paths[k], text);
+        sizes[k] = text.size();
+        reporter.report("obj", ++done, count, true);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failureMutex);
+      if (!failure) failure = std::current_exception();
+      next = count;
+    }
+  };
+  const int threadCount = std::clamp(threads, 1, count);
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threadCount; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+  for (int k = 0; k < count; ++k) {
+    files.push_back(paths[k]);
+    bytes += sizes[k];
+  }
+}
+
+}  // namespace
+
+std::string defaultBakeName(const scene::Scene& scene) {
+  if (!scene.output.name.empty()) return scene.output.name;
+  if (!scene.path.empty()) {
+    const std::string stem = fs::path(scene.path).stem().string();
+    if (!stem.empty()) return stem;
+  }
+  return "scene";
+}
+
+scene::FrameRange parseFrameRange(std::string_view text) {
+  const std::size_t colon = text.find(':');
+  scene::FrameRange range;
+  if (colon == std::string_view::npos) {
+    range.first = range.last = parseInt(text, text);
+  } else {
+    range.first = parseInt(text.substr(0, colon), text);
+    range.last = parseInt(text.substr(colon + 1), text);
+  }
+  if (range.first > range.last)
+    throw InputError("--frames " + std::string(text) + ": the first frame is after the last");
+  return range;
+}
+
+std::vector<std::string> parseFormats(std::string_view text) {
+  std::vector<std::string> formats;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string format(text.substr(start, comma - start));
+    if (format.empty()) throw InputError("--formats '" + std::string(text) + "': empty format name");
+    if (!wants(kFormats, format.c_str()))
+      throw InputError("--formats: unknown format '" + format + "' (expected glb, obj, csv or png)");
+    if (!wants(formats, format.c_str())) formats.push_back(format);
+    start = comma + 1;
+  }
+  return formats;
+}
+
+BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
+  const Clock::time_point start = Clock::now();
+  const Plan plan = makePlan(scene, options);
+  const bool glb = wants(plan.formats, "glb"), obj = wants(plan.formats, "obj");
+  const bool csv = wants(plan.formats, "csv"), png = wants(plan.formats, "png");
+  const bool perVertex = !scene.animation.perVertex.empty();
+
+  deformer::RigOptions rigOptions;
+  rigOptions.buildRefiner = glb || obj;
+  rigOptions.level = plan.level;
+  rigOptions.limit = plan.limit;
+  const Clock::time_point compileStart = Clock::now();
+  const deformer::Rig rig = deformer::Rig::compile(scene, rigOptions);
+  const double compileSeconds = std::chrono::duration<double>(Clock::now() - compileStart).count();
+  if (glb) planGlb(rig, plan.frames, perVertex);  // size check before anything is written
+
+  BakeResult result;
+  result.compileSeconds = compileSeconds;
+  for (int l = 0; l < rig.layerCount(); ++l)
+    for (const std::string& warning : rig.diagnostics(l).warnings) result.warnings.push_back(warning);
+  result.frames = plan.frames.count();
+
+  std::error_code ec;
+  fs::create_directories(plan.outDir, ec);
+  if (ec) throw InputError(plan.outDir.string() + ": cannot create the output folder: " + ec.message());
+
+  ProgressReporter reporter(options, plan.frames.count(), start);
+  const deformer::ShotSamples samples = deformer::sampleShot(scene, rig, plan.frames);
+  auto write = [&](const std::string& file, std::string_view bytes) {
+    const std::string path = (plan.outDir / file).string();
+    writeFileAtomically(path, bytes);
+    result.files.push_back(path);
+    result.bytes += bytes.size();
+  };
+
+  if (obj) writeObjSequence(rig, plan, options.threads, reporter, result.files, result.bytes);
+  if (glb) {
+    GlbOptions glbOptions;
+    glbOptions.name = plan.name;
+    glbOptions.perVertexFrames = perVertex;
+    glbOptions.restCage = &scene.cage.restPositions;
+    glbOptions.threads = options.threads;
+    glbOptions.progress = [&](int done, int total) { reporter.report("glb", done, total, false); };
+    write(plan.name + ".glb", exportGlb(rig, samples, glbOptions));
+  }
+  if (csv)
+    for (int l = 0; l < static_cast<int>(samples.layers.size()); ++l) {
+      write(poseCsvFileName(samples, plan.name, l), poseCsvText(samples, l));
+      reporter.report("csv", l + 1, static_cast<int>(samples.layers.size()), false);
+    }
+  if (png) {
+    PlotOptions plotOptions;
+    std::string fps;
+    appendNumber(fps, samples.fps);
+    plotOptions.title = plan.name + "  FRAMES " + std::to_string(plan.frames.first) + "-" +
+                        std::to_string(plan.frames.last) + "  " + fps + " FPS";
+    write(plan.name + ".png", posePlotPng(samples, plotOptions));
+    reporter.report("png", 1, 1, false);
+  }
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace squashpose::bake

@@ -1,0 +1,25 @@
+#pragma once
+// Numbers as text, one way for the whole project: the shortest form that reads
+// back to exactly the same float / double (std::to_chars), whatever the locale,
+// so the same values always give the same bytes.
+#include <string>
+
+namespace squashpose {
+
+/// Appends `value` in its shortest round-trip form; -0 is written as 0 and a
+/// non-finite value as "nan" / "inf" / "-inf".
+void appendNumber(std::string& out, float value);
+void appendNumber(std::string& out, double value);
+void appendNumber(std::string& out, long long value);
+
+/// The same as a string: numberText(0.1) == "0.1", numberText(1.0) == "1".
+std::string numberText(double value);
+std::string numberText(float value);
+
+/// Writes `value` at `out` (which must have room for kMaxNumberChars) and
+/// returns the end: the allocation-free form for writers that fill a buffer.
+inline constexpr int kMaxNumberChars = 32;
+char* writeNumber(char* out, float value);
+char* writeNumber(char* out, double value);
+
+}  // namespace squashpose

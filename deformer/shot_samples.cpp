@@ -1,0 +1,59 @@
+#include "deformer/shot_samples.h"
+
+#include <cassert>
+
+namespace squashpose::deformer {
+
+std::vector<std::string> rigLayerNames(const scene::Scene& scene, const Rig& rig) {
+  const int count = rig.layerCount();
+  std::vector<std::string> names;
+  if (static_cast<int>(scene.layers.size()) == count) {
+    for (const scene::Layer& layer : scene.layers) names.push_back(layer.name);
+    return names;
+  }
+  for (const scene::Layer& layer : scene.layers)
+    if (layer.enabled && static_cast<int>(names.size()) < count) names.push_back(layer.name);
+  while (static_cast<int>(names.size()) < count) names.push_back("layer" + std::to_string(names.size()));
+  return names;
+}
+
+ShotSamples sampleShot(const scene::Scene& scene, const Rig& rig, scene::FrameRange frames) {
+  assert(frames.first >= rig.frames().first && frames.last <= rig.frames().last);
+  ShotSamples samples;
+  samples.frames = frames;
+  samples.shot = rig.frames();
+  samples.fps = rig.fps();
+  const int count = frames.count();
+  samples.transforms.reserve(count);
+  for (int f = frames.first; f <= frames.last; ++f) samples.transforms.push_back(rig.objectTransform(f));
+
+  const std::vector<std::string> names = rigLayerNames(scene, rig);
+  for (int l = 0; l < rig.layerCount(); ++l) {
+    LayerSamples layer;
+    layer.name = names[l];
+    layer.dimensionNames = rig.poseSpace(l).dimensionNames;
+    const int n = rig.instanceCount(l);
+    for (int i = 0; i < n; ++i) {
+      layer.instanceNames.push_back(rig.instanceName(l, i));
+      layer.instanceFrames.push_back(rig.instanceFrame(l, i));
+    }
+    const int dims = static_cast<int>(layer.dimensionNames.size());
+    layer.raw.resize(count, dims);
+    layer.normalised.resize(count, dims);
+    layer.alphas.resize(count, n);
+    Eigen::VectorXd alpha(n);
+    for (int k = 0; k < count; ++k) {
+      const int f = frames.first + k;
+      layer.raw.row(k) = rig.rawPose(l, f).transpose();
+      layer.normalised.row(k) = rig.normalisedPose(l, f).transpose();
+      if (n > 0) {
+        rig.alphas(l, f, alpha);
+        layer.alphas.row(k) = alpha.transpose();
+      }
+    }
+    samples.layers.push_back(std::move(layer));
+  }
+  return samples;
+}
+
+}  // namespace squashpose::deformer

@@ -1,0 +1,48 @@
+#pragma once
+// The per-frame scalars every exporter reads — object transform, and for each
+// layer the raw and normalised pose and the instance weights α — sampled once
+// from a Rig over a frame range. Pose features always come from the whole
+// shot (the Rig computes them so), so a sub-range holds exactly the rows the
+// whole range holds for those frames.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "deformer/rig.h"
+#include "scene/scene.h"
+
+namespace squashpose::deformer {
+
+using cage::Points3d;
+
+struct LayerSamples {
+  std::string name;                          ///< the scene layer's name
+  std::vector<std::string> dimensionNames;   ///< from Rig::poseSpace
+  std::vector<std::string> instanceNames;    ///< enabled instances, Rig order
+  std::vector<int> instanceFrames;           ///< frame each instance was sculpted at
+  Eigen::MatrixXd raw;                       ///< #frames by #dimensions, scene units per second
+  Eigen::MatrixXd normalised;                ///< #frames by #dimensions
+  Eigen::MatrixXd alphas;                    ///< #frames by #instances
+};
+
+struct ShotSamples {
+  scene::FrameRange frames;       ///< the sampled frames (a sub-range of the shot)
+  scene::FrameRange shot;         ///< the whole shot; time 0 is shot.first
+  double fps = 24.0;
+  std::vector<Eigen::Affine3d> transforms;  ///< #frames, M(frame)
+  std::vector<LayerSamples> layers;         ///< Rig::layerCount()
+
+  int frameCount() const { return frames.count(); }
+  /// Seconds since the shot's first frame.
+  double time(int frame) const { return (frame - shot.first) / fps; }
+};
+
+/// The names of the Rig's layers: the scene's layers in order, or its enabled
+/// layers when the Rig holds only those.
+std::vector<std::string> rigLayerNames(const scene::Scene& scene, const Rig& rig);
+
+/// Samples `frames` (which must lie inside rig.frames()).
+ShotSamples sampleShot(const scene::Scene& scene, const Rig& rig, scene::FrameRange frames);
+
+}  // namespace squashpose::deformer

@@ -1,0 +1,23 @@
+# squashpose::scene — the authoring half: the Scene a user edits (cage,
+# animation, layers of pose instances), its JSON reader and writer, the keys
+# the format allows, point files and per-vertex frame files.
+squashpose_add_library(scene
+  SOURCES
+    json_format.cpp
+    json_reader.cpp
+    per_vertex_files.cpp
+    point_file.cpp
+    scene_keys.cpp
+    scene_reader.cpp
+    scene_writer.cpp
+    # private headers
+    json_format.h
+    json_reader.h
+  PUBLIC_HEADERS
+    per_vertex_files.h
+    point_file.h
+    scene.h
+    scene_io.h
+    scene_keys.h
+  PUBLIC_LIBS squashpose::cage Eigen3::Eigen
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)

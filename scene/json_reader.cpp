@@ -1,0 +1,235 @@
+#include "scene/json_reader.h"
+
+#include <cctype>
+#include <cmath>
+#include <set>
+
+#include "base/error.h"
+#include "base/did_you_mean.h"
+
+namespace squashpose::scene {
+
+namespace {
+
+bool isIdentifier(std::string_view s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+// The path of the value being parsed, maintained from nlohmann's parse events.
+struct PathTracker {
+  struct Frame {
+    bool isArray = false;
+    std::size_t count = 0;    // array: elements completed so far
+    std::string key;          // object: the current key
+    std::set<std::string> keys;
+  };
+  std::vector<Frame> frames;
+  std::string duplicate;  // path of the first repeated key, "" if none
+
+  std::string pathOfTop() const {
+    std::string path;
+    for (std::size_t i = 0; i + 1 < frames.size(); ++i)
+      path = frames[i].isArray ? indexPath(path, frames[i].count) : childPath(path, frames[i].key);
+    return path;
+  }
+  void elementDone() {
+    if (!frames.empty() && frames.back().isArray) ++frames.back().count;
+  }
+};
+
+}  // namespace
+
+std::string childPath(const std::string& path, std::string_view key) {
+  if (!isIdentifier(key)) return path + "[" + Json(std::string(key)).dump() + "]";
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+std::string indexPath(const std::string& path, std::size_t index) {
+  return path + "[" + std::to_string(index) + "]";
+}
+
+std::string describeJson(const Json& value) {
+  switch (value.type()) {
+    case Json::value_t::object: return "an object";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::null: return "null";
+    case Json::value_t::string: {
+      std::string s = value.dump(-1, ' ', false, Json::error_handler_t::replace);
+      if (s.size() > 42) s = s.substr(0, 38) + "...\"";
+      return s;
+    }
+    default: return value.dump();
+  }
+}
+
+Json parseJsonText(std::string_view text, const std::string& file) {
+  PathTracker tracker;
+  const Json::parser_callback_t callback = [&](int, Json::parse_event_t event, Json& parsed) {
+    using E = Json::parse_event_t;
+    switch (event) {
+      case E::object_start: tracker.frames.push_back({}); break;
+      case E::array_start: tracker.frames.push_back({true, 0, {}, {}}); break;
+      case E::key: {
+        auto& top = tracker.frames.back();
+        top.key = parsed.get<std::string>();
+        if (!top.keys.insert(top.key).second && tracker.duplicate.empty()) {
+          tracker.duplicate = childPath(tracker.pathOfTop(), top.key);
+        }
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        tracker.frames.pop_back();
+        tracker.elementDone();
+        break;
+      case E::value: tracker.elementDone(); break;
+    }
+    return true;
+  };
+  Json doc;
+  try {
+    doc = Json::parse(text.begin(), text.end(), callback, /*allow_exceptions=*/true,
+                      /*ignore_comments=*/false);
+  } catch (const Json::parse_error& e) {
+    // nlohmann reports the byte just past the offending token; count lines up to it.
+    const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    std::size_t line = 1, lineStart = 0;
+    for (std::size_t i = 0; i < at; ++i)
+      if (text[i] == '\n') {
+        ++line;
+        lineStart = i + 1;
+      }
+    std::string what = e.what();
+    // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error while ..."
+    if (const std::size_t colon = what.find(": "); colon != std::string::npos)
+      what = what.substr(colon + 2);
+    if (what.rfind("syntax error ", 0) == 0) what = what.substr(13);
+    throw InputError(file + ":" + std::to_string(line) + ":" + std::to_string(at - lineStart + 1) +
+                     ": JSON syntax error " + what);
+  }
+  if (!tracker.duplicate.empty())
+    throw InputError(file + ": " + tracker.duplicate +
+                     ": duplicate key (a JSON object may give each key once)");
+  return doc;
+}
+
+void JsonReader::problem(const std::string& path, const std::string& message) {
+  problems_.push_back(file_ + ": " + (path.empty() ? "" : path + ": ") + message);
+}
+
+void JsonReader::throwIfProblems() const {
+  if (problems_.empty()) return;
+  constexpr std::size_t kShown = 20;  // enough to fix in one pass, few enough to read
+  std::string all;
+  for (std::size_t i = 0; i < problems_.size() && i < kShown; ++i)
+    all += (i ? "\n" : "") + problems_[i];
+  if (problems_.size() > kShown)
+    all += "\n" + file_ + ": ... and " + std::to_string(problems_.size() - kShown) +
+           " more problems";
+  throw InputError(all);
+}
+
+bool JsonReader::object(const Json& v, const std::string& path,
+                        const std::vector<std::string>& allowed,
+                        std::initializer_list<std::string_view> required) {
+  if (!v.is_object()) {
+    problem(path, "expected an object, got " + describeJson(v));
+    return false;
+  }
+  for (const auto& [key, value] : v.items()) {
+    bool known = false;
+    for (const std::string& a : allowed) known = known || a == key;
+    if (known) continue;
+    std::string message = "unknown key";
+    if (auto hint = didYouMean(key, allowed)) message += " (did you mean \"" + *hint + "\"?)";
+    else message += " (expected " + quotedList(allowed) + ")";
+    problem(childPath(path, key), message);
+  }
+  for (std::string_view r : required)
+    if (!v.contains(r)) problem(path, "missing required key \"" + std::string(r) + "\"");
+  return true;
+}
+
+bool JsonReader::array(const Json& v, const std::string& path) {
+  if (v.is_array()) return true;
+  problem(path, "expected an array, got " + describeJson(v));
+  return false;
+}
+
+std::optional<int> JsonReader::integer(const Json& v, const std::string& path) {
+  // JSON does not tell 12 from 12.0; an integral float is accepted as the integer.
+  if (v.is_number_integer()) {
+    const auto x = v.get<std::int64_t>();
+    if (x >= -1000000000 && x <= 1000000000) return static_cast<int>(x);
+  } else if (v.is_number_float()) {
+    const double x = v.get<double>();
+    if (std::isfinite(x) && x == std::floor(x) && std::abs(x) <= 1e9) return static_cast<int>(x);
+  }
+  problem(path, "expected an integer, got " + describeJson(v));
+  return std::nullopt;
+}
+
+std::optional<double> JsonReader::number(const Json& v, const std::string& path) {
+  if (v.is_number()) {
+    const double x = v.get<double>();
+    if (std::isfinite(x)) return x;
+  }
+  problem(path, "expected a number, got " + describeJson(v));
+  return std::nullopt;
+}
+
+std::optional<bool> JsonReader::boolean(const Json& v, const std::string& path) {
+  if (v.is_boolean()) return v.get<bool>();
+  problem(path, "expected true or false, got " + describeJson(v));
+  return std::nullopt;
+}
+
+std::optional<std::string> JsonReader::string(const Json& v, const std::string& path) {
+  if (v.is_string()) return v.get<std::string>();
+  problem(path, "expected a string, got " + describeJson(v));
+  return std::nullopt;
+}
+
+std::optional<std::vector<double>> JsonReader::numbers(const Json& v, const std::string& path,
+                                                       std::size_t count) {
+  bool good = v.is_array() && v.size() == count;
+  for (std::size_t i = 0; good && i < count; ++i)
+    good = v[i].is_number() && std::isfinite(v[i].get<double>());
+  if (!good) {
+    problem(path, "expected an array of " + std::to_string(count) + " numbers, got " +
+                      (v.is_array() ? "an array of " + std::to_string(v.size()) +
+                                          (v.size() == count ? " (not all finite numbers)" : "")
+                                    : describeJson(v)));
+    return std::nullopt;
+  }
+  std::vector<double> out(count);
+  for (std::size_t i = 0; i < count; ++i) out[i] = v[i].get<double>();
+  return out;
+}
+
+std::optional<Eigen::Vector3d> JsonReader::vector3(const Json& v, const std::string& path) {
+  const auto n = numbers(v, path, 3);
+  if (!n) return std::nullopt;
+  return Eigen::Vector3d((*n)[0], (*n)[1], (*n)[2]);
+}
+
+void JsonReader::unknownChoice(const std::string& path, const std::string& got,
+                               const std::vector<std::string>& names) {
+  std::string message = "expected " + quotedList(names) + ", got " + describeJson(Json(got));
+  if (auto hint = didYouMean(got, names)) message += " (did you mean \"" + *hint + "\"?)";
+  problem(path, message);
+}
+
+std::string quotedList(const std::vector<std::string>& names, std::string_view lastJoin) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? std::string(lastJoin) : std::string(", ");
+    out += "\"" + names[i] + "\"";
+  }
+  return out;
+}
+
+}  // namespace squashpose::scene

@@ -1,0 +1,198 @@
+#pragma once
+// Scene: the editable authoring data of one shot — cage, animation, layers of
+// pose instances. It is plain data: nothing here is evaluated per frame. A Scene
+// is compiled into an immutable Rig (rig.h), which is what the per-frame loop
+// reads. Field defaults here are the scene file's defaults (docs/scene-format.md).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cage/cage.h"
+
+namespace squashpose::scene {
+
+using cage::Points3d;
+
+// ---------------------------------------------------------------- animation
+
+enum class Interpolation {
+  Step,        ///< hold the previous key
+  Linear,      ///< straight lines between keys
+  CatmullRom,  ///< smooth through the keys (uniform Catmull-Rom on frame-spaced keys)
+  Bezier,      ///< cubic Bézier with per-key tangents (auto-smooth when not given)
+};
+
+/// One key of a scalar curve. Tangents are slopes (value per frame) for Bezier.
+struct ScalarKey {
+  double frame = 0.0;
+  double value = 0.0;
+  std::optional<double> inSlope;   ///< Bezier only; absent = auto (Catmull-Rom slope)
+  std::optional<double> outSlope;  ///< Bezier only; absent = auto
+};
+
+struct ScalarCurve {
+  std::vector<ScalarKey> keys;  ///< sorted by frame, frames distinct
+  Interpolation interpolation = Interpolation::CatmullRom;  ///< default CatmullRom
+};
+
+/// Rotation as authored: Euler XYZ in degrees, or a quaternion (w, x, y, z).
+/// Both are kept as given so a saved scene says what the loaded one said.
+struct Rotation {
+  std::optional<Eigen::Vector3d> eulerXyzDegrees;
+  std::optional<Eigen::Quaterniond> quaternion;
+};
+
+struct TransformKey {
+  double frame = 0.0;
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< scene units (metres)
+  Rotation rotation;                                      ///< absent = identity
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+};
+
+/// Object transform over time: M(t) = T · R · S. No keys = identity.
+struct TransformTrack {
+  std::vector<TransformKey> keys;                          ///< sorted by frame
+  Interpolation interpolation = Interpolation::CatmullRom; ///< translation/scale; rotation slerps
+};
+
+/// One cage position set per frame (skinning, simulation, motion capture),
+/// object-local, same topology as the cage.
+struct PerVertexAnimation {
+  std::string pattern;   ///< as written in the scene, e.g. "walk/walk_%04d.obj"; empty = none
+  int firstFrame = 1;    ///< frame of positions[0]
+  std::vector<Points3d> positions;  ///< loaded frames, each #V by 3
+  bool empty() const { return positions.empty(); }
+};
+
+struct FrameRange {
+  int first = 1;  ///< inclusive
+  int last = 1;   ///< inclusive
+  int count() const { return last - first + 1; }
+};
+
+struct Animation {
+  double fps = 24.0;          ///< frames per second; Δt = 1/fps
+  FrameRange range;           ///< the shot's frames
+  TransformTrack transform;   ///< object transform (may be empty)
+  PerVertexAnimation perVertex;                  ///< may be empty
+  std::map<std::string, ScalarCurve> channels;   ///< custom scalar channels ("exhale")
+};
+
+// --------------------------------------------------------------- pose space
+
+enum class TrackerKind {
+  Origin,    ///< the object's origin, M(t)·0
+  Vertex,    ///< one cage vertex, in world space
+  Centroid,  ///< the centroid of a vertex set, in world space
+};
+
+struct Tracker {
+  TrackerKind kind = TrackerKind::Origin;
+  std::vector<int> vertices;  ///< Vertex: exactly one; Centroid: one or more
+};
+
+enum class FeatureKind { Position, Velocity, Acceleration, Speed, Direction, Channel };
+
+/// The feature's name as the scene file spells it and pose dimensions are named.
+inline const char* featureKindName(FeatureKind kind) {
+  switch (kind) {
+    case FeatureKind::Position: return "position";
+    case FeatureKind::Velocity: return "velocity";
+    case FeatureKind::Acceleration: return "acceleration";
+    case FeatureKind::Speed: return "speed";
+    case FeatureKind::Direction: return "direction";
+    case FeatureKind::Channel: return "channel";
+  }
+  return "position";
+}
+
+/// One pose feature. Vector features contribute one dimension per enabled axis.
+struct Feature {
+  FeatureKind kind = FeatureKind::Position;
+  std::array<bool, 3> mask = {true, true, true};  ///< X/Y/Z; vector features only
+  std::string channel;                            ///< Channel only: name in Animation::channels
+};
+
+enum class Normalisation {
+  StdDev,    ///< divide each dimension by its standard deviation over the shot (default)
+  None,      ///< raw units
+  Explicit,  ///< divide by PoseSpaceSpec::scales
+};
+
+struct PoseSpaceSpec {
+  Tracker tracker;
+  std::vector<Feature> features;                      ///< at least one
+  Normalisation normalisation = Normalisation::StdDev;
+  std::vector<double> scales;  ///< Explicit only: one per pose dimension, > 0
+};
+
+// ------------------------------------------------------------------ carriers
+
+enum class CarrierKind {
+  Cage,     ///< degrees of freedom are the cage vertices
+  Lattice,  ///< degrees of freedom are FFD lattice points
+};
+
+enum class LatticeBasis {
+  Bernstein,  ///< Sederberg–Parry trivariate Bernstein (default); reproduces affine maps
+  BSpline,    ///< uniform cubic B-spline (local control); needs >= 4 points per axis
+};
+
+struct LatticeSpec {
+  std::array<int, 3> points = {4, 4, 4};  ///< lattice points per axis, each >= 2
+  double padding = 0.1;  ///< added on every side, as a fraction of the rest bbox's largest extent
+  LatticeBasis basis = LatticeBasis::Bernstein;
+};
+
+// ------------------------------------------------------------ pose instances
+
+enum class InstanceShape {
+  Null,    ///< delta 0: pins the deformation to zero at this pose
+  Sculpt,  ///< `shape` holds the sculpted carrier positions (object-local) at `frame`
+  Delta,   ///< `shape` holds the delta itself (carrier dofs by 3)
+};
+
+struct PoseInstance {
+  std::string name;
+  int frame = 1;
+  bool enabled = true;
+  InstanceShape kind = InstanceShape::Null;
+  Points3d shape;          ///< carrier dofs by 3 for Sculpt and Delta; empty for Null
+  std::string sculptFile;  ///< where `shape` came from / is saved ("" = inline)
+};
+
+struct Layer {
+  std::string name;
+  bool enabled = true;
+  PoseSpaceSpec poseSpace;
+  std::optional<double> sigma;  ///< Gaussian width in normalised pose units; absent = suggested
+  double lambda = 0.0;          ///< regularisation, >= 0; 0 = exact interpolation (the paper)
+  CarrierKind carrier = CarrierKind::Cage;
+  LatticeSpec lattice;          ///< Lattice carrier only
+  std::vector<PoseInstance> instances;
+};
+
+// ------------------------------------------------------------------- output
+
+struct OutputSettings {
+  int level = 2;                  ///< refinement level 0..6
+  bool limit = true;              ///< limit surface (true) or level-L vertices
+  std::vector<std::string> formats = {"glb", "csv", "png"};  ///< of glb, obj, csv, png
+  std::string name;               ///< base name of output files; "" = scene file's stem
+};
+
+struct Scene {
+  std::string path;       ///< the scene file (paths inside are relative to it); "" if unsaved
+  std::string cagePath;   ///< as written in the scene
+  cage::Cage cage;        ///< loaded from cagePath (scheme override applied)
+  std::optional<cage::Scheme> schemeOverride;
+  Animation animation;
+  std::vector<Layer> layers;
+  OutputSettings output;
+};
+
+}  // namespace squashpose::scene

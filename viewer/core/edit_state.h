@@ -1,0 +1,24 @@
+#pragma once
+// What one undo step restores: the authoring data the viewer edits (the layers,
+// with their pose spaces and instances), where the artist was (active layer,
+// frame) and the unstored sculpt in progress with its selection. The cage and
+// the animation are never edited in the viewer, so they are not part of it.
+#include <vector>
+
+#include "scene/scene.h"
+#include "viewer/core/selection.h"
+
+namespace squashpose::viewer {
+
+struct EditState {
+  std::vector<scene::Layer> layers;
+  int activeLayer = 0;
+  int frame = 1;
+  /// The active layer's carrier delta being sculpted (dofs by 3, object-local).
+  cage::Points3d editDelta;
+  /// True when editDelta holds changes not yet stored as an instance (I).
+  bool editPending = false;
+  Selection selection;
+};
+
+}  // namespace squashpose::viewer

@@ -1,0 +1,275 @@
+#pragma once
+// The editing session behind the viewer window: the scene being authored, its
+// compiled rig, the current frame and the sculpt in progress, undo, saving.
+// No GL and no window: the window feeds it user actions and draws what it
+// exposes, so every rule here is unit-tested without a GPU.
+//
+// Sculpting follows the paper's workflow: go to a frame, reshape the active
+// layer's carrier (cage vertices or lattice points), press I to store the shape
+// as a pose instance at that frame. What is being sculpted is the layer's delta
+// at the frame as the rig interpolates it, plus the artist's changes; storing it
+// re-solves the layer (Rig::recompileLayer) and re-evaluates the frame.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cage/refiner.h"
+#include "deformer/rig.h"
+#include "scene/scene.h"
+#include "viewer/core/camera.h"
+#include "viewer/core/edit_state.h"
+#include "viewer/core/selection.h"
+#include "viewer/core/timeline.h"
+#include "viewer/core/transform_tool.h"
+#include "viewer/core/undo_stack.h"
+
+namespace squashpose::viewer {
+
+using cage::Points3f;
+using cage::Points3d;
+
+/// How the surface is shown (not saved with the scene, as Blender's viewport
+/// level is not its render level).
+struct DisplaySettings {
+  int level = 2;       ///< refinement level 0..5; default the scene's output level (clamped)
+  bool limit = true;   ///< limit surface or level-L vertices; default the scene's
+};
+
+/// The current frame, evaluated. Versions tell the renderer what to re-upload.
+struct FrameOutput {
+  Points3d worldCage;                  ///< #V by 3, the deformed cage
+  Points3f positions, normals;         ///< refiner output, world space
+  std::uint64_t positionsVersion = 0;  ///< bumps whenever positions change
+  double evaluateMs = 0.0;             ///< last compose + refine time
+  double volumeRatio = 1.0;            ///< deformed / undeformed volume at this frame
+};
+
+/// One pose instance as a ghost: its sculpt at its frame, refined.
+struct Ghost {
+  int sceneIndex = 0;       ///< in the active layer's instances
+  std::string name;
+  int frame = 0;
+  bool null = false;
+  double poseDistance = 0;  ///< normalised pose distance to the current frame
+  const Points3f* positions = nullptr;
+  const Points3f* normals = nullptr;
+};
+
+/// The active layer's pose over the shot, for the plot panel.
+struct PosePlotData {
+  std::vector<std::string> dimensionNames;
+  Eigen::MatrixXd normalised;  ///< frames by D
+  Eigen::MatrixXd alphas;      ///< frames by N (enabled instances, scene order)
+  std::vector<std::string> instanceNames;
+  std::vector<int> instanceFrames;
+};
+
+class Session {
+ public:
+  Session();
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // ---------------------------------------------------------------- scene
+  /// Loads and compiles a scene file. On failure returns false, error() says
+  /// why (one line, naming the file or JSON path) and the session keeps what it
+  /// had (possibly nothing).
+  bool open(const std::string& path);
+  /// Takes an already loaded scene (tests, tools). Same failure rules as open().
+  bool setScene(scene::Scene scene);
+  bool hasScene() const { return rig_ != nullptr; }
+  const scene::Scene& scene() const { return scene_; }
+  const deformer::Rig& rig() const { return *rig_; }
+
+  /// The last error (load, compile, save, refused edit); empty when none.
+  const std::string& error() const { return error_; }
+  void clearError() { error_.clear(); }
+  /// The last informational message ("stored pose-10", "saved ball.json").
+  const std::string& message() const { return message_; }
+  void setMessage(const std::string& message) { message_ = message; }
+  /// Solver diagnostics of every layer (one line each).
+  std::vector<std::string> warnings() const;
+
+  // -------------------------------------------------------------- display
+  const DisplaySettings& display() const { return display_; }
+  /// Rebuilds the display refiner. Returns false (error() set) if it cannot.
+  bool setDisplay(const DisplaySettings& display);
+  const cage::Refiner& refiner() const { return *refiner_; }
+  /// Triangles of the display surface (3 indices each), fixed per refiner.
+  const std::vector<std::uint32_t>& triangles() const { return triangles_; }
+  std::uint64_t topologyVersion() const { return topologyVersion_; }
+  /// Bumps whenever the rig is re-solved (ghosts, plots and paths follow it).
+  std::uint64_t rigVersion() const { return rigVersion_; }
+
+  // ----------------------------------------------------------------- time
+  Timeline& timeline() { return timeline_; }
+  const Timeline& timeline() const { return timeline_; }
+  int frame() const { return timeline_.frame(); }
+  /// Goes to a frame. An unstored sculpt is left behind, with an undo step that
+  /// brings it back. Returns true if the frame changed.
+  bool setFrame(int frame);
+  /// Advances playback; see Timeline::tick.
+  bool tick(double seconds);
+  /// Frames of the active layer's instances (all, enabled or not).
+  std::vector<int> instanceFrames() const;
+
+  // --------------------------------------------------------------- layers
+  int activeLayer() const { return activeLayer_; }
+  void setActiveLayer(int layer);
+  bool activeIsLattice() const;
+  /// The lattice of the active layer, or nullptr.
+  const deformer::Lattice* activeLattice() const;
+
+  // ------------------------------------------------- editable carrier points
+  /// The active layer's editable points in world space at the current frame,
+  /// with the sculpt in progress: cage vertices (= the deformed cage) or lattice points.
+  const Points3d& carrierWorld() const { return carrierWorld_; }
+  int carrierPointCount() const { return static_cast<int>(carrierWorld_.rows()); }
+  /// The points as the picker sees them. Cage vertices facing away from the
+  /// camera are not pickable unless xray; lattice points always are.
+  std::vector<PickablePoint> pickablePoints(const OrbitCamera& camera, const Viewport& viewport,
+                                            bool xray) const;
+  Selection& selection() { return selection_; }
+  const Selection& selection() const { return selection_; }
+  /// Selection edits that are undoable as Blender's are (A, Alt+A, click, box).
+  void changeSelection(const std::function<void(Selection&)>& change);
+
+  /// True when the carrier has changes not yet stored with I.
+  bool editPending() const { return editPending_; }
+  const Points3d& editDelta() const { return editDelta_; }
+
+  // ------------------------------------------------------------ transform
+  void beginTransform(TransformMode mode, const Eigen::Vector2d& mouse, const OrbitCamera& camera,
+                      const Viewport& viewport);
+  TransformTool& tool() { return tool_; }
+  const TransformTool& tool() const { return tool_; }
+  /// After changing the tool (mouse, axis, typed value, radius): preview it.
+  void updateTransform();
+  void confirmTransform();
+  void cancelTransform();
+  ProportionalSettings& proportional() { return proportional_; }
+
+  // ------------------------------------------------------- instance edits
+  /// I: stores the carrier's current shape as the active layer's instance at
+  /// this frame (new, or updating the frame's instance). Returns false with
+  /// error() set if the layer cannot be solved with it (the edit is undone).
+  bool storeInstance();
+  /// Shift+I: a null instance at this frame.
+  bool storeNullInstance();
+  bool removeInstance(int sceneIndex);
+  bool renameInstance(int sceneIndex, const std::string& name);
+  bool retimeInstance(int sceneIndex, int frame);
+  bool setInstanceEnabled(int sceneIndex, bool enabled);
+  /// Any other edit of a layer (pose space, σ, λ, carrier, enable): applies
+  /// `change` to a copy, re-solves, and keeps it only if it solves.
+  bool editLayer(int layer, const std::function<void(scene::Layer&)>& change,
+                 const std::string& label);
+  /// Starts / ends a continuous edit (a slider drag) that is one undo step.
+  void beginContinuousEdit(const std::string& label);
+  void endContinuousEdit();
+
+  // ----------------------------------------------------------------- undo
+  bool canUndo() const { return undo_.canUndo(); }
+  bool canRedo() const { return undo_.canRedo(); }
+  bool undo();
+  bool redo();
+
+  // ----------------------------------------------------------------- save
+  /// Unsaved edits since open / the last save.
+  bool modified() const { return modified_; }
+  bool save();
+  bool saveAs(const std::string& path);
+  /// "<dir>/<stem>.autosave.json" beside the scene file ("" when unsaved).
+  std::string autosavePath() const;
+  /// Writes the autosave if there are edits it does not have yet. The
+  /// autosave is self-contained (sculpts are inlined as deltas), so it never
+  /// writes over the scene's own files.
+  bool autosave();
+
+  // ----------------------------------------------------------- evaluation
+  /// Brings output() up to date with the frame and the edits; cheap if nothing changed.
+  void evaluate();
+  const FrameOutput& output() const { return output_; }
+  /// The surface without any layer's deformation at the current frame (for
+  /// the with/without comparison). Computed on first request per frame.
+  const FrameOutput& undeformed();
+  /// Per-frame volume ratios over the shot (NaN where not computed yet).
+  const std::vector<double>& volumeCurve() const { return volumeCurve_; }
+  /// Computes more of the volume curve for up to `budgetMs`; false when complete.
+  bool advanceVolumeCurve(double budgetMs);
+  /// The tracker of the active layer over the shot, world space, one per frame.
+  const std::vector<Eigen::Vector3d>& trackerPath();
+  /// The k instances of the active layer nearest in pose space to this frame
+  /// (all when k <= 0), nearest first, with refined meshes.
+  std::vector<Ghost> ghosts(int k);
+  const PosePlotData& posePlot();
+  /// World-space bounding box of the deformed cage at the current frame.
+  Eigen::AlignedBox3d currentBounds() const;
+  /// Of the undeformed cage over the whole shot (for Home).
+  Eigen::AlignedBox3d shotBounds() const;
+
+ private:
+  bool stepHistory(bool forward);  ///< undo (false) or redo (true)
+  struct Caches;
+  EditState snapshot() const;
+  void restore(EditState state);
+  void pushUndo(const std::string& label);
+  bool compileAll(std::string* error);
+  bool resolveLayer(int layer, const std::vector<int>* edited, std::string* error);
+  void invalidateRig();
+  void ensureCarrierDeltas();
+  void refreshFrameCache();
+  void composeCage();
+  void refineCurrent();
+  Points3d carrierDeltaOf(int layer, const scene::PoseInstance& inst) const;
+  Points3d carrierOriginal(int layer, int frame) const;
+  Points3d mapToCage(int layer, const Points3d& carrierDelta) const;
+  double undeformedVolume(int frame);
+  bool commitLayers(std::vector<scene::Layer> before, int layer, const std::vector<int>* edited,
+                    const std::string& label);
+
+  scene::Scene scene_;
+  std::unique_ptr<deformer::Rig> rig_;
+  std::unique_ptr<deformer::Rig::Workspace> workspace_;
+  std::unique_ptr<cage::Refiner> refiner_;
+  std::vector<std::uint32_t> triangles_;
+  DisplaySettings display_;
+  Timeline timeline_;
+  int activeLayer_ = 0;
+  Selection selection_;
+  Points3d editDelta_;
+  bool editPending_ = false;
+  TransformTool tool_;
+  Points3d editBeforeTransform_, transformStart_;
+  bool editPendingBeforeTransform_ = false;
+  Eigen::Matrix3d transformLinearInverse_ = Eigen::Matrix3d::Identity();
+  ProportionalSettings proportional_;
+  UndoStack<EditState> undo_;
+  std::optional<EditState> continuousBefore_;
+  std::string continuousLabel_;
+  bool modified_ = false;
+  bool autosaved_ = true;
+  std::string error_, message_;
+
+  // Per-frame state (rebuilt when the frame, the rig or the active layer change).
+  std::uint64_t rigVersion_ = 0, topologyVersion_ = 0;
+  int cachedFrame_ = -1, cachedLayer_ = -1;
+  std::uint64_t cachedRigVersion_ = ~0ull;
+  Eigen::Affine3d transform_ = Eigen::Affine3d::Identity();
+  Points3d otherLayersDelta_;  // #V by 3, object-local
+  Points3d carrierWorld_;
+  bool cageDirty_ = true;
+  FrameOutput output_, undeformed_;
+  int undeformedFrame_ = -1;
+  std::uint64_t undeformedRig_ = ~0ull;
+  std::vector<double> volumeCurve_, undeformedVolumes_;
+  std::unique_ptr<Caches> caches_;
+};
+
+}  // namespace squashpose::viewer
