@@ -6,10 +6,16 @@
 // difference is refused.
 // GCC 12 with sanitizers warns about OpenMesh's property vectors
 // (maybe-uninitialized inside the standard library); not our code to fix.
+// The warning is GCC's own; clang has no such group.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 #include <algorithm>
 #include <cctype>
@@ -18,9 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "cage/cage_io.h"
 #include "base/error.h"
-#pragma GCC diagnostic pop
+#include "cage/cage_io.h"
 
 namespace squashpose::cage {
 namespace {

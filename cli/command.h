@@ -38,8 +38,8 @@ struct CommandRegistration {
 #define SQUASHPOSE_CLI_CONCAT(a, b) SQUASHPOSE_CLI_CONCAT2(a, b)
 /// At file scope in cli/cmd_NAME.cpp:
 ///   SQUASHPOSE_COMMAND("bake", "bake a scene to GLB/OBJ/CSV/PNG", runBake);
-/// The command's .cpp must be compiled into the executable itself (cli/
-/// globs *.cpp), not into a static library, or the registration is dropped.
+/// The command's .cpp must be compiled into the executable itself (listed in
+/// cli/CMakeLists.txt), not into a static library, or the registration is dropped.
 #define SQUASHPOSE_COMMAND(name, summary, fn)                                     \
   static const ::squashpose::cli::CommandRegistration SQUASHPOSE_CLI_CONCAT(      \
       squashposeCommand_, __LINE__) {                                             \

@@ -10,6 +10,7 @@ squashpose_add_library(scene
     scene_keys.cpp
     scene_reader.cpp
     scene_writer.cpp
+    starter_scene.cpp
     # private headers
     json_format.h
     json_reader.h
@@ -19,5 +20,6 @@ squashpose_add_library(scene
     scene.h
     scene_io.h
     scene_keys.h
+    starter_scene.h
   PUBLIC_LIBS squashpose::cage Eigen3::Eigen
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

@@ -1,0 +1,81 @@
+// `squashpose init CAGE`: a starter scene for a bare cage, so that a user with
+// their own OBJ gets to a scene the viewer, inspect and bake accept without
+// writing JSON by hand (scene/starter_scene.h says what it holds).
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "bake/bake.h"
+#include "cli/args.h"
+#include "cli/command.h"
+#include "scene/scene_io.h"
+#include "scene/starter_scene.h"
+
+namespace squashpose::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+double fpsValue(const ArgParser& parser, const std::string& text) {
+  std::size_t used = 0;
+  double fps = 0;
+  try {
+    fps = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(fps > 0) || !(fps <= 1000))
+    parser.fail("--fps " + text + ": expected a number of frames per second in (0, 1000]");
+  return fps;
+}
+
+int runInit(Args args) {
+  ArgParser parser(
+      "init", "CAGE [options]",
+      "Writes a starter scene for a cage (OBJ, OFF or PLY): the cage, an unanimated\n"
+      "shot, one layer whose pose space is the paper's bouncing-ball choice (height,\n"
+      "vertical direction and speed of the object's origin, normalised by standard\n"
+      "deviation), sigma left to the suggestion, no pose instances yet. Animate and\n"
+      "sculpt it in squashpose-viewer; docs/scene-format.md documents every key.\n"
+      "An existing file is never overwritten unless --force is given.");
+  parser.positional("CAGE", "the control cage (OBJ, OFF or PLY)")
+      .option("--output", "SCENE", "the scene file to write (default CAGE's name with .json)", "-o")
+      .option("--fps", "F", "frames per second (default 24)")
+      .option("--frames", "A:B", "the shot's frames (default 1:48)")
+      .option("--layer", "NAME", "the layer's name (default squash-stretch)")
+      .flag("--force", "overwrite SCENE if it exists");
+  const ParsedArgs parsed = parser.parse(args);
+  if (parsed.helpRequested) {
+    std::cout << parser.help();
+    return 0;
+  }
+  const std::string cagePath = parsed.positional[0];
+  const std::string scenePath =
+      parsed.value("--output").value_or(fs::path(cagePath).replace_extension(".json").string());
+  if (fs::path(scenePath).extension() != ".json")
+    parser.fail("--output " + scenePath + ": a scene file ends in .json");
+  std::error_code ec;
+  if (fs::exists(scenePath, ec) && !parsed.has("--force"))
+    parser.fail(scenePath + " exists; pass --force to overwrite it");
+
+  scene::StarterOptions options;
+  if (const auto fps = parsed.value("--fps")) options.fps = fpsValue(parser, *fps);
+  if (const auto frames = parsed.value("--frames")) options.frames = bake::parseFrameRange(*frames);
+  if (const auto layer = parsed.value("--layer")) {
+    if (layer->empty()) parser.fail("--layer: the name is empty");
+    options.layerName = *layer;
+  }
+  const scene::Scene scene = scene::makeStarterScene(cagePath, scenePath, options);
+  scene::saveScene(scene, scenePath);
+  std::cout << "init: wrote " << scenePath << " (" << scene.cage.vertexCount() << " cage vertices, frames "
+            << options.frames.first << ".." << options.frames.last << "); next: squashpose-viewer "
+            << scenePath << "\n";
+  return 0;
+}
+
+}  // namespace
+
+SQUASHPOSE_COMMAND("init", "write a starter scene for a cage", runInit);
+
+}  // namespace squashpose::cli

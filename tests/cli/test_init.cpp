@@ -1,0 +1,135 @@
+// `squashpose init CAGE`: a starter scene that the rest of the tool accepts as
+// it stands, for every bundled cage and every loadable OpenSubdiv regression
+// shape; never overwriting a file unless told to; bad input leaves nothing.
+#include <gtest/gtest.h>
+
+#include "cli_process.h"
+#include "scene/scene_io.h"
+#include "support/regression_shapes.h"
+
+namespace squashpose {
+namespace {
+
+namespace fs = std::filesystem;
+using clitest::runSquashpose;
+using clitest::ScratchFolder;
+
+const fs::path kSource = SQUASHPOSE_SOURCE_DIR;
+
+// init, then inspect and a bake of the pose CSV and one level-1 OBJ frame:
+// the scene must be usable without any edit.
+void expectUsableStarter(const fs::path& cage, const ScratchFolder& dir, bool bake) {
+  const auto init = runSquashpose({"init", cage.string(), "-o", "shot.json"}, dir.path());
+  ASSERT_EQ(init.exitCode, 0) << init.err;
+  ASSERT_TRUE(fs::exists(dir / "shot.json"));
+  const auto inspect = runSquashpose({"inspect", "shot.json"}, dir.path());
+  EXPECT_EQ(inspect.exitCode, 0) << inspect.err;
+  if (bake) {
+    const auto baked = runSquashpose(
+        {"bake", "shot.json", "-o", "out", "--formats", "csv,obj", "--frames", "1:1", "--level", "1"},
+        dir.path());
+    EXPECT_EQ(baked.exitCode, 0) << baked.err;
+    EXPECT_TRUE(fs::exists(dir / "out" / "shot.squash-stretch.csv"));
+  }
+}
+
+TEST(Init, EveryBundledCageGivesASceneInspectAndBakeAccept) {
+  for (const char* name : {"ball.obj", "creased_box.obj", "open_cage.obj", "tri_cage.obj"}) {
+    SCOPED_TRACE(name);
+    ScratchFolder dir("init_assets");
+    expectUsableStarter(kSource / "assets" / "cages" / name, dir, true);
+  }
+}
+
+TEST(Init, EveryLoadableRegressionShapeGivesAnAcceptedScene) {
+  int tried = 0;
+  for (const testing::RegressionShape& shape : testing::regressionShapes()) {
+    if (!shape.loadable) continue;
+    SCOPED_TRACE(shape.name);
+    ScratchFolder dir("init_shapes");
+    // Baking every shape is the refiner's suite's job; a few kinds here.
+    const bool bake = shape.name == "catmark_cube_creases2" || shape.name == "loop_cube" ||
+                      shape.name == "bilinear_nonquads0" || shape.name == "catmark_hole_test1";
+    expectUsableStarter(shape.path, dir, bake);
+    ++tried;
+  }
+  EXPECT_GT(tried, 100);
+}
+
+TEST(Init, TheSceneHoldsTheDocumentedStarterPoseSpace) {
+  ScratchFolder dir("init_content");
+  fs::copy_file(kSource / "assets" / "cages" / "ball.obj", dir / "ball.obj");
+  const auto r = runSquashpose({"init", "ball.obj", "--fps", "30", "--frames", "10:70", "--layer", "jump"},
+                               dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const scene::Scene scene = scene::loadScene((dir / "ball.json").string());
+  EXPECT_EQ(scene.cagePath, "ball.obj");  // relative to the scene, so the pair can move
+  EXPECT_EQ(scene.animation.fps, 30.0);
+  EXPECT_EQ(scene.animation.range.first, 10);
+  EXPECT_EQ(scene.animation.range.last, 70);
+  ASSERT_EQ(scene.layers.size(), 1u);
+  const scene::Layer& layer = scene.layers[0];
+  EXPECT_EQ(layer.name, "jump");
+  EXPECT_FALSE(layer.sigma.has_value());  // left to the suggestion
+  EXPECT_TRUE(layer.instances.empty());
+  EXPECT_EQ(layer.poseSpace.tracker.kind, scene::TrackerKind::Origin);
+  ASSERT_EQ(layer.poseSpace.features.size(), 3u);
+  EXPECT_EQ(layer.poseSpace.features[0].kind, scene::FeatureKind::Position);
+  EXPECT_EQ(layer.poseSpace.features[0].mask, (std::array<bool, 3>{false, true, false}));
+  EXPECT_EQ(layer.poseSpace.features[1].kind, scene::FeatureKind::Direction);
+  EXPECT_EQ(layer.poseSpace.features[1].mask, (std::array<bool, 3>{false, true, false}));
+  EXPECT_EQ(layer.poseSpace.features[2].kind, scene::FeatureKind::Speed);
+}
+
+TEST(Init, CageInAnotherFolderIsReferencedRelativeToTheScene) {
+  ScratchFolder dir("init_relative");
+  fs::create_directories(dir / "cages");
+  fs::create_directories(dir / "shots");
+  fs::copy_file(kSource / "assets" / "cages" / "ball.obj", dir / "cages" / "ball.obj");
+  const auto r = runSquashpose({"init", "cages/ball.obj", "-o", "shots/ball.json"}, dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const scene::Scene scene = scene::loadScene((dir / "shots" / "ball.json").string());
+  EXPECT_EQ(scene.cagePath, "../cages/ball.obj");
+  EXPECT_EQ(scene.cage.vertexCount(), 386);
+}
+
+TEST(Init, RefusesToOverwriteUnlessForced) {
+  ScratchFolder dir("init_overwrite");
+  fs::copy_file(kSource / "assets" / "cages" / "ball.obj", dir / "ball.obj");
+  clitest::writeFileForTest(dir / "ball.json", "mine");
+  const auto refused = runSquashpose({"init", "ball.obj"}, dir.path());
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_NE(refused.err.find("ball.json exists; pass --force"), std::string::npos) << refused.err;
+  EXPECT_EQ(clitest::slurp(dir / "ball.json"), "mine");
+  const auto forced = runSquashpose({"init", "ball.obj", "--force"}, dir.path());
+  EXPECT_EQ(forced.exitCode, 0) << forced.err;
+  EXPECT_NE(clitest::slurp(dir / "ball.json"), "mine");
+}
+
+TEST(Init, BadInputExits2AndWritesNothing) {
+  ScratchFolder dir("init_bad");
+  fs::copy_file(kSource / "assets" / "cages" / "ball.obj", dir / "ball.obj");
+  clitest::writeFileForTest(dir / "broken.obj", "v 0 0 0\nf 1 2 3\n");
+  const std::vector<std::vector<std::string>> cases = {
+      {"init", "missing.obj"},
+      {"init", "broken.obj"},
+      {"init", "ball.obj", "--frames", "9:3"},
+      {"init", "ball.obj", "--frames", "x"},
+      {"init", "ball.obj", "--fps", "0"},
+      {"init", "ball.obj", "--fps", "nan"},
+      {"init", "ball.obj", "--layer", ""},
+      {"init", "ball.obj", "-o", "ball.txt"},
+      {"init"},
+  };
+  for (const auto& args : cases) {
+    SCOPED_TRACE(args.back());
+    const auto r = runSquashpose(args, dir.path());
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("squashpose: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"ball.obj", "broken.obj"}));
+}
+
+}  // namespace
+}  // namespace squashpose
