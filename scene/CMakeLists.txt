@@ -8,11 +8,17 @@ squashpose_add_library(scene
     per_vertex_files.cpp
     point_file.cpp
     scene_keys.cpp
+    scene_read_animation.cpp
+    scene_read_instances.cpp
+    scene_read_layers.cpp
+    scene_read_output.cpp
+    scene_read_pose.cpp
     scene_reader.cpp
     scene_writer.cpp
     # private headers
     json_format.h
     json_reader.h
+    scene_reader.h
   PUBLIC_HEADERS
     per_vertex_files.h
     point_file.h
