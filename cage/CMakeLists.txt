@@ -9,9 +9,12 @@ squashpose_add_library(cage
     obj_reader.cpp
     obj_writer.cpp
     refiner.cpp
+    refiner_build.cpp
+    refiner_corners.cpp
     refiner_kernels.cpp
     refiner_topology.cpp
     # private headers
+    refiner_impl.h
     refiner_pool.h
     refiner_tables.h
     refiner_topology.h
