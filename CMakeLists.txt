@@ -31,6 +31,7 @@ add_subdirectory(cage)      # cage, OBJ/OFF/PLY, validation, refinement
 add_subdirectory(scene)     # the authoring data and its JSON
 add_subdirectory(deformer)  # compile a scene into a Rig; evaluate per frame
 add_subdirectory(bake)      # the bake and its writers (GLB, OBJ, CSV, PNG)
+add_subdirectory(python)    # the Python module over the libraries (pybind11)
 
 # Programs on top of the libraries.
 add_subdirectory(cli)
