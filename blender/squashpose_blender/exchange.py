@@ -1,0 +1,186 @@
+"""Export the shot as a squashpose scene, and import one.
+
+Export writes, beside NAME.json: NAME.obj (the cage in Blender's vertex
+order, Y-up), NAME_frames/NAME_%04d.obj (the evaluated cage of every frame,
+when something deforms it), one sculpt OBJ per stored instance, and the
+object transform as one linear key per frame. Import builds the object, its
+animation (transform keys; per-frame cages through a Mesh Cache modifier
+reading a PC2 file beside the scene), the layers and instances, then solves.
+"""
+import os
+import struct
+
+import bpy
+import numpy as np
+
+from . import axes, instances, sampling, scene_build
+from .sp_module import sp
+
+
+def export_scene(context, obj, path):
+    shot = sampling.sample_shot(context, obj)
+    scene, _ = scene_build.build_scene(obj, shot)
+    rig = sp.Rig(scene, build_refiner=False)  # refuse before writing anything
+    folder, stem = os.path.dirname(os.path.abspath(path)), os.path.splitext(os.path.basename(path))[0]
+    os.makedirs(folder, exist_ok=True)
+    scene.cage_path = f"{stem}.obj"
+    sp.save_obj(scene.cage, os.path.join(folder, scene.cage_path))
+    if scene.per_vertex_frame_count:
+        pattern = f"{stem}_frames/{stem}_%04d.obj"
+        os.makedirs(os.path.join(folder, f"{stem}_frames"), exist_ok=True)
+        frame_cage = sp.parse_obj(scene.cage.to_obj_text(), scene.cage_path, scene.cage.scheme)
+        cages = np.stack([scene.per_vertex_positions(f) for f in range(shot.first, shot.last + 1)])
+        for i, frame in enumerate(range(shot.first, shot.last + 1)):
+            frame_cage.positions = cages[i]
+            sp.save_obj(frame_cage, os.path.join(folder, pattern % frame))
+        scene.set_per_vertex(shot.first, cages, pattern)
+    layers = scene.layers
+    for layer in layers:
+        out = []
+        for inst in layer.instances:
+            if inst.kind == sp.InstanceKind.DELTA:
+                sculpt = np.asarray(rig.base_cage(inst.frame)) + inst.shape
+                inst = sp.PoseInstance(inst.name, inst.frame, sp.InstanceKind.SCULPT, sculpt, inst.enabled)
+            out.append(inst)
+        layer.instances = out
+    scene.layers = layers
+    scene.output_name = stem
+    sp.save_scene(scene, os.path.join(folder, f"{stem}.json"))
+    return scene
+
+
+def _write_pc2(path, frames, first, fps):
+    """Point Cache 2: header, then float32 (frames, V, 3) in Blender axes."""
+    with open(path + ".tmp", "wb") as f:
+        f.write(struct.pack("<12siiffi", b"POINTCACHE2\0", 1, frames.shape[1], float(first), 1.0, frames.shape[0]))
+        f.write(np.ascontiguousarray(frames, dtype=np.float32).tobytes())
+    os.replace(path + ".tmp", path)
+
+
+def _object_from_cage(context, cage, name):
+    mesh = bpy.data.meshes.new(name)
+    counts = np.array(cage.face_vertex_counts, dtype=np.int32)
+    mesh.vertices.add(cage.vertex_count)
+    mesh.vertices.foreach_set("co", axes.points_to_blender(cage.positions).astype(np.float32).ravel())
+    mesh.loops.add(len(cage.face_vertex_indices))
+    mesh.loops.foreach_set("vertex_index", np.array(cage.face_vertex_indices, dtype=np.int32))
+    mesh.polygons.add(len(counts))
+    mesh.polygons.foreach_set("loop_start", np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.int32))
+    mesh.polygons.foreach_set("loop_total", counts)
+    mesh.update(calc_edges=True)
+    mesh.validate()
+    obj = bpy.data.objects.new(name, mesh)
+    context.collection.objects.link(obj)
+    return obj
+
+
+def _key_transform(obj, keys):
+    obj.rotation_mode = "QUATERNION"
+    t = axes.points_to_blender(keys["translations"])
+    q = axes.quaternion_to_blender(keys["quaternions"])
+    s = axes.scale_to_blender(keys["scales"])
+    obj.animation_data_create()
+    action = obj.animation_data.action = bpy.data.actions.new(f"{obj.name}Action")
+    for path, values in (("location", t), ("rotation_quaternion", q), ("scale", s)):
+        for index in range(values.shape[1]):
+            fc = action.fcurves.new(path, index=index)
+            fc.keyframe_points.add(len(keys["frames"]))
+            co = np.empty(2 * len(keys["frames"]), dtype=np.float32)
+            co[0::2], co[1::2] = keys["frames"], values[:, index]
+            fc.keyframe_points.foreach_set("co", co)
+            for kp in fc.keyframe_points:
+                kp.interpolation = "LINEAR"
+            fc.update()
+
+
+FEATURE_NAMES = {v: k for k, v in scene_build.FEATURE_KINDS.items()}
+NORMALISATION_NAMES = {v: k for k, v in scene_build.NORMALISATIONS.items()}
+
+
+def _import_layer(obj, scene, rig, index, layer):
+    target = obj.squashpose.layers.add()
+    target.name, target.enabled = layer.name, layer.enabled
+    tracker = layer.pose_space.tracker
+    if tracker.kind == sp.TrackerKind.VERTEX:
+        target.tracker, target.vertex = "VERTEX", tracker.vertices[0]
+    elif tracker.kind == sp.TrackerKind.CENTROID:
+        group = obj.vertex_groups.new(name=f"squashpose {layer.name}")
+        group.add(list(tracker.vertices), 1.0, "REPLACE")
+        target.tracker, target.vertex_group = "GROUP", group.name
+    target.normalisation = NORMALISATION_NAMES[layer.pose_space.normalisation]
+    scales = list(layer.pose_space.scales)
+    for feature in layer.pose_space.features:
+        f = target.features.add()
+        f.kind = FEATURE_NAMES[feature.kind]
+        f.channel = feature.channel
+        if f.kind in scene_build.SCALAR_FEATURES:
+            f.scale = scales.pop(0) if scales else 1.0
+        else:
+            f.use_x, f.use_y, f.use_z = axes.mask_to_blender(feature.mask)
+            per_axis = {a: (scales.pop(0) if scales else 1.0) for a in "xyz" if a in feature.mask}
+            f.scale_x, f.scale_z, f.scale_y = (per_axis.get(a, 1.0) for a in "xyz")
+    target.use_sigma, target.sigma = layer.sigma is not None, layer.sigma or 1.0
+    target.lambda_ = layer.lambda_
+    deltas = {}
+    if layer.enabled:
+        for i, scene_index in enumerate(rig.instance_scene_indices(index)):
+            deltas[scene_index] = np.asarray(rig.instance_cage_delta(index, i))
+    for k, inst in enumerate(layer.instances):
+        added = target.instances.add()
+        added.name, added.frame, added.enabled = inst.name, inst.frame, inst.enabled
+        added.uid = obj.squashpose.next_uid
+        obj.squashpose.next_uid += 1
+        added.is_null = inst.kind == sp.InstanceKind.NULL
+        if not added.is_null:
+            delta = deltas.get(k)
+            if delta is None:  # disabled: the rig did not compile it
+                base = (scene.per_vertex_positions(inst.frame) if scene.per_vertex_frame_count
+                        else scene.cage.positions)
+                delta = inst.shape if inst.kind == sp.InstanceKind.DELTA else inst.shape - base
+            instances.set_delta(obj, added, axes.points_to_blender(delta))
+
+
+def import_scene(context, path):
+    from . import solver
+    scene = sp.load_scene(path)
+    rig = sp.Rig(scene, build_refiner=False)
+    name = scene.output_name or os.path.splitext(os.path.basename(path))[0]
+    with solver.suspended():
+        obj = _object_from_cage(context, scene.cage, name)
+        keys = scene.transform_keys()
+        if len(keys["frames"]):
+            _key_transform(obj, keys)
+        context.scene.frame_start, context.scene.frame_end = scene.frames
+        context.scene.render.fps, context.scene.render.fps_base = max(1, round(scene.fps)), 1.0
+        context.scene.render.fps_base = context.scene.render.fps / scene.fps
+        if scene.per_vertex_frame_count:
+            first = scene.per_vertex_first_frame
+            frames = np.stack([axes.points_to_blender(scene.per_vertex_positions(first + i))
+                               for i in range(scene.per_vertex_frame_count)])
+            pc2 = os.path.splitext(os.path.abspath(path))[0] + ".pc2"
+            _write_pc2(pc2, frames, first, scene.fps)
+            cache = obj.modifiers.new("Per-frame cage", "MESH_CACHE")
+            cache.cache_format, cache.filepath = "PC2", pc2
+            cache.frame_start, cache.frame_scale = float(first), 1.0
+            cache.forward_axis, cache.up_axis = "POS_Y", "POS_Z"
+        for name_, values in ((n, scene.channel(n)) for n in scene.channel_names):
+            frames_, vals, _ = values
+            obj[name_] = 0.0
+            obj.animation_data_create()
+            if obj.animation_data.action is None:
+                obj.animation_data.action = bpy.data.actions.new(f"{obj.name}Action")
+            fc = obj.animation_data.action.fcurves.new(f'["{name_}"]')
+            for f, v in zip(frames_, vals):
+                fc.keyframe_points.insert(f, v).interpolation = "LINEAR"
+        sub = obj.modifiers.new("Subdivision", "SUBSURF")
+        sub.levels = sub.render_levels = scene.output_level
+        sub.use_limit_surface = scene.output_limit
+        sub.quality = 6
+        if scene.cage.scheme == sp.Scheme.BILINEAR:
+            sub.subdivision_type = "SIMPLE"
+        for index, layer in enumerate(scene.layers):
+            _import_layer(obj, scene, rig, index, layer)
+        obj.squashpose.solved = True
+    context.view_layer.objects.active = obj
+    obj.select_set(True)
+    return obj

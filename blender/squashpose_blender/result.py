@@ -1,0 +1,146 @@
+"""The solve's result, in plain Blender data so it plays without the add-on:
+a Geometry Nodes modifier "SquashPose" right before the subdivision that adds
+Σ α_i·delta_i (each delta a point attribute of the mesh, object space) to the
+evaluated cage, its weight inputs keyed once per frame with linear keys.
+Socket limits are Blender's widest, so nothing clamps a weight outside [0, 1]."""
+import bpy
+import numpy as np
+
+from .sampling import MODIFIER_NAME, first_subdivision_index, result_modifier
+
+WIDEST = 3.4028234663852886e38
+
+
+def _new_input(tree, socket_type, name):
+    if hasattr(tree, "interface"):  # Blender 4.0 and later
+        return tree.interface.new_socket(name, in_out="INPUT", socket_type=socket_type)
+    return tree.inputs.new(socket_type, name)
+
+
+def _new_output(tree, socket_type, name):
+    if hasattr(tree, "interface"):
+        return tree.interface.new_socket(name, in_out="OUTPUT", socket_type=socket_type)
+    return tree.outputs.new(socket_type, name)
+
+
+def _vector_output(node):
+    return next(o for o in node.outputs if o.type == "VECTOR" and o.enabled)
+
+
+def build_tree(name, terms):
+    """A node group: Geometry -> Set Position(offset = Σ weight_k · attribute_k) -> remove the attributes.
+    terms: [(input name, attribute name)]. Returns (tree, [input identifier per term])."""
+    tree = bpy.data.node_groups.get(name) or bpy.data.node_groups.new(name, "GeometryNodeTree")
+    tree.nodes.clear()
+    if hasattr(tree, "interface"):
+        tree.interface.clear()
+    else:
+        tree.inputs.clear()
+        tree.outputs.clear()
+    if hasattr(tree, "is_modifier"):
+        tree.is_modifier = True
+    _new_input(tree, "NodeSocketGeometry", "Geometry")
+    _new_output(tree, "NodeSocketGeometry", "Geometry")
+    sockets = []
+    for input_name, _ in terms:
+        s = _new_input(tree, "NodeSocketFloat", input_name)
+        s.min_value, s.max_value, s.default_value = -WIDEST, WIDEST, 0.0
+        sockets.append(s)
+    group_in = tree.nodes.new("NodeGroupInput")
+    group_out = tree.nodes.new("NodeGroupOutput")
+    group_in.location, group_out.location = (-600, 0), (600 + 200 * len(terms), 0)
+    geometry = group_in.outputs[0]
+    total = None
+    for k, (_, attribute) in enumerate(terms):
+        read = tree.nodes.new("GeometryNodeInputNamedAttribute")
+        read.data_type = "FLOAT_VECTOR"
+        read.inputs["Name"].default_value = attribute
+        read.location = (-400, -200 * k - 200)
+        scaled = tree.nodes.new("ShaderNodeVectorMath")
+        scaled.operation = "SCALE"
+        scaled.location = (-200, -200 * k - 200)
+        tree.links.new(_vector_output(read), scaled.inputs[0])
+        tree.links.new(group_in.outputs[k + 1], scaled.inputs["Scale"])
+        if total is None:
+            total = scaled.outputs[0]
+        else:
+            add = tree.nodes.new("ShaderNodeVectorMath")
+            add.operation = "ADD"
+            add.location = (0, -200 * k - 200)
+            tree.links.new(total, add.inputs[0])
+            tree.links.new(scaled.outputs[0], add.inputs[1])
+            total = add.outputs[0]
+    if total is not None:
+        move = tree.nodes.new("GeometryNodeSetPosition")
+        move.location = (200, 0)
+        tree.links.new(geometry, move.inputs["Geometry"])
+        tree.links.new(total, move.inputs["Offset"])
+        geometry = move.outputs[0]
+    # The deltas are inputs of this modifier only: the subdivision need not carry them.
+    for k, (_, attribute) in enumerate(terms):
+        remove = tree.nodes.new("GeometryNodeRemoveAttribute")
+        remove.inputs["Name"].default_value = attribute
+        remove.location = (400 + 200 * k, 0)
+        tree.links.new(geometry, remove.inputs["Geometry"])
+        geometry = remove.outputs[0]
+    tree.links.new(geometry, group_out.inputs[0])
+    return tree, [s.identifier for s in sockets]
+
+
+def ensure_modifier(obj):
+    mod = result_modifier(obj)
+    if mod is None:
+        mod = obj.modifiers.new(MODIFIER_NAME, "NODES")
+    # Right before the subdivision: after the armature and every other deformer.
+    target = first_subdivision_index(obj)
+    current = list(obj.modifiers).index(mod)
+    if current < target - 1 or current > target:
+        with bpy.context.temp_override(object=obj):
+            bpy.ops.object.modifier_move_to_index(modifier=mod.name, index=target - 1 if current < target else target)
+    return mod
+
+
+def _action(obj):
+    if obj.animation_data is None:
+        obj.animation_data_create()
+    if obj.animation_data.action is None:
+        obj.animation_data.action = bpy.data.actions.new(f"{obj.name}Action")
+    return obj.animation_data.action
+
+
+def remove_weight_keys(obj):
+    ad = obj.animation_data
+    if ad is None or ad.action is None:
+        return
+    prefix = f'modifiers["{MODIFIER_NAME}"]'
+    for fc in [fc for fc in ad.action.fcurves if fc.data_path.startswith(prefix)]:
+        ad.action.fcurves.remove(fc)
+
+
+def key_weights(obj, identifiers, first, weights):
+    """weights: (frames, terms); one linear key per frame on each modifier input."""
+    remove_weight_keys(obj)
+    action = _action(obj)
+    frames = np.arange(first, first + weights.shape[0], dtype=np.float32)
+    for k, identifier in enumerate(identifiers):
+        fc = action.fcurves.new(f'modifiers["{MODIFIER_NAME}"]["{identifier}"]', index=0,
+                                action_group=MODIFIER_NAME)
+        fc.keyframe_points.add(len(frames))
+        co = np.empty(2 * len(frames), dtype=np.float32)
+        co[0::2], co[1::2] = frames, weights[:, k]
+        fc.keyframe_points.foreach_set("co", co)
+        for kp in fc.keyframe_points:
+            kp.interpolation = "LINEAR"
+        fc.extrapolation = "CONSTANT"
+        fc.update()
+
+
+def write_result(obj, first, terms, weights):
+    """terms: [(input name, attribute)], weights: (frames, len(terms)) float64."""
+    mod = ensure_modifier(obj)
+    tree, identifiers = build_tree(f"SquashPose {obj.name}", terms)
+    mod.node_group = tree
+    for identifier in identifiers:
+        mod[identifier] = 0.0
+    key_weights(obj, identifiers, first, weights)
+    obj.update_tag()

@@ -1,0 +1,132 @@
+"""The paper's bouncing ball built in Blender by script: keyed bounces, three
+sculpted instances on the first bounce and a null at rest. Solved by the
+add-on, exported, baked by the squashpose CLI: Blender's evaluated mesh equals
+the bake at every frame, subdivision off and on, to 1e-5 of its bounding box.
+Weights outside [0, 1] survive; the result plays with the add-on disabled
+after save and reopen."""
+import os
+
+import bpy
+import numpy as np
+
+import sys
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blender_support as bs  # noqa: E402
+
+CLI, OUT = bs.args()
+addon = bs.enable_addon()
+FIRST, LAST = 1, 72
+# (frame, height): a ball dropped from 2 units bouncing twice, then at rest on the ground.
+BOUNCES = [(1, 2.0), (15, 0.25), (27, 1.2), (39, 0.25), (48, 0.6), (57, 0.25), (72, 0.25)]
+
+
+def build_ball():
+    bs.fresh_file()
+    scene = bpy.context.scene
+    scene.frame_start, scene.frame_end = FIRST, LAST
+    scene.render.fps = 24
+    ball = bs.quad_ball()
+    for frame, z in BOUNCES:
+        ball.location = (0.03 * (frame - 1), 0.0, z)
+        ball.keyframe_insert("location", frame=frame)
+    for fc in ball.animation_data.action.fcurves:  # contacts are sharp, flights smooth
+        for kp in fc.keyframe_points:
+            kp.interpolation = "BEZIER" if kp.co[1] > 0.3 else "LINEAR"
+    bs.add_subdivision(ball, 2)
+    bpy.ops.squashpose.layer_add()
+    layer = ball.squashpose.layers[0]
+    layer.name = "squash-stretch"
+    layer.features.clear()
+    for kind, axes in (("POSITION", "Z"), ("DIRECTION", "Z"), ("SPEED", "")):
+        f = layer.features.add()
+        f.kind = kind
+        f.use_x, f.use_y, f.use_z = "X" in axes, "Y" in axes, "Z" in axes
+    for frame, name, xy, z in ((14, "stretch-before", 0.85, 1.35), (15, "squash", 1.3, 0.55),
+                               (16, "stretch-after", 0.9, 1.25)):
+        scene.frame_set(frame)
+        bpy.ops.squashpose.instance_add(name=name)
+        inst = layer.instances[-1]
+        bs.sculpt(ball, inst, xy, z)
+        assert bpy.ops.squashpose.instance_store() == {"FINISHED"}, ball.squashpose.last_error
+    scene.frame_set(70)
+    bpy.ops.squashpose.instance_add(name="at-rest", null=True)
+    assert ball.squashpose.last_error == "", ball.squashpose.last_error
+    return ball
+
+
+def export_and_bake(ball, name, level, limit):
+    path = os.path.join(OUT, name, f"{name}.json")
+    assert bpy.ops.squashpose.export_scene(filepath=path) == {"FINISHED"}
+    bs.bake(CLI, path, os.path.join(OUT, name, f"bake-{level}"), level, limit)
+    return os.path.join(OUT, name, f"bake-{level}")
+
+
+def test_subdivision_off_matches_the_core_and_the_bake_vertex_for_vertex():
+    ball = build_ball()
+    ball.modifiers["Subdivision"].show_viewport = False
+    # The exported scene through the module's Rig first (the deformed cage itself) ...
+    path = os.path.join(OUT, "ball-cage", "ball-cage.json")
+    assert bpy.ops.squashpose.export_scene(filepath=path) == {"FINISHED"}
+    from squashpose_blender.sp_module import sp
+    rig = sp.Rig(sp.load_scene(path), build_refiner=False)
+    for frame in range(FIRST, LAST + 1):
+        ours, core = bs.evaluated_world(ball, frame), rig.evaluate_cage(frame)
+        tolerance = 1e-5 * np.linalg.norm(np.ptp(core, axis=0))
+        assert np.abs(ours - core).max() <= tolerance, f"frame {frame}: {np.abs(ours - core).max():.3g} from the core"
+    # ... then the CLI's bake of it at level 0 without the limit.
+    baked = export_and_bake(ball, "ball-cage", 0, False)
+    worst = bs.compare_every_frame(ball, baked, range(FIRST, LAST + 1), 1e-5, match_order=False)
+    print(f"  cage: worst {worst:.2e} of the bounding box")
+
+
+def test_subdivision_on_matches_the_limit_bake():
+    ball = build_ball()
+    baked = export_and_bake(ball, "ball", 2, True)
+    worst = bs.compare_every_frame(ball, baked, range(FIRST, LAST + 1), 1e-5, match_order=True)
+    print(f"  level 2 limit: worst {worst:.2e} of the bounding box")
+
+
+def weights(obj):
+    action = obj.animation_data.action
+    return {fc.data_path: np.array([kp.co[1] for kp in fc.keyframe_points])
+            for fc in action.fcurves if fc.data_path.startswith('modifiers["SquashPose"]')}
+
+
+def test_squash_deforms_at_contact_and_weights_leave_zero_to_one():
+    ball = build_ball()
+    curves = weights(ball)
+    assert len(curves) == 3, f"one keyed weight per sculpted instance, got {sorted(curves)}"
+    values = np.concatenate(list(curves.values()))
+    assert values.min() < -1e-3 or values.max() > 1 + 1e-3, "expected RBF weights outside [0, 1]"
+    # The evaluated weight is the keyed value, unclamped, at a frame where it leaves [0, 1].
+    path, curve = max(curves.items(), key=lambda kv: np.abs(kv[1] - 0.5).max())
+    frame = FIRST + int(np.abs(curve - 0.5).argmax())
+    bpy.context.scene.frame_set(frame)
+    identifier = path.split('"]["')[1].rstrip('"]')
+    assert abs(ball.modifiers["SquashPose"][identifier] - curve[frame - FIRST]) < 1e-6
+    ball.modifiers["Subdivision"].show_viewport = False
+    height = np.ptp(bs.evaluated_world(ball, 15)[:, 1])
+    assert abs(height - 0.5 * 0.55) < 1e-4, f"squash height {height} at contact"
+
+
+def test_plays_the_same_with_the_addon_disabled_after_reopening():
+    ball = build_ball()
+    before = {f: bs.evaluated_world(ball, f) for f in range(FIRST, LAST + 1)}
+    path = os.path.join(OUT, "reopen", "ball.blend")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    bpy.ops.wm.save_as_mainfile(filepath=path)
+    addon.unregister()
+    try:
+        bpy.ops.wm.open_mainfile(filepath=path)
+        assert not hasattr(bpy.ops.squashpose, "solve") or not hasattr(bpy.types.Object, "squashpose")
+        ball = bpy.data.objects["Ball"]
+        for f, positions in before.items():
+            after = bs.evaluated_world(ball, f)
+            assert np.array_equal(after, positions), f"frame {f} differs after reopening without the add-on"
+    finally:
+        addon.register()
+
+
+bs.run([test_subdivision_off_matches_the_core_and_the_bake_vertex_for_vertex, test_subdivision_on_matches_the_limit_bake,
+        test_squash_deforms_at_contact_and_weights_leave_zero_to_one,
+        test_plays_the_same_with_the_addon_disabled_after_reopening])
