@@ -160,3 +160,31 @@ def compare_every_frame(obj, out_dir, frames, relative, match_order):
         worst = max(worst, err / (tolerance / relative))
     return worst
 
+
+
+def export(obj, out, name):
+    path = os.path.join(out, name, f"{name}.json")
+    bpy.context.view_layer.objects.active = obj
+    result = bpy.ops.squashpose.export_scene(filepath=path)
+    assert result == {"FINISHED"}, result
+    return path
+
+
+def expect_cage_matches_core(obj, path, frames, relative=1e-5):
+    """Subdivision off: Blender's evaluated cage against the exported scene's Rig.evaluate_cage."""
+    from squashpose_blender.sp_module import sp
+    rig = sp.Rig(sp.load_scene(path), build_refiner=False)
+    worst = 0.0
+    for frame in frames:
+        ours, core = evaluated_world(obj, frame), rig.evaluate_cage(frame)
+        scale = np.linalg.norm(np.ptp(core, axis=0))
+        err = np.linalg.norm(ours - core, axis=1).max()
+        assert err <= relative * scale, f"frame {frame}: {err:.3g} from the core, above {relative * scale:.3g}"
+        worst = max(worst, err / scale)
+    return worst
+
+
+def expect_matches_bake(cli, obj, path, frames, level, limit, match_order, relative=1e-5):
+    out_dir = os.path.join(os.path.dirname(path), f"bake-{level}")
+    bake(cli, path, out_dir, level, limit)
+    return compare_every_frame(obj, out_dir, frames, relative, match_order)

@@ -54,35 +54,25 @@ def build_ball():
     return ball
 
 
-def export_and_bake(ball, name, level, limit):
-    path = os.path.join(OUT, name, f"{name}.json")
-    assert bpy.ops.squashpose.export_scene(filepath=path) == {"FINISHED"}
-    bs.bake(CLI, path, os.path.join(OUT, name, f"bake-{level}"), level, limit)
-    return os.path.join(OUT, name, f"bake-{level}")
-
-
-def test_subdivision_off_matches_the_core_and_the_bake_vertex_for_vertex():
+def test_subdivision_off_matches_the_core_vertex_for_vertex():
     ball = build_ball()
     ball.modifiers["Subdivision"].show_viewport = False
-    # The exported scene through the module's Rig first (the deformed cage itself) ...
-    path = os.path.join(OUT, "ball-cage", "ball-cage.json")
-    assert bpy.ops.squashpose.export_scene(filepath=path) == {"FINISHED"}
-    from squashpose_blender.sp_module import sp
-    rig = sp.Rig(sp.load_scene(path), build_refiner=False)
-    for frame in range(FIRST, LAST + 1):
-        ours, core = bs.evaluated_world(ball, frame), rig.evaluate_cage(frame)
-        tolerance = 1e-5 * np.linalg.norm(np.ptp(core, axis=0))
-        assert np.abs(ours - core).max() <= tolerance, f"frame {frame}: {np.abs(ours - core).max():.3g} from the core"
-    # ... then the CLI's bake of it at level 0 without the limit.
-    baked = export_and_bake(ball, "ball-cage", 0, False)
-    worst = bs.compare_every_frame(ball, baked, range(FIRST, LAST + 1), 1e-5, match_order=False)
-    print(f"  cage: worst {worst:.2e} of the bounding box")
+    path = bs.export(ball, OUT, "ball-cage")
+    worst = bs.expect_cage_matches_core(ball, path, range(FIRST, LAST + 1))
+    print(f"  cage vs core: worst {worst:.2e} of the bounding box")
+
+
+def test_subdivision_off_matches_the_cli_bake_at_level_zero():
+    ball = build_ball()
+    ball.modifiers["Subdivision"].show_viewport = False
+    path = bs.export(ball, OUT, "ball-cage-cli")
+    bs.expect_matches_bake(CLI, ball, path, range(FIRST, LAST + 1), 0, False, match_order=False)
 
 
 def test_subdivision_on_matches_the_limit_bake():
     ball = build_ball()
-    baked = export_and_bake(ball, "ball", 2, True)
-    worst = bs.compare_every_frame(ball, baked, range(FIRST, LAST + 1), 1e-5, match_order=True)
+    path = bs.export(ball, OUT, "ball")
+    worst = bs.expect_matches_bake(CLI, ball, path, range(FIRST, LAST + 1), 2, True, match_order=True)
     print(f"  level 2 limit: worst {worst:.2e} of the bounding box")
 
 
@@ -127,6 +117,7 @@ def test_plays_the_same_with_the_addon_disabled_after_reopening():
         addon.register()
 
 
-bs.run([test_subdivision_off_matches_the_core_and_the_bake_vertex_for_vertex, test_subdivision_on_matches_the_limit_bake,
+bs.run([test_subdivision_off_matches_the_core_vertex_for_vertex, test_subdivision_off_matches_the_cli_bake_at_level_zero,
+        test_subdivision_on_matches_the_limit_bake,
         test_squash_deforms_at_contact_and_weights_leave_zero_to_one,
         test_plays_the_same_with_the_addon_disabled_after_reopening])
