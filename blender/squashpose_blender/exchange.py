@@ -97,7 +97,7 @@ FEATURE_NAMES = {v: k for k, v in scene_build.FEATURE_KINDS.items()}
 NORMALISATION_NAMES = {v: k for k, v in scene_build.NORMALISATIONS.items()}
 
 
-def _import_layer(obj, scene, rig, index, layer):
+def _import_layer(obj, scene, rig, rig_index, layer):
     target = obj.squashpose.layers.add()
     target.name, target.enabled = layer.name, layer.enabled
     tracker = layer.pose_space.tracker
@@ -122,9 +122,9 @@ def _import_layer(obj, scene, rig, index, layer):
     target.use_sigma, target.sigma = layer.sigma is not None, layer.sigma or 1.0
     target.lambda_ = layer.lambda_
     deltas = {}
-    if layer.enabled:
-        for i, scene_index in enumerate(rig.instance_scene_indices(index)):
-            deltas[scene_index] = np.asarray(rig.instance_cage_delta(index, i))
+    if layer.enabled and rig_index < rig.layer_count:
+        for i, scene_index in enumerate(rig.instance_scene_indices(rig_index)):
+            deltas[scene_index] = np.asarray(rig.instance_cage_delta(rig_index, i))
     for k, inst in enumerate(layer.instances):
         added = target.instances.add()
         added.name, added.frame, added.enabled = inst.name, inst.frame, inst.enabled
@@ -151,7 +151,7 @@ def import_scene(context, path):
         if len(keys["frames"]):
             _key_transform(obj, keys)
         context.scene.frame_start, context.scene.frame_end = scene.frames
-        context.scene.render.fps, context.scene.render.fps_base = max(1, round(scene.fps)), 1.0
+        context.scene.render.fps = max(1, round(scene.fps))
         context.scene.render.fps_base = context.scene.render.fps / scene.fps
         if scene.per_vertex_frame_count:
             first = scene.per_vertex_first_frame
@@ -178,8 +178,12 @@ def import_scene(context, path):
         sub.quality = 6
         if scene.cage.scheme == sp.Scheme.BILINEAR:
             sub.subdivision_type = "SIMPLE"
-        for index, layer in enumerate(scene.layers):
-            _import_layer(obj, scene, rig, index, layer)
+        layers = scene.layers
+        holds_all = rig.layer_count == len(layers)  # else the rig holds the enabled layers only
+        enabled_before = 0
+        for index, layer in enumerate(layers):
+            _import_layer(obj, scene, rig, index if holds_all else enabled_before, layer)
+            enabled_before += layer.enabled
         obj.squashpose.solved = True
     context.view_layer.objects.active = obj
     obj.select_set(True)
