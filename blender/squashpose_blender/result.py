@@ -95,6 +95,10 @@ def ensure_modifier(obj):
     target = first_subdivision_index(obj)
     current = list(obj.modifiers).index(mod)
     if current < target - 1 or current > target:
+        index = target - 1 if current < target else target
+        if hasattr(obj.modifiers, "move"):  # Blender 3.5 and later: no evaluation
+            obj.modifiers.move(current, index)
+            return mod
         with bpy.context.temp_override(object=obj):
             bpy.ops.object.modifier_move_to_index(modifier=mod.name, index=target - 1 if current < target else target)
     return mod

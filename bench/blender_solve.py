@@ -1,0 +1,95 @@
+"""Measures the Blender add-on on the reference workload (docs/design.md §6): a
+10,088-vertex quad-sphere cage, 8 instances, 240 frames, Subdivision level 3.
+
+  blender -b --factory-startup --python bench/blender_solve.py -- BUILD_DIR [PLAYBACK_FRAMES]
+
+Reports the solve's parts (sampling Blender's animation, building the scene,
+the C++ core: compile + α for every frame, writing the keys) as ratios to the
+sampling, and the playback frame time with the result against the same object
+without it. Times vary with the machine; the ratios are the result."""
+import os
+import sys
+import time
+
+import bmesh
+import bpy
+import numpy as np
+
+argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+build = os.path.abspath(argv[0] if argv else "build")
+playback_frames = int(argv[1]) if len(argv) > 1 else 24
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path[:0] = [os.path.join(build, "python"), os.path.join(here, "..", "blender")]
+import squashpose_blender  # noqa: E402
+from squashpose_blender import instances, solver  # noqa: E402
+
+squashpose_blender.register()
+bpy.ops.wm.read_factory_settings(use_empty=True)
+scene = bpy.context.scene
+scene.frame_start, scene.frame_end = 1, 240
+
+bm = bmesh.new()
+bmesh.ops.create_cube(bm, size=2.0)
+bmesh.ops.subdivide_edges(bm, edges=bm.edges[:], cuts=40, use_grid_fill=True)
+for v in bm.verts:
+    v.co = v.co.normalized()
+mesh = bpy.data.meshes.new("Sphere")
+bm.to_mesh(mesh)
+bm.free()
+obj = bpy.data.objects.new("Sphere", mesh)
+scene.collection.objects.link(obj)
+bpy.context.view_layer.objects.active = obj
+for frame in range(1, 241, 20):
+    obj.location = (0.02 * frame, 0, 1.0 + 2.0 * abs(np.sin(frame / 40.0)))
+    obj.keyframe_insert("location", frame=frame)
+sub = obj.modifiers.new("Subdivision", "SUBSURF")
+sub.levels = sub.render_levels = 3
+bpy.ops.squashpose.layer_add()
+layer = obj.squashpose.layers[0]
+co = np.array([v.co for v in mesh.vertices])
+with solver.suspended():
+    for k in range(8):
+        scene.frame_set(1 + 30 * k)
+        inst = instances.add_instance(bpy.context, obj, layer, f"pose{k}", null=True)
+        inst.is_null = False
+        instances.set_delta(obj, inst, co * (0.05 * (k + 1)) * [1, 1, -1])
+print(f"cage: {len(mesh.vertices)} vertices, {len(mesh.polygons)} faces; 8 instances; 240 frames")
+
+assert bpy.ops.squashpose.solve() == {"FINISHED"}, obj.squashpose.last_error
+t = dict(solver.timings)
+print("solve parts (s):", {k: round(v, 4) for k, v in t.items()})
+print(f"  core (compile + alpha at every frame) / sampling = {t['core'] / t['sample']:.4f}")
+print(f"  writing the keys / sampling = {t['write'] / t['sample']:.4f}")
+print(f"  building the scene / sampling = {t['build'] / t['sample']:.4f}")
+
+
+def playback(frames):
+    start = time.perf_counter()
+    for f in range(1, frames + 1):
+        scene.frame_set(f)
+        dg = bpy.context.evaluated_depsgraph_get()
+        ev = obj.evaluated_get(dg)
+        m = ev.to_mesh()
+        ev.to_mesh_clear()
+    return (time.perf_counter() - start) / frames
+
+
+# The same object without the result: no SquashPose modifier, no delta attributes.
+plain_mesh = mesh.copy()
+for name in [a.name for a in plain_mesh.attributes if a.name.startswith("squashpose_")]:
+    plain_mesh.attributes.remove(plain_mesh.attributes[name])
+result_obj = obj
+obj = bpy.data.objects.new("Plain", plain_mesh)
+scene.collection.objects.link(obj)
+obj.animation_data_create()
+obj.animation_data.action = result_obj.animation_data.action
+obj.modifiers.new("Subdivision", "SUBSURF").levels = 3
+result_obj.hide_viewport = True
+without = playback(playback_frames)
+obj.hide_viewport, result_obj.hide_viewport = True, False
+obj = result_obj
+with_result = playback(playback_frames)
+print(f"playback at level 3: {with_result * 1e3:.1f} ms/frame with the result, {without * 1e3:.1f} without; "
+      f"ratio {with_result / without:.3f}")
+sys.stdout.flush()
+os._exit(0)
