@@ -30,6 +30,7 @@ add_subdirectory(base)      # errors, file I/O, number text, parallelFor, did-yo
 add_subdirectory(cage)      # cage, OBJ/OFF/PLY, validation, refinement
 add_subdirectory(scene)     # the authoring data and its JSON
 add_subdirectory(deformer)  # compile a scene into a Rig; evaluate per frame
+add_subdirectory(regression)  # limit-surface samples, goldens and their comparison
 add_subdirectory(bake)      # the bake and its writers (GLB, OBJ, CSV, PNG)
 
 # Programs on top of the libraries.

@@ -9,11 +9,9 @@ add_executable(squashpose
   cmd_refine.cpp
   command.cpp
   main.cpp
-  samples_csv.cpp
   args.h
   cage_options.h
-  command.h
-  samples_csv.h)
-target_link_libraries(squashpose PRIVATE squashpose::bake)
+  command.h)
+target_link_libraries(squashpose PRIVATE squashpose::bake squashpose::regression)
 squashpose_target_options(squashpose)
 install(TARGETS squashpose RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

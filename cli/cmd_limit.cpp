@@ -1,48 +1,103 @@
-// squashpose limit CAGE --samples S.csv: exact limit-surface points and normals.
-#include <cstdio>
+// squashpose limit CAGE|SCENE --samples SET: exact limit-surface points and
+// normals of a cage, or of a scene's deformed shot frame by frame; with
+// --expect, their comparison against a golden (exit 0 within tolerance, 1 not).
+#include <charconv>
+#include <cmath>
 #include <iostream>
+#include <string>
+#include <utility>
 #include <vector>
 
-#include "base/file_io.h"
-#include "base/error.h"
-#include "cage/refiner.h"
+#include "bake/bake.h"
 #include "cli/args.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
-#include "cli/samples_csv.h"
+#include "regression/check.h"
+#include "regression/comparison_json.h"
+#include "regression/comparison_summary.h"
+#include "regression/sample_file.h"
 
 namespace squashpose::cli {
 namespace {
 
+using Files = std::vector<std::pair<std::string, std::string>>;
+
 ArgParser limitParser() {
-  ArgParser p("limit", "CAGE --samples S.csv [options]",
-              "Evaluates the limit surface of a cage at (face, u, v) samples: reads CSV rows\n"
-              "face,u,v (face 0-based; header line optional) and writes CSV rows\n"
-              "x,y,z,nx,ny,nz (unit normals) with 17 significant digits.");
-  p.positional("CAGE", "the control cage");
+  ArgParser p("limit", "CAGE|SCENE --samples SET [options]",
+              "Evaluates the limit surface of a cage, or of a scene's deformed cage at each\n"
+              "frame, at (face, u, v) samples and writes CSV rows x,y,z,nx,ny,nz (unit normals,\n"
+              "17 significant digits); a scene's frames are blocks after '# frame F' lines.\n"
+              "SET is a CSV file of rows face,u,v (face 0-based; header optional), or\n"
+              "vertices:L (the level-L vertices refine --limit writes), grid:N (N x N points\n"
+              "on every face) or random:K:SEED (K points, the same for the same seed).\n"
+              "With --expect the values are compared with a golden written earlier by the\n"
+              "same command: exit 0 when every sample is within tolerance, 1 when not.");
+  p.positional("CAGE|SCENE", "the control cage, or a scene (.json)");
   addSchemeOption(p);
-  p.option("--samples", "S.csv", "the samples to evaluate (required)");
-  p.option("--output", "OUT.csv", "where to write (default: standard output)", "-o");
+  p.option("--samples", "SET", "the samples: S.csv, vertices:L, grid:N or random:K:SEED (required)");
+  p.option("--frames", "A:B", "a scene's frames, inside the shot (default the whole shot)");
+  p.option("--output", "OUT.csv",
+           "where to write (default: standard output); a pattern with %04d writes a file per frame", "-o");
+  p.option("--write-samples", "FILE", "also write the samples used, as face,u,v CSV");
+  p.option("--expect", "GOLDEN.csv", "compare with a golden (one file, or a %04d pattern)");
+  p.option("--tolerance", "T", "position tolerance (default 1e-6)");
+  p.option("--relative-to", "bbox|absolute",
+           "T as a fraction of each frame's bounding-box diagonal (default) or in scene units");
+  p.option("--normal-tolerance", "DEG", "normal tolerance in degrees (default 0.001)");
+  p.option("--report", "REPORT.json", "write every sample's difference as JSON (with --expect)");
+  p.option("--threads", "N", "threads over frames, 1..64 (default 2; output does not depend on it)");
   return p;
 }
 
-// Runs the samples one by one to find which line the refiner refused, so the
-// message names the file and line rather than just "sample out of range".
-[[noreturn]] void rethrowWithLine(const cage::Refiner& refiner, const cage::Cage& cage,
-                                  const std::vector<SampleRow>& rows, const std::string& name,
-                                  const InputError& error) {
-  cage::Points3d p(1, 3), n(1, 3);
-  for (const SampleRow& row : rows) {
-    try {
-      refiner.evaluateLimitAt(cage.restPositions, {&row.sample, 1}, p, n);
-    } catch (const InputError& e) {
-      // The refiner numbers the sample within this one-sample call; the line says which.
-      std::string what = e.what();
-      if (const auto at = what.find("sample 0: "); at != std::string::npos) what.erase(0, at + 10);
-      throw InputError(name + ":" + std::to_string(row.line) + ": " + what);
-    }
+double nonNegativeValue(const ArgParser& parser, const ParsedArgs& parsed, std::string_view name,
+                        double fallback) {
+  const auto text = parsed.value(name);
+  if (!text) return fallback;
+  double v = 0;
+  const char* end = text->data() + text->size();
+  const auto [ptr, ec] = std::from_chars(text->data(), end, v);
+  if (text->empty() || ec != std::errc() || ptr != end || !std::isfinite(v) || v < 0)
+    parser.fail(std::string(name) + ": expected a number >= 0, got '" + *text + "'");
+  return v;
+}
+
+void checkCombinations(const ArgParser& parser, const ParsedArgs& parsed, bool scene) {
+  if (!parsed.value("--samples")) parser.fail("missing --samples SET (a file, vertices:L, grid:N or random:K:SEED)");
+  if (scene && parsed.has("--scheme")) parser.fail("--scheme is for a cage; a scene names its own scheme");
+  if (!scene && parsed.has("--frames")) parser.fail("--frames is for a scene; a cage has no frames");
+  if (!parsed.has("--expect"))
+    for (const char* option : {"--tolerance", "--relative-to", "--normal-tolerance", "--report"})
+      if (parsed.has(option)) parser.fail(std::string(option) + " needs --expect GOLDEN.csv");
+}
+
+regression::ShotCheck shotCheck(const ArgParser& parser, const ParsedArgs& parsed) {
+  regression::ShotCheck check;
+  check.input = parsed.positional[0];
+  const bool scene = regression::isScenePath(check.input);
+  checkCombinations(parser, parsed, scene);
+  check.samples = *parsed.value("--samples");
+  if (const auto frames = parsed.value("--frames")) check.frames = bake::parseFrameRange(*frames);
+  if (!scene) {
+    const std::string name = parser.choiceValue(parsed, "--scheme", "catmark", {"catmark", "loop", "bilinear"});
+    check.scheme = name == "loop"       ? cage::Scheme::Loop
+                   : name == "bilinear" ? cage::Scheme::Bilinear
+                                        : cage::Scheme::CatmullClark;
   }
-  throw error;
+  check.golden = parsed.value("--expect").value_or("");
+  check.tolerance.position = nonNegativeValue(parser, parsed, "--tolerance", check.tolerance.position);
+  check.tolerance.normalDegrees =
+      nonNegativeValue(parser, parsed, "--normal-tolerance", check.tolerance.normalDegrees);
+  if (parser.choiceValue(parsed, "--relative-to", "bbox", {"bbox", "absolute"}) == "absolute")
+    check.tolerance.relativeTo = regression::ToleranceScale::Absolute;
+  check.threads = parser.intValue(parsed, "--threads", 2, 1, 64);
+  return check;
+}
+
+std::string countText(const regression::LimitRun& run) {
+  std::string text = std::to_string(run.samples.size()) + " samples";
+  if (!run.table.empty() && run.table.front().frame)
+    text += " x " + std::to_string(run.table.size()) + (run.table.size() == 1 ? " frame" : " frames");
+  return text;
 }
 
 int runLimit(Args args) {
@@ -52,49 +107,39 @@ int runLimit(Args args) {
     std::cout << parser.help();
     return 0;
   }
-  const auto samplesPath = parsed.value("--samples");
-  if (!samplesPath) parser.fail("missing --samples S.csv");
-  const cage::Cage cage = loadCageWithScheme(parser, parsed, parsed.positional[0]);
-  const std::vector<SampleRow> rows = parseSamplesCsv(readWholeFile(*samplesPath), *samplesPath);
-  for (const SampleRow& row : rows)
-    if (row.sample.face >= cage.faceCount())
-      throw InputError(*samplesPath + ":" + std::to_string(row.line) + ": face " +
-                       std::to_string(row.sample.face) + " out of range (the cage has faces 0.." +
-                       std::to_string(cage.faceCount() - 1) + ")");
+  const regression::ShotCheck check = shotCheck(parser, parsed);
+  const regression::LimitRun run = regression::evaluateInput(check);
+  for (const std::string& w : run.warnings) std::cerr << "squashpose: warning: " << w << "\n";
 
-  cage::RefinerOptions options;
-  options.level = 0;  // the limit is exact whatever the level; level 0 keeps the tables small
-  options.limit = true;
-  const cage::Refiner refiner(cage, options);
-  std::vector<cage::SurfaceSample> samples;
-  samples.reserve(rows.size());
-  for (const SampleRow& row : rows) samples.push_back(row.sample);
-  cage::Points3d positions(static_cast<Eigen::Index>(samples.size()), 3);
-  cage::Points3d normals(static_cast<Eigen::Index>(samples.size()), 3);
-  try {
-    refiner.evaluateLimitAt(cage.restPositions, samples, positions, normals);
-  } catch (const InputError& e) {
-    rethrowWithLine(refiner, cage, rows, *samplesPath, e);
+  // Everything is computed and checked before the first file is written.
+  std::optional<regression::Comparison> comparison;
+  if (!check.golden.empty()) {
+    std::optional<scene::FrameRange> frames;
+    if (run.table.front().frame) frames = scene::FrameRange{*run.table.front().frame, *run.table.back().frame};
+    const regression::LimitTable golden = regression::readLimitTable(check.golden, frames);
+    comparison = regression::compareLimitTables(golden, run.table, run.samples, check.tolerance, check.golden);
   }
+  Files files;
+  if (const auto samplesOut = parsed.value("--write-samples"))
+    files.emplace_back(*samplesOut, regression::sampleFileText(run.samples.samples));
+  const auto output = parsed.value("--output");
+  if (output)
+    for (auto& file : regression::limitTableFiles(run.table, *output)) files.push_back(std::move(file));
+  if (const auto report = parsed.value("--report")) files.emplace_back(*report, regression::comparisonJson(*comparison));
+  for (const auto& [path, text] : files) writeOutputFile(path, text);
 
-  std::string out = "x,y,z,nx,ny,nz\n";
-  char buffer[160];
-  for (Eigen::Index i = 0; i < positions.rows(); ++i) {
-    std::snprintf(buffer, sizeof buffer, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", positions(i, 0),
-                  positions(i, 1), positions(i, 2), normals(i, 0), normals(i, 1), normals(i, 2));
-    out += buffer;
+  if (output) std::cout << "limit: wrote " << *output << ": " << countText(run) << "\n";
+  if (comparison) {
+    std::cout << "limit: " << regression::comparisonSummary(*comparison);
+    return comparison->passed() ? 0 : 1;
   }
-  if (const auto output = parsed.value("--output")) {
-    writeOutputFile(*output, out);
-    std::cout << "limit: wrote " << *output << ": " << rows.size() << " samples\n";
-  } else {
-    std::cout << out;
-  }
+  if (!output) std::cout << regression::limitTableText(run.table);
   return 0;
 }
 
 }  // namespace
 
-SQUASHPOSE_COMMAND("limit", "evaluate the limit surface at face,u,v samples (CSV)", runLimit);
+SQUASHPOSE_COMMAND("limit", "limit surface of a cage or a scene's frames at samples; compare with goldens",
+                   runLimit);
 
 }  // namespace squashpose::cli

@@ -30,6 +30,6 @@ function(squashpose_add_folder_tests area)
 endfunction()
 
 # The folders mirror the libraries, bottom up.
-foreach(area base cage scene deformer bake cli viewer install)
+foreach(area base cage scene deformer regression bake cli viewer install)
   add_subdirectory(${area})
 endforeach()

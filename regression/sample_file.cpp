@@ -1,11 +1,12 @@
-#include "cli/samples_csv.h"
+#include "regression/sample_file.h"
 
 #include <charconv>
 #include <cmath>
 
 #include "base/error.h"
+#include "base/number_text.h"
 
-namespace squashpose::cli {
+namespace squashpose::regression {
 namespace {
 
 std::string_view trim(std::string_view s) {
@@ -36,8 +37,14 @@ bool parseWhole(std::string_view s, T& out) {
 
 }  // namespace
 
-std::vector<SampleRow> parseSamplesCsv(std::string_view text, const std::string& name) {
-  std::vector<SampleRow> rows;
+std::string SampleSet::where(std::size_t index) const {
+  if (index < lines.size()) return name + ":" + std::to_string(lines[index]);
+  return name + ": sample " + std::to_string(index);
+}
+
+SampleSet parseSampleFile(std::string_view text, const std::string& name) {
+  SampleSet set;
+  set.name = name;
   int lineNumber = 0;
   bool seenContent = false;
   size_t start = 0;
@@ -56,18 +63,32 @@ std::vector<SampleRow> parseSamplesCsv(std::string_view text, const std::string&
     if (f.size() != 3)
       throw InputError(where + "expected 3 fields face,u,v, got " + std::to_string(f.size()) +
                        " in '" + std::string(line.substr(0, 60)) + "'");
-    SampleRow row;
-    row.line = lineNumber;
-    if (!parseWhole(f[0], row.sample.face) || row.sample.face < 0)
+    SurfaceSample sample;
+    if (!parseWhole(f[0], sample.face) || sample.face < 0)
       throw InputError(where + "face: expected a 0-based face index, got '" + std::string(f[0]) +
                        "'");
-    if (!parseWhole(f[1], row.sample.u) || !std::isfinite(row.sample.u))
+    if (!parseWhole(f[1], sample.u) || !std::isfinite(sample.u))
       throw InputError(where + "u: expected a number, got '" + std::string(f[1]) + "'");
-    if (!parseWhole(f[2], row.sample.v) || !std::isfinite(row.sample.v))
+    if (!parseWhole(f[2], sample.v) || !std::isfinite(sample.v))
       throw InputError(where + "v: expected a number, got '" + std::string(f[2]) + "'");
-    rows.push_back(row);
+    set.samples.push_back(sample);
+    set.lines.push_back(lineNumber);
   }
-  return rows;
+  return set;
 }
 
-}  // namespace squashpose::cli
+std::string sampleFileText(const std::vector<SurfaceSample>& samples) {
+  std::string out = "face,u,v\n";
+  out.reserve(out.size() + samples.size() * 44);
+  for (const SurfaceSample& s : samples) {
+    appendNumber(out, static_cast<long long>(s.face));
+    out += ',';
+    appendNumber(out, s.u);
+    out += ',';
+    appendNumber(out, s.v);
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace squashpose::regression

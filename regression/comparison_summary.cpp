@@ -1,0 +1,96 @@
+#include "regression/comparison_summary.h"
+
+#include <array>
+#include <cstdio>
+#include <limits>
+
+namespace squashpose::regression {
+namespace {
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+std::string place(const SampleDifference& d) {
+  std::string out = d.frame ? "frame " + std::to_string(*d.frame) + " " : "";
+  return out + "sample " + std::to_string(d.index) + " (face " + std::to_string(d.sample.face) + " u " +
+         number(d.sample.u) + " v " + number(d.sample.v) + ")";
+}
+
+double frameTolerance(const Comparison& c, const SampleDifference& d) {
+  for (const FrameTolerance& f : c.frames)
+    if (f.frame == d.frame) return f.position;
+  return 0.0;
+}
+
+double ratioToTolerance(double error, double tolerance) {
+  if (error == 0.0) return 0.0;
+  return tolerance > 0.0 ? error / tolerance : std::numeric_limits<double>::infinity();
+}
+
+std::string toleranceText(const Tolerance& t) {
+  return "position " + number(t.position) +
+         (t.relativeTo == ToleranceScale::BoundingBox ? " of the bounding box" : " scene units") + ", normal " +
+         number(t.normalDegrees) + " deg";
+}
+
+}  // namespace
+
+std::string positionHistogramLine(const Comparison& c) {
+  // Bins: exactly 0, then decades up to the tolerance, then beyond it.
+  constexpr std::array<double, 4> kUpper = {1e-3, 1e-2, 1e-1, 1.0};
+  std::array<std::size_t, kUpper.size() + 2> counts{};
+  for (const SampleDifference& d : c.differences) {
+    const double r = ratioToTolerance(d.positionError, frameTolerance(c, d));
+    std::size_t bin = 0;
+    if (!(r == 0.0)) {
+      bin = kUpper.size() + 1;
+      for (std::size_t k = 0; k < kUpper.size(); ++k)
+        if (r <= kUpper[k]) {
+          bin = k + 1;
+          break;
+        }
+    }
+    ++counts[bin];
+  }
+  std::string line = "position error / tolerance: 0: " + std::to_string(counts[0]);
+  for (std::size_t k = 0; k < kUpper.size(); ++k)
+    line += "  <=" + number(kUpper[k]) + ": " + std::to_string(counts[k + 1]);
+  return line + "  >1: " + std::to_string(counts.back()) + "\n";
+}
+
+std::string comparisonSummary(const Comparison& c) {
+  const std::size_t frames = c.frames.size();
+  const bool scene = frames > 0 && c.frames.front().frame.has_value();
+  std::string out = std::to_string(c.differences.size()) + " samples (" + c.samplesName + ")";
+  if (scene) out += " over " + std::to_string(frames) + (frames == 1 ? " frame" : " frames");
+  out += ": " + (c.passed() ? std::string("all within tolerance") : std::to_string(c.failures) + " beyond tolerance");
+  out += " (" + toleranceText(c.tolerance) + ")\n";
+  if (c.differences.empty()) return out;
+
+  const SampleDifference& wp = c.differences[c.worstPosition];
+  out += "worst position error " + number(wp.positionError);
+  if (c.tolerance.relativeTo == ToleranceScale::BoundingBox || frameTolerance(c, wp) > 0.0)
+    out += " (" + number(ratioToTolerance(wp.positionError, frameTolerance(c, wp))) + " x tolerance)";
+  out += " at " + place(wp) + "\n";
+  const SampleDifference& wn = c.differences[c.worstNormal];
+  out += "worst normal error " + number(wn.normalErrorDegrees) + " deg at " + place(wn) + "\n";
+  out += positionHistogramLine(c);
+
+  std::size_t listed = 0;
+  for (const SampleDifference& d : c.differences) {
+    if (d.withinTolerance) continue;
+    if (listed == kListedFailures) {
+      out += "... and " + std::to_string(c.failures - listed) + " more beyond tolerance\n";
+      break;
+    }
+    out += "beyond: " + place(d) + ": position " + number(d.positionError) + ", normal " +
+           number(d.normalErrorDegrees) + " deg\n";
+    ++listed;
+  }
+  return out;
+}
+
+}  // namespace squashpose::regression
