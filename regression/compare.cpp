@@ -19,6 +19,11 @@ double boundingBoxDiagonal(const Points3d& positions) {
 
 void checkShapes(const LimitTable& expected, const LimitTable& actual, const SampleSet& samples,
                  const std::string& name) {
+  const bool goldenOfScene = !expected.empty() && expected.front().frame.has_value();
+  const bool scene = !actual.empty() && actual.front().frame.has_value();
+  if (goldenOfScene != scene)
+    throw InputError(name + (goldenOfScene ? ": holds a scene's frames where a cage is compared"
+                                           : ": holds a cage's values where a scene's frames are compared"));
   if (expected.size() != actual.size()) {
     std::string message = name + ": " + std::to_string(expected.size()) + " frame block(s), but " +
                           std::to_string(actual.size()) + " frame(s) are compared";

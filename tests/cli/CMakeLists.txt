@@ -19,6 +19,7 @@ foreach(src ${CLI_TESTS})
     squashpose_add_test(${target} SOURCES ${src} LIBS squashpose::bake)
   endif()
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)  # tests read JSON reports
   target_compile_definitions(${target} PRIVATE SQUASHPOSE_CLI="$<TARGET_FILE:squashpose>")
   add_dependencies(${target} squashpose)
 endforeach()

@@ -129,7 +129,9 @@ TEST(Compare, AGoldenOfOtherFramesOrSamplesIsBadInput) {
   shortGolden[0].normals.conservativeResize(7, 3);
   EXPECT_NE(message(shortGolden, shot(1, 1)).find("golden.csv: frame 1 has 7 rows, but the samples corners are 8"),
             std::string::npos);
-  EXPECT_EQ(message({cubeFrame(std::nullopt)}, shot(1, 1)), "golden.csv: holds the cage where frame 1 is compared");
+  EXPECT_EQ(message({cubeFrame(std::nullopt)}, shot(1, 1)),
+            "golden.csv: holds a cage's values where a scene's frames are compared");
+  EXPECT_EQ(message(shot(1, 1), {cubeFrame(std::nullopt)}), "golden.csv: holds a scene's frames where a cage is compared");
   Tolerance negative;
   negative.position = -1;
   EXPECT_THROW(compareLimitTables(shot(1, 1), shot(1, 1), samples, negative, "g"), InputError);
