@@ -1,6 +1,7 @@
 # cmake -P script: install the build into WORK_DIR/prefix, configure the
 # tutorials against it with find_package(squashpose), build, run one, and check
-# the OBJ it writes has the refined ball's vertex count.
+# the OBJ it writes has the refined ball's vertex count; then the installed
+# command writes a golden and the regression-test tutorial passes against it.
 file(REMOVE_RECURSE ${WORK_DIR})
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -11,7 +12,8 @@ function(run)
 endfunction()
 
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
-foreach(f include/squashpose/deformer/rig.h lib/cmake/squashpose/squashposeConfig.cmake
+foreach(f include/squashpose/deformer/rig.h include/squashpose/regression/check.h
+          lib/cmake/squashpose/squashposeConfig.cmake
           lib/cmake/squashpose/FindOpenSubdiv.cmake)
   if(NOT EXISTS ${WORK_DIR}/prefix/${f})
     message(FATAL_ERROR "not installed: ${f}")
@@ -34,3 +36,8 @@ if(count LESS 100)
   message(FATAL_ERROR "the tutorial's OBJ has ${count} vertices")
 endif()
 message(STATUS "tutorial against the installed package wrote ${count} vertices")
+
+run(${WORK_DIR}/prefix/bin/squashpose limit ${SOURCE_DIR}/assets/ball/ball.json --frames 1:24 --samples grid:3
+    -o ${WORK_DIR}/golden.csv)
+run(${WORK_DIR}/build/tutorial_5_regression_test ${SOURCE_DIR}/assets/ball/ball.json ${WORK_DIR}/golden.csv)
+message(STATUS "the regression-test tutorial passes against the installed package")
