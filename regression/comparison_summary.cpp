@@ -1,6 +1,8 @@
 #include "regression/comparison_summary.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -36,7 +38,31 @@ std::string toleranceText(const Tolerance& t) {
          number(t.normalDegrees) + " deg";
 }
 
+// How far beyond tolerance a sample is: the larger of its two errors, each as
+// a multiple of its tolerance.
+double excess(const Comparison& c, const SampleDifference& d) {
+  const double normal = ratioToTolerance(d.normalErrorDegrees, c.tolerance.normalDegrees);
+  const double position = ratioToTolerance(d.positionError, frameTolerance(c, d));
+  if (std::isnan(position) || std::isnan(normal)) return std::numeric_limits<double>::infinity();
+  return std::max(position, normal);
+}
+
 }  // namespace
+
+std::vector<std::size_t> worstFailures(const Comparison& c, std::size_t count) {
+  std::vector<std::size_t> failing;
+  for (std::size_t k = 0; k < c.differences.size(); ++k)
+    if (!c.differences[k].withinTolerance) failing.push_back(k);
+  const std::size_t n = std::min(count, failing.size());
+  // Worst first; equal excesses in sample order, so the list is the same every run.
+  std::partial_sort(failing.begin(), failing.begin() + static_cast<std::ptrdiff_t>(n), failing.end(),
+                    [&](std::size_t a, std::size_t b) {
+                      const double ea = excess(c, c.differences[a]), eb = excess(c, c.differences[b]);
+                      return ea != eb ? ea > eb : a < b;
+                    });
+  failing.resize(n);
+  return failing;
+}
 
 std::string positionHistogramLine(const Comparison& c) {
   // Bins: exactly 0, then decades up to the tolerance, then beyond it.
@@ -79,17 +105,11 @@ std::string comparisonSummary(const Comparison& c) {
   out += "worst normal error " + number(wn.normalErrorDegrees) + " deg at " + place(wn) + "\n";
   out += positionHistogramLine(c);
 
-  std::size_t listed = 0;
-  for (const SampleDifference& d : c.differences) {
-    if (d.withinTolerance) continue;
-    if (listed == kListedFailures) {
-      out += "... and " + std::to_string(c.failures - listed) + " more beyond tolerance\n";
-      break;
-    }
-    out += "beyond: " + place(d) + ": position " + number(d.positionError) + ", normal " +
-           number(d.normalErrorDegrees) + " deg\n";
-    ++listed;
-  }
+  for (const std::size_t k : worstFailures(c, kListedFailures))
+    out += "beyond: " + place(c.differences[k]) + ": position " + number(c.differences[k].positionError) +
+           ", normal " + number(c.differences[k].normalErrorDegrees) + " deg\n";
+  if (c.failures > kListedFailures)
+    out += "... and " + std::to_string(c.failures - kListedFailures) + " more beyond tolerance\n";
   return out;
 }
 

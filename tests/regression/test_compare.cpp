@@ -175,6 +175,30 @@ TEST(Summary, ListsTenFailuresThenHowManyMore) {
   EXPECT_NE(s.find("... and 6 more beyond tolerance\n"), std::string::npos) << s;
 }
 
+TEST(Summary, ListsTheWorstFirst) {
+  const LimitTable want = shot(1, 2);
+  LimitTable got = want;
+  for (int i = 0; i < 8; ++i) got[0].positions(i, 1) += 0.01 * (i + 1);  // frame 1: 0.01 .. 0.08
+  got[1].normals.row(2) << 1, 0, 0;  // frame 2, sample 2: 90 degrees, the worst excess
+  got[1].positions(4, 1) += 0.05;
+  Tolerance t;
+  t.relativeTo = ToleranceScale::Absolute;
+  t.position = 0.001;
+  t.normalDegrees = 1;
+  const Comparison c = compareLimitTables(want, got, cubeSamples(), t, "g");
+  EXPECT_EQ(c.failures, 10u);
+  const std::vector<std::size_t> worst = worstFailures(c, 4);
+  // Excess: frame 2 sample 2 at 90x; then frame 1 sample 7 (80x); then frame 1 sample 6 (70x)
+  // and frame 1 sample 5 (60x); frame 2 sample 4 is 50x.
+  EXPECT_EQ(worst, (std::vector<std::size_t>{10, 7, 6, 5}));
+  const std::string s = comparisonSummary(c);
+  EXPECT_NE(s.find("\nbeyond: frame 2 sample 2 (face 2 u 0.5 v 0.5): position 0, normal 90 deg\n"
+                   "beyond: frame 1 sample 7 "),
+            std::string::npos)
+      << s;
+  EXPECT_EQ(worstFailures(c, 100).size(), 10u);
+}
+
 TEST(Report, JsonHoldsEverySampleAndTheSettings) {
   const LimitTable want = shot(4, 2);
   LimitTable got = want;
