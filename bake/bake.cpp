@@ -212,7 +212,6 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
   const Plan plan = makePlan(scene, options);
   const bool glb = wants(plan.formats, "glb"), obj = wants(plan.formats, "obj");
   const bool csv = wants(plan.formats, "csv"), png = wants(plan.formats, "png");
-  const bool perVertex = !scene.animation.perVertex.empty();
 
   deformer::RigOptions rigOptions;
   rigOptions.buildRefiner = glb || obj;
@@ -220,6 +219,7 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
   rigOptions.limit = plan.limit;
   const Clock::time_point compileStart = Clock::now();
   const deformer::Rig rig = deformer::Rig::compile(scene, rigOptions);
+  const bool perVertex = rig.hasPerVertexAnimation();
   const double compileSeconds = std::chrono::duration<double>(Clock::now() - compileStart).count();
   if (glb) planGlb(rig, plan.frames, perVertex);  // size check before anything is written
 
@@ -234,7 +234,7 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
   if (ec) throw InputError(plan.outDir.string() + ": cannot create the output folder: " + ec.message());
 
   ProgressReporter reporter(options, plan.frames.count(), start);
-  const deformer::ShotSamples samples = deformer::sampleShot(scene, rig, plan.frames);
+  const deformer::ShotSamples samples = deformer::sampleShot(rig, plan.frames);
   auto write = [&](const std::string& file, std::string_view bytes) {
     const std::string path = (plan.outDir / file).string();
     writeFileAtomically(path, bytes);
@@ -247,7 +247,7 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
     GlbOptions glbOptions;
     glbOptions.name = plan.name;
     glbOptions.perVertexFrames = perVertex;
-    glbOptions.restCage = &scene.cage.restPositions;
+    glbOptions.restCage = &rig.restCage();
     glbOptions.threads = options.threads;
     glbOptions.progress = [&](int done, int total) { reporter.report("glb", done, total, false); };
     write(plan.name + ".glb", exportGlb(rig, samples, glbOptions));

@@ -22,6 +22,20 @@ bool sameLatticeSpec(const scene::LatticeSpec& a, const scene::LatticeSpec& b) {
 
 }  // namespace
 
+Points3d carrierDeltaOfInstance(const scene::PoseInstance& instance, const Lattice* lattice,
+                                const scene::PerVertexAnimation& perVertex, const Points3d& rest) {
+  switch (instance.kind) {
+    case scene::InstanceShape::Delta:
+      return instance.shape;
+    case scene::InstanceShape::Sculpt:
+      if (lattice) return instance.shape - lattice->restPoints;
+      return instance.shape - baseCageAt(perVertex, rest, instance.frame);
+    case scene::InstanceShape::Null:
+      break;
+  }
+  return Points3d::Zero(lattice ? lattice->pointCount() : rest.rows(), 3);
+}
+
 CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const LayerContext& ctx,
                            const CompiledLayer* previous, const std::vector<int>* edited) {
   const std::string where = "layers[" + std::to_string(layerIndex) + "] \"" + layer.name + "\"";
@@ -149,19 +163,8 @@ CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const Laye
         ci.maxAbs = old.maxAbs;
       }
     }
-    if (!ci.carrierDelta) {
-      // Sculpt: delta = sculpt − the carrier's original shape at the instance's
-      // frame, object-local. For a lattice that is the rest lattice (it rides with
-      // the object transform); for the cage, base(frame).
-      if (inst.kind == scene::InstanceShape::Delta) {
-        ci.carrierDelta = std::make_shared<const Points3d>(inst.shape);
-      } else if (out.lattice) {
-        ci.carrierDelta = std::make_shared<const Points3d>(inst.shape - out.lattice->restPoints);
-      } else {
-        ci.carrierDelta = std::make_shared<const Points3d>(
-            inst.shape - baseCageAt(anim.perVertex, ctx.rest, ci.frame));
-      }
-    }
+    if (!ci.carrierDelta)
+      ci.carrierDelta = std::make_shared<const Points3d>(carrierDeltaOfInstance(inst, out.lattice.get(), anim.perVertex, ctx.rest));
     if (!ci.cageDelta) {
       ci.maxAbs = -1;  // computed below
       // A lattice delta maps onto the cage through the rest-cage weights; with

@@ -52,6 +52,13 @@ struct LayerContext {
   const std::vector<Eigen::Affine3d>& transforms;  ///< one per frame of the shot
 };
 
+/// The delta on the carrier's points that `instance` stands for: its deltas; a
+/// sculpt minus the carrier's original shape at its frame — the rest lattice
+/// (it rides with the object transform) or base(frame) for the cage; zero for
+/// a null. `lattice` is the layer's, or nullptr for a cage layer.
+Points3d carrierDeltaOfInstance(const scene::PoseInstance& instance, const Lattice* lattice,
+                                const scene::PerVertexAnimation& perVertex, const Points3d& rest);
+
 /// Compiles `layer` (the scene's layers[layerIndex]). With `previous` (the same
 /// layer compiled before), the lattice is reused if its spec is unchanged, and —
 /// only when `edited` is given — every instance not listed in it keeps its deltas

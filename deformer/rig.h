@@ -14,6 +14,7 @@
 
 #include "cage/refiner.h"
 #include "deformer/lattice.h"
+#include "deformer/pose_features.h"
 #include "scene/scene.h"
 
 namespace squashpose::deformer {
@@ -136,6 +137,59 @@ class Rig {
   /// Allocation-free.
   void evaluate(int frame, Workspace& ws, Eigen::Ref<Points3f> positions,
                 Eigen::Ref<Points3f> normals) const;
+
+  // ----------------------------------------------------------- for editors
+  // What an authoring tool (the viewer) needs to show a shot and sculpt one
+  // layer without evaluating anything itself. Shapes are object-local unless
+  // said; "carrier" is the layer's lattice points, or the cage vertices.
+
+  const std::string& layerName(int layer) const;  ///< the scene layer's name
+  bool layerEnabled(int layer) const;             ///< a disabled layer adds nothing
+  const Points3d& restCage() const;               ///< #V by 3
+  /// True when base(t) is the shot's per-vertex frame, not the rest cage.
+  bool hasPerVertexAnimation() const;
+  /// The layer's carrier degrees of freedom: its lattice points, or #V.
+  /// A disabled lattice layer has its lattice too (when its spec builds), so
+  /// that it can be sculpted before it is switched on.
+  int carrierPointCount(int layer) const;
+  /// The carrier's undeformed points at `frame`: the rest lattice, or
+  /// base(frame). carrierPointCount(layer) by 3. A sculpt is these plus a delta.
+  const Points3d& carrierOriginal(int layer, int frame) const;
+  /// Instance i's delta on the carrier (zero for a null), carrierPointCount by 3.
+  const Points3d& instanceCarrierDelta(int layer, int i) const;
+  /// The carrier delta a scene instance of `layer` stands for, by compile()'s
+  /// rule (its deltas; a sculpt minus carrierOriginal at its frame; zero for a
+  /// null) — also for an instance compile() leaves out (a disabled one).
+  /// carrierPointCount by 3; the instance's shape must have that many rows.
+  Points3d carrierDeltaOf(int layer, const scene::PoseInstance& instance) const;
+  /// Σ_i α_i(frame) d_i of one layer on its carrier: what the layer gives at
+  /// `frame` (zero for a disabled layer). out: carrierPointCount by 3. Allocation-free.
+  void layerCarrierDelta(int layer, int frame, Workspace& ws, Eigen::Ref<Points3d> out) const;
+  /// World-space tracker of the layer at every frame of the shot (#frames by 3):
+  /// the point its pose features are measured on. Empty for a disabled layer
+  /// whose tracker names vertices the cage does not have.
+  const Trajectory& trackerPath(int layer) const;
+  /// ‖p(frameA) − p(frameB)‖ in the layer's normalised pose space (what φ sees).
+  double poseDistance(int layer, int frameA, int frameB) const;
+
+  /// An edit in progress on one layer, for evaluateEditedCage().
+  struct LayerEdit {
+    int layer = 0;  ///< the layer whose Σ_i α_i d_i is replaced
+    /// carrierPointCount(layer) by 3, object-local; a lattice delta goes
+    /// through the layer's lattice weights. Must stay alive during the call.
+    const Points3d* carrierDelta = nullptr;
+    bool otherLayers = true;  ///< false: only this delta is added (a lone sculpt)
+  };
+  /// evaluateCage() with edit.layer's Σ_i α_i d_i replaced by edit.carrierDelta
+  /// (nothing, if that layer is disabled). With otherLayers, bit for bit the
+  /// evaluateCage() of a rig whose edit.layer holds the one Delta instance
+  /// carrierDelta at `frame` (its α is exactly 1 there). out: #V by 3. Allocation-free.
+  void evaluateEditedCage(int frame, const LayerEdit& edit, Workspace& ws,
+                          Eigen::Ref<Points3d> worldCage) const;
+  /// M(frame)·base(frame): the cage without any layer's deformation. #V by 3.
+  void evaluateUndeformedCage(int frame, Eigen::Ref<Points3d> worldCage) const;
+  /// M(frame) applied to object-local points (#P by 3 each), e.g. lattice points.
+  void placeInWorld(int frame, Eigen::Ref<const Points3d> local, Eigen::Ref<Points3d> world) const;
 
  private:
   Rig();

@@ -4,20 +4,7 @@
 
 namespace squashpose::deformer {
 
-std::vector<std::string> rigLayerNames(const scene::Scene& scene, const Rig& rig) {
-  const int count = rig.layerCount();
-  std::vector<std::string> names;
-  if (static_cast<int>(scene.layers.size()) == count) {
-    for (const scene::Layer& layer : scene.layers) names.push_back(layer.name);
-    return names;
-  }
-  for (const scene::Layer& layer : scene.layers)
-    if (layer.enabled && static_cast<int>(names.size()) < count) names.push_back(layer.name);
-  while (static_cast<int>(names.size()) < count) names.push_back("layer" + std::to_string(names.size()));
-  return names;
-}
-
-ShotSamples sampleShot(const scene::Scene& scene, const Rig& rig, scene::FrameRange frames) {
+ShotSamples sampleShot(const Rig& rig, scene::FrameRange frames) {
   assert(frames.first >= rig.frames().first && frames.last <= rig.frames().last);
   ShotSamples samples;
   samples.frames = frames;
@@ -27,10 +14,9 @@ ShotSamples sampleShot(const scene::Scene& scene, const Rig& rig, scene::FrameRa
   samples.transforms.reserve(count);
   for (int f = frames.first; f <= frames.last; ++f) samples.transforms.push_back(rig.objectTransform(f));
 
-  const std::vector<std::string> names = rigLayerNames(scene, rig);
   for (int l = 0; l < rig.layerCount(); ++l) {
     LayerSamples layer;
-    layer.name = names[l];
+    layer.name = rig.layerName(l);
     layer.dimensionNames = rig.poseSpace(l).dimensionNames;
     const int n = rig.instanceCount(l);
     for (int i = 0; i < n; ++i) {

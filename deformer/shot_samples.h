@@ -10,14 +10,13 @@
 #include <vector>
 
 #include "deformer/rig.h"
-#include "scene/scene.h"
 
 namespace squashpose::deformer {
 
 using cage::Points3d;
 
 struct LayerSamples {
-  std::string name;                          ///< the scene layer's name
+  std::string name;                          ///< Rig::layerName
   std::vector<std::string> dimensionNames;   ///< from Rig::poseSpace
   std::vector<std::string> instanceNames;    ///< enabled instances, Rig order
   std::vector<int> instanceFrames;           ///< frame each instance was sculpted at
@@ -38,11 +37,8 @@ struct ShotSamples {
   double time(int frame) const { return (frame - shot.first) / fps; }
 };
 
-/// The names of the Rig's layers: the scene's layers in order, or its enabled
-/// layers when the Rig holds only those.
-std::vector<std::string> rigLayerNames(const scene::Scene& scene, const Rig& rig);
-
-/// Samples `frames` (which must lie inside rig.frames()).
-ShotSamples sampleShot(const scene::Scene& scene, const Rig& rig, scene::FrameRange frames);
+/// Samples `frames` (which must lie inside rig.frames()) of every layer of the
+/// rig, disabled ones included (no instances, so no α columns).
+ShotSamples sampleShot(const Rig& rig, scene::FrameRange frames);
 
 }  // namespace squashpose::deformer

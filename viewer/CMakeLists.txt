@@ -1,12 +1,31 @@
 # squashpose-viewer, the authoring viewer. Three layers, one folder each:
-#   viewer/core/*.cpp squashpose_viewer_core: camera, selection, tools, undo,
-#                     timeline, the editing session. No GL, no window: unit-tested
-#                     without a GPU.
-#   viewer/gl/*.cpp   squashpose_viewer_gl: the OpenGL 3.3 core renderer behind
-#                     the small interface of viewer/renderer.h, and PNG capture.
-#   viewer/app/*.cpp  the executable: GLFW window, Dear ImGui panels, input mapping.
-file(GLOB VIEWER_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
-add_library(squashpose_viewer_core STATIC ${VIEWER_CORE_SOURCES})
+#   viewer/core/ squashpose_viewer_core: camera, selection, tools, undo,
+#                timeline, the editing session. No GL, no window: unit-tested
+#                without a GPU.
+#   viewer/gl/   squashpose_viewer_gl: the OpenGL 3.3 core renderer behind
+#                the small interface of viewer/core/renderer.h, and PNG capture.
+#   viewer/app/  the executable: GLFW window, Dear ImGui panels, input mapping.
+# A new source file goes into its list here (headers too, so IDEs see them).
+add_library(squashpose_viewer_core STATIC
+  core/camera.cpp core/camera.h
+  core/controller.cpp core/controller.h
+  core/edit_state.h
+  core/instance_edits.cpp core/instance_edits.h
+  core/mesh_volume.cpp core/mesh_volume.h
+  core/overlay_geometry.cpp core/overlay_geometry.h
+  core/renderer.h
+  core/selection.cpp core/selection.h
+  core/session.cpp core/session.h
+  core/session_caches.h
+  core/session_edits.cpp
+  core/session_evaluation.cpp
+  core/session_save.cpp
+  core/session_views.cpp
+  core/timeline.cpp core/timeline.h
+  core/transform_tool.cpp core/transform_tool.h
+  core/undo_stack.h
+  core/view_options.h
+  core/viewport_painter.cpp core/viewport_painter.h)
 add_library(squashpose::viewer_core ALIAS squashpose_viewer_core)
 target_include_directories(squashpose_viewer_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(squashpose_viewer_core PUBLIC squashpose::bake squashpose::deformer Eigen3::Eigen)
@@ -34,16 +53,24 @@ target_include_directories(squashpose_imgui_backends SYSTEM PUBLIC
 # Debian's libimgui.a are never pulled in.
 target_link_libraries(squashpose_imgui_backends PUBLIC ${SQUASHPOSE_IMGUI_LIB} ${SQUASHPOSE_STB_LIB} glfw ${CMAKE_DL_LIBS})
 
-file(GLOB VIEWER_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
-add_library(squashpose_viewer_gl STATIC ${VIEWER_GL_SOURCES})
+add_library(squashpose_viewer_gl STATIC
+  gl/frame_target.cpp gl/frame_target.h
+  gl/gl_api.cpp gl/gl_api.h
+  gl/gl_renderer.cpp gl/gl_renderer.h
+  gl/png_file.cpp gl/png_file.h
+  gl/shader.cpp gl/shader.h)
 add_library(squashpose::viewer_gl ALIAS squashpose_viewer_gl)
 target_include_directories(squashpose_viewer_gl SYSTEM PUBLIC ${SQUASHPOSE_GLCOREARB_INCLUDE})
 target_include_directories(squashpose_viewer_gl SYSTEM PRIVATE ${SQUASHPOSE_STB_WRITE_INCLUDE})
 target_link_libraries(squashpose_viewer_gl PUBLIC squashpose::viewer_core glfw)
 squashpose_target_options(squashpose_viewer_gl)
 
-file(GLOB VIEWER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-add_executable(squashpose-viewer ${VIEWER_APP_SOURCES})
+add_executable(squashpose-viewer
+  app/app_options.cpp app/app_options.h
+  app/key_map.cpp app/key_map.h
+  app/main.cpp
+  app/panels.cpp app/panels.h
+  app/viewer_app.cpp app/viewer_app.h)
 target_link_libraries(squashpose-viewer PRIVATE squashpose::viewer_gl squashpose_imgui_backends
   Threads::Threads)
 squashpose_target_options(squashpose-viewer)

@@ -30,7 +30,7 @@ std::vector<std::string> split(const std::string& text, char separator) {
 TEST(ExportCsv, HeaderAndRowsHoldTheRigsValues) {
   const Scene scene = sp::test::makeExportScene();
   const Rig rig = Rig::compile(scene, sp::test::cageOnly());
-  const ShotSamples samples = sampleShot(scene, rig, rig.frames());
+  const ShotSamples samples = sampleShot(rig, rig.frames());
   const std::string csv = poseCsvText(samples, 0);
   const std::vector<std::string> lines = split(csv, '\n');
   ASSERT_EQ(static_cast<int>(lines.size()), 1 + rig.frames().count());
@@ -67,8 +67,8 @@ TEST(ExportCsv, HeaderAndRowsHoldTheRigsValues) {
 TEST(ExportCsv, ASubRangeHasTheSameRows) {
   const Scene scene = sp::test::makeExportScene(48, true);
   const Rig rig = Rig::compile(scene, sp::test::cageOnly());
-  const ShotSamples whole = sampleShot(scene, rig, rig.frames());
-  const ShotSamples part = sampleShot(scene, rig, {17, 31});
+  const ShotSamples whole = sampleShot(rig, rig.frames());
+  const ShotSamples part = sampleShot(rig, {17, 31});
   for (int l = 0; l < rig.layerCount(); ++l) {
     const std::vector<std::string> a = split(poseCsvText(whole, l), '\n');
     const std::vector<std::string> b = split(poseCsvText(part, l), '\n');

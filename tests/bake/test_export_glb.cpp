@@ -28,7 +28,7 @@ struct Baked {
 };
 
 Baked bakeGlb(const Scene& scene, const Rig& rig, int threads = 2) {
-  const ShotSamples samples = sampleShot(scene, rig, rig.frames());
+  const ShotSamples samples = sampleShot(rig, rig.frames());
   GlbOptions options;
   options.name = "cube";
   options.restCage = &scene.cage.restPositions;

@@ -55,7 +55,7 @@ int countColour(const Image& image, Rgb colour) {
 TEST(ExportPlot, OnePanelPerLayerWithCurvesAndMarkers) {
   const Scene scene = sp::test::makeExportScene(48, true);
   const Rig rig = Rig::compile(scene, sp::test::cageOnly());
-  const ShotSamples samples = sampleShot(scene, rig, rig.frames());
+  const ShotSamples samples = sampleShot(rig, rig.frames());
   PlotOptions options;
   options.title = "cube";
   const std::string png = posePlotPng(samples, options);
@@ -77,7 +77,7 @@ TEST(ExportPlot, CopesWithASingleFrameAndNoInstances) {
   Scene scene = sp::test::makeExportScene(1);
   scene.layers[0].instances.clear();
   const Rig rig = Rig::compile(scene, sp::test::cageOnly());
-  const Image image = decode(posePlotPng(sampleShot(scene, rig, rig.frames())));
+  const Image image = decode(posePlotPng(sampleShot(rig, rig.frames())));
   EXPECT_EQ(image.width, 1280);
   EXPECT_EQ(image.height, 460);
 }

@@ -9,10 +9,18 @@
 // as a pose instance at that frame. What is being sculpted is the layer's delta
 // at the frame as the rig interpolates it, plus the artist's changes; storing it
 // re-solves the layer (Rig::recompileLayer) and re-evaluates the frame.
+//
+// Every shape shown comes from the Rig (evaluateCage, evaluateEditedCage for a
+// sculpt in progress, evaluateUndeformedCage); the session adds no pose, RBF or
+// blend arithmetic of its own. Its methods live in files by concern:
+// session.cpp (scene, display, time, layers), session_edits.cpp (picking,
+// transform, instance edits, undo), session_save.cpp, session_evaluation.cpp
+// (the frame and its caches), session_views.cpp (ghosts, plot, path, bounds).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +28,7 @@
 
 #include "cage/refiner.h"
 #include "deformer/rig.h"
+#include "deformer/shot_samples.h"
 #include "scene/scene.h"
 #include "viewer/core/camera.h"
 #include "viewer/core/edit_state.h"
@@ -43,6 +52,7 @@ struct DisplaySettings {
 /// The current frame, evaluated. Versions tell the renderer what to re-upload.
 struct FrameOutput {
   Points3d worldCage;                  ///< #V by 3, the deformed cage
+  Points3d carrierWorld;               ///< the active layer's carrier points (cage vertices or lattice points)
   Points3f positions, normals;         ///< refiner output, world space
   std::uint64_t positionsVersion = 0;  ///< bumps whenever positions change
   double evaluateMs = 0.0;             ///< last compose + refine time
@@ -60,14 +70,9 @@ struct Ghost {
   const Points3f* normals = nullptr;
 };
 
-/// The active layer's pose over the shot, for the plot panel.
-struct PosePlotData {
-  std::vector<std::string> dimensionNames;
-  Eigen::MatrixXd normalised;  ///< frames by D
-  Eigen::MatrixXd alphas;      ///< frames by N (enabled instances, scene order)
-  std::vector<std::string> instanceNames;
-  std::vector<int> instanceFrames;
-};
+/// The active layer's pose and α over the whole shot, for the plot panel:
+/// deformer::sampleShot's, as the CSV and PNG plot have them.
+using PosePlotData = deformer::LayerSamples;
 
 class Session {
  public:
@@ -129,8 +134,8 @@ class Session {
   // ------------------------------------------------- editable carrier points
   /// The active layer's editable points in world space at the current frame,
   /// with the sculpt in progress: cage vertices (= the deformed cage) or lattice points.
-  const Points3d& carrierWorld() const { return carrierWorld_; }
-  int carrierPointCount() const { return static_cast<int>(carrierWorld_.rows()); }
+  const Points3d& carrierWorld() const { return output_.carrierWorld; }
+  int carrierPointCount() const { return static_cast<int>(output_.carrierWorld.rows()); }
   /// The points as the picker sees them. Cage vertices facing away from the
   /// camera are not pickable unless xray; lattice points always are.
   std::vector<PickablePoint> pickablePoints(const OrbitCamera& camera, const Viewport& viewport,
@@ -185,6 +190,11 @@ class Session {
   bool modified() const { return modified_; }
   bool save();
   bool saveAs(const std::string& path);
+  /// Sculpt files this session created (absolute paths), each with the scene
+  /// file it was written for. After a save, those the saved scene no longer
+  /// refers to (the instance was renamed or removed) are deleted; no other file
+  /// ever is.
+  const std::map<std::string, std::string>& ownSculptFiles() const { return ownSculptFiles_; }
   /// "<dir>/<stem>.autosave.json" beside the scene file ("" when unsaved).
   std::string autosavePath() const;
   /// Writes the autosave if there are edits it does not have yet. The
@@ -196,8 +206,9 @@ class Session {
   /// Brings output() up to date with the frame and the edits; cheap if nothing changed.
   void evaluate();
   const FrameOutput& output() const { return output_; }
-  /// The surface without any layer's deformation at the current frame (for
-  /// the with/without comparison). Computed on first request per frame.
+  /// The frame without any layer's deformation (for the with/without
+  /// comparison): surface, cage, the active layer's carrier at rest, volume
+  /// ratio 1. Computed on first request per frame.
   const FrameOutput& undeformed();
   /// Per-frame volume ratios over the shot (NaN where not computed yet).
   const std::vector<double>& volumeCurve() const { return volumeCurve_; }
@@ -223,13 +234,11 @@ class Session {
   bool compileAll(std::string* error);
   bool resolveLayer(int layer, const std::vector<int>* edited, std::string* error);
   void invalidateRig();
-  void ensureCarrierDeltas();
   void refreshFrameCache();
   void composeCage();
+  void placeCarrier(int frame, const Points3d& carrierDelta, FrameOutput& out) const;
+  void refine(FrameOutput& out) const;
   void refineCurrent();
-  Points3d carrierDeltaOf(int layer, const scene::PoseInstance& inst) const;
-  Points3d carrierOriginal(int layer, int frame) const;
-  Points3d mapToCage(int layer, const Points3d& carrierDelta) const;
   double undeformedVolume(int frame);
   bool commitLayers(std::vector<scene::Layer> before, int layer, const std::vector<int>* edited,
                     const std::string& label);
@@ -257,13 +266,12 @@ class Session {
   bool autosaved_ = true;
   std::string error_, message_;
 
+  std::map<std::string, std::string> ownSculptFiles_;
+
   // Per-frame state (rebuilt when the frame, the rig or the active layer change).
   std::uint64_t rigVersion_ = 0, topologyVersion_ = 0;
   int cachedFrame_ = -1, cachedLayer_ = -1;
   std::uint64_t cachedRigVersion_ = ~0ull;
-  Eigen::Affine3d transform_ = Eigen::Affine3d::Identity();
-  Points3d otherLayersDelta_;  // #V by 3, object-local
-  Points3d carrierWorld_;
   bool cageDirty_ = true;
   FrameOutput output_, undeformed_;
   int undeformedFrame_ = -1;

@@ -1,0 +1,124 @@
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "scene/scene_io.h"
+#include "viewer/core/session.h"
+
+// Saving: the scene (atomically, by saveScene), the sculpt files this session
+// created and renames with their instances, and the self-contained autosave.
+namespace squashpose::viewer {
+
+// ------------------------------------------------------------------- save
+
+bool Session::save() {
+  if (!rig_) return false;
+  if (scene_.path.empty()) {
+    error_ = "the scene has no file yet: use save as";
+    return false;
+  }
+  return saveAs(scene_.path);
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string absolutePath(const fs::path& p) { return fs::absolute(p).lexically_normal().string(); }
+
+/// Where each sculpt instance of `scene` (as it will be saved at scene.path)
+/// keeps its shape: its own file, or the one saveScene names for it.
+/// `relativeTo` is the folder the instances' own sculptFile paths are relative to.
+std::vector<std::vector<std::string>> sculptFilesOf(const scene::Scene& scene, const fs::path& relativeTo) {
+  std::vector<std::vector<std::string>> files(scene.layers.size());
+  const fs::path dir = fs::path(scene::sceneDirectory(scene));
+  for (std::size_t l = 0; l < scene.layers.size(); ++l)
+    for (std::size_t i = 0; i < scene.layers[l].instances.size(); ++i) {
+      const scene::PoseInstance& inst = scene.layers[l].instances[i];
+      std::string file;
+      if (inst.kind == scene::InstanceShape::Sculpt)
+        file = inst.sculptFile.empty()
+                   ? absolutePath(dir / scene::defaultSculptFile(scene, static_cast<int>(l), static_cast<int>(i)))
+                   : absolutePath(relativeTo / inst.sculptFile);
+      files[l].push_back(file);
+    }
+  return files;
+}
+
+}  // namespace
+
+bool Session::saveAs(const std::string& path) {
+  if (!rig_) return false;
+  scene::Scene copy = scene_;
+  copy.path = path;
+  const fs::path oldFolder = fs::path(scene::sceneDirectory(scene_));
+  const auto files = sculptFilesOf(copy, oldFolder);
+  // The files this save creates are the session's own (it may rename them later).
+  std::vector<std::string> created;
+  for (std::size_t l = 0; l < files.size(); ++l)
+    for (std::size_t i = 0; i < files[l].size(); ++i) {
+      std::error_code ec;
+      if (!files[l][i].empty() && copy.layers[l].instances[i].sculptFile.empty() && !fs::exists(files[l][i], ec))
+        created.push_back(files[l][i]);
+    }
+  try {
+    scene::saveScene(copy, path);
+  } catch (const InputError& e) {
+    error_ = e.what();
+    return false;
+  }
+  scene_.path = path;
+  const std::string sceneFile = absolutePath(path);
+  for (const std::string& f : created) ownSculptFiles_[f] = sceneFile;
+  // Only now that the scene on disk names the new files: drop the session's own
+  // files it no longer names (an instance renamed or removed since they were written).
+  std::set<std::string> named;
+  for (const auto& layer : files) named.insert(layer.begin(), layer.end());
+  for (auto it = ownSculptFiles_.begin(); it != ownSculptFiles_.end();) {
+    std::error_code ec;
+    if (it->second == sceneFile && !named.count(it->first)) {
+      fs::remove(it->first, ec);
+      it = ownSculptFiles_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  modified_ = false;
+  message_ = "saved " + path + (editPending_ ? " (the unstored sculpt is not in it: press I)" : "");
+  return true;
+}
+
+std::string Session::autosavePath() const {
+  if (scene_.path.empty()) return {};
+  const std::filesystem::path p(scene_.path);
+  return (p.parent_path() / (p.stem().string() + ".autosave.json")).string();
+}
+
+bool Session::autosave() {
+  if (!rig_ || autosaved_ || scene_.path.empty()) return false;
+  try {
+    scene::Scene copy = scene_;
+    // Inline every sculpt as a delta: the autosave must not write sculpt files
+    // beside the scene (they belong to the last real save).
+    for (int l = 0; l < static_cast<int>(copy.layers.size()); ++l)
+      for (scene::PoseInstance& p : copy.layers[l].instances)
+        // (A sculpt that does not fit its carrier cannot be compiled anyway: left as it is.)
+        if (p.kind == scene::InstanceShape::Sculpt && p.shape.rows() == rig_->carrierPointCount(l)) {
+          p.shape = rig_->carrierDeltaOf(l, p);
+          p.kind = scene::InstanceShape::Delta;
+          p.sculptFile.clear();
+        }
+    const std::string path = autosavePath();
+    copy.path = path;
+    scene::saveScene(copy, path);
+  } catch (const InputError& e) {
+    error_ = "autosave: " + std::string(e.what());
+    return false;
+  }
+  autosaved_ = true;
+  return true;
+}
+
+}  // namespace squashpose::viewer
