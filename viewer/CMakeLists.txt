@@ -21,6 +21,7 @@ add_library(squashpose_viewer_core STATIC
   core/session_evaluation.cpp
   core/session_save.cpp
   core/session_views.cpp
+  core/stats_line.cpp core/stats_line.h
   core/timeline.cpp core/timeline.h
   core/transform_tool.cpp core/transform_tool.h
   core/undo_stack.h

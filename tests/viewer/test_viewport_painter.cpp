@@ -3,7 +3,10 @@
 
 #include <map>
 
+#include "viewer/core/stats_line.h"
+
 #include "session_fixtures.h"
+#include "viewer/core/overlay_geometry.h"
 #include "viewer/core/viewport_painter.h"
 
 using namespace squashpose;
@@ -34,11 +37,14 @@ struct RecordingRenderer : Renderer {
   void drawLines(std::span<const OverlayVertex> v, float, bool) override {
     EXPECT_EQ(v.size() % 2, 0u);
     ++lineCalls;
+    lineVertices.insert(lineVertices.end(), v.begin(), v.end());
   }
   void drawPoints(std::span<const OverlayVertex> v, float, bool) override {
     ++pointCalls;
     points += v.size();
+    pointVertices.insert(pointVertices.end(), v.begin(), v.end());
   }
+  std::vector<OverlayVertex> lineVertices, pointVertices;
   std::map<int, std::uint64_t> ids;
 };
 
@@ -111,4 +117,89 @@ TEST(ViewerViewportPainter, SelectionAndPathMarks) {
   // Cage points (hidden, visible, selected) + path ticks, instance marks, tracker.
   EXPECT_GE(r.pointCalls, 5);
   EXPECT_GE(r.points, static_cast<std::size_t>(s.carrierPointCount() + 17 + 1 + 1));
+}
+
+namespace {
+
+// Every drawn vertex is at one of `allowed`'s rows (float precision), and
+// every row is drawn.
+void expectDrawnAt(const std::vector<OverlayVertex>& drawn, const Points3d& allowed, const std::string& what) {
+  std::vector<bool> seen(static_cast<std::size_t>(allowed.rows()), false);
+  for (const OverlayVertex& v : drawn) {
+    const Eigen::Vector3d p(v.x, v.y, v.z);
+    int nearest = 0;
+    for (int i = 1; i < allowed.rows(); ++i)
+      if ((allowed.row(i).transpose() - p).norm() < (allowed.row(nearest).transpose() - p).norm()) nearest = i;
+    ASSERT_LT((allowed.row(nearest).transpose() - p).norm(), 1e-5) << what << ": a vertex drawn at " << p.transpose();
+    seen[static_cast<std::size_t>(nearest)] = true;
+  }
+  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_TRUE(seen[i]) << what << ": point " << i << " not drawn";
+}
+
+void grabFirstPointUp(Session& s) {
+  s.changeSelection([](Selection& sel) { sel.selectOnly(0); });
+  OrbitCamera cam;
+  cam.frame(s.currentBounds(), 4.0 / 3.0);
+  s.beginTransform(TransformMode::Grab, {400, 300}, cam, {0, 0, 800, 600});
+  s.tool().toggleAxis(Axis::Y);
+  for (char c : std::string("0.4")) s.tool().typeCharacter(c);
+  s.updateTransform();
+  s.confirmTransform();
+  ASSERT_TRUE(s.editPending());
+}
+
+}  // namespace
+
+// W: the editable viewport without deformation shows the cage (and a lattice)
+// at rest, not the sculpt, and the stats report the undeformed volume.
+TEST(ViewerViewportPainter, WithoutShowsTheUndeformedCageLatticeAndVolume) {
+  for (const bool lattice : {false, true}) {
+    // The punch's one layer is a lattice layer; the ball's a cage layer.
+    const std::string name = lattice ? "punch" : "ball";
+    Session s;
+    ASSERT_TRUE(s.open(fixtures::sourceDir() + "/assets/" + name + "/" + name + ".json")) << s.error();
+    ASSERT_EQ(s.activeIsLattice(), lattice);
+    s.setFrame(lattice ? 30 : 15);
+    grabFirstPointUp(s);
+    ViewOptions o;
+    o.path = false;
+    o.comparison = Comparison::Without;
+    RecordingRenderer r;
+    ViewportPainter p;
+    p.paint(r, s, o, OrbitCamera{}, {0, 0, 800, 600}, false, true);
+    const FrameOutput& rest = s.undeformed();
+    ASSERT_FALSE(rest.worldCage.isApprox(s.output().worldCage));
+    std::vector<OverlayVertex> cageLines(r.lineVertices.begin(), r.lineVertices.begin() + 2 * static_cast<long>(
+                                                                     cageEdges(s.scene().cage).size()));
+    expectDrawnAt(cageLines, rest.worldCage, lattice ? "cage (lattice layer)" : "cage");
+    expectDrawnAt(r.pointVertices, rest.carrierWorld, lattice ? "lattice points" : "cage points");
+    EXPECT_EQ(r.draws[kSlotUndeformed], 1);
+    EXPECT_EQ(r.draws.count(kSlotSurface), 0u);
+
+    FrameStats stats;
+    const std::vector<std::string> without = statsParts(s, o, stats);
+    EXPECT_EQ(without[2], "volume 100.0%");
+    o.comparison = Comparison::With;
+    EXPECT_NE(statsParts(s, o, stats)[2], "volume 100.0%");
+  }
+}
+
+TEST(ViewerStatsLine, WrapsInsteadOfCutting) {
+  const auto width = [](const std::string& t) { return 7.0 * static_cast<double>(t.size()); };
+  const std::vector<std::string> parts{"evaluate 0.19 ms + upload 0.020 ms", "1538 vertices (level 2, limit)",
+                                       "volume 97.3%", "60 fps"};
+  const auto wide = wrapParts(parts, "   ", 2000, width);
+  ASSERT_EQ(wide.size(), 1u);
+  EXPECT_EQ(wide[0], "evaluate 0.19 ms + upload 0.020 ms   1538 vertices (level 2, limit)   volume 97.3%   60 fps");
+  // 260 pixels: the viewport left of a 380-pixel sidebar in a 640-pixel window.
+  const auto narrow = wrapParts(parts, "   ", 260, width);
+  ASSERT_EQ(narrow.size(), 3u);
+  EXPECT_EQ(narrow[0], parts[0]);
+  EXPECT_EQ(narrow[1], parts[1]);
+  EXPECT_EQ(narrow[2], "volume 97.3%   60 fps");
+  for (const std::string& line : narrow) EXPECT_LE(width(line), 260.0) << line;
+  // Narrower than a part: the part is a line of its own, never dropped.
+  const auto tiny = wrapParts(parts, "   ", 10, width);
+  EXPECT_EQ(tiny, parts);
+  EXPECT_TRUE(wrapParts({}, "   ", 100, width).empty());
 }

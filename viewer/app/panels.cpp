@@ -679,20 +679,7 @@ void Panels::overlays(Session& s, Controller& c, ViewOptions& v, const FrameStat
     shadowText(ImVec2(static_cast<float>(vp.x + vp.width - 170), static_cast<float>(vp.y + 8)), IM_COL32(255, 200, 100, 255),
                "without deformation (W)");
   }
-  // Stats line at the foot of the viewport.
-  const Viewport& full = right.width > 0 ? right : vp;
-  char stat[256];
-  std::snprintf(stat, sizeof stat, "evaluate %.2f ms + upload %.3f ms   %d vertices (level %d%s)   volume %.1f%%   %.0f fps",
-                stats.evaluateMs, stats.uploadMs, s.refiner().outputVertexCount(), s.display().level,
-                s.display().limit ? ", limit" : "", 100.0 * s.output().volumeRatio, stats.fps);
-  const float statW = ImGui::CalcTextSize(stat).x;
-  shadowText(ImVec2(static_cast<float>(full.x + full.width - statW - 12), static_cast<float>(full.y + full.height - 22)), dim, stat);
-  const float messageRoom = static_cast<float>(full.x + full.width - statW - 24 - (vp.x + 12));
-  if (!s.message().empty()) {
-    // Above the stats line when the two would meet.
-    const bool fits = ImGui::CalcTextSize(s.message().c_str()).x < messageRoom;
-    shadowText(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + vp.height - (fits ? 22 : 42))), dim, s.message());
-  }
+  statsLines(s, v, stats, vp, right);
   // Errors stay until dismissed or replaced: a refused edit must be seen.
   if (!s.error().empty()) {
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + 50)));
@@ -732,6 +719,35 @@ void Panels::overlays(Session& s, Controller& c, ViewOptions& v, const FrameStat
     dl->AddRectFilled(lo, hi, IM_COL32(255, 255, 255, 20));
     dl->AddRect(lo, hi, IM_COL32(255, 255, 255, 180), 0.0f, 0, 1.0f);
   }
+}
+
+// The stats line at the foot of the viewport (both halves, side by side),
+// right-aligned and wrapped onto more lines rather than cut when the window is
+// narrow; the last message sits left of it, or above it when they would meet.
+void Panels::statsLines(Session& s, const ViewOptions& v, const FrameStats& stats, const Viewport& vp,
+                        const Viewport& right) {
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const ImU32 dim = IM_COL32(160, 160, 168, 255);
+  auto shadowText = [&](float x, float y, const std::string& str) {
+    dl->AddText(ImVec2(x + 1, y + 1), IM_COL32(0, 0, 0, 160), str.c_str());
+    dl->AddText(ImVec2(x, y), dim, str.c_str());
+  };
+  auto textWidth = [](const std::string& t) { return static_cast<double>(ImGui::CalcTextSize(t.c_str()).x); };
+  const float left = static_cast<float>(vp.x + 12);
+  const float rightEdge = static_cast<float>((right.width > 0 ? right.x + right.width : vp.x + vp.width) - 12);
+  const float bottom = static_cast<float>(vp.y + vp.height - 22);
+  const float lineH = ImGui::GetTextLineHeightWithSpacing();
+  const std::vector<std::string> lines = wrapParts(statsParts(s, v, stats), "   ", rightEdge - left, textWidth);
+  float widest = 0;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const float w = static_cast<float>(textWidth(lines[k]));
+    widest = std::max(widest, w);
+    const float y = bottom - lineH * static_cast<float>(lines.size() - 1 - k);
+    shadowText(std::max(left, rightEdge - w), y, lines[k]);
+  }
+  if (s.message().empty()) return;
+  const bool fits = lines.size() == 1 && textWidth(s.message()) < rightEdge - widest - 12 - left;
+  shadowText(left, fits ? bottom : bottom - lineH * static_cast<float>(lines.size()), s.message());
 }
 
 // --------------------------------------------------------------- dialogs

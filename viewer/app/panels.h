@@ -8,15 +8,10 @@
 #include "viewer/core/camera.h"
 #include "viewer/core/controller.h"
 #include "viewer/core/session.h"
+#include "viewer/core/stats_line.h"
 #include "viewer/core/view_options.h"
 
 namespace squashpose::viewer {
-
-struct FrameStats {
-  double evaluateMs = 0;  ///< last compose + refine
-  double uploadMs = 0;    ///< last vertex upload
-  double fps = 0;         ///< frames drawn per second (smoothed)
-};
 
 class Panels {
  public:
@@ -56,6 +51,7 @@ class Panels {
   void timeline(Session& s);
   void overlays(Session& s, Controller& c, ViewOptions& v, const FrameStats& stats, const Viewport& viewport,
                 const Viewport& right);
+  void statsLines(Session& s, const ViewOptions& v, const FrameStats& stats, const Viewport& vp, const Viewport& right);
   void dialogs(Session& s);
 
   const OrbitCamera* camera_ = nullptr;

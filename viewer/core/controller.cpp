@@ -46,6 +46,11 @@ bool Controller::key(Key key, Modifiers mods) {
   switch (key) {
     case Key::G:
     case Key::S:
+      if (options_.comparison == Comparison::Without) {
+        // The view shows no deformation, so there is nothing there to sculpt.
+        session_.setMessage("the view is without deformation: press W to sculpt");
+        return true;
+      }
       session_.beginTransform(key == Key::G ? TransformMode::Grab : TransformMode::Scale, mouse_, camera_,
                               viewport_);
       return true;
@@ -126,7 +131,7 @@ void Controller::mouseButton(MouseButton button, bool pressed, const Eigen::Vect
   }
   if (!pressed) {
     if (drag_ == Drag::Box) {
-      const std::vector<PickablePoint> pts = session_.pickablePoints(camera_, viewport_, options_.xray);
+      const std::vector<PickablePoint> pts = session_.pickablePoints(camera_, viewport_, options_.xray, options_.comparison != Comparison::Without);
       const std::vector<int> inside = pointsInBox(pts, boxStart_, pos);
       const bool extend = boxShift_ || boxArmed_;
       session_.changeSelection([&](Selection& s) {
@@ -136,7 +141,7 @@ void Controller::mouseButton(MouseButton button, bool pressed, const Eigen::Vect
       boxArmed_ = false;
     } else if (drag_ == Drag::LeftPending && session_.hasScene()) {
       // A click, not a drag: pick the nearest point.
-      const std::vector<PickablePoint> pts = session_.pickablePoints(camera_, viewport_, options_.xray);
+      const std::vector<PickablePoint> pts = session_.pickablePoints(camera_, viewport_, options_.xray, options_.comparison != Comparison::Without);
       const int hit = pickNearest(pts, pos, kPickRadius);
       session_.changeSelection([&](Selection& s) {
         if (pressMods_.shift)

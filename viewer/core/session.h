@@ -136,10 +136,11 @@ class Session {
   /// with the sculpt in progress: cage vertices (= the deformed cage) or lattice points.
   const Points3d& carrierWorld() const { return output_.carrierWorld; }
   int carrierPointCount() const { return static_cast<int>(output_.carrierWorld.rows()); }
-  /// The points as the picker sees them. Cage vertices facing away from the
-  /// camera are not pickable unless xray; lattice points always are.
+  /// The points as the picker sees them: where they are drawn, deformed or
+  /// (`deformed` false, the "without" view) undeformed. Cage vertices facing
+  /// away from the camera are not pickable unless xray; lattice points always are.
   std::vector<PickablePoint> pickablePoints(const OrbitCamera& camera, const Viewport& viewport,
-                                            bool xray) const;
+                                            bool xray, bool deformed = true);
   Selection& selection() { return selection_; }
   const Selection& selection() const { return selection_; }
   /// Selection edits that are undoable as Blender's are (A, Alt+A, click, box).

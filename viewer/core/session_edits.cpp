@@ -10,13 +10,14 @@ namespace squashpose::viewer {
 // --------------------------------------------------------- carrier points
 
 std::vector<PickablePoint> Session::pickablePoints(const OrbitCamera& camera, const Viewport& viewport,
-                                                   bool xray) const {
-  const int n = carrierPointCount();
+                                                   bool xray, bool deformed) {
+  const Points3d& points = deformed || !rig_ ? output_.carrierWorld : undeformed().carrierWorld;
+  const int n = static_cast<int>(points.rows());
   std::vector<PickablePoint> out(n);
   Points3d normals;
   const bool cull = !xray && !activeIsLattice();
   if (cull) {
-    // Area-weighted vertex normals of the deformed cage: a vertex whose faces
+    // Area-weighted vertex normals of the cage as drawn: a vertex whose faces
     // all look away is behind the object.
     normals = Points3d::Zero(n, 3);
     const cage::Cage& c = scene_.cage;
@@ -25,8 +26,8 @@ std::vector<PickablePoint> Session::pickablePoints(const OrbitCamera& camera, co
       const int k = c.faceVertexCounts[f];
       Eigen::Vector3d area = Eigen::Vector3d::Zero();
       for (int j = 0; j < k; ++j) {
-        const Eigen::Vector3d a = output_.carrierWorld.row(c.faceVertexIndices[offset + j]);
-        const Eigen::Vector3d b = output_.carrierWorld.row(c.faceVertexIndices[offset + (j + 1) % k]);
+        const Eigen::Vector3d a = points.row(c.faceVertexIndices[offset + j]);
+        const Eigen::Vector3d b = points.row(c.faceVertexIndices[offset + (j + 1) % k]);
         area += a.cross(b);
       }
       for (int j = 0; j < k; ++j) normals.row(c.faceVertexIndices[offset + j]) += area.transpose();
@@ -35,7 +36,7 @@ std::vector<PickablePoint> Session::pickablePoints(const OrbitCamera& camera, co
   }
   const Eigen::Vector3d eye = camera.eye();
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d p = output_.carrierWorld.row(i);
+    const Eigen::Vector3d p = points.row(i);
     const ScreenPoint s = camera.project(p, viewport);
     out[i].pixel = s.pixel;
     out[i].depth = s.depth;

@@ -43,11 +43,11 @@ void ViewportPainter::paint(Renderer& r, Session& s, const ViewOptions& o, const
     r.drawMesh(slot, style);
   }
   if (o.path) paintPath(r, s);
-  if (editable && o.cage) paintCarrier(r, s, o);
+  if (editable && o.cage) paintCarrier(r, s, o, deformed ? s.output() : s.undeformed());
   if (deformed && o.ghosts) paintGhosts(r, s, o);
 }
 
-void ViewportPainter::paintCarrier(Renderer& r, Session& s, const ViewOptions& o) {
+void ViewportPainter::paintCarrier(Renderer& r, Session& s, const ViewOptions& o, const FrameOutput& shown) {
   const scene::Scene& scene = s.scene();
   if (edgesTopology_ != s.topologyVersion() || edgesScene_ != &scene.cage ||
       cageEdges_.empty()) {
@@ -55,7 +55,7 @@ void ViewportPainter::paintCarrier(Renderer& r, Session& s, const ViewOptions& o
     edgesTopology_ = s.topologyVersion();
     edgesScene_ = &scene.cage;
   }
-  const Points3d& cage = s.output().worldCage;
+  const Points3d& cage = shown.worldCage;
   const deformer::Lattice* lattice = s.activeLattice();
   const Selection& sel = s.selection();
 
@@ -72,7 +72,7 @@ void ViewportPainter::paintCarrier(Renderer& r, Session& s, const ViewOptions& o
   r.drawLines(faint, 1.0f, true);
   r.drawLines(lines_, 1.5f, false);
 
-  const Points3d& pts = s.carrierWorld();
+  const Points3d& pts = shown.carrierWorld;
   if (lattice) {
     if (latticeDims_ != lattice->spec.points || latticeEdges_.empty()) {
       latticeEdges_ = latticeEdges(lattice->spec.points);

@@ -37,7 +37,8 @@ enum MeshSlot : int { kSlotSurface = 0, kSlotUndeformed = 1, kSlotGhostFirst = 2
 class ViewportPainter {
  public:
   /// Draws one viewport. `deformed` false draws the undeformed animation
-  /// (the "without" side of the comparison). `editable` draws the carrier.
+  /// (the "without" side of the comparison): surface, cage and lattice alike.
+  /// `editable` draws the carrier with its selection.
   void paint(Renderer& renderer, Session& session, const ViewOptions& options,
              const OrbitCamera& camera, const Viewport& viewport, bool deformed, bool editable);
 
@@ -45,7 +46,7 @@ class ViewportPainter {
   double lastUploadMs() const { return uploadMs_; }
 
  private:
-  void paintCarrier(Renderer& r, Session& s, const ViewOptions& o);
+  void paintCarrier(Renderer& r, Session& s, const ViewOptions& o, const FrameOutput& shown);
   void paintPath(Renderer& r, Session& s);
   void paintGhosts(Renderer& r, Session& s, const ViewOptions& o);
 
