@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 #include "base/file_io.h"
 #include "session_fixtures.h"
@@ -283,4 +284,59 @@ TEST(ViewerSession, DisplayLevelRebuildsTheRefiner) {
   EXPECT_GT(s.refiner().outputVertexCount(), before);
   EXPECT_EQ(s.output().positions.rows(), s.refiner().outputVertexCount());
   EXPECT_EQ(s.triangles().size() % 3, 0u);
+}
+
+namespace {
+std::set<std::string> objFiles(const std::filesystem::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".obj") out.insert(e.path().filename().string());
+  return out;
+}
+}  // namespace
+
+// A renamed instance's sculpt file, written by this session, is renamed with
+// it after the scene is saved; files the session did not write are never touched.
+TEST(ViewerSession, RenamingAnInstanceRenamesTheSculptFileTheSessionWrote) {
+  const std::filesystem::path dir = fixtures::copyAsset("ball", "rename");
+  const std::string path = (dir / "ball.json").string();
+  squashpose::writeFileAtomically((dir / "ball.squash-stretch.landing.obj").string(), "# not the viewer's\n");
+  const std::set<std::string> before = objFiles(dir);
+  Session s;
+  ASSERT_TRUE(s.open(path)) << s.error();
+  s.setFrame(31);
+  s.changeSelection([&](Selection& sel) { sel.selectOnly(topVertex(s)); });
+  grab(s, Axis::Y, "0.2");
+  ASSERT_TRUE(s.storeInstance()) << s.error();
+  const int index = static_cast<int>(s.scene().layers[0].instances.size()) - 1;
+  ASSERT_EQ(s.scene().layers[0].instances[index].name, "pose-31");
+  ASSERT_TRUE(s.save()) << s.error();
+  std::set<std::string> expected = before;
+  expected.insert("ball.squash-stretch.pose-31.obj");
+  EXPECT_EQ(objFiles(dir), expected);
+
+  ASSERT_TRUE(s.renameInstance(index, "squash-land")) << s.error();
+  // A sculpt loaded from its own file keeps that file under any name.
+  ASSERT_TRUE(s.renameInstance(1, "the-squash")) << s.error();
+  ASSERT_TRUE(s.save()) << s.error();
+  expected.erase("ball.squash-stretch.pose-31.obj");
+  expected.insert("ball.squash-stretch.squash-land.obj");
+  EXPECT_EQ(objFiles(dir), expected);
+
+  // Renamed onto the name of a file the session did not write: that file is
+  // kept and the sculpt goes to a free name; nothing the session did not write is deleted.
+  ASSERT_TRUE(s.renameInstance(index, "landing")) << s.error();
+  ASSERT_TRUE(s.save()) << s.error();
+  expected.erase("ball.squash-stretch.squash-land.obj");
+  expected.insert("ball.squash-stretch.landing-2.obj");
+  EXPECT_EQ(objFiles(dir), expected);
+  EXPECT_EQ(squashpose::readWholeFile((dir / "ball.squash-stretch.landing.obj").string()), "# not the viewer's\n");
+
+  Session again;
+  ASSERT_TRUE(again.open(path)) << again.error();
+  again.setFrame(31);
+  s.setFrame(31);
+  EXPECT_EQ(again.scene().layers[0].instances[index].name, "landing");
+  EXPECT_EQ(again.scene().layers[0].instances[1].sculptFile, "ball_squash.obj");
+  EXPECT_TRUE(again.output().worldCage.isApprox(s.output().worldCage, 1e-12));
 }

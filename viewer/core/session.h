@@ -241,6 +241,7 @@ class Session {
   void refine(FrameOutput& out) const;
   void refineCurrent();
   double undeformedVolume(int frame);
+  void avoidForeignFiles(scene::Scene& copy) const;
   bool commitLayers(std::vector<scene::Layer> before, int layer, const std::vector<int>* edited,
                     const std::string& label);
 

@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -47,12 +48,54 @@ std::vector<std::vector<std::string>> sculptFilesOf(const scene::Scene& scene, c
   return files;
 }
 
+/// A sculpt file name for a new instance that does not overwrite a file this
+/// session did not write: `name` itself, or name-2, name-3, ... before ".obj".
+std::string freeSculptName(const fs::path& folder, const std::string& name, const std::set<std::string>& taken,
+                           const std::map<std::string, std::string>& own, const std::string& sceneFile) {
+  const std::string stem = fs::path(name).stem().string(), ext = fs::path(name).extension().string();
+  for (int n = 1;; ++n) {
+    const std::string candidate = n == 1 ? name : stem + "-" + std::to_string(n) + ext;
+    const std::string file = absolutePath(folder / candidate);
+    const auto mine = own.find(file);
+    std::error_code ec;
+    if (!taken.count(file) && (!fs::exists(file, ec) || (mine != own.end() && mine->second == sceneFile)))
+      return candidate;
+  }
+}
+
 }  // namespace
+
+// New sculpts are written under saveScene's names, except where a file the
+// session did not write already has that name: then under a free one.
+void Session::avoidForeignFiles(scene::Scene& copy) const {
+  if (scene_.path.empty()) return;  // nothing on disk is the scene's yet
+  const fs::path oldFolder = fs::path(scene::sceneDirectory(scene_));
+  const fs::path newFolder = fs::path(scene::sceneDirectory(copy));
+  const std::string sceneFile = absolutePath(copy.path);
+  std::set<std::string> taken;
+  for (const scene::Layer& layer : copy.layers)
+    for (const scene::PoseInstance& inst : layer.instances)
+      if (inst.kind == scene::InstanceShape::Sculpt && !inst.sculptFile.empty())
+        taken.insert(absolutePath(oldFolder / inst.sculptFile));
+  for (std::size_t l = 0; l < copy.layers.size(); ++l)
+    for (std::size_t i = 0; i < copy.layers[l].instances.size(); ++i) {
+      scene::PoseInstance& inst = copy.layers[l].instances[i];
+      if (inst.kind != scene::InstanceShape::Sculpt || !inst.sculptFile.empty()) continue;
+      const std::string name = freeSculptName(
+          newFolder, scene::defaultSculptFile(copy, static_cast<int>(l), static_cast<int>(i)), taken,
+          ownSculptFiles_, sceneFile);
+      const std::string file = absolutePath(newFolder / name);
+      taken.insert(file);
+      // saveScene reads an instance's own path relative to the scene's old folder.
+      inst.sculptFile = fs::path(file).lexically_relative(fs::absolute(oldFolder).lexically_normal()).generic_string();
+    }
+}
 
 bool Session::saveAs(const std::string& path) {
   if (!rig_) return false;
   scene::Scene copy = scene_;
   copy.path = path;
+  avoidForeignFiles(copy);
   const fs::path oldFolder = fs::path(scene::sceneDirectory(scene_));
   const auto files = sculptFilesOf(copy, oldFolder);
   // The files this save creates are the session's own (it may rename them later).
@@ -60,7 +103,9 @@ bool Session::saveAs(const std::string& path) {
   for (std::size_t l = 0; l < files.size(); ++l)
     for (std::size_t i = 0; i < files[l].size(); ++i) {
       std::error_code ec;
-      if (!files[l][i].empty() && copy.layers[l].instances[i].sculptFile.empty() && !fs::exists(files[l][i], ec))
+      const auto mine = ownSculptFiles_.find(files[l][i]);
+      if (!files[l][i].empty() && scene_.layers[l].instances[i].sculptFile.empty() &&
+          (!fs::exists(files[l][i], ec) || mine != ownSculptFiles_.end()))
         created.push_back(files[l][i]);
     }
   try {
