@@ -25,6 +25,7 @@ add_library(squashpose_viewer_core STATIC
   core/timeline.cpp core/timeline.h
   core/transform_tool.cpp core/transform_tool.h
   core/undo_stack.h
+  core/unsaved_changes.cpp core/unsaved_changes.h
   core/view_options.h
   core/viewport_painter.cpp core/viewport_painter.h)
 add_library(squashpose::viewer_core ALIAS squashpose_viewer_core)

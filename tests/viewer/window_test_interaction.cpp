@@ -123,3 +123,32 @@ TEST(ViewerWindowInput, QuittingWithUnsavedChangesAsks) {
   ASSERT_TRUE(untouched.open((dir / "ball.json").string())) << untouched.error();
   EXPECT_EQ(untouched.scene().layers[0].instances.size(), before);
 }
+
+// File ▸ Reload from disk with unsaved edits asks first, as quitting does;
+// Esc cancels and keeps the edits. Saved, it reloads without asking.
+TEST(ViewerWindowInput, ReloadWithUnsavedChangesAsks) {
+  const fs::path dir = fixtures::copyAsset("ball", "reloadask");
+  window::ViewerProcess viewer;
+  ASSERT_TRUE(viewer.start({kViewer, (dir / "ball.json").string(), "--size", "1280x800", "--test-hooks"}));
+  ASSERT_FALSE(viewer.waitFor({"scene=1", "frame=1 "}).empty()) << viewer.last();
+  const std::string wid = window::capture("xdotool search --sync --onlyvisible --name squashpose-viewer | head -1");
+  keys(wid, "Right Right Right Right shift+i");
+  ASSERT_FALSE(viewer.waitFor({"frame=5 ", "modified=1"}).empty()) << viewer.last();
+  // File (the menu bar's first item), then its fourth entry, Reload from disk.
+  const auto reload = [&] {
+    window::run("xdotool mousemove --window " + wid + " 20 9 click 1");
+    usleep(400000);
+    window::run("xdotool mousemove --window " + wid + " 60 84 click 1");
+  };
+  reload();
+  EXPECT_TRUE(viewer.waitFor({"frame=1 "}, 3.0).empty()) << "reloaded without asking: " << viewer.last();
+  keys(wid, "Escape");
+  usleep(300000);
+  EXPECT_FALSE(viewer.waitFor({"frame=5 ", "modified=1"}, 3.0).empty()) << viewer.last();
+  keys(wid, "ctrl+s");
+  ASSERT_FALSE(viewer.waitFor({"modified=0"}).empty()) << viewer.last();
+  reload();
+  EXPECT_FALSE(viewer.waitFor({"frame=1 ", "modified=0"}).empty()) << "the menu entry was not reached: " << viewer.last();
+  keys(wid, "ctrl+q");
+  EXPECT_EQ(viewer.waitExit(20), 0);
+}

@@ -68,9 +68,27 @@ std::string Panels::takeOpenRequest() {
 }
 
 bool Panels::requestClose(const Session& session) {
-  if (!session.hasScene() || !session.modified() || closeConfirmed_) return true;
-  closeAsked_ = true;
-  return false;
+  if (closeConfirmed_) return true;
+  return unsaved_.request(session, {DiscardingAction::Kind::Quit, {}});
+}
+
+void Panels::requestOpen(const Session& session, const std::string& path) {
+  // Opening another scene, or the same one again, throws the edits away too.
+  if (unsaved_.request(session, {DiscardingAction::Kind::Open, path})) openRequest_ = path;
+}
+
+bool Panels::cancelQuestion(Session& session) {
+  if (!unsaved_.asking()) return false;
+  unsaved_.answer(session, UnsavedChangesGuard::Answer::Cancel);
+  return true;
+}
+
+void Panels::carryOut(const std::optional<DiscardingAction>& action) {
+  if (!action) return;
+  if (action->kind == DiscardingAction::Kind::Quit)
+    closeConfirmed_ = true;
+  else
+    openRequest_ = action->path;
 }
 
 void Panels::draw(Session& s, Controller& c, ViewOptions& v, OrbitCamera& cam, const FrameStats& stats,
@@ -101,9 +119,9 @@ void Panels::menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera&) {
       std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", s.scene().path.c_str());
     }
     if (ImGui::MenuItem("Reload from disk", nullptr, false, s.hasScene() && !s.scene().path.empty()))
-      openRequest_ = s.scene().path;
+      requestOpen(s, s.scene().path);
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) closeAsked_ = true;
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestClose(s);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -752,28 +770,36 @@ void Panels::statsLines(Session& s, const ViewOptions& v, const FrameStats& stat
 
 // --------------------------------------------------------------- dialogs
 
-void Panels::dialogs(Session& s) {
-  if (closeAsked_) {
-    ImGui::OpenPopup("Unsaved changes");
-    closeAsked_ = false;
-  }
-  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("Save the changes to %s before closing?", s.scene().path.empty() ? "the scene" : s.scene().path.c_str());
-    if (ImGui::Button("Save", ImVec2(100, 0))) {
-      if (s.save()) {
-        closeConfirmed_ = true;
-        ImGui::CloseCurrentPopup();
-      }
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Don't save", ImVec2(100, 0))) {
-      closeConfirmed_ = true;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+// Asked before quitting, opening another scene or reloading this one.
+void Panels::unsavedChangesDialog(Session& s) {
+  if (unsaved_.asking() && !ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
+  if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (!unsaved_.asking()) {  // answered with Esc (cancelQuestion)
+    ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
+    return;
   }
+  const std::string scene = s.scene().path.empty() ? "the scene" : s.scene().path;
+  const DiscardingAction& action = unsaved_.pending();
+  const std::string before = action.kind == DiscardingAction::Kind::Quit ? "closing"
+                             : action.path == s.scene().path           ? "reloading it from disk"
+                                                                       : "opening " + action.path;
+  ImGui::Text("Save the changes to %s before %s?", scene.c_str(), before.c_str());
+  std::optional<UnsavedChangesGuard::Answer> answer;
+  if (ImGui::Button("Save", ImVec2(100, 0))) answer = UnsavedChangesGuard::Answer::Save;
+  ImGui::SameLine();
+  if (ImGui::Button("Don't save", ImVec2(100, 0))) answer = UnsavedChangesGuard::Answer::Discard;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel", ImVec2(100, 0))) answer = UnsavedChangesGuard::Answer::Cancel;
+  if (answer) {
+    carryOut(unsaved_.answer(s, *answer));
+    if (!unsaved_.asking()) ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void Panels::dialogs(Session& s) {
+  unsavedChangesDialog(s);
   if (openDialog_ || saveAsDialog_) {
     ImGui::OpenPopup(openDialog_ ? "Open scene" : "Save scene as");
     openDialog_ = saveAsDialog_ = false;
@@ -784,7 +810,7 @@ void Panels::dialogs(Session& s) {
     const bool enter = ImGui::InputText("path", pathBuffer_, sizeof pathBuffer_, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::Button(open ? "Open" : "Save", ImVec2(100, 0)) || enter) {
       if (open)
-        openRequest_ = pathBuffer_;
+        requestOpen(s, pathBuffer_);
       else
         s.saveAs(pathBuffer_);
       ImGui::CloseCurrentPopup();

@@ -3,12 +3,14 @@
 // instances sidebar, the pose-space plot with the timeline, and the viewport's
 // text overlays. Every change goes through the Session, so it re-solves,
 // re-evaluates and is undoable exactly as the keyboard's edits are.
+#include <optional>
 #include <string>
 
 #include "viewer/core/camera.h"
 #include "viewer/core/controller.h"
 #include "viewer/core/session.h"
 #include "viewer/core/stats_line.h"
+#include "viewer/core/unsaved_changes.h"
 #include "viewer/core/view_options.h"
 
 namespace squashpose::viewer {
@@ -27,10 +29,16 @@ class Panels {
 
   /// Asks before closing when there are unsaved edits. True: close now.
   bool requestClose(const Session& session);
+  /// Asks to open a scene (reload: the scene's own path); asks first when
+  /// there are unsaved edits. The path then comes out of takeOpenRequest().
+  void requestOpen(const Session& session, const std::string& path);
+  /// Esc: cancels the unsaved-changes question if it is asked (true then).
+  /// (The window's own key callback sees every press; ImGui 1.86 loses a
+  /// press released within the same frame.)
+  bool cancelQuestion(Session& session);
   bool closeConfirmed() const { return closeConfirmed_; }
   /// A path the user asked to open (menu, dialog, dropped file); consumed by the app.
   std::string takeOpenRequest();
-  void requestOpen(const std::string& path) { openRequest_ = path; }
   /// View > Save screenshot was chosen; consumed by the app.
   bool takeCaptureRequest() {
     const bool r = captureRequest_;
@@ -53,10 +61,13 @@ class Panels {
                 const Viewport& right);
   void statsLines(Session& s, const ViewOptions& v, const FrameStats& stats, const Viewport& vp, const Viewport& right);
   void dialogs(Session& s);
+  void unsavedChangesDialog(Session& s);
+  void carryOut(const std::optional<DiscardingAction>& action);
 
   const OrbitCamera* camera_ = nullptr;
   float menuHeight_ = 0.0f;
-  bool closeAsked_ = false, closeConfirmed_ = false;
+  UnsavedChangesGuard unsaved_;
+  bool closeConfirmed_ = false;
   bool openDialog_ = false, saveAsDialog_ = false, captureRequest_ = false;
   std::string openRequest_;
   char pathBuffer_[1024] = {};

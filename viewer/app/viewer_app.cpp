@@ -128,6 +128,7 @@ void ViewerApp::onKey(int key, int action, int mods) {
     onClose();
     return;
   }
+  if (key == GLFW_KEY_ESCAPE && panels_.cancelQuestion(session_)) return;
   if (key == GLFW_KEY_F12) {
     captureRequested_ = true;  // written after the next frame is drawn
     return;
@@ -162,7 +163,7 @@ void ViewerApp::onScroll(double dy) {
   controller_.scroll(dy, {});
 }
 
-void ViewerApp::onDrop(const char* path) { panels_.requestOpen(path); }
+void ViewerApp::onDrop(const char* path) { panels_.requestOpen(session_, path); }
 
 void ViewerApp::onClose() {
   if (panels_.requestClose(session_)) {
