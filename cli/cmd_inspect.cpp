@@ -124,7 +124,8 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
       << ", " << n << " of " << layer.instances.size() << " instances enabled\n";
   out << "  tracker: " << trackerText(layer.poseSpace.tracker) << "\n  features:";
   for (const scene::Feature& f : layer.poseSpace.features) out << " " << featureText(f) << ";";
-  out << "\n  pose space: " << space.dimensionNames.size() << " dimensions, normalised by "
+  out << "\n  pose space: " << space.dimensionNames.size()
+      << (space.dimensionNames.size() == 1 ? " dimension" : " dimensions") << ", normalised by "
       << normalisationText(layer.poseSpace) << "\n";
   for (std::size_t k = 0; k < space.dimensionNames.size(); ++k)
     out << "    " << pad(space.dimensionNames[k], 22) << "scale "

@@ -46,6 +46,19 @@ std::string droppingBall(const std::string& cage, const std::string& sigma,
                 )" + sigma + R"( "instances": [)" + instances + "]}]}";
 }
 
+TEST(Inspect, CountsDimensionsInTheSingularForOne) {
+  ScratchFolder dir("inspect_plural");
+  const std::string cage = (kSource / "assets/cages/ball.obj").string();
+  clitest::writeFileForTest(dir / "one.json", droppingBall(cage, "", R"({"name": "a", "frame": 10, "null": true})"));
+  const auto r = runSquashpose({"inspect", "one.json"}, dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("pose space: 1 dimension, "), std::string::npos) << r.out;
+  const auto ball = runSquashpose({"inspect", (kSource / "assets/ball/ball.json").string()}, dir.path());
+  ASSERT_EQ(ball.exitCode, 0) << ball.err;
+  EXPECT_NE(ball.out.find(" dimensions, "), std::string::npos) << ball.out;
+  EXPECT_EQ(ball.out.find(" 1 dimensions"), std::string::npos) << ball.out;
+}
+
 TEST(Inspect, WarnsAboutCloseInstancesFarSigmaAndFramesOutsideTheShot) {
   ScratchFolder dir("inspect_warnings");
   const std::string cage = (kSource / "assets/cages/ball.obj").string();

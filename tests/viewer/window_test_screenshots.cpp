@@ -2,7 +2,9 @@
 // blank, the object where the camera frames it, the ball squashed at contact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <vector>
 #include <fstream>
 
 #include "window_support.h"
@@ -111,4 +113,31 @@ TEST(ViewerWindow, BrokenSceneShowsTheErrorInTheWindow) {
       if (p[0] > 200 && p[1] < 150 && p[2] < 150) ++red;
     }
   EXPECT_GT(red, 30);
+}
+
+// The pose plot and the timeline under it share one x scale: the current
+// frame's cursor (blue) is at the same column in both.
+TEST(ViewerWindow, PlotAndTimelineShareTheFrameAxis) {
+  for (const int frame : {1, 31, 96}) {
+    const window::Image im = shoot(kSource + "/assets/ball/ball.json",
+                                   "--frame " + std::to_string(frame) + " --size 1280x800",
+                                   "axis-" + std::to_string(frame));
+    ASSERT_EQ(im.height, 800);
+    // The bottom panel is 250 pixels: the plot, then the timeline's row under it.
+    // The cursor is a vertical bar: the column with the most cursor-blue pixels.
+    auto cursorColumn = [&](int y0, int y1) {
+      std::vector<int> count(static_cast<std::size_t>(im.width), 0);
+      for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < im.width; ++x) {
+          const unsigned char* p = im.at(x, y);
+          if (std::abs(p[0] - 90) < 25 && std::abs(p[1] - 160) < 25 && p[2] > 230) ++count[static_cast<std::size_t>(x)];
+        }
+      const auto best = std::max_element(count.begin(), count.end());
+      return *best > (y1 - y0) / 2 ? static_cast<double>(best - count.begin()) : -1.0;
+    };
+    const double plot = cursorColumn(800 - 250 + 10, 800 - 70), timeline = cursorColumn(800 - 56, 800 - 30);
+    ASSERT_GT(plot, 0) << "frame " << frame << ": no plot cursor";
+    ASSERT_GT(timeline, 0) << "frame " << frame << ": no timeline cursor";
+    EXPECT_NEAR(plot, timeline, 1.5) << "frame " << frame;
+  }
 }

@@ -523,11 +523,12 @@ void Panels::plot(Session& s, float height) {
   const PosePlotData& data = s.posePlot();
   const std::vector<double>& volume = s.volumeCurve();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const float labelW = 78.0f;
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   const float width = ImGui::GetContentRegionAvail().x;
   const ImVec2 p1(p0.x + width, p0.y + height);
-  const float x0 = p0.x + labelW, x1 = p1.x - 8;
+  // The timeline under the plot uses these same two ends (one x scale for both).
+  const float x0 = p0.x + kFrameAxisLeft, x1 = p1.x - kFrameAxisRight;
+  frameAxis_ = {x0, x1};
   const int first = s.timeline().first(), last = s.timeline().last();
   auto xOf = [&](double f) { return static_cast<float>(x0 + (x1 - x0) * (f - first) / std::max(1, last - first)); };
   dl->AddRectFilled(p0, p1, IM_COL32(24, 25, 28, 255), 4.0f);
@@ -628,10 +629,12 @@ void Panels::timeline(Session& s) {
   ImGui::SetNextItemWidth(70);
   if (ImGui::InputInt("##frame", &frame, 0, 0)) s.setFrame(frame);
   ImGui::SameLine();
-  // The scrub bar: ticks, instance diamonds, the current frame.
+  // The scrub bar: ticks, instance diamonds, the current frame; frames sit
+  // exactly under the plot's (its ends are the plot's, inset by 6 pixels).
   ImDrawList* dl = ImGui::GetWindowDrawList();
+  ImGui::SetCursorScreenPos(ImVec2(frameAxis_[0] - 6, ImGui::GetCursorScreenPos().y));
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  const float w = ImGui::GetContentRegionAvail().x - 110, h = ImGui::GetFrameHeight();
+  const float w = frameAxis_[1] - frameAxis_[0] + 12, h = ImGui::GetFrameHeight();
   const int first = t.first(), last = t.last();
   auto xOf = [&](double f) { return static_cast<float>(p0.x + 6 + (w - 12) * (f - first) / std::max(1, last - first)); };
   ImGui::InvisibleButton("scrub", ImVec2(std::max(1.0f, w), h));

@@ -3,6 +3,7 @@
 // instances sidebar, the pose-space plot with the timeline, and the viewport's
 // text overlays. Every change goes through the Session, so it re-solves,
 // re-evaluates and is undoable exactly as the keyboard's edits are.
+#include <array>
 #include <optional>
 #include <string>
 
@@ -20,6 +21,11 @@ class Panels {
   /// Space the panels take; the 3D viewport is what is left.
   static constexpr float kSidebarWidth = 380.0f;
   static constexpr float kBottomHeight = 250.0f;
+  /// The plot's and the timeline's frame axis runs from this far from the
+  /// bottom panel's left edge to this far from its right edge: room for the
+  /// lane names and play / frame on the left, the shot's range on the right.
+  static constexpr float kFrameAxisLeft = 140.0f;
+  static constexpr float kFrameAxisRight = 110.0f;
   float menuHeight() const { return menuHeight_; }
 
   /// Draws everything for this frame. `viewport` / `right` are the 3D areas
@@ -74,6 +80,7 @@ class Panels {
   char renameBuffer_[256] = {};
   int renameFor_ = -1;
   bool sigmaEditing_ = false;
+  std::array<float, 2> frameAxis_{0.0f, 1.0f};  ///< screen x of the first and last frame
 };
 
 }  // namespace squashpose::viewer
