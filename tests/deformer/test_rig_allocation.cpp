@@ -71,3 +71,26 @@ TEST(Allocation, EvaluateWithRefinementAllocatesNothing) {
   EXPECT_EQ(squashpose::testing::allocationCount() - before, 0);
   EXPECT_TRUE(p.allFinite());
 }
+
+TEST(Allocation, EditorPathsAllocateNothing) {
+  RigOptions o;
+  o.buildRefiner = false;
+  const Rig rig = Rig::compile(twoLayers(), o);
+  auto ws = rig.makeWorkspace();
+  Points3d world(rig.cageVertexCount(), 3);
+  std::vector<Points3d> layerDelta;
+  for (int l = 0; l < rig.layerCount(); ++l) layerDelta.emplace_back(rig.carrierPointCount(l), 3);
+  const long before = squashpose::testing::allocationCount();
+  double checksum = 0;
+  for (int f = 1; f <= 30; ++f)
+    for (int l = 0; l < rig.layerCount(); ++l) {
+      rig.layerCarrierDelta(l, f, *ws, layerDelta[static_cast<std::size_t>(l)]);
+      rig.evaluateEditedCage(f, {l, &layerDelta[static_cast<std::size_t>(l)], true}, *ws, world);
+      checksum += world.sum();
+      rig.evaluateEditedCage(f, {l, &layerDelta[static_cast<std::size_t>(l)], false}, *ws, world);
+      rig.evaluateUndeformedCage(f, world);
+      checksum += world.sum() + rig.poseDistance(l, f, 1);
+    }
+  EXPECT_EQ(squashpose::testing::allocationCount() - before, 0);
+  EXPECT_TRUE(std::isfinite(checksum));
+}

@@ -228,11 +228,17 @@ void Panels::layersSection(Session& s) {
 }
 
 void Panels::poseSpaceSection(Session& s) {
-  const int li = s.activeLayer();
-  const scene::Layer& layer = s.scene().layers[li];
-  const scene::PoseSpaceSpec& ps = layer.poseSpace;
-  const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
+  trackerRow(s);
+  featureRows(s);
+  normalisationRows(s);
+  sigmaLambdaRows(s);
+}
 
+// The tracker (origin, vertex, centroid) and "track selection".
+void Panels::trackerRow(Session& s) {
+  const int li = s.activeLayer();
+  const scene::PoseSpaceSpec& ps = s.scene().layers[li].poseSpace;
+  const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
   // Tracker.
   int tracker = static_cast<int>(ps.tracker.kind);
   const char* trackers[] = {"origin", "vertex", "centroid"};
@@ -255,7 +261,10 @@ void Panels::poseSpaceSection(Session& s) {
     ImGui::TextDisabled("[%s]", verts.c_str());
   }
   if (!s.activeIsLattice() && !s.selection().empty()) {
-    ImGui::SameLine();
+    // Beside the vertex list when it fits in the sidebar, else on the next line.
+    const float button = ImGui::CalcTextSize("track selection").x + 2 * ImGui::GetStyle().FramePadding.x;
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + button <= right) ImGui::SameLine();
     if (ImGui::SmallButton("track selection")) {
       const std::vector<int> sel = s.selection().indices();
       edit("track the selection", [&](scene::Layer& x) {
@@ -264,7 +273,13 @@ void Panels::poseSpaceSection(Session& s) {
       });
     }
   }
+}
 
+// One row per feature: its kind, X/Y/Z mask or channel, remove; then "+ feature".
+void Panels::featureRows(Session& s) {
+  const int li = s.activeLayer();
+  const scene::PoseSpaceSpec& ps = s.scene().layers[li].poseSpace;
+  const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
   // Features with their X/Y/Z masks.
   int remove = -1;
   for (int f = 0; f < static_cast<int>(ps.features.size()); ++f) {
@@ -322,7 +337,13 @@ void Panels::poseSpaceSection(Session& s) {
       f.kind = scene::FeatureKind::Speed;
       x.poseSpace.features.push_back(f);
     });
+}
 
+// The normalisation, and each dimension's scale (editable when explicit).
+void Panels::normalisationRows(Session& s) {
+  const int li = s.activeLayer();
+  const scene::PoseSpaceSpec& ps = s.scene().layers[li].poseSpace;
+  const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
   // Normalisation.
   int norm = static_cast<int>(ps.normalisation);
   const char* norms[] = {"standard deviation", "none", "explicit scales"};
@@ -349,7 +370,13 @@ void Panels::poseSpaceSection(Session& s) {
     }
     ImGui::PopID();
   }
+}
 
+// σ with the suggestion marked on its slider, λ, the condition and the warnings.
+void Panels::sigmaLambdaRows(Session& s) {
+  const int li = s.activeLayer();
+  const scene::Layer& layer = s.scene().layers[li];
+  const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
   // σ with the suggested value marked on the slider, λ.
   const deformer::LayerDiagnostics& diag = s.rig().diagnostics(li);
   float sigma = static_cast<float>(diag.sigma);

@@ -58,6 +58,10 @@ class Panels {
   void displaySection(Session& s, ViewOptions& v);
   void layersSection(Session& s);
   void poseSpaceSection(Session& s);
+  void trackerRow(Session& s);
+  void featureRows(Session& s);
+  void normalisationRows(Session& s);
+  void sigmaLambdaRows(Session& s);
   void carrierSection(Session& s);
   void instancesSection(Session& s, Controller& c);
   void bottomPanel(Session& s, const FrameStats& stats);
