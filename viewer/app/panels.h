@@ -83,7 +83,6 @@ class Panels {
   char pathBuffer_[1024] = {};
   char renameBuffer_[256] = {};
   int renameFor_ = -1;
-  bool sigmaEditing_ = false;
   std::array<float, 2> frameAxis_{0.0f, 1.0f};  ///< screen x of the first and last frame
 };
 
