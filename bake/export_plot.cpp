@@ -114,6 +114,26 @@ void drawCurve(Canvas& c, const Chart& chart, int first, const Eigen::MatrixXd& 
   if (m.rows() == 1) c.disc(chart.px(first), chart.py(m(0, column)), 2, colour);
 }
 
+// "1 squash @12": an instance's legend entry, number, name and frame.
+std::vector<std::string> instanceEntries(const deformer::LayerSamples& layer) {
+  std::vector<std::string> entries;
+  for (std::size_t i = 0; i < layer.instanceNames.size(); ++i)
+    entries.push_back(std::to_string(i + 1) + " " + layer.instanceNames[i] + " @" +
+                      std::to_string(layer.instanceFrames[i]));
+  return entries;
+}
+
+// Width right of the charts: the legend's swatch and its longest entry, so
+// that names are not cut, but never less than kRight and never so wide that
+// the charts get narrower than 200 pixels.
+int legendColumn(const deformer::LayerSamples& layer, int imageWidth) {
+  std::size_t longest = 0;
+  for (const std::string& e : instanceEntries(layer)) longest = std::max(longest, e.size());
+  for (const std::string& e : layer.dimensionNames) longest = std::max(longest, e.size());
+  const int wanted = 24 + 22 + Canvas::textWidth(std::string(longest, 'M'), kText) + 12;
+  return std::clamp(wanted, kRight, std::max(kRight, imageWidth - kLeft - 200));
+}
+
 void drawLegend(Canvas& c, int x, int y, int maxY, const std::vector<std::string>& entries,
                 const std::vector<Rgb>& colours) {
   const int step = Canvas::textHeight(kText) + 8;
@@ -126,7 +146,7 @@ void drawLegend(Canvas& c, int x, int y, int maxY, const std::vector<std::string
       return;
     }
     c.fillRect(x, y + 3, x + 14, y + 9, colours[i]);
-    c.text(x + 22, y, fit(entries[i], kRight - 40), kInk, kText);
+    c.text(x + 22, y, fit(entries[i], c.width() - x - 22 - 12), kInk, kText);
   }
 }
 
@@ -140,7 +160,7 @@ void drawPanel(Canvas& c, const deformer::ShotSamples& samples, const deformer::
   const int chartsTop = top + kTitle + 28;
   // Title and instance numbers above, the weight chart's ticks and FRAME below.
   const int chartHeight = (height - (chartsTop - top) - kChartGap - 14 - 52) / 2;
-  const int x0 = kLeft, x1 = c.width() - kRight;
+  const int x0 = kLeft, x1 = c.width() - legendColumn(layer, c.width());
   Chart pose{x0, chartsTop, x1, chartsTop + chartHeight, first, last, 0, 1};
   Chart weight{x0, pose.y1 + kChartGap + 14, x1, pose.y1 + kChartGap + 14 + chartHeight, first, last, 0, 1};
   valueRange(layer.normalised, pose.lo, pose.hi, false);
@@ -193,14 +213,9 @@ void drawPanel(Canvas& c, const deformer::ShotSamples& samples, const deformer::
     dimColours.push_back(colour(static_cast<int>(d)));
   }
   drawLegend(c, x1 + 24, pose.y0, pose.y1, dims, dimColours);
-  std::vector<std::string> instances;
   std::vector<Rgb> instanceColours;
-  for (int i = 0; i < n; ++i) {
-    instances.push_back(std::to_string(i + 1) + " " + layer.instanceNames[i] + " @" +
-                        std::to_string(layer.instanceFrames[i]));
-    instanceColours.push_back(colour(i));
-  }
-  drawLegend(c, x1 + 24, weight.y0, weight.y1 + 30, instances, instanceColours);
+  for (int i = 0; i < n; ++i) instanceColours.push_back(colour(i));
+  drawLegend(c, x1 + 24, weight.y0, weight.y1 + 30, instanceEntries(layer), instanceColours);
   c.text(x0 + (x1 - x0) / 2 - Canvas::textWidth("FRAME", kText) / 2, weight.y1 + 30, "FRAME", kFaint, kText);
 }
 

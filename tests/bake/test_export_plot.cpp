@@ -91,3 +91,32 @@ TEST(ExportPlotCanvas, DrawsAndClips) {
   EXPECT_EQ(c.pixels()[1], 255);                  // the disc covers the corner
   EXPECT_EQ(Canvas::textWidth("12", 2), 22);
 }
+
+namespace {
+
+// One layer, one dimension, one instance called `name`, over 10 frames.
+ShotSamples oneInstanceNamed(const std::string& name) {
+  ShotSamples s;
+  s.frames = s.shot = {1, 10};
+  s.transforms.assign(10, Eigen::Affine3d::Identity());
+  LayerSamples layer;
+  layer.name = "layer";
+  layer.dimensionNames = {"speed"};
+  layer.instanceNames = {name};
+  layer.instanceFrames = {5};
+  layer.raw = layer.normalised = Eigen::VectorXd::LinSpaced(10, 0.0, 1.0);
+  layer.alphas = Eigen::MatrixXd::Constant(10, 1, 0.5);
+  s.layers.push_back(layer);
+  return s;
+}
+
+}  // namespace
+
+// The legend makes room for long instance names ("left-follow-through @20")
+// instead of cutting them, so the charts give up width rather than the names.
+TEST(ExportPlot, LongInstanceNamesAreNotCut) {
+  // Two names that differ only in their 36th letter: a cut legend draws them alike.
+  std::string first(40, 'a'), second(40, 'a');
+  second[35] = 'b';
+  EXPECT_NE(posePlotPng(oneInstanceNamed(first)), posePlotPng(oneInstanceNamed(second)));
+}
