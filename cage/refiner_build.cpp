@@ -459,6 +459,10 @@ void Refiner::Impl::buildRefinedRows(const OutputBuild& b) {
   tables.rowOffsets.assign(1, 0);
   tables.scratchPoints = 0;
   if (std::find(b.needsRow.begin(), b.needsRow.end(), 1) == b.needsRow.end()) return;
+  if (level == 0) {
+    buildCageCopyRows(b);
+    return;
+  }
   const int L = level;
   const std::vector<int> levelOffset = levelVertexOffsets(*b.uniform);
   const Recorder rec = recordRefinement(*b.uniform, levelOffset);
@@ -488,6 +492,18 @@ void Refiner::Impl::buildRefinedRows(const OutputBuild& b) {
     tables.rowOffsets.push_back(static_cast<int>(tables.rowSrc.size()));
   }
   tables.scratchPoints = nextSlot - tables.controlPoints;
+}
+
+// Level 0 has no refinement to record: each output vertex the rows own is its
+// cage vertex, copied by a one-entry row.
+void Refiner::Impl::buildCageCopyRows(const OutputBuild& b) {
+  for (int v = 0; v < outputVertices; ++v) {
+    if (!b.needsRow[v]) continue;
+    tables.rowSrc.push_back(v);
+    tables.rowWeights.push_back(1.0);
+    tables.rowDst.push_back(-1 - v);
+    tables.rowOffsets.push_back(static_cast<int>(tables.rowSrc.size()));
+  }
 }
 
 // Normals from incident faces, for the vertices whose writer cannot see them

@@ -90,6 +90,7 @@ struct Refiner::Impl {
   bool writeByGrid(detail::OutputBuild& b, int v, const detail::Far::PatchTable::PatchHandle& h);
   void writeByBasis(int v, const detail::Far::PatchTable::PatchHandle& h);
   void buildRefinedRows(const detail::OutputBuild& b);
+  void buildCageCopyRows(const detail::OutputBuild& b);
   void buildNormals(const detail::OutputBuild& b);
   void splitWork();
 };

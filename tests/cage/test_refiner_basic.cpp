@@ -247,12 +247,13 @@ class EveryShape : public ::testing::TestWithParam<NamedCage> {};
 std::string shapeName(const ::testing::TestParamInfo<NamedCage>& info) { return info.param.name; }
 
 // Refined output equals OpenSubdiv's own uniform refinement; normals equal the
-// normalised sum of the incident faces' area vectors computed from it.
+// normalised sum of the incident faces' area vectors computed from it. Level 0
+// is the cage itself, with normals from the cage's faces.
 TEST_P(EveryShape, RefinedMatchesPrimvarRefiner) {
   const cage::Cage c = GetParam().load();
   const double size = bboxSize(c.restPositions);
   const Points3d cagePos = deformed(c.restPositions, 0.3);
-  for (int level = 1; level <= 3; ++level) {
+  for (int level = 0; level <= 3; ++level) {
     Refiner r(c, {.level = level});
     const Points3d ref = referenceRefined(c, cagePos, level);
     ASSERT_EQ(ref.rows(), r.outputVertexCount());
@@ -299,9 +300,9 @@ TEST_P(EveryShape, RefinedMatchesPrimvarRefiner) {
   }
 }
 
-TEST_P(EveryShape, FiniteAtLevels1To3BothModes) {
+TEST_P(EveryShape, FiniteAtLevels0To3BothModes) {
   const cage::Cage c = GetParam().load();
-  for (int level = 1; level <= 3; ++level)
+  for (int level = 0; level <= 3; ++level)
     for (bool limit : {false, true}) {
       Refiner r(c, {.level = level, .limit = limit});
       Points3f pos(r.outputVertexCount(), 3), nrm(r.outputVertexCount(), 3);
@@ -318,47 +319,55 @@ TEST_P(EveryShape, LimitEvaluateMatchesEvaluateLimitAt) {
   const cage::Cage c = GetParam().load();
   const double size = bboxSize(c.restPositions);
   const Points3d cagePos = deformed(c.restPositions, 0.5);
-  Refiner r(c, {.level = 2, .limit = true});
-  Points3f pos(r.outputVertexCount(), 3), nrm(r.outputVertexCount(), 3);
-  r.evaluate(cagePos, pos, nrm);
-  const auto all = r.outputVertexSamples();
-  std::vector<cage::SurfaceSample> samples;
-  std::vector<int> which;
-  for (int v = 0; v < r.outputVertexCount(); ++v)
-    if (all[v].face >= 0) samples.push_back(all[v]), which.push_back(v);
-  Points3d p(samples.size(), 3), n(samples.size(), 3);
-  r.evaluateLimitAt(cagePos, samples, p, n);
-  const std::vector<char> smooth = smoothNormalAt(c, r, cagePos, samples, n);
-  double worst = 0, worstAngle = 0;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    worst = std::max(worst, (p.row(i) - pos.row(which[i]).cast<double>()).norm());
-    if (smooth[i]) {
-      const Eigen::Vector3d a = n.row(i).transpose(), b = nrm.row(which[i]).cast<double>().transpose();
-      const double ang = std::atan2(a.cross(b).norm(), a.dot(b));
-      worstAngle = std::max(worstAngle, ang);
+  for (int level = 0; level <= 3; ++level) {
+    SCOPED_TRACE("level " + std::to_string(level));
+    Refiner r(c, {.level = level, .limit = true});
+    Points3f pos(r.outputVertexCount(), 3), nrm(r.outputVertexCount(), 3);
+    r.evaluate(cagePos, pos, nrm);
+    const auto all = r.outputVertexSamples();
+    std::vector<cage::SurfaceSample> samples;
+    std::vector<int> which;
+    for (int v = 0; v < r.outputVertexCount(); ++v)
+      if (all[v].face >= 0) samples.push_back(all[v]), which.push_back(v);
+    Points3d p(samples.size(), 3), n(samples.size(), 3);
+    r.evaluateLimitAt(cagePos, samples, p, n);
+    const std::vector<char> smooth = smoothNormalAt(c, r, cagePos, samples, n);
+    double worst = 0, worstAngle = 0;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      worst = std::max(worst, (p.row(i) - pos.row(which[i]).cast<double>()).norm());
+      if (smooth[i]) {
+        const Eigen::Vector3d a = n.row(i).transpose(), b = nrm.row(which[i]).cast<double>().transpose();
+        const double ang = std::atan2(a.cross(b).norm(), a.dot(b));
+        worstAngle = std::max(worstAngle, ang);
+      }
     }
+    EXPECT_LT(worst, 1e-5 * size);
+    EXPECT_LT(worstAngle, 1e-3);
   }
-  EXPECT_LT(worst, 1e-5 * size);
-  EXPECT_LT(worstAngle, 1e-3);
 }
 
 TEST_P(EveryShape, SameBytesWhateverTheThreads) {
   const cage::Cage c = GetParam().load();
-  for (bool limit : {false, true}) {
-    Refiner one(c, {.level = 2, .limit = limit, .threads = 1});
-    Refiner two(c, {.level = 2, .limit = limit, .threads = 2});
-    Refiner three(c, {.level = 2, .limit = limit, .threads = 3});
-    Points3f a(one.outputVertexCount(), 3), an(one.outputVertexCount(), 3);
-    Points3f b = a, bn = a, d = a, dn = a;
-    one.evaluate(c.restPositions, a, an);
-    two.evaluate(c.restPositions, b, bn);
-    three.evaluate(c.restPositions, d, dn);
-    two.evaluate(c.restPositions, b, bn);  // and again
-    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0);
-    EXPECT_EQ(std::memcmp(an.data(), bn.data(), a.size() * sizeof(float)), 0);
-    EXPECT_EQ(std::memcmp(a.data(), d.data(), a.size() * sizeof(float)), 0);
-    EXPECT_EQ(std::memcmp(an.data(), dn.data(), a.size() * sizeof(float)), 0);
-  }
+  for (int level : {0, 2})
+    for (bool limit : {false, true}) {
+      SCOPED_TRACE("level " + std::to_string(level) + " limit " + std::to_string(limit));
+      Refiner one(c, {.level = level, .limit = limit, .threads = 1});
+      Refiner two(c, {.level = level, .limit = limit, .threads = 2});
+      Refiner three(c, {.level = level, .limit = limit, .threads = 3});
+      Points3f a(one.outputVertexCount(), 3), an(one.outputVertexCount(), 3);
+      // Different fillings, so a row no writer touches cannot compare equal.
+      a.setConstant(1.0f), an.setConstant(1.0f);
+      Points3f b = a, bn = a, d = a, dn = a;
+      b.setConstant(2.0f), bn.setConstant(2.0f), d.setConstant(3.0f), dn.setConstant(3.0f);
+      one.evaluate(c.restPositions, a, an);
+      two.evaluate(c.restPositions, b, bn);
+      three.evaluate(c.restPositions, d, dn);
+      two.evaluate(c.restPositions, b, bn);  // and again
+      EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0);
+      EXPECT_EQ(std::memcmp(an.data(), bn.data(), a.size() * sizeof(float)), 0);
+      EXPECT_EQ(std::memcmp(a.data(), d.data(), a.size() * sizeof(float)), 0);
+      EXPECT_EQ(std::memcmp(an.data(), dn.data(), a.size() * sizeof(float)), 0);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Cages, EveryShape, ::testing::ValuesIn(allCages()), shapeName);

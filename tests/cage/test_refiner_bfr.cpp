@@ -199,7 +199,7 @@ TEST_P(BfrCrossCheck, EvaluateLimitAtOutputVertices) {
   const cage::Cage c = GetParam().load();
   const Points3d pos = warp(c.restPositions);
   const double size = bboxSize(pos);
-  for (int level : {1, 2}) {
+  for (int level : {0, 1, 2}) {
     Refiner r(c, {.level = level, .limit = true, .adaptiveIsolation = kIsolation});
     BfrReference bfr(c, kIsolation);
     Points3f op(r.outputVertexCount(), 3), on(r.outputVertexCount(), 3);

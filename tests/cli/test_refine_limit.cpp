@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include <Eigen/Geometry>
+
 #include "cage/cage_io.h"
 #include "base/version.h"
 #include "cage/refiner.h"
@@ -84,6 +86,66 @@ TEST(Refine, EveryAssetCageAtLevelOneMatchesTheRefiner) {
               std::string::npos)
         << r.out;
   }
+}
+
+/// The rows of the OBJ lines that start with `tag` ("v " or "vn ").
+cage::Points3d objRows(const std::string& text, const std::string& tag) {
+  std::vector<double> values;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(tag, 0) != 0) continue;
+    std::istringstream words(line.substr(tag.size()));
+    double x = 0, y = 0, z = 0;
+    words >> x >> y >> z;
+    values.insert(values.end(), {x, y, z});
+  }
+  cage::Points3d rows(static_cast<Eigen::Index>(values.size() / 3), 3);
+  for (Eigen::Index i = 0; i < rows.rows(); ++i)
+    for (int k = 0; k < 3; ++k) rows(i, k) = values[static_cast<std::size_t>(3 * i + k)];
+  return rows;
+}
+
+// Level 0 is the cage itself, read back from the cage file, with normals from
+// its faces (the normalised sum of their area vectors), limit or not; every
+// level 0..6 writes what the library computes.
+TEST(Refine, EveryLevelWithAndWithoutTheLimitMatchesTheLibrary) {
+  ScratchFolder dir("refine_levels");
+  const std::string cagePath = (kCages / "creased_box.obj").string();
+  const cage::Cage c = cage::loadCage(cagePath);
+  cage::Points3d faceNormals = cage::Points3d::Zero(c.vertexCount(), 3);
+  std::size_t first = 0;
+  for (int n : c.faceVertexCounts) {
+    Eigen::Vector3d area = Eigen::Vector3d::Zero();
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector3d a = c.restPositions.row(c.faceVertexIndices[first + k]).transpose();
+      const Eigen::Vector3d b = c.restPositions.row(c.faceVertexIndices[first + (k + 1) % n]).transpose();
+      area += a.cross(b);
+    }
+    for (int k = 0; k < n; ++k) faceNormals.row(c.faceVertexIndices[first + k]) += area.transpose();
+    first += static_cast<std::size_t>(n);
+  }
+  faceNormals.rowwise().normalize();
+  for (int level = 0; level <= 6; ++level)
+    for (bool limit : {false, true}) {
+      SCOPED_TRACE("level " + std::to_string(level) + (limit ? " --limit" : ""));
+      std::vector<std::string> args = {"refine", cagePath, "--level", std::to_string(level), "-o", "out.obj"};
+      if (limit) args.push_back("--limit");
+      const auto r = runSquashpose(args, dir.path());
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+      const std::string text = slurp(dir / "out.obj");
+      const cage::Points3d v = objRows(text, "v "), vn = objRows(text, "vn ");
+      const cage::Refiner refiner(c, {.level = level, .limit = limit});
+      ASSERT_EQ(v.rows(), refiner.outputVertexCount());
+      ASSERT_EQ(vn.rows(), refiner.outputVertexCount());
+      cage::Points3f p(v.rows(), 3), n(v.rows(), 3);
+      refiner.evaluate(c.restPositions, p, n);
+      EXPECT_LT((v - p.cast<double>()).cwiseAbs().maxCoeff(), 1e-6);
+      EXPECT_LT((vn - n.cast<double>()).cwiseAbs().maxCoeff(), 1e-6);
+      if (level == 0 && !limit) {
+        EXPECT_LT((v - c.restPositions).cwiseAbs().maxCoeff(), 1e-6);
+        EXPECT_LT((vn - faceNormals).cwiseAbs().maxCoeff(), 1e-5);
+      }
+    }
 }
 
 TEST(Refine, DefaultOutputNameInTheCurrentFolder) {

@@ -1,0 +1,145 @@
+// Refiner at every level a user can ask for, 0..6, with and without the limit,
+// on every regression shape small enough to refine six times, against
+// OpenSubdiv's own Far::PrimvarRefiner: Interpolate() for the level-L
+// vertices, Limit() for their limit positions. The other refiner suites stop
+// at level 3; level 0 (the cage itself) once went out unwritten.
+//
+// Limit() uses closed-form vertex masks, which are not the limit everywhere;
+// where they are not, the limit output is compared with Bfr instead (in
+// test_refiner_bfr.cpp, which agrees with the refiner on these shapes), and
+// only refined output here:
+//  - before every semi-sharp crease and corner has decayed (sharpness > L) it
+//    applies the crease rule to a vertex whose limit is already smooth;
+//  - Catmull-Clark level 0 with non-quad faces (the masks assume quads);
+//  - the shapes of kLimitMasksMiss, measured: their difference shrinks by 4
+//    per level (0.27 -> 6.5e-5 of the box over levels 0..6 on
+//    catmark_val2_nonman, 0.69 -> 1.2e-4 on catmark_gregory_test8), as a
+//    mask's error at a vertex does, while Bfr agrees with the refiner to 5e-5.
+#include <gtest/gtest.h>
+
+#include <opensubdiv/far/primvarRefiner.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "cage/refiner.h"
+#include "test_refiner_support.h"
+
+namespace squashpose::testing {
+namespace {
+
+using cage::Points3d;
+using cage::Points3f;
+using cage::Refiner;
+
+constexpr int kMaxBaseFaces = 24;  // 24 * 4^6 faces at level 6: under 100 000
+constexpr float kInfinitelySharp = 10.0f;
+
+/// The largest finite sharpness of the cage's creases and corners (0 if none).
+float largestFiniteSharpness(const cage::Cage& c) {
+  float s = 0.0f;
+  for (const auto& e : c.creases)
+    if (e.sharpness < kInfinitelySharp) s = std::max(s, e.sharpness);
+  for (const auto& k : c.corners)
+    if (k.sharpness < kInfinitelySharp) s = std::max(s, k.sharpness);
+  return s;
+}
+
+const char* const kLimitMasksMiss[] = {"catmark_cubes_infsharp", "catmark_gregory_test8", "catmark_inf_crease0",
+                                       "catmark_inf_crease1", "catmark_val2_back2back", "catmark_val2_nonman"};
+
+bool limitMasksExact(const cage::Cage& c, const std::string& name, int level) {
+  for (const char* miss : kLimitMasksMiss)
+    if (name == miss) return false;
+  if (level == 0 && c.scheme == cage::Scheme::CatmullClark &&
+      std::any_of(c.faceVertexCounts.begin(), c.faceVertexCounts.end(), [](int n) { return n != 4; }))
+    return false;
+  return largestFiniteSharpness(c) <= static_cast<float>(level);
+}
+
+std::vector<NamedCage> smallRegressionCages() {
+  std::vector<NamedCage> out;
+  for (const NamedCage& c : regressionCages())
+    if (c.load().faceCount() <= kMaxBaseFaces) out.push_back(c);
+  return out;
+}
+
+struct Vertex {
+  double p[3];
+  void Clear() { p[0] = p[1] = p[2] = 0; }
+  void AddWithWeight(const Vertex& s, double w) {
+    for (int k = 0; k < 3; ++k) p[k] += w * s.p[k];
+  }
+};
+
+/// Level-L positions by PrimvarRefiner, and their limit positions by Limit().
+void reference(const cage::Cage& c, const Points3d& pos, int level, Points3d& refined, Points3d& limit) {
+  auto r = referenceRefiner(c);
+  Osd::Far::TopologyRefiner::UniformOptions uo(level);
+  uo.fullTopologyInLastLevel = true;  // Limit() needs the last level's full topology
+  r->RefineUniform(uo);
+  std::vector<Vertex> cur(pos.rows());
+  for (Eigen::Index i = 0; i < pos.rows(); ++i) cur[i] = {{pos(i, 0), pos(i, 1), pos(i, 2)}};
+  Osd::Far::PrimvarRefinerReal<double> pr(*r);
+  for (int l = 1; l <= level; ++l) {
+    std::vector<Vertex> next(r->GetLevel(l).GetNumVertices());
+    Vertex* src = cur.data();
+    Vertex* dst = next.data();
+    pr.Interpolate(l, src, dst);
+    cur.swap(next);
+  }
+  std::vector<Vertex> lim(cur.size());
+  Vertex* src = cur.data();
+  Vertex* dst = lim.data();
+  pr.Limit(src, dst);
+  refined.resize(static_cast<Eigen::Index>(cur.size()), 3);
+  limit.resize(static_cast<Eigen::Index>(cur.size()), 3);
+  for (std::size_t i = 0; i < cur.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      refined(static_cast<Eigen::Index>(i), k) = cur[i].p[k];
+      limit(static_cast<Eigen::Index>(i), k) = lim[i].p[k];
+    }
+}
+
+class EveryLevel : public ::testing::TestWithParam<NamedCage> {};
+
+std::string shapeName(const ::testing::TestParamInfo<NamedCage>& info) { return info.param.name; }
+
+TEST_P(EveryLevel, BothModesMatchPrimvarRefiner) {
+  const cage::Cage c = GetParam().load();
+  const Points3d& pos = c.restPositions;
+  const double size = bboxSize(pos);
+  for (int level = 0; level <= 6; ++level) {
+    Points3d refined, limit;
+    reference(c, pos, level, refined, limit);
+    for (bool useLimit : {false, true}) {
+      SCOPED_TRACE("level " + std::to_string(level) + (useLimit ? " limit" : " refined"));
+      if (useLimit && !limitMasksExact(c, GetParam().name, level)) continue;
+      Refiner r(c, {.level = level, .limit = useLimit});
+      ASSERT_EQ(r.outputVertexCount(), refined.rows());
+      Points3f p(r.outputVertexCount(), 3), n(r.outputVertexCount(), 3);
+      p.setConstant(NAN);
+      n.setConstant(NAN);
+      r.evaluate(pos, p, n);
+      ASSERT_TRUE(p.allFinite());
+      ASSERT_TRUE(n.allFinite());
+      std::vector<char> inFace(p.rows(), 0);
+      for (int v : r.outputFaceIndices()) inFace[v] = 1;
+      const Points3d& want = useLimit ? limit : refined;
+      double worst = 0;
+      for (Eigen::Index v = 0; v < p.rows(); ++v) {
+        // A vertex in no output face is written at its refined position.
+        const Points3d& w = inFace[v] ? want : refined;
+        worst = std::max(worst, (w.row(v) - p.row(v).cast<double>()).norm());
+      }
+      EXPECT_LT(worst, 1e-5 * size);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, EveryLevel, ::testing::ValuesIn(smallRegressionCages()), shapeName);
+
+}  // namespace
+}  // namespace squashpose::testing
