@@ -1,6 +1,7 @@
 #include "deformer/rbf.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -24,23 +25,60 @@ std::string label(const RbfLabel& l) {
          std::to_string(l.frame) + ")";
 }
 
+/// Exact interpolation of two coinciding poses asks for two values at one
+/// point: whatever σ, Φ is singular to rounding (and a suggested σ would be
+/// the rounding itself), so the scene is refused, every pair named.
+void refuseCoincidentPoses(const Eigen::MatrixXd& poses, const std::vector<RbfLabel>& labels,
+                           const std::string& where) {
+  const std::vector<std::pair<int, int>> pairs = coincidentPoses(poses);
+  if (pairs.empty()) return;
+  std::string msg = where + ": ";
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const auto [j, k] = pairs[p];
+    const double d = (poses.row(j) - poses.row(k)).norm();
+    msg += (p ? "; " : "") + label(labels[static_cast<std::size_t>(j)]) + " and " +
+           label(labels[static_cast<std::size_t>(k)]) + " have the same pose" +
+           (d == 0 ? std::string() : " to rounding (distance " + num(d) + " in normalised pose units)");
+  }
+  msg += pairs.size() > 1 ? ", so the RBF system is singular: remove one of each pair"
+                          : ", so the RBF system is singular: remove one of them";
+  msg += ", add a pose dimension that tells them apart, or set lambda > 0 (e.g. 1e-6)";
+  throw InputError(msg);
+}
+
 }  // namespace
 
 namespace detail {
 std::uint64_t rbfFactorisationCount() { return gFactorisations.load(); }
 }  // namespace detail
 
+std::vector<std::pair<int, int>> coincidentPoses(const Eigen::Ref<const Eigen::MatrixXd>& poses) {
+  const Eigen::Index n = poses.rows();
+  double scale = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) scale = std::max(scale, poses.row(i).norm());
+  const double tolerance = kCoincidentRelative * scale;
+  std::vector<std::pair<int, int>> pairs;
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index k = j + 1; k < n; ++k)
+      if ((poses.row(j) - poses.row(k)).norm() <= tolerance)
+        pairs.emplace_back(static_cast<int>(j), static_cast<int>(k));
+  return pairs;
+}
+
 double suggestSigma(const Eigen::Ref<const Eigen::MatrixXd>& poses) {
   const Eigen::Index n = poses.rows();
   if (n < 2) return 1.0;
+  Eigen::MatrixXi coincide = Eigen::MatrixXi::Zero(n, n);
+  for (const auto& [j, k] : coincidentPoses(poses)) coincide(j, k) = coincide(k, j) = 1;
   double sum = 0.0;
+  int counted = 0;
   for (Eigen::Index i = 0; i < n; ++i) {
     double best = std::numeric_limits<double>::infinity();
     for (Eigen::Index j = 0; j < n; ++j)
-      if (j != i) best = std::min(best, (poses.row(i) - poses.row(j)).norm());
-    sum += best;
+      if (j != i && !coincide(i, j)) best = std::min(best, (poses.row(i) - poses.row(j)).norm());
+    if (std::isfinite(best)) sum += best, ++counted;
   }
-  const double s = sum / static_cast<double>(n);
+  const double s = counted > 0 ? sum / counted : 0.0;
   return s > 0 && std::isfinite(s) ? s : 1.0;
 }
 
@@ -57,6 +95,7 @@ GaussianRbf::GaussianRbf(const Eigen::MatrixXd& poses, double sigma, double lamb
       system(j, k) = gaussian(r2, sigma) + (j == k ? lambda : 0.0);
     }
   if (n == 0) return;
+  if (lambda == 0) refuseCoincidentPoses(poses, labels, where);
 
   ++gFactorisations;
   Eigen::LLT<Eigen::MatrixXd> llt(system);

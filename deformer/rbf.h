@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace squashpose::deformer {
@@ -15,10 +16,22 @@ namespace squashpose::deformer {
 /// φ(r) = exp(−r² / 2σ²), the true Gaussian (not exp(−r/σ²)).
 inline double gaussian(double r2, double sigma) { return std::exp(-r2 / (2 * sigma * sigma)); }
 
+/// Poses closer than this fraction of the pose space's own scale coincide: the
+/// scale is the largest |pose| among the instance poses, because rounding in
+/// the features is relative to their magnitude, whatever the units. Finite
+/// differences of far-away positions lift that rounding well above 1e-16; two
+/// poses this close are one pose to any σ the suggestion could give.
+inline constexpr double kCoincidentRelative = 1e-8;
+
+/// Every pair (j < k) of the poses (N by D) that coincide in the sense of
+/// kCoincidentRelative, in row-major order. Exactly equal poses always do.
+std::vector<std::pair<int, int>> coincidentPoses(const Eigen::Ref<const Eigen::MatrixXd>& poses);
+
 /// A σ that suits the instance poses (N by D, normalised units): the mean
-/// distance from each pose to its nearest neighbour. A neighbour then sits at
-/// φ = e^{-1/2} ≈ 0.61 — wide enough that the deformation blends between
-/// neighbouring instances, narrow enough that Φ stays well conditioned.
+/// distance from each pose to its nearest neighbour that does not coincide with
+/// it (coincidentPoses), so rounding-level distances never set it. A neighbour
+/// then sits at φ = e^{-1/2} ≈ 0.61 — wide enough that the deformation blends
+/// between neighbouring instances, narrow enough that Φ stays well conditioned.
 /// With fewer than two poses, or all poses coincident: 1 (one standard deviation
 /// under the default normalisation).
 double suggestSigma(const Eigen::Ref<const Eigen::MatrixXd>& poses);
@@ -35,9 +48,10 @@ class GaussianRbf {
   GaussianRbf() = default;
 
   /// poses: N by D (normalised). Factorises (Φ+λI) once (LLT) and keeps its inverse.
-  /// Throws InputError, prefixed by `where`, if the system is singular or nearly so
-  /// (reciprocal condition below 1e-12) — naming the closest pair of instances and
-  /// what to do. labels: N entries.
+  /// Throws InputError, prefixed by `where`, naming every pair of instances and what
+  /// to do, if λ = 0 and poses coincide (coincidentPoses), whatever σ; otherwise if
+  /// the system is singular or nearly so (reciprocal condition below 1e-12), naming
+  /// the closest pair. labels: N entries.
   GaussianRbf(const Eigen::MatrixXd& poses, double sigma, double lambda,
               const std::vector<RbfLabel>& labels, const std::string& where);
 

@@ -1,6 +1,8 @@
 // `squashpose inspect`: the bundled scenes, and the warnings it exists to give.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "cli_process.h"
 #include "scene/scene_io.h"
 
@@ -77,6 +79,39 @@ TEST(Inspect, WarnsAboutCloseInstancesFarSigmaAndFramesOutsideTheShot) {
   EXPECT_NE(r.out.find("instance \"late\" is at frame 60, outside the animation (1..48)"),
             std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(suggested, none given)"), std::string::npos) << r.out;
+}
+
+// Two pairs of instances at the same velocity on two linear segments (their
+// poses differ by rounding at most), σ left to the suggestion: refused naming
+// both pairs; with λ > 0 accepted, and both pairs are reported.
+TEST(Inspect, EveryRoundingLevelPairIsReported) {
+  ScratchFolder dir("inspect_rounding");
+  const std::string cage = (kSource / "assets/cages/ball.obj").string();
+  auto scene = [&](const std::string& lambda) {
+    return R"({"squashpose": 1, "cage": ")" + cage + R"(",
+      "animation": {"fps": 24, "frames": [1, 41], "transform": {"interpolation": "linear",
+         "keys": [{"frame": 1, "translate": [0, 0, 0]}, {"frame": 21, "translate": [0, 2, 0]},
+                  {"frame": 41, "translate": [0, 8, 0]}]}},
+      "layers": [{"name": "run", "pose": {"features": [{"type": "velocity", "mask": "y"}]},)" +
+           lambda + R"( "instances": [
+        {"name": "slow-a", "frame": 4, "null": true}, {"name": "slow-b", "frame": 6, "null": true},
+        {"name": "fast-a", "frame": 24, "null": true}, {"name": "fast-b", "frame": 27, "null": true}]}]})";
+  };
+  clitest::writeFileForTest(dir / "exact.json", scene(""));
+  auto r = runSquashpose({"inspect", "exact.json"}, dir.path());
+  EXPECT_EQ(r.exitCode, 2);
+  for (const char* pair : {"instances[0] \"slow-a\" (frame 4) and instances[1] \"slow-b\" (frame 6)",
+                           "instances[2] \"fast-a\" (frame 24) and instances[3] \"fast-b\" (frame 27)"})
+    EXPECT_NE(r.err.find(pair), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+
+  clitest::writeFileForTest(dir / "regularised.json", scene(R"("lambda": 1e-6,)"));
+  r = runSquashpose({"inspect", "regularised.json"}, dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* pair : {"instances \"slow-a\" (frame 4) and \"slow-b\" (frame 6) are ",
+                           "instances \"fast-a\" (frame 24) and \"fast-b\" (frame 27) are "})
+    EXPECT_NE(r.out.find(pair), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("sigma: 0 "), std::string::npos) << r.out;
 }
 
 TEST(Inspect, BadSceneExitsTwoNamingTheJsonPath) {

@@ -100,6 +100,54 @@ TEST(Rbf, SuggestSigmaIsTheMeanNearestNeighbourDistance) {
   EXPECT_EQ(suggestSigma(Eigen::MatrixXd::Zero(3, 2)), 1.0);
 }
 
+// Coincidence is relative to the poses' own scale: the same configuration in
+// units a million times larger or smaller is judged the same, and two poses
+// one rounding apart coincide while a real (small) difference does not.
+TEST(Rbf, CoincidenceIsRelativeToThePoseScale) {
+  for (double unit : {1e-6, 1.0, 1e6}) {
+    SCOPED_TRACE("unit " + std::to_string(unit));
+    Eigen::MatrixXd poses(4, 2);
+    const double x = 2.4 * unit;
+    poses << x, 0, std::nextafter(x, 0.0), 0, x, 1e-3 * unit, 7.2 * unit, 0;
+    const auto pairs = coincidentPoses(poses);
+    ASSERT_EQ(pairs.size(), 1u);
+    EXPECT_EQ(pairs[0], std::make_pair(0, 1));
+  }
+  EXPECT_EQ(coincidentPoses(Eigen::MatrixXd::Zero(3, 2)).size(), 3u);
+  EXPECT_TRUE(coincidentPoses(Eigen::MatrixXd(0, 2)).empty());
+}
+
+// The case: two pairs of instances, each pair one rounding apart
+// (same velocity on one linear segment). The suggestion must come from the
+// distance between the pairs, never from the rounding.
+TEST(Rbf, SuggestedSigmaIgnoresRoundingLevelDistances) {
+  Eigen::MatrixXd poses(4, 1);
+  poses << 2.4000000000000004, 2.3999999999999995, 7.200000000000001, 7.199999999999996;
+  EXPECT_NEAR(suggestSigma(poses), 4.8, 1e-12);
+}
+
+// With λ = 0, poses one rounding apart are refused whatever σ (a tiny σ once
+// made the solve "succeed" with noise weights), every pair named.
+TEST(Rbf, RoundingLevelPairsAreRefusedWhateverSigma) {
+  Eigen::MatrixXd poses(4, 1);
+  poses << 2.4000000000000004, 2.3999999999999995, 7.200000000000001, 7.199999999999996;
+  for (double sigma : {1e-14, 1.0}) {
+    try {
+      GaussianRbf(poses, sigma, 0, labels(4), "layers[0] \"jump\"");
+      FAIL() << "no error for sigma " << sigma;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("instances[0] \"i0\" (frame 1) and instances[1] \"i1\" (frame 11) have the same pose"),
+                std::string::npos) << m;
+      EXPECT_NE(m.find("instances[2] \"i2\" (frame 21) and instances[3] \"i3\" (frame 31) have the same pose"),
+                std::string::npos) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+  }
+  const GaussianRbf regularised(poses, 1.0, 1e-6, labels(4), "l");  // λ > 0: allowed
+  EXPECT_TRUE(regularised.coefficientOperator().allFinite());
+}
+
 TEST(Rbf, OneFactorisationPerSolve) {
   Eigen::MatrixXd poses = Eigen::MatrixXd::Random(30, 3) * 10;
   const auto before = detail::rbfFactorisationCount();

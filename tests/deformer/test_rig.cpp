@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "base/error.h"
 #include "deformer/rbf.h"
@@ -232,6 +234,44 @@ TEST(Rig, DuplicatePosesGiveTheNamedError) {
   s.layers[0].lambda = 1e-6;  // regularised: allowed, and finite
   const Rig rig = Rig::compile(s, noRefiner());
   EXPECT_TRUE(localCage(rig, 20).allFinite());
+}
+
+// Two pairs of instances on frames of two linear segments of the transform
+// (same velocity within each pair, to rounding), σ left to the suggestion:
+// refused with both pairs named, as with σ = 1. With λ > 0 the suggestion is
+// the distance between the segments' poses, not the rounding.
+TEST(Rig, RoundingLevelDuplicatePosesAreRefusedWhenSigmaIsSuggested) {
+  Scene s = makeScene(1, 40, [](int f) {
+    return Eigen::Vector3d(f <= 20 ? 0.1 * f : 2.0 + 0.3 * (f - 20), 0, 0);
+  });
+  Layer l;
+  l.name = "run";
+  l.poseSpace.features.push_back({FeatureKind::Velocity, {true, false, false}, ""});
+  l.instances = {sculpt("slow-a", 4, scaledCube(1.1, 1, 1)), sculpt("slow-b", 6, scaledCube(1.2, 1, 1)),
+                 sculpt("fast-a", 24, scaledCube(1.3, 1, 1)), sculpt("fast-b", 25, scaledCube(1.4, 1, 1))};
+  s.layers.push_back(l);
+
+  // The set-up: each pair differs, but only by rounding.
+  s.layers[0].lambda = 1e-6;
+  const Rig regularised = Rig::compile(s, noRefiner());
+  for (auto [a, b] : {std::pair{4, 6}, std::pair{24, 25}}) {
+    const double d = (regularised.normalisedPose(0, a) - regularised.normalisedPose(0, b)).norm();
+    EXPECT_GT(d, 0.0) << a << " " << b;
+    EXPECT_LT(d, 1e-12 * regularised.normalisedPose(0, a).norm()) << a << " " << b;
+  }
+  const double between = (regularised.normalisedPose(0, 4) - regularised.normalisedPose(0, 24)).norm();
+  EXPECT_NEAR(regularised.diagnostics(0).suggestedSigma, between, 1e-9 * between);
+
+  s.layers[0].lambda = 0;
+  for (std::optional<double> sigma : {std::optional<double>(), std::optional<double>(1.0)}) {
+    s.layers[0].sigma = sigma;
+    const std::string m = compileError(s);
+    EXPECT_NE(m.find("layers[0] \"run\": instances[0] \"slow-a\" (frame 4) and instances[1] \"slow-b\" "
+                     "(frame 6) have the same pose"),
+              std::string::npos) << m;
+    EXPECT_NE(m.find("instances[2] \"fast-a\" (frame 24) and instances[3] \"fast-b\" (frame 25) have the same pose"),
+              std::string::npos) << m;
+  }
 }
 
 TEST(Rig, ValidationMessagesNameLayerAndInstance) {
