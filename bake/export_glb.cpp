@@ -117,6 +117,23 @@ void normaliseRows(cage::Points3f& normals) {
   }
 }
 
+// The instances that become morph targets, layer by layer in instance order:
+// those whose delta on the cage is not all zero. A null instance (or a sculpt
+// equal to its base) would be a target whose deltas are all zero, which an
+// importer shows as a shape key that does nothing; its weight moves nothing.
+struct MorphInstance {
+  int layer = 0;
+  int instance = 0;
+};
+
+std::vector<MorphInstance> morphInstances(const deformer::Rig& rig) {
+  std::vector<MorphInstance> out;
+  for (int l = 0; l < rig.layerCount(); ++l)
+    for (int i = 0; i < rig.instanceCount(l); ++i)
+      if (!rig.instanceCageDelta(l, i).isZero(0.0)) out.push_back({l, i});
+  return out;
+}
+
 // Refines every target (instances first, then frames) on `threads` threads.
 // Each target is written only by the thread that took it, so the result does
 // not depend on the thread count.
@@ -139,11 +156,10 @@ std::vector<Target> refineTargets(const deformer::Rig& rig, const deformer::Shot
     used.insert(candidate);
     return candidate;
   };
-  for (int l = 0; l < rig.layerCount(); ++l)
-    for (int i = 0; i < rig.instanceCount(l); ++i) {
-      jobs.push_back({l, i, 0});
-      targets.push_back({uniqueName(samples.layers[l].name + "/" + rig.instanceName(l, i)), {}, {}});
-    }
+  for (const MorphInstance& m : morphInstances(rig)) {
+    jobs.push_back({m.layer, m.instance, 0});
+    targets.push_back({uniqueName(samples.layers[m.layer].name + "/" + rig.instanceName(m.layer, m.instance)), {}, {}});
+  }
   if (options.perVertexFrames)
     for (int f = samples.frames.first; f <= samples.frames.last; ++f) {
       char label[32];
@@ -231,7 +247,7 @@ GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVert
   plan.vertexCount = refiner.outputVertexCount();
   const int n = refiner.outputVerticesPerFace();
   plan.triangleCount = static_cast<int>(refiner.outputFaceIndices().size() / n) * (n - 2);
-  for (int l = 0; l < rig.layerCount(); ++l) plan.instanceTargets += rig.instanceCount(l);
+  plan.instanceTargets = static_cast<int>(morphInstances(rig).size());
   plan.frameTargets = perVertexFrames ? frames.count() : 0;
   const std::uint64_t v = plan.vertexCount;
   const std::uint64_t targets = plan.instanceTargets + plan.frameTargets;
@@ -300,6 +316,7 @@ std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& sam
   }
 
   // Per-frame samples: times, TRS, weights (instances layer by layer, then the one-hot frames).
+  const std::vector<MorphInstance> morphed = morphInstances(rig);
   const int frameCount = samples.frameCount();
   const int targetCount = static_cast<int>(targets.size());
   std::vector<float> times(frameCount), translations(3 * frameCount), rotations(4 * frameCount),
@@ -322,9 +339,8 @@ std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& sam
     for (int c = 0; c < 4; ++c) rotations[4 * k + c] = xyzw[c];
     float* row = weights.data() + std::size_t(k) * targetCount;
     int column = 0;
-    for (const deformer::LayerSamples& layer : samples.layers)
-      for (Eigen::Index i = 0; i < layer.alphas.cols(); ++i)
-        row[column++] = static_cast<float>(layer.alphas(k, i));
+    for (const MorphInstance& m : morphed)
+      row[column++] = static_cast<float>(samples.layers[static_cast<std::size_t>(m.layer)].alphas(k, m.instance));
     if (options.perVertexFrames) row[plan.instanceTargets + k] = 1.0f;
   }
   const int timeAccessor = bin.addAccessor(

@@ -4,7 +4,8 @@
 //
 //  - mesh: the refined rest cage (level-L vertices or limit surface, as the
 //    Rig's refiner is set), triangulated, with normals;
-//  - one morph target per enabled pose instance, layer by layer: the refined
+//  - one morph target per enabled pose instance with a shape, layer by layer
+//    (a null instance, whose delta is zero, has none): the refined
 //    instance delta refine(rest + d) − refine(rest), exact for positions
 //    because refinement is linear in the cage. Normals are not linear: the
 //    target's normal delta is the difference at α = 1, so normals are

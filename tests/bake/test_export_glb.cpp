@@ -36,7 +36,11 @@ Baked bakeGlb(const Scene& scene, const Rig& rig, int threads = 2) {
   options.threads = threads;
   Baked b;
   b.bytes = exportGlb(rig, samples, options);
-  for (int l = 0; l < rig.layerCount(); ++l) b.instanceTargets += rig.instanceCount(l);
+  // One target per enabled instance that has a shape: null instances have none.
+  for (const Layer& layer : scene.layers)
+    if (layer.enabled)
+      for (const PoseInstance& i : layer.instances)
+        b.instanceTargets += i.enabled && i.kind != InstanceShape::Null ? 1 : 0;
   return b;
 }
 
@@ -102,11 +106,13 @@ TEST(ExportGlb, HoldsOneNamedTargetPerInstanceAndTheBakeInExtras) {
   const Rig rig = Rig::compile(scene);
   const sp::test::LoadedGlb glb = sp::test::loadGlb(bakeGlb(scene, rig).bytes);
   const tinygltf::Mesh& mesh = glb.model.meshes.at(0);
-  ASSERT_EQ(mesh.primitives.at(0).targets.size(), 3u);
+  // The null instance "rest-high" has no target: it would be a shape key that moves nothing.
+  ASSERT_EQ(mesh.primitives.at(0).targets.size(), 2u);
   const tinygltf::Value& names = mesh.extras.Get("targetNames");
   ASSERT_TRUE(names.IsArray());
+  ASSERT_EQ(names.ArrayLen(), 2u);
   EXPECT_EQ(names.Get(0).Get<std::string>(), "squash-stretch/stretch");
-  EXPECT_EQ(names.Get(2).Get<std::string>(), "squash-stretch/rest-high");
+  EXPECT_EQ(names.Get(1).Get<std::string>(), "squash-stretch/squash");
   const tinygltf::Value& info = glb.model.scenes.at(0).extras.Get("squashpose");
   EXPECT_EQ(info.Get("firstFrame").GetNumberAsInt(), 1);
   EXPECT_EQ(info.Get("lastFrame").GetNumberAsInt(), 48);
@@ -114,9 +120,21 @@ TEST(ExportGlb, HoldsOneNamedTargetPerInstanceAndTheBakeInExtras) {
   // Four channels: translation, rotation, scale, weights, all LINEAR.
   ASSERT_EQ(glb.model.animations.at(0).channels.size(), 4u);
   for (const tinygltf::AnimationSampler& s : glb.model.animations[0].samplers) EXPECT_EQ(s.interpolation, "LINEAR");
-  // The null instance's target moves nothing.
-  const std::vector<float> null = sp::test::accessorFloats(glb.model, mesh.primitives[0].targets[2].at("POSITION"));
-  for (float x : null) EXPECT_EQ(x, 0.0f);
+  EXPECT_EQ(info.Get("instanceTargets").GetNumberAsInt(), 2);
+  // The remaining targets keep their instances' weights, α of the rig, frame by frame.
+  const tinygltf::AnimationChannel* weights = nullptr;
+  for (const tinygltf::AnimationChannel& c : glb.model.animations[0].channels)
+    if (c.target_path == "weights") weights = &c;
+  ASSERT_NE(weights, nullptr);
+  const std::vector<float> w =
+      sp::test::accessorFloats(glb.model, glb.model.animations[0].samplers.at(weights->sampler).output);
+  ASSERT_EQ(w.size(), 2u * 48u);
+  Eigen::VectorXd alphas(rig.instanceCount(0));
+  for (int f = 1; f <= 48; ++f) {
+    rig.alphas(0, f, alphas);
+    EXPECT_NEAR(w[2 * (f - 1)], alphas[0], 1e-6) << f;
+    EXPECT_NEAR(w[2 * (f - 1) + 1], alphas[1], 1e-6) << f;
+  }
 }
 
 TEST(ExportGlb, SameBytesWhateverTheThreadCount) {
