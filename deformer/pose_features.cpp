@@ -5,11 +5,10 @@
 #include "base/error.h"
 #include "deformer/animation.h"
 #include "deformer/per_vertex.h"
+#include "scene/pose_dimensions.h"
 
 namespace squashpose::deformer {
 namespace {
-
-const char* kAxis[3] = {"x", "y", "z"};
 
 Eigen::Vector3d masked(const Eigen::Vector3d& v, const std::array<bool, 3>& m) {
   return {m[0] ? v.x() : 0.0, m[1] ? v.y() : 0.0, m[2] ? v.z() : 0.0};
@@ -90,6 +89,10 @@ PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<E
 
   PoseTrack track;
   std::vector<Eigen::VectorXd> columns;
+  // Each dimension once: a repeated one is a duplicate column everywhere it is shown.
+  if (const auto repeated = scene::firstRepeatedDimension(spec.features))
+    throw InputError(where + ": poseSpace.features[" + std::to_string(repeated->feature) +
+                     "]: " + scene::repeatedDimensionMessage(*repeated));
   for (std::size_t fi = 0; fi < spec.features.size(); ++fi) {
     const scene::Feature& f = spec.features[fi];
     const std::string fwhere = where + ": poseSpace.features[" + std::to_string(fi) + "]";
@@ -97,6 +100,8 @@ PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<E
     if (vectorFeature && !f.mask[0] && !f.mask[1] && !f.mask[2])
       throw InputError(fwhere + ": the " + std::string(scene::featureKindName(f.kind)) +
                        " mask selects no axis");
+    const std::vector<std::string> names = scene::featureDimensionNames(f);
+    track.names.insert(track.names.end(), names.begin(), names.end());
     switch (f.kind) {
       case scene::FeatureKind::Position:
       case scene::FeatureKind::Velocity:
@@ -105,7 +110,6 @@ PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<E
                                 : f.kind == scene::FeatureKind::Velocity ? v : a;
         for (int ax = 0; ax < 3; ++ax) {
           if (!f.mask[ax]) continue;
-          track.names.push_back(std::string(scene::featureKindName(f.kind)) + "." + kAxis[ax]);
           columns.push_back(src.col(ax));
         }
         break;
@@ -115,7 +119,6 @@ PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<E
         Eigen::VectorXd speed(frames);
         for (int t = 0; t < frames; ++t) speed[t] = masked(v.row(t).transpose(), f.mask).norm();
         if (f.kind == scene::FeatureKind::Speed) {
-          track.names.push_back("speed");
           columns.push_back(speed);
           break;
         }
@@ -124,7 +127,6 @@ PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<E
           if (!f.mask[ax]) continue;
           Eigen::VectorXd d(frames);
           for (int t = 0; t < frames; ++t) d[t] = speed[t] > tiny ? v(t, ax) / speed[t] : 0.0;
-          track.names.push_back(std::string("direction.") + kAxis[ax]);
           columns.push_back(d);
         }
         break;
@@ -135,7 +137,6 @@ PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<E
           throw InputError(fwhere + ": channel \"" + f.channel + "\" not found in animation.channels");
         Eigen::VectorXd c(frames);
         for (int t = 0; t < frames; ++t) c[t] = evaluateCurve(it->second, animation.range.first + t);
-        track.names.push_back(f.channel);
         columns.push_back(c);
         break;
       }

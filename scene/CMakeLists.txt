@@ -7,6 +7,7 @@ squashpose_add_library(scene
     json_reader.cpp
     per_vertex_files.cpp
     point_file.cpp
+    pose_dimensions.cpp
     scene_keys.cpp
     scene_read_animation.cpp
     scene_read_instances.cpp
@@ -23,6 +24,7 @@ squashpose_add_library(scene
   PUBLIC_HEADERS
     per_vertex_files.h
     point_file.h
+    pose_dimensions.h
     scene.h
     scene_io.h
     scene_keys.h

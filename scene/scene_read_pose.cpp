@@ -3,6 +3,7 @@
 #include <set>
 
 #include "base/did_you_mean.h"
+#include "scene/pose_dimensions.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_reader.h"
 
@@ -28,6 +29,10 @@ void SceneReader::readPose(const Json& v, const std::string& path, PoseSpaceSpec
   } else {
     dimensionsKnown = false;
   }
+  if (dimensionsKnown)
+    if (const auto repeated = firstRepeatedDimension(pose.features))
+      r_.problem(indexPath(childPath(path, "features"), static_cast<std::size_t>(repeated->feature)),
+                 repeatedDimensionMessage(*repeated));
   if (v.contains("normalise"))
     readNormalise(v["normalise"], childPath(path, "normalise"), pose,
                   dimensionsKnown ? std::optional<int>(dimensions) : std::nullopt);

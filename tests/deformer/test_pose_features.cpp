@@ -164,3 +164,31 @@ TEST(PoseTrack, Errors) {
   spec.tracker = {TrackerKind::Vertex, {8}};
   EXPECT_EQ(message(), "layers[0] \"l\": poseSpace.tracker.vertices[0]: vertex 8 out of range (0..7)");
 }
+
+// Two features sharing an axis would give two columns of one name (the CSV's
+// raw:position.x twice): the later feature is refused, naming both.
+TEST(PoseTrack, ARepeatedDimensionIsRefused) {
+  const Scene s = test::makeScene(1, 10, [](int f) { return Eigen::Vector3d(f, 0.1 * f * f, 0); });
+  auto refusal = [&](const std::vector<Feature>& features) {
+    PoseSpaceSpec spec;
+    spec.features = features;
+    try {
+      track(s, spec);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const Feature px{FeatureKind::Position, {true, true, false}, ""};
+  const Feature pzx{FeatureKind::Position, {true, false, true}, ""};
+  EXPECT_EQ(refusal({px, {FeatureKind::Speed, {true, true, true}, ""}, pzx}),
+            "layers[0] \"l\": poseSpace.features[2]: repeats dimension \"position.x\" of features[0] (each "
+            "pose dimension can appear once: drop the axis from one mask, or the feature)");
+  EXPECT_NE(refusal({{FeatureKind::Speed, {false, true, false}, ""}, {FeatureKind::Speed, {true, false, true}, ""}})
+                .find("features[1]: repeats dimension \"speed\" of features[0]"),
+            std::string::npos);
+  // Different kinds on one axis are different dimensions.
+  PoseSpaceSpec spec;
+  spec.features = {px, {FeatureKind::Velocity, {true, false, false}, ""}, {FeatureKind::Direction, {true, false, false}, ""}};
+  EXPECT_EQ(track(s, spec).names, (std::vector<std::string>{"position.x", "position.y", "velocity.x", "direction.x"}));
+}
