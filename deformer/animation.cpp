@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/error.h"
+
 namespace squashpose::deformer {
 namespace {
 
@@ -22,6 +24,34 @@ Value autoSlope(const Keys& keys, std::size_t i, GetValue value) {
   const std::size_t lo = i == 0 ? 0 : i - 1;
   const std::size_t hi = i + 1 == n ? n - 1 : i + 1;
   return (value(keys[hi]) - value(keys[lo])) / (keys[hi].frame - keys[lo].frame);
+}
+
+// Monotone (Fritsch-Butland, as PCHIP) slope at a key between segments of
+// slopes (secants) a and b, frame lengths ha and hb: 0 at a local extremum or
+// next to a flat segment, else the weighted harmonic mean of a and b. It lies
+// within [0, 3] times either secant, inside Fritsch and Carlson's region where
+// the cubic cannot overshoot.
+double monotoneSlope(double a, double b, double ha, double hb) {
+  if (a * b <= 0) return 0.0;
+  const double wa = 2 * hb + ha, wb = hb + 2 * ha;
+  return (wa + wb) / (wa / a + wb / b);
+}
+
+Eigen::Vector3d monotoneSlope(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double ha, double hb) {
+  return {monotoneSlope(a.x(), b.x(), ha, hb), monotoneSlope(a.y(), b.y(), ha, hb),
+          monotoneSlope(a.z(), b.z(), ha, hb)};
+}
+
+// Monotone slope at key i; the end keys take their segment's secant, as
+// Catmull-Rom does.
+template <class Value, class GetValue, class Keys>
+Value clampedSlope(const Keys& keys, std::size_t i, GetValue value) {
+  const std::size_t n = keys.size();
+  if (i == 0 || i + 1 == n) return autoSlope<Value>(keys, i, value);
+  const double ha = keys[i].frame - keys[i - 1].frame, hb = keys[i + 1].frame - keys[i].frame;
+  const Value a = (value(keys[i]) - value(keys[i - 1])) / ha;
+  const Value b = (value(keys[i + 1]) - value(keys[i])) / hb;
+  return monotoneSlope(a, b, ha, hb);
 }
 
 template <class Value>
@@ -52,6 +82,9 @@ Value interpolate(const Keys& keys, scene::Interpolation mode, double frame, Get
     case scene::Interpolation::CatmullRom:
       return hermite<Value>(v0, autoSlope<Value>(keys, i, value), v1,
                             autoSlope<Value>(keys, i + 1, value), h, s);
+    case scene::Interpolation::Monotone:
+      return hermite<Value>(v0, clampedSlope<Value>(keys, i, value), v1,
+                            clampedSlope<Value>(keys, i + 1, value), h, s);
     case scene::Interpolation::Bezier: {
       const auto [m0, m1] = bezierSlopes(i);
       return hermite<Value>(v0, m0, v1, m1, h, s);
@@ -86,33 +119,56 @@ Eigen::Quaterniond toQuaternion(const scene::Rotation& rotation) {
   return Eigen::Quaterniond::Identity();
 }
 
+namespace {
+
+// Euler keys turn per angle (each of x, y, z interpolated as a curve, so
+// 0 -> 720 degrees turns twice); a track with any quaternion key slerps
+// between neighbouring keys along the shortest arc.
+bool eulerTrack(const std::vector<scene::TransformKey>& keys) {
+  return std::none_of(keys.begin(), keys.end(),
+                      [](const scene::TransformKey& k) { return k.rotation.quaternion.has_value(); });
+}
+
+Eigen::Quaterniond slerpRotation(const scene::TransformTrack& track, double frame) {
+  const auto& keys = track.keys;
+  if (frame <= keys.front().frame || keys.size() == 1) return toQuaternion(keys.front().rotation);
+  if (frame >= keys.back().frame) return toQuaternion(keys.back().rotation);
+  const std::size_t i = segmentOf(keys, frame);
+  const Eigen::Quaterniond q0 = toQuaternion(keys[i].rotation);
+  if (track.interpolation == scene::Interpolation::Step) return q0;
+  const double u = (frame - keys[i].frame) / (keys[i + 1].frame - keys[i].frame);
+  return q0.slerp(u, toQuaternion(keys[i + 1].rotation));  // Eigen takes the shortest arc
+}
+
+}  // namespace
+
+void checkTransformTrack(const scene::TransformTrack& track) {
+  if (track.interpolation == scene::Interpolation::Bezier)
+    throw InputError(
+        "animation.transform.interpolation: \"bezier\" needs per-key slopes, which transform keys do "
+        "not have; use \"monotone\" (what Blender's auto-clamped handles do), \"catmull-rom\", "
+        "\"linear\" or \"step\"");
+}
+
 Eigen::Affine3d evaluateTransform(const scene::TransformTrack& track, double frame) {
+  checkTransformTrack(track);
   const auto& keys = track.keys;
   if (keys.empty()) return Eigen::Affine3d::Identity();
   using V = Eigen::Vector3d;
-  // Bezier has no per-key tangents on transforms: auto (Catmull-Rom) slopes.
-  auto vecSlopes = [&](auto value) {
-    return [&keys, value](std::size_t i) {
-      return std::pair<V, V>(autoSlope<V>(keys, i, value), autoSlope<V>(keys, i + 1, value));
-    };
-  };
+  auto noSlopes = [](std::size_t) { return std::pair<V, V>(V::Zero(), V::Zero()); };  // never Bezier here
   auto tr = [](const scene::TransformKey& k) -> V { return k.translation; };
   auto sc = [](const scene::TransformKey& k) -> V { return k.scale; };
-  const V t = interpolate<V>(keys, track.interpolation, frame, tr, vecSlopes(tr));
-  const V s = interpolate<V>(keys, track.interpolation, frame, sc, vecSlopes(sc));
+  const V t = interpolate<V>(keys, track.interpolation, frame, tr, noSlopes);
+  const V s = interpolate<V>(keys, track.interpolation, frame, sc, noSlopes);
 
   Eigen::Quaterniond q;
-  if (frame <= keys.front().frame || keys.size() == 1) {
-    q = toQuaternion(keys.front().rotation);
-  } else if (frame >= keys.back().frame) {
-    q = toQuaternion(keys.back().rotation);
+  if (eulerTrack(keys)) {
+    auto angles = [](const scene::TransformKey& k) -> V { return k.rotation.eulerXyzDegrees.value_or(V::Zero()); };
+    scene::Rotation r;
+    r.eulerXyzDegrees = interpolate<V>(keys, track.interpolation, frame, angles, noSlopes);
+    q = toQuaternion(r);
   } else {
-    const std::size_t i = segmentOf(keys, frame);
-    const Eigen::Quaterniond q0 = toQuaternion(keys[i].rotation);
-    const double u = (frame - keys[i].frame) / (keys[i + 1].frame - keys[i].frame);
-    q = track.interpolation == scene::Interpolation::Step
-            ? q0
-            : q0.slerp(u, toQuaternion(keys[i + 1].rotation));  // Eigen takes the shortest arc
+    q = slerpRotation(track, frame);
   }
   Eigen::Affine3d m = Eigen::Affine3d::Identity();
   m.translate(t).rotate(q).scale(s);

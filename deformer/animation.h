@@ -21,6 +21,10 @@ using cage::Points3d;
 /// - Bezier: cubic Hermite with each key's in/out slope (value per frame),
 ///   the Catmull-Rom slope where a slope is absent. A Bézier segment with
 ///   control values v0, v0+out0·h/3, v1-in1·h/3, v1 over h frames is exactly this.
+/// - Monotone: cubic Hermite with Fritsch-Butland slopes (0 at a key that is a
+///   local extremum or next to a flat segment, else the weighted harmonic mean
+///   of the neighbouring secants; the end keys' one-sided secant), so the curve
+///   never leaves the range of the two keys it runs between (docs/design.md §3.1).
 double evaluateCurve(const scene::ScalarCurve& curve, double frame);
 
 /// The authored rotation as a unit quaternion. Euler XYZ degrees mean rotate
@@ -28,9 +32,16 @@ double evaluateCurve(const scene::ScalarCurve& curve, double frame);
 /// A quaternion wins if both are present; neither is the identity.
 Eigen::Quaterniond toQuaternion(const scene::Rotation& rotation);
 
+/// Throws InputError if the track asks for Bezier, which needs per-key slopes
+/// transform keys do not have.
+void checkTransformTrack(const scene::TransformTrack& track);
+
 /// M(frame) = T·R·S. Translation and scale follow the track's interpolation
-/// per component; rotation slerps (shortest arc) between the bracketing keys,
-/// or holds for Step. No keys: identity.
+/// per component. Rotation: when no key is a quaternion, each Euler angle
+/// (x, y, z; a key without rotation is 0, 0, 0) follows the track's
+/// interpolation and R = Rz·Ry·Rx of the result, so 0° -> 720° turns twice;
+/// otherwise rotation slerps (shortest arc) between the bracketing keys, or
+/// holds for Step. No keys: identity. Throws as checkTransformTrack.
 Eigen::Affine3d evaluateTransform(const scene::TransformTrack& track, double frame);
 
 }  // namespace squashpose::deformer

@@ -23,8 +23,14 @@ enum class Interpolation {
   Step,        ///< hold the previous key
   Linear,      ///< straight lines between keys
   CatmullRom,  ///< smooth through the keys (uniform Catmull-Rom on frame-spaced keys)
-  Bezier,      ///< cubic Bézier with per-key tangents (auto-smooth when not given)
+  Bezier,      ///< cubic Bézier with per-key tangents (auto-smooth when not given); curves only
+  Monotone,    ///< smooth through the keys, never overshooting them (Fritsch-Butland slopes)
 };
+
+/// What a scene built in code (a new scene) interpolates with. A scene file
+/// that does not say keeps meaning CatmullRom (kFileDefaultInterpolation).
+inline constexpr Interpolation kNewSceneInterpolation = Interpolation::Monotone;
+inline constexpr Interpolation kFileDefaultInterpolation = Interpolation::CatmullRom;
 
 /// One key of a scalar curve. Tangents are slopes (value per frame) for Bezier.
 struct ScalarKey {
@@ -36,7 +42,7 @@ struct ScalarKey {
 
 struct ScalarCurve {
   std::vector<ScalarKey> keys;  ///< sorted by frame, frames distinct
-  Interpolation interpolation = Interpolation::CatmullRom;  ///< default CatmullRom
+  Interpolation interpolation = kNewSceneInterpolation;
 };
 
 /// Rotation as authored: Euler XYZ in degrees, or a quaternion (w, x, y, z).
@@ -56,7 +62,7 @@ struct TransformKey {
 /// Object transform over time: M(t) = T · R · S. No keys = identity.
 struct TransformTrack {
   std::vector<TransformKey> keys;                          ///< sorted by frame
-  Interpolation interpolation = Interpolation::CatmullRom; ///< translation/scale; rotation slerps
+  Interpolation interpolation = kNewSceneInterpolation;  ///< translation, scale, Euler angles; not Bezier
 };
 
 /// One cage position set per frame (skinning, simulation, motion capture),

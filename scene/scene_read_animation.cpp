@@ -7,6 +7,14 @@
 
 namespace squashpose::scene {
 
+namespace {
+
+constexpr const char* kTransformBezierRefusal =
+    "\"bezier\" needs per-key slopes, which transform keys do not have; use \"monotone\" (what "
+    "Blender's auto-clamped handles do), \"catmull-rom\", \"linear\" or \"step\"";
+
+}  // namespace
+
 void SceneReader::readAnimation(const Json& v, const std::string& path) {
   if (!r_.object(v, path, sceneKeys("animation"))) return;
   Animation& a = scene_.animation;
@@ -41,9 +49,13 @@ void SceneReader::readFrames(const Json& v, const std::string& path) {
 void SceneReader::readTransform(const Json& v, const std::string& path) {
   if (!r_.object(v, path, sceneKeys("animation.transform"), {"keys"})) return;
   TransformTrack& t = scene_.animation.transform;
+  t.interpolation = kFileDefaultInterpolation;  // what a file without the key has always meant
   if (v.contains("interpolation"))
-    if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolations))
-      t.interpolation = *i;
+    if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolations)) {
+      if (*i == Interpolation::Bezier)
+        r_.problem(childPath(path, "interpolation"), kTransformBezierRefusal);
+      else t.interpolation = *i;
+    }
   if (!v.contains("keys") || !r_.array(v["keys"], childPath(path, "keys"))) return;
   const Json& keys = v["keys"];
   for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -103,6 +115,7 @@ void SceneReader::readChannels(const Json& v, const std::string& path) {
 
 void SceneReader::readCurve(const Json& v, const std::string& path, ScalarCurve& c) {
   if (!r_.object(v, path, sceneKeys("animation.channels.*"), {"keys"})) return;
+  c.interpolation = kFileDefaultInterpolation;  // what a file without the key has always meant
   if (v.contains("interpolation"))
     if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolations))
       c.interpolation = *i;

@@ -23,7 +23,8 @@ inline const std::vector<std::pair<std::string, Interpolation>> kInterpolations 
     {"step", Interpolation::Step},
     {"linear", Interpolation::Linear},
     {"catmull-rom", Interpolation::CatmullRom},
-    {"bezier", Interpolation::Bezier}};
+    {"bezier", Interpolation::Bezier},
+    {"monotone", Interpolation::Monotone}};
 inline const std::vector<std::pair<std::string, cage::Scheme>> kSchemes = {
     {"catmark", cage::Scheme::CatmullClark},
     {"loop", cage::Scheme::Loop},

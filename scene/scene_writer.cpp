@@ -23,6 +23,7 @@ const char* interpolationName(Interpolation i) {
     case Interpolation::Linear: return "linear";
     case Interpolation::CatmullRom: return "catmull-rom";
     case Interpolation::Bezier: return "bezier";
+    case Interpolation::Monotone: return "monotone";
   }
   return "catmull-rom";
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "base/error.h"
 #include "deformer/animation.h"
 
 using namespace squashpose::deformer;
@@ -110,15 +111,72 @@ TEST(Transform, TrsAndSlerp) {
   EXPECT_TRUE(evaluateTransform(tr, 9.9).matrix().isIdentity());
 }
 
-TEST(Transform, SlerpTakesTheShortArc) {
+TEST(Transform, QuaternionKeysSlerpTheShortArc) {
   TransformTrack tr;
   tr.interpolation = Interpolation::CatmullRom;
   TransformKey a, b;
   a.frame = 0;
   b.frame = 2;
-  a.rotation.eulerXyzDegrees = Eigen::Vector3d(0, 0, 170);
-  b.rotation.eulerXyzDegrees = Eigen::Vector3d(0, 0, -170);
+  a.rotation.quaternion = Eigen::Quaterniond(Eigen::AngleAxisd(170 * M_PI / 180, Eigen::Vector3d::UnitZ()));
+  b.rotation.quaternion = Eigen::Quaterniond(Eigen::AngleAxisd(-170 * M_PI / 180, Eigen::Vector3d::UnitZ()));
   tr.keys = {a, b};
   const Eigen::Vector3d x = evaluateTransform(tr, 1).linear() * Eigen::Vector3d::UnitX();
   EXPECT_NEAR((x - Eigen::Vector3d(-1, 0, 0)).norm(), 0, 1e-9);  // through 180°, not 0°
+}
+
+namespace {
+
+// Rz·Ry·Rx of angles in degrees, written out from the axis matrices.
+Eigen::Matrix3d eulerMatrix(double xd, double yd, double zd) {
+  const double x = xd * M_PI / 180, y = yd * M_PI / 180, z = zd * M_PI / 180;
+  Eigen::Matrix3d rx, ry, rz;
+  rx << 1, 0, 0, 0, std::cos(x), -std::sin(x), 0, std::sin(x), std::cos(x);
+  ry << std::cos(y), 0, std::sin(y), 0, 1, 0, -std::sin(y), 0, std::cos(y);
+  rz << std::cos(z), -std::sin(z), 0, std::sin(z), std::cos(z), 0, 0, 0, 1;
+  return rz * ry * rx;
+}
+
+TransformTrack eulerTrack(Interpolation mode, std::vector<std::pair<double, Eigen::Vector3d>> keys) {
+  TransformTrack tr;
+  tr.interpolation = mode;
+  for (const auto& [f, angles] : keys) {
+    TransformKey k;
+    k.frame = f;
+    k.rotation.eulerXyzDegrees = angles;
+    tr.keys.push_back(k);
+  }
+  return tr;
+}
+
+}  // namespace
+
+// Euler keys turn per angle, as Blender's and Maya's Euler channels do: the
+// long way when the keys say so, and several turns.
+TEST(Transform, EulerKeysInterpolateEachAngle) {
+  const TransformTrack quarter = eulerTrack(Interpolation::Linear, {{0, {0, 0, 0}}, {10, {0, 270, 0}}});
+  EXPECT_TRUE(evaluateTransform(quarter, 5).linear().isApprox(eulerMatrix(0, 135, 0), 1e-12));
+  const TransformTrack roll = eulerTrack(Interpolation::Linear, {{0, {0, 0, 0}}, {8, {0, 0, 720}}});
+  for (double f : {1.0, 2.0, 3.0, 5.0, 7.0})
+    EXPECT_TRUE(evaluateTransform(roll, f).linear().isApprox(eulerMatrix(0, 0, 90 * f), 1e-12)) << f;
+  const TransformTrack across = eulerTrack(Interpolation::CatmullRom, {{0, {0, 0, 170}}, {2, {0, 0, -170}}});
+  EXPECT_TRUE(evaluateTransform(across, 1).linear().isApprox(eulerMatrix(0, 0, 0), 1e-12));  // through 0°
+  // All three angles at once, with a curve's interpolation (3 keys, Catmull-Rom).
+  const TransformTrack three = eulerTrack(
+      Interpolation::CatmullRom, {{0, {0, 0, 0}}, {4, {40, -80, 200}}, {8, {120, 10, 360}}});
+  ScalarCurve cx = curve(Interpolation::CatmullRom, {{0, 0}, {4, 40}, {8, 120}});
+  ScalarCurve cy = curve(Interpolation::CatmullRom, {{0, 0}, {4, -80}, {8, 10}});
+  ScalarCurve cz = curve(Interpolation::CatmullRom, {{0, 0}, {4, 200}, {8, 360}});
+  for (double f : {1.0, 3.5, 6.25})
+    EXPECT_TRUE(evaluateTransform(three, f).linear().isApprox(
+        eulerMatrix(evaluateCurve(cx, f), evaluateCurve(cy, f), evaluateCurve(cz, f)), 1e-12)) << f;
+}
+
+// Transform keys have no slopes, so Bezier on a transform is refused rather
+// than silently being Catmull-Rom.
+TEST(Transform, BezierIsRefused) {
+  TransformTrack tr = eulerTrack(Interpolation::Bezier, {{0, {0, 0, 0}}, {4, {0, 0, 90}}});
+  EXPECT_THROW(checkTransformTrack(tr), squashpose::InputError);
+  EXPECT_THROW(evaluateTransform(tr, 2), squashpose::InputError);
+  tr.interpolation = Interpolation::Monotone;
+  EXPECT_NO_THROW(evaluateTransform(tr, 2));
 }
