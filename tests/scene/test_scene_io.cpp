@@ -104,6 +104,29 @@ TEST_F(SceneIoTest, DefaultsAndKeyOrderOfTheWriter) {
             "}\n");
 }
 
+// A file that does not name an interpolation keeps meaning Catmull-Rom; a
+// scene built in code (a new scene) is monotone and is saved saying so.
+TEST_F(SceneIoTest, InterpolationDefaultsKeepOldFilesAndMakeNewScenesMonotone) {
+  const Scene old = parseScene(R"({"squashpose": 1, "cage": ")" + kBallCage + R"(",
+      "animation": {"transform": {"keys": [{"frame": 1}]}, "channels": {"c": {"keys": [[1, 0]]}}},
+      "layers": []})", file("old.json"));
+  EXPECT_EQ(old.animation.transform.interpolation, Interpolation::CatmullRom);
+  EXPECT_EQ(old.animation.channels.at("c").interpolation, Interpolation::CatmullRom);
+  EXPECT_NE(sceneToJson(old).find("\"transform\": {\n      \"interpolation\": \"catmull-rom\""), std::string::npos);
+
+  Scene fresh = parseScene(minimalScene(kBallCage), file("new.json"));
+  fresh.animation.transform = TransformTrack{};
+  fresh.animation.transform.keys.push_back({});
+  fresh.animation.channels["c"] = ScalarCurve{};
+  fresh.animation.channels["c"].keys.push_back({1, 0, std::nullopt, std::nullopt});
+  EXPECT_EQ(fresh.animation.transform.interpolation, Interpolation::Monotone);
+  const std::string text = sceneToJson(fresh);
+  EXPECT_NE(text.find("\"transform\": {\n      \"interpolation\": \"monotone\""), std::string::npos) << text;
+  const Scene again = parseScene(text, file("new.json"));
+  EXPECT_EQ(again.animation.transform.interpolation, Interpolation::Monotone);
+  EXPECT_EQ(again.animation.channels.at("c").interpolation, Interpolation::Monotone);
+}
+
 TEST_F(SceneIoTest, EveryOptionRoundTrips) {
   fs::copy_file(kBallCage, file("cage.obj"));
   const cage::Cage c = cage::loadCage(file("cage.obj"));
