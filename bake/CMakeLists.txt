@@ -7,12 +7,14 @@ squashpose_add_library(bake
     bake.cpp
     export_csv.cpp
     export_glb.cpp
+    export_glb_stream.cpp
     export_obj_sequence.cpp
     export_plot.cpp
     export_plot_canvas.cpp
     export_plot_font.cpp
     text_fields.cpp
     # private headers
+    export_glb_stream.h
     export_plot_canvas.h
     export_plot_font.h
     text_fields.h

@@ -250,7 +250,9 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
     glbOptions.restCage = &scene.cage.restPositions;
     glbOptions.threads = options.threads;
     glbOptions.progress = [&](int done, int total) { reporter.report("glb", done, total, false); };
-    write(plan.name + ".glb", exportGlb(rig, samples, glbOptions));
+    const std::string path = (plan.outDir / (plan.name + ".glb")).string();
+    result.bytes += writeGlbFile(rig, samples, glbOptions, path);
+    result.files.push_back(path);
   }
   if (csv)
     for (int l = 0; l < static_cast<int>(samples.layers.size()); ++l) {

@@ -11,8 +11,11 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
+#include "bake/export_glb_stream.h"
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/version.h"
 
@@ -32,69 +35,11 @@ struct Target {
   cage::Points3f normals;
 };
 
-// Appends tightly packed arrays to the single binary buffer, one bufferView
-// per accessor, every view 4-byte aligned (all components are 4 bytes).
-class BinaryBuilder {
- public:
-  explicit BinaryBuilder(tinygltf::Model& model) : model_(model) {
-    model_.buffers.resize(1);
-  }
-
-  int addAccessor(const void* bytes, std::size_t count, int componentType, int type,
-                  int components, int target, std::vector<double> minValues = {},
-                  std::vector<double> maxValues = {}) {
-    std::vector<unsigned char>& data = model_.buffers[0].data;
-    const std::size_t length = count * components * 4;
-    const std::size_t offset = data.size();
-    data.resize(offset + length);
-    if (length > 0) std::memcpy(data.data() + offset, bytes, length);
-
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = offset;
-    view.byteLength = length;
-    view.target = target;
-    model_.bufferViews.push_back(view);
-
-    tinygltf::Accessor accessor;
-    accessor.bufferView = static_cast<int>(model_.bufferViews.size()) - 1;
-    accessor.componentType = componentType;
-    accessor.count = count;
-    accessor.type = type;
-    accessor.minValues = std::move(minValues);
-    accessor.maxValues = std::move(maxValues);
-    model_.accessors.push_back(accessor);
-    return static_cast<int>(model_.accessors.size()) - 1;
-  }
-
-  // Float VEC3 rows, with min/max when `bounds` (POSITION requires them).
-  int addVec3(const cage::Points3f& rows, int target, bool bounds) {
-    std::vector<double> lo, hi;
-    if (bounds) {
-      lo.assign(3, 0.0);
-      hi.assign(3, 0.0);
-      if (rows.rows() > 0) {
-        for (int c = 0; c < 3; ++c) {
-          lo[c] = static_cast<double>(rows.col(c).minCoeff());
-          hi[c] = static_cast<double>(rows.col(c).maxCoeff());
-        }
-      }
-    }
-    return addAccessor(rows.data(), rows.rows(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
-                       3, target, std::move(lo), std::move(hi));
-  }
-
-  void reserve(std::uint64_t bytes) { model_.buffers[0].data.reserve(bytes); }
-
- private:
-  tinygltf::Model& model_;
-};
-
-std::vector<int> triangles(const cage::Refiner& refiner) {
+std::vector<std::uint32_t> triangles(const cage::Refiner& refiner) {
   const std::vector<int>& faces = refiner.outputFaceIndices();
   const int n = refiner.outputVerticesPerFace();
-  if (n == 3) return faces;
-  std::vector<int> tris;
+  if (n == 3) return std::vector<std::uint32_t>(faces.begin(), faces.end());
+  std::vector<std::uint32_t> tris;
   tris.reserve(faces.size() / n * (n - 2) * 3);
   for (std::size_t f = 0; f + n <= faces.size(); f += n)
     for (int k = 1; k + 1 < n; ++k) {  // fan: (0,1,2), (0,2,3) — the refiner's own split
@@ -252,7 +197,12 @@ GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVert
   return plan;
 }
 
-std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options) {
+namespace {
+
+// The GLB's bytes, in order, to `out`. Every array the binary chunk is made of
+// is held here until the end, so the chunk is never copied whole.
+void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options,
+             const detail::ByteSink& out) {
   if (!options.restCage) throw InputError("GLB export: no rest cage given");
   const GlbPlan plan = planGlb(rig, samples.frames, options.perVertexFrames);
   const cage::Refiner& refiner = rig.refiner();
@@ -269,16 +219,14 @@ std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& sam
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = std::string("squashpose ") + kVersion;
-  BinaryBuilder bin(model);
-  bin.reserve(plan.bytes);
+  detail::GlbBinary bin(model);
 
   // Mesh.
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   primitive.attributes["POSITION"] = bin.addVec3(basePositions, TINYGLTF_TARGET_ARRAY_BUFFER, true);
   primitive.attributes["NORMAL"] = bin.addVec3(baseNormals, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  const std::vector<int> tris = triangles(refiner);
-  std::vector<std::uint32_t> indices(tris.begin(), tris.end());
+  const std::vector<std::uint32_t>& indices = bin.keep(triangles(refiner));
   primitive.indices =
       bin.addAccessor(indices.data(), indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                       TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
@@ -371,11 +319,23 @@ std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& sam
   model.scenes.push_back(std::move(scene));
   model.defaultScene = 0;
 
-  tinygltf::TinyGLTF writer;
-  std::ostringstream stream;
-  if (!writer.WriteGltfSceneToStream(&model, stream, false, true) || !stream)
-    throw InputError("GLB export: tinygltf could not serialise the model");
-  return std::move(stream).str();
+  detail::writeGlb(model, bin, out);
+}
+
+}  // namespace
+
+std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options) {
+  std::string bytes;
+  emitGlb(rig, samples, options, [&](std::string_view piece) { bytes += piece; });
+  return bytes;
+}
+
+std::uint64_t writeGlbFile(const deformer::Rig& rig, const deformer::ShotSamples& samples,
+                           const GlbOptions& options, const std::string& path) {
+  AtomicFile file(path);
+  emitGlb(rig, samples, options, [&](std::string_view piece) { file.write(piece); });
+  file.commit();
+  return file.bytesWritten();
 }
 
 }  // namespace squashpose::bake

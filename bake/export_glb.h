@@ -54,6 +54,13 @@ GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVert
 /// give the same bytes, whatever `threads`.
 std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options);
 
+/// The same bytes written to `path` (atomically: a temporary beside it, then
+/// renamed), the binary chunk streamed from the refined arrays: the file is
+/// never whole in memory. Returns its size. Throws as exportGlb, and
+/// InputError naming `path` if it cannot be written (nothing left behind).
+std::uint64_t writeGlbFile(const deformer::Rig& rig, const deformer::ShotSamples& samples,
+                           const GlbOptions& options, const std::string& path);
+
 /// M = T·R·S split into glTF's translation, rotation (x, y, z, w) and scale.
 /// A negative determinant goes into the x scale.
 void decomposeTrs(const Eigen::Affine3d& m, Eigen::Vector3d& translation,

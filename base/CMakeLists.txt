@@ -4,10 +4,12 @@
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/base/version.h @ONLY)
 squashpose_add_library(base
   SOURCES
+    atomic_file.cpp
     did_you_mean.cpp
     file_io.cpp
     number_text.cpp
   PUBLIC_HEADERS
+    atomic_file.h
     did_you_mean.h
     error.h
     file_io.h

@@ -1,0 +1,136 @@
+#include "bake/export_glb_stream.h"
+
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "base/error.h"
+
+namespace squashpose::bake::detail {
+
+namespace {
+
+// tinygltf serialises buffer 0 of a GLB as {"byteLength": data.size()} and
+// copies its data into the binary chunk. The model carries a one-byte
+// placeholder instead of the real data; the JSON tinygltf writes for it is
+// then the real one but for this text, whose 1 becomes the real length.
+// Escaped strings cannot contain it (their quotes are \"), and nlohmann's
+// sorted keys put "buffers" at the top level once.
+constexpr std::string_view kPlaceholderBuffers = "\"buffers\":[{\"byteLength\":1}]";
+
+constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr std::uint32_t kJsonChunk = 0x4E4F534A;  // "JSON"
+constexpr std::uint32_t kBinChunk = 0x004E4942;   // "BIN\0"
+
+void putU32(std::string& out, std::uint32_t value) {
+  for (int b = 0; b < 4; ++b) out.push_back(static_cast<char>((value >> (8 * b)) & 0xFF));
+}
+
+std::uint32_t readU32(const std::string& bytes, std::size_t at) {
+  std::uint32_t value = 0;
+  for (int b = 3; b >= 0; --b) value = value << 8 | static_cast<unsigned char>(bytes[at + b]);
+  return value;
+}
+
+// The JSON chunk tinygltf writes for `model` (with its placeholder buffer),
+// the placeholder's length replaced by `binaryBytes`.
+std::string modelJson(const tinygltf::Model& model, std::uint64_t binaryBytes) {
+  tinygltf::TinyGLTF writer;
+  std::ostringstream stream;
+  if (!writer.WriteGltfSceneToStream(&model, stream, false, true) || !stream)
+    throw InputError("GLB export: tinygltf could not serialise the model");
+  const std::string glb = std::move(stream).str();
+  std::string json = glb.substr(20, readU32(glb, 12));
+  while (!json.empty() && json.back() == ' ') json.pop_back();  // chunk padding; JSON ends in '}'
+  const std::size_t at = json.find(kPlaceholderBuffers);
+  if (at == std::string::npos || json.find(kPlaceholderBuffers, at + 1) != std::string::npos)
+    throw std::logic_error("GLB export: the buffer's placeholder is not in tinygltf's JSON once");
+  json.replace(at, kPlaceholderBuffers.size(),
+               "\"buffers\":[{\"byteLength\":" + std::to_string(binaryBytes) + "}]");
+  return json;
+}
+
+}  // namespace
+
+GlbBinary::GlbBinary(tinygltf::Model& model) : model_(model) {
+  model_.buffers.assign(1, tinygltf::Buffer{});
+  model_.buffers[0].data.assign(1, 0);
+}
+
+int GlbBinary::addAccessor(const void* bytes, std::size_t count, int componentType, int type,
+                           int components, int target, std::vector<double> minValues,
+                           std::vector<double> maxValues) {
+  const std::size_t length = count * static_cast<std::size_t>(components) * 4;
+  pieces_.emplace_back(static_cast<const char*>(bytes), length);
+
+  tinygltf::BufferView view;
+  view.buffer = 0;
+  view.byteOffset = size_;
+  view.byteLength = length;
+  view.target = target;
+  model_.bufferViews.push_back(view);
+  size_ += length;
+
+  tinygltf::Accessor accessor;
+  accessor.bufferView = static_cast<int>(model_.bufferViews.size()) - 1;
+  accessor.componentType = componentType;
+  accessor.count = count;
+  accessor.type = type;
+  accessor.minValues = std::move(minValues);
+  accessor.maxValues = std::move(maxValues);
+  model_.accessors.push_back(accessor);
+  return static_cast<int>(model_.accessors.size()) - 1;
+}
+
+int GlbBinary::addVec3(const cage::Points3f& rows, int target, bool bounds) {
+  std::vector<double> lo, hi;
+  if (bounds) {
+    lo.assign(3, 0.0);
+    hi.assign(3, 0.0);
+    if (rows.rows() > 0) {
+      for (int c = 0; c < 3; ++c) {
+        lo[c] = static_cast<double>(rows.col(c).minCoeff());
+        hi[c] = static_cast<double>(rows.col(c).maxCoeff());
+      }
+    }
+  }
+  return addAccessor(rows.data(), rows.rows(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, target,
+                     std::move(lo), std::move(hi));
+}
+
+const std::vector<std::uint32_t>& GlbBinary::keep(std::vector<std::uint32_t> values) {
+  kept_.push_back(std::move(values));  // moving a vector keeps its data where it is
+  return kept_.back();
+}
+
+// The container as tinygltf writes it: header, JSON chunk padded with spaces,
+// binary chunk (when not empty) padded with zeros, lengths little-endian.
+void writeGlb(const tinygltf::Model& model, const GlbBinary& binary, const ByteSink& out) {
+  const std::string json = modelJson(model, binary.size());
+  const std::uint64_t jsonPadding = (4 - json.size() % 4) % 4;
+  const std::uint64_t binPadding = (4 - binary.size() % 4) % 4;
+  const std::uint64_t total = 12 + 8 + json.size() + jsonPadding +
+                              (binary.size() > 0 ? 8 + binary.size() + binPadding : 0);
+  if (total > 0xFFFFFFFFull) throw InputError("GLB export: the file would exceed glTF's 4 GiB limit");
+
+  std::string head;
+  head.reserve(28 + json.size());
+  putU32(head, kGlbMagic);
+  putU32(head, 2);
+  putU32(head, static_cast<std::uint32_t>(total));
+  putU32(head, static_cast<std::uint32_t>(json.size() + jsonPadding));
+  putU32(head, kJsonChunk);
+  head += json;
+  head.append(jsonPadding, ' ');
+  if (binary.size() > 0) {
+    putU32(head, static_cast<std::uint32_t>(binary.size() + binPadding));
+    putU32(head, kBinChunk);
+  }
+  out(head);
+  for (std::string_view piece : binary.pieces())
+    if (!piece.empty()) out(piece);
+  if (binary.size() > 0 && binPadding > 0) out(std::string_view("\0\0\0", binPadding));
+}
+
+}  // namespace squashpose::bake::detail

@@ -1,0 +1,62 @@
+#include "base/atomic_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "base/error.h"
+
+namespace squashpose {
+
+// The temporary lives in the destination's directory so rename() stays on
+// one file system and is atomic; the pid keeps concurrent writers apart.
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), temp_(path_ + ".tmp." + std::to_string(::getpid())) {
+  fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(temp_.c_str());
+}
+
+void AtomicFile::fail(int error) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(temp_.c_str());
+  throw InputError(path_ + ": cannot write: " + std::strerror(error));
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  if (fd_ < 0) throw InputError(path_ + ": cannot write: the file was already closed");
+  const char* data = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd_, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(errno);
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  written_ += bytes.size();
+}
+
+void AtomicFile::commit() {
+  if (fd_ < 0) throw InputError(path_ + ": cannot write: the file was already closed");
+  if (::fsync(fd_) != 0) fail(errno);
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0 || ::rename(temp_.c_str(), path_.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(temp_.c_str());
+    throw InputError(path_ + ": cannot write: " + std::strerror(err));
+  }
+}
+
+}  // namespace squashpose
