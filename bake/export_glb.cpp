@@ -3,20 +3,19 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
-#include <exception>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <set>
 #include <sstream>
 #include <string_view>
-#include <thread>
 
 #include "bake/export_glb_stream.h"
 #include "base/atomic_file.h"
 #include "base/error.h"
+#include "base/parallel_for.h"
 #include "base/version.h"
 
 
@@ -28,11 +27,17 @@ using tinygltf::Value;
 
 constexpr std::uint64_t kGlbLimit = 0xFFFFFFFFull;
 
-// One refined morph target: position and normal deltas, #V by 3 each.
-struct Target {
+// One morph target: the cage it refines (an instance's, or a frame's base
+// cage when layer < 0) and its name in the file.
+struct TargetJob {
   std::string name;
-  cage::Points3f positions;
-  cage::Points3f normals;
+  int layer = -1, instance = -1, frame = 0;
+};
+
+// Per-thread buffers of one target's refinement.
+struct TargetScratch {
+  cage::Points3d cage;
+  cage::Points3f positions, normals;
 };
 
 std::vector<std::uint32_t> triangles(const cage::Refiner& refiner) {
@@ -62,21 +67,10 @@ void normaliseRows(cage::Points3f& normals) {
   }
 }
 
-// Refines every target (instances first, then frames) on `threads` threads.
-// Each target is written only by the thread that took it, so the result does
-// not depend on the thread count.
-std::vector<Target> refineTargets(const deformer::Rig& rig, const deformer::ShotSamples& samples,
-                                  const GlbOptions& options, const cage::Points3f& basePositions,
-                                  const cage::Points3f& baseNormals) {
-  const cage::Refiner& refiner = rig.refiner();
-  const cage::Points3d& rest = *options.restCage;
-  const int outputCount = refiner.outputVertexCount();
-
-  struct Job {
-    int layer = -1, instance = -1, frame = 0;
-  };
-  std::vector<Job> jobs;
-  std::vector<Target> targets;
+// Every target, instances layer by layer, then the frames.
+std::vector<TargetJob> targetJobs(const deformer::Rig& rig, const deformer::ShotSamples& samples,
+                                  const GlbOptions& options) {
+  std::vector<TargetJob> jobs;
   std::set<std::string> used;
   auto uniqueName = [&](std::string name) {
     std::string candidate = name;
@@ -85,58 +79,85 @@ std::vector<Target> refineTargets(const deformer::Rig& rig, const deformer::Shot
     return candidate;
   };
   for (int l = 0; l < rig.layerCount(); ++l)
-    for (int i = 0; i < rig.instanceCount(l); ++i) {
-      jobs.push_back({l, i, 0});
-      targets.push_back({uniqueName(samples.layers[l].name + "/" + rig.instanceName(l, i)), {}, {}});
-    }
+    for (int i = 0; i < rig.instanceCount(l); ++i)
+      jobs.push_back({uniqueName(samples.layers[l].name + "/" + rig.instanceName(l, i)), l, i, 0});
   if (options.perVertexFrames)
     for (int f = samples.frames.first; f <= samples.frames.last; ++f) {
       char label[32];
       std::snprintf(label, sizeof label, "frame %04d", f);
-      jobs.push_back({-1, -1, f});
-      targets.push_back({uniqueName(label), {}, {}});
+      jobs.push_back({uniqueName(label), -1, -1, f});
     }
+  return jobs;
+}
 
-  std::atomic<int> next{0};
-  std::atomic<int> done{0};
-  std::mutex progressMutex;
-  std::exception_ptr failure;
-  std::mutex failureMutex;
-  auto worker = [&] {
-    try {
-      cage::Points3d cagePositions(rest.rows(), 3);
-      for (int j = next++; j < static_cast<int>(jobs.size()); j = next++) {
-        const Job& job = jobs[j];
-        if (job.layer >= 0)
-          cagePositions = rest + rig.instanceCageDelta(job.layer, job.instance);
-        else
-          cagePositions = rig.baseCage(job.frame);
-        Target& target = targets[j];
-        target.positions.resize(outputCount, 3);
-        target.normals.resize(outputCount, 3);
-        refiner.evaluate(cagePositions, target.positions, target.normals);
-        normaliseRows(target.normals);
-        target.positions -= basePositions;
-        target.normals -= baseNormals;
-        const int count = ++done;
-        if (options.progress) {
-          std::lock_guard<std::mutex> lock(progressMutex);
-          options.progress(count, static_cast<int>(jobs.size()));
-        }
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(failureMutex);
-      if (!failure) failure = std::current_exception();
-      next = static_cast<int>(jobs.size());
+// Refines targets into position and normal deltas from the base. Target
+// normal deltas are between unit normals, so base + delta is the target's own
+// unit normal at weight 1. The result depends only on the target, so it is
+// the same each time a target is refined, on any thread.
+class TargetRefiner {
+ public:
+  TargetRefiner(const deformer::Rig& rig, const cage::Points3d& rest, const cage::Points3f& basePositions,
+                const cage::Points3f& baseNormals)
+      : rig_(rig), rest_(rest), basePositions_(basePositions), baseNormals_(baseNormals) {}
+
+  TargetScratch scratch() const {
+    const int n = rig_.refiner().outputVertexCount();
+    return {cage::Points3d(rest_.rows(), 3), cage::Points3f(n, 3), cage::Points3f(n, 3)};
+  }
+
+  void refine(const TargetJob& job, TargetScratch& s) const {
+    if (job.layer >= 0)
+      s.cage = rest_ + rig_.instanceCageDelta(job.layer, job.instance);
+    else
+      s.cage = rig_.baseCage(job.frame);
+    rig_.refiner().evaluate(s.cage, s.positions, s.normals);
+    normaliseRows(s.normals);
+    s.positions -= basePositions_;
+    s.normals -= baseNormals_;
+  }
+
+ private:
+  const deformer::Rig& rig_;
+  const cage::Points3d& rest_;
+  const cage::Points3f& basePositions_;
+  const cage::Points3f& baseNormals_;
+};
+
+// The glTF validator requires POSITION bounds, so a target's are known before
+// the JSON, which comes before the binary chunk: the targets are refined once
+// here for their bounds, then again as the file is written, rather than all
+// held in memory (N refinements cost less than writing one target's bytes).
+struct Bounds {
+  std::vector<double> lo, hi;
+};
+
+Bounds boundsOf(const cage::Points3f& rows) {
+  Bounds b{std::vector<double>(3, 0.0), std::vector<double>(3, 0.0)};
+  if (rows.rows() > 0)
+    for (int c = 0; c < 3; ++c) {
+      b.lo[c] = static_cast<double>(rows.col(c).minCoeff());
+      b.hi[c] = static_cast<double>(rows.col(c).maxCoeff());
     }
-  };
-  const int threadCount = std::clamp(options.threads, 1, std::max(1, static_cast<int>(jobs.size())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threadCount; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& thread : pool) thread.join();
-  if (failure) std::rethrow_exception(failure);
-  return targets;
+  return b;
+}
+
+// Each target is refined by the thread that took it, so the bounds do not
+// depend on the thread count.
+std::vector<Bounds> targetBounds(const TargetRefiner& refiner, const std::vector<TargetJob>& jobs, int threads,
+                                 const std::function<void()>& refined) {
+  std::vector<Bounds> bounds(jobs.size());
+  parallelFor(
+      static_cast<int>(jobs.size()), threads, [&] { return refiner.scratch(); },
+      [&](TargetScratch& s, int j) {
+        refiner.refine(jobs[j], s);
+        bounds[j] = boundsOf(s.positions);
+        refined();
+      });
+  return bounds;
+}
+
+std::string_view bytesOf(const cage::Points3f& rows) {
+  return {reinterpret_cast<const char*>(rows.data()), static_cast<std::size_t>(rows.size()) * sizeof(float)};
 }
 
 Value extrasObject(const deformer::Rig& rig, const deformer::ShotSamples& samples, int instanceTargets,
@@ -211,10 +232,18 @@ void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, con
   cage::Points3f basePositions(outputCount, 3), baseNormals(outputCount, 3);
   refiner.evaluate(*options.restCage, basePositions, baseNormals);
   normaliseRows(baseNormals);
-  // Target normal deltas are between unit normals, so base + delta is the
-  // instance's own unit normal at weight 1.
-  const std::vector<Target> targets =
-      refineTargets(rig, samples, options, basePositions, baseNormals);
+  const std::vector<TargetJob> targets = targetJobs(rig, samples, options);
+  const TargetRefiner targetRefiner(rig, *options.restCage, basePositions, baseNormals);
+  // Progress counts refinements: each target is refined twice.
+  std::mutex progressMutex;
+  int refinements = 0;
+  auto refined = [&] {
+    if (!options.progress) return;
+    std::lock_guard<std::mutex> lock(progressMutex);
+    options.progress(++refinements, 2 * static_cast<int>(targets.size()));
+  };
+  const std::vector<Bounds> bounds = targetBounds(targetRefiner, targets, options.threads, refined);
+  TargetScratch scratch = targetRefiner.scratch();
 
   tinygltf::Model model;
   model.asset.version = "2.0";
@@ -231,12 +260,20 @@ void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, con
       bin.addAccessor(indices.data(), indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                       TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   Value::Array targetNames;
-  for (const Target& target : targets) {
+  for (std::size_t j = 0; j < targets.size(); ++j) {
     std::map<std::string, int> attributes;
-    attributes["POSITION"] = bin.addVec3(target.positions, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-    attributes["NORMAL"] = bin.addVec3(target.normals, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    attributes["POSITION"] = bin.addLaterAccessor(outputCount, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
+                                                  TINYGLTF_TARGET_ARRAY_BUFFER, bounds[j].lo, bounds[j].hi);
+    attributes["NORMAL"] = bin.addLaterAccessor(outputCount, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
+                                                TINYGLTF_TARGET_ARRAY_BUFFER);
+    bin.addProducer([&, j](const detail::ByteSink& out) {
+      targetRefiner.refine(targets[j], scratch);
+      out(bytesOf(scratch.positions));
+      out(bytesOf(scratch.normals));
+      refined();
+    });
     primitive.targets.push_back(std::move(attributes));
-    targetNames.push_back(Value(target.name));
+    targetNames.push_back(Value(targets[j].name));
   }
   tinygltf::Mesh mesh;
   mesh.name = options.name;

@@ -32,8 +32,10 @@ struct GlbOptions {
   bool perVertexFrames = false;        ///< add the per-frame base targets; default false
   const cage::Points3d* restCage = nullptr;  ///< #V by 3 object-local rest cage; required
   int threads = 2;                     ///< threads refining the targets; default 2
-  /// Called after each refined target (done, total); may be called from any
-  /// of the threads, never from two at once.
+  /// Called after each refinement of a target (done, total): each target is
+  /// refined twice, once for its bounds and once as its bytes are written, so
+  /// total is twice the target count. May be called from any of the threads,
+  /// never from two at once.
   std::function<void(int, int)> progress;
 };
 

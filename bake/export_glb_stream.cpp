@@ -58,12 +58,8 @@ GlbBinary::GlbBinary(tinygltf::Model& model) : model_(model) {
   model_.buffers[0].data.assign(1, 0);
 }
 
-int GlbBinary::addAccessor(const void* bytes, std::size_t count, int componentType, int type,
-                           int components, int target, std::vector<double> minValues,
-                           std::vector<double> maxValues) {
-  const std::size_t length = count * static_cast<std::size_t>(components) * 4;
-  pieces_.emplace_back(static_cast<const char*>(bytes), length);
-
+int GlbBinary::addView(std::size_t length, std::size_t count, int componentType, int type, int target,
+                       std::vector<double> minValues, std::vector<double> maxValues) {
   tinygltf::BufferView view;
   view.buffer = 0;
   view.byteOffset = size_;
@@ -81,6 +77,44 @@ int GlbBinary::addAccessor(const void* bytes, std::size_t count, int componentTy
   accessor.maxValues = std::move(maxValues);
   model_.accessors.push_back(accessor);
   return static_cast<int>(model_.accessors.size()) - 1;
+}
+
+int GlbBinary::addAccessor(const void* bytes, std::size_t count, int componentType, int type,
+                           int components, int target, std::vector<double> minValues,
+                           std::vector<double> maxValues) {
+  if (unproduced_ > 0) throw std::logic_error("GLB export: an array follows views without their producer");
+  const std::size_t length = count * static_cast<std::size_t>(components) * 4;
+  pieces_.push_back({std::string_view(static_cast<const char*>(bytes), length), {}, length});
+  return addView(length, count, componentType, type, target, std::move(minValues), std::move(maxValues));
+}
+
+int GlbBinary::addLaterAccessor(std::size_t count, int componentType, int type, int components, int target,
+                                std::vector<double> minValues, std::vector<double> maxValues) {
+  const std::size_t length = count * static_cast<std::size_t>(components) * 4;
+  unproduced_ += length;
+  return addView(length, count, componentType, type, target, std::move(minValues), std::move(maxValues));
+}
+
+void GlbBinary::addProducer(BytesProducer producer) {
+  pieces_.push_back({{}, std::move(producer), unproduced_});
+  unproduced_ = 0;
+}
+
+void GlbBinary::emit(const ByteSink& out) const {
+  if (unproduced_ > 0) throw std::logic_error("GLB export: views laid out without a producer");
+  for (const Piece& piece : pieces_) {
+    if (!piece.producer) {
+      if (!piece.bytes.empty()) out(piece.bytes);
+      continue;
+    }
+    std::uint64_t sent = 0;
+    piece.producer([&](std::string_view bytes) {
+      sent += bytes.size();
+      if (sent > piece.length) throw std::logic_error("GLB export: a producer sent more bytes than its views hold");
+      if (!bytes.empty()) out(bytes);
+    });
+    if (sent != piece.length) throw std::logic_error("GLB export: a producer sent fewer bytes than its views hold");
+  }
 }
 
 int GlbBinary::addVec3(const cage::Points3f& rows, int target, bool bounds) {
@@ -128,8 +162,7 @@ void writeGlb(const tinygltf::Model& model, const GlbBinary& binary, const ByteS
     putU32(head, kBinChunk);
   }
   out(head);
-  for (std::string_view piece : binary.pieces())
-    if (!piece.empty()) out(piece);
+  binary.emit(out);
   if (binary.size() > 0 && binPadding > 0) out(std::string_view("\0\0\0", binPadding));
 }
 

@@ -17,13 +17,14 @@ foreach(src ${BENCH_SOURCES})
   target_link_libraries(${target} PRIVATE squashpose_bench_support squashpose::cage
                         OpenSubdiv::osdCPU benchmark::benchmark Threads::Threads)
   target_link_libraries(${target} PRIVATE squashpose::bake)
+  # The bundled examples (assets/) are read from the source tree.
+  target_compile_definitions(${target} PRIVATE SQUASHPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   squashpose_target_options(${target})
 endforeach()
 
 # The viewer's benchmark needs its GL renderer (and so GLFW).
 if(SQUASHPOSE_BUILD_VIEWER)
   target_link_libraries(squashpose_bench_viewer PRIVATE squashpose::viewer_gl)
-  target_compile_definitions(squashpose_bench_viewer PRIVATE SQUASHPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 else()
   set_target_properties(squashpose_bench_viewer PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()

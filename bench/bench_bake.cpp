@@ -9,17 +9,40 @@
 //   x_memcpy      time per frame / memcpy of one frame's positions + normals
 //   compile_s     Rig::compile, once per bake, not in the above
 //   glb_MB, obj_MB, obj_over_glb   file sizes for the same frames
+// GLB only:
+//   glb_x_floor   bake time / [(N+1) Refiner::evaluate of the targets + writing
+//                 the GLB's bytes once to a file (temporary, fsync, rename)],
+//                 the floor of any exporter of this blend-shape form
+//   floor_refine_s, floor_write_s  the two parts of that floor
+//   peak_MB       resident-memory high-water mark of the bake (compile included)
+//                 above what the process held before it
+//   peak_over_glb peak_MB / the GLB's size
+//   compile_peak_MB  the same high-water mark for Rig::compile alone
+//   export_peak_MB   and for the GLB's writing alone (writeGlbFile, Rig compiled)
+// OBJ only:
+//   obj_MB_per_s      OBJ text written per second (evaluation, formatting, files)
+//   to_chars_MB_per_s the same numbers (positions, normals, face indices of the
+//                     same frames) put through std::to_chars on as many threads,
+//                     nothing else: the speed of formatting the bytes
+//   obj_x_to_chars    to_chars_MB_per_s / obj_MB_per_s
 #include <benchmark/benchmark.h>
 
+#include <charconv>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <map>
 #include <random>
+#include <string>
 
 #include "bench/reference_cage.h"
 #include "bake/bake.h"
+#include "bake/export_glb.h"
+#include "deformer/shot_samples.h"
+#include "base/file_io.h"
+#include "base/parallel_for.h"
 #include "deformer/rig.h"
 #include "scene/scene_io.h"
 
@@ -84,8 +107,7 @@ struct Workload {
 std::vector<Workload>& workloads() {
   static std::vector<Workload> all = [] {
     std::vector<Workload> w;
-    // The source tree, from this file's own path (CMake compiles it by absolute path).
-    const fs::path ball = fs::path(__FILE__).parent_path().parent_path() / "assets/ball/ball.json";
+    const fs::path ball = fs::path(SQUASHPOSE_SOURCE_DIR) / "assets/ball/ball.json";
     if (fs::exists(ball)) {
       Scene scene = loadScene(ball.string());
       scene.output.level = 3;
@@ -145,6 +167,126 @@ double memcpySecondsPerFrame(const Scene& scene) {
   return s;
 }
 
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+RigOptions refinerOptions(const Scene& scene, const BakeOptions& bakeOptions) {
+  RigOptions options;
+  options.buildRefiner = true;
+  options.level = bakeOptions.level.value_or(scene.output.level);
+  options.limit = bakeOptions.limit.value_or(scene.output.limit);
+  return options;
+}
+
+// The GLB floor: the (N+1) refinements the blend-shape form needs (the rest
+// cage and every target's cage) and writing its bytes once.
+struct GlbFloor {
+  double refineSeconds = 0;
+  double writeSeconds = 0;
+  long compilePeakKb = 0;  ///< of Rig::compile alone
+  long exportPeakKb = 0;   ///< of writeGlbFile alone, the Rig compiled
+};
+
+long residentKb(const char* key);
+bool resetPeakResident();
+
+GlbFloor glbFloor(const Workload& w, const fs::path& dir, std::uint64_t glbBytes) {
+  GlbFloor floor;
+  resetPeakResident();
+  const long before = residentKb("VmRSS");
+  const Rig rig = Rig::compile(w.scene, refinerOptions(w.scene, BakeOptions{}));
+  floor.compilePeakKb = residentKb("VmHWM") - before;
+  const GlbPlan plan = planGlb(rig, w.frames, !w.scene.animation.perVertex.empty());
+  const cage::Refiner& refiner = rig.refiner();
+  const int n = refiner.outputVertexCount();
+  cage::Points3f p(n, 3), nrm(n, 3);
+  const Points3d& rest = w.scene.cage.restPositions;
+  refiner.evaluate(rest, p, nrm);  // warm
+  const auto start = Clock::now();
+  for (int t = 0; t <= plan.instanceTargets + plan.frameTargets; ++t) refiner.evaluate(rest, p, nrm);
+  floor.refineSeconds = secondsSince(start);
+  // The disk is shared and noisy: the best of three writes.
+  const std::string bytes(glbBytes, '\1');
+  floor.writeSeconds = 1e300;
+  for (int round = 0; round < 3; ++round) {
+    const auto writeStart = Clock::now();
+    writeFileAtomically((dir / "floor.glb").string(), bytes);
+    floor.writeSeconds = std::min(floor.writeSeconds, secondsSince(writeStart));
+    fs::remove(dir / "floor.glb");
+  }
+
+  const deformer::ShotSamples samples = deformer::sampleShot(w.scene, rig, w.frames);
+  GlbOptions glbOptions;
+  glbOptions.restCage = &rest;
+  glbOptions.perVertexFrames = !w.scene.animation.perVertex.empty();
+  resetPeakResident();
+  const long beforeExport = residentKb("VmRSS");
+  writeGlbFile(rig, samples, glbOptions, (dir / "export.glb").string());
+  floor.exportPeakKb = residentKb("VmHWM") - beforeExport;
+  fs::remove(dir / "export.glb");
+  return floor;
+}
+
+// Seconds to put one OBJ sequence's numbers — every frame's positions and
+// normals and the face indices — through std::to_chars on `threads` threads,
+// into a buffer reused per thread: formatting and nothing else.
+double toCharsSeconds(const Workload& w, int threads, std::uint64_t& bytes) {
+  const Rig rig = Rig::compile(w.scene, refinerOptions(w.scene, BakeOptions{}));
+  const cage::Refiner& refiner = rig.refiner();
+  const int n = refiner.outputVertexCount();
+  const int frameCount = w.frames.count();
+  std::vector<cage::Points3f> positions(frameCount, cage::Points3f(n, 3)), normals(frameCount, cage::Points3f(n, 3));
+  auto ws = rig.makeWorkspace();
+  for (int k = 0; k < frameCount; ++k) rig.evaluate(w.frames.first + k, *ws, positions[k], normals[k]);
+  const std::vector<int>& faces = refiner.outputFaceIndices();
+  std::vector<std::uint64_t> sizes(frameCount, 0);
+  auto format = [&](std::vector<char>& buffer, int k) {
+    char* out = buffer.data();
+    for (const cage::Points3f* rows : {&positions[k], &normals[k]})
+      for (Eigen::Index i = 0; i < rows->size(); ++i) {
+        out = std::to_chars(out, out + 16, rows->data()[i]).ptr;
+        *out++ = ' ';
+      }
+    for (int index : faces) {
+      out = std::to_chars(out, out + 12, index + 1).ptr;
+      *out++ = ' ';
+    }
+    sizes[k] = static_cast<std::uint64_t>(out - buffer.data());
+    benchmark::DoNotOptimize(buffer.data());
+  };
+  const std::size_t bound = std::size_t(n) * 6 * 17 + faces.size() * 13;
+  auto makeBuffer = [&] { return std::vector<char>(bound, 0); };
+  parallelFor(frameCount, threads, makeBuffer, format);  // warm: pages, caches
+  const auto start = Clock::now();
+  parallelFor(frameCount, threads, makeBuffer, format);
+  const double seconds = secondsSince(start);
+  bytes = 0;
+  for (std::uint64_t size : sizes) bytes += size;
+  return seconds;
+}
+
+// Resident memory (kB) from /proc/self/status: `key` is "VmRSS" or "VmHWM".
+long residentKb(const char* key) {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  const std::string prefix = std::string(key) + ":";
+  while (std::getline(status, line))
+    if (line.rfind(prefix, 0) == 0) return std::stol(line.substr(prefix.size()));
+  return -1;
+}
+
+// Resets VmHWM to the current resident size (Linux: clear_refs 5), so the
+// high-water mark that follows is the bake's own.
+bool resetPeakResident() {
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+  clear.flush();
+  return static_cast<bool>(clear);
+}
+
 void BM_Bake(benchmark::State& state, int workload, std::string format) {
   Workload& w = workloads().at(workload);
   const fs::path dir = scratch(w.name + "-" + format);
@@ -154,18 +296,42 @@ void BM_Bake(benchmark::State& state, int workload, std::string format) {
   options.frames = w.frames;
   BakeResult result;
   double seconds = 0;
+  long peakKb = 0;
   for (auto _ : state) {
+    const bool peakKnown = resetPeakResident();
+    const long before = residentKb("VmRSS");
     result = bake::bake(w.scene, options);
     seconds += result.seconds - result.compileSeconds;
+    if (peakKnown) peakKb = std::max(peakKb, residentKb("VmHWM") - before);
   }
   // Wall time without Rig::compile (done once per shot, whatever the format):
   // the bake runs on two threads, so this thread's CPU time says little.
-  const double perFrame = seconds / state.iterations() / w.frames.count();
+  const double perBake = seconds / state.iterations();
+  const double perFrame = perBake / w.frames.count();
   state.counters["frames_per_s"] = 1.0 / perFrame;
   state.counters["x_evaluate"] = perFrame / evaluateSecondsPerFrame(w.scene);
   state.counters["x_memcpy"] = perFrame / memcpySecondsPerFrame(w.scene);
   state.counters["compile_s"] = result.compileSeconds;
   state.counters["MB"] = result.bytes / 1e6;
+  if (format == "glb") {
+    const GlbFloor floor = glbFloor(w, dir, result.bytes);
+    state.counters["floor_refine_s"] = floor.refineSeconds;
+    state.counters["floor_write_s"] = floor.writeSeconds;
+    state.counters["glb_x_floor"] = perBake / (floor.refineSeconds + floor.writeSeconds);
+    state.counters["peak_MB"] = peakKb / 1e3;
+    state.counters["peak_over_glb"] = peakKb * 1e3 / static_cast<double>(result.bytes);
+    state.counters["compile_peak_MB"] = floor.compilePeakKb / 1e3;
+    state.counters["export_peak_MB"] = floor.exportPeakKb / 1e3;
+  }
+  if (format == "obj") {
+    std::uint64_t numberBytes = 0;
+    const double formatSeconds = toCharsSeconds(w, options.threads, numberBytes);
+    const double objRate = result.bytes / 1e6 / perBake;
+    const double toCharsRate = numberBytes / 1e6 / formatSeconds;
+    state.counters["obj_MB_per_s"] = objRate;
+    state.counters["to_chars_MB_per_s"] = toCharsRate;
+    state.counters["obj_x_to_chars"] = toCharsRate / objRate;
+  }
   fs::remove_all(dir);
 }
 

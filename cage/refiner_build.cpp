@@ -145,10 +145,15 @@ void checkOptions(const RefinerOptions& o, const Cage& cage) {
   if (cage.restPositions.rows() != cage.vertexCount()) fail("rest positions do not match the vertex count");
 }
 
-std::unique_ptr<Far::TopologyRefiner> refineUniformly(const Cage& cage, int level) {
+/// `fullTopology`: also the last level's edges and vertex-face relations,
+/// which only refined normals read (incident faces). Without them the last
+/// level holds little more than its face-vertices, which saves most of the
+/// memory and time of the refinement: the last level has 4x the faces of the
+/// one above.
+std::unique_ptr<Far::TopologyRefiner> refineUniformly(const Cage& cage, int level, bool fullTopology) {
   std::unique_ptr<Far::TopologyRefiner> uniform = detail::makeTopologyRefiner(cage);
   Far::TopologyRefiner::UniformOptions uo(level);
-  uo.fullTopologyInLastLevel = true;
+  uo.fullTopologyInLastLevel = fullTopology;
   uniform->RefineUniform(uo);
   return uniform;
 }
@@ -197,12 +202,13 @@ void Refiner::Impl::build(const Cage& cage) {
 
   // Uniform refinement: the output topology and OpenSubdiv's level-L order.
   OutputBuild b;
-  b.uniform = refineUniformly(cage, level);
+  b.uniform = refineUniformly(cage, level, !options.limit);
   b.last = &b.uniform->GetLevel(level);
   outputVertices = b.last->GetNumVertices();
   b.corners = detail::levelFaceCorners(*b.uniform, ptexBase, scheme, level);
 
   collectOutputFaces(b);
+  b.corners = {};  // vertexLoc holds what is still needed
   buildCallerFaces(b);
   assignVertexWriters(b);
   buildRefinedRows(b);
@@ -293,6 +299,7 @@ void Refiner::Impl::collectOutputFaces(OutputBuild& b) {
   b.isOutputFace.assign(nfL, 0);
   b.used.assign(outputVertices, 0);
   vertexLoc.assign(outputVertices, Loc{});
+  b.nativeFaces.reserve(static_cast<std::size_t>(last.GetNumFaceVertices() + nfL));
   const double s = static_cast<double>(1 << level);
   for (int f = 0; f < nfL; ++f) {
     if (last.IsFaceHole(f)) continue;
@@ -329,8 +336,16 @@ void Refiner::Impl::buildCallerFaces(OutputBuild& b) {
   b.mixed = b.mixed || (b.nativeSize != 3 && b.nativeSize != 4 && b.nativeSize != 0);
   const bool tri = options.triangulate || b.mixed || b.nativeSize == 3;
   verticesPerFace = tri ? 3 : 4;
-  faces.clear();
   const std::vector<int>& native = b.nativeFaces;
+  std::size_t entries = 0;  // sized once: growing a level-6 face list costs twice its memory
+  for (std::size_t i = 0, start = 0; i < native.size(); ++i)
+    if (native[i] < 0) {
+      const std::size_t n = i - start;
+      entries += tri ? 3 * (n - 2) : n;
+      start = i + 1;
+    }
+  faces.clear();
+  faces.reserve(entries);
   std::size_t i = 0;
   while (i < native.size()) {
     std::size_t j = i;

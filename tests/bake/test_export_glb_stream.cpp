@@ -30,7 +30,7 @@ std::string streamed(const tinygltf::Model& model, const detail::GlbBinary& bina
 std::string tinygltfBytes(tinygltf::Model model, const detail::GlbBinary& binary) {
   std::vector<unsigned char>& data = model.buffers.at(0).data;
   data.clear();
-  for (std::string_view piece : binary.pieces()) data.insert(data.end(), piece.begin(), piece.end());
+  binary.emit([&](std::string_view piece) { data.insert(data.end(), piece.begin(), piece.end()); });
   tinygltf::TinyGLTF writer;
   std::ostringstream stream;
   EXPECT_TRUE(writer.WriteGltfSceneToStream(&model, stream, false, true));
@@ -47,6 +47,14 @@ TEST(GlbStream, WritesWhatTinygltfWritesForTheSameBuffer) {
   const std::vector<std::uint32_t>& indices = binary.keep({0, 1, 2, 2, 3, 4, 0, 4, 1});
   binary.addAccessor(indices.data(), indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                      TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  // Two views made at write time by one producer, in two sends.
+  const float later[4] = {1.5f, -2.0f, 0.0f, 8.0f};
+  binary.addLaterAccessor(1, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0, {1.5}, {1.5});
+  binary.addLaterAccessor(3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0);
+  binary.addProducer([&](const detail::ByteSink& out) {
+    out(std::string_view(reinterpret_cast<const char*>(later), 4));
+    out(std::string_view(reinterpret_cast<const char*>(later + 1), 12));
+  });
   const float times[3] = {0.0f, 1.0f / 24, 2.0f / 24};
   binary.addAccessor(times, 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0, {0.0}, {2.0 / 24});
   tinygltf::Mesh mesh;
@@ -57,9 +65,24 @@ TEST(GlbStream, WritesWhatTinygltfWritesForTheSameBuffer) {
   mesh.extras = tinygltf::Value(std::move(extras));
   model.meshes.push_back(mesh);
 
-  EXPECT_EQ(binary.size(), 5u * 12 + 9 * 4 + 3 * 4);
+  EXPECT_EQ(binary.size(), 5u * 12 + 9 * 4 + 4 * 4 + 3 * 4);
   const std::string ours = streamed(model, binary);
   EXPECT_EQ(ours, tinygltfBytes(model, binary));
+}
+
+TEST(GlbStream, AProducerMustSendExactlyItsViewsBytes) {
+  for (const std::size_t sent : {4u, 12u}) {
+    tinygltf::Model model;
+    detail::GlbBinary binary(model);
+    binary.addLaterAccessor(2, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0);
+    const std::string bytes(sent, '\0');
+    binary.addProducer([&](const detail::ByteSink& out) { out(bytes); });
+    EXPECT_THROW(streamed(model, binary), std::logic_error) << sent << " bytes for 8";
+  }
+  tinygltf::Model model;
+  detail::GlbBinary binary(model);
+  binary.addLaterAccessor(2, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0);
+  EXPECT_THROW(streamed(model, binary), std::logic_error) << "no producer";
 }
 
 TEST(GlbStream, AnEmptyBufferHasNoBinaryChunk) {
