@@ -9,12 +9,14 @@ squashpose_add_library(bake
     export_glb.cpp
     export_glb_stream.cpp
     export_obj_sequence.cpp
+    export_obj_sequence_commits.cpp
     export_plot.cpp
     export_plot_canvas.cpp
     export_plot_font.cpp
     text_fields.cpp
     # private headers
     export_glb_stream.h
+    export_obj_sequence_commits.h
     export_plot_canvas.h
     export_plot_font.h
     text_fields.h

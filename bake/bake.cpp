@@ -9,10 +9,13 @@
 #include <mutex>
 #include <thread>
 
+#include "base/atomic_file.h"
 #include "base/file_io.h"
+#include "base/parallel_for.h"
 #include "base/error.h"
 #include "bake/export_csv.h"
 #include "bake/export_glb.h"
+#include "bake/export_obj_sequence_commits.h"
 #include "bake/export_obj_sequence.h"
 #include "bake/export_plot.h"
 #include "deformer/shot_samples.h"
@@ -27,6 +30,10 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kFormats = {"glb", "obj", "csv", "png"};
+
+// OBJ frames written and waiting to be flushed and renamed; each holds a
+// file descriptor, none holds memory (their bytes are in the page cache).
+constexpr std::size_t kPendingObjFiles = 16;
 
 using Clock = std::chrono::steady_clock;
 
@@ -119,48 +126,42 @@ class ProgressReporter {
 };
 
 // The OBJ sequence, frames shared out over threads. Each frame's bytes depend
-// only on the frame, so the files do not depend on the thread count.
+// only on the frame, so the files do not depend on the thread count. The files
+// are put in place in the background (BackgroundCommits), so a frame is done
+// when its file is.
 void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, ProgressReporter& reporter,
                       std::vector<std::string>& files, std::uint64_t& bytes) {
   const int count = plan.frames.count();
   std::vector<std::string> paths(count);
   std::vector<std::uint64_t> sizes(count, 0);
-  std::atomic<int> next{0};
-  std::atomic<int> done{0};
-  std::exception_ptr failure;
-  std::mutex failureMutex;
   const cage::Refiner& refiner = rig.refiner();
   const std::string kind = plan.limit ? "limit surface" : "level-" + std::to_string(plan.level) + " vertices";
+  int done = 0;  // on the committing thread only
+  detail::BackgroundCommits commits(kPendingObjFiles, [&] { reporter.report("obj", ++done, count, true); });
 
-  auto worker = [&] {
-    try {
-      auto workspace = rig.makeWorkspace();
-      cage::Points3f positions(refiner.outputVertexCount(), 3), normals(refiner.outputVertexCount(), 3);
-      std::string text;
-      for (int k = next++; k < count; k = next++) {
-        const int frame = plan.frames.first + k;
-        rig.evaluate(frame, *workspace, positions, normals);
-        objFrameText(positions, normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(),
-                     "squashpose " + plan.name + " frame " + std::to_string(frame) + ", level " +
-                         std::to_string(plan.level) + " " + kind + ", world space",
-                     text);
-        paths[k] = (plan.outDir / objFrameFileName(plan.name, frame)).string();
-        writeFileAtomically(paths[k], text);
-        sizes[k] = text.size();
-        reporter.report("obj", ++done, count, true);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(failureMutex);
-      if (!failure) failure = std::current_exception();
-      next = count;
-    }
+  struct FrameState {
+    std::unique_ptr<deformer::Rig::Workspace> workspace;
+    cage::Points3f positions, normals;
+    ObjFrameFormatter formatter;
   };
-  const int threadCount = std::clamp(threads, 1, count);
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threadCount; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& thread : pool) thread.join();
-  if (failure) std::rethrow_exception(failure);
+  auto makeState = [&] {
+    const int n = refiner.outputVertexCount();
+    return FrameState{rig.makeWorkspace(), cage::Points3f(n, 3), cage::Points3f(n, 3), {}};
+  };
+  parallelFor(count, std::clamp(threads, 1, count), makeState, [&](FrameState& s, int k) {
+    const int frame = plan.frames.first + k;
+    rig.evaluate(frame, *s.workspace, s.positions, s.normals);
+    const std::string_view text = s.formatter.format(
+        s.positions, s.normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(),
+        "squashpose " + plan.name + " frame " + std::to_string(frame) + ", level " + std::to_string(plan.level) +
+            " " + kind + ", world space");
+    paths[k] = (plan.outDir / objFrameFileName(plan.name, frame)).string();
+    auto file = std::make_unique<AtomicFile>(paths[k]);
+    file->write(text);
+    sizes[k] = text.size();
+    commits.add(std::move(file));
+  });
+  commits.finish();
   for (int k = 0; k < count; ++k) {
     files.push_back(paths[k]);
     bytes += sizes[k];

@@ -32,17 +32,18 @@ char* putRow(char* p, const char* tag, std::size_t tagLength, const float* xyz) 
   return p;
 }
 
-}  // namespace
-
-void objFrameText(const cage::Points3f& positions, const cage::Points3f& normals,
-                  int verticesPerFace, const std::vector<int>& faces,
-                  const std::string& comment, std::string& out) {
+std::size_t objTextBound(const cage::Points3f& positions, const cage::Points3f& normals, int verticesPerFace,
+                         const std::vector<int>& faces, const std::string& comment) {
   const std::size_t rows = static_cast<std::size_t>(positions.rows() + normals.rows());
   const std::size_t faceCount = verticesPerFace > 0 ? faces.size() / verticesPerFace : 0;
-  const std::size_t bound = comment.size() + 3 + rows * (3 + 3 * (kFloatChars + 1)) +
-                            faceCount * (2 + verticesPerFace * (2 * kIndexChars + 3));
-  out.resize(bound);
-  char* p = out.data();
+  return comment.size() + 3 + rows * (3 + 3 * (kFloatChars + 1)) +
+         faceCount * (2 + verticesPerFace * (2 * kIndexChars + 3));
+}
+
+// Writes the frame's text at `p`, which has room for objTextBound(); returns its end.
+char* putObjText(char* p, const cage::Points3f& positions, const cage::Points3f& normals, int verticesPerFace,
+                 const std::vector<int>& faces, const std::string& comment) {
+  const std::size_t faceCount = verticesPerFace > 0 ? faces.size() / verticesPerFace : 0;
   if (!comment.empty()) {
     *p++ = '#';
     *p++ = ' ';
@@ -68,7 +69,29 @@ void objFrameText(const cage::Points3f& positions, const cage::Points3f& normals
     }
     *p++ = '\n';
   }
-  out.resize(static_cast<std::size_t>(p - out.data()));
+  return p;
+}
+
+}  // namespace
+
+void objFrameText(const cage::Points3f& positions, const cage::Points3f& normals,
+                  int verticesPerFace, const std::vector<int>& faces,
+                  const std::string& comment, std::string& out) {
+  out.resize(objTextBound(positions, normals, verticesPerFace, faces, comment));
+  char* end = putObjText(out.data(), positions, normals, verticesPerFace, faces, comment);
+  out.resize(static_cast<std::size_t>(end - out.data()));
+}
+
+std::string_view ObjFrameFormatter::format(const cage::Points3f& positions, const cage::Points3f& normals,
+                                           int verticesPerFace, const std::vector<int>& faces,
+                                           const std::string& comment) {
+  const std::size_t bound = objTextBound(positions, normals, verticesPerFace, faces, comment);
+  if (bound > capacity_) {
+    buffer_.reset(new char[bound]);
+    capacity_ = bound;
+  }
+  const char* end = putObjText(buffer_.get(), positions, normals, verticesPerFace, faces, comment);
+  return {buffer_.get(), static_cast<std::size_t>(end - buffer_.get())};
 }
 
 std::string objFrameFileName(const std::string& name, int frame) {

@@ -3,7 +3,10 @@
 // normals: `NAME_0001.obj`, `NAME_0002.obj`, … Faces are the refiner's output
 // faces (quads for Catmull-Clark, triangles for Loop or when triangulated),
 // so a DCC tool can read the frames as a mesh sequence.
+#include <cstddef>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cage/cage.h"
@@ -18,6 +21,20 @@ namespace squashpose::bake {
 void objFrameText(const cage::Points3f& positions, const cage::Points3f& normals,
                   int verticesPerFace, const std::vector<int>& faces,
                   const std::string& comment, std::string& out);
+
+/// The same text, formatted into a buffer the formatter keeps: sized for the
+/// largest frame so far and never cleared, so a loop over frames writes each
+/// frame's bytes once (objFrameText also zero-fills its string's growth and
+/// the caller copies it). The view is valid until the next call.
+class ObjFrameFormatter {
+ public:
+  std::string_view format(const cage::Points3f& positions, const cage::Points3f& normals,
+                          int verticesPerFace, const std::vector<int>& faces, const std::string& comment);
+
+ private:
+  std::unique_ptr<char[]> buffer_;  // not value-initialised: no zero-fill
+  std::size_t capacity_ = 0;
+};
 
 /// `NAME_0001.obj`: the frame zero-padded to four digits (more when needed;
 /// a negative frame keeps its sign: `NAME_-001.obj`).

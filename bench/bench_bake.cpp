@@ -27,6 +27,7 @@
 //   obj_x_to_chars    to_chars_MB_per_s / obj_MB_per_s
 #include <benchmark/benchmark.h>
 
+#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cstring>
@@ -257,11 +258,17 @@ double toCharsSeconds(const Workload& w, int threads, std::uint64_t& bytes) {
     sizes[k] = static_cast<std::uint64_t>(out - buffer.data());
     benchmark::DoNotOptimize(buffer.data());
   };
+  // One buffer per thread, its pages touched before the timing.
   const std::size_t bound = std::size_t(n) * 6 * 17 + faces.size() * 13;
-  auto makeBuffer = [&] { return std::vector<char>(bound, 0); };
-  parallelFor(frameCount, threads, makeBuffer, format);  // warm: pages, caches
+  std::vector<std::vector<char>> buffers(threads, std::vector<char>(bound, 0));
+  std::atomic<int> nextBuffer{0};
+  auto takeBuffer = [&]() -> std::vector<char>& { return buffers[nextBuffer++ % threads]; };
+  auto formatInto = [&](std::vector<char>* buffer, int k) { format(*buffer, k); };
+  auto makeState = [&] { return &takeBuffer(); };
+  parallelFor(frameCount, threads, makeState, formatInto);  // warm: caches, the library's tables
+  nextBuffer = 0;
   const auto start = Clock::now();
-  parallelFor(frameCount, threads, makeBuffer, format);
+  parallelFor(frameCount, threads, makeState, formatInto);
   const double seconds = secondsSince(start);
   bytes = 0;
   for (std::uint64_t size : sizes) bytes += size;
