@@ -15,9 +15,20 @@
 //     ratio_to_evalstencils  ms / evalstencils_ms (below 1: faster than OpenSubdiv's path)
 //     primvar_ms         Far::PrimvarRefiner level by level, positions only
 //     setup_ms, table_MB one-time construction cost and Refiner::tableBytes()
+//   Setup/limit, Setup/refined   Refiner construction, side by side with
+//     OpenSubdiv's own set-up for the same cage and options, in the same run:
+//     ms                 best construction time of ours
+//     osd_ms             best of OpenSubdiv's: limit — TopologyRefinerFactory +
+//                        RefineAdaptive + PatchTableFactory (isolation 6, Gregory
+//                        end caps, double) and TopologyRefinerFactory +
+//                        RefineUniform(L) for the level-L vertices; refined —
+//                        TopologyRefinerFactory + RefineUniform(L) +
+//                        StencilTableFactory
+//     x_osd              ms / osd_ms (the goal: at most 2)
 //   Baseline/*           the baselines on their own
 #include <benchmark/benchmark.h>
 
+#include <opensubdiv/far/patchTableFactory.h>
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/stencilTable.h>
 #include <opensubdiv/far/stencilTableFactory.h>
@@ -232,14 +243,64 @@ void BaselinePrimvarRefiner(benchmark::State& state) {
   for (auto _ : state) w.primvar(f++);
 }
 
+std::unique_ptr<Osd::Far::TopologyRefiner> cageRefiner(const cage::Cage& c) {
+  using namespace Osd;
+  Far::TopologyDescriptor d;
+  d.numVertices = c.vertexCount();
+  d.numFaces = c.faceCount();
+  d.numVertsPerFace = c.faceVertexCounts.data();
+  d.vertIndicesPerFace = c.faceVertexIndices.data();
+  Sdc::Options so;
+  so.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
+  return std::unique_ptr<Far::TopologyRefiner>(Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Create(
+      d, Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Options(Sdc::SCHEME_CATMARK, so)));
+}
+
+// OpenSubdiv's own set-up for the output Refiner builds (see the header).
+std::size_t osdSetup(const cage::Cage& c, bool limit) {
+  using namespace Osd;
+  std::size_t size = 0;
+  if (limit) {
+    std::unique_ptr<Far::TopologyRefiner> adaptive = cageRefiner(c);
+    Far::PatchTableFactory::Options po(6);
+    po.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
+    po.useInfSharpPatch = true;
+    po.generateLegacySharpCornerPatches = false;
+    po.generateVaryingTables = false;
+    po.SetPatchPrecision<double>();
+    adaptive->RefineAdaptive(po.GetRefineAdaptiveOptions());
+    std::unique_ptr<Far::PatchTable> patches(Far::PatchTableFactory::Create(*adaptive, po));
+    size += static_cast<std::size_t>(patches->GetNumPatchesTotal());
+  }
+  std::unique_ptr<Far::TopologyRefiner> uniform = cageRefiner(c);
+  uniform->RefineUniform(Far::TopologyRefiner::UniformOptions(kLevel));
+  size += static_cast<std::size_t>(uniform->GetNumVerticesTotal());
+  if (!limit) {
+    Far::StencilTableFactory::Options so;
+    so.generateIntermediateLevels = false;
+    so.factorizeIntermediateLevels = true;
+    so.generateOffsets = true;
+    std::unique_ptr<const Far::StencilTable> stencils(Far::StencilTableFactory::Create(*uniform, so));
+    size += static_cast<std::size_t>(stencils->GetNumStencils());
+  }
+  return size;
+}
+
 void Setup(benchmark::State& state, bool limit) {
   Workload& w = workload();
   std::size_t bytes = 0;
+  double best = 1e300;
   for (auto _ : state) {
+    const auto t0 = Clock::now();
     cage::Refiner r(w.cage, {.level = kLevel, .limit = limit});
     bytes = r.tableBytes();
     benchmark::DoNotOptimize(bytes);
+    best = std::min(best, msSince(t0));
   }
+  const double osdMs = bestMs([&] { benchmark::DoNotOptimize(osdSetup(w.cage, limit)); }, 3);
+  state.counters["ms"] = best;
+  state.counters["osd_ms"] = osdMs;
+  state.counters["x_osd"] = best / osdMs;
   state.counters["table_MB"] = static_cast<double>(bytes) / 1e6;
 }
 
