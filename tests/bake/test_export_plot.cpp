@@ -55,7 +55,7 @@ int countColour(const Image& image, Rgb colour) {
 TEST(ExportPlot, OnePanelPerLayerWithCurvesAndMarkers) {
   const Scene scene = sp::test::makeExportScene(48, true);
   const Rig rig = Rig::compile(scene, sp::test::cageOnly());
-  const ShotSamples samples = sampleShot(scene, rig, rig.frames());
+  const ShotSamples samples = sampleShot(rig, rig.frames());
   PlotOptions options;
   options.title = "cube";
   const std::string png = posePlotPng(samples, options);
@@ -77,7 +77,7 @@ TEST(ExportPlot, CopesWithASingleFrameAndNoInstances) {
   Scene scene = sp::test::makeExportScene(1);
   scene.layers[0].instances.clear();
   const Rig rig = Rig::compile(scene, sp::test::cageOnly());
-  const Image image = decode(posePlotPng(sampleShot(scene, rig, rig.frames())));
+  const Image image = decode(posePlotPng(sampleShot(rig, rig.frames())));
   EXPECT_EQ(image.width, 1280);
   EXPECT_EQ(image.height, 460);
 }
@@ -90,4 +90,33 @@ TEST(ExportPlotCanvas, DrawsAndClips) {
   EXPECT_EQ(c.pixels()[(5 * 20 + 19) * 3], 255);  // the line reaches the right edge
   EXPECT_EQ(c.pixels()[1], 255);                  // the disc covers the corner
   EXPECT_EQ(Canvas::textWidth("12", 2), 22);
+}
+
+namespace {
+
+// One layer, one dimension, one instance called `name`, over 10 frames.
+ShotSamples oneInstanceNamed(const std::string& name) {
+  ShotSamples s;
+  s.frames = s.shot = {1, 10};
+  s.transforms.assign(10, Eigen::Affine3d::Identity());
+  LayerSamples layer;
+  layer.name = "layer";
+  layer.dimensionNames = {"speed"};
+  layer.instanceNames = {name};
+  layer.instanceFrames = {5};
+  layer.raw = layer.normalised = Eigen::VectorXd::LinSpaced(10, 0.0, 1.0);
+  layer.alphas = Eigen::MatrixXd::Constant(10, 1, 0.5);
+  s.layers.push_back(layer);
+  return s;
+}
+
+}  // namespace
+
+// The legend makes room for long instance names ("left-follow-through @20")
+// instead of cutting them, so the charts give up width rather than the names.
+TEST(ExportPlot, LongInstanceNamesAreNotCut) {
+  // Two names that differ only in their 36th letter: a cut legend draws them alike.
+  std::string first(40, 'a'), second(40, 'a');
+  second[35] = 'b';
+  EXPECT_NE(posePlotPng(oneInstanceNamed(first)), posePlotPng(oneInstanceNamed(second)));
 }

@@ -3,26 +3,29 @@
 // instances sidebar, the pose-space plot with the timeline, and the viewport's
 // text overlays. Every change goes through the Session, so it re-solves,
 // re-evaluates and is undoable exactly as the keyboard's edits are.
+#include <array>
+#include <optional>
 #include <string>
 
 #include "viewer/core/camera.h"
 #include "viewer/core/controller.h"
 #include "viewer/core/session.h"
+#include "viewer/core/stats_line.h"
+#include "viewer/core/unsaved_changes.h"
 #include "viewer/core/view_options.h"
 
 namespace squashpose::viewer {
-
-struct FrameStats {
-  double evaluateMs = 0;  ///< last compose + refine
-  double uploadMs = 0;    ///< last vertex upload
-  double fps = 0;         ///< frames drawn per second (smoothed)
-};
 
 class Panels {
  public:
   /// Space the panels take; the 3D viewport is what is left.
   static constexpr float kSidebarWidth = 380.0f;
   static constexpr float kBottomHeight = 250.0f;
+  /// The plot's and the timeline's frame axis runs from this far from the
+  /// bottom panel's left edge to this far from its right edge: room for the
+  /// lane names and play / frame on the left, the shot's range on the right.
+  static constexpr float kFrameAxisLeft = 140.0f;
+  static constexpr float kFrameAxisRight = 110.0f;
   float menuHeight() const { return menuHeight_; }
 
   /// Draws everything for this frame. `viewport` / `right` are the 3D areas
@@ -32,10 +35,16 @@ class Panels {
 
   /// Asks before closing when there are unsaved edits. True: close now.
   bool requestClose(const Session& session);
+  /// Asks to open a scene (reload: the scene's own path); asks first when
+  /// there are unsaved edits. The path then comes out of takeOpenRequest().
+  void requestOpen(const Session& session, const std::string& path);
+  /// Esc: cancels the unsaved-changes question if it is asked (true then).
+  /// (The window's own key callback sees every press; ImGui 1.86 loses a
+  /// press released within the same frame.)
+  bool cancelQuestion(Session& session);
   bool closeConfirmed() const { return closeConfirmed_; }
   /// A path the user asked to open (menu, dialog, dropped file); consumed by the app.
   std::string takeOpenRequest();
-  void requestOpen(const std::string& path) { openRequest_ = path; }
   /// View > Save screenshot was chosen; consumed by the app.
   bool takeCaptureRequest() {
     const bool r = captureRequest_;
@@ -49,6 +58,10 @@ class Panels {
   void displaySection(Session& s, ViewOptions& v);
   void layersSection(Session& s);
   void poseSpaceSection(Session& s);
+  void trackerRow(Session& s);
+  void featureRows(Session& s);
+  void normalisationRows(Session& s);
+  void sigmaLambdaRows(Session& s);
   void carrierSection(Session& s);
   void instancesSection(Session& s, Controller& c);
   void bottomPanel(Session& s, const FrameStats& stats);
@@ -56,17 +69,21 @@ class Panels {
   void timeline(Session& s);
   void overlays(Session& s, Controller& c, ViewOptions& v, const FrameStats& stats, const Viewport& viewport,
                 const Viewport& right);
+  void statsLines(Session& s, const ViewOptions& v, const FrameStats& stats, const Viewport& vp, const Viewport& right);
   void dialogs(Session& s);
+  void unsavedChangesDialog(Session& s);
+  void carryOut(const std::optional<DiscardingAction>& action);
 
   const OrbitCamera* camera_ = nullptr;
   float menuHeight_ = 0.0f;
-  bool closeAsked_ = false, closeConfirmed_ = false;
+  UnsavedChangesGuard unsaved_;
+  bool closeConfirmed_ = false;
   bool openDialog_ = false, saveAsDialog_ = false, captureRequest_ = false;
   std::string openRequest_;
   char pathBuffer_[1024] = {};
   char renameBuffer_[256] = {};
   int renameFor_ = -1;
-  bool sigmaEditing_ = false;
+  std::array<float, 2> frameAxis_{0.0f, 1.0f};  ///< screen x of the first and last frame
 };
 
 }  // namespace squashpose::viewer
