@@ -3,17 +3,19 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
-#include <exception>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>
+#include <string_view>
 
+#include "bake/export_glb_stream.h"
+#include "base/atomic_file.h"
 #include "base/error.h"
+#include "base/parallel_for.h"
 #include "base/version.h"
 
 
@@ -25,76 +27,24 @@ using tinygltf::Value;
 
 constexpr std::uint64_t kGlbLimit = 0xFFFFFFFFull;
 
-// One refined morph target: position and normal deltas, #V by 3 each.
-struct Target {
+// One morph target: the cage it refines (an instance's, or a frame's base
+// cage when layer < 0) and its name in the file.
+struct TargetJob {
   std::string name;
-  cage::Points3f positions;
-  cage::Points3f normals;
+  int layer = -1, instance = -1, frame = 0;
 };
 
-// Appends tightly packed arrays to the single binary buffer, one bufferView
-// per accessor, every view 4-byte aligned (all components are 4 bytes).
-class BinaryBuilder {
- public:
-  explicit BinaryBuilder(tinygltf::Model& model) : model_(model) {
-    model_.buffers.resize(1);
-  }
-
-  int addAccessor(const void* bytes, std::size_t count, int componentType, int type,
-                  int components, int target, std::vector<double> minValues = {},
-                  std::vector<double> maxValues = {}) {
-    std::vector<unsigned char>& data = model_.buffers[0].data;
-    const std::size_t length = count * components * 4;
-    const std::size_t offset = data.size();
-    data.resize(offset + length);
-    if (length > 0) std::memcpy(data.data() + offset, bytes, length);
-
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = offset;
-    view.byteLength = length;
-    view.target = target;
-    model_.bufferViews.push_back(view);
-
-    tinygltf::Accessor accessor;
-    accessor.bufferView = static_cast<int>(model_.bufferViews.size()) - 1;
-    accessor.componentType = componentType;
-    accessor.count = count;
-    accessor.type = type;
-    accessor.minValues = std::move(minValues);
-    accessor.maxValues = std::move(maxValues);
-    model_.accessors.push_back(accessor);
-    return static_cast<int>(model_.accessors.size()) - 1;
-  }
-
-  // Float VEC3 rows, with min/max when `bounds` (POSITION requires them).
-  int addVec3(const cage::Points3f& rows, int target, bool bounds) {
-    std::vector<double> lo, hi;
-    if (bounds) {
-      lo.assign(3, 0.0);
-      hi.assign(3, 0.0);
-      if (rows.rows() > 0) {
-        for (int c = 0; c < 3; ++c) {
-          lo[c] = static_cast<double>(rows.col(c).minCoeff());
-          hi[c] = static_cast<double>(rows.col(c).maxCoeff());
-        }
-      }
-    }
-    return addAccessor(rows.data(), rows.rows(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
-                       3, target, std::move(lo), std::move(hi));
-  }
-
-  void reserve(std::uint64_t bytes) { model_.buffers[0].data.reserve(bytes); }
-
- private:
-  tinygltf::Model& model_;
+// Per-thread buffers of one target's refinement.
+struct TargetScratch {
+  cage::Points3d cage;
+  cage::Points3f positions, normals;
 };
 
-std::vector<int> triangles(const cage::Refiner& refiner) {
+std::vector<std::uint32_t> triangles(const cage::Refiner& refiner) {
   const std::vector<int>& faces = refiner.outputFaceIndices();
   const int n = refiner.outputVerticesPerFace();
-  if (n == 3) return faces;
-  std::vector<int> tris;
+  if (n == 3) return std::vector<std::uint32_t>(faces.begin(), faces.end());
+  std::vector<std::uint32_t> tris;
   tris.reserve(faces.size() / n * (n - 2) * 3);
   for (std::size_t f = 0; f + n <= faces.size(); f += n)
     for (int k = 1; k + 1 < n; ++k) {  // fan: (0,1,2), (0,2,3) — the refiner's own split
@@ -134,21 +84,10 @@ std::vector<MorphInstance> morphInstances(const deformer::Rig& rig) {
   return out;
 }
 
-// Refines every target (instances first, then frames) on `threads` threads.
-// Each target is written only by the thread that took it, so the result does
-// not depend on the thread count.
-std::vector<Target> refineTargets(const deformer::Rig& rig, const deformer::ShotSamples& samples,
-                                  const GlbOptions& options, const cage::Points3f& basePositions,
-                                  const cage::Points3f& baseNormals) {
-  const cage::Refiner& refiner = rig.refiner();
-  const cage::Points3d& rest = *options.restCage;
-  const int outputCount = refiner.outputVertexCount();
-
-  struct Job {
-    int layer = -1, instance = -1, frame = 0;
-  };
-  std::vector<Job> jobs;
-  std::vector<Target> targets;
+// Every target: the morph instances layer by layer, then the frames.
+std::vector<TargetJob> targetJobs(const deformer::Rig& rig, const deformer::ShotSamples& samples,
+                                  const GlbOptions& options) {
+  std::vector<TargetJob> jobs;
   std::set<std::string> used;
   auto uniqueName = [&](std::string name) {
     std::string candidate = name;
@@ -156,58 +95,86 @@ std::vector<Target> refineTargets(const deformer::Rig& rig, const deformer::Shot
     used.insert(candidate);
     return candidate;
   };
-  for (const MorphInstance& m : morphInstances(rig)) {
-    jobs.push_back({m.layer, m.instance, 0});
-    targets.push_back({uniqueName(samples.layers[m.layer].name + "/" + rig.instanceName(m.layer, m.instance)), {}, {}});
-  }
+  for (const MorphInstance& m : morphInstances(rig))
+    jobs.push_back({uniqueName(samples.layers[m.layer].name + "/" + rig.instanceName(m.layer, m.instance)),
+                    m.layer, m.instance, 0});
   if (options.perVertexFrames)
     for (int f = samples.frames.first; f <= samples.frames.last; ++f) {
       char label[32];
       std::snprintf(label, sizeof label, "frame %04d", f);
-      jobs.push_back({-1, -1, f});
-      targets.push_back({uniqueName(label), {}, {}});
+      jobs.push_back({uniqueName(label), -1, -1, f});
     }
+  return jobs;
+}
 
-  std::atomic<int> next{0};
-  std::atomic<int> done{0};
-  std::mutex progressMutex;
-  std::exception_ptr failure;
-  std::mutex failureMutex;
-  auto worker = [&] {
-    try {
-      cage::Points3d cagePositions(rest.rows(), 3);
-      for (int j = next++; j < static_cast<int>(jobs.size()); j = next++) {
-        const Job& job = jobs[j];
-        if (job.layer >= 0)
-          cagePositions = rest + rig.instanceCageDelta(job.layer, job.instance);
-        else
-          cagePositions = rig.baseCage(job.frame);
-        Target& target = targets[j];
-        target.positions.resize(outputCount, 3);
-        target.normals.resize(outputCount, 3);
-        refiner.evaluate(cagePositions, target.positions, target.normals);
-        normaliseRows(target.normals);
-        target.positions -= basePositions;
-        target.normals -= baseNormals;
-        const int count = ++done;
-        if (options.progress) {
-          std::lock_guard<std::mutex> lock(progressMutex);
-          options.progress(count, static_cast<int>(jobs.size()));
-        }
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(failureMutex);
-      if (!failure) failure = std::current_exception();
-      next = static_cast<int>(jobs.size());
+// Refines targets into position and normal deltas from the base. Target
+// normal deltas are between unit normals, so base + delta is the target's own
+// unit normal at weight 1. The result depends only on the target, so it is
+// the same each time a target is refined, on any thread.
+class TargetRefiner {
+ public:
+  TargetRefiner(const deformer::Rig& rig, const cage::Points3d& rest, const cage::Points3f& basePositions,
+                const cage::Points3f& baseNormals)
+      : rig_(rig), rest_(rest), basePositions_(basePositions), baseNormals_(baseNormals) {}
+
+  TargetScratch scratch() const {
+    const int n = rig_.refiner().outputVertexCount();
+    return {cage::Points3d(rest_.rows(), 3), cage::Points3f(n, 3), cage::Points3f(n, 3)};
+  }
+
+  void refine(const TargetJob& job, TargetScratch& s) const {
+    if (job.layer >= 0)
+      s.cage = rest_ + rig_.instanceCageDelta(job.layer, job.instance);
+    else
+      s.cage = rig_.baseCage(job.frame);
+    rig_.refiner().evaluate(s.cage, s.positions, s.normals);
+    normaliseRows(s.normals);
+    s.positions -= basePositions_;
+    s.normals -= baseNormals_;
+  }
+
+ private:
+  const deformer::Rig& rig_;
+  const cage::Points3d& rest_;
+  const cage::Points3f& basePositions_;
+  const cage::Points3f& baseNormals_;
+};
+
+// The glTF validator requires POSITION bounds, so a target's are known before
+// the JSON, which comes before the binary chunk: the targets are refined once
+// here for their bounds, then again as the file is written, rather than all
+// held in memory (N refinements cost less than writing one target's bytes).
+struct Bounds {
+  std::vector<double> lo, hi;
+};
+
+Bounds boundsOf(const cage::Points3f& rows) {
+  Bounds b{std::vector<double>(3, 0.0), std::vector<double>(3, 0.0)};
+  if (rows.rows() > 0)
+    for (int c = 0; c < 3; ++c) {
+      b.lo[c] = static_cast<double>(rows.col(c).minCoeff());
+      b.hi[c] = static_cast<double>(rows.col(c).maxCoeff());
     }
-  };
-  const int threadCount = std::clamp(options.threads, 1, std::max(1, static_cast<int>(jobs.size())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threadCount; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& thread : pool) thread.join();
-  if (failure) std::rethrow_exception(failure);
-  return targets;
+  return b;
+}
+
+// Each target is refined by the thread that took it, so the bounds do not
+// depend on the thread count.
+std::vector<Bounds> targetBounds(const TargetRefiner& refiner, const std::vector<TargetJob>& jobs, int threads,
+                                 const std::function<void()>& refined) {
+  std::vector<Bounds> bounds(jobs.size());
+  parallelFor(
+      static_cast<int>(jobs.size()), threads, [&] { return refiner.scratch(); },
+      [&](TargetScratch& s, int j) {
+        refiner.refine(jobs[j], s);
+        bounds[j] = boundsOf(s.positions);
+        refined();
+      });
+  return bounds;
+}
+
+std::string_view bytesOf(const cage::Points3f& rows) {
+  return {reinterpret_cast<const char*>(rows.data()), static_cast<std::size_t>(rows.size()) * sizeof(float)};
 }
 
 Value extrasObject(const deformer::Rig& rig, const deformer::ShotSamples& samples, int instanceTargets,
@@ -268,7 +235,12 @@ GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVert
   return plan;
 }
 
-std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options) {
+namespace {
+
+// The GLB's bytes, in order, to `out`. Every array the binary chunk is made of
+// is held here until the end, so the chunk is never copied whole.
+void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options,
+             const detail::ByteSink& out) {
   if (!options.restCage) throw InputError("GLB export: no rest cage given");
   const GlbPlan plan = planGlb(rig, samples.frames, options.perVertexFrames);
   const cage::Refiner& refiner = rig.refiner();
@@ -277,34 +249,48 @@ std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& sam
   cage::Points3f basePositions(outputCount, 3), baseNormals(outputCount, 3);
   refiner.evaluate(*options.restCage, basePositions, baseNormals);
   normaliseRows(baseNormals);
-  // Target normal deltas are between unit normals, so base + delta is the
-  // instance's own unit normal at weight 1.
-  const std::vector<Target> targets =
-      refineTargets(rig, samples, options, basePositions, baseNormals);
+  const std::vector<TargetJob> targets = targetJobs(rig, samples, options);
+  const TargetRefiner targetRefiner(rig, *options.restCage, basePositions, baseNormals);
+  // Progress counts refinements: each target is refined twice.
+  std::mutex progressMutex;
+  int refinements = 0;
+  auto refined = [&] {
+    if (!options.progress) return;
+    std::lock_guard<std::mutex> lock(progressMutex);
+    options.progress(++refinements, 2 * static_cast<int>(targets.size()));
+  };
+  const std::vector<Bounds> bounds = targetBounds(targetRefiner, targets, options.threads, refined);
+  TargetScratch scratch = targetRefiner.scratch();
 
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = std::string("squashpose ") + kVersion;
-  BinaryBuilder bin(model);
-  bin.reserve(plan.bytes);
+  detail::GlbBinary bin(model);
 
   // Mesh.
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   primitive.attributes["POSITION"] = bin.addVec3(basePositions, TINYGLTF_TARGET_ARRAY_BUFFER, true);
   primitive.attributes["NORMAL"] = bin.addVec3(baseNormals, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  const std::vector<int> tris = triangles(refiner);
-  std::vector<std::uint32_t> indices(tris.begin(), tris.end());
+  const std::vector<std::uint32_t>& indices = bin.keep(triangles(refiner));
   primitive.indices =
       bin.addAccessor(indices.data(), indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                       TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   Value::Array targetNames;
-  for (const Target& target : targets) {
+  for (std::size_t j = 0; j < targets.size(); ++j) {
     std::map<std::string, int> attributes;
-    attributes["POSITION"] = bin.addVec3(target.positions, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-    attributes["NORMAL"] = bin.addVec3(target.normals, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    attributes["POSITION"] = bin.addLaterAccessor(outputCount, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
+                                                  TINYGLTF_TARGET_ARRAY_BUFFER, bounds[j].lo, bounds[j].hi);
+    attributes["NORMAL"] = bin.addLaterAccessor(outputCount, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
+                                                TINYGLTF_TARGET_ARRAY_BUFFER);
+    bin.addProducer([&, j](const detail::ByteSink& out) {
+      targetRefiner.refine(targets[j], scratch);
+      out(bytesOf(scratch.positions));
+      out(bytesOf(scratch.normals));
+      refined();
+    });
     primitive.targets.push_back(std::move(attributes));
-    targetNames.push_back(Value(target.name));
+    targetNames.push_back(Value(targets[j].name));
   }
   tinygltf::Mesh mesh;
   mesh.name = options.name;
@@ -387,11 +373,23 @@ std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& sam
   model.scenes.push_back(std::move(scene));
   model.defaultScene = 0;
 
-  tinygltf::TinyGLTF writer;
-  std::ostringstream stream;
-  if (!writer.WriteGltfSceneToStream(&model, stream, false, true) || !stream)
-    throw InputError("GLB export: tinygltf could not serialise the model");
-  return std::move(stream).str();
+  detail::writeGlb(model, bin, out);
+}
+
+}  // namespace
+
+std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options) {
+  std::string bytes;
+  emitGlb(rig, samples, options, [&](std::string_view piece) { bytes += piece; });
+  return bytes;
+}
+
+std::uint64_t writeGlbFile(const deformer::Rig& rig, const deformer::ShotSamples& samples,
+                           const GlbOptions& options, const std::string& path) {
+  AtomicFile file(path);
+  emitGlb(rig, samples, options, [&](std::string_view piece) { file.write(piece); });
+  file.commit();
+  return file.bytesWritten();
 }
 
 }  // namespace squashpose::bake

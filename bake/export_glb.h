@@ -33,8 +33,10 @@ struct GlbOptions {
   bool perVertexFrames = false;        ///< add the per-frame base targets; default false
   const cage::Points3d* restCage = nullptr;  ///< #V by 3 object-local rest cage; required
   int threads = 2;                     ///< threads refining the targets; default 2
-  /// Called after each refined target (done, total); may be called from any
-  /// of the threads, never from two at once.
+  /// Called after each refinement of a target (done, total): each target is
+  /// refined twice, once for its bounds and once as its bytes are written, so
+  /// total is twice the target count. May be called from any of the threads,
+  /// never from two at once.
   std::function<void(int, int)> progress;
 };
 
@@ -54,6 +56,13 @@ GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVert
 /// GLB bytes of the bake over samples.frames. Deterministic: the same inputs
 /// give the same bytes, whatever `threads`.
 std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options);
+
+/// The same bytes written to `path` (atomically: a temporary beside it, then
+/// renamed), the binary chunk streamed from the refined arrays: the file is
+/// never whole in memory. Returns its size. Throws as exportGlb, and
+/// InputError naming `path` if it cannot be written (nothing left behind).
+std::uint64_t writeGlbFile(const deformer::Rig& rig, const deformer::ShotSamples& samples,
+                           const GlbOptions& options, const std::string& path);
 
 /// M = T·R·S split into glTF's translation, rotation (x, y, z, w) and scale.
 /// A negative determinant goes into the x scale.
