@@ -1,16 +1,18 @@
 # squashpose::base — what every other part needs: the InputError every bad
-# input becomes, file I/O (atomic write, whole-file read), shortest round-trip
-# number text, parallelFor, did-you-mean, the version. Standard library only.
+# input becomes, file I/O (atomic write, whole-file read), the memory limit,
+# shortest round-trip number text, parallelFor, did-you-mean, the version. Standard library only.
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/base/version.h @ONLY)
 squashpose_add_library(base
   SOURCES
     did_you_mean.cpp
     file_io.cpp
+    memory_limit.cpp
     number_text.cpp
   PUBLIC_HEADERS
     did_you_mean.h
     error.h
     file_io.h
+    memory_limit.h
     number_text.h
     parallel_for.h
     ${PROJECT_BINARY_DIR}/generated/base/version.h

@@ -3,6 +3,7 @@
 // file beside the destination, are flushed, and the temporary is renamed over
 // the destination. An interrupted run never leaves a truncated file under the
 // final name, and a failed save never destroys the previous file.
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -12,7 +13,15 @@ namespace squashpose {
 /// directory is not writable or the disk is full; the temporary is removed.
 void writeFileAtomically(const std::string& path, std::string_view bytes);
 
-/// Reads a whole file. Throws InputError "PATH: cannot read: <reason>".
-std::string readWholeFile(const std::string& path);
+/// The largest file any reader takes: cages, frames and sculpts index their
+/// vertices with 32-bit integers, which no bigger text needs.
+inline constexpr std::uint64_t kMaxInputFileBytes = std::uint64_t{2} << 30;
+
+/// Reads a whole file into one string allocated once at the file's size (no
+/// second copy). The size is checked first: over `maxBytes` (what the caller
+/// knows the file can plausibly hold) or over memoryLimit() it is refused
+/// before anything is read. Throws InputError "PATH: cannot read: <reason>",
+/// "PATH: is a folder, not a file", or "PATH: 3.00 GB, more than ...".
+std::string readWholeFile(const std::string& path, std::uint64_t maxBytes = kMaxInputFileBytes);
 
 }  // namespace squashpose

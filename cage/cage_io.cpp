@@ -36,13 +36,8 @@ std::string lowerExtension(const std::string& path) {
 Cage loadCage(const std::string& path, Scheme scheme, LoadReport* report) {
   const std::string ext = lowerExtension(path);
   if (ext == ".obj") return parseObj(readWholeFile(path), path, scheme, report);
-  if (ext == ".off" || ext == ".ply") {
-    readWholeFile(path);  // the same clear message as for OBJ when missing or unreadable
-    Cage cage = readMeshWithOpenMesh(path, report);
-    cage.scheme = scheme;
-    validateCage(cage, path, report);
-    return cage;
-  }
+  if (ext == ".off") return parseOff(readWholeFile(path), path, scheme, report);
+  if (ext == ".ply") return parsePly(readWholeFile(path), path, scheme, report);
   throw InputError(path + ": unknown cage file type '" + ext + "' (expected .obj, .off or .ply)");
 }
 

@@ -1,8 +1,9 @@
 #pragma once
-// Reading and writing cages. OBJ is read by this project's own parser (OpenMesh's
-// OBJ reader may merge or duplicate vertices, which would silently renumber the
-// degrees of freedom); OFF and PLY go through OpenMesh and are checked to keep
-// the file's vertex order.
+// Reading and writing cages. OBJ, OFF and PLY are read by this project's own
+// parsers: a general mesh library may merge, duplicate or drop vertices and
+// faces, which would silently renumber the degrees of freedom, and a cage file
+// comes from anywhere, so no bytes may crash or hang a reader. Coordinates are
+// read in double precision exactly as written.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,14 +40,22 @@ Cage parseObj(std::string_view text, const std::string& name, LoadReport* report
 Cage parseObj(std::string_view text, const std::string& name, Scheme scheme,
               LoadReport* report = nullptr);
 
-/// Reads an OFF or PLY file through OpenMesh. Refuses (InputError) any file
-/// whose vertices or faces OpenMesh could not keep exactly as written (it drops
-/// faces with repeated vertices and splits non-manifold faces off onto copied
-/// vertices); such a cage can be converted to OBJ, which keeps any topology.
-/// OpenMesh 9 reads coordinates as floats, so an ASCII or double-precision file
-/// loses digits: report gets a warning saying so (binary float PLY is exact).
-/// Its OFF reader accepts no `#` comments. Not validated: loadCage does that.
-Cage readMeshWithOpenMesh(const std::string& path, LoadReport* report = nullptr);
+/// Parses ASCII OFF text (`[ST][C][N]OFF`, counts, one vertex and one face per
+/// line, `#` comments, 0-based indices; extra vertex fields of the ST/C/N
+/// variants and face colours are skipped) and validates it. `name` is used in
+/// messages ("name:LINE: what"). The header's counts are checked against the
+/// text's size before anything is allocated. Throws InputError on any problem.
+Cage parseOff(std::string_view text, const std::string& name, Scheme scheme = Scheme::CatmullClark,
+              LoadReport* report = nullptr);
+
+/// Parses PLY bytes (ascii, binary_little_endian, binary_big_endian; any scalar
+/// type for x, y, z and the face indices, which are 0-based; elements in any
+/// order, unknown elements and properties read past) and validates it. Every
+/// element count is checked against the bytes after the header before anything
+/// is allocated. Messages: "name:LINE: what" in the header and ASCII data,
+/// "name: face 12: what" in binary data. Throws InputError on any problem.
+Cage parsePly(std::string_view bytes, const std::string& name, Scheme scheme = Scheme::CatmullClark,
+              LoadReport* report = nullptr);
 
 /// OBJ text of a cage with its tags; parseObj(writeObjText(c)) == c (the scheme
 /// aside, which OBJ does not carry). Coordinates and sharpness are written in

@@ -10,10 +10,14 @@ function(squashpose_target_options target)
   if(SQUASHPOSE_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
-  if(SQUASHPOSE_SANITIZE)
+  if(SQUASHPOSE_SANITIZE OR SQUASHPOSE_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
                                              -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+  # Coverage feedback for libFuzzer in every library a fuzz target links.
+  if(SQUASHPOSE_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endfunction()
 

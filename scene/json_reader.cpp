@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 
 #include "base/error.h"
@@ -109,6 +110,14 @@ Json parseJsonText(std::string_view text, const std::string& file) {
     if (what.rfind("syntax error ", 0) == 0) what = what.substr(13);
     throw InputError(file + ":" + std::to_string(line) + ":" + std::to_string(at - lineStart + 1) +
                      ": JSON syntax error " + what);
+  } catch (const Json::out_of_range& e) {
+    // The one out_of_range parsing raises: a number no double holds.
+    std::string token;
+    const auto at = firstOverflowingNumber(text, token);
+    if (!at) throw InputError(file + ": " + e.what());  // not expected; still the user's file
+    if (token.size() > 40) token = token.substr(0, 37) + "...";
+    throw InputError(textPosition(text, *at, file) + ": number " + token +
+                     " is out of range (a number must lie within about ±1.8e308)");
   }
   if (!tracker.duplicate.empty())
     throw InputError(file + ": " + tracker.duplicate +
@@ -161,14 +170,24 @@ bool JsonReader::array(const Json& v, const std::string& path) {
 
 std::optional<int> JsonReader::integer(const Json& v, const std::string& path) {
   // JSON does not tell 12 from 12.0; an integral float is accepted as the integer.
+  // Integers are limited to ±1e9, well inside an int, so sums and spans of two
+  // of them (frame ranges) cannot overflow.
+  constexpr double kLimit = 1e9;
+  bool integral = false;
   if (v.is_number_integer()) {
-    const auto x = v.get<std::int64_t>();
-    if (x >= -1000000000 && x <= 1000000000) return static_cast<int>(x);
+    const double x = v.is_number_unsigned() ? static_cast<double>(v.get<std::uint64_t>())
+                                            : static_cast<double>(v.get<std::int64_t>());
+    if (std::abs(x) <= kLimit) return static_cast<int>(v.get<std::int64_t>());
+    integral = true;
   } else if (v.is_number_float()) {
     const double x = v.get<double>();
-    if (std::isfinite(x) && x == std::floor(x) && std::abs(x) <= 1e9) return static_cast<int>(x);
+    integral = std::isfinite(x) && x == std::floor(x);
+    if (integral && std::abs(x) <= kLimit) return static_cast<int>(x);
   }
-  problem(path, "expected an integer, got " + describeJson(v));
+  if (integral)
+    problem(path, describeJson(v) + " is outside the integers a scene may use (-1000000000..1000000000)");
+  else
+    problem(path, "expected an integer, got " + describeJson(v));
   return std::nullopt;
 }
 

@@ -2,6 +2,7 @@
 // that evaluating a rig does not pull in the cage file readers.
 #include "scene/per_vertex_files.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -27,13 +28,20 @@ std::string formatFramePath(const std::string& pattern, int frame) {
     std::size_t j = i + 1;
     bool zero = j < pattern.size() && pattern[j] == '0';
     if (zero) ++j;
+    // A frame number has at most 11 characters; wider fields only pad.
+    constexpr int kMaxWidth = 32;
     int width = 0;
-    while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9' && width < 100)
-      width = width * 10 + (pattern[j++] - '0');
+    while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9') {
+      width = std::min(width * 10 + (pattern[j++] - '0'), 1000);
+    }
     if (j >= pattern.size() || pattern[j] != 'd')
       throw InputError("per-vertex pattern \"" + pattern +
                        "\": only %d or %0Nd may stand for the frame number");
-    char buf[128];
+    if (width > kMaxWidth)
+      throw InputError("per-vertex pattern \"" + pattern + "\": field width " +
+                       (width >= 1000 ? std::string("1000 or more") : std::to_string(width)) +
+                       " is over the limit of " + std::to_string(kMaxWidth));
+    char buf[kMaxWidth + 16];
     std::snprintf(buf, sizeof buf, zero ? "%0*d" : "%*d", width, frame);
     out += buf;
     ++fields;

@@ -74,6 +74,11 @@ struct FrameRange {
   int count() const { return last - first + 1; }
 };
 
+/// The most frames one shot may span (11.5 hours at 24 fps): every frame is
+/// sampled and kept for the pose features, so the count bounds the memory a
+/// shot costs before anything is allocated (docs/limits.md).
+inline constexpr int kMaxShotFrames = 1000000;
+
 struct Animation {
   double fps = 24.0;          ///< frames per second; Δt = 1/fps
   FrameRange range;           ///< the shot's frames

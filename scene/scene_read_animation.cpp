@@ -35,6 +35,12 @@ void SceneReader::readFrames(const Json& v, const std::string& path) {
                          "] (the first frame must not be after the last)");
     return;
   }
+  if (static_cast<long long>(*last) - *first + 1 > kMaxShotFrames) {
+    r_.problem(path, "[" + std::to_string(*first) + ", " + std::to_string(*last) + "] spans " +
+                         std::to_string(static_cast<long long>(*last) - *first + 1) +
+                         " frames, over the limit of " + std::to_string(kMaxShotFrames) + " frames per shot");
+    return;
+  }
   scene_.animation.range = {*first, *last};
 }
 

@@ -34,8 +34,12 @@ void SceneReader::readOutput(const Json& v, const std::string& path) {
   }
   if (v.contains("name"))
     if (auto n = r_.string(v["name"], childPath(path, "name"))) {
-      if (n->find_first_of("/\\") != std::string::npos)
-        r_.problem(childPath(path, "name"), "a base name without folders, got " + describeJson(v["name"]));
+      if (n->empty())
+        r_.problem(childPath(path, "name"), "a base name must not be empty (leave \"name\" out to use the "
+                                            "scene file's name)");
+      else if (n->find_first_of(std::string("/\\\0", 3)) != std::string::npos || *n == "." || *n == "..")
+        r_.problem(childPath(path, "name"), "a file name without folders or NUL characters, got " +
+                                                describeJson(v["name"]));
       else o.name = *n;
     }
 }
