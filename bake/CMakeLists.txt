@@ -1,20 +1,24 @@
 # squashpose::bake — the bake of a compiled Rig into files: the bake plan and
-# its writers (GLB with morph targets, OBJ sequence, pose CSV, PNG plot).
+# its writers (GLB with morph targets, OBJ sequence, pose CSV, PNG plot), all
+# staged and moved into place together.
 # tiny_gltf.h includes stb_image*.h by bare name; Debian puts them under stb/.
 find_path(SQUASHPOSE_STB_INCLUDE stb_image.h PATHS /usr/include/stb REQUIRED)
 squashpose_add_library(bake
   SOURCES
     bake.cpp
+    bake_memory.cpp
     export_csv.cpp
     export_glb.cpp
     export_obj_sequence.cpp
     export_plot.cpp
     export_plot_canvas.cpp
     export_plot_font.cpp
+    staging.cpp
     text_fields.cpp
     # private headers
     export_plot_canvas.h
     export_plot_font.h
+    staging.h
     text_fields.h
   PUBLIC_HEADERS
     bake.h

@@ -11,10 +11,12 @@
 
 #include "base/file_io.h"
 #include "base/error.h"
+#include "base/memory_limit.h"
 #include "bake/export_csv.h"
 #include "bake/export_glb.h"
 #include "bake/export_obj_sequence.h"
 #include "bake/export_plot.h"
+#include "bake/staging.h"
 #include "deformer/shot_samples.h"
 #include "bake/text_fields.h"
 #include "base/number_text.h"
@@ -41,6 +43,23 @@ int parseInt(std::string_view text, std::string_view whole) {
   if (text.empty() || result.ec != std::errc() || result.ptr != end)
     throw InputError("--frames: expected A:B with integer frames, got '" + std::string(whole) + "'");
   return value;
+}
+
+// A name as a message can show it: quoted, NUL and other control bytes as \xNN.
+std::string printableName(const std::string& name) {
+  std::string out = "'";
+  for (const char c : name) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+      continue;
+    }
+    static const char kHex[] = "0123456789abcdef";
+    out += "\\x";
+    out += kHex[byte >> 4];
+    out += kHex[byte & 15];
+  }
+  return out + "'";
 }
 
 // Everything checked before a file is touched.
@@ -78,7 +97,7 @@ Plan makePlan(const scene::Scene& scene, const BakeOptions& options) {
   plan.name = options.name.empty() ? defaultBakeName(scene) : options.name;
   if (plan.name.empty() || plan.name == "." || plan.name == ".." ||
       plan.name.find_first_of("/\\") != std::string::npos || plan.name.find('\0') != std::string::npos)
-    throw InputError("output name '" + plan.name + "': expected a file name without folders");
+    throw InputError("output name " + printableName(plan.name) + ": expected a file name without folders or NUL characters");
 
   plan.outDir = options.outDir.empty() ? fs::path(".") : fs::path(options.outDir);
   std::error_code ec;
@@ -214,6 +233,9 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
   const bool csv = wants(plan.formats, "csv"), png = wants(plan.formats, "png");
   const bool perVertex = !scene.animation.perVertex.empty();
 
+  checkMemoryEstimate("baking " + std::to_string(plan.frames.count()) + " frames at level " +
+                          std::to_string(plan.level),
+                      estimateBakeMemory(scene, options));
   deformer::RigOptions rigOptions;
   rigOptions.buildRefiner = glb || obj;
   rigOptions.level = plan.level;
@@ -229,20 +251,22 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
     for (const std::string& warning : rig.diagnostics(l).warnings) result.warnings.push_back(warning);
   result.frames = plan.frames.count();
 
-  std::error_code ec;
-  fs::create_directories(plan.outDir, ec);
-  if (ec) throw InputError(plan.outDir.string() + ": cannot create the output folder: " + ec.message());
+  // Every file goes to a staging folder first and is moved into place only
+  // when all are written: a failed bake leaves the output folder as it was.
+  StagingFolder staging(plan.outDir, plan.name);
+  Plan staged = plan;
+  staged.outDir = staging.path();
 
   ProgressReporter reporter(options, plan.frames.count(), start);
   const deformer::ShotSamples samples = deformer::sampleShot(scene, rig, plan.frames);
   auto write = [&](const std::string& file, std::string_view bytes) {
-    const std::string path = (plan.outDir / file).string();
+    const std::string path = (staged.outDir / file).string();
     writeFileAtomically(path, bytes);
     result.files.push_back(path);
     result.bytes += bytes.size();
   };
 
-  if (obj) writeObjSequence(rig, plan, options.threads, reporter, result.files, result.bytes);
+  if (obj) writeObjSequence(rig, staged, options.threads, reporter, result.files, result.bytes);
   if (glb) {
     GlbOptions glbOptions;
     glbOptions.name = plan.name;
@@ -266,6 +290,7 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
     write(plan.name + ".png", posePlotPng(samples, plotOptions));
     reporter.report("png", 1, 1, false);
   }
+  result.files = staging.commit(result.files);
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }

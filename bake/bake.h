@@ -49,11 +49,21 @@ struct BakeResult {
   double compileSeconds = 0.0;        ///< of which Rig::compile (refiner tables, solves)
 };
 
-/// Bakes `scene`. Throws InputError (nothing written) for a bad scene (any
+/// Bakes `scene`: every file is staged in NAME.staging.<pid> inside the output
+/// folder and moved to its name only when all are written, so a failed bake
+/// leaves the output folder as it was (stale leftovers of earlier bakes of the
+/// same name whose process is gone are removed). Throws InputError (nothing
+/// written) for a bad scene (any
 /// Rig::compile error), an unknown format, a frame range outside the shot, a
 /// level outside 0..6, a bad name, an output path that is not a folder, or a
 /// GLB over 4 GiB; throws InputError naming the file if one cannot be written.
 BakeResult bake(const scene::Scene& scene, const BakeOptions& options);
+
+/// Peak memory bake(scene, options) is estimated to take, in closed form from
+/// the cage, the level, the frames, the formats and the threads (see
+/// docs/limits.md). bake() refuses (MemoryLimitError, nothing written) an
+/// estimate over memoryLimit() before it compiles anything.
+std::uint64_t estimateBakeMemory(const scene::Scene& scene, const BakeOptions& options);
 
 /// "A:B" (inclusive, A <= B) or a single frame "A". Throws InputError.
 scene::FrameRange parseFrameRange(std::string_view text);

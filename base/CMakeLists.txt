@@ -8,6 +8,7 @@ squashpose_add_library(base
     file_io.cpp
     memory_limit.cpp
     number_text.cpp
+    stale_files.cpp
   PUBLIC_HEADERS
     did_you_mean.h
     error.h
@@ -15,6 +16,7 @@ squashpose_add_library(base
     memory_limit.h
     number_text.h
     parallel_for.h
+    stale_files.h
     ${PROJECT_BINARY_DIR}/generated/base/version.h
   PUBLIC_LIBS Threads::Threads)
 target_include_directories(squashpose_base PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)

@@ -14,6 +14,7 @@ squashpose_add_library(cage
     refiner_build.cpp
     refiner_corners.cpp
     refiner_kernels.cpp
+    refiner_memory.cpp
     refiner_topology.cpp
     # private headers
     reader_tokens.h

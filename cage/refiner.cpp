@@ -12,6 +12,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/memory_limit.h"
 #include "cage/refiner_impl.h"
 #include "cage/refiner_topology.h"
 
@@ -30,6 +31,10 @@ using detail::Tables;
 }  // namespace
 
 Refiner::Refiner(const Cage& cage, const RefinerOptions& options) : impl_(std::make_unique<Impl>()) {
+  if (options.level >= 0 && options.level <= 6)  // out of range: build() says so
+    checkMemoryEstimate("refining " + std::to_string(cage.faceCount()) + " faces to level " +
+                            std::to_string(options.level),
+                        estimateRefinerBytes(cage, options));
   impl_->options = options;
   impl_->build(cage);
 }

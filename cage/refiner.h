@@ -4,6 +4,7 @@
 // called per frame with new cage positions and neither rebuilds nor allocates.
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
@@ -33,10 +34,26 @@ struct SurfaceSample {
   double v = 0.0;
 };
 
+/// Element counts of a uniform refinement, in closed form from the cage (what
+/// Far::TopologyRefiner::RefineUniform will create, before it runs).
+struct RefinementCounts {
+  std::uint64_t vertices = 0, edges = 0, faces = 0;  ///< at the last level
+  std::uint64_t allLevels = 0;  ///< vertices + edges + faces summed over levels 0..L
+};
+RefinementCounts countRefinement(const Cage& cage, int level);
+
+/// Peak memory the Refiner for `cage` and `options` is estimated to take while
+/// it is built and evaluated (OpenSubdiv's refined levels, the tables, one
+/// evaluate()'s outputs), from countRefinement: a closed form of the cage's
+/// faces, vertices and the level, known before anything is allocated. The
+/// constructor refuses (MemoryLimitError) an estimate over memoryLimit().
+std::uint64_t estimateRefinerBytes(const Cage& cage, const RefinerOptions& options);
+
 class Refiner {
  public:
   /// Builds the topology tables for `cage` (its scheme and tags). Throws
-  /// InputError if OpenSubdiv cannot refine it or options are out of range.
+  /// InputError if OpenSubdiv cannot refine it or options are out of range,
+  /// MemoryLimitError (before allocating) if estimateRefinerBytes is over the limit.
   Refiner(const Cage& cage, const RefinerOptions& options);
   ~Refiner();
   Refiner(Refiner&&) noexcept;

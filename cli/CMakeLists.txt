@@ -4,6 +4,7 @@ add_executable(squashpose
   args.cpp
   cage_options.cpp
   cmd_bake.cpp
+  cmd_clean.cpp
   cmd_init.cpp
   cmd_inspect.cpp
   cmd_limit.cpp

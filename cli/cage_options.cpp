@@ -1,11 +1,13 @@
 #include "cli/cage_options.h"
 
 #include <charconv>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <system_error>
 
 #include "base/file_io.h"
+#include "base/memory_limit.h"
 #include "cage/cage_io.h"
 #include "base/error.h"
 
@@ -60,6 +62,33 @@ void writeOutputFile(const std::string& path, std::string_view bytes) {
     if (ec) throw InputError(path + ": cannot create folder " + parent.string() + ": " + ec.message());
   }
   writeFileAtomically(path, bytes);
+}
+
+}  // namespace squashpose::cli
+
+namespace squashpose::cli {
+
+void addMemoryOption(ArgParser& parser) {
+  parser.option("--max-memory", "SIZE",
+                "memory the run may plan to use, e.g. 4G or 512M (default SQUASHPOSE_MAX_MEMORY, else the "
+                "machine's memory)");
+}
+
+void applyMemoryOption(const ArgParser& parser, const ParsedArgs& args) {
+  const auto text = args.value("--max-memory");
+  if (!text) return;
+  const auto bytes = parseByteSize(*text);
+  if (!bytes) parser.fail("--max-memory " + *text + ": expected a size such as 4G, 512M or 2000000000");
+  setMemoryLimit(*bytes);
+}
+
+void applyMemoryEnvironment() {
+  const char* text = std::getenv("SQUASHPOSE_MAX_MEMORY");
+  if (text == nullptr || *text == '\0') return;
+  const auto bytes = parseByteSize(text);
+  if (!bytes)
+    throw InputError(std::string("SQUASHPOSE_MAX_MEMORY=") + text + ": expected a size such as 4G, 512M or 2000000000");
+  setMemoryLimit(*bytes);
 }
 
 }  // namespace squashpose::cli

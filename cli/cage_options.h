@@ -19,6 +19,17 @@ cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args,
 
 std::string_view schemeName(cage::Scheme scheme);
 
+/// Adds --max-memory SIZE (the memory a run may plan to use; see docs/limits.md).
+void addMemoryOption(ArgParser& parser);
+/// Applies --max-memory when given (it overrides SQUASHPOSE_MAX_MEMORY).
+void applyMemoryOption(const ArgParser& parser, const ParsedArgs& args);
+/// Applies the environment variable SQUASHPOSE_MAX_MEMORY when set; a bad
+/// value is an InputError naming the variable.
+void applyMemoryEnvironment();
+/// How a MemoryLimitError's reader raises the limit.
+inline constexpr const char* kRaiseMemoryLimit =
+    " (raise it with --max-memory SIZE or SQUASHPOSE_MAX_MEMORY=SIZE, e.g. 16G)";
+
 /// Shortest text that reads back to the same value (deterministic output).
 void appendNumber(std::string& out, double value);
 void appendNumber(std::string& out, float value);

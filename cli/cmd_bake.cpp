@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/args.h"
+#include "cli/cage_options.h"
 #include "cli/command.h"
 #include "bake/bake.h"
 #include "scene/scene_io.h"
@@ -87,11 +88,13 @@ int runBake(Args args) {
       .option("--name", "NAME", "base name of the files (default the scene's, else its file name)")
       .option("--threads", "N", "threads over frames, 1..64 (default 2; output does not depend on it)")
       .flag("--quiet", "print errors only");
+  addMemoryOption(parser);
   const ParsedArgs parsed = parser.parse(args);
   if (parsed.helpRequested) {
     std::cout << parser.help();
     return 0;
   }
+  applyMemoryOption(parser, parsed);
   if (parsed.has("--limit") && parsed.has("--no-limit")) parser.fail("--limit and --no-limit contradict each other");
 
   bake::BakeOptions options;

@@ -10,6 +10,8 @@
 #include "cli/args.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
+#include "bake/bake.h"
+#include "base/memory_limit.h"
 #include "deformer/rig.h"
 #include "scene/scene_io.h"
 
@@ -32,6 +34,7 @@ ArgParser inspectParser() {
               "warnings (instances too close, sigma far from the suggestion, instance frames\n"
               "outside the animation). Nothing is written.");
   p.positional("SCENE", "the scene file (JSON)");
+  addMemoryOption(p);
   return p;
 }
 
@@ -189,6 +192,7 @@ int runInspect(Args args) {
     std::cout << parser.help();
     return 0;
   }
+  applyMemoryOption(parser, parsed);
   Scene scene = scene::loadScene(parsed.positional[0]);
   const std::vector<std::vector<std::string>> outOfShot = leaveOutOfShot(scene);
   deformer::RigOptions options;
@@ -205,6 +209,9 @@ int runInspect(Args args) {
       << (a.perVertex.empty() ? std::string("")
                               : "; per-vertex frames " + a.perVertex.pattern)
       << "; " << a.channels.size() << " channels\n";
+  out << "memory: a bake at level " << scene.output.level << (scene.output.limit ? " (limit)" : "")
+      << " needs an estimated " << byteSizeText(bake::estimateBakeMemory(scene, bake::BakeOptions{}))
+      << " (limit " << byteSizeText(memoryLimit()) << ")\n";
   for (int l = 0; l < rig.layerCount(); ++l)
     printLayer(out, scene, rig, l, outOfShot[static_cast<std::size_t>(l)]);
   std::cout << out.str();

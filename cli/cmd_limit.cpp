@@ -23,6 +23,7 @@ ArgParser limitParser() {
   addSchemeOption(p);
   p.option("--samples", "S.csv", "the samples to evaluate (required)");
   p.option("--output", "OUT.csv", "where to write (default: standard output)", "-o");
+  addMemoryOption(p);
   return p;
 }
 
@@ -52,6 +53,7 @@ int runLimit(Args args) {
     std::cout << parser.help();
     return 0;
   }
+  applyMemoryOption(parser, parsed);
   const auto samplesPath = parsed.value("--samples");
   if (!samplesPath) parser.fail("missing --samples S.csv");
   const cage::Cage cage = loadCageWithScheme(parser, parsed, parsed.positional[0]);

@@ -23,6 +23,7 @@ ArgParser refineParser() {
   p.flag("--triangulate", "write triangles instead of the scheme's native faces");
   p.option("--output", "OUT.obj",
            "where to write (default <cage stem>_L<level>.obj in the current folder)", "-o");
+  addMemoryOption(p);
   return p;
 }
 
@@ -65,6 +66,7 @@ int runRefine(Args args) {
     std::cout << parser.help();
     return 0;
   }
+  applyMemoryOption(parser, parsed);
   const std::string& cagePath = parsed.positional[0];
   cage::RefinerOptions options;
   options.level = parser.intValue(parsed, "--level", 2, 0, 6);

@@ -4,13 +4,16 @@
 // wrong" (2) from "it worked" (0).
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "base/error.h"
+#include "base/memory_limit.h"
 #include "base/version.h"
 #include "cli/args.h"
+#include "cli/cage_options.h"
 #include "cli/command.h"
 #include "base/did_you_mean.h"
 
@@ -93,7 +96,19 @@ int run(const std::vector<std::string>& argv) {
 
 int main(int argc, char** argv) {
   try {
+    squashpose::cli::applyMemoryEnvironment();
     return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const squashpose::MemoryLimitError& e) {
+    std::cout.flush();
+    printError(std::string(e.what()) + squashpose::cli::kRaiseMemoryLimit);
+    return kInputErrorExit;
+  } catch (const std::bad_alloc&) {
+    // An estimate let it through but the machine had less to give: still the
+    // input's size, not a fault of the program.
+    std::cout.flush();
+    printError(std::string("out of memory: the machine could not provide what this input needs; lower the "
+                           "level, bake fewer frames, or lower --max-memory so that it is refused up front"));
+    return kInputErrorExit;
   } catch (const squashpose::InputError& e) {
     std::cout.flush();
     printError(e.what());

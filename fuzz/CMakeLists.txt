@@ -9,9 +9,15 @@ function(squashpose_add_fuzzer name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE SQUASHPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   squashpose_target_options(${name})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
 squashpose_add_fuzzer(fuzz_cage SOURCES fuzz_cage.cpp LIBS squashpose::cage)
+squashpose_add_fuzzer(fuzz_scene SOURCES fuzz_scene.cpp LIBS squashpose::scene)
+squashpose_add_fuzzer(fuzz_obj_frame SOURCES fuzz_obj_frame.cpp LIBS squashpose::scene)
+# The sample parser lives in the command's own sources, compiled in here.
+squashpose_add_fuzzer(fuzz_samples_csv SOURCES fuzz_samples_csv.cpp ${PROJECT_SOURCE_DIR}/cli/samples_csv.cpp
+  LIBS squashpose::cage)

@@ -41,6 +41,45 @@ struct PathTracker {
   }
 };
 
+// "FILE:LINE:COLUMN" of byte `at` of `text`.
+std::string textPosition(std::string_view text, std::size_t at, const std::string& file) {
+  std::size_t line = 1, lineStart = 0;
+  for (std::size_t i = 0; i < at && i < text.size(); ++i)
+    if (text[i] == '\n') {
+      ++line;
+      lineStart = i + 1;
+    }
+  return file + ":" + std::to_string(line) + ":" + std::to_string(at - lineStart + 1);
+}
+
+// nlohmann reports a number beyond a double's range (1e400) without its place:
+// find the first number token outside strings that reads as infinite, which is
+// the one the parser stopped at (it reads in order and stops at the first).
+std::optional<std::size_t> firstOverflowingNumber(std::string_view text, std::string& token) {
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\') ++i;
+      else if (c == '"') inString = false;
+      continue;
+    }
+    if (c == '"') {
+      inString = true;
+      continue;
+    }
+    if (c != '-' && !std::isdigit(static_cast<unsigned char>(c))) continue;
+    std::size_t end = i;
+    while (end < text.size() && (std::isdigit(static_cast<unsigned char>(text[end])) ||
+                                 std::string_view("+-.eE").find(text[end]) != std::string_view::npos))
+      ++end;
+    token.assign(text.substr(i, end - i));
+    if (std::isinf(std::strtod(token.c_str(), nullptr))) return i;
+    i = end - 1;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string childPath(const std::string& path, std::string_view key) {

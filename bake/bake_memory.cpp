@@ -1,0 +1,51 @@
+// The bake's memory in closed form, from the scene and the options alone (no
+// Rig compiled): the refiner's estimate, each thread's frame buffers and OBJ
+// text, the GLB (its buffer, the refined morph targets it is built from, and
+// the serialised copy: three times its size) and the per-frame samples.
+#include <algorithm>
+
+#include "bake/bake.h"
+#include "base/memory_limit.h"
+#include "cage/refiner.h"
+
+namespace squashpose::bake {
+namespace {
+
+constexpr std::uint64_t kObjBytesPerVertex = 120;  // "v" and "vn" lines and a face's share
+constexpr std::uint64_t kGlbBytesPerVertexPerTarget = 24;  // float positions and normals
+constexpr std::uint64_t kGlbCopies = 3;
+constexpr std::uint64_t kSampleBytesPerFramePerLayer = 512;  // poses, weights, CSV text
+
+bool wants(const std::vector<std::string>& formats, const char* format) {
+  return std::find(formats.begin(), formats.end(), format) != formats.end();
+}
+
+}  // namespace
+
+std::uint64_t estimateBakeMemory(const scene::Scene& scene, const BakeOptions& options) {
+  const std::vector<std::string>& formats = options.formats ? *options.formats : scene.output.formats;
+  const scene::FrameRange frames = options.frames.value_or(scene.animation.range);
+  const auto frameCount = static_cast<std::uint64_t>(std::max(1, frames.count()));
+  cage::RefinerOptions refinerOptions;
+  refinerOptions.level = std::clamp(options.level.value_or(scene.output.level), 0, 6);
+  refinerOptions.limit = options.limit.value_or(scene.output.limit);
+
+  std::uint64_t bytes = saturatingMulAdd(kSampleBytesPerFramePerLayer * (scene.layers.size() + 1), frameCount);
+  const bool glb = wants(formats, "glb"), obj = wants(formats, "obj");
+  if (!glb && !obj) return bytes;
+  bytes = saturatingMulAdd(1, cage::estimateRefinerBytes(scene.cage, refinerOptions), bytes);
+  const std::uint64_t vertices = cage::countRefinement(scene.cage, refinerOptions.level).vertices;
+  if (obj) {
+    const auto threads = static_cast<std::uint64_t>(std::clamp(options.threads, 1, 64));
+    bytes = saturatingMulAdd(saturatingMulAdd(threads, vertices), 24 + kObjBytesPerVertex, bytes);
+  }
+  if (glb) {
+    std::uint64_t targets = 1;  // the base mesh
+    for (const scene::Layer& layer : scene.layers) targets += layer.instances.size();
+    if (!scene.animation.perVertex.empty()) targets += frameCount;
+    bytes = saturatingMulAdd(saturatingMulAdd(vertices, targets), kGlbBytesPerVertexPerTarget * kGlbCopies, bytes);
+  }
+  return bytes;
+}
+
+}  // namespace squashpose::bake

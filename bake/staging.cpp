@@ -1,0 +1,61 @@
+#include "bake/staging.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <system_error>
+
+#include "base/error.h"
+#include "base/stale_files.h"
+
+namespace squashpose::bake {
+
+namespace fs = std::filesystem;
+
+StagingFolder::StagingFolder(const fs::path& outDir, const std::string& name) : outDir_(outDir) {
+  std::error_code ec;
+  for (fs::path p = fs::absolute(outDir, ec); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    createdTop_ = p;
+    if (p == p.parent_path()) break;
+  }
+  fs::create_directories(outDir_, ec);
+  if (ec) throw InputError(outDir_.string() + ": cannot create the output folder: " + ec.message());
+  removed_ = removeStaleLeftovers(outDir_.string(), name);
+  staging_ = outDir_ / stagingFolderName(name);
+  fs::remove_all(staging_, ec);  // only a leftover of a dead process can have this process's id
+  if (!fs::create_directory(staging_, ec) || ec) {
+    const std::string reason = ec ? ec.message() : "it exists";
+    fs::path top = createdTop_;
+    createdTop_.clear();
+    if (!top.empty()) fs::remove(top, ec);
+    throw InputError(outDir_.string() + ": cannot write into the output folder: " + reason);
+  }
+}
+
+StagingFolder::~StagingFolder() {
+  std::error_code ec;
+  if (!committed_) fs::remove_all(staging_, ec);
+  if (committed_ || createdTop_.empty()) return;
+  // Remove what the constructor created, innermost first, each only if empty.
+  const fs::path top = fs::absolute(createdTop_, ec);
+  for (fs::path p = fs::absolute(outDir_, ec); !p.empty(); p = p.parent_path()) {
+    if (!fs::remove(p, ec) || p == top || p == p.parent_path()) break;
+  }
+}
+
+std::vector<std::string> StagingFolder::commit(const std::vector<std::string>& staged) {
+  std::vector<std::string> moved;
+  moved.reserve(staged.size());
+  for (const std::string& file : staged) {
+    const fs::path target = outDir_ / fs::path(file).filename();
+    if (std::rename(file.c_str(), target.c_str()) != 0)
+      throw InputError(target.string() + ": cannot write: " + std::strerror(errno));
+    moved.push_back(target.string());
+  }
+  committed_ = true;
+  std::error_code ec;
+  fs::remove(staging_, ec);
+  return moved;
+}
+
+}  // namespace squashpose::bake

@@ -1,0 +1,57 @@
+#include "base/stale_files.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <filesystem>
+#include <string_view>
+#include <system_error>
+
+namespace squashpose {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The pid after `marker` at the end of `name`, or 0 when the name is not a leftover's.
+pid_t leftoverPid(std::string_view name, std::string_view marker) {
+  const std::size_t at = name.rfind(marker);
+  if (at == std::string_view::npos || at == 0) return 0;
+  const std::string_view digits = name.substr(at + marker.size());
+  long pid = 0;
+  const auto result = std::from_chars(digits.data(), digits.data() + digits.size(), pid);
+  if (digits.empty() || result.ec != std::errc() || result.ptr != digits.data() + digits.size() || pid <= 0)
+    return 0;
+  return static_cast<pid_t>(pid);
+}
+
+// EPERM: the process exists but belongs to someone else, so it is running.
+bool isRunning(pid_t pid) { return ::kill(pid, 0) == 0 || errno != ESRCH; }
+
+}  // namespace
+
+std::string stagingFolderName(const std::string& name) {
+  return name + ".staging." + std::to_string(::getpid());
+}
+
+std::vector<std::string> removeStaleLeftovers(const std::string& dir, const std::string& prefix) {
+  std::vector<std::string> removed;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!name.starts_with(prefix)) continue;
+    const bool folder = it->is_directory(ec) && !it->is_symlink(ec);
+    const pid_t pid = leftoverPid(name, folder ? ".staging." : ".tmp.");
+    if (pid == 0 || isRunning(pid)) continue;
+    std::error_code removeError;
+    if (folder) fs::remove_all(it->path(), removeError);
+    else fs::remove(it->path(), removeError);
+    if (!removeError) removed.push_back(it->path().string());
+  }
+  std::sort(removed.begin(), removed.end());
+  return removed;
+}
+
+}  // namespace squashpose

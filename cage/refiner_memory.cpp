@@ -1,0 +1,92 @@
+// The Refiner's memory in closed form. Uniform refinement creates, per level,
+// a vertex per vertex, edge and face (Catmull-Clark, bilinear) or per vertex and
+// edge (Loop) of the level before; each face of n sides becomes n quads (or 4
+// triangles) and each edge two, plus the new edges inside the faces. OpenSubdiv
+// keeps every level's topology; the Refiner's tables and outputs are per
+// vertex of the last level; the limit patches are per face of the adaptive
+// refinement, which is at most a constant per cage face and isolation level.
+// The bytes per element were measured on the bundled cages (peak RSS of
+// `squashpose refine`, levels 3-6) and rounded up; see docs/limits.md.
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "base/memory_limit.h"
+#include "cage/refiner.h"
+
+namespace squashpose::cage {
+namespace {
+
+constexpr std::uint64_t kBytesPerTopologyElement = 72;  // every level's vertices, edges, faces
+constexpr std::uint64_t kBytesPerOutputVertex = 200;    // tables, stencil rows, positions, normals
+constexpr std::uint64_t kBytesPerCageFace = 512;  // a regular limit patch
+constexpr std::uint64_t kBytesPerIrregularVertexPerIsolation = 4096;  // patches isolating it
+constexpr std::uint64_t kBaseBytes = std::uint64_t{32} << 20;  // program, libraries
+
+std::uint64_t uniqueEdges(const Cage& cage) {
+  std::vector<std::uint64_t> keys;
+  keys.reserve(cage.faceVertexIndices.size());
+  std::size_t offset = 0;
+  for (const int n : cage.faceVertexCounts) {
+    for (int k = 0; k < n; ++k) {
+      const auto a = static_cast<std::uint32_t>(cage.faceVertexIndices[offset + static_cast<std::size_t>(k)]);
+      const auto b = static_cast<std::uint32_t>(cage.faceVertexIndices[offset + static_cast<std::size_t>((k + 1) % n)]);
+      keys.push_back((std::uint64_t{std::min(a, b)} << 32) | std::max(a, b));
+    }
+    offset += static_cast<std::size_t>(n);
+  }
+  std::sort(keys.begin(), keys.end());
+  return static_cast<std::uint64_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
+}
+
+// Vertices whose face count is not the regular one (4 quads, 6 triangles),
+// boundary vertices included: each is isolated level by level for the limit.
+std::uint64_t irregularVertices(const Cage& cage) {
+  std::vector<int> valence(static_cast<std::size_t>(cage.vertexCount()), 0);
+  for (const int v : cage.faceVertexIndices)
+    if (v >= 0 && v < cage.vertexCount()) ++valence[static_cast<std::size_t>(v)];
+  const int regular = cage.scheme == Scheme::Loop ? 6 : 4;
+  return static_cast<std::uint64_t>(std::count_if(valence.begin(), valence.end(), [&](int n) { return n != regular; }));
+}
+
+}  // namespace
+
+RefinementCounts countRefinement(const Cage& cage, int level) {
+  RefinementCounts c;
+  c.vertices = static_cast<std::uint64_t>(cage.vertexCount());
+  c.edges = uniqueEdges(cage);
+  c.faces = cage.faceVertexCounts.size();
+  std::uint64_t corners = cage.faceVertexIndices.size();  // face-vertex pairs of the level
+  c.allLevels = c.vertices + c.edges + c.faces;
+  const bool loop = cage.scheme == Scheme::Loop;
+  for (int l = 0; l < level; ++l) {
+    RefinementCounts next;
+    if (loop) {
+      next.vertices = c.vertices + c.edges;
+      next.edges = saturatingMulAdd(2, c.edges, saturatingMulAdd(3, c.faces));
+      next.faces = saturatingMulAdd(4, c.faces);
+      corners = saturatingMulAdd(3, next.faces);
+    } else {
+      next.vertices = saturatingMulAdd(1, c.vertices, saturatingMulAdd(1, c.edges, c.faces));
+      next.edges = saturatingMulAdd(2, c.edges, corners);
+      next.faces = corners;
+      corners = saturatingMulAdd(4, next.faces);
+    }
+    next.allLevels = saturatingMulAdd(1, c.allLevels, saturatingMulAdd(1, next.vertices, saturatingMulAdd(1, next.edges, next.faces)));
+    c = next;
+  }
+  return c;
+}
+
+std::uint64_t estimateRefinerBytes(const Cage& cage, const RefinerOptions& options) {
+  const RefinementCounts counts = countRefinement(cage, std::clamp(options.level, 0, 6));
+  const std::uint64_t isolation = static_cast<std::uint64_t>(std::clamp(options.adaptiveIsolation, 0, 10)) + 1;
+  std::uint64_t bytes = kBaseBytes;
+  bytes = saturatingMulAdd(kBytesPerTopologyElement, counts.allLevels, bytes);
+  bytes = saturatingMulAdd(kBytesPerOutputVertex, counts.vertices, bytes);
+  bytes = saturatingMulAdd(kBytesPerCageFace, cage.faceVertexCounts.size(), bytes);
+  bytes = saturatingMulAdd(kBytesPerIrregularVertexPerIsolation * isolation, irregularVertices(cage), bytes);
+  return bytes;
+}
+
+}  // namespace squashpose::cage
