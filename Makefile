@@ -1,14 +1,26 @@
 # make demo — install what is missing, build, bake the bundled scenes into out/
 # make test — install what is missing, build, run the whole suite through ctest
+# make test-sanitize — the suite again, built with AddressSanitizer + UBSan
+# make fuzz — every libFuzzer target for FUZZ_SECONDS each (clang)
 BUILD ?= build
+SANITIZE_BUILD ?= build-sanitize
+FUZZ_BUILD ?= build-fuzz
 JOBS ?= 2
+FUZZ_SECONDS ?= 300
+FUZZ_REGRESSION_SECONDS ?= 10
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 # CI treats warnings as errors; a user's newer compiler only warns.
 ifeq ($(CI),true)
 CMAKE_FLAGS += -DSQUASHPOSE_WERROR=ON
 endif
+# Halt on the first report, with a stack; leaks are reports too.
+SANITIZER_ENV = ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1 \
+                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+FUZZ_FLAGS = -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DSQUASHPOSE_FUZZ=ON \
+             -DSQUASHPOSE_BUILD_VIEWER=OFF -DSQUASHPOSE_BUILD_TESTS=OFF -DSQUASHPOSE_BUILD_BENCH=OFF
+FUZZ_TARGETS = fuzz_cage fuzz_scene fuzz_obj_frame fuzz_samples_csv
 
-.PHONY: all bootstrap configure build test demo bench clean
+.PHONY: all bootstrap configure build test test-sanitize fuzz-build fuzz fuzz-regression demo bench clean
 
 all: build
 
@@ -24,6 +36,24 @@ build: configure
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
+# Blender's import tests stay with the plain build (Blender is not
+# instrumented), and so does the install test (it builds the tutorials
+# against the installed, uninstrumented-by-default package).
+test-sanitize: bootstrap
+	@cmake -S . -B $(SANITIZE_BUILD) $(CMAKE_FLAGS) -DSQUASHPOSE_SANITIZE=ON -DSQUASHPOSE_BUILD_BENCH=OFF
+	@cmake --build $(SANITIZE_BUILD) -j$(JOBS)
+	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -LE 'blender|install'
+
+fuzz-build: bootstrap
+	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(FUZZ_FLAGS)
+	@cmake --build $(FUZZ_BUILD) -j$(JOBS) --target $(FUZZ_TARGETS)
+
+fuzz: fuzz-build
+	@scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+fuzz-regression: fuzz-build
+	@scripts/fuzz $(FUZZ_BUILD) $(FUZZ_REGRESSION_SECONDS) --regression
+
 demo: build
 	@scripts/demo $(BUILD)
 
@@ -31,4 +61,4 @@ bench: build
 	@scripts/bench $(BUILD)
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD) out

@@ -3,6 +3,13 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(SQUASHPOSE_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}" CACHE INTERNAL "")
+# Seconds a test may take. The sanitizers slow the refiner several times over
+# (the level-6 regression shapes, catmark_pole360 the longest), so their
+# builds allow three times as long.
+set(SQUASHPOSE_TEST_TIMEOUT 600)
+if(SQUASHPOSE_SANITIZE)
+  set(SQUASHPOSE_TEST_TIMEOUT 1800)
+endif()
 
 # squashpose_add_test(NAME SOURCES... LIBS ...): one gtest executable whose
 # tests are registered with ctest one by one.
@@ -15,7 +22,7 @@ function(squashpose_add_test name)
     SQUASHPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SQUASHPOSE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   squashpose_target_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${SQUASHPOSE_TEST_TIMEOUT})
 endfunction()
 
 # squashpose_add_folder_tests(AREA LIBS...): one executable per test_*.cpp of

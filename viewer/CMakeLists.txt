@@ -30,6 +30,14 @@ add_library(squashpose_imgui_backends STATIC
   ${SQUASHPOSE_IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
 target_include_directories(squashpose_imgui_backends SYSTEM PUBLIC
   ${SQUASHPOSE_IMGUI_INCLUDE} ${SQUASHPOSE_IMGUI_INCLUDE}/backends)
+# Under the sanitizers they are instrumented too, except for UBSan's bounds
+# check: Debian's imgui_impl_opengl3_loader.h lists 54 function names for its
+# 53-slot table (union GL3WProcs) and fills it one index past the array, into
+# the union's other member. Not ours to fix; the rest is still checked.
+if(SQUASHPOSE_SANITIZE)
+  target_compile_options(squashpose_imgui_backends PRIVATE -fsanitize=address,undefined
+    -fno-sanitize=bounds -fno-sanitize-recover=all -fno-omit-frame-pointer)
+endif()
 # Our backend objects come first on the link line, so the copies inside
 # Debian's libimgui.a are never pulled in.
 target_link_libraries(squashpose_imgui_backends PUBLIC ${SQUASHPOSE_IMGUI_LIB} ${SQUASHPOSE_STB_LIB} glfw ${CMAKE_DL_LIBS})

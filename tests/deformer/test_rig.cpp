@@ -320,6 +320,8 @@ TEST(Rig, RecompileLayerChangesOnlyThatLayerAndMatchesACompile) {
   s.layers.push_back(lat);
   Rig rig = Rig::compile(s, noRefiner());
   const Lattice* weightsBefore = rig.lattice(1);
+  // A copy: a recompile that rebuilds the weights frees what weightsBefore points to.
+  const auto boxSizeBefore = weightsBefore->boxSize;
   const Points3d layer0At12 = layerDelta(rig, 0, 12);
 
   // Edit layer 1: another instance, another σ.
@@ -338,7 +340,7 @@ TEST(Rig, RecompileLayerChangesOnlyThatLayerAndMatchesACompile) {
   // A lattice spec change rebuilds the weights.
   s.layers[1].lattice.padding = 0.3;
   rig.recompileLayer(s, 1);
-  EXPECT_NE(rig.lattice(1)->boxSize, weightsBefore->boxSize);
+  EXPECT_NE(rig.lattice(1)->boxSize, boxSizeBefore);
 
   // An in-place sculpt edit, announced: only that delta is redone, result as a compile.
   s.layers[0].instances[1].shape(0, 1) -= 0.25;
