@@ -23,20 +23,40 @@ constexpr std::uint64_t kBytesPerCageFace = 512;  // a regular limit patch
 constexpr std::uint64_t kBytesPerIrregularVertexPerIsolation = 4096;  // patches isolating it
 constexpr std::uint64_t kBaseBytes = std::uint64_t{32} << 20;  // program, libraries
 
-std::uint64_t uniqueEdges(const Cage& cage) {
-  std::vector<std::uint64_t> keys;
-  keys.reserve(cage.faceVertexIndices.size());
+// The edges OpenSubdiv makes of the faces' sides: a vertex pair that one side
+// uses, or two sides in opposite directions, is one edge; OpenSubdiv may split
+// a pair used otherwise (non-manifold, same direction, collapsed) into as many
+// edges as sides, so those count once per side: exact for manifold cages, an
+// upper bound for the rest.
+std::uint64_t cageEdges(const Cage& cage) {
+  struct Side {
+    std::uint64_t key;
+    bool forward;
+    bool operator<(const Side& o) const { return key < o.key; }
+  };
+  std::vector<Side> sides;
+  sides.reserve(cage.faceVertexIndices.size());
   std::size_t offset = 0;
   for (const int n : cage.faceVertexCounts) {
     for (int k = 0; k < n; ++k) {
       const auto a = static_cast<std::uint32_t>(cage.faceVertexIndices[offset + static_cast<std::size_t>(k)]);
       const auto b = static_cast<std::uint32_t>(cage.faceVertexIndices[offset + static_cast<std::size_t>((k + 1) % n)]);
-      keys.push_back((std::uint64_t{std::min(a, b)} << 32) | std::max(a, b));
+      sides.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), a < b});
     }
     offset += static_cast<std::size_t>(n);
   }
-  std::sort(keys.begin(), keys.end());
-  return static_cast<std::uint64_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
+  std::sort(sides.begin(), sides.end());
+  std::uint64_t edges = 0;
+  for (std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i;
+    while (j < sides.size() && sides[j].key == sides[i].key) ++j;
+    const std::size_t uses = j - i;
+    const bool collapsed = (sides[i].key >> 32) == (sides[i].key & 0xffffffffu);
+    const bool manifold = !collapsed && (uses == 1 || (uses == 2 && sides[i].forward != sides[i + 1].forward));
+    edges += manifold ? 1 : uses;
+    i = j;
+  }
+  return edges;
 }
 
 // Vertices whose face count is not the regular one (4 quads, 6 triangles),
@@ -54,7 +74,7 @@ std::uint64_t irregularVertices(const Cage& cage) {
 RefinementCounts countRefinement(const Cage& cage, int level) {
   RefinementCounts c;
   c.vertices = static_cast<std::uint64_t>(cage.vertexCount());
-  c.edges = uniqueEdges(cage);
+  c.edges = cageEdges(cage);
   c.faces = cage.faceVertexCounts.size();
   std::uint64_t corners = cage.faceVertexIndices.size();  // face-vertex pairs of the level
   c.allLevels = c.vertices + c.edges + c.faces;

@@ -141,7 +141,14 @@ TEST(BakeCommand, SplitFrameRangesGiveTheSameFramesAndRows) {
   EXPECT_EQ(one + two.substr(two.find('\n') + 1), all);
 }
 
-TEST(BakeCommand, AKilledBakeLeavesNoPartialFileUnderAFinalName) {
+// The bake's staging folder inside `out` (NAME.staging.<pid>), or empty.
+fs::path stagingFolder(const fs::path& out) {
+  for (const std::string& name : sp::test::listDir(out))
+    if (name.find(".staging.") != std::string::npos) return out / name;
+  return {};
+}
+
+TEST(BakeCommand, AKilledBakeLeavesNothingUnderAFinalNameAndTheNextBakeCleansUp) {
   const fs::path dir = sp::test::freshDir("cli-bake-killed");
   // Level 5 OBJ frames of a long shot: seconds of work, killed part-way.
   sp::test::CubeSceneOptions o;
@@ -150,41 +157,46 @@ TEST(BakeCommand, AKilledBakeLeavesNoPartialFileUnderAFinalName) {
   o.formats = R"(["obj", "glb", "csv", "png"])";
   const fs::path scene = sp::test::writeCubeScene(dir, o);
   const fs::path out = dir / "out";
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execl(SQUASHPOSE_CLI, SQUASHPOSE_CLI, "bake", scene.c_str(), "-o", out.c_str(), "--quiet", (char*)nullptr);
-    _exit(127);
+  fs::create_directories(out);
+  sp::test::writeText(out / "keep.txt", "the user's own file\n");
+  // Killed at a different point each time: after 1, 4 and 9 staged frames.
+  for (const std::size_t staged : {1u, 4u, 9u}) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const int devnull = ::open("/dev/null", O_WRONLY);
+      dup2(devnull, 1);
+      dup2(devnull, 2);
+      execl(SQUASHPOSE_CLI, SQUASHPOSE_CLI, "bake", scene.c_str(), "-o", out.c_str(), "--quiet", (char*)nullptr);
+      _exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (std::chrono::steady_clock::now() < deadline) {
+      const fs::path staging = stagingFolder(out);
+      if (!staging.empty() && sp::test::listDir(staging).size() >= staged) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the bake finished before it could be killed; make the scene longer";
+    // Nothing under a final name: only the user's file and the dead bake's staging folder.
+    const std::vector<std::string> left = sp::test::listDir(out);
+    ASSERT_EQ(left.size(), 2u);
+    EXPECT_EQ(left[0], "cube.staging." + std::to_string(child));
+    EXPECT_EQ(left[1], "keep.txt");
   }
-  // Kill it once a few frames are out, mid-way through writing the next.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (sp::test::listDir(out).size() < 6 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  kill(child, SIGKILL);
-  int status = 0;
-  waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the bake finished before it could be killed; make the scene longer";
-
-  // Every file under a final name is whole: byte-identical to an uninterrupted bake of its frame.
-  std::vector<std::string> finals;
-  for (const std::string& name : sp::test::listDir(out))
-    if (name.find(".tmp") == std::string::npos) finals.push_back(name);
-  ASSERT_FALSE(finals.empty());
-  EXPECT_EQ(std::count_if(finals.begin(), finals.end(), [](const std::string& n) { return n == "cube.glb"; }), 0)
-      << "the GLB is written after the frames";
-  int lastFrame = 0;
-  for (const std::string& name : finals) lastFrame = std::max(lastFrame, std::stoi(name.substr(5, 4)));
-  const fs::path check = dir / "check";
-  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", check.string(), "--formats", "obj", "--frames",
-                              "1:" + std::to_string(lastFrame), "--quiet"},
-                             dir)
+  // The next bake removes the dead bake's staging folder and succeeds.
+  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "csv,png", "--quiet"}, dir)
                 .exitCode,
             0);
-  for (const std::string& name : finals)
-    EXPECT_EQ(sp::test::fileBytes(out / name), sp::test::fileBytes(check / name)) << name << " is partial";
+  const std::vector<std::string> after = sp::test::listDir(out);
+  for (const std::string& name : after) {
+    EXPECT_EQ(name.find(".staging."), std::string::npos) << name;
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
+  }
+  EXPECT_NE(std::find(after.begin(), after.end(), "keep.txt"), after.end());
+  EXPECT_NE(std::find(after.begin(), after.end(), "cube.png"), after.end());
 }
 
 TEST(BakeCommand, BadScenesAndArgumentsExitTwoAndWriteNothing) {
