@@ -8,6 +8,7 @@
 
 #include "cage/cage_io.h"
 #include "base/error.h"
+#include "base/memory_limit.h"
 
 namespace squashpose::scene {
 
@@ -60,6 +61,10 @@ PerVertexAnimation loadPerVertexSequence(const std::string& pattern, int firstFr
     throw InputError("per-vertex pattern \"" + pattern + "\": last frame " +
                      std::to_string(lastFrame) + " is before first frame " +
                      std::to_string(firstFrame));
+  const auto frames = static_cast<std::uint64_t>(lastFrame) - static_cast<std::uint64_t>(firstFrame) + 1;
+  checkMemoryEstimate("a per-vertex sequence of " + std::to_string(frames) + " frames of " +
+                          std::to_string(cage.vertexCount()) + " vertices",
+                      saturatingMulAdd(frames, static_cast<std::uint64_t>(cage.vertexCount()) * 3 * sizeof(double)));
   PerVertexAnimation anim;
   anim.pattern = pattern;
   anim.firstFrame = firstFrame;
