@@ -1,5 +1,8 @@
 // A layer's "instances[]": name, frame, enabled and one shape (null, sculpt
 // file or inline deltas), checked against the carrier's point count.
+#include <algorithm>
+#include <cstdint>
+
 #include "base/error.h"
 #include "base/file_io.h"
 #include "cage/cage_io.h"
@@ -8,6 +11,22 @@
 #include "scene/scene_reader.h"
 
 namespace squashpose::scene {
+
+namespace {
+
+// The most a sculpt of `dofs` points can plausibly take: a `v` line per point
+// (three shortest doubles fit in 80 bytes; 512 leaves room for comments,
+// normals and texture coordinates) and the cage's faces with v/vt/vn indices.
+// Anything bigger is not a sculpt of this carrier, and is refused from its
+// size before it is read.
+std::uint64_t plausibleSculptBytes(std::optional<int> dofs, const cage::Cage& cage) {
+  if (!dofs) return kMaxInputFileBytes;
+  const std::uint64_t bytes = (std::uint64_t{1} << 20) + std::uint64_t(*dofs) * 512 +
+                              cage.faceVertexIndices.size() * 64 + cage.faceVertexCounts.size() * 16;
+  return std::min(bytes, kMaxInputFileBytes);
+}
+
+}  // namespace
 
 void SceneReader::readInstance(const Json& v, const std::string& path, Layer& layer, std::optional<int> dofs) {
   if (!r_.object(v, path, sceneKeys("layers[].instances[]"), {"name", "frame"})) return;
@@ -59,7 +78,7 @@ void SceneReader::readSculpt(const Json& v, const std::string& path, const Layer
   const std::string file = existingFile(*written, path);
   if (file.empty()) return;
   try {
-    const std::string text = readWholeFile(file);
+    const std::string text = readWholeFile(file, plausibleSculptBytes(dofs, scene_.cage));
     PointFile points = parsePointFile(text, file);
     if (dofs && points.points.rows() != *dofs) {
       r_.problem(path, file + " has " + std::to_string(points.points.rows()) +

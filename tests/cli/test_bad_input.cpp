@@ -70,6 +70,19 @@ TEST(BadInput, NumbersBeyondADoubleAndHugeFrameRanges) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+TEST(BadInput, AHugeSculptIsRefusedFromItsSizeBeforeItIsRead) {
+  const fs::path dir = sp::test::freshDir("cli-bad-sculpt");
+  const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(30));
+  // 3 GB of nothing (sparse: no disk used), where an 8-point sculpt belongs.
+  fs::resize_file(dir / "cube_squash.obj", std::uintmax_t{3} << 30);
+  expectOneErrorLine(sp::test::runCli({"inspect", scene.string()}, dir),
+                     "cube_squash.obj: 3.22 GB, more than such a file can plausibly hold (at most 1.05 MB)");
+  fs::resize_file(dir / "cube_squash.obj", std::uintmax_t{1} << 30);
+  expectOneErrorLine(sp::test::runCli({"bake", scene.string(), "-o", (dir / "out").string()}, dir),
+                     "cube_squash.obj: 1.07 GB, more than such a file can plausibly hold");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(BadInput, ARefinementOverTheMemoryLimitIsRefusedUpFrontAndInspectSaysTheEstimate) {
   const fs::path dir = sp::test::freshDir("cli-bad-memory");
   const std::string ball = std::string(SQUASHPOSE_SOURCE_DIR) + "/assets/cages/ball.obj";

@@ -66,7 +66,6 @@ class Panels {
   char pathBuffer_[1024] = {};
   char renameBuffer_[256] = {};
   int renameFor_ = -1;
-  bool sigmaEditing_ = false;
 };
 
 }  // namespace squashpose::viewer
