@@ -1,20 +1,24 @@
 # squashpose::base — what every other part needs: the InputError every bad
-# input becomes, file I/O (atomic write, whole-file read), shortest round-trip
-# number text, parallelFor, did-you-mean, the version. Standard library only.
+# input becomes, file I/O (atomic write, whole-file read), the memory limit,
+# shortest round-trip number text, parallelFor, did-you-mean, the version. Standard library only.
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/base/version.h @ONLY)
 squashpose_add_library(base
   SOURCES
     atomic_file.cpp
     did_you_mean.cpp
     file_io.cpp
+    memory_limit.cpp
     number_text.cpp
+    stale_files.cpp
   PUBLIC_HEADERS
     atomic_file.h
     did_you_mean.h
     error.h
     file_io.h
+    memory_limit.h
     number_text.h
     parallel_for.h
+    stale_files.h
     ${PROJECT_BINARY_DIR}/generated/base/version.h
   PUBLIC_LIBS Threads::Threads)
 target_include_directories(squashpose_base PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)

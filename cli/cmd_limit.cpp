@@ -46,6 +46,7 @@ ArgParser limitParser() {
   p.option("--normal-tolerance", "DEG", "normal tolerance in degrees (default 0.001)");
   p.option("--report", "REPORT.json", "write every sample's difference as JSON (with --expect)");
   p.option("--threads", "N", "threads over frames, 1..64 (default 2; output does not depend on it)");
+  addMemoryOption(p);
   return p;
 }
 
@@ -107,6 +108,7 @@ int runLimit(Args args) {
     std::cout << parser.help();
     return 0;
   }
+  applyMemoryOption(parser, parsed);
   const regression::ShotCheck check = shotCheck(parser, parsed);
   const regression::LimitRun run = regression::evaluateInput(check);
   for (const std::string& w : run.warnings) std::cerr << "squashpose: warning: " << w << "\n";

@@ -2,11 +2,13 @@
 // that evaluating a rig does not pull in the cage file readers.
 #include "scene/per_vertex_files.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
 #include "cage/cage_io.h"
 #include "base/error.h"
+#include "base/memory_limit.h"
 
 namespace squashpose::scene {
 
@@ -27,13 +29,20 @@ std::string formatFramePath(const std::string& pattern, int frame) {
     std::size_t j = i + 1;
     bool zero = j < pattern.size() && pattern[j] == '0';
     if (zero) ++j;
+    // A frame number has at most 11 characters; wider fields only pad.
+    constexpr int kMaxWidth = 32;
     int width = 0;
-    while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9' && width < 100)
-      width = width * 10 + (pattern[j++] - '0');
+    while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9') {
+      width = std::min(width * 10 + (pattern[j++] - '0'), 1000);
+    }
     if (j >= pattern.size() || pattern[j] != 'd')
       throw InputError("per-vertex pattern \"" + pattern +
                        "\": only %d or %0Nd may stand for the frame number");
-    char buf[128];
+    if (width > kMaxWidth)
+      throw InputError("per-vertex pattern \"" + pattern + "\": field width " +
+                       (width >= 1000 ? std::string("1000 or more") : std::to_string(width)) +
+                       " is over the limit of " + std::to_string(kMaxWidth));
+    char buf[kMaxWidth + 16];
     std::snprintf(buf, sizeof buf, zero ? "%0*d" : "%*d", width, frame);
     out += buf;
     ++fields;
@@ -52,6 +61,10 @@ PerVertexAnimation loadPerVertexSequence(const std::string& pattern, int firstFr
     throw InputError("per-vertex pattern \"" + pattern + "\": last frame " +
                      std::to_string(lastFrame) + " is before first frame " +
                      std::to_string(firstFrame));
+  const auto frames = static_cast<std::uint64_t>(lastFrame) - static_cast<std::uint64_t>(firstFrame) + 1;
+  checkMemoryEstimate("a per-vertex sequence of " + std::to_string(frames) + " frames of " +
+                          std::to_string(cage.vertexCount()) + " vertices",
+                      saturatingMulAdd(frames, static_cast<std::uint64_t>(cage.vertexCount()) * 3 * sizeof(double)));
   PerVertexAnimation anim;
   anim.pattern = pattern;
   anim.firstFrame = firstFrame;
