@@ -18,6 +18,4 @@ endfunction()
 squashpose_add_fuzzer(fuzz_cage SOURCES fuzz_cage.cpp LIBS squashpose::cage)
 squashpose_add_fuzzer(fuzz_scene SOURCES fuzz_scene.cpp LIBS squashpose::scene)
 squashpose_add_fuzzer(fuzz_obj_frame SOURCES fuzz_obj_frame.cpp LIBS squashpose::scene)
-# The sample parser lives in the command's own sources, compiled in here.
-squashpose_add_fuzzer(fuzz_samples_csv SOURCES fuzz_samples_csv.cpp ${PROJECT_SOURCE_DIR}/cli/samples_csv.cpp
-  LIBS squashpose::cage)
+squashpose_add_fuzzer(fuzz_samples_csv SOURCES fuzz_samples_csv.cpp LIBS squashpose::regression)
