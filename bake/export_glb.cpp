@@ -211,6 +211,129 @@ Value extrasObject(const deformer::Rig& rig, const deformer::ShotSamples& sample
   return Value(std::move(root));
 }
 
+// The mesh: the base (rest cage) refinement, its triangles, and one morph
+// target per refined target.
+tinygltf::Mesh meshOf(BinaryBuilder& bin, const cage::Refiner& refiner, const cage::Points3f& basePositions,
+                      const cage::Points3f& baseNormals, const std::vector<Target>& targets,
+                      const std::string& name) {
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  primitive.attributes["POSITION"] = bin.addVec3(basePositions, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  primitive.attributes["NORMAL"] = bin.addVec3(baseNormals, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  const std::vector<int> tris = triangles(refiner);
+  std::vector<std::uint32_t> indices(tris.begin(), tris.end());
+  primitive.indices =
+      bin.addAccessor(indices.data(), indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                      TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  Value::Array targetNames;
+  for (const Target& target : targets) {
+    std::map<std::string, int> attributes;
+    attributes["POSITION"] = bin.addVec3(target.positions, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+    attributes["NORMAL"] = bin.addVec3(target.normals, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    primitive.targets.push_back(std::move(attributes));
+    targetNames.push_back(Value(target.name));
+  }
+  tinygltf::Mesh mesh;
+  mesh.name = name;
+  mesh.primitives.push_back(std::move(primitive));
+  if (!targets.empty()) {
+    Value::Object extras;
+    extras["targetNames"] = Value(std::move(targetNames));  // read by Blender and three.js
+    mesh.extras = Value(std::move(extras));
+  }
+  return mesh;
+}
+
+// Per-frame samples: times, TRS, weights (instances layer by layer, then the
+// one-hot frames), as the animation's accessors store them.
+struct FrameTracks {
+  std::vector<float> times, translations, rotations, scales, weights;
+};
+
+FrameTracks frameTracks(const deformer::ShotSamples& samples, int targetCount, int instanceTargets,
+                        bool perVertexFrames) {
+  const int frameCount = samples.frameCount();
+  FrameTracks tracks;
+  tracks.times.resize(frameCount);
+  tracks.translations.resize(3 * frameCount);
+  tracks.rotations.resize(4 * frameCount);
+  tracks.scales.resize(3 * frameCount);
+  tracks.weights.assign(std::size_t(frameCount) * targetCount, 0.0f);
+  Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
+  for (int k = 0; k < frameCount; ++k) {
+    const int frame = samples.frames.first + k;
+    tracks.times[k] = static_cast<float>(samples.time(frame));
+    Eigen::Vector3d t, s;
+    Eigen::Quaterniond q;
+    decomposeTrs(samples.transforms[k], t, q, s);
+    if (k > 0 && q.dot(previous) < 0) q.coeffs() = -q.coeffs();  // shortest path for the slerp
+    previous = q;
+    for (int c = 0; c < 3; ++c) {
+      tracks.translations[3 * k + c] = static_cast<float>(t[c]);
+      tracks.scales[3 * k + c] = static_cast<float>(s[c]);
+    }
+    Eigen::Vector4f xyzw = q.coeffs().cast<float>();
+    xyzw /= xyzw.norm();
+    for (int c = 0; c < 4; ++c) tracks.rotations[4 * k + c] = xyzw[c];
+    float* row = tracks.weights.data() + std::size_t(k) * targetCount;
+    int column = 0;
+    for (const deformer::LayerSamples& layer : samples.layers)
+      for (Eigen::Index i = 0; i < layer.alphas.cols(); ++i)
+        row[column++] = static_cast<float>(layer.alphas(k, i));
+    if (perVertexFrames) row[instanceTargets + k] = 1.0f;
+  }
+  return tracks;
+}
+
+// The "bake" animation of node 0: linear translation, rotation, scale and, when
+// there are targets, morph weights over the frame times.
+tinygltf::Animation animationOf(BinaryBuilder& bin, const FrameTracks& tracks, int targetCount) {
+  const std::vector<float>& times = tracks.times;
+  const int timeAccessor = bin.addAccessor(
+      times.data(), times.size(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0,
+      {static_cast<double>(times.front())}, {static_cast<double>(times.back())});
+  tinygltf::Animation animation;
+  animation.name = "bake";
+  auto addChannel = [&](const std::vector<float>& values, int type, int components,
+                        const char* path) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = timeAccessor;
+    sampler.output = bin.addAccessor(values.data(), values.size() / components,
+                                     TINYGLTF_COMPONENT_TYPE_FLOAT, type, components, 0);
+    sampler.interpolation = "LINEAR";
+    animation.samplers.push_back(sampler);
+    tinygltf::AnimationChannel channel;
+    channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
+    channel.target_node = 0;
+    channel.target_path = path;
+    animation.channels.push_back(channel);
+  };
+  addChannel(tracks.translations, TINYGLTF_TYPE_VEC3, 3, "translation");
+  addChannel(tracks.rotations, TINYGLTF_TYPE_VEC4, 4, "rotation");
+  addChannel(tracks.scales, TINYGLTF_TYPE_VEC3, 3, "scale");
+  if (targetCount > 0) addChannel(tracks.weights, TINYGLTF_TYPE_SCALAR, 1, "weights");
+  return animation;
+}
+
+// The node shows the first baked frame to viewers that do not play the animation.
+tinygltf::Node firstFrameNode(const FrameTracks& tracks, const std::string& name) {
+  tinygltf::Node node;
+  node.name = name;
+  node.mesh = 0;
+  node.translation = {tracks.translations[0], tracks.translations[1], tracks.translations[2]};
+  node.rotation = {tracks.rotations[0], tracks.rotations[1], tracks.rotations[2], tracks.rotations[3]};
+  node.scale = {tracks.scales[0], tracks.scales[1], tracks.scales[2]};
+  return node;
+}
+
+std::string glbBytes(const tinygltf::Model& model) {
+  tinygltf::TinyGLTF writer;
+  std::ostringstream stream;
+  if (!writer.WriteGltfSceneToStream(&model, stream, false, true) || !stream)
+    throw InputError("GLB export: tinygltf could not serialise the model");
+  return std::move(stream).str();
+}
+
 }  // namespace
 
 void decomposeTrs(const Eigen::Affine3d& m, Eigen::Vector3d& translation,
@@ -265,117 +388,29 @@ std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& sam
   // instance's own unit normal at weight 1.
   const std::vector<Target> targets =
       refineTargets(rig, samples, options, basePositions, baseNormals);
+  const int targetCount = static_cast<int>(targets.size());
 
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = std::string("squashpose ") + kVersion;
   BinaryBuilder bin(model);
   bin.reserve(plan.bytes);
-
-  // Mesh.
-  tinygltf::Primitive primitive;
-  primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  primitive.attributes["POSITION"] = bin.addVec3(basePositions, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  primitive.attributes["NORMAL"] = bin.addVec3(baseNormals, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  const std::vector<int> tris = triangles(refiner);
-  std::vector<std::uint32_t> indices(tris.begin(), tris.end());
-  primitive.indices =
-      bin.addAccessor(indices.data(), indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
-                      TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-  Value::Array targetNames;
-  for (const Target& target : targets) {
-    std::map<std::string, int> attributes;
-    attributes["POSITION"] = bin.addVec3(target.positions, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-    attributes["NORMAL"] = bin.addVec3(target.normals, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-    primitive.targets.push_back(std::move(attributes));
-    targetNames.push_back(Value(target.name));
-  }
-  tinygltf::Mesh mesh;
-  mesh.name = options.name;
-  mesh.primitives.push_back(std::move(primitive));
-  if (!targets.empty()) {
-    Value::Object extras;
-    extras["targetNames"] = Value(std::move(targetNames));  // read by Blender and three.js
-    mesh.extras = Value(std::move(extras));
-  }
-
-  // Per-frame samples: times, TRS, weights (instances layer by layer, then the one-hot frames).
-  const int frameCount = samples.frameCount();
-  const int targetCount = static_cast<int>(targets.size());
-  std::vector<float> times(frameCount), translations(3 * frameCount), rotations(4 * frameCount),
-      scales(3 * frameCount), weights(std::size_t(frameCount) * targetCount, 0.0f);
-  Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
-  for (int k = 0; k < frameCount; ++k) {
-    const int frame = samples.frames.first + k;
-    times[k] = static_cast<float>(samples.time(frame));
-    Eigen::Vector3d t, s;
-    Eigen::Quaterniond q;
-    decomposeTrs(samples.transforms[k], t, q, s);
-    if (k > 0 && q.dot(previous) < 0) q.coeffs() = -q.coeffs();  // shortest path for the slerp
-    previous = q;
-    for (int c = 0; c < 3; ++c) {
-      translations[3 * k + c] = static_cast<float>(t[c]);
-      scales[3 * k + c] = static_cast<float>(s[c]);
-    }
-    Eigen::Vector4f xyzw = q.coeffs().cast<float>();
-    xyzw /= xyzw.norm();
-    for (int c = 0; c < 4; ++c) rotations[4 * k + c] = xyzw[c];
-    float* row = weights.data() + std::size_t(k) * targetCount;
-    int column = 0;
-    for (const deformer::LayerSamples& layer : samples.layers)
-      for (Eigen::Index i = 0; i < layer.alphas.cols(); ++i)
-        row[column++] = static_cast<float>(layer.alphas(k, i));
-    if (options.perVertexFrames) row[plan.instanceTargets + k] = 1.0f;
-  }
-  const int timeAccessor = bin.addAccessor(
-      times.data(), times.size(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0,
-      {static_cast<double>(times.front())}, {static_cast<double>(times.back())});
-
-  tinygltf::Animation animation;
-  animation.name = "bake";
-  auto addChannel = [&](const std::vector<float>& values, int type, int components,
-                        const char* path) {
-    tinygltf::AnimationSampler sampler;
-    sampler.input = timeAccessor;
-    sampler.output = bin.addAccessor(values.data(), values.size() / components,
-                                     TINYGLTF_COMPONENT_TYPE_FLOAT, type, components, 0);
-    sampler.interpolation = "LINEAR";
-    animation.samplers.push_back(sampler);
-    tinygltf::AnimationChannel channel;
-    channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
-    channel.target_node = 0;
-    channel.target_path = path;
-    animation.channels.push_back(channel);
-  };
-  addChannel(translations, TINYGLTF_TYPE_VEC3, 3, "translation");
-  addChannel(rotations, TINYGLTF_TYPE_VEC4, 4, "rotation");
-  addChannel(scales, TINYGLTF_TYPE_VEC3, 3, "scale");
-  if (targetCount > 0) addChannel(weights, TINYGLTF_TYPE_SCALAR, 1, "weights");
-
-  // The node shows the first baked frame to viewers that do not play the animation.
-  tinygltf::Node node;
-  node.name = options.name;
-  node.mesh = 0;
-  node.translation = {translations[0], translations[1], translations[2]};
-  node.rotation = {rotations[0], rotations[1], rotations[2], rotations[3]};
-  node.scale = {scales[0], scales[1], scales[2]};
-  for (int i = 0; i < targetCount; ++i) mesh.weights.push_back(weights[i]);
-
+  // Accessor order (so the bytes) is: mesh, then animation.
+  tinygltf::Mesh mesh = meshOf(bin, refiner, basePositions, baseNormals, targets, options.name);
+  const FrameTracks tracks =
+      frameTracks(samples, targetCount, plan.instanceTargets, options.perVertexFrames);
+  model.animations.push_back(animationOf(bin, tracks, targetCount));
+  for (int i = 0; i < targetCount; ++i) mesh.weights.push_back(tracks.weights[i]);
   model.meshes.push_back(std::move(mesh));
-  model.nodes.push_back(std::move(node));
-  model.animations.push_back(std::move(animation));
+  model.nodes.push_back(firstFrameNode(tracks, options.name));
+
   tinygltf::Scene scene;
   scene.name = options.name;
   scene.nodes = {0};
   scene.extras = extrasObject(rig, samples, plan.instanceTargets, plan.frameTargets);
   model.scenes.push_back(std::move(scene));
   model.defaultScene = 0;
-
-  tinygltf::TinyGLTF writer;
-  std::ostringstream stream;
-  if (!writer.WriteGltfSceneToStream(&model, stream, false, true) || !stream)
-    throw InputError("GLB export: tinygltf could not serialise the model");
-  return std::move(stream).str();
+  return glbBytes(model);
 }
 
 }  // namespace squashpose::bake

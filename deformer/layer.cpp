@@ -20,72 +20,95 @@ bool sameLatticeSpec(const scene::LatticeSpec& a, const scene::LatticeSpec& b) {
   return a.points == b.points && a.padding == b.padding && a.basis == b.basis;
 }
 
-}  // namespace
+/// Where messages about the layer point: `layers[2] "squash"`.
+std::string layerWhere(const scene::Layer& layer, int layerIndex) {
+  return "layers[" + std::to_string(layerIndex) + "] \"" + layer.name + "\"";
+}
 
-CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const LayerContext& ctx,
-                           const CompiledLayer* previous, const std::vector<int>* edited) {
-  const std::string where = "layers[" + std::to_string(layerIndex) + "] \"" + layer.name + "\"";
-  CompiledLayer out;
-  out.name = layer.name;
-  out.enabled = layer.enabled;
-  out.carrier = layer.carrier;
-  // A disabled layer contributes nothing and is not checked, so that switching a
-  // broken layer off is a way to get the rest of the shot working.
-  if (!layer.enabled) return out;
-
+void checkRbfParameters(const scene::Layer& layer, const std::string& where) {
   if (layer.sigma && !(*layer.sigma > 0 && std::isfinite(*layer.sigma)))
     throw InputError(where + ": sigma must be > 0, got " + num(*layer.sigma));
   if (!(layer.lambda >= 0 && std::isfinite(layer.lambda)))
     throw InputError(where + ": lambda must be >= 0, got " + num(layer.lambda));
+}
 
-  const scene::Animation& anim = ctx.animation;
-  PoseTrack track = computePoseTrack(layer.poseSpace, ctx.transforms, anim, ctx.rest, where);
+void compilePoseSpace(const scene::Layer& layer, const LayerContext& ctx, const std::string& where,
+                      CompiledLayer& out) {
+  PoseTrack track = computePoseTrack(layer.poseSpace, ctx.transforms, ctx.animation, ctx.rest, where);
   out.info.dimensionNames = std::move(track.names);
   out.info.scales = track.scales;
   out.raw = std::move(track.raw);
   out.normalised = std::move(track.normalised);
   out.diagnostics.warnings = std::move(track.warnings);
+}
 
-  // Lattice: the carrier's rest shape, and the map of its deltas onto the cage.
-  if (layer.carrier == scene::CarrierKind::Lattice) {
-    if (previous && previous->lattice && sameLatticeSpec(previous->lattice->spec, layer.lattice))
-      out.lattice = previous->lattice;
-    else
-      out.lattice = std::make_shared<const Lattice>(buildLattice(ctx.rest, layer.lattice, where));
-  }
-  const Eigen::Index dofs = out.lattice ? out.lattice->pointCount() : ctx.rest.rows();
-  const char* dofWhat = out.lattice ? "lattice points" : "cage vertices";
+/// Lattice: the carrier's rest shape, and the map of its deltas onto the cage;
+/// the previous compile's when its spec is unchanged.
+void compileLattice(const scene::Layer& layer, const LayerContext& ctx, const std::string& where,
+                    const CompiledLayer* previous, CompiledLayer& out) {
+  if (layer.carrier != scene::CarrierKind::Lattice) return;
+  if (previous && previous->lattice && sameLatticeSpec(previous->lattice->spec, layer.lattice))
+    out.lattice = previous->lattice;
+  else
+    out.lattice = std::make_shared<const Lattice>(buildLattice(ctx.rest, layer.lattice, where));
+}
 
-  // Instances: validate, and gather their poses (recomputed from the current
-  // animation and pose space — never taken from anywhere stored).
-  // An unedited instance keeps its compiled deltas (see layer.h for the rule).
-  const bool latticeReused = previous && out.lattice && previous->lattice == out.lattice;
-  std::vector<bool> used(previous ? previous->instances.size() : 0, false);
-  auto reusable = [&](const CompiledInstance& ci) -> int {
-    if (!previous || !edited || previous->carrier != out.carrier ||
-        std::find(edited->begin(), edited->end(), ci.sceneIndex) != edited->end())
+/// Matches the instances being compiled with the previous compile's, each
+/// previous instance at most once (see layer.h for the rule).
+class InstanceReuse {
+ public:
+  InstanceReuse(const CompiledLayer* previous, const std::vector<int>* edited,
+                scene::CarrierKind carrier)
+      : previous_(previous), edited_(edited), carrier_(carrier),
+        used_(previous ? previous->instances.size() : 0, false) {}
+
+  /// The index in previous->instances whose deltas `ci` keeps, or -1.
+  int match(const CompiledInstance& ci) {
+    if (!previous_ || !edited_ || previous_->carrier != carrier_ ||
+        std::find(edited_->begin(), edited_->end(), ci.sceneIndex) != edited_->end())
       return -1;
-    for (std::size_t p = 0; p < previous->instances.size(); ++p) {
-      const CompiledInstance& old = previous->instances[p];
-      if (used[p] || old.name != ci.name || old.frame != ci.frame || old.kind != ci.kind ||
+    for (std::size_t p = 0; p < previous_->instances.size(); ++p) {
+      const CompiledInstance& old = previous_->instances[p];
+      if (used_[p] || old.name != ci.name || old.frame != ci.frame || old.kind != ci.kind ||
           old.shapeRows != ci.shapeRows || !old.carrierDelta)
         continue;
-      used[p] = true;
+      used_[p] = true;
       return static_cast<int>(p);
     }
     return -1;
-  };
-  std::vector<int> reuseFrom;  // per compiled instance: index into previous->instances, or -1
+  }
+
+ private:
+  const CompiledLayer* previous_;
+  const std::vector<int>* edited_;
+  scene::CarrierKind carrier_;
+  std::vector<bool> used_;
+};
+
+/// The enabled instances, checked, and for each the previous instance whose
+/// deltas it keeps (-1: none). Their poses are recomputed from the current
+/// animation and pose space, never taken from anywhere stored.
+struct GatheredInstances {
+  std::vector<int> reuseFrom;  ///< per compiled instance: index into previous->instances, or -1
   std::vector<RbfLabel> labels;
+};
+
+GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext& ctx,
+                                  const std::string& where, InstanceReuse& reuse,
+                                  CompiledLayer& out) {
+  const scene::FrameRange range = ctx.animation.range;
+  const Eigen::Index dofs = out.lattice ? out.lattice->pointCount() : ctx.rest.rows();
+  const char* dofWhat = out.lattice ? "lattice points" : "cage vertices";
+  GatheredInstances g;
   for (std::size_t i = 0; i < layer.instances.size(); ++i) {
     const scene::PoseInstance& inst = layer.instances[i];
     if (!inst.enabled) continue;
     const std::string iwhere =
         where + ": instances[" + std::to_string(i) + "] \"" + inst.name + "\"";
-    if (inst.frame < anim.range.first || inst.frame > anim.range.last)
+    if (inst.frame < range.first || inst.frame > range.last)
       throw InputError(iwhere + ": frame " + std::to_string(inst.frame) +
-                       " is outside the shot (" + std::to_string(anim.range.first) + ".." +
-                       std::to_string(anim.range.last) + ")");
+                       " is outside the shot (" + std::to_string(range.first) + ".." +
+                       std::to_string(range.last) + ")");
     CompiledInstance ci;
     ci.sceneIndex = static_cast<int>(i);
     ci.name = inst.name;
@@ -99,44 +122,69 @@ CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const Laye
                          (inst.kind == scene::InstanceShape::Sculpt ? "sculpt" : "delta") + " has " +
                          std::to_string(inst.shape.rows()) + " rows, the carrier has " +
                          std::to_string(dofs) + " " + dofWhat);
-      from = reusable(ci);
+      from = reuse.match(ci);
       // A reused delta's shape was checked when it was compiled; reading every
       // shape again would cost more than the whole edit.
       if (from < 0 && !inst.shape.allFinite())
         throw InputError(iwhere + ": shape contains NaN or infinity");
     }
-    reuseFrom.push_back(from);
+    g.reuseFrom.push_back(from);
     out.instances.push_back(std::move(ci));
-    labels.push_back({static_cast<int>(i), inst.name, inst.frame});
+    g.labels.push_back({static_cast<int>(i), inst.name, inst.frame});
   }
+  return g;
+}
 
+/// The RBF over the instances' normalised poses, σ as given or suggested, and
+/// the warnings its numbers call for.
+void solveRbf(const scene::Layer& layer, const LayerContext& ctx, const std::string& where,
+              const std::vector<RbfLabel>& labels, CompiledLayer& out) {
   const Eigen::Index n = static_cast<Eigen::Index>(out.instances.size());
   Eigen::MatrixXd poses(n, out.normalised.cols());
   for (Eigen::Index k = 0; k < n; ++k)
-    poses.row(k) = out.normalised.row(out.instances[static_cast<std::size_t>(k)].frame - anim.range.first);
+    poses.row(k) = out.normalised.row(out.instances[static_cast<std::size_t>(k)].frame -
+                                      ctx.animation.range.first);
 
-  out.diagnostics.suggestedSigma = suggestSigma(poses);
-  out.diagnostics.sigma = layer.sigma.value_or(out.diagnostics.suggestedSigma);
-  out.rbf = GaussianRbf(poses, out.diagnostics.sigma, layer.lambda, labels, where);
-  out.diagnostics.conditionEstimate = out.rbf.conditionEstimate();
-  out.diagnostics.poseDistances = out.rbf.distances();
+  LayerDiagnostics& diag = out.diagnostics;
+  diag.suggestedSigma = suggestSigma(poses);
+  diag.sigma = layer.sigma.value_or(diag.suggestedSigma);
+  out.rbf = GaussianRbf(poses, diag.sigma, layer.lambda, labels, where);
+  diag.conditionEstimate = out.rbf.conditionEstimate();
+  diag.poseDistances = out.rbf.distances();
   if (out.rbf.conditionEstimate() > 1e8)
-    out.diagnostics.warnings.push_back(
+    diag.warnings.push_back(
         where + ": the RBF system is ill-conditioned (condition ~" +
         num(out.rbf.conditionEstimate()) +
         "), so the deformation between instances may overshoot: set lambda > 0, reduce sigma, "
         "or remove instances with nearly the same pose");
   if (layer.sigma && n >= 2) {
-    const double ratio = *layer.sigma / out.diagnostics.suggestedSigma;
+    const double ratio = *layer.sigma / diag.suggestedSigma;
     if (ratio > 10 || ratio < 0.1)
-      out.diagnostics.warnings.push_back(
+      diag.warnings.push_back(
           where + ": sigma " + num(*layer.sigma) + " is far from the suggested " +
-          num(out.diagnostics.suggestedSigma) +
+          num(diag.suggestedSigma) +
           (ratio > 10 ? " (every instance will bleed into every frame)"
                       : " (each instance will act only at its own frame)"));
   }
+}
 
-  // Deltas. Nothing below throws an InputError, so reuse cannot leave a half state.
+/// Sculpt: delta = sculpt − the carrier's original shape at the instance's
+/// frame, object-local. For a lattice that is the rest lattice (it rides with
+/// the object transform); for the cage, base(frame).
+std::shared_ptr<const Points3d> carrierDeltaOf(const scene::PoseInstance& inst, int frame,
+                                               const LayerContext& ctx, const Lattice* lattice) {
+  if (inst.kind == scene::InstanceShape::Delta) return std::make_shared<const Points3d>(inst.shape);
+  if (lattice) return std::make_shared<const Points3d>(inst.shape - lattice->restPoints);
+  return std::make_shared<const Points3d>(inst.shape -
+                                          baseCageAt(ctx.animation.perVertex, ctx.rest, frame));
+}
+
+/// Every non-null instance's carrier and cage deltas, kept from `previous`
+/// where gatherInstances matched them. Nothing here throws an InputError, so
+/// reuse cannot leave a half state.
+void compileDeltas(const scene::Layer& layer, const LayerContext& ctx, const CompiledLayer* previous,
+                   const std::vector<int>& reuseFrom, CompiledLayer& out) {
+  const bool latticeReused = previous && out.lattice && previous->lattice == out.lattice;
   for (std::size_t k = 0; k < out.instances.size(); ++k) {
     CompiledInstance& ci = out.instances[k];
     if (ci.kind == scene::InstanceShape::Null) continue;
@@ -149,19 +197,7 @@ CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const Laye
         ci.maxAbs = old.maxAbs;
       }
     }
-    if (!ci.carrierDelta) {
-      // Sculpt: delta = sculpt − the carrier's original shape at the instance's
-      // frame, object-local. For a lattice that is the rest lattice (it rides with
-      // the object transform); for the cage, base(frame).
-      if (inst.kind == scene::InstanceShape::Delta) {
-        ci.carrierDelta = std::make_shared<const Points3d>(inst.shape);
-      } else if (out.lattice) {
-        ci.carrierDelta = std::make_shared<const Points3d>(inst.shape - out.lattice->restPoints);
-      } else {
-        ci.carrierDelta = std::make_shared<const Points3d>(
-            inst.shape - baseCageAt(anim.perVertex, ctx.rest, ci.frame));
-      }
-    }
+    if (!ci.carrierDelta) ci.carrierDelta = carrierDeltaOf(inst, ci.frame, ctx, out.lattice.get());
     if (!ci.cageDelta) {
       ci.maxAbs = -1;  // computed below
       // A lattice delta maps onto the cage through the rest-cage weights; with
@@ -173,6 +209,28 @@ CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const Laye
     if (ci.maxAbs < 0) ci.maxAbs = ci.cageDelta->cwiseAbs().maxCoeff();
     out.active.push_back(static_cast<int>(k));
   }
+}
+
+}  // namespace
+
+CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const LayerContext& ctx,
+                           const CompiledLayer* previous, const std::vector<int>* edited) {
+  const std::string where = layerWhere(layer, layerIndex);
+  CompiledLayer out;
+  out.name = layer.name;
+  out.enabled = layer.enabled;
+  out.carrier = layer.carrier;
+  // A disabled layer contributes nothing and is not checked, so that switching a
+  // broken layer off is a way to get the rest of the shot working.
+  if (!layer.enabled) return out;
+
+  checkRbfParameters(layer, where);
+  compilePoseSpace(layer, ctx, where, out);
+  compileLattice(layer, ctx, where, previous, out);
+  InstanceReuse reuse(previous, edited, out.carrier);
+  const GatheredInstances gathered = gatherInstances(layer, ctx, where, reuse, out);
+  solveRbf(layer, ctx, where, gathered.labels, out);
+  compileDeltas(layer, ctx, previous, gathered.reuseFrom, out);
   return out;
 }
 
