@@ -18,6 +18,7 @@
 #include "deformer/shot_samples.h"
 #include "bake/text_fields.h"
 #include "base/number_text.h"
+#include "deformer/diagnostics.h"
 #include "deformer/rig.h"
 
 namespace squashpose::bake {
@@ -225,8 +226,7 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
 
   BakeResult result;
   result.compileSeconds = compileSeconds;
-  for (int l = 0; l < rig.layerCount(); ++l)
-    for (const std::string& warning : rig.diagnostics(l).warnings) result.warnings.push_back(warning);
+  result.warnings = deformer::shotWarnings(scene, rig);
   result.frames = plan.frames.count();
 
   std::error_code ec;

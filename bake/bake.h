@@ -42,7 +42,7 @@ struct BakeOptions {
 
 struct BakeResult {
   std::vector<std::string> files;     ///< paths written, in the order written
-  std::vector<std::string> warnings;  ///< from the rig's solve (ill-conditioned, σ far off, …)
+  std::vector<std::string> warnings;  ///< deformer::shotWarnings (instances too close, σ far off, …)
   int frames = 0;                     ///< frames baked
   std::uint64_t bytes = 0;            ///< total size of the files
   double seconds = 0.0;               ///< wall time of the whole bake

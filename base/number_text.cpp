@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 namespace squashpose {
@@ -50,6 +51,12 @@ std::string numberText(float value) {
   std::string out;
   appendNumber(out, value);
   return out;
+}
+
+std::string readableNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
 }
 
 }  // namespace squashpose

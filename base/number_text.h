@@ -1,7 +1,9 @@
 #pragma once
-// Numbers as text, one way for the whole project: the shortest form that reads
-// back to exactly the same float / double (std::to_chars), whatever the locale,
-// so the same values always give the same bytes.
+// Numbers as text, two ways for the whole project. Files get the shortest form
+// that reads back to exactly the same float / double (std::to_chars), whatever
+// the locale, so the same values always give the same bytes. Messages and
+// reports for people (errors, warnings, `squashpose inspect`) get
+// readableNumber: four significant digits.
 #include <string>
 
 namespace squashpose {
@@ -15,6 +17,10 @@ void appendNumber(std::string& out, long long value);
 /// The same as a string: numberText(0.1) == "0.1", numberText(1.0) == "1".
 std::string numberText(double value);
 std::string numberText(float value);
+
+/// A number for a person to read: four significant digits, as printf's
+/// "%.4g" writes them (0.04255, 1.489, 1e+08, -1). Not for files.
+std::string readableNumber(double value);
 
 /// Writes `value` at `out` (which must have room for kMaxNumberChars) and
 /// returns the end: the allocation-free form for writers that fill a buffer.

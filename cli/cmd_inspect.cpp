@@ -3,13 +3,14 @@
 // that frame", printed before anything is baked.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <sstream>
 
+#include "base/number_text.h"
 #include "cli/args.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
+#include "deformer/diagnostics.h"
 #include "deformer/rig.h"
 #include "scene/scene_io.h"
 
@@ -19,10 +20,6 @@ namespace {
 using scene::Layer;
 using deformer::Rig;
 using scene::Scene;
-
-/// Instances closer than this many σ are reported: φ > 0.995 there, so the two
-/// rows of Φ are nearly equal and the solve amplifies their difference.
-constexpr double kTooCloseInSigma = 0.1;
 
 ArgParser inspectParser() {
   ArgParser p("inspect", "SCENE",
@@ -35,15 +32,9 @@ ArgParser inspectParser() {
   return p;
 }
 
-std::string num(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", x);
-  return buffer;
-}
-
 std::string vectorText(const Eigen::VectorXd& v) {
   std::string out = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + num(v[i]);
+  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + readableNumber(v[i]);
   return out + "]";
 }
 
@@ -88,23 +79,6 @@ std::string normalisationText(const scene::PoseSpaceSpec& p) {
   return "";
 }
 
-/// Instances whose frame is outside the shot cannot be given a pose; they are
-/// left out of a copy of the scene (with a warning) so the rest can be inspected.
-std::vector<std::vector<std::string>> leaveOutOfShot(Scene& scene) {
-  std::vector<std::vector<std::string>> warnings(scene.layers.size());
-  const scene::FrameRange r = scene.animation.range;
-  for (std::size_t l = 0; l < scene.layers.size(); ++l)
-    for (scene::PoseInstance& i : scene.layers[l].instances)
-      if (i.frame < r.first || i.frame > r.last) {
-        warnings[l].push_back("instance \"" + i.name + "\" is at frame " + std::to_string(i.frame) +
-                              ", outside the animation (" + std::to_string(r.first) + ".." +
-                              std::to_string(r.last) + ")" +
-                              (i.enabled ? ": left out here; compile and bake refuse it" : ""));
-        i.enabled = false;
-      }
-  return warnings;
-}
-
 void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
                 std::vector<std::string> warnings) {
   const Layer& layer = scene.layers[static_cast<std::size_t>(l)];
@@ -128,7 +102,7 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
       << normalisationText(layer.poseSpace) << "\n";
   for (std::size_t k = 0; k < space.dimensionNames.size(); ++k)
     out << "    " << pad(space.dimensionNames[k], 22) << "scale "
-        << num(space.scales[static_cast<Eigen::Index>(k)]) << "\n";
+        << readableNumber(space.scales[static_cast<Eigen::Index>(k)]) << "\n";
 
   out << "  instances (pose at the instance's frame, raw and normalised):\n";
   std::size_t nameWidth = 8;
@@ -152,27 +126,18 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
     out << "\n";
     for (int i = 0; i < n; ++i) {
       out << "    " << pad(bracketed(i) + " " + rig.instanceName(l, i), nameWidth + 5);
-      for (int j = 0; j < n; ++j) out << pad(i == j ? "-" : num(d.poseDistances(i, j)), 9);
+      for (int j = 0; j < n; ++j) out << pad(i == j ? "-" : readableNumber(d.poseDistances(i, j)), 9);
       out << "\n";
     }
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j)
-        if (d.poseDistances(i, j) < kTooCloseInSigma * d.sigma)
-          warnings.push_back("instances \"" + rig.instanceName(l, i) + "\" (frame " +
-                             std::to_string(rig.instanceFrame(l, i)) + ") and \"" +
-                             rig.instanceName(l, j) + "\" (frame " +
-                             std::to_string(rig.instanceFrame(l, j)) + ") are " +
-                             num(d.poseDistances(i, j)) + " apart, under " + num(kTooCloseInSigma) +
-                             " sigma: nearly the same pose (remove one, add a pose dimension, "
-                             "or set lambda)");
   }
-  out << "  condition estimate of (Phi + lambda I): " << num(d.conditionEstimate)
-      << (layer.lambda > 0 ? "  (lambda " + num(layer.lambda) + ")" : "") << "\n";
-  out << "  sigma: " << num(d.sigma) << (layer.sigma ? " (given)" : " (suggested, none given)")
-      << ", suggested " << num(d.suggestedSigma);
+  out << "  condition estimate of (Phi + lambda I): " << readableNumber(d.conditionEstimate)
+      << (layer.lambda > 0 ? "  (lambda " + readableNumber(layer.lambda) + ")" : "") << "\n";
+  out << "  sigma: " << readableNumber(d.sigma) << (layer.sigma ? " (given)" : " (suggested, none given)")
+      << ", suggested " << readableNumber(d.suggestedSigma);
   if (layer.sigma && d.suggestedSigma > 0)
-    out << " (used/suggested = " << num(d.sigma / d.suggestedSigma) << ")";
+    out << " (used/suggested = " << readableNumber(d.sigma / d.suggestedSigma) << ")";
   out << "\n";
+  for (const std::string& w : d.tooClose) warnings.push_back(w);
   for (const std::string& w : d.warnings) warnings.push_back(w);
   if (warnings.empty()) {
     out << "  warnings: none\n";
@@ -190,7 +155,10 @@ int runInspect(Args args) {
     return 0;
   }
   Scene scene = scene::loadScene(parsed.positional[0]);
-  const std::vector<std::vector<std::string>> outOfShot = leaveOutOfShot(scene);
+  // Instances outside the shot have no pose: reported, then left out so the
+  // rest can be inspected.
+  const std::vector<std::vector<std::string>> outOfShot = deformer::outOfShotWarnings(scene);
+  deformer::disableOutOfShotInstances(scene);
   deformer::RigOptions options;
   options.buildRefiner = false;
   const Rig rig = Rig::compile(scene, options);
@@ -200,7 +168,7 @@ int runInspect(Args args) {
   out << "scene " << scene.path << "\n";
   out << "cage " << scene.cagePath << ": " << scene.cage.vertexCount() << " vertices, "
       << scene.cage.faceCount() << " faces, " << schemeName(scene.cage.scheme) << "\n";
-  out << "animation: frames " << a.range.first << ".." << a.range.last << " at " << num(a.fps)
+  out << "animation: frames " << a.range.first << ".." << a.range.last << " at " << readableNumber(a.fps)
       << " fps; " << a.transform.keys.size() << " transform keys"
       << (a.perVertex.empty() ? std::string("")
                               : "; per-vertex frames " + a.perVertex.pattern)

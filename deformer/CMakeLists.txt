@@ -4,6 +4,7 @@
 squashpose_add_library(deformer
   SOURCES
     animation.cpp
+    diagnostics.cpp
     lattice.cpp
     layer.cpp
     per_vertex.cpp
@@ -15,6 +16,7 @@ squashpose_add_library(deformer
     layer.h
   PUBLIC_HEADERS
     animation.h
+    diagnostics.h
     lattice.h
     per_vertex.h
     pose_features.h

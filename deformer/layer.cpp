@@ -151,6 +151,13 @@ void solveRbf(const scene::Layer& layer, const LayerContext& ctx, const std::str
   out.rbf = GaussianRbf(poses, diag.sigma, layer.lambda, labels, where);
   diag.conditionEstimate = out.rbf.conditionEstimate();
   diag.poseDistances = out.rbf.distances();
+  std::vector<std::string> names;
+  std::vector<int> frames;
+  for (const CompiledInstance& ci : out.instances) {
+    names.push_back(ci.name);
+    frames.push_back(ci.frame);
+  }
+  diag.tooClose = tooCloseWarnings(names, frames, diag.poseDistances, diag.sigma);
   if (out.rbf.conditionEstimate() > 1e8)
     diag.warnings.push_back(
         where + ": the RBF system is ill-conditioned (condition ~" +
@@ -220,6 +227,7 @@ CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const Laye
   out.name = layer.name;
   out.enabled = layer.enabled;
   out.carrier = layer.carrier;
+  out.diagnostics.label = where;
   // A disabled layer contributes nothing and is not checked, so that switching a
   // broken layer off is a way to get the rest of the shot working.
   if (!layer.enabled) return out;

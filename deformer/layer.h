@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "deformer/diagnostics.h"
 #include "deformer/lattice.h"
 #include "deformer/pose_features.h"
 #include "deformer/rbf.h"
-#include "deformer/rig.h"
 #include "scene/scene.h"
 
 namespace squashpose::deformer {

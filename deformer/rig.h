@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cage/refiner.h"
+#include "deformer/diagnostics.h"
 #include "deformer/lattice.h"
 #include "scene/scene.h"
 
@@ -27,22 +28,6 @@ struct RigOptions {
   std::optional<int> level;     ///< overrides scene.output.level; default: the scene's
   std::optional<bool> limit;    ///< overrides scene.output.limit; default: the scene's
   bool triangulate = false;     ///< refiner output as triangles (GLB needs them); default false
-};
-
-/// What one layer's pose space is, for reports (`squashpose inspect`, the viewer).
-struct PoseSpaceInfo {
-  std::vector<std::string> dimensionNames;  ///< e.g. "position.y", "direction.y", "speed", "exhale"
-  Eigen::VectorXd scales;                   ///< s_d the raw dimension is divided by (1 for None)
-};
-
-/// Numerical facts about one layer's solve. Never silently wrong: the caller
-/// looks at these (the CLI prints warnings; the viewer shows them).
-struct LayerDiagnostics {
-  double sigma = 0.0;              ///< σ used (given, or the suggestion)
-  double suggestedSigma = 0.0;     ///< suggestSigma() of the instance poses
-  double conditionEstimate = 1.0;  ///< of (Φ + λI), 1-norm estimate; 1 when N <= 1
-  Eigen::MatrixXd poseDistances;   ///< N by N distances between enabled instance poses
-  std::vector<std::string> warnings;  ///< one line each (ill-conditioned, σ far from suggestion, …)
 };
 
 class Rig {

@@ -62,3 +62,12 @@ TEST(NumberText, WriteNumberFitsItsBuffer) {
   EXPECT_LE(end - buffer, squashpose::kMaxNumberChars);
   EXPECT_EQ(std::string(static_cast<const char*>(buffer), static_cast<const char*>(end)), numberText(longest));
 }
+
+TEST(NumberText, ReadableNumbersHaveFourSignificantDigits) {
+  EXPECT_EQ(squashpose::readableNumber(0.0425531914), "0.04255");
+  EXPECT_EQ(squashpose::readableNumber(1.48936), "1.489");
+  EXPECT_EQ(squashpose::readableNumber(-1.0), "-1");
+  EXPECT_EQ(squashpose::readableNumber(12345.0), "1.234e+04");
+  EXPECT_EQ(squashpose::readableNumber(1e8), "1e+08");
+  EXPECT_EQ(squashpose::readableNumber(0.1), "0.1");
+}

@@ -79,6 +79,36 @@ TEST(Inspect, WarnsAboutCloseInstancesFarSigmaAndFramesOutsideTheShot) {
   EXPECT_NE(r.out.find("(suggested, none given)"), std::string::npos) << r.out;
 }
 
+// A disabled layer is not compiled, so an instance outside the shot there is
+// reported without claiming that compile and bake refuse it; and bake shows
+// the same warnings inspect does, naming the layer.
+TEST(Inspect, OutOfShotInADisabledLayerAndBakeShowTheSameWarnings) {
+  ScratchFolder dir("inspect_disabled_layer");
+  const std::string cage = (kSource / "assets/cages/ball.obj").string();
+  std::string text = droppingBall(cage, R"("sigma": 1, "lambda": 0.01,)",
+                                  R"({"name": "a", "frame": 10, "null": true},
+                                     {"name": "b", "frame": 11, "null": true},
+                                     {"name": "c", "frame": 40, "null": true})");
+  text.insert(text.rfind(']'), R"(, {"name": "off", "enabled": false,
+      "pose": {"features": [{"type": "speed"}]},
+      "instances": [{"name": "z", "frame": 99, "null": true}]})");
+  clitest::writeFileForTest(dir / "scene.json", text);
+  const auto r = runSquashpose({"inspect", "scene.json"}, dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("    - instance \"z\" is at frame 99, outside the animation (1..48)\n"),
+            std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("refuse"), std::string::npos) << r.out;
+
+  const auto baked = runSquashpose({"bake", "scene.json", "-o", "out", "--formats", "csv"}, dir.path());
+  ASSERT_EQ(baked.exitCode, 0) << baked.err;
+  EXPECT_NE(baked.err.find("squashpose: warning: layers[0] \"drop\": instances \"a\" (frame 10) and "
+                           "\"b\" (frame 11) are 0.04255 apart, under 0.1 sigma"),
+            std::string::npos) << baked.err;
+  EXPECT_NE(baked.err.find("squashpose: warning: layers[1] \"off\": instance \"z\" is at frame 99, "
+                           "outside the animation (1..48)\n"),
+            std::string::npos) << baked.err;
+}
+
 TEST(Inspect, BadSceneExitsTwoNamingTheJsonPath) {
   ScratchFolder dir("inspect_bad");
   const std::string cage = (kSource / "assets/cages/ball.obj").string();
