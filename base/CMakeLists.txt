@@ -11,6 +11,7 @@ squashpose_add_library(base
     did_you_mean.h
     error.h
     file_io.h
+    name_table.h
     number_text.h
     parallel_for.h
     ${PROJECT_BINARY_DIR}/generated/base/version.h

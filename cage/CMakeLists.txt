@@ -22,5 +22,6 @@ squashpose_add_library(cage
     cage.h
     cage_io.h
     refiner.h
+    scheme_names.h
   PUBLIC_LIBS squashpose::base Eigen3::Eigen
   PRIVATE_LIBS OpenSubdiv::osdCPU OpenMeshCore Threads::Threads)

@@ -7,6 +7,7 @@
 
 #include "base/file_io.h"
 #include "cage/cage_io.h"
+#include "cage/scheme_names.h"
 #include "base/error.h"
 
 namespace squashpose::cli {
@@ -17,22 +18,11 @@ void addSchemeOption(ArgParser& parser) {
                 "or bilinear");
 }
 
-std::string_view schemeName(cage::Scheme scheme) {
-  switch (scheme) {
-    case cage::Scheme::CatmullClark: return "catmark";
-    case cage::Scheme::Loop: return "loop";
-    case cage::Scheme::Bilinear: return "bilinear";
-  }
-  return "catmark";
-}
-
 cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args,
                               const std::string& path) {
-  const std::string name =
-      parser.choiceValue(args, "--scheme", "catmark", {"catmark", "loop", "bilinear"});
-  const cage::Scheme scheme = name == "loop"       ? cage::Scheme::Loop
-                              : name == "bilinear" ? cage::Scheme::Bilinear
-                                                   : cage::Scheme::CatmullClark;
+  const std::string name = parser.choiceValue(args, "--scheme", std::string(cage::kSchemeNames[0].name),
+                                              namesOf(cage::kSchemeNames));
+  const cage::Scheme scheme = valueNamed(cage::kSchemeNames, name).value_or(cage::Scheme::CatmullClark);
   cage::LoadReport report;
   cage::Cage cage = cage::loadCage(path, scheme, &report);
   for (const std::string& w : report.warnings) std::cerr << "squashpose: warning: " << w << "\n";

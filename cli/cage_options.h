@@ -17,8 +17,6 @@ void addSchemeOption(ArgParser& parser);
 cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args,
                               const std::string& path);
 
-std::string_view schemeName(cage::Scheme scheme);
-
 /// Shortest text that reads back to the same value (deterministic output).
 void appendNumber(std::string& out, double value);
 void appendNumber(std::string& out, float value);

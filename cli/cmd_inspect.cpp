@@ -12,6 +12,8 @@
 #include "cli/command.h"
 #include "deformer/diagnostics.h"
 #include "deformer/rig.h"
+#include "cage/scheme_names.h"
+#include "scene/names.h"
 #include "scene/scene_io.h"
 
 namespace squashpose::cli {
@@ -51,11 +53,9 @@ std::string pad(const std::string& s, std::size_t width) {
 }
 
 std::string featureText(const scene::Feature& f) {
-  static const char* names[] = {"position", "velocity", "acceleration", "speed", "direction",
-                                "channel"};
-  std::string out = names[static_cast<int>(f.kind)];
+  std::string out(scene::featureKindName(f.kind));
   if (f.kind == scene::FeatureKind::Channel) return out + " \"" + f.channel + "\"";
-  if (f.kind == scene::FeatureKind::Speed) return out;
+  if (!scene::featureTakesMask(f.kind)) return out;
   out += " (mask ";
   for (int k = 0; k < 3; ++k)
     if (f.mask[k]) out += "xyz"[k];
@@ -93,8 +93,7 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
               : "lattice carrier " + std::to_string(layer.lattice.points[0]) + "x" +
                     std::to_string(layer.lattice.points[1]) + "x" +
                     std::to_string(layer.lattice.points[2]) +
-                    (layer.lattice.basis == scene::LatticeBasis::Bernstein ? " bernstein"
-                                                                              : " bspline"))
+                    " " + std::string(nameOf(scene::kLatticeBasisNames, layer.lattice.basis)))
       << ", " << n << " of " << layer.instances.size() << " instances enabled\n";
   out << "  tracker: " << trackerText(layer.poseSpace.tracker) << "\n  features:";
   for (const scene::Feature& f : layer.poseSpace.features) out << " " << featureText(f) << ";";
@@ -110,10 +109,8 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
   for (int i = 0; i < n; ++i) {
     const int frame = rig.instanceFrame(l, i);
     const auto& inst = layer.instances[static_cast<std::size_t>(rig.instanceSceneIndex(l, i))];
-    const char* kind = inst.kind == scene::InstanceShape::Null     ? "null  "
-                       : inst.kind == scene::InstanceShape::Sculpt ? "sculpt"
-                                                                      : "deltas";
-    out << "    " << pad(rig.instanceName(l, i), nameWidth) << kind << "  frame "
+    const std::string kind(nameOf(scene::kInstanceShapeNames, inst.kind));
+    out << "    " << pad(rig.instanceName(l, i), nameWidth) << pad(kind, 7) << " frame "
         << pad(std::to_string(frame), 5) << "raw " << vectorText(rig.rawPose(l, frame))
         << "  normalised " << vectorText(rig.normalisedPose(l, frame)) << "\n";
   }
@@ -167,7 +164,7 @@ int runInspect(Args args) {
   const auto& a = scene.animation;
   out << "scene " << scene.path << "\n";
   out << "cage " << scene.cagePath << ": " << scene.cage.vertexCount() << " vertices, "
-      << scene.cage.faceCount() << " faces, " << schemeName(scene.cage.scheme) << "\n";
+      << scene.cage.faceCount() << " faces, " << cage::schemeName(scene.cage.scheme) << "\n";
   out << "animation: frames " << a.range.first << ".." << a.range.last << " at " << readableNumber(a.fps)
       << " fps; " << a.transform.keys.size() << " transform keys"
       << (a.perVertex.empty() ? std::string("")

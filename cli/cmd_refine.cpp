@@ -6,6 +6,7 @@
 
 #include "cage/refiner.h"
 #include "cli/args.h"
+#include "cage/scheme_names.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
 
@@ -82,7 +83,7 @@ int runRefine(Args args) {
   refiner.evaluate(cage.restPositions, positions, normals);
 
   const std::string header = "# squashpose refine " + cagePath + " --scheme " +
-                             std::string(schemeName(cage.scheme)) + " --level " +
+                             std::string(cage::schemeName(cage.scheme)) + " --level " +
                              std::to_string(options.level) + (options.limit ? " --limit" : "") +
                              (options.triangulate ? " --triangulate" : "") + "\n";
   writeOutputFile(output, refinedObjText(refiner, positions, normals, header));
@@ -94,7 +95,7 @@ int runRefine(Args args) {
   char timing[32];
   std::snprintf(timing, sizeof timing, "%.1f ms", ms);
   std::cout << "refine: wrote " << output << ": " << faces << " faces, "
-            << refiner.outputVertexCount() << " vertices (" << schemeName(cage.scheme)
+            << refiner.outputVertexCount() << " vertices (" << cage::schemeName(cage.scheme)
             << ", level " << options.level << (options.limit ? ", limit" : "") << ") in "
             << timing << "\n";
   return 0;

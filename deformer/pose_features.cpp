@@ -5,6 +5,7 @@
 #include "base/error.h"
 #include "deformer/animation.h"
 #include "deformer/per_vertex.h"
+#include "scene/names.h"
 
 namespace squashpose::deformer {
 namespace {
@@ -93,8 +94,7 @@ PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<E
   for (std::size_t fi = 0; fi < spec.features.size(); ++fi) {
     const scene::Feature& f = spec.features[fi];
     const std::string fwhere = where + ": poseSpace.features[" + std::to_string(fi) + "]";
-    const bool vectorFeature = f.kind != scene::FeatureKind::Channel;
-    if (vectorFeature && !f.mask[0] && !f.mask[1] && !f.mask[2])
+    if (scene::featureTakesMask(f.kind) && !f.mask[0] && !f.mask[1] && !f.mask[2])
       throw InputError(fwhere + ": the " + std::string(scene::featureKindName(f.kind)) +
                        " mask selects no axis");
     switch (f.kind) {

@@ -5,6 +5,7 @@ squashpose_add_library(scene
   SOURCES
     json_format.cpp
     json_reader.cpp
+    names.cpp
     per_vertex_files.cpp
     point_file.cpp
     scene_keys.cpp
@@ -20,6 +21,7 @@ squashpose_add_library(scene
     json_reader.h
     scene_reader.h
   PUBLIC_HEADERS
+    names.h
     per_vertex_files.h
     point_file.h
     scene.h

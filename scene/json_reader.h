@@ -2,8 +2,9 @@
 // Typed, path-aware reading of a JSON document for the scene loader. Every
 // problem is recorded as one line "FILE: PATH: what" and reading goes on, so a
 // scene with several mistakes reports them all in one go. Internal to the
-// deformer library (nlohmann types stay out of public headers).
+// scene library (nlohmann types stay out of public headers).
 #include <Eigen/Core>
+#include <array>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -12,6 +13,8 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "base/name_table.h"
 
 namespace squashpose::scene {
 
@@ -59,17 +62,14 @@ class JsonReader {
   std::optional<std::vector<double>> numbers(const Json& v, const std::string& path,
                                              std::size_t count);
 
-  /// A string that must be one of `choices`' names; a problem with a hint otherwise.
-  template <typename E>
-  std::optional<E> choice(const Json& v, const std::string& path,
-                          const std::vector<std::pair<std::string, E>>& choices) {
+  /// A string that must be one of `table`'s names; a problem with a hint otherwise.
+  template <typename Row, std::size_t N>
+  std::optional<decltype(Row::value)> choice(const Json& v, const std::string& path,
+                                             const std::array<Row, N>& table) {
     const auto text = string(v, path);
     if (!text) return std::nullopt;
-    for (const auto& [name, value] : choices)
-      if (name == *text) return value;
-    std::vector<std::string> names;
-    for (const auto& c : choices) names.push_back(c.first);
-    unknownChoice(path, *text, names);
+    if (const auto value = valueNamed(table, *text)) return value;
+    unknownChoice(path, *text, namesOf(table));
     return std::nullopt;
   }
 

@@ -97,23 +97,11 @@ struct Tracker {
 
 enum class FeatureKind { Position, Velocity, Acceleration, Speed, Direction, Channel };
 
-/// The feature's name as the scene file spells it and pose dimensions are named.
-inline const char* featureKindName(FeatureKind kind) {
-  switch (kind) {
-    case FeatureKind::Position: return "position";
-    case FeatureKind::Velocity: return "velocity";
-    case FeatureKind::Acceleration: return "acceleration";
-    case FeatureKind::Speed: return "speed";
-    case FeatureKind::Direction: return "direction";
-    case FeatureKind::Channel: return "channel";
-  }
-  return "position";
-}
-
-/// One pose feature. Vector features contribute one dimension per enabled axis.
+/// One pose feature. Which kinds take a mask, and how many dimensions each
+/// contributes, is kFeatureKindNames in scene/names.h.
 struct Feature {
   FeatureKind kind = FeatureKind::Position;
-  std::array<bool, 3> mask = {true, true, true};  ///< X/Y/Z; vector features only
+  std::array<bool, 3> mask = {true, true, true};  ///< X/Y/Z; features that take one (names.h)
   std::string channel;                            ///< Channel only: name in Animation::channels
 };
 

@@ -42,7 +42,7 @@ void SceneReader::readTransform(const Json& v, const std::string& path) {
   if (!r_.object(v, path, sceneKeys("animation.transform"), {"keys"})) return;
   TransformTrack& t = scene_.animation.transform;
   if (v.contains("interpolation"))
-    if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolations))
+    if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolationNames))
       t.interpolation = *i;
   if (!v.contains("keys") || !r_.array(v["keys"], childPath(path, "keys"))) return;
   const Json& keys = v["keys"];
@@ -104,7 +104,7 @@ void SceneReader::readChannels(const Json& v, const std::string& path) {
 void SceneReader::readCurve(const Json& v, const std::string& path, ScalarCurve& c) {
   if (!r_.object(v, path, sceneKeys("animation.channels.*"), {"keys"})) return;
   if (v.contains("interpolation"))
-    if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolations))
+    if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolationNames))
       c.interpolation = *i;
   if (!v.contains("keys") || !r_.array(v["keys"], childPath(path, "keys"))) return;
   const Json& keys = v["keys"];

@@ -55,9 +55,9 @@ void SceneReader::readLayer(const Json& v, const std::string& path) {
 
 bool SceneReader::readCarrier(const Json& v, const std::string& path, Layer& layer) {
   if (v.is_string()) {
-    if (v.get<std::string>() == "cage") return true;
+    if (valueNamed(kCarrierNames, v.get<std::string>()) == CarrierKind::Cage) return true;
     std::string message = "expected \"cage\" or {\"lattice\": {...}}, got " + describeJson(v);
-    if (auto hint = didYouMean(v.get<std::string>(), {"cage", "lattice"}))
+    if (auto hint = didYouMean(v.get<std::string>(), namesOf(kCarrierNames)))
       message += " (did you mean " + (*hint == "cage" ? std::string("\"cage\"") : "{\"lattice\": {}}") + "?)";
     r_.problem(path, message);
     return false;
@@ -98,7 +98,7 @@ bool SceneReader::readCarrier(const Json& v, const std::string& path, Layer& lay
       else r_.problem(childPath(lp, "padding"), "must be >= 0, got " + describeJson(l["padding"]));
     }
   if (l.contains("basis"))
-    if (auto b = r_.choice(l["basis"], childPath(lp, "basis"), kBases)) layer.lattice.basis = *b;
+    if (auto b = r_.choice(l["basis"], childPath(lp, "basis"), kLatticeBasisNames)) layer.lattice.basis = *b;
   if (good && layer.lattice.basis == LatticeBasis::BSpline)
     for (int n : layer.lattice.points)
       if (n < 4) {

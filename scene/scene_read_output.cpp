@@ -23,8 +23,8 @@ void SceneReader::readOutput(const Json& v, const std::string& path) {
       const std::string fp = indexPath(childPath(path, "formats"), i);
       const auto f = r_.string(formats[i], fp);
       if (!f) continue;
-      if (std::find(kFormats.begin(), kFormats.end(), *f) == kFormats.end()) {
-        r_.unknownChoice(fp, *f, kFormats);
+      if (!isOutputFormat(*f)) {
+        r_.unknownChoice(fp, *f, outputFormatNames());
         continue;
       }
       if (std::find(o.formats.begin(), o.formats.end(), *f) != o.formats.end())

@@ -19,7 +19,7 @@ void SceneReader::readPose(const Json& v, const std::string& path, PoseSpaceSpec
     for (std::size_t i = 0; i < features.size(); ++i) {
       Feature f;
       if (readFeature(features[i], indexPath(childPath(path, "features"), i), f)) {
-        dimensions += isVectorFeature(f.kind) ? static_cast<int>(f.mask[0] + f.mask[1] + f.mask[2]) : 1;
+        dimensions += featureDimensions(f);
         pose.features.push_back(f);
       } else {
         dimensionsKnown = false;
@@ -35,7 +35,7 @@ void SceneReader::readPose(const Json& v, const std::string& path, PoseSpaceSpec
 
 void SceneReader::readTracker(const Json& v, const std::string& path, Tracker& t) {
   if (v.is_string()) {
-    if (v.get<std::string>() == "origin") return;
+    if (valueNamed(kTrackerNames, v.get<std::string>()) == TrackerKind::Origin) return;
     r_.problem(path, "expected \"origin\", {\"vertex\": N} or {\"centroid\": [N, ...]}, got " +
                          describeJson(v) +
                          (didYouMean(v.get<std::string>(), {"origin"}) ? " (did you mean \"origin\"?)" : ""));
@@ -91,18 +91,17 @@ bool SceneReader::checkVertex(int i, const std::string& path) {
 bool SceneReader::readFeature(const Json& v, const std::string& path, Feature& f) {
   if (!r_.object(v, path, sceneKeys("layers[].pose.features[]"), {"type"})) return false;
   if (!v.contains("type")) return false;
-  const auto kind = r_.choice(v["type"], childPath(path, "type"), kFeatures);
+  const auto kind = r_.choice(v["type"], childPath(path, "type"), kFeatureKindNames);
   if (!kind) return false;
   f.kind = *kind;
   bool good = true;
   if (v.contains("mask")) {
     const std::string mp = childPath(path, "mask");
-    if (!isVectorFeature(f.kind)) {
+    if (!featureTakesMask(f.kind)) {
       // Appended, not `"\"" + name + ...`: gcc 12 warns falsely (-Wrestrict) on that form.
       std::string message = v["type"].get<std::string>();
       message.insert(0, 1, '"');
-      message += "\" is a scalar feature; a mask applies to position, velocity, "
-                 "acceleration and direction";
+      message += "\" takes no mask (a mask applies to " + maskedFeatureList() + ")";
       r_.problem(mp, message);
       good = false;
     } else if (const auto mask = r_.string(v["mask"], mp)) {
@@ -145,8 +144,7 @@ bool SceneReader::readFeature(const Json& v, const std::string& path, Feature& f
 void SceneReader::readNormalise(const Json& v, const std::string& path, PoseSpaceSpec& pose,
                    std::optional<int> dimensions) {
   if (v.is_string()) {
-    if (auto n = r_.choice<Normalisation>(v, path, {{"stddev", Normalisation::StdDev},
-                                                    {"none", Normalisation::None}}))
+    if (auto n = r_.choice(v, path, kNormalisationNames))
       pose.normalisation = *n;
     return;
   }

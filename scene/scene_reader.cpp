@@ -23,7 +23,7 @@ void SceneReader::read(const Json& doc) {
       r_.problem("squashpose", "unsupported scene version " + std::to_string(*v) +
                                    " (this build reads version " +
                                    std::to_string(kSceneVersion) + ")");
-  if (doc.contains("scheme")) scene_.schemeOverride = r_.choice(doc["scheme"], "scheme", kSchemes);
+  if (doc.contains("scheme")) scene_.schemeOverride = r_.choice(doc["scheme"], "scheme", cage::kSchemeNames);
   if (doc.contains("cage")) readCage(doc["cage"]);
   if (doc.contains("animation")) readAnimation(doc["animation"], "animation");
   if (doc.contains("layers") && r_.array(doc["layers"], "layers")) {

@@ -12,34 +12,13 @@
 #include <vector>
 
 #include "scene/json_reader.h"
+#include "scene/names.h"
 #include "scene/scene.h"
 
 namespace squashpose::scene {
 
 constexpr int kSceneVersion = 1;
 constexpr int kMaxLatticePoints = 64;  // per axis; 64³ dofs is already far beyond "few"
-
-inline const std::vector<std::pair<std::string, Interpolation>> kInterpolations = {
-    {"step", Interpolation::Step},
-    {"linear", Interpolation::Linear},
-    {"catmull-rom", Interpolation::CatmullRom},
-    {"bezier", Interpolation::Bezier}};
-inline const std::vector<std::pair<std::string, cage::Scheme>> kSchemes = {
-    {"catmark", cage::Scheme::CatmullClark},
-    {"loop", cage::Scheme::Loop},
-    {"bilinear", cage::Scheme::Bilinear}};
-inline const std::vector<std::pair<std::string, FeatureKind>> kFeatures = {
-    {"position", FeatureKind::Position}, {"velocity", FeatureKind::Velocity},
-    {"acceleration", FeatureKind::Acceleration}, {"speed", FeatureKind::Speed},
-    {"direction", FeatureKind::Direction}, {"channel", FeatureKind::Channel}};
-inline const std::vector<std::pair<std::string, LatticeBasis>> kBases = {
-    {"bernstein", LatticeBasis::Bernstein}, {"bspline", LatticeBasis::BSpline}};
-inline const std::vector<std::string> kFormats = {"glb", "obj", "csv", "png"};
-
-inline bool isVectorFeature(FeatureKind k) {
-  return k == FeatureKind::Position || k == FeatureKind::Velocity ||
-         k == FeatureKind::Acceleration || k == FeatureKind::Direction;
-}
 
 class SceneReader {
  public:

@@ -9,6 +9,7 @@
 #include "base/error.h"
 #include "scene/json_format.h"
 #include "scene/json_reader.h"
+#include "scene/names.h"
 #include "scene/point_file.h"
 #include "scene/scene_io.h"
 
@@ -17,24 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* interpolationName(Interpolation i) {
-  switch (i) {
-    case Interpolation::Step: return "step";
-    case Interpolation::Linear: return "linear";
-    case Interpolation::CatmullRom: return "catmull-rom";
-    case Interpolation::Bezier: return "bezier";
-  }
-  return "catmull-rom";
-}
-
-const char* schemeName(cage::Scheme s) {
-  switch (s) {
-    case cage::Scheme::CatmullClark: return "catmark";
-    case cage::Scheme::Loop: return "loop";
-    case cage::Scheme::Bilinear: return "bilinear";
-  }
-  return "catmark";
-}
+/// A table name as a JSON string.
+Json named(std::string_view name) { return std::string(name); }
 
 Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
@@ -87,7 +72,7 @@ Json curveJson(const ScalarCurve& c) {
     if (k.outSlope) key["out"] = *k.outSlope;
     keys.push_back(key);
   }
-  return {{"interpolation", interpolationName(c.interpolation)}, {"keys", keys}};
+  return {{"interpolation", named(nameOf(kInterpolationNames, c.interpolation))}, {"keys", keys}};
 }
 
 Json animationJson(const Animation& a, const Rebase& rebase) {
@@ -105,7 +90,7 @@ Json animationJson(const Animation& a, const Rebase& rebase) {
       key["scale"] = vec3(k.scale);
       keys.push_back(key);
     }
-    out["transform"] = {{"interpolation", interpolationName(a.transform.interpolation)},
+    out["transform"] = {{"interpolation", named(nameOf(kInterpolationNames, a.transform.interpolation))},
                         {"keys", keys}};
   }
   if (!a.perVertex.pattern.empty())
@@ -121,18 +106,20 @@ Json animationJson(const Animation& a, const Rebase& rebase) {
 Json poseJson(const PoseSpaceSpec& p) {
   Json tracker;
   switch (p.tracker.kind) {
-    case TrackerKind::Origin: tracker = "origin"; break;
+    case TrackerKind::Origin: tracker = named(nameOf(kTrackerNames, TrackerKind::Origin)); break;
     case TrackerKind::Vertex:
-      tracker = {{"vertex", p.tracker.vertices.empty() ? 0 : p.tracker.vertices[0]}};
+      tracker = {{named(nameOf(kTrackerNames, TrackerKind::Vertex)),
+                  p.tracker.vertices.empty() ? 0 : p.tracker.vertices[0]}};
       break;
-    case TrackerKind::Centroid: tracker = {{"centroid", p.tracker.vertices}}; break;
+    case TrackerKind::Centroid:
+      tracker = {{named(nameOf(kTrackerNames, TrackerKind::Centroid)), p.tracker.vertices}};
+      break;
   }
   Json features = Json::array();
   for (const Feature& f : p.features) {
-    Json feature = {{"type", featureKindName(f.kind)}};
-    if (f.kind == FeatureKind::Channel) {
-      feature["name"] = f.channel;
-    } else if (f.kind != FeatureKind::Speed) {
+    Json feature = {{"type", named(featureKindName(f.kind))}};
+    if (f.kind == FeatureKind::Channel) feature["name"] = f.channel;
+    if (featureTakesMask(f.kind)) {
       std::string mask;
       for (int k = 0; k < 3; ++k)
         if (f.mask[k]) mask += "xyz"[k];
@@ -142,8 +129,8 @@ Json poseJson(const PoseSpaceSpec& p) {
   }
   Json normalise;
   switch (p.normalisation) {
-    case Normalisation::StdDev: normalise = "stddev"; break;
-    case Normalisation::None: normalise = "none"; break;
+    case Normalisation::StdDev:
+    case Normalisation::None: normalise = named(nameOf(kNormalisationNames, p.normalisation)); break;
     case Normalisation::Explicit: normalise = p.scales; break;
   }
   return {{"tracker", tracker}, {"features", features}, {"normalise", normalise}};
@@ -152,13 +139,13 @@ Json poseJson(const PoseSpaceSpec& p) {
 Json instanceJson(const PoseInstance& i, const std::string& sculptRef) {
   Json out = {{"name", i.name}, {"frame", i.frame}, {"enabled", i.enabled}};
   switch (i.kind) {
-    case InstanceShape::Null: out["null"] = true; break;
-    case InstanceShape::Sculpt: out["sculpt"] = sculptRef; break;
+    case InstanceShape::Null: out[std::string(nameOf(kInstanceShapeNames, i.kind))] = true; break;
+    case InstanceShape::Sculpt: out[std::string(nameOf(kInstanceShapeNames, i.kind))] = sculptRef; break;
     case InstanceShape::Delta: {
       Json deltas = Json::array();
       for (Eigen::Index r = 0; r < i.shape.rows(); ++r)
         deltas.push_back(Json::array({i.shape(r, 0), i.shape(r, 1), i.shape(r, 2)}));
-      out["deltas"] = deltas;
+      out[std::string(nameOf(kInstanceShapeNames, i.kind))] = deltas;
       break;
     }
   }
@@ -171,12 +158,12 @@ Json layerJson(const Layer& l, int layerIndex, const Rebase& rebase,
   if (l.sigma) out["sigma"] = *l.sigma;
   out["lambda"] = l.lambda;
   if (l.carrier == CarrierKind::Cage) {
-    out["carrier"] = "cage";
+    out["carrier"] = named(nameOf(kCarrierNames, CarrierKind::Cage));
   } else {
-    out["carrier"] = {{"lattice",
+    out["carrier"] = {{named(nameOf(kCarrierNames, CarrierKind::Lattice)),
                        {{"points", l.lattice.points},
                         {"padding", l.lattice.padding},
-                        {"basis", l.lattice.basis == LatticeBasis::Bernstein ? "bernstein" : "bspline"}}}};
+                        {"basis", named(nameOf(kLatticeBasisNames, l.lattice.basis))}}}};
   }
   Json instances = Json::array();
   for (std::size_t ii = 0; ii < l.instances.size(); ++ii) {
@@ -195,7 +182,7 @@ Json layerJson(const Layer& l, int layerIndex, const Rebase& rebase,
 std::string sceneText(const Scene& scene, const Rebase& rebase,
                       const std::map<std::pair<int, int>, std::string>& newFiles) {
   Json doc = {{"squashpose", 1}, {"cage", rebase(scene.cagePath)}};
-  if (scene.schemeOverride) doc["scheme"] = schemeName(*scene.schemeOverride);
+  if (scene.schemeOverride) doc["scheme"] = named(cage::schemeName(*scene.schemeOverride));
   doc["animation"] = animationJson(scene.animation, rebase);
   Json layers = Json::array();
   for (std::size_t li = 0; li < scene.layers.size(); ++li)

@@ -164,3 +164,20 @@ TEST(PoseTrack, Errors) {
   spec.tracker = {TrackerKind::Vertex, {8}};
   EXPECT_EQ(message(), "layers[0] \"l\": poseSpace.tracker.vertices[0]: vertex 8 out of range (0..7)");
 }
+
+// Speed takes a mask (scene/names.h): the length of the masked velocity, one
+// dimension. A straight line at (3, 4, 12) units per frame has ground (xz)
+// speed √(3² + 12²)·fps and full speed 13·fps.
+TEST(PoseTrack, MaskedSpeedIsTheLengthOfTheMaskedVelocity) {
+  const double fps = 24;
+  const Scene s = test::makeScene(1, 5, [](int f) { return Eigen::Vector3d(3 * f, 4 * f, 12 * f); }, fps);
+  PoseSpaceSpec spec;
+  spec.normalisation = Normalisation::None;
+  spec.features = {{FeatureKind::Speed, {true, false, true}, ""}, {FeatureKind::Speed, {true, true, true}, ""}};
+  const PoseTrack t = track(s, spec);
+  ASSERT_EQ(t.raw.cols(), 2);
+  for (Eigen::Index f = 0; f < t.raw.rows(); ++f) {
+    EXPECT_NEAR(t.raw(f, 0), std::sqrt(153.0) * fps, 1e-9) << f;
+    EXPECT_NEAR(t.raw(f, 1), 13.0 * fps, 1e-9) << f;
+  }
+}

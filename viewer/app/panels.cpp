@@ -3,10 +3,12 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
+#include "scene/names.h"
 #include "viewer/core/instance_edits.h"
 
 namespace squashpose::viewer {
@@ -24,21 +26,19 @@ ImU32 seriesColour(int i, float alpha = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], alpha));
 }
 
-const char* featureName(scene::FeatureKind k) {
-  switch (k) {
-    case scene::FeatureKind::Position: return "position";
-    case scene::FeatureKind::Velocity: return "velocity";
-    case scene::FeatureKind::Acceleration: return "acceleration";
-    case scene::FeatureKind::Speed: return "speed";
-    case scene::FeatureKind::Direction: return "direction";
-    case scene::FeatureKind::Channel: return "channel";
+// A combo over one of scene/names.h's tables, so the panel spells each name
+// as the scene file does. Table names are string literals: .data() ends in '\0'.
+template <typename Row, std::size_t N>
+bool tableCombo(const char* label, const std::array<Row, N>& table, decltype(Row::value)& value) {
+  std::array<const char*, N> items{};
+  int current = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    items[i] = table[i].name.data();
+    if (table[i].value == value) current = static_cast<int>(i);
   }
-  return "?";
-}
-
-bool isVectorFeature(scene::FeatureKind k) {
-  return k == scene::FeatureKind::Position || k == scene::FeatureKind::Velocity ||
-         k == scene::FeatureKind::Acceleration || k == scene::FeatureKind::Direction;
+  if (!ImGui::Combo(label, &current, items.data(), static_cast<int>(N))) return false;
+  value = table[static_cast<std::size_t>(current)].value;
+  return true;
 }
 
 bool hasSculptedInstances(const scene::Layer& l) {
@@ -203,7 +203,7 @@ void Panels::layersSection(Session& s) {
       s.editLayer(l, [&](scene::Layer& x) { x.enabled = enabled; }, (enabled ? "enable " : "disable ") + layers[l].name);
     ImGui::SameLine();
     const std::string label = layers[l].name + "  (" + std::to_string(layers[l].instances.size()) + " instances, " +
-                              (layers[l].carrier == scene::CarrierKind::Lattice ? "lattice" : "cage") + ")";
+                              std::string(nameOf(scene::kCarrierNames, layers[l].carrier)) + ")";
     if (ImGui::Selectable(label.c_str(), s.activeLayer() == l)) s.setActiveLayer(l);
     ImGui::PopID();
   }
@@ -216,14 +216,14 @@ void Panels::poseSpaceSection(Session& s) {
   const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
 
   // Tracker.
-  int tracker = static_cast<int>(ps.tracker.kind);
-  const char* trackers[] = {"origin", "vertex", "centroid"};
+  scene::TrackerKind tracker = ps.tracker.kind;
   ImGui::SetNextItemWidth(110);
-  if (ImGui::Combo("tracker", &tracker, trackers, 3)) {
+  if (tableCombo("tracker", scene::kTrackerNames, tracker)) {
     edit("tracker", [&](scene::Layer& x) {
-      x.poseSpace.tracker.kind = static_cast<scene::TrackerKind>(tracker);
-      if (tracker != 0 && x.poseSpace.tracker.vertices.empty()) x.poseSpace.tracker.vertices = {0};
-      if (tracker == 1) x.poseSpace.tracker.vertices.resize(1);
+      x.poseSpace.tracker.kind = tracker;
+      if (tracker != scene::TrackerKind::Origin && x.poseSpace.tracker.vertices.empty())
+        x.poseSpace.tracker.vertices = {0};
+      if (tracker == scene::TrackerKind::Vertex) x.poseSpace.tracker.vertices.resize(1);
     });
   }
   if (ps.tracker.kind != scene::TrackerKind::Origin) {
@@ -252,18 +252,17 @@ void Panels::poseSpaceSection(Session& s) {
   for (int f = 0; f < static_cast<int>(ps.features.size()); ++f) {
     const scene::Feature& feat = ps.features[f];
     ImGui::PushID(f);
-    int kind = static_cast<int>(feat.kind);
-    const char* kinds[] = {"position", "velocity", "acceleration", "speed", "direction", "channel"};
+    scene::FeatureKind kind = feat.kind;
     ImGui::SetNextItemWidth(110);
-    if (ImGui::Combo("##kind", &kind, kinds, 6)) {
-      edit(std::string("feature ") + kinds[kind], [&](scene::Layer& x) {
+    if (tableCombo("##kind", scene::kFeatureKindNames, kind)) {
+      edit("feature " + std::string(scene::featureKindName(kind)), [&](scene::Layer& x) {
         scene::Feature& g = x.poseSpace.features[f];
-        g.kind = static_cast<scene::FeatureKind>(kind);
+        g.kind = kind;
         if (g.kind == scene::FeatureKind::Channel && g.channel.empty() && !s.scene().animation.channels.empty())
           g.channel = s.scene().animation.channels.begin()->first;
       });
     }
-    if (isVectorFeature(feat.kind)) {
+    if (scene::featureTakesMask(feat.kind)) {
       static const char* axes[] = {"X", "Y", "Z"};
       for (int a = 0; a < 3; ++a) {
         ImGui::SameLine();
@@ -274,7 +273,7 @@ void Panels::poseSpaceSection(Session& s) {
           if (!m[0] && !m[1] && !m[2]) {
             s.clearError();
           } else {
-            edit(std::string(featureName(feat.kind)) + " mask", [&](scene::Layer& x) { x.poseSpace.features[f].mask = m; });
+            edit(std::string(scene::featureKindName(feat.kind)) + " mask", [&](scene::Layer& x) { x.poseSpace.features[f].mask = m; });
           }
         }
       }
@@ -383,9 +382,11 @@ void Panels::carrierSection(Session& s) {
     ImGui::BeginDisabled();
   }
   int carrier = static_cast<int>(layer.carrier);
-  bool change = ImGui::RadioButton("cage", &carrier, 0);
+  bool change = ImGui::RadioButton(nameOf(scene::kCarrierNames, scene::CarrierKind::Cage).data(), &carrier,
+                                   static_cast<int>(scene::CarrierKind::Cage));
   ImGui::SameLine();
-  change |= ImGui::RadioButton("lattice", &carrier, 1);
+  change |= ImGui::RadioButton(nameOf(scene::kCarrierNames, scene::CarrierKind::Lattice).data(), &carrier,
+                               static_cast<int>(scene::CarrierKind::Lattice));
   if (change && carrier != static_cast<int>(layer.carrier))
     s.editLayer(li, [&](scene::Layer& x) { x.carrier = static_cast<scene::CarrierKind>(carrier); },
                 carrier ? "lattice carrier" : "cage carrier");
@@ -398,11 +399,10 @@ void Panels::carrierSection(Session& s) {
     ImGui::SetNextItemWidth(160);
     if (ImGui::InputFloat("padding", &padding, 0.01f, 0.1f, "%.3f", ImGuiInputTextFlags_EnterReturnsTrue))
       s.editLayer(li, [&](scene::Layer& x) { x.lattice.padding = padding; }, "lattice padding");
-    int basis = static_cast<int>(layer.lattice.basis);
-    const char* bases[] = {"bernstein", "b-spline"};
+    scene::LatticeBasis basis = layer.lattice.basis;
     ImGui::SetNextItemWidth(160);
-    if (ImGui::Combo("basis", &basis, bases, 2))
-      s.editLayer(li, [&](scene::Layer& x) { x.lattice.basis = static_cast<scene::LatticeBasis>(basis); },
+    if (tableCombo("basis", scene::kLatticeBasisNames, basis))
+      s.editLayer(li, [&](scene::Layer& x) { x.lattice.basis = basis; },
                   "lattice basis");
   }
   if (locked) ImGui::EndDisabled();
@@ -442,8 +442,7 @@ void Panels::instancesSection(Session& s, Controller& c) {
       ImGui::TableNextColumn();
       ImGui::Text("%d", inst.frame);
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(inst.kind == scene::InstanceShape::Null ? "null"
-                             : inst.kind == scene::InstanceShape::Delta ? "delta" : "sculpt");
+      ImGui::TextUnformatted(nameOf(scene::kInstanceShapeNames, inst.kind).data());
       ImGui::TableNextColumn();
       if (inst.enabled)
         ImGui::Text("%.3f", std::abs(alpha[i]) < 5e-4 ? 0.0 : alpha[i]);  // no "-0.000"
