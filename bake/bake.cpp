@@ -20,6 +20,7 @@
 #include "base/number_text.h"
 #include "deformer/diagnostics.h"
 #include "deformer/rig.h"
+#include "scene/names.h"
 
 namespace squashpose::bake {
 
@@ -27,12 +28,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kFormats = {"glb", "obj", "csv", "png"};
-
 using Clock = std::chrono::steady_clock;
 
 bool wants(const std::vector<std::string>& formats, const char* format) {
   return std::find(formats.begin(), formats.end(), format) != formats.end();
+}
+
+/// "glb, obj, csv or png" (lastJoin " or ") from the one format table.
+std::string formatList(const char* lastJoin) {
+  std::string out;
+  for (std::size_t i = 0; i < scene::kOutputFormatNames.size(); ++i) {
+    if (i > 0) out += i + 1 == scene::kOutputFormatNames.size() ? lastJoin : ", ";
+    out += scene::kOutputFormatNames[i];
+  }
+  return out;
 }
 
 int parseInt(std::string_view text, std::string_view whole) {
@@ -40,7 +49,7 @@ int parseInt(std::string_view text, std::string_view whole) {
   const char* end = text.data() + text.size();
   const auto result = std::from_chars(text.data(), end, value);
   if (text.empty() || result.ec != std::errc() || result.ptr != end)
-    throw InputError("--frames: expected A:B with integer frames, got '" + std::string(whole) + "'");
+    throw InputError("frame range: expected A:B with integer frames, got '" + std::string(whole) + "'");
   return value;
 }
 
@@ -57,18 +66,19 @@ struct Plan {
 Plan makePlan(const scene::Scene& scene, const BakeOptions& options) {
   Plan plan;
   plan.formats = options.formats ? *options.formats : scene.output.formats;
-  if (plan.formats.empty()) throw InputError("formats: nothing to bake (give some of glb, obj, csv, png)");
+  if (plan.formats.empty())
+    throw InputError("formats: nothing to bake (give some of " + formatList(", ") + ")");
   for (const std::string& format : plan.formats)
-    if (!wants(kFormats, format.c_str()))
-      throw InputError("formats: unknown format '" + format + "' (expected glb, obj, csv or png)");
+    if (!scene::isOutputFormat(format))
+      throw InputError("formats: unknown format '" + format + "' (expected " + formatList(" or ") + ")");
 
   const scene::FrameRange shot = scene.animation.range;
   plan.frames = options.frames.value_or(shot);
   if (plan.frames.first > plan.frames.last)
-    throw InputError("--frames " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
+    throw InputError("frame range " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
                      ": the first frame is after the last");
   if (plan.frames.first < shot.first || plan.frames.last > shot.last)
-    throw InputError("--frames " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
+    throw InputError("frame range " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
                      ": outside the shot's frames " + std::to_string(shot.first) + ":" + std::to_string(shot.last));
 
   plan.level = options.level.value_or(scene.output.level);
@@ -189,7 +199,7 @@ scene::FrameRange parseFrameRange(std::string_view text) {
     range.last = parseInt(text.substr(colon + 1), text);
   }
   if (range.first > range.last)
-    throw InputError("--frames " + std::string(text) + ": the first frame is after the last");
+    throw InputError("frame range " + std::string(text) + ": the first frame is after the last");
   return range;
 }
 
@@ -199,9 +209,9 @@ std::vector<std::string> parseFormats(std::string_view text) {
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
     const std::string format(text.substr(start, comma - start));
-    if (format.empty()) throw InputError("--formats '" + std::string(text) + "': empty format name");
-    if (!wants(kFormats, format.c_str()))
-      throw InputError("--formats: unknown format '" + format + "' (expected glb, obj, csv or png)");
+    if (format.empty()) throw InputError("formats '" + std::string(text) + "': empty format name");
+    if (!scene::isOutputFormat(format))
+      throw InputError("formats: unknown format '" + format + "' (expected " + formatList(" or ") + ")");
     if (!wants(formats, format.c_str())) formats.push_back(format);
     start = comma + 1;
   }

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <string>
 
+#include "base/error.h"
 #include "cli/args.h"
 #include "cli/command.h"
 #include "bake/bake.h"
@@ -70,6 +71,20 @@ class ProgressBar {
   std::chrono::steady_clock::time_point lastDraw_;
 };
 
+/// Runs `f`; an InputError of the library that names what a flag gives
+/// ("frame range …", "formats …") is rethrown naming the flag instead
+/// ("--frames …"), so the library speaks of ranges and the CLI of its flags.
+template <typename F>
+auto namingFlag(std::string_view flag, std::string_view libraryWords, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    const std::string_view what = e.what();
+    if (what.substr(0, libraryWords.size()) != libraryWords) throw;
+    throw InputError(std::string(flag) + std::string(what.substr(libraryWords.size())));
+  }
+}
+
 int runBake(Args args) {
   ArgParser parser(
       "bake", "SCENE [options]",
@@ -96,11 +111,13 @@ int runBake(Args args) {
 
   bake::BakeOptions options;
   options.outDir = parsed.value("--output").value_or(".");
-  if (const auto frames = parsed.value("--frames")) options.frames = bake::parseFrameRange(*frames);
+  if (const auto frames = parsed.value("--frames"))
+    options.frames = namingFlag("--frames", "frame range", [&] { return bake::parseFrameRange(*frames); });
   if (parsed.has("--level")) options.level = parser.intValue(parsed, "--level", 2, 0, 6);
   if (parsed.has("--limit")) options.limit = true;
   if (parsed.has("--no-limit")) options.limit = false;
-  if (const auto formats = parsed.value("--formats")) options.formats = bake::parseFormats(*formats);
+  if (const auto formats = parsed.value("--formats"))
+    options.formats = namingFlag("--formats", "formats", [&] { return bake::parseFormats(*formats); });
   options.name = parsed.value("--name").value_or("");
   options.threads = parser.intValue(parsed, "--threads", 2, 1, 64);
   const bool quiet = parsed.has("--quiet");
@@ -111,7 +128,9 @@ int runBake(Args args) {
     options.progress = [&bar](const bake::BakeProgress& p) { bar.update(p); };
   bake::BakeResult result;
   try {
-    result = bake::bake(scene, options);
+    // Only --frames gives the bake a frame range, so the range the library
+    // refuses is the flag's.
+    result = namingFlag("--frames", "frame range", [&] { return bake::bake(scene, options); });
   } catch (...) {
     bar.finish();
     throw;

@@ -165,3 +165,27 @@ TEST(Bake, ParsesFrameRangesAndFormats) {
   EXPECT_THROW(parseFormats("glb,,obj"), sp::InputError);
   EXPECT_THROW(parseFormats("fbx"), sp::InputError);
 }
+
+// The library speaks of frame ranges and formats, never of the command line's
+// flags (the CLI names those: tests/cli/test_bake.cpp).
+TEST(Bake, ErrorsAreInTheLibrarysWords) {
+  auto message = [](auto&& f) -> std::string {
+    try {
+      f();
+    } catch (const sp::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(message([] { parseFrameRange("50:1"); }), "frame range 50:1: the first frame is after the last");
+  EXPECT_EQ(message([] { parseFrameRange("a:b"); }), "frame range: expected A:B with integer frames, got 'a:b'");
+  EXPECT_EQ(message([] { parseFormats("glb,,obj"); }), "formats 'glb,,obj': empty format name");
+  EXPECT_EQ(message([] { parseFormats("fbx"); }), "formats: unknown format 'fbx' (expected glb, obj, csv or png)");
+  const sp::scene::Scene scene = sp::test::makeExportScene(12);
+  BakeOptions options;
+  options.frames = sp::scene::FrameRange{10, 99};
+  EXPECT_EQ(message([&] { bake(scene, options); }), "frame range 10:99: outside the shot's frames 1:12");
+  options.frames.reset();
+  options.formats = std::vector<std::string>{};
+  EXPECT_EQ(message([&] { bake(scene, options); }), "formats: nothing to bake (give some of glb, obj, csv, png)");
+}

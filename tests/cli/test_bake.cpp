@@ -194,6 +194,7 @@ TEST(BakeCommand, BadScenesAndArgumentsExitTwoAndWriteNothing) {
   struct Case {
     std::string what, json;
     std::vector<std::string> args;
+    std::string message = "";  ///< the whole error line, when the case checks it
   };
   auto edited = [&](const std::string& from, const std::string& to) {
     std::string s = goodJson;
@@ -209,10 +210,14 @@ TEST(BakeCommand, BadScenesAndArgumentsExitTwoAndWriteNothing) {
       {"two instances at one pose", edited("\"frame\": 25, \"sculpt\"", "\"frame\": 20, \"sculpt\""), {}},
       {"negative sigma", edited("\"sigma\": 1.0", "\"sigma\": -1.0"), {}},
       {"unknown format in the scene", edited("\"png\"]", "\"fbx\"]"), {}},
-      {"frames outside the shot", goodJson, {"--frames", "10:99"}},
-      {"reversed frames", goodJson, {"--frames", "10:5"}},
+      // The library says "frame range" and "formats"; the command names its flags.
+      {"frames outside the shot", goodJson, {"--frames", "10:99"},
+       "squashpose: error: --frames 10:99: outside the shot's frames 1:30\n"},
+      {"reversed frames", goodJson, {"--frames", "10:5"},
+       "squashpose: error: --frames 10:5: the first frame is after the last\n"},
       {"bad level", goodJson, {"--level", "9"}},
-      {"unknown format", goodJson, {"--formats", "glb,fbx"}},
+      {"unknown format", goodJson, {"--formats", "glb,fbx"},
+       "squashpose: error: --formats: unknown format 'fbx' (expected glb, obj, csv or png)\n"},
       {"unknown option", goodJson, {"--levle", "2"}},
   };
   for (const Case& c : cases) {
@@ -225,6 +230,9 @@ TEST(BakeCommand, BadScenesAndArgumentsExitTwoAndWriteNothing) {
     EXPECT_EQ(r.exitCode, 2) << c.what << ": " << r.err;
     EXPECT_EQ(r.err.rfind("squashpose: error: ", 0), 0u) << c.what << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n') >= 1, true) << c.what;
+    if (!c.message.empty()) {
+      EXPECT_EQ(r.err, c.message) << c.what;
+    }
     EXPECT_FALSE(fs::exists(out)) << c.what << ": wrote " << sp::test::listDir(out).size() << " files";
   }
   const sp::test::RunResult missing = sp::test::runCli({"bake", (dir / "absent.json").string(), "-o", (dir / "out").string()}, dir);
