@@ -12,6 +12,7 @@
 
 #include "cage/cage_io.h"
 #include "base/error.h"
+#include "base/file_io.h"
 
 namespace squashpose::cage {
 namespace {
@@ -85,25 +86,6 @@ std::string writeObjText(const Cage& cage) {
   return out;
 }
 
-void saveObj(const Cage& cage, const std::string& path) {
-  const std::string text = writeObjText(cage);
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  auto failWith = [&](const std::string& what, int error) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw InputError(path + ": cannot write: " + what + (error ? std::string(" (") + std::strerror(error) + ")" : ""));
-  };
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (file == nullptr) failWith("cannot create " + temporary, errno);
-  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  const int writeError = errno;
-  // fsync so that the rename cannot land before the data after a crash.
-  const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
-  const int flushError = errno;
-  const bool closed = std::fclose(file) == 0;
-  if (!written) failWith("write failed", writeError);
-  if (!flushed || !closed) failWith("flush failed", flushError);
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) failWith("rename from " + temporary + " failed", errno);
-}
+void saveObj(const Cage& cage, const std::string& path) { writeFileAtomically(path, writeObjText(cage)); }
 
 }  // namespace squashpose::cage

@@ -1,6 +1,7 @@
 #pragma once
-// Internal: conversion of a Cage into OpenSubdiv's topology. Not installed, not
-// included by public headers, so OpenSubdiv types stay out of the public API.
+// Internal: conversion of a Cage into OpenSubdiv's topology. A private header
+// (not in the installed package, not included by public headers), so
+// OpenSubdiv types stay out of the public API.
 #include <memory>
 #include <string>
 

@@ -703,7 +703,7 @@ def punch_x(frame):
 
 
 def lattice_rest(points, dims, padding):
-    """Rest lattice as the rig builds it (DESIGN §3): a regular grid over the
+    """Rest lattice as the rig builds it (docs/design.md §3): a regular grid over the
     rest cage's bounding box grown by padding·(largest extent) on every side;
     point order x fastest, then y, then z."""
     lo = [min(p[a] for p in points) for a in range(3)]
@@ -800,7 +800,7 @@ def make_punch():
 
 # ============================================================ pose-space report
 #
-# A re-implementation of the rig's pose features and RBF (DESIGN §3), used only
+# A re-implementation of the rig's pose features and RBF (docs/design.md §3), used only
 # to choose σ and instance frames while authoring, and to print what each
 # instance does over the shot. The C++ rig is the reference; the tests check it.
 
