@@ -11,18 +11,16 @@
 
 #include "cage/cage_io.h"
 #include "base/error.h"
+#include "base/file_io.h"
 
 namespace squashpose::cage {
 namespace {
 
-std::string readWholeFile(const std::string& path) {
+/// The cage file's bytes (base/file_io.h), with a clearer word for a folder.
+std::string readCageFile(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw InputError(path + ": is a directory, not a cage file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open (" + std::strerror(errno) + ")");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path + ": read failed");
-  return text;
+  return readWholeFile(path);
 }
 
 std::string lowerExtension(const std::string& path) {
@@ -35,9 +33,9 @@ std::string lowerExtension(const std::string& path) {
 
 Cage loadCage(const std::string& path, Scheme scheme, LoadReport* report) {
   const std::string ext = lowerExtension(path);
-  if (ext == ".obj") return parseObj(readWholeFile(path), path, scheme, report);
+  if (ext == ".obj") return parseObj(readCageFile(path), path, scheme, report);
   if (ext == ".off" || ext == ".ply") {
-    readWholeFile(path);  // the same clear message as for OBJ when missing or unreadable
+    readCageFile(path);  // the same clear message as for OBJ when missing or unreadable
     Cage cage = readMeshWithOpenMesh(path, report);
     cage.scheme = scheme;
     validateCage(cage, path, report);

@@ -97,7 +97,7 @@ TEST(BrokenFiles, MissingFileIsNamed) {
     loadCage(path);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot open (No such file or directory)");
+    EXPECT_EQ(std::string(e.what()), path + ": cannot read: No such file or directory");
   }
 }
 

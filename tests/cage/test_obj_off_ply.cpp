@@ -169,7 +169,7 @@ TEST(OffReader, MissingFile) {
     loadCage(::testing::TempDir() + "/missing.off");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.off: cannot open"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("missing.off: cannot read"), std::string::npos) << e.what();
   }
 }
 
