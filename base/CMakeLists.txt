@@ -16,6 +16,7 @@ squashpose_add_library(base
     error.h
     file_io.h
     memory_limit.h
+    name_table.h
     number_text.h
     parallel_for.h
     stale_files.h

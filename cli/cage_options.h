@@ -17,8 +17,6 @@ void addSchemeOption(ArgParser& parser);
 cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args,
                               const std::string& path);
 
-std::string_view schemeName(cage::Scheme scheme);
-
 /// Adds --max-memory SIZE (the memory a run may plan to use; see docs/limits.md).
 void addMemoryOption(ArgParser& parser);
 /// Applies --max-memory when given (it overrides SQUASHPOSE_MAX_MEMORY).

@@ -5,6 +5,7 @@ squashpose_add_library(scene
   SOURCES
     json_format.cpp
     json_reader.cpp
+    names.cpp
     per_vertex_files.cpp
     point_file.cpp
     pose_dimensions.cpp
@@ -22,6 +23,7 @@ squashpose_add_library(scene
     json_reader.h
     scene_reader.h
   PUBLIC_HEADERS
+    names.h
     per_vertex_files.h
     point_file.h
     pose_dimensions.h

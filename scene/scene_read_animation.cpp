@@ -57,7 +57,7 @@ void SceneReader::readTransform(const Json& v, const std::string& path) {
   TransformTrack& t = scene_.animation.transform;
   t.interpolation = kFileDefaultInterpolation;  // what a file without the key has always meant
   if (v.contains("interpolation"))
-    if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolations)) {
+    if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolationNames)) {
       if (*i == Interpolation::Bezier)
         r_.problem(childPath(path, "interpolation"), kTransformBezierRefusal);
       else t.interpolation = *i;
@@ -123,7 +123,7 @@ void SceneReader::readCurve(const Json& v, const std::string& path, ScalarCurve&
   if (!r_.object(v, path, sceneKeys("animation.channels.*"), {"keys"})) return;
   c.interpolation = kFileDefaultInterpolation;  // what a file without the key has always meant
   if (v.contains("interpolation"))
-    if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolations))
+    if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolationNames))
       c.interpolation = *i;
   if (!v.contains("keys") || !r_.array(v["keys"], childPath(path, "keys"))) return;
   const Json& keys = v["keys"];

@@ -192,3 +192,20 @@ TEST(PoseTrack, ARepeatedDimensionIsRefused) {
   spec.features = {px, {FeatureKind::Velocity, {true, false, false}, ""}, {FeatureKind::Direction, {true, false, false}, ""}};
   EXPECT_EQ(track(s, spec).names, (std::vector<std::string>{"position.x", "position.y", "velocity.x", "direction.x"}));
 }
+
+// Speed takes a mask (scene/names.h): the length of the masked velocity, one
+// dimension. A straight line at (3, 4, 12) units per frame has ground (xz)
+// speed √(3² + 12²)·fps and full speed 13·fps.
+TEST(PoseTrack, MaskedSpeedIsTheLengthOfTheMaskedVelocity) {
+  const double fps = 24;
+  const Scene s = test::makeScene(1, 5, [](int f) { return Eigen::Vector3d(3 * f, 4 * f, 12 * f); }, fps);
+  PoseSpaceSpec spec;
+  spec.normalisation = Normalisation::None;
+  spec.features = {{FeatureKind::Speed, {true, false, true}, ""}, {FeatureKind::Speed, {true, true, true}, ""}};
+  const PoseTrack t = track(s, spec);
+  ASSERT_EQ(t.raw.cols(), 2);
+  for (Eigen::Index f = 0; f < t.raw.rows(); ++f) {
+    EXPECT_NEAR(t.raw(f, 0), std::sqrt(153.0) * fps, 1e-9) << f;
+    EXPECT_NEAR(t.raw(f, 1), 13.0 * fps, 1e-9) << f;
+  }
+}
