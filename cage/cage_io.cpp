@@ -33,9 +33,9 @@ std::string lowerExtension(const std::string& path) {
 
 Cage loadCage(const std::string& path, Scheme scheme, LoadReport* report) {
   const std::string ext = lowerExtension(path);
-  if (ext == ".obj") return parseObj(readWholeFile(path), path, scheme, report);
-  if (ext == ".off") return parseOff(readWholeFile(path), path, scheme, report);
-  if (ext == ".ply") return parsePly(readWholeFile(path), path, scheme, report);
+  if (ext == ".obj") return parseObj(readCageFile(path), path, scheme, report);
+  if (ext == ".off") return parseOff(readCageFile(path), path, scheme, report);
+  if (ext == ".ply") return parsePly(readCageFile(path), path, scheme, report);
   throw InputError(path + ": unknown cage file type '" + ext + "' (expected .obj, .off or .ply)");
 }
 

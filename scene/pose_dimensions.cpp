@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include "scene/names.h"
+
 namespace squashpose::scene {
 
 namespace {
@@ -13,7 +15,7 @@ const char* const kAxisNames[3] = {"x", "y", "z"};
 std::vector<std::string> featureDimensionNames(const Feature& feature) {
   switch (feature.kind) {
     case FeatureKind::Speed:
-      return {featureKindName(feature.kind)};
+      return {std::string(featureKindName(feature.kind))};
     case FeatureKind::Channel:
       return {feature.channel};
     case FeatureKind::Position:
