@@ -526,14 +526,27 @@ void Refiner::Impl::buildNormals(const OutputBuild& b) {
     }
     return;
   }
+  // Each incident face counts whole, as all of its fan triangles: their area
+  // vectors sum to the face's own, whichever triangle the vertex is in.
   tables.facesPerNormal = 3;
-  std::vector<std::vector<int>> incident(outputVertices);
-  for (std::size_t f = 0; f < faces.size() / 3; ++f)
-    for (int x = 0; x < 3; ++x) incident[faces[3 * f + x]].push_back(static_cast<int>(f));
+  std::vector<std::vector<int>> incident(outputVertices);  // first fan triangle of each incident face
+  std::vector<int> fanSize;                                // per first fan triangle: triangles in its face
+  int triangle = 0;
+  for (std::size_t i = 0; i < b.nativeFaces.size(); ++i) {
+    std::size_t j = i;
+    while (b.nativeFaces[j] >= 0) ++j;
+    const int n = static_cast<int>(j - i);
+    for (std::size_t k = i; k < j; ++k) incident[b.nativeFaces[k]].push_back(triangle);
+    fanSize.resize(static_cast<std::size_t>(triangle) + 1);
+    fanSize[static_cast<std::size_t>(triangle)] = n - 2;
+    triangle += n - 2;
+    i = j;
+  }
   for (int v = 0; v < outputVertices; ++v) {
     if (!b.needsFaceNormal[v] || !b.used[v]) continue;
-    for (int f : incident[v])
-      for (int x = 0; x < 3; ++x) tables.nrmFaces.push_back(faces[3 * f + x]);
+    for (int first : incident[v])
+      for (int f = first; f < first + fanSize[static_cast<std::size_t>(first)]; ++f)
+        for (int x = 0; x < 3; ++x) tables.nrmFaces.push_back(faces[3 * f + x]);
     tables.nrmOut.push_back(v);
     tables.nrmOffsets.push_back(static_cast<int>(tables.nrmFaces.size()) / 3);
   }
