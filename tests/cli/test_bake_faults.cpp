@@ -76,7 +76,7 @@ TEST(BakeFaults, AFullDiskAtAnyPointLeavesTheFolderAsItWas) {
       EXPECT_EQ(sp::test::listDir(out), std::vector<std::string>{"keep.txt"}) << formats << " " << bytes;
     }
   }
-  EXPECT_GE(failures, 20);  // most sizes are too small for most format sets
+  EXPECT_GE(failures, 10);  // the small sizes for the big format sets (CSV and PNG alone are small)
 
   // A folder the bake had to create is removed with it.
   const fs::path mount = dir / "disk";
@@ -151,6 +151,7 @@ TEST(BakeFaults, DeadBakesLeftoversAreRemovedByTheNextBakeOfTheName) {
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(6));
   const fs::path out = dir / "out";
   const std::string live = std::to_string(::getpid());  // this test is running
+  fs::create_directories(out);
   for (const std::string& name : {"cube.glb.tmp." + kDeadPid, "cube_0001.obj.tmp." + kDeadPid,
                                   "cube.glb.tmp." + live, "other.glb.tmp." + kDeadPid, std::string("cube.tmp.notapid"),
                                   std::string("keep.txt")})
