@@ -77,7 +77,7 @@ int runBake(Args args) {
       "Bakes a scene's shot to files: a GLB blend-shape animation (glTF 2.0), an OBJ per\n"
       "frame, the pose features and instance weights as CSV, and a PNG plot of them.\n"
       "Options default to the scene's \"output\" settings. Nothing is written when the\n"
-      "scene or an option is bad (exit 2); every file is written whole or not at all.");
+      "scene or an option is bad (exit 2); the files are written all together or not at all.");
   parser.positional("SCENE", "the scene file (JSON)")
       .option("--output", "DIR", "folder for the files, created if missing (default .)", "-o")
       .option("--frames", "A:B", "frames to bake, inside the shot (default the whole shot)")
