@@ -180,6 +180,9 @@ struct Layer {
 
 struct OutputSettings {
   int level = 2;                  ///< refinement level 0..6
+  /// The viewer's display level 0..6, as Blender's "Levels Viewport" beside
+  /// its render level; absent: `level`. Bakes never read it.
+  std::optional<int> viewportLevel;
   bool limit = true;              ///< limit surface (true) or level-L vertices
   std::vector<std::string> formats = {"glb", "csv", "png"};  ///< of glb, obj, csv, png
   std::string name;               ///< base name of output files; "" = scene file's stem

@@ -20,7 +20,7 @@ const std::vector<SceneKeyPlace>& sceneKeyPlaces() {
       {"layers[].carrier", {"lattice"}},
       {"layers[].carrier.lattice", {"points", "padding", "basis"}},
       {"layers[].instances[]", {"name", "frame", "enabled", "null", "sculpt", "deltas"}},
-      {"output", {"level", "limit", "formats", "name"}},
+      {"output", {"level", "viewportLevel", "limit", "formats", "name"}},
   };
   return places;
 }

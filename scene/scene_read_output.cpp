@@ -1,4 +1,4 @@
-// The "output" section: level, limit, formats and base name.
+// The "output" section: level, viewport level, limit, formats and base name.
 #include <algorithm>
 
 #include "scene/scene_keys.h"
@@ -13,6 +13,11 @@ void SceneReader::readOutput(const Json& v, const std::string& path) {
     if (auto l = r_.integer(v["level"], childPath(path, "level"))) {
       if (*l >= 0 && *l <= 6) o.level = *l;
       else r_.problem(childPath(path, "level"), "expected 0..6, got " + std::to_string(*l));
+    }
+  if (v.contains("viewportLevel"))
+    if (auto l = r_.integer(v["viewportLevel"], childPath(path, "viewportLevel"))) {
+      if (*l >= 0 && *l <= 6) o.viewportLevel = static_cast<int>(*l);
+      else r_.problem(childPath(path, "viewportLevel"), "expected 0..6, got " + std::to_string(*l));
     }
   if (v.contains("limit"))
     if (auto l = r_.boolean(v["limit"], childPath(path, "limit"))) o.limit = *l;

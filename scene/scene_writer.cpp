@@ -201,9 +201,10 @@ std::string sceneText(const Scene& scene, const Rebase& rebase,
   for (std::size_t li = 0; li < scene.layers.size(); ++li)
     layers.push_back(layerJson(scene.layers[li], static_cast<int>(li), rebase, newFiles));
   doc["layers"] = layers;
-  Json output = {{"level", scene.output.level},
-                 {"limit", scene.output.limit},
-                 {"formats", scene.output.formats}};
+  Json output = {{"level", scene.output.level}};
+  if (scene.output.viewportLevel) output["viewportLevel"] = *scene.output.viewportLevel;
+  output["limit"] = scene.output.limit;
+  output["formats"] = scene.output.formats;
   if (!scene.output.name.empty()) output["name"] = scene.output.name;
   doc["output"] = output;
   return formatJson(doc);

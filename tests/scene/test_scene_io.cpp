@@ -133,14 +133,17 @@ TEST_F(SceneIoTest, EveryOptionRoundTrips) {
                              "normalise": "none"},
        "carrier": {"lattice": {"points": [4, 3, 2], "padding": 0.25}},
        "instances": [{"name": "d", "frame": 7, "deltas": [)" + deltas + R"(]}]}],
-    "output": {"level": 3, "limit": false, "formats": ["obj"], "name": "shot"}})";
+    "output": {"level": 3, "viewportLevel": 1, "limit": false, "formats": ["obj"], "name": "shot"}})";
   const Scene s = parseScene(text, file("s.json"));
   EXPECT_EQ(s.cage.scheme, cage::Scheme::Bilinear);
   EXPECT_EQ(s.layers[0].poseSpace.features[0].mask, (std::array<bool, 3>{true, false, true}));
   EXPECT_EQ(s.layers[1].instances[0].shape.rows(), 24);
   EXPECT_EQ(s.layers[1].instances[0].shape(3, 2), 1e-07);
   EXPECT_EQ(s.animation.channels.at("exhale").keys[1].outSlope, -0.125);
+  EXPECT_EQ(s.output.level, 3);
+  EXPECT_EQ(s.output.viewportLevel, 1);
   const std::string saved = sceneToJson(s);
+  EXPECT_NE(saved.find("\"level\": 3, \"viewportLevel\": 1,"), std::string::npos) << saved;
   const Scene again = parseScene(saved, file("s.json"));
   expectSameScene(s, again);
   EXPECT_EQ(sceneToJson(again), saved);

@@ -100,6 +100,7 @@ inline void expectSameScene(const Scene& a, const Scene& b, bool samePaths = tru
     }
   }
   EXPECT_EQ(a.output.level, b.output.level);
+  EXPECT_EQ(a.output.viewportLevel, b.output.viewportLevel);
   EXPECT_EQ(a.output.limit, b.output.limit);
   EXPECT_EQ(a.output.formats, b.output.formats);
   EXPECT_EQ(a.output.name, b.output.name);
