@@ -340,3 +340,31 @@ TEST(ViewerSession, RenamingAnInstanceRenamesTheSculptFileTheSessionWrote) {
   EXPECT_EQ(again.scene().layers[0].instances[1].sculptFile, "ball_squash.obj");
   EXPECT_TRUE(again.output().worldCage.isApprox(s.output().worldCage, 1e-12));
 }
+
+TEST(ViewerSession, TheDisplayLevelIsTheScenesViewportLevelAndIsSaved) {
+  const std::filesystem::path dir = fixtures::copyAsset("ball", "viewport-level");
+  const std::string path = (dir / "ball.json").string();
+  Session s;
+  ASSERT_TRUE(s.open(path)) << s.error();
+  const int bakeLevel = s.scene().output.level;
+  ASSERT_FALSE(s.scene().output.viewportLevel.has_value());
+  EXPECT_EQ(s.display().level, std::min(bakeLevel, 5));  // none saved: the bake's level
+  const int viewport = bakeLevel == 1 ? 2 : 1;
+  const int verticesBefore = s.refiner().outputVertexCount();
+  ASSERT_TRUE(s.setDisplay({viewport, s.display().limit})) << s.error();
+  EXPECT_NE(s.refiner().outputVertexCount(), verticesBefore);
+  EXPECT_TRUE(s.modified());
+  ASSERT_TRUE(s.save()) << s.error();
+  EXPECT_NE(squashpose::readWholeFile(path).find("\"viewportLevel\": " + std::to_string(viewport)),
+            std::string::npos);
+
+  Session again;
+  ASSERT_TRUE(again.open(path)) << again.error();
+  EXPECT_EQ(again.display().level, viewport);
+  EXPECT_EQ(again.scene().output.level, bakeLevel);  // the bake's level is untouched
+  EXPECT_EQ(again.refiner().outputVertexCount(), s.refiner().outputVertexCount());
+  // A level for this session only leaves the scene as it is.
+  ASSERT_TRUE(again.setDisplay({viewport == 1 ? 2 : 1, again.display().limit}, false));
+  EXPECT_FALSE(again.modified());
+  EXPECT_EQ(again.scene().output.viewportLevel, viewport);
+}

@@ -12,7 +12,7 @@ const char* appUsage() {
          "  --screenshot OUT.png  render one frame (offscreen) to OUT.png and exit\n"
          "  --size WxH            window or capture size (default 1280x800)\n"
          "  --no-ui               capture/show the 3D viewport only\n"
-         "  --level L             display refinement level 0..5 (default: the scene's)\n"
+         "  --level L             display level 0..5 for this session (default: the scene's viewport level)\n"
          "  --ghosts              show the ghosts of the nearest pose instances\n"
          "  --side-by-side        compare with and without the deformation\n"
          "  --samples N           multisampling (default 4; off when interactive on\n"

@@ -112,7 +112,7 @@ bool ViewerApp::initWindow(std::string* error) {
 
 void ViewerApp::openScene(const std::string& path) {
   if (session_.open(path)) {
-    if (options_.level) session_.setDisplay({*options_.level, session_.display().limit});
+    if (options_.level) session_.setDisplay({*options_.level, session_.display().limit}, false);
     controller_.chosenInstance = -1;
     layout(options_.width, options_.height);
     controller_.frameObject();

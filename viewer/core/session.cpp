@@ -30,7 +30,7 @@ bool Session::setScene(scene::Scene scene) {
   std::unique_ptr<deformer::Rig> rig;
   std::unique_ptr<cage::Refiner> refiner;
   DisplaySettings display;
-  display.level = std::clamp(scene.output.level, 0, 5);
+  display.level = std::clamp(scene.output.viewportLevel.value_or(scene.output.level), 0, 5);
   display.limit = scene.output.limit;
   try {
     deformer::RigOptions options;
@@ -81,7 +81,7 @@ std::vector<std::string> Session::warnings() const {
   return out;
 }
 
-bool Session::setDisplay(const DisplaySettings& display) {
+bool Session::setDisplay(const DisplaySettings& display, bool keepInScene) {
   if (!rig_) return false;
   DisplaySettings d = display;
   d.level = std::clamp(d.level, 0, 5);
@@ -97,6 +97,11 @@ bool Session::setDisplay(const DisplaySettings& display) {
     return false;
   }
   display_ = d;
+  if (keepInScene && d.level != scene_.output.viewportLevel.value_or(scene_.output.level)) {
+    scene_.output.viewportLevel = d.level;
+    modified_ = true;
+    autosaved_ = false;
+  }
   triangles_.assign(refiner_->outputFaceIndices().begin(), refiner_->outputFaceIndices().end());
   ++topologyVersion_;
   cageDirty_ = true;

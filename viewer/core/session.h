@@ -42,10 +42,12 @@ namespace squashpose::viewer {
 using cage::Points3f;
 using cage::Points3d;
 
-/// How the surface is shown (not saved with the scene, as Blender's viewport
-/// level is not its render level).
+/// How the surface is shown. The level is the scene's viewport level
+/// (output.viewportLevel, else output.level), kept apart from the bake's level
+/// as Blender's "Levels Viewport" is from "Render"; the limit setting is a
+/// view setting only.
 struct DisplaySettings {
-  int level = 2;       ///< refinement level 0..5; default the scene's output level (clamped)
+  int level = 2;       ///< refinement level 0..5; default the scene's viewport level (clamped)
   bool limit = true;   ///< limit surface or level-L vertices; default the scene's
 };
 
@@ -104,7 +106,10 @@ class Session {
   // -------------------------------------------------------------- display
   const DisplaySettings& display() const { return display_; }
   /// Rebuilds the display refiner. Returns false (error() set) if it cannot.
-  bool setDisplay(const DisplaySettings& display);
+  /// A level other than the scene's viewport level becomes it (an unsaved
+  /// edit, saved as output.viewportLevel) unless `keepInScene` is false (a
+  /// level given on the command line for one session).
+  bool setDisplay(const DisplaySettings& display, bool keepInScene = true);
   const cage::Refiner& refiner() const { return *refiner_; }
   /// Triangles of the display surface (3 indices each), fixed per refiner.
   const std::vector<std::uint32_t>& triangles() const { return triangles_; }
