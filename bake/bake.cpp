@@ -13,23 +13,25 @@
 #include "base/file_io.h"
 #include "base/parallel_for.h"
 #include "base/error.h"
+#include "base/memory_limit.h"
 #include "bake/export_csv.h"
 #include "bake/export_glb.h"
 #include "bake/export_obj_sequence_commits.h"
 #include "bake/export_obj_sequence.h"
 #include "bake/export_plot.h"
+#include "bake/staging.h"
 #include "deformer/shot_samples.h"
 #include "bake/text_fields.h"
 #include "base/number_text.h"
+#include "deformer/diagnostics.h"
 #include "deformer/rig.h"
+#include "scene/names.h"
 
 namespace squashpose::bake {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-const std::vector<std::string> kFormats = {"glb", "obj", "csv", "png"};
 
 // OBJ frames written and waiting to be flushed and renamed; each holds a
 // file descriptor, none holds memory (their bytes are in the page cache).
@@ -41,13 +43,40 @@ bool wants(const std::vector<std::string>& formats, const char* format) {
   return std::find(formats.begin(), formats.end(), format) != formats.end();
 }
 
+/// "glb, obj, csv or png" (lastJoin " or ") from the one format table.
+std::string formatList(const char* lastJoin) {
+  std::string out;
+  for (std::size_t i = 0; i < scene::kOutputFormatNames.size(); ++i) {
+    if (i > 0) out += i + 1 == scene::kOutputFormatNames.size() ? lastJoin : ", ";
+    out += scene::kOutputFormatNames[i];
+  }
+  return out;
+}
+
 int parseInt(std::string_view text, std::string_view whole) {
   int value = 0;
   const char* end = text.data() + text.size();
   const auto result = std::from_chars(text.data(), end, value);
   if (text.empty() || result.ec != std::errc() || result.ptr != end)
-    throw InputError("--frames: expected A:B with integer frames, got '" + std::string(whole) + "'");
+    throw InputError("frame range: expected A:B with integer frames, got '" + std::string(whole) + "'");
   return value;
+}
+
+// A name as a message can show it: quoted, NUL and other control bytes as \xNN.
+std::string printableName(const std::string& name) {
+  std::string out = "'";
+  for (const char c : name) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+      continue;
+    }
+    static const char kHex[] = "0123456789abcdef";
+    out += "\\x";
+    out += kHex[byte >> 4];
+    out += kHex[byte & 15];
+  }
+  return out + "'";
 }
 
 // Everything checked before a file is touched.
@@ -63,18 +92,19 @@ struct Plan {
 Plan makePlan(const scene::Scene& scene, const BakeOptions& options) {
   Plan plan;
   plan.formats = options.formats ? *options.formats : scene.output.formats;
-  if (plan.formats.empty()) throw InputError("formats: nothing to bake (give some of glb, obj, csv, png)");
+  if (plan.formats.empty())
+    throw InputError("formats: nothing to bake (give some of " + formatList(", ") + ")");
   for (const std::string& format : plan.formats)
-    if (!wants(kFormats, format.c_str()))
-      throw InputError("formats: unknown format '" + format + "' (expected glb, obj, csv or png)");
+    if (!scene::isOutputFormat(format))
+      throw InputError("formats: unknown format '" + format + "' (expected " + formatList(" or ") + ")");
 
   const scene::FrameRange shot = scene.animation.range;
   plan.frames = options.frames.value_or(shot);
   if (plan.frames.first > plan.frames.last)
-    throw InputError("--frames " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
+    throw InputError("frame range " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
                      ": the first frame is after the last");
   if (plan.frames.first < shot.first || plan.frames.last > shot.last)
-    throw InputError("--frames " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
+    throw InputError("frame range " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
                      ": outside the shot's frames " + std::to_string(shot.first) + ":" + std::to_string(shot.last));
 
   plan.level = options.level.value_or(scene.output.level);
@@ -85,7 +115,7 @@ Plan makePlan(const scene::Scene& scene, const BakeOptions& options) {
   plan.name = options.name.empty() ? defaultBakeName(scene) : options.name;
   if (plan.name.empty() || plan.name == "." || plan.name == ".." ||
       plan.name.find_first_of("/\\") != std::string::npos || plan.name.find('\0') != std::string::npos)
-    throw InputError("output name '" + plan.name + "': expected a file name without folders");
+    throw InputError("output name " + printableName(plan.name) + ": expected a file name without folders or NUL characters");
 
   plan.outDir = options.outDir.empty() ? fs::path(".") : fs::path(options.outDir);
   std::error_code ec;
@@ -189,7 +219,7 @@ scene::FrameRange parseFrameRange(std::string_view text) {
     range.last = parseInt(text.substr(colon + 1), text);
   }
   if (range.first > range.last)
-    throw InputError("--frames " + std::string(text) + ": the first frame is after the last");
+    throw InputError("frame range " + std::string(text) + ": the first frame is after the last");
   return range;
 }
 
@@ -199,9 +229,9 @@ std::vector<std::string> parseFormats(std::string_view text) {
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
     const std::string format(text.substr(start, comma - start));
-    if (format.empty()) throw InputError("--formats '" + std::string(text) + "': empty format name");
-    if (!wants(kFormats, format.c_str()))
-      throw InputError("--formats: unknown format '" + format + "' (expected glb, obj, csv or png)");
+    if (format.empty()) throw InputError("formats '" + std::string(text) + "': empty format name");
+    if (!scene::isOutputFormat(format))
+      throw InputError("formats: unknown format '" + format + "' (expected " + formatList(" or ") + ")");
     if (!wants(formats, format.c_str())) formats.push_back(format);
     start = comma + 1;
   }
@@ -214,6 +244,9 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
   const bool glb = wants(plan.formats, "glb"), obj = wants(plan.formats, "obj");
   const bool csv = wants(plan.formats, "csv"), png = wants(plan.formats, "png");
 
+  checkMemoryEstimate("baking " + std::to_string(plan.frames.count()) + " frames at level " +
+                          std::to_string(plan.level),
+                      estimateBakeMemory(scene, options));
   deformer::RigOptions rigOptions;
   rigOptions.buildRefiner = glb || obj;
   rigOptions.level = plan.level;
@@ -226,24 +259,25 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
 
   BakeResult result;
   result.compileSeconds = compileSeconds;
-  for (int l = 0; l < rig.layerCount(); ++l)
-    for (const std::string& warning : rig.diagnostics(l).warnings) result.warnings.push_back(warning);
+  result.warnings = deformer::shotWarnings(scene, rig);
   result.frames = plan.frames.count();
 
-  std::error_code ec;
-  fs::create_directories(plan.outDir, ec);
-  if (ec) throw InputError(plan.outDir.string() + ": cannot create the output folder: " + ec.message());
+  // Every file goes to a staging folder first and is moved into place only
+  // when all are written: a failed bake leaves the output folder as it was.
+  StagingFolder staging(plan.outDir, plan.name);
+  Plan staged = plan;
+  staged.outDir = staging.path();
 
   ProgressReporter reporter(options, plan.frames.count(), start);
   const deformer::ShotSamples samples = deformer::sampleShot(rig, plan.frames);
   auto write = [&](const std::string& file, std::string_view bytes) {
-    const std::string path = (plan.outDir / file).string();
+    const std::string path = (staged.outDir / file).string();
     writeFileAtomically(path, bytes);
     result.files.push_back(path);
     result.bytes += bytes.size();
   };
 
-  if (obj) writeObjSequence(rig, plan, options.threads, reporter, result.files, result.bytes);
+  if (obj) writeObjSequence(rig, staged, options.threads, reporter, result.files, result.bytes);
   if (glb) {
     GlbOptions glbOptions;
     glbOptions.name = plan.name;
@@ -269,6 +303,7 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
     write(plan.name + ".png", posePlotPng(samples, plotOptions));
     reporter.report("png", 1, 1, false);
   }
+  result.files = staging.commit(result.files);
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }

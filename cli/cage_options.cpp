@@ -1,12 +1,15 @@
 #include "cli/cage_options.h"
 
 #include <charconv>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <system_error>
 
 #include "base/file_io.h"
+#include "base/memory_limit.h"
 #include "cage/cage_io.h"
+#include "cage/scheme_names.h"
 #include "base/error.h"
 
 namespace squashpose::cli {
@@ -17,22 +20,11 @@ void addSchemeOption(ArgParser& parser) {
                 "or bilinear");
 }
 
-std::string_view schemeName(cage::Scheme scheme) {
-  switch (scheme) {
-    case cage::Scheme::CatmullClark: return "catmark";
-    case cage::Scheme::Loop: return "loop";
-    case cage::Scheme::Bilinear: return "bilinear";
-  }
-  return "catmark";
-}
-
 cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args,
                               const std::string& path) {
-  const std::string name =
-      parser.choiceValue(args, "--scheme", "catmark", {"catmark", "loop", "bilinear"});
-  const cage::Scheme scheme = name == "loop"       ? cage::Scheme::Loop
-                              : name == "bilinear" ? cage::Scheme::Bilinear
-                                                   : cage::Scheme::CatmullClark;
+  const std::string name = parser.choiceValue(args, "--scheme", std::string(cage::kSchemeNames[0].name),
+                                              namesOf(cage::kSchemeNames));
+  const cage::Scheme scheme = valueNamed(cage::kSchemeNames, name).value_or(cage::Scheme::CatmullClark);
   cage::LoadReport report;
   cage::Cage cage = cage::loadCage(path, scheme, &report);
   for (const std::string& w : report.warnings) std::cerr << "squashpose: warning: " << w << "\n";
@@ -60,6 +52,33 @@ void writeOutputFile(const std::string& path, std::string_view bytes) {
     if (ec) throw InputError(path + ": cannot create folder " + parent.string() + ": " + ec.message());
   }
   writeFileAtomically(path, bytes);
+}
+
+}  // namespace squashpose::cli
+
+namespace squashpose::cli {
+
+void addMemoryOption(ArgParser& parser) {
+  parser.option("--max-memory", "SIZE",
+                "memory the run may plan to use, e.g. 4G or 512M (default SQUASHPOSE_MAX_MEMORY, else the "
+                "machine's memory)");
+}
+
+void applyMemoryOption(const ArgParser& parser, const ParsedArgs& args) {
+  const auto text = args.value("--max-memory");
+  if (!text) return;
+  const auto bytes = parseByteSize(*text);
+  if (!bytes) parser.fail("--max-memory " + *text + ": expected a size such as 4G, 512M or 2000000000");
+  setMemoryLimit(*bytes);
+}
+
+void applyMemoryEnvironment() {
+  const char* text = std::getenv("SQUASHPOSE_MAX_MEMORY");
+  if (text == nullptr || *text == '\0') return;
+  const auto bytes = parseByteSize(text);
+  if (!bytes)
+    throw InputError(std::string("SQUASHPOSE_MAX_MEMORY=") + text + ": expected a size such as 4G, 512M or 2000000000");
+  setMemoryLimit(*bytes);
 }
 
 }  // namespace squashpose::cli

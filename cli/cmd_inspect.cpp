@@ -3,14 +3,19 @@
 // that frame", printed before anything is baked.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <sstream>
 
+#include "base/number_text.h"
 #include "cli/args.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
+#include "bake/bake.h"
+#include "base/memory_limit.h"
+#include "deformer/diagnostics.h"
 #include "deformer/rig.h"
+#include "cage/scheme_names.h"
+#include "scene/names.h"
 #include "scene/scene_io.h"
 
 namespace squashpose::cli {
@@ -20,10 +25,6 @@ using scene::Layer;
 using deformer::Rig;
 using scene::Scene;
 
-/// Instances closer than this many σ are reported: φ > 0.995 there, so the two
-/// rows of Φ are nearly equal and the solve amplifies their difference.
-constexpr double kTooCloseInSigma = 0.1;
-
 ArgParser inspectParser() {
   ArgParser p("inspect", "SCENE",
               "Prints each layer's pose space (dimensions, masks, scales), every instance's raw\n"
@@ -32,18 +33,13 @@ ArgParser inspectParser() {
               "warnings (instances too close, sigma far from the suggestion, instance frames\n"
               "outside the animation). Nothing is written.");
   p.positional("SCENE", "the scene file (JSON)");
+  addMemoryOption(p);
   return p;
-}
-
-std::string num(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", x);
-  return buffer;
 }
 
 std::string vectorText(const Eigen::VectorXd& v) {
   std::string out = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + num(v[i]);
+  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + readableNumber(v[i]);
   return out + "]";
 }
 
@@ -60,11 +56,9 @@ std::string pad(const std::string& s, std::size_t width) {
 }
 
 std::string featureText(const scene::Feature& f) {
-  static const char* names[] = {"position", "velocity", "acceleration", "speed", "direction",
-                                "channel"};
-  std::string out = names[static_cast<int>(f.kind)];
+  std::string out(scene::featureKindName(f.kind));
   if (f.kind == scene::FeatureKind::Channel) return out + " \"" + f.channel + "\"";
-  if (f.kind == scene::FeatureKind::Speed) return out;
+  if (!scene::featureTakesMask(f.kind)) return out;
   out += " (mask ";
   for (int k = 0; k < 3; ++k)
     if (f.mask[k]) out += "xyz"[k];
@@ -88,23 +82,6 @@ std::string normalisationText(const scene::PoseSpaceSpec& p) {
   return "";
 }
 
-/// Instances whose frame is outside the shot cannot be given a pose; they are
-/// left out of a copy of the scene (with a warning) so the rest can be inspected.
-std::vector<std::vector<std::string>> leaveOutOfShot(Scene& scene) {
-  std::vector<std::vector<std::string>> warnings(scene.layers.size());
-  const scene::FrameRange r = scene.animation.range;
-  for (std::size_t l = 0; l < scene.layers.size(); ++l)
-    for (scene::PoseInstance& i : scene.layers[l].instances)
-      if (i.frame < r.first || i.frame > r.last) {
-        warnings[l].push_back("instance \"" + i.name + "\" is at frame " + std::to_string(i.frame) +
-                              ", outside the animation (" + std::to_string(r.first) + ".." +
-                              std::to_string(r.last) + ")" +
-                              (i.enabled ? ": left out here; compile and bake refuse it" : ""));
-        i.enabled = false;
-      }
-  return warnings;
-}
-
 void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
                 std::vector<std::string> warnings) {
   const Layer& layer = scene.layers[static_cast<std::size_t>(l)];
@@ -119,8 +96,7 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
               : "lattice carrier " + std::to_string(layer.lattice.points[0]) + "x" +
                     std::to_string(layer.lattice.points[1]) + "x" +
                     std::to_string(layer.lattice.points[2]) +
-                    (layer.lattice.basis == scene::LatticeBasis::Bernstein ? " bernstein"
-                                                                              : " bspline"))
+                    " " + std::string(nameOf(scene::kLatticeBasisNames, layer.lattice.basis)))
       << ", " << n << " of " << layer.instances.size() << " instances enabled\n";
   out << "  tracker: " << trackerText(layer.poseSpace.tracker) << "\n  features:";
   for (const scene::Feature& f : layer.poseSpace.features) out << " " << featureText(f) << ";";
@@ -129,7 +105,7 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
       << normalisationText(layer.poseSpace) << "\n";
   for (std::size_t k = 0; k < space.dimensionNames.size(); ++k)
     out << "    " << pad(space.dimensionNames[k], 22) << "scale "
-        << num(space.scales[static_cast<Eigen::Index>(k)]) << "\n";
+        << readableNumber(space.scales[static_cast<Eigen::Index>(k)]) << "\n";
 
   out << "  instances (pose at the instance's frame, raw and normalised):\n";
   std::size_t nameWidth = 8;
@@ -137,10 +113,8 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
   for (int i = 0; i < n; ++i) {
     const int frame = rig.instanceFrame(l, i);
     const auto& inst = layer.instances[static_cast<std::size_t>(rig.instanceSceneIndex(l, i))];
-    const char* kind = inst.kind == scene::InstanceShape::Null     ? "null  "
-                       : inst.kind == scene::InstanceShape::Sculpt ? "sculpt"
-                                                                      : "deltas";
-    out << "    " << pad(rig.instanceName(l, i), nameWidth) << kind << "  frame "
+    const std::string kind(nameOf(scene::kInstanceShapeNames, inst.kind));
+    out << "    " << pad(rig.instanceName(l, i), nameWidth) << pad(kind, 7) << " frame "
         << pad(std::to_string(frame), 5) << "raw " << vectorText(rig.rawPose(l, frame))
         << "  normalised " << vectorText(rig.normalisedPose(l, frame)) << "\n";
   }
@@ -153,27 +127,18 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
     out << "\n";
     for (int i = 0; i < n; ++i) {
       out << "    " << pad(bracketed(i) + " " + rig.instanceName(l, i), nameWidth + 5);
-      for (int j = 0; j < n; ++j) out << pad(i == j ? "-" : num(d.poseDistances(i, j)), 9);
+      for (int j = 0; j < n; ++j) out << pad(i == j ? "-" : readableNumber(d.poseDistances(i, j)), 9);
       out << "\n";
     }
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j)
-        if (d.poseDistances(i, j) < kTooCloseInSigma * d.sigma)
-          warnings.push_back("instances \"" + rig.instanceName(l, i) + "\" (frame " +
-                             std::to_string(rig.instanceFrame(l, i)) + ") and \"" +
-                             rig.instanceName(l, j) + "\" (frame " +
-                             std::to_string(rig.instanceFrame(l, j)) + ") are " +
-                             num(d.poseDistances(i, j)) + " apart, under " + num(kTooCloseInSigma) +
-                             " sigma: nearly the same pose (remove one, add a pose dimension, "
-                             "or set lambda)");
   }
-  out << "  condition estimate of (Phi + lambda I): " << num(d.conditionEstimate)
-      << (layer.lambda > 0 ? "  (lambda " + num(layer.lambda) + ")" : "") << "\n";
-  out << "  sigma: " << num(d.sigma) << (layer.sigma ? " (given)" : " (suggested, none given)")
-      << ", suggested " << num(d.suggestedSigma);
+  out << "  condition estimate of (Phi + lambda I): " << readableNumber(d.conditionEstimate)
+      << (layer.lambda > 0 ? "  (lambda " + readableNumber(layer.lambda) + ")" : "") << "\n";
+  out << "  sigma: " << readableNumber(d.sigma) << (layer.sigma ? " (given)" : " (suggested, none given)")
+      << ", suggested " << readableNumber(d.suggestedSigma);
   if (layer.sigma && d.suggestedSigma > 0)
-    out << " (used/suggested = " << num(d.sigma / d.suggestedSigma) << ")";
+    out << " (used/suggested = " << readableNumber(d.sigma / d.suggestedSigma) << ")";
   out << "\n";
+  for (const std::string& w : d.tooClose) warnings.push_back(w);
   for (const std::string& w : d.warnings) warnings.push_back(w);
   if (warnings.empty()) {
     out << "  warnings: none\n";
@@ -190,8 +155,12 @@ int runInspect(Args args) {
     std::cout << parser.help();
     return 0;
   }
+  applyMemoryOption(parser, parsed);
   Scene scene = scene::loadScene(parsed.positional[0]);
-  const std::vector<std::vector<std::string>> outOfShot = leaveOutOfShot(scene);
+  // Instances outside the shot have no pose: reported, then left out so the
+  // rest can be inspected.
+  const std::vector<std::vector<std::string>> outOfShot = deformer::outOfShotWarnings(scene);
+  deformer::disableOutOfShotInstances(scene);
   deformer::RigOptions options;
   options.buildRefiner = false;
   const Rig rig = Rig::compile(scene, options);
@@ -200,12 +169,15 @@ int runInspect(Args args) {
   const auto& a = scene.animation;
   out << "scene " << scene.path << "\n";
   out << "cage " << scene.cagePath << ": " << scene.cage.vertexCount() << " vertices, "
-      << scene.cage.faceCount() << " faces, " << schemeName(scene.cage.scheme) << "\n";
-  out << "animation: frames " << a.range.first << ".." << a.range.last << " at " << num(a.fps)
+      << scene.cage.faceCount() << " faces, " << cage::schemeName(scene.cage.scheme) << "\n";
+  out << "animation: frames " << a.range.first << ".." << a.range.last << " at " << readableNumber(a.fps)
       << " fps; " << a.transform.keys.size() << " transform keys"
       << (a.perVertex.empty() ? std::string("")
                               : "; per-vertex frames " + a.perVertex.pattern)
       << "; " << a.channels.size() << " channels\n";
+  out << "memory: a bake at level " << scene.output.level << (scene.output.limit ? " (limit)" : "")
+      << " needs an estimated " << byteSizeText(bake::estimateBakeMemory(scene, bake::BakeOptions{}))
+      << " (limit " << byteSizeText(memoryLimit()) << ")\n";
   for (int l = 0; l < rig.layerCount(); ++l)
     printLayer(out, scene, rig, l, outOfShot[static_cast<std::size_t>(l)]);
   std::cout << out.str();

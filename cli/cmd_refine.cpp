@@ -6,6 +6,7 @@
 
 #include "cage/refiner.h"
 #include "cli/args.h"
+#include "cage/scheme_names.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
 
@@ -23,6 +24,7 @@ ArgParser refineParser() {
   p.flag("--triangulate", "write triangles instead of the scheme's native faces");
   p.option("--output", "OUT.obj",
            "where to write (default <cage stem>_L<level>.obj in the current folder)", "-o");
+  addMemoryOption(p);
   return p;
 }
 
@@ -65,6 +67,7 @@ int runRefine(Args args) {
     std::cout << parser.help();
     return 0;
   }
+  applyMemoryOption(parser, parsed);
   const std::string& cagePath = parsed.positional[0];
   cage::RefinerOptions options;
   options.level = parser.intValue(parsed, "--level", 2, 0, 6);
@@ -82,7 +85,7 @@ int runRefine(Args args) {
   refiner.evaluate(cage.restPositions, positions, normals);
 
   const std::string header = "# squashpose refine " + cagePath + " --scheme " +
-                             std::string(schemeName(cage.scheme)) + " --level " +
+                             std::string(cage::schemeName(cage.scheme)) + " --level " +
                              std::to_string(options.level) + (options.limit ? " --limit" : "") +
                              (options.triangulate ? " --triangulate" : "") + "\n";
   writeOutputFile(output, refinedObjText(refiner, positions, normals, header));
@@ -94,7 +97,7 @@ int runRefine(Args args) {
   char timing[32];
   std::snprintf(timing, sizeof timing, "%.1f ms", ms);
   std::cout << "refine: wrote " << output << ": " << faces << " faces, "
-            << refiner.outputVertexCount() << " vertices (" << schemeName(cage.scheme)
+            << refiner.outputVertexCount() << " vertices (" << cage::schemeName(cage.scheme)
             << ", level " << options.level << (options.limit ? ", limit" : "") << ") in "
             << timing << "\n";
   return 0;

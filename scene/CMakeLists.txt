@@ -5,8 +5,10 @@ squashpose_add_library(scene
   SOURCES
     json_format.cpp
     json_reader.cpp
+    names.cpp
     per_vertex_files.cpp
     point_file.cpp
+    pose_dimensions.cpp
     scene_keys.cpp
     scene_read_animation.cpp
     scene_read_instances.cpp
@@ -21,8 +23,10 @@ squashpose_add_library(scene
     json_reader.h
     scene_reader.h
   PUBLIC_HEADERS
+    names.h
     per_vertex_files.h
     point_file.h
+    pose_dimensions.h
     scene.h
     scene_io.h
     scene_keys.h

@@ -23,8 +23,14 @@ enum class Interpolation {
   Step,        ///< hold the previous key
   Linear,      ///< straight lines between keys
   CatmullRom,  ///< smooth through the keys (uniform Catmull-Rom on frame-spaced keys)
-  Bezier,      ///< cubic Bézier with per-key tangents (auto-smooth when not given)
+  Bezier,      ///< cubic Bézier with per-key tangents (auto-smooth when not given); curves only
+  Monotone,    ///< smooth through the keys, never overshooting them (Fritsch-Butland slopes)
 };
+
+/// What a scene built in code (a new scene) interpolates with. A scene file
+/// that does not say keeps meaning CatmullRom (kFileDefaultInterpolation).
+inline constexpr Interpolation kNewSceneInterpolation = Interpolation::Monotone;
+inline constexpr Interpolation kFileDefaultInterpolation = Interpolation::CatmullRom;
 
 /// One key of a scalar curve. Tangents are slopes (value per frame) for Bezier.
 struct ScalarKey {
@@ -36,7 +42,7 @@ struct ScalarKey {
 
 struct ScalarCurve {
   std::vector<ScalarKey> keys;  ///< sorted by frame, frames distinct
-  Interpolation interpolation = Interpolation::CatmullRom;  ///< default CatmullRom
+  Interpolation interpolation = kNewSceneInterpolation;
 };
 
 /// Rotation as authored: Euler XYZ in degrees, or a quaternion (w, x, y, z).
@@ -56,7 +62,7 @@ struct TransformKey {
 /// Object transform over time: M(t) = T · R · S. No keys = identity.
 struct TransformTrack {
   std::vector<TransformKey> keys;                          ///< sorted by frame
-  Interpolation interpolation = Interpolation::CatmullRom; ///< translation/scale; rotation slerps
+  Interpolation interpolation = kNewSceneInterpolation;  ///< translation, scale, Euler angles; not Bezier
 };
 
 /// One cage position set per frame (skinning, simulation, motion capture),
@@ -73,6 +79,11 @@ struct FrameRange {
   int last = 1;   ///< inclusive
   int count() const { return last - first + 1; }
 };
+
+/// The most frames one shot may span (11.5 hours at 24 fps): every frame is
+/// sampled and kept for the pose features, so the count bounds the memory a
+/// shot costs before anything is allocated (docs/limits.md).
+inline constexpr int kMaxShotFrames = 1000000;
 
 struct Animation {
   double fps = 24.0;          ///< frames per second; Δt = 1/fps
@@ -97,23 +108,11 @@ struct Tracker {
 
 enum class FeatureKind { Position, Velocity, Acceleration, Speed, Direction, Channel };
 
-/// The feature's name as the scene file spells it and pose dimensions are named.
-inline const char* featureKindName(FeatureKind kind) {
-  switch (kind) {
-    case FeatureKind::Position: return "position";
-    case FeatureKind::Velocity: return "velocity";
-    case FeatureKind::Acceleration: return "acceleration";
-    case FeatureKind::Speed: return "speed";
-    case FeatureKind::Direction: return "direction";
-    case FeatureKind::Channel: return "channel";
-  }
-  return "position";
-}
-
-/// One pose feature. Vector features contribute one dimension per enabled axis.
+/// One pose feature. Which kinds take a mask, and how many dimensions each
+/// contributes, is kFeatureKindNames in scene/names.h.
 struct Feature {
   FeatureKind kind = FeatureKind::Position;
-  std::array<bool, 3> mask = {true, true, true};  ///< X/Y/Z; vector features only
+  std::array<bool, 3> mask = {true, true, true};  ///< X/Y/Z; features that take one (names.h)
   std::string channel;                            ///< Channel only: name in Animation::channels
 };
 
