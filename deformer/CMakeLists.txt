@@ -11,6 +11,7 @@ squashpose_add_library(deformer
     rbf.cpp
     rig.cpp
     shot_samples.cpp
+    weight_mode.cpp
     # private headers
     layer.h
   PUBLIC_HEADERS
@@ -21,4 +22,5 @@ squashpose_add_library(deformer
     rbf.h
     rig.h
     shot_samples.h
+    weight_mode.h
   PUBLIC_LIBS squashpose::scene squashpose::cage Eigen3::Eigen)

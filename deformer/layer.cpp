@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "base/error.h"
 #include "deformer/per_vertex.h"
+#include "deformer/weight_mode.h"
 
 namespace squashpose::deformer {
 namespace {
@@ -20,7 +22,30 @@ bool sameLatticeSpec(const scene::LatticeSpec& a, const scene::LatticeSpec& b) {
   return a.points == b.points && a.padding == b.padding && a.basis == b.basis;
 }
 
+/// The range of the layer's weights over every frame of the shot, as used and as solved.
+void measureWeightRanges(CompiledLayer& layer) {
+  const Eigen::Index n = static_cast<Eigen::Index>(layer.instances.size());
+  if (n == 0) return;
+  LayerDiagnostics& d = layer.diagnostics;
+  d.weightMin = d.exactWeightMin = std::numeric_limits<double>::infinity();
+  d.weightMax = d.exactWeightMax = -std::numeric_limits<double>::infinity();
+  Eigen::VectorXd used(n), exact(n);
+  for (Eigen::Index f = 0; f < layer.normalised.rows(); ++f) {
+    layer.rbf.alphas(layer.normalised.row(f).data(), exact);
+    layerAlphas(layer, f, used);
+    d.exactWeightMin = std::min(d.exactWeightMin, exact.minCoeff());
+    d.exactWeightMax = std::max(d.exactWeightMax, exact.maxCoeff());
+    d.weightMin = std::min(d.weightMin, used.minCoeff());
+    d.weightMax = std::max(d.weightMax, used.maxCoeff());
+  }
+}
+
 }  // namespace
+
+void layerAlphas(const CompiledLayer& layer, Eigen::Index frameIndex, Eigen::Ref<Eigen::VectorXd> out) {
+  layer.rbf.alphas(layer.normalised.row(frameIndex).data(), out);
+  applyWeightMode(layer.weights, out);
+}
 
 CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const LayerContext& ctx,
                            const CompiledLayer* previous, const std::vector<int>* edited) {
@@ -29,6 +54,7 @@ CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const Laye
   out.name = layer.name;
   out.enabled = layer.enabled;
   out.carrier = layer.carrier;
+  out.weights = layer.weights;
   // A disabled layer contributes nothing and is not checked, so that switching a
   // broken layer off is a way to get the rest of the shot working.
   if (!layer.enabled) return out;
@@ -135,6 +161,8 @@ CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const Laye
           (ratio > 10 ? " (every instance will bleed into every frame)"
                       : " (each instance will act only at its own frame)"));
   }
+
+  measureWeightRanges(out);
 
   // Deltas. Nothing below throws an InputError, so reuse cannot leave a half state.
   for (std::size_t k = 0; k < out.instances.size(); ++k) {

@@ -35,6 +35,7 @@ struct CompiledLayer {
   std::string name;
   bool enabled = false;
   scene::CarrierKind carrier = scene::CarrierKind::Cage;
+  scene::WeightMode weights = scene::WeightMode::Exact;
   PoseSpaceInfo info;
   PoseTable raw;         ///< frames by D
   PoseTable normalised;  ///< frames by D
@@ -44,6 +45,12 @@ struct CompiledLayer {
   std::shared_ptr<const Lattice> lattice;   ///< Lattice carrier only
   LayerDiagnostics diagnostics;
 };
+
+/// α of `layer` at the shot's frame index `frameIndex`: the RBF's solved
+/// weights, then the layer's weight mode. The one place α is computed: the
+/// Rig's α, its per-frame cage and the diagnostics' weight ranges all call it.
+/// out: instances.size() entries. Allocation-free.
+void layerAlphas(const CompiledLayer& layer, Eigen::Index frameIndex, Eigen::Ref<Eigen::VectorXd> out);
 
 /// What a layer compile reads besides the layer itself (fixed at Rig::compile).
 struct LayerContext {

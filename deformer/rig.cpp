@@ -173,6 +173,10 @@ const LayerDiagnostics& Rig::diagnostics(int layer) const {
   return impl_->layers[static_cast<std::size_t>(layer)].diagnostics;
 }
 
+scene::WeightMode Rig::weightMode(int layer) const {
+  return impl_->layers[static_cast<std::size_t>(layer)].weights;
+}
+
 Eigen::VectorXd Rig::rawPose(int layer, int frame) const {
   const CompiledLayer& L = impl_->layers[static_cast<std::size_t>(layer)];
   if (L.raw.rows() == 0) return {};
@@ -188,7 +192,7 @@ void Rig::alphas(int layer, int frame, Eigen::Ref<Eigen::VectorXd> out) const {
   const CompiledLayer& L = impl_->layers[static_cast<std::size_t>(layer)];
   assert(out.size() == static_cast<Eigen::Index>(L.instances.size()));
   if (L.instances.empty()) return;
-  L.rbf.alphas(L.normalised.row(impl_->frameIndex(frame)).data(), out);
+  layerAlphas(L, impl_->frameIndex(frame), out);
 }
 
 Eigen::Affine3d Rig::objectTransform(int frame) const {
@@ -230,7 +234,7 @@ void Rig::evaluateCage(int frame, Workspace& workspace, Eigen::Ref<Points3d> wor
   for (std::size_t l = 0; l < r.layers.size(); ++l) {
     const CompiledLayer& L = r.layers[l];
     if (L.active.empty()) continue;
-    L.rbf.alphas(L.normalised.row(fi).data(), ws.alpha[l]);
+    layerAlphas(L, fi, ws.alpha[l]);
     for (int k : L.active) {
       const CompiledInstance& ci = L.instances[static_cast<std::size_t>(k)];
       const double a = ws.alpha[l][k];

@@ -43,6 +43,13 @@ struct LayerDiagnostics {
   double conditionEstimate = 1.0;  ///< of (Φ + λI), 1-norm estimate; 1 when N <= 1
   Eigen::MatrixXd poseDistances;   ///< N by N distances between enabled instance poses
   std::vector<std::string> warnings;  ///< one line each (ill-conditioned, σ far from suggestion, …)
+  /// Range of the layer's weights α over every frame of the shot: as used
+  /// (after the layer's weight mode) and as solved (what the exact mode uses).
+  /// All 0 without enabled instances.
+  double weightMin = 0.0;
+  double weightMax = 0.0;
+  double exactWeightMin = 0.0;
+  double exactWeightMax = 0.0;
 };
 
 class Rig {
@@ -84,13 +91,16 @@ class Rig {
   int instanceSceneIndex(int layer, int i) const;  ///< index in scene.layers[layer].instances
   const PoseSpaceInfo& poseSpace(int layer) const;
   const LayerDiagnostics& diagnostics(int layer) const;
+  scene::WeightMode weightMode(int layer) const;  ///< as compiled from the scene layer
 
   /// Pose of `layer` at `frame` (any frame of the shot), raw (scene units per
   /// second) and normalised (divided by the scales). Dimension count by 1.
   Eigen::VectorXd rawPose(int layer, int frame) const;
   Eigen::VectorXd normalisedPose(int layer, int frame) const;
 
-  /// Coefficient form α(p(frame)) = (Φ+λI)⁻¹ φ(p): out must have instanceCount(layer) rows.
+  /// The layer's weights at `frame`: the coefficient form (Φ+λI)⁻¹ φ(p(frame)),
+  /// then the layer's weight mode (exact, clamped, normalised) — the weights the
+  /// deformed cage uses. out must have instanceCount(layer) rows.
   void alphas(int layer, int frame, Eigen::Ref<Eigen::VectorXd> out) const;
 
   /// Object transform M(frame) (identity without transform animation).

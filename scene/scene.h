@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cage/cage.h"
@@ -165,12 +166,38 @@ struct PoseInstance {
   std::string sculptFile;  ///< where `shape` came from / is saved ("" = inline)
 };
 
+// ------------------------------------------------------------- weight modes
+
+/// What the layer does with the instance weights α after the solve
+/// (docs/scene-format.md, `weights`). The mode is applied where the Rig computes α, so every
+/// consumer (viewer, CSV, plot, GLB, Python) sees the same weights.
+enum class WeightMode {
+  Exact,       ///< α as solved: the paper's interpolation; may leave [0, 1] (default)
+  Clamped,     ///< each α limited to [0, 1]: nothing beyond what was sculpted, no inverse shapes
+  Normalised,  ///< negatives cut to 0, then divided by max(1, Σα): a convex blend at most
+};
+
+/// The scene file's names of the weight modes, the one table reader, writer
+/// and reports use.
+inline const std::vector<std::pair<std::string, WeightMode>>& weightModeNames() {
+  static const std::vector<std::pair<std::string, WeightMode>> names = {
+      {"exact", WeightMode::Exact}, {"clamped", WeightMode::Clamped}, {"normalised", WeightMode::Normalised}};
+  return names;
+}
+
+inline const std::string& weightModeName(WeightMode mode) {
+  for (const auto& [name, value] : weightModeNames())
+    if (value == mode) return name;
+  return weightModeNames().front().first;
+}
+
 struct Layer {
   std::string name;
   bool enabled = true;
   PoseSpaceSpec poseSpace;
   std::optional<double> sigma;  ///< Gaussian width in normalised pose units; absent = suggested
   double lambda = 0.0;          ///< regularisation, >= 0; 0 = exact interpolation (the paper)
+  WeightMode weights = WeightMode::Exact;  ///< what is done with α after the solve
   CarrierKind carrier = CarrierKind::Cage;
   LatticeSpec lattice;          ///< Lattice carrier only
   std::vector<PoseInstance> instances;

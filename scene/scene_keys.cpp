@@ -13,7 +13,7 @@ const std::vector<SceneKeyPlace>& sceneKeyPlaces() {
       {"animation.vertices", {"pattern", "first"}},
       {"animation.channels.*", {"interpolation", "keys"}},
       {"animation.channels.*.keys[]", {"frame", "value", "in", "out"}},
-      {"layers[]", {"name", "enabled", "pose", "sigma", "lambda", "carrier", "instances"}},
+      {"layers[]", {"name", "enabled", "pose", "sigma", "lambda", "weights", "carrier", "instances"}},
       {"layers[].pose", {"tracker", "features", "normalise"}},
       {"layers[].pose.tracker", {"vertex", "centroid"}},
       {"layers[].pose.features[]", {"type", "mask", "name"}},

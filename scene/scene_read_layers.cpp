@@ -1,4 +1,4 @@
-// A "layers[]" entry: name, enabled, σ, λ, its carrier (cage or lattice), then
+// A "layers[]" entry: name, enabled, σ, λ, weight mode, its carrier (cage or lattice), then
 // its pose space and instances (scene_read_pose.cpp, scene_read_instances.cpp).
 #include "base/did_you_mean.h"
 #include "scene/scene_keys.h"
@@ -35,6 +35,8 @@ void SceneReader::readLayer(const Json& v, const std::string& path) {
       if (*l >= 0) layer.lambda = *l;
       else r_.problem(childPath(path, "lambda"), "must be >= 0, got " + describeJson(v["lambda"]));
     }
+  if (v.contains("weights"))
+    if (auto w = r_.choice(v["weights"], childPath(path, "weights"), weightModeNames())) layer.weights = *w;
   bool carrierKnown = true;
   if (v.contains("carrier"))
     carrierKnown = readCarrier(v["carrier"], childPath(path, "carrier"), layer);

@@ -170,6 +170,7 @@ Json layerJson(const Layer& l, int layerIndex, const Rebase& rebase,
   Json out = {{"name", l.name}, {"enabled", l.enabled}, {"pose", poseJson(l.poseSpace)}};
   if (l.sigma) out["sigma"] = *l.sigma;
   out["lambda"] = l.lambda;
+  out["weights"] = weightModeName(l.weights);
   if (l.carrier == CarrierKind::Cage) {
     out["carrier"] = "cage";
   } else {

@@ -127,10 +127,11 @@ TEST_F(SceneIoTest, EveryOptionRoundTrips) {
                              {"type": "direction", "mask": "xy"},
                              {"type": "channel", "name": "exhale"}],
                 "normalise": [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]},
-       "sigma": 0.75, "lambda": 1e-6,
+       "sigma": 0.75, "lambda": 1e-6, "weights": "clamped",
        "instances": [{"name": "n", "frame": 1, "null": true, "enabled": false}]},
       {"name": "b", "pose": {"tracker": {"centroid": [1, 2, 3]}, "features": [{"type": "speed"}],
                              "normalise": "none"},
+       "weights": "normalised",
        "carrier": {"lattice": {"points": [4, 3, 2], "padding": 0.25}},
        "instances": [{"name": "d", "frame": 7, "deltas": [)" + deltas + R"(]}]}],
     "output": {"level": 3, "limit": false, "formats": ["obj"], "name": "shot"}})";
@@ -140,6 +141,8 @@ TEST_F(SceneIoTest, EveryOptionRoundTrips) {
   EXPECT_EQ(s.layers[1].instances[0].shape.rows(), 24);
   EXPECT_EQ(s.layers[1].instances[0].shape(3, 2), 1e-07);
   EXPECT_EQ(s.animation.channels.at("exhale").keys[1].outSlope, -0.125);
+  EXPECT_EQ(s.layers[0].weights, WeightMode::Clamped);
+  EXPECT_EQ(s.layers[1].weights, WeightMode::Normalised);
   const std::string saved = sceneToJson(s);
   const Scene again = parseScene(saved, file("s.json"));
   expectSameScene(s, again);

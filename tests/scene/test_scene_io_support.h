@@ -71,6 +71,7 @@ inline void expectSameScene(const Scene& a, const Scene& b, bool samePaths = tru
     EXPECT_EQ(p.enabled, q.enabled);
     EXPECT_EQ(p.sigma, q.sigma);
     EXPECT_EQ(p.lambda, q.lambda);
+    EXPECT_EQ(p.weights, q.weights);
     EXPECT_EQ(p.carrier, q.carrier);
     EXPECT_EQ(p.lattice.points, q.lattice.points);
     EXPECT_EQ(p.lattice.padding, q.lattice.padding);
