@@ -24,13 +24,19 @@ using scene::Scene;
 /// rows of Φ are nearly equal and the solve amplifies their difference.
 constexpr double kTooCloseInSigma = 0.1;
 
+/// Exact weights further than this outside [0, 1] are reported: a hundredth of
+/// a sculpt, inverted or added, is below what shows on screen, and reporting
+/// every rounding-level overshoot would bury the warnings that matter.
+constexpr double kWeightSlack = 0.01;
+
 ArgParser inspectParser() {
   ArgParser p("inspect", "SCENE",
               "Prints each layer's pose space (dimensions, masks, scales), every instance's raw\n"
               "and normalised pose, the distances between instance poses, the condition\n"
               "estimate of the RBF system, the suggested sigma against the one used, and\n"
-              "warnings (instances too close, sigma far from the suggestion, instance frames\n"
-              "outside the animation). Nothing is written.");
+              "each layer's weight mode and the range of its weights over the shot, and\n"
+              "warnings (instances too close, sigma far from the suggestion, exact weights\n"
+              "below 0 or above 1, instance frames outside the animation). Nothing is written.");
   p.positional("SCENE", "the scene file (JSON)");
   return p;
 }
@@ -86,6 +92,31 @@ std::string normalisationText(const scene::PoseSpaceSpec& p) {
     case scene::Normalisation::Explicit: return "explicit scales";
   }
   return "";
+}
+
+/// "weights: clamped, over the shot 0 .. 1 (solved -0.5 .. 1.1)", and the
+/// warning an exact layer whose weights leave [0, 1] deserves.
+void reportWeights(std::ostream& out, const Rig& rig, int l, std::vector<std::string>& warnings) {
+  const deformer::LayerDiagnostics& d = rig.diagnostics(l);
+  const scene::WeightMode mode = rig.weightMode(l);
+  out << "  weights: " << scene::weightModeName(mode);
+  if (rig.instanceCount(l) == 0) {
+    out << " (no enabled instances)\n";
+    return;
+  }
+  out << ", over the shot " << num(d.weightMin) << " .. " << num(d.weightMax);
+  if (mode != scene::WeightMode::Exact)
+    out << " (solved " << num(d.exactWeightMin) << " .. " << num(d.exactWeightMax) << ")";
+  out << "\n";
+  const bool below = d.exactWeightMin < -kWeightSlack, above = d.exactWeightMax > 1 + kWeightSlack;
+  if (mode == scene::WeightMode::Exact && (below || above))
+    warnings.push_back("exact weights reach " + num(d.exactWeightMin) + " .. " + num(d.exactWeightMax) +
+                       " over the shot: " +
+                       (below ? std::string("below 0 a sculpt is applied inverted") : std::string()) +
+                       (below && above ? ", " : "") +
+                       (above ? std::string("above 1 a sculpt is exaggerated") : std::string()) +
+                       "; set \"weights\": \"clamped\" (or \"normalised\") to stay within what was "
+                       "sculpted");
 }
 
 /// Instances whose frame is outside the shot cannot be given a pose; they are
@@ -173,6 +204,7 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
   if (layer.sigma && d.suggestedSigma > 0)
     out << " (used/suggested = " << num(d.sigma / d.suggestedSigma) << ")";
   out << "\n";
+  reportWeights(out, rig, l, warnings);
   for (const std::string& w : d.warnings) warnings.push_back(w);
   if (warnings.empty()) {
     out << "  warnings: none\n";

@@ -28,7 +28,8 @@ TEST(Inspect, BundledScenesShowEveryLayerAndEnabledInstance) {
         EXPECT_NE(r.out.find(i.name), std::string::npos) << i.name;
     }
     for (const char* part : {"pose space:", "scale ", "raw [", "normalised [",
-                             "condition estimate of (Phi + lambda I): ", "suggested ", "warnings"})
+                             "condition estimate of (Phi + lambda I): ", "suggested ",
+                             "weights: exact, over the shot ", "warnings"})
       EXPECT_NE(r.out.find(part), std::string::npos) << part;
   }
   EXPECT_TRUE(dir.entries().empty());  // inspect writes nothing
@@ -77,6 +78,34 @@ TEST(Inspect, WarnsAboutCloseInstancesFarSigmaAndFramesOutsideTheShot) {
   EXPECT_NE(r.out.find("instance \"late\" is at frame 60, outside the animation (1..48)"),
             std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(suggested, none given)"), std::string::npos) << r.out;
+}
+
+TEST(Inspect, ReportsTheWeightRangeAndWarnsWhenExactWeightsLeaveZeroOne) {
+  ScratchFolder dir("inspect_weights");
+  const std::string cage = (kSource / "assets/cages/ball.obj").string();
+  // Two nulls near the top of a drop: beyond the second, the first one's
+  // exact weight goes negative (φ to the first fades faster than to the second).
+  const std::string instances = R"({"name": "a", "frame": 5, "null": true},
+                                   {"name": "b", "frame": 15, "null": true})";
+  clitest::writeFileForTest(dir / "exact.json", droppingBall(cage, R"("sigma": 0.5,)", instances));
+  auto r = runSquashpose({"inspect", "exact.json"}, dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("weights: exact, over the shot -"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("below 0 a sculpt is applied inverted"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("set \"weights\": \"clamped\""), std::string::npos) << r.out;
+
+  clitest::writeFileForTest(dir / "clamped.json",
+                            droppingBall(cage, R"("sigma": 0.5, "weights": "clamped",)", instances));
+  r = runSquashpose({"inspect", "clamped.json"}, dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("weights: clamped, over the shot 0 .. 1 (solved -"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("exact weights reach"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("warnings: none"), std::string::npos) << r.out;
+
+  clitest::writeFileForTest(dir / "none.json", droppingBall(cage, "", ""));
+  r = runSquashpose({"inspect", "none.json"}, dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("weights: exact (no enabled instances)"), std::string::npos) << r.out;
 }
 
 TEST(Inspect, BadSceneExitsTwoNamingTheJsonPath) {
