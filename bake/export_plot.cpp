@@ -147,7 +147,8 @@ void drawPanel(Canvas& c, const deformer::ShotSamples& samples, const deformer::
   valueRange(layer.alphas, weight.lo, weight.hi, true);
 
   drawAxes(c, pose, "POSE (NORMALISED)");
-  drawAxes(c, weight, "WEIGHT ALPHA");
+  // The mode the weights are under; short enough for the legend column.
+  drawAxes(c, weight, "ALPHA (" + scene::weightModeName(layer.weights) + ")");
 
   // Instance rules first, so the curves draw over them; their numbers go
   // above the pose chart, on a second row where neighbours would overlap.

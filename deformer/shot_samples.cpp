@@ -31,6 +31,7 @@ ShotSamples sampleShot(const scene::Scene& scene, const Rig& rig, scene::FrameRa
   for (int l = 0; l < rig.layerCount(); ++l) {
     LayerSamples layer;
     layer.name = names[l];
+    layer.weights = rig.weightMode(l);
     layer.dimensionNames = rig.poseSpace(l).dimensionNames;
     const int n = rig.instanceCount(l);
     for (int i = 0; i < n; ++i) {

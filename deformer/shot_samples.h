@@ -18,12 +18,13 @@ using cage::Points3d;
 
 struct LayerSamples {
   std::string name;                          ///< the scene layer's name
+  scene::WeightMode weights = scene::WeightMode::Exact;  ///< the mode `alphas` are under
   std::vector<std::string> dimensionNames;   ///< from Rig::poseSpace
   std::vector<std::string> instanceNames;    ///< enabled instances, Rig order
   std::vector<int> instanceFrames;           ///< frame each instance was sculpted at
   Eigen::MatrixXd raw;                       ///< #frames by #dimensions, scene units per second
   Eigen::MatrixXd normalised;                ///< #frames by #dimensions
-  Eigen::MatrixXd alphas;                    ///< #frames by #instances
+  Eigen::MatrixXd alphas;                    ///< #frames by #instances, under the layer's weight mode
 };
 
 struct ShotSamples {
