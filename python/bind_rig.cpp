@@ -92,6 +92,8 @@ py::dict diagnostics(const PyRig& r, int layer) {
   out["condition_estimate"] = d.conditionEstimate;
   out["pose_distances"] = adoptMatrix(Eigen::MatrixXd(d.poseDistances));
   out["warnings"] = d.warnings;
+  out["weight_range"] = py::make_tuple(d.weightMin, d.weightMax);
+  out["exact_weight_range"] = py::make_tuple(d.exactWeightMin, d.exactWeightMax);
   return out;
 }
 
@@ -180,7 +182,8 @@ void bindRig(py::module_& m) {
           },
           py::arg("layer"))
       .def("diagnostics", &diagnostics, py::arg("layer"),
-           "dict: sigma, suggested_sigma, condition_estimate, pose_distances (N, N), warnings")
+           "dict: sigma, suggested_sigma, condition_estimate, pose_distances (N, N), warnings, "
+           "weight_range and exact_weight_range (min, max) over the shot")
       .def(
           "raw_pose",
           [](const PyRig& r, int layer, int frame) {

@@ -53,6 +53,10 @@ void bindEnums(py::module_& m) {
       .value("STDDEV", Normalisation::StdDev)
       .value("NONE", Normalisation::None)
       .value("EXPLICIT", Normalisation::Explicit);
+  py::enum_<WeightMode>(m, "WeightMode")
+      .value("EXACT", WeightMode::Exact)
+      .value("CLAMPED", WeightMode::Clamped)
+      .value("NORMALISED", WeightMode::Normalised);
   py::enum_<CarrierKind>(m, "CarrierKind").value("CAGE", CarrierKind::Cage).value("LATTICE", CarrierKind::Lattice);
   py::enum_<LatticeBasis>(m, "LatticeBasis")
       .value("BERNSTEIN", LatticeBasis::Bernstein)
@@ -128,19 +132,29 @@ void bindLayer(py::module_& m) {
   py::class_<Layer>(m, "Layer")
       .def(py::init([](std::string name, PoseSpaceSpec pose, std::vector<PoseInstance> instances,
                        std::optional<double> sigma, double lambda, CarrierKind carrier, LatticeSpec lattice,
-                       bool enabled) {
-             return Layer{std::move(name), enabled, std::move(pose), sigma, lambda, carrier, lattice,
-                          std::move(instances)};
+                       bool enabled, WeightMode weights) {
+             Layer layer;
+             layer.name = std::move(name);
+             layer.enabled = enabled;
+             layer.poseSpace = std::move(pose);
+             layer.sigma = sigma;
+             layer.lambda = lambda;
+             layer.weights = weights;
+             layer.carrier = carrier;
+             layer.lattice = lattice;
+             layer.instances = std::move(instances);
+             return layer;
            }),
            py::arg("name"), py::arg("pose_space") = PoseSpaceSpec{},
            py::arg("instances") = std::vector<PoseInstance>{}, py::arg("sigma") = py::none(),
            py::arg("lambda_") = 0.0, py::arg("carrier") = CarrierKind::Cage, py::arg("lattice") = LatticeSpec{},
-           py::arg("enabled") = true)
+           py::arg("enabled") = true, py::arg("weights") = WeightMode::Exact)
       .def_readwrite("name", &Layer::name)
       .def_readwrite("enabled", &Layer::enabled)
       .def_readwrite("pose_space", &Layer::poseSpace)
       .def_readwrite("sigma", &Layer::sigma, "None = the suggestion")
       .def_readwrite("lambda_", &Layer::lambda)
+      .def_readwrite("weights", &Layer::weights, "what is done with α after the solve")
       .def_readwrite("carrier", &Layer::carrier)
       .def_readwrite("lattice", &Layer::lattice)
       .def_readwrite("instances", &Layer::instances, "list copy");

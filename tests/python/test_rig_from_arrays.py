@@ -69,6 +69,34 @@ class RigFromArrays(unittest.TestCase):
         np.testing.assert_allclose(d["pose_distances"], [[0, .5, 1], [.5, 0, .5], [1, .5, 0]], atol=1e-12)
         self.assertGreaterEqual(d["condition_estimate"], 1.0)
 
+    def test_weight_modes_clamp_or_normalise_the_numpy_solve(self):
+        poses = np.array([0.0, 0.5, 1.0])
+        phi = gaussian(np.abs(poses[:, None] - poses[None, :]), 0.3)
+        seen_negative = False
+        for mode in (sp.WeightMode.CLAMPED, sp.WeightMode.NORMALISED):
+            layers = self.scene.layers
+            layers[0].weights = mode
+            self.scene.layers = layers
+            rig = sp.Rig(self.scene, build_refiner=False)
+            for frame in range(1, 12):
+                exact = np.linalg.solve(phi, gaussian(np.abs(0.1 * (frame - 1) - poses), 0.3))
+                seen_negative |= bool(exact.min() < -1e-3)
+                if mode == sp.WeightMode.CLAMPED:
+                    expected = np.clip(exact, 0.0, 1.0)
+                else:
+                    expected = np.maximum(exact, 0.0)
+                    expected /= max(1.0, expected.sum())
+                np.testing.assert_allclose(rig.alphas(0, frame), expected, atol=1e-12)
+                a = rig.alphas(0, frame)
+                local = CUBE_POSITIONS + a[0] * self.squash + a[1] * self.stretch
+                np.testing.assert_allclose(rig.evaluate_cage(frame), local + [0.0, 0.1 * (frame - 1), 0.0],
+                                           atol=1e-12)
+            low, high = rig.diagnostics(0)["weight_range"]
+            self.assertGreaterEqual(low, 0.0)
+            self.assertLessEqual(high, 1.0)
+        self.assertTrue(seen_negative, "the exact weights should go negative between instances")
+        self.assertLess(self.rig.diagnostics(0)["exact_weight_range"][0], 0.0)
+
     def test_object_transform_is_the_keyed_translation(self):
         m = self.rig.object_transform(6)
         np.testing.assert_allclose(m, [[1, 0, 0, 0], [0, 1, 0, 0.5], [0, 0, 1, 0], [0, 0, 0, 1]], atol=1e-12)
