@@ -7,6 +7,7 @@ squashpose_add_library(scene
     json_reader.cpp
     per_vertex_files.cpp
     point_file.cpp
+    scene_edits.cpp
     scene_keys.cpp
     scene_read_animation.cpp
     scene_read_instances.cpp
@@ -24,6 +25,7 @@ squashpose_add_library(scene
     per_vertex_files.h
     point_file.h
     scene.h
+    scene_edits.h
     scene_io.h
     scene_keys.h
     starter_scene.h

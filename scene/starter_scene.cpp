@@ -32,6 +32,18 @@ Feature axisFeature(FeatureKind kind, int axis) {
 
 }  // namespace
 
+Layer makeStarterLayer(const std::string& name) {
+  Layer layer;
+  layer.name = name;
+  layer.poseSpace.tracker.kind = TrackerKind::Origin;
+  constexpr int kUp = 1;  // scenes are Y-up
+  layer.poseSpace.features = {axisFeature(FeatureKind::Position, kUp),
+                              axisFeature(FeatureKind::Direction, kUp),
+                              Feature{FeatureKind::Speed, {true, true, true}, ""}};
+  layer.poseSpace.normalisation = Normalisation::StdDev;
+  return layer;
+}
+
 Scene makeStarterScene(const std::string& cagePath, const std::string& scenePath,
                        const StarterOptions& options) {
   if (!(options.fps > 0) || !std::isfinite(options.fps))
@@ -46,15 +58,7 @@ Scene makeStarterScene(const std::string& cagePath, const std::string& scenePath
   scene.animation.fps = options.fps;
   scene.animation.range = options.frames;
 
-  Layer layer;
-  layer.name = options.layerName;
-  layer.poseSpace.tracker.kind = TrackerKind::Origin;
-  constexpr int kUp = 1;  // scenes are Y-up
-  layer.poseSpace.features = {axisFeature(FeatureKind::Position, kUp),
-                              axisFeature(FeatureKind::Direction, kUp),
-                              Feature{FeatureKind::Speed, {true, true, true}, ""}};
-  layer.poseSpace.normalisation = Normalisation::StdDev;
-  scene.layers.push_back(layer);
+  scene.layers.push_back(makeStarterLayer(options.layerName));
   return scene;
 }
 

@@ -15,6 +15,12 @@ struct StarterOptions {
   std::string layerName = "squash-stretch";  ///< the one layer's name
 };
 
+/// A layer with the starter pose space: the object's origin tracked for height
+/// (position y), vertical direction (direction y) and speed, normalised by
+/// standard deviation, σ left to the suggestion, no instances. What a starter
+/// scene's layer is, and what the viewer adds as a new layer.
+Layer makeStarterLayer(const std::string& name);
+
 /// A scene for the cage file `cagePath` (loaded here, OBJ/OFF/PLY), to be saved
 /// as `scenePath`: the cage referenced relative to the scene's folder, an
 /// unanimated shot of `options.frames`, and one enabled cage layer whose pose
