@@ -101,6 +101,32 @@ TEST(ViewerController, GrabWithAxisAndTypedDistanceThenStoreUndoRedo) {
   EXPECT_EQ(r.session.scene().layers[0].instances.size(), 2u);
 }
 
+TEST(ViewerController, RRotatesTheSelectionByTypedDegrees) {
+  Rig r;
+  r.controller.key(Key::A, kNone);
+  const Points3d before = r.session.carrierWorld();
+  const Eigen::Vector3d median = before.colwise().mean().transpose();
+  r.controller.mouseMove({400, 300});
+  EXPECT_TRUE(r.controller.key(Key::R, kNone));
+  ASSERT_TRUE(r.session.tool().active());
+  EXPECT_EQ(r.session.tool().mode(), TransformMode::Rotate);
+  r.type("90");
+  EXPECT_NE(r.controller.headerText().find("Rotate  90 deg (typed) about the view"), std::string::npos);
+  r.controller.key(Key::Enter, kNone);
+  // The camera looks down -Z: a quarter turn counter-clockwise on screen is
+  // (x, y) -> (-y, x) about the median, z unchanged.
+  const Points3d& after = r.session.carrierWorld();
+  for (Eigen::Index v = 0; v < before.rows(); ++v) {
+    const Eigen::Vector3d d = before.row(v).transpose() - median;
+    EXPECT_NEAR(after(v, 0), median.x() - d.y(), 1e-9);
+    EXPECT_NEAR(after(v, 1), median.y() + d.x(), 1e-9);
+    EXPECT_NEAR(after(v, 2), before(v, 2), 1e-9);
+  }
+  EXPECT_TRUE(r.session.editPending());
+  r.controller.key(Key::Z, kCtrl);
+  EXPECT_TRUE(r.session.carrierWorld().isApprox(before));
+}
+
 TEST(ViewerController, EscapeAndRightClickCancel) {
   Rig r;
   r.controller.key(Key::A, kNone);

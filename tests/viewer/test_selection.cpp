@@ -56,6 +56,32 @@ TEST(ViewerSelection, ClickShiftClickAllNone) {
   EXPECT_EQ(s.count(), 2);
 }
 
+TEST(ViewerSelection, TheActivePointIsTheLastClickedWhileSelected) {
+  Selection s;
+  s.resize(5);
+  EXPECT_EQ(s.active(), -1);
+  s.selectOnly(2);
+  EXPECT_EQ(s.active(), 2);
+  s.toggle(4);
+  EXPECT_EQ(s.active(), 4);
+  const std::vector<int> box = {0, 1};
+  s.add(box);  // a box adds but does not change the active point
+  EXPECT_EQ(s.active(), 4);
+  s.toggle(4);  // deselected: no active point (Blender keeps none either)
+  EXPECT_EQ(s.active(), -1);
+  s.selectAll();
+  EXPECT_EQ(s.active(), 4);  // selected again, it is active again
+  Selection same = s;
+  same.selectOnly(4);
+  same.selectAll();
+  EXPECT_TRUE(same == s);
+  same.toggle(1);
+  same.toggle(1);
+  EXPECT_FALSE(same == s);  // the same points, another active one
+  s.clear();
+  EXPECT_EQ(s.active(), -1);
+}
+
 TEST(ViewerSelection, ResizeToAnotherCountClears) {
   Selection s;
   s.resize(3);

@@ -13,6 +13,7 @@ Key keyFromGlfw(int k) {
     case GLFW_KEY_G: return Key::G;
     case GLFW_KEY_I: return Key::I;
     case GLFW_KEY_O: return Key::O;
+    case GLFW_KEY_R: return Key::R;
     case GLFW_KEY_S: return Key::S;
     case GLFW_KEY_W: return Key::W;
     case GLFW_KEY_X: return Key::X;

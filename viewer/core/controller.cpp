@@ -46,8 +46,11 @@ bool Controller::key(Key key, Modifiers mods) {
   switch (key) {
     case Key::G:
     case Key::S:
-      session_.beginTransform(key == Key::G ? TransformMode::Grab : TransformMode::Scale, mouse_, camera_,
-                              viewport_);
+    case Key::R:
+      session_.beginTransform(key == Key::G   ? TransformMode::Grab
+                              : key == Key::S ? TransformMode::Scale
+                                              : TransformMode::Rotate,
+                              mouse_, camera_, viewport_);
       return true;
     case Key::A:
       session_.changeSelection([&](Selection& s) { mods.alt ? s.clear() : s.selectAll(); });

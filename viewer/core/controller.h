@@ -6,7 +6,7 @@
 //   middle drag orbit · Shift+middle drag pan · wheel zoom · Alt+left drag orbit
 //   F frame the object (the selection, if any) · Home frame the whole shot
 //   click select · Shift+click toggle · B or left drag: box select · A all · Alt+A none
-//   G grab · S scale · X/Y/Z axis · digits, '.', '-' typed amount · Enter/left click
+//   G grab · S scale · R rotate · X/Y/Z axis · digits, '.', '-' typed amount · Enter/left click
 //   confirm · Esc/right click cancel · O proportional editing · wheel its radius
 //   I store instance · Shift+I null instance · Delete remove the chosen instance
 //   Space play/pause · ←/→ frame · Shift+←/→ previous/next instance
@@ -22,7 +22,7 @@
 namespace squashpose::viewer {
 
 enum class Key {
-  A, B, F, G, I, O, S, W, X, Y, Z,
+  A, B, F, G, I, O, R, S, W, X, Y, Z,
   Space, Left, Right, Enter, Escape, Delete, Backspace, Home,
   Other,
 };

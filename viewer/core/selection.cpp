@@ -41,6 +41,7 @@ void Selection::resize(int count) {
   if (count == size()) return;
   flags_.assign(std::max(0, count), 0);
   count_ = 0;
+  active_ = -1;
 }
 
 std::vector<int> Selection::indices() const {
@@ -56,6 +57,7 @@ void Selection::selectOnly(int i) {
   if (i >= 0 && i < size()) {
     flags_[i] = 1;
     count_ = 1;
+    active_ = i;
   }
 }
 
@@ -63,6 +65,7 @@ void Selection::toggle(int i) {
   if (i < 0 || i >= size()) return;
   flags_[i] = !flags_[i];
   count_ += flags_[i] ? 1 : -1;
+  if (flags_[i]) active_ = i;
 }
 
 void Selection::add(std::span<const int> indices) {
@@ -81,6 +84,7 @@ void Selection::selectAll() {
 void Selection::clear() {
   std::fill(flags_.begin(), flags_.end(), 0);
   count_ = 0;
+  active_ = -1;
 }
 
 Eigen::Vector3d selectionCentre(const Selection& s, const cage::Points3d& points) {

@@ -40,6 +40,9 @@ class Selection {
   int count() const { return count_; }
   bool empty() const { return count_ == 0; }
   std::vector<int> indices() const;
+  /// The active point (Blender's active element): the one clicked or
+  /// Shift+clicked on last, while it stays selected; -1 when none.
+  int active() const { return isSelected(active_) ? active_ : -1; }
 
   /// Click: only `i` selected (i < 0, a click on nothing, clears).
   void selectOnly(int i);
@@ -49,11 +52,12 @@ class Selection {
   void selectAll();
   void clear();
 
-  bool operator==(const Selection& o) const { return flags_ == o.flags_; }
+  bool operator==(const Selection& o) const { return flags_ == o.flags_ && active() == o.active(); }
 
  private:
   std::vector<char> flags_;
   int count_ = 0;
+  int active_ = -1;
 };
 
 /// Centre (mean) of the selected rows of a #P by 3 array; zero if empty.
