@@ -1,6 +1,7 @@
 #include "scene/scene_edits.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "base/error.h"
 
@@ -58,7 +59,38 @@ void checkLayerIndex(const Scene& scene, int index) {
     throw InputError("no layer " + std::to_string(index));
 }
 
+std::string relativeFrom(const std::filesystem::path& oldDir, const std::filesystem::path& newDir,
+                         const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(fs::absolute(oldDir / path, ec), ec);
+  const fs::path rel = target.lexically_relative(fs::weakly_canonical(fs::absolute(newDir, ec), ec));
+  return rel.empty() ? target.generic_string() : rel.generic_string();
+}
+
+std::filesystem::path folderOfScene(const std::string& scenePath) {
+  const std::filesystem::path parent = std::filesystem::path(scenePath).parent_path();
+  return parent.empty() ? std::filesystem::path(".") : parent;
+}
+
 }  // namespace
+
+void relocateScene(Scene& scene, const std::string& newPath) {
+  const std::filesystem::path oldDir = folderOfScene(scene.path), newDir = folderOfScene(newPath);
+  std::error_code ec;
+  if (std::filesystem::equivalent(oldDir, newDir, ec) ||
+      std::filesystem::absolute(oldDir, ec).lexically_normal() == std::filesystem::absolute(newDir, ec).lexically_normal()) {
+    scene.path = newPath;  // the same folder: every path reads as written
+    return;
+  }
+  scene.cagePath = relativeFrom(oldDir, newDir, scene.cagePath);
+  scene.animation.perVertex.pattern = relativeFrom(oldDir, newDir, scene.animation.perVertex.pattern);
+  for (Layer& layer : scene.layers)
+    for (PoseInstance& instance : layer.instances)
+      instance.sculptFile = relativeFrom(oldDir, newDir, instance.sculptFile);
+  scene.path = newPath;
+}
 
 std::string unusedLayerName(const Scene& scene, const std::string& base) {
   return firstFree(base, [&](const std::string& n) { return layerNameTaken(scene, n, -1); });

@@ -12,6 +12,12 @@
 
 namespace squashpose::scene {
 
+/// Gives the scene the file `newPath` (Save As): every relative path in it
+/// (cage, per-vertex pattern, sculpt files) is rewritten to name the same file
+/// from the new folder; absolute paths stay. A scene without a path yet is
+/// taken to be in the working folder.
+void relocateScene(Scene& scene, const std::string& newPath);
+
 /// `base` if no layer has that name, else `base-2`, `base-3`, … (the first free).
 std::string unusedLayerName(const Scene& scene, const std::string& base);
 /// The same among the channels.

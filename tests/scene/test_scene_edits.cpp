@@ -3,6 +3,8 @@
 // its own), and a refused edit leaves the scene as it was.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "base/error.h"
 #include "scene/scene_edits.h"
 #include "scene/scene_io.h"
@@ -136,6 +138,32 @@ TEST(SceneEdits, ChannelNamesAndKeysStayValid) {
   ASSERT_EQ(a.keys.size(), 1u);
   EXPECT_EQ(a.keys[0].value, 3);
   EXPECT_EQ(reloaded(s).animation.channels.at("a").keys.size(), 1u);
+}
+
+TEST(SceneEdits, RelocatingKeepsNamingTheSameFiles) {
+  Scene s = loadScene(kSource + "/assets/ball/ball.json");
+  Scene moved = s;
+  relocateScene(moved, kSource + "/tests/scene/out/shot.json");
+  EXPECT_EQ(moved.cagePath, "../../../assets/ball/ball.obj");
+  for (std::size_t l = 0; l < s.layers.size(); ++l)
+    for (std::size_t i = 0; i < s.layers[l].instances.size(); ++i) {
+      const std::string& before = s.layers[l].instances[i].sculptFile;
+      const std::string& after = moved.layers[l].instances[i].sculptFile;
+      if (before.empty()) {
+        EXPECT_TRUE(after.empty());
+        continue;
+      }
+      EXPECT_EQ(std::filesystem::weakly_canonical(kSource + "/tests/scene/out/" + after),
+                std::filesystem::weakly_canonical(kSource + "/assets/ball/" + before));
+    }
+  EXPECT_EQ(moved.path, kSource + "/tests/scene/out/shot.json");
+  // Within the same folder nothing changes; absolute paths never do.
+  Scene same = s;
+  relocateScene(same, kSource + "/assets/ball/other.json");
+  EXPECT_EQ(same.cagePath, s.cagePath);
+  same.cagePath = "/abs/ball.obj";
+  relocateScene(same, "/elsewhere/x.json");
+  EXPECT_EQ(same.cagePath, "/abs/ball.obj");
 }
 
 }  // namespace

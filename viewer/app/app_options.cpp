@@ -7,7 +7,7 @@
 namespace squashpose::viewer {
 
 const char* appUsage() {
-  return "usage: squashpose-viewer [SCENE.json] [options]\n"
+  return "usage: squashpose-viewer [SCENE.json | CAGE.obj|.off|.ply] [options]\n"
          "  --frame N             start at frame N\n"
          "  --screenshot OUT.png  render one frame (offscreen) to OUT.png and exit\n"
          "  --size WxH            window or capture size (default 1280x800)\n"

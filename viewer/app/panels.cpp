@@ -67,6 +67,11 @@ std::string Panels::takeOpenRequest() {
   return s;
 }
 
+void Panels::requestSaveAs(const Session& session) {
+  saveAsDialog_ = true;
+  std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", session.scene().path.c_str());
+}
+
 bool Panels::requestClose(const Session& session) {
   if (!session.hasScene() || !session.modified() || closeConfirmed_) return true;
   closeAsked_ = true;
@@ -91,13 +96,17 @@ void Panels::menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera&) {
   if (!ImGui::BeginMainMenuBar()) return;
   menuHeight_ = ImGui::GetWindowSize().y;
   if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New from cage...", nullptr)) {
+      newDialog_ = true;
+      pathBuffer_[0] = '\0';
+    }
     if (ImGui::MenuItem("Open...", nullptr)) {
       openDialog_ = true;
       std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", s.scene().path.c_str());
     }
     if (ImGui::MenuItem("Save", "Ctrl+S", false, s.hasScene())) c.saveRequested = true;
     if (ImGui::MenuItem("Save As...", nullptr, false, s.hasScene())) {
-      saveAsDialog_ = true;
+      requestSaveAs(s);
       std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", s.scene().path.c_str());
     }
     if (ImGui::MenuItem("Reload from disk", nullptr, false, s.hasScene() && !s.scene().path.empty()))
@@ -744,7 +753,10 @@ void Panels::dialogs(Session& s) {
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("Save the changes to %s before closing?", s.scene().path.empty() ? "the scene" : s.scene().path.c_str());
     if (ImGui::Button("Save", ImVec2(100, 0))) {
-      if (s.save()) {
+      if (s.untitled()) {
+        requestSaveAs(s);  // where first; closing is asked again after it
+        ImGui::CloseCurrentPopup();
+      } else if (s.save()) {
         closeConfirmed_ = true;
         ImGui::CloseCurrentPopup();
       }
@@ -758,19 +770,32 @@ void Panels::dialogs(Session& s) {
     if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  if (openDialog_ || saveAsDialog_) {
-    ImGui::OpenPopup(openDialog_ ? "Open scene" : "Save scene as");
-    openDialog_ = saveAsDialog_ = false;
+  // The three path dialogs: a scene or cage to open, a cage to start from, where to save.
+  enum class PathDialog { Open, New, SaveAs };
+  struct PathDialogText {
+    PathDialog kind;
+    const char* title;
+    const char* action;
+  };
+  static constexpr PathDialogText kPathDialogs[] = {
+      {PathDialog::Open, "Open scene or cage", "Open"},
+      {PathDialog::New, "New scene from cage (.obj, .off, .ply)", "Create"},
+      {PathDialog::SaveAs, "Save scene as", "Save"}};
+  for (const PathDialogText& d : kPathDialogs) {
+    bool& requested = d.kind == PathDialog::Open ? openDialog_ : d.kind == PathDialog::New ? newDialog_ : saveAsDialog_;
+    if (requested) ImGui::OpenPopup(d.title);
+    requested = false;
   }
-  for (const bool open : {true, false}) {
-    if (!ImGui::BeginPopupModal(open ? "Open scene" : "Save scene as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) continue;
+  for (const PathDialogText& d : kPathDialogs) {
+    if (!ImGui::BeginPopupModal(d.title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) continue;
     ImGui::SetNextItemWidth(520);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("path", pathBuffer_, sizeof pathBuffer_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::Button(open ? "Open" : "Save", ImVec2(100, 0)) || enter) {
-      if (open)
-        openRequest_ = pathBuffer_;
-      else
+    if (ImGui::Button(d.action, ImVec2(100, 0)) || enter) {
+      if (d.kind == PathDialog::SaveAs)
         s.saveAs(pathBuffer_);
+      else
+        openRequest_ = pathBuffer_;  // a cage opens as a new scene (Session::open)
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();

@@ -36,6 +36,9 @@ class Panels {
   /// A path the user asked to open (menu, dialog, dropped file); consumed by the app.
   std::string takeOpenRequest();
   void requestOpen(const std::string& path) { openRequest_ = path; }
+  /// Opens the Save As dialog with the scene's path (for a scene from a bare
+  /// cage, the suggestion beside the cage): what Save does for an untitled scene.
+  void requestSaveAs(const Session& session);
   /// View > Save screenshot was chosen; consumed by the app.
   bool takeCaptureRequest() {
     const bool r = captureRequest_;
@@ -61,7 +64,7 @@ class Panels {
   const OrbitCamera* camera_ = nullptr;
   float menuHeight_ = 0.0f;
   bool closeAsked_ = false, closeConfirmed_ = false;
-  bool openDialog_ = false, saveAsDialog_ = false, captureRequest_ = false;
+  bool openDialog_ = false, saveAsDialog_ = false, newDialog_ = false, captureRequest_ = false;
   std::string openRequest_;
   char pathBuffer_[1024] = {};
   char renameBuffer_[256] = {};

@@ -315,7 +315,10 @@ int ViewerApp::run() {
     if (!open.empty()) openScene(open);
     if (controller_.saveRequested) {
       controller_.saveRequested = false;
-      session_.save();
+      if (session_.untitled())
+        panels_.requestSaveAs(session_);  // a scene from a bare cage: ask where first
+      else
+        session_.save();
     }
 
     int fbw = 0, fbh = 0;

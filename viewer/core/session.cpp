@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <map>
 
 #include "base/error.h"
+#include "scene/scene_edits.h"
 #include "scene/scene_io.h"
+#include "scene/starter_scene.h"
 #include "viewer/core/instance_edits.h"
 #include "viewer/core/mesh_volume.h"
 
@@ -57,7 +60,18 @@ Session::~Session() = default;
 
 // ------------------------------------------------------------------ scene
 
+namespace {
+
+bool isCageFile(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".obj" || ext == ".off" || ext == ".ply";
+}
+
+}  // namespace
+
 bool Session::open(const std::string& path) {
+  if (isCageFile(path)) return openCage(path);
   try {
     scene::Scene scene = scene::loadScene(path);
     return setScene(std::move(scene));
@@ -65,6 +79,24 @@ bool Session::open(const std::string& path) {
     error_ = e.what();
     return false;
   }
+}
+
+bool Session::openCage(const std::string& cagePath) {
+  scene::Scene scene;
+  try {
+    // Where `squashpose init` would write it: beside the cage, with its name.
+    const std::string suggested = std::filesystem::path(cagePath).replace_extension(".json").string();
+    scene = scene::makeStarterScene(cagePath, suggested);
+  } catch (const InputError& e) {
+    error_ = e.what();
+    return false;
+  }
+  if (!setScene(std::move(scene))) return false;
+  untitled_ = true;
+  modified_ = true;  // nothing of it is on disk yet
+  autosaved_ = false;
+  message_ = "new scene from " + cagePath + ": File > Save As to keep it";
+  return true;
 }
 
 bool Session::setScene(scene::Scene scene) {
@@ -104,6 +136,7 @@ bool Session::setScene(scene::Scene scene) {
   undo_.clear();
   continuousBefore_.reset();
   modified_ = false;
+  untitled_ = false;
   autosaved_ = true;
   error_.clear();
   message_ = scene_.path.empty() ? "scene loaded" : "opened " + scene_.path;
@@ -487,7 +520,7 @@ bool Session::stepHistory(bool forward) {
 
 bool Session::save() {
   if (!rig_) return false;
-  if (scene_.path.empty()) {
+  if (scene_.path.empty() || untitled_) {
     error_ = "the scene has no file yet: use save as";
     return false;
   }
@@ -497,10 +530,18 @@ bool Session::save() {
 bool Session::saveAs(const std::string& path) {
   if (!rig_) return false;
   try {
+    // Relative paths are rewritten for the new folder first, so a Save As
+    // elsewhere still names the cage and the sculpt files it had.
     scene::Scene copy = scene_;
-    copy.path = path;
+    scene::relocateScene(copy, path);
     scene::saveScene(copy, path);
     scene_.path = path;
+    scene_.cagePath = copy.cagePath;
+    scene_.animation.perVertex.pattern = copy.animation.perVertex.pattern;
+    for (std::size_t l = 0; l < scene_.layers.size(); ++l)
+      for (std::size_t i = 0; i < scene_.layers[l].instances.size(); ++i)
+        scene_.layers[l].instances[i].sculptFile = copy.layers[l].instances[i].sculptFile;
+    untitled_ = false;
   } catch (const InputError& e) {
     error_ = e.what();
     return false;

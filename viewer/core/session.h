@@ -77,10 +77,18 @@ class Session {
   Session& operator=(const Session&) = delete;
 
   // ---------------------------------------------------------------- scene
-  /// Loads and compiles a scene file. On failure returns false, error() says
-  /// why (one line, naming the file or JSON path) and the session keeps what it
-  /// had (possibly nothing).
+  /// Loads and compiles a scene file, or starts a new scene from a bare cage
+  /// (.obj, .off, .ply: openCage). On failure returns false, error() says why
+  /// (one line, naming the file or JSON path) and the session keeps what it had
+  /// (possibly nothing).
   bool open(const std::string& path);
+  /// File > New from cage: the starter scene of `squashpose init`
+  /// (scene::makeStarterScene) for the cage, untitled until saved as a scene
+  /// file. Same failure rules as open().
+  bool openCage(const std::string& cagePath);
+  /// A scene from a bare cage that has no scene file yet: save() refuses,
+  /// saveAs() asks where (scene().path is the suggestion, beside the cage).
+  bool untitled() const { return untitled_; }
   /// Takes an already loaded scene (tests, tools). Same failure rules as open().
   bool setScene(scene::Scene scene);
   bool hasScene() const { return rig_ != nullptr; }
@@ -254,6 +262,7 @@ class Session {
   std::optional<EditState> continuousBefore_;
   std::string continuousLabel_;
   bool modified_ = false;
+  bool untitled_ = false;
   bool autosaved_ = true;
   std::string error_, message_;
 
