@@ -67,15 +67,33 @@ std::string Panels::takeOpenRequest() {
   return s;
 }
 
+bool Panels::requestClose(const Session& session) {
+  if (closeConfirmed_) return true;
+  return unsaved_.request(session, {DiscardingAction::Kind::Quit, {}});
+}
+
 void Panels::requestSaveAs(const Session& session) {
   saveAsDialog_ = true;
   std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", session.scene().path.c_str());
 }
 
-bool Panels::requestClose(const Session& session) {
-  if (!session.hasScene() || !session.modified() || closeConfirmed_) return true;
-  closeAsked_ = true;
-  return false;
+void Panels::requestOpen(const Session& session, const std::string& path) {
+  // Opening another scene, or the same one again, throws the edits away too.
+  if (unsaved_.request(session, {DiscardingAction::Kind::Open, path})) openRequest_ = path;
+}
+
+bool Panels::cancelQuestion(Session& session) {
+  if (!unsaved_.asking()) return false;
+  unsaved_.answer(session, UnsavedChangesGuard::Answer::Cancel);
+  return true;
+}
+
+void Panels::carryOut(const std::optional<DiscardingAction>& action) {
+  if (!action) return;
+  if (action->kind == DiscardingAction::Kind::Quit)
+    closeConfirmed_ = true;
+  else
+    openRequest_ = action->path;
 }
 
 void Panels::draw(Session& s, Controller& c, ViewOptions& v, OrbitCamera& cam, const FrameStats& stats,
@@ -105,14 +123,11 @@ void Panels::menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera&) {
       std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", s.scene().path.c_str());
     }
     if (ImGui::MenuItem("Save", "Ctrl+S", false, s.hasScene())) c.saveRequested = true;
-    if (ImGui::MenuItem("Save As...", nullptr, false, s.hasScene())) {
-      requestSaveAs(s);
-      std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", s.scene().path.c_str());
-    }
-    if (ImGui::MenuItem("Reload from disk", nullptr, false, s.hasScene() && !s.scene().path.empty()))
-      openRequest_ = s.scene().path;
+    if (ImGui::MenuItem("Save As...", nullptr, false, s.hasScene())) requestSaveAs(s);
+    if (ImGui::MenuItem("Reload from disk", nullptr, false, s.hasScene() && !s.scene().path.empty() && !s.untitled()))
+      requestOpen(s, s.scene().path);
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) closeAsked_ = true;
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestClose(s);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -219,11 +234,17 @@ void Panels::layersSection(Session& s) {
 }
 
 void Panels::poseSpaceSection(Session& s) {
-  const int li = s.activeLayer();
-  const scene::Layer& layer = s.scene().layers[li];
-  const scene::PoseSpaceSpec& ps = layer.poseSpace;
-  const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
+  trackerRow(s);
+  featureRows(s);
+  normalisationRows(s);
+  sigmaLambdaRows(s);
+}
 
+// The tracker (origin, vertex, centroid) and "track selection".
+void Panels::trackerRow(Session& s) {
+  const int li = s.activeLayer();
+  const scene::PoseSpaceSpec& ps = s.scene().layers[li].poseSpace;
+  const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
   // Tracker.
   int tracker = static_cast<int>(ps.tracker.kind);
   const char* trackers[] = {"origin", "vertex", "centroid"};
@@ -246,7 +267,10 @@ void Panels::poseSpaceSection(Session& s) {
     ImGui::TextDisabled("[%s]", verts.c_str());
   }
   if (!s.activeIsLattice() && !s.selection().empty()) {
-    ImGui::SameLine();
+    // Beside the vertex list when it fits in the sidebar, else on the next line.
+    const float button = ImGui::CalcTextSize("track selection").x + 2 * ImGui::GetStyle().FramePadding.x;
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + button <= right) ImGui::SameLine();
     if (ImGui::SmallButton("track selection")) {
       const std::vector<int> sel = s.selection().indices();
       edit("track the selection", [&](scene::Layer& x) {
@@ -255,7 +279,13 @@ void Panels::poseSpaceSection(Session& s) {
       });
     }
   }
+}
 
+// One row per feature: its kind, X/Y/Z mask or channel, remove; then "+ feature".
+void Panels::featureRows(Session& s) {
+  const int li = s.activeLayer();
+  const scene::PoseSpaceSpec& ps = s.scene().layers[li].poseSpace;
+  const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
   // Features with their X/Y/Z masks.
   int remove = -1;
   for (int f = 0; f < static_cast<int>(ps.features.size()); ++f) {
@@ -313,7 +343,13 @@ void Panels::poseSpaceSection(Session& s) {
       f.kind = scene::FeatureKind::Speed;
       x.poseSpace.features.push_back(f);
     });
+}
 
+// The normalisation, and each dimension's scale (editable when explicit).
+void Panels::normalisationRows(Session& s) {
+  const int li = s.activeLayer();
+  const scene::PoseSpaceSpec& ps = s.scene().layers[li].poseSpace;
+  const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
   // Normalisation.
   int norm = static_cast<int>(ps.normalisation);
   const char* norms[] = {"standard deviation", "none", "explicit scales"};
@@ -340,7 +376,13 @@ void Panels::poseSpaceSection(Session& s) {
     }
     ImGui::PopID();
   }
+}
 
+// σ with the suggestion marked on its slider, λ, the condition and the warnings.
+void Panels::sigmaLambdaRows(Session& s) {
+  const int li = s.activeLayer();
+  const scene::Layer& layer = s.scene().layers[li];
+  const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
   // σ with the suggested value marked on the slider, λ.
   const deformer::LayerDiagnostics& diag = s.rig().diagnostics(li);
   float sigma = static_cast<float>(diag.sigma);
@@ -514,11 +556,12 @@ void Panels::plot(Session& s, float height) {
   const PosePlotData& data = s.posePlot();
   const std::vector<double>& volume = s.volumeCurve();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const float labelW = 78.0f;
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   const float width = ImGui::GetContentRegionAvail().x;
   const ImVec2 p1(p0.x + width, p0.y + height);
-  const float x0 = p0.x + labelW, x1 = p1.x - 8;
+  // The timeline under the plot uses these same two ends (one x scale for both).
+  const float x0 = p0.x + kFrameAxisLeft, x1 = p1.x - kFrameAxisRight;
+  frameAxis_ = {x0, x1};
   const int first = s.timeline().first(), last = s.timeline().last();
   auto xOf = [&](double f) { return static_cast<float>(x0 + (x1 - x0) * (f - first) / std::max(1, last - first)); };
   dl->AddRectFilled(p0, p1, IM_COL32(24, 25, 28, 255), 4.0f);
@@ -619,10 +662,12 @@ void Panels::timeline(Session& s) {
   ImGui::SetNextItemWidth(70);
   if (ImGui::InputInt("##frame", &frame, 0, 0)) s.setFrame(frame);
   ImGui::SameLine();
-  // The scrub bar: ticks, instance diamonds, the current frame.
+  // The scrub bar: ticks, instance diamonds, the current frame; frames sit
+  // exactly under the plot's (its ends are the plot's, inset by 6 pixels).
   ImDrawList* dl = ImGui::GetWindowDrawList();
+  ImGui::SetCursorScreenPos(ImVec2(frameAxis_[0] - 6, ImGui::GetCursorScreenPos().y));
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  const float w = ImGui::GetContentRegionAvail().x - 110, h = ImGui::GetFrameHeight();
+  const float w = frameAxis_[1] - frameAxis_[0] + 12, h = ImGui::GetFrameHeight();
   const int first = t.first(), last = t.last();
   auto xOf = [&](double f) { return static_cast<float>(p0.x + 6 + (w - 12) * (f - first) / std::max(1, last - first)); };
   ImGui::InvisibleButton("scrub", ImVec2(std::max(1.0f, w), h));
@@ -688,20 +733,7 @@ void Panels::overlays(Session& s, Controller& c, ViewOptions& v, const FrameStat
     shadowText(ImVec2(static_cast<float>(vp.x + vp.width - 170), static_cast<float>(vp.y + 8)), IM_COL32(255, 200, 100, 255),
                "without deformation (W)");
   }
-  // Stats line at the foot of the viewport.
-  const Viewport& full = right.width > 0 ? right : vp;
-  char stat[256];
-  std::snprintf(stat, sizeof stat, "evaluate %.2f ms + upload %.3f ms   %d vertices (level %d%s)   volume %.1f%%   %.0f fps",
-                stats.evaluateMs, stats.uploadMs, s.refiner().outputVertexCount(), s.display().level,
-                s.display().limit ? ", limit" : "", 100.0 * s.output().volumeRatio, stats.fps);
-  const float statW = ImGui::CalcTextSize(stat).x;
-  shadowText(ImVec2(static_cast<float>(full.x + full.width - statW - 12), static_cast<float>(full.y + full.height - 22)), dim, stat);
-  const float messageRoom = static_cast<float>(full.x + full.width - statW - 24 - (vp.x + 12));
-  if (!s.message().empty()) {
-    // Above the stats line when the two would meet.
-    const bool fits = ImGui::CalcTextSize(s.message().c_str()).x < messageRoom;
-    shadowText(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + vp.height - (fits ? 22 : 42))), dim, s.message());
-  }
+  statsLines(s, v, stats, vp, right);
   // Errors stay until dismissed or replaced: a refused edit must be seen.
   if (!s.error().empty()) {
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + 50)));
@@ -743,33 +775,78 @@ void Panels::overlays(Session& s, Controller& c, ViewOptions& v, const FrameStat
   }
 }
 
+// The stats line at the foot of the viewport (both halves, side by side),
+// right-aligned and wrapped onto more lines rather than cut when the window is
+// narrow; the last message sits left of it, or above it when they would meet.
+void Panels::statsLines(Session& s, const ViewOptions& v, const FrameStats& stats, const Viewport& vp,
+                        const Viewport& right) {
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const ImU32 dim = IM_COL32(160, 160, 168, 255);
+  auto shadowText = [&](float x, float y, const std::string& str) {
+    dl->AddText(ImVec2(x + 1, y + 1), IM_COL32(0, 0, 0, 160), str.c_str());
+    dl->AddText(ImVec2(x, y), dim, str.c_str());
+  };
+  auto textWidth = [](const std::string& t) { return static_cast<double>(ImGui::CalcTextSize(t.c_str()).x); };
+  const float left = static_cast<float>(vp.x + 12);
+  const float rightEdge = static_cast<float>((right.width > 0 ? right.x + right.width : vp.x + vp.width) - 12);
+  const float bottom = static_cast<float>(vp.y + vp.height - 22);
+  const float lineH = ImGui::GetTextLineHeightWithSpacing();
+  const std::vector<std::string> lines = wrapParts(statsParts(s, v, stats), "   ", rightEdge - left, textWidth);
+  float widest = 0;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const float w = static_cast<float>(textWidth(lines[k]));
+    widest = std::max(widest, w);
+    const float y = bottom - lineH * static_cast<float>(lines.size() - 1 - k);
+    shadowText(std::max(left, rightEdge - w), y, lines[k]);
+  }
+  if (s.message().empty()) return;
+  const bool fits = lines.size() == 1 && textWidth(s.message()) < rightEdge - widest - 12 - left;
+  shadowText(left, fits ? bottom : bottom - lineH * static_cast<float>(lines.size()), s.message());
+}
+
 // --------------------------------------------------------------- dialogs
 
-void Panels::dialogs(Session& s) {
-  if (closeAsked_) {
-    ImGui::OpenPopup("Unsaved changes");
-    closeAsked_ = false;
-  }
-  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("Save the changes to %s before closing?", s.scene().path.empty() ? "the scene" : s.scene().path.c_str());
-    if (ImGui::Button("Save", ImVec2(100, 0))) {
-      if (s.untitled()) {
-        requestSaveAs(s);  // where first; closing is asked again after it
-        ImGui::CloseCurrentPopup();
-      } else if (s.save()) {
-        closeConfirmed_ = true;
-        ImGui::CloseCurrentPopup();
-      }
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Don't save", ImVec2(100, 0))) {
-      closeConfirmed_ = true;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+// Asked before quitting, opening another scene or reloading this one.
+void Panels::unsavedChangesDialog(Session& s) {
+  if (unsaved_.asking() && !ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
+  if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (!unsaved_.asking()) {  // answered with Esc (cancelQuestion)
+    ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
+    return;
   }
+  const std::string scene = s.scene().path.empty() ? "the scene" : s.scene().path;
+  const DiscardingAction& action = unsaved_.pending();
+  const std::string before = action.kind == DiscardingAction::Kind::Quit ? "closing"
+                             : action.path == s.scene().path           ? "reloading it from disk"
+                                                                       : "opening " + action.path;
+  ImGui::Text("Save the changes to %s before %s?", scene.c_str(), before.c_str());
+  std::optional<UnsavedChangesGuard::Answer> answer;
+  if (ImGui::Button("Save", ImVec2(100, 0))) {
+    if (s.untitled()) {
+      // A scene from a bare cage has no file to save into: ask where, then
+      // the artist repeats the action.
+      unsaved_.answer(s, UnsavedChangesGuard::Answer::Cancel);
+      ImGui::CloseCurrentPopup();
+      ImGui::EndPopup();
+      requestSaveAs(s);
+      return;
+    }
+    answer = UnsavedChangesGuard::Answer::Save;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Don't save", ImVec2(100, 0))) answer = UnsavedChangesGuard::Answer::Discard;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel", ImVec2(100, 0))) answer = UnsavedChangesGuard::Answer::Cancel;
+  if (answer) {
+    carryOut(unsaved_.answer(s, *answer));
+    if (!unsaved_.asking()) ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void Panels::dialogs(Session& s) {
+  unsavedChangesDialog(s);
   // The three path dialogs: a scene or cage to open, a cage to start from, where to save.
   enum class PathDialog { Open, New, SaveAs };
   struct PathDialogText {
@@ -795,7 +872,7 @@ void Panels::dialogs(Session& s) {
       if (d.kind == PathDialog::SaveAs)
         s.saveAs(pathBuffer_);
       else
-        openRequest_ = pathBuffer_;  // a cage opens as a new scene (Session::open)
+        requestOpen(s, pathBuffer_);  // a cage opens as a new scene (Session::open)
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
