@@ -172,16 +172,37 @@ void Panels::sidebar(Session& s, Controller& c, ViewOptions& v) {
   ImGui::SetNextWindowSize(ImVec2(kSidebarWidth, display.y - menuHeight_ - kBottomHeight));
   ImGui::Begin("Authoring", nullptr, kFixed);
   if (!s.hasScene()) {
-    ImGui::TextWrapped("No scene open. File > Open, or drop a scene file (.json) on the window.");
+    ImGui::TextWrapped("No scene open. File > Open a scene or a cage, File > New from cage, or drop a "
+                       "scene (.json) or cage (.obj, .off, .ply) on the window.");
     ImGui::End();
     return;
   }
   displaySection(s, v);
+  if (ImGui::CollapsingHeader("Sculpt", ImGuiTreeNodeFlags_DefaultOpen)) sculptSection(s);
   layersSection(s);
   if (ImGui::CollapsingHeader("Instances", ImGuiTreeNodeFlags_DefaultOpen)) instancesSection(s, c);
   if (ImGui::CollapsingHeader("Pose space", ImGuiTreeNodeFlags_DefaultOpen)) poseSpaceSection(s);
   if (ImGui::CollapsingHeader("Carrier")) carrierSection(s);
   ImGui::End();
+}
+
+// The pivot S and R turn about, and the 3D cursor (Blender's pivot point menu).
+void Panels::sculptSection(Session& s) {
+  Session::PivotSettings& pivot = s.pivot();
+  if (ImGui::BeginCombo("pivot", pivotModeName(pivot.mode).c_str())) {
+    for (const auto& [mode, name] : pivotModeNames())
+      if (ImGui::Selectable(name.c_str(), mode == pivot.mode)) pivot.mode = mode;
+    ImGui::EndCombo();
+  }
+  if (pivot.mode == PivotMode::Ground)
+    ImGui::TextDisabled("the selection's lowest point: a squash keeps its feet down");
+  if (pivot.mode == PivotMode::Cursor) {
+    double cursor[3] = {pivot.cursor.x(), pivot.cursor.y(), pivot.cursor.z()};
+    if (ImGui::InputScalarN("cursor", ImGuiDataType_Double, cursor, 3, nullptr, nullptr, "%.4f"))
+      pivot.cursor = Eigen::Vector3d(cursor[0], cursor[1], cursor[2]);
+    if (ImGui::Button("cursor to selection") && !s.selection().empty())
+      pivot.cursor = selectionCentre(s.selection(), s.carrierWorld());
+  }
 }
 
 void Panels::displaySection(Session& s, ViewOptions& v) {

@@ -59,6 +59,7 @@ class Panels {
   void menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera& cam);
   void sidebar(Session& s, Controller& c, ViewOptions& v);
   void displaySection(Session& s, ViewOptions& v);
+  void sculptSection(Session& s);
   void layersSection(Session& s);
   void poseSpaceSection(Session& s);
   void trackerRow(Session& s);

@@ -168,6 +168,17 @@ class Session {
   void confirmTransform();
   void cancelTransform();
   ProportionalSettings& proportional() { return proportional_; }
+  /// What S and R turn about, and the 3D cursor (world space). View settings,
+  /// as Blender's pivot point: not saved, not undone.
+  struct PivotSettings {
+    PivotMode mode = PivotMode::MedianPoint;
+    Eigen::Vector3d cursor = Eigen::Vector3d::Zero();
+  };
+  PivotSettings& pivot() { return pivot_; }
+  const PivotSettings& pivot() const { return pivot_; }
+  /// The pivot as the tool takes it: the settings, the selection's active
+  /// point, the scene's up axis and the active carrier's edges.
+  PivotContext pivotContext() const;
 
   // ------------------------------------------------------- instance edits
   /// I: stores the carrier's current shape as the active layer's instance at
@@ -269,6 +280,7 @@ class Session {
   bool editPendingBeforeTransform_ = false;
   Eigen::Matrix3d transformLinearInverse_ = Eigen::Matrix3d::Identity();
   ProportionalSettings proportional_;
+  PivotSettings pivot_;
   UndoStack<EditState> undo_;
   std::optional<EditState> continuousBefore_;
   std::string continuousLabel_;

@@ -1,6 +1,7 @@
 #include <algorithm>
 
 #include "viewer/core/instance_edits.h"
+#include "viewer/core/overlay_geometry.h"
 #include "viewer/core/session.h"
 
 // The session's edits: picking and selection, the transform tool, the
@@ -57,11 +58,24 @@ void Session::changeSelection(const std::function<void(Selection&)>& change) {
 
 // -------------------------------------------------------------- transform
 
+PivotContext Session::pivotContext() const {
+  PivotContext context;
+  context.mode = pivot_.mode;
+  context.cursor = pivot_.cursor;
+  context.activePoint = selection_.active();
+  context.up = Eigen::Vector3d::UnitY();  // scene space is Y-up (docs/scene-format.md)
+  if (pivot_.mode == PivotMode::IndividualOrigins && rig_) {
+    const deformer::Lattice* lattice = rig_->lattice(activeLayer_);
+    context.edges = lattice ? latticeEdges(lattice->spec.points) : cageEdges(scene_.cage);
+  }
+  return context;
+}
+
 void Session::beginTransform(TransformMode mode, const Eigen::Vector2d& mouse, const OrbitCamera& camera,
                              const Viewport& viewport) {
   if (!rig_ || tool_.active()) return;
   evaluate();
-  tool_.begin(mode, selection_, output_.carrierWorld, mouse, camera, viewport, proportional_);
+  tool_.begin(mode, selection_, output_.carrierWorld, mouse, camera, viewport, proportional_, pivotContext());
   if (!tool_.active()) {
     message_ = "select points first (click, B, A)";
     return;
@@ -85,7 +99,9 @@ void Session::updateTransform() {
 void Session::confirmTransform() {
   if (!tool_.active()) return;
   updateTransform();
-  const std::string label = tool_.mode() == TransformMode::Grab ? "grab" : "scale";
+  const std::string label = tool_.mode() == TransformMode::Grab    ? "grab"
+                            : tool_.mode() == TransformMode::Scale ? "scale"
+                                                                   : "rotate";
   proportional_.radius = tool_.proportional().radius;
   proportional_.enabled = tool_.proportional().enabled;
   tool_.confirm();

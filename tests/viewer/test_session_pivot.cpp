@@ -1,0 +1,52 @@
+// The session passes its pivot to S and R: a stretch about the ground keeps
+// the cage's lowest vertex where it was, about the median it pushes it down.
+#include <gtest/gtest.h>
+
+#include "session_fixtures.h"
+#include "viewer/core/session.h"
+
+using namespace squashpose;
+using namespace squashpose::viewer;
+
+namespace {
+
+const Viewport kView{0, 0, 800, 600};
+
+double lowestAfterStretch(PivotMode mode) {
+  Session s;
+  EXPECT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  s.setFrame(9);
+  s.changeSelection([](Selection& sel) { sel.selectAll(); });
+  s.pivot().mode = mode;
+  OrbitCamera camera;
+  s.beginTransform(TransformMode::Scale, {400, 300}, camera, kView);
+  EXPECT_TRUE(s.tool().active());
+  s.tool().toggleAxis(Axis::Y);
+  for (char c : std::string("1.5")) s.tool().typeCharacter(c);
+  s.updateTransform();
+  s.confirmTransform();
+  return s.carrierWorld().col(1).minCoeff();
+}
+
+}  // namespace
+
+TEST(ViewerSessionPivot, AStretchAboutTheGroundKeepsTheFeetDown) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  s.setFrame(9);
+  const double lowest = s.carrierWorld().col(1).minCoeff();
+  EXPECT_NEAR(lowestAfterStretch(PivotMode::Ground), lowest, 1e-9);
+  EXPECT_LT(lowestAfterStretch(PivotMode::MedianPoint), lowest - 0.05);
+}
+
+TEST(ViewerSessionPivot, TheContextCarriesTheActivePointAndCursor) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  s.changeSelection([](Selection& sel) { sel.selectOnly(3); });
+  s.pivot().mode = PivotMode::IndividualOrigins;
+  s.pivot().cursor = Eigen::Vector3d(1, 2, 3);
+  const PivotContext c = s.pivotContext();
+  EXPECT_EQ(c.activePoint, 3);
+  EXPECT_EQ(c.cursor, Eigen::Vector3d(1, 2, 3));
+  EXPECT_FALSE(c.edges.empty());  // the cage's edges, for the groups
+}
