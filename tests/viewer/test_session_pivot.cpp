@@ -50,3 +50,22 @@ TEST(ViewerSessionPivot, TheContextCarriesTheActivePointAndCursor) {
   EXPECT_EQ(c.cursor, Eigen::Vector3d(1, 2, 3));
   EXPECT_FALSE(c.edges.empty());  // the cage's edges, for the groups
 }
+
+TEST(ViewerSessionSigma, StoringSaysWhenAFollowingSigmaMovedAndALockedOneStays) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  ASSERT_FALSE(s.scene().layers[0].sigma.has_value());  // following the suggestion
+  s.setFrame(9);
+  ASSERT_TRUE(s.storeNullInstance()) << s.error();
+  EXPECT_NE(s.message().find("sigma follows the suggestion and moved 1 -> "), std::string::npos) << s.message();
+  // Locked at its value in one edit: the next instance leaves it alone.
+  const double sigma = s.rig().diagnostics(0).sigma;
+  ASSERT_TRUE(s.editLayer(0, [&](scene::Layer& l) { l.sigma = sigma; }, "lock sigma"));
+  s.setFrame(5);
+  ASSERT_TRUE(s.storeNullInstance()) << s.error();
+  EXPECT_EQ(s.message().find("sigma"), std::string::npos) << s.message();
+  EXPECT_EQ(s.rig().diagnostics(0).sigma, sigma);
+  ASSERT_TRUE(s.undo());
+  ASSERT_TRUE(s.undo());
+  EXPECT_FALSE(s.scene().layers[0].sigma.has_value());
+}

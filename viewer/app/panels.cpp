@@ -428,6 +428,27 @@ void Panels::sigmaLambdaRows(Session& s) {
   if (!layer.sigma) {
     ImGui::SameLine();
     ImGui::TextDisabled("(following it)");
+    // Following the suggestion, σ moves whenever an instance is added; locking
+    // it keeps the falloff of the instances already made.
+    char lock[64];
+    std::snprintf(lock, sizeof lock, "lock sigma at %.3g", diag.sigma);
+    if (ImGui::SmallButton(lock)) edit("lock sigma", [&](scene::Layer& x) { x.sigma = diag.sigma; });
+  }
+  const std::string mode = scene::weightModeName(layer.weights);
+  ImGui::SetNextItemWidth(200);
+  if (ImGui::BeginCombo("weights", mode.c_str())) {
+    for (const auto& [name, value] : scene::weightModeNames())
+      if (ImGui::Selectable(name.c_str(), value == layer.weights))
+        edit("weights " + name, [value = value](scene::Layer& x) { x.weights = value; });
+    ImGui::EndCombo();
+  }
+  helpMarker("exact: the paper's interpolation, which can go below 0 (a sculpt inverted) or above 1; "
+             "clamped: each weight kept in [0, 1]; normalised: negatives cut, then divided by "
+             "max(1, sum).");
+  ImGui::TextDisabled("weights over the shot %.3g .. %.3g", diag.weightMin, diag.weightMax);
+  if (layer.weights == scene::WeightMode::Exact && (diag.exactWeightMin < -0.01 || diag.exactWeightMax > 1.01)) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1.0f, 0.78f, 0.35f, 1.0f), "(beyond what was sculpted)");
   }
   float lambda = static_cast<float>(layer.lambda);
   ImGui::SetNextItemWidth(200);

@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "viewer/core/instance_edits.h"
 #include "viewer/core/overlay_geometry.h"
@@ -57,6 +59,22 @@ void Session::changeSelection(const std::function<void(Selection&)>& change) {
 }
 
 // -------------------------------------------------------------- transform
+
+namespace {
+
+/// What the artist is told when storing an instance moved a σ that follows
+/// the suggestion: the falloff of every instance of the layer changed with it.
+std::string sigmaChangeNote(bool following, double before, double after) {
+  if (!following || std::abs(after - before) <= 1e-9 * std::max(1.0, std::abs(before))) return {};
+  char note[200];
+  std::snprintf(note, sizeof note,
+                "; sigma follows the suggestion and moved %.3g -> %.3g, changing every instance's falloff "
+                "(Pose space: lock sigma)",
+                before, after);
+  return note;
+}
+
+}  // namespace
 
 PivotContext Session::pivotContext() const {
   PivotContext context;
@@ -154,11 +172,14 @@ bool Session::storeInstance() {
   const EditState undoState = snapshot();
   std::vector<scene::Layer> before = scene_.layers;
   scene::Layer& layer = scene_.layers[activeLayer_];
+  const bool following = !layer.sigma;
+  const double sigmaBefore = rig_->diagnostics(activeLayer_).sigma;
   const int index = viewer::storeInstance(layer, frame, editDelta_, rig_->carrierOriginal(activeLayer_, frame));
   const std::string label = "store " + layer.instances[index].name + " at frame " + std::to_string(frame);
   const std::vector<int> edited{index};
   if (!commitLayers(std::move(before), activeLayer_, &edited, label)) return false;
   undo_.push(undoState, label);
+  message_ = label + sigmaChangeNote(following, sigmaBefore, rig_->diagnostics(activeLayer_).sigma);
   // What is shown now is what the re-solved layer gives at this frame.
   editPending_ = false;
   cachedRigVersion_ = ~0ull;
@@ -173,11 +194,14 @@ bool Session::storeNullInstance() {
   const EditState undoState = snapshot();
   std::vector<scene::Layer> before = scene_.layers;
   scene::Layer& layer = scene_.layers[activeLayer_];
+  const bool following = !layer.sigma;
+  const double sigmaBefore = rig_->diagnostics(activeLayer_).sigma;
   const int index = viewer::storeNullInstance(layer, frame);
   const std::string label = "null " + layer.instances[index].name + " at frame " + std::to_string(frame);
   const std::vector<int> edited{index};
   if (!commitLayers(std::move(before), activeLayer_, &edited, label)) return false;
   undo_.push(undoState, label);
+  message_ = label + sigmaChangeNote(following, sigmaBefore, rig_->diagnostics(activeLayer_).sigma);
   // What is shown now is what the re-solved layer gives at this frame.
   editPending_ = false;
   cachedRigVersion_ = ~0ull;
