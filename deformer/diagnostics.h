@@ -37,6 +37,13 @@ struct LayerDiagnostics {
   /// One line each, prefixed with the label: the pose space's (a constant
   /// dimension, …), then the solve's (ill-conditioned, σ far from the suggestion).
   std::vector<std::string> warnings;
+  /// Range of the layer's weights α over every frame of the shot: as used
+  /// (after the layer's weight mode) and as solved (what the exact mode uses).
+  /// All 0 without enabled instances.
+  double weightMin = 0.0;
+  double weightMax = 0.0;
+  double exactWeightMin = 0.0;
+  double exactWeightMax = 0.0;
 };
 
 /// The tooClose lines for instances named `names` at `frames` with the given

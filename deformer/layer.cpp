@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "base/error.h"
 #include "deformer/per_vertex.h"
+#include "deformer/weight_mode.h"
 
 namespace squashpose::deformer {
 namespace {
@@ -209,7 +211,30 @@ void compileDeltas(const scene::Layer& layer, const LayerContext& ctx, const Com
   }
 }
 
+/// The range of the layer's weights over every frame of the shot, as used and as solved.
+void measureWeightRanges(CompiledLayer& layer) {
+  const Eigen::Index n = static_cast<Eigen::Index>(layer.instances.size());
+  if (n == 0) return;
+  LayerDiagnostics& d = layer.diagnostics;
+  d.weightMin = d.exactWeightMin = std::numeric_limits<double>::infinity();
+  d.weightMax = d.exactWeightMax = -std::numeric_limits<double>::infinity();
+  Eigen::VectorXd used(n), exact(n);
+  for (Eigen::Index f = 0; f < layer.normalised.rows(); ++f) {
+    layer.rbf.alphas(layer.normalised.row(f).data(), exact);
+    layerAlphas(layer, f, used);
+    d.exactWeightMin = std::min(d.exactWeightMin, exact.minCoeff());
+    d.exactWeightMax = std::max(d.exactWeightMax, exact.maxCoeff());
+    d.weightMin = std::min(d.weightMin, used.minCoeff());
+    d.weightMax = std::max(d.weightMax, used.maxCoeff());
+  }
+}
+
 }  // namespace
+
+void layerAlphas(const CompiledLayer& layer, Eigen::Index frameIndex, Eigen::Ref<Eigen::VectorXd> out) {
+  layer.rbf.alphas(layer.normalised.row(frameIndex).data(), out);
+  applyWeightMode(layer.weights, out);
+}
 
 Points3d carrierDeltaOfInstance(const scene::PoseInstance& instance, const Lattice* lattice,
                                 const scene::PerVertexAnimation& perVertex, const Points3d& rest) {
@@ -232,6 +257,7 @@ CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const Laye
   out.name = layer.name;
   out.enabled = layer.enabled;
   out.carrier = layer.carrier;
+  out.weights = layer.weights;
   out.diagnostics.label = where;
   // A disabled layer contributes nothing and is not checked, so that switching a
   // broken layer off is a way to get the rest of the shot working.
@@ -243,6 +269,7 @@ CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const Laye
   InstanceReuse reuse(previous, edited, out.carrier);
   const GatheredInstances gathered = gatherInstances(layer, ctx, where, reuse, out);
   solveRbf(layer, ctx, where, gathered.labels, out);
+  measureWeightRanges(out);
   compileDeltas(layer, ctx, previous, gathered.reuseFrom, out);
   return out;
 }

@@ -196,6 +196,10 @@ const LayerDiagnostics& Rig::diagnostics(int layer) const {
   return impl_->layers[static_cast<std::size_t>(layer)].diagnostics;
 }
 
+scene::WeightMode Rig::weightMode(int layer) const {
+  return impl_->layers[static_cast<std::size_t>(layer)].weights;
+}
+
 Eigen::VectorXd Rig::rawPose(int layer, int frame) const {
   const CompiledLayer& L = impl_->layers[static_cast<std::size_t>(layer)];
   if (L.raw.rows() == 0) return {};
@@ -211,7 +215,7 @@ void Rig::alphas(int layer, int frame, Eigen::Ref<Eigen::VectorXd> out) const {
   const CompiledLayer& L = impl_->layers[static_cast<std::size_t>(layer)];
   assert(out.size() == static_cast<Eigen::Index>(L.instances.size()));
   if (L.instances.empty()) return;
-  L.rbf.alphas(L.normalised.row(impl_->frameIndex(frame)).data(), out);
+  layerAlphas(L, impl_->frameIndex(frame), out);
 }
 
 Eigen::Affine3d Rig::objectTransform(int frame) const {
@@ -263,7 +267,7 @@ void Rig::Workspace::Scratch::gatherTerms(const Impl& r, int fi, const LayerEdit
     }
     if (edited && !edited->otherLayers) continue;
     if (L.active.empty()) continue;
-    L.rbf.alphas(L.normalised.row(fi).data(), alpha[l]);
+    layerAlphas(L, fi, alpha[l]);
     for (int k : L.active) {
       const CompiledInstance& ci = L.instances[static_cast<std::size_t>(k)];
       const double a = alpha[l][k];
@@ -389,7 +393,7 @@ void Rig::layerCarrierDelta(int layer, int frame, Workspace& workspace, Eigen::R
   out.setZero();
   if (L.active.empty()) return;
   Eigen::VectorXd& alpha = ws.alpha[static_cast<std::size_t>(layer)];
-  L.rbf.alphas(L.normalised.row(impl_->frameIndex(frame)).data(), alpha);
+  layerAlphas(L, impl_->frameIndex(frame), alpha);
   for (int k : L.active)
     if (alpha[k] != 0.0) out += alpha[k] * *L.instances[static_cast<std::size_t>(k)].carrierDelta;
 }

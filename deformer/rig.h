@@ -70,13 +70,16 @@ class Rig {
   int instanceSceneIndex(int layer, int i) const;  ///< index in scene.layers[layer].instances
   const PoseSpaceInfo& poseSpace(int layer) const;
   const LayerDiagnostics& diagnostics(int layer) const;
+  scene::WeightMode weightMode(int layer) const;  ///< as compiled from the scene layer
 
   /// Pose of `layer` at `frame` (any frame of the shot), raw (scene units per
   /// second) and normalised (divided by the scales). Dimension count by 1.
   Eigen::VectorXd rawPose(int layer, int frame) const;
   Eigen::VectorXd normalisedPose(int layer, int frame) const;
 
-  /// Coefficient form α(p(frame)) = (Φ+λI)⁻¹ φ(p): out must have instanceCount(layer) rows.
+  /// The layer's weights at `frame`: the coefficient form (Φ+λI)⁻¹ φ(p(frame)),
+  /// then the layer's weight mode (exact, clamped, normalised) — the weights the
+  /// deformed cage uses. out must have instanceCount(layer) rows.
   void alphas(int layer, int frame, Eigen::Ref<Eigen::VectorXd> out) const;
 
   /// Object transform M(frame) (identity without transform animation).

@@ -17,6 +17,7 @@ ShotSamples sampleShot(const Rig& rig, scene::FrameRange frames) {
   for (int l = 0; l < rig.layerCount(); ++l) {
     LayerSamples layer;
     layer.name = rig.layerName(l);
+    layer.weights = rig.weightMode(l);
     layer.dimensionNames = rig.poseSpace(l).dimensionNames;
     const int n = rig.instanceCount(l);
     for (int i = 0; i < n; ++i) {

@@ -9,6 +9,7 @@ squashpose_add_library(scene
     per_vertex_files.cpp
     point_file.cpp
     pose_dimensions.cpp
+    scene_edits.cpp
     scene_keys.cpp
     scene_read_animation.cpp
     scene_read_instances.cpp
@@ -28,6 +29,7 @@ squashpose_add_library(scene
     point_file.h
     pose_dimensions.h
     scene.h
+    scene_edits.h
     scene_io.h
     scene_keys.h
     starter_scene.h

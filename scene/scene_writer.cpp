@@ -157,6 +157,7 @@ Json layerJson(const Layer& l, int layerIndex, const Rebase& rebase,
   Json out = {{"name", l.name}, {"enabled", l.enabled}, {"pose", poseJson(l.poseSpace)}};
   if (l.sigma) out["sigma"] = *l.sigma;
   out["lambda"] = l.lambda;
+  out["weights"] = weightModeName(l.weights);
   if (l.carrier == CarrierKind::Cage) {
     out["carrier"] = named(nameOf(kCarrierNames, CarrierKind::Cage));
   } else {

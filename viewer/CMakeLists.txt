@@ -13,6 +13,7 @@ add_library(squashpose_viewer_core STATIC
   core/instance_edits.cpp core/instance_edits.h
   core/mesh_volume.cpp core/mesh_volume.h
   core/overlay_geometry.cpp core/overlay_geometry.h
+  core/pivot.cpp core/pivot.h
   core/renderer.h
   core/selection.cpp core/selection.h
   core/session.cpp core/session.h

@@ -72,6 +72,11 @@ bool Panels::requestClose(const Session& session) {
   return unsaved_.request(session, {DiscardingAction::Kind::Quit, {}});
 }
 
+void Panels::requestSaveAs(const Session& session) {
+  saveAsDialog_ = true;
+  std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", session.scene().path.c_str());
+}
+
 void Panels::requestOpen(const Session& session, const std::string& path) {
   // Opening another scene, or the same one again, throws the edits away too.
   if (unsaved_.request(session, {DiscardingAction::Kind::Open, path})) openRequest_ = path;
@@ -109,16 +114,17 @@ void Panels::menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera&) {
   if (!ImGui::BeginMainMenuBar()) return;
   menuHeight_ = ImGui::GetWindowSize().y;
   if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New from cage...", nullptr)) {
+      newDialog_ = true;
+      pathBuffer_[0] = '\0';
+    }
     if (ImGui::MenuItem("Open...", nullptr)) {
       openDialog_ = true;
       std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", s.scene().path.c_str());
     }
     if (ImGui::MenuItem("Save", "Ctrl+S", false, s.hasScene())) c.saveRequested = true;
-    if (ImGui::MenuItem("Save As...", nullptr, false, s.hasScene())) {
-      saveAsDialog_ = true;
-      std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", s.scene().path.c_str());
-    }
-    if (ImGui::MenuItem("Reload from disk", nullptr, false, s.hasScene() && !s.scene().path.empty()))
+    if (ImGui::MenuItem("Save As...", nullptr, false, s.hasScene())) requestSaveAs(s);
+    if (ImGui::MenuItem("Reload from disk", nullptr, false, s.hasScene() && !s.scene().path.empty() && !s.untitled()))
       requestOpen(s, s.scene().path);
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestClose(s);
@@ -166,16 +172,37 @@ void Panels::sidebar(Session& s, Controller& c, ViewOptions& v) {
   ImGui::SetNextWindowSize(ImVec2(kSidebarWidth, display.y - menuHeight_ - kBottomHeight));
   ImGui::Begin("Authoring", nullptr, kFixed);
   if (!s.hasScene()) {
-    ImGui::TextWrapped("No scene open. File > Open, or drop a scene file (.json) on the window.");
+    ImGui::TextWrapped("No scene open. File > Open a scene or a cage, File > New from cage, or drop a "
+                       "scene (.json) or cage (.obj, .off, .ply) on the window.");
     ImGui::End();
     return;
   }
   displaySection(s, v);
+  if (ImGui::CollapsingHeader("Sculpt", ImGuiTreeNodeFlags_DefaultOpen)) sculptSection(s);
   layersSection(s);
   if (ImGui::CollapsingHeader("Instances", ImGuiTreeNodeFlags_DefaultOpen)) instancesSection(s, c);
   if (ImGui::CollapsingHeader("Pose space", ImGuiTreeNodeFlags_DefaultOpen)) poseSpaceSection(s);
   if (ImGui::CollapsingHeader("Carrier")) carrierSection(s);
   ImGui::End();
+}
+
+// The pivot S and R turn about, and the 3D cursor (Blender's pivot point menu).
+void Panels::sculptSection(Session& s) {
+  Session::PivotSettings& pivot = s.pivot();
+  if (ImGui::BeginCombo("pivot", pivotModeName(pivot.mode).c_str())) {
+    for (const auto& [mode, name] : pivotModeNames())
+      if (ImGui::Selectable(name.c_str(), mode == pivot.mode)) pivot.mode = mode;
+    ImGui::EndCombo();
+  }
+  if (pivot.mode == PivotMode::Ground)
+    ImGui::TextDisabled("the selection's lowest point: a squash keeps its feet down");
+  if (pivot.mode == PivotMode::Cursor) {
+    double cursor[3] = {pivot.cursor.x(), pivot.cursor.y(), pivot.cursor.z()};
+    if (ImGui::InputScalarN("cursor", ImGuiDataType_Double, cursor, 3, nullptr, nullptr, "%.4f"))
+      pivot.cursor = Eigen::Vector3d(cursor[0], cursor[1], cursor[2]);
+    if (ImGui::Button("cursor to selection") && !s.selection().empty())
+      pivot.cursor = selectionCentre(s.selection(), s.carrierWorld());
+  }
 }
 
 void Panels::displaySection(Session& s, ViewOptions& v) {
@@ -400,6 +427,27 @@ void Panels::sigmaLambdaRows(Session& s) {
   if (!layer.sigma) {
     ImGui::SameLine();
     ImGui::TextDisabled("(following it)");
+    // Following the suggestion, σ moves whenever an instance is added; locking
+    // it keeps the falloff of the instances already made.
+    char lock[64];
+    std::snprintf(lock, sizeof lock, "lock sigma at %.3g", diag.sigma);
+    if (ImGui::SmallButton(lock)) edit("lock sigma", [&](scene::Layer& x) { x.sigma = diag.sigma; });
+  }
+  const std::string mode = scene::weightModeName(layer.weights);
+  ImGui::SetNextItemWidth(200);
+  if (ImGui::BeginCombo("weights", mode.c_str())) {
+    for (const auto& [name, value] : scene::weightModeNames())
+      if (ImGui::Selectable(name.c_str(), value == layer.weights))
+        edit("weights " + name, [value = value](scene::Layer& x) { x.weights = value; });
+    ImGui::EndCombo();
+  }
+  helpMarker("exact: the paper's interpolation, which can go below 0 (a sculpt inverted) or above 1; "
+             "clamped: each weight kept in [0, 1]; normalised: negatives cut, then divided by "
+             "max(1, sum).");
+  ImGui::TextDisabled("weights over the shot %.3g .. %.3g", diag.weightMin, diag.weightMax);
+  if (layer.weights == scene::WeightMode::Exact && (diag.exactWeightMin < -0.01 || diag.exactWeightMax > 1.01)) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1.0f, 0.78f, 0.35f, 1.0f), "(beyond what was sculpted)");
   }
   float lambda = static_cast<float>(layer.lambda);
   ImGui::SetNextItemWidth(200);
@@ -815,7 +863,18 @@ void Panels::unsavedChangesDialog(Session& s) {
                                                                        : "opening " + action.path;
   ImGui::Text("Save the changes to %s before %s?", scene.c_str(), before.c_str());
   std::optional<UnsavedChangesGuard::Answer> answer;
-  if (ImGui::Button("Save", ImVec2(100, 0))) answer = UnsavedChangesGuard::Answer::Save;
+  if (ImGui::Button("Save", ImVec2(100, 0))) {
+    if (s.untitled()) {
+      // A scene from a bare cage has no file to save into: ask where, then
+      // the artist repeats the action.
+      unsaved_.answer(s, UnsavedChangesGuard::Answer::Cancel);
+      ImGui::CloseCurrentPopup();
+      ImGui::EndPopup();
+      requestSaveAs(s);
+      return;
+    }
+    answer = UnsavedChangesGuard::Answer::Save;
+  }
   ImGui::SameLine();
   if (ImGui::Button("Don't save", ImVec2(100, 0))) answer = UnsavedChangesGuard::Answer::Discard;
   ImGui::SameLine();
@@ -829,19 +888,32 @@ void Panels::unsavedChangesDialog(Session& s) {
 
 void Panels::dialogs(Session& s) {
   unsavedChangesDialog(s);
-  if (openDialog_ || saveAsDialog_) {
-    ImGui::OpenPopup(openDialog_ ? "Open scene" : "Save scene as");
-    openDialog_ = saveAsDialog_ = false;
+  // The three path dialogs: a scene or cage to open, a cage to start from, where to save.
+  enum class PathDialog { Open, New, SaveAs };
+  struct PathDialogText {
+    PathDialog kind;
+    const char* title;
+    const char* action;
+  };
+  static constexpr PathDialogText kPathDialogs[] = {
+      {PathDialog::Open, "Open scene or cage", "Open"},
+      {PathDialog::New, "New scene from cage (.obj, .off, .ply)", "Create"},
+      {PathDialog::SaveAs, "Save scene as", "Save"}};
+  for (const PathDialogText& d : kPathDialogs) {
+    bool& requested = d.kind == PathDialog::Open ? openDialog_ : d.kind == PathDialog::New ? newDialog_ : saveAsDialog_;
+    if (requested) ImGui::OpenPopup(d.title);
+    requested = false;
   }
-  for (const bool open : {true, false}) {
-    if (!ImGui::BeginPopupModal(open ? "Open scene" : "Save scene as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) continue;
+  for (const PathDialogText& d : kPathDialogs) {
+    if (!ImGui::BeginPopupModal(d.title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) continue;
     ImGui::SetNextItemWidth(520);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("path", pathBuffer_, sizeof pathBuffer_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::Button(open ? "Open" : "Save", ImVec2(100, 0)) || enter) {
-      if (open)
-        requestOpen(s, pathBuffer_);
-      else
+    if (ImGui::Button(d.action, ImVec2(100, 0)) || enter) {
+      if (d.kind == PathDialog::SaveAs)
         s.saveAs(pathBuffer_);
+      else
+        requestOpen(s, pathBuffer_);  // a cage opens as a new scene (Session::open)
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();

@@ -45,6 +45,9 @@ class Panels {
   bool closeConfirmed() const { return closeConfirmed_; }
   /// A path the user asked to open (menu, dialog, dropped file); consumed by the app.
   std::string takeOpenRequest();
+  /// Opens the Save As dialog with the scene's path (for a scene from a bare
+  /// cage, the suggestion beside the cage): what Save does for an untitled scene.
+  void requestSaveAs(const Session& session);
   /// View > Save screenshot was chosen; consumed by the app.
   bool takeCaptureRequest() {
     const bool r = captureRequest_;
@@ -56,6 +59,7 @@ class Panels {
   void menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera& cam);
   void sidebar(Session& s, Controller& c, ViewOptions& v);
   void displaySection(Session& s, ViewOptions& v);
+  void sculptSection(Session& s);
   void layersSection(Session& s);
   void poseSpaceSection(Session& s);
   void trackerRow(Session& s);
@@ -78,7 +82,7 @@ class Panels {
   float menuHeight_ = 0.0f;
   UnsavedChangesGuard unsaved_;
   bool closeConfirmed_ = false;
-  bool openDialog_ = false, saveAsDialog_ = false, captureRequest_ = false;
+  bool openDialog_ = false, saveAsDialog_ = false, newDialog_ = false, captureRequest_ = false;
   std::string openRequest_;
   char pathBuffer_[1024] = {};
   char renameBuffer_[256] = {};

@@ -46,13 +46,16 @@ bool Controller::key(Key key, Modifiers mods) {
   switch (key) {
     case Key::G:
     case Key::S:
+    case Key::R:
       if (options_.comparison == Comparison::Without) {
         // The view shows no deformation, so there is nothing there to sculpt.
         session_.setMessage("the view is without deformation: press W to sculpt");
         return true;
       }
-      session_.beginTransform(key == Key::G ? TransformMode::Grab : TransformMode::Scale, mouse_, camera_,
-                              viewport_);
+      session_.beginTransform(key == Key::G   ? TransformMode::Grab
+                              : key == Key::S ? TransformMode::Scale
+                                              : TransformMode::Rotate,
+                              mouse_, camera_, viewport_);
       return true;
     case Key::A:
       session_.changeSelection([&](Selection& s) { mods.alt ? s.clear() : s.selectAll(); });

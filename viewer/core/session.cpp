@@ -1,9 +1,13 @@
 #include "viewer/core/session.h"
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
 
 #include "base/error.h"
+#include "scene/scene_edits.h"
 #include "scene/scene_io.h"
+#include "scene/starter_scene.h"
 #include "viewer/core/session_caches.h"
 
 namespace squashpose::viewer {
@@ -15,7 +19,18 @@ Session::~Session() = default;
 
 // ------------------------------------------------------------------ scene
 
+namespace {
+
+bool isCageFile(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".obj" || ext == ".off" || ext == ".ply";
+}
+
+}  // namespace
+
 bool Session::open(const std::string& path) {
+  if (isCageFile(path)) return openCage(path);
   try {
     scene::Scene scene = scene::loadScene(path);
     return setScene(std::move(scene));
@@ -23,6 +38,24 @@ bool Session::open(const std::string& path) {
     error_ = e.what();
     return false;
   }
+}
+
+bool Session::openCage(const std::string& cagePath) {
+  scene::Scene scene;
+  try {
+    // Where `squashpose init` would write it: beside the cage, with its name.
+    const std::string suggested = std::filesystem::path(cagePath).replace_extension(".json").string();
+    scene = scene::makeStarterScene(cagePath, suggested);
+  } catch (const InputError& e) {
+    error_ = e.what();
+    return false;
+  }
+  if (!setScene(std::move(scene))) return false;
+  untitled_ = true;
+  modified_ = true;  // nothing of it is on disk yet
+  autosaved_ = false;
+  message_ = "new scene from " + cagePath + ": File > Save As to keep it";
+  return true;
 }
 
 bool Session::setScene(scene::Scene scene) {
@@ -62,6 +95,7 @@ bool Session::setScene(scene::Scene scene) {
   undo_.clear();
   continuousBefore_.reset();
   modified_ = false;
+  untitled_ = false;
   autosaved_ = true;
   error_.clear();
   message_ = scene_.path.empty() ? "scene loaded" : "opened " + scene_.path;

@@ -84,10 +84,18 @@ class Session {
   Session& operator=(const Session&) = delete;
 
   // ---------------------------------------------------------------- scene
-  /// Loads and compiles a scene file. On failure returns false, error() says
-  /// why (one line, naming the file or JSON path) and the session keeps what it
-  /// had (possibly nothing).
+  /// Loads and compiles a scene file, or starts a new scene from a bare cage
+  /// (.obj, .off, .ply: openCage). On failure returns false, error() says why
+  /// (one line, naming the file or JSON path) and the session keeps what it had
+  /// (possibly nothing).
   bool open(const std::string& path);
+  /// File > New from cage: the starter scene of `squashpose init`
+  /// (scene::makeStarterScene) for the cage, untitled until saved as a scene
+  /// file. Same failure rules as open().
+  bool openCage(const std::string& cagePath);
+  /// A scene from a bare cage that has no scene file yet: save() refuses,
+  /// saveAs() asks where (scene().path is the suggestion, beside the cage).
+  bool untitled() const { return untitled_; }
   /// Takes an already loaded scene (tests, tools). Same failure rules as open().
   bool setScene(scene::Scene scene);
   bool hasScene() const { return rig_ != nullptr; }
@@ -165,6 +173,17 @@ class Session {
   void confirmTransform();
   void cancelTransform();
   ProportionalSettings& proportional() { return proportional_; }
+  /// What S and R turn about, and the 3D cursor (world space). View settings,
+  /// as Blender's pivot point: not saved, not undone.
+  struct PivotSettings {
+    PivotMode mode = PivotMode::MedianPoint;
+    Eigen::Vector3d cursor = Eigen::Vector3d::Zero();
+  };
+  PivotSettings& pivot() { return pivot_; }
+  const PivotSettings& pivot() const { return pivot_; }
+  /// The pivot as the tool takes it: the settings, the selection's active
+  /// point, the scene's up axis and the active carrier's edges.
+  PivotContext pivotContext() const;
 
   // ------------------------------------------------------- instance edits
   /// I: stores the carrier's current shape as the active layer's instance at
@@ -266,10 +285,12 @@ class Session {
   bool editPendingBeforeTransform_ = false;
   Eigen::Matrix3d transformLinearInverse_ = Eigen::Matrix3d::Identity();
   ProportionalSettings proportional_;
+  PivotSettings pivot_;
   UndoStack<EditState> undo_;
   std::optional<EditState> continuousBefore_;
   std::string continuousLabel_;
   bool modified_ = false;
+  bool untitled_ = false;
   bool autosaved_ = true;
   std::string error_, message_;
 

@@ -1,6 +1,9 @@
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "viewer/core/instance_edits.h"
+#include "viewer/core/overlay_geometry.h"
 #include "viewer/core/session.h"
 
 // The session's edits: picking and selection, the transform tool, the
@@ -57,11 +60,40 @@ void Session::changeSelection(const std::function<void(Selection&)>& change) {
 
 // -------------------------------------------------------------- transform
 
+namespace {
+
+/// What the artist is told when storing an instance moved a σ that follows
+/// the suggestion: the falloff of every instance of the layer changed with it.
+std::string sigmaChangeNote(bool following, double before, double after) {
+  if (!following || std::abs(after - before) <= 1e-9 * std::max(1.0, std::abs(before))) return {};
+  char note[200];
+  std::snprintf(note, sizeof note,
+                "; sigma follows the suggestion and moved %.3g -> %.3g, changing every instance's falloff "
+                "(Pose space: lock sigma)",
+                before, after);
+  return note;
+}
+
+}  // namespace
+
+PivotContext Session::pivotContext() const {
+  PivotContext context;
+  context.mode = pivot_.mode;
+  context.cursor = pivot_.cursor;
+  context.activePoint = selection_.active();
+  context.up = Eigen::Vector3d::UnitY();  // scene space is Y-up (docs/scene-format.md)
+  if (pivot_.mode == PivotMode::IndividualOrigins && rig_) {
+    const deformer::Lattice* lattice = rig_->lattice(activeLayer_);
+    context.edges = lattice ? latticeEdges(lattice->spec.points) : cageEdges(scene_.cage);
+  }
+  return context;
+}
+
 void Session::beginTransform(TransformMode mode, const Eigen::Vector2d& mouse, const OrbitCamera& camera,
                              const Viewport& viewport) {
   if (!rig_ || tool_.active()) return;
   evaluate();
-  tool_.begin(mode, selection_, output_.carrierWorld, mouse, camera, viewport, proportional_);
+  tool_.begin(mode, selection_, output_.carrierWorld, mouse, camera, viewport, proportional_, pivotContext());
   if (!tool_.active()) {
     message_ = "select points first (click, B, A)";
     return;
@@ -85,7 +117,9 @@ void Session::updateTransform() {
 void Session::confirmTransform() {
   if (!tool_.active()) return;
   updateTransform();
-  const std::string label = tool_.mode() == TransformMode::Grab ? "grab" : "scale";
+  const std::string label = tool_.mode() == TransformMode::Grab    ? "grab"
+                            : tool_.mode() == TransformMode::Scale ? "scale"
+                                                                   : "rotate";
   proportional_.radius = tool_.proportional().radius;
   proportional_.enabled = tool_.proportional().enabled;
   tool_.confirm();
@@ -138,11 +172,14 @@ bool Session::storeInstance() {
   const EditState undoState = snapshot();
   std::vector<scene::Layer> before = scene_.layers;
   scene::Layer& layer = scene_.layers[activeLayer_];
+  const bool following = !layer.sigma;
+  const double sigmaBefore = rig_->diagnostics(activeLayer_).sigma;
   const int index = viewer::storeInstance(layer, frame, editDelta_, rig_->carrierOriginal(activeLayer_, frame));
   const std::string label = "store " + layer.instances[index].name + " at frame " + std::to_string(frame);
   const std::vector<int> edited{index};
   if (!commitLayers(std::move(before), activeLayer_, &edited, label)) return false;
   undo_.push(undoState, label);
+  message_ = label + sigmaChangeNote(following, sigmaBefore, rig_->diagnostics(activeLayer_).sigma);
   // What is shown now is what the re-solved layer gives at this frame.
   editPending_ = false;
   cachedRigVersion_ = ~0ull;
@@ -157,11 +194,14 @@ bool Session::storeNullInstance() {
   const EditState undoState = snapshot();
   std::vector<scene::Layer> before = scene_.layers;
   scene::Layer& layer = scene_.layers[activeLayer_];
+  const bool following = !layer.sigma;
+  const double sigmaBefore = rig_->diagnostics(activeLayer_).sigma;
   const int index = viewer::storeNullInstance(layer, frame);
   const std::string label = "null " + layer.instances[index].name + " at frame " + std::to_string(frame);
   const std::vector<int> edited{index};
   if (!commitLayers(std::move(before), activeLayer_, &edited, label)) return false;
   undo_.push(undoState, label);
+  message_ = label + sigmaChangeNote(following, sigmaBefore, rig_->diagnostics(activeLayer_).sigma);
   // What is shown now is what the re-solved layer gives at this frame.
   editPending_ = false;
   cachedRigVersion_ = ~0ull;

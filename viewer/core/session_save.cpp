@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "scene/scene_edits.h"
 #include "scene/scene_io.h"
 #include "viewer/core/session.h"
 
@@ -16,7 +17,7 @@ namespace squashpose::viewer {
 
 bool Session::save() {
   if (!rig_) return false;
-  if (scene_.path.empty()) {
+  if (scene_.path.empty() || untitled_) {
     error_ = "the scene has no file yet: use save as";
     return false;
   }
@@ -108,13 +109,26 @@ bool Session::saveAs(const std::string& path) {
           (!fs::exists(files[l][i], ec) || mine != ownSculptFiles_.end()))
         created.push_back(files[l][i]);
     }
+  // Relative paths are rewritten for the new folder first, so a Save As
+  // elsewhere still names the cage and the sculpt files it had.
+  scene::Scene written = std::move(copy);
+  written.path = scene_.path;
+  scene::relocateScene(written, path);
   try {
-    scene::saveScene(copy, path);
+    scene::saveScene(written, path);
   } catch (const InputError& e) {
     error_ = e.what();
     return false;
   }
   scene_.path = path;
+  scene_.cagePath = written.cagePath;
+  scene_.animation.perVertex.pattern = written.animation.perVertex.pattern;
+  for (std::size_t l = 0; l < scene_.layers.size(); ++l)
+    for (std::size_t i = 0; i < scene_.layers[l].instances.size(); ++i) {
+      std::string& file = scene_.layers[l].instances[i].sculptFile;
+      if (!file.empty()) file = written.layers[l].instances[i].sculptFile;  // new ones stay named on save
+    }
+  untitled_ = false;
   const std::string sceneFile = absolutePath(path);
   for (const std::string& f : created) ownSculptFiles_[f] = sceneFile;
   // Only now that the scene on disk names the new files: drop the session's own
