@@ -23,6 +23,14 @@ inline constexpr std::array<Named<Interpolation>, 5> kInterpolationNames = {{
     {"monotone", Interpolation::Monotone},
 }};
 
+/// A layer's `weights`: what is done with α after the solve.
+inline constexpr std::array<Named<WeightMode>, 3> kWeightModeNames = {{
+    {"exact", WeightMode::Exact},
+    {"clamped", WeightMode::Clamped},
+    {"normalised", WeightMode::Normalised},
+}};
+inline std::string weightModeName(WeightMode mode) { return std::string(nameOf(kWeightModeNames, mode)); }
+
 /// How a tracker is written: "origin", {"vertex": N} or {"centroid": [N, ...]}.
 inline constexpr std::array<Named<TrackerKind>, 3> kTrackerNames = {{
     {"origin", TrackerKind::Origin},

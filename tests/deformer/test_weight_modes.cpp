@@ -17,6 +17,7 @@
 #include "deformer/weight_mode.h"
 #include "fixtures.h"
 #include "scene/scene_io.h"
+#include "scene/names.h"
 
 using namespace squashpose;
 using namespace squashpose::deformer;

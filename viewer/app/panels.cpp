@@ -436,9 +436,12 @@ void Panels::sigmaLambdaRows(Session& s) {
   const std::string mode = scene::weightModeName(layer.weights);
   ImGui::SetNextItemWidth(200);
   if (ImGui::BeginCombo("weights", mode.c_str())) {
-    for (const auto& [name, value] : scene::weightModeNames())
+    for (const auto& row : scene::kWeightModeNames) {
+      const std::string name(row.name);
+      const scene::WeightMode value = row.value;
       if (ImGui::Selectable(name.c_str(), value == layer.weights))
-        edit("weights " + name, [value = value](scene::Layer& x) { x.weights = value; });
+        edit("weights " + name, [value](scene::Layer& x) { x.weights = value; });
+    }
     ImGui::EndCombo();
   }
   helpMarker("exact: the paper's interpolation, which can go below 0 (a sculpt inverted) or above 1; "
