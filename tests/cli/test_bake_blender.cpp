@@ -91,8 +91,9 @@ void expectBlenderMatches(const Scene& scene, const std::string& name, const std
 TEST(BakeBlender, CubeImportsWithShapeKeysAndAnimation) {
   if (!haveBlender()) GTEST_SKIP() << "blender is not installed (scripts/bootstrap installs it)";
   // The lattice layer adds two more instances; frames where several act at once.
+  // Five instances, two of them null: three shape keys (a null one would move nothing).
   const Scene scene = sp::test::makeExportScene(48, true);
-  expectBlenderMatches(scene, "cube", {1, 20, 26, 37}, 5);
+  expectBlenderMatches(scene, "cube", {1, 20, 26, 37}, 3);
 }
 
 TEST(BakeBlender, BallExampleImportsWithShapeKeysAndAnimation) {
@@ -103,7 +104,7 @@ TEST(BakeBlender, BallExampleImportsWithShapeKeysAndAnimation) {
   int instances = 0;
   for (const Layer& layer : scene.layers)
     if (layer.enabled)
-      for (const PoseInstance& i : layer.instances) instances += i.enabled;
+      for (const PoseInstance& i : layer.instances) instances += i.enabled && i.kind != InstanceShape::Null;
   const int last = scene.animation.range.last;
   expectBlenderMatches(scene, "ball", {scene.animation.range.first, 15, 33, last}, instances);
 }
