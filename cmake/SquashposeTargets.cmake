@@ -14,6 +14,12 @@ function(squashpose_target_options target)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
                                              -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    # GCC's -Wmaybe-uninitialized misfires under the sanitizers' instrumentation
+    # (copies of Eigen fixed-size members inside std::optional); the plain build
+    # keeps the warning.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
   endif()
   # Coverage feedback for libFuzzer in every library a fuzz target links.
   if(SQUASHPOSE_FUZZ)
