@@ -285,7 +285,7 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
     glbOptions.restCage = &rig.restCage();
     glbOptions.threads = options.threads;
     glbOptions.progress = [&](int done, int total) { reporter.report("glb", done, total, false); };
-    const std::string path = (plan.outDir / (plan.name + ".glb")).string();
+    const std::string path = (staged.outDir / (plan.name + ".glb")).string();
     result.bytes += writeGlbFile(rig, samples, glbOptions, path);
     result.files.push_back(path);
   }

@@ -1,7 +1,8 @@
 // The bake's memory in closed form, from the scene and the options alone (no
 // Rig compiled): the refiner's estimate, each thread's frame buffers and OBJ
-// text, the GLB (its buffer, the refined morph targets it is built from, and
-// the serialised copy: three times its size) and the per-frame samples.
+// text, the GLB (streamed to its file: the base mesh, its triangles and one
+// target buffer per thread, whatever the number of targets) and the
+// per-frame samples.
 #include <algorithm>
 
 #include "bake/bake.h"
@@ -13,7 +14,7 @@ namespace {
 
 constexpr std::uint64_t kObjBytesPerVertex = 120;  // "v" and "vn" lines and a face's share
 constexpr std::uint64_t kGlbBytesPerVertexPerTarget = 24;  // float positions and normals
-constexpr std::uint64_t kGlbCopies = 3;
+constexpr std::uint64_t kGlbIndexBytesPerVertex = 24;      // about two triangles per vertex
 constexpr std::uint64_t kSampleBytesPerFramePerLayer = 512;  // poses, weights, CSV text
 
 bool wants(const std::vector<std::string>& formats, const char* format) {
@@ -40,10 +41,10 @@ std::uint64_t estimateBakeMemory(const scene::Scene& scene, const BakeOptions& o
     bytes = saturatingMulAdd(saturatingMulAdd(threads, vertices), 24 + kObjBytesPerVertex, bytes);
   }
   if (glb) {
-    std::uint64_t targets = 1;  // the base mesh
-    for (const scene::Layer& layer : scene.layers) targets += layer.instances.size();
-    if (!scene.animation.perVertex.empty()) targets += frameCount;
-    bytes = saturatingMulAdd(saturatingMulAdd(vertices, targets), kGlbBytesPerVertexPerTarget * kGlbCopies, bytes);
+    // The base mesh and a target being written, and one being refined per thread.
+    const auto buffers = static_cast<std::uint64_t>(2 + std::clamp(options.threads, 1, 64));
+    bytes = saturatingMulAdd(saturatingMulAdd(vertices, buffers), kGlbBytesPerVertexPerTarget, bytes);
+    bytes = saturatingMulAdd(vertices, kGlbIndexBytesPerVertex, bytes);
   }
   return bytes;
 }

@@ -4,9 +4,12 @@
 //                      composed cage → refined limit surface → vertices uploaded
 //                      (glFinish). grab_ms per event; x_memcpy = grab_ms over a
 //                      memcpy of the same positions + normals, timed in the same loop.
-//   BM_Playback        the same scene playing: evaluate + upload + draw a
-//                      1280x800 frame with overlays (multisampled on hardware GL,
-//                      not on llvmpipe, as the viewer does). fps.
+//   BM_Playback/L      the same scene playing at display level L (0..3):
+//                      evaluate + upload + draw a 1280x800 frame with overlays
+//                      (multisampled on hardware GL, not on llvmpipe, as the
+//                      viewer does). fps; shown_pct = the share of the shot's
+//                      24 fps frames playback shows (the timeline keeps real
+//                      time by skipping the others): 100 · min(1, fps / 24).
 //   BM_BallEditing     the example ball (assets/ball) while grabbing, whole frames
 //                      as above. fps; floor_ok = 1 when above the 30 fps floor.
 // Needs a display: without DISPLAY it re-runs itself under xvfb-run.
@@ -16,6 +19,7 @@
 #include <GLFW/glfw3.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -209,6 +213,9 @@ void BM_Playback(benchmark::State& state) {
   Gl& gl = Gl::get();
   Editing e(referenceScene());
   if (!e.ok) return state.SkipWithError(e.session.error().c_str());
+  const int level = static_cast<int>(state.range(0));
+  if (!e.session.setDisplay({level, e.session.display().limit}, false))
+    return state.SkipWithError(e.session.error().c_str());
   int f = 0;
   const auto start = Clock::now();
   for (auto _ : state) {
@@ -216,7 +223,10 @@ void BM_Playback(benchmark::State& state) {
     e.session.evaluate();
     e.drawFrame(gl);
   }
-  state.counters["fps"] = f / std::chrono::duration<double>(Clock::now() - start).count();
+  const double fps = f / std::chrono::duration<double>(Clock::now() - start).count();
+  state.counters["fps"] = fps;
+  state.counters["shown_pct"] = 100.0 * std::min(1.0, fps / e.session.timeline().fps());
+  state.counters["level"] = level;
   state.counters["vertices"] = static_cast<double>(e.session.output().positions.rows());
 }
 
@@ -244,7 +254,7 @@ void BM_BallEditing(benchmark::State& state) {
 }
 
 BENCHMARK(BM_GrabToUpload)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_Playback)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Playback)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_BallEditing)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
