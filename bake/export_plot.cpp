@@ -11,6 +11,7 @@
 
 #include "base/error.h"
 #include "bake/export_plot_canvas.h"
+#include "scene/names.h"
 
 namespace squashpose::bake {
 

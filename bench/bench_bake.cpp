@@ -219,7 +219,7 @@ GlbFloor glbFloor(const Workload& w, const fs::path& dir, std::uint64_t glbBytes
     fs::remove(dir / "floor.glb");
   }
 
-  const deformer::ShotSamples samples = deformer::sampleShot(w.scene, rig, w.frames);
+  const deformer::ShotSamples samples = deformer::sampleShot(rig, w.frames);
   GlbOptions glbOptions;
   glbOptions.restCage = &rest;
   glbOptions.perVertexFrames = !w.scene.animation.perVertex.empty();

@@ -98,13 +98,13 @@ void reportWeights(std::ostream& out, const Rig& rig, int l, std::vector<std::st
     out << " (no enabled instances)\n";
     return;
   }
-  out << ", over the shot " << num(d.weightMin) << " .. " << num(d.weightMax);
+  out << ", over the shot " << readableNumber(d.weightMin) << " .. " << readableNumber(d.weightMax);
   if (mode != scene::WeightMode::Exact)
-    out << " (solved " << num(d.exactWeightMin) << " .. " << num(d.exactWeightMax) << ")";
+    out << " (solved " << readableNumber(d.exactWeightMin) << " .. " << readableNumber(d.exactWeightMax) << ")";
   out << "\n";
   const bool below = d.exactWeightMin < -kWeightSlack, above = d.exactWeightMax > 1 + kWeightSlack;
   if (mode == scene::WeightMode::Exact && (below || above))
-    warnings.push_back("exact weights reach " + num(d.exactWeightMin) + " .. " + num(d.exactWeightMax) +
+    warnings.push_back("exact weights reach " + readableNumber(d.exactWeightMin) + " .. " + readableNumber(d.exactWeightMax) +
                        " over the shot: " +
                        (below ? std::string("below 0 a sculpt is applied inverted") : std::string()) +
                        (below && above ? ", " : "") +

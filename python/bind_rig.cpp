@@ -97,12 +97,14 @@ py::dict diagnostics(const PyRig& r, int layer) {
   return out;
 }
 
-py::list sample(const PyRig& r, const scene::Scene& scene, std::optional<std::pair<int, int>> frames) {
+// The scene argument stays in the Python call for the scripts that pass it; the
+// Rig now holds everything sampling reads (layer names included).
+py::list sample(const PyRig& r, const scene::Scene& /*scene*/, std::optional<std::pair<int, int>> frames) {
   const scene::FrameRange range = frames ? scene::FrameRange{frames->first, frames->second} : r.rig.frames();
   r.checkFrame(range.first);
   r.checkFrame(range.last);
   if (range.first > range.last) throw InputError("frames: first is after last");
-  deformer::ShotSamples shot = deformer::sampleShot(scene, r.rig, range);
+  deformer::ShotSamples shot = deformer::sampleShot(r.rig, range);
   py::list layers;
   for (deformer::LayerSamples& l : shot.layers) {
     py::dict d;

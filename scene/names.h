@@ -73,6 +73,14 @@ inline constexpr std::array<FeatureKindName, 6> kFeatureKindNames = {{
     {"channel", FeatureKind::Channel, false, false},
 }};
 
+/// What a layer does with its weights α after the solve (its "weights").
+inline constexpr std::array<Named<WeightMode>, 3> kWeightModeNames = {{
+    {"exact", WeightMode::Exact},
+    {"clamped", WeightMode::Clamped},
+    {"normalised", WeightMode::Normalised},
+}};
+inline std::string weightModeName(WeightMode mode) { return std::string(nameOf(kWeightModeNames, mode)); }
+
 /// The output formats a bake writes, in the order of the docs.
 inline constexpr std::array<std::string_view, 4> kOutputFormatNames = {"glb", "obj", "csv", "png"};
 

@@ -9,7 +9,6 @@
 #include <map>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "cage/cage.h"
@@ -175,20 +174,6 @@ enum class WeightMode {
   Clamped,     ///< each α limited to [0, 1]: nothing beyond what was sculpted, no inverse shapes
   Normalised,  ///< negatives cut to 0, then divided by max(1, Σα): a convex blend at most
 };
-
-/// The scene file's names of the weight modes, the one table reader, writer
-/// and reports use.
-inline const std::vector<std::pair<std::string, WeightMode>>& weightModeNames() {
-  static const std::vector<std::pair<std::string, WeightMode>> names = {
-      {"exact", WeightMode::Exact}, {"clamped", WeightMode::Clamped}, {"normalised", WeightMode::Normalised}};
-  return names;
-}
-
-inline const std::string& weightModeName(WeightMode mode) {
-  for (const auto& [name, value] : weightModeNames())
-    if (value == mode) return name;
-  return weightModeNames().front().first;
-}
 
 struct Layer {
   std::string name;

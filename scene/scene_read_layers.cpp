@@ -36,7 +36,7 @@ void SceneReader::readLayer(const Json& v, const std::string& path) {
       else r_.problem(childPath(path, "lambda"), "must be >= 0, got " + describeJson(v["lambda"]));
     }
   if (v.contains("weights"))
-    if (auto w = r_.choice(v["weights"], childPath(path, "weights"), weightModeNames())) layer.weights = *w;
+    if (auto w = r_.choice(v["weights"], childPath(path, "weights"), kWeightModeNames)) layer.weights = *w;
   bool carrierKnown = true;
   if (v.contains("carrier"))
     carrierKnown = readCarrier(v["carrier"], childPath(path, "carrier"), layer);

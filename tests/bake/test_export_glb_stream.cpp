@@ -97,7 +97,7 @@ TEST(GlbStream, AnEmptyBufferHasNoBinaryChunk) {
 struct ExportInputs {
   sp::scene::Scene scene = sp::test::makeExportScene(24, true);
   sp::deformer::Rig rig = sp::deformer::Rig::compile(scene);
-  sp::deformer::ShotSamples samples = sp::deformer::sampleShot(scene, rig, rig.frames());
+  sp::deformer::ShotSamples samples = sp::deformer::sampleShot(rig, rig.frames());
   GlbOptions options;
   ExportInputs() {
     options.name = "cube";

@@ -15,6 +15,7 @@
 #include "bake/test_export_glb_reader.h"
 #include "bake/test_export_scene.h"
 #include "deformer/rig.h"
+#include "scene/names.h"
 
 namespace sp = squashpose;
 using namespace squashpose::deformer;
@@ -64,7 +65,7 @@ std::vector<std::vector<double>> csvAlphas(const fs::path& file) {
   return rows;
 }
 
-const char* modeTag(WeightMode mode) { return weightModeName(mode).c_str(); }
+std::string modeTag(WeightMode mode) { return weightModeName(mode); }
 
 }  // namespace
 

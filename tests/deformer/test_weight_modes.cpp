@@ -15,6 +15,7 @@
 #include "base/error.h"
 #include "deformer/rig.h"
 #include "deformer/weight_mode.h"
+#include "scene/names.h"
 #include "fixtures.h"
 #include "scene/scene_io.h"
 

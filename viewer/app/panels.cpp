@@ -436,9 +436,11 @@ void Panels::sigmaLambdaRows(Session& s) {
   const std::string mode = scene::weightModeName(layer.weights);
   ImGui::SetNextItemWidth(200);
   if (ImGui::BeginCombo("weights", mode.c_str())) {
-    for (const auto& [name, value] : scene::weightModeNames())
-      if (ImGui::Selectable(name.c_str(), value == layer.weights))
-        edit("weights " + name, [value = value](scene::Layer& x) { x.weights = value; });
+    for (const auto& row : scene::kWeightModeNames) {
+      const std::string name(row.name);
+      if (ImGui::Selectable(name.c_str(), row.value == layer.weights))
+        edit("weights " + name, [value = row.value](scene::Layer& x) { x.weights = value; });
+    }
     ImGui::EndCombo();
   }
   helpMarker("exact: the paper's interpolation, which can go below 0 (a sculpt inverted) or above 1; "
