@@ -48,12 +48,14 @@ TEST(SceneNames, EveryValueHasExactlyOneName) {
   expectOneNamePerValue(kLatticeBasisNames, 2);
   expectOneNamePerValue(kInstanceShapeNames, 3);
   expectOneNamePerValue(kFeatureKindNames, 6);
+  expectOneNamePerValue(kWeightModeNames, 3);
 }
 
 TEST(SceneNames, TheFormatPageListsEachTable) {
   for (const std::string& choices :
        {documentedChoices(cage::kSchemeNames), documentedChoices(kInterpolationNames),
         documentedChoices(kFeatureKindNames), documentedChoices(kLatticeBasisNames),
+        documentedChoices(kWeightModeNames),
         documentedChoices(kNormalisationNames) + " \\| `[s1, s2, ...]`"})
     EXPECT_NE(kDoc.find("| " + choices + " |"), std::string::npos) << choices;
   std::string formats;

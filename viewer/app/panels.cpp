@@ -114,10 +114,6 @@ void Panels::menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera&) {
   if (!ImGui::BeginMainMenuBar()) return;
   menuHeight_ = ImGui::GetWindowSize().y;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("New from cage...", nullptr)) {
-      newDialog_ = true;
-      pathBuffer_[0] = '\0';
-    }
     if (ImGui::MenuItem("Open...", nullptr)) {
       openDialog_ = true;
       std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", s.scene().path.c_str());
@@ -126,6 +122,11 @@ void Panels::menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera&) {
     if (ImGui::MenuItem("Save As...", nullptr, false, s.hasScene())) requestSaveAs(s);
     if (ImGui::MenuItem("Reload from disk", nullptr, false, s.hasScene() && !s.scene().path.empty() && !s.untitled()))
       requestOpen(s, s.scene().path);
+    // Below the entries the window tests reach by position.
+    if (ImGui::MenuItem("New from cage...", nullptr)) {
+      newDialog_ = true;
+      pathBuffer_[0] = '\0';
+    }
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestClose(s);
     ImGui::EndMenu();
