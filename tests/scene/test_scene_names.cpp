@@ -41,19 +41,21 @@ std::string documentedChoices(const std::array<Row, N>& table) {
 
 TEST(SceneNames, EveryValueHasExactlyOneName) {
   expectOneNamePerValue(cage::kSchemeNames, 3);
-  expectOneNamePerValue(kInterpolationNames, 4);
+  expectOneNamePerValue(kInterpolationNames, 5);
   expectOneNamePerValue(kTrackerNames, 3);
   expectOneNamePerValue(kNormalisationNames, 2);  // Explicit is written as an array
   expectOneNamePerValue(kCarrierNames, 2);
   expectOneNamePerValue(kLatticeBasisNames, 2);
   expectOneNamePerValue(kInstanceShapeNames, 3);
   expectOneNamePerValue(kFeatureKindNames, 6);
+  expectOneNamePerValue(kWeightModeNames, 3);
 }
 
 TEST(SceneNames, TheFormatPageListsEachTable) {
   for (const std::string& choices :
        {documentedChoices(cage::kSchemeNames), documentedChoices(kInterpolationNames),
         documentedChoices(kFeatureKindNames), documentedChoices(kLatticeBasisNames),
+        documentedChoices(kWeightModeNames),
         documentedChoices(kNormalisationNames) + " \\| `[s1, s2, ...]`"})
     EXPECT_NE(kDoc.find("| " + choices + " |"), std::string::npos) << choices;
   std::string formats;
