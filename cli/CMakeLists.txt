@@ -13,7 +13,8 @@ add_executable(squashpose
   main.cpp
   args.h
   cage_options.h
-  command.h)
+  command.h
+  flag_errors.h)
 target_link_libraries(squashpose PRIVATE squashpose::bake squashpose::regression)
 squashpose_target_options(squashpose)
 install(TARGETS squashpose RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

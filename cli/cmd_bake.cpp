@@ -11,6 +11,7 @@
 #include "cli/args.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
+#include "cli/flag_errors.h"
 #include "bake/bake.h"
 #include "scene/scene_io.h"
 
@@ -71,20 +72,6 @@ class ProgressBar {
   double stageStart_ = 0;
   std::chrono::steady_clock::time_point lastDraw_;
 };
-
-/// Runs `f`; an InputError of the library that names what a flag gives
-/// ("frame range …", "formats …") is rethrown naming the flag instead
-/// ("--frames …"), so the library speaks of ranges and the CLI of its flags.
-template <typename F>
-auto namingFlag(std::string_view flag, std::string_view libraryWords, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const InputError& e) {
-    const std::string_view what = e.what();
-    if (what.substr(0, libraryWords.size()) != libraryWords) throw;
-    throw InputError(std::string(flag) + std::string(what.substr(libraryWords.size())));
-  }
-}
 
 int runBake(Args args) {
   ArgParser parser(

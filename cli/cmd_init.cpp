@@ -8,6 +8,7 @@
 #include "bake/bake.h"
 #include "cli/args.h"
 #include "cli/command.h"
+#include "cli/flag_errors.h"
 #include "scene/scene_io.h"
 #include "scene/starter_scene.h"
 
@@ -61,7 +62,8 @@ int runInit(Args args) {
 
   scene::StarterOptions options;
   if (const auto fps = parsed.value("--fps")) options.fps = fpsValue(parser, *fps);
-  if (const auto frames = parsed.value("--frames")) options.frames = bake::parseFrameRange(*frames);
+  if (const auto frames = parsed.value("--frames"))
+    options.frames = namingFlag("--frames", "frame range", [&] { return bake::parseFrameRange(*frames); });
   if (const auto layer = parsed.value("--layer")) {
     if (layer->empty()) parser.fail("--layer: the name is empty");
     options.layerName = *layer;

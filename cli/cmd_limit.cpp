@@ -12,6 +12,7 @@
 #include "cli/args.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
+#include "cli/flag_errors.h"
 #include "regression/check.h"
 #include "regression/comparison_json.h"
 #include "regression/comparison_summary.h"
@@ -77,7 +78,8 @@ regression::ShotCheck shotCheck(const ArgParser& parser, const ParsedArgs& parse
   const bool scene = regression::isScenePath(check.input);
   checkCombinations(parser, parsed, scene);
   check.samples = *parsed.value("--samples");
-  if (const auto frames = parsed.value("--frames")) check.frames = bake::parseFrameRange(*frames);
+  if (const auto frames = parsed.value("--frames"))
+    check.frames = namingFlag("--frames", "frame range", [&] { return bake::parseFrameRange(*frames); });
   if (!scene) {
     const std::string name = parser.choiceValue(parsed, "--scheme", "catmark", {"catmark", "loop", "bilinear"});
     check.scheme = name == "loop"       ? cage::Scheme::Loop

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "base/error.h"
@@ -199,13 +200,19 @@ TEST(PoseTrack, ARepeatedDimensionIsRefused) {
 TEST(PoseTrack, MaskedSpeedIsTheLengthOfTheMaskedVelocity) {
   const double fps = 24;
   const Scene s = test::makeScene(1, 5, [](int f) { return Eigen::Vector3d(3 * f, 4 * f, 12 * f); }, fps);
-  PoseSpaceSpec spec;
-  spec.normalisation = Normalisation::None;
-  spec.features = {{FeatureKind::Speed, {true, false, true}, ""}, {FeatureKind::Speed, {true, true, true}, ""}};
-  const PoseTrack t = track(s, spec);
-  ASSERT_EQ(t.raw.cols(), 2);
-  for (Eigen::Index f = 0; f < t.raw.rows(); ++f) {
-    EXPECT_NEAR(t.raw(f, 0), std::sqrt(153.0) * fps, 1e-9) << f;
-    EXPECT_NEAR(t.raw(f, 1), 13.0 * fps, 1e-9) << f;
+  // One speed per pose space: a speed is one dimension whatever its mask.
+  const auto speedTrack = [&](std::array<bool, 3> mask) {
+    PoseSpaceSpec spec;
+    spec.normalisation = Normalisation::None;
+    spec.features = {{FeatureKind::Speed, mask, ""}};
+    return track(s, spec);
+  };
+  const PoseTrack xz = speedTrack({true, false, true});
+  const PoseTrack xyz = speedTrack({true, true, true});
+  ASSERT_EQ(xz.raw.cols(), 1);
+  ASSERT_EQ(xyz.raw.cols(), 1);
+  for (Eigen::Index f = 0; f < xz.raw.rows(); ++f) {
+    EXPECT_NEAR(xz.raw(f, 0), std::sqrt(153.0) * fps, 1e-9) << f;
+    EXPECT_NEAR(xyz.raw(f, 0), 13.0 * fps, 1e-9) << f;
   }
 }

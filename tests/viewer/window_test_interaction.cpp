@@ -134,11 +134,12 @@ TEST(ViewerWindowInput, ReloadWithUnsavedChangesAsks) {
   const std::string wid = window::capture("xdotool search --sync --onlyvisible --name squashpose-viewer | head -1");
   keys(wid, "Right Right Right Right shift+i");
   ASSERT_FALSE(viewer.waitFor({"frame=5 ", "modified=1"}).empty()) << viewer.last();
-  // File (the menu bar's first item), then its fourth entry, Reload from disk.
+  // File (the menu bar's first item), then its fifth entry, Reload from disk
+  // (below New from cage, Open, Save and Save As).
   const auto reload = [&] {
     window::run("xdotool mousemove --window " + wid + " 20 9 click 1");
     usleep(400000);
-    window::run("xdotool mousemove --window " + wid + " 60 84 click 1");
+    window::run("xdotool mousemove --window " + wid + " 60 103 click 1");
   };
   reload();
   EXPECT_TRUE(viewer.waitFor({"frame=1 "}, 3.0).empty()) << "reloaded without asking: " << viewer.last();
