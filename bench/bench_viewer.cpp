@@ -10,6 +10,10 @@
 //                      viewer does). fps; shown_pct = the share of the shot's
 //                      24 fps frames playback shows (the timeline keeps real
 //                      time by skipping the others): 100 · min(1, fps / 24).
+//   BM_PlaybackLowered/L  display level L playing under "lower level" with the
+//                      moving level 1, through the timeline as the viewer plays
+//                      (one scene frame per drawn frame). fps, shown_pct as above;
+//                      shown_level = the level drawn while playing.
 //   BM_BallEditing     the example ball (assets/ball) while grabbing, whole frames
 //                      as above. fps; floor_ok = 1 when above the 30 fps floor.
 // Needs a display: without DISPLAY it re-runs itself under xvfb-run.
@@ -230,6 +234,30 @@ void BM_Playback(benchmark::State& state) {
   state.counters["vertices"] = static_cast<double>(e.session.output().positions.rows());
 }
 
+void BM_PlaybackLowered(benchmark::State& state) {
+  if (!glReady(state)) return;
+  Gl& gl = Gl::get();
+  Editing e(referenceScene());
+  if (!e.ok) return state.SkipWithError(e.session.error().c_str());
+  const int level = static_cast<int>(state.range(0));
+  if (!e.session.setDisplay({level, e.session.display().limit}, false))
+    return state.SkipWithError(e.session.error().c_str());
+  e.session.setMotionPolicy(MotionPolicy::LowerLevel, 1);
+  e.session.timeline().togglePlay();
+  int f = 0;
+  const auto start = Clock::now();
+  for (auto _ : state) {
+    e.session.tick(1.0 / e.session.timeline().fps());
+    e.drawFrame(gl);
+    ++f;
+  }
+  const double fps = f / std::chrono::duration<double>(Clock::now() - start).count();
+  state.counters["fps"] = fps;
+  state.counters["shown_pct"] = 100.0 * std::min(1.0, fps / e.session.timeline().fps());
+  state.counters["shown_level"] = e.session.shownLevel();
+  e.session.timeline().stop();
+}
+
 void BM_BallEditing(benchmark::State& state) {
   if (!glReady(state)) return;
   Gl& gl = Gl::get();
@@ -255,6 +283,7 @@ void BM_BallEditing(benchmark::State& state) {
 
 BENCHMARK(BM_GrabToUpload)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Playback)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PlaybackLowered)->DenseRange(2, 3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_BallEditing)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace

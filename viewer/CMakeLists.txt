@@ -12,6 +12,7 @@ add_library(squashpose_viewer_core STATIC
   core/edit_state.h
   core/instance_edits.cpp core/instance_edits.h
   core/mesh_volume.cpp core/mesh_volume.h
+  core/motion_policy.h
   core/overlay_geometry.cpp core/overlay_geometry.h
   core/pivot.cpp core/pivot.h
   core/renderer.h

@@ -205,6 +205,23 @@ void Panels::sculptSection(Session& s) {
   }
 }
 
+// While playing or scrubbing: skip frames to keep time, or show a lower level.
+void Panels::motionPolicyRow(Session& s) {
+  const DisplaySettings& d = s.display();
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::BeginCombo("while playing", std::string(nameOf(kMotionPolicyNames, d.whileMoving)).c_str())) {
+    for (const auto& row : kMotionPolicyNames)
+      if (ImGui::Selectable(std::string(row.name).c_str(), row.value == d.whileMoving))
+        s.setMotionPolicy(row.value, d.movingLevel);
+    ImGui::EndCombo();
+  }
+  if (d.whileMoving != MotionPolicy::LowerLevel) return;
+  ImGui::SameLine();
+  int level = d.movingLevel;
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::SliderInt("moving level", &level, 0, std::max(0, d.level - 1))) s.setMotionPolicy(d.whileMoving, level);
+}
+
 void Panels::displaySection(Session& s, ViewOptions& v) {
   if (!ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) return;
   DisplaySettings d = s.display();
@@ -212,6 +229,7 @@ void Panels::displaySection(Session& s, ViewOptions& v) {
   if (ImGui::SliderInt("level", &d.level, 0, 5)) s.setDisplay(d);
   ImGui::SameLine();
   if (ImGui::Checkbox("limit surface", &d.limit)) s.setDisplay(d);
+  motionPolicyRow(s);
   ImGui::Checkbox("surface", &v.surface);
   ImGui::SameLine();
   ImGui::Checkbox("wire", &v.surfaceWireframe);
@@ -715,6 +733,7 @@ void Panels::timeline(Session& s) {
   const int first = t.first(), last = t.last();
   auto xOf = [&](double f) { return static_cast<float>(p0.x + 6 + (w - 12) * (f - first) / std::max(1, last - first)); };
   ImGui::InvisibleButton("scrub", ImVec2(std::max(1.0f, w), h));
+  t.setScrubbing(ImGui::IsItemActive());
   if (ImGui::IsItemActive()) {
     const float mx = ImGui::GetIO().MousePos.x;
     s.setFrame(static_cast<int>(std::lround(first + (mx - p0.x - 6) / std::max(1.0f, w - 12) * (last - first))));

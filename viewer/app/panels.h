@@ -58,6 +58,7 @@ class Panels {
  private:
   void menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera& cam);
   void sidebar(Session& s, Controller& c, ViewOptions& v);
+  void motionPolicyRow(Session& s);
   void displaySection(Session& s, ViewOptions& v);
   void sculptSection(Session& s);
   void layersSection(Session& s);

@@ -62,7 +62,7 @@ bool Session::setScene(scene::Scene scene) {
   // Build everything aside first, so a failure leaves the session as it was.
   std::unique_ptr<deformer::Rig> rig;
   std::unique_ptr<cage::Refiner> refiner;
-  DisplaySettings display;
+  DisplaySettings display = display_;  // the policy while moving carries over
   display.level = std::clamp(scene.output.viewportLevel.value_or(scene.output.level), 0, 5);
   display.limit = scene.output.limit;
   try {
@@ -81,6 +81,7 @@ bool Session::setScene(scene::Scene scene) {
   scene_ = std::move(scene);
   rig_ = std::move(rig);
   workspace_ = rig_->makeWorkspace();
+  forgetMovingSurface();
   refiner_ = std::move(refiner);
   display_ = display;
   triangles_.assign(refiner_->outputFaceIndices().begin(), refiner_->outputFaceIndices().end());
@@ -125,6 +126,7 @@ bool Session::setDisplay(const DisplaySettings& display, bool keepInScene) {
     ro.limit = d.limit;
     ro.triangulate = true;
     auto refiner = std::make_unique<cage::Refiner>(scene_.cage, ro);
+    forgetMovingSurface();
     refiner_ = std::move(refiner);
   } catch (const InputError& e) {
     error_ = e.what();
@@ -137,13 +139,63 @@ bool Session::setDisplay(const DisplaySettings& display, bool keepInScene) {
     autosaved_ = false;
   }
   triangles_.assign(refiner_->outputFaceIndices().begin(), refiner_->outputFaceIndices().end());
+  surfaceChanged();
+  return true;
+}
+
+void Session::setMotionPolicy(MotionPolicy policy, int movingLevel) {
+  const int level = std::clamp(movingLevel, 0, 5);
+  if (policy == display_.whileMoving && level == display_.movingLevel) return;
+  const bool wasLowered = lowered_;
+  forgetMovingSurface();
+  display_.whileMoving = policy;
+  display_.movingLevel = level;
+  if (wasLowered) surfaceChanged();
+  followMotion();
+}
+
+void Session::forgetMovingSurface() {
+  // While lowered the display surface is the parked one: bring it back first.
+  if (lowered_) {
+    std::swap(refiner_, parkedRefiner_);
+    std::swap(triangles_, parkedTriangles_);
+    lowered_ = false;
+  }
+  parkedRefiner_.reset();
+  parkedTriangles_.clear();
+}
+
+void Session::followMotion() {
+  if (!rig_) return;
+  const bool lower = timeline_.moving() && display_.whileMoving == MotionPolicy::LowerLevel &&
+                     display_.movingLevel < display_.level;
+  if (lower == lowered_) return;
+  if (!parkedRefiner_) {
+    try {
+      cage::RefinerOptions ro;
+      ro.level = display_.movingLevel;
+      ro.limit = display_.limit;
+      ro.triangulate = true;
+      parkedRefiner_ = std::make_unique<cage::Refiner>(scene_.cage, ro);
+    } catch (const InputError& e) {
+      error_ = e.what();
+      return;
+    }
+    parkedTriangles_.assign(parkedRefiner_->outputFaceIndices().begin(), parkedRefiner_->outputFaceIndices().end());
+  }
+  std::swap(refiner_, parkedRefiner_);
+  std::swap(triangles_, parkedTriangles_);
+  lowered_ = lower;
+  surfaceChanged();
+}
+
+void Session::surfaceChanged() {
   ++topologyVersion_;
   cageDirty_ = true;
   undeformedFrame_ = -1;
   std::fill(volumeCurve_.begin(), volumeCurve_.end(), kNaN);
   std::fill(undeformedVolumes_.begin(), undeformedVolumes_.end(), kNaN);
   evaluate();
-  return true;
 }
 
 // ------------------------------------------------------------------- time
@@ -161,6 +213,7 @@ bool Session::setFrame(int frame) {
 }
 
 bool Session::tick(double seconds) {
+  followMotion();
   if (!rig_ || !timeline_.playing()) return false;
   const int before = timeline_.frame();
   if (!timeline_.tick(seconds)) return false;

@@ -33,6 +33,7 @@
 #include "viewer/core/camera.h"
 #include "viewer/core/edit_state.h"
 #include "viewer/core/selection.h"
+#include "viewer/core/motion_policy.h"
 #include "viewer/core/timeline.h"
 #include "viewer/core/transform_tool.h"
 #include "viewer/core/undo_stack.h"
@@ -49,6 +50,11 @@ using cage::Points3d;
 struct DisplaySettings {
   int level = 2;       ///< refinement level 0..5; default the scene's viewport level (clamped)
   bool limit = true;   ///< limit surface or level-L vertices; default the scene's
+  /// What playing and scrubbing do when a frame takes longer than the scene's
+  /// rate: skip frames at this level (the timeline keeps real time), or show
+  /// the surface at `movingLevel` until the frame stops changing.
+  MotionPolicy whileMoving = MotionPolicy::SkipFrames;
+  int movingLevel = 1;  ///< 0..5, used under LowerLevel when below `level`
 };
 
 /// The current frame, evaluated. Versions tell the renderer what to re-upload.
@@ -118,6 +124,11 @@ class Session {
   /// edit, saved as output.viewportLevel) unless `keepInScene` is false (a
   /// level given on the command line for one session).
   bool setDisplay(const DisplaySettings& display, bool keepInScene = true);
+  /// The policy while playing or scrubbing; a view setting, never saved.
+  void setMotionPolicy(MotionPolicy policy, int movingLevel);
+  /// The level the surface is shown at now: display().level, or movingLevel
+  /// while the frame is changing under MotionPolicy::LowerLevel.
+  int shownLevel() const { return lowered_ ? display_.movingLevel : display_.level; }
   const cage::Refiner& refiner() const { return *refiner_; }
   /// Triangles of the display surface (3 indices each), fixed per refiner.
   const std::vector<std::uint32_t>& triangles() const { return triangles_; }
@@ -274,6 +285,14 @@ class Session {
   std::unique_ptr<deformer::Rig::Workspace> workspace_;
   std::unique_ptr<cage::Refiner> refiner_;
   std::vector<std::uint32_t> triangles_;
+  // The other of the display and moving surfaces (built on first use), swapped
+  // with refiner_/triangles_ when playback or scrubbing starts or stops.
+  std::unique_ptr<cage::Refiner> parkedRefiner_;
+  std::vector<std::uint32_t> parkedTriangles_;
+  bool lowered_ = false;  ///< refiner_ is the moving surface
+  void followMotion();            ///< swaps the surfaces as timeline().moving() asks
+  void forgetMovingSurface();     ///< after a display change or a new scene
+  void surfaceChanged();          ///< everything refined from the surface is stale
   DisplaySettings display_;
   Timeline timeline_;
   int activeLayer_ = 0;

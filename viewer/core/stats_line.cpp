@@ -10,7 +10,7 @@ std::vector<std::string> statsParts(Session& s, const ViewOptions& view, const F
   std::vector<std::string> parts;
   std::snprintf(buf, sizeof buf, "evaluate %.2f ms + upload %.3f ms", stats.evaluateMs, stats.uploadMs);
   parts.emplace_back(buf);
-  std::snprintf(buf, sizeof buf, "%d vertices (level %d%s)", s.refiner().outputVertexCount(), s.display().level,
+  std::snprintf(buf, sizeof buf, "%d vertices (level %d%s)", s.refiner().outputVertexCount(), s.shownLevel(),
                 s.display().limit ? ", limit" : "");
   parts.emplace_back(buf);
   std::snprintf(buf, sizeof buf, "volume %.1f%%", 100.0 * shown.volumeRatio);

@@ -21,6 +21,10 @@ class Timeline {
   bool step(int frames);  ///< ←/→: clamped, no wrap; stops playback
 
   bool playing() const { return playing_; }
+  /// The scrub bar is being dragged (set by the UI each frame).
+  void setScrubbing(bool scrubbing) { scrubbing_ = scrubbing; }
+  /// Playing or scrubbing: the frame is changing under the user's eyes.
+  bool moving() const { return playing_ || scrubbing_; }
   void togglePlay();
   void stop();
   /// Advances playback by `seconds` of wall time; loops at the end. Returns
@@ -36,6 +40,7 @@ class Timeline {
   int first_ = 1, last_ = 1, frame_ = 1;
   double fps_ = 24.0;
   bool playing_ = false;
+  bool scrubbing_ = false;
   double accumulated_ = 0.0;
 };
 
