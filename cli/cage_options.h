@@ -14,6 +14,8 @@ void addSchemeOption(ArgParser& parser);
 
 /// Loads the cage at `path` for the --scheme given (default catmark), printing
 /// the loader's warnings to stderr (`squashpose: warning: …`).
+/// The --scheme given (one of cage::kSchemeNames), Catmull-Clark by default.
+cage::Scheme schemeValue(const ArgParser& parser, const ParsedArgs& args);
 cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args,
                               const std::string& path);
 

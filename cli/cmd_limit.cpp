@@ -81,17 +81,15 @@ regression::ShotCheck shotCheck(const ArgParser& parser, const ParsedArgs& parse
   if (const auto frames = parsed.value("--frames"))
     check.frames = namingFlag("--frames", "frame range", [&] { return bake::parseFrameRange(*frames); });
   if (!scene) {
-    const std::string name = parser.choiceValue(parsed, "--scheme", "catmark", {"catmark", "loop", "bilinear"});
-    check.scheme = name == "loop"       ? cage::Scheme::Loop
-                   : name == "bilinear" ? cage::Scheme::Bilinear
-                                        : cage::Scheme::CatmullClark;
+    check.scheme = schemeValue(parser, parsed);
   }
   check.golden = parsed.value("--expect").value_or("");
   check.tolerance.position = nonNegativeValue(parser, parsed, "--tolerance", check.tolerance.position);
   check.tolerance.normalDegrees =
       nonNegativeValue(parser, parsed, "--normal-tolerance", check.tolerance.normalDegrees);
-  if (parser.choiceValue(parsed, "--relative-to", "bbox", {"bbox", "absolute"}) == "absolute")
-    check.tolerance.relativeTo = regression::ToleranceScale::Absolute;
+  const std::string scale = parser.choiceValue(parsed, "--relative-to", std::string(regression::kToleranceScaleNames[0].name),
+                                               namesOf(regression::kToleranceScaleNames));
+  check.tolerance.relativeTo = valueNamed(regression::kToleranceScaleNames, scale).value_or(check.tolerance.relativeTo);
   check.threads = parser.intValue(parsed, "--threads", 2, 1, 64);
   return check;
 }

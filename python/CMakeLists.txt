@@ -16,9 +16,10 @@ pybind11_add_module(squashpose_python
   bind_cage.cpp
   bind_scene.cpp
   bind_rig.cpp
+  bind_regression.cpp
   bindings.h)
 set_target_properties(squashpose_python PROPERTIES OUTPUT_NAME squashpose)
-target_link_libraries(squashpose_python PRIVATE squashpose::deformer squashpose::scene squashpose::cage
+target_link_libraries(squashpose_python PRIVATE squashpose::regression squashpose::deformer squashpose::scene squashpose::cage
                                                 squashpose::base)
 squashpose_target_options(squashpose_python)
 # The folder holding the module, for tests and the add-on package.

@@ -1,5 +1,5 @@
 #pragma once
-// The module is bound in three parts, one per library it exposes; each adds
+// The module is bound in four parts, one per library it exposes; each adds
 // its classes and functions to the module `m`.
 #include <pybind11/pybind11.h>
 
@@ -8,5 +8,6 @@ namespace squashpose::python {
 void bindCage(pybind11::module_& m);
 void bindScene(pybind11::module_& m);
 void bindRig(pybind11::module_& m);
+void bindRegression(pybind11::module_& m);
 
 }  // namespace squashpose::python

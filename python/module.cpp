@@ -12,5 +12,6 @@ PYBIND11_MODULE(squashpose, m) {
   squashpose::python::bindCage(m);
   squashpose::python::bindScene(m);
   squashpose::python::bindRig(m);
+  squashpose::python::bindRegression(m);
   m.attr("__version__") = squashpose::kVersion;
 }

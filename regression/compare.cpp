@@ -45,10 +45,6 @@ void checkShapes(const LimitTable& expected, const LimitTable& actual, const Sam
 
 }  // namespace
 
-const char* toleranceScaleName(ToleranceScale scale) {
-  return scale == ToleranceScale::Absolute ? "absolute" : "bbox";
-}
-
 double angleDegrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const bool aZero = a.squaredNorm() == 0.0, bZero = b.squaredNorm() == 0.0;
   if (aZero || bZero) return aZero == bZero ? 0.0 : 180.0;

@@ -2,10 +2,12 @@
 // Comparing a limit table against a golden: per sample, the distance between
 // the positions and the angle between the normals, each against a tolerance.
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "base/name_table.h"
 #include "regression/limit_table.h"
 #include "regression/sample_file.h"
 
@@ -17,8 +19,12 @@ enum class ToleranceScale {
   Absolute,     ///< scene units
 };
 
-/// "bbox" / "absolute": the names `--relative-to` takes.
-const char* toleranceScaleName(ToleranceScale scale);
+/// The names `--relative-to`, the Python module and the JSON report use; the default first.
+inline constexpr std::array<Named<ToleranceScale>, 2> kToleranceScaleNames = {{
+    {"bbox", ToleranceScale::BoundingBox},
+    {"absolute", ToleranceScale::Absolute},
+}};
+inline const char* toleranceScaleName(ToleranceScale scale) { return nameOf(kToleranceScaleNames, scale).data(); }
 
 struct Tolerance {
   /// Default 1e-6 of the bounding box: above float rounding (a float keeps about
