@@ -20,7 +20,9 @@ add_library(squashpose_viewer_core STATIC
   core/session_caches.h
   core/session_edits.cpp
   core/session_evaluation.cpp
+  core/session_item.cpp
   core/session_save.cpp
+  core/session_structure.cpp
   core/session_views.cpp
   core/stats_line.cpp core/stats_line.h
   core/timeline.cpp core/timeline.h
@@ -78,10 +80,15 @@ squashpose_target_options(squashpose_viewer_gl)
 
 add_executable(squashpose-viewer
   app/app_options.cpp app/app_options.h
+  app/channels_panel.cpp app/channels_panel.h
+  app/imgui_helpers.h
+  app/item_panel.cpp app/item_panel.h
   app/key_map.cpp app/key_map.h
+  app/layers_panel.cpp app/layers_panel.h
   app/main.cpp
   app/panels.cpp app/panels.h
-  app/viewer_app.cpp app/viewer_app.h)
+  app/viewer_app.cpp app/viewer_app.h
+  app/widget_hooks.cpp app/widget_hooks.h)
 target_link_libraries(squashpose-viewer PRIVATE squashpose::viewer_gl squashpose_imgui_backends
   Threads::Threads)
 squashpose_target_options(squashpose-viewer)

@@ -7,7 +7,8 @@ if(NOT SQUASHPOSE_BUILD_VIEWER)
   return()
 endif()
 
-squashpose_add_folder_tests(viewer squashpose::viewer_core)
+# (nlohmann-json: tests read saved scenes apart from the scene reader.)
+squashpose_add_folder_tests(viewer squashpose::viewer_core nlohmann_json::nlohmann_json)
 
 # Window tests: need the viewer executable, Xvfb and xdotool.
 # scripts/bootstrap installs them.
@@ -18,7 +19,8 @@ file(GLOB VIEWER_WINDOW_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wind
 foreach(src ${VIEWER_WINDOW_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(viewer_${name} ${src} window_support.cpp)
-  target_link_libraries(viewer_${name} PRIVATE squashpose::viewer_core GTest::gtest GTest::gtest_main)
+  target_link_libraries(viewer_${name} PRIVATE squashpose::viewer_core nlohmann_json::nlohmann_json GTest::gtest
+    GTest::gtest_main)
   target_include_directories(viewer_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_include_directories(viewer_${name} SYSTEM PRIVATE ${SQUASHPOSE_STB_IMAGE_INCLUDE})
   target_compile_definitions(viewer_${name} PRIVATE

@@ -12,6 +12,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -89,6 +92,13 @@ inline double luminanceSpread(const Image& im) {
   return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
 }
 
+/// A widget's rectangle in window pixels, from a `widget NAME x y w h` hook line.
+struct WidgetRect {
+  int x = 0, y = 0, w = 0, h = 0;
+  int centreX() const { return x + w / 2; }
+  int centreY() const { return y + h / 2; }
+};
+
 /// A running viewer whose stdout (the --test-hooks lines) is read line by line.
 class ViewerProcess {
  public:
@@ -139,6 +149,19 @@ class ViewerProcess {
       }
     }
   }
+  /// Where the widget NAME is drawn now (visible in its window), waiting up to
+  /// `seconds` for it to appear; nullopt if it does not.
+  std::optional<WidgetRect> widget(const std::string& name, double seconds = 5.0) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    for (;;) {
+      while (readSome(0)) {
+      }
+      const auto found = widgets_.find(name);
+      if (found != widgets_.end()) return found->second;
+      if (std::chrono::steady_clock::now() >= end) return std::nullopt;
+      readSome(50);
+    }
+  }
   const std::string& last() const {
     static const std::string none;
     return lines_.empty() ? none : lines_.back();
@@ -173,13 +196,30 @@ class ViewerProcess {
     while ((nl = pending_.find('\n')) != std::string::npos) {
       // Only the hook lines: anything else a library prints is not state.
       if (pending_.compare(0, 6, "state ") == 0) lines_.push_back(pending_.substr(0, nl));
+      if (pending_.compare(0, 7, "widget ") == 0) readWidget(pending_.substr(7, nl - 7));
       pending_.erase(0, nl + 1);
     }
     return true;
   }
 
+  // "NAME x y w h" or "NAME -".
+  void readWidget(const std::string& line) {
+    std::istringstream in(line);
+    std::string name, first;
+    in >> name >> first;
+    if (first == "-") {
+      widgets_.erase(name);
+      return;
+    }
+    WidgetRect r;
+    r.x = std::stoi(first);
+    in >> r.y >> r.w >> r.h;
+    widgets_[name] = r;
+  }
+
   pid_t pid_ = -1;
   int fd_ = -1;
+  std::map<std::string, WidgetRect> widgets_;
   std::string pending_;
   std::vector<std::string> lines_;
 };

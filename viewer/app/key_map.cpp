@@ -12,6 +12,7 @@ Key keyFromGlfw(int k) {
     case GLFW_KEY_F: return Key::F;
     case GLFW_KEY_G: return Key::G;
     case GLFW_KEY_I: return Key::I;
+    case GLFW_KEY_N: return Key::N;
     case GLFW_KEY_O: return Key::O;
     case GLFW_KEY_R: return Key::R;
     case GLFW_KEY_S: return Key::S;

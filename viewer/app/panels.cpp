@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "scene/names.h"
+#include "viewer/app/imgui_helpers.h"
 #include "viewer/core/instance_edits.h"
 
 namespace squashpose::viewer {
@@ -26,37 +27,10 @@ ImU32 seriesColour(int i, float alpha = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], alpha));
 }
 
-// A combo over one of scene/names.h's tables, so the panel spells each name
-// as the scene file does. Table names are string literals: .data() ends in '\0'.
-template <typename Row, std::size_t N>
-bool tableCombo(const char* label, const std::array<Row, N>& table, decltype(Row::value)& value) {
-  std::array<const char*, N> items{};
-  int current = 0;
-  for (std::size_t i = 0; i < N; ++i) {
-    items[i] = table[i].name.data();
-    if (table[i].value == value) current = static_cast<int>(i);
-  }
-  if (!ImGui::Combo(label, &current, items.data(), static_cast<int>(N))) return false;
-  value = table[static_cast<std::size_t>(current)].value;
-  return true;
-}
-
 bool hasSculptedInstances(const scene::Layer& l) {
   for (const auto& i : l.instances)
     if (i.kind != scene::InstanceShape::Null) return true;
   return false;
-}
-
-void helpMarker(const char* text) {
-  ImGui::SameLine();
-  ImGui::TextDisabled("(?)");
-  if (ImGui::IsItemHovered()) {
-    ImGui::BeginTooltip();
-    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
-    ImGui::TextUnformatted(text);
-    ImGui::PopTextWrapPos();
-    ImGui::EndTooltip();
-  }
 }
 
 }  // namespace
@@ -103,6 +77,7 @@ void Panels::draw(Session& s, Controller& c, ViewOptions& v, OrbitCamera& cam, c
     menuBar(s, c, v, cam);
     sidebar(s, c, v);
     bottomPanel(s, stats);
+    if (v.itemPanel && s.hasScene()) item_.draw(s, viewport, hooks_);
   }
   overlays(s, c, v, stats, viewport, right);
   dialogs(s);
@@ -139,6 +114,8 @@ void Panels::menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera&) {
     ImGui::Separator();
     if (ImGui::MenuItem("Select all", "A", false, s.hasScene())) s.changeSelection([](Selection& x) { x.selectAll(); });
     if (ImGui::MenuItem("Select none", "Alt+A", false, s.hasScene())) s.changeSelection([](Selection& x) { x.clear(); });
+    if (ImGui::MenuItem("Reset selection to original", nullptr, false, s.hasScene() && !s.selection().empty()))
+      s.resetSelectionToOriginal();
     if (ImGui::MenuItem("Proportional editing", "O", s.proportional().enabled)) s.proportional().enabled = !s.proportional().enabled;
     ImGui::EndMenu();
   }
@@ -151,6 +128,7 @@ void Panels::menuBar(Session& s, Controller& c, ViewOptions& v, OrbitCamera&) {
     if (ImGui::MenuItem("Side by side", "Shift+W", v.comparison == Comparison::SideBySide))
       v.comparison = v.comparison == Comparison::SideBySide ? Comparison::With : Comparison::SideBySide;
     if (ImGui::MenuItem("X-ray", "Alt+Z", v.xray)) v.xray = !v.xray;
+    if (ImGui::MenuItem("Sidebar (Item)", "N", v.itemPanel)) v.itemPanel = !v.itemPanel;
     ImGui::Separator();
     if (ImGui::MenuItem("Save screenshot", "F12")) captureRequest_ = true;
     ImGui::EndMenu();
@@ -179,7 +157,8 @@ void Panels::sidebar(Session& s, Controller& c, ViewOptions& v) {
   }
   displaySection(s, v);
   if (ImGui::CollapsingHeader("Sculpt", ImGuiTreeNodeFlags_DefaultOpen)) sculptSection(s);
-  layersSection(s);
+  layers_.draw(s, hooks_);
+  channels_.draw(s, hooks_);
   if (ImGui::CollapsingHeader("Instances", ImGuiTreeNodeFlags_DefaultOpen)) instancesSection(s, c);
   if (ImGui::CollapsingHeader("Pose space", ImGuiTreeNodeFlags_DefaultOpen)) poseSpaceSection(s);
   if (ImGui::CollapsingHeader("Carrier")) carrierSection(s);
@@ -189,9 +168,15 @@ void Panels::sidebar(Session& s, Controller& c, ViewOptions& v) {
 // The pivot S and R turn about, and the 3D cursor (Blender's pivot point menu).
 void Panels::sculptSection(Session& s) {
   Session::PivotSettings& pivot = s.pivot();
-  if (ImGui::BeginCombo("pivot", pivotModeName(pivot.mode).c_str())) {
-    for (const auto& [mode, name] : pivotModeNames())
+  const bool choosing = ImGui::BeginCombo("pivot", pivotModeName(pivot.mode).c_str());
+  noteWidget(hooks_, "pivot");
+  if (choosing) {
+    for (const auto& [mode, name] : pivotModeNames()) {
       if (ImGui::Selectable(name.c_str(), mode == pivot.mode)) pivot.mode = mode;
+      std::string hook = "pivot." + name;
+      std::replace(hook.begin(), hook.end(), ' ', '-');
+      noteWidget(hooks_, hook);
+    }
     ImGui::EndCombo();
   }
   if (pivot.mode == PivotMode::Ground)
@@ -203,6 +188,15 @@ void Panels::sculptSection(Session& s) {
     if (ImGui::Button("cursor to selection") && !s.selection().empty())
       pivot.cursor = selectionCentre(s.selection(), s.carrierWorld());
   }
+  // Where the sculpt of a new instance starts (a frame without one).
+  int start = static_cast<int>(s.sculptStart());
+  const char* starts[] = {"current blend", "original"};
+  ImGui::SetNextItemWidth(140);
+  if (ImGui::Combo("new instance from", &start, starts, 2)) s.setSculptStart(static_cast<Session::SculptStart>(start));
+  noteWidget(hooks_, "start");
+  helpMarker("At a frame without an instance of the layer, the first move (or I) starts from what the "
+             "layer's instances blend to there, or from the original shape (no delta). The frame "
+             "shows the blend until then.");
 }
 
 void Panels::displaySection(Session& s, ViewOptions& v) {
@@ -236,22 +230,6 @@ void Panels::displaySection(Session& s, ViewOptions& v) {
   v.comparison = static_cast<Comparison>(cmp);
   ImGui::SameLine();
   ImGui::Checkbox("x-ray", &v.xray);
-}
-
-void Panels::layersSection(Session& s) {
-  if (!ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const auto& layers = s.scene().layers;
-  for (int l = 0; l < static_cast<int>(layers.size()); ++l) {
-    ImGui::PushID(l);
-    bool enabled = layers[l].enabled;
-    if (ImGui::Checkbox("##on", &enabled))
-      s.editLayer(l, [&](scene::Layer& x) { x.enabled = enabled; }, (enabled ? "enable " : "disable ") + layers[l].name);
-    ImGui::SameLine();
-    const std::string label = layers[l].name + "  (" + std::to_string(layers[l].instances.size()) + " instances, " +
-                              std::string(nameOf(scene::kCarrierNames, layers[l].carrier)) + ")";
-    if (ImGui::Selectable(label.c_str(), s.activeLayer() == l)) s.setActiveLayer(l);
-    ImGui::PopID();
-  }
 }
 
 void Panels::poseSpaceSection(Session& s) {
@@ -314,13 +292,16 @@ void Panels::featureRows(Session& s) {
     ImGui::PushID(f);
     scene::FeatureKind kind = feat.kind;
     ImGui::SetNextItemWidth(110);
-    if (tableCombo("##kind", scene::kFeatureKindNames, kind)) {
-      edit("feature " + std::string(scene::featureKindName(kind)), [&](scene::Layer& x) {
-        scene::Feature& g = x.poseSpace.features[f];
-        g.kind = kind;
-        if (g.kind == scene::FeatureKind::Channel && g.channel.empty() && !s.scene().animation.channels.empty())
-          g.channel = s.scene().animation.channels.begin()->first;
-      });
+    if (tableCombo("##kind", scene::kFeatureKindNames, kind) && kind != feat.kind) {
+      // A channel feature reads an existing channel, or a new one made for it.
+      const auto& channels = s.scene().animation.channels;
+      if (kind == scene::FeatureKind::Channel)
+        s.readChannel(li, f, channels.empty() ? std::string() : channels.begin()->first);
+      else
+        edit("feature " + std::string(scene::featureKindName(kind)), [&](scene::Layer& x) {
+          x.poseSpace.features[f].kind = kind;
+          x.poseSpace.features[f].channel.clear();
+        });
     }
     if (scene::featureTakesMask(feat.kind)) {
       static const char* axes[] = {"X", "Y", "Z"};
@@ -341,12 +322,14 @@ void Panels::featureRows(Session& s) {
       ImGui::SameLine();
       ImGui::SetNextItemWidth(110);
       if (ImGui::BeginCombo("##channel", feat.channel.c_str())) {
+        std::string chosen;
+        bool fresh = false;
         for (const auto& [name, curve] : s.scene().animation.channels)
-          if (ImGui::Selectable(name.c_str(), name == feat.channel)) {
-            const std::string n = name;
-            edit("channel " + n, [&](scene::Layer& x) { x.poseSpace.features[f].channel = n; });
-          }
+          if (ImGui::Selectable(name.c_str(), name == feat.channel)) chosen = name;
+        if (ImGui::Selectable("+ new channel")) fresh = true;
         ImGui::EndCombo();
+        if (!chosen.empty() && chosen != feat.channel) s.readChannel(li, f, chosen);
+        if (fresh) s.readChannel(li, f, "");
       }
     }
     if (ps.features.size() > 1) {
@@ -432,6 +415,7 @@ void Panels::sigmaLambdaRows(Session& s) {
     char lock[64];
     std::snprintf(lock, sizeof lock, "lock sigma at %.3g", diag.sigma);
     if (ImGui::SmallButton(lock)) edit("lock sigma", [&](scene::Layer& x) { x.sigma = diag.sigma; });
+    noteWidget(hooks_, "sigma.lock");
   }
   const std::string mode = scene::weightModeName(layer.weights);
   ImGui::SetNextItemWidth(200);
@@ -460,12 +444,7 @@ void Panels::sigmaLambdaRows(Session& s) {
   if (ImGui::IsItemDeactivated()) s.endContinuousEdit();
   helpMarker("lambda > 0 regularises the RBF solve: instances are then approximated, not matched, "
              "which tames overshoot between instances with nearly the same pose.");
-  ImGui::TextDisabled("condition ~%.3g", diag.conditionEstimate);
-  for (const std::string& w : diag.warnings) {
-    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 200, 90, 255));
-    ImGui::TextWrapped("%s", w.c_str());
-    ImGui::PopStyleColor();
-  }
+  ImGui::TextDisabled("condition ~%.3g (warnings: under Layers)", diag.conditionEstimate);
 }
 
 void Panels::carrierSection(Session& s) {
@@ -473,8 +452,8 @@ void Panels::carrierSection(Session& s) {
   const scene::Layer& layer = s.scene().layers[li];
   const bool locked = hasSculptedInstances(layer);
   if (locked) {
-    ImGui::TextWrapped("The sculpted instances' deltas belong to this carrier; remove them (or add a "
-                       "new layer in the scene) to change it.");
+    ImGui::TextWrapped("The sculpted instances' deltas belong to this carrier; remove them, or add a "
+                       "layer with the carrier you want (Layers: + layer).");
     ImGui::BeginDisabled();
   }
   int carrier = static_cast<int>(layer.carrier);
@@ -631,6 +610,7 @@ void Panels::plot(Session& s, float height) {
         dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), seriesColour(d), 0, 1.5f);
         dl->AddText(ImVec2(p0.x + 8, top + 16 + 13 * d), seriesColour(d), data.dimensionNames[d].c_str());
       }
+      channelCurve(s, dl, x0, x1, top, bottom);
     } else if (lane == 1) {
       double lo = 0.0, hi = 1.0;
       if (data.alphas.size()) {
@@ -696,6 +676,28 @@ void Panels::plot(Session& s, float height) {
     ImGui::EndTooltip();
   }
   ImGui::SetCursorScreenPos(ImVec2(p0.x, p1.y + 4));
+}
+
+// The channel chosen in the Channels panel, over the pose lane: its curve
+// (dashed white, scaled to the lane as the dimensions are) and its keys.
+void Panels::channelCurve(Session& s, ImDrawList* dl, float x0, float x1, float top, float bottom) {
+  const std::string& name = channels_.selected();
+  const std::vector<double> values = s.channelCurve(name);
+  if (values.empty()) return;
+  const int first = s.timeline().first(), last = s.timeline().last();
+  auto xOf = [&](double f) { return static_cast<float>(x0 + (x1 - x0) * (f - first) / std::max(1, last - first)); };
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  const double pad = std::max(1e-9, 0.05 * (*hi - *lo));
+  auto yOf = [&](double v) {
+    return static_cast<float>(bottom - 2 - (bottom - top - 4) * (v - (*lo - pad)) / (*hi - *lo + 2 * pad));
+  };
+  const ImU32 colour = IM_COL32(235, 235, 240, 220);
+  for (std::size_t i = 0; i + 1 < values.size(); i += 2)
+    dl->AddLine(ImVec2(xOf(first + static_cast<double>(i)), yOf(values[i])),
+                ImVec2(xOf(first + static_cast<double>(i + 1)), yOf(values[i + 1])), colour, 1.5f);
+  for (const scene::ScalarKey& k : s.scene().animation.channels.at(name).keys)
+    if (k.frame >= first && k.frame <= last) dl->AddCircleFilled(ImVec2(xOf(k.frame), yOf(k.value)), 3.5f, colour);
+  dl->AddText(ImVec2(x1 - ImGui::CalcTextSize(name.c_str()).x - 70, top + 2), colour, ("channel " + name).c_str());
 }
 
 void Panels::timeline(Session& s) {
@@ -793,8 +795,9 @@ void Panels::overlays(Session& s, Controller& c, ViewOptions& v, const FrameStat
   }
   for (const std::string& w : s.warnings()) {
     (void)w;  // shown in the pose-space section; here only a hint that there are some
-    shadowText(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + vp.height - 40)), IM_COL32(255, 200, 90, 255),
-               "solver warnings: see Pose space");
+    // Above the message line, which sits over the stats line when they do not fit side by side.
+    shadowText(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + vp.height - 62)), IM_COL32(255, 200, 90, 255),
+               "warnings: see Layers");
     break;
   }
   // Proportional editing: the radius around the selection, as Blender draws it.

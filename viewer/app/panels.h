@@ -3,10 +3,16 @@
 // instances sidebar, the pose-space plot with the timeline, and the viewport's
 // text overlays. Every change goes through the Session, so it re-solves,
 // re-evaluates and is undoable exactly as the keyboard's edits are.
+#include <imgui.h>
+
 #include <array>
 #include <optional>
 #include <string>
 
+#include "viewer/app/channels_panel.h"
+#include "viewer/app/item_panel.h"
+#include "viewer/app/layers_panel.h"
+#include "viewer/app/widget_hooks.h"
 #include "viewer/core/camera.h"
 #include "viewer/core/controller.h"
 #include "viewer/core/session.h"
@@ -48,6 +54,8 @@ class Panels {
   /// Opens the Save As dialog with the scene's path (for a scene from a bare
   /// cage, the suggestion beside the cage): what Save does for an untitled scene.
   void requestSaveAs(const Session& session);
+  /// Where named widgets are reported (--test-hooks); nullptr: nowhere.
+  void setHooks(WidgetHooks* hooks) { hooks_ = hooks; }
   /// View > Save screenshot was chosen; consumed by the app.
   bool takeCaptureRequest() {
     const bool r = captureRequest_;
@@ -60,7 +68,6 @@ class Panels {
   void sidebar(Session& s, Controller& c, ViewOptions& v);
   void displaySection(Session& s, ViewOptions& v);
   void sculptSection(Session& s);
-  void layersSection(Session& s);
   void poseSpaceSection(Session& s);
   void trackerRow(Session& s);
   void featureRows(Session& s);
@@ -70,6 +77,7 @@ class Panels {
   void instancesSection(Session& s, Controller& c);
   void bottomPanel(Session& s, const FrameStats& stats);
   void plot(Session& s, float height);
+  void channelCurve(Session& s, ImDrawList* dl, float x0, float x1, float top, float bottom);
   void timeline(Session& s);
   void overlays(Session& s, Controller& c, ViewOptions& v, const FrameStats& stats, const Viewport& viewport,
                 const Viewport& right);
@@ -78,6 +86,10 @@ class Panels {
   void unsavedChangesDialog(Session& s);
   void carryOut(const std::optional<DiscardingAction>& action);
 
+  LayersPanel layers_;
+  ChannelsPanel channels_;
+  ItemPanel item_;
+  WidgetHooks* hooks_ = nullptr;
   const OrbitCamera* camera_ = nullptr;
   float menuHeight_ = 0.0f;
   UnsavedChangesGuard unsaved_;

@@ -28,6 +28,7 @@ ViewerApp::ViewerApp(const AppOptions& options)
     : options_(options), controller_(session_, camera_, view_) {
   view_.ghosts = options.ghosts;
   if (options.sideBySide) view_.comparison = Comparison::SideBySide;
+  if (options.testHooks) panels_.setHooks(&widgetHooks_);
   camera_.yaw = 0.45;
   camera_.pitch = 0.22;
 }
@@ -243,11 +244,40 @@ void ViewerApp::printHooks() {
                 session_.hasScene() ? static_cast<int>(session_.scene().layers[session_.activeLayer()].instances.size()) : 0,
                 session_.editPending() ? 1 : 0, session_.modified() ? 1 : 0, session_.tool().active() ? 1 : 0, pickIndex,
                 pick.x(), pick.y(), session_.error().empty() ? "-" : "yes");
-  if (line != lastHook_) {
-    lastHook_ = line;
-    std::printf("%s\n", line);
-    std::fflush(stdout);
+  const std::string full = line + sceneHookFields();
+  for (const std::string& w : widgetHooks_.takeChanges()) std::printf("%s\n", w.c_str());
+  if (full != lastHook_) {
+    lastHook_ = full;
+    std::printf("%s\n", full.c_str());
   }
+  std::fflush(stdout);
+}
+
+// The scene's structure and the sculpt, for tests that edit them: layers (and
+// the active one), channels with their key count, the active layer's σ
+// (locked at a value, or following the suggestion), the pivot, the new
+// instance's start, the selection's median, the undo depth.
+std::string ViewerApp::sceneHookFields() const {
+  if (!session_.hasScene()) return {};
+  const scene::Scene& scene = session_.scene();
+  const scene::Layer& layer = scene.layers[session_.activeLayer()];
+  int keys = 0;
+  for (const auto& [name, curve] : scene.animation.channels) keys += static_cast<int>(curve.keys.size());
+  char sigma[48];
+  if (layer.sigma)
+    std::snprintf(sigma, sizeof sigma, "%.9g", *layer.sigma);
+  else
+    std::snprintf(sigma, sizeof sigma, "suggested");
+  char median[96] = "-";
+  if (const auto m = session_.selectionMedian()) std::snprintf(median, sizeof median, "%.6f,%.6f,%.6f", m->x(), m->y(), m->z());
+  std::string pivot = pivotModeName(session_.pivot().mode);
+  std::replace(pivot.begin(), pivot.end(), ' ', '-');
+  char out[512];
+  std::snprintf(out, sizeof out, " layers=%d layer=%s channels=%d keys=%d sigma=%s pivot=%s start=%s median=%s undo=%d item=%d",
+                static_cast<int>(scene.layers.size()), layer.name.c_str(), static_cast<int>(scene.animation.channels.size()),
+                keys, sigma, pivot.c_str(), session_.sculptStart() == Session::SculptStart::Original ? "original" : "blend",
+                median, session_.undoSteps(), view_.itemPanel ? 1 : 0);
+  return out;
 }
 
 void ViewerApp::saveWindowCapture() {

@@ -7,6 +7,7 @@
 
 #include "viewer/app/app_options.h"
 #include "viewer/app/panels.h"
+#include "viewer/app/widget_hooks.h"
 #include "viewer/core/controller.h"
 #include "viewer/gl/frame_target.h"
 #include "viewer/gl/gl_renderer.h"
@@ -40,6 +41,7 @@ class ViewerApp {
   void layout(int width, int height);
   void renderFrame(int width, int height);
   void printHooks();
+  std::string sceneHookFields() const;
   void saveWindowCapture();
   bool uiWantsMouse() const;
   bool uiWantsKeyboard() const;
@@ -53,6 +55,7 @@ class ViewerApp {
   std::unique_ptr<gl::GlRenderer> renderer_;
   std::unique_ptr<gl::FrameTarget> target_;
   Panels panels_;
+  WidgetHooks widgetHooks_;
   GLFWwindow* window_ = nullptr;
   bool imgui_ = false;
   bool quit_ = false;

@@ -64,6 +64,9 @@ bool Controller::key(Key key, Modifiers mods) {
       boxArmed_ = true;
       return true;
     case Key::F: frameObject(); return true;
+    case Key::N:
+      options_.itemPanel = !options_.itemPanel;
+      return true;
     case Key::Home: frameShot(); return true;
     case Key::O:
       session_.proportional().enabled = !session_.proportional().enabled;

@@ -10,7 +10,7 @@
 //   confirm · Esc/right click cancel · O proportional editing · wheel its radius
 //   I store instance · Shift+I null instance · Delete remove the chosen instance
 //   Space play/pause · ←/→ frame · Shift+←/→ previous/next instance
-//   W with/without · Shift+W side by side · Alt+Z x-ray
+//   W with/without · Shift+W side by side · Alt+Z x-ray · N the sidebar (the median as numbers)
 //   Ctrl+Z undo · Ctrl+Shift+Z (or Ctrl+Y) redo · Ctrl+S save
 #include <Eigen/Core>
 #include <string>
@@ -22,7 +22,7 @@
 namespace squashpose::viewer {
 
 enum class Key {
-  A, B, F, G, I, O, R, S, W, X, Y, Z,
+  A, B, F, G, I, N, O, R, S, W, X, Y, Z,
   Space, Left, Right, Enter, Escape, Delete, Backspace, Home,
   Other,
 };

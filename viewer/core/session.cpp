@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "base/error.h"
+#include "deformer/diagnostics.h"
 #include "scene/scene_edits.h"
 #include "scene/scene_io.h"
 #include "scene/starter_scene.h"
@@ -108,11 +109,8 @@ bool Session::setScene(scene::Scene scene) {
 }
 
 std::vector<std::string> Session::warnings() const {
-  std::vector<std::string> out;
-  if (!rig_) return out;
-  for (int l = 0; l < rig_->layerCount(); ++l)
-    for (const std::string& w : rig_->diagnostics(l).warnings) out.push_back(w);
-  return out;
+  if (!rig_) return {};
+  return deformer::shotWarnings(scene_, *rig_);
 }
 
 bool Session::setDisplay(const DisplaySettings& display, bool keepInScene) {

@@ -108,7 +108,8 @@ class Session {
   /// The last informational message ("stored pose-10", "saved ball.json").
   const std::string& message() const { return message_; }
   void setMessage(const std::string& message) { message_ = message; }
-  /// Solver diagnostics of every layer (one line each).
+  /// Every warning about the shot, one line each naming its layer: the
+  /// library's own list (deformer::shotWarnings), as bake and inspect give it.
   std::vector<std::string> warnings() const;
 
   // -------------------------------------------------------------- display
@@ -144,6 +145,46 @@ class Session {
   /// The lattice of the active layer, or nullptr.
   const deformer::Lattice* activeLattice() const;
 
+  // -------------------------------------------------- layers and channels
+  // Edits of the scene's structure (session_structure.cpp): each is one undo
+  // step, re-compiles the rig, and is refused as a whole (error() says why,
+  // nothing changes) when scene/scene_edits.h or the rig refuses it.
+
+  /// A layer the Layers panel adds: its carrier (the cage, or a lattice with
+  /// its points, padding and basis) and a name ("" = "layer", made unique).
+  struct NewLayer {
+    std::string name;
+    scene::CarrierKind carrier = scene::CarrierKind::Cage;
+    scene::LatticeSpec lattice;  ///< Lattice carrier only
+  };
+  /// Adds a layer with the starter pose space (scene::makeStarterLayer) after
+  /// the active one, and makes it the active layer.
+  bool addLayer(const NewLayer& layer);
+  /// Refused for the only layer: there is always one to sculpt on.
+  bool removeLayer(int layer);
+  bool renameLayer(int layer, const std::string& name);
+  /// Moves layers[from] to position `to`; the active layer stays active.
+  bool moveLayer(int from, int to);
+
+  /// A new channel keyed `value` at the current frame.
+  bool addChannel(const std::string& name, double value, scene::Interpolation interpolation);
+  /// Renames the channel and every feature that reads it.
+  bool renameChannel(const std::string& from, const std::string& to);
+  /// Refused, naming them, while features read the channel.
+  bool removeChannel(const std::string& name);
+  /// Keys `value` at the current frame (a new key, or the frame's key).
+  bool keyChannel(const std::string& name, double value);
+  /// Removes the current frame's key (refused for the channel's last key).
+  bool removeChannelKey(const std::string& name);
+  bool setChannelInterpolation(const std::string& name, scene::Interpolation interpolation);
+  /// Makes feature `feature` of `layer` a channel feature reading `channel`.
+  /// An empty name creates a new channel for it (keyed 0 at the current
+  /// frame): a channel feature never names a channel that does not exist.
+  bool readChannel(int layer, int feature, const std::string& channel);
+  /// The channel's value at every frame of the shot (first frame first), as
+  /// the pose features read it (deformer::evaluateCurve); empty if none.
+  std::vector<double> channelCurve(const std::string& name) const;
+
   // ------------------------------------------------- editable carrier points
   /// The active layer's editable points in world space at the current frame,
   /// with the sculpt in progress: cage vertices (= the deformed cage) or lattice points.
@@ -158,6 +199,26 @@ class Session {
   const Selection& selection() const { return selection_; }
   /// Selection edits that are undoable as Blender's are (A, Alt+A, click, box).
   void changeSelection(const std::function<void(Selection&)>& change);
+
+  /// The selection's median in world space (Blender's N panel "Median"), or
+  /// nullopt when nothing is selected.
+  std::optional<Eigen::Vector3d> selectionMedian() const;
+  /// Moves the selected points together so that their median is `world`:
+  /// one undo step, a sculpt in progress like a move with G.
+  bool setSelectionMedian(const Eigen::Vector3d& world);
+  /// The selected points back to the original shape at this frame: the active
+  /// layer's delta there becomes zero, so the instance being sculpted has the
+  /// carrier's undeformed points (the cage as the animation alone puts it, or
+  /// the lattice at rest) there. One undo step.
+  bool resetSelectionToOriginal();
+
+  /// What the sculpt of a new instance (a frame without one on the active
+  /// layer) starts from when the first edit begins, and what I stores there
+  /// without edits: the layer's current blend at the frame, or the original
+  /// (no delta). A view setting, as the pivot: not saved, not undone.
+  enum class SculptStart { CurrentBlend, Original };
+  SculptStart sculptStart() const { return sculptStart_; }
+  void setSculptStart(SculptStart start) { sculptStart_ = start; }
 
   /// True when the carrier has changes not yet stored with I.
   bool editPending() const { return editPending_; }
@@ -207,6 +268,8 @@ class Session {
   // ----------------------------------------------------------------- undo
   bool canUndo() const { return undo_.canUndo(); }
   bool canRedo() const { return undo_.canRedo(); }
+  /// Steps there are to undo.
+  int undoSteps() const { return static_cast<int>(undo_.undoCount()); }
   bool undo();
   bool redo();
 
@@ -252,6 +315,12 @@ class Session {
 
  private:
   bool stepHistory(bool forward);  ///< undo (false) or redo (true)
+  bool editStructure(const std::function<void(scene::Scene&)>& change, const std::string& label,
+                     int activeAfter, bool keepSculpt);
+  bool editChannel(const std::string& name, const std::function<void(scene::ScalarCurve&)>& change,
+                   const std::string& label);
+  void startSculpt();
+  bool finishPointEdit(EditState before, const std::string& label);
   struct Caches;
   EditState snapshot() const;
   void restore(EditState state);
@@ -286,6 +355,10 @@ class Session {
   Eigen::Matrix3d transformLinearInverse_ = Eigen::Matrix3d::Identity();
   ProportionalSettings proportional_;
   PivotSettings pivot_;
+  SculptStart sculptStart_ = SculptStart::CurrentBlend;
+  /// Identifies the layers' order and the channels as compiled: a fresh value
+  /// at every structural edit, so undo knows when it must compile again.
+  std::uint64_t structureId_ = 0, structureSerial_ = 0;
   UndoStack<EditState> undo_;
   std::optional<EditState> continuousBefore_;
   std::string continuousLabel_;

@@ -92,9 +92,15 @@ PivotContext Session::pivotContext() const {
 void Session::beginTransform(TransformMode mode, const Eigen::Vector2d& mouse, const OrbitCamera& camera,
                              const Viewport& viewport) {
   if (!rig_ || tool_.active()) return;
+  if (selection_.empty()) {
+    message_ = "select points first (click, B, A)";
+    return;
+  }
+  startSculpt();
   evaluate();
   tool_.begin(mode, selection_, output_.carrierWorld, mouse, camera, viewport, proportional_, pivotContext());
   if (!tool_.active()) {
+    if (!editPending_) cachedRigVersion_ = ~0ull;  // back to the rig's shape
     message_ = "select points first (click, B, A)";
     return;
   }
@@ -140,6 +146,9 @@ void Session::cancelTransform() {
   tool_.cancel();
   editDelta_ = editBeforeTransform_;
   editPending_ = editPendingBeforeTransform_;
+  // Nothing was pending: the frame shows the rig's shape again (the sculpt may
+  // have started from the original).
+  if (!editPending_) cachedRigVersion_ = ~0ull;
   cageDirty_ = true;
   evaluate();
 }
@@ -167,9 +176,10 @@ bool Session::commitLayers(std::vector<scene::Layer> before, int layer,
 bool Session::storeInstance() {
   if (!rig_) return false;
   if (tool_.active()) confirmTransform();
+  const EditState undoState = snapshot();
+  startSculpt();
   evaluate();
   const int frame = timeline_.frame();
-  const EditState undoState = snapshot();
   std::vector<scene::Layer> before = scene_.layers;
   scene::Layer& layer = scene_.layers[activeLayer_];
   const bool following = !layer.sigma;
@@ -279,6 +289,8 @@ void Session::endContinuousEdit() {
 EditState Session::snapshot() const {
   EditState s;
   s.layers = scene_.layers;
+  s.channels = scene_.animation.channels;
+  s.structureId = structureId_;
   s.activeLayer = activeLayer_;
   s.frame = timeline_.frame();
   s.editDelta = editDelta_;
@@ -290,14 +302,17 @@ EditState Session::snapshot() const {
 void Session::pushUndo(const std::string& label) { undo_.push(snapshot(), label); }
 
 void Session::restore(EditState state) {
-  const bool layerCountChanged = state.layers.size() != scene_.layers.size();
+  // Another order of layers or other channels: the rig is compiled again.
+  const bool structureChanged = state.structureId != structureId_;
   scene_.layers = std::move(state.layers);
+  scene_.animation.channels = std::move(state.channels);
+  structureId_ = state.structureId;
   activeLayer_ = std::clamp(state.activeLayer, 0, std::max(0, static_cast<int>(scene_.layers.size()) - 1));
   timeline_.stop();
   timeline_.setFrame(state.frame);
   std::string err;
   bool ok = true;
-  if (layerCountChanged) {
+  if (structureChanged) {
     ok = compileAll(&err);
   } else {
     for (int l = 0; l < static_cast<int>(scene_.layers.size()) && ok; ++l) ok = resolveLayer(l, nullptr, &err);

@@ -19,6 +19,7 @@ struct ViewOptions {
   bool ghosts = false;          ///< transparent pose-instance sculpts (paper Fig. 5)
   int ghostCount = 3;           ///< only the k nearest in pose space; <= 0 all
   bool xray = false;            ///< pick and show cage vertices behind the surface (Alt+Z)
+  bool itemPanel = false;       ///< the viewport's sidebar with the selection's median (N)
   Comparison comparison = Comparison::With;
 };
 

@@ -1,0 +1,31 @@
+#pragma once
+// The sidebar's Layers panel: the layers in the order their deltas add, each
+// enabled or not; the active one is clicked. Add (choosing the carrier: the
+// cage, or a lattice with its points, padding and basis), remove, rename and
+// move up or down. Every edit goes through the Session (one undo step each),
+// and the shot's warnings are listed under the layers.
+#include <string>
+
+#include "viewer/app/widget_hooks.h"
+#include "viewer/core/session.h"
+
+namespace squashpose::viewer {
+
+class LayersPanel {
+ public:
+  void draw(Session& session, WidgetHooks* hooks);
+
+ private:
+  void layerRows(Session& s, WidgetHooks* hooks);
+  void activeLayerRow(Session& s, WidgetHooks* hooks);
+  void newLayerPopup(Session& s, WidgetHooks* hooks);
+  void warnings(Session& s);
+
+  Session::NewLayer newLayer_;
+  char newName_[128] = {};
+  char rename_[128] = {};
+  std::string renameFor_;  ///< the layer name rename_ was filled from
+  int renameLayer_ = -1;
+};
+
+}  // namespace squashpose::viewer

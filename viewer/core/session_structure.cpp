@@ -1,0 +1,184 @@
+#include <algorithm>
+
+#include "base/error.h"
+#include "deformer/animation.h"
+#include "scene/scene_edits.h"
+#include "scene/starter_scene.h"
+#include "viewer/core/session.h"
+
+// Edits of the scene's structure, the Layers and Channels panels' work: adding,
+// removing, renaming and reordering layers, and making, keying and removing
+// channels. The rules are scene/scene_edits.h's; the session makes each one
+// undo step and compiles the rig again (the layers' order and the channels'
+// curves are read by every layer's compile).
+namespace squashpose::viewer {
+
+namespace {
+
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+}  // namespace
+
+bool Session::editStructure(const std::function<void(scene::Scene&)>& change, const std::string& label,
+                            int activeAfter, bool keepSculpt) {
+  if (!rig_) return false;
+  if (tool_.active()) cancelTransform();
+  const EditState undoState = snapshot();
+  std::vector<scene::Layer> layersBefore = scene_.layers;
+  std::map<std::string, scene::ScalarCurve> channelsBefore = scene_.animation.channels;
+  std::string err;
+  try {
+    change(scene_);
+  } catch (const InputError& e) {
+    err = e.what();
+  }
+  // compileAll keeps the rig it had when the scene does not compile.
+  if (err.empty()) compileAll(&err);
+  if (!err.empty()) {
+    scene_.layers = std::move(layersBefore);
+    scene_.animation.channels = std::move(channelsBefore);
+    error_ = label + " refused: " + err;
+    return false;
+  }
+  undo_.push(undoState, label);
+  structureId_ = ++structureSerial_;
+  activeLayer_ = std::clamp(activeAfter, 0, static_cast<int>(scene_.layers.size()) - 1);
+  // A sculpt in progress belongs to its layer; when that layer is no longer
+  // the active one it is left behind (the undo step has it).
+  if (!keepSculpt) editPending_ = false;
+  modified_ = true;
+  autosaved_ = false;
+  error_.clear();
+  message_ = label;
+  cachedRigVersion_ = ~0ull;
+  evaluate();
+  return true;
+}
+
+// ----------------------------------------------------------------- layers
+
+bool Session::addLayer(const NewLayer& spec) {
+  if (!rig_) return false;
+  const std::string name = scene::unusedLayerName(scene_, spec.name.empty() ? "layer" : spec.name);
+  const int at = activeLayer_ + 1;
+  return editStructure(
+      [&](scene::Scene& s) {
+        scene::Layer layer = scene::makeStarterLayer(name);
+        layer.carrier = spec.carrier;
+        layer.lattice = spec.lattice;
+        scene::insertLayer(s, at, std::move(layer));
+      },
+      "add layer " + quoted(name), at, /*keepSculpt=*/false);
+}
+
+bool Session::removeLayer(int layer) {
+  if (!rig_ || layer < 0 || layer >= static_cast<int>(scene_.layers.size())) return false;
+  const std::string label = "remove layer " + quoted(scene_.layers[layer].name);
+  if (scene_.layers.size() == 1) {
+    error_ = label + " refused: it is the only layer (add another first)";
+    return false;
+  }
+  const int active = layer < activeLayer_ ? activeLayer_ - 1 : std::min(activeLayer_, static_cast<int>(scene_.layers.size()) - 2);
+  return editStructure([&](scene::Scene& s) { scene::removeLayer(s, layer); }, label, active,
+                       /*keepSculpt=*/layer != activeLayer_);
+}
+
+bool Session::renameLayer(int layer, const std::string& name) {
+  if (!rig_ || layer < 0 || layer >= static_cast<int>(scene_.layers.size())) return false;
+  if (scene_.layers[layer].name == name) return false;
+  return editStructure([&](scene::Scene& s) { scene::renameLayer(s, layer, name); },
+                       "rename layer " + quoted(scene_.layers[layer].name) + " to " + quoted(name), activeLayer_,
+                       /*keepSculpt=*/true);
+}
+
+bool Session::moveLayer(int from, int to) {
+  const int n = static_cast<int>(scene_.layers.size());
+  if (!rig_ || from < 0 || from >= n || to < 0 || to >= n || from == to) return false;
+  // Where the active layer ends up once layers[from] is at `to`.
+  int active = activeLayer_;
+  if (active == from)
+    active = to;
+  else if (from < active && active <= to)
+    --active;
+  else if (to <= active && active < from)
+    ++active;
+  return editStructure([&](scene::Scene& s) { scene::moveLayer(s, from, to); },
+                       "move layer " + quoted(scene_.layers[from].name) + (to < from ? " up" : " down"), active,
+                       /*keepSculpt=*/true);
+}
+
+// --------------------------------------------------------------- channels
+
+bool Session::addChannel(const std::string& name, double value, scene::Interpolation interpolation) {
+  return editStructure(
+      [&](scene::Scene& s) { scene::addChannel(s, name, timeline_.frame(), value, interpolation); },
+      "add channel " + quoted(name), activeLayer_, /*keepSculpt=*/true);
+}
+
+bool Session::renameChannel(const std::string& from, const std::string& to) {
+  if (from == to) return false;
+  return editStructure([&](scene::Scene& s) { scene::renameChannel(s, from, to); },
+                       "rename channel " + quoted(from) + " to " + quoted(to), activeLayer_, /*keepSculpt=*/true);
+}
+
+bool Session::removeChannel(const std::string& name) {
+  return editStructure([&](scene::Scene& s) { scene::removeChannel(s, name); }, "remove channel " + quoted(name),
+                       activeLayer_, /*keepSculpt=*/true);
+}
+
+bool Session::editChannel(const std::string& name, const std::function<void(scene::ScalarCurve&)>& change,
+                          const std::string& label) {
+  return editStructure(
+      [&](scene::Scene& s) {
+        const auto found = s.animation.channels.find(name);
+        if (found == s.animation.channels.end()) throw InputError("no channel " + quoted(name));
+        change(found->second);
+      },
+      label, activeLayer_, /*keepSculpt=*/true);
+}
+
+bool Session::keyChannel(const std::string& name, double value) {
+  const int frame = timeline_.frame();
+  return editChannel(name, [&](scene::ScalarCurve& c) { scene::keyChannel(c, frame, value); },
+                     "key " + quoted(name) + " at frame " + std::to_string(frame));
+}
+
+bool Session::removeChannelKey(const std::string& name) {
+  const int frame = timeline_.frame();
+  return editChannel(name, [&](scene::ScalarCurve& c) { scene::removeChannelKey(c, frame); },
+                     "remove the key of " + quoted(name) + " at frame " + std::to_string(frame));
+}
+
+bool Session::setChannelInterpolation(const std::string& name, scene::Interpolation interpolation) {
+  return editChannel(name, [&](scene::ScalarCurve& c) { c.interpolation = interpolation; },
+                     "interpolation of " + quoted(name));
+}
+
+bool Session::readChannel(int layer, int feature, const std::string& channel) {
+  if (!rig_ || layer < 0 || layer >= static_cast<int>(scene_.layers.size()) || feature < 0 ||
+      feature >= static_cast<int>(scene_.layers[layer].poseSpace.features.size()))
+    return false;
+  const std::string name = channel.empty() ? scene::unusedChannelName(scene_, "channel") : channel;
+  const std::string label = channel.empty() ? "new channel " + quoted(name) + " for a feature"
+                                            : "feature reads channel " + quoted(name);
+  return editStructure(
+      [&](scene::Scene& s) {
+        // Keyed 0 at this frame: a flat channel, for the artist to key.
+        if (channel.empty()) scene::addChannel(s, name, timeline_.frame(), 0.0, scene::kNewSceneInterpolation);
+        scene::Feature& f = s.layers[layer].poseSpace.features[feature];
+        f.kind = scene::FeatureKind::Channel;
+        f.channel = name;
+      },
+      label, activeLayer_, /*keepSculpt=*/true);
+}
+
+std::vector<double> Session::channelCurve(const std::string& name) const {
+  std::vector<double> values;
+  const auto found = scene_.animation.channels.find(name);
+  if (!rig_ || found == scene_.animation.channels.end()) return values;
+  for (int f = timeline_.first(); f <= timeline_.last(); ++f)
+    values.push_back(deformer::evaluateCurve(found->second, f));
+  return values;
+}
+
+}  // namespace squashpose::viewer
