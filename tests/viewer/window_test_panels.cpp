@@ -31,6 +31,11 @@ class Window {
   void keys(const std::string& sequence) {
     window::run("xdotool windowfocus --sync " + wid_ + " >/dev/null 2>&1; xdotool key --delay 40 " + sequence);
   }
+  /// Enter for a text field: held over a few frames, since ImGui 1.86 loses
+  /// a key pressed and released within one frame (characters are queued).
+  void enter() {
+    window::run("xdotool windowfocus --sync " + wid_ + " >/dev/null 2>&1; xdotool keydown Return; sleep 0.15; xdotool keyup Return");
+  }
   void moveTo(int x, int y) { window::run("xdotool mousemove --window " + wid_ + " " + std::to_string(x) + " " + std::to_string(y)); }
 
   /// Clicks the widget the hooks name, scrolling the sidebar down (wheel) to
@@ -43,7 +48,12 @@ class Window {
       r = viewer_.widget(name, 0.5);
     }
     if (!r) return false;
-    moveTo(r->centreX(), r->centreY());
+    usleep(200000);  // the newest place, once a popup has settled
+    r = viewer_.widget(name, 1.0);
+    if (!r) return false;
+    std::fprintf(stderr, "click %s at %d %d %d %d\n", name.c_str(), r->x, r->y, r->w, r->h);
+    // Near the left end: a field's rectangle includes its label, on the right.
+    moveTo(r->x + std::min(r->w / 2, 30), r->centreY());
     usleep(100000);
     window::run("xdotool click --window " + wid_ + " 1");
     usleep(150000);
@@ -127,20 +137,21 @@ TEST(ViewerWindowPanels, BareCageToSavedSceneAndBackThroughEveryUndo) {
   // 2. A channel keyed 0.25 at frame 1, then 1.5 at frame 20.
   ASSERT_TRUE(w.click("channels.add"));
   ASSERT_TRUE(w.click("channels.new.value"));
-  w.keys("0 period 2 5 Tab");
+  w.keys("0 period 2 5");
   ASSERT_TRUE(w.click("channels.new.create"));
   ASSERT_FALSE(viewer.waitFor({"channels=1 ", "keys=1 ", "undo=2 "}).empty()) << viewer.last();
   w.moveTo(800, 300);
   w.keys("--repeat 19 Right");
   ASSERT_FALSE(viewer.waitFor({"frame=20 "}).empty()) << viewer.last();
   ASSERT_TRUE(w.click("channels.value"));
-  w.keys("1 period 5 Return");
+  w.keys("1 period 5");
+  w.enter();
   ASSERT_FALSE(viewer.waitFor({"keys=2 ", "undo=3 "}).empty()) << viewer.last();
 
   // 3. Everything selected, the ground pivot, S along Y by 0.8, R about Z by 10°.
   w.moveTo(800, 300);
   w.keys("a");
-  const std::string selected = viewer.waitFor({"undo=4 "}, 20.0, {"median=-"});
+  const std::string selected = viewer.waitFor({"undo=4 "}, 20.0, {"median=- "});
   ASSERT_FALSE(selected.empty()) << viewer.last();
   ASSERT_TRUE(w.click("pivot"));
   ASSERT_TRUE(w.click("pivot.ground"));
@@ -155,7 +166,8 @@ TEST(ViewerWindowPanels, BareCageToSavedSceneAndBackThroughEveryUndo) {
   w.keys("n");
   ASSERT_FALSE(viewer.waitFor({"item=1"}).empty()) << viewer.last();
   ASSERT_TRUE(w.click("item.y"));
-  w.keys("1 period 2 5 Return");
+  w.keys("1 period 2 5");
+  w.enter();
   state = viewer.waitFor({"undo=7 "});
   ASSERT_FALSE(state.empty()) << viewer.last();
   const std::string median = window::field(state, "median");
@@ -174,7 +186,7 @@ TEST(ViewerWindowPanels, BareCageToSavedSceneAndBackThroughEveryUndo) {
   const double lockedSigma = std::stod(window::field(state, "sigma"));
   w.keys("ctrl+s");
   usleep(500000);
-  w.keys("Return");
+  w.enter();
   ASSERT_FALSE(viewer.waitFor({"modified=0"}).empty()) << viewer.last();
   ASSERT_TRUE(fs::exists(dir / "ball.json"));
 
@@ -226,7 +238,7 @@ TEST(ViewerWindowPanels, BareCageToSavedSceneAndBackThroughEveryUndo) {
       {{"undo=6 "}, {"median=" + median}},            // median
       {{"undo=5 ", "pending=1"}, {}},                 // rotate
       {{"undo=4 ", "pending=0"}, {}},                 // scale
-      {{"undo=3 ", "median=-"}, {}},                  // select all
+      {{"undo=3 ", "median=- "}, {}},                 // select all
       {{"keys=1 ", "undo=2 "}, {}},                   // the key at frame 20
       {{"channels=0 ", "keys=0 ", "undo=1 "}, {}},    // the channel
       {{"layers=1 ", "undo=0 "}, {}},                 // the layer

@@ -14,8 +14,9 @@ namespace squashpose::viewer {
 
 class WidgetHooks {
  public:
-  /// The last ImGui item drawn is `name`; counted only when it is visible
-  /// (not clipped by its window or scrolled out of it).
+  /// The last ImGui item drawn is `name`; counted only when its whole height
+  /// is visible (not clipped by its window or scrolled out of it), and
+  /// reported as the part of it inside its window.
   void note(const std::string& name);
   /// The lines for what changed since the last call; starts the next frame.
   std::vector<std::string> takeChanges();
