@@ -14,8 +14,11 @@
 // sculpt in progress, evaluateUndeformedCage); the session adds no pose, RBF or
 // blend arithmetic of its own. Its methods live in files by concern:
 // session.cpp (scene, display, time, layers), session_edits.cpp (picking,
-// transform, instance edits, undo), session_save.cpp, session_evaluation.cpp
-// (the frame and its caches), session_views.cpp (ghosts, plot, path, bounds).
+// transform, instance edits, undo), session_structure.cpp (adding, removing,
+// renaming, moving layers; channels), session_item.cpp (typed median, reset
+// to original, where a new instance starts), session_save.cpp,
+// session_evaluation.cpp (the frame and its caches), session_views.cpp
+// (ghosts, plot, path, bounds).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
