@@ -2,7 +2,6 @@
 
 #include <imgui.h>
 
-#include <cmath>
 #include <cstdio>
 
 #include "scene/names.h"
@@ -59,7 +58,8 @@ void ChannelsPanel::channelRows(Session& s, WidgetHooks* hooks) {
 // The chosen channel: name, interpolation, the value at this frame with
 // key / delete key, and delete.
 void ChannelsPanel::selectedChannel(Session& s, WidgetHooks* hooks) {
-  const scene::ScalarCurve& curve = s.scene().animation.channels.at(selected_);
+  // A copy: an edit below may replace the scene's channels while this is drawn.
+  const scene::ScalarCurve curve = s.scene().animation.channels.at(selected_);
   ImGui::Separator();
   if (renameFor_ != selected_) {
     std::snprintf(rename_, sizeof rename_, "%s", selected_.c_str());

@@ -63,16 +63,18 @@ void LayersPanel::activeLayerRow(Session& s, WidgetHooks* hooks) {
   noteWidget(hooks, "layers.down");
   ImGui::EndDisabled();
 
-  const std::string& name = s.scene().layers[active].name;
-  if (renameLayer_ != active || renameFor_ != name) {
+  // (The buttons may have removed or moved the layer: the active one now.)
+  const int now = s.activeLayer();
+  const std::string name = s.scene().layers[now].name;
+  if (renameLayer_ != now || renameFor_ != name) {
     std::snprintf(rename_, sizeof rename_, "%s", name.c_str());
-    renameLayer_ = active;
+    renameLayer_ = now;
     renameFor_ = name;
   }
   ImGui::SetNextItemWidth(200);
   if (ImGui::InputText("layer name", rename_, sizeof rename_,
                        ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll))
-    if (!s.renameLayer(active, rename_)) renameLayer_ = -1;  // refused: show the name again
+    if (!s.renameLayer(now, rename_)) renameLayer_ = -1;  // refused: show the name again
   noteWidget(hooks, "layers.name");
 }
 

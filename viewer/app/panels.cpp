@@ -302,6 +302,9 @@ void Panels::featureRows(Session& s) {
           x.poseSpace.features[f].kind = kind;
           x.poseSpace.features[f].channel.clear();
         });
+      // The edit may have replaced the layers `feat` points into: the rest next frame.
+      ImGui::PopID();
+      return;
     }
     if (scene::featureTakesMask(feat.kind)) {
       static const char* axes[] = {"X", "Y", "Z"};
@@ -328,8 +331,11 @@ void Panels::featureRows(Session& s) {
           if (ImGui::Selectable(name.c_str(), name == feat.channel)) chosen = name;
         if (ImGui::Selectable("+ new channel")) fresh = true;
         ImGui::EndCombo();
-        if (!chosen.empty() && chosen != feat.channel) s.readChannel(li, f, chosen);
-        if (fresh) s.readChannel(li, f, "");
+        if ((!chosen.empty() && chosen != feat.channel) || fresh) {
+          s.readChannel(li, f, fresh ? std::string() : chosen);
+          ImGui::PopID();
+          return;  // as above
+        }
       }
     }
     if (ps.features.size() > 1) {
