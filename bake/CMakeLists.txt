@@ -15,14 +15,12 @@ squashpose_add_library(bake
     export_plot.cpp
     export_plot_canvas.cpp
     export_plot_font.cpp
-    staging.cpp
     text_fields.cpp
     # private headers
     export_glb_stream.h
     export_obj_sequence_commits.h
     export_plot_canvas.h
     export_plot_font.h
-    staging.h
     text_fields.h
   PUBLIC_HEADERS
     bake.h

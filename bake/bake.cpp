@@ -19,7 +19,7 @@
 #include "bake/export_obj_sequence_commits.h"
 #include "bake/export_obj_sequence.h"
 #include "bake/export_plot.h"
-#include "bake/staging.h"
+#include "base/staging_folder.h"
 #include "deformer/shot_samples.h"
 #include "bake/text_fields.h"
 #include "base/number_text.h"
@@ -268,40 +268,45 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
   Plan staged = plan;
   staged.outDir = staging.path();
 
-  ProgressReporter reporter(options, plan.frames.count(), start);
-  const deformer::ShotSamples samples = deformer::sampleShot(rig, plan.frames);
-  auto write = [&](const std::string& file, std::string_view bytes) {
-    const std::string path = (staged.outDir / file).string();
-    writeFileAtomically(path, bytes);
-    result.files.push_back(path);
-    result.bytes += bytes.size();
-  };
+  // Errors name the file the user asked for, not its staged copy.
+  try {
+    ProgressReporter reporter(options, plan.frames.count(), start);
+    const deformer::ShotSamples samples = deformer::sampleShot(rig, plan.frames);
+    auto write = [&](const std::string& file, std::string_view bytes) {
+      const std::string path = (staged.outDir / file).string();
+      writeFileAtomically(path, bytes);
+      result.files.push_back(path);
+      result.bytes += bytes.size();
+    };
 
-  if (obj) writeObjSequence(rig, staged, options.threads, reporter, result.files, result.bytes);
-  if (glb) {
-    GlbOptions glbOptions;
-    glbOptions.name = plan.name;
-    glbOptions.perVertexFrames = perVertex;
-    glbOptions.restCage = &rig.restCage();
-    glbOptions.threads = options.threads;
-    glbOptions.progress = [&](int done, int total) { reporter.report("glb", done, total, false); };
-    const std::string path = (staged.outDir / (plan.name + ".glb")).string();
-    result.bytes += writeGlbFile(rig, samples, glbOptions, path);
-    result.files.push_back(path);
-  }
-  if (csv)
-    for (int l = 0; l < static_cast<int>(samples.layers.size()); ++l) {
-      write(poseCsvFileName(samples, plan.name, l), poseCsvText(samples, l));
-      reporter.report("csv", l + 1, static_cast<int>(samples.layers.size()), false);
+    if (obj) writeObjSequence(rig, staged, options.threads, reporter, result.files, result.bytes);
+    if (glb) {
+      GlbOptions glbOptions;
+      glbOptions.name = plan.name;
+      glbOptions.perVertexFrames = perVertex;
+      glbOptions.restCage = &rig.restCage();
+      glbOptions.threads = options.threads;
+      glbOptions.progress = [&](int done, int total) { reporter.report("glb", done, total, false); };
+      const std::string path = (staged.outDir / (plan.name + ".glb")).string();
+      result.bytes += writeGlbFile(rig, samples, glbOptions, path);
+      result.files.push_back(path);
     }
-  if (png) {
-    PlotOptions plotOptions;
-    std::string fps;
-    appendNumber(fps, samples.fps);
-    plotOptions.title = plan.name + "  FRAMES " + std::to_string(plan.frames.first) + "-" +
-                        std::to_string(plan.frames.last) + "  " + fps + " FPS";
-    write(plan.name + ".png", posePlotPng(samples, plotOptions));
-    reporter.report("png", 1, 1, false);
+    if (csv)
+      for (int l = 0; l < static_cast<int>(samples.layers.size()); ++l) {
+        write(poseCsvFileName(samples, plan.name, l), poseCsvText(samples, l));
+        reporter.report("csv", l + 1, static_cast<int>(samples.layers.size()), false);
+      }
+    if (png) {
+      PlotOptions plotOptions;
+      std::string fps;
+      appendNumber(fps, samples.fps);
+      plotOptions.title = plan.name + "  FRAMES " + std::to_string(plan.frames.first) + "-" +
+                          std::to_string(plan.frames.last) + "  " + fps + " FPS";
+      write(plan.name + ".png", posePlotPng(samples, plotOptions));
+      reporter.report("png", 1, 1, false);
+    }
+  } catch (const InputError& e) {
+    throw InputError(staging.inFinalTerms(e.what()));
   }
   result.files = staging.commit(result.files);
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();

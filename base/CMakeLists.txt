@@ -9,6 +9,7 @@ squashpose_add_library(base
     file_io.cpp
     memory_limit.cpp
     number_text.cpp
+    staging_folder.cpp
     stale_files.cpp
   PUBLIC_HEADERS
     atomic_file.h
@@ -19,6 +20,7 @@ squashpose_add_library(base
     name_table.h
     number_text.h
     parallel_for.h
+    staging_folder.h
     stale_files.h
     ${PROJECT_BINARY_DIR}/generated/base/version.h
   PUBLIC_LIBS Threads::Threads)

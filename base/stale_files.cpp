@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <charconv>
 #include <filesystem>
+#include <fstream>
 #include <string_view>
 #include <system_error>
 
@@ -30,6 +31,29 @@ pid_t leftoverPid(std::string_view name, std::string_view marker) {
 // EPERM: the process exists but belongs to someone else, so it is running.
 bool isRunning(pid_t pid) { return ::kill(pid, 0) == 0 || errno != ESRCH; }
 
+// The journal's paths, or nothing when there is no journal or a line could
+// leave the folder (absolute, "..": a journal this project did not write).
+std::vector<fs::path> journalOf(const fs::path& staging) {
+  std::vector<fs::path> files;
+  std::ifstream in(staging / kStagingJournalName);
+  for (std::string line; in && std::getline(in, line);) {
+    const fs::path rel = fs::path(line).lexically_normal();
+    if (line.empty() || rel.is_absolute() || rel.empty() || *rel.begin() == "..") return {};
+    files.push_back(rel);
+  }
+  return files;
+}
+
+// Moves into `dir` what a dead process's journalled staging folder still holds.
+void completeMoves(const fs::path& staging, const fs::path& dir) {
+  for (const fs::path& rel : journalOf(staging)) {
+    std::error_code ec;
+    if (!fs::exists(staging / rel, ec)) continue;  // moved before the process died
+    fs::create_directories((dir / rel).parent_path(), ec);
+    fs::rename(staging / rel, dir / rel, ec);
+  }
+}
+
 }  // namespace
 
 std::string stagingFolderName(const std::string& name) {
@@ -37,18 +61,26 @@ std::string stagingFolderName(const std::string& name) {
 }
 
 std::vector<std::string> removeStaleLeftovers(const std::string& dir, const std::string& prefix) {
-  std::vector<std::string> removed;
+  // Found first, dealt with after: completing a staging folder adds files to `dir`.
+  std::vector<std::pair<fs::path, bool>> stale;  // path, is a staging folder
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (!name.starts_with(prefix)) continue;
     const bool folder = it->is_directory(ec) && !it->is_symlink(ec);
     const pid_t pid = leftoverPid(name, folder ? ".staging." : ".tmp.");
-    if (pid == 0 || isRunning(pid)) continue;
+    if (pid != 0 && !isRunning(pid)) stale.emplace_back(it->path(), folder);
+  }
+  std::vector<std::string> removed;
+  for (const auto& [path, folder] : stale) {
     std::error_code removeError;
-    if (folder) fs::remove_all(it->path(), removeError);
-    else fs::remove(it->path(), removeError);
-    if (!removeError) removed.push_back(it->path().string());
+    if (folder) {
+      completeMoves(path, dir);
+      fs::remove_all(path, removeError);
+    } else {
+      fs::remove(path, removeError);
+    }
+    if (!removeError) removed.push_back(path.string());
   }
   std::sort(removed.begin(), removed.end());
   return removed;

@@ -72,6 +72,9 @@ TEST(BakeFaults, AFullDiskAtAnyPointLeavesTheFolderAsItWas) {
       EXPECT_EQ(r.exitCode, 2) << formats << " " << bytes << ": " << r.err;
       EXPECT_EQ(r.err.rfind("squashpose: error: ", 0), 0u) << r.err;
       EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+      // It names the file the user asked for, never the staged copy.
+      EXPECT_NE(r.err.find("error: " + out.string() + "/cube"), std::string::npos) << r.err;
+      EXPECT_EQ(r.err.find(".staging."), std::string::npos) << r.err;
       EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
       EXPECT_EQ(sp::test::listDir(out), std::vector<std::string>{"keep.txt"}) << formats << " " << bytes;
     }

@@ -1,4 +1,4 @@
-#include "bake/staging.h"
+#include "base/staging_folder.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -6,11 +6,24 @@
 #include <system_error>
 
 #include "base/error.h"
+#include "base/file_io.h"
 #include "base/stale_files.h"
 
-namespace squashpose::bake {
+namespace squashpose {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+StagingStepObserver stepObserver = nullptr;
+
+void reach(StagingStep step) {
+  if (stepObserver) stepObserver(step);
+}
+
+}  // namespace
+
+void setStagingStepObserver(StagingStepObserver observer) { stepObserver = observer; }
 
 StagingFolder::StagingFolder(const fs::path& outDir, const std::string& name) : outDir_(outDir) {
   std::error_code ec;
@@ -30,6 +43,7 @@ StagingFolder::StagingFolder(const fs::path& outDir, const std::string& name) : 
     if (!top.empty()) fs::remove(top, ec);
     throw InputError(outDir_.string() + ": cannot write into the output folder: " + reason);
   }
+  reach(StagingStep::Created);
 }
 
 StagingFolder::~StagingFolder() {
@@ -43,19 +57,43 @@ StagingFolder::~StagingFolder() {
   }
 }
 
+std::string StagingFolder::finalPath(const std::string& staged) const {
+  return (outDir_ / fs::path(staged).lexically_relative(staging_)).string();
+}
+
+std::string StagingFolder::inFinalTerms(std::string message) const {
+  const std::string from = (staging_ / "").string();
+  const std::string to = outDir_ == "." ? std::string() : (outDir_ / "").string();
+  for (std::size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size()))
+    message.replace(at, from.size(), to);
+  return message;
+}
+
 std::vector<std::string> StagingFolder::commit(const std::vector<std::string>& staged) {
+  reach(StagingStep::Staged);
+  std::string journal;
+  for (const std::string& file : staged) journal += fs::path(file).lexically_relative(staging_).generic_string() + "\n";
+  try {
+    writeFileAtomically((staging_ / kStagingJournalName).string(), journal);
+  } catch (const InputError& e) {
+    throw InputError(inFinalTerms(e.what()));
+  }
+  reach(StagingStep::Journalled);
   std::vector<std::string> moved;
   moved.reserve(staged.size());
   for (const std::string& file : staged) {
-    const fs::path target = outDir_ / fs::path(file).filename();
+    const fs::path target = finalPath(file);
+    std::error_code ec;
+    fs::create_directories(target.parent_path(), ec);
     if (std::rename(file.c_str(), target.c_str()) != 0)
       throw InputError(target.string() + ": cannot write: " + std::strerror(errno));
     moved.push_back(target.string());
+    reach(StagingStep::Moved);
   }
   committed_ = true;
   std::error_code ec;
-  fs::remove(staging_, ec);
+  fs::remove_all(staging_, ec);
   return moved;
 }
 
-}  // namespace squashpose::bake
+}  // namespace squashpose
