@@ -28,11 +28,15 @@ Scene parseScene(std::string_view text, const std::string& path);
 /// writes that file); a Delta instance is written inline.
 std::string sceneToJson(const Scene& scene);
 
-/// Writes the scene to `path` atomically (temporary file, then rename), and
-/// before it every sculpt file whose contents differ from the instance's shape
-/// (edited in memory, or new), also atomically. When `path` is in another
-/// folder than scene.path, the relative paths written are rebased so they still
-/// name the same files. Throws InputError if a file cannot be written.
+/// Writes the scene to `path` and every sculpt file whose contents differ from
+/// the instance's shape (edited in memory, or new), all or nothing: they are
+/// staged in a folder beside the scene and moved into place together
+/// (base/staging_folder.h), so an interrupted save leaves the old files or,
+/// once the leftovers are dealt with, the new ones. (A sculpt file outside the
+/// scene's folder is written on its own, atomically, before the rest.) When
+/// `path` is in another folder than scene.path, the relative paths written are
+/// rebased so they still name the same files. Throws InputError naming the
+/// final path of a file that cannot be written; nothing is changed then.
 void saveScene(const Scene& scene, const std::string& path);
 
 /// The folder relative paths in `scene` are relative to: scene.path's folder,

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "base/file_io.h"
+#include "base/staging_folder.h"
 #include "cage/cage_io.h"
 #include "base/error.h"
 #include "scene/json_format.h"
@@ -203,6 +204,15 @@ fs::path folderOf(const std::string& scenePath) {
   return parent.empty() ? fs::path(".") : parent;
 }
 
+/// `file` relative to `folder` when it is inside it (a subfolder included),
+/// else empty.
+fs::path pathInside(const fs::path& file, const fs::path& folder) {
+  std::error_code ec;
+  const fs::path rel = fs::weakly_canonical(file, ec).lexically_relative(fs::weakly_canonical(folder, ec));
+  if (ec || rel.empty() || rel.is_absolute() || *rel.begin() == "..") return {};
+  return rel;
+}
+
 /// The text a sculpt file holds: the cage with the sculpted positions (so it
 /// opens in any modeller with its faces and tags), or bare lattice points.
 std::string sculptText(const Scene& scene, const Layer& layer, const PoseInstance& i) {
@@ -270,24 +280,44 @@ void saveScene(const Scene& scene, const std::string& path) {
     return rel.empty() ? target.generic_string() : rel.generic_string();
   };
 
-  if (!fs::exists(newDir, ec)) {  // "save as" into a new folder
-    fs::create_directories(newDir, ec);
-    if (ec) throw InputError(path + ": cannot create folder " + newDir.string() + ": " + ec.message());
-  }
   const auto newFiles = newSculptFiles(scene, path);
-  // Sculpt files first: the scene on disk never refers to a file not yet written.
-  for (std::size_t li = 0; li < scene.layers.size(); ++li) {
-    const Layer& layer = scene.layers[li];
-    for (std::size_t ii = 0; ii < layer.instances.size(); ++ii) {
-      const PoseInstance& i = layer.instances[ii];
-      if (i.kind != InstanceShape::Sculpt) continue;
-      const auto found = newFiles.find({static_cast<int>(li), static_cast<int>(ii)});
-      fs::path file = found != newFiles.end() ? newDir / found->second : fs::path(i.sculptFile);
-      if (found == newFiles.end() && file.is_relative()) file = oldDir / file;
-      if (!fileHolds(file, i.shape)) writeFileAtomically(file.string(), sculptText(scene, layer, i));
+  // Everything the save writes is staged beside the scene and moved into place
+  // together (base/staging_folder.h): a save interrupted at any point leaves
+  // the old scene and sculpts, or the new ones. The staging folder creates the
+  // scene's folder for a "save as" into a new one, and removes it on failure.
+  StagingFolder staging(newDir, fs::path(path).stem().string());
+  std::vector<std::string> staged;
+  try {
+    for (std::size_t li = 0; li < scene.layers.size(); ++li) {
+      const Layer& layer = scene.layers[li];
+      for (std::size_t ii = 0; ii < layer.instances.size(); ++ii) {
+        const PoseInstance& i = layer.instances[ii];
+        if (i.kind != InstanceShape::Sculpt) continue;
+        const auto found = newFiles.find({static_cast<int>(li), static_cast<int>(ii)});
+        fs::path file = found != newFiles.end() ? newDir / found->second : fs::path(i.sculptFile);
+        if (found == newFiles.end() && file.is_relative()) file = oldDir / file;
+        if (fileHolds(file, i.shape)) continue;
+        const fs::path inside = pathInside(file, newDir);
+        if (inside.empty()) {
+          // A sculpt outside the scene's folder cannot be moved in with the
+          // rest (it may be on another file system): written first, on its own.
+          writeFileAtomically(file.string(), sculptText(scene, layer, i));
+          continue;
+        }
+        const fs::path target = staging.path() / inside;
+        fs::create_directories(target.parent_path(), ec);
+        writeFileAtomically(target.string(), sculptText(scene, layer, i));
+        staged.push_back(target.string());
+      }
     }
+    const fs::path target = staging.path() / fs::path(path).filename();
+    writeFileAtomically(target.string(), sceneText(scene, rebase, newFiles));
+    // The scene last: moved in order, it never refers to a sculpt not yet in place.
+    staged.push_back(target.string());
+    staging.commit(staged);
+  } catch (const InputError& e) {
+    throw InputError(staging.inFinalTerms(e.what()));
   }
-  writeFileAtomically(path, sceneText(scene, rebase, newFiles));
 }
 
 }  // namespace squashpose::scene

@@ -139,6 +139,19 @@ class ViewerProcess {
       }
     }
   }
+  pid_t pid() const { return pid_; }
+  /// True once the process is stopped (SIGSTOP), within `seconds`.
+  bool waitStopped(double seconds) const {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      // /proc/PID/stat: "PID (NAME) STATE ...", STATE 'T' when stopped.
+      const std::string stat = capture("cat /proc/" + std::to_string(pid_) + "/stat 2>/dev/null");
+      const std::size_t close = stat.rfind(')');
+      if (close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'T') return true;
+      usleep(20000);
+    }
+    return false;
+  }
   const std::string& last() const {
     static const std::string none;
     return lines_.empty() ? none : lines_.back();

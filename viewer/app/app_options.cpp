@@ -17,7 +17,9 @@ const char* appUsage() {
          "  --side-by-side        compare with and without the deformation\n"
          "  --samples N           multisampling (default 4; off when interactive on\n"
          "                        software GL such as llvmpipe; 0 = off)\n"
-         "  --test-hooks          print state lines on stdout for scripted tests\n";
+         "  --test-hooks          print state lines on stdout for scripted tests\n"
+         "  --test-stop-in-save N stop the process (SIGSTOP) at step N of each save,\n"
+         "                        for tests that kill a save there\n";
 }
 
 std::string parseAppOptions(int argc, char** argv, AppOptions& o) {
@@ -67,6 +69,11 @@ std::string parseAppOptions(int argc, char** argv, AppOptions& o) {
       o.sideBySide = true;
     } else if (a == "--test-hooks") {
       o.testHooks = true;
+    } else if (a == "--test-stop-in-save") {
+      const char* v = next();
+      int step = 0;
+      if (!v || !intArg(v, &step) || step < 0) return "--test-stop-in-save needs a step 0, 1, ...";
+      o.stopInSave = step;
     } else if (!a.empty() && a[0] == '-') {
       return "unknown option " + std::string(a) + " (see --help)";
     } else if (o.scenePath.empty()) {

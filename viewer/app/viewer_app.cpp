@@ -9,10 +9,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
 #include "base/error.h"
+#include "base/staging_folder.h"
 #include "viewer/app/key_map.h"
 #include "viewer/gl/gl_api.h"
 #include "viewer/gl/png_file.h"
@@ -22,6 +24,14 @@ namespace squashpose::viewer {
 namespace {
 ViewerApp* appOf(GLFWwindow* w) { return static_cast<ViewerApp*>(glfwGetWindowUserPointer(w)); }
 constexpr double kAutosaveSeconds = 60.0;
+
+// --test-stop-in-save: the step of the saves at which the process stops, and
+// how many steps the saves have reached so far.
+int stopAtSaveStep = -1;
+int saveStepsReached = 0;
+void stopAtStep(StagingStep) {
+  if (saveStepsReached++ == stopAtSaveStep) ::raise(SIGSTOP);
+}
 }  // namespace
 
 ViewerApp::ViewerApp(const AppOptions& options)
@@ -250,6 +260,15 @@ void ViewerApp::printHooks() {
   }
 }
 
+void ViewerApp::save() {
+  if (options_.stopInSave) {
+    stopAtSaveStep = *options_.stopInSave;
+    setStagingStepObserver(stopAtStep);
+  }
+  session_.save();
+  setStagingStepObserver(nullptr);
+}
+
 void ViewerApp::saveWindowCapture() {
   // "<scene stem>-<frame>.png" in the working directory, never over an existing file.
   std::string stem = "squashpose";
@@ -319,7 +338,7 @@ int ViewerApp::run() {
       if (session_.untitled())
         panels_.requestSaveAs(session_);  // a scene from a bare cage: ask where first
       else
-        session_.save();
+        save();
     }
 
     int fbw = 0, fbh = 0;

@@ -41,6 +41,8 @@ class ViewerApp {
   void renderFrame(int width, int height);
   void printHooks();
   void saveWindowCapture();
+  /// Ctrl+S on a titled scene (with --test-stop-in-save watched).
+  void save();
   bool uiWantsMouse() const;
   bool uiWantsKeyboard() const;
 

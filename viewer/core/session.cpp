@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "base/error.h"
+#include "base/stale_files.h"
 #include "scene/scene_edits.h"
 #include "scene/scene_io.h"
 #include "scene/starter_scene.h"
@@ -32,6 +33,11 @@ bool isCageFile(const std::string& path) {
 bool Session::open(const std::string& path) {
   if (isCageFile(path)) return openCage(path);
   try {
+    // A save of this scene killed while moving its files into place is
+    // completed first, and dead saves' temporaries removed, as `squashpose
+    // clean` would: what is read is then the old scene or the new one, whole.
+    const std::filesystem::path file(path);
+    removeStaleLeftovers(file.parent_path().empty() ? "." : file.parent_path().string(), file.stem().string());
     scene::Scene scene = scene::loadScene(path);
     return setScene(std::move(scene));
   } catch (const InputError& e) {
