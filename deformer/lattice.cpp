@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "base/error.h"
+#include "base/memory_limit.h"
 
 namespace squashpose::deformer {
 
@@ -78,6 +80,13 @@ Lattice buildLattice(const Points3d& restCage, const scene::LatticeSpec& spec, c
         lat.restPoints.row(lat.index(i, j, k)) << coord(0, i), coord(1, j), coord(2, k);
 
   const Eigen::Index nv = restCage.rows();
+  // Every weight is a triplet while the matrix is built (16 bytes) and an entry
+  // of it after (12). A Bernstein lattice weighs each vertex by every point, so
+  // a large one over a large cage is refused here, before either is made.
+  const std::uint64_t weightsPerVertex = bspline ? 64 : static_cast<std::uint64_t>(l) * m * n;
+  checkMemoryEstimate(where + ": a lattice of " + std::to_string(l) + "x" + std::to_string(m) + "x" +
+                          std::to_string(n) + " points over " + std::to_string(nv) + " cage vertices",
+                      saturatingMulAdd(static_cast<std::uint64_t>(nv), weightsPerVertex * 28));
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(static_cast<std::size_t>(nv) * 64);
   std::vector<double> bs(l), bt(m), bu(n);

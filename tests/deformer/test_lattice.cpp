@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "base/error.h"
+#include "base/memory_limit.h"
 #include "deformer/lattice.h"
 
 using namespace squashpose;
@@ -89,4 +90,22 @@ TEST(Lattice, Errors) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "layers[0] \"x\": lattice.points[1]: must be 4..64 for a B-spline lattice, got 2");
   }
+}
+
+// A Bernstein lattice weighs every cage vertex by every point: 64³ points over
+// 200 vertices is 52 million weights (1.47 GB), refused before they are made;
+// the same lattice as a B-spline (64 weights a vertex) is 358 kB and built.
+TEST(Lattice, ABernsteinLatticeOverTheMemoryLimitIsRefusedBeforeItsWeights) {
+  const Points3d p = cloud();
+  setMemoryLimit(100u << 20);
+  try {
+    buildLattice(p, spec(LatticeBasis::Bernstein, {64, 64, 64}), "layers[0]");
+    ADD_FAILURE() << "accepted";
+  } catch (const MemoryLimitError& e) {
+    EXPECT_STREQ(e.what(),
+                 "layers[0]: a lattice of 64x64x64 points over 200 cage vertices needs an estimated 1.47 GB of "
+                 "memory, over the limit of 105 MB");
+  }
+  EXPECT_EQ(buildLattice(p, spec(LatticeBasis::BSpline, {64, 64, 64}), "l").weights.rows(), 200);
+  setMemoryLimit(0);
 }
