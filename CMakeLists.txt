@@ -36,6 +36,7 @@ add_subdirectory(deformer)  # compile a scene into a Rig; evaluate per frame
 add_subdirectory(regression)  # limit-surface samples, goldens and their comparison
 add_subdirectory(bake)      # the bake and its writers (GLB, OBJ, CSV, PNG)
 add_subdirectory(python)    # the Python module over the libraries (pybind11)
+add_subdirectory(blender)   # the Blender add-on zip (the module inside)
 
 # Programs on top of the libraries.
 add_subdirectory(cli)

@@ -61,16 +61,9 @@ demo: build
 bench: build
 	@scripts/bench $(BUILD)
 
-# The add-on folder with the compiled module beside its Python files, zipped
-# as Blender's "Install add-on" expects (one top-level folder).
-ADDON_STAGE = $(BUILD)/blender-addon
+# The add-on zip as Blender's "Install add-on" expects (blender/CMakeLists.txt).
 blender-addon: configure
-	@cmake --build $(BUILD) -j$(JOBS) --target squashpose_python
-	@rm -rf $(ADDON_STAGE) && mkdir -p $(ADDON_STAGE)/squashpose_blender
-	@cp blender/squashpose_blender/*.py $(ADDON_STAGE)/squashpose_blender/
-	@cp $(BUILD)/python/squashpose*.so $(ADDON_STAGE)/squashpose_blender/
-	@rm -f $(BUILD)/squashpose_blender.zip
-	@cd $(ADDON_STAGE) && /usr/bin/python3 -m zipfile -c ../squashpose_blender.zip squashpose_blender
+	@cmake --build $(BUILD) -j$(JOBS) --target blender_addon
 	@echo "blender-addon: $(BUILD)/squashpose_blender.zip"
 
 clean:

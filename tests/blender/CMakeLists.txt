@@ -16,3 +16,16 @@ foreach(file ${blender_tests})
     ENVIRONMENT "SQUASHPOSE_PYTHON_PATH=${SQUASHPOSE_PYTHON_MODULE_DIR};SQUASHPOSE_ADDON_DIR=${PROJECT_SOURCE_DIR}/blender;PYTHONDONTWRITEBYTECODE=1"
     LABELS blender TIMEOUT 1200 FAIL_REGULAR_EXPRESSION "^FAIL ")
 endforeach()
+
+# The zip a user installs (blender/CMakeLists.txt), into a fresh user folder,
+# enabled, one solve: the add-on and the module come from the zip alone.
+add_test(NAME blender_addon_zip_install
+         COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1
+                 --python ${CMAKE_CURRENT_SOURCE_DIR}/addon_zip_install.py
+                 -- $<TARGET_FILE:squashpose> ${CMAKE_CURRENT_BINARY_DIR}/addon_zip_install/out ${SQUASHPOSE_ADDON_ZIP})
+set(addon_user ${CMAKE_CURRENT_BINARY_DIR}/addon_zip_install)
+add_test(NAME blender_addon_zip_fresh_user COMMAND ${CMAKE_COMMAND} -E rm -rf ${addon_user})
+set_tests_properties(blender_addon_zip_fresh_user PROPERTIES LABELS blender FIXTURES_SETUP blender_fresh_user)
+set_tests_properties(blender_addon_zip_install PROPERTIES FIXTURES_REQUIRED blender_fresh_user
+  ENVIRONMENT "BLENDER_USER_SCRIPTS=${addon_user}/user-scripts;BLENDER_USER_CONFIG=${addon_user}/user-config;PYTHONDONTWRITEBYTECODE=1"
+  LABELS blender TIMEOUT 1200 FAIL_REGULAR_EXPRESSION "^FAIL ")
