@@ -76,7 +76,10 @@ std::vector<std::string> StagingFolder::commit(const std::vector<std::string>& s
   try {
     writeFileAtomically((staging_ / kStagingJournalName).string(), journal);
   } catch (const InputError& e) {
-    throw InputError(inFinalTerms(e.what()));
+    // The journal is no file the user asked for: the folder is named instead.
+    const std::string message = e.what();
+    const std::size_t reason = message.find(": ");
+    throw InputError(outDir_.string() + (reason == std::string::npos ? ": " + message : message.substr(reason)));
   }
   reach(StagingStep::Journalled);
   std::vector<std::string> moved;

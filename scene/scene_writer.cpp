@@ -1,5 +1,6 @@
 // sceneToJson / saveScene: Scene → JSON in the documented key order, plus the
 // sculpt files it refers to.
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <set>
@@ -307,7 +308,8 @@ void saveScene(const Scene& scene, const std::string& path) {
         const fs::path target = staging.path() / inside;
         fs::create_directories(target.parent_path(), ec);
         writeFileAtomically(target.string(), sculptText(scene, layer, i));
-        staged.push_back(target.string());
+        // Two instances may share a file: it is moved once (the last one written wins, as before).
+        if (std::find(staged.begin(), staged.end(), target.string()) == staged.end()) staged.push_back(target.string());
       }
     }
     const fs::path target = staging.path() / fs::path(path).filename();
