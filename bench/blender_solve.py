@@ -6,7 +6,10 @@
 Reports the solve's parts (sampling Blender's animation, building the scene,
 the C++ core: compile + α for every frame, writing the keys) as ratios to the
 sampling, and the playback frame time with the result against the same object
-without it. Times vary with the machine; the ratios are the result."""
+without it, and against the same object deformed every frame by something
+else (so that Blender evaluates its subdivision again at every frame, as it
+must for the result or for any rig). Times vary with the machine; the ratios
+are the result."""
 import os
 import sys
 import time
@@ -74,22 +77,60 @@ def playback(frames):
     return (time.perf_counter() - start) / frames
 
 
-# The same object without the result: no SquashPose modifier, no delta attributes.
-plain_mesh = mesh.copy()
-for name in [a.name for a in plain_mesh.attributes if a.name.startswith("squashpose_")]:
-    plain_mesh.attributes.remove(plain_mesh.attributes[name])
+def plain_copy(name):
+    """The same object without the result: no SquashPose modifier, no delta attributes."""
+    plain_mesh = mesh.copy()
+    for attr in [a.name for a in plain_mesh.attributes if a.name.startswith("squashpose_")]:
+        plain_mesh.attributes.remove(plain_mesh.attributes[attr])
+    plain = bpy.data.objects.new(name, plain_mesh)
+    scene.collection.objects.link(plain)
+    plain.animation_data_create()
+    plain.animation_data.action = result_obj.animation_data.action
+    return plain
+
+
+def key_no_op_deformer(plain):
+    """A Geometry Nodes modifier that changes nothing but has a keyed input, so
+    Blender evaluates the object's geometry again at every frame, as for any
+    deformed cage (an armature, a lattice, keyed shape keys)."""
+    tree = bpy.data.node_groups.new("No-op", "GeometryNodeTree")
+    if hasattr(tree, "interface"):  # Blender 4.0 and later
+        tree.interface.new_socket("Geometry", in_out="INPUT", socket_type="NodeSocketGeometry")
+        tree.interface.new_socket("Geometry", in_out="OUTPUT", socket_type="NodeSocketGeometry")
+        identifier = tree.interface.new_socket("Keyed", in_out="INPUT", socket_type="NodeSocketFloat").identifier
+    else:
+        tree.inputs.new("NodeSocketGeometry", "Geometry")
+        tree.outputs.new("NodeSocketGeometry", "Geometry")
+        identifier = tree.inputs.new("NodeSocketFloat", "Keyed").identifier
+    tree.links.new(tree.nodes.new("NodeGroupInput").outputs[0], tree.nodes.new("NodeGroupOutput").inputs[0])
+    mod = plain.modifiers.new("No-op", "NODES")
+    mod.node_group = tree
+    for f in (1, 240):
+        mod[identifier] = float(f)
+        plain.keyframe_insert(f'modifiers["No-op"]["{identifier}"]', frame=f)
+
+
+def show_only(shown):
+    for o in (result_obj, still, deformed):
+        o.hide_viewport = o is not shown
+
+
 result_obj = obj
-obj = bpy.data.objects.new("Plain", plain_mesh)
-scene.collection.objects.link(obj)
-obj.animation_data_create()
-obj.animation_data.action = result_obj.animation_data.action
-obj.modifiers.new("Subdivision", "SUBSURF").levels = 3
-result_obj.hide_viewport = True
-without = playback(playback_frames)
-obj.hide_viewport, result_obj.hide_viewport = True, False
-obj = result_obj
-with_result = playback(playback_frames)
-print(f"playback at level 3: {with_result * 1e3:.1f} ms/frame with the result, {without * 1e3:.1f} without; "
-      f"ratio {with_result / without:.3f}")
+still = plain_copy("Plain")  # only its transform is animated: its subdivision is evaluated once
+deformed = plain_copy("Deformed")
+key_no_op_deformer(deformed)
+for o in (still, deformed):
+    o.modifiers.new("Subdivision", "SUBSURF").levels = 3
+times = {}
+for name, o in (("without", still), ("deformed", deformed), ("with", result_obj)):
+    show_only(o)
+    obj = o
+    playback(2)  # the first evaluation builds the subdivision's topology
+    times[name] = playback(playback_frames)
+print(f"playback at level 3 (ms/frame): {times['with'] * 1e3:.1f} with the result, "
+      f"{times['without'] * 1e3:.1f} without it, {times['deformed'] * 1e3:.1f} without it but deformed every frame")
+print(f"  with / without = {times['with'] / times['without']:.3f} (the subdivision is evaluated again at every "
+      "frame only when something deforms the cage)")
+print(f"  with / deformed every frame = {times['with'] / times['deformed']:.3f} (what the result itself costs)")
 sys.stdout.flush()
 os._exit(0)
