@@ -1,6 +1,7 @@
 // squashpose clean [DIR]: removes what interrupted runs left in a folder — the
 // NAME.tmp.<pid> temporaries of atomic writes and the NAME.staging.<pid>
-// folders of bakes — but only those whose process is gone.
+// folders of bakes and scene saves — but only those whose process is gone (a
+// staging folder killed while moving its files is completed, not removed).
 #include <filesystem>
 #include <iostream>
 
@@ -15,7 +16,9 @@ int runClean(Args args) {
   ArgParser parser("clean", "[DIR]",
                    "Removes the leftovers of interrupted writes and bakes from DIR (default .):\n"
                    "files NAME.tmp.<pid> and folders NAME.staging.<pid> whose process is no longer\n"
-                   "running. Leftovers of a running bake and every other file are left alone.");
+                   "running. A staging folder killed while moving its files into place is completed\n"
+                   "first (its listed files are moved into DIR). Leftovers of a running bake and\n"
+                   "every other file are left alone.");
   parser.positional("DIR", "the folder to clean (default .)");
   // DIR is optional: an empty argument list is the current folder.
   const std::vector<std::string> withDefault = args.empty() ? std::vector<std::string>{"."}
