@@ -18,8 +18,8 @@ const char* appUsage() {
          "  --samples N           multisampling (default 4; off when interactive on\n"
          "                        software GL such as llvmpipe; 0 = off)\n"
          "  --test-hooks          print state lines on stdout for scripted tests\n"
-         "  --test-stop-in-save N stop the process (SIGSTOP) at step N of each save,\n"
-         "                        for tests that kill a save there\n";
+         "  --test-stop-in-save N stop the process (SIGSTOP) at step N of the Ctrl+S saves\n"
+         "                        (counted from 0 over them all), for tests that kill a save there\n";
 }
 
 std::string parseAppOptions(int argc, char** argv, AppOptions& o) {

@@ -12,8 +12,9 @@ struct AppOptions {
   int width = 1280, height = 800;        ///< window / capture size
   bool ui = true;                        ///< false: the 3D viewport only (--no-ui)
   bool testHooks = false;                ///< print state lines for scripted tests
-  std::optional<int> stopInSave;         ///< SIGSTOP at this step of a save (StagingStep
-                                         ///< order, from 0), for tests that kill it there
+  std::optional<int> stopInSave;         ///< SIGSTOP at this step of the Ctrl+S saves
+                                         ///< (StagingStep order, counted from 0 over them
+                                         ///< all), for tests that kill a save there
   int samples = -1;                      ///< multisampling; 0 = off; -1 = auto (4, but off
                                          ///< when interactive on a software renderer)
   std::optional<int> level;              ///< display level override
