@@ -121,12 +121,15 @@ deformed = plain_copy("Deformed")
 key_no_op_deformer(deformed)
 for o in (still, deformed):
     o.modifiers.new("Subdivision", "SUBSURF").levels = 3
-times = {}
-for name, o in (("without", still), ("deformed", deformed), ("with", result_obj)):
+times = {"without": 0.0, "deformed": 0.0, "with": 0.0}
+# Each played twice, in one order then the other, so that a drift of the
+# machine's load weighs on all three alike.
+runs = (("without", still), ("deformed", deformed), ("with", result_obj))
+for name, o in runs + tuple(reversed(runs)):
     show_only(o)
     obj = o
     playback(2)  # the first evaluation builds the subdivision's topology
-    times[name] = playback(playback_frames)
+    times[name] += playback(playback_frames) / 2
 print(f"playback at level 3 (ms/frame): {times['with'] * 1e3:.1f} with the result, "
       f"{times['without'] * 1e3:.1f} without it, {times['deformed'] * 1e3:.1f} without it but deformed every frame")
 print(f"  with / without = {times['with'] / times['without']:.3f} (the subdivision is evaluated again at every "
