@@ -43,6 +43,8 @@ class ViewerApp {
   void printHooks();
   std::string sceneHookFields() const;
   void saveWindowCapture();
+  /// Ctrl+S on a titled scene (with --test-stop-in-save watched).
+  void save();
   bool uiWantsMouse() const;
   bool uiWantsKeyboard() const;
 
