@@ -4,30 +4,26 @@
 #include <cstdio>
 #include <cstring>
 
+#include "base/number_text.h"
 
 namespace squashpose::bake {
 
 namespace {
 
 // Upper bounds of one item's text, so a frame is formatted straight into a
-// buffer sized once: a float in shortest form takes at most 15 characters
-// ("-1.17549435e-38"), an index at most 11.
-constexpr std::size_t kFloatChars = 16;
+// buffer sized once: a float in shortest form (base/number_text.h), an index
+// at most 11 characters.
+constexpr std::size_t kFloatChars = kMaxFloatChars;
 constexpr std::size_t kIndexChars = 11;
-
-char* putFloat(char* p, float value) {
-  if (value == 0) value = 0;  // -0 prints as 0
-  return std::to_chars(p, p + kFloatChars, value).ptr;
-}
 
 char* putRow(char* p, const char* tag, std::size_t tagLength, const float* xyz) {
   std::memcpy(p, tag, tagLength);
   p += tagLength;
-  p = putFloat(p, xyz[0]);
+  p = writeNumber(p, xyz[0]);
   *p++ = ' ';
-  p = putFloat(p, xyz[1]);
+  p = writeNumber(p, xyz[1]);
   *p++ = ' ';
-  p = putFloat(p, xyz[2]);
+  p = writeNumber(p, xyz[2]);
   *p++ = '\n';
   return p;
 }

@@ -10,6 +10,9 @@ namespace squashpose {
 namespace {
 
 template <typename T>
+constexpr int kMaxChars = sizeof(T) == sizeof(float) ? kMaxFloatChars : kMaxDoubleChars;
+
+template <typename T>
 char* writeFloating(char* out, T value) {
   if (std::isnan(value)) return static_cast<char*>(std::memcpy(out, "nan", 3)) + 3;
   if (std::isinf(value)) {
@@ -18,7 +21,7 @@ char* writeFloating(char* out, T value) {
     return static_cast<char*>(std::memcpy(out, text, n)) + n;
   }
   if (value == 0) value = 0;  // -0 and +0 print alike
-  return std::to_chars(out, out + kMaxNumberChars, value).ptr;
+  return std::to_chars(out, out + kMaxChars<T>, value).ptr;
 }
 
 template <typename T>

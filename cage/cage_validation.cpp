@@ -12,6 +12,7 @@
 
 #include "cage/cage_io.h"
 #include "base/error.h"
+#include "base/number_text.h"
 
 namespace squashpose::cage {
 namespace {
@@ -55,12 +56,6 @@ std::string edgeName(std::uint64_t key) {
   char buffer[48];
   std::snprintf(buffer, sizeof buffer, "(%u,%u)", static_cast<unsigned>(key >> 32),
                 static_cast<unsigned>(key & 0xffffffffu));
-  return buffer;
-}
-
-std::string formatSharpness(float s) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", static_cast<double>(s));
   return buffer;
 }
 
@@ -147,7 +142,7 @@ void checkPositions(const Cage& cage, const Locator& at) {
 
 void checkSharpness(float s, const std::string& where, const char* what) {
   if (!std::isfinite(s)) throw InputError(where + what + " sharpness is not a finite number");
-  if (s < 0.0f) throw InputError(where + "negative " + what + " sharpness " + formatSharpness(s));
+  if (s < 0.0f) throw InputError(where + "negative " + what + " sharpness " + readableNumber(s));
 }
 
 void checkTags(const Cage& cage, const Locator& at, const std::vector<EdgeUse>& uses) {

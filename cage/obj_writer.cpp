@@ -1,6 +1,5 @@
 // The OBJ writer: deterministic text (same cage, same bytes) that reads back to
 // the identical cage, tags and their presence included.
-#include <charconv>
 #include <cmath>
 #include <cerrno>
 #include <cstdio>
@@ -13,18 +12,10 @@
 #include "cage/cage_io.h"
 #include "base/error.h"
 #include "base/file_io.h"
+#include "base/number_text.h"
 
 namespace squashpose::cage {
 namespace {
-
-// Shortest text that parses back to exactly `value` (std::to_chars guarantees
-// the round trip, for double and for float alike).
-template <typename Real>
-void appendShortest(std::string& out, Real value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
 
 const char* creaseMethodWord(CreaseMethod m) { return m == CreaseMethod::Chaikin ? "chaikin" : "normal"; }
 const char* triangleWord(TriangleSubdivision t) {
@@ -50,7 +41,7 @@ std::string writeObjText(const Cage& cage) {
       if (!std::isfinite(x))
         throw InputError("cannot write cage: vertex " + std::to_string(v) + " has a coordinate that is not finite");
       out += ' ';
-      appendShortest(out, x);
+      appendNumber(out, x);
     }
     out += '\n';
   }
@@ -65,12 +56,12 @@ std::string writeObjText(const Cage& cage) {
   }
   for (const EdgeCrease& c : cage.creases) {
     out += "t crease 2/1/0 " + std::to_string(c.v0) + ' ' + std::to_string(c.v1) + ' ';
-    appendShortest(out, c.sharpness);
+    appendNumber(out, c.sharpness);
     out += '\n';
   }
   for (const VertexCorner& c : cage.corners) {
     out += "t corner 1/1/0 " + std::to_string(c.vertex) + ' ';
-    appendShortest(out, c.sharpness);
+    appendNumber(out, c.sharpness);
     out += '\n';
   }
   if (!cage.holes.empty()) {

@@ -1,6 +1,5 @@
 #include "cli/cage_options.h"
 
-#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -20,29 +19,19 @@ void addSchemeOption(ArgParser& parser) {
                 "or bilinear");
 }
 
-cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args,
-                              const std::string& path) {
+cage::Scheme schemeValue(const ArgParser& parser, const ParsedArgs& args) {
   const std::string name = parser.choiceValue(args, "--scheme", std::string(cage::kSchemeNames[0].name),
                                               namesOf(cage::kSchemeNames));
-  const cage::Scheme scheme = valueNamed(cage::kSchemeNames, name).value_or(cage::Scheme::CatmullClark);
+  return valueNamed(cage::kSchemeNames, name).value_or(cage::Scheme::CatmullClark);
+}
+
+cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args,
+                              const std::string& path) {
   cage::LoadReport report;
-  cage::Cage cage = cage::loadCage(path, scheme, &report);
+  cage::Cage cage = cage::loadCage(path, schemeValue(parser, args), &report);
   for (const std::string& w : report.warnings) std::cerr << "squashpose: warning: " << w << "\n";
   return cage;
 }
-
-namespace {
-template <typename T>
-void appendShortest(std::string& out, T value) {
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  (void)ec;  // 64 characters always hold the shortest form of a float or double
-  out.append(buffer, end);
-}
-}  // namespace
-
-void appendNumber(std::string& out, double value) { appendShortest(out, value); }
-void appendNumber(std::string& out, float value) { appendShortest(out, value); }
 
 void writeOutputFile(const std::string& path, std::string_view bytes) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();

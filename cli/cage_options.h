@@ -1,6 +1,6 @@
 #pragma once
-// What refine and limit share: the --scheme option, loading the cage for that
-// scheme, and the output formatting of numbers.
+// What refine and limit share: the --scheme option and loading the cage for
+// that scheme; the memory options; writing an output file.
 #include <string>
 #include <string_view>
 
@@ -11,6 +11,9 @@ namespace squashpose::cli {
 
 /// Adds --scheme catmark|loop|bilinear to a command.
 void addSchemeOption(ArgParser& parser);
+
+/// The --scheme given (default catmark), by the one scheme-name table.
+cage::Scheme schemeValue(const ArgParser& parser, const ParsedArgs& args);
 
 /// Loads the cage at `path` for the --scheme given (default catmark), printing
 /// the loader's warnings to stderr (`squashpose: warning: …`).
@@ -27,10 +30,6 @@ void applyMemoryEnvironment();
 /// How a MemoryLimitError's reader raises the limit.
 inline constexpr const char* kRaiseMemoryLimit =
     " (raise it with --max-memory SIZE or SQUASHPOSE_MAX_MEMORY=SIZE, e.g. 16G)";
-
-/// Shortest text that reads back to the same value (deterministic output).
-void appendNumber(std::string& out, double value);
-void appendNumber(std::string& out, float value);
 
 /// Every output of the CLI goes through writeFileAtomically, creating missing
 /// parent folders first (so `-o out/ball.obj` works in a fresh checkout).

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "bake/export_obj_sequence.h"
 #include "cage/refiner.h"
 #include "cli/args.h"
 #include "cage/scheme_names.h"
@@ -26,38 +27,6 @@ ArgParser refineParser() {
            "where to write (default <cage stem>_L<level>.obj in the current folder)", "-o");
   addMemoryOption(p);
   return p;
-}
-
-std::string refinedObjText(const cage::Refiner& refiner, const cage::Points3f& positions,
-                           const cage::Points3f& normals, const std::string& header) {
-  std::string out = header;
-  out.reserve(out.size() + static_cast<size_t>(positions.rows()) * 80);
-  auto rows = [&](const char* tag, const cage::Points3f& m) {
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-      out += tag;
-      for (int k = 0; k < 3; ++k) {
-        out += ' ';
-        appendNumber(out, m(i, k));
-      }
-      out += '\n';
-    }
-  };
-  rows("v", positions);
-  rows("vn", normals);
-  const int n = refiner.outputVerticesPerFace();
-  const std::vector<int>& indices = refiner.outputFaceIndices();
-  for (size_t f = 0; f + n <= indices.size(); f += n) {
-    out += 'f';
-    for (int k = 0; k < n; ++k) {
-      const std::string one = std::to_string(indices[f + k] + 1);
-      out += ' ';
-      out += one;
-      out += "//";
-      out += one;
-    }
-    out += '\n';
-  }
-  return out;
 }
 
 int runRefine(Args args) {
@@ -84,11 +53,14 @@ int runRefine(Args args) {
   cage::Points3f normals(refiner.outputVertexCount(), 3);
   refiner.evaluate(cage.restPositions, positions, normals);
 
-  const std::string header = "# squashpose refine " + cagePath + " --scheme " +
-                             std::string(cage::schemeName(cage.scheme)) + " --level " +
-                             std::to_string(options.level) + (options.limit ? " --limit" : "") +
-                             (options.triangulate ? " --triangulate" : "") + "\n";
-  writeOutputFile(output, refinedObjText(refiner, positions, normals, header));
+  const std::string comment = "squashpose refine " + cagePath + " --scheme " +
+                              std::string(cage::schemeName(cage.scheme)) + " --level " +
+                              std::to_string(options.level) + (options.limit ? " --limit" : "") +
+                              (options.triangulate ? " --triangulate" : "");
+  std::string text;
+  bake::objFrameText(positions, normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(), comment,
+                     text);
+  writeOutputFile(output, text);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 

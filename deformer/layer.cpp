@@ -2,21 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "base/error.h"
+#include "base/number_text.h"
 #include "deformer/per_vertex.h"
 #include "deformer/weight_mode.h"
 
 namespace squashpose::deformer {
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 bool sameLatticeSpec(const scene::LatticeSpec& a, const scene::LatticeSpec& b) {
   return a.points == b.points && a.padding == b.padding && a.basis == b.basis;
@@ -29,9 +23,9 @@ std::string layerWhere(const scene::Layer& layer, int layerIndex) {
 
 void checkRbfParameters(const scene::Layer& layer, const std::string& where) {
   if (layer.sigma && !(*layer.sigma > 0 && std::isfinite(*layer.sigma)))
-    throw InputError(where + ": sigma must be > 0, got " + num(*layer.sigma));
+    throw InputError(where + ": sigma must be > 0, got " + readableNumber(*layer.sigma));
   if (!(layer.lambda >= 0 && std::isfinite(layer.lambda)))
-    throw InputError(where + ": lambda must be >= 0, got " + num(layer.lambda));
+    throw InputError(where + ": lambda must be >= 0, got " + readableNumber(layer.lambda));
 }
 
 void compilePoseSpace(const scene::Layer& layer, const LayerContext& ctx, const std::string& where,
@@ -163,15 +157,15 @@ void solveRbf(const scene::Layer& layer, const LayerContext& ctx, const std::str
   if (out.rbf.conditionEstimate() > 1e8)
     diag.warnings.push_back(
         where + ": the RBF system is ill-conditioned (condition ~" +
-        num(out.rbf.conditionEstimate()) +
+        readableNumber(out.rbf.conditionEstimate()) +
         "), so the deformation between instances may overshoot: set lambda > 0, reduce sigma, "
         "or remove instances with nearly the same pose");
   if (layer.sigma && n >= 2) {
     const double ratio = *layer.sigma / diag.suggestedSigma;
     if (ratio > 10 || ratio < 0.1)
       diag.warnings.push_back(
-          where + ": sigma " + num(*layer.sigma) + " is far from the suggested " +
-          num(diag.suggestedSigma) +
+          where + ": sigma " + readableNumber(*layer.sigma) + " is far from the suggested " +
+          readableNumber(diag.suggestedSigma) +
           (ratio > 10 ? " (every instance will bleed into every frame)"
                       : " (each instance will act only at its own frame)"));
   }

@@ -4,21 +4,15 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "base/error.h"
+#include "base/number_text.h"
 
 namespace squashpose::deformer {
 namespace {
 
 std::atomic<std::uint64_t> gFactorisations{0};
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
 
 std::string label(const RbfLabel& l) {
   return "instances[" + std::to_string(l.index) + "] \"" + l.name + "\" (frame " +
@@ -38,7 +32,7 @@ void refuseCoincidentPoses(const Eigen::MatrixXd& poses, const std::vector<RbfLa
     const double d = (poses.row(j) - poses.row(k)).norm();
     msg += (p ? "; " : "") + label(labels[static_cast<std::size_t>(j)]) + " and " +
            label(labels[static_cast<std::size_t>(k)]) + " have the same pose" +
-           (d == 0 ? std::string() : " to rounding (distance " + num(d) + " in normalised pose units)");
+           (d == 0 ? std::string() : " to rounding (distance " + readableNumber(d) + " in normalised pose units)");
   }
   msg += pairs.size() > 1 ? ", so the RBF system is singular: remove one of each pair"
                           : ", so the RBF system is singular: remove one of them";
@@ -112,9 +106,9 @@ GaussianRbf::GaussianRbf(const Eigen::MatrixXd& poses, double sigma, double lamb
       msg += label(labels[static_cast<std::size_t>(a)]) + " and " +
              label(labels[static_cast<std::size_t>(b)]) +
              (distances_(a, b) == 0 ? " have the same pose" : " have nearly the same pose") +
-             " (distance " + num(distances_(a, b)) + " in normalised pose units, sigma " +
-             num(sigma) + "), so the RBF system is singular (condition " +
-             (std::isfinite(condition_) ? num(condition_) : std::string("infinite")) +
+             " (distance " + readableNumber(distances_(a, b)) + " in normalised pose units, sigma " +
+             readableNumber(sigma) + "), so the RBF system is singular (condition " +
+             (std::isfinite(condition_) ? readableNumber(condition_) : std::string("infinite")) +
              "): remove one of them, add a pose dimension that tells them apart, or set "
              "lambda > 0 (e.g. 1e-6)";
     } else {

@@ -3,22 +3,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
+
+#include "base/number_text.h"
 
 namespace squashpose::regression {
 namespace {
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
-
 std::string place(const SampleDifference& d) {
   std::string out = d.frame ? "frame " + std::to_string(*d.frame) + " " : "";
   return out + "sample " + std::to_string(d.index) + " (face " + std::to_string(d.sample.face) + " u " +
-         number(d.sample.u) + " v " + number(d.sample.v) + ")";
+         readableNumber(d.sample.u) + " v " + readableNumber(d.sample.v) + ")";
 }
 
 double frameTolerance(const Comparison& c, const SampleDifference& d) {
@@ -33,9 +28,9 @@ double ratioToTolerance(double error, double tolerance) {
 }
 
 std::string toleranceText(const Tolerance& t) {
-  return "position " + number(t.position) +
+  return "position " + readableNumber(t.position) +
          (t.relativeTo == ToleranceScale::BoundingBox ? " of the bounding box" : " scene units") + ", normal " +
-         number(t.normalDegrees) + " deg";
+         readableNumber(t.normalDegrees) + " deg";
 }
 
 // How far beyond tolerance a sample is: the larger of its two errors, each as
@@ -83,7 +78,7 @@ std::string positionHistogramLine(const Comparison& c) {
   }
   std::string line = "position error / tolerance: 0: " + std::to_string(counts[0]);
   for (std::size_t k = 0; k < kUpper.size(); ++k)
-    line += "  <=" + number(kUpper[k]) + ": " + std::to_string(counts[k + 1]);
+    line += "  <=" + readableNumber(kUpper[k]) + ": " + std::to_string(counts[k + 1]);
   return line + "  >1: " + std::to_string(counts.back()) + "\n";
 }
 
@@ -97,17 +92,17 @@ std::string comparisonSummary(const Comparison& c) {
   if (c.differences.empty()) return out;
 
   const SampleDifference& wp = c.differences[c.worstPosition];
-  out += "worst position error " + number(wp.positionError);
+  out += "worst position error " + readableNumber(wp.positionError);
   if (c.tolerance.relativeTo == ToleranceScale::BoundingBox || frameTolerance(c, wp) > 0.0)
-    out += " (" + number(ratioToTolerance(wp.positionError, frameTolerance(c, wp))) + " x tolerance)";
+    out += " (" + readableNumber(ratioToTolerance(wp.positionError, frameTolerance(c, wp))) + " x tolerance)";
   out += " at " + place(wp) + "\n";
   const SampleDifference& wn = c.differences[c.worstNormal];
-  out += "worst normal error " + number(wn.normalErrorDegrees) + " deg at " + place(wn) + "\n";
+  out += "worst normal error " + readableNumber(wn.normalErrorDegrees) + " deg at " + place(wn) + "\n";
   out += positionHistogramLine(c);
 
   for (const std::size_t k : worstFailures(c, kListedFailures))
-    out += "beyond: " + place(c.differences[k]) + ": position " + number(c.differences[k].positionError) +
-           ", normal " + number(c.differences[k].normalErrorDegrees) + " deg\n";
+    out += "beyond: " + place(c.differences[k]) + ": position " + readableNumber(c.differences[k].positionError) +
+           ", normal " + readableNumber(c.differences[k].normalErrorDegrees) + " deg\n";
   if (c.failures > kListedFailures)
     out += "... and " + std::to_string(c.failures - kListedFailures) + " more beyond tolerance\n";
   return out;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "base/number_text.h"
 
 namespace squashpose::scene {
 
@@ -52,14 +53,11 @@ PointFile parsePointFile(std::string_view text, const std::string& name) {
 
 std::string writePointFile(const cage::Points3d& points, const std::string& comment) {
   std::string out = "# " + comment + "\n";
-  char buffer[64];
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
     out += 'v';
     for (int k = 0; k < 3; ++k) {
-      const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, points(i, k));
-      (void)ec;
       out += ' ';
-      out.append(buffer, end);
+      appendNumber(out, points(i, k));
     }
     out += '\n';
   }

@@ -63,6 +63,36 @@ TEST(NumberText, WriteNumberFitsItsBuffer) {
   EXPECT_EQ(std::string(static_cast<const char*>(buffer), static_cast<const char*>(end)), numberText(longest));
 }
 
+// The bounds writers size their buffers by: the longest float and double, each
+// in a buffer of exactly its bound, come out whole and read back.
+TEST(NumberText, LongestValuesFitTheirTypesBounds) {
+  char floatBuffer[squashpose::kMaxFloatChars];
+  for (float v : {-1.17549435e-38f, -3.40282347e+38f, -1.17549421e-38f, -FLT_TRUE_MIN}) {
+    char* end = writeNumber(floatBuffer, v);
+    ASSERT_LE(end - floatBuffer, squashpose::kMaxFloatChars);
+    EXPECT_EQ(std::strtof(std::string(floatBuffer, end).c_str(), nullptr), v);
+  }
+  char doubleBuffer[squashpose::kMaxDoubleChars];
+  for (double v : {-2.2250738585072014e-308, -1.7976931348623157e+308, -2.2250738585072009e-308}) {
+    char* end = writeNumber(doubleBuffer, v);
+    ASSERT_LE(end - doubleBuffer, squashpose::kMaxDoubleChars);
+    EXPECT_EQ(std::strtod(std::string(doubleBuffer, end).c_str(), nullptr), v);
+  }
+}
+
+// The one rule for negative zero holds on every entry point: "0", never "-0".
+TEST(NumberText, NegativeZeroIsWrittenAsZeroEverywhere) {
+  std::string appended;
+  squashpose::appendNumber(appended, -0.0f);
+  appended += ' ';
+  squashpose::appendNumber(appended, -0.0);
+  EXPECT_EQ(appended, "0 0");
+  char buffer[squashpose::kMaxNumberChars];
+  EXPECT_EQ(std::string(buffer, writeNumber(buffer, -0.0f)), "0");
+  EXPECT_EQ(std::string(buffer, writeNumber(buffer, -0.0)), "0");
+  EXPECT_EQ(numberText(-0.0f), "0");
+}
+
 TEST(NumberText, ReadableNumbersHaveFourSignificantDigits) {
   EXPECT_EQ(squashpose::readableNumber(0.0425531914), "0.04255");
   EXPECT_EQ(squashpose::readableNumber(1.48936), "1.489");

@@ -17,9 +17,15 @@
 namespace squashpose::cage {
 namespace {
 
-// Bit-exact equality: -0.0 and 0.0 differ here, as a written file would show.
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+// Bit-exact equality of the cage written and the cage read back, under the
+// project's one rule for zero (base/number_text.h): -0 is written "0" and
+// reads back as +0, so a zero of either sign matches a +0 and nothing else
+// (NegativeZeroIsWrittenAsZero pins the text); every other value keeps every bit.
+template <typename Real>
+bool sameBits(Real a, Real b) {
+  if (a == 0 && b == 0) return std::signbit(a) == false || std::signbit(b) == false;
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 void expectIdentical(const Cage& a, const Cage& b) {
   EXPECT_EQ(a.scheme, b.scheme);
@@ -44,6 +50,17 @@ void expectIdentical(const Cage& a, const Cage& b) {
   EXPECT_EQ(a.boundary, b.boundary);
   EXPECT_EQ(a.creaseMethod, b.creaseMethod);
   EXPECT_EQ(a.triangleSubdivision, b.triangleSubdivision);
+}
+
+TEST(ObjWriter, NegativeZeroIsWrittenAsZero) {
+  Cage cage;
+  cage.restPositions.resize(3, 3);
+  cage.restPositions << -0.0, 0.0, 1, 1, -0.0, 0, 0, 1, -0.0;
+  cage.faceVertexCounts = {3};
+  cage.faceVertexIndices = {0, 1, 2};
+  const std::string text = writeObjText(cage);
+  EXPECT_NE(text.find("\nv 0 0 1\nv 1 0 0\nv 0 1 0\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("-0"), std::string::npos) << text;
 }
 
 // Two quads and a triangle with awkward coordinates and every tag.
