@@ -25,6 +25,7 @@
 #include "base/number_text.h"
 #include "deformer/diagnostics.h"
 #include "deformer/rig.h"
+#include "scene/frame_range.h"
 #include "scene/names.h"
 
 namespace squashpose::bake {
@@ -100,12 +101,7 @@ Plan makePlan(const scene::Scene& scene, const BakeOptions& options) {
 
   const scene::FrameRange shot = scene.animation.range;
   plan.frames = options.frames.value_or(shot);
-  if (plan.frames.first > plan.frames.last)
-    throw InputError("frame range " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
-                     ": the first frame is after the last");
-  if (plan.frames.first < shot.first || plan.frames.last > shot.last)
-    throw InputError("frame range " + std::to_string(plan.frames.first) + ":" + std::to_string(plan.frames.last) +
-                     ": outside the shot's frames " + std::to_string(shot.first) + ":" + std::to_string(shot.last));
+  scene::requireFramesInShot(plan.frames, shot);
 
   plan.level = options.level.value_or(scene.output.level);
   if (plan.level < 0 || plan.level > 6)

@@ -80,12 +80,7 @@ regression::ShotCheck shotCheck(const ArgParser& parser, const ParsedArgs& parse
   check.samples = *parsed.value("--samples");
   if (const auto frames = parsed.value("--frames"))
     check.frames = namingFlag("--frames", "frame range", [&] { return bake::parseFrameRange(*frames); });
-  if (!scene) {
-    const std::string name = parser.choiceValue(parsed, "--scheme", "catmark", {"catmark", "loop", "bilinear"});
-    check.scheme = name == "loop"       ? cage::Scheme::Loop
-                   : name == "bilinear" ? cage::Scheme::Bilinear
-                                        : cage::Scheme::CatmullClark;
-  }
+  if (!scene) check.scheme = schemeValue(parser, parsed);
   check.golden = parsed.value("--expect").value_or("");
   check.tolerance.position = nonNegativeValue(parser, parsed, "--tolerance", check.tolerance.position);
   check.tolerance.normalDegrees =
@@ -112,7 +107,8 @@ int runLimit(Args args) {
   }
   applyMemoryOption(parser, parsed);
   const regression::ShotCheck check = shotCheck(parser, parsed);
-  const regression::LimitRun run = regression::evaluateInput(check);
+  const regression::LimitRun run =
+      namingFlag("--frames", "frame range", [&] { return regression::evaluateInput(check); });
   for (const std::string& w : run.warnings) std::cerr << "squashpose: warning: " << w << "\n";
 
   // Everything is computed and checked before the first file is written.

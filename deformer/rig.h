@@ -4,6 +4,13 @@
 // weights. compile() runs once (and recompileLayer() after an edit); evaluate()
 // runs per frame, is const, and allocates nothing: scratch lives in a Workspace
 // owned by the caller, so several threads can evaluate one Rig at once.
+//
+// Frames outside the shot (docs/design.md, "Frames outside the shot"): every
+// per-frame query below takes any frame and holds the shot's ends — a frame
+// before frames().first is evaluated as frames().first, one after
+// frames().last as frames().last — because these calls run per frame and do
+// not throw. Entry points that take a range from a user (bake, sampleShot,
+// the limit tables) refuse one outside the shot (scene::requireFramesInShot).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
@@ -72,7 +79,7 @@ class Rig {
   const LayerDiagnostics& diagnostics(int layer) const;
   scene::WeightMode weightMode(int layer) const;  ///< as compiled from the scene layer
 
-  /// Pose of `layer` at `frame` (any frame of the shot), raw (scene units per
+  /// Pose of `layer` at `frame` (held at the shot's ends), raw (scene units per
   /// second) and normalised (divided by the scales). Dimension count by 1.
   Eigen::VectorXd rawPose(int layer, int frame) const;
   Eigen::VectorXd normalisedPose(int layer, int frame) const;
@@ -119,7 +126,7 @@ class Rig {
   std::unique_ptr<Workspace> makeWorkspace() const;
 
   /// World-space deformed cage M(t)·(base(t) + Σ_layers Σ_i α_i d_i). out: #V by 3.
-  /// A frame outside the shot is clamped to it. Allocation-free.
+  /// A frame outside the shot is held at its nearer end. Allocation-free.
   void evaluateCage(int frame, Workspace& ws, Eigen::Ref<Points3d> worldCage) const;
   /// Deformed cage, then refined/limit positions and normals (refiner().outputVertexCount() by 3).
   /// Allocation-free.

@@ -1,11 +1,11 @@
 #include "deformer/shot_samples.h"
 
-#include <cassert>
+#include "scene/frame_range.h"
 
 namespace squashpose::deformer {
 
 ShotSamples sampleShot(const Rig& rig, scene::FrameRange frames) {
-  assert(frames.first >= rig.frames().first && frames.last <= rig.frames().last);
+  scene::requireFramesInShot(frames, rig.frames());
   ShotSamples samples;
   samples.frames = frames;
   samples.shot = rig.frames();

@@ -38,8 +38,9 @@ struct ShotSamples {
   double time(int frame) const { return (frame - shot.first) / fps; }
 };
 
-/// Samples `frames` (which must lie inside rig.frames()) of every layer of the
-/// rig, disabled ones included (no instances, so no α columns).
+/// Samples `frames` of every layer of the rig, disabled ones included (no
+/// instances, so no α columns). `frames` must lie inside rig.frames(), else
+/// InputError (scene::requireFramesInShot).
 ShotSamples sampleShot(const Rig& rig, scene::FrameRange frames);
 
 }  // namespace squashpose::deformer

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "base/error.h"
+#include "scene/frame_range.h"
 #include "base/file_io.h"
 #include "base/parallel_for.h"
 #include "deformer/rig.h"
@@ -93,11 +94,7 @@ LimitTable limitOfCage(const cage::Cage& cage, const SampleSet& samples) {
 LimitTable limitOfShot(const scene::Scene& scene, scene::FrameRange frames, const SampleSet& samples,
                        int threads) {
   const scene::FrameRange shot = scene.animation.range;
-  const std::string range = std::to_string(frames.first) + ":" + std::to_string(frames.last);
-  if (frames.first > frames.last) throw InputError("frames " + range + ": the first frame is after the last");
-  if (frames.first < shot.first || frames.last > shot.last)
-    throw InputError("frames " + range + ": outside the shot's frames " + std::to_string(shot.first) + ":" +
-                     std::to_string(shot.last));
+  scene::requireFramesInShot(frames, shot);
   for (std::size_t i = 0; i < samples.size(); ++i)
     if (samples.samples[i].face >= scene.cage.faceCount())
       throw InputError(samples.where(i) + ": face " + std::to_string(samples.samples[i].face) +

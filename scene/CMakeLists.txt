@@ -3,6 +3,7 @@
 # the format allows, point files and per-vertex frame files.
 squashpose_add_library(scene
   SOURCES
+    frame_range.cpp
     json_format.cpp
     json_reader.cpp
     names.cpp
@@ -24,6 +25,7 @@ squashpose_add_library(scene
     json_reader.h
     scene_reader.h
   PUBLIC_HEADERS
+    frame_range.h
     names.h
     per_vertex_files.h
     point_file.h

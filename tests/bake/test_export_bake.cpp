@@ -166,6 +166,44 @@ TEST(Bake, ParsesFrameRangesAndFormats) {
   EXPECT_THROW(parseFormats("fbx"), sp::InputError);
 }
 
+// The bake's frames follow the one rule for frames outside the shot
+// (docs/design.md 3.8): the shot's own ends bake, one frame beyond either end
+// is refused before anything is written.
+TEST(Bake, FramesAtTheShotsEdges) {
+  const fs::path dir = fs::temp_directory_path() / "squashpose_bake_edges";
+  fs::remove_all(dir);
+  const sp::scene::Scene scene = sp::test::makeExportScene(30);
+  BakeOptions options;
+  options.outDir = dir.string();
+  options.formats = std::vector<std::string>{"csv"};
+  for (const auto& [first, last] : {std::pair{1, 1}, {30, 30}, {1, 30}}) {
+    options.frames = sp::scene::FrameRange{first, last};
+    EXPECT_EQ(bake(scene, options).frames, last - first + 1) << first << ":" << last;
+  }
+  fs::remove_all(dir);
+  for (const auto& [first, last] : {std::pair{0, 30}, {1, 31}, {0, 0}, {31, 31}}) {
+    options.frames = sp::scene::FrameRange{first, last};
+    EXPECT_THROW(bake(scene, options), sp::InputError) << first << ":" << last;
+    EXPECT_FALSE(fs::exists(dir)) << first << ":" << last;
+  }
+  // A one-frame shot: its frame is both ends.
+  sp::scene::Scene oneFrame = scene;
+  oneFrame.animation.range = {1, 1};
+  oneFrame.animation.transform.keys.resize(1);
+  oneFrame.layers[0].instances.clear();
+  PoseInstance still;
+  still.name = "still";
+  still.frame = 1;
+  still.kind = InstanceShape::Null;
+  oneFrame.layers[0].instances.push_back(still);
+  options.frames.reset();
+  EXPECT_EQ(bake(oneFrame, options).frames, 1);
+  fs::remove_all(dir);
+  options.frames = sp::scene::FrameRange{1, 2};
+  EXPECT_THROW(bake(oneFrame, options), sp::InputError);
+  EXPECT_FALSE(fs::exists(dir));
+}
+
 // The library speaks of frame ranges and formats, never of the command line's
 // flags (the CLI names those: tests/cli/test_bake.cpp).
 TEST(Bake, ErrorsAreInTheLibrarysWords) {
