@@ -1,15 +1,12 @@
 #include "bake/export_plot.h"
 
-#define STB_IMAGE_WRITE_STATIC
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#include <stb/stb_image_write.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 #include "base/error.h"
+#include "base/png_file.h"
 #include "bake/export_plot_canvas.h"
 #include "scene/names.h"
 
@@ -221,10 +218,6 @@ void drawPanel(Canvas& c, const deformer::ShotSamples& samples, const deformer::
   c.text(x0 + (x1 - x0) / 2 - Canvas::textWidth("FRAME", kText) / 2, weight.y1 + 30, "FRAME", kFaint, kText);
 }
 
-void appendBytes(void* context, void* data, int size) {
-  static_cast<std::string*>(context)->append(static_cast<const char*>(data), size);
-}
-
 }  // namespace
 
 std::string posePlotPng(const deformer::ShotSamples& samples, const PlotOptions& options) {
@@ -241,10 +234,7 @@ std::string posePlotPng(const deformer::ShotSamples& samples, const PlotOptions&
   }
   if (samples.layers.empty()) canvas.text(12, header + 12, "NO LAYERS", kFaint, kText);
 
-  std::string png;
-  if (!stbi_write_png_to_func(appendBytes, &png, width, height, 3, canvas.pixels().data(), width * 3))
-    throw InputError("PNG export: the image could not be encoded");
-  return png;
+  return encodePngRgb(width, height, canvas.pixels());
 }
 
 }  // namespace squashpose::bake

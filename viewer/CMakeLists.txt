@@ -41,7 +41,6 @@ find_library(SQUASHPOSE_IMGUI_LIB imgui REQUIRED)
 # Debian's libimgui is built against the system stb (its font packing).
 find_library(SQUASHPOSE_STB_LIB stb REQUIRED)
 find_path(SQUASHPOSE_GLCOREARB_INCLUDE GL/glcorearb.h REQUIRED)
-find_path(SQUASHPOSE_STB_WRITE_INCLUDE stb_image_write.h PATHS /usr/include/stb REQUIRED)
 # Debian ships the ImGui GLFW and OpenGL3 backends only as example sources.
 find_path(SQUASHPOSE_IMGUI_BACKENDS imgui_impl_glfw.cpp
   PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH REQUIRED)
@@ -68,11 +67,9 @@ add_library(squashpose_viewer_gl STATIC
   gl/frame_target.cpp gl/frame_target.h
   gl/gl_api.cpp gl/gl_api.h
   gl/gl_renderer.cpp gl/gl_renderer.h
-  gl/png_file.cpp gl/png_file.h
   gl/shader.cpp gl/shader.h)
 add_library(squashpose::viewer_gl ALIAS squashpose_viewer_gl)
 target_include_directories(squashpose_viewer_gl SYSTEM PUBLIC ${SQUASHPOSE_GLCOREARB_INCLUDE})
-target_include_directories(squashpose_viewer_gl SYSTEM PRIVATE ${SQUASHPOSE_STB_WRITE_INCLUDE})
 target_link_libraries(squashpose_viewer_gl PUBLIC squashpose::viewer_core glfw)
 squashpose_target_options(squashpose_viewer_gl)
 

@@ -15,7 +15,7 @@
 #include "base/error.h"
 #include "viewer/app/key_map.h"
 #include "viewer/gl/gl_api.h"
-#include "viewer/gl/png_file.h"
+#include "base/png_file.h"
 
 namespace squashpose::viewer {
 
@@ -264,7 +264,7 @@ void ViewerApp::saveWindowCapture() {
     if (!std::filesystem::exists(path)) break;
   }
   try {
-    writePng(path, target_->readPixels(), target_->width(), target_->height());
+    writePngAtomically(path, target_->width(), target_->height(), target_->readPixels());
     session_.setMessage("screenshot saved to " + path);
   } catch (const InputError& e) {
     session_.setMessage(e.what());
@@ -366,7 +366,7 @@ int ViewerApp::run() {
       }
     if (options_.screenshot && framesDrawn >= 3) {
       try {
-        writePng(*options_.screenshot, target_->readPixels(), target_->width(), target_->height());
+        writePngAtomically(*options_.screenshot, target_->width(), target_->height(), target_->readPixels());
       } catch (const InputError& e) {
         std::fprintf(stderr, "squashpose-viewer: error: %s\n", e.what());
         return 2;
