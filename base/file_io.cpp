@@ -8,43 +8,16 @@
 #include <cerrno>
 #include <cstring>
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/memory_limit.h"
 
 namespace squashpose {
 
 void writeFileAtomically(const std::string& path, std::string_view bytes) {
-  // The temporary lives in the destination's directory so rename() stays on
-  // one file system and is atomic; the pid keeps concurrent writers apart.
-  const std::string temp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    throw InputError(path + ": cannot write: " + std::strerror(errno));
-  }
-  const char* data = bytes.data();
-  std::size_t left = bytes.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      ::unlink(temp.c_str());
-      throw InputError(path + ": cannot write: " + std::strerror(err));
-    }
-    data += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(temp.c_str());
-    throw InputError(path + ": cannot write: " + std::strerror(err));
-  }
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(temp.c_str());
-    throw InputError(path + ": cannot write: " + std::strerror(err));
-  }
+  AtomicFile file(path);
+  file.write(bytes);
+  file.commit();
 }
 
 namespace {

@@ -3,6 +3,10 @@
 // out one at a time from a shared counter, so uneven items balance, and each
 // item is done by exactly one thread. Callers keep results per item, so what
 // they produce never depends on the thread count.
+// Two threads in the project are not loops over items and do not use it: the
+// Refiner's persistent pool (cage/refiner_pool.h), which dispatches a frame
+// without starting threads or allocating, and the bake's one background
+// committer of written files (bake/export_obj_sequence_commits.h).
 #include <algorithm>
 #include <atomic>
 #include <exception>

@@ -15,22 +15,12 @@
 
 #include "cage/cage_io.h"
 #include "base/error.h"
+#include "cage/reader_tokens.h"
 
 namespace squashpose::cage {
 namespace {
 
-// Printable, bounded quote of a token from the file, so that a message stays
-// one readable line whatever the bytes.
-std::string quote(std::string_view token) {
-  constexpr std::size_t kMax = 24;
-  std::string out = "'";
-  for (std::size_t i = 0; i < token.size() && i < kMax; ++i) {
-    const auto c = static_cast<unsigned char>(token[i]);
-    out += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
-  }
-  if (token.size() > kMax) out += "...";
-  return out + "'";
-}
+using detail::quoteToken;
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
@@ -99,7 +89,7 @@ class ObjParser {
       // Texture coordinates, normals, grouping, materials, smoothing groups,
       // polylines and points do not affect the cage.
     } else {
-      fail("unknown OBJ statement " + quote(keyword));
+      fail("unknown OBJ statement " + quoteToken(keyword));
     }
   }
 
@@ -109,7 +99,7 @@ class ObjParser {
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (ec != std::errc() || ptr != digits.data() + digits.size() || digits.empty())
-      fail("bad number " + quote(token));
+      fail("bad number " + quoteToken(token));
     return value;
   }
 
@@ -119,8 +109,8 @@ class ObjParser {
     float value = 0.0f;
     const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (ec != std::errc() || ptr != digits.data() + digits.size() || digits.empty())
-      fail("bad number " + quote(token));
-    if (!std::isfinite(value)) fail("sharpness " + quote(token) + " is not a finite number");
+      fail("bad number " + quoteToken(token));
+    if (!std::isfinite(value)) fail("sharpness " + quoteToken(token) + " is not a finite number");
     if (value < 0.0f) fail("negative sharpness " + std::string(token));
     return value;
   }
@@ -130,7 +120,7 @@ class ObjParser {
     const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || ptr != token.data() + token.size() || token.empty() || value < INT_MIN ||
         value > INT_MAX)
-      fail("bad integer " + quote(token));
+      fail("bad integer " + quoteToken(token));
     return static_cast<int>(value);
   }
 
@@ -142,7 +132,7 @@ class ObjParser {
     for (std::size_t i = 1; i <= n; ++i) {
       const double value = number(tokens_[i]);
       if (i <= 3) {
-        if (!std::isfinite(value)) fail("vertex coordinate " + quote(tokens_[i]) + " is not finite");
+        if (!std::isfinite(value)) fail("vertex coordinate " + quoteToken(tokens_[i]) + " is not finite");
         positions_.push_back(value);
       }
     }
@@ -166,9 +156,9 @@ class ObjParser {
         const bool wellFormed = (vt.empty() || vt.find_first_not_of("-0123456789") == std::string_view::npos) &&
                                 vn.find_first_not_of("-0123456789") == std::string_view::npos &&
                                 !(slash2 != std::string_view::npos && vn.empty());
-        if (!wellFormed) fail("bad face vertex " + quote(token) + " (expected v, v/vt, v/vt/vn or v//vn)");
+        if (!wellFormed) fail("bad face vertex " + quoteToken(token) + " (expected v, v/vt, v/vt/vn or v//vn)");
       }
-      if (vertexPart.empty()) fail("bad face vertex " + quote(token) + " (no vertex index)");
+      if (vertexPart.empty()) fail("bad face vertex " + quoteToken(token) + " (no vertex index)");
       const int index = integer(vertexPart);
       if (index == 0) fail("face index 0 is invalid (OBJ indices start at 1)");
       int resolved = 0;
@@ -203,12 +193,12 @@ class ObjParser {
       std::size_t start = 0;
       for (int k = 0; k < 3; ++k) {
         const std::size_t slash = k < 2 ? counts.find('/', start) : counts.size();
-        if (slash == std::string_view::npos) fail("bad tag counts " + quote(counts) + " (expected like 2/1/0)");
+        if (slash == std::string_view::npos) fail("bad tag counts " + quoteToken(counts) + " (expected like 2/1/0)");
         const std::string_view part = counts.substr(start, slash - start);
         long long value = -1;
         const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
         if (ec != std::errc() || ptr != part.data() + part.size() || part.empty() || value < 0 || value > INT_MAX)
-          fail("bad tag counts " + quote(counts) + " (expected like 2/1/0)");
+          fail("bad tag counts " + quoteToken(counts) + " (expected like 2/1/0)");
         declared[k] = static_cast<int>(value);
         start = slash + 1;
       }
@@ -216,7 +206,7 @@ class ObjParser {
     const auto [nint, nfloat, nstring] = declared;
     const long long total = static_cast<long long>(nint) + nfloat + nstring;
     if (total != static_cast<long long>(tokens_.size()) - 3)
-      fail("tag " + quote(tagName) + " declares " + std::string(counts) + ", " + std::to_string(total) +
+      fail("tag " + quoteToken(tagName) + " declares " + std::string(counts) + ", " + std::to_string(total) +
            " arguments, but has " + std::to_string(tokens_.size() - 3));
     const auto args = std::span(tokens_).subspan(3);
     const auto ints = args.subspan(0, static_cast<std::size_t>(nint));
@@ -224,7 +214,7 @@ class ObjParser {
     const auto strings = args.subspan(static_cast<std::size_t>(nint) + static_cast<std::size_t>(nfloat));
 
     auto expect = [&](bool ok, const char* form) {
-      if (!ok) fail("tag " + quote(tagName) + " " + std::string(counts) + " is not of the form " + form);
+      if (!ok) fail("tag " + quoteToken(tagName) + " " + std::string(counts) + " is not of the form " + form);
     };
     if (tagName == "crease") {
       // Pairs of vertices (v0 v1 v2 v3 ... = edges v0-v1, v2-v3, ...), one
@@ -269,7 +259,7 @@ class ObjParser {
       else if (strings[0] == "chaikin")
         cage_.creaseMethod = CreaseMethod::Chaikin;
       else
-        fail("creasemethod " + quote(strings[0]) + " is not normal, uniform or chaikin");
+        fail("creasemethod " + quoteToken(strings[0]) + " is not normal, uniform or chaikin");
     } else if (tagName == "smoothtriangles") {
       expect(nint == 0 && nfloat == 0 && nstring == 1, "0/0/1");
       if (cage_.triangleSubdivision) warn("smoothtriangles given again; this one replaces the earlier one");
@@ -278,14 +268,14 @@ class ObjParser {
       else if (strings[0] == "smooth")
         cage_.triangleSubdivision = TriangleSubdivision::Smooth;
       else
-        fail("smoothtriangles " + quote(strings[0]) + " is not catmark or smooth");
+        fail("smoothtriangles " + quoteToken(strings[0]) + " is not catmark or smooth");
     } else if (tagName == "facevaryinginterpolateboundary" || tagName == "facevaryingpropagatecorners") {
-      warn("tag " + quote(tagName) + " ignored: the cage carries no face-varying data");
+      warn("tag " + quoteToken(tagName) + " ignored: the cage carries no face-varying data");
     } else if (tagName == "vertexedit" || tagName == "edgeedit" || tagName == "faceedit") {
-      fail("tag " + quote(tagName) +
+      fail("tag " + quoteToken(tagName) +
            " is a hierarchical edit, which OpenSubdiv 3 cannot do (it was an Hbr feature of OpenSubdiv 2)");
     } else {
-      fail("unknown tag " + quote(tagName) +
+      fail("unknown tag " + quoteToken(tagName) +
            " (known: crease, corner, hole, interpolateboundary, creasemethod, smoothtriangles)");
     }
   }

@@ -1,7 +1,7 @@
 #pragma once
-// What the OFF and PLY readers share: whitespace tokens with their line
-// numbers, numbers read exactly (std::from_chars, double precision), and a
-// bounded printable quote of a token for messages.
+// What the cage readers share: whitespace tokens with their line numbers,
+// numbers read exactly (std::from_chars, double precision) for OFF and PLY,
+// and a bounded printable quote of a token for messages (OBJ too).
 #include <cstdint>
 #include <optional>
 #include <string>
