@@ -1,65 +1,26 @@
 #pragma once
 // Running the built `squashpose` (SQUASHPOSE_CLI) as a user would, from a
-// chosen folder, with stdout and stderr captured.
-#include <sys/wait.h>
+// chosen folder, with stdout and stderr captured (tests/support/process.h).
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "support/process.h"
+
 namespace squashpose::clitest {
 
-struct CliResult {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-inline std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using CliResult = testing::ProcessResult;
+inline std::string quoted(const std::string& s) { return testing::shellQuote(s); }
+inline std::string slurp(const std::filesystem::path& p) { return testing::fileText(p); }
 
 /// Runs `squashpose ARGS...` in `cwd`; the captured streams go through files
 /// outside `cwd`, so a test can check that nothing else appeared there.
-inline CliResult runSquashpose(const std::vector<std::string>& args,
-                               const std::filesystem::path& cwd) {
-  const std::filesystem::path capture =
-      std::filesystem::temp_directory_path() / ("squashpose_cli_capture_" + std::to_string(::getpid()));
-  // Appended piece by piece: GCC 12 misreports `"literal" + std::string` chains (-Wrestrict).
-  std::string command = "cd ";
-  command += quoted(cwd.string());
-  command += " && ";
-  command += quoted(SQUASHPOSE_CLI);
-  for (const std::string& a : args) {
-    command += ' ';
-    command += quoted(a);
-  }
-  command += " > ";
-  command += quoted(capture.string() + ".out");
-  command += " 2> ";
-  command += quoted(capture.string() + ".err");
-  command += " < /dev/null";
-  const int status = std::system(command.c_str());
-  CliResult r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(capture.string() + ".out");
-  r.err = slurp(capture.string() + ".err");
-  std::filesystem::remove(capture.string() + ".out");
-  std::filesystem::remove(capture.string() + ".err");
-  return r;
+inline CliResult runSquashpose(const std::vector<std::string>& args, const std::filesystem::path& cwd) {
+  return testing::runProgram(SQUASHPOSE_CLI, args, cwd);
 }
 
 /// A fresh folder for one test, removed afterwards.

@@ -38,12 +38,12 @@ TEST(BadInput, MalformedCagesExitTwoForEveryCommandThatReadsOne) {
   };
   for (const File& f : files) {
     sp::test::writeText(dir / f.name, f.bytes);
-    expectOneErrorLine(sp::test::runCli({"refine", (dir / f.name).string(), "-o", (dir / "out.obj").string()}, dir), f.piece);
+    expectOneErrorLine(sp::test::runCli({"refine", (dir / f.name).string(), "-o", (dir / "out.obj").string()}), f.piece);
     sp::test::writeText(dir / "s.csv", "0,0.5,0.5\n");
-    expectOneErrorLine(sp::test::runCli({"limit", (dir / f.name).string(), "--samples", (dir / "s.csv").string()}, dir), f.piece);
+    expectOneErrorLine(sp::test::runCli({"limit", (dir / f.name).string(), "--samples", (dir / "s.csv").string()}), f.piece);
     sp::test::writeText(dir / "scene.json", std::string("{\"squashpose\": 1, \"cage\": \"") + f.name + "\"}");
-    expectOneErrorLine(sp::test::runCli({"inspect", (dir / "scene.json").string()}, dir), f.piece);
-    expectOneErrorLine(sp::test::runCli({"bake", (dir / "scene.json").string(), "-o", (dir / "out").string()}, dir), f.piece);
+    expectOneErrorLine(sp::test::runCli({"inspect", (dir / "scene.json").string()}), f.piece);
+    expectOneErrorLine(sp::test::runCli({"bake", (dir / "scene.json").string(), "-o", (dir / "out").string()}), f.piece);
     EXPECT_FALSE(fs::exists(dir / "out.obj"));
     EXPECT_FALSE(fs::exists(dir / "out"));
   }
@@ -60,12 +60,12 @@ TEST(BadInput, NumbersBeyondADoubleAndHugeFrameRanges) {
     return at == std::string::npos ? s : s.replace(at, from.size(), to);
   };
   sp::test::writeText(dir / "overflow.json", "{\"squashpose\": 1e400}");
-  expectOneErrorLine(sp::test::runCli({"inspect", (dir / "overflow.json").string()}, dir),
+  expectOneErrorLine(sp::test::runCli({"inspect", (dir / "overflow.json").string()}),
                      "overflow.json:1:16: number 1e400 is out of range");
   sp::test::writeText(dir / "frames.json", withEdit("\"frames\": [1, 6]", "\"frames\": [-1000000000, 1000000000]"));
-  expectOneErrorLine(sp::test::runCli({"inspect", (dir / "frames.json").string()}, dir),
+  expectOneErrorLine(sp::test::runCli({"inspect", (dir / "frames.json").string()}),
                      "over the limit of 1000000 frames per shot");
-  expectOneErrorLine(sp::test::runCli({"bake", (dir / "frames.json").string(), "-o", (dir / "out").string()}, dir),
+  expectOneErrorLine(sp::test::runCli({"bake", (dir / "frames.json").string(), "-o", (dir / "out").string()}),
                      "over the limit of 1000000 frames per shot");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
@@ -75,10 +75,10 @@ TEST(BadInput, AHugeSculptIsRefusedFromItsSizeBeforeItIsRead) {
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(30));
   // 3 GB of nothing (sparse: no disk used), where an 8-point sculpt belongs.
   fs::resize_file(dir / "cube_squash.obj", std::uintmax_t{3} << 30);
-  expectOneErrorLine(sp::test::runCli({"inspect", scene.string()}, dir),
+  expectOneErrorLine(sp::test::runCli({"inspect", scene.string()}),
                      "cube_squash.obj: 3.22 GB, more than such a file can plausibly hold (at most 1.05 MB)");
   fs::resize_file(dir / "cube_squash.obj", std::uintmax_t{1} << 30);
-  expectOneErrorLine(sp::test::runCli({"bake", scene.string(), "-o", (dir / "out").string()}, dir),
+  expectOneErrorLine(sp::test::runCli({"bake", scene.string(), "-o", (dir / "out").string()}),
                      "cube_squash.obj: 1.07 GB, more than such a file can plausibly hold");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
@@ -87,11 +87,11 @@ TEST(BadInput, ARefinementOverTheMemoryLimitIsRefusedUpFrontAndInspectSaysTheEst
   const fs::path dir = sp::test::freshDir("cli-bad-memory");
   const std::string ball = std::string(SQUASHPOSE_SOURCE_DIR) + "/assets/cages/ball.obj";
   expectOneErrorLine(sp::test::runCli({"refine", ball, "--level", "6", "--max-memory", "100M", "-o",
-                                       (dir / "out.obj").string()}, dir),
+                                       (dir / "out.obj").string()}),
                      "refining 384 faces to level 6 needs an estimated ");
   EXPECT_FALSE(fs::exists(dir / "out.obj"));
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(6));
-  const sp::test::RunResult r = sp::test::runCli({"inspect", scene.string(), "--max-memory", "4G"}, dir);
+  const sp::test::RunResult r = sp::test::runCli({"inspect", scene.string(), "--max-memory", "4G"});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\nmemory: a bake at level "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" (limit 4.00 GB)\n"), std::string::npos) << r.out;

@@ -2,8 +2,6 @@
 // repeats, frame-range splits, an interrupted bake, bad scenes (exit 2, no
 // files), --quiet, and every baked GLB through the Khronos validator.
 #include <gtest/gtest.h>
-#include <fcntl.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -23,19 +21,19 @@ int validate(const fs::path& file, std::string& report) {
   const fs::path out = file.string() + ".validator.txt";
   const std::string command = "node " + sp::test::shellQuote(script) + " " + sp::test::shellQuote(file.string()) +
                               " > " + sp::test::shellQuote(out.string()) + " 2>&1";
-  const int status = std::system(command.c_str());
+  const int code = sp::testing::runShell(command);
   report = sp::test::fileBytes(out);
   fs::remove(out);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return code;
 }
 
 bool haveValidator(std::string& why) {
-  if (std::system("node --version > /dev/null 2>&1") != 0) {
+  if (sp::testing::runShell("node --version > /dev/null 2>&1") != 0) {
     why = "node is not installed";
     return false;
   }
   const fs::path package = fs::path(SQUASHPOSE_SOURCE_DIR) / ".deps/node_modules/gltf-validator";
-  if (!fs::exists(package) && std::system("node -e \"require('gltf-validator')\" > /dev/null 2>&1") != 0) {
+  if (!fs::exists(package) && sp::testing::runShell("node -e \"require('gltf-validator')\" > /dev/null 2>&1") != 0) {
     why = "the gltf-validator package is not installed (scripts/bootstrap installs it into .deps/)";
     return false;
   }
@@ -47,7 +45,7 @@ bool haveValidator(std::string& why) {
 TEST(BakeCommand, WritesTheFilesAndOneSummaryLine) {
   const fs::path dir = sp::test::freshDir("cli-bake-basic");
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(12));
-  const sp::test::RunResult r = sp::test::runCli({"bake", scene.string(), "-o", (dir / "out").string()}, dir);
+  const sp::test::RunResult r = sp::test::runCli({"bake", scene.string(), "-o", (dir / "out").string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::vector<std::string> files = sp::test::listDir(dir / "out");
   EXPECT_EQ(files.size(), 12u + 3u);  // 12 OBJ frames, GLB, CSV (one layer), PNG
@@ -67,8 +65,7 @@ TEST(BakeCommand, QuietPrintsNothingAndOptionsOverrideTheScene) {
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(12));
   const sp::test::RunResult r = sp::test::runCli(
       {"bake", scene.string(), "-o", (dir / "out").string(), "--formats", "obj", "--frames", "3:5", "--level", "1",
-       "--no-limit", "--name", "small", "--quiet"},
-      dir);
+       "--no-limit", "--name", "small", "--quiet"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, "");
@@ -81,7 +78,7 @@ TEST(BakeCommand, QuietPrintsNothingAndOptionsOverrideTheScene) {
 }
 
 TEST(BakeCommand, ShowsAProgressBarOnATerminal) {
-  if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "util-linux script is not installed";
+  if (sp::testing::runShell("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "util-linux script is not installed";
   const fs::path dir = sp::test::freshDir("cli-bake-progress");
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(24));
   // script(1) gives the command a pseudo-terminal and copies what it shows.
@@ -89,7 +86,7 @@ TEST(BakeCommand, ShowsAProgressBarOnATerminal) {
                             " -o " + sp::test::shellQuote((dir / "out").string());
   const std::string command = "script -qec " + sp::test::shellQuote(inner) + " /dev/null > " +
                               sp::test::shellQuote((dir / "tty.txt").string()) + " 2>&1 < /dev/null";
-  ASSERT_EQ(std::system(command.c_str()), 0);
+  ASSERT_EQ(sp::testing::runShell(command), 0);
   const std::string shown = sp::test::fileBytes(dir / "tty.txt");
   EXPECT_NE(shown.find("obj ["), std::string::npos) << shown;
   EXPECT_NE(shown.find("/24 frames"), std::string::npos) << shown;
@@ -99,7 +96,7 @@ TEST(BakeCommand, ShowsAProgressBarOnATerminal) {
 
 TEST(BakeCommand, HelpDescribesTheOptions) {
   const fs::path dir = sp::test::freshDir("cli-bake-help");
-  const sp::test::RunResult r = sp::test::runCli({"bake", "--help"}, dir);
+  const sp::test::RunResult r = sp::test::runCli({"bake", "--help"});
   EXPECT_EQ(r.exitCode, 0);
   for (const char* word : {"--frames", "--formats", "--level", "--limit", "--quiet", "-o"})
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
@@ -108,8 +105,8 @@ TEST(BakeCommand, HelpDescribesTheOptions) {
 TEST(BakeCommand, SameSceneSameBytes) {
   const fs::path dir = sp::test::freshDir("cli-bake-determinism");
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(24));
-  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", (dir / "a").string(), "--threads", "1"}, dir).exitCode, 0);
-  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", (dir / "b").string(), "--threads", "2"}, dir).exitCode, 0);
+  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", (dir / "a").string(), "--threads", "1"}).exitCode, 0);
+  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", (dir / "b").string(), "--threads", "2"}).exitCode, 0);
   const std::vector<std::string> files = sp::test::listDir(dir / "a");
   ASSERT_EQ(files, sp::test::listDir(dir / "b"));
   ASSERT_EQ(files.size(), 24u + 3u);
@@ -124,7 +121,7 @@ TEST(BakeCommand, SplitFrameRangesGiveTheSameFramesAndRows) {
   auto bakeTo = [&](const std::string& out, const std::string& frames) {
     std::vector<std::string> args = {"bake", scene.string(), "-o", (dir / out).string(), "--formats", "obj,csv"};
     if (!frames.empty()) args.insert(args.end(), {"--frames", frames});
-    return sp::test::runCli(args, dir).exitCode;
+    return sp::test::runCli(args).exitCode;
   };
   ASSERT_EQ(bakeTo("whole", ""), 0);
   ASSERT_EQ(bakeTo("first", "1:17"), 0);
@@ -161,25 +158,17 @@ TEST(BakeCommand, AKilledBakeLeavesNothingUnderAFinalNameAndTheNextBakeCleansUp)
   sp::test::writeText(out / "keep.txt", "the user's own file\n");
   // Killed at a different point each time: after 1, 4 and 9 staged frames.
   for (const std::size_t staged : {1u, 4u, 9u}) {
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-      const int devnull = ::open("/dev/null", O_WRONLY);
-      dup2(devnull, 1);
-      dup2(devnull, 2);
-      execl(SQUASHPOSE_CLI, SQUASHPOSE_CLI, "bake", scene.c_str(), "-o", out.c_str(), "--quiet", (char*)nullptr);
-      _exit(127);
-    }
+    sp::testing::ChildProcess bake;
+    ASSERT_TRUE(bake.start({SQUASHPOSE_CLI, "bake", scene.string(), "-o", out.string(), "--quiet"},
+                           sp::testing::ChildProcess::Output::Discard));
+    const pid_t child = bake.pid();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (std::chrono::steady_clock::now() < deadline) {
       const fs::path staging = stagingFolder(out);
       if (!staging.empty() && sp::test::listDir(staging).size() >= staged) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    kill(child, SIGKILL);
-    int status = 0;
-    waitpid(child, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status)) << "the bake finished before it could be killed; make the scene longer";
+    ASSERT_TRUE(bake.kill()) << "the bake finished before it could be killed; make the scene longer";
     // Nothing under a final name: only the user's file and the dead bake's staging folder.
     const std::vector<std::string> left = sp::test::listDir(out);
     ASSERT_EQ(left.size(), 2u);
@@ -187,7 +176,7 @@ TEST(BakeCommand, AKilledBakeLeavesNothingUnderAFinalNameAndTheNextBakeCleansUp)
     EXPECT_EQ(left[1], "keep.txt");
   }
   // The next bake removes the dead bake's staging folder and succeeds.
-  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "csv,png", "--quiet"}, dir)
+  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "csv,png", "--quiet"})
                 .exitCode,
             0);
   const std::vector<std::string> after = sp::test::listDir(out);
@@ -238,7 +227,7 @@ TEST(BakeCommand, BadScenesAndArgumentsExitTwoAndWriteNothing) {
     const fs::path out = dir / "out";
     std::vector<std::string> args = {"bake", scene.string(), "-o", out.string()};
     args.insert(args.end(), c.args.begin(), c.args.end());
-    const sp::test::RunResult r = sp::test::runCli(args, dir);
+    const sp::test::RunResult r = sp::test::runCli(args);
     EXPECT_EQ(r.exitCode, 2) << c.what << ": " << r.err;
     EXPECT_EQ(r.err.rfind("squashpose: error: ", 0), 0u) << c.what << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n') >= 1, true) << c.what;
@@ -247,7 +236,7 @@ TEST(BakeCommand, BadScenesAndArgumentsExitTwoAndWriteNothing) {
     }
     EXPECT_FALSE(fs::exists(out)) << c.what << ": wrote " << sp::test::listDir(out).size() << " files";
   }
-  const sp::test::RunResult missing = sp::test::runCli({"bake", (dir / "absent.json").string(), "-o", (dir / "out").string()}, dir);
+  const sp::test::RunResult missing = sp::test::runCli({"bake", (dir / "absent.json").string(), "-o", (dir / "out").string()});
   EXPECT_EQ(missing.exitCode, 2);
   EXPECT_NE(missing.err.find("absent.json"), std::string::npos) << missing.err;
 }
@@ -264,7 +253,7 @@ TEST(BakeCommand, EveryBakedGlbPassesTheKhronosValidator) {
   for (const auto& [name, scene] : scenes) {
     const fs::path out = dir / name;
     const sp::test::RunResult r =
-        sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "glb", "--name", name, "--quiet"}, dir);
+        sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "glb", "--name", name, "--quiet"});
     ASSERT_EQ(r.exitCode, 0) << name << ": " << r.err;
     std::string report;
     EXPECT_EQ(validate(out / (name + ".glb"), report), 0) << report;

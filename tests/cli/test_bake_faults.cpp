@@ -50,7 +50,7 @@ TEST(BakeFaults, AFullDiskAtAnyPointLeavesTheFolderAsItWas) {
   const fs::path scene = sp::test::writeCubeScene(dir, o);
   // The whole bake's size, to fill the disk at points spread over it.
   const fs::path whole = dir / "whole";
-  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", whole.string(), "--quiet"}, dir).exitCode, 0);
+  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", whole.string(), "--quiet"}).exitCode, 0);
   std::uintmax_t total = 0;
   for (const std::string& name : sp::test::listDir(whole)) total += fs::file_size(whole / name);
 
@@ -66,7 +66,7 @@ TEST(BakeFaults, AFullDiskAtAnyPointLeavesTheFolderAsItWas) {
       fs::create_directories(out);
       sp::test::writeText(out / "keep.txt", "the user's own file\n");
       const sp::test::RunResult r =
-          sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", formats, "--quiet"}, dir);
+          sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", formats, "--quiet"});
       if (r.exitCode == 0) continue;  // it fitted
       ++failures;
       EXPECT_EQ(r.exitCode, 2) << formats << " " << bytes << ": " << r.err;
@@ -83,7 +83,7 @@ TEST(BakeFaults, AFullDiskAtAnyPointLeavesTheFolderAsItWas) {
   SmallDisk disk(mount, 4096);
   ASSERT_TRUE(disk.mounted());
   const sp::test::RunResult r =
-      sp::test::runCli({"bake", scene.string(), "-o", (mount / "new" / "out").string(), "--quiet"}, dir);
+      sp::test::runCli({"bake", scene.string(), "-o", (mount / "new" / "out").string(), "--quiet"});
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_TRUE(sp::test::listDir(mount).empty());
 }
@@ -93,12 +93,12 @@ TEST(BakeFaults, AReadOnlyFolderAndAFileAsTheFolderAreRefused) {
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(6));
   // An output path that is a file: refused, the file untouched.
   sp::test::writeText(dir / "a_file", "not a folder\n");
-  sp::test::RunResult r = sp::test::runCli({"bake", scene.string(), "-o", (dir / "a_file").string()}, dir);
+  sp::test::RunResult r = sp::test::runCli({"bake", scene.string(), "-o", (dir / "a_file").string()});
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
   EXPECT_EQ(sp::test::fileBytes(dir / "a_file"), "not a folder\n");
   // A folder below a file cannot be created.
-  r = sp::test::runCli({"bake", scene.string(), "-o", (dir / "a_file" / "out").string()}, dir);
+  r = sp::test::runCli({"bake", scene.string(), "-o", (dir / "a_file" / "out").string()});
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(r.err.rfind("squashpose: error: ", 0), 0u) << r.err;
 
@@ -108,13 +108,13 @@ TEST(BakeFaults, AReadOnlyFolderAndAFileAsTheFolderAreRefused) {
   if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs (needs root)";
   sp::test::writeText(mount / "keep.txt", "kept\n");
   disk.remountReadOnly();
-  r = sp::test::runCli({"bake", scene.string(), "-o", mount.string(), "--quiet"}, dir);
+  r = sp::test::runCli({"bake", scene.string(), "-o", mount.string(), "--quiet"});
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_EQ(sp::test::listDir(mount), std::vector<std::string>{"keep.txt"});
   // A new folder on it cannot be made either, and nothing is left.
-  r = sp::test::runCli({"bake", scene.string(), "-o", (mount / "new").string(), "--quiet"}, dir);
+  r = sp::test::runCli({"bake", scene.string(), "-o", (mount / "new").string(), "--quiet"});
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(sp::test::listDir(mount), std::vector<std::string>{"keep.txt"});
 }
@@ -124,7 +124,7 @@ TEST(BakeFaults, AnEstimateOverTheMemoryLimitIsRefusedBeforeAnythingIsMade) {
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(6));
   const fs::path out = dir / "new" / "deeper";
   sp::test::RunResult r =
-      sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--level", "6", "--max-memory", "1M"}, dir);
+      sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--level", "6", "--max-memory", "1M"});
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(r.err.rfind("squashpose: error: baking 6 frames at level 6 needs an estimated ", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("over the limit of 1.00 MB (raise it with --max-memory"), std::string::npos) << r.err;
@@ -132,16 +132,16 @@ TEST(BakeFaults, AnEstimateOverTheMemoryLimitIsRefusedBeforeAnythingIsMade) {
   EXPECT_FALSE(fs::exists(dir / "new"));
   // The environment variable sets the limit too; the option wins over it.
   ::setenv("SQUASHPOSE_MAX_MEMORY", "1M", 1);
-  r = sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "obj", "--quiet"}, dir);
+  r = sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "obj", "--quiet"});
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  r = sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "obj", "--quiet", "--max-memory", "8G"}, dir);
+  r = sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "obj", "--quiet", "--max-memory", "8G"});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   ::setenv("SQUASHPOSE_MAX_MEMORY", "lots", 1);
-  r = sp::test::runCli({"bake", scene.string(), "-o", out.string()}, dir);
+  r = sp::test::runCli({"bake", scene.string(), "-o", out.string()});
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("SQUASHPOSE_MAX_MEMORY=lots: expected a size"), std::string::npos) << r.err;
   ::unsetenv("SQUASHPOSE_MAX_MEMORY");
-  r = sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--max-memory", "0"}, dir);
+  r = sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--max-memory", "0"});
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("--max-memory 0: expected a size"), std::string::npos) << r.err;
 }
@@ -160,19 +160,19 @@ TEST(BakeFaults, DeadBakesLeftoversAreRemovedByTheNextBakeOfTheName) {
   sp::test::writeText(out / ("cube.staging." + kDeadPid) / "cube_0002.obj", "x\n");
   fs::create_directories(out / ("cube.staging." + live));
 
-  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "png", "--quiet"}, dir).exitCode, 0);
+  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "png", "--quiet"}).exitCode, 0);
   EXPECT_EQ(sp::test::listDir(out),
             (std::vector<std::string>{"cube.glb.tmp." + live, "cube.png", "cube.staging." + live, "cube.tmp.notapid",
                                       "keep.txt", "other.glb.tmp." + kDeadPid}));
 
   // `squashpose clean` removes every dead writer's leftover, whatever its name.
-  const sp::test::RunResult r = sp::test::runCli({"clean", out.string()}, dir);
+  const sp::test::RunResult r = sp::test::runCli({"clean", out.string()});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.out, "clean: removed " + (out / ("other.glb.tmp." + kDeadPid)).string() + "\n");
   EXPECT_EQ(sp::test::listDir(out), (std::vector<std::string>{"cube.glb.tmp." + live, "cube.png",
                                                               "cube.staging." + live, "cube.tmp.notapid", "keep.txt"}));
-  EXPECT_EQ(sp::test::runCli({"clean", out.string()}, dir).out, "clean: no leftovers in " + out.string() + "\n");
-  EXPECT_EQ(sp::test::runCli({"clean", (out / "keep.txt").string()}, dir).exitCode, 2);
+  EXPECT_EQ(sp::test::runCli({"clean", out.string()}).out, "clean: no leftovers in " + out.string() + "\n");
+  EXPECT_EQ(sp::test::runCli({"clean", (out / "keep.txt").string()}).exitCode, 2);
 }
 
 }  // namespace

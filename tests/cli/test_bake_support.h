@@ -1,9 +1,7 @@
 #pragma once
 // What the bake command tests share: running `squashpose` and capturing its
-// output, a small scene written as files (cube cage OBJ, sculpt OBJs, scene
+// output (tests/support/process.h), a small scene written as files (cube cage OBJ, sculpt OBJs, scene
 // JSON in the agreed format), and comparing point sets.
-#include <sys/wait.h>
-
 #include <Eigen/Core>
 #include <cstdio>
 #include <cstdlib>
@@ -14,38 +12,15 @@
 #include <vector>
 
 #include "bake/test_export_scene.h"
+#include "support/process.h"
 
 namespace squashpose::test {
 
-struct RunResult {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-inline std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using RunResult = testing::ProcessResult;
+using testing::shellQuote;
 
 /// Runs `squashpose ARGS...` with stdout and stderr captured (not a terminal).
-inline RunResult runCli(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
-  std::string command = shellQuote(SQUASHPOSE_CLI);
-  for (const std::string& a : args) {
-    command += ' ';
-    command += shellQuote(a);
-  }
-  const auto out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  command += " > " + shellQuote(out.string()) + " 2> " + shellQuote(err.string()) + " < /dev/null";
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = fileBytes(out);
-  r.err = fileBytes(err);
-  std::filesystem::remove(out);
-  std::filesystem::remove(err);
-  return r;
-}
+inline RunResult runCli(const std::vector<std::string>& args) { return testing::runProgram(SQUASHPOSE_CLI, args); }
 
 inline void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;

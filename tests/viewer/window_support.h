@@ -1,19 +1,18 @@
 #pragma once
 // Helpers for the tests that drive the real squashpose-viewer under Xvfb:
-// running it, reading its PNGs, talking to it with xdotool.
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
+// running it (tests/support/process.h), reading its PNGs, talking to it with
+// xdotool.
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include "support/process.h"
 
 namespace window {
 
@@ -27,22 +26,10 @@ struct Image {
 bool readPng(const std::string& path, Image& out);
 
 /// Runs a command through the shell; returns its exit status (or -1).
-inline int run(const std::string& command) {
-  const int rc = std::system(command.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+inline int run(const std::string& command) { return squashpose::testing::runShell(command); }
 
 /// Output of a command (xdotool search).
-inline std::string capture(const std::string& command) {
-  std::string out;
-  if (FILE* p = popen(command.c_str(), "r")) {
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    pclose(p);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  return out;
-}
+inline std::string capture(const std::string& command) { return squashpose::testing::shellOutput(command); }
 
 /// The surface of a clay-coloured object on the viewer's grey background:
 /// warm pixels (red well above green, green above blue), which excludes the grey
@@ -92,31 +79,7 @@ inline double luminanceSpread(const Image& im) {
 /// A running viewer whose stdout (the --test-hooks lines) is read line by line.
 class ViewerProcess {
  public:
-  bool start(const std::vector<std::string>& args) {
-    int fds[2];
-    if (pipe(fds) != 0) return false;
-    pid_ = fork();
-    if (pid_ == 0) {
-      dup2(fds[1], 1);
-      close(fds[0]);
-      close(fds[1]);
-      std::vector<char*> argv;
-      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-    close(fds[1]);
-    fd_ = fds[0];
-    return pid_ > 0;
-  }
-  ~ViewerProcess() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-    if (fd_ >= 0) close(fd_);
-  }
+  bool start(const std::vector<std::string>& args) { return child_.start(args); }
 
   /// Waits for a state line containing every one of `needles`; returns it, or "" on timeout.
   /// Only the newest line counts: each line describes the whole state.
@@ -144,31 +107,12 @@ class ViewerProcess {
     return lines_.empty() ? none : lines_.back();
   }
   /// Waits for the process to exit; returns its exit code, or -1 on timeout.
-  int waitExit(double seconds) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < end) {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      usleep(50000);
-    }
-    return -1;
-  }
+  int waitExit(double seconds) { return child_.waitExit(seconds); }
 
  private:
   // Reads what is available within timeoutMs; false if nothing came.
   bool readSome(int timeoutMs) {
-    pollfd p{fd_, POLLIN, 0};
-    if (poll(&p, 1, timeoutMs) <= 0) return false;
-    char buf[4096];
-    const ssize_t n = read(fd_, buf, sizeof buf);
-    if (n <= 0) {
-      usleep(10000);  // the viewer closed its output; nothing more will come
-      return false;
-    }
-    pending_.append(buf, static_cast<std::size_t>(n));
+    if (!child_.readSome(timeoutMs, pending_)) return false;
     std::size_t nl;
     while ((nl = pending_.find('\n')) != std::string::npos) {
       // Only the hook lines: anything else a library prints is not state.
@@ -178,8 +122,7 @@ class ViewerProcess {
     return true;
   }
 
-  pid_t pid_ = -1;
-  int fd_ = -1;
+  squashpose::testing::ChildProcess child_;
   std::string pending_;
   std::vector<std::string> lines_;
 };
