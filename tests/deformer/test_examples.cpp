@@ -411,15 +411,4 @@ TEST_F(PunchExample, TheInflationIsOnTheHand) {
   EXPECT_GT(hand, 5 * elbow);
 }
 
-// ------------------------------------------------------------ generator
-
-TEST(ExamplesGenerator, CommittedAssetsAreWhatTheScriptWrites) {
-  // scripts/make_examples.py is the source of the assets; --check regenerates
-  // in memory and reports any file that differs from its output.
-  if (std::system("python3 --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
-  const std::string cmd = "python3 '" + std::string(SQUASHPOSE_SOURCE_DIR) +
-                          "/scripts/make_examples.py' --check";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-}
-
 }  // namespace

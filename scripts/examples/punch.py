@@ -1,0 +1,167 @@
+"""The punch (paper Fig. 5): forearm and fist under transform animation,
+deformed on a 5x3x3 Bernstein lattice."""
+import math
+import os
+
+from .settings import ASSETS, FPS
+from .text import json_text, num, obj_text, write_text
+from .geometry import Mesh, segment, sub
+
+
+#
+# A forearm and fist pointing along +X (the punch direction), elbow at x = 0.
+# The object transform carries the punch; the deformation lives on a 5x3x3
+# Bernstein lattice around the cage, so five instances cost 45 points each.
+
+PUNCH_FRAMES = (1, 48)
+PUNCH_LATTICE = [5, 3, 3]
+PUNCH_PADDING = 0.1
+PUNCH_SIGMA = 0.5
+PUNCH_SCALES = [0.15, 2.0]
+
+
+def punch_cage():
+    m = Mesh()
+    h = 0.045  # forearm half-thickness at the elbow
+    faces = m.box([1, 4, 4], [-0.04, -h, -h], [0.0, h, h])
+    reg = m.faces_where(faces, lambda p: abs(p[0]) < 1e-9)
+    x = [1, 0, 0]
+    fist_rings = []
+    for seg in [segment(x, 0.06, 0.97), segment(x, 0.06, 0.95), segment(x, 0.06, 0.93),
+                segment(x, 0.06, 0.9), segment(x, 0.05, 0.88),              # forearm to wrist
+                segment(x, 0.025, 0.95),                                    # wrist
+                segment(x, 0.03, 1.9), segment(x, 0.035, 1.05),             # fist
+                segment(x, 0.035, 1.0), segment(x, 0.03, 0.95),
+                segment(x, 0.012, 0.75)]:                                   # knuckles
+        ring, _ = m.extrude(reg, seg)
+        fist_rings.append(ring)
+    m.check_closed()
+    fist = sorted({i for r in fist_rings[6:] for i in r})
+    return m, fist
+
+
+def smoothstep(a, b, t):
+    u = min(1.0, max(0.0, (t - a) / (b - a)))
+    return u * u * (3 - 2 * u)
+
+
+def punch_x(frame):
+    """Fist travel along X (m): guard, draw back (eased), a small wind-up creep,
+    strike (constant acceleration from rest), brake hard (constant
+    deceleration to rest at full reach), settle back to guard."""
+    f = frame
+    back = -0.15
+    if f <= 5:
+        return 0.0
+    if f <= 17:
+        return back * smoothstep(5, 17, f)
+    b = back - 0.01
+    if f <= 21:
+        return back - 0.01 * smoothstep(17, 21, f)   # a small wind-up creep
+    strike_end, strike_x = 27, 0.3
+    if f <= strike_end:
+        u = (f - 21) / (strike_end - 21)
+        return b + (strike_x - b) * u * u
+    v0 = 2 * (strike_x - b) / (strike_end - 21)     # per frame at the end of the strike
+    brake = 3
+    reach = strike_x + v0 * brake / 2
+    if f <= strike_end + brake:
+        u = (f - strike_end) / brake
+        return strike_x + (reach - strike_x) * (1 - (1 - u) ** 2)
+    return reach * (1 - smoothstep(strike_end + brake, 46, f))
+
+
+def lattice_rest(points, dims, padding):
+    """Rest lattice as the rig builds it (docs/design.md §3): a regular grid over the
+    rest cage's bounding box grown by padding·(largest extent) on every side;
+    point order x fastest, then y, then z."""
+    lo = [min(p[a] for p in points) for a in range(3)]
+    hi = [max(p[a] for p in points) for a in range(3)]
+    pad = padding * max(hi[a] - lo[a] for a in range(3))
+    lo = [v - pad for v in lo]
+    hi = [v + pad for v in hi]
+    out = []
+    for k in range(dims[2]):
+        for j in range(dims[1]):
+            for i in range(dims[0]):
+                out.append([lo[0] + (hi[0] - lo[0]) * i / (dims[0] - 1),
+                            lo[1] + (hi[1] - lo[1]) * j / (dims[1] - 1),
+                            lo[2] + (hi[2] - lo[2]) * k / (dims[2] - 1)])
+    return out, lo, hi
+
+
+def punch_lattice_deltas(lat, dims, lo, hi):
+    """Lattice-point deltas of the three sculpted instances, by lattice slab
+    i along X (i = 0 at the elbow end, 4 beyond the knuckles)."""
+    cy, cz = (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2
+    n = dims[0]
+
+    def per_slab(fn):
+        out = []
+        for idx, p in enumerate(lat):
+            i = idx % n
+            out.append(sub(fn(p, i), p))
+        return out
+
+    def widen(p, s):
+        return [p[0], cy + (p[1] - cy) * s, cz + (p[2] - cz) * s]
+
+    # Inflate: the fist swells (end slabs), the forearm barely.
+    inflate = per_slab(lambda p, i: widen(p, [1.0, 1.0, 1.08, 1.45, 1.6][i]))
+    # Stretch: the far slabs pulled forward and thinned, a volume-keeping
+    # elongation growing towards the fist.
+    stretch = per_slab(lambda p, i: widen([p[0] + [0, 0.03, 0.08, 0.14, 0.2][i], p[1], p[2]],
+                                          [1.0, 0.95, 0.88, 0.8, 0.75][i]))
+    # Squash: the knuckle slab pushed back into the fist, which bulges.
+    squash = per_slab(lambda p, i: widen([p[0] - [0, 0, 0.02, 0.06, 0.11][i], p[1], p[2]],
+                                         [1.0, 1.0, 1.1, 1.4, 1.55][i]))
+    return inflate, stretch, squash
+
+
+def make_punch():
+    d = os.path.join(ASSETS, "punch")
+    cage, fist = punch_cage()
+    header = ["squashpose example: forearm and fist pointing along +X, elbow at x = 0, %d quads, %d vertices"
+              % (len(cage.f), len(cage.v)),
+              "generated by scripts/make_examples.py; vertex order = degree-of-freedom order"]
+    write_text(os.path.join(d, "punch.obj"), obj_text(header, cage.v, cage.f))
+    lat, lo, hi = lattice_rest(cage.v, PUNCH_LATTICE, PUNCH_PADDING)
+    inflate, stretch, squash = punch_lattice_deltas(lat, PUNCH_LATTICE, lo, hi)
+    first, last = PUNCH_FRAMES
+    keys = [{"frame": f, "translate": [punch_x(f), 0.02 * math.sin(math.pi * smoothstep(5, 21, f)), 0]}
+            for f in range(first, last + 1)]
+    # A lattice sculpt file as well, for viewing in any OBJ viewer (points only).
+    write_text(os.path.join(d, "punch_lattice_rest.obj"),
+               obj_text(["rest lattice of punch.obj: %dx%dx%d points, padding %s, x fastest then y then z"
+                         % (PUNCH_LATTICE[0], PUNCH_LATTICE[1], PUNCH_LATTICE[2], num(PUNCH_PADDING)),
+                         "for reference only; the scene's instances store lattice deltas inline"],
+                        lat, []))
+    scene = {
+        "squashpose": 1,
+        "cage": "punch.obj",
+        "scheme": "catmark",
+        "animation": {
+            "fps": FPS,
+            "frames": [first, last],
+            "transform": {"interpolation": "linear", "keys": keys},
+        },
+        "layers": [
+            {"name": "punch", "enabled": True,
+             "pose": {"tracker": {"centroid": fist},
+                      "features": [{"type": "position", "mask": "x"},
+                                   {"type": "velocity", "mask": "x"}],
+                      "normalise": PUNCH_SCALES},
+             "sigma": PUNCH_SIGMA, "lambda": 0.0,
+             "carrier": {"lattice": {"points": PUNCH_LATTICE, "padding": PUNCH_PADDING,
+                                     "basis": "bernstein"}},
+             "instances": [
+                 {"name": "guard", "frame": 1, "null": True},
+                 {"name": "inflate-drawing-back", "frame": 11, "deltas": inflate},
+                 {"name": "drawn-back", "frame": 20, "null": True},
+                 {"name": "stretch-strike", "frame": 26, "deltas": stretch},
+                 {"name": "squash-slowing", "frame": 29, "deltas": squash}]},
+        ],
+        "output": {"level": 2, "limit": True, "formats": ["glb", "csv", "png"], "name": "punch"},
+    }
+    write_text(os.path.join(d, "punch.json"), json_text(scene))
+    return scene, cage, fist
