@@ -1,6 +1,5 @@
 #include "cli/cage_options.h"
 
-#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -33,19 +32,6 @@ cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args,
   for (const std::string& w : report.warnings) std::cerr << "squashpose: warning: " << w << "\n";
   return cage;
 }
-
-namespace {
-template <typename T>
-void appendShortest(std::string& out, T value) {
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  (void)ec;  // 64 characters always hold the shortest form of a float or double
-  out.append(buffer, end);
-}
-}  // namespace
-
-void appendNumber(std::string& out, double value) { appendShortest(out, value); }
-void appendNumber(std::string& out, float value) { appendShortest(out, value); }
 
 void writeOutputFile(const std::string& path, std::string_view bytes) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
