@@ -38,12 +38,14 @@ test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 # Blender's import tests stay with the plain build (Blender is not
-# instrumented), and so does the install test (it builds the tutorials
-# against the installed, uninstrumented-by-default package).
+# instrumented), and so do the install test (it builds the tutorials
+# against the installed, uninstrumented-by-default package) and the Python
+# module's (an instrumented module cannot load into Debian's python3). The
+# C++ the module calls is the libraries' own, which the suite here covers.
 test-sanitize: bootstrap
 	@cmake -S . -B $(SANITIZE_BUILD) $(CMAKE_FLAGS) -DSQUASHPOSE_SANITIZE=ON -DSQUASHPOSE_BUILD_BENCH=OFF
 	@cmake --build $(SANITIZE_BUILD) -j$(JOBS)
-	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -LE 'blender|install'
+	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -LE 'blender|install|python'
 
 fuzz-build: bootstrap
 	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(FUZZ_FLAGS)
