@@ -29,6 +29,15 @@ bool isCageFile(const std::string& path) {
   return ext == ".obj" || ext == ".off" || ext == ".ply";
 }
 
+/// The surface the viewport draws: triangulated, at `level`, limit or not.
+std::unique_ptr<cage::Refiner> displayRefiner(const cage::Cage& cage, int level, bool limit) {
+  cage::RefinerOptions ro;
+  ro.level = level;
+  ro.limit = limit;
+  ro.triangulate = true;
+  return std::make_unique<cage::Refiner>(cage, ro);
+}
+
 }  // namespace
 
 bool Session::open(const std::string& path) {
@@ -76,11 +85,7 @@ bool Session::setScene(scene::Scene scene) {
     deformer::RigOptions options;
     options.buildRefiner = false;  // the display refiner is the viewer's own
     rig = std::make_unique<deformer::Rig>(deformer::Rig::compile(scene, options));
-    cage::RefinerOptions ro;
-    ro.level = display.level;
-    ro.limit = display.limit;
-    ro.triangulate = true;
-    refiner = std::make_unique<cage::Refiner>(scene.cage, ro);
+    refiner = displayRefiner(scene.cage, display.level, display.limit);
   } catch (const InputError& e) {
     error_ = e.what();
     return false;
@@ -125,11 +130,7 @@ bool Session::setDisplay(const DisplaySettings& display, bool keepInScene) {
   DisplaySettings d = display;
   d.level = std::clamp(d.level, 0, 5);
   try {
-    cage::RefinerOptions ro;
-    ro.level = d.level;
-    ro.limit = d.limit;
-    ro.triangulate = true;
-    auto refiner = std::make_unique<cage::Refiner>(scene_.cage, ro);
+    auto refiner = displayRefiner(scene_.cage, d.level, d.limit);
     forgetMovingSurface();
     refiner_ = std::move(refiner);
   } catch (const InputError& e) {
@@ -176,11 +177,7 @@ void Session::followMotion() {
   if (lower == lowered_) return;
   if (!parkedRefiner_) {
     try {
-      cage::RefinerOptions ro;
-      ro.level = display_.movingLevel;
-      ro.limit = display_.limit;
-      ro.triangulate = true;
-      parkedRefiner_ = std::make_unique<cage::Refiner>(scene_.cage, ro);
+      parkedRefiner_ = displayRefiner(scene_.cage, display_.movingLevel, display_.limit);
     } catch (const InputError& e) {
       error_ = e.what();
       return;
