@@ -710,10 +710,11 @@ void Panels::channelCurve(Session& s, ImDrawList* dl, float x0, float x1, float 
   if (values.empty()) return;
   const int first = s.timeline().first(), last = s.timeline().last();
   auto xOf = [&](double f) { return static_cast<float>(x0 + (x1 - x0) * (f - first) / std::max(1, last - first)); };
-  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-  const double pad = std::max(1e-9, 0.05 * (*hi - *lo));
+  const auto range = std::minmax_element(values.begin(), values.end());
+  const double lo = *range.first, hi = *range.second;
+  const double pad = std::max(1e-9, 0.05 * (hi - lo));
   auto yOf = [&](double v) {
-    return static_cast<float>(bottom - 2 - (bottom - top - 4) * (v - (*lo - pad)) / (*hi - *lo + 2 * pad));
+    return static_cast<float>(bottom - 2 - (bottom - top - 4) * (v - (lo - pad)) / (hi - lo + 2 * pad));
   };
   const ImU32 colour = IM_COL32(235, 235, 240, 220);
   for (std::size_t i = 0; i + 1 < values.size(); i += 2)
