@@ -349,6 +349,10 @@ class Session {
   void refineCurrent();
   double undeformedVolume(int frame);
   void avoidForeignFiles(scene::Scene& copy) const;
+  /// Adds the instance `add` makes in the active layer at this frame (it returns
+  /// its index), re-solves, and records one undo step labelled "VERB NAME at frame F".
+  bool addInstance(const EditState& undoState, const std::string& verb,
+                   const std::function<int(scene::Layer&, int frame)>& add);
   bool commitLayers(std::vector<scene::Layer> before, int layer, const std::vector<int>* edited,
                     const std::string& label);
 

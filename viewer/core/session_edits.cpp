@@ -179,35 +179,28 @@ bool Session::storeInstance() {
   const EditState undoState = snapshot();
   startSculpt();
   evaluate();
-  const int frame = timeline_.frame();
-  std::vector<scene::Layer> before = scene_.layers;
-  scene::Layer& layer = scene_.layers[activeLayer_];
-  const bool following = !layer.sigma;
-  const double sigmaBefore = rig_->diagnostics(activeLayer_).sigma;
-  const int index = viewer::storeInstance(layer, frame, editDelta_, rig_->carrierOriginal(activeLayer_, frame));
-  const std::string label = "store " + layer.instances[index].name + " at frame " + std::to_string(frame);
-  const std::vector<int> edited{index};
-  if (!commitLayers(std::move(before), activeLayer_, &edited, label)) return false;
-  undo_.push(undoState, label);
-  message_ = label + sigmaChangeNote(following, sigmaBefore, rig_->diagnostics(activeLayer_).sigma);
-  // What is shown now is what the re-solved layer gives at this frame.
-  editPending_ = false;
-  cachedRigVersion_ = ~0ull;
-  evaluate();
-  return true;
+  return addInstance(undoState, "store", [this](scene::Layer& layer, int frame) {
+    return viewer::storeInstance(layer, frame, editDelta_, rig_->carrierOriginal(activeLayer_, frame));
+  });
 }
 
 bool Session::storeNullInstance() {
   if (!rig_) return false;
   if (tool_.active()) cancelTransform();
-  const int frame = timeline_.frame();
   const EditState undoState = snapshot();
+  return addInstance(undoState, "null",
+                     [](scene::Layer& layer, int frame) { return viewer::storeNullInstance(layer, frame); });
+}
+
+bool Session::addInstance(const EditState& undoState, const std::string& verb,
+                          const std::function<int(scene::Layer&, int frame)>& add) {
+  const int frame = timeline_.frame();
   std::vector<scene::Layer> before = scene_.layers;
   scene::Layer& layer = scene_.layers[activeLayer_];
   const bool following = !layer.sigma;
   const double sigmaBefore = rig_->diagnostics(activeLayer_).sigma;
-  const int index = viewer::storeNullInstance(layer, frame);
-  const std::string label = "null " + layer.instances[index].name + " at frame " + std::to_string(frame);
+  const int index = add(layer, frame);
+  const std::string label = verb + " " + layer.instances[index].name + " at frame " + std::to_string(frame);
   const std::vector<int> edited{index};
   if (!commitLayers(std::move(before), activeLayer_, &edited, label)) return false;
   undo_.push(undoState, label);
