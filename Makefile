@@ -17,7 +17,19 @@ endif
 # Halt on the first report, with a stack; leaks are reports too.
 SANITIZER_ENV = ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-FUZZ_FLAGS = -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DSQUASHPOSE_FUZZ=ON \
+CLANG = -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang
+# The instrumented suite: clang at -O1 with line tables, the optimisation the
+# sanitizers' authors recommend; it compiles in about half the time of -O3 and
+# keeps assert() on. Blender's import tests stay with the plain build (Blender
+# is not instrumented), and so do the install test (it builds the tutorials
+# against the installed, uninstrumented package) and the Python module's (an
+# instrumented module cannot load into Debian's python3). The C++ the module
+# calls is the libraries' own, which the suite here covers.
+SANITIZE_FLAGS = $(CLANG) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+                 -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+                 -DSQUASHPOSE_SANITIZE=ON -DSQUASHPOSE_BUILD_BENCH=OFF
+SANITIZE_EXCLUDED_LABELS = blender|install|python
+FUZZ_FLAGS = $(CLANG) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSQUASHPOSE_FUZZ=ON \
              -DSQUASHPOSE_BUILD_VIEWER=OFF -DSQUASHPOSE_BUILD_TESTS=OFF -DSQUASHPOSE_BUILD_BENCH=OFF
 FUZZ_TARGETS = fuzz_cage fuzz_scene fuzz_obj_frame fuzz_samples_csv
 
@@ -37,18 +49,14 @@ build: configure
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-# Blender's import tests stay with the plain build (Blender is not
-# instrumented), and so do the install test (it builds the tutorials
-# against the installed, uninstrumented-by-default package) and the Python
-# module's (an instrumented module cannot load into Debian's python3). The
-# C++ the module calls is the libraries' own, which the suite here covers.
 test-sanitize: bootstrap
-	@cmake -S . -B $(SANITIZE_BUILD) $(CMAKE_FLAGS) -DSQUASHPOSE_SANITIZE=ON -DSQUASHPOSE_BUILD_BENCH=OFF
+	@cmake -S . -B $(SANITIZE_BUILD) $(filter-out -DCMAKE_BUILD_TYPE=%,$(CMAKE_FLAGS)) $(SANITIZE_FLAGS)
 	@cmake --build $(SANITIZE_BUILD) -j$(JOBS)
-	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) -LE 'blender|install|python'
+	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) \
+	  -LE '$(SANITIZE_EXCLUDED_LABELS)'
 
 fuzz-build: bootstrap
-	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(FUZZ_FLAGS)
+	@cmake -S . -B $(FUZZ_BUILD) $(FUZZ_FLAGS)
 	@cmake --build $(FUZZ_BUILD) -j$(JOBS) --target $(FUZZ_TARGETS)
 
 fuzz: fuzz-build

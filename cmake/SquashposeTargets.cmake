@@ -13,7 +13,10 @@ function(squashpose_target_options target)
   if(SQUASHPOSE_SANITIZE OR SQUASHPOSE_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
                                              -fno-omit-frame-pointer)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    # PUBLIC within the build: a static library's instrumented objects need the
+    # sanitizer runtimes in whatever program links them, the tutorials included.
+    # The installed package stays uninstrumented to its users.
+    target_link_options(${target} PUBLIC $<BUILD_INTERFACE:-fsanitize=address,undefined>)
     # GCC's -Wmaybe-uninitialized misfires under the sanitizers' instrumentation
     # (copies of Eigen fixed-size members inside std::optional); the plain build
     # keeps the warning.

@@ -31,8 +31,12 @@ ShotSamples sampleShot(const Rig& rig, scene::FrameRange frames) {
     Eigen::VectorXd alpha(n);
     for (int k = 0; k < count; ++k) {
       const int f = frames.first + k;
-      layer.raw.row(k) = rig.rawPose(l, f).transpose();
-      layer.normalised.row(k) = rig.normalisedPose(l, f).transpose();
+      // A layer without features has empty rows (Eigen's row() of a
+      // zero-column matrix would offset a null pointer).
+      if (dims > 0) {
+        layer.raw.row(k) = rig.rawPose(l, f).transpose();
+        layer.normalised.row(k) = rig.normalisedPose(l, f).transpose();
+      }
       if (n > 0) {
         rig.alphas(l, f, alpha);
         layer.alphas.row(k) = alpha.transpose();

@@ -75,7 +75,7 @@ Osd::Sdc::SchemeType sdc(const cage::Cage& c) {
 }
 
 // The normal at s is continuous if a sample nudged into the face agrees.
-bool smoothAt(const BfrReference& bfr, const cage::Cage& c, const Points3d& pos, const cage::SurfaceSample& s,
+bool smoothAt(const BfrReference& bfr, const cage::Cage& c, const cage::SurfaceSample& s,
               const double n[3]) {
   const Osd::Bfr::Parameterization param(sdc(c), c.faceVertexCounts[s.face]);
   double uv[2] = {s.u, s.v}, st[2] = {s.u, s.v};
@@ -88,7 +88,7 @@ bool smoothAt(const BfrReference& bfr, const cage::Cage& c, const Points3d& pos,
     uv[0] = st[0], uv[1] = st[1];
   double p2[3], n2[3];
   bool regular = false;
-  if (!bfr.evaluate(pos, s.face, uv[0], uv[1], p2, n2, &regular)) return false;
+  if (!bfr.evaluate(s.face, uv[0], uv[1], p2, n2, &regular)) return false;
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   return len > 0.5 && angleBetween(n, n2) < 0.05;
 }
@@ -148,7 +148,7 @@ TEST_P(BfrCrossCheck, EvaluateLimitAtRandomSamples) {
   const Points3d pos = warp(c.restPositions);
   const double size = bboxSize(pos);
   Refiner r(c, {.level = 1, .limit = true, .adaptiveIsolation = kIsolation});
-  BfrReference bfr(c, kIsolation);
+  BfrReference bfr(c, kIsolation, pos);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   std::vector<cage::SurfaceSample> samples;
@@ -174,7 +174,7 @@ TEST_P(BfrCrossCheck, EvaluateLimitAtRandomSamples) {
   for (const auto& s : samples) {
     double p[3], n[3];
     bool reg = false;
-    if (!bfr.evaluate(pos, s.face, s.u, s.v, p, n, &reg)) continue;
+    if (!bfr.evaluate(s.face, s.u, s.v, p, n, &reg)) continue;
     kept.push_back(s);
     ref.push_back({p[0], p[1], p[2], n[0], n[1], n[2]});
     regular.push_back(reg);
@@ -186,7 +186,7 @@ TEST_P(BfrCrossCheck, EvaluateLimitAtRandomSamples) {
     const double d = (p.row(i) - Eigen::RowVector3d(ref[i][0], ref[i][1], ref[i][2])).norm() / size;
     (regular[i] ? m.regularPos : m.pos) = std::max(regular[i] ? m.regularPos : m.pos, d);
     const double* rn = ref[i].data() + 3;
-    if (!smoothAt(bfr, c, pos, kept[i], rn)) continue;
+    if (!smoothAt(bfr, c, kept[i], rn)) continue;
     const double mine[3] = {n(i, 0), n(i, 1), n(i, 2)};
     const double a = angleBetween(mine, rn);
     (regular[i] ? m.regularAngle : m.angle) = std::max(regular[i] ? m.regularAngle : m.angle, a);
@@ -199,9 +199,9 @@ TEST_P(BfrCrossCheck, EvaluateLimitAtOutputVertices) {
   const cage::Cage c = GetParam().load();
   const Points3d pos = warp(c.restPositions);
   const double size = bboxSize(pos);
+  const BfrReference bfr(c, kIsolation, pos);
   for (int level : {0, 1, 2}) {
     Refiner r(c, {.level = level, .limit = true, .adaptiveIsolation = kIsolation});
-    BfrReference bfr(c, kIsolation);
     Points3f op(r.outputVertexCount(), 3), on(r.outputVertexCount(), 3);
     r.evaluate(pos, op, on);
     const auto where = r.outputVertexSamples();
@@ -211,10 +211,10 @@ TEST_P(BfrCrossCheck, EvaluateLimitAtOutputVertices) {
       if (s.face < 0) continue;
       double p[3], n[3];
       bool reg = false;
-      ASSERT_TRUE(bfr.evaluate(pos, s.face, s.u, s.v, p, n, &reg)) << "vertex " << v << " face " << s.face;
+      ASSERT_TRUE(bfr.evaluate(s.face, s.u, s.v, p, n, &reg)) << "vertex " << v << " face " << s.face;
       const double d = (op.row(v).cast<double>() - Eigen::RowVector3d(p[0], p[1], p[2])).norm() / size;
       (reg ? m.regularPos : m.pos) = std::max(reg ? m.regularPos : m.pos, d);
-      if (!smoothAt(bfr, c, pos, s, n)) continue;
+      if (!smoothAt(bfr, c, s, n)) continue;
       const double mine[3] = {on(v, 0), on(v, 1), on(v, 2)};
       const double a = angleBetween(mine, n);
       (reg ? m.regularAngle : m.angle) = std::max(reg ? m.regularAngle : m.angle, a);

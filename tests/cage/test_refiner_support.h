@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -149,7 +150,9 @@ inline cage::Points3d referenceRefined(const cage::Cage& c, const cage::Points3d
 /// Limit evaluation by Bfr at the given approximation level.
 class BfrReference {
  public:
-  BfrReference(const cage::Cage& c, int approxLevel) : refiner_(referenceRefiner(c)) {
+  /// The limit surface of `c`'s topology with the vertices at `pos`.
+  BfrReference(const cage::Cage& c, int approxLevel, cage::Points3d pos)
+      : refiner_(referenceRefiner(c)), positions_(std::move(pos)) {
     Osd::Bfr::RefinerSurfaceFactory<>::Options o;
     o.SetApproxLevelSmooth(approxLevel);
     o.SetApproxLevelSharp(approxLevel);
@@ -160,23 +163,22 @@ class BfrReference {
     factory_ = std::make_unique<Osd::Bfr::RefinerSurfaceFactory<>>(*refiner_, o);
   }
   /// False if the face has no limit surface. regular: Bfr's surface is one
-  /// regular patch (exact), otherwise an approximation.
-  bool evaluate(const cage::Points3d& pos, int face, double u, double v, double p[3], double n[3],
-                bool* regular) const {
-    Osd::Bfr::Surface<double> s;
-    if (!factory_->InitVertexSurface<double>(face, &s)) return false;
-    std::vector<double> patch(static_cast<std::size_t>(s.GetNumPatchPoints()) * 3);
-    s.PreparePatchPoints(pos.data(), Osd::Bfr::Surface<double>::PointDescriptor(3), patch.data(),
-                         Osd::Bfr::Surface<double>::PointDescriptor(3));
+  /// regular patch (exact), otherwise an approximation. A face's surface and
+  /// patch points are built on its first evaluation and kept: the checks
+  /// evaluate each face many times, and a face around a valence-360 pole
+  /// takes long to build.
+  bool evaluate(int face, double u, double v, double p[3], double n[3], bool* regular) const {
+    const FaceSurface* f = faceSurface(face);
+    if (!f) return false;
     const double uv[2] = {u, v};
     double du[3], dv[3];
-    s.Evaluate(uv, patch.data(), Osd::Bfr::Surface<double>::PointDescriptor(3), p, du, dv);
+    f->surface.Evaluate(uv, f->patch.data(), Osd::Bfr::Surface<double>::PointDescriptor(3), p, du, dv);
     n[0] = du[1] * dv[2] - du[2] * dv[1];
     n[1] = du[2] * dv[0] - du[0] * dv[2];
     n[2] = du[0] * dv[1] - du[1] * dv[0];
     const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     for (int k = 0; k < 3; ++k) n[k] = len > 0 ? n[k] / len : 0.0;
-    *regular = s.IsRegular();
+    *regular = f->surface.IsRegular();
     return true;
   }
   /// A face's parametrisation, for drawing random samples.
@@ -185,8 +187,29 @@ class BfrReference {
   }
 
  private:
+  struct FaceSurface {
+    Osd::Bfr::Surface<double> surface;
+    std::vector<double> patch;
+  };
+  /// The face's surface, or null where it has none.
+  const FaceSurface* faceSurface(int face) const {
+    auto [it, inserted] = faces_.try_emplace(face);
+    if (inserted) {
+      auto built = std::make_unique<FaceSurface>();
+      if (factory_->InitVertexSurface<double>(face, &built->surface)) {
+        built->patch.resize(static_cast<std::size_t>(built->surface.GetNumPatchPoints()) * 3);
+        built->surface.PreparePatchPoints(positions_.data(), Osd::Bfr::Surface<double>::PointDescriptor(3),
+                                          built->patch.data(), Osd::Bfr::Surface<double>::PointDescriptor(3));
+        it->second = std::move(built);
+      }
+    }
+    return it->second.get();
+  }
+
   std::unique_ptr<Osd::Far::TopologyRefiner> refiner_;
   std::unique_ptr<Osd::Bfr::RefinerSurfaceFactory<>> factory_;
+  cage::Points3d positions_;
+  mutable std::map<int, std::unique_ptr<FaceSurface>> faces_;
 };
 
 inline double angleBetween(const double a[3], const double b[3]) {

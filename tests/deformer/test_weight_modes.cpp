@@ -304,7 +304,8 @@ TEST(WeightModes, DiagnosticsReportBothRanges) {
   // No instances: a range of nothing is 0..0.
   Scene empty = test::makeScene(1, 3, [](int f) { return Eigen::Vector3d(0, f, 0); });
   empty.layers.push_back(test::positionLayer("empty", 1.0));
-  const LayerDiagnostics& d = Rig::compile(empty, cageOnly()).diagnostics(0);
+  const Rig emptyRig = Rig::compile(empty, cageOnly());
+  const LayerDiagnostics& d = emptyRig.diagnostics(0);
   EXPECT_EQ(d.weightMin, 0.0);
   EXPECT_EQ(d.weightMax, 0.0);
 }

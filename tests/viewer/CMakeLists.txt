@@ -36,6 +36,15 @@ foreach(src ${VIEWER_WINDOW_TESTS})
       COMMAND ${SQUASHPOSE_XVFB_RUN} -a -s "-screen 0 1280x1024x24"
               $<TARGET_FILE:viewer_${name}> --gtest_filter=${test})
     set_tests_properties(${test} PROPERTIES TIMEOUT 300 LABELS "viewer;window")
+    # Under the sanitizers the viewer's memory errors stop it as anywhere, but
+    # its exit-time leak check is off: the X and GL libraries GLFW opens with
+    # dlopen() and closes in glfwTerminate() leave allocations behind that
+    # LeakSanitizer can no longer attribute (their module is gone by then), so
+    # they cannot be told apart from or suppressed as theirs. The viewer's own
+    # state is leak-checked by the GPU-free tests above, which run its code.
+    if(SQUASHPOSE_SANITIZE)
+      set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT "LSAN_OPTIONS=detect_leaks=0")
+    endif()
   endforeach()
 endforeach()
 
