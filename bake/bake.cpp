@@ -37,6 +37,8 @@ namespace {
 // OBJ frames written and waiting to be flushed and renamed; each holds a
 // file descriptor, none holds memory (their bytes are in the page cache).
 constexpr std::size_t kPendingObjFiles = 16;
+// Threads waiting in fsync at once (bake/export_obj_sequence_commits.h).
+constexpr int kObjCommitters = 4;
 
 using Clock = std::chrono::steady_clock;
 
@@ -163,12 +165,12 @@ void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, P
   const cage::Refiner& refiner = rig.refiner();
   const std::string kind = plan.limit ? "limit surface" : "level-" + std::to_string(plan.level) + " vertices";
   int done = 0;  // on the committing thread only
-  detail::BackgroundCommits commits(kPendingObjFiles, [&] { reporter.report("obj", ++done, count, true); });
+  detail::BackgroundCommits commits(kObjCommitters, kPendingObjFiles, [&] { reporter.report("obj", ++done, count, true); });
 
   struct FrameState {
     std::unique_ptr<deformer::Rig::Workspace> workspace;
     cage::Points3f positions, normals;
-    ObjFrameFormatter formatter;
+    ObjFrameWriter writer;
   };
   auto makeState = [&] {
     const int n = refiner.outputVertexCount();
@@ -177,14 +179,13 @@ void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, P
   parallelFor(count, std::clamp(threads, 1, count), makeState, [&](FrameState& s, int k) {
     const int frame = plan.frames.first + k;
     rig.evaluate(frame, *s.workspace, s.positions, s.normals);
-    const std::string_view text = s.formatter.format(
-        s.positions, s.normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(),
-        "squashpose " + plan.name + " frame " + std::to_string(frame) + ", level " + std::to_string(plan.level) +
-            " " + kind + ", world space");
     paths[k] = (plan.outDir / objFrameFileName(plan.name, frame)).string();
     auto file = std::make_unique<AtomicFile>(paths[k]);
-    file->write(text);
-    sizes[k] = text.size();
+    s.writer.write(s.positions, s.normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(),
+                   "squashpose " + plan.name + " frame " + std::to_string(frame) + ", level " +
+                       std::to_string(plan.level) + " " + kind + ", world space",
+                   [&](std::string_view piece) { file->write(piece); });
+    sizes[k] = file->bytesWritten();
     commits.add(std::move(file));
   });
   commits.finish();

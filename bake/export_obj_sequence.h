@@ -4,6 +4,7 @@
 // faces (quads for Catmull-Clark, triangles for Loop or when triangulated),
 // so a DCC tool can read the frames as a mesh sequence.
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -22,18 +23,21 @@ void objFrameText(const cage::Points3f& positions, const cage::Points3f& normals
                   int verticesPerFace, const std::vector<int>& faces,
                   const std::string& comment, std::string& out);
 
-/// The same text, formatted into a buffer the formatter keeps: sized for the
-/// largest frame so far and never cleared, so a loop over frames writes each
-/// frame's bytes once (objFrameText also zero-fills its string's growth and
-/// the caller copies it). The view is valid until the next call.
-class ObjFrameFormatter {
+/// The same text in pieces of at most kObjPieceBytes, each handed to `sink`
+/// as soon as it is full: a bake writes a frame of any size through one
+/// cache-sized buffer, so the bytes are still in cache when they are copied
+/// to the file, and memory does not grow with the frame. The writer keeps its
+/// buffer between frames; a piece's view is valid only during its sink call.
+inline constexpr std::size_t kObjPieceBytes = std::size_t(1) << 18;
+class ObjFrameWriter {
  public:
-  std::string_view format(const cage::Points3f& positions, const cage::Points3f& normals,
-                          int verticesPerFace, const std::vector<int>& faces, const std::string& comment);
+  using Sink = std::function<void(std::string_view)>;
+  ObjFrameWriter();
+  void write(const cage::Points3f& positions, const cage::Points3f& normals, int verticesPerFace,
+             const std::vector<int>& faces, const std::string& comment, const Sink& sink);
 
  private:
   std::unique_ptr<char[]> buffer_;  // not value-initialised: no zero-fill
-  std::size_t capacity_ = 0;
 };
 
 /// `NAME_0001.obj`: the frame zero-padded to four digits (more when needed;

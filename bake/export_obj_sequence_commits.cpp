@@ -1,9 +1,13 @@
 #include "bake/export_obj_sequence_commits.h"
 
+#include <algorithm>
+
 namespace squashpose::bake::detail {
 
-BackgroundCommits::BackgroundCommits(std::size_t maxPending, std::function<void()> committed)
-    : maxPending_(maxPending < 1 ? 1 : maxPending), committed_(std::move(committed)), thread_([this] { run(); }) {}
+BackgroundCommits::BackgroundCommits(int committers, std::size_t maxPending, std::function<void()> committed)
+    : maxPending_(maxPending < 1 ? 1 : maxPending), committed_(std::move(committed)) {
+  for (int k = 0; k < std::max(committers, 1); ++k) threads_.emplace_back([this] { run(); });
+}
 
 BackgroundCommits::~BackgroundCommits() {
   {
@@ -12,10 +16,12 @@ BackgroundCommits::~BackgroundCommits() {
     queue_.clear();  // AtomicFile's destructor removes each temporary
   }
   changed_.notify_all();
-  thread_.join();
+  for (std::thread& thread : threads_) thread.join();
 }
 
 void BackgroundCommits::add(std::unique_ptr<AtomicFile> file) {
+  // The disk starts on this file now, while the files ahead of it commit.
+  file->startWriteback();
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [&] { return failure_ || queue_.size() < maxPending_; });
   if (failure_) std::rethrow_exception(failure_);
@@ -25,7 +31,7 @@ void BackgroundCommits::add(std::unique_ptr<AtomicFile> file) {
 
 void BackgroundCommits::finish() {
   std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return failure_ || (queue_.empty() && !committing_); });
+  changed_.wait(lock, [&] { return failure_ || (queue_.empty() && committing_ == 0); });
   if (failure_) std::rethrow_exception(failure_);
 }
 
@@ -36,18 +42,21 @@ void BackgroundCommits::run() {
     if (stopping_) return;
     std::unique_ptr<AtomicFile> file = std::move(queue_.front());
     queue_.pop_front();
-    committing_ = true;
+    ++committing_;
     lock.unlock();
     std::exception_ptr failure;
     try {
       file->commit();
-      if (committed_) committed_();
+      if (committed_) {
+        const std::lock_guard<std::mutex> report(reportMutex_);
+        committed_();
+      }
     } catch (...) {
       failure = std::current_exception();
     }
     file.reset();
     lock.lock();
-    committing_ = false;
+    --committing_;
     if (failure && !failure_) failure_ = failure;
     if (failure_) queue_.clear();  // nothing after a failure is put in place
     changed_.notify_all();

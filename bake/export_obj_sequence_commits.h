@@ -1,10 +1,13 @@
 #pragma once
 // Internal to the bake: the OBJ sequence's files put in place (flushed to
-// disk, renamed) by a thread of their own, in the order they were handed
-// over, so the threads formatting frames never wait on the disk: a frame's
-// bytes go to its temporary (the page cache) and the next frame is formatted
-// while the disk catches up. The thread mostly sleeps in fsync and costs no
-// CPU the formatting threads could use.
+// disk, renamed) by threads of their own, so the threads formatting frames
+// never wait on the disk: a frame's bytes go to its temporary (the page
+// cache, the disk already started on them) and the next frame is formatted
+// while the disk catches up. Several committers wait in fsync at once, so the
+// file system flushes their files in one journal commit instead of one
+// commit per file; they sleep there and cost no CPU the formatting threads
+// could use. Files are put in place in no particular order: the bake writes
+// them into its staging folder, which shows all of them or none.
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -13,6 +16,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "base/atomic_file.h"
 
@@ -20,9 +24,10 @@ namespace squashpose::bake::detail {
 
 class BackgroundCommits {
  public:
-  /// `committed` is called on the committing thread after each file is in
-  /// place. At most `maxPending` files wait at once (each holds a descriptor).
-  BackgroundCommits(std::size_t maxPending, std::function<void()> committed);
+  /// `committers` threads put files in place. `committed` is called after
+  /// each file is in place, on a committing thread, never two calls at once.
+  /// At most `maxPending` files wait at once (each holds a descriptor).
+  BackgroundCommits(int committers, std::size_t maxPending, std::function<void()> committed);
   /// Without finish() (an exception on the way), the files not yet committed
   /// are dropped: their temporaries are removed, their destinations untouched.
   ~BackgroundCommits();
@@ -41,12 +46,13 @@ class BackgroundCommits {
   std::size_t maxPending_;
   std::function<void()> committed_;
   std::mutex mutex_;
+  std::mutex reportMutex_;  ///< one `committed` call at a time
   std::condition_variable changed_;
   std::deque<std::unique_ptr<AtomicFile>> queue_;
-  bool committing_ = false;  ///< the thread holds a file taken off the queue
+  int committing_ = 0;  ///< files taken off the queue and not yet done
   bool stopping_ = false;
   std::exception_ptr failure_;
-  std::thread thread_;
+  std::vector<std::thread> threads_;
 };
 
 }  // namespace squashpose::bake::detail

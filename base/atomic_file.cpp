@@ -45,7 +45,21 @@ void AtomicFile::write(std::string_view bytes) {
     left -= static_cast<std::size_t>(n);
   }
   written_ += bytes.size();
+  // Every 8 MB the disk starts on what has come so far, so the writes of a
+  // large file overlap the making of its next bytes and commit()'s fsync has
+  // only the tail left to wait for.
+  startWritebackEvery(std::uint64_t(8) << 20);
 }
+
+void AtomicFile::startWritebackEvery(std::uint64_t bytes) {
+  if (fd_ < 0 || written_ - writebackFrom_ < bytes || written_ == writebackFrom_) return;
+  // A failure here is only a missed head start: fsync reports real errors.
+  ::sync_file_range(fd_, static_cast<off_t>(writebackFrom_), static_cast<off_t>(written_ - writebackFrom_),
+                    SYNC_FILE_RANGE_WRITE);
+  writebackFrom_ = written_;
+}
+
+void AtomicFile::startWriteback() { startWritebackEvery(1); }
 
 void AtomicFile::commit() {
   if (fd_ < 0) throw InputError(path_ + ": cannot write: the file was already closed");

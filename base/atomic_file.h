@@ -22,6 +22,10 @@ class AtomicFile {
   /// Appends `bytes`. Throws InputError naming the path (disk full, …); the
   /// temporary is then removed and the file cannot be written further.
   void write(std::string_view bytes);
+  /// Asks the disk to start writing the bytes so far, without waiting (write()
+  /// does so by itself every few megabytes): a caller that commits later, or
+  /// on another thread, has less left to wait for.
+  void startWriteback();
   /// Flushes the temporary to disk and renames it over the destination.
   /// Throws InputError naming the path; the temporary is removed.
   void commit();
@@ -29,10 +33,12 @@ class AtomicFile {
 
  private:
   [[noreturn]] void fail(int error);
+  void startWritebackEvery(std::uint64_t bytes);
   std::string path_;
   std::string temp_;
   int fd_ = -1;
   std::uint64_t written_ = 0;
+  std::uint64_t writebackFrom_ = 0;  ///< bytes before this were handed to the disk
 };
 
 }  // namespace squashpose

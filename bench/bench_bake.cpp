@@ -4,6 +4,8 @@
 // format's time per frame over the bare Rig::evaluate loop's (the work every
 // format but CSV/PNG must do anyway) — plus frames/s, and the GLB's size
 // against the OBJ sequence's for the same frames. Counters:
+// Each bake is timed three times and the fastest counts (so do the floors'
+// parts, best of five): the ball's floors are milliseconds, within noise.
 //   frames_per_s  baked frames per second of wall time
 //   x_evaluate    time per frame / bare Rig::evaluate per frame (positions + normals)
 //   x_memcpy      time per frame / memcpy of one frame's positions + normals
@@ -182,6 +184,9 @@ RigOptions refinerOptions(const Scene& scene, const BakeOptions& bakeOptions) {
   return options;
 }
 
+// Rounds of a floor's measurement, of which the fastest counts.
+constexpr int kBestOf = 5;
+
 // The GLB floor: the (N+1) refinements the blend-shape form needs (the rest
 // cage and every target's cage) and writing its bytes once.
 struct GlbFloor {
@@ -206,13 +211,18 @@ GlbFloor glbFloor(const Workload& w, const fs::path& dir, std::uint64_t glbBytes
   cage::Points3f p(n, 3), nrm(n, 3);
   const Points3d& rest = w.scene.cage.restPositions;
   refiner.evaluate(rest, p, nrm);  // warm
-  const auto start = Clock::now();
-  for (int t = 0; t <= plan.instanceTargets + plan.frameTargets; ++t) refiner.evaluate(rest, p, nrm);
-  floor.refineSeconds = secondsSince(start);
-  // The disk is shared and noisy: the best of three writes.
+  // Both parts are the best of several rounds, as the bake is the best of its
+  // iterations: for the ball the floor is a few milliseconds, within the
+  // machine's noise.
+  floor.refineSeconds = 1e300;
+  for (int round = 0; round < kBestOf; ++round) {
+    const auto start = Clock::now();
+    for (int t = 0; t <= plan.instanceTargets + plan.frameTargets; ++t) refiner.evaluate(rest, p, nrm);
+    floor.refineSeconds = std::min(floor.refineSeconds, secondsSince(start));
+  }
   const std::string bytes(glbBytes, '\1');
   floor.writeSeconds = 1e300;
-  for (int round = 0; round < 3; ++round) {
+  for (int round = 0; round < kBestOf; ++round) {
     const auto writeStart = Clock::now();
     writeFileAtomically((dir / "floor.glb").string(), bytes);
     floor.writeSeconds = std::min(floor.writeSeconds, secondsSince(writeStart));
@@ -302,18 +312,19 @@ void BM_Bake(benchmark::State& state, int workload, std::string format) {
   options.formats = std::vector<std::string>{format};
   options.frames = w.frames;
   BakeResult result;
-  double seconds = 0;
+  double best = 1e300;
   long peakKb = 0;
   for (auto _ : state) {
     const bool peakKnown = resetPeakResident();
     const long before = residentKb("VmRSS");
     result = bake::bake(w.scene, options);
-    seconds += result.seconds - result.compileSeconds;
+    best = std::min(best, result.seconds - result.compileSeconds);
     if (peakKnown) peakKb = std::max(peakKb, residentKb("VmHWM") - before);
   }
-  // Wall time without Rig::compile (done once per shot, whatever the format):
-  // the bake runs on two threads, so this thread's CPU time says little.
-  const double perBake = seconds / state.iterations();
+  // Wall time without Rig::compile (done once per shot, whatever the format),
+  // the best of the iterations: the bake runs on two threads, so this
+  // thread's CPU time says little.
+  const double perBake = best;
   const double perFrame = perBake / w.frames.count();
   state.counters["frames_per_s"] = 1.0 / perFrame;
   state.counters["x_evaluate"] = perFrame / evaluateSecondsPerFrame(w.scene);
@@ -370,7 +381,7 @@ void registerBenchmarks() {
       benchmark::RegisterBenchmark(("bake/" + workloads()[i].name + "/" + format).c_str(), BM_Bake, i,
                                    std::string(format))
           ->Unit(benchmark::kMillisecond)
-          ->Iterations(workloads()[i].name == "reference" ? 1 : 3);
+          ->Iterations(3);  // the best of three counts (BM_Bake)
     benchmark::RegisterBenchmark(("size/" + workloads()[i].name).c_str(), BM_GlbVersusObjSize, i)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);

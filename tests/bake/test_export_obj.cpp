@@ -26,35 +26,70 @@ TEST(ExportObj, WritesVerticesNormalsAndFaces) {
   EXPECT_EQ(text, "v 0 0 0\nv 1 0 0\nv 1 1 0\nvn 0 0 1\nvn 0 0 1\nvn 0 0 1\nf 1//1 2//2 3//3\n");
 }
 
-TEST(ExportObj, TheFormatterWritesTheSameTextIntoOneBuffer) {
+// The writer's pieces, joined, are objFrameText's text, whatever the frame's
+// size: none, one piece, many pieces with lines of every length at the seams.
+TEST(ExportObj, TheWritersPiecesJoinToTheWholeText) {
   squashpose::cage::Points3f p(4, 3), n(4, 3);
   p << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0.1f, 1, -0.0f;
   n.setZero();
   n.col(2).setOnes();
-  ObjFrameFormatter formatter;
-  const std::string_view big = formatter.format(p, n, 4, {0, 1, 2, 3}, "frame 1");
-  EXPECT_EQ(big,
+  ObjFrameWriter writer;
+  std::string joined;
+  std::vector<std::size_t> sizes;
+  auto sink = [&](std::string_view piece) {
+    joined.append(piece);
+    sizes.push_back(piece.size());
+  };
+  writer.write(p, n, 4, {0, 1, 2, 3}, "frame 1", sink);
+  EXPECT_EQ(joined,
             "# frame 1\n"
             "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.1 1 0\n"
             "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\nvn 0 0 1\n"
             "f 1//1 2//2 3//3 4//4\n");
-  const char* buffer = big.data();
-  // A smaller frame reuses the buffer and ends where its own text ends.
-  const std::string_view small = formatter.format(p.topRows(3), n.topRows(3), 3, {0, 1, 2}, "");
-  EXPECT_EQ(small, "v 0 0 0\nv 1 0 0\nv 1 1 0\nvn 0 0 1\nvn 0 0 1\nvn 0 0 1\nf 1//1 2//2 3//3\n");
-  EXPECT_EQ(small.data(), buffer);
-  // A larger one than any before gets room for itself.
-  squashpose::cage::Points3f many(1000, 3), up(1000, 3);
-  many.setConstant(-1.17549435e-38f);  // the longest float text
-  up.setConstant(1.0f);
-  std::vector<int> faces(3000);
-  for (int i = 0; i < 3000; ++i) faces[i] = 999 - i % 1000;
-  const std::string_view large = formatter.format(many, up, 3, faces, "many");
+  EXPECT_EQ(sizes.size(), 1u);
+  // Nothing at all: no piece.
+  joined.clear();
+  sizes.clear();
+  writer.write(squashpose::cage::Points3f(0, 3), squashpose::cage::Points3f(0, 3), 3, {}, "", sink);
+  EXPECT_TRUE(sizes.empty());
+  // Many pieces: 40,000 rows of varied lengths, the longest floats included.
+  const int count = 40000;
+  squashpose::cage::Points3f many(count, 3), up(count, 3);
+  for (int i = 0; i < count; ++i) {
+    many.row(i) << (i % 7 == 0 ? -1.17549435e-38f : i * 0.37f), -float(i) / 3, i % 2 ? 0.5f : 1e-7f * i;
+    up.row(i) << 0, float(i % 3), 1;
+  }
+  std::vector<int> faces(3 * count);
+  for (int i = 0; i < 3 * count; ++i) faces[i] = (count - 1) - (i * 7919) % count;
+  joined.clear();
+  sizes.clear();
+  writer.write(many, up, 3, faces, "many", sink);
   std::string expected;
   objFrameText(many, up, 3, faces, "many", expected);
-  EXPECT_EQ(large, expected);
-  const std::string_view firstRow = "# many\nv -1.1754944e-38 -1.1754944e-38 -1.1754944e-38\n";
-  EXPECT_EQ(large.substr(0, firstRow.size()), firstRow);
+  EXPECT_EQ(joined, expected);
+  ASSERT_GT(sizes.size(), 5u);
+  for (std::size_t size : sizes) EXPECT_LE(size, kObjPieceBytes);
+  // Every piece but the last ends a line: a reader sees whole lines per piece.
+  std::size_t at = 0;
+  for (std::size_t size : sizes) {
+    at += size;
+    EXPECT_EQ(joined[at - 1], '\n') << "piece ending at " << at;
+  }
+  // The first row: the longest float, and -0 written as 0.
+  const std::string_view firstRow = "# many\nv -1.1754944e-38 0 0\n";
+  EXPECT_EQ(std::string_view(joined).substr(0, firstRow.size()), firstRow);
+}
+
+// A comment longer than a piece still comes out whole.
+TEST(ExportObj, ACommentLongerThanAPieceIsWrittenWhole) {
+  squashpose::cage::Points3f p(1, 3), n(1, 3);
+  p << 1, 2, 3;
+  n << 0, 0, 1;
+  const std::string comment(kObjPieceBytes + 10, 'c');
+  ObjFrameWriter writer;
+  std::string joined;
+  writer.write(p, n, 3, {}, comment, [&](std::string_view piece) { joined.append(piece); });
+  EXPECT_EQ(joined, "# " + comment + "\nv 1 2 3\nvn 0 0 1\n");
 }
 
 TEST(ExportObj, FileNamesAreZeroPadded) {

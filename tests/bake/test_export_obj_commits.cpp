@@ -1,5 +1,5 @@
 // The OBJ sequence's background commits: every file in place after finish(),
-// in the order handed over; a failure reported to the bake; nothing half-done
+// by one committer or several; a failure reported to the bake; nothing half-done
 // left behind when the bake stops early.
 #include <gtest/gtest.h>
 
@@ -30,35 +30,39 @@ std::unique_ptr<sp::AtomicFile> written(const fs::path& path, const std::string&
   return file;
 }
 
-TEST(ObjCommits, PutsEveryFileInPlaceInOrder) {
-  const fs::path dir = sp::test::freshDir("obj-commits");
-  std::vector<std::string> order;
-  {
-    // At each commit, the newest file in place (names sort as they were handed over).
-    auto newestInPlace = [&] {
-      std::string newest;
-      for (const std::string& name : sp::test::listDir(dir))
-        if (name.find(".tmp") == std::string::npos) newest = name;
-      order.push_back(newest);
-    };
-    BackgroundCommits commits(2, newestInPlace);
-    for (int k = 0; k < 7; ++k) commits.add(written(dir / numbered("f", k), std::string(k, 'x')));
-    commits.finish();
-    EXPECT_EQ(order.size(), 7u);
+TEST(ObjCommits, PutsEveryFileInPlace) {
+  for (int committers : {1, 4}) {
+    const fs::path dir = sp::test::freshDir("obj-commits");
+    int reports = 0, reporting = 0, overlapped = 0;
+    {
+      // Each report comes after its file is in place, one report at a time.
+      auto committed = [&] {
+        if (reporting++ > 0) ++overlapped;
+        int inPlace = 0;
+        for (const std::string& name : sp::test::listDir(dir))
+          if (name.find(".tmp") == std::string::npos) ++inPlace;
+        EXPECT_GE(inPlace, ++reports);
+        --reporting;
+      };
+      BackgroundCommits commits(committers, 2, committed);
+      for (int k = 0; k < 7; ++k) commits.add(written(dir / numbered("f", k), std::string(k, 'x')));
+      commits.finish();
+      EXPECT_EQ(reports, 7);
+      EXPECT_EQ(overlapped, 0);
+    }
+    std::vector<std::string> names;
+    for (int k = 0; k < 7; ++k) {
+      names.push_back(numbered("f", k));
+      EXPECT_EQ(sp::test::fileBytes(dir / names.back()), std::string(k, 'x'));
+    }
+    EXPECT_EQ(sp::test::listDir(dir), names) << committers << " committers";  // no temporaries
   }
-  std::vector<std::string> names;
-  for (int k = 0; k < 7; ++k) {
-    names.push_back(numbered("f", k));
-    EXPECT_EQ(sp::test::fileBytes(dir / names.back()), std::string(k, 'x'));
-  }
-  EXPECT_EQ(sp::test::listDir(dir), names);  // no temporaries
-  EXPECT_EQ(order, names);
 }
 
 TEST(ObjCommits, AFailedCommitReachesTheBakeAndStopsTheRest) {
   const fs::path dir = sp::test::freshDir("obj-commits-failed");
   fs::create_directories(dir / "gone");
-  BackgroundCommits commits(4, {});
+  BackgroundCommits commits(1, 4, {});
   auto first = written(dir / "gone" / "a.obj", "a");
   fs::remove_all(dir / "gone");  // its rename can only fail
   commits.add(std::move(first));
@@ -74,7 +78,7 @@ TEST(ObjCommits, AFailedCommitReachesTheBakeAndStopsTheRest) {
 TEST(ObjCommits, WithoutFinishNothingWaitingIsPutInPlace) {
   const fs::path dir = sp::test::freshDir("obj-commits-dropped");
   {
-    BackgroundCommits commits(64, {});
+    BackgroundCommits commits(1, 64, {});
     for (int k = 0; k < 20; ++k) commits.add(written(dir / numbered("f", k), "x"));
   }
   // Whatever was committed before the end is whole; nothing else is left.
