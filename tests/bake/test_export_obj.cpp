@@ -64,9 +64,33 @@ TEST(ExportObj, TheWritersPiecesJoinToTheWholeText) {
   joined.clear();
   sizes.clear();
   writer.write(many, up, 3, faces, "many", sink);
-  std::string expected;
-  objFrameText(many, up, 3, faces, "many", expected);
+  // The expected text line by line, by appending (no buffer, no pieces).
+  std::string expected = "# many\n";
+  for (const auto* rows : {&many, &up})
+    for (int i = 0; i < count; ++i) {
+      expected += rows == &many ? "v" : "vn";
+      for (int c = 0; c < 3; ++c) {
+        expected += ' ';
+        expected += numberText((*rows)(i, c));
+      }
+      expected += "\n";
+    }
+  for (int f = 0; f < count; ++f) {
+    expected += "f";
+    for (int k = 0; k < 3; ++k) {
+      // Appended piece by piece: GCC 12 misreports " " + std::string under -Wrestrict.
+      const std::string index = std::to_string(faces[3 * f + k] + 1);
+      expected += ' ';
+      expected += index;
+      expected += "//";
+      expected += index;
+    }
+    expected += "\n";
+  }
   EXPECT_EQ(joined, expected);
+  std::string whole;
+  objFrameText(many, up, 3, faces, "many", whole);
+  EXPECT_EQ(whole, expected);
   ASSERT_GT(sizes.size(), 5u);
   for (std::size_t size : sizes) EXPECT_LE(size, kObjPieceBytes);
   // Every piece but the last ends a line: a reader sees whole lines per piece.
