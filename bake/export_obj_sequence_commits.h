@@ -3,10 +3,10 @@
 // disk, renamed) by threads of their own, so the threads formatting frames
 // never wait on the disk: a frame's bytes go to its temporary (the page
 // cache, the disk already started on them) and the next frame is formatted
-// while the disk catches up. Several committers wait in fsync at once, so the
-// file system flushes their files in one journal commit instead of one
-// commit per file; they sleep there and cost no CPU the formatting threads
-// could use. Files are put in place in no particular order: the bake writes
+// while the disk catches up. Several committers wait in fsync at once, so
+// the files' flushes overlap instead of queueing one behind the other (a
+// journalling file system also folds them into one commit); they sleep there
+// and cost no CPU the formatting threads could use. Files are put in place in no particular order: the bake writes
 // them into its staging folder, which shows all of them or none.
 #include <condition_variable>
 #include <cstddef>
