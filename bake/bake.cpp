@@ -164,7 +164,7 @@ void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, P
   std::vector<std::uint64_t> sizes(count, 0);
   const cage::Refiner& refiner = rig.refiner();
   const std::string kind = plan.limit ? "limit surface" : "level-" + std::to_string(plan.level) + " vertices";
-  int done = 0;  // on the committing thread only
+  int done = 0;  // counted by the committers, one report at a time
   detail::BackgroundCommits commits(kObjCommitters, kPendingObjFiles, [&] { reporter.report("obj", ++done, count, true); });
 
   struct FrameState {

@@ -6,8 +6,9 @@
 // while the disk catches up. Several committers wait in fsync at once, so
 // the files' flushes overlap instead of queueing one behind the other (a
 // journalling file system also folds them into one commit); they sleep there
-// and cost no CPU the formatting threads could use. Files are put in place in no particular order: the bake writes
-// them into its staging folder, which shows all of them or none.
+// and cost no CPU the formatting threads could use. Files are put in place
+// in no particular order: the bake writes them into its staging folder,
+// which shows all of them or none.
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
