@@ -276,10 +276,13 @@ double toCharsSeconds(const Workload& w, int threads, std::uint64_t& bytes) {
   auto formatInto = [&](std::vector<char>* buffer, int k) { format(*buffer, k); };
   auto makeState = [&] { return &takeBuffer(); };
   parallelFor(frameCount, threads, makeState, formatInto);  // warm: caches, the library's tables
-  nextBuffer = 0;
-  const auto start = Clock::now();
-  parallelFor(frameCount, threads, makeState, formatInto);
-  const double seconds = secondsSince(start);
+  double seconds = 1e300;  // the best of kBestOf rounds, as for the GLB floor
+  for (int round = 0; round < kBestOf; ++round) {
+    nextBuffer = 0;
+    const auto start = Clock::now();
+    parallelFor(frameCount, threads, makeState, formatInto);
+    seconds = std::min(seconds, secondsSince(start));
+  }
   bytes = 0;
   for (std::uint64_t size : sizes) bytes += size;
   return seconds;
