@@ -5,7 +5,6 @@
 // clean`, and only those. Mounting needs root (CI runs as root); without it
 // the disk tests say so and skip.
 #include <gtest/gtest.h>
-#include <sys/mount.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "cli/test_bake_support.h"
+#include "support/small_disk.h"
 
 namespace sp = squashpose;
 namespace fs = std::filesystem;
@@ -22,24 +22,7 @@ namespace {
 // A pid no process has: above any pid_max Linux allows (2^22).
 const std::string kDeadPid = "2147483000";
 
-// A tmpfs of `bytes` at `where`, unmounted when the test ends.
-class SmallDisk {
- public:
-  SmallDisk(const fs::path& where, std::size_t bytes, bool readOnly = false) : where_(where) {
-    fs::create_directories(where);
-    const std::string options = "size=" + std::to_string(bytes) + ",mode=0755";
-    mounted_ = ::mount("tmpfs", where.c_str(), "tmpfs", readOnly ? MS_RDONLY : 0, options.c_str()) == 0;
-  }
-  ~SmallDisk() {
-    if (mounted_) ::umount(where_.c_str());
-  }
-  bool mounted() const { return mounted_; }
-  void remountReadOnly() { ::mount("tmpfs", where_.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr); }
-
- private:
-  fs::path where_;
-  bool mounted_ = false;
-};
+using squashpose::test::SmallDisk;
 
 TEST(BakeFaults, AFullDiskAtAnyPointLeavesTheFolderAsItWas) {
   const fs::path dir = sp::test::freshDir("cli-bake-full-disk");

@@ -5,7 +5,6 @@
 // staging folder), and the folder holds exactly the files it held, byte for
 // byte. Mounting needs root (CI runs as root); without it the test skips.
 #include <gtest/gtest.h>
-#include <sys/mount.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -16,6 +15,7 @@
 
 #include "base/error.h"
 #include "scene/scene_io.h"
+#include "support/small_disk.h"
 
 namespace squashpose::scene {
 namespace {
@@ -56,22 +56,7 @@ Scene editedBall(const fs::path& dir) {
   return s;
 }
 
-class SmallDisk {
- public:
-  SmallDisk(const fs::path& where, std::size_t bytes) : where_(where) {
-    fs::create_directories(where);
-    mounted_ = ::mount("tmpfs", where.c_str(), "tmpfs", 0, ("size=" + std::to_string(bytes)).c_str()) == 0;
-  }
-  ~SmallDisk() {
-    if (mounted_) ::umount(where_.c_str());
-  }
-  bool mounted() const { return mounted_; }
-  void remountReadOnly() { ::mount("tmpfs", where_.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr); }
-
- private:
-  fs::path where_;
-  bool mounted_ = false;
-};
+using squashpose::test::SmallDisk;
 
 fs::path scratch() {
   const fs::path dir = fs::temp_directory_path() / ("squashpose-scene-save-faults-" + std::to_string(::getpid()));
