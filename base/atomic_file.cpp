@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -52,7 +53,7 @@ void AtomicFile::write(std::string_view bytes) {
 }
 
 void AtomicFile::startWritebackEvery(std::uint64_t bytes) {
-  if (fd_ < 0 || written_ - writebackFrom_ < bytes || written_ == writebackFrom_) return;
+  if (fd_ < 0 || written_ - writebackFrom_ < std::max<std::uint64_t>(bytes, 1)) return;
   // A failure here is only a missed head start: fsync reports real errors.
   ::sync_file_range(fd_, static_cast<off_t>(writebackFrom_), static_cast<off_t>(written_ - writebackFrom_),
                     SYNC_FILE_RANGE_WRITE);
