@@ -282,7 +282,6 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
       glbOptions.name = plan.name;
       glbOptions.perVertexFrames = perVertex;
       glbOptions.restCage = &rig.restCage();
-      glbOptions.threads = options.threads;
       glbOptions.progress = [&](int done, int total) { reporter.report("glb", done, total, false); };
       const std::string path = (staged.outDir / (plan.name + ".glb")).string();
       result.bytes += writeGlbFile(rig, samples, glbOptions, path);

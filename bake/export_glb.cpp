@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <functional>
 #include <limits>
-#include <mutex>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -15,7 +13,6 @@
 #include "bake/export_glb_stream.h"
 #include "base/atomic_file.h"
 #include "base/error.h"
-#include "base/parallel_for.h"
 #include "base/version.h"
 
 
@@ -140,10 +137,7 @@ class TargetRefiner {
   const cage::Points3f& baseNormals_;
 };
 
-// The glTF validator requires POSITION bounds, so a target's are known before
-// the JSON, which comes before the binary chunk: the targets are refined once
-// here for their bounds, then again as the file is written, rather than all
-// held in memory (N refinements cost less than writing one target's bytes).
+// A target's POSITION bounds (the glTF validator requires them).
 struct Bounds {
   std::vector<double> lo, hi;
 };
@@ -156,21 +150,6 @@ Bounds boundsOf(const cage::Points3f& rows) {
       b.hi[c] = static_cast<double>(rows.col(c).maxCoeff());
     }
   return b;
-}
-
-// Each target is refined by the thread that took it, so the bounds do not
-// depend on the thread count.
-std::vector<Bounds> targetBounds(const TargetRefiner& refiner, const std::vector<TargetJob>& jobs, int threads,
-                                 const std::function<void()>& refined) {
-  std::vector<Bounds> bounds(jobs.size());
-  parallelFor(
-      static_cast<int>(jobs.size()), threads, [&] { return refiner.scratch(); },
-      [&](TargetScratch& s, int j) {
-        refiner.refine(jobs[j], s);
-        bounds[j] = boundsOf(s.positions);
-        refined();
-      });
-  return bounds;
 }
 
 std::string_view bytesOf(const cage::Points3f& rows) {
@@ -240,7 +219,7 @@ namespace {
 // The GLB's bytes, in order, to `out`. Every array the binary chunk is made of
 // is held here until the end, so the chunk is never copied whole.
 void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options,
-             const detail::ByteSink& out) {
+             const detail::GlbOutput& out) {
   if (!options.restCage) throw InputError("GLB export: no rest cage given");
   const GlbPlan plan = planGlb(rig, samples.frames, options.perVertexFrames);
   const cage::Refiner& refiner = rig.refiner();
@@ -251,15 +230,7 @@ void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, con
   normaliseRows(baseNormals);
   const std::vector<TargetJob> targets = targetJobs(rig, samples, options);
   const TargetRefiner targetRefiner(rig, *options.restCage, basePositions, baseNormals);
-  // Progress counts refinements: each target is refined twice.
-  std::mutex progressMutex;
-  int refinements = 0;
-  auto refined = [&] {
-    if (!options.progress) return;
-    std::lock_guard<std::mutex> lock(progressMutex);
-    options.progress(++refinements, 2 * static_cast<int>(targets.size()));
-  };
-  const std::vector<Bounds> bounds = targetBounds(targetRefiner, targets, options.threads, refined);
+  int refined = 0;  // progress counts the targets refined
   TargetScratch scratch = targetRefiner.scratch();
 
   tinygltf::Model model;
@@ -279,15 +250,18 @@ void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, con
   Value::Array targetNames;
   for (std::size_t j = 0; j < targets.size(); ++j) {
     std::map<std::string, int> attributes;
-    attributes["POSITION"] = bin.addLaterAccessor(outputCount, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
-                                                  TINYGLTF_TARGET_ARRAY_BUFFER, bounds[j].lo, bounds[j].hi);
+    const int position = bin.addLaterAccessorWithBounds(outputCount, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                                         TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER);
+    attributes["POSITION"] = position;
     attributes["NORMAL"] = bin.addLaterAccessor(outputCount, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
                                                 TINYGLTF_TARGET_ARRAY_BUFFER);
-    bin.addProducer([&, j](const detail::ByteSink& out) {
+    bin.addProducer([&, j, position](const detail::ByteSink& out) {
       targetRefiner.refine(targets[j], scratch);
+      Bounds bounds = boundsOf(scratch.positions);
+      bin.setBounds(position, std::move(bounds.lo), std::move(bounds.hi));
       out(bytesOf(scratch.positions));
       out(bytesOf(scratch.normals));
-      refined();
+      if (options.progress) options.progress(++refined, static_cast<int>(targets.size()));
     });
     primitive.targets.push_back(std::move(attributes));
     targetNames.push_back(Value(targets[j].name));
@@ -373,21 +347,25 @@ void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, con
   model.scenes.push_back(std::move(scene));
   model.defaultScene = 0;
 
-  detail::writeGlb(model, bin, out);
+  detail::writeGlb(bin, out);
 }
 
 }  // namespace
 
 std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options) {
   std::string bytes;
-  emitGlb(rig, samples, options, [&](std::string_view piece) { bytes += piece; });
+  const detail::GlbOutput out{[&](std::string_view piece) { bytes += piece; },
+                              [&](std::uint64_t at, std::string_view piece) { bytes.replace(at, piece.size(), piece); }};
+  emitGlb(rig, samples, options, out);
   return bytes;
 }
 
 std::uint64_t writeGlbFile(const deformer::Rig& rig, const deformer::ShotSamples& samples,
                            const GlbOptions& options, const std::string& path) {
   AtomicFile file(path);
-  emitGlb(rig, samples, options, [&](std::string_view piece) { file.write(piece); });
+  const detail::GlbOutput out{[&](std::string_view piece) { file.write(piece); },
+                              [&](std::uint64_t at, std::string_view piece) { file.writeAt(at, piece); }};
+  emitGlb(rig, samples, options, out);
   file.commit();
   return file.bytesWritten();
 }

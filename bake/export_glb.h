@@ -32,11 +32,8 @@ struct GlbOptions {
   std::string name = "squashpose";     ///< node and mesh name; default "squashpose"
   bool perVertexFrames = false;        ///< add the per-frame base targets; default false
   const cage::Points3d* restCage = nullptr;  ///< #V by 3 object-local rest cage; required
-  int threads = 2;                     ///< threads refining the targets; default 2
-  /// Called after each refinement of a target (done, total): each target is
-  /// refined twice, once for its bounds and once as its bytes are written, so
-  /// total is twice the target count. May be called from any of the threads,
-  /// never from two at once.
+  /// Called after each target is refined and written (done, total targets),
+  /// on the calling thread.
   std::function<void(int, int)> progress;
 };
 
@@ -54,7 +51,7 @@ struct GlbPlan {
 GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVertexFrames);
 
 /// GLB bytes of the bake over samples.frames. Deterministic: the same inputs
-/// give the same bytes, whatever `threads`.
+/// give the same bytes, whatever the Refiner's thread count.
 std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options);
 
 /// The same bytes written to `path` (atomically: a temporary beside it, then

@@ -19,6 +19,12 @@ namespace {
 // sorted keys put "buffers" at the top level once.
 constexpr std::string_view kPlaceholderBuffers = "\"buffers\":[{\"byteLength\":1}]";
 
+// The longest text nlohmann's shortest round-trip form gives a double: sign,
+// 17 significant digits, point, "e-" and three exponent digits (24
+// characters). Bounds at this value make the model's JSON as long as any
+// bounds can make it.
+constexpr double kWidestNumber = -1.2345678901234567e-300;
+
 constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
 constexpr std::uint32_t kJsonChunk = 0x4E4F534A;  // "JSON"
 constexpr std::uint32_t kBinChunk = 0x004E4942;   // "BIN\0"
@@ -26,6 +32,8 @@ constexpr std::uint32_t kBinChunk = 0x004E4942;   // "BIN\0"
 void putU32(std::string& out, std::uint32_t value) {
   for (int b = 0; b < 4; ++b) out.push_back(static_cast<char>((value >> (8 * b)) & 0xFF));
 }
+
+std::uint64_t roundUpTo4(std::uint64_t n) { return (n + 3) / 4 * 4; }
 
 std::uint32_t readU32(const std::string& bytes, std::size_t at) {
   std::uint32_t value = 0;
@@ -95,12 +103,43 @@ int GlbBinary::addLaterAccessor(std::size_t count, int componentType, int type, 
   return addView(length, count, componentType, type, target, std::move(minValues), std::move(maxValues));
 }
 
+int GlbBinary::addLaterAccessorWithBounds(std::size_t count, int componentType, int type, int components,
+                                          int target) {
+  const std::vector<double> widest(static_cast<std::size_t>(components), kWidestNumber);
+  const int accessor = addLaterAccessor(count, componentType, type, components, target, widest, widest);
+  laterBounds_.push_back({accessor, components, false});
+  return accessor;
+}
+
+void GlbBinary::setBounds(int accessor, std::vector<double> minValues, std::vector<double> maxValues) {
+  for (LaterBounds& later : laterBounds_) {
+    if (later.accessor != accessor) continue;
+    const std::size_t components = static_cast<std::size_t>(later.components);
+    if (minValues.size() != components || maxValues.size() != components)
+      throw std::logic_error("GLB export: bounds of the wrong size for their accessor");
+    model_.accessors[static_cast<std::size_t>(accessor)].minValues = std::move(minValues);
+    model_.accessors[static_cast<std::size_t>(accessor)].maxValues = std::move(maxValues);
+    later.set = true;
+    return;
+  }
+  throw std::logic_error("GLB export: bounds for an accessor that does not take them later");
+}
+
+void GlbBinary::widenLaterBounds() {
+  for (LaterBounds& later : laterBounds_) {
+    tinygltf::Accessor& accessor = model_.accessors[static_cast<std::size_t>(later.accessor)];
+    accessor.minValues.assign(static_cast<std::size_t>(later.components), kWidestNumber);
+    accessor.maxValues = accessor.minValues;
+    later.set = false;
+  }
+}
+
 void GlbBinary::addProducer(BytesProducer producer) {
   pieces_.push_back({{}, std::move(producer), unproduced_});
   unproduced_ = 0;
 }
 
-void GlbBinary::emit(const ByteSink& out) const {
+void GlbBinary::emit(const ByteSink& out) {
   if (unproduced_ > 0) throw std::logic_error("GLB export: views laid out without a producer");
   for (const Piece& piece : pieces_) {
     if (!piece.producer) {
@@ -115,6 +154,8 @@ void GlbBinary::emit(const ByteSink& out) const {
     });
     if (sent != piece.length) throw std::logic_error("GLB export: a producer sent fewer bytes than its views hold");
   }
+  for (const LaterBounds& later : laterBounds_)
+    if (!later.set) throw std::logic_error("GLB export: a producer left its bounds unset");
 }
 
 int GlbBinary::addVec3(const cage::Points3f& rows, int target, bool bounds) {
@@ -139,31 +180,36 @@ const std::vector<std::uint32_t>& GlbBinary::keep(std::vector<std::uint32_t> val
 }
 
 // The container as tinygltf writes it: header, JSON chunk padded with spaces,
-// binary chunk (when not empty) padded with zeros, lengths little-endian.
-void writeGlb(const tinygltf::Model& model, const GlbBinary& binary, const ByteSink& out) {
-  const std::string json = modelJson(model, binary.size());
-  const std::uint64_t jsonPadding = (4 - json.size() % 4) % 4;
-  const std::uint64_t binPadding = (4 - binary.size() % 4) % 4;
-  const std::uint64_t total = 12 + 8 + json.size() + jsonPadding +
-                              (binary.size() > 0 ? 8 + binary.size() + binPadding : 0);
+// binary chunk (when not empty) padded with zeros, lengths little-endian. The
+// JSON chunk's room is its length with every later bounds at its widest; the
+// JSON itself is written there last.
+void writeGlb(GlbBinary& binary, const GlbOutput& out) {
+  binary.widenLaterBounds();
+  const std::uint64_t room = roundUpTo4(modelJson(binary.model(), binary.size()).size());
+  const std::uint64_t binPadding = roundUpTo4(binary.size()) - binary.size();
+  const std::uint64_t total = 12 + 8 + room + (binary.size() > 0 ? 8 + binary.size() + binPadding : 0);
   if (total > 0xFFFFFFFFull) throw InputError("GLB export: the file would exceed glTF's 4 GiB limit");
 
   std::string head;
-  head.reserve(28 + json.size());
+  head.reserve(28 + room);
   putU32(head, kGlbMagic);
   putU32(head, 2);
   putU32(head, static_cast<std::uint32_t>(total));
-  putU32(head, static_cast<std::uint32_t>(json.size() + jsonPadding));
+  putU32(head, static_cast<std::uint32_t>(room));
   putU32(head, kJsonChunk);
-  head += json;
-  head.append(jsonPadding, ' ');
+  head.append(room, ' ');
   if (binary.size() > 0) {
     putU32(head, static_cast<std::uint32_t>(binary.size() + binPadding));
     putU32(head, kBinChunk);
   }
-  out(head);
-  binary.emit(out);
-  if (binary.size() > 0 && binPadding > 0) out(std::string_view("\0\0\0", binPadding));
+  out.append(head);
+  binary.emit(out.append);
+  if (binPadding > 0) out.append(std::string_view("\0\0\0", binPadding));
+
+  std::string json = modelJson(binary.model(), binary.size());
+  if (json.size() > room) throw std::logic_error("GLB export: the JSON outgrew the room kept for it");
+  json.append(room - json.size(), ' ');
+  out.overwrite(20, json);
 }
 
 }  // namespace squashpose::bake::detail

@@ -3,10 +3,18 @@
 // model whose binary buffer is never in the model. The buffer is described as
 // a list of pieces, in order: arrays of the exporter (pointed at, not copied)
 // and producers that make their bytes only when the file is written (a morph
-// target, refined again into a reused buffer). The pieces go straight to the
-// output after the JSON chunk, so the binary chunk is never in memory whole.
-// The bytes are those tinygltf's WriteGltfSceneToStream(model, stream, false,
-// true) writes for the model holding the buffer itself.
+// target, refined into a reused buffer). The pieces go straight to the output,
+// so the binary chunk is never in memory whole.
+//
+// A producer may also give the min/max of its views (a target's POSITION
+// bounds, known only once it is refined), so the JSON chunk is written last:
+// room for it is kept ahead of the binary chunk, sized for the widest text any
+// bounds can take, and the JSON goes there once every piece is out, padded
+// with trailing spaces (glTF's padding of the JSON chunk). Every target is
+// thus refined once. Without such bounds the room is exactly the JSON, and the
+// bytes are those tinygltf's WriteGltfSceneToStream(model, stream, false,
+// true) writes for the model holding the buffer itself; with them, the JSON
+// chunk is that JSON followed by spaces.
 #include <tiny_gltf.h>
 
 #include <cstdint>
@@ -18,8 +26,15 @@
 
 namespace squashpose::bake::detail {
 
-/// Where the GLB's bytes go, in order (a file, or a string for tests).
+/// Bytes in order.
 using ByteSink = std::function<void(std::string_view)>;
+
+/// Where the GLB's bytes go (a file, or a string for tests): appended in
+/// order, then the JSON chunk's text over the room kept for it.
+struct GlbOutput {
+  ByteSink append;
+  std::function<void(std::uint64_t offset, std::string_view bytes)> overwrite;
+};
 
 /// Makes the bytes of the views laid out since the previous piece, in order.
 using BytesProducer = std::function<void(const ByteSink&)>;
@@ -43,14 +58,24 @@ class GlbBinary {
   /// An accessor laid out now whose bytes a later addProducer() makes.
   int addLaterAccessor(std::size_t count, int componentType, int type, int components, int target,
                        std::vector<double> minValues = {}, std::vector<double> maxValues = {});
+  /// As addLaterAccessor(), with min/max (`components` values each) that the
+  /// producer gives through setBounds() when it makes the bytes.
+  int addLaterAccessorWithBounds(std::size_t count, int componentType, int type, int components, int target);
+  /// The min/max of an accessor of addLaterAccessorWithBounds(), from its producer.
+  void setBounds(int accessor, std::vector<double> minValues, std::vector<double> maxValues);
   /// The producer of every view addLaterAccessor() laid out since the
   /// previous piece; it must send exactly their bytes, in order.
   void addProducer(BytesProducer producer);
 
+  const tinygltf::Model& model() const { return model_; }
   std::uint64_t size() const { return size_; }
+  /// Puts every bounds a producer gives at its widest placeholder text, so
+  /// that the model's JSON is as long as it can get (writeGlb's room).
+  void widenLaterBounds();
   /// Every piece to `out`, in order. Throws std::logic_error if a producer
-  /// sends more or fewer bytes than its views hold, or one is missing.
-  void emit(const ByteSink& out) const;
+  /// sends more or fewer bytes than its views hold, one is missing, or one
+  /// leaves its bounds unset.
+  void emit(const ByteSink& out);
 
  private:
   struct Piece {
@@ -66,10 +91,16 @@ class GlbBinary {
   std::vector<std::vector<std::uint32_t>> kept_;
   std::uint64_t size_ = 0;
   std::uint64_t unproduced_ = 0;  ///< bytes laid out by addLaterAccessor() without a producer yet
+  struct LaterBounds {
+    int accessor = -1;
+    int components = 0;
+    bool set = false;  ///< by its producer, since the last widenLaterBounds()
+  };
+  std::vector<LaterBounds> laterBounds_;  ///< accessors whose producer gives their bounds
 };
 
-/// Writes `model` with `binary` as its buffer 0 as GLB to `out`. Throws
-/// InputError when tinygltf cannot serialise the model.
-void writeGlb(const tinygltf::Model& model, const GlbBinary& binary, const ByteSink& out);
+/// Writes the binary's model with the binary as its buffer 0 as GLB to `out`.
+/// Throws InputError when tinygltf cannot serialise the model.
+void writeGlb(GlbBinary& binary, const GlbOutput& out);
 
 }  // namespace squashpose::bake::detail

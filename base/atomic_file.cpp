@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <stdexcept>
 
 #include "base/error.h"
 
@@ -50,6 +51,24 @@ void AtomicFile::write(std::string_view bytes) {
   // large file overlap the making of its next bytes and commit()'s fsync has
   // only the tail left to wait for.
   startWritebackEvery(std::uint64_t(8) << 20);
+}
+
+void AtomicFile::writeAt(std::uint64_t offset, std::string_view bytes) {
+  if (fd_ < 0) throw InputError(path_ + ": cannot write: the file was already closed");
+  if (offset > written_ || bytes.size() > written_ - offset)
+    throw std::logic_error(path_ + ": writeAt past the bytes written");
+  const char* data = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {
+    const ssize_t n = ::pwrite(fd_, data, left, static_cast<off_t>(offset));
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(errno);
+    }
+    data += n;
+    offset += static_cast<std::uint64_t>(n);
+    left -= static_cast<std::size_t>(n);
+  }
 }
 
 void AtomicFile::startWritebackEvery(std::uint64_t bytes) {

@@ -22,6 +22,10 @@ class AtomicFile {
   /// Appends `bytes`. Throws InputError naming the path (disk full, …); the
   /// temporary is then removed and the file cannot be written further.
   void write(std::string_view bytes);
+  /// Replaces bytes already written, from `offset` on (a header whose content
+  /// is known only once the rest is written). Throws std::logic_error when the
+  /// range goes past bytesWritten(), InputError as write() does.
+  void writeAt(std::uint64_t offset, std::string_view bytes);
   /// Asks the disk to start writing the bytes so far, without waiting (write()
   /// does so by itself every few megabytes): a caller that commits later, or
   /// on another thread, has less left to wait for.

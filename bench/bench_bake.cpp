@@ -4,8 +4,9 @@
 // format's time per frame over the bare Rig::evaluate loop's (the work every
 // format but CSV/PNG must do anyway) — plus frames/s, and the GLB's size
 // against the OBJ sequence's for the same frames. Counters:
-// Each bake is timed three times and the fastest counts (so do the floors'
-// parts, best of five): the ball's floors are milliseconds, within noise.
+// Each bake is timed three times, each into an empty folder, and the fastest
+// counts (so do the floors' parts, best of five): the ball's floors are
+// milliseconds, within noise.
 //   frames_per_s  baked frames per second of wall time
 //   x_evaluate    time per frame / bare Rig::evaluate per frame (positions + normals)
 //   x_memcpy      time per frame / memcpy of one frame's positions + normals
@@ -318,6 +319,13 @@ void BM_Bake(benchmark::State& state, int workload, std::string format) {
   double best = 1e300;
   long peakKb = 0;
   for (auto _ : state) {
+    // Each bake writes into an empty folder, as the floors do: replacing the
+    // previous iteration's files would add the file system's freeing of them
+    // (milliseconds for a few MB here), which is not writing.
+    state.PauseTiming();
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    state.ResumeTiming();
     const bool peakKnown = resetPeakResident();
     const long before = residentKb("VmRSS");
     result = bake::bake(w.scene, options);

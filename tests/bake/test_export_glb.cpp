@@ -27,13 +27,12 @@ struct Baked {
   int instanceTargets = 0;
 };
 
-Baked bakeGlb(const Scene& scene, const Rig& rig, int threads = 2) {
+Baked bakeGlb(const Scene& scene, const Rig& rig) {
   const ShotSamples samples = sampleShot(rig, rig.frames());
   GlbOptions options;
   options.name = "cube";
   options.restCage = &scene.cage.restPositions;
   options.perVertexFrames = !scene.animation.perVertex.empty();
-  options.threads = threads;
   Baked b;
   b.bytes = exportGlb(rig, samples, options);
   // One target per enabled instance that has a shape: null instances have none.
@@ -137,11 +136,12 @@ TEST(ExportGlb, HoldsOneNamedTargetPerInstanceAndTheBakeInExtras) {
   }
 }
 
-TEST(ExportGlb, SameBytesWhateverTheThreadCount) {
+// The thread count is tested with the bake (Bake.SameSceneSameBytesWhateverTheThreads): the
+// targets are refined one after the other, each by the Refiner's own threads.
+TEST(ExportGlb, SameBytesEveryTime) {
   const Scene scene = sp::test::makeExportScene(24, true);
   const Rig rig = Rig::compile(scene);
-  EXPECT_EQ(bakeGlb(scene, rig, 1).bytes, bakeGlb(scene, rig, 2).bytes);
-  EXPECT_EQ(bakeGlb(scene, rig, 2).bytes, bakeGlb(scene, rig, 2).bytes);
+  EXPECT_EQ(bakeGlb(scene, rig).bytes, bakeGlb(scene, rig).bytes);
 }
 
 TEST(ExportGlb, DecomposesTrsExactly) {

@@ -52,6 +52,24 @@ TEST(AtomicFile, WritesThePiecesInOrder) {
   EXPECT_EQ(namesIn(dir), std::vector<std::string>{"out.bin"});
 }
 
+TEST(AtomicFile, WriteAtReplacesBytesAlreadyWrittenAndNothingElse) {
+  const fs::path dir = freshDir("write-at");
+  const fs::path path = dir / "out.bin";
+  sp::AtomicFile file(path.string());
+  const std::string large(9 << 20, 'x');  // past the first hand-over to the disk
+  file.write("head");
+  file.write(large);
+  file.write("tail");
+  file.writeAt(0, "HE");
+  file.writeAt(4 + large.size() + 2, "IL");  // the very end
+  file.writeAt(3, "");
+  EXPECT_EQ(file.bytesWritten(), 8u + large.size());
+  EXPECT_THROW(file.writeAt(4 + large.size() + 3, "IL"), std::logic_error);  // one byte past the end
+  EXPECT_THROW(file.writeAt(9 + large.size(), ""), std::logic_error);
+  file.commit();
+  EXPECT_EQ(bytesOf(path), "HEad" + large + "taIL");
+}
+
 TEST(AtomicFile, WithoutCommitTheOldFileStaysAndTheTemporaryGoes) {
   const fs::path dir = freshDir("abandon");
   const fs::path path = dir / "out.bin";
