@@ -37,19 +37,25 @@ struct TargetScratch {
   cage::Points3f positions, normals;
 };
 
-std::vector<std::uint32_t> triangles(const cage::Refiner& refiner) {
+// The refiner's faces as triangle indices, fanned (0,1,2), (0,2,3) — the
+// refiner's own split — a block of faces at a time into a small reused
+// buffer, so the GLB never holds its indices whole.
+void sendTriangles(const cage::Refiner& refiner, const detail::ByteSink& out) {
+  constexpr std::size_t kBlockFaces = 4096;
   const std::vector<int>& faces = refiner.outputFaceIndices();
-  const int n = refiner.outputVerticesPerFace();
-  if (n == 3) return std::vector<std::uint32_t>(faces.begin(), faces.end());
-  std::vector<std::uint32_t> tris;
-  tris.reserve(faces.size() / n * (n - 2) * 3);
-  for (std::size_t f = 0; f + n <= faces.size(); f += n)
-    for (int k = 1; k + 1 < n; ++k) {  // fan: (0,1,2), (0,2,3) — the refiner's own split
-      tris.push_back(faces[f]);
-      tris.push_back(faces[f + k]);
-      tris.push_back(faces[f + k + 1]);
-    }
-  return tris;
+  const std::size_t n = static_cast<std::size_t>(refiner.outputVerticesPerFace());
+  std::vector<std::uint32_t> block;
+  block.reserve(kBlockFaces * (n - 2) * 3);
+  for (std::size_t f = 0; f + n <= faces.size();) {
+    block.clear();
+    for (std::size_t end = std::min(faces.size() / n * n, f + kBlockFaces * n); f < end; f += n)
+      for (std::size_t k = 1; k + 1 < n; ++k) {
+        block.push_back(static_cast<std::uint32_t>(faces[f]));
+        block.push_back(static_cast<std::uint32_t>(faces[f + k]));
+        block.push_back(static_cast<std::uint32_t>(faces[f + k + 1]));
+      }
+    out({reinterpret_cast<const char*>(block.data()), block.size() * sizeof(std::uint32_t)});
+  }
 }
 
 // Unit normals for the base mesh (the validator requires unit NORMAL); a
@@ -243,10 +249,9 @@ void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, con
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   primitive.attributes["POSITION"] = bin.addVec3(basePositions, TINYGLTF_TARGET_ARRAY_BUFFER, true);
   primitive.attributes["NORMAL"] = bin.addVec3(baseNormals, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  const std::vector<std::uint32_t>& indices = bin.keep(triangles(refiner));
-  primitive.indices =
-      bin.addAccessor(indices.data(), indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
-                      TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  primitive.indices = bin.addLaterAccessor(std::size_t(plan.triangleCount) * 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                                           TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  bin.addProducer([&](const detail::ByteSink& out) { sendTriangles(refiner, out); });
   Value::Array targetNames;
   for (std::size_t j = 0; j < targets.size(); ++j) {
     std::map<std::string, int> attributes;

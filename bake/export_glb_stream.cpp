@@ -174,11 +174,6 @@ int GlbBinary::addVec3(const cage::Points3f& rows, int target, bool bounds) {
                      std::move(lo), std::move(hi));
 }
 
-const std::vector<std::uint32_t>& GlbBinary::keep(std::vector<std::uint32_t> values) {
-  kept_.push_back(std::move(values));  // moving a vector keeps its data where it is
-  return kept_.back();
-}
-
 // The container as tinygltf writes it: header, JSON chunk padded with spaces,
 // binary chunk (when not empty) padded with zeros, lengths little-endian. The
 // JSON chunk's room is its length with every later bounds at its widest; the

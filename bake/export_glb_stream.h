@@ -52,8 +52,6 @@ class GlbBinary {
                   int target, std::vector<double> minValues = {}, std::vector<double> maxValues = {});
   /// Float VEC3 rows, with min/max when `bounds` (POSITION requires them).
   int addVec3(const cage::Points3f& rows, int target, bool bounds);
-  /// Holds an array made only for the file until the write.
-  const std::vector<std::uint32_t>& keep(std::vector<std::uint32_t> values);
 
   /// An accessor laid out now whose bytes a later addProducer() makes.
   int addLaterAccessor(std::size_t count, int componentType, int type, int components, int target,
@@ -88,7 +86,6 @@ class GlbBinary {
 
   tinygltf::Model& model_;
   std::vector<Piece> pieces_;
-  std::vector<std::vector<std::uint32_t>> kept_;
   std::uint64_t size_ = 0;
   std::uint64_t unproduced_ = 0;  ///< bytes laid out by addLaterAccessor() without a producer yet
   struct LaterBounds {

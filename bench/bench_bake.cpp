@@ -4,9 +4,9 @@
 // format's time per frame over the bare Rig::evaluate loop's (the work every
 // format but CSV/PNG must do anyway) — plus frames/s, and the GLB's size
 // against the OBJ sequence's for the same frames. Counters:
-// Each bake is timed three times, each into an empty folder, and the fastest
-// counts (so do the floors' parts, best of five): the ball's floors are
-// milliseconds, within noise.
+// Each bake and each part of a floor is timed five times (kBestOf), each bake
+// into an empty folder, and the fastest counts: the ball's bakes and floors
+// last milliseconds, within the machine's noise.
 //   frames_per_s  baked frames per second of wall time
 //   x_evaluate    time per frame / bare Rig::evaluate per frame (positions + normals)
 //   x_memcpy      time per frame / memcpy of one frame's positions + normals
@@ -333,7 +333,7 @@ void BM_Bake(benchmark::State& state, int workload, std::string format) {
     if (peakKnown) peakKb = std::max(peakKb, residentKb("VmHWM") - before);
   }
   // Wall time without Rig::compile (done once per shot, whatever the format),
-  // the best of the iterations: the bake runs on two threads, so this
+  // the fastest of the iterations: the bake runs on two threads, so this
   // thread's CPU time says little.
   const double perBake = best;
   const double perFrame = perBake / w.frames.count();
@@ -392,7 +392,7 @@ void registerBenchmarks() {
       benchmark::RegisterBenchmark(("bake/" + workloads()[i].name + "/" + format).c_str(), BM_Bake, i,
                                    std::string(format))
           ->Unit(benchmark::kMillisecond)
-          ->Iterations(3);  // the best of three counts (BM_Bake)
+          ->Iterations(kBestOf);  // the fastest counts (BM_Bake)
     benchmark::RegisterBenchmark(("size/" + workloads()[i].name).c_str(), BM_GlbVersusObjSize, i)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 #include "base/file_io.h"
@@ -13,6 +14,7 @@
 #include "deformer/rig.h"
 #include "bake/test_export_glb_reader.h"
 #include "bake/test_export_scene.h"
+#include "cage/test_refiner_support.h"
 
 namespace sp = squashpose;
 using namespace squashpose::deformer;
@@ -133,6 +135,57 @@ TEST(ExportGlb, HoldsOneNamedTargetPerInstanceAndTheBakeInExtras) {
     rig.alphas(0, f, alphas);
     EXPECT_NEAR(w[2 * (f - 1)], alphas[0], 1e-6) << f;
     EXPECT_NEAR(w[2 * (f - 1) + 1], alphas[1], 1e-6) << f;
+  }
+}
+
+// The GLB's triangles against OpenSubdiv's own uniform refinement of the cage
+// (an independent conversion, tests/cage/test_refiner_support.h): each
+// level-L face fanned (0,1,2), (0,2,3), in face order. Quads and triangles
+// (Loop), every level, both modes; levels 5 and 6 span several of the
+// exporter's blocks of faces.
+TEST(ExportGlb, TrianglesFanOpenSubdivsRefinedFacesAtEveryLevel) {
+  for (const bool loop : {false, true}) {
+    Scene scene = sp::test::makeExportScene(12);
+    if (loop) {  // the cube's 8 vertices as 12 triangles, so its sculpts still fit
+      std::vector<int> triangles;
+      for (std::size_t f = 0; f < 6; ++f) {
+        const int* q = scene.cage.faceVertexIndices.data() + 4 * f;
+        for (int k : {0, 1, 2, 0, 2, 3}) triangles.push_back(q[k]);
+      }
+      scene.cage.faceVertexIndices = triangles;
+      scene.cage.faceVertexCounts.assign(12, 3);
+      scene.cage.scheme = sp::cage::Scheme::Loop;
+    }
+    for (int level = 0; level <= 6; ++level)
+      for (const bool limit : {false, true}) {
+        SCOPED_TRACE((loop ? "loop" : "catmark") + std::string(" level ") + std::to_string(level) +
+                     (limit ? " limit" : ""));
+        RigOptions options;
+        options.level = level;
+        options.limit = limit;
+        const Rig rig = Rig::compile(scene, options);
+        const sp::test::LoadedGlb glb = sp::test::loadGlb(bakeGlb(scene, rig).bytes);
+        const tinygltf::Primitive& p = glb.model.meshes.at(0).primitives.at(0);
+        const tinygltf::Accessor& a = glb.model.accessors.at(p.indices);
+        ASSERT_EQ(a.componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+        const tinygltf::BufferView& v = glb.model.bufferViews.at(a.bufferView);
+        std::vector<std::uint32_t> written(a.count);
+        std::memcpy(written.data(), glb.model.buffers.at(0).data.data() + v.byteOffset + a.byteOffset,
+                    written.size() * sizeof(std::uint32_t));
+
+        auto reference = sp::testing::referenceRefiner(scene.cage);
+        reference->RefineUniform(OpenSubdiv::Far::TopologyRefiner::UniformOptions(level));
+        const OpenSubdiv::Far::TopologyLevel& last = reference->GetLevel(level);
+        std::vector<std::uint32_t> expected;
+        for (int f = 0; f < last.GetNumFaces(); ++f) {
+          const OpenSubdiv::Far::ConstIndexArray face = last.GetFaceVertices(f);
+          for (int k = 1; k + 1 < face.size(); ++k)
+            for (int corner : {0, k, k + 1}) expected.push_back(static_cast<std::uint32_t>(face[corner]));
+        }
+        EXPECT_EQ(written, expected);
+        EXPECT_EQ(glb.model.accessors.at(p.attributes.at("POSITION")).count,
+                  static_cast<std::size_t>(last.GetNumVertices()));
+      }
   }
 }
 

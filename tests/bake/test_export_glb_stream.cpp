@@ -56,7 +56,7 @@ TEST(GlbStream, WritesWhatTinygltfWritesForTheSameBuffer) {
   sp::cage::Points3f rows(5, 3);
   rows << 0.1f, -2.5f, 3.0f, 1e-7f, 4.0f, -0.0f, 7.0f, 8.0f, 9.0f, -1.0f, 0.5f, 0.25f, 3e8f, -3e-8f, 1.0f;
   binary.addVec3(rows, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  const std::vector<std::uint32_t>& indices = binary.keep({0, 1, 2, 2, 3, 4, 0, 4, 1});
+  const std::vector<std::uint32_t> indices = {0, 1, 2, 2, 3, 4, 0, 4, 1};
   binary.addAccessor(indices.data(), indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                      TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   // Two views made at write time by one producer, in two sends.
