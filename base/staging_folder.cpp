@@ -69,8 +69,8 @@ std::string StagingFolder::inFinalTerms(std::string message) const {
   return message;
 }
 
-std::vector<std::string> StagingFolder::commit(const std::vector<std::string>& staged) {
-  reach(StagingStep::Staged);
+// One file needs no journal: its rename is all or nothing by itself.
+void StagingFolder::writeJournal(const std::vector<std::string>& staged) {
   std::string journal;
   for (const std::string& file : staged) journal += fs::path(file).lexically_relative(staging_).generic_string() + "\n";
   try {
@@ -82,6 +82,11 @@ std::vector<std::string> StagingFolder::commit(const std::vector<std::string>& s
     throw InputError(outDir_.string() + (reason == std::string::npos ? ": " + message : message.substr(reason)));
   }
   reach(StagingStep::Journalled);
+}
+
+std::vector<std::string> StagingFolder::commit(const std::vector<std::string>& staged) {
+  reach(StagingStep::Staged);
+  if (staged.size() > 1) writeJournal(staged);
   std::vector<std::string> moved;
   moved.reserve(staged.size());
   for (const std::string& file : staged) {

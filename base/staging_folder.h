@@ -6,12 +6,14 @@
 // it was: the staging folder, and the output folder itself when it was created
 // for this write, are removed.
 //
-// The moves themselves are journalled: before the first one, commit() writes
-// the list of files to move into the staging folder (kStagingJournalName). A
-// process killed before the journal leaves a staging folder that the next
-// write of the name (or `squashpose clean`) removes; killed after it, one that
-// they complete, moving the rest into place. Either way what a reader finds
-// once the leftovers are dealt with is all the old files or all the new ones.
+// The moves of several files are journalled: before the first one, commit()
+// writes the list of files to move into the staging folder
+// (kStagingJournalName). A process killed before the journal leaves a staging
+// folder that the next write of the name (or `squashpose clean`) removes;
+// killed after it, one that they complete, moving the rest into place. Either
+// way what a reader finds once the leftovers are dealt with is all the old
+// files or all the new ones. A single file needs no journal: its one rename
+// is all or nothing by itself.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -42,13 +44,16 @@ class StagingFolder {
   /// path, so an error names the file the user asked for.
   std::string inFinalTerms(std::string message) const;
 
-  /// Writes the journal, then moves each of `staged` (paths inside path(),
-  /// possibly in subfolders of it) to finalPath(), in order, removes the
-  /// staging folder and returns the final paths. Throws InputError naming the
-  /// final path of a file that cannot be moved.
+  /// Writes the journal (for more than one file), then moves each of
+  /// `staged` (paths inside path(), possibly in subfolders of it) to
+  /// finalPath(), in order, removes the staging folder and returns the final
+  /// paths. Throws InputError naming the final path of a file that cannot be
+  /// moved.
   std::vector<std::string> commit(const std::vector<std::string>& staged);
 
  private:
+  void writeJournal(const std::vector<std::string>& staged);
+
   std::filesystem::path outDir_;
   std::filesystem::path staging_;
   std::filesystem::path createdTop_;  ///< highest folder the constructor created, or empty
@@ -60,7 +65,7 @@ class StagingFolder {
 enum class StagingStep {
   Created,     ///< the staging folder exists, nothing is written in it yet
   Staged,      ///< every file is in the staging folder, no journal yet
-  Journalled,  ///< the journal is written, nothing is moved yet
+  Journalled,  ///< the journal is written, nothing is moved yet (several files only)
   Moved,       ///< one more file moved into place (once per file)
 };
 /// Called at every StagingStep of every staged write of this process (nullptr:

@@ -77,6 +77,33 @@ TEST(StagingFolder, FilesReachTheFolderOnlyOnCommitInSubfoldersToo) {
                                              StagingStep::Moved, StagingStep::Moved}));
 }
 
+// One file is moved by one rename, all or nothing: no journal is written.
+fs::path journalOf;
+bool journalSeenAtMove = false;
+void recordJournal(StagingStep step) {
+  steps.push_back(step);
+  if (step == StagingStep::Moved) journalSeenAtMove = fs::exists(journalOf / kStagingJournalName);
+}
+
+TEST(StagingFolder, OneFileIsMovedWithoutAJournal) {
+  const fs::path dir = scratch("one-file");
+  put(dir / "a.txt", "old a\n");
+  steps.clear();
+  setStagingStepObserver(recordJournal);
+  {
+    StagingFolder staging(dir, "a");
+    journalOf = staging.path();
+    writeFileAtomically((staging.path() / "a.txt").string(), "new a\n");
+    EXPECT_EQ(staging.commit({(staging.path() / "a.txt").string()}),
+              std::vector<std::string>{(dir / "a.txt").string()});
+  }
+  setStagingStepObserver(nullptr);
+  EXPECT_FALSE(journalSeenAtMove);
+  EXPECT_EQ(steps, (std::vector<StagingStep>{StagingStep::Created, StagingStep::Staged, StagingStep::Moved}));
+  EXPECT_EQ(names(dir), std::vector<std::string>{"a.txt"});
+  EXPECT_EQ(text(dir / "a.txt"), "new a\n");
+}
+
 TEST(StagingFolder, WithoutCommitTheFolderIsAsItWas) {
   const fs::path dir = scratch("abandon");
   put(dir / "a.txt", "old a\n");
