@@ -205,7 +205,7 @@ void Refiner::Impl::build(const Cage& cage) {
   b.uniform = refineUniformly(cage, level, !options.limit);
   b.last = &b.uniform->GetLevel(level);
   outputVertices = b.last->GetNumVertices();
-  b.corners = detail::levelFaceCorners(*b.uniform, ptexBase, scheme, level);
+  b.corners = detail::levelFaceCorners(*b.uniform, ptexBase, scheme, level, options.threads);
 
   collectOutputFaces(b);
   b.corners = {};  // vertexLoc holds what is still needed

@@ -2,14 +2,20 @@
 // the base faces down OpenSubdiv's uniform refinement, one level at a time,
 // exact in integer units of 2^-L (a child vertex is a parent corner, an edge
 // midpoint or a face centre).
+#include <algorithm>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "base/error.h"
+#include "base/parallel_for.h"
 #include "cage/refiner_impl.h"
 
 namespace squashpose::cage::detail {
 namespace {
+
+// Parent faces per item of the threads' work.
+constexpr int kFacesPerBlock = 2048;
 
 [[noreturn]] void failAt(int face) {
   throw InputError("refiner: unsupported topology around face " + std::to_string(face));
@@ -115,13 +121,14 @@ std::optional<Loc> innerCorner(const ParentFace& p, int child, Far::Index vertex
 FaceCorners childFaceCorners(const Far::TopologyLevel& pl, const Far::TopologyLevel& cl,
                              const FaceCorners& parent, bool baseLevel,
                              const std::vector<int>& ptexBase, Scheme scheme, int regularSize,
-                             std::int32_t S) {
+                             std::int32_t S, int threads) {
   FaceCorners next;
   next.corners.resize(static_cast<std::size_t>(cl.GetNumFaceVertices()));
   next.offset.assign(cl.GetNumFaces() + 1, 0);
   for (int f = 0; f < cl.GetNumFaces(); ++f)
     next.offset[f + 1] = next.offset[f] + cl.GetFaceVertices(f).size();
-  for (int pf = 0; pf < pl.GetNumFaces(); ++pf) {
+  // The corners of parent face pf's children (and only theirs).
+  auto cornersOfChildren = [&](int pf) {
     const ParentFace p{pl, pf, pl.GetFaceVertices(pf), pl.GetFaceEdges(pf), parent.of(pf),
                        scheme == Scheme::Loop ? Far::INDEX_INVALID : pl.GetFaceChildVertex(pf)};
     const bool root = baseLevel && p.size() != regularSize;  // children are the sub-faces
@@ -137,20 +144,39 @@ FaceCorners childFaceCorners(const Far::TopologyLevel& pl, const Far::TopologyLe
         next.corners[next.offset[cf] + x] = *c;
       }
     }
-  }
+  };
+  // Blocks of parent faces go to the threads. The face an error names is the
+  // first that fails in face order, so neither the result nor the error
+  // depends on the thread count.
+  const int parents = pl.GetNumFaces();
+  const int blocks = (parents + kFacesPerBlock - 1) / kFacesPerBlock;
+  std::vector<int> failedFace(static_cast<std::size_t>(blocks), -1);
+  parallelFor(blocks, threads, [&](int block) {
+    const int end = std::min(parents, (block + 1) * kFacesPerBlock);
+    for (int pf = block * kFacesPerBlock; pf < end; ++pf) {
+      try {
+        cornersOfChildren(pf);
+      } catch (const InputError&) {
+        failedFace[static_cast<std::size_t>(block)] = pf;
+        return;
+      }
+    }
+  });
+  for (const int face : failedFace)
+    if (face >= 0) failAt(face);
   return next;
 }
 
 }  // namespace
 
 FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vector<int>& ptexBase,
-                             Scheme scheme, int level) {
+                             Scheme scheme, int level, int threads) {
   const int regularSize = scheme == Scheme::Loop ? 3 : 4;
   const std::int32_t S = 1 << level;
   FaceCorners corners = baseFaceCorners(uniform.GetLevel(0), ptexBase, regularSize, S);
   for (int l = 0; l < level; ++l)
     corners = childFaceCorners(uniform.GetLevel(l), uniform.GetLevel(l + 1), corners, l == 0,
-                               ptexBase, scheme, regularSize, S);
+                               ptexBase, scheme, regularSize, S, threads);
   return corners;
 }
 

@@ -38,9 +38,11 @@ struct FaceCorners {
 
 /// The corner locations of every level-`level` face of `uniform` (refined
 /// uniformly to `level` with full topology), exact in units of 2^-level.
-/// Throws InputError on topology it cannot follow. In refiner_corners.cpp.
+/// Throws InputError on topology it cannot follow, naming the first face
+/// that fails. Runs on up to `threads` threads; the result does not depend on
+/// their number. In refiner_corners.cpp.
 FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vector<int>& ptexBase,
-                             Scheme scheme, int level);
+                             Scheme scheme, int level, int threads);
 
 struct OutputBuild;  // the build's intermediate state (refiner_build.cpp)
 
