@@ -16,9 +16,13 @@
 //     primvar_ms         Far::PrimvarRefiner level by level, positions only
 //     setup_ms, table_MB one-time construction cost and Refiner::tableBytes()
 //   Setup/limit, Setup/refined   Refiner construction, side by side with
-//     OpenSubdiv's own set-up for the same cage and options, in the same run:
+//     OpenSubdiv's own set-up for the same cage and options, in the same run,
+//     each set-up in a process of its own (this executable run again with
+//     --setup-once), as a bake, `inspect` or the viewer pays it: in one
+//     process a set-up finds the memory an earlier one freed already mapped,
+//     and on a virtual machine page faults are most of a set-up's time.
 //     ms                 best construction time of ours
-//     osd_ms             best of OpenSubdiv's: limit — TopologyRefinerFactory +
+//     osd_ms             best of OpenSubdiv's (alternating with ours): limit — TopologyRefinerFactory +
 //                        RefineAdaptive + PatchTableFactory (isolation 6, Gregory
 //                        end caps, double) and TopologyRefinerFactory +
 //                        RefineUniform(L) for the level-L vertices; refined —
@@ -40,7 +44,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
 #include <memory>
 #include <vector>
 
@@ -286,22 +294,43 @@ std::size_t osdSetup(const cage::Cage& c, bool limit) {
   return size;
 }
 
-void Setup(benchmark::State& state, bool limit) {
-  Workload& w = workload();
-  std::size_t bytes = 0;
-  double best = 1e300;
-  for (auto _ : state) {
-    const auto t0 = Clock::now();
-    cage::Refiner r(w.cage, {.level = kLevel, .limit = limit});
-    bytes = r.tableBytes();
-    benchmark::DoNotOptimize(bytes);
-    best = std::min(best, msSince(t0));
+// One set-up in this process, timed: ours (a Refiner) or OpenSubdiv's.
+double setupOnceMs(bool ours, bool limit) {
+  const cage::Cage c = bench::makeQuadSphere(kSphereK);
+  const auto t0 = Clock::now();
+  if (ours) {
+    cage::Refiner r(c, {.level = kLevel, .limit = limit});
+    benchmark::DoNotOptimize(r.tableBytes());
+  } else {
+    benchmark::DoNotOptimize(osdSetup(c, limit));
   }
-  const double osdMs = bestMs([&] { benchmark::DoNotOptimize(osdSetup(w.cage, limit)); }, 3);
+  return msSince(t0);
+}
+
+// The same in a new process of this executable (its --setup-once mode).
+double freshSetupMs(bool ours, bool limit) {
+  static const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string command = "'" + self + "' --setup-once " + (ours ? "ours" : "osd") + " " +
+                              (limit ? "limit" : "refined");
+  FILE* child = ::popen(command.c_str(), "r");
+  if (!child) throw std::runtime_error("cannot run " + command);
+  double ms = -1;
+  if (std::fscanf(child, "%lf", &ms) != 1) ms = -1;
+  if (::pclose(child) != 0 || ms < 0) throw std::runtime_error(command + " failed");
+  return ms;
+}
+
+void Setup(benchmark::State& state, bool limit) {
+  double best = 1e300, osdBest = 1e300;
+  for (auto _ : state) {  // alternating, so both meet the machine in the same moods
+    best = std::min(best, freshSetupMs(true, limit));
+    osdBest = std::min(osdBest, freshSetupMs(false, limit));
+  }
+  Workload& w = workload();
   state.counters["ms"] = best;
-  state.counters["osd_ms"] = osdMs;
-  state.counters["x_osd"] = best / osdMs;
-  state.counters["table_MB"] = static_cast<double>(bytes) / 1e6;
+  state.counters["osd_ms"] = osdBest;
+  state.counters["x_osd"] = best / osdBest;
+  state.counters["table_MB"] = static_cast<double>((limit ? w.limit : w.refined)->tableBytes()) / 1e6;
 }
 
 void SetupLimit(benchmark::State& s) { Setup(s, true); }
@@ -312,9 +341,19 @@ BENCHMARK(EvaluateRefined)->Name("Evaluate/refined")->Unit(benchmark::kMilliseco
 BENCHMARK(BaselineMemcpy)->Name("Baseline/memcpy")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BaselineEvalStencils)->Name("Baseline/EvalStencils")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BaselinePrimvarRefiner)->Name("Baseline/PrimvarRefiner")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(SetupLimit)->Name("Setup/limit")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-BENCHMARK(SetupRefined)->Name("Setup/refined")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(SetupLimit)->Name("Setup/limit")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(SetupRefined)->Name("Setup/refined")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (argc == 4 && std::strcmp(argv[1], "--setup-once") == 0) {
+    std::printf("%.6f\n", setupOnceMs(std::strcmp(argv[2], "ours") == 0, std::strcmp(argv[3], "limit") == 0));
+    return 0;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

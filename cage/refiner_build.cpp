@@ -25,9 +25,9 @@ struct OutputBuild {
   std::unique_ptr<Far::TopologyRefiner> uniform;  ///< refined uniformly to the level
   const Far::TopologyLevel* last = nullptr;       ///< its level L
   FaceCorners corners;                            ///< of level L's faces
-  std::vector<char> isOutputFace;                 ///< per level-L face
-  std::vector<char> used;                         ///< per output vertex: in an output face
-  std::vector<int> nativeFaces;                   ///< output faces, each followed by -1
+  HugePageVector<char> isOutputFace;              ///< per level-L face
+  HugePageVector<char> used;                      ///< per output vertex: in an output face
+  HugePageVector<int> nativeFaces;                ///< output faces, each followed by -1
   int nativeSize = 0;                             ///< size of the first output face
   bool mixed = false;                             ///< output faces of several sizes
   std::vector<char> needsRow;                     ///< refined value from stencil rows
@@ -336,7 +336,7 @@ void Refiner::Impl::buildCallerFaces(OutputBuild& b) {
   b.mixed = b.mixed || (b.nativeSize != 3 && b.nativeSize != 4 && b.nativeSize != 0);
   const bool tri = options.triangulate || b.mixed || b.nativeSize == 3;
   verticesPerFace = tri ? 3 : 4;
-  const std::vector<int>& native = b.nativeFaces;
+  const HugePageVector<int>& native = b.nativeFaces;
   std::size_t entries = 0;  // sized once: growing a level-6 face list costs twice its memory
   for (std::size_t i = 0, start = 0; i < native.size(); ++i)
     if (native[i] < 0) {

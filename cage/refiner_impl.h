@@ -11,6 +11,7 @@
 #include <mutex>
 #include <vector>
 
+#include "base/huge_page_allocator.h"
 #include "cage/refiner.h"
 #include "cage/refiner_pool.h"
 #include "cage/refiner_tables.h"
@@ -31,8 +32,8 @@ struct Loc {
 /// The corners of every face of one refinement level: face f's corners are
 /// corners[offset[f] .. offset[f + 1]).
 struct FaceCorners {
-  std::vector<int> offset;
-  std::vector<Loc> corners;
+  HugePageVector<int> offset;
+  HugePageVector<Loc> corners;
   const Loc* of(int face) const { return corners.data() + offset[face]; }
 };
 
