@@ -33,30 +33,10 @@ void AtomicFile::fail(int error) {
   throw InputError(path_ + ": cannot write: " + std::strerror(error));
 }
 
-void AtomicFile::write(std::string_view bytes) {
+// Every byte of `bytes` at `offset`: the file is written sequentially by
+// write(), so appending and replacing are the same positioned write.
+void AtomicFile::putBytes(std::uint64_t offset, std::string_view bytes) {
   if (fd_ < 0) throw InputError(path_ + ": cannot write: the file was already closed");
-  const char* data = bytes.data();
-  std::size_t left = bytes.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd_, data, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail(errno);
-    }
-    data += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  written_ += bytes.size();
-  // Every 8 MB the disk starts on what has come so far, so the writes of a
-  // large file overlap the making of its next bytes and commit()'s fsync has
-  // only the tail left to wait for.
-  startWritebackEvery(std::uint64_t(8) << 20);
-}
-
-void AtomicFile::writeAt(std::uint64_t offset, std::string_view bytes) {
-  if (fd_ < 0) throw InputError(path_ + ": cannot write: the file was already closed");
-  if (offset > written_ || bytes.size() > written_ - offset)
-    throw std::logic_error(path_ + ": writeAt past the bytes written");
   const char* data = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {
@@ -69,6 +49,21 @@ void AtomicFile::writeAt(std::uint64_t offset, std::string_view bytes) {
     offset += static_cast<std::uint64_t>(n);
     left -= static_cast<std::size_t>(n);
   }
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  putBytes(written_, bytes);
+  written_ += bytes.size();
+  // Every 8 MB the disk starts on what has come so far, so the writes of a
+  // large file overlap the making of its next bytes and commit()'s fsync has
+  // only the tail left to wait for.
+  startWritebackEvery(std::uint64_t(8) << 20);
+}
+
+void AtomicFile::writeAt(std::uint64_t offset, std::string_view bytes) {
+  if (offset > written_ || bytes.size() > written_ - offset)
+    throw std::logic_error(path_ + ": writeAt past the bytes written");
+  putBytes(offset, bytes);
 }
 
 void AtomicFile::startWritebackEvery(std::uint64_t bytes) {

@@ -37,6 +37,7 @@ class AtomicFile {
 
  private:
   [[noreturn]] void fail(int error);
+  void putBytes(std::uint64_t offset, std::string_view bytes);
   void startWritebackEvery(std::uint64_t bytes);
   std::string path_;
   std::string temp_;
