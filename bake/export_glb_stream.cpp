@@ -1,5 +1,6 @@
 #include "bake/export_glb_stream.h"
 
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
@@ -112,17 +113,18 @@ int GlbBinary::addLaterAccessorWithBounds(std::size_t count, int componentType, 
 }
 
 void GlbBinary::setBounds(int accessor, std::vector<double> minValues, std::vector<double> maxValues) {
-  for (LaterBounds& later : laterBounds_) {
-    if (later.accessor != accessor) continue;
-    const std::size_t components = static_cast<std::size_t>(later.components);
-    if (minValues.size() != components || maxValues.size() != components)
-      throw std::logic_error("GLB export: bounds of the wrong size for their accessor");
-    model_.accessors[static_cast<std::size_t>(accessor)].minValues = std::move(minValues);
-    model_.accessors[static_cast<std::size_t>(accessor)].maxValues = std::move(maxValues);
-    later.set = true;
-    return;
-  }
-  throw std::logic_error("GLB export: bounds for an accessor that does not take them later");
+  // laterBounds_ is in accessor order (accessors are only appended): one
+  // target's lookup does not grow with the number of targets.
+  const auto later = std::lower_bound(laterBounds_.begin(), laterBounds_.end(), accessor,
+                                      [](const LaterBounds& l, int a) { return l.accessor < a; });
+  if (later == laterBounds_.end() || later->accessor != accessor)
+    throw std::logic_error("GLB export: bounds for an accessor that does not take them later");
+  const std::size_t components = static_cast<std::size_t>(later->components);
+  if (minValues.size() != components || maxValues.size() != components)
+    throw std::logic_error("GLB export: bounds of the wrong size for their accessor");
+  model_.accessors[static_cast<std::size_t>(accessor)].minValues = std::move(minValues);
+  model_.accessors[static_cast<std::size_t>(accessor)].maxValues = std::move(maxValues);
+  later->set = true;
 }
 
 void GlbBinary::widenLaterBounds() {
