@@ -25,11 +25,6 @@ using scene::Layer;
 using deformer::Rig;
 using scene::Scene;
 
-/// Exact weights further than this outside [0, 1] are reported: a hundredth of
-/// a sculpt, inverted or added, is below what shows on screen, and reporting
-/// every rounding-level overshoot would bury the warnings that matter.
-constexpr double kWeightSlack = 0.01;
-
 ArgParser inspectParser() {
   ArgParser p("inspect", "SCENE",
               "Prints each layer's pose space (dimensions, masks, scales), every instance's raw\n"
@@ -82,6 +77,7 @@ std::string trackerText(const scene::Tracker& t) {
 std::string normalisationText(const scene::PoseSpaceSpec& p) {
   switch (p.normalisation) {
     case scene::Normalisation::StdDev: return "standard deviation over the shot";
+    case scene::Normalisation::Instances: return "standard deviation over the instance poses";
     case scene::Normalisation::None: return "none (raw units)";
     case scene::Normalisation::Explicit: return "explicit scales";
   }
@@ -102,15 +98,12 @@ void reportWeights(std::ostream& out, const Rig& rig, int l, std::vector<std::st
   if (mode != scene::WeightMode::Exact)
     out << " (solved " << readableNumber(d.exactWeightMin) << " .. " << readableNumber(d.exactWeightMax) << ")";
   out << "\n";
-  const bool below = d.exactWeightMin < -kWeightSlack, above = d.exactWeightMax > 1 + kWeightSlack;
-  if (mode == scene::WeightMode::Exact && (below || above))
-    warnings.push_back("exact weights reach " + readableNumber(d.exactWeightMin) + " .. " + readableNumber(d.exactWeightMax) +
-                       " over the shot: " +
-                       (below ? std::string("below 0 a sculpt is applied inverted") : std::string()) +
-                       (below && above ? ", " : "") +
-                       (above ? std::string("above 1 a sculpt is exaggerated") : std::string()) +
-                       "; set \"weights\": \"clamped\" (or \"normalised\") to stay within what was "
-                       "sculpted");
+  if (mode == scene::WeightMode::Exact)
+    if (const std::string w = deformer::overshootWarning(d, mode); !w.empty()) warnings.push_back(w);
+  const std::vector<std::string> returns = deformer::recurrenceLines(d);
+  out << "  comes back (weight >= " << readableNumber(deformer::kActsStrongly)
+      << " away from its own frame):" << (returns.empty() ? " nowhere\n" : "\n");
+  for (const std::string& line : returns) out << "    " << line << "\n";
 }
 
 void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
@@ -131,6 +124,7 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
       << ", " << n << " of " << layer.instances.size() << " instances enabled\n";
   out << "  tracker: " << trackerText(layer.poseSpace.tracker) << "\n  features:";
   for (const scene::Feature& f : layer.poseSpace.features) out << " " << featureText(f) << ";";
+  out << "\n  velocity: " << nameOf(scene::kDifferenceNames, layer.poseSpace.difference) << " difference";
   out << "\n  pose space: " << space.dimensionNames.size()
       << (space.dimensionNames.size() == 1 ? " dimension" : " dimensions") << ", normalised by "
       << normalisationText(layer.poseSpace) << "\n";

@@ -1,6 +1,7 @@
 #include "deformer/diagnostics.h"
 
 #include "base/number_text.h"
+#include "scene/names.h"
 #include "deformer/rig.h"
 
 namespace squashpose::deformer {
@@ -20,6 +21,44 @@ std::vector<std::string> tooCloseWarnings(const std::vector<std::string>& names,
                       readableNumber(kTooCloseInSigma) +
                       " sigma: nearly the same pose (remove one, add a pose dimension, or set "
                       "lambda)");
+  return out;
+}
+
+std::string describeSpans(const std::vector<FrameSpan>& spans, std::size_t limit) {
+  std::string out;
+  for (std::size_t i = 0; i < spans.size() && i < limit; ++i) {
+    const FrameSpan& s = spans[i];
+    if (i) out += ", ";
+    out += std::to_string(s.first);
+    if (s.last != s.first) out += ".." + std::to_string(s.last);
+    out += " (" + readableNumber(s.peakWeight);
+    if (!s.instance.empty()) out += " \"" + s.instance + "\"";
+    if (s.last != s.first) out += " at " + std::to_string(s.peakFrame);
+    out += ")";
+  }
+  if (spans.size() > limit) out += " and " + std::to_string(spans.size() - limit) + " more";
+  return out;
+}
+
+std::string overshootWarning(const LayerDiagnostics& d, scene::WeightMode mode) {
+  if (d.overshoots.empty()) return "";
+  const bool below = d.exactWeightMin < -kWeightSlack, above = d.exactWeightMax > 1 + kWeightSlack;
+  std::string what = below && above ? "below 0 a sculpt is applied inverted, above 1 exaggerated"
+                     : below        ? "below 0 a sculpt is applied inverted"
+                                    : "above 1 a sculpt is exaggerated";
+  std::string out = d.label + ": exact weights reach " + readableNumber(d.exactWeightMin) + " .. " +
+                    readableNumber(d.exactWeightMax) + " at frames " + describeSpans(d.overshoots) +
+                    " (" + what + ")";
+  if (mode == scene::WeightMode::Exact)
+    return out + "; set \"weights\": \"normalised\" (or \"clamped\") to stay within what was sculpted";
+  return out + "; the layer's \"" + scene::weightModeName(mode) + "\" weights keep them within [0, 1]";
+}
+
+std::vector<std::string> recurrenceLines(const LayerDiagnostics& d) {
+  std::vector<std::string> out;
+  for (const Recurrence& r : d.recurrences)
+    out.push_back("\"" + r.name + "\" (frame " + std::to_string(r.frame) + ") comes back at " +
+                  describeSpans(r.spans));
   return out;
 }
 
@@ -54,6 +93,9 @@ std::vector<std::string> shotWarnings(const scene::Scene& scene, const Rig& rig)
       for (const std::string& w : outOfShot[static_cast<std::size_t>(l)]) out.push_back(d.label + ": " + w);
     for (const std::string& w : d.tooClose) out.push_back(d.label + ": " + w);
     for (const std::string& w : d.warnings) out.push_back(w);
+    if (const std::string w = overshootWarning(d, rig.weightMode(l)); !w.empty() &&
+        rig.weightMode(l) == scene::WeightMode::Exact)
+      out.push_back(w);
   }
   return out;
 }

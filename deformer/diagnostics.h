@@ -23,6 +23,39 @@ struct PoseSpaceInfo {
 /// rows of Φ are nearly equal and the solve amplifies their difference.
 constexpr double kTooCloseInSigma = 0.1;
 
+/// Exact weights further than this outside [0, 1] are reported: a hundredth of
+/// a sculpt, applied inverted or beyond itself, is rounding; more is a shape the
+/// artist did not make.
+constexpr double kWeightSlack = 0.01;
+
+/// A layer whose sculpted instances' weights (after its weight mode, as
+/// magnitudes) add up to this at a frame acts there strongly: at least half a
+/// sculpt is on the cage.
+constexpr double kActsStrongly = 0.5;
+
+/// A run of frames, first..last inclusive, and the frame in it where the
+/// weight it is about is farthest from 0 (or from [0, 1], for an overshoot).
+struct FrameSpan {
+  int first = 0;
+  int last = 0;
+  int peakFrame = 0;
+  double peakWeight = 0.0;
+  std::string instance;  ///< the instance whose weight peaks there (overshoots only)
+};
+
+/// Where one sculpted instance comes back by itself: the runs of frames where
+/// the layer acts strongly and this instance has the largest weight, except the
+/// run around its own frame; a span's peak weight is the sculpts' summed
+/// weight there. What the artist checks first when the effect shows where it
+/// should not (a squash in mid-air); a null instance at a span's peak frame
+/// stops it there.
+struct Recurrence {
+  int sceneIndex = 0;  ///< into the layer's instances
+  std::string name;
+  int frame = 0;       ///< its own frame
+  std::vector<FrameSpan> spans;
+};
+
 /// Numerical facts about one layer's solve. Never silently wrong: the caller
 /// looks at these (the CLI prints warnings; the viewer shows them).
 struct LayerDiagnostics {
@@ -44,7 +77,22 @@ struct LayerDiagnostics {
   double weightMax = 0.0;
   double exactWeightMin = 0.0;
   double exactWeightMax = 0.0;
+  /// Per sculpted (non-null) instance that comes back anywhere, in scene order.
+  std::vector<Recurrence> recurrences;
+  /// The runs of frames where some exact weight leaves [-kWeightSlack, 1 + kWeightSlack].
+  std::vector<FrameSpan> overshoots;
 };
+
+/// "36..38 (0.75 at 37), 55": spans as messages list them, at most `limit`
+/// then "and N more".
+std::string describeSpans(const std::vector<FrameSpan>& spans, std::size_t limit = 6);
+
+/// The warning a layer whose exact weights overshoot deserves (empty when they
+/// do not), naming the frames; `mode` says whether the layer uses them as they are.
+std::string overshootWarning(const LayerDiagnostics& d, scene::WeightMode mode);
+
+/// One line per recurrence: `"squash" (frame 13) comes back at 36..38 (0.75 at 37)`.
+std::vector<std::string> recurrenceLines(const LayerDiagnostics& d);
 
 /// The tooClose lines for instances named `names` at `frames` with the given
 /// pose distances (N by N) and σ.

@@ -30,7 +30,11 @@ void checkRbfParameters(const scene::Layer& layer, const std::string& where) {
 
 void compilePoseSpace(const scene::Layer& layer, const LayerContext& ctx, const std::string& where,
                       CompiledLayer& out) {
-  PoseTrack track = computePoseTrack(layer.poseSpace, ctx.transforms, ctx.animation, ctx.rest, where);
+  std::vector<int> instanceFrames;
+  for (const scene::PoseInstance& inst : layer.instances)
+    if (inst.enabled) instanceFrames.push_back(inst.frame);
+  PoseTrack track =
+      computePoseTrack(layer.poseSpace, ctx.transforms, ctx.animation, ctx.rest, instanceFrames, where);
   out.info.dimensionNames = std::move(track.names);
   out.info.scales = track.scales;
   out.raw = std::move(track.raw);
@@ -143,6 +147,8 @@ void solveRbf(const scene::Layer& layer, const LayerContext& ctx, const std::str
 
   LayerDiagnostics& diag = out.diagnostics;
   diag.suggestedSigma = suggestSigma(poses);
+  if (layer.poseSpace.normalisation == scene::Normalisation::Instances)
+    diag.suggestedSigma *= kInstanceUnitsSigmaFactor;
   diag.sigma = layer.sigma.value_or(diag.suggestedSigma);
   out.rbf = GaussianRbf(poses, diag.sigma, layer.lambda, labels, where);
   diag.conditionEstimate = out.rbf.conditionEstimate();
@@ -205,22 +211,79 @@ void compileDeltas(const scene::Layer& layer, const LayerContext& ctx, const Com
   }
 }
 
-/// The range of the layer's weights over every frame of the shot, as used and as solved.
-void measureWeightRanges(CompiledLayer& layer) {
+/// Grows the last span of `spans` by `frame` when it ends the frame before,
+/// else starts a new one; the span keeps the weight farthest out (`farther`).
+void extendSpans(std::vector<FrameSpan>& spans, int frame, double weight, const std::string& instance,
+                 bool (*farther)(double, double)) {
+  if (spans.empty() || spans.back().last != frame - 1) {
+    spans.push_back({frame, frame, frame, weight, instance});
+    return;
+  }
+  FrameSpan& s = spans.back();
+  s.last = frame;
+  if (farther(weight, s.peakWeight)) {
+    s.peakFrame = frame;
+    s.peakWeight = weight;
+    s.instance = instance;
+  }
+}
+
+bool largerMagnitude(double a, double b) { return std::abs(a) > std::abs(b); }
+/// How far a weight is outside [0, 1].
+double overshootOf(double w) { return w < 0 ? -w : w > 1 ? w - 1 : 0.0; }
+bool largerOvershoot(double a, double b) { return overshootOf(a) > overshootOf(b); }
+
+/// The recurrences from each instance's spans of strong weight: every span
+/// but the one holding the instance's own frame.
+void keepRecurrences(const CompiledLayer& layer, std::vector<std::vector<FrameSpan>>& strong,
+                     LayerDiagnostics& d) {
+  for (std::size_t k = 0; k < layer.instances.size(); ++k) {
+    const CompiledInstance& ci = layer.instances[k];
+    if (ci.kind == scene::InstanceShape::Null) continue;
+    Recurrence r{ci.sceneIndex, ci.name, ci.frame, {}};
+    for (FrameSpan& s : strong[k])
+      if (ci.frame < s.first || ci.frame > s.last) r.spans.push_back(std::move(s));
+    if (!r.spans.empty()) d.recurrences.push_back(std::move(r));
+  }
+}
+
+/// Over every frame of the shot: the range of the layer's weights as used and
+/// as solved, where the sculpts act strongly (LayerDiagnostics::recurrences)
+/// and where exact weights overshoot.
+void measureWeights(CompiledLayer& layer, int firstFrame) {
   const Eigen::Index n = static_cast<Eigen::Index>(layer.instances.size());
   if (n == 0) return;
   LayerDiagnostics& d = layer.diagnostics;
   d.weightMin = d.exactWeightMin = std::numeric_limits<double>::infinity();
   d.weightMax = d.exactWeightMax = -std::numeric_limits<double>::infinity();
+  std::vector<std::vector<FrameSpan>> strong(static_cast<std::size_t>(n));
   Eigen::VectorXd used(n), exact(n);
   for (Eigen::Index f = 0; f < layer.normalised.rows(); ++f) {
+    const int frame = firstFrame + static_cast<int>(f);
     layer.rbf.alphas(layer.normalised.row(f).data(), exact);
     layerAlphas(layer, f, used);
     d.exactWeightMin = std::min(d.exactWeightMin, exact.minCoeff());
     d.exactWeightMax = std::max(d.exactWeightMax, exact.maxCoeff());
     d.weightMin = std::min(d.weightMin, used.minCoeff());
     d.weightMax = std::max(d.weightMax, used.maxCoeff());
+    // The sculpts acting together count: two stretches at 0.4 each are most
+    // of a stretch. The frame goes to the one with the largest weight.
+    Eigen::Index worst = 0, dominant = -1;
+    double together = 0.0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (layer.instances[static_cast<std::size_t>(k)].kind != scene::InstanceShape::Null) {
+        together += std::abs(used[k]);
+        if (dominant < 0 || std::abs(used[k]) > std::abs(used[dominant])) dominant = k;
+      }
+      if (overshootOf(exact[k]) > overshootOf(exact[worst])) worst = k;
+    }
+    if (dominant >= 0 && together >= kActsStrongly)
+      extendSpans(strong[static_cast<std::size_t>(dominant)], frame, together, "", largerMagnitude);
+    if (overshootOf(exact[worst]) > kWeightSlack)
+      extendSpans(d.overshoots, frame, exact[worst], layer.instances[static_cast<std::size_t>(worst)].name,
+                  largerOvershoot);
   }
+  keepRecurrences(layer, strong, d);
 }
 
 }  // namespace
@@ -263,7 +326,7 @@ CompiledLayer compileLayer(const scene::Layer& layer, int layerIndex, const Laye
   InstanceReuse reuse(previous, edited, out.carrier);
   const GatheredInstances gathered = gatherInstances(layer, ctx, where, reuse, out);
   solveRbf(layer, ctx, where, gathered.labels, out);
-  measureWeightRanges(out);
+  measureWeights(out, ctx.animation.range.first);
   compileDeltas(layer, ctx, previous, gathered.reuseFrom, out);
   return out;
 }

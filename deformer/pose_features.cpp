@@ -1,5 +1,6 @@
 #include "deformer/pose_features.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "base/error.h"
@@ -18,7 +19,7 @@ Eigen::Vector3d masked(const Eigen::Vector3d& v, const std::array<bool, 3>& m) {
 }  // namespace
 
 void differentiate(const Trajectory& x, double fps, Trajectory& velocity,
-                   Trajectory& acceleration) {
+                   Trajectory& acceleration, scene::VelocityDifference difference) {
   const Eigen::Index n = x.rows();
   velocity.setZero(n, 3);
   acceleration.setZero(n, 3);
@@ -42,6 +43,14 @@ void differentiate(const Trajectory& x, double fps, Trajectory& velocity,
         (2 * x.row(0) - 5 * x.row(1) + 4 * x.row(2) - x.row(3)) / (dt * dt);
     acceleration.row(e) =
         (2 * x.row(e) - 5 * x.row(e - 1) + 4 * x.row(e - 2) - x.row(e - 3)) / (dt * dt);
+  }
+  if (difference == scene::VelocityDifference::Central) return;
+  // One-sided first differences: backward v[t] is forward v[t-1]. The frame with
+  // no neighbour on the chosen side takes its one difference.
+  const Eigen::Index shift = difference == scene::VelocityDifference::Backward ? 1 : 0;
+  for (Eigen::Index t = 0; t < n; ++t) {
+    const Eigen::Index from = std::clamp<Eigen::Index>(t - shift, 0, n - 2);
+    velocity.row(t) = (x.row(from + 1) - x.row(from)) / dt;
   }
 }
 
@@ -78,110 +87,165 @@ Trajectory trackerTrajectory(const scene::Tracker& tracker, const std::vector<Ei
   return x;
 }
 
-PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<Eigen::Affine3d>& transforms,
-                           const scene::Animation& animation, const Points3d& rest,
-                           const std::string& where) {
-  if (spec.features.empty())
-    throw InputError(where + ": poseSpace.features: at least one feature is needed");
-  const int frames = animation.range.count();
-  const Trajectory x = trackerTrajectory(spec.tracker, transforms, animation, rest, where);
-  Trajectory v, a;
-  differentiate(x, animation.fps, v, a);
+namespace {
 
-  PoseTrack track;
-  std::vector<Eigen::VectorXd> columns;
+/// The checks of a pose space that need no sampling: one message each, naming
+/// the feature. The tracker's vertices are checked by trackerTrajectory.
+void checkPoseSpace(const scene::PoseSpaceSpec& spec, const scene::Animation& animation,
+                    const std::string& where) {
+  if (spec.features.empty())
+    throw InputError(where + ": poseSpace.features: " + std::string(scene::kNoFeaturesMessage));
   // Each dimension once: a repeated one is a duplicate column everywhere it is shown.
   if (const auto repeated = scene::firstRepeatedDimension(spec.features))
     throw InputError(where + ": poseSpace.features[" + std::to_string(repeated->feature) +
                      "]: " + scene::repeatedDimensionMessage(*repeated));
+  int dims = 0;
   for (std::size_t fi = 0; fi < spec.features.size(); ++fi) {
     const scene::Feature& f = spec.features[fi];
     const std::string fwhere = where + ": poseSpace.features[" + std::to_string(fi) + "]";
     if (scene::featureTakesMask(f.kind) && !f.mask[0] && !f.mask[1] && !f.mask[2])
       throw InputError(fwhere + ": the " + std::string(scene::featureKindName(f.kind)) +
                        " mask selects no axis");
-    const std::vector<std::string> names = scene::featureDimensionNames(f);
-    track.names.insert(track.names.end(), names.begin(), names.end());
-    switch (f.kind) {
-      case scene::FeatureKind::Position:
-      case scene::FeatureKind::Velocity:
-      case scene::FeatureKind::Acceleration: {
-        const Trajectory& src = f.kind == scene::FeatureKind::Position ? x
-                                : f.kind == scene::FeatureKind::Velocity ? v : a;
-        for (int ax = 0; ax < 3; ++ax) {
-          if (!f.mask[ax]) continue;
-          columns.push_back(src.col(ax));
-        }
-        break;
+    if (f.kind == scene::FeatureKind::Channel && !animation.channels.count(f.channel))
+      throw InputError(fwhere + ": channel \"" + f.channel + "\" not found in animation.channels");
+    dims += scene::featureDimensions(f);
+  }
+  if (spec.normalisation != scene::Normalisation::Explicit) return;
+  if (static_cast<int>(spec.scales.size()) != dims)
+    throw InputError(where + ": poseSpace.scales: " + std::to_string(spec.scales.size()) +
+                     " scales for " + std::to_string(dims) + " pose dimensions");
+  for (std::size_t d = 0; d < spec.scales.size(); ++d) {
+    const double s = spec.scales[d];
+    if (!(s > 0) || !std::isfinite(s))
+      throw InputError(where + ": poseSpace.scales[" + std::to_string(d) +
+                       "]: must be a finite number > 0, got " + std::to_string(s));
+  }
+}
+
+/// The pose dimensions of one feature, one column each, appended to `columns`.
+void appendFeatureColumns(const scene::Feature& f, const Trajectory& x, const Trajectory& v,
+                          const Trajectory& a, const scene::Animation& animation,
+                          std::vector<Eigen::VectorXd>& columns) {
+  const Eigen::Index frames = x.rows();
+  switch (f.kind) {
+    case scene::FeatureKind::Position:
+    case scene::FeatureKind::Velocity:
+    case scene::FeatureKind::Acceleration: {
+      const Trajectory& src = f.kind == scene::FeatureKind::Position ? x
+                              : f.kind == scene::FeatureKind::Velocity ? v : a;
+      for (int ax = 0; ax < 3; ++ax)
+        if (f.mask[ax]) columns.push_back(src.col(ax));
+      return;
+    }
+    case scene::FeatureKind::Speed:
+    case scene::FeatureKind::Direction: {
+      Eigen::VectorXd speed(frames);
+      for (Eigen::Index t = 0; t < frames; ++t) speed[t] = masked(v.row(t).transpose(), f.mask).norm();
+      if (f.kind == scene::FeatureKind::Speed) {
+        columns.push_back(speed);
+        return;
       }
-      case scene::FeatureKind::Speed:
-      case scene::FeatureKind::Direction: {
-        Eigen::VectorXd speed(frames);
-        for (int t = 0; t < frames; ++t) speed[t] = masked(v.row(t).transpose(), f.mask).norm();
-        if (f.kind == scene::FeatureKind::Speed) {
-          columns.push_back(speed);
-          break;
-        }
-        const double tiny = 1e-9 * (frames > 0 ? speed.maxCoeff() : 0.0);
-        for (int ax = 0; ax < 3; ++ax) {
-          if (!f.mask[ax]) continue;
-          Eigen::VectorXd d(frames);
-          for (int t = 0; t < frames; ++t) d[t] = speed[t] > tiny ? v(t, ax) / speed[t] : 0.0;
-          columns.push_back(d);
-        }
-        break;
+      const double tiny = 1e-9 * (frames > 0 ? speed.maxCoeff() : 0.0);
+      for (int ax = 0; ax < 3; ++ax) {
+        if (!f.mask[ax]) continue;
+        Eigen::VectorXd d(frames);
+        for (Eigen::Index t = 0; t < frames; ++t) d[t] = speed[t] > tiny ? v(t, ax) / speed[t] : 0.0;
+        columns.push_back(d);
       }
-      case scene::FeatureKind::Channel: {
-        auto it = animation.channels.find(f.channel);
-        if (it == animation.channels.end())
-          throw InputError(fwhere + ": channel \"" + f.channel + "\" not found in animation.channels");
-        Eigen::VectorXd c(frames);
-        for (int t = 0; t < frames; ++t) c[t] = evaluateCurve(it->second, animation.range.first + t);
-        columns.push_back(c);
-        break;
-      }
+      return;
+    }
+    case scene::FeatureKind::Channel: {
+      const scene::ScalarCurve& curve = animation.channels.at(f.channel);
+      Eigen::VectorXd c(frames);
+      for (Eigen::Index t = 0; t < frames; ++t)
+        c[t] = evaluateCurve(curve, animation.range.first + static_cast<int>(t));
+      columns.push_back(c);
+      return;
     }
   }
+}
 
-  const Eigen::Index dims = static_cast<Eigen::Index>(columns.size());
-  track.raw.resize(frames, dims);
-  for (Eigen::Index d = 0; d < dims; ++d) track.raw.col(d) = columns[static_cast<std::size_t>(d)];
+/// The population standard deviation of `values`, and whether it is
+/// distinguishable from rounding: at most 1e-12 of the values' magnitude is a
+/// constant, whose division would make rounding noise look like distance.
+struct Spread {
+  double deviation = 0.0;
+  bool constant = true;
+};
+Spread spreadOf(const Eigen::Ref<const Eigen::VectorXd>& values) {
+  if (values.size() == 0) return {};
+  const double mean = values.mean();
+  const double sd = std::sqrt((values.array() - mean).square().mean());
+  return {sd, !(sd > 1e-12 * std::max(1.0, values.cwiseAbs().maxCoeff()))};
+}
+
+/// The instance poses' rows of `raw`: one per frame of `instanceFrames` inside the shot.
+Eigen::MatrixXd instanceRows(const PoseTable& raw, const scene::FrameRange& range,
+                             const std::vector<int>& instanceFrames) {
+  std::vector<Eigen::Index> rows;
+  for (int f : instanceFrames)
+    if (f >= range.first && f <= range.last) rows.push_back(f - range.first);
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), raw.cols());
+  for (std::size_t i = 0; i < rows.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = raw.row(rows[i]);
+  return out;
+}
+
+/// Each dimension's scale s_d under the spec's normalisation (docs/design.md §3.3).
+void scaleDimensions(const scene::PoseSpaceSpec& spec, const scene::FrameRange& range,
+                     const std::vector<int>& instanceFrames, const std::string& where,
+                     PoseTrack& track) {
+  const Eigen::Index dims = track.raw.cols();
+  track.scales = Eigen::VectorXd::Ones(dims);
+  if (spec.normalisation == scene::Normalisation::None) return;
+  if (spec.normalisation == scene::Normalisation::Explicit) {
+    for (Eigen::Index d = 0; d < dims; ++d) track.scales[d] = spec.scales[static_cast<std::size_t>(d)];
+    return;
+  }
+  const Eigen::MatrixXd instances =
+      spec.normalisation == scene::Normalisation::Instances
+          ? instanceRows(track.raw, range, instanceFrames) : Eigen::MatrixXd();
+  for (Eigen::Index d = 0; d < dims; ++d) {
+    const std::string& name = track.names[static_cast<std::size_t>(d)];
+    if (instances.rows() >= 2) {
+      const Spread overInstances = spreadOf(instances.col(d));
+      if (!overInstances.constant) {
+        track.scales[d] = overInstances.deviation;
+        continue;
+      }
+      track.warnings.push_back(where + ": pose dimension \"" + name +
+                               "\" is the same at every instance; it is scaled by its spread over the shot");
+    }
+    const Spread overShot = spreadOf(track.raw.col(d));
+    if (!overShot.constant)
+      track.scales[d] = overShot.deviation;
+    else
+      track.warnings.push_back(where + ": pose dimension \"" + name +
+                               "\" is constant over the shot; its scale is 1");
+  }
+}
+
+}  // namespace
+
+PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<Eigen::Affine3d>& transforms,
+                           const scene::Animation& animation, const Points3d& rest,
+                           const std::vector<int>& instanceFrames, const std::string& where) {
+  checkPoseSpace(spec, animation, where);
+  const Trajectory x = trackerTrajectory(spec.tracker, transforms, animation, rest, where);
+  Trajectory v, a;
+  differentiate(x, animation.fps, v, a, spec.difference);
+
+  PoseTrack track;
+  std::vector<Eigen::VectorXd> columns;
+  for (const scene::Feature& f : spec.features) {
+    const std::vector<std::string> names = scene::featureDimensionNames(f);
+    track.names.insert(track.names.end(), names.begin(), names.end());
+    appendFeatureColumns(f, x, v, a, animation, columns);
+  }
+  track.raw.resize(x.rows(), static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t d = 0; d < columns.size(); ++d) track.raw.col(static_cast<Eigen::Index>(d)) = columns[d];
   if (!track.raw.allFinite())
     throw InputError(where + ": the pose contains NaN or infinity (check the animation's keys)");
-
-  track.scales = Eigen::VectorXd::Ones(dims);
-  switch (spec.normalisation) {
-    case scene::Normalisation::None:
-      break;
-    case scene::Normalisation::Explicit:
-      if (static_cast<Eigen::Index>(spec.scales.size()) != dims)
-        throw InputError(where + ": poseSpace.scales: " + std::to_string(spec.scales.size()) +
-                         " scales for " + std::to_string(dims) + " pose dimensions");
-      for (Eigen::Index d = 0; d < dims; ++d) {
-        const double s = spec.scales[static_cast<std::size_t>(d)];
-        if (!(s > 0) || !std::isfinite(s))
-          throw InputError(where + ": poseSpace.scales[" + std::to_string(d) +
-                           "]: must be a finite number > 0, got " + std::to_string(s));
-        track.scales[d] = s;
-      }
-      break;
-    case scene::Normalisation::StdDev:
-      for (Eigen::Index d = 0; d < dims; ++d) {
-        const auto col = track.raw.col(d);
-        const double mean = col.mean();
-        const double sd = std::sqrt((col.array() - mean).square().mean());
-        // A constant dimension carries no information; dividing by ~0 would make
-        // rounding noise look like distance.
-        if (sd > 1e-12 * std::max(1.0, col.cwiseAbs().maxCoeff())) {
-          track.scales[d] = sd;
-        } else {
-          track.warnings.push_back(where + ": pose dimension \"" +
-                                   track.names[static_cast<std::size_t>(d)] +
-                                   "\" is constant over the shot; its scale is 1");
-        }
-      }
-      break;
-  }
+  scaleDimensions(spec, animation.range, instanceFrames, where, track);
   track.normalised = track.raw * track.scales.cwiseInverse().asDiagonal();
   return track;
 }

@@ -25,8 +25,11 @@ using PoseTable = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 /// (∓3x0 ± 4x1 ∓ x2)/2Δt and (2x0-5x1+4x2-x3)/Δt² (the 3-point (x0-2x1+x2)/Δt²
 /// with 3 frames). All of these are exact for quadratic trajectories. With 2
 /// frames velocity is the one difference and acceleration 0; with 1, both 0.
-void differentiate(const Trajectory& x, double fps, Trajectory& velocity,
-                   Trajectory& acceleration);
+/// `difference` Backward takes velocity as (x[t]-x[t-1])/Δt and Forward as
+/// (x[t+1]-x[t])/Δt, the first (last) frame taking its one difference; the
+/// acceleration is the central second difference whatever the velocity's.
+void differentiate(const Trajectory& x, double fps, Trajectory& velocity, Trajectory& acceleration,
+                   scene::VelocityDifference difference = scene::VelocityDifference::Central);
 
 /// World-space tracker position at each frame of `range` (frames by 3):
 /// Origin is M(t)·0; Vertex is M(t)·base(t)[v]; Centroid the mean of its vertices'
@@ -54,12 +57,18 @@ struct PoseTrack {
 ///   enabled axis, and 0 where its length is below 1e-9 of its largest value over
 ///   the shot (at rest there is no direction);
 /// - Channel: the channel curve's value at the frame.
+/// Velocity (and so speed and direction) is taken by spec.difference.
 /// Normalisation: StdDev divides by the population standard deviation over the
-/// shot's frames (a constant dimension gets scale 1 and a warning); None by 1;
-/// Explicit by spec.scales. Throws InputError (prefixed by `where`) for no
-/// features, a mask with no axis, an unknown channel, or bad explicit scales.
+/// shot's frames (a constant dimension gets scale 1 and a warning); Instances
+/// by the population standard deviation over the poses at `instanceFrames`
+/// (the layer's enabled instances; frames outside the shot are left out), and
+/// where fewer than two instances or one value at all of them, by StdDev's
+/// scale (with a warning when there are two or more); None by 1; Explicit by
+/// spec.scales. Throws InputError (prefixed by `where`) for no features, a
+/// repeated dimension, a mask with no axis, an unknown channel, or bad
+/// explicit scales, before anything is sampled.
 PoseTrack computePoseTrack(const scene::PoseSpaceSpec& spec, const std::vector<Eigen::Affine3d>& transforms,
                            const scene::Animation& animation, const Points3d& rest,
-                           const std::string& where);
+                           const std::vector<int>& instanceFrames, const std::string& where);
 
 }  // namespace squashpose::deformer

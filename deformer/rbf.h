@@ -36,6 +36,16 @@ std::vector<std::pair<int, int>> coincidentPoses(const Eigen::Ref<const Eigen::M
 /// under the default normalisation).
 double suggestSigma(const Eigen::Ref<const Eigen::MatrixXd>& poses);
 
+/// What suggestSigma is multiplied by when the pose space is scaled by the
+/// instances' own spread (Normalisation::Instances, docs/design.md §3.9). In
+/// those units every dimension has unit spread over the instances, so
+/// neighbouring instances sit about two units apart and a kernel that wide
+/// reaches frames well outside the sculpted poses (a low bounce's apex takes
+/// the take-off's stretch); at 0.6 of the spacing a neighbour sits at
+/// φ = e^{-1/0.72} ≈ 0.25. On the first-shot ball 0.55 to 0.65 passes every
+/// check for both keyings and every variant studied; 0.5 and 0.7 do not.
+inline constexpr double kInstanceUnitsSigmaFactor = 0.6;
+
 /// How an instance is named in messages: `instances[2] "squash" (frame 12)`.
 struct RbfLabel {
   int index = 0;  ///< index in the scene layer's instance list

@@ -8,6 +8,7 @@
 
 #include "bindings.h"
 #include "bind_arrays.h"
+#include "deformer/diagnostics.h"
 #include "deformer/rig.h"
 #include "deformer/shot_samples.h"
 
@@ -83,6 +84,21 @@ py::array alphas(const PyRig& r, int layer, int frame) {
   return adoptVector(std::move(a));
 }
 
+/// Frame spans as dicts: first, last, peak_frame, peak_weight (and instance, for overshoots).
+py::list spanList(const std::vector<deformer::FrameSpan>& spans) {
+  py::list out;
+  for (const deformer::FrameSpan& s : spans) {
+    py::dict item;
+    item["first"] = s.first;
+    item["last"] = s.last;
+    item["peak_frame"] = s.peakFrame;
+    item["peak_weight"] = s.peakWeight;
+    if (!s.instance.empty()) item["instance"] = s.instance;
+    out.append(item);
+  }
+  return out;
+}
+
 py::dict diagnostics(const PyRig& r, int layer) {
   r.checkLayer(layer);
   const deformer::LayerDiagnostics& d = r.rig.diagnostics(layer);
@@ -94,6 +110,18 @@ py::dict diagnostics(const PyRig& r, int layer) {
   out["warnings"] = d.warnings;
   out["weight_range"] = py::make_tuple(d.weightMin, d.weightMax);
   out["exact_weight_range"] = py::make_tuple(d.exactWeightMin, d.exactWeightMax);
+  out["overshoots"] = spanList(d.overshoots);
+  out["overshoot_warning"] = deformer::overshootWarning(d, r.rig.weightMode(layer));
+  py::list recurrences;
+  for (const deformer::Recurrence& rec : d.recurrences) {
+    py::dict item;
+    item["instance"] = rec.sceneIndex;
+    item["name"] = rec.name;
+    item["frame"] = rec.frame;
+    item["spans"] = spanList(rec.spans);
+    recurrences.append(item);
+  }
+  out["recurrences"] = recurrences;
   return out;
 }
 
@@ -184,7 +212,9 @@ void bindRig(py::module_& m) {
           py::arg("layer"))
       .def("diagnostics", &diagnostics, py::arg("layer"),
            "dict: sigma, suggested_sigma, condition_estimate, pose_distances (N, N), warnings, "
-           "weight_range and exact_weight_range (min, max) over the shot")
+           "weight_range and exact_weight_range (min, max) over the shot, overshoots (frame spans "
+           "where exact weights leave [0, 1]) and overshoot_warning, recurrences (per sculpted "
+           "instance, the frame spans away from its own frame where it acts with weight >= 0.5)")
       .def(
           "raw_pose",
           [](const PyRig& r, int layer, int frame) {

@@ -8,6 +8,7 @@
 #include "bindings.h"
 #include "bind_arrays.h"
 #include "scene/scene_io.h"
+#include "scene/starter_scene.h"
 
 namespace squashpose::python {
 
@@ -52,7 +53,12 @@ void bindEnums(py::module_& m) {
   py::enum_<Normalisation>(m, "Normalisation")
       .value("STDDEV", Normalisation::StdDev)
       .value("NONE", Normalisation::None)
-      .value("EXPLICIT", Normalisation::Explicit);
+      .value("EXPLICIT", Normalisation::Explicit)
+      .value("INSTANCES", Normalisation::Instances);
+  py::enum_<VelocityDifference>(m, "Difference")
+      .value("CENTRAL", VelocityDifference::Central)
+      .value("BACKWARD", VelocityDifference::Backward)
+      .value("FORWARD", VelocityDifference::Forward);
   py::enum_<WeightMode>(m, "WeightMode")
       .value("EXACT", WeightMode::Exact)
       .value("CLAMPED", WeightMode::Clamped)
@@ -85,11 +91,14 @@ void bindPoseSpace(py::module_& m) {
       .def_readwrite("channel", &Feature::channel);
   py::class_<PoseSpaceSpec>(m, "PoseSpace")
       .def(py::init([](Tracker tracker, std::vector<Feature> features, Normalisation normalisation,
-                       std::vector<double> scales) {
-             return PoseSpaceSpec{std::move(tracker), std::move(features), normalisation, std::move(scales)};
+                       std::vector<double> scales, VelocityDifference difference) {
+             return PoseSpaceSpec{std::move(tracker), std::move(features), normalisation, std::move(scales),
+                                  difference};
            }),
            py::arg("tracker") = Tracker{}, py::arg("features") = std::vector<Feature>{},
-           py::arg("normalisation") = Normalisation::StdDev, py::arg("scales") = std::vector<double>{})
+           py::arg("normalisation") = Normalisation::StdDev, py::arg("scales") = std::vector<double>{},
+           py::arg("difference") = VelocityDifference::Central)
+      .def_readwrite("difference", &PoseSpaceSpec::difference)
       .def_readwrite("tracker", &PoseSpaceSpec::tracker)
       .def_readwrite("features", &PoseSpaceSpec::features, "list copy")
       .def_readwrite("normalisation", &PoseSpaceSpec::normalisation)
@@ -324,6 +333,9 @@ void bindScene(py::module_& m) {
   bindPoseSpace(m);
   bindLayer(m);
   bindSceneClass(m);
+  m.def("new_layer", &scene::makeStarterLayer, py::arg("name"),
+        "A layer with what every new layer starts with (the bouncing-ball pose space, "
+        "normalised weights, no instances), as `squashpose init` and the viewer make it.");
   m.def("load_scene", &loadScene, py::arg("path"), "Reads a scene file and what it refers to.");
   m.def("parse_scene", &parseScene, py::arg("text"), py::arg("path"),
         "A scene from JSON text; `path` names it in messages and is the base of its relative paths.");

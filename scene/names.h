@@ -39,9 +39,17 @@ inline constexpr std::array<Named<TrackerKind>, 3> kTrackerNames = {{
 }};
 
 /// The named normalisations; Explicit is written as an array of scales instead.
-inline constexpr std::array<Named<Normalisation>, 2> kNormalisationNames = {{
+inline constexpr std::array<Named<Normalisation>, 3> kNormalisationNames = {{
     {"stddev", Normalisation::StdDev},
     {"none", Normalisation::None},
+    {"instances", Normalisation::Instances},
+}};
+
+/// A pose space's `difference`: how velocity (and so speed and direction) is taken.
+inline constexpr std::array<Named<VelocityDifference>, 3> kDifferenceNames = {{
+    {"central", VelocityDifference::Central},
+    {"backward", VelocityDifference::Backward},
+    {"forward", VelocityDifference::Forward},
 }};
 
 /// A carrier is written "cage" or {"lattice": {...}}.

@@ -3,11 +3,15 @@
 // rig and every output that labels them (CSV columns, inspect, the viewer).
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scene/scene.h"
 
 namespace squashpose::scene {
+
+/// What a pose space without features is told, after its path, wherever it is refused.
+inline constexpr std::string_view kNoFeaturesMessage = "a pose space needs at least one feature";
 
 /// The dimensions one feature adds, in x, y, z order whatever order its mask
 /// was written in: "position.x", "velocity.y", "direction.z", "speed", or the

@@ -117,9 +117,19 @@ struct Feature {
 };
 
 enum class Normalisation {
-  StdDev,    ///< divide each dimension by its standard deviation over the shot (default)
-  None,      ///< raw units
-  Explicit,  ///< divide by PoseSpaceSpec::scales
+  StdDev,     ///< divide each dimension by its standard deviation over the shot (file default)
+  None,       ///< raw units
+  Explicit,   ///< divide by PoseSpaceSpec::scales
+  Instances,  ///< divide by the dimension's standard deviation over the instance poses (new layers)
+};
+
+/// How the tracker's velocity is taken at a frame (docs/design.md §3.2). The
+/// acceleration is always the central second difference, the change of velocity
+/// across the frame: a contact's impulse lands on the contact frame.
+enum class VelocityDifference {
+  Central,   ///< (x[t+1] - x[t-1]) / 2Δt: smooth, but averages a bounce's arrival and departure (file default)
+  Backward,  ///< (x[t] - x[t-1]) / Δt: the motion arriving at the frame (new layers)
+  Forward,   ///< (x[t+1] - x[t]) / Δt: the motion leaving the frame
 };
 
 struct PoseSpaceSpec {
@@ -127,6 +137,7 @@ struct PoseSpaceSpec {
   std::vector<Feature> features;                      ///< at least one
   Normalisation normalisation = Normalisation::StdDev;
   std::vector<double> scales;  ///< Explicit only: one per pose dimension, > 0
+  VelocityDifference difference = VelocityDifference::Central;
 };
 
 // ------------------------------------------------------------------ carriers

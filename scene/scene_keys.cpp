@@ -14,7 +14,7 @@ const std::vector<SceneKeyPlace>& sceneKeyPlaces() {
       {"animation.channels.*", {"interpolation", "keys"}},
       {"animation.channels.*.keys[]", {"frame", "value", "in", "out"}},
       {"layers[]", {"name", "enabled", "pose", "sigma", "lambda", "weights", "carrier", "instances"}},
-      {"layers[].pose", {"tracker", "features", "normalise"}},
+      {"layers[].pose", {"tracker", "features", "difference", "normalise"}},
       {"layers[].pose.tracker", {"vertex", "centroid"}},
       {"layers[].pose.features[]", {"type", "mask", "name"}},
       {"layers[].carrier", {"lattice"}},

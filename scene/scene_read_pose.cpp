@@ -16,7 +16,7 @@ void SceneReader::readPose(const Json& v, const std::string& path, PoseSpaceSpec
   bool dimensionsKnown = true;
   if (v.contains("features") && r_.array(v["features"], childPath(path, "features"))) {
     const Json& features = v["features"];
-    if (features.empty()) r_.problem(childPath(path, "features"), "a pose space needs at least one feature");
+    if (features.empty()) r_.problem(childPath(path, "features"), std::string(kNoFeaturesMessage));
     for (std::size_t i = 0; i < features.size(); ++i) {
       Feature f;
       if (readFeature(features[i], indexPath(childPath(path, "features"), i), f)) {
@@ -33,6 +33,9 @@ void SceneReader::readPose(const Json& v, const std::string& path, PoseSpaceSpec
     if (const auto repeated = firstRepeatedDimension(pose.features))
       r_.problem(indexPath(childPath(path, "features"), static_cast<std::size_t>(repeated->feature)),
                  repeatedDimensionMessage(*repeated));
+  if (v.contains("difference"))
+    if (auto d = r_.choice(v["difference"], childPath(path, "difference"), kDifferenceNames))
+      pose.difference = *d;
   if (v.contains("normalise"))
     readNormalise(v["normalise"], childPath(path, "normalise"), pose,
                   dimensionsKnown ? std::optional<int>(dimensions) : std::nullopt);
@@ -154,7 +157,8 @@ void SceneReader::readNormalise(const Json& v, const std::string& path, PoseSpac
     return;
   }
   if (!v.is_array()) {
-    r_.problem(path, "expected \"stddev\", \"none\" or an array of scales, got " + describeJson(v));
+    r_.problem(path, "expected \"stddev\", \"instances\", \"none\" or an array of scales, got " +
+                         describeJson(v));
     return;
   }
   pose.normalisation = Normalisation::Explicit;

@@ -132,10 +132,14 @@ Json poseJson(const PoseSpaceSpec& p) {
   Json normalise;
   switch (p.normalisation) {
     case Normalisation::StdDev:
+    case Normalisation::Instances:
     case Normalisation::None: normalise = named(nameOf(kNormalisationNames, p.normalisation)); break;
     case Normalisation::Explicit: normalise = p.scales; break;
   }
-  return {{"tracker", tracker}, {"features", features}, {"normalise", normalise}};
+  return {{"tracker", tracker},
+          {"features", features},
+          {"difference", named(nameOf(kDifferenceNames, p.difference))},
+          {"normalise", normalise}};
 }
 
 Json instanceJson(const PoseInstance& i, const std::string& sculptRef) {

@@ -38,9 +38,11 @@ Layer makeStarterLayer(const std::string& name) {
   layer.poseSpace.tracker.kind = TrackerKind::Origin;
   constexpr int kUp = 1;  // scenes are Y-up
   layer.poseSpace.features = {axisFeature(FeatureKind::Position, kUp),
-                              axisFeature(FeatureKind::Direction, kUp),
-                              Feature{FeatureKind::Speed, {true, true, true}, ""}};
-  layer.poseSpace.normalisation = Normalisation::StdDev;
+                              axisFeature(FeatureKind::Velocity, kUp),
+                              axisFeature(FeatureKind::Acceleration, kUp)};
+  layer.poseSpace.difference = VelocityDifference::Backward;
+  layer.poseSpace.normalisation = Normalisation::Instances;
+  layer.weights = WeightMode::Normalised;
   return layer;
 }
 

@@ -15,18 +15,20 @@ struct StarterOptions {
   std::string layerName = "squash-stretch";  ///< the one layer's name
 };
 
-/// A layer with the starter pose space: the object's origin tracked for height
-/// (position y), vertical direction (direction y) and speed, normalised by
-/// standard deviation, σ left to the suggestion, no instances. What a starter
-/// scene's layer is, and what the viewer adds as a new layer.
+/// A new layer: the one source of what a layer starts with, in `init`, the
+/// viewer's Add layer, the Python module's `new_layer` and the Blender add-on.
+/// The pose space tells a bounce's contact from the frames around it and from
+/// its apex (docs/design.md §3.9): the object's origin tracked for height
+/// (position y), vertical velocity arriving at the frame (velocity y, backward
+/// difference) and vertical acceleration (acceleration y, the contact's
+/// impulse), each scaled by its spread over the instance poses; normalised
+/// weights (no shape beyond the sculpts); σ left to the suggestion; no instances.
 Layer makeStarterLayer(const std::string& name);
 
 /// A scene for the cage file `cagePath` (loaded here, OBJ/OFF/PLY), to be saved
 /// as `scenePath`: the cage referenced relative to the scene's folder, an
-/// unanimated shot of `options.frames`, and one enabled cage layer whose pose
-/// space tracks the object's origin with the paper's three features — height
-/// (position y), vertical direction (direction y) and speed — normalised by
-/// standard deviation, σ left to the suggestion, no instances yet. Throws
+/// unanimated shot of `options.frames`, and one enabled cage layer as
+/// makeStarterLayer makes it, no instances yet. Throws
 /// InputError for a bad cage, fps or frame range.
 Scene makeStarterScene(const std::string& cagePath, const std::string& scenePath,
                        const StarterOptions& options = {});

@@ -145,12 +145,15 @@ def make_ball():
         },
         "layers": [
             {"name": "squash-stretch", "enabled": True,
+             # A new layer's pose space as it comes (docs/design.md §3.9):
+             # nothing here is tuned by hand.
              "pose": {"tracker": "origin",
                       "features": [{"type": "position", "mask": "y"},
-                                   {"type": "direction", "mask": "y"},
-                                   {"type": "speed"}],
-                      "normalise": BALL_SCALES},
-             "sigma": BALL_SIGMA, "lambda": 0.0,
+                                   {"type": "velocity", "mask": "y"},
+                                   {"type": "acceleration", "mask": "y"}],
+                      "difference": "backward",
+                      "normalise": "instances"},
+             "lambda": 0.0, "weights": "normalised",
              "carrier": "cage",
              "instances": [
                  {"name": "stretch-before", "frame": c0 - 1, "sculpt": "ball_stretch_before.obj"},
@@ -162,7 +165,9 @@ def make_ball():
                       "features": [{"type": "channel", "name": "time_since_contact"},
                                    {"type": "speed"}],
                       "normalise": WOBBLE_SCALES},
-             "sigma": WOBBLE_SIGMA, "lambda": 0.0,
+             # Clamped: the exact weights dip to -0.06 between the wobble and its
+             # nulls, an inverted wobble no one sculpted.
+             "sigma": WOBBLE_SIGMA, "lambda": 0.0, "weights": "clamped",
              "carrier": "cage",
              "instances": [
                  {"name": "impact", "frame": c0, "null": True},
@@ -175,15 +180,6 @@ def make_ball():
     return scene
 
 
-# Pose-space scales (explicit normalisation), in the units of each dimension:
-# height in metres, vertical direction (-1, 0, 1), speed in m/s. The standard
-# deviation would measure height against the whole 1.7 m drop, and then a ball
-# a few centimetres above the ground on a later, slower bounce sits closer to
-# the contact pose than the contact of that bounce does (the contact frame's
-# central-difference velocity still points down): it squashes in mid-air.
-# Measuring height in 3 cm steps keeps the squash on the ground.
-BALL_SCALES = [0.03, 1.5, 0.7]
-BALL_SIGMA = 1.0
 # Wobble: time since contact in 0.1 s steps, speed in m/s.
 WOBBLE_SCALES = [0.1, 1.0]
 WOBBLE_SIGMA = 1.0

@@ -170,7 +170,9 @@ TEST(Inspect, ReportsTheWeightRangeAndWarnsWhenExactWeightsLeaveZeroOne) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("weights: exact, over the shot -"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("below 0 a sculpt is applied inverted"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("set \"weights\": \"clamped\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("set \"weights\": \"normalised\" (or \"clamped\")"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("exact weights reach -"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" at frames "), std::string::npos) << "the overshoot names its frames\n" << r.out;
 
   clitest::writeFileForTest(dir / "clamped.json",
                             droppingBall(cage, R"("sigma": 0.5, "weights": "clamped",)", instances));

@@ -4,10 +4,12 @@
 // of it as the bounces decay, and die out as the ball comes to rest.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "deformer/rig.h"
+#include "scene/starter_scene.h"
 #include "fixtures.h"
 
 using namespace squashpose;
@@ -140,4 +142,193 @@ TEST(BouncingBall, DeformationReappearsOnLaterBouncesSmallerAndDiesOut) {
   for (int f = ball.contacts.back() + 1; f < frames; ++f) EXPECT_LT(std::abs(at(f)), 0.02 * first) << f;
   // High in the air the ball is round.
   EXPECT_LT(std::abs(at(0)), 1e-3 * first);
+}
+
+// ---------------------------------------------------------------------------
+// The first shot an animator makes (docs/examples.md, docs/blender.md): a ball
+// keyed as Blender keys it, three sculpts on the first bounce and a null where
+// it rests, and a new layer's every default. Nothing is tuned.
+namespace {
+
+/// Blender's F-curves for the keys below, in closed form: a segment's handles
+/// reach a third of the way along in frames, so frame is linear in the curve
+/// parameter and the value is the cubic Bézier of its four heights. An
+/// auto-clamped handle at an extreme is flat; a Vector handle points a third of
+/// the way to the neighbouring key (a kink: the bounce).
+struct Key {
+  int frame;
+  double value;
+  bool vectorHandles;
+};
+
+double bezierCurve(const std::vector<Key>& keys, double f) {
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+    const Key& a = keys[k];
+    const Key& b = keys[k + 1];
+    if (f < a.frame || f > b.frame) continue;
+    const double s = (f - a.frame) / (b.frame - a.frame);
+    const double c0 = a.vectorHandles ? a.value + (b.value - a.value) / 3 : a.value;
+    const double c1 = b.vectorHandles ? b.value + (a.value - b.value) / 3 : b.value;
+    const double u = 1 - s;
+    return u * u * u * a.value + 3 * u * u * s * c0 + 3 * u * s * s * c1 + s * s * s * b.value;
+  }
+  return f < keys.front().frame ? keys.front().value : keys.back().value;
+}
+
+constexpr double kHalf = 0.25;     // the ball of the Blender walkthrough has radius 0.25
+constexpr double kContact = kHalf; // its bottom on the ground
+constexpr int kContacts[] = {13, 37, 55};
+constexpr int kApexes[] = {25, 46};
+
+/// The shot: drop from 2, contacts at 13, 37 and 55, apexes 1.2 and
+/// 0.6, at rest from 55; X travels 0 → 3 over frames 1..72 with Blender's
+/// default ease. `vector`: Vector handles at the contacts.
+Scene firstShot(bool vector) {
+  const std::vector<Key> height = {{1, 2.0, false},       {13, kContact, vector}, {25, 1.2, false},
+                                   {37, kContact, vector}, {46, 0.6, false},      {55, kContact, vector},
+                                   {72, kContact, false}};
+  const std::vector<Key> forward = {{1, 0.0, false}, {72, 3.0, false}};
+  Scene s = test::makeScene(1, 72, [&](int f) {
+    return Eigen::Vector3d(bezierCurve(forward, f), bezierCurve(height, f), 0);
+  });
+  s.cage = test::makeCube(kHalf);
+  Layer l = makeStarterLayer("squash-stretch");
+  // Volume-kept sculpts with the height/width ratios r = s^1.5; the
+  // squash about the bottom, as an artist pushes a ball into the ground.
+  auto stretched = [](double ratio) {
+    const double s = std::pow(ratio, 2.0 / 3.0);
+    Points3d p = test::makeCube(kHalf).restPositions;
+    p.col(0) /= std::sqrt(s);
+    p.col(1) *= s;
+    p.col(2) /= std::sqrt(s);
+    return p;
+  };
+  Points3d squash = stretched(0.42);
+  squash.col(1).array() += -kHalf - squash.col(1).minCoeff();
+  l.instances = {test::sculpt("stretch-before", 12, stretched(1.59)), test::sculpt("squash", 13, squash),
+                 test::sculpt("stretch-after", 14, stretched(1.48)), test::nullInstance("at-rest", 70)};
+  s.layers = {l};
+  return s;
+}
+
+/// Height over width of the evaluated cage at every frame of the shot (index = frame).
+std::vector<double> heightOverWidth(const Scene& s) {
+  RigOptions o;
+  o.buildRefiner = false;
+  const Rig rig = Rig::compile(s, o);
+  auto ws = rig.makeWorkspace();
+  Points3d cage(8, 3);
+  std::vector<double> out(static_cast<std::size_t>(s.animation.range.last) + 1, 0.0);
+  for (int f = s.animation.range.first; f <= s.animation.range.last; ++f) {
+    rig.evaluateCage(f, *ws, cage);
+    const double h = cage.col(1).maxCoeff() - cage.col(1).minCoeff();
+    const double w = cage.col(0).maxCoeff() - cage.col(0).minCoeff();
+    out[static_cast<std::size_t>(f)] = h / w;
+  }
+  return out;
+}
+
+}  // namespace
+
+class FirstShot : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FirstShot, SquashesOnEveryContactAndNowhereElse) {
+  const std::vector<double> r = heightOverWidth(firstShot(GetParam()));
+  auto at = [&](int f) { return r[static_cast<std::size_t>(f)]; };
+  EXPECT_NEAR(at(12), 1.59, 1e-9);
+  EXPECT_NEAR(at(13), 0.42, 1e-9);
+  EXPECT_NEAR(at(14), 1.48, 1e-9);
+  // The effect comes back by itself on the later contacts, dying out.
+  EXPECT_LE(at(37), 0.85);
+  EXPECT_GE(at(55), at(37));
+  EXPECT_LT(at(55), 0.95);
+  // "Squashed" and "round" as the outcome measures them: 5% from round.
+  for (int c : kContacts) {
+    SCOPED_TRACE("contact " + std::to_string(c));
+    EXPECT_GE(at(c - 1), 0.95) << "squashed before it touches the ground";
+  }
+  EXPECT_GT(at(38), 1.05) << "stretched as it leaves the ground";
+  for (int a : kApexes) EXPECT_NEAR(at(a), 1.0, 0.05) << "apex " << a;
+  for (int f = 1; f <= 72; ++f) {
+    EXPECT_GE(at(f), 0.42 - 1e-9) << f;
+    EXPECT_LE(at(f), 1.59 + 1e-9) << f;
+  }
+  for (int f = 56; f <= 72; ++f) EXPECT_NEAR(at(f), 1.0, 1e-3) << "at rest, frame " << f;
+}
+
+INSTANTIATE_TEST_SUITE_P(BlenderKeys, FirstShot, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "VectorContacts" : "DefaultBezier"; });
+
+TEST(FirstShot, OldStarterPoseSpaceFailsTheShot) {
+  // What a new layer was before: height, direction and speed over the shot's
+  // spread, central differences, exact weights. The shot shows why it changed:
+  // the second contact stretches instead of squashing.
+  Scene s = firstShot(false);
+  Layer& l = s.layers[0];
+  l.poseSpace.features = {{FeatureKind::Position, {false, true, false}, ""},
+                          {FeatureKind::Direction, {false, true, false}, ""},
+                          {FeatureKind::Speed, {true, true, true}, ""}};
+  l.poseSpace.difference = VelocityDifference::Central;
+  l.poseSpace.normalisation = Normalisation::StdDev;
+  l.weights = WeightMode::Exact;
+  const std::vector<double> r = heightOverWidth(s);
+  EXPECT_GT(r[37], 0.95);
+}
+// The physically simulated ball of the first test, with a new layer's every
+// default instead of hand-set scales and σ. Its first contact is fast (8 m/s:
+// the ball falls 0.34 m in the frame before it), so the apexes of the later,
+// low hops are nearer the take-off's pose than the rest's and take its
+// stretch. The diagnostics name those frames (what `inspect`, the viewer and
+// the add-on show), and a null at each named peak — the one click they offer —
+// makes the ball round there, while every contact still squashes less and less.
+TEST(BouncingBall, ANewLayersDefaultsAndTheNullsTheDiagnosticsAskFor) {
+  const int frames = 150;
+  const Ball ball = simulate(frames);
+  Scene s = test::makeScene(0, frames - 1, [&](int f) {
+    return Eigen::Vector3d(0, ball.height[static_cast<std::size_t>(f)], 0);
+  }, kFps);
+  Layer l = makeStarterLayer("squash-stretch");
+  const int c1 = ball.contacts[0];
+  Points3d squash = test::scaledCube(1.3, 0.6, 1.3);
+  squash.col(1).array() += -0.5 - squash.col(1).minCoeff();
+  l.instances = {test::sculpt("anticipation", c1 - 1, test::scaledCube(0.85, 1.35, 0.85)),
+                 test::sculpt("squash", c1, squash),
+                 test::sculpt("follow-through", c1 + 1, test::scaledCube(0.85, 1.35, 0.85)),
+                 test::nullInstance("at-rest", frames - 1)};
+  s.layers = {l};
+  auto apexOf = [&](std::size_t b) { return (ball.contacts[b] + ball.contacts[b + 1]) / 2; };
+  RigOptions o;
+  o.buildRefiner = false;
+  // Where a sculpt comes back in mid-air, the diagnostics say so.
+  const Rig first = Rig::compile(s, o);
+  std::vector<int> nullFrames;
+  for (const Recurrence& r : first.diagnostics(0).recurrences)
+    for (const FrameSpan& span : r.spans) {
+      const bool onTheGround = std::find(ball.contacts.begin(), ball.contacts.end(), span.peakFrame) !=
+                               ball.contacts.end();
+      bool inTheAir = false;
+      for (std::size_t b = 1; b + 1 < ball.contacts.size(); ++b)
+        inTheAir |= span.first <= apexOf(b) && apexOf(b) <= span.last;
+      if (inTheAir && !onTheGround) nullFrames.push_back(span.peakFrame);
+    }
+  ASSERT_FALSE(nullFrames.empty()) << "the low hops' apexes are listed";
+  for (int f : nullFrames) s.layers[0].instances.push_back(test::nullInstance("air-" + std::to_string(f), f));
+
+  const std::vector<double> r = heightOverWidth(s);
+  auto at = [&](int f) { return r[static_cast<std::size_t>(f)]; };
+  const double squashed = 0.6 / 1.3;
+  EXPECT_NEAR(at(c1), squashed, 1e-9);
+  for (std::size_t b = 1; b + 1 < ball.contacts.size(); ++b) {
+    const int c = ball.contacts[b];
+    SCOPED_TRACE("contact " + std::to_string(b + 1) + " at frame " + std::to_string(c));
+    EXPECT_GE(at(c), at(ball.contacts[b - 1]) - 1e-9) << "more squashed than the contact before";
+    if (b <= 3) {
+      EXPECT_LT(at(c), 0.95);
+    }
+    EXPECT_NEAR(at(apexOf(b)), 1.0, 0.05) << "apex " << apexOf(b);
+  }
+  for (int f = 0; f < frames; ++f) {
+    EXPECT_GE(at(f), squashed - 1e-9) << f;
+    EXPECT_LE(at(f), 1.35 / 0.85 + 1e-9) << f;
+  }
 }

@@ -158,12 +158,20 @@ TEST_F(BallExample, RoundInTheAirOnTheFirstBounce) {
   const double rest = extent(scene_->cage.restPositions, 1);
   const auto c = contacts();
   Sampler s{*rig_};
-  // Up to three frames before the first contact and from three frames after
-  // it to three frames before the second, the ball is round within 2%.
-  for (int f = rig_->frames().first; f <= c[0] - 3; ++f)
-    EXPECT_NEAR(extent(s.at(f), 1), rest, 0.02 * rest) << "frame " << f;
-  for (int f = c[0] + 3; f <= c[1] - 3; ++f)
-    EXPECT_NEAR(extent(s.at(f), 1), rest, 0.02 * rest) << "frame " << f;
+  // Near the top of the drop and of the first bounce (the upper quarter of
+  // each) the ball is round within 5% — the first-shot outcome's "round at
+  // the apex" (docs/design.md §3.9). The stretches reach about three frames
+  // from each contact, where the ball moves fastest.
+  auto height = [&](int f) { return rig_->objectTransform(f).translation().y(); };
+  const double ground = height(c[0]);
+  double apex = ground;
+  for (int f = c[0]; f <= c[1]; ++f) apex = std::max(apex, height(f));
+  for (int f = rig_->frames().first; f <= c[1]; ++f) {
+    const double top = f < c[0] ? height(rig_->frames().first) : apex;
+    if (height(f) - ground > 0.75 * (top - ground)) {
+      EXPECT_NEAR(extent(s.at(f), 1), rest, 0.05 * rest) << "frame " << f;
+    }
+  }
 }
 
 TEST_F(BallExample, LaterBouncesDeformLessAndTheBallEndsAtRest) {

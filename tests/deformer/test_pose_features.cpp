@@ -22,7 +22,7 @@ std::vector<Eigen::Affine3d> transformsOf(const Scene& s) {
 }
 
 PoseTrack track(const Scene& s, const PoseSpaceSpec& spec) {
-  return computePoseTrack(spec, transformsOf(s), s.animation, s.cage.restPositions, "layers[0] \"l\"");
+  return computePoseTrack(spec, transformsOf(s), s.animation, s.cage.restPositions, {}, "layers[0] \"l\"");
 }
 
 Eigen::Vector3d quad(double t) { return {1 + 2 * t - 3 * t * t, -t * t, 4 * t}; }
@@ -69,6 +69,99 @@ TEST(Differentiate, ShortShots) {
   one.setOnes();
   differentiate(one, 2, v, a);
   EXPECT_EQ(v.norm() + a.norm(), 0);
+}
+
+// One-sided velocities: for a quadratic, (x[t] - x[t-1])/Δt is the derivative
+// half a frame earlier and (x[t+1] - x[t])/Δt half a frame later, exactly.
+TEST(Differentiate, BackwardAndForwardAreTheHalfFrameDerivatives) {
+  const double fps = 24, dt = 1 / fps;
+  for (int n : {3, 4, 9}) {
+    Trajectory x(n, 3), vc, ac, vb, ab, vf, af;
+    for (int i = 0; i < n; ++i) x.row(i) = quad(i * dt).transpose();
+    differentiate(x, fps, vc, ac);
+    differentiate(x, fps, vb, ab, VelocityDifference::Backward);
+    differentiate(x, fps, vf, af, VelocityDifference::Forward);
+    for (int i = 0; i < n; ++i) {
+      SCOPED_TRACE(std::to_string(n) + " frames, frame " + std::to_string(i));
+      const double back = i == 0 ? 0.5 * dt : (i - 0.5) * dt;
+      const double ahead = i == n - 1 ? (i - 0.5) * dt : (i + 0.5) * dt;
+      EXPECT_NEAR((vb.row(i).transpose() - dquad(back)).norm(), 0, 1e-10);
+      EXPECT_NEAR((vf.row(i).transpose() - dquad(ahead)).norm(), 0, 1e-10);
+      // The acceleration does not depend on how velocity is taken.
+      EXPECT_EQ(ab.row(i), ac.row(i));
+      EXPECT_EQ(af.row(i), ac.row(i));
+    }
+  }
+}
+
+TEST(Differentiate, OneSidedShortShots) {
+  for (VelocityDifference d : {VelocityDifference::Backward, VelocityDifference::Forward}) {
+    Trajectory x(2, 3), v, a;
+    x << 0, 0, 0, 1, 2, 3;
+    differentiate(x, 2, v, a, d);
+    EXPECT_EQ(v.row(0), Eigen::RowVector3d(2, 4, 6));
+    EXPECT_EQ(v.row(1), Eigen::RowVector3d(2, 4, 6));
+    EXPECT_EQ(a.norm(), 0);
+    Trajectory one = Trajectory::Ones(1, 3);
+    differentiate(one, 2, v, a, d);
+    EXPECT_EQ(v.norm() + a.norm(), 0);
+  }
+}
+
+// A bounce keyed as a kink: down one unit a frame, then up. Central velocity
+// at the contact averages the two to 0 (no direction); backward says it
+// arrives going down, forward that it leaves going up; the acceleration is
+// the impulse, on the contact frame, whichever way velocity is taken.
+TEST(PoseTrack, DifferenceDecidesWhatAContactFrameIsMovingLike) {
+  Scene s = test::makeScene(0, 8, [](int f) { return Eigen::Vector3d(0, std::abs(f - 4), 0); }, 1.0);
+  PoseSpaceSpec spec;
+  spec.normalisation = Normalisation::None;
+  spec.features = {{FeatureKind::Direction, {false, true, false}, ""},
+                   {FeatureKind::Speed, {false, true, false}, ""},
+                   {FeatureKind::Acceleration, {false, true, false}, ""}};
+  const struct {
+    VelocityDifference difference;
+    double direction, speed;
+  } cases[] = {{VelocityDifference::Central, 0, 0},
+               {VelocityDifference::Backward, -1, 1},
+               {VelocityDifference::Forward, 1, 1}};
+  for (const auto& c : cases) {
+    spec.difference = c.difference;
+    const PoseTrack t = track(s, spec);
+    EXPECT_EQ(t.raw(4, 0), c.direction);
+    EXPECT_EQ(t.raw(4, 1), c.speed);
+    EXPECT_EQ(t.raw(4, 2), 2);
+    EXPECT_EQ(t.raw(3, 0), -1);  // one frame before: going down whichever way
+  }
+}
+
+// Instances normalisation: each dimension over the spread of the instance
+// poses, so what tells the sculpted frames apart sets the unit of distance.
+TEST(PoseTrack, InstancesScalesAreTheSpreadOverTheInstancePoses) {
+  Scene s = test::makeScene(0, 9, [](int f) { return Eigen::Vector3d(f, f * f, 2.0); });
+  PoseSpaceSpec spec;
+  spec.normalisation = Normalisation::Instances;
+  spec.features = {{FeatureKind::Position, {true, true, true}, ""}};
+  const PoseTrack t = computePoseTrack(spec, transformsOf(s), s.animation, s.cage.restPositions,
+                                       {1, 3, 3, 42}, "layers[0] \"l\"");
+  // Frames 1, 3, 3 (42 is outside the shot and left out): x = 1, 3, 3.
+  const double mx = 7.0 / 3, sx = std::sqrt(((1 - mx) * (1 - mx) + 2 * (3 - mx) * (3 - mx)) / 3);
+  EXPECT_NEAR(t.scales[0], sx, 1e-12);
+  const double my = 19.0 / 3, sy = std::sqrt(((1 - my) * (1 - my) + 2 * (9 - my) * (9 - my)) / 3);
+  EXPECT_NEAR(t.scales[1], sy, 1e-12);
+  // z is the same everywhere: the shot's rule, scale 1, with both warnings.
+  EXPECT_EQ(t.scales[2], 1.0);
+  ASSERT_EQ(t.warnings.size(), 2u);
+  EXPECT_NE(t.warnings[0].find("\"position.z\" is the same at every instance"), std::string::npos);
+  EXPECT_NE(t.warnings[1].find("\"position.z\" is constant over the shot"), std::string::npos);
+
+  // One instance has no spread: the shot's standard deviation, and no warning.
+  const PoseTrack one = computePoseTrack(spec, transformsOf(s), s.animation, s.cage.restPositions, {4},
+                                         "layers[0] \"l\"");
+  spec.normalisation = Normalisation::StdDev;
+  const PoseTrack shot = track(s, spec);
+  EXPECT_EQ(one.scales, shot.scales);
+  EXPECT_EQ(one.warnings, shot.warnings);
 }
 
 TEST(PoseTrack, FeaturesMasksAndNames) {
@@ -156,7 +249,7 @@ TEST(PoseTrack, Errors) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(), "layers[0] \"l\": poseSpace.features: at least one feature is needed");
+  EXPECT_EQ(message(), "layers[0] \"l\": poseSpace.features: a pose space needs at least one feature");
   spec.features = {{FeatureKind::Channel, {true, true, true}, "exhale"}};
   EXPECT_EQ(message(), "layers[0] \"l\": poseSpace.features[0]: channel \"exhale\" not found in animation.channels");
   spec.features = {{FeatureKind::Velocity, {false, false, false}, ""}};

@@ -302,8 +302,8 @@ TEST(Rig, ValidationMessagesNameLayerAndInstance) {
                              "out of range (0..7)");
   s = good;
   s.layers[0].poseSpace.features.clear();
-  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": poseSpace.features: at least one "
-                             "feature is needed");
+  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": poseSpace.features: a pose space needs "
+                             "at least one feature");
   s = good;
   s.layers[0].carrier = CarrierKind::Lattice;
   EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": instances[0] \"stretch\": sculpt has 8 "

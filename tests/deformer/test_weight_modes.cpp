@@ -213,7 +213,7 @@ TEST(WeightModeRule, ExactLeavesTheWeightsAndEmptyListsAreFine) {
 }
 
 TEST(WeightModes, TheBallsExactWeightsGoNegativeSoTheModesMatter) {
-  const auto [lo, hi] = checkEveryFrame(asset("ball/ball.json"), WeightMode::Exact, "ball exact");
+  const auto [lo, hi] = checkEveryFrame(withMode(asset("ball/ball.json"), WeightMode::Exact), WeightMode::Exact, "ball exact");
   EXPECT_LT(lo, -0.01);
   EXPECT_GT(hi, 1.0 - 1e-9);  // 1 at each instance's own frame
 }
@@ -288,7 +288,7 @@ TEST(WeightModes, ClampedGivesTheSculptAtItsPoseOnRandomScenes) {
 }
 
 TEST(WeightModes, DiagnosticsReportBothRanges) {
-  const Scene ball = asset("ball/ball.json");
+  const Scene ball = withMode(asset("ball/ball.json"), WeightMode::Exact);
   const Rig exact = Rig::compile(ball, cageOnly());
   const Rig clamped = Rig::compile(withMode(ball, WeightMode::Clamped), cageOnly());
   for (int l = 0; l < exact.layerCount(); ++l) {
@@ -311,7 +311,7 @@ TEST(WeightModes, DiagnosticsReportBothRanges) {
 }
 
 TEST(WeightModes, ARecompiledLayerTakesItsNewMode) {
-  Scene ball = asset("ball/ball.json");
+  Scene ball = withMode(asset("ball/ball.json"), WeightMode::Exact);
   Rig rig = Rig::compile(ball, cageOnly());
   const int before = rig.diagnostics(0).weightMin < 0 ? 1 : 0;
   ASSERT_EQ(before, 1) << "the ball's first layer should have negative exact weights";

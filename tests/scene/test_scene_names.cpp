@@ -43,7 +43,8 @@ TEST(SceneNames, EveryValueHasExactlyOneName) {
   expectOneNamePerValue(cage::kSchemeNames, 3);
   expectOneNamePerValue(kInterpolationNames, 5);
   expectOneNamePerValue(kTrackerNames, 3);
-  expectOneNamePerValue(kNormalisationNames, 2);  // Explicit is written as an array
+  expectOneNamePerValue(kNormalisationNames, 3);  // Explicit is written as an array
+  expectOneNamePerValue(kDifferenceNames, 3);
   expectOneNamePerValue(kCarrierNames, 2);
   expectOneNamePerValue(kLatticeBasisNames, 2);
   expectOneNamePerValue(kInstanceShapeNames, 3);
@@ -55,7 +56,7 @@ TEST(SceneNames, TheFormatPageListsEachTable) {
   for (const std::string& choices :
        {documentedChoices(cage::kSchemeNames), documentedChoices(kInterpolationNames),
         documentedChoices(kFeatureKindNames), documentedChoices(kLatticeBasisNames),
-        documentedChoices(kWeightModeNames),
+        documentedChoices(kWeightModeNames), documentedChoices(kDifferenceNames),
         documentedChoices(kNormalisationNames) + " \\| `[s1, s2, ...]`"})
     EXPECT_NE(kDoc.find("| " + choices + " |"), std::string::npos) << choices;
   std::string formats;

@@ -373,15 +373,42 @@ void Panels::featureRows(Session& s) {
 }
 
 // The normalisation, and each dimension's scale (editable when explicit).
+// Where each sculpt comes back by itself, with one click to stop it at a
+// span's peak frame (a null instance there), as the diagnostics suggest.
+void Panels::recurrenceRows(Session& s, const deformer::LayerDiagnostics& diag) {
+  if (diag.recurrences.empty()) return;
+  ImGui::TextDisabled("comes back (sculpts' weight >= 0.5):");
+  int id = 0, nullAt = -1;
+  for (const deformer::Recurrence& r : diag.recurrences)
+    for (const deformer::FrameSpan& span : r.spans) {
+      ImGui::PushID(5000 + id++);
+      ImGui::BulletText("%s at %d..%d (%.2f at %d)", r.name.c_str(), span.first, span.last, span.peakWeight,
+                        span.peakFrame);
+      ImGui::SameLine();
+      if (ImGui::SmallButton("null here")) nullAt = span.peakFrame;
+      ImGui::PopID();
+    }
+  // After the loop: storing re-solves the layer, which replaces `diag`.
+  if (nullAt >= 0 && s.setFrame(nullAt)) s.storeNullInstance();
+}
+
 void Panels::normalisationRows(Session& s) {
   const int li = s.activeLayer();
   const scene::PoseSpaceSpec& ps = s.scene().layers[li].poseSpace;
   const auto edit = [&](const std::string& label, auto&& change) { s.editLayer(li, change, label); };
-  // Normalisation.
-  int norm = static_cast<int>(ps.normalisation);
-  const char* norms[] = {"standard deviation", "none", "explicit scales"};
+  // How velocity is taken (and so speed and direction), in scene::VelocityDifference's order.
+  int difference = static_cast<int>(ps.difference);
+  const char* differences[] = {"central", "backward (arriving)", "forward (leaving)"};
   ImGui::SetNextItemWidth(160);
-  if (ImGui::Combo("normalise", &norm, norms, 3)) {
+  if (ImGui::Combo("velocity", &difference, differences, 3))
+    edit(std::string("velocity ") + differences[difference], [&](scene::Layer& x) {
+      x.poseSpace.difference = static_cast<scene::VelocityDifference>(difference);
+    });
+  // Normalisation, in scene::Normalisation's order.
+  int norm = static_cast<int>(ps.normalisation);
+  const char* norms[] = {"standard deviation", "none", "explicit scales", "instance spread"};
+  ImGui::SetNextItemWidth(160);
+  if (ImGui::Combo("normalise", &norm, norms, 4)) {
     const deformer::PoseSpaceInfo& info = s.rig().poseSpace(li);
     edit(std::string("normalise by ") + norms[norm], [&](scene::Layer& x) {
       x.poseSpace.normalisation = static_cast<scene::Normalisation>(norm);
@@ -456,9 +483,10 @@ void Panels::sigmaLambdaRows(Session& s) {
              "clamped: each weight kept in [0, 1]; normalised: negatives cut, then divided by "
              "max(1, sum).");
   ImGui::TextDisabled("weights over the shot %.3g .. %.3g", diag.weightMin, diag.weightMax);
-  if (layer.weights == scene::WeightMode::Exact && (diag.exactWeightMin < -0.01 || diag.exactWeightMax > 1.01)) {
+  if (layer.weights == scene::WeightMode::Exact && !diag.overshoots.empty()) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1.0f, 0.78f, 0.35f, 1.0f), "(beyond what was sculpted)");
+    ImGui::TextWrapped("%s", deformer::overshootWarning(diag, layer.weights).c_str());
   }
   float lambda = static_cast<float>(layer.lambda);
   ImGui::SetNextItemWidth(200);
@@ -469,6 +497,7 @@ void Panels::sigmaLambdaRows(Session& s) {
   helpMarker("lambda > 0 regularises the RBF solve: instances are then approximated, not matched, "
              "which tames overshoot between instances with nearly the same pose.");
   ImGui::TextDisabled("condition ~%.3g (warnings: under Layers)", diag.conditionEstimate);
+  recurrenceRows(s, s.rig().diagnostics(li));  // last: its button re-solves the layer
 }
 
 void Panels::carrierSection(Session& s) {

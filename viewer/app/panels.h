@@ -73,6 +73,7 @@ class Panels {
   void trackerRow(Session& s);
   void featureRows(Session& s);
   void normalisationRows(Session& s);
+  void recurrenceRows(Session& s, const deformer::LayerDiagnostics& diag);
   void sigmaLambdaRows(Session& s);
   void carrierSection(Session& s);
   void instancesSection(Session& s, Controller& c);
