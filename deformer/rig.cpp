@@ -9,6 +9,7 @@
 #include "deformer/animation.h"
 #include "deformer/layer.h"
 #include "deformer/per_vertex.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::deformer {
 
@@ -100,6 +101,7 @@ Rig& Rig::operator=(Rig&&) noexcept = default;
 Rig::~Rig() = default;
 
 Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
+  scene::validateScene(scene);  // what the loader refuses, however the scene was made
   const scene::Animation& anim = scene.animation;
   if (!(anim.fps > 0) || !std::isfinite(anim.fps))
     throw InputError("animation.fps: must be > 0, got " + std::to_string(anim.fps));
@@ -153,6 +155,12 @@ void Rig::Impl::recompile(const scene::Scene& scene, int layerIndex, const std::
       scene.animation.fps != fps)
     throw InputError("recompileLayer: the scene's layers, shot or cage changed since the rig "
                      "was compiled; compile it again");
+  // The layer, and the animation it samples (a per-vertex sequence replaced
+  // since the compile must still cover the shot).
+  scene::ValidationScope scope;
+  scope.cage = scope.output = false;
+  scope.layer = static_cast<std::size_t>(layerIndex);
+  scene::validateScene(scene, scope);
   const LayerContext ctx{scene.animation, rest, transforms};
   const std::size_t l = static_cast<std::size_t>(layerIndex);
   CompiledLayer fresh = compileLayer(scene.layers[l], layerIndex, ctx, &layers[l], edited);

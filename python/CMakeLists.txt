@@ -13,13 +13,14 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(squashpose_python
   module.cpp
   bind_arrays.h
+  bind_enums.h
   bind_cage.cpp
   bind_scene.cpp
   bind_rig.cpp
   bind_regression.cpp
   bindings.h)
 set_target_properties(squashpose_python PROPERTIES OUTPUT_NAME squashpose)
-target_link_libraries(squashpose_python PRIVATE squashpose::regression squashpose::deformer squashpose::scene squashpose::cage
+target_link_libraries(squashpose_python PRIVATE squashpose::bake squashpose::regression squashpose::deformer squashpose::scene squashpose::cage
                                                 squashpose::base)
 squashpose_target_options(squashpose_python)
 # The folder holding the module, for tests and the add-on package.

@@ -1,12 +1,17 @@
 #pragma once
 // NumPy arrays in and out. Inputs are checked here so a wrong shape or dtype
 // is one InputError line naming the argument, not pybind11's overload dump.
-// Outputs either view C++ memory (no copy, the owner kept alive by the array's
-// base) or take over a C++ matrix moved into a capsule (no copy either).
+// Outputs are of three kinds, none of which can outlive the memory it reads:
+// a view of memory that never changes while its owner lives (the Rig's base
+// cages; the owner is the array's base, kept alive by it), a C++ result moved
+// into a capsule the array owns, or a read-only copy of memory that can be
+// replaced or freed (a cage's positions, an instance's shape): a view of those
+// would dangle once the array it views is reassigned.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -79,12 +84,26 @@ inline py::array adoptVector(Eigen::VectorXd&& v) {
   return py::array_t<double>({owned->size()}, {py::ssize_t{sizeof(double)}}, owned->data(), owner);
 }
 
-/// A (rows, 3) view of memory owned by `owner` (no copy); read-only unless `writeable`.
+inline void makeReadOnly(py::array& a) {
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+}
+
+/// A read-only (rows, 3) view of memory owned by `owner` (no copy), which keeps
+/// `owner` alive. Only for memory that stays in place for the owner's life.
 template <typename T>
-py::array viewRows3(const T* data, py::ssize_t rows, py::handle owner, bool writeable) {
+py::array viewRows3(const T* data, py::ssize_t rows, py::handle owner) {
   py::array a(py::dtype::of<T>(), {rows, py::ssize_t{3}}, {py::ssize_t{3 * sizeof(T)}, py::ssize_t{sizeof(T)}},
               data, owner);
-  if (!writeable) py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  makeReadOnly(a);
+  return a;
+}
+
+/// A read-only copy of `points` as a (rows, 3) float64 array that owns its memory.
+inline py::array readOnlyCopy(const cage::Points3d& points) {
+  py::array a = py::array_t<double, py::array::c_style>({static_cast<py::ssize_t>(points.rows()), py::ssize_t{3}});
+  if (points.size() > 0)
+    std::copy(points.data(), points.data() + points.size(), static_cast<double*>(a.mutable_data()));
+  makeReadOnly(a);
   return a;
 }
 

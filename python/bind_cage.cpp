@@ -3,7 +3,9 @@
 
 #include "bindings.h"
 #include "bind_arrays.h"
+#include "bind_enums.h"
 #include "cage/cage_io.h"
+#include "cage/scheme_names.h"
 
 namespace squashpose::python {
 
@@ -28,10 +30,7 @@ Cage makeCage(const py::handle& positions, std::vector<int> faceVertexCounts, st
 }
 
 void bindEnums(py::module_& m) {
-  py::enum_<cage::Scheme>(m, "Scheme", "Subdivision scheme (the scene's \"scheme\").")
-      .value("CATMULL_CLARK", cage::Scheme::CatmullClark)
-      .value("LOOP", cage::Scheme::Loop)
-      .value("BILINEAR", cage::Scheme::Bilinear);
+  bindNamedEnum(m, "Scheme", cage::kSchemeNames, "Subdivision scheme (the scene's \"scheme\").");
   py::enum_<cage::BoundaryInterpolation>(m, "BoundaryInterpolation", "OBJ tag `t interpolateboundary`.")
       .value("NONE", cage::BoundaryInterpolation::None)
       .value("EDGE_AND_CORNER", cage::BoundaryInterpolation::EdgeAndCorner)
@@ -43,20 +42,18 @@ void bindEnums(py::module_& m) {
 void bindCage(py::module_& m) {
   bindEnums(m);
   py::class_<Cage>(m, "Cage",
-                   "The control cage. `positions` is a (V, 3) float64 view of the cage's own rest "
-                   "positions (no copy; valid until they are replaced). Vertex order is the identity "
-                   "of every degree of freedom.")
+                   "The control cage. `positions` is a read-only (V, 3) float64 copy of the rest "
+                   "positions: to change them, assign an array (`c.positions = p`). Vertex order is "
+                   "the identity of every degree of freedom.")
       .def(py::init(&makeCage), py::arg("positions"), py::arg("face_vertex_counts"),
            py::arg("face_vertex_indices"), py::arg("scheme") = cage::Scheme::CatmullClark,
            "positions (V, 3) is copied; faces as counts and 0-based indices.")
       .def_readwrite("scheme", &Cage::scheme)
       .def_property(
           "positions",
-          [](py::object self) {
-            Cage& c = self.cast<Cage&>();
-            return viewRows3(c.restPositions.data(), c.restPositions.rows(), self, true);
-          },
-          [](Cage& c, const py::handle& value) { c.restPositions = toPoints3d(value, -1, "positions"); })
+          [](const Cage& c) { return readOnlyCopy(c.restPositions); },
+          [](Cage& c, const py::handle& value) { c.restPositions = toPoints3d(value, -1, "positions"); },
+          "read-only copy; assign to change")
       .def_readwrite("face_vertex_counts", &Cage::faceVertexCounts, "list copy")
       .def_readwrite("face_vertex_indices", &Cage::faceVertexIndices, "list copy")
       .def_property(

@@ -8,8 +8,12 @@
 
 #include "bindings.h"
 #include "bind_arrays.h"
+#include "bake/bake.h"
+#include "base/memory_limit.h"
 #include "deformer/rig.h"
 #include "deformer/shot_samples.h"
+#include "scene/frame_range.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::python {
 
@@ -28,11 +32,11 @@ struct PyRig {
       throw py::index_error("layer " + std::to_string(layer) + " out of range (the rig has " +
                             std::to_string(rig.layerCount()) + ")");
   }
+  // A frame is a value, not an index: one outside the shot is bad input.
   void checkFrame(int frame) const {
     const scene::FrameRange r = rig.frames();
     if (frame < r.first || frame > r.last)
-      throw py::index_error("frame " + std::to_string(frame) + " outside the shot " + std::to_string(r.first) +
-                            ".." + std::to_string(r.last));
+      throw InputError("frame " + std::to_string(frame) + ": outside the shot's frames " + scene::frameRangeText(r));
   }
   void checkInstance(int layer, int i) const {
     checkLayer(layer);
@@ -53,6 +57,16 @@ std::unique_ptr<PyRig> compile(const scene::Scene& scene, bool buildRefiner, std
   options.level = level;
   options.limit = limit;
   options.triangulate = triangulate;
+  scene::validateScene(scene);  // before the estimate, which trusts the frame range
+  // The estimate `squashpose inspect` prints and `bake` refuses by, before anything is allocated.
+  bake::BakeOptions bakeOptions;
+  bakeOptions.level = level;
+  bakeOptions.limit = limit;
+  if (!buildRefiner) bakeOptions.formats = std::vector<std::string>{};  // no surface: the per-frame data only
+  checkMemoryEstimate("compiling " + std::to_string(scene.animation.range.count()) + " frames of " +
+                          std::to_string(scene.layers.size()) + " layers" +
+                          (buildRefiner ? " at level " + std::to_string(level.value_or(scene.output.level)) : ""),
+                      bake::estimateBakeMemory(scene, bakeOptions));
   return std::make_unique<PyRig>(Rig::compile(scene, options));
 }
 
@@ -100,9 +114,7 @@ py::dict diagnostics(const PyRig& r, int layer) {
 // The scene argument is kept for callers written before the Rig held everything sampling needs.
 py::list sample(const PyRig& r, [[maybe_unused]] const scene::Scene& scene, std::optional<std::pair<int, int>> frames) {
   const scene::FrameRange range = frames ? scene::FrameRange{frames->first, frames->second} : r.rig.frames();
-  r.checkFrame(range.first);
-  r.checkFrame(range.last);
-  if (range.first > range.last) throw InputError("frames: first is after last");
+  scene::requireFramesInShot(range, r.rig.frames());
   deformer::ShotSamples shot = deformer::sampleShot(r.rig, range);
   py::list layers;
   for (deformer::LayerSamples& l : shot.layers) {
@@ -215,18 +227,16 @@ void bindRig(py::module_& m) {
             const PyRig& r = self.cast<const PyRig&>();
             r.checkFrame(frame);
             const cage::Points3d& base = r.rig.baseCage(frame);
-            return viewRows3(base.data(), base.rows(), self, false);
+            return viewRows3(base.data(), base.rows(), self);  // a Rig's base cages never change
           },
           py::arg("frame"), "Object-local base cage, (V, 3) read-only view (no copy).")
       .def(
           "instance_cage_delta",
-          [](py::object self, int layer, int i) {
-            const PyRig& r = self.cast<const PyRig&>();
+          [](const PyRig& r, int layer, int i) {
             r.checkInstance(layer, i);
-            const cage::Points3d& d = r.rig.instanceCageDelta(layer, i);
-            return viewRows3(d.data(), d.rows(), self, false);
+            return readOnlyCopy(r.rig.instanceCageDelta(layer, i));  // recompile_layer replaces it
           },
-          py::arg("layer"), py::arg("instance"), "Object-local delta on the cage, (V, 3) read-only view.")
+          py::arg("layer"), py::arg("instance"), "Object-local delta on the cage, (V, 3) read-only copy.")
       .def("evaluate_cage", &evaluateCage, py::arg("frame"), py::arg("out") = py::none(),
            "World-space deformed cage (V, 3) float64, written into `out` when given (no allocation).")
       .def("evaluate", &evaluate, py::arg("frame"), py::arg("positions") = py::none(),

@@ -1,13 +1,18 @@
 // squashpose.Scene and its parts, and the scene files. Lists of structs
 // (Scene.layers, Layer.instances, PoseSpace.features) are Python lists of
 // copies: change an element, then assign the list back. Arrays (cage
-// positions, instance shapes, per-vertex frames) are views of the scene's own
-// memory, valid until that array is replaced.
+// positions, instance shapes, per-vertex frames) are read-only copies, for the
+// same reason: a view would dangle once the array it views is replaced. A
+// Scene is checked as a loaded one is (scene/scene_validation.h) when it is
+// compiled, saved or validate()d; its frame range at once.
 #include <pybind11/stl.h>
 
 #include "bindings.h"
 #include "bind_arrays.h"
+#include "bind_enums.h"
+#include "scene/names.h"
 #include "scene/scene_io.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::python {
 
@@ -32,39 +37,27 @@ std::array<bool, 3> parseMask(const std::string& text) {
   return mask;
 }
 
+/// A list property whose elements are copies. def_readwrite would hand out
+/// references into the C++ vector, which dangle once the list is assigned
+/// (`i = layer.instances[0]; layer.instances = []` freed `i`'s memory).
+template <typename Class, typename Element>
+void defListOfCopies(py::class_<Class>& cls, const char* name, std::vector<Element> Class::*member) {
+  cls.def_property(
+      name, [member](const Class& c) { return std::vector<Element>(c.*member); },
+      [member](Class& c, std::vector<Element> value) { c.*member = std::move(value); },
+      "list of copies: change an element, then assign the list back");
+}
+
 void bindEnums(py::module_& m) {
-  py::enum_<Interpolation>(m, "Interpolation")
-      .value("STEP", Interpolation::Step)
-      .value("LINEAR", Interpolation::Linear)
-      .value("CATMULL_ROM", Interpolation::CatmullRom)
-      .value("BEZIER", Interpolation::Bezier);
-  py::enum_<TrackerKind>(m, "TrackerKind")
-      .value("ORIGIN", TrackerKind::Origin)
-      .value("VERTEX", TrackerKind::Vertex)
-      .value("CENTROID", TrackerKind::Centroid);
-  py::enum_<FeatureKind>(m, "FeatureKind")
-      .value("POSITION", FeatureKind::Position)
-      .value("VELOCITY", FeatureKind::Velocity)
-      .value("ACCELERATION", FeatureKind::Acceleration)
-      .value("SPEED", FeatureKind::Speed)
-      .value("DIRECTION", FeatureKind::Direction)
-      .value("CHANNEL", FeatureKind::Channel);
-  py::enum_<Normalisation>(m, "Normalisation")
-      .value("STDDEV", Normalisation::StdDev)
-      .value("NONE", Normalisation::None)
-      .value("EXPLICIT", Normalisation::Explicit);
-  py::enum_<WeightMode>(m, "WeightMode")
-      .value("EXACT", WeightMode::Exact)
-      .value("CLAMPED", WeightMode::Clamped)
-      .value("NORMALISED", WeightMode::Normalised);
-  py::enum_<CarrierKind>(m, "CarrierKind").value("CAGE", CarrierKind::Cage).value("LATTICE", CarrierKind::Lattice);
-  py::enum_<LatticeBasis>(m, "LatticeBasis")
-      .value("BERNSTEIN", LatticeBasis::Bernstein)
-      .value("BSPLINE", LatticeBasis::BSpline);
-  py::enum_<InstanceShape>(m, "InstanceKind")
-      .value("NULL", InstanceShape::Null)
-      .value("SCULPT", InstanceShape::Sculpt)
-      .value("DELTA", InstanceShape::Delta);
+  bindNamedEnum(m, "Interpolation", kInterpolationNames);
+  bindNamedEnum(m, "TrackerKind", kTrackerNames);
+  bindNamedEnum(m, "FeatureKind", kFeatureKindNames);
+  // An explicit normalisation is written as its array of scales, so the table has no name for it.
+  bindNamedEnum(m, "Normalisation", kNormalisationNames).value("EXPLICIT", Normalisation::Explicit);
+  bindNamedEnum(m, "WeightMode", kWeightModeNames);
+  bindNamedEnum(m, "CarrierKind", kCarrierNames);
+  bindNamedEnum(m, "LatticeBasis", kLatticeBasisNames);
+  bindNamedEnum(m, "InstanceKind", kInstanceShapeNames);
 }
 
 void bindPoseSpace(py::module_& m) {
@@ -83,17 +76,17 @@ void bindPoseSpace(py::module_& m) {
           "mask", [](const Feature& f) { return maskText(f.mask); },
           [](Feature& f, const std::string& text) { f.mask = parseMask(text); })
       .def_readwrite("channel", &Feature::channel);
-  py::class_<PoseSpaceSpec>(m, "PoseSpace")
-      .def(py::init([](Tracker tracker, std::vector<Feature> features, Normalisation normalisation,
+  py::class_<PoseSpaceSpec> poseClass(m, "PoseSpace");
+  poseClass.def(py::init([](Tracker tracker, std::vector<Feature> features, Normalisation normalisation,
                        std::vector<double> scales) {
              return PoseSpaceSpec{std::move(tracker), std::move(features), normalisation, std::move(scales)};
            }),
            py::arg("tracker") = Tracker{}, py::arg("features") = std::vector<Feature>{},
            py::arg("normalisation") = Normalisation::StdDev, py::arg("scales") = std::vector<double>{})
       .def_readwrite("tracker", &PoseSpaceSpec::tracker)
-      .def_readwrite("features", &PoseSpaceSpec::features, "list copy")
       .def_readwrite("normalisation", &PoseSpaceSpec::normalisation)
       .def_readwrite("scales", &PoseSpaceSpec::scales);
+  defListOfCopies(poseClass, "features", &PoseSpaceSpec::features);
   py::class_<LatticeSpec>(m, "LatticeSpec")
       .def(py::init([](std::array<int, 3> points, double padding, LatticeBasis basis) {
              return LatticeSpec{points, padding, basis};
@@ -107,7 +100,7 @@ void bindPoseSpace(py::module_& m) {
 
 void bindLayer(py::module_& m) {
   py::class_<PoseInstance>(m, "PoseInstance",
-                           "`shape` is a (dofs, 3) float64 view of the instance's own array (no copy): "
+                           "`shape` is a read-only (dofs, 3) float64 copy (assign an array to change it): "
                            "sculpted positions for SCULPT, the delta for DELTA, empty for NULL.")
       .def(py::init([](std::string name, int frame, InstanceShape kind, const py::object& shape, bool enabled,
                        std::string sculptFile) {
@@ -123,14 +116,12 @@ void bindLayer(py::module_& m) {
       .def_readwrite("kind", &PoseInstance::kind)
       .def_property(
           "shape",
-          [](py::object self) {
-            PoseInstance& i = self.cast<PoseInstance&>();
-            return viewRows3(i.shape.data(), i.shape.rows(), self, true);
-          },
-          [](PoseInstance& i, const py::handle& value) { i.shape = toPoints3d(value, -1, "shape"); })
+          [](const PoseInstance& i) { return readOnlyCopy(i.shape); },
+          [](PoseInstance& i, const py::handle& value) { i.shape = toPoints3d(value, -1, "shape"); },
+          "read-only copy; assign to change")
       .def_readwrite("sculpt_file", &PoseInstance::sculptFile);
-  py::class_<Layer>(m, "Layer")
-      .def(py::init([](std::string name, PoseSpaceSpec pose, std::vector<PoseInstance> instances,
+  py::class_<Layer> layerClass(m, "Layer");
+  layerClass.def(py::init([](std::string name, PoseSpaceSpec pose, std::vector<PoseInstance> instances,
                        std::optional<double> sigma, double lambda, CarrierKind carrier, LatticeSpec lattice,
                        bool enabled, WeightMode weights) {
              Layer layer;
@@ -156,8 +147,8 @@ void bindLayer(py::module_& m) {
       .def_readwrite("lambda_", &Layer::lambda)
       .def_readwrite("weights", &Layer::weights, "what is done with α after the solve")
       .def_readwrite("carrier", &Layer::carrier)
-      .def_readwrite("lattice", &Layer::lattice)
-      .def_readwrite("instances", &Layer::instances, "list copy");
+      .def_readwrite("lattice", &Layer::lattice);
+  defListOfCopies(layerClass, "instances", &Layer::instances);
 }
 
 void setTransformKeys(Scene& s, const std::vector<double>& frames, const py::object& translations,
@@ -230,13 +221,15 @@ void setPerVertex(Scene& s, int firstFrame, const py::handle& positions, const s
   s.animation.perVertex = std::move(anim);
 }
 
-py::array perVertexPositions(py::object self, int frame) {
-  Scene& s = self.cast<Scene&>();
+py::array perVertexPositions(const Scene& s, int frame) {
   const PerVertexAnimation& pv = s.animation.perVertex;
-  const int i = frame - pv.firstFrame;
-  if (i < 0 || i >= static_cast<int>(pv.positions.size()))
-    throw py::index_error("frame " + std::to_string(frame) + " has no per-vertex positions");
-  return viewRows3(pv.positions[i].data(), pv.positions[i].rows(), self, true);
+  const long long i = static_cast<long long>(frame) - pv.firstFrame;
+  if (i < 0 || i >= static_cast<long long>(pv.positions.size()))
+    throw InputError("frame " + std::to_string(frame) + " has no per-vertex positions" +
+                     (pv.empty() ? std::string(" (the scene has none)")
+                                 : " (they cover frames " + std::to_string(pv.firstFrame) + ".." +
+                                       std::to_string(pv.firstFrame + static_cast<long long>(pv.positions.size()) - 1) + ")"));
+  return readOnlyCopy(pv.positions[static_cast<std::size_t>(i)]);
 }
 
 void setChannel(Scene& s, const std::string& name, const std::vector<double>& frames,
@@ -258,7 +251,14 @@ py::tuple channel(const Scene& s, const std::string& name) {
   return py::make_tuple(frames, values, it->second.interpolation);
 }
 
+/// A shot's frames, refused at once when no shot may have them (the loader's limit).
+FrameRange shotFrames(std::pair<int, int> frames) {
+  if (const auto problem = frameRangeProblem(frames.first, frames.second)) throw InputError("frames: " + *problem);
+  return {frames.first, frames.second};
+}
+
 Scene makeScene(cage::Cage cage, double fps, std::pair<int, int> frames) {
+  shotFrames(frames);
   Scene s;
   s.cage = std::move(cage);
   s.animation.fps = fps;
@@ -267,21 +267,21 @@ Scene makeScene(cage::Cage cage, double fps, std::pair<int, int> frames) {
 }
 
 void bindSceneClass(py::module_& m) {
-  py::class_<Scene>(m, "Scene",
-                    "A shot's authoring data. Lists of layers/instances/features are copies; "
-                    "arrays are views (no copy).")
-      .def(py::init(&makeScene), py::arg("cage"), py::arg("fps") = 24.0,
+  py::class_<Scene> sceneClass(m, "Scene",
+                          "A shot's authoring data. Lists of layers/instances/features and arrays are copies.");
+  defListOfCopies(sceneClass, "layers", &Scene::layers);
+  sceneClass.def(py::init(&makeScene), py::arg("cage"), py::arg("fps") = 24.0,
            py::arg("frames") = std::pair<int, int>{1, 1})
       .def_readwrite("path", &Scene::path)
       .def_readwrite("cage_path", &Scene::cagePath, "where save_scene writes the cage (relative to the scene)")
-      .def_readwrite("cage", &Scene::cage, "the scene's own Cage (not a copy)")
+      .def_readwrite("cage", &Scene::cage, "the scene's own Cage (not a copy; it keeps the scene alive)")
       .def_readwrite("scheme_override", &Scene::schemeOverride)
       .def_property(
           "fps", [](const Scene& s) { return s.animation.fps; }, [](Scene& s, double f) { s.animation.fps = f; })
       .def_property(
           "frames", [](const Scene& s) { return std::make_pair(s.animation.range.first, s.animation.range.last); },
-          [](Scene& s, std::pair<int, int> r) { s.animation.range = {r.first, r.second}; }, "(first, last), inclusive")
-      .def_readwrite("layers", &Scene::layers, "list copy")
+          [](Scene& s, std::pair<int, int> r) { s.animation.range = shotFrames(r); },
+          "(first, last), inclusive; at most 1,000,000 frames")
       .def("set_transform_keys", &setTransformKeys, py::arg("frames"), py::arg("translations") = py::none(),
            py::arg("quaternions") = py::none(), py::arg("euler_degrees") = py::none(),
            py::arg("scales") = py::none(), py::arg("interpolation") = Interpolation::Linear,
@@ -294,7 +294,7 @@ void bindSceneClass(py::module_& m) {
       .def_property_readonly("per_vertex_first_frame", [](const Scene& s) { return s.animation.perVertex.firstFrame; })
       .def_property_readonly("per_vertex_frame_count",
                              [](const Scene& s) { return s.animation.perVertex.positions.size(); })
-      .def("per_vertex_positions", &perVertexPositions, py::arg("frame"), "(V, 3) view, no copy.")
+      .def("per_vertex_positions", &perVertexPositions, py::arg("frame"), "(V, 3) read-only copy.")
       .def("set_channel", &setChannel, py::arg("name"), py::arg("frames"), py::arg("values"),
            py::arg("interpolation") = Interpolation::Linear)
       .def("channel", &channel, py::arg("name"), "(frames, values, interpolation)")
@@ -314,7 +314,11 @@ void bindSceneClass(py::module_& m) {
       .def_property(
           "output_name", [](const Scene& s) { return s.output.name; },
           [](Scene& s, std::string n) { s.output.name = std::move(n); })
-      .def("to_json", &sceneToJson, "The scene file's text (sculpts referenced by file name).");
+      .def("to_json", &sceneToJson, "The scene file's text (sculpts referenced by file name).")
+      .def(
+          "validate", [](const Scene& s) { validateScene(s); },
+          "Raises InputError for what the scene loader would refuse, one line per problem naming its JSON "
+          "path (as Rig() and save_scene do).");
 }
 
 }  // namespace
@@ -328,7 +332,8 @@ void bindScene(py::module_& m) {
   m.def("parse_scene", &parseScene, py::arg("text"), py::arg("path"),
         "A scene from JSON text; `path` names it in messages and is the base of its relative paths.");
   m.def("save_scene", &saveScene, py::arg("scene"), py::arg("path"),
-        "Writes the scene file and its changed sculpt files atomically (not the cage or per-vertex frames: save_obj those).");
+        "Writes the scene file and its changed sculpt files atomically (not the cage or per-vertex frames: "
+        "save_obj those). Raises InputError, writing nothing, for a scene the loader would refuse.");
   m.def("default_sculpt_file", &defaultSculptFile, py::arg("scene"), py::arg("layer"), py::arg("instance"));
 }
 

@@ -18,11 +18,14 @@ squashpose_add_library(scene
     scene_read_output.cpp
     scene_read_pose.cpp
     scene_reader.cpp
+    scene_validation.cpp
+    scene_validation_layers.cpp
     scene_writer.cpp
     starter_scene.cpp
     # private headers
     json_format.h
     json_reader.h
+    scene_problems.h
     scene_reader.h
   PUBLIC_HEADERS
     frame_range.h
@@ -34,6 +37,7 @@ squashpose_add_library(scene
     scene_edits.h
     scene_io.h
     scene_keys.h
+    scene_validation.h
     starter_scene.h
   PUBLIC_LIBS squashpose::cage Eigen3::Eigen
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

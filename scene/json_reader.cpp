@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <set>
+#include <unordered_set>
 
 #include "base/error.h"
 #include "base/did_you_mean.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::scene {
 
@@ -19,13 +21,13 @@ bool isIdentifier(std::string_view s) {
   return true;
 }
 
-// The path of the value being parsed, maintained from nlohmann's parse events.
+// The path of the value being parsed, maintained from the parse events.
 struct PathTracker {
   struct Frame {
     bool isArray = false;
     std::size_t count = 0;    // array: elements completed so far
     std::string key;          // object: the current key
-    std::set<std::string> keys;
+    std::unordered_set<std::string> keys;
   };
   std::vector<Frame> frames;
   std::string duplicate;  // path of the first repeated key, "" if none
@@ -36,9 +38,92 @@ struct PathTracker {
       path = frames[i].isArray ? indexPath(path, frames[i].count) : childPath(path, frames[i].key);
     return path;
   }
+  void key(const std::string& key) {
+    Frame& top = frames.back();
+    top.key = key;
+    if (!top.keys.insert(key).second && duplicate.empty()) duplicate = childPath(pathOfTop(), key);
+  }
   void elementDone() {
     if (!frames.empty() && frames.back().isArray) ++frames.back().count;
   }
+};
+
+// Builds the document from nlohmann's SAX events. Its own DOM parser looks
+// every key up in the object it is filling, which for an ordered object is a
+// linear search: a file with n channels took time in n². Here a key is
+// appended (a repeated key is found in O(1) by the tracker and refused), so
+// parsing is linear in the text.
+class DocumentBuilder {
+ public:
+  explicit DocumentBuilder(Json& root) : root_(root) {}
+
+  bool null() { return value(nullptr); }
+  bool boolean(bool v) { return value(v); }
+  bool number_integer(Json::number_integer_t v) { return value(v); }
+  bool number_unsigned(Json::number_unsigned_t v) { return value(v); }
+  bool number_float(Json::number_float_t v, const Json::string_t&) { return value(v); }
+  bool string(Json::string_t& v) { return value(std::move(v)); }
+  bool binary(Json::binary_t&) { return true; }  // not produced by JSON text
+  bool start_object(std::size_t) {
+    open_.push_back(place(Json::value_t::object));
+    tracker_.frames.push_back({});
+    return true;
+  }
+  bool key(Json::string_t& k) {
+    tracker_.key(k);
+    open_.back()->get_ref<Json::object_t&>().emplace_back(std::move(k), nullptr);
+    return true;
+  }
+  bool end_object() { return close(); }
+  bool start_array(std::size_t) {
+    open_.push_back(place(Json::value_t::array));
+    tracker_.frames.push_back({true, 0, {}, {}});
+    return true;
+  }
+  bool end_array() { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
+    if (const auto* syntax = dynamic_cast<const Json::parse_error*>(&e)) throw *syntax;
+    if (const auto* range = dynamic_cast<const Json::out_of_range*>(&e)) throw *range;
+    throw InputError(e.what());
+  }
+
+  const std::string& duplicate() const { return tracker_.duplicate; }
+
+ private:
+  /// Puts `v` where the next value goes (the root, the open array's end, or
+  /// the open object's last key) and returns it.
+  template <typename V>
+  Json* place(V&& v) {
+    if (open_.empty()) {
+      root_ = Json(std::forward<V>(v));
+      return &root_;
+    }
+    Json& top = *open_.back();
+    if (top.is_array()) {
+      auto& elements = top.get_ref<Json::array_t&>();
+      elements.emplace_back(std::forward<V>(v));
+      return &elements.back();
+    }
+    Json& slot = top.get_ref<Json::object_t&>().back().second;
+    slot = Json(std::forward<V>(v));
+    return &slot;
+  }
+  template <typename V>
+  bool value(V&& v) {
+    place(std::forward<V>(v));
+    tracker_.elementDone();
+    return true;
+  }
+  bool close() {
+    open_.pop_back();
+    tracker_.frames.pop_back();
+    tracker_.elementDone();
+    return true;
+  }
+
+  Json& root_;
+  std::vector<Json*> open_;  // the arrays and objects being filled, innermost last
+  PathTracker tracker_;
 };
 
 // "FILE:LINE:COLUMN" of byte `at` of `text`.
@@ -106,33 +191,11 @@ std::string describeJson(const Json& value) {
 }
 
 Json parseJsonText(std::string_view text, const std::string& file) {
-  PathTracker tracker;
-  const Json::parser_callback_t callback = [&](int, Json::parse_event_t event, Json& parsed) {
-    using E = Json::parse_event_t;
-    switch (event) {
-      case E::object_start: tracker.frames.push_back({}); break;
-      case E::array_start: tracker.frames.push_back({true, 0, {}, {}}); break;
-      case E::key: {
-        auto& top = tracker.frames.back();
-        top.key = parsed.get<std::string>();
-        if (!top.keys.insert(top.key).second && tracker.duplicate.empty()) {
-          tracker.duplicate = childPath(tracker.pathOfTop(), top.key);
-        }
-        break;
-      }
-      case E::object_end:
-      case E::array_end:
-        tracker.frames.pop_back();
-        tracker.elementDone();
-        break;
-      case E::value: tracker.elementDone(); break;
-    }
-    return true;
-  };
   Json doc;
+  DocumentBuilder builder(doc);
   try {
-    doc = Json::parse(text.begin(), text.end(), callback, /*allow_exceptions=*/true,
-                      /*ignore_comments=*/false);
+    Json::sax_parse(text.begin(), text.end(), &builder, nlohmann::json::input_format_t::json,
+                    /*strict=*/true, /*ignore_comments=*/false);
   } catch (const Json::parse_error& e) {
     // nlohmann reports the byte just past the offending token; count lines up to it.
     const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
@@ -158,8 +221,8 @@ Json parseJsonText(std::string_view text, const std::string& file) {
     throw InputError(textPosition(text, *at, file) + ": number " + token +
                      " is out of range (a number must lie within about ±1.8e308)");
   }
-  if (!tracker.duplicate.empty())
-    throw InputError(file + ": " + tracker.duplicate +
+  if (!builder.duplicate().empty())
+    throw InputError(file + ": " + builder.duplicate() +
                      ": duplicate key (a JSON object may give each key once)");
   return doc;
 }
@@ -170,14 +233,7 @@ void JsonReader::problem(const std::string& path, const std::string& message) {
 
 void JsonReader::throwIfProblems() const {
   if (problems_.empty()) return;
-  constexpr std::size_t kShown = 20;  // enough to fix in one pass, few enough to read
-  std::string all;
-  for (std::size_t i = 0; i < problems_.size() && i < kShown; ++i)
-    all += (i ? "\n" : "") + problems_[i];
-  if (problems_.size() > kShown)
-    all += "\n" + file_ + ": ... and " + std::to_string(problems_.size() - kShown) +
-           " more problems";
-  throw InputError(all);
+  throw InputError(problemsText(problems_, file_));
 }
 
 bool JsonReader::object(const Json& v, const std::string& path,

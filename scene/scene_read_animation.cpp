@@ -4,16 +4,9 @@
 #include "scene/per_vertex_files.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_reader.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::scene {
-
-namespace {
-
-constexpr const char* kTransformBezierRefusal =
-    "\"bezier\" needs per-key slopes, which transform keys do not have; use \"monotone\" (what "
-    "Blender's auto-clamped handles do), \"catmull-rom\", \"linear\" or \"step\"";
-
-}  // namespace
 
 void SceneReader::readAnimation(const Json& v, const std::string& path) {
   if (!r_.object(v, path, sceneKeys("animation"))) return;
@@ -38,15 +31,8 @@ void SceneReader::readFrames(const Json& v, const std::string& path) {
   const auto first = r_.integer(v[0], indexPath(path, 0));
   const auto last = r_.integer(v[1], indexPath(path, 1));
   if (!first || !last) return;
-  if (*first > *last) {
-    r_.problem(path, "reversed range [" + std::to_string(*first) + ", " + std::to_string(*last) +
-                         "] (the first frame must not be after the last)");
-    return;
-  }
-  if (static_cast<long long>(*last) - *first + 1 > kMaxShotFrames) {
-    r_.problem(path, "[" + std::to_string(*first) + ", " + std::to_string(*last) + "] spans " +
-                         std::to_string(static_cast<long long>(*last) - *first + 1) +
-                         " frames, over the limit of " + std::to_string(kMaxShotFrames) + " frames per shot");
+  if (const auto problem = frameRangeProblem(*first, *last)) {
+    r_.problem(path, *problem);
     return;
   }
   scene_.animation.range = {*first, *last};
@@ -74,9 +60,7 @@ void SceneReader::readTransform(const Json& v, const std::string& path) {
     if (!frame) continue;
     key.frame = *frame;
     if (!t.keys.empty() && key.frame <= t.keys.back().frame)
-      r_.problem(childPath(kp, "frame"), describeJson(k["frame"]) +
-                                             " is not after the previous key's frame (keys go "
-                                             "in increasing frame order)");
+      r_.problem(childPath(kp, "frame"), keyOrderMessage(describeJson(k["frame"])));
     if (k.contains("translate"))
       if (auto x = r_.vector3(k["translate"], childPath(kp, "translate"))) key.translation = *x;
     if (k.contains("rotate") && k.contains("quaternion"))
@@ -87,14 +71,13 @@ void SceneReader::readTransform(const Json& v, const std::string& path) {
       if (auto q = r_.numbers(k["quaternion"], childPath(kp, "quaternion"), 4)) {
         const Eigen::Quaterniond quat((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
         if (quat.norm() < 1e-12)
-          r_.problem(childPath(kp, "quaternion"), "must not be zero ([w, x, y, z])");
+          r_.problem(childPath(kp, "quaternion"), kZeroQuaternionMessage);
         else key.rotation.quaternion = quat;
       }
     if (k.contains("scale"))
       if (auto s = r_.vector3(k["scale"], childPath(kp, "scale"))) {
         if ((s->array() == 0).any())
-          r_.problem(childPath(kp, "scale"), "a zero scale flattens the object; use a small "
-                                             "non-zero value");
+          r_.problem(childPath(kp, "scale"), kZeroScaleMessage);
         key.scale = *s;
       }
     t.keys.push_back(key);
@@ -109,7 +92,7 @@ void SceneReader::readChannels(const Json& v, const std::string& path) {
   for (const auto& [name, curve] : v.items()) {
     const std::string cp = childPath(path, name);
     if (name.empty()) {
-      r_.problem(path, "a channel needs a non-empty name");
+      r_.problem(path, kEmptyChannelNameMessage);
       continue;
     }
     channelNames_.push_back(name);
@@ -127,7 +110,7 @@ void SceneReader::readCurve(const Json& v, const std::string& path, ScalarCurve&
       c.interpolation = *i;
   if (!v.contains("keys") || !r_.array(v["keys"], childPath(path, "keys"))) return;
   const Json& keys = v["keys"];
-  if (keys.empty()) r_.problem(childPath(path, "keys"), "a channel needs at least one key");
+  if (keys.empty()) r_.problem(childPath(path, "keys"), kNoChannelKeysMessage);
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const std::string kp = indexPath(childPath(path, "keys"), i);
     ScalarKey key;
@@ -153,9 +136,7 @@ void SceneReader::readCurve(const Json& v, const std::string& path, ScalarCurve&
       continue;
     }
     if (!c.keys.empty() && key.frame <= c.keys.back().frame)
-      r_.problem(kp, "frame " + Json(key.frame).dump() +
-                         " is not after the previous key's frame (keys go in increasing frame "
-                         "order)");
+      r_.problem(kp, keyOrderMessage("frame " + Json(key.frame).dump()));
     c.keys.push_back(key);
   }
 }

@@ -9,6 +9,7 @@
 #include "scene/point_file.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_reader.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::scene {
 
@@ -34,11 +35,9 @@ void SceneReader::readInstance(const Json& v, const std::string& path, Layer& la
   if (v.contains("name"))
     if (auto name = r_.string(v["name"], childPath(path, "name"))) {
       inst.name = *name;
-      if (name->empty()) r_.problem(childPath(path, "name"), "must not be empty");
-      for (std::size_t i = 0; i < layer.instances.size(); ++i)
-        if (!name->empty() && layer.instances[i].name == *name)
-          r_.problem(childPath(path, "name"), "\"" + *name + "\" is already the name of instances[" +
-                                                  std::to_string(i) + "]");
+      if (name->empty()) r_.problem(childPath(path, "name"), kEmptyNameMessage);
+      else if (const auto [it, added] = instanceNames_.emplace(*name, layer.instances.size()); !added)
+        r_.problem(childPath(path, "name"), duplicateNameMessage(*name, "instances", it->second));
     }
   if (v.contains("frame"))
     if (auto f = r_.integer(v["frame"], childPath(path, "frame"))) inst.frame = *f;
@@ -62,14 +61,6 @@ void SceneReader::readInstance(const Json& v, const std::string& path, Layer& la
   layer.instances.push_back(std::move(inst));
 }
 
-std::string SceneReader::dofsText(const Layer& layer, int dofs) const {
-  if (layer.carrier == CarrierKind::Lattice)
-    return std::to_string(dofs) + " lattice points (" + std::to_string(layer.lattice.points[0]) +
-           "x" + std::to_string(layer.lattice.points[1]) + "x" +
-           std::to_string(layer.lattice.points[2]) + ")";
-  return std::to_string(dofs) + " cage vertices";
-}
-
 void SceneReader::readSculpt(const Json& v, const std::string& path, const Layer& layer,
                 std::optional<int> dofs, PoseInstance& inst) {
   const auto written = r_.string(v, path);
@@ -82,7 +73,7 @@ void SceneReader::readSculpt(const Json& v, const std::string& path, const Layer
     PointFile points = parsePointFile(text, file);
     if (dofs && points.points.rows() != *dofs) {
       r_.problem(path, file + " has " + std::to_string(points.points.rows()) +
-                           " points, the carrier has " + dofsText(layer, *dofs));
+                           " points, the carrier has " + carrierDofsText(layer, *dofs));
       return;
     }
     if (layer.carrier == CarrierKind::Cage && points.hasFaces && cageLoaded_) {
@@ -115,8 +106,7 @@ void SceneReader::readDeltas(const Json& v, const std::string& path, std::option
     deltas.row(static_cast<Eigen::Index>(i)) = d->transpose();
   }
   if (dofs && static_cast<int>(v.size()) != *dofs) {
-    r_.problem(path, std::to_string(v.size()) + " deltas, the carrier has " +
-                         std::to_string(*dofs) + " points (one [dx, dy, dz] per point)");
+    r_.problem(path, deltaCountMessage(v.size(), *dofs));
     return;
   }
   if (good) inst.shape = std::move(deltas);

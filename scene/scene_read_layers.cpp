@@ -4,6 +4,7 @@
 #include "scene/scene_keys.h"
 #include "scene/scene_reader.h"
 #include "scene/names.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::scene {
 
@@ -16,11 +17,9 @@ void SceneReader::readLayer(const Json& v, const std::string& path) {
   if (v.contains("name"))
     if (auto name = r_.string(v["name"], childPath(path, "name"))) {
       layer.name = *name;
-      if (name->empty()) r_.problem(childPath(path, "name"), "must not be empty");
-      for (std::size_t i = 0; i < scene_.layers.size(); ++i)
-        if (!name->empty() && scene_.layers[i].name == *name)
-          r_.problem(childPath(path, "name"), "\"" + *name + "\" is already the name of layers[" +
-                                                  std::to_string(i) + "]");
+      if (name->empty()) r_.problem(childPath(path, "name"), kEmptyNameMessage);
+      else if (const auto [it, added] = layerNames_.emplace(*name, scene_.layers.size()); !added)
+        r_.problem(childPath(path, "name"), duplicateNameMessage(*name, "layers", it->second));
     }
   if (v.contains("enabled"))
     if (auto e = r_.boolean(v["enabled"], childPath(path, "enabled"))) layer.enabled = *e;
@@ -42,14 +41,10 @@ void SceneReader::readLayer(const Json& v, const std::string& path) {
   if (v.contains("carrier"))
     carrierKnown = readCarrier(v["carrier"], childPath(path, "carrier"), layer);
   std::optional<int> dofs;
-  if (carrierKnown) {
-    if (layer.carrier == CarrierKind::Lattice)
-      dofs = layer.lattice.points[0] * layer.lattice.points[1] * layer.lattice.points[2];
-    else if (cageLoaded_)
-      dofs = scene_.cage.vertexCount();
-  }
+  if (carrierKnown && (layer.carrier == CarrierKind::Lattice || cageLoaded_)) dofs = carrierDofs(layer, scene_.cage);
   if (v.contains("instances") && r_.array(v["instances"], childPath(path, "instances"))) {
     const Json& instances = v["instances"];
+    instanceNames_.clear();
     for (std::size_t i = 0; i < instances.size(); ++i)
       readInstance(instances[i], indexPath(childPath(path, "instances"), i), layer, dofs);
   }

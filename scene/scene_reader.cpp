@@ -9,6 +9,7 @@
 #include "scene/scene_io.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_reader.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::scene {
 
@@ -31,6 +32,14 @@ void SceneReader::read(const Json& doc) {
     for (std::size_t i = 0; i < layers.size(); ++i) readLayer(layers[i], indexPath("layers", i));
   }
   if (doc.contains("output")) readOutput(doc["output"], "output");
+  // What the document's own checks let through is checked as every scene is
+  // (scene_validation.h), so a file is refused for exactly what a scene built
+  // in code is refused for. The cage file was validated as it loaded.
+  if (r_.ok()) {
+    ValidationScope scope;
+    scope.cage = false;
+    for (const SceneProblem& p : findSceneProblems(scene_, scope)) r_.problem(p.path, p.message);
+  }
   r_.throwIfProblems();
 }
 

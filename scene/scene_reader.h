@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -56,7 +57,6 @@ class SceneReader {
 
   // pose instances (scene_read_instances.cpp)
   void readInstance(const Json& v, const std::string& path, Layer& layer, std::optional<int> dofs);
-  std::string dofsText(const Layer& layer, int dofs) const;
   void readSculpt(const Json& v, const std::string& path, const Layer& layer,
                   std::optional<int> dofs, PoseInstance& inst);
   void readDeltas(const Json& v, const std::string& path, std::optional<int> dofs,
@@ -71,6 +71,9 @@ class SceneReader {
   bool cageLoaded_ = false;
   std::vector<std::string> channelNames_;
   std::string vertices_;  // path of a valid animation.vertices, whose frames load after "frames"
+  // The first layer with each name, and the first instance of the layer being read.
+  std::unordered_map<std::string, std::size_t> layerNames_;
+  std::unordered_map<std::string, std::size_t> instanceNames_;
 };
 
 }  // namespace squashpose::scene

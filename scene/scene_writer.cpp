@@ -14,6 +14,7 @@
 #include "scene/names.h"
 #include "scene/point_file.h"
 #include "scene/scene_io.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::scene {
 namespace {
@@ -99,7 +100,10 @@ Json animationJson(const Animation& a, const Rebase& rebase) {
     out["vertices"] = {{"pattern", rebase(a.perVertex.pattern)}, {"first", a.perVertex.firstFrame}};
   if (!a.channels.empty()) {
     Json channels = Json::object();
-    for (const auto& [name, curve] : a.channels) channels[name] = curveJson(curve);
+    // Appended, not assigned: the keys of a std::map are distinct, and
+    // assigning would search the ordered object for each (quadratic).
+    auto& object = channels.get_ref<Json::object_t&>();
+    for (const auto& [name, curve] : a.channels) object.emplace_back(name, curveJson(curve));
     out["channels"] = channels;
   }
   return out;
@@ -267,6 +271,10 @@ std::string sceneToJson(const Scene& scene) {
 }
 
 void saveScene(const Scene& scene, const std::string& path) {
+  // Nothing is written that the loader would refuse (scene_validation.h).
+  if (scene.cagePath.empty())
+    throw InputError(path + ": cage: expected a file name, got \"\" (give the scene the path of its cage file)");
+  validateScene(scene, {}, path);
   const fs::path oldDir = folderOf(scene.path);
   const fs::path newDir = folderOf(path);
   std::error_code ec;

@@ -99,13 +99,34 @@ class ArgumentErrors(unittest.TestCase):
         with self.assertRaises(sp.InputError):
             self.rig.evaluate_cage(3, wide[:, :3])
 
-    def test_frame_and_layer_out_of_range(self):
-        with self.assertRaises(IndexError):
-            self.rig.alphas(0, 12)
+    def test_a_frame_outside_the_shot_is_bad_input(self):
+        # A frame is a value the user gives, as in a scene file: the library's InputError, not IndexError.
+        calls = [lambda f: self.rig.alphas(0, f), lambda f: self.rig.raw_pose(0, f),
+                 lambda f: self.rig.normalised_pose(0, f), self.rig.evaluate, self.rig.evaluate_cage,
+                 self.rig.base_cage, self.rig.object_transform]
+        for call in calls:
+            for frame in (0, 12, -2**31, 2**31 - 1):
+                with self.assertRaises(sp.InputError) as caught:
+                    call(frame)
+                self.assertNotIsInstance(caught.exception, IndexError)
+                self.assertEqual(str(caught.exception), f"frame {frame}: outside the shot's frames 1:11")
+        with self.assertRaises(sp.InputError) as caught:
+            self.rig.sample(self.scene, frames=(5, 12))
+        self.assertEqual(str(caught.exception), "frame range 5:12: outside the shot's frames 1:11")
+        with self.assertRaises(sp.InputError) as caught:
+            self.rig.sample(self.scene, frames=(6, 5))
+        self.assertEqual(str(caught.exception), "frame range 6:5: the first frame is after the last")
+        with self.assertRaises(sp.InputError) as caught:
+            self.scene.per_vertex_positions(3)
+        self.assertEqual(str(caught.exception), "frame 3 has no per-vertex positions (the scene has none)")
+
+    def test_layer_and_instance_indices_out_of_range(self):
         with self.assertRaises(IndexError):
             self.rig.alphas(1, 3)
         with self.assertRaises(IndexError):
             self.rig.instance_cage_delta(0, 2)
+        with self.assertRaises(IndexError):
+            self.rig.diagnostics(-1)
 
     def test_bad_mask_letters(self):
         with self.assertRaises(sp.InputError) as caught:

@@ -1,5 +1,6 @@
-"""Arrays are views of C++ memory, or C++ results moved into NumPy, wherever
-the layout allows: checked with np.shares_memory, .base and the flags."""
+"""Arrays are views of C++ memory that never moves (the Rig's base cages), C++
+results moved into NumPy, or read-only copies of memory that can be replaced:
+checked with np.shares_memory, .base and the flags."""
 import unittest
 
 import numpy as np
@@ -16,25 +17,19 @@ class NoCopy(unittest.TestCase):
                                            sp.PoseInstance("rest", 9)])]
         self.rig = sp.Rig(self.scene, level=2)
 
-    def test_cage_positions_are_a_writeable_view_of_the_cage(self):
+    def test_cage_positions_and_instance_shapes_are_read_only_copies(self):
+        # A view would dangle once the array it views is reassigned (test_lifetimes.py).
         cage = cube_cage()
-        view = cage.positions
-        self.assertTrue(view.flags.c_contiguous and view.flags.writeable and not view.flags.owndata)
-        self.assertIs(view.base, cage)
-        view[0, 0] = 7.5
-        self.assertTrue(np.shares_memory(view, cage.positions))
-        self.assertIn("v 7.5 -1 -1", cage.to_obj_text().splitlines())
+        instance = sp.PoseInstance("s", 1, sp.InstanceKind.DELTA, np.zeros((8, 3)))
+        for first, second in ((cage.positions, cage.positions), (instance.shape, instance.shape)):
+            self.assertTrue(first.flags.c_contiguous and first.flags.owndata and not first.flags.writeable)
+            self.assertFalse(np.shares_memory(first, second))
 
     def test_scene_cage_is_the_scenes_own(self):
-        self.scene.cage.positions[1, 2] = 3.0
+        positions = self.scene.cage.positions.copy()
+        positions[1, 2] = 3.0
+        self.scene.cage.positions = positions
         self.assertEqual(self.scene.cage.positions[1, 2], 3.0)
-
-    def test_instance_shape_is_a_view(self):
-        instance = sp.PoseInstance("s", 1, sp.InstanceKind.DELTA, np.zeros((8, 3)))
-        a, b = instance.shape, instance.shape
-        self.assertTrue(np.shares_memory(a, b))
-        a[3] = [1, 2, 3]
-        np.testing.assert_array_equal(instance.shape[3], [1, 2, 3])
 
     def test_evaluate_writes_into_the_callers_arrays(self):
         n = self.rig.output_vertex_count
@@ -50,13 +45,13 @@ class NoCopy(unittest.TestCase):
         out = np.empty((8, 3))
         self.assertIs(self.rig.evaluate_cage(5, out), out)
 
-    def test_rig_arrays_are_read_only_views_that_keep_the_rig_alive(self):
+    def test_rig_base_cages_are_read_only_views_that_keep_the_rig_alive(self):
         base = self.rig.base_cage(3)
-        delta = self.rig.instance_cage_delta(0, 0)
-        for view in (base, delta):
-            self.assertIs(view.base, self.rig)
-            self.assertFalse(view.flags.writeable)
-            self.assertFalse(view.flags.owndata)
+        delta = self.rig.instance_cage_delta(0, 0)  # a copy: recompile_layer replaces the Rig's
+        self.assertIs(base.base, self.rig)
+        self.assertFalse(base.flags.writeable or base.flags.owndata)
+        self.assertFalse(delta.flags.writeable)
+        self.assertTrue(delta.flags.owndata)
         self.assertTrue(np.shares_memory(self.rig.base_cage(3), base))
         np.testing.assert_array_equal(base, CUBE_POSITIONS)
         del self.rig
