@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <string>
+#include <string_view>
 
 #include "scene/scene_io.h"
 
@@ -34,47 +36,56 @@ const fs::path& folder() {
   return dir;
 }
 
-/// `count` items made by `item(i)`, comma-separated.
-std::string list(int count, const std::function<std::string(int)>& item) {
+/// The pieces end to end. (Appended: gcc 12 warns falsely, -Wrestrict, on
+/// `"literal" + std::string`.)
+std::string cat(std::initializer_list<std::string_view> pieces) {
   std::string out;
-  for (int i = 0; i < count; ++i) out += (i ? "," : "") + item(i);
+  for (std::string_view p : pieces) out.append(p);
   return out;
 }
 
-std::string channel(int i) { return "\"c" + std::to_string(i) + "\": {\"keys\": [[1, 0]]}"; }
+/// `count` items made by `item(i)`, comma-separated.
+std::string list(int count, const std::function<std::string(int)>& item) {
+  std::string out;
+  for (int i = 0; i < count; ++i) out.append(i ? "," : "").append(item(i));
+  return out;
+}
+
+std::string channel(int i) { return cat({"\"c", std::to_string(i), "\": {\"keys\": [[1, 0]]}"}); }
 
 std::string layer(const std::string& name, const std::string& features, const std::string& instances) {
-  return "{\"name\": \"" + name + "\", \"pose\": {\"features\": [" + features + "]}, \"instances\": [" + instances +
-         "]}";
+  return cat({"{\"name\": \"", name, "\", \"pose\": {\"features\": [", features, "]}, \"instances\": [", instances,
+              "]}"});
 }
 
 std::string scene(const std::string& animation, const std::string& layers) {
-  return "{\"squashpose\": 1, \"cage\": \"cube.obj\", \"animation\": {\"frames\": [1, 100]" + animation +
-         "}, \"layers\": [" + layers + "]}";
+  return cat({"{\"squashpose\": 1, \"cage\": \"cube.obj\", \"animation\": {\"frames\": [1, 100]", animation,
+              "}, \"layers\": [", layers, "]}"});
 }
 
 const std::string kPosition = "{\"type\": \"position\", \"mask\": \"y\"}";
 
 std::string sceneWith(const std::string& what, int n) {
-  if (what == "channels") return scene(", \"channels\": {" + list(n, channel) + "}", "");
+  if (what == "channels") return scene(cat({", \"channels\": {", list(n, channel), "}"}), "");
   if (what == "transform_keys")
-    return scene(", \"transform\": {\"keys\": [" +
-                     list(n, [](int i) { return "{\"frame\": " + std::to_string(i) + ", \"translate\": [0, 1, 0]}"; }) +
-                     "]}",
+    return scene(cat({", \"transform\": {\"keys\": [", list(n, [](int i) {
+                        return cat({"{\"frame\": ", std::to_string(i), ", \"translate\": [0, 1, 0]}"});
+                      }),
+                      "]}"}),
                  "");
   if (what == "channel_keys")
-    return scene(", \"channels\": {\"c\": {\"keys\": [" +
-                     list(n, [](int i) { return "[" + std::to_string(i) + ", 0.5]"; }) + "]}}",
+    return scene(cat({", \"channels\": {\"c\": {\"keys\": [",
+                      list(n, [](int i) { return cat({"[", std::to_string(i), ", 0.5]"}); }), "]}}"}),
                  "");
   if (what == "layers")
-    return scene("", list(n, [](int i) { return layer("l" + std::to_string(i), kPosition, ""); }));
+    return scene("", list(n, [](int i) { return layer(cat({"l", std::to_string(i)}), kPosition, ""); }));
   if (what == "instances")
     return scene("", layer("l", kPosition, list(n, [](int i) {
-                             return "{\"name\": \"i" + std::to_string(i) + "\", \"frame\": 1, \"null\": true}";
+                             return cat({"{\"name\": \"i", std::to_string(i), "\", \"frame\": 1, \"null\": true}"});
                            })));
   // features: one channel feature per channel, each its own dimension
-  return scene(", \"channels\": {" + list(n, channel) + "}",
-               layer("l", list(n, [](int i) { return "{\"type\": \"channel\", \"name\": \"c" + std::to_string(i) + "\"}"; }),
+  return scene(cat({", \"channels\": {", list(n, channel), "}"}),
+               layer("l", list(n, [](int i) { return cat({"{\"type\": \"channel\", \"name\": \"c", std::to_string(i), "\"}"}); }),
                      ""));
 }
 
@@ -91,7 +102,7 @@ void load(benchmark::State& state, const std::string& what) {
 
 void registerAll() {
   for (const char* what : {"channels", "transform_keys", "channel_keys", "layers", "instances", "features"})
-    benchmark::RegisterBenchmark((std::string("BM_LoadScene/") + what).c_str(),
+    benchmark::RegisterBenchmark(cat({"BM_LoadScene/", what}).c_str(),
                                  [what](benchmark::State& s) { load(s, what); })
         ->RangeMultiplier(2)
         ->Range(10000, 160000)

@@ -334,7 +334,19 @@ void bindScene(py::module_& m) {
   m.def("save_scene", &saveScene, py::arg("scene"), py::arg("path"),
         "Writes the scene file and its changed sculpt files atomically (not the cage or per-vertex frames: "
         "save_obj those). Raises InputError, writing nothing, for a scene the loader would refuse.");
-  m.def("default_sculpt_file", &defaultSculptFile, py::arg("scene"), py::arg("layer"), py::arg("instance"));
+  m.def(
+      "default_sculpt_file",
+      [](const Scene& scene, int layer, int instance) {
+        if (layer < 0 || layer >= static_cast<int>(scene.layers.size()))
+          throw py::index_error("layer " + std::to_string(layer) + " out of range (the scene has " +
+                                std::to_string(scene.layers.size()) + ")");
+        const auto count = scene.layers[static_cast<std::size_t>(layer)].instances.size();
+        if (instance < 0 || instance >= static_cast<int>(count))
+          throw py::index_error("instance " + std::to_string(instance) + " out of range (layer " +
+                                std::to_string(layer) + " has " + std::to_string(count) + ")");
+        return defaultSculptFile(scene, layer, instance);
+      },
+      py::arg("scene"), py::arg("layer"), py::arg("instance"));
 }
 
 }  // namespace squashpose::python

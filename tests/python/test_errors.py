@@ -127,6 +127,9 @@ class ArgumentErrors(unittest.TestCase):
             self.rig.instance_cage_delta(0, 2)
         with self.assertRaises(IndexError):
             self.rig.diagnostics(-1)
+        with self.assertRaises(IndexError) as caught:
+            sp.default_sculpt_file(self.scene, 0, 2)
+        self.assertEqual(str(caught.exception), "instance 2 out of range (layer 0 has 2)")
 
     def test_bad_mask_letters(self):
         with self.assertRaises(sp.InputError) as caught:

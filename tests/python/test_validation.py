@@ -135,6 +135,16 @@ class SameRefusalAsTheLoader(unittest.TestCase):
         self.assertEqual(len(lines), 3)
         self.assertTrue(all(line.startswith("scene: animation.transform.keys[") for line in lines))
 
+    def test_a_broken_cage_is_refused_before_it_is_refined(self):
+        for counts, indices, words in (([3], [0, 1, 7], "face vertex index 7 out of range"),
+                                       ([4], [0, 1, 2], "add up to more than the 3 face vertex indices"),
+                                       ([], [], "empty mesh")):
+            scene = sp.Scene(sp.Cage(np.zeros((3 if counts else 0, 3)), counts, indices))
+            with self.assertRaises(sp.InputError) as caught:
+                sp.Rig(scene)
+            self.assertIn("scene: cage: ", str(caught.exception))
+            self.assertIn(words, str(caught.exception))
+
     def test_a_valid_scene_saves_and_loads(self):
         scene = rising_cube_scene()
         scene.layers = [height_layer([sp.PoseInstance("a", 2), sp.PoseInstance("b", 9)])]
