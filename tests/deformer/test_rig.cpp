@@ -216,7 +216,10 @@ TEST(Rig, DisabledInstancesAndLayersAreLeftOut) {
   EXPECT_EQ(rig.instanceSceneIndex(0, 1), 2);
   EXPECT_EQ(rig.instanceFrame(0, 1), 33);
   s.layers[0].enabled = false;
-  s.layers[0].sigma = -1;  // a disabled layer is not checked
+  s.layers[0].sigma = -1;  // a disabled layer is checked as the loader checks it (a file could not hold it)
+  EXPECT_EQ(compileError(s), "scene: layers[0].sigma: must be > 0, got -1 (omit it to use the suggested σ)");
+  s.layers[0].sigma = 1.0;
+  s.layers[0].instances[0].frame = 33;  // the same pose as "twist": a disabled layer is not solved
   const Rig off = Rig::compile(s, noRefiner());
   EXPECT_EQ(off.instanceCount(0), 0);
   EXPECT_LT(relErr(localCage(off, 5), s.cage.restPositions), 1e-15);
@@ -274,44 +277,46 @@ TEST(Rig, RoundingLevelDuplicatePosesAreRefusedWhenSigmaIsSuggested) {
   }
 }
 
+// What the scene loader refuses is refused in its words, with the JSON path a
+// scene file would have (scene/scene_validation.h); what only compiling finds
+// names the layer and instance.
 TEST(Rig, ValidationMessagesNameLayerAndInstance) {
   const Scene good = threeSculpts();
   Scene s = good;
   s.layers[0].sigma = -1;
-  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": sigma must be > 0, got -1");
+  EXPECT_EQ(compileError(s), "scene: layers[0].sigma: must be > 0, got -1 (omit it to use the suggested σ)");
   s.layers[0].sigma = std::nan("");
-  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": sigma must be > 0, got nan");
+  EXPECT_EQ(compileError(s), "scene: layers[0].sigma: must be > 0, got nan (omit it to use the suggested σ)");
   s = good;
   s.layers[0].lambda = -0.5;
-  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": lambda must be >= 0, got -0.5");
+  EXPECT_EQ(compileError(s), "scene: layers[0].lambda: must be >= 0, got -0.5");
   s = good;
   s.layers[0].instances[1].shape.conservativeResize(7, 3);
-  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": instances[1] \"squash\": sculpt has 7 "
-                             "rows, the carrier has 8 cage vertices");
+  EXPECT_EQ(compileError(s), "scene: layers[0].instances[1].sculpt: the sculpt has 7 points, the carrier has 8 "
+                             "cage vertices");
   s = good;
   s.layers[0].instances[2].frame = 41;
   EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": instances[2] \"twist\": frame 41 is "
                              "outside the shot (1..40)");
   s = good;
   s.layers[0].poseSpace.features = {{FeatureKind::Channel, {true, true, true}, "exhale"}};
-  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": poseSpace.features[0]: channel "
-                             "\"exhale\" not found in animation.channels");
+  EXPECT_EQ(compileError(s), "scene: layers[0].pose.features[0].name: no channel \"exhale\" in animation.channels");
   s = good;
   s.layers[0].poseSpace.tracker = {TrackerKind::Vertex, {9}};
-  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": poseSpace.tracker.vertices[0]: vertex 9 "
-                             "out of range (0..7)");
+  EXPECT_EQ(compileError(s), "scene: layers[0].pose.tracker.vertex: vertex 9 out of range (the cage has vertices "
+                             "0..7)");
   s = good;
   s.layers[0].poseSpace.features.clear();
-  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": poseSpace.features: at least one "
-                             "feature is needed");
+  EXPECT_EQ(compileError(s), "scene: layers[0].pose.features: a pose space needs at least one feature");
   s = good;
   s.layers[0].carrier = CarrierKind::Lattice;
-  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": instances[0] \"stretch\": sculpt has 8 "
-                             "rows, the carrier has 64 lattice points");
+  const std::string lattice = compileError(s);
+  EXPECT_EQ(lattice.substr(0, lattice.find('\n')),
+            "scene: layers[0].instances[0].sculpt: the sculpt has 8 points, the carrier has 64 lattice points "
+            "(4x4x4)");
   s = good;
   s.layers[0].instances[0].shape(0, 0) = std::nan("");
-  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": instances[0] \"stretch\": shape "
-                             "contains NaN or infinity");
+  EXPECT_EQ(compileError(s), "scene: layers[0].instances[0].sculpt: the shape contains NaN or infinity");
   s = good;
   s.animation.fps = 0;
   EXPECT_NE(compileError(s).find("animation.fps"), std::string::npos);
