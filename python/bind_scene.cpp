@@ -314,7 +314,14 @@ void bindSceneClass(py::module_& m) {
       .def_property(
           "output_name", [](const Scene& s) { return s.output.name; },
           [](Scene& s, std::string n) { s.output.name = std::move(n); })
-      .def("to_json", &sceneToJson, "The scene file's text (sculpts referenced by file name).")
+      .def(
+          "to_json",
+          [](const Scene& s) {
+            validateScene(s);  // no text the loader would refuse
+            return sceneToJson(s);
+          },
+          "The scene file's text (sculpts referenced by file name); InputError for a scene the loader would "
+          "refuse.")
       .def(
           "validate", [](const Scene& s) { validateScene(s); },
           "Raises InputError for what the scene loader would refuse, one line per problem naming its JSON "

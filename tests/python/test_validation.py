@@ -1,8 +1,8 @@
 """A scene built from arrays is refused for exactly what the scene loader
 refuses, in the loader's words: each case is made twice, once in Python and
 once as a scene file read by load_scene, and the two messages must agree after
-their "NAME: " prefix. Rig(), save_scene and Scene.validate refuse it; save_scene
-writes nothing then. The frame limit and the memory estimate are the CLI's."""
+their "NAME: " prefix. Rig(), save_scene, Scene.to_json and Scene.validate
+refuse it; save_scene writes nothing then. The frame limit and the memory estimate are the CLI's."""
 import json
 import os
 import unittest
@@ -36,7 +36,7 @@ class SameRefusalAsTheLoader(unittest.TestCase):
     def assert_refused_like_the_file(self, scene, file_message):
         """Rig, validate and save_scene refuse `scene` with `file_message`; nothing is written."""
         before = sorted(os.listdir(self.folder))
-        for attempt in (lambda: sp.Rig(scene, build_refiner=False), scene.validate):
+        for attempt in (lambda: sp.Rig(scene, build_refiner=False), scene.validate, scene.to_json):
             with self.assertRaises(sp.InputError) as caught:
                 attempt()
             self.assertEqual(message_after_name(caught.exception), file_message)
