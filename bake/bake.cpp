@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
+#include <climits>
 #include <chrono>
 #include <exception>
 #include <filesystem>
@@ -23,6 +23,7 @@
 #include "deformer/shot_samples.h"
 #include "bake/text_fields.h"
 #include "base/number_text.h"
+#include "base/text_quote.h"
 #include "deformer/diagnostics.h"
 #include "deformer/rig.h"
 #include "scene/frame_range.h"
@@ -57,12 +58,9 @@ std::string formatList(const char* lastJoin) {
 }
 
 int parseInt(std::string_view text, std::string_view whole) {
-  int value = 0;
-  const char* end = text.data() + text.size();
-  const auto result = std::from_chars(text.data(), end, value);
-  if (text.empty() || result.ec != std::errc() || result.ptr != end)
-    throw InputError("frame range: expected A:B with integer frames, got '" + std::string(whole) + "'");
-  return value;
+  const std::optional<long long> value = parseInteger(text, INT_MIN, INT_MAX);
+  if (!value) throw InputError("frame range: expected A:B with integer frames, got " + quotedToken(whole));
+  return static_cast<int>(*value);
 }
 
 // A name as a message can show it: quoted, NUL and other control bytes as \xNN.

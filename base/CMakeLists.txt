@@ -14,6 +14,7 @@ squashpose_add_library(base
     png_file.cpp
     staging_folder.cpp
     stale_files.cpp
+    text_quote.cpp
   PUBLIC_HEADERS
     atomic_file.h
     did_you_mean.h
@@ -23,9 +24,11 @@ squashpose_add_library(base
     name_table.h
     number_text.h
     parallel_for.h
+    problem_list.h
     png_file.h
     staging_folder.h
     stale_files.h
+    text_quote.h
     ${PROJECT_BINARY_DIR}/generated/base/version.h
   PUBLIC_LIBS Threads::Threads)
 target_include_directories(squashpose_base PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)

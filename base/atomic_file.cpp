@@ -1,36 +1,138 @@
 #include "base/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 #include "base/error.h"
 
 namespace squashpose {
 
+namespace {
+
+[[noreturn]] void cannotWrite(const std::string& path, int error) {
+  throw InputError(path + ": cannot write: " + std::strerror(error));
+}
+
+// A link such as /dev/stdout names a descriptor of this process through
+// /proc; whatever the descriptor is, the link itself must stay.
+bool linksToADescriptor(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_symlink(path, ec)) return false;
+  const std::string target = std::filesystem::read_symlink(path, ec).string();
+  return !ec && target.starts_with("/proc/");
+}
+
+// A temporary without a name, for a target written in place: its folder
+// (/dev) is no place for a file. Closing it frees it.
+int anonymousTemporary() {
+  std::error_code ec;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path(ec);
+  int fd = ec ? -1 : ::open(dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+  if (fd < 0) fd = ::memfd_create("squashpose-output", MFD_CLOEXEC);
+  return fd;
+}
+
+// Every byte of `bytes` to `fd` at its current position.
+bool writeAll(int fd, const char* data, std::size_t left) {
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// Copies the first `size` bytes of `from` into the target `to`, opened as it
+// is (no truncation, no creation: a device or pipe that is there).
+void copyInto(int from, std::uint64_t size, const std::string& to) {
+  const int out = ::open(to.c_str(), O_WRONLY | O_CLOEXEC);
+  if (out < 0) cannotWrite(to, errno);
+  static constexpr std::size_t kChunk = std::size_t(1) << 20;
+  std::string buffer(kChunk, '\0');
+  for (std::uint64_t at = 0; at < size;) {
+    const ssize_t n = ::pread(from, buffer.data(), std::min<std::uint64_t>(kChunk, size - at), static_cast<off_t>(at));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0 || !writeAll(out, buffer.data(), static_cast<std::size_t>(n))) {
+      const int error = n == 0 ? EIO : errno;
+      ::close(out);
+      cannotWrite(to, error);
+    }
+    at += static_cast<std::uint64_t>(n);
+  }
+  if (::close(out) != 0) cannotWrite(to, errno);
+}
+
+}  // namespace
+
+OutputTarget outputTarget(const std::string& path) {
+  if (linksToADescriptor(path)) return OutputTarget::InPlace;
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) return OutputTarget::Replace;  // missing: created by the rename
+  if (S_ISCHR(info.st_mode) || S_ISFIFO(info.st_mode)) return OutputTarget::InPlace;
+  if (S_ISBLK(info.st_mode))
+    throw InputError(path + ": is a block device; an output is written to a file, a character device or a pipe");
+  if (S_ISSOCK(info.st_mode))
+    throw InputError(path + ": is a socket; an output is written to a file, a character device or a pipe");
+  return OutputTarget::Replace;
+}
+
+void placeFile(const std::string& staged, const std::string& target) {
+  if (outputTarget(target) == OutputTarget::Replace) {
+    if (std::rename(staged.c_str(), target.c_str()) != 0) cannotWrite(target, errno);
+    return;
+  }
+  const int from = ::open(staged.c_str(), O_RDONLY | O_CLOEXEC);
+  if (from < 0) cannotWrite(target, errno);
+  struct stat info {};
+  const bool sized = ::fstat(from, &info) == 0;
+  try {
+    if (!sized) cannotWrite(target, errno);
+    copyInto(from, static_cast<std::uint64_t>(info.st_size), target);
+  } catch (...) {
+    ::close(from);
+    throw;
+  }
+  ::close(from);
+  ::unlink(staged.c_str());
+}
+
 // The temporary lives in the destination's directory so rename() stays on
-// one file system and is atomic; the pid keeps concurrent writers apart.
-AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)), temp_(path_ + ".tmp." + std::to_string(::getpid())) {
-  fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+// one file system and is atomic; the pid keeps concurrent writers apart. A
+// target written in place gets a temporary without a name instead.
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  if (outputTarget(path_) == OutputTarget::InPlace) {
+    fd_ = anonymousTemporary();
+  } else {
+    temp_ = path_ + ".tmp." + std::to_string(::getpid());
+    fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  }
+  if (fd_ < 0) cannotWrite(path_, errno);
 }
 
 AtomicFile::~AtomicFile() {
   if (fd_ < 0) return;
   ::close(fd_);
-  ::unlink(temp_.c_str());
+  if (!temp_.empty()) ::unlink(temp_.c_str());
 }
 
 void AtomicFile::fail(int error) {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
-  ::unlink(temp_.c_str());
-  throw InputError(path_ + ": cannot write: " + std::strerror(error));
+  if (!temp_.empty()) ::unlink(temp_.c_str());
+  cannotWrite(path_, error);
 }
 
 // Every byte of `bytes` at `offset`: the file is written sequentially by
@@ -76,8 +178,21 @@ void AtomicFile::startWritebackEvery(std::uint64_t bytes) {
 
 void AtomicFile::startWriteback() { startWritebackEvery(1); }
 
+void AtomicFile::commitInPlace() {
+  const int fd = fd_;
+  fd_ = -1;
+  try {
+    copyInto(fd, written_, path_);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+}
+
 void AtomicFile::commit() {
   if (fd_ < 0) throw InputError(path_ + ": cannot write: the file was already closed");
+  if (temp_.empty()) return commitInPlace();
   if (::fsync(fd_) != 0) fail(errno);
   const int fd = fd_;
   fd_ = -1;

@@ -5,11 +5,32 @@
 // renames it over the destination. A file destroyed before commit() (an
 // exception while the pieces were being made) removes its temporary and leaves
 // the destination as it was.
+//
+// An existing destination that is not a regular file is never renamed over
+// (as root that would turn /dev/null into a file): a character device or a
+// named pipe (/dev/null, /dev/stdout, a FIFO) is written in place at commit(),
+// as cp does, from a temporary outside its folder; a block device or a socket
+// is refused by name. outputTarget() says which, for every writer of files.
 #include <cstdint>
 #include <string>
 #include <string_view>
 
 namespace squashpose {
+
+/// How a file is put at an output path. Replace: the path is missing, a
+/// regular file, a folder (the rename then fails and says so) or a link to
+/// one of them; the complete file is renamed over it. InPlace: a character
+/// device or a FIFO, or a link to a process's descriptor (/dev/stdout to a
+/// file is /proc/self/fd/1); the complete file is written into it.
+enum class OutputTarget { Replace, InPlace };
+/// What `path` is now. Throws InputError "PATH: is a block device (…)" or
+/// "… a socket …" for a target no file may be written to.
+OutputTarget outputTarget(const std::string& path);
+
+/// Puts the complete file `staged` at `target` as outputTarget(target) says:
+/// renamed over it, or copied into it and then removed. Throws InputError
+/// naming `target`.
+void placeFile(const std::string& staged, const std::string& target);
 
 class AtomicFile {
  public:
@@ -39,8 +60,9 @@ class AtomicFile {
   [[noreturn]] void fail(int error);
   void putBytes(std::uint64_t offset, std::string_view bytes);
   void startWritebackEvery(std::uint64_t bytes);
+  void commitInPlace();
   std::string path_;
-  std::string temp_;
+  std::string temp_;  ///< empty for an in-place target: the temporary has no name
   int fd_ = -1;
   std::uint64_t written_ = 0;
   std::uint64_t writebackFrom_ = 0;  ///< bytes before this were handed to the disk

@@ -34,6 +34,9 @@ std::optional<std::string> didYouMean(std::string_view word,
   std::optional<std::string> best;
   int bestDistance = limit + 1;
   for (const std::string& c : candidates) {
+    // The distance is at least the difference in length: no need to compute it.
+    const std::size_t gap = word.size() > c.size() ? word.size() - c.size() : c.size() - word.size();
+    if (gap > static_cast<std::size_t>(limit)) continue;
     const int d = lower(word) == lower(c) ? 0 : editDistance(word, c);
     if (d < bestDistance) {
       bestDistance = d;

@@ -3,10 +3,12 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <charconv>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+
+#include "base/number_text.h"
 
 namespace squashpose {
 namespace {
@@ -69,11 +71,9 @@ std::optional<std::uint64_t> parseByteSize(std::string_view text) {
     if (!text.ends_with(unit.suffix)) continue;
     std::string_view number = text.substr(0, text.size() - unit.suffix.size());
     while (!number.empty() && number.back() == ' ') number.remove_suffix(1);
-    double value = 0.0;
-    const char* end = number.data() + number.size();
-    const auto result = std::from_chars(number.data(), end, value, std::chars_format::fixed);
-    if (number.empty() || result.ec != std::errc() || result.ptr != end) continue;
-    const double bytes = std::floor(value * unit.factor);
+    const std::optional<double> value = parseDouble(number);
+    if (!value) continue;
+    const double bytes = std::floor(*value * unit.factor);  // NaN and inf fail the range test below
     if (!(bytes >= 1.0) || bytes > 9.2e18) return std::nullopt;
     return static_cast<std::uint64_t>(bytes);
   }

@@ -5,11 +5,32 @@
 // reports for people (errors, warnings, `squashpose inspect`) get
 // readableNumber: four significant digits.
 //
+// Reading goes the other way through one grammar, the same for every file and
+// every option (OBJ, OFF, PLY, samples and limit CSVs, point files, command
+// arguments), so a number one reader takes no other refuses:
+//
+//   number   = [sign] (digits ["." [digits]] | "." digits) [exponent]
+//            | [sign] ("inf" | "infinity" | "nan")       any letter case
+//   integer  = [sign] digits
+//   sign     = "+" | "-"          exponent = ("e" | "E") [sign] digits
+//
+// Decimal only: no hexadecimal ("0x1p3"), no "nan(...)", no blanks inside or
+// around (callers split tokens first), no thousands separators. A number is
+// rounded to the nearest float or double, subnormals included; a magnitude the
+// type cannot hold (over about 1.8e308 for a double, 3.4e38 for a float, or so
+// small that it would round to zero) is refused as out of range, never read as
+// inf or 0. "-0" reads as -0 (its sign goes when written). Each caller decides
+// whether nan / inf are acceptable values (a coordinate is not; a golden row
+// may be, so that a comparison can report it).
+//
 // The one rule for zero and for values that are not finite, in every file:
 // -0 is written "0" (it reads back equal to 0, and a sign that only rounding
 // produced would make equal shapes differ in bytes); NaN is "nan", infinities
 // "inf" / "-inf". Writers that must refuse non-finite values check first.
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace squashpose {
 
@@ -36,5 +57,23 @@ inline constexpr int kMaxDoubleChars = 25;
 inline constexpr int kMaxNumberChars = 32;
 char* writeNumber(char* out, float value);
 char* writeNumber(char* out, double value);
+
+/// `text` whole as a number of the grammar above, or nothing when it is not one
+/// (or is out of the type's range).
+std::optional<double> parseDouble(std::string_view text);
+std::optional<float> parseFloat(std::string_view text);
+/// `text` whole as an integer of the grammar above, or nothing (also when it
+/// does not fit a long long).
+std::optional<long long> parseInteger(std::string_view text);
+/// parseInteger within [min, max], or nothing.
+std::optional<long long> parseInteger(std::string_view text, long long min, long long max);
+/// An integer of the grammar without a '-' (a seed, a count), up to 2^64 - 1.
+std::optional<unsigned long long> parseUnsignedInteger(std::string_view text);
+
+/// The one wording of a refused number: "expected WHAT, got 'TEXT'", with
+/// TEXT quoted by quotedToken (text_quote.h) and " (out of range)" added when
+/// `text` has the grammar but not a value the reader could hold. `what` says
+/// what the place takes: "a number", "an integer 1..64", "a number >= 0".
+std::string expectedNumber(std::string_view what, std::string_view text);
 
 }  // namespace squashpose

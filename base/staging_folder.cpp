@@ -5,6 +5,7 @@
 #include <cstring>
 #include <system_error>
 
+#include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/file_io.h"
 #include "base/stale_files.h"
@@ -87,14 +88,15 @@ void StagingFolder::writeJournal(const std::vector<std::string>& staged) {
 std::vector<std::string> StagingFolder::commit(const std::vector<std::string>& staged) {
   reach(StagingStep::Staged);
   if (staged.size() > 1) writeJournal(staged);
+  // A target no file may go to is refused before anything is moved.
+  for (const std::string& file : staged) outputTarget(finalPath(file));
   std::vector<std::string> moved;
   moved.reserve(staged.size());
   for (const std::string& file : staged) {
     const fs::path target = finalPath(file);
     std::error_code ec;
     fs::create_directories(target.parent_path(), ec);
-    if (std::rename(file.c_str(), target.c_str()) != 0)
-      throw InputError(target.string() + ": cannot write: " + std::strerror(errno));
+    placeFile(file, target.string());
     moved.push_back(target.string());
     reach(StagingStep::Moved);
   }

@@ -13,7 +13,8 @@
 // killed after it, one that they complete, moving the rest into place. Either
 // way what a reader finds once the leftovers are dealt with is all the old
 // files or all the new ones. A single file needs no journal: its one rename
-// is all or nothing by itself.
+// is all or nothing by itself. A final name that is a device or a pipe is
+// written in place rather than renamed over (placeFile, atomic_file.h).
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -5,11 +5,15 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
+#include <climits>
 #include <filesystem>
 #include <fstream>
 #include <string_view>
 #include <system_error>
+
+#include "base/atomic_file.h"
+#include "base/error.h"
+#include "base/number_text.h"
 
 namespace squashpose {
 namespace {
@@ -21,11 +25,7 @@ pid_t leftoverPid(std::string_view name, std::string_view marker) {
   const std::size_t at = name.rfind(marker);
   if (at == std::string_view::npos || at == 0) return 0;
   const std::string_view digits = name.substr(at + marker.size());
-  long pid = 0;
-  const auto result = std::from_chars(digits.data(), digits.data() + digits.size(), pid);
-  if (digits.empty() || result.ec != std::errc() || result.ptr != digits.data() + digits.size() || pid <= 0)
-    return 0;
-  return static_cast<pid_t>(pid);
+  return static_cast<pid_t>(parseInteger(digits, 1, INT_MAX).value_or(0));
 }
 
 // EPERM: the process exists but belongs to someone else, so it is running.
@@ -50,7 +50,11 @@ void completeMoves(const fs::path& staging, const fs::path& dir) {
     std::error_code ec;
     if (!fs::exists(staging / rel, ec)) continue;  // moved before the process died
     fs::create_directories((dir / rel).parent_path(), ec);
-    fs::rename(staging / rel, dir / rel, ec);
+    try {
+      placeFile((staging / rel).string(), (dir / rel).string());
+    } catch (const InputError&) {
+      // Left in the staging folder, which is removed: the old file stays.
+    }
   }
 }
 

@@ -4,7 +4,6 @@
 // whole-mesh checks (tags naming edges, Loop triangles, manifoldness) are left
 // to validateCage, given the line of each element.
 #include <algorithm>
-#include <charconv>
 #include <climits>
 #include <cmath>
 #include <string>
@@ -15,12 +14,13 @@
 
 #include "cage/cage_io.h"
 #include "base/error.h"
+#include "base/number_text.h"
+#include "base/text_quote.h"
 #include "cage/reader_tokens.h"
 
 namespace squashpose::cage {
 namespace {
 
-using detail::quoteToken;
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
@@ -89,39 +89,29 @@ class ObjParser {
       // Texture coordinates, normals, grouping, materials, smoothing groups,
       // polylines and points do not affect the cage.
     } else {
-      fail("unknown OBJ statement " + quoteToken(keyword));
+      if (!looksLikeKeyword(keyword)) fail("not an OBJ statement (no keyword starts the line; is this an OBJ file?)");
+      fail("unknown OBJ statement " + quotedToken(keyword));
     }
   }
 
   double number(std::string_view token) const {
-    std::string_view digits = token;
-    if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);  // from_chars refuses '+'
-    double value = 0.0;
-    const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (ec != std::errc() || ptr != digits.data() + digits.size() || digits.empty())
-      fail("bad number " + quoteToken(token));
-    return value;
+    const std::optional<double> value = parseDouble(token);
+    if (!value) fail(expectedNumber("a number", token));
+    return *value;
   }
 
   float sharpness(std::string_view token) const {
-    std::string_view digits = token;
-    if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);
-    float value = 0.0f;
-    const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (ec != std::errc() || ptr != digits.data() + digits.size() || digits.empty())
-      fail("bad number " + quoteToken(token));
-    if (!std::isfinite(value)) fail("sharpness " + quoteToken(token) + " is not a finite number");
-    if (value < 0.0f) fail("negative sharpness " + std::string(token));
-    return value;
+    const std::optional<float> value = parseFloat(token);
+    if (!value) fail(expectedNumber("a number", token));
+    if (!std::isfinite(*value)) fail("sharpness " + quotedToken(token) + " is not a finite number");
+    if (*value < 0.0f) fail("negative sharpness " + quotedToken(token));
+    return *value;
   }
 
   int integer(std::string_view token) const {
-    long long value = 0;
-    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-    if (ec != std::errc() || ptr != token.data() + token.size() || token.empty() || value < INT_MIN ||
-        value > INT_MAX)
-      fail("bad integer " + quoteToken(token));
-    return static_cast<int>(value);
+    const std::optional<long long> value = parseInteger(token, INT_MIN, INT_MAX);
+    if (!value) fail(expectedNumber("an integer", token));
+    return static_cast<int>(*value);
   }
 
   void vertex() {
@@ -132,7 +122,7 @@ class ObjParser {
     for (std::size_t i = 1; i <= n; ++i) {
       const double value = number(tokens_[i]);
       if (i <= 3) {
-        if (!std::isfinite(value)) fail("vertex coordinate " + quoteToken(tokens_[i]) + " is not finite");
+        if (!std::isfinite(value)) fail("vertex coordinate " + quotedToken(tokens_[i]) + " is not finite");
         positions_.push_back(value);
       }
     }
@@ -156,9 +146,9 @@ class ObjParser {
         const bool wellFormed = (vt.empty() || vt.find_first_not_of("-0123456789") == std::string_view::npos) &&
                                 vn.find_first_not_of("-0123456789") == std::string_view::npos &&
                                 !(slash2 != std::string_view::npos && vn.empty());
-        if (!wellFormed) fail("bad face vertex " + quoteToken(token) + " (expected v, v/vt, v/vt/vn or v//vn)");
+        if (!wellFormed) fail("bad face vertex " + quotedToken(token) + " (expected v, v/vt, v/vt/vn or v//vn)");
       }
-      if (vertexPart.empty()) fail("bad face vertex " + quoteToken(token) + " (no vertex index)");
+      if (vertexPart.empty()) fail("bad face vertex " + quotedToken(token) + " (no vertex index)");
       const int index = integer(vertexPart);
       if (index == 0) fail("face index 0 is invalid (OBJ indices start at 1)");
       int resolved = 0;
@@ -193,20 +183,18 @@ class ObjParser {
       std::size_t start = 0;
       for (int k = 0; k < 3; ++k) {
         const std::size_t slash = k < 2 ? counts.find('/', start) : counts.size();
-        if (slash == std::string_view::npos) fail("bad tag counts " + quoteToken(counts) + " (expected like 2/1/0)");
+        if (slash == std::string_view::npos) fail("bad tag counts " + quotedToken(counts) + " (expected like 2/1/0)");
         const std::string_view part = counts.substr(start, slash - start);
-        long long value = -1;
-        const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
-        if (ec != std::errc() || ptr != part.data() + part.size() || part.empty() || value < 0 || value > INT_MAX)
-          fail("bad tag counts " + quoteToken(counts) + " (expected like 2/1/0)");
-        declared[k] = static_cast<int>(value);
+        const std::optional<long long> value = parseInteger(part, 0, INT_MAX);
+        if (!value) fail("bad tag counts " + quotedToken(counts) + " (expected like 2/1/0)");
+        declared[k] = static_cast<int>(*value);
         start = slash + 1;
       }
     }
     const auto [nint, nfloat, nstring] = declared;
     const long long total = static_cast<long long>(nint) + nfloat + nstring;
     if (total != static_cast<long long>(tokens_.size()) - 3)
-      fail("tag " + quoteToken(tagName) + " declares " + std::string(counts) + ", " + std::to_string(total) +
+      fail("tag " + quotedToken(tagName) + " declares " + std::string(counts) + ", " + std::to_string(total) +
            " arguments, but has " + std::to_string(tokens_.size() - 3));
     const auto args = std::span(tokens_).subspan(3);
     const auto ints = args.subspan(0, static_cast<std::size_t>(nint));
@@ -214,7 +202,7 @@ class ObjParser {
     const auto strings = args.subspan(static_cast<std::size_t>(nint) + static_cast<std::size_t>(nfloat));
 
     auto expect = [&](bool ok, const char* form) {
-      if (!ok) fail("tag " + quoteToken(tagName) + " " + std::string(counts) + " is not of the form " + form);
+      if (!ok) fail("tag " + quotedToken(tagName) + " " + std::string(counts) + " is not of the form " + form);
     };
     if (tagName == "crease") {
       // Pairs of vertices (v0 v1 v2 v3 ... = edges v0-v1, v2-v3, ...), one
@@ -259,7 +247,7 @@ class ObjParser {
       else if (strings[0] == "chaikin")
         cage_.creaseMethod = CreaseMethod::Chaikin;
       else
-        fail("creasemethod " + quoteToken(strings[0]) + " is not normal, uniform or chaikin");
+        fail("creasemethod " + quotedToken(strings[0]) + " is not normal, uniform or chaikin");
     } else if (tagName == "smoothtriangles") {
       expect(nint == 0 && nfloat == 0 && nstring == 1, "0/0/1");
       if (cage_.triangleSubdivision) warn("smoothtriangles given again; this one replaces the earlier one");
@@ -268,14 +256,14 @@ class ObjParser {
       else if (strings[0] == "smooth")
         cage_.triangleSubdivision = TriangleSubdivision::Smooth;
       else
-        fail("smoothtriangles " + quoteToken(strings[0]) + " is not catmark or smooth");
+        fail("smoothtriangles " + quotedToken(strings[0]) + " is not catmark or smooth");
     } else if (tagName == "facevaryinginterpolateboundary" || tagName == "facevaryingpropagatecorners") {
-      warn("tag " + quoteToken(tagName) + " ignored: the cage carries no face-varying data");
+      warn("tag " + quotedToken(tagName) + " ignored: the cage carries no face-varying data");
     } else if (tagName == "vertexedit" || tagName == "edgeedit" || tagName == "faceedit") {
-      fail("tag " + quoteToken(tagName) +
+      fail("tag " + quotedToken(tagName) +
            " is a hierarchical edit, which OpenSubdiv 3 cannot do (it was an Hbr feature of OpenSubdiv 2)");
     } else {
-      fail("unknown tag " + quoteToken(tagName) +
+      fail("unknown tag " + quotedToken(tagName) +
            " (known: crease, corner, hole, interpolateboundary, creasemethod, smoothtriangles)");
     }
   }
@@ -314,6 +302,7 @@ class ObjParser {
 }  // namespace
 
 Cage parseObj(std::string_view text, const std::string& name, Scheme scheme, LoadReport* report) {
+  requireText(text, name, "an OBJ file");
   return ObjParser(name, report).parse(text, scheme);
 }
 

@@ -16,14 +16,13 @@
 
 #include "base/error.h"
 #include "cage/cage_io.h"
+#include "base/number_text.h"
+#include "base/text_quote.h"
 #include "cage/reader_tokens.h"
 
 namespace squashpose::cage {
 namespace {
 
-using detail::parseDouble;
-using detail::parseInteger;
-using detail::quoteToken;
 using detail::TokenScanner;
 
 // The shortest vertex line ("0 0 0\n") and face line ("3 0 1 2\n").
@@ -42,7 +41,7 @@ class OffParser {
     readVertices(extraVertexFields);
     readFaces();
     if (const std::string_view extra = scan_.next(); !extra.empty())
-      fail("unexpected " + quoteToken(extra) + " after the " + std::to_string(faceCount_) +
+      fail("unexpected " + quotedToken(extra) + " after the " + std::to_string(faceCount_) +
            " faces the header declares");
     cage_.scheme = scheme;
     validateCage(cage_, name_, lines_, report);
@@ -58,14 +57,15 @@ class OffParser {
   bool readKeyword() {
     const std::string_view keyword = scan_.next();
     if (keyword.size() < 3 || !keyword.ends_with("OFF"))
-      fail("not an OFF file (expected the keyword OFF, found " + quoteToken(keyword) + ")");
+      fail("not an OFF file (expected the keyword OFF, found " +
+           (looksLikeKeyword(keyword) ? quotedToken(keyword) : std::string("no keyword")) + ")");
     std::string_view prefix = keyword.substr(0, keyword.size() - 3);
     if (prefix.find('n') != std::string_view::npos || prefix.find('4') != std::string_view::npos)
-      fail(quoteToken(keyword) + ": OFF in other than three dimensions is not supported");
+      fail(quotedToken(keyword) + ": OFF in other than three dimensions is not supported");
     if (prefix.starts_with("ST")) prefix.remove_prefix(2);
     if (prefix.starts_with("C")) prefix.remove_prefix(1);
     if (prefix.starts_with("N")) prefix.remove_prefix(1);
-    if (!prefix.empty()) fail("unknown OFF keyword " + quoteToken(keyword));
+    if (!prefix.empty()) fail("unknown OFF keyword " + quotedToken(keyword));
     return keyword.size() > 3;
   }
 
@@ -73,7 +73,7 @@ class OffParser {
     const std::string_view token = scan_.next();
     if (token == "BINARY") fail("binary OFF is not supported (save as ASCII OFF, PLY or OBJ)");
     const auto n = parseInteger(token);
-    if (!n) fail(std::string("expected the ") + what + " count, found " + quoteToken(token));
+    if (!n) fail(std::string("expected the ") + what + " count, found " + quotedToken(token));
     if (*n < 0) fail(std::string("negative ") + what + " count " + std::to_string(*n));
     return *n;
   }
@@ -101,13 +101,13 @@ class OffParser {
         const std::string_view token = c == 0 ? first : scan_.nextOnLine();
         if (token.empty()) fail("vertex " + std::to_string(v) + " has " + std::to_string(c) + " coordinates, expected 3");
         const auto x = parseDouble(token);
-        if (!x) fail("vertex " + std::to_string(v) + ": bad coordinate " + quoteToken(token));
+        if (!x) fail("vertex " + std::to_string(v) + ": " + expectedNumber("a coordinate", token));
         cage_.restPositions(v, c) = *x;
       }
       const std::string_view more = scan_.nextOnLine();
       if (more.empty()) continue;
       if (!extraFields)
-        fail("vertex " + std::to_string(v) + " has more than 3 coordinates (found " + quoteToken(more) + ")");
+        fail("vertex " + std::to_string(v) + " has more than 3 coordinates (found " + quotedToken(more) + ")");
       scan_.skipLine();
     }
   }
@@ -119,7 +119,7 @@ class OffParser {
       const std::string_view first = scan_.next();
       if (first.empty()) fail("the file ends after " + std::to_string(f) + " of " + std::to_string(faceCount_) + " faces");
       const auto n = parseInteger(first);
-      if (!n) fail("face " + std::to_string(f) + ": expected its vertex count, found " + quoteToken(first));
+      if (!n) fail("face " + std::to_string(f) + ": expected its vertex count, found " + quotedToken(first));
       if (*n < 3 || *n > kMaxFaceVertices)
         fail("face " + std::to_string(f) + " has " + std::to_string(*n) + " vertices (expected 3.." +
              std::to_string(kMaxFaceVertices) + ")");
@@ -129,7 +129,7 @@ class OffParser {
         if (token.empty())
           fail("face " + std::to_string(f) + " lists " + std::to_string(k) + " of its " + std::to_string(*n) + " vertices");
         const auto index = parseInteger(token);
-        if (!index) fail("face " + std::to_string(f) + ": bad vertex index " + quoteToken(token));
+        if (!index) fail("face " + std::to_string(f) + ": bad vertex index " + quotedToken(token));
         if (*index < 0 || *index >= vertexCount_)
           fail("face " + std::to_string(f) + ": vertex index " + std::to_string(*index) + " out of range (valid 0.." +
                std::to_string(vertexCount_ - 1) + ")");
@@ -151,6 +151,7 @@ class OffParser {
 }  // namespace
 
 Cage parseOff(std::string_view text, const std::string& name, Scheme scheme, LoadReport* report) {
+  requireText(text, name, "an OFF file");
   return OffParser(text, name).parse(scheme, report);
 }
 

@@ -20,14 +20,13 @@
 
 #include "base/error.h"
 #include "cage/cage_io.h"
+#include "base/number_text.h"
+#include "base/text_quote.h"
 #include "cage/reader_tokens.h"
 
 namespace squashpose::cage {
 namespace {
 
-using detail::parseDouble;
-using detail::parseInteger;
-using detail::quoteToken;
 using detail::TokenScanner;
 
 enum class Kind { Int, Float };
@@ -117,7 +116,7 @@ class HeaderParser {
       const std::vector<std::string_view> w = words(line);
       if (w.empty()) fail("empty header line");
       if (w[0] == "end_header") {
-        if (w.size() != 1) fail("unexpected " + quoteToken(w[1]) + " after end_header");
+        if (w.size() != 1) fail("unexpected " + quotedToken(w[1]) + " after end_header");
         if (!formatSeen) fail("the header has no 'format' line");
         header_.dataStart = at_;
         header_.dataLine = line_ + 1;
@@ -135,7 +134,7 @@ class HeaderParser {
         if (header_.elements.empty()) fail("'property' before any 'element'");
         readProperty(w);
       } else {
-        fail("unknown header keyword " + quoteToken(w[0]) +
+        fail("unknown header keyword " + quotedToken(w[0]) +
              " (expected format, element, property, comment, obj_info or end_header)");
       }
     }
@@ -161,17 +160,17 @@ class HeaderParser {
     const FormatName* found = nullptr;
     for (const FormatName& f : kFormats)
       if (w[1] == f.name) found = &f;
-    if (!found) fail("unknown PLY format " + quoteToken(w[1]) + " (expected ascii, binary_little_endian or binary_big_endian)");
-    if (w[2] != "1.0") fail("PLY version " + quoteToken(w[2]) + " is not supported (expected 1.0)");
+    if (!found) fail("unknown PLY format " + quotedToken(w[1]) + " (expected ascii, binary_little_endian or binary_big_endian)");
+    if (w[2] != "1.0") fail("PLY version " + quotedToken(w[2]) + " is not supported (expected 1.0)");
     header_.format = found->format;
   }
 
   void readElement(const std::vector<std::string_view>& w) {
     if (w.size() != 3) fail("expected 'element NAME COUNT'");
     const auto count = parseInteger(w[2]);
-    if (!count || *count < 0) fail("element " + quoteToken(w[1]) + ": bad count " + quoteToken(w[2]));
+    if (!count || *count < 0) fail("element " + quotedToken(w[1]) + ": bad count " + quotedToken(w[2]));
     for (const Element& e : header_.elements)
-      if (e.name == w[1]) fail("element " + quoteToken(w[1]) + " is declared twice");
+      if (e.name == w[1]) fail("element " + quotedToken(w[1]) + " is declared twice");
     if ((w[1] == "vertex" || w[1] == "face") && *count > INT_MAX)
       fail("element " + std::string(w[1]) + ": count " + std::to_string(*count) + " is over the limit of " +
            std::to_string(INT_MAX));
@@ -186,13 +185,13 @@ class HeaderParser {
       fail("expected 'property TYPE NAME' or 'property list COUNT_TYPE ITEM_TYPE NAME'");
     p.name = std::string(w.back());
     p.type = scalarType(w[list ? 3 : 1]);
-    if (!p.type) fail("unknown property type " + quoteToken(w[list ? 3 : 1]));
+    if (!p.type) fail("unknown property type " + quotedToken(w[list ? 3 : 1]));
     if (list) {
       p.countType = scalarType(w[2]);
-      if (!p.countType || p.countType->kind != Kind::Int) fail("a list's count type must be an integer type, got " + quoteToken(w[2]));
+      if (!p.countType || p.countType->kind != Kind::Int) fail("a list's count type must be an integer type, got " + quotedToken(w[2]));
     }
     for (const Property& q : element.properties)
-      if (q.name == p.name) fail("property " + quoteToken(p.name) + " is declared twice in element " + element.name);
+      if (q.name == p.name) fail("property " + quotedToken(p.name) + " is declared twice in element " + element.name);
     p.role = roleOf(element.name, p, list);
     element.properties.push_back(std::move(p));
   }
@@ -238,7 +237,7 @@ class DataReader {
     if (token.empty()) throw InputError(where(element, index) + "the file ends inside element " + element + " " + std::to_string(index));
     const std::optional<double> value =
         type.kind == Kind::Int ? integerToken(token, type) : parseDouble(token);
-    if (!value) throw InputError(where(element, index) + "bad " + type.name + " value " + quoteToken(token));
+    if (!value) throw InputError(where(element, index) + expectedNumber(std::string("a ") + type.name + " value", token));
     return *value;
   }
 
@@ -249,7 +248,7 @@ class DataReader {
       return;
     }
     if (const std::string_view extra = scan_.next(); !extra.empty())
-      throw InputError(name_ + ":" + std::to_string(line()) + ": unexpected " + quoteToken(extra) +
+      throw InputError(name_ + ":" + std::to_string(line()) + ": unexpected " + quotedToken(extra) +
                        " after the last element the header declares");
   }
 

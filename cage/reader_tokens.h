@@ -1,7 +1,7 @@
 #pragma once
-// What the cage readers share: whitespace tokens with their line numbers,
-// numbers read exactly (std::from_chars, double precision) for OFF and PLY,
-// and a bounded printable quote of a token for messages (OBJ too).
+// What the cage readers share: whitespace tokens with their line numbers.
+// Numbers are read by base/number_text.h's one grammar and tokens quoted in
+// messages by base/text_quote.h, as every reader of the project does.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -34,14 +34,5 @@ class TokenScanner {
   int line_ = 1;
   int tokenLine_ = 1;
 };
-
-/// The number a token spells (decimal, optional sign and exponent; `nan` and
-/// `inf` too, which validation refuses later), or nothing.
-std::optional<double> parseDouble(std::string_view token);
-/// A decimal integer token, or nothing (also when it does not fit).
-std::optional<std::int64_t> parseInteger(std::string_view token);
-
-/// "'token'", at most 24 printable characters.
-std::string quoteToken(std::string_view token);
 
 }  // namespace squashpose::cage::detail

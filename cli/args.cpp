@@ -1,9 +1,10 @@
 #include "cli/args.h"
 
-#include <charconv>
+#include <climits>
 #include <sstream>
 
 #include "base/did_you_mean.h"
+#include "base/number_text.h"
 
 namespace squashpose::cli {
 
@@ -133,13 +134,9 @@ int ArgParser::intValue(const ParsedArgs& parsed, std::string_view name, int fal
                         int max) const {
   const auto text = parsed.value(name);
   if (!text) return fallback;
-  int v = 0;
-  const char* end = text->data() + text->size();
-  const auto [ptr, ec] = std::from_chars(text->data(), end, v);
-  if (ec != std::errc() || ptr != end || v < min || v > max)
-    fail(std::string(name) + ": expected an integer " + std::to_string(min) + ".." +
-         std::to_string(max) + ", got '" + *text + "'");
-  return v;
+  const std::optional<long long> v = parseInteger(*text, min, max);
+  if (!v) fail(std::string(name) + ": " + expectedNumber("an integer " + std::to_string(min) + ".." + std::to_string(max), *text));
+  return static_cast<int>(*v);
 }
 
 std::string ArgParser::choiceValue(const ParsedArgs& parsed, std::string_view name,

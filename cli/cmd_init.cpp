@@ -3,9 +3,14 @@
 // writing JSON by hand (scene/starter_scene.h says what it holds).
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "bake/bake.h"
+#include "base/error.h"
+#include "base/number_text.h"
+#include "base/text_quote.h"
+#include "cage/refiner.h"
 #include "cli/args.h"
 #include "cli/command.h"
 #include "cli/flag_errors.h"
@@ -19,16 +24,10 @@ namespace {
 namespace fs = std::filesystem;
 
 double fpsValue(const ArgParser& parser, const std::string& text) {
-  std::size_t used = 0;
-  double fps = 0;
-  try {
-    fps = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !(fps > 0) || !(fps <= 1000))
-    parser.fail("--fps " + text + ": expected a number of frames per second in (0, 1000]");
-  return fps;
+  const std::optional<double> fps = parseDouble(text);
+  if (!fps || !(*fps > 0) || !(*fps <= 1000))
+    parser.fail("--fps: " + expectedNumber("a number of frames per second in (0, 1000]", text));
+  return *fps;
 }
 
 int runInit(Args args) {
@@ -68,7 +67,16 @@ int runInit(Args args) {
     if (layer->empty()) parser.fail("--layer: the name is empty");
     options.layerName = *layer;
   }
+  if (static_cast<long long>(options.frames.last) - options.frames.first + 1 > scene::kMaxShotFrames)
+    parser.fail("--frames: " + std::to_string(static_cast<long long>(options.frames.last) - options.frames.first + 1) +
+                " frames, over the limit of " + std::to_string(scene::kMaxShotFrames) + " frames per shot");
   const scene::Scene scene = scene::makeStarterScene(cagePath, scenePath, options);
+  // A scene file is JSON, which names files in UTF-8 only: a name in another
+  // encoding would be written as one no file has.
+  if (!isValidUtf8(scene.cagePath))
+    throw InputError(cagePath + ": the cage's file name is not UTF-8, which a scene file cannot name; rename the file");
+  // The checks bake makes of the cage: its topology refines to the scene's level.
+  const cage::Refiner refiner(scene.cage, {.level = scene.output.level, .limit = scene.output.limit});
   scene::saveScene(scene, scenePath);
   std::cout << "init: wrote " << scenePath << " (" << scene.cage.vertexCount() << " cage vertices, frames "
             << options.frames.first << ".." << options.frames.last << "); next: squashpose-viewer "

@@ -1,14 +1,16 @@
 // squashpose limit CAGE|SCENE --samples SET: exact limit-surface points and
 // normals of a cage, or of a scene's deformed shot frame by frame; with
 // --expect, their comparison against a golden (exit 0 within tolerance, 1 not).
-#include <charconv>
+#include <optional>
 #include <cmath>
+#include <limits>
 #include <iostream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "bake/bake.h"
+#include "base/number_text.h"
 #include "cli/args.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
@@ -44,23 +46,21 @@ ArgParser limitParser() {
   p.option("--tolerance", "T", "position tolerance (default 1e-6)");
   p.option("--relative-to", "bbox|absolute",
            "T as a fraction of each frame's bounding-box diagonal (default) or in scene units");
-  p.option("--normal-tolerance", "DEG", "normal tolerance in degrees (default 0.001)");
+  p.option("--normal-tolerance", "DEG", "normal tolerance in degrees, 0..180 (default 0.001)");
   p.option("--report", "REPORT.json", "write every sample's difference as JSON (with --expect)");
   p.option("--threads", "N", "threads over frames, 1..64 (default 2; output does not depend on it)");
   addMemoryOption(p);
   return p;
 }
 
-double nonNegativeValue(const ArgParser& parser, const ParsedArgs& parsed, std::string_view name,
-                        double fallback) {
+// A value of [0, max]; `what` is how the message names that range.
+double rangeValue(const ArgParser& parser, const ParsedArgs& parsed, std::string_view name, double fallback,
+                  double max, const std::string& what) {
   const auto text = parsed.value(name);
   if (!text) return fallback;
-  double v = 0;
-  const char* end = text->data() + text->size();
-  const auto [ptr, ec] = std::from_chars(text->data(), end, v);
-  if (text->empty() || ec != std::errc() || ptr != end || !std::isfinite(v) || v < 0)
-    parser.fail(std::string(name) + ": expected a number >= 0, got '" + *text + "'");
-  return v;
+  const std::optional<double> v = parseDouble(*text);
+  if (!v || !(*v >= 0) || !(*v <= max)) parser.fail(std::string(name) + ": " + expectedNumber(what, *text));
+  return *v == 0 ? 0.0 : *v;  // -0 is 0
 }
 
 void checkCombinations(const ArgParser& parser, const ParsedArgs& parsed, bool scene) {
@@ -82,9 +82,11 @@ regression::ShotCheck shotCheck(const ArgParser& parser, const ParsedArgs& parse
     check.frames = namingFlag("--frames", "frame range", [&] { return bake::parseFrameRange(*frames); });
   if (!scene) check.scheme = schemeValue(parser, parsed);
   check.golden = parsed.value("--expect").value_or("");
-  check.tolerance.position = nonNegativeValue(parser, parsed, "--tolerance", check.tolerance.position);
-  check.tolerance.normalDegrees =
-      nonNegativeValue(parser, parsed, "--normal-tolerance", check.tolerance.normalDegrees);
+  check.tolerance.position = rangeValue(parser, parsed, "--tolerance", check.tolerance.position,
+                                        std::numeric_limits<double>::max(), "a number >= 0");
+  // Two unit normals are at most 180 degrees apart: a larger tolerance says nothing more.
+  check.tolerance.normalDegrees = rangeValue(parser, parsed, "--normal-tolerance", check.tolerance.normalDegrees,
+                                             180, "an angle in degrees, 0..180");
   const std::string scale = parser.choiceValue(parsed, "--relative-to", std::string(regression::kToleranceScaleNames[0].name),
                                                namesOf(regression::kToleranceScaleNames));
   check.tolerance.relativeTo = valueNamed(regression::kToleranceScaleNames, scale).value_or(check.tolerance.relativeTo);

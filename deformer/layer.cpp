@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "base/error.h"
+#include "base/memory_limit.h"
 #include "base/number_text.h"
 #include "deformer/per_vertex.h"
 #include "deformer/weight_mode.h"
@@ -136,6 +137,10 @@ GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext&
 void solveRbf(const scene::Layer& layer, const LayerContext& ctx, const std::string& where,
               const std::vector<RbfLabel>& labels, CompiledLayer& out) {
   const Eigen::Index n = static_cast<Eigen::Index>(out.instances.size());
+  // The RBF's n x n matrices (distances, system, factor, inverse and their
+  // copies, the coincidence table): about 64 bytes per pair of instances.
+  const auto count = static_cast<std::uint64_t>(n);
+  checkMemoryEstimate(where + ": the RBF of " + std::to_string(n) + " instances", saturatingMulAdd(count * count, 64));
   Eigen::MatrixXd poses(n, out.normalised.cols());
   for (Eigen::Index k = 0; k < n; ++k)
     poses.row(k) = out.normalised.row(out.instances[static_cast<std::size_t>(k)].frame -

@@ -8,6 +8,7 @@
 
 #include "base/error.h"
 #include "base/number_text.h"
+#include "base/problem_list.h"
 
 namespace squashpose::deformer {
 namespace {
@@ -27,13 +28,14 @@ void refuseCoincidentPoses(const Eigen::MatrixXd& poses, const std::vector<RbfLa
   const std::vector<std::pair<int, int>> pairs = coincidentPoses(poses);
   if (pairs.empty()) return;
   std::string msg = where + ": ";
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
+  for (std::size_t p = 0; p < pairs.size() && p < kMaxListedProblems; ++p) {
     const auto [j, k] = pairs[p];
     const double d = (poses.row(j) - poses.row(k)).norm();
     msg += (p ? "; " : "") + label(labels[static_cast<std::size_t>(j)]) + " and " +
            label(labels[static_cast<std::size_t>(k)]) + " have the same pose" +
            (d == 0 ? std::string() : " to rounding (distance " + readableNumber(d) + " in normalised pose units)");
   }
+  if (pairs.size() > kMaxListedProblems) msg += "; " + moreProblemsText(pairs.size(), "pairs");
   msg += pairs.size() > 1 ? ", so the RBF system is singular: remove one of each pair"
                           : ", so the RBF system is singular: remove one of them";
   msg += ", add a pose dimension that tells them apart, or set lambda > 0 (e.g. 1e-6)";

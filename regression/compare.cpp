@@ -37,8 +37,9 @@ void checkShapes(const LimitTable& expected, const LimitTable& actual, const Sam
       throw InputError(name + ": holds " + frameName(expected[f].frame) + " where " + frameName(actual[f].frame) +
                        " is compared");
     if (static_cast<std::size_t>(expected[f].positions.rows()) != samples.size())
-      throw InputError(name + ": " + frameName(expected[f].frame) + " has " +
-                       std::to_string(expected[f].positions.rows()) + " rows, but the samples " + samples.name +
+      throw InputError(name + ": the golden has " + std::to_string(expected[f].positions.rows()) + " rows" +
+                       (expected[f].frame ? " at " + frameName(expected[f].frame) : std::string()) +
+                       ", but the samples " + samples.name +
                        " are " + std::to_string(samples.size()) + " (was the golden written with other samples?)");
   }
 }

@@ -1,11 +1,16 @@
 #include "regression/limit_table.h"
 
-#include <charconv>
+#include <climits>
+#include <optional>
 #include <cstdio>
 
 #include "base/error.h"
+#include "base/number_text.h"
+#include "base/text_quote.h"
 #include "scene/frame_range.h"
 #include "base/file_io.h"
+#include "base/memory_limit.h"
+#include "regression/sample_sets.h"
 #include "base/parallel_for.h"
 #include "deformer/rig.h"
 #include "scene/per_vertex_files.h"
@@ -40,12 +45,12 @@ std::string_view trimLine(std::string_view s) {
   return s;
 }
 
-bool parseDouble(std::string_view s, double& out) {
+// A field of a row: the number between its commas, blanks around it allowed
+// (a hand-edited golden), nan and inf too (a comparison reports them).
+std::optional<double> fieldNumber(std::string_view s) {
   while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
   while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
+  return parseDouble(s);
 }
 
 // Rows are gathered per block and copied into matrices when the block ends.
@@ -100,6 +105,9 @@ LimitTable limitOfShot(const scene::Scene& scene, scene::FrameRange frames, cons
       throw InputError(samples.where(i) + ": face " + std::to_string(samples.samples[i].face) +
                        " out of range (the cage has faces 0.." + std::to_string(scene.cage.faceCount() - 1) + ")");
 
+  checkMemoryEstimate("the limit at " + std::to_string(samples.size()) + " samples over " +
+                          std::to_string(frames.count()) + " frames",
+                      sampleRunBytes(samples.size(), static_cast<std::uint64_t>(frames.count())));
   deformer::RigOptions options;
   options.level = 0;  // the limit surface does not depend on the level
   options.limit = true;
@@ -164,11 +172,9 @@ LimitTable parseLimitTable(std::string_view text, const std::string& name) {
     if (line.empty()) continue;
     const std::string where = name + ":" + std::to_string(lineNumber) + ": ";
     if (line.rfind(kFramePrefix, 0) == 0) {
-      int frame = 0;
-      const std::string_view number = line.substr(kFramePrefix.size());
-      const auto [ptr, ec] = std::from_chars(number.data(), number.data() + number.size(), frame);
-      if (ec != std::errc() || ptr != number.data() + number.size())
-        throw InputError(where + "expected '# frame F' with an integer frame, got '" + std::string(line) + "'");
+      const std::optional<long long> parsed = parseInteger(line.substr(kFramePrefix.size()), INT_MIN, INT_MAX);
+      if (!parsed) throw InputError(where + "expected '# frame F' with an integer frame, got " + quotedToken(line));
+      const int frame = static_cast<int>(*parsed);
       if (block) table.push_back(block->finish());
       if (!table.empty() && (!table.back().frame || *table.back().frame >= frame))
         throw InputError(where + "frame " + std::to_string(frame) + " after frame " +
@@ -191,10 +197,11 @@ LimitTable parseLimitTable(std::string_view text, const std::string& name) {
     while (true) {
       const std::size_t comma = line.find(',', fieldStart);
       const std::string_view field = line.substr(fieldStart, comma - fieldStart);
-      double value = 0;
-      if (fields < 6 && !parseDouble(field, value))
-        throw InputError(where + "expected a number, got '" + std::string(field.substr(0, 40)) + "'");
-      if (fields < 6) block->values.push_back(value);
+      if (fields < 6) {
+        const std::optional<double> value = fieldNumber(field);
+        if (!value) throw InputError(where + expectedNumber("a number", field));
+        block->values.push_back(*value);
+      }
       ++fields;
       if (comma == std::string_view::npos) break;
       fieldStart = comma + 1;

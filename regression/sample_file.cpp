@@ -1,6 +1,6 @@
 #include "regression/sample_file.h"
 
-#include <charconv>
+#include <climits>
 #include <cmath>
 
 #include "base/error.h"
@@ -27,12 +27,11 @@ std::vector<std::string_view> splitFields(std::string_view line) {
   return fields;
 }
 
-template <typename T>
-bool parseWhole(std::string_view s, T& out) {
-  if (s.empty()) return false;
-  if (s.front() == '+') s.remove_prefix(1);  // from_chars refuses a leading '+'
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && ptr == s.data() + s.size();
+
+double finiteField(std::string_view field, const std::string& where) {
+  const std::optional<double> value = parseDouble(field);
+  if (!value || !std::isfinite(*value)) throw InputError(where + expectedNumber("a finite number", field));
+  return *value;
 }
 
 }  // namespace
@@ -64,13 +63,11 @@ SampleSet parseSampleFile(std::string_view text, const std::string& name) {
       throw InputError(where + "expected 3 fields face,u,v, got " + std::to_string(f.size()) +
                        " in '" + std::string(line.substr(0, 60)) + "'");
     SurfaceSample sample;
-    if (!parseWhole(f[0], sample.face) || sample.face < 0)
-      throw InputError(where + "face: expected a 0-based face index, got '" + std::string(f[0]) +
-                       "'");
-    if (!parseWhole(f[1], sample.u) || !std::isfinite(sample.u))
-      throw InputError(where + "u: expected a number, got '" + std::string(f[1]) + "'");
-    if (!parseWhole(f[2], sample.v) || !std::isfinite(sample.v))
-      throw InputError(where + "v: expected a number, got '" + std::string(f[2]) + "'");
+    const std::optional<long long> face = parseInteger(f[0], 0, INT_MAX);
+    if (!face) throw InputError(where + "face: " + expectedNumber("a 0-based face index", f[0]));
+    sample.face = static_cast<int>(*face);
+    sample.u = finiteField(f[1], where + "u: ");
+    sample.v = finiteField(f[2], where + "v: ");
     set.samples.push_back(sample);
     set.lines.push_back(lineNumber);
   }

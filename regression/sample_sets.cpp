@@ -2,12 +2,14 @@
 
 #include <opensubdiv/bfr/parameterization.h>
 
-#include <charconv>
 #include <limits>
 #include <random>
 
 #include "base/error.h"
+#include "base/number_text.h"
+#include "base/text_quote.h"
 #include "base/file_io.h"
+#include "base/memory_limit.h"
 #include "cage/refiner.h"
 
 namespace squashpose::regression {
@@ -39,13 +41,6 @@ SurfaceSample onSubFace(const Bfr::Parameterization& param, int face, int sub, d
   return {face, uv[0], uv[1]};
 }
 
-template <typename T>
-bool parseNumber(std::string_view text, T& out) {
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
-  return !text.empty() && ec == std::errc() && ptr == end;
-}
-
 std::vector<std::string_view> splitColons(std::string_view text) {
   std::vector<std::string_view> parts;
   std::size_t start = 0;
@@ -58,19 +53,22 @@ std::vector<std::string_view> splitColons(std::string_view text) {
 }
 
 [[noreturn]] void badSpec(std::string_view text, const std::string& expected) {
-  throw InputError("samples '" + std::string(text) + "': expected " + expected);
+  throw InputError("samples " + quotedToken(text) + ": expected " + expected);
 }
 
 int boundedInt(std::string_view text, std::string_view whole, int min, int max, const std::string& expected) {
-  int value = 0;
-  if (!parseNumber(text, value) || value < min || value > max) badSpec(whole, expected);
-  return value;
+  const std::optional<long long> value = parseInteger(text, min, max);
+  if (!value) badSpec(whole, expected);
+  return static_cast<int>(*value);
 }
 
+// Refused before the set is made: over kMaxSamples, or over the memory limit
+// with one frame of results (a shot's further frames are checked by limitOfShot).
 void checkSize(std::size_t count, const std::string& name) {
   if (count > kMaxSamples)
     throw InputError("samples " + name + ": " + std::to_string(count) + " samples, more than the " +
                      std::to_string(kMaxSamples) + " one run evaluates");
+  checkMemoryEstimate("samples " + name + " (" + std::to_string(count) + " samples)", sampleRunBytes(count, 1));
 }
 
 // Uniform draws from a standard engine, mapped the same way everywhere (the
@@ -113,7 +111,9 @@ SampleSetSpec parseSampleSetSpec(std::string_view text) {
     if (parts.size() != 3) badSpec(text, expected);
     spec.kind = SampleSetSpec::Kind::Random;
     spec.count = boundedInt(parts[1], text, 1, static_cast<int>(kMaxSamples), expected);
-    if (!parseNumber(parts[2], spec.seed)) badSpec(text, expected);
+    const std::optional<unsigned long long> seed = parseUnsignedInteger(parts[2]);
+    if (!seed) badSpec(text, expected);
+    spec.seed = *seed;
   } else {
     spec.path = std::string(text);
   }
@@ -129,6 +129,13 @@ std::string specText(const SampleSetSpec& spec) {
       return "random:" + std::to_string(spec.count) + ":" + std::to_string(spec.seed);
   }
   return spec.path;
+}
+
+std::uint64_t sampleRunBytes(std::uint64_t samples, std::uint64_t frames) {
+  // A sample and its line number (28 bytes); per frame its limit position and
+  // normal (48) and their text, reserved at 150 bytes a row and copied once
+  // more into the whole table's text.
+  return saturatingMulAdd(samples, saturatingMulAdd(frames, 48 + 2 * 150, 28));
 }
 
 std::vector<int> facesWithLimitSurface(const cage::Cage& cage) {
@@ -238,6 +245,8 @@ std::vector<SurfaceSample> randomSamples(const cage::Cage& cage, std::size_t cou
 SampleSet makeSampleSet(const cage::Cage& cage, const SampleSetSpec& spec) {
   if (spec.kind == SampleSetSpec::Kind::File) {
     SampleSet set = parseSampleFile(readWholeFile(spec.path), spec.path);
+    // Zero samples would pass any comparison: a file without rows is bad input.
+    if (set.samples.empty()) throw InputError(spec.path + ": no samples (a samples file holds face,u,v rows)");
     for (std::size_t i = 0; i < set.size(); ++i)
       if (set.samples[i].face >= cage.faceCount())
         throw InputError(set.where(i) + ": face " + std::to_string(set.samples[i].face) +
@@ -255,6 +264,7 @@ SampleSet makeSampleSet(const cage::Cage& cage, const SampleSetSpec& spec) {
       break;
     case SampleSetSpec::Kind::File: break;
   }
+  if (set.samples.empty()) throw InputError("samples " + set.name + ": the cage has no face with a limit surface");
   return set;
 }
 

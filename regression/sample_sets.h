@@ -35,6 +35,11 @@ inline constexpr int kMaxGrid = 1024;
 /// No set is larger: more would take minutes per frame and gigabytes of text.
 inline constexpr std::size_t kMaxSamples = 50'000'000;
 
+/// The memory a limit run plans for `samples` samples over `frames` frames:
+/// the set, the limit positions and normals, and their text. Generated sets
+/// are checked against memoryLimit() (at one frame) before they are made.
+std::uint64_t sampleRunBytes(std::uint64_t samples, std::uint64_t frames);
+
 /// "vertices:3", "grid:4", "random:1000:7" name generated sets; any other text
 /// is a file path. A malformed generated set ("grid:0", "random:10",
 /// "vertices:7") is an InputError naming it and saying what is expected.

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "base/error.h"
+#include "base/text_quote.h"
 #include "base/did_you_mean.h"
 
 namespace squashpose::scene {
@@ -83,7 +84,14 @@ std::optional<std::size_t> firstOverflowingNumber(std::string_view text, std::st
 }  // namespace
 
 std::string childPath(const std::string& path, std::string_view key) {
-  if (!isIdentifier(key)) return path + "[" + Json(std::string(key)).dump() + "]";
+  if (!isIdentifier(key)) {
+    // A key as JSON writes it, cut as quotedToken cuts a token (a cut inside
+    // a UTF-8 character is replaced, not thrown).
+    const std::string shown =
+        Json(std::string(key.substr(0, kMaxQuotedChars))).dump(-1, ' ', false, Json::error_handler_t::replace);
+    if (key.size() <= kMaxQuotedChars) return path + "[" + shown + "]";
+    return path + "[" + shown.substr(0, shown.size() - 1) + "...\" (" + std::to_string(key.size()) + " bytes)]";
+  }
   return path.empty() ? std::string(key) : path + "." + std::string(key);
 }
 
@@ -147,6 +155,13 @@ Json parseJsonText(std::string_view text, const std::string& file) {
     if (const std::size_t colon = what.find(": "); colon != std::string::npos)
       what = what.substr(colon + 2);
     if (what.rfind("syntax error ", 0) == 0) what = what.substr(13);
+    // nlohmann quotes what it last read whole (a long string, a line of a
+    // file that is not JSON): shown the way every message quotes a token.
+    constexpr std::string_view kLastRead = "; last read: '";
+    if (const std::size_t read = what.find(kLastRead); read != std::string::npos && what.back() == '\'') {
+      const std::size_t from = read + kLastRead.size();
+      what = what.substr(0, read) + "; last read: " + quotedToken(std::string_view(what).substr(from, what.size() - 1 - from));
+    }
     throw InputError(file + ":" + std::to_string(line) + ":" + std::to_string(at - lineStart + 1) +
                      ": JSON syntax error " + what);
   } catch (const Json::out_of_range& e) {

@@ -1,6 +1,6 @@
 #include "scene/point_file.h"
 
-#include <charconv>
+#include <optional>
 #include <cmath>
 #include <vector>
 
@@ -35,12 +35,15 @@ PointFile parsePointFile(std::string_view text, const std::string& name) {
       if (line.empty()) break;
       if (count == 4)
         throw InputError(name + ":" + std::to_string(lineNumber) + ": too many numbers on a v line");
-      if (line.front() == '+') line.remove_prefix(1);
-      const auto [ptr, ec] = std::from_chars(line.data(), line.data() + line.size(), values[count]);
-      if (ec != std::errc() || (ptr != line.data() + line.size() && !isSpace(*ptr)) ||
-          !std::isfinite(values[count]))
-        throw InputError(name + ":" + std::to_string(lineNumber) + ": bad number in v line");
-      line.remove_prefix(static_cast<std::size_t>(ptr - line.data()));
+      std::size_t length = 0;
+      while (length < line.size() && !isSpace(line[length])) ++length;
+      const std::string_view token = line.substr(0, length);
+      const std::optional<double> value = parseDouble(token);
+      if (!value || !std::isfinite(*value))
+        throw InputError(name + ":" + std::to_string(lineNumber) + ": v line: " +
+                         expectedNumber("a finite number", token));
+      values[count] = *value;
+      line.remove_prefix(length);
       ++count;
     }
     if (count < 3)

@@ -41,7 +41,11 @@ std::string SceneReader::existingFile(const std::string& written, const std::str
   fs::path p(written);
   if (p.is_relative()) p = (dir_ / p).lexically_normal();
   std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) {
+  if (const std::string problem = notAnInputFile(p.string()); !problem.empty()) {
+    r_.problem(path, p.string() + ": " + problem);
+    return "";
+  }
+  if (!fs::exists(p, ec)) {
     r_.problem(path, "file not found: " + p.string() +
                          (fs::path(written).is_relative() ? " (relative to the scene file)" : ""));
     return "";
@@ -80,8 +84,8 @@ Scene parseScene(std::string_view text, const std::string& path) {
 
 Scene loadScene(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path + ": scene file not found");
+  if (const std::string problem = notAnInputFile(path); !problem.empty()) throw InputError(path + ": " + problem);
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": scene file not found");
   return parseScene(readWholeFile(path), path);
 }
 

@@ -2,8 +2,15 @@
 // temporary left on any way out.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <sstream>
 
 #include "base/atomic_file.h"
@@ -125,6 +132,105 @@ TEST(AtomicFile, AFullDiskIsAnErrorAndLeavesNoTemporary) {
   }
   EXPECT_TRUE(namesIn(dir).empty());
   EXPECT_FALSE(fs::exists(path));
+}
+
+// Outputs onto what is not a regular file: written in place, never renamed
+// over (as root, a rename over /dev/null makes it a regular file).
+
+// Reads a FIFO to its end on another thread, as the reader of a pipe does.
+std::future<std::string> drain(const fs::path& fifo) {
+  return std::async(std::launch::async, [fifo] { return bytesOf(fifo); });
+}
+
+bool isCharDevice(const fs::path& path, dev_t device) {
+  struct stat info {};
+  return ::stat(path.c_str(), &info) == 0 && S_ISCHR(info.st_mode) && info.st_rdev == device;
+}
+
+TEST(AtomicFile, AFifoIsWrittenInPlaceAndStaysAFifo) {
+  const fs::path dir = freshDir("fifo");
+  const fs::path fifo = dir / "out.pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(sp::outputTarget(fifo.string()), sp::OutputTarget::InPlace);
+  std::future<std::string> read = drain(fifo);
+  {
+    sp::AtomicFile file(fifo.string());
+    file.write("hello ");
+    file.write("pipe");
+    file.writeAt(0, "H");
+    EXPECT_EQ(namesIn(dir), std::vector<std::string>{"out.pipe"});  // the temporary is not beside it
+    file.commit();
+  }
+  EXPECT_EQ(read.get(), "Hello pipe");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(namesIn(dir), std::vector<std::string>{"out.pipe"});
+}
+
+TEST(AtomicFile, AFifoWithoutCommitGetsNothing) {
+  const fs::path dir = freshDir("fifo-abandon");
+  const fs::path fifo = dir / "out.pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  { sp::AtomicFile file(fifo.string()); file.write("half"); }
+  // Nothing was opened on the FIFO: a reader that opens it now would block,
+  // so open it without waiting and find no writer.
+  const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(fd, 0);
+  char c;
+  EXPECT_EQ(::read(fd, &c, 1), 0);
+  ::close(fd);
+  EXPECT_TRUE(fs::is_fifo(fifo));
+}
+
+// A character device made for the test first (root only), so that a
+// regression replaces the test's node, not the system's; /dev/null only then.
+TEST(AtomicFile, ACharacterDeviceStaysADevice) {
+  const dev_t null = ::makedev(1, 3);
+  const fs::path dir = freshDir("chardev");
+  const fs::path node = dir / "null";
+  if (::mknod(node.c_str(), S_IFCHR | 0666, null) == 0) {
+    sp::AtomicFile file(node.string());
+    file.write("discarded");
+    file.commit();
+    ASSERT_TRUE(isCharDevice(node, null)) << "the test's device node was replaced";
+    EXPECT_EQ(namesIn(dir), std::vector<std::string>{"null"});
+  } else {
+    ASSERT_NE(::geteuid(), 0u);  // only root makes device nodes; a normal user cannot replace /dev/null
+  }
+  ASSERT_TRUE(isCharDevice("/dev/null", null));
+  sp::writeFileAtomically("/dev/null", "discarded too");
+  EXPECT_TRUE(isCharDevice("/dev/null", null));
+}
+
+TEST(AtomicFile, ALinkToADescriptorIsWrittenThroughAndStaysALink) {
+  // /dev/stdout redirected to a file is a link to /proc/self/fd/1, a link to the file.
+  const fs::path dir = freshDir("descriptor");
+  const fs::path file = dir / "captured.txt";
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(fd, 0);
+  const fs::path link = dir / "stdout";
+  fs::create_symlink("/proc/self/fd/" + std::to_string(fd), link);
+  sp::writeFileAtomically(link.string(), "printed\n");
+  ::close(fd);
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(bytesOf(file), "printed\n");
+  EXPECT_EQ(namesIn(dir), (std::vector<std::string>{"captured.txt", "stdout"}));
+}
+
+TEST(AtomicFile, ABlockDeviceOrASocketIsRefusedByName) {
+  const fs::path dir = freshDir("block");
+  const fs::path node = dir / "disk";
+  if (::mknod(node.c_str(), S_IFBLK | 0600, ::makedev(7, 200)) != 0) GTEST_SKIP() << "not root";
+  try {
+    sp::AtomicFile file(node.string());
+    FAIL() << "expected an InputError";
+  } catch (const sp::InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              node.string() + ": is a block device; an output is written to a file, a character device or a pipe");
+  }
+  struct stat info {};
+  ASSERT_EQ(::stat(node.c_str(), &info), 0);
+  EXPECT_TRUE(S_ISBLK(info.st_mode));
+  EXPECT_EQ(namesIn(dir), std::vector<std::string>{"disk"});
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <random>
@@ -100,4 +101,107 @@ TEST(NumberText, ReadableNumbersHaveFourSignificantDigits) {
   EXPECT_EQ(squashpose::readableNumber(12345.0), "1.234e+04");
   EXPECT_EQ(squashpose::readableNumber(1e8), "1e+08");
   EXPECT_EQ(squashpose::readableNumber(0.1), "0.1");
+}
+
+TEST(NumberText, ReadableNegativeZeroIsZero) {
+  EXPECT_EQ(squashpose::readableNumber(-0.0), "0");
+  EXPECT_EQ(squashpose::readableNumber(-1e-300), "-1e-300");
+}
+
+// The reading side: the grammar of number_text.h, checked against strtod /
+// strtof (the C library's parser, an independent implementation) wherever the
+// grammar takes a value, and refusals where the grammar says so.
+using squashpose::parseDouble;
+using squashpose::parseFloat;
+using squashpose::parseInteger;
+
+TEST(NumberRead, DecimalFormsReadAsStrtodReadsThem) {
+  for (const char* text : {"0", "1", "+1", "-1", "1.", ".5", "-.5", "+.5e1", "1e5", "1E+5", "1e-5", "007",
+                           "2.2250738585072014e-308", "4.9406564584124654e-324", "2.4703282292062328e-324",
+                           "1.7976931348623157e308", "0.1000000000000000055511151231257827", "123456789012345678901234"}) {
+    const auto value = parseDouble(text);
+    ASSERT_TRUE(value) << text;
+    EXPECT_EQ(*value, std::strtod(text, nullptr)) << text;
+    const auto single = parseFloat(text);
+    const float expected = std::strtof(text, nullptr);
+    if (std::isfinite(expected) && (expected != 0 || std::strtod(text, nullptr) == 0)) {
+      ASSERT_TRUE(single) << text;
+      EXPECT_EQ(*single, expected) << text;
+    } else {
+      EXPECT_FALSE(single) << text << " is out of a float's range";
+    }
+  }
+}
+
+TEST(NumberRead, SeventeenDigitsReadBackEveryDouble) {
+  std::mt19937_64 random(11);
+  for (int i = 0; i < 20000; ++i) {
+    const std::uint64_t bits = random();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    if (!std::isfinite(v)) continue;
+    char text[40];
+    std::snprintf(text, sizeof text, "%.17g", v);  // printf's digits, not ours
+    const auto back = parseDouble(text);
+    ASSERT_TRUE(back) << text;
+    EXPECT_EQ(std::memcmp(&*back, &v, sizeof v), 0) << text;
+    std::snprintf(text, sizeof text, "%.9g", static_cast<double>(static_cast<float>(v)));
+    const auto single = parseFloat(text);
+    if (std::isfinite(static_cast<float>(v)) && static_cast<float>(v) != 0) {
+      ASSERT_TRUE(single) << text;
+      EXPECT_EQ(*single, static_cast<float>(v)) << text;
+    }
+  }
+}
+
+TEST(NumberRead, SubnormalsAreValuesAndUnderflowAndOverflowAreRefused) {
+  EXPECT_EQ(parseDouble("4.9e-324"), DBL_TRUE_MIN);
+  EXPECT_EQ(parseDouble("1e-310"), std::strtod("1e-310", nullptr));
+  EXPECT_EQ(parseFloat("1.4e-45"), FLT_TRUE_MIN);
+  EXPECT_EQ(parseFloat("1e-40"), std::strtof("1e-40", nullptr));
+  for (const char* text : {"1e309", "-1e309", "1e-400", "2e-324", "1e99999999999"}) EXPECT_FALSE(parseDouble(text)) << text;
+  for (const char* text : {"3.5e38", "1e-46", "1e39"}) EXPECT_FALSE(parseFloat(text)) << text;
+  EXPECT_EQ(squashpose::expectedNumber("a number", "1e309"), "expected a number, got '1e309' (out of range)");
+  EXPECT_EQ(squashpose::expectedNumber("a number", "1x"), "expected a number, got '1x'");
+}
+
+TEST(NumberRead, SignsZeroAndNonFinite) {
+  const auto negativeZero = parseDouble("-0");
+  ASSERT_TRUE(negativeZero);
+  EXPECT_EQ(*negativeZero, 0.0);
+  EXPECT_TRUE(std::signbit(*negativeZero));
+  EXPECT_EQ(parseDouble("+1"), 1.0);
+  EXPECT_EQ(parseFloat("+0.5"), 0.5f);
+  EXPECT_TRUE(std::isnan(*parseDouble("nan")));
+  EXPECT_TRUE(std::isnan(*parseFloat("NaN")));
+  EXPECT_EQ(parseDouble("inf"), HUGE_VAL);
+  EXPECT_EQ(parseDouble("-inf"), -HUGE_VAL);
+  EXPECT_EQ(parseDouble("+Infinity"), HUGE_VAL);
+  EXPECT_EQ(parseFloat("-INF"), -HUGE_VALF);
+}
+
+TEST(NumberRead, WhatTheGrammarRefuses) {
+  for (const char* text : {"", "+", "-", ".", "e5", "1e", "1e+", "1.5.", "--1", "+-1", "-+1", "++1", " 1", "1 ",
+                           "1,5", "0x10", "0x1p3", "0X1P-2", "nan(1)", "nanx", "infinit", "in", "1_000", "١",
+                           "1e5x", "1\n", "\t1", "1d", "1f"}) {
+    EXPECT_FALSE(parseDouble(text)) << "'" << text << "'";
+    EXPECT_FALSE(parseFloat(text)) << "'" << text << "'";
+    EXPECT_FALSE(parseInteger(text)) << "'" << text << "'";
+  }
+}
+
+TEST(NumberRead, Integers) {
+  EXPECT_EQ(parseInteger("0"), 0);
+  EXPECT_EQ(parseInteger("-0"), 0);
+  EXPECT_EQ(parseInteger("+17"), 17);
+  EXPECT_EQ(parseInteger("-17"), -17);
+  EXPECT_EQ(parseInteger("0017"), 17);
+  EXPECT_EQ(parseInteger("9223372036854775807"), std::numeric_limits<long long>::max());
+  EXPECT_EQ(parseInteger("-9223372036854775808"), std::numeric_limits<long long>::min());
+  for (const char* text : {"9223372036854775808", "-9223372036854775809", "1.0", "1e3", "1.", "nan", "inf", "0x1"})
+    EXPECT_FALSE(parseInteger(text)) << text;
+  EXPECT_EQ(parseInteger("64", 1, 64), 64);
+  EXPECT_FALSE(parseInteger("65", 1, 64));
+  EXPECT_FALSE(parseInteger("0", 1, 64));
+  EXPECT_EQ(squashpose::expectedNumber("an integer 1..64", "65"), "expected an integer 1..64, got '65'");
 }

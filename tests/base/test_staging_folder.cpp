@@ -4,10 +4,12 @@
 // its files are completed, and a journal naming anything outside its folder
 // moves nothing.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -102,6 +104,26 @@ TEST(StagingFolder, OneFileIsMovedWithoutAJournal) {
   EXPECT_EQ(steps, (std::vector<StagingStep>{StagingStep::Created, StagingStep::Staged, StagingStep::Moved}));
   EXPECT_EQ(names(dir), std::vector<std::string>{"a.txt"});
   EXPECT_EQ(text(dir / "a.txt"), "new a\n");
+}
+
+// A final name that is a FIFO (or a link to /dev/null) is written into, never
+// renamed over: the bake's files land where the user pointed them.
+TEST(StagingFolder, AFinalNameThatIsAPipeOrADeviceIsWrittenInPlace) {
+  const fs::path dir = scratch("in-place");
+  ASSERT_EQ(::mkfifo((dir / "a.txt").c_str(), 0600), 0);
+  fs::create_symlink("/dev/null", dir / "b.txt");
+  std::future<std::string> read = std::async(std::launch::async, [&] { return text(dir / "a.txt"); });
+  {
+    StagingFolder staging(dir, "a");
+    writeFileAtomically((staging.path() / "a.txt").string(), "into the pipe\n");
+    writeFileAtomically((staging.path() / "b.txt").string(), "discarded\n");
+    staging.commit({(staging.path() / "a.txt").string(), (staging.path() / "b.txt").string()});
+  }
+  EXPECT_EQ(read.get(), "into the pipe\n");
+  EXPECT_TRUE(fs::is_fifo(dir / "a.txt"));
+  EXPECT_TRUE(fs::is_symlink(dir / "b.txt"));
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_EQ(names(dir), (std::vector<std::string>{"a.txt", "b.txt"}));
 }
 
 TEST(StagingFolder, WithoutCommitTheFolderIsAsItWas) {

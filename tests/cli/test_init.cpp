@@ -42,7 +42,7 @@ TEST(Init, EveryBundledCageGivesASceneInspectAndBakeAccept) {
 }
 
 TEST(Init, EveryLoadableRegressionShapeGivesAnAcceptedScene) {
-  int tried = 0;
+  int tried = 0, refused = 0;
   for (const testing::RegressionShape& shape : testing::regressionShapes()) {
     if (!shape.loadable) continue;
     SCOPED_TRACE(shape.name);
@@ -50,10 +50,22 @@ TEST(Init, EveryLoadableRegressionShapeGivesAnAcceptedScene) {
     // Baking every shape is the refiner's suite's job; a few kinds here.
     const bool bake = shape.name == "catmark_cube_creases2" || shape.name == "loop_cube" ||
                       shape.name == "bilinear_nonquads0" || shape.name == "catmark_hole_test1";
+    // A cage the bake could not refine at the starter's level (2, limit) is
+    // refused by init as refine refuses it, with the same error.
+    const auto init = runSquashpose({"init", shape.path, "-o", "probe.json"}, dir.path());
+    if (init.exitCode != 0) {
+      const auto refine =
+          runSquashpose({"refine", shape.path, "--level", "2", "--limit", "-o", "probe.obj"}, dir.path());
+      EXPECT_EQ(refine.exitCode, 2);
+      EXPECT_NE(refine.err.find(init.err), std::string::npos) << init.err << refine.err;
+      ++refused;
+      continue;
+    }
     expectUsableStarter(shape.path, dir, bake);
     ++tried;
   }
   EXPECT_GT(tried, 100);
+  EXPECT_LT(refused, 10);  // the non-manifold triangle shapes under Catmull-Clark
 }
 
 TEST(Init, TheSceneHoldsTheDocumentedStarterPoseSpace) {
@@ -110,11 +122,16 @@ TEST(Init, BadInputExits2AndWritesNothing) {
   ScratchFolder dir("init_bad");
   fs::copy_file(kSource / "assets" / "cages" / "ball.obj", dir / "ball.obj");
   clitest::writeFileForTest(dir / "broken.obj", "v 0 0 0\nf 1 2 3\n");
+  clitest::writeFileForTest(dir / "degenerate.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 1 1\n");
+  fs::copy_file(dir / "ball.obj", dir / "uni\xff.obj");
   const std::vector<std::vector<std::string>> cases = {
       {"init", "missing.obj"},
       {"init", "broken.obj"},
       {"init", "ball.obj", "--frames", "9:3"},
       {"init", "ball.obj", "--frames", "x"},
+      {"init", "ball.obj", "--frames", "1:1000001"},
+      {"init", "degenerate.obj"},
+      {"init", "uni\xff.obj", "-o", "uni.json"},
       {"init", "ball.obj", "--fps", "0"},
       {"init", "ball.obj", "--fps", "nan"},
       {"init", "ball.obj", "--layer", ""},
@@ -128,7 +145,21 @@ TEST(Init, BadInputExits2AndWritesNothing) {
     EXPECT_EQ(r.err.rfind("squashpose: error: ", 0), 0u) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
-  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"ball.obj", "broken.obj"}));
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"ball.obj", "broken.obj", "degenerate.obj", "uni\xff.obj"}));
+  // Refused as inspect refuses the frame count, and as refine refuses the cage.
+  EXPECT_NE(runSquashpose({"init", "ball.obj", "--frames", "1:1000001"}, dir.path())
+                .err.find("--frames: 1000001 frames, over the limit of 1000000 frames per shot"),
+            std::string::npos);
+  auto lastLine = [](const std::string& text) {
+    const std::size_t from = text.rfind('\n', text.size() - 2);
+    return from == std::string::npos ? text : text.substr(from + 1);
+  };
+  const std::string refineError = runSquashpose({"refine", "degenerate.obj", "-o", "d.obj"}, dir.path()).err;
+  const std::string initError = runSquashpose({"init", "degenerate.obj"}, dir.path()).err;
+  EXPECT_EQ(initError, lastLine(refineError));
+  EXPECT_NE(initError.find("refiner: unsupported topology around face 0"), std::string::npos) << initError;
+  EXPECT_NE(runSquashpose({"init", "uni\xff.obj", "-o", "uni.json"}, dir.path()).err.find("is not UTF-8"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // the instance frames λ = 0 pins, the B-spline basis maximum 4/9); the sample
 // sets against `refine --limit`; bad input exiting 2 with nothing written.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "cage/cage_io.h"
 #include "cli_process.h"
@@ -168,6 +170,33 @@ TEST(LimitGolden, WrittenThenComparedHasZeroError) {
     EXPECT_TRUE(j["passed"].get<bool>());
     EXPECT_EQ(j["worst_position"]["position_error"].get<double>(), 0.0);
   }
+}
+
+// A tolerance of -0 is 0, and says so; outputs onto a device or a pipe are
+// written into it, the device left a device.
+TEST(LimitGolden, MinusZeroToleranceAndOutputsOntoDevices) {
+  ScratchFolder dir("limit_golden_devices");
+  const std::string ball = (kAssets / "cages" / "ball.obj").string();
+  ASSERT_EQ(runSquashpose({"limit", ball, "--samples", "grid:1", "-o", "g.csv"}, dir.path()).exitCode, 0);
+  const auto zero = runSquashpose({"limit", ball, "--samples", "grid:1", "--expect", "g.csv", "--tolerance", "-0",
+                                   "--normal-tolerance", "-0"}, dir.path());
+  EXPECT_EQ(zero.exitCode, 0) << zero.err;
+  EXPECT_NE(zero.out.find("(position 0 of the bounding box, normal 0 deg)"), std::string::npos) << zero.out;
+  EXPECT_EQ(zero.out.find("-0"), std::string::npos) << zero.out;
+  ASSERT_TRUE(fs::is_character_file("/dev/null"));
+  const auto devNull = runSquashpose({"limit", ball, "--samples", "grid:1", "--expect", "g.csv", "-o", "/dev/null",
+                                      "--write-samples", "/dev/null", "--report", "/dev/null"}, dir.path());
+  EXPECT_EQ(devNull.exitCode, 0) << devNull.err;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  ASSERT_EQ(::mkfifo((dir / "pipe.csv").c_str(), 0600), 0);
+  std::string piped;
+  std::thread reader([&] { piped = slurp(dir / "pipe.csv"); });
+  const auto fifo = runSquashpose({"limit", ball, "--samples", "grid:1", "-o", "pipe.csv"}, dir.path());
+  reader.join();
+  EXPECT_EQ(fifo.exitCode, 0) << fifo.err;
+  EXPECT_EQ(piped, slurp(dir / "g.csv"));
+  EXPECT_TRUE(fs::is_fifo(dir / "pipe.csv"));
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"g.csv", "pipe.csv"}));
 }
 
 TEST(LimitGolden, OneFilePerFrameRoundTrip) {
@@ -381,6 +410,8 @@ TEST(LimitScene, BadInputExitsTwoAndWritesNothing) {
   const std::string ball = (kAssets / "cages" / "ball.obj").string();
   ASSERT_EQ(runSquashpose({"limit", ball, "--samples", "grid:1", "-o", "cage_golden.csv"}, dir.path()).exitCode, 0);
   ASSERT_EQ(runSquashpose({"limit", scene, "--frames", "1:2", "--samples", "grid:1", "-o", "g.csv"}, dir.path()).exitCode, 0);
+  clitest::writeFileForTest(dir / "empty.csv", "");
+  clitest::writeFileForTest(dir / "header.csv", "face,u,v\n\n");
   const std::vector<std::string> before = dir.entries();
   const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
       {{"limit", scene, "--samples", "grid:1", "--frames", "0:3"}, "outside the shot's frames 1:96"},
@@ -396,8 +427,21 @@ TEST(LimitScene, BadInputExitsTwoAndWritesNothing) {
       {{"limit", ball, "--samples", "grid:1", "--expect", "cage_golden.csv", "--tolerance", "-1", "--report", "r.json"},
        "--tolerance: expected a number >= 0"},
       {{"limit", ball, "--samples", "grid:1", "--expect", "cage_golden.csv", "--relative-to", "box"}, "bbox|absolute"},
+      {{"limit", ball, "--samples", "grid:1", "--expect", "cage_golden.csv", "--normal-tolerance", "360"},
+       "--normal-tolerance: expected an angle in degrees, 0..180, got '360'"},
+      {{"limit", ball, "--samples", "grid:1", "--expect", "cage_golden.csv", "--normal-tolerance", "nan"},
+       "--normal-tolerance: expected an angle in degrees, 0..180, got 'nan'"},
+      {{"limit", ball, "--samples", "grid:1", "--expect", "cage_golden.csv", "--tolerance", "0x1p-3"},
+       "--tolerance: expected a number >= 0, got '0x1p-3'"},
+      {{"limit", ball, "--samples", "empty.csv", "--expect", "cage_golden.csv"}, "empty.csv: no samples"},
+      {{"limit", ball, "--samples", "header.csv", "--expect", "cage_golden.csv"}, "header.csv: no samples"},
+      {{"limit", ball, "--samples", "random:5000000:1", "--max-memory", "100M"},
+       "samples random:5000000:1 (5000000 samples) needs an estimated 1.88 GB of memory, over the limit of 100 MB"},
+      {{"limit", ball, "--samples", "grid:114", "--max-memory", "100M"}, "samples grid:114 (4990464 samples) needs an estimated"},
+      {{"limit", scene, "--samples", "grid:20", "--frames", "1:96", "--max-memory", "100M"},
+       "the limit at 153600 samples over 96 frames needs an estimated"},
       {{"limit", ball, "--samples", "grid:2", "--expect", "cage_golden.csv", "--report", "r.json"},
-       "cage_golden.csv: the cage has 384 rows, but the samples grid:2 are 1536"},
+       "cage_golden.csv: the golden has 384 rows, but the samples grid:2 are 1536"},
       {{"limit", scene, "--frames", "1:3", "--samples", "grid:1", "--expect", "g.csv", "-o", "new.csv"},
        "g.csv: 2 frame block(s), but 3 frame(s) are compared"},
       {{"limit", scene, "--frames", "1:2", "--samples", "grid:1", "--expect", "cage_golden.csv"},

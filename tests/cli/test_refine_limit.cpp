@@ -283,7 +283,9 @@ TEST(Limit, BadSamplesNameTheFileAndLine) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"0,0.5,0.5\n1,0.5\n", "s.csv:2: expected 3 fields face,u,v, got 2"},
       {"0,0.5,0.5\nx,0.5,0.5\n", "s.csv:2: face: expected a 0-based face index, got 'x'"},
-      {"0,0.5,0.5\n\n0,0.5,abc\n", "s.csv:3: v: expected a number, got 'abc'"},
+      {"0,0.5,0.5\n\n0,0.5,abc\n", "s.csv:3: v: expected a finite number, got 'abc'"},
+      {"0,0.5,nan\n", "s.csv:1: v: expected a finite number, got 'nan'"},
+      {"+0,+0.5,.5\n0,0x1,0.5\n", "s.csv:2: u: expected a finite number, got '0x1'"},
       {"0,0.5,0.5\n-1,0.5,0.5\n", "s.csv:2: face: expected a 0-based face index, got '-1'"},
       {"384,0.5,0.5\n", "s.csv:1: face 384 out of range (the cage has faces 0..383)"},
       {"1,0.5,0.5\n2,1.5,0.5\n", "s.csv:2: "},

@@ -127,7 +127,7 @@ TEST(Compare, AGoldenOfOtherFramesOrSamplesIsBadInput) {
   LimitTable shortGolden = shot(1, 1);
   shortGolden[0].positions.conservativeResize(7, 3);
   shortGolden[0].normals.conservativeResize(7, 3);
-  EXPECT_NE(message(shortGolden, shot(1, 1)).find("golden.csv: frame 1 has 7 rows, but the samples corners are 8"),
+  EXPECT_NE(message(shortGolden, shot(1, 1)).find("golden.csv: the golden has 7 rows at frame 1, but the samples corners are 8"),
             std::string::npos);
   EXPECT_EQ(message({cubeFrame(std::nullopt)}, shot(1, 1)),
             "golden.csv: holds a cage's values where a scene's frames are compared");

@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 #include <opensubdiv/bfr/parameterization.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
 #include "base/error.h"
+#include "base/number_text.h"
 #include "cage/cage_io.h"
 #include "cage/refiner.h"
+#include "regression/sample_file.h"
 #include "regression/sample_sets.h"
 #include "support/regression_shapes.h"
 
@@ -324,3 +327,88 @@ TEST(MakeSampleSet, FilesAreReadAndTheirFacesCheckedByLine) {
 
 }  // namespace
 }  // namespace squashpose::regression
+
+// Every reader of numbers takes the one grammar of base/number_text.h: a token
+// one file format accepts as a coordinate, every other accepts too, and they
+// refuse the same tokens. (nan and inf are values of the grammar; a cage and a
+// sample file refuse them as not finite, a golden row keeps them.)
+namespace squashpose::regression::readers_agree {
+
+bool objTakes(const std::string& token) {
+  try {
+    cage::parseObj("v " + token + " 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj", cage::Scheme::Loop);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+bool offTakes(const std::string& token) {
+  try {
+    cage::parseOff("OFF\n3 1 0\n" + token + " 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "t.off", cage::Scheme::Loop);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+bool plyTakes(const std::string& token) {
+  try {
+    cage::parsePly("ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+                   "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+                       token + " 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+                   "t.ply", cage::Scheme::Loop);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+bool samplesTake(const std::string& token) {
+  try {
+    parseSampleFile("0," + token + ",0.5\n", "s.csv");
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+TEST(ReadersAgree, OnEveryTokenOfTheGrammarAndOffIt) {
+  const char* tokens[] = {"0",   "+1",    "-0",   "1.",     ".5",  "-.5e-1", "1E2",   "007",  "4.9e-324",
+                          "1e",  "1e+",   "+",    "-",      ".",   "0x1",    "0x1p3", "+-1",  "--1",
+                          "1e400", "-1e400", "1e-400", "1,5", "nan(1)", "1d",   "١",     "infinit"};
+  for (const std::string token : tokens) {
+    const auto value = parseDouble(token);
+    const bool finite = value && std::isfinite(*value);
+    EXPECT_EQ(objTakes(token), finite) << token;
+    EXPECT_EQ(offTakes(token), finite) << token;
+    EXPECT_EQ(plyTakes(token), finite) << token;
+    EXPECT_EQ(samplesTake(token), finite) << token;
+  }
+  // Non-finite values are in the grammar: every cage reader refuses them as coordinates.
+  for (const std::string token : {"nan", "inf", "-Infinity"}) {
+    EXPECT_FALSE(objTakes(token) || offTakes(token) || plyTakes(token) || samplesTake(token)) << token;
+    EXPECT_TRUE(parseDouble(token)) << token;
+  }
+}
+
+TEST(ReadersAgree, OneWordingForABadNumber) {
+  auto message = [](auto&& read) {
+    try {
+      read();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message([] { cage::parseObj("v 1x 0 0\n", "t.obj"); }).find("expected a number, got '1x'"), std::string::npos);
+  EXPECT_NE(message([] { cage::parseOff("OFF\n3 1 0\n1x 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "t.off"); })
+                .find("expected a coordinate, got '1x'"),
+            std::string::npos);
+  EXPECT_NE(message([] { parseSampleFile("0,1x,0\n", "s.csv"); }).find("expected a finite number, got '1x'"),
+            std::string::npos);
+  EXPECT_NE(message([] { cage::parseObj("v 1e400 0 0\n", "t.obj"); }).find("got '1e400' (out of range)"),
+            std::string::npos);
+}
+
+}  // namespace squashpose::regression::readers_agree
