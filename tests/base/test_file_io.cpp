@@ -75,7 +75,12 @@ TEST(ReadWholeFile, FoldersMissingFilesAndPipes) {
     out << std::string(20000, 'p');
     _exit(0);
   }
-  EXPECT_EQ(refusal(fifo, 10000), fifo + ": 10.0 kB, more than such a file can plausibly hold (at most 10.0 kB)");
+  EXPECT_EQ(refusal(fifo, 10000), fifo + ": more than 10.0 kB from a pipe, the most such a file can plausibly hold");
+  // A device is refused before anything is read: /dev/zero never ends.
+  EXPECT_EQ(refusal("/dev/zero"), "/dev/zero: is a character device, not a file");
+  EXPECT_EQ(notAnInputFile("/dev/null"), "is a character device, not a file");
+  EXPECT_EQ(notAnInputFile(fifo), "");
+  EXPECT_EQ(notAnInputFile((dir / "none").string()), "");
   waitpid(writer, nullptr, 0);
 }
 

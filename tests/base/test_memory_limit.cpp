@@ -20,7 +20,11 @@ TEST(MemoryLimit, ParsesSizesAsWritten) {
   EXPECT_EQ(parseByteSize("2GiB"), std::uint64_t{2} << 30);
   EXPECT_EQ(parseByteSize("1T"), 1000000000000u);
   EXPECT_EQ(parseByteSize("100B"), 100u);
-  for (const char* bad : {"", "0", "G", "-1G", "lots", "8 G B", "1e3", "8g", "0.0000001", "99999999999T", "nan"})
+  // The number takes the one grammar of number_text.h, exponent and sign too.
+  EXPECT_EQ(parseByteSize("1e3"), 1000u);
+  EXPECT_EQ(parseByteSize("+2.5e-1K"), 250u);
+  for (const char* bad : {"", "0", "G", "-1G", "lots", "8 G B", "8g", "0.0000001", "99999999999T", "nan", "infG",
+                          "0x10M", "1e400"})
     EXPECT_FALSE(parseByteSize(bad)) << bad;
 }
 

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "base/number_text.h"
+#include "base/text_quote.h"
 
 using squashpose::numberText;
 using squashpose::writeNumber;
@@ -204,4 +205,34 @@ TEST(NumberRead, Integers) {
   EXPECT_FALSE(parseInteger("65", 1, 64));
   EXPECT_FALSE(parseInteger("0", 1, 64));
   EXPECT_EQ(squashpose::expectedNumber("an integer 1..64", "65"), "expected an integer 1..64, got '65'");
+}
+
+// The one way messages quote what they read (base/text_quote.h).
+TEST(QuotedToken, ShortPrintableOneLine) {
+  using squashpose::quotedToken;
+  EXPECT_EQ(quotedToken("abc"), "'abc'");
+  EXPECT_EQ(quotedToken(""), "''");
+  EXPECT_EQ(quotedToken("a\nb\tc\r\\"), "'a\\nb\\tc\\r\\\\'");
+  EXPECT_EQ(quotedToken(std::string("\0\x1b\x7f\xff", 4)), "'\\x00\\x1b\\x7f\\xff'");
+  EXPECT_EQ(quotedToken("\xc3\xa9"), "'\\xc3\\xa9'");  // UTF-8 bytes too: a message stays ASCII
+  const std::string forty(40, 'x');
+  EXPECT_EQ(quotedToken(forty), "'" + forty + "'");
+  EXPECT_EQ(quotedToken(forty + "y"), "'" + forty + "...' (41 bytes)");
+  EXPECT_EQ(quotedToken(std::string(10 << 20, 'k')), "'" + std::string(40, 'k') + "...' (10485760 bytes)");
+}
+
+TEST(QuotedToken, TextKeywordsAndUtf8) {
+  EXPECT_TRUE(squashpose::looksLikeText("v 0 0 0\r\nf 1 2 3\n\f"));
+  EXPECT_FALSE(squashpose::looksLikeText(std::string("v 0\0 0", 6)));
+  EXPECT_FALSE(squashpose::looksLikeText("\x01\x02\x03\x04\x05\x06"));
+  EXPECT_TRUE(squashpose::looksLikeKeyword("usemtl"));
+  EXPECT_TRUE(squashpose::looksLikeKeyword("ply"));
+  EXPECT_FALSE(squashpose::looksLikeKeyword("root:$y$j9T$abc"));
+  EXPECT_FALSE(squashpose::looksLikeKeyword(""));
+  EXPECT_FALSE(squashpose::looksLikeKeyword(std::string(33, 'a')));
+  for (const char* good : {"", "uni.obj", "caf\xc3\xa9", "\xe2\x82\xac", "\xf0\x9f\x98\x80", "\xf4\x8f\xbf\xbf"})
+    EXPECT_TRUE(squashpose::isValidUtf8(good)) << good;
+  for (const char* bad : {"uni\xff.obj", "\xc0\xaf", "\xe0\x80\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xe2\x82",
+                          "\x80", "\xf8\x88\x80\x80\x80"})
+    EXPECT_FALSE(squashpose::isValidUtf8(bad)) << bad;
 }

@@ -23,7 +23,7 @@ struct BrokenFile {
 void PrintTo(const BrokenFile& b, std::ostream* out) { *out << b.file; }
 
 const BrokenFile kBrokenFiles[] = {
-    {"bad_number.obj", 3, "bad number 'abc'"},
+    {"bad_number.obj", 3, "expected a number, got 'abc'"},
     {"nan_coordinate.obj", 2, "vertex coordinate 'nan' is not finite"},
     {"inf_coordinate.obj", 3, "vertex coordinate '-inf' is not finite"},
     {"face_index_out_of_range.obj", 6, "face index 40 out of range (valid 1..4)"},
@@ -35,8 +35,8 @@ const BrokenFile kBrokenFiles[] = {
     {"crease_missing_vertex.obj", 7, "crease names vertex 9, which does not exist (valid 0..3"},
     {"corner_missing_vertex.obj", 6, "corner names vertex 4, which does not exist"},
     {"hole_missing_face.obj", 6, "hole names face 1, which does not exist (valid 0..0"},
-    {"negative_crease_sharpness.obj", 6, "negative sharpness -1"},
-    {"negative_corner_sharpness.obj", 6, "negative sharpness -0.5"},
+    {"negative_crease_sharpness.obj", 6, "negative sharpness '-1'"},
+    {"negative_corner_sharpness.obj", 6, "negative sharpness '-0.5'"},
     {"loop_non_triangle.obj", 7, "the Loop scheme needs triangles, but this face has 4 vertices", Scheme::Loop},
     {"empty_mesh.obj", 0, "empty mesh: no vertices"},
     {"no_faces.obj", 0, "empty mesh: no faces"},
@@ -50,7 +50,7 @@ const BrokenFile kBrokenFiles[] = {
     {"creasemethod_unknown.obj", 6, "creasemethod 'sharp' is not"},
     {"vertex_two_coordinates.obj", 2, "vertex needs 3 coordinates, got 2"},
     {"face_vertex_malformed.obj", 5, "bad face vertex '1/1/1/1'"},
-    {"bad_face_index.obj", 5, "bad integer 'three'"},
+    {"bad_face_index.obj", 5, "expected an integer, got 'three'"},
 };
 
 std::string brokenDir() { return std::string(SQUASHPOSE_TEST_DIR) + "/broken"; }
