@@ -16,6 +16,7 @@
 #include "base/atomic_file.h"
 #include "base/error.h"
 #include "base/file_io.h"
+#include "support/fifo_reader.h"
 
 namespace sp = squashpose;
 namespace fs = std::filesystem;
@@ -137,11 +138,6 @@ TEST(AtomicFile, AFullDiskIsAnErrorAndLeavesNoTemporary) {
 // Outputs onto what is not a regular file: written in place, never renamed
 // over (as root, a rename over /dev/null makes it a regular file).
 
-// Reads a FIFO to its end on another thread, as the reader of a pipe does.
-std::future<std::string> drain(const fs::path& fifo) {
-  return std::async(std::launch::async, [fifo] { return bytesOf(fifo); });
-}
-
 bool isCharDevice(const fs::path& path, dev_t device) {
   struct stat info {};
   return ::stat(path.c_str(), &info) == 0 && S_ISCHR(info.st_mode) && info.st_rdev == device;
@@ -152,7 +148,7 @@ TEST(AtomicFile, AFifoIsWrittenInPlaceAndStaysAFifo) {
   const fs::path fifo = dir / "out.pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_EQ(sp::outputTarget(fifo.string()), sp::OutputTarget::InPlace);
-  std::future<std::string> read = drain(fifo);
+  std::future<std::string> read = sp::testing::readFifo(fifo, 10);
   {
     sp::AtomicFile file(fifo.string());
     file.write("hello ");
@@ -161,8 +157,8 @@ TEST(AtomicFile, AFifoIsWrittenInPlaceAndStaysAFifo) {
     EXPECT_EQ(namesIn(dir), std::vector<std::string>{"out.pipe"});  // the temporary is not beside it
     file.commit();
   }
-  EXPECT_EQ(read.get(), "Hello pipe");
   EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(read.get(), "Hello pipe");
   EXPECT_EQ(namesIn(dir), std::vector<std::string>{"out.pipe"});
 }
 

@@ -17,6 +17,7 @@
 #include "base/file_io.h"
 #include "base/stale_files.h"
 #include "base/staging_folder.h"
+#include "support/fifo_reader.h"
 
 namespace squashpose {
 namespace {
@@ -112,7 +113,7 @@ TEST(StagingFolder, AFinalNameThatIsAPipeOrADeviceIsWrittenInPlace) {
   const fs::path dir = scratch("in-place");
   ASSERT_EQ(::mkfifo((dir / "a.txt").c_str(), 0600), 0);
   fs::create_symlink("/dev/null", dir / "b.txt");
-  std::future<std::string> read = std::async(std::launch::async, [&] { return text(dir / "a.txt"); });
+  std::future<std::string> read = testing::readFifo(dir / "a.txt", 14);
   {
     StagingFolder staging(dir, "a");
     writeFileAtomically((staging.path() / "a.txt").string(), "into the pipe\n");

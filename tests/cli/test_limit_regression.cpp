@@ -12,10 +12,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "cage/cage_io.h"
 #include "cli_process.h"
+#include "support/fifo_reader.h"
 
 namespace squashpose {
 namespace {
@@ -189,12 +189,11 @@ TEST(LimitGolden, MinusZeroToleranceAndOutputsOntoDevices) {
   EXPECT_EQ(devNull.exitCode, 0) << devNull.err;
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
   ASSERT_EQ(::mkfifo((dir / "pipe.csv").c_str(), 0600), 0);
-  std::string piped;
-  std::thread reader([&] { piped = slurp(dir / "pipe.csv"); });
+  const std::string expected = slurp(dir / "g.csv");
+  std::future<std::string> piped = testing::readFifo(dir / "pipe.csv", expected.size());
   const auto fifo = runSquashpose({"limit", ball, "--samples", "grid:1", "-o", "pipe.csv"}, dir.path());
-  reader.join();
   EXPECT_EQ(fifo.exitCode, 0) << fifo.err;
-  EXPECT_EQ(piped, slurp(dir / "g.csv"));
+  EXPECT_EQ(piped.get(), expected);
   EXPECT_TRUE(fs::is_fifo(dir / "pipe.csv"));
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"g.csv", "pipe.csv"}));
 }
