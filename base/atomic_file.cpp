@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -22,13 +23,34 @@ namespace {
   throw InputError(path + ": cannot write: " + std::strerror(error));
 }
 
-// A link such as /dev/stdout names a descriptor of this process through
-// /proc; whatever the descriptor is, the link itself must stay.
-bool linksToADescriptor(const std::string& path) {
+// The descriptor of this process a path names, or -1: /dev/stdout is a link
+// to /proc/self/fd/1, /dev/fd/1 a name inside it. Whatever the descriptor is
+// open on, the link must stay, and the bytes go through the descriptor itself
+// so that they land where the process's other output goes, in order.
+int descriptorOf(const std::string& path) {
+  namespace fs = std::filesystem;
+  // The number of a name inside this process's descriptor folder, or -1.
+  auto numberIn = [](const fs::path& named) {
+    std::error_code ec;
+    const fs::path folder = fs::weakly_canonical(named.parent_path(), ec);
+    if (ec || folder != fs::path("/proc/" + std::to_string(::getpid()) + "/fd")) return -1;
+    const std::string name = named.filename().string();
+    int fd = 0;
+    const auto [end, error] = std::from_chars(name.data(), name.data() + name.size(), fd);
+    return error == std::errc() && end == name.data() + name.size() && fd >= 0 ? fd : -1;
+  };
+  if (const int fd = numberIn(path); fd >= 0) return fd;
   std::error_code ec;
-  if (!std::filesystem::is_symlink(path, ec)) return false;
-  const std::string target = std::filesystem::read_symlink(path, ec).string();
-  return !ec && target.starts_with("/proc/");
+  if (!fs::is_symlink(path, ec)) return -1;
+  const fs::path target = fs::read_symlink(path, ec);
+  return !ec && target.is_absolute() ? numberIn(target) : -1;
+}
+
+// Where an in-place target's bytes go: a duplicate of the descriptor it
+// names, or the device or pipe opened as it is (no truncation, no creation).
+int openInPlace(const std::string& path) {
+  const int fd = descriptorOf(path);
+  return fd >= 0 ? ::fcntl(fd, F_DUPFD_CLOEXEC, 0) : ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
 }
 
 // A temporary without a name, for a target written in place: its folder
@@ -55,10 +77,9 @@ bool writeAll(int fd, const char* data, std::size_t left) {
   return true;
 }
 
-// Copies the first `size` bytes of `from` into the target `to`, opened as it
-// is (no truncation, no creation: a device or pipe that is there).
+// Copies the first `size` bytes of `from` into the in-place target `to`.
 void copyInto(int from, std::uint64_t size, const std::string& to) {
-  const int out = ::open(to.c_str(), O_WRONLY | O_CLOEXEC);
+  const int out = openInPlace(to);
   if (out < 0) cannotWrite(to, errno);
   static constexpr std::size_t kChunk = std::size_t(1) << 20;
   std::string buffer(kChunk, '\0');
@@ -78,7 +99,7 @@ void copyInto(int from, std::uint64_t size, const std::string& to) {
 }  // namespace
 
 OutputTarget outputTarget(const std::string& path) {
-  if (linksToADescriptor(path)) return OutputTarget::InPlace;
+  if (descriptorOf(path) >= 0) return OutputTarget::InPlace;
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) return OutputTarget::Replace;  // missing: created by the rename
   if (S_ISCHR(info.st_mode) || S_ISFIFO(info.st_mode)) return OutputTarget::InPlace;

@@ -20,8 +20,9 @@ namespace squashpose {
 /// How a file is put at an output path. Replace: the path is missing, a
 /// regular file, a folder (the rename then fails and says so) or a link to
 /// one of them; the complete file is renamed over it. InPlace: a character
-/// device or a FIFO, or a link to a process's descriptor (/dev/stdout to a
-/// file is /proc/self/fd/1); the complete file is written into it.
+/// device or a FIFO, or a descriptor of this process (/dev/stdout, /dev/fd/N,
+/// /proc/self/fd/N, whatever they are open on); the complete file is written
+/// into it, a descriptor's bytes through the descriptor itself.
 enum class OutputTarget { Replace, InPlace };
 /// What `path` is now. Throws InputError "PATH: is a block device (…)" or
 /// "… a socket …" for a target no file may be written to.

@@ -206,9 +206,11 @@ TEST(AtomicFile, ALinkToADescriptorIsWrittenThroughAndStaysALink) {
   const fs::path link = dir / "stdout";
   fs::create_symlink("/proc/self/fd/" + std::to_string(fd), link);
   sp::writeFileAtomically(link.string(), "printed\n");
+  ASSERT_EQ(::write(fd, "after\n", 6), 6);  // what the process prints next comes after it
+  sp::writeFileAtomically("/dev/fd/" + std::to_string(fd), "and through /dev/fd\n");
   ::close(fd);
   EXPECT_TRUE(fs::is_symlink(link));
-  EXPECT_EQ(bytesOf(file), "printed\n");
+  EXPECT_EQ(bytesOf(file), "printed\nafter\nand through /dev/fd\n");
   EXPECT_EQ(namesIn(dir), (std::vector<std::string>{"captured.txt", "stdout"}));
 }
 

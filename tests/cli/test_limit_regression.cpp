@@ -196,6 +196,15 @@ TEST(LimitGolden, MinusZeroToleranceAndOutputsOntoDevices) {
   EXPECT_EQ(piped.get(), expected);
   EXPECT_TRUE(fs::is_fifo(dir / "pipe.csv"));
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"g.csv", "pipe.csv"}));
+  // /dev/stdout prints, before what the command says about it.
+  const auto printed = runSquashpose({"limit", ball, "--samples", "grid:1", "-o", "/dev/stdout"}, dir.path());
+  EXPECT_EQ(printed.exitCode, 0) << printed.err;
+  EXPECT_EQ(printed.out.substr(0, expected.size()), expected);
+  EXPECT_EQ(printed.out.substr(expected.size()), "limit: wrote /dev/stdout: 384 samples\n");
+  const auto refined = runSquashpose({"refine", ball, "-o", "/dev/null"}, dir.path());
+  EXPECT_EQ(refined.exitCode, 0) << refined.err;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
 }
 
 TEST(LimitGolden, OneFilePerFrameRoundTrip) {
