@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "base/number_text.h"
+#include "base/problem_list.h"
 #include "cli/args.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
@@ -153,12 +154,16 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
     if (!inst.enabled) out << "    " << pad(inst.name, nameWidth) << "(disabled)\n";
 
   if (n >= 2 && d.poseDistances.rows() == n) {
-    out << "  distances between instance poses (normalised units):\n    " << pad("", nameWidth + 5);
-    for (int j = 0; j < n; ++j) out << pad(bracketed(j), 9);
+    // The table is N x N: past the cap on listed problems only its corner is shown.
+    const int shown = std::min(n, static_cast<int>(kMaxListedProblems));
+    out << "  distances between instance poses (normalised units"
+        << (shown < n ? ", the first " + std::to_string(shown) + " of " + std::to_string(n) + " instances" : "")
+        << "):\n    " << pad("", nameWidth + 5);
+    for (int j = 0; j < shown; ++j) out << pad(bracketed(j), 9);
     out << "\n";
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < shown; ++i) {
       out << "    " << pad(bracketed(i) + " " + rig.instanceName(l, i), nameWidth + 5);
-      for (int j = 0; j < n; ++j) out << pad(i == j ? "-" : readableNumber(d.poseDistances(i, j)), 9);
+      for (int j = 0; j < shown; ++j) out << pad(i == j ? "-" : readableNumber(d.poseDistances(i, j)), 9);
       out << "\n";
     }
   }
