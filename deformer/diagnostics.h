@@ -91,7 +91,8 @@ std::string describeSpans(const std::vector<FrameSpan>& spans, std::size_t limit
 /// do not), naming the frames; `mode` says whether the layer uses them as they are.
 std::string overshootWarning(const LayerDiagnostics& d, scene::WeightMode mode);
 
-/// One line per recurrence: `"squash" (frame 13) comes back at 36..38 (0.75 at 37)`.
+/// One line per recurrence: `"squash" (frame 13) comes back at 36..38 (0.75 at 37)`,
+/// at most kMaxListedProblems, then a count.
 std::vector<std::string> recurrenceLines(const LayerDiagnostics& d);
 
 /// The tooClose lines for instances named `names` at `frames` with the given
