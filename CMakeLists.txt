@@ -30,7 +30,8 @@ find_package(TinyGLTF REQUIRED CONFIG)
 
 # The libraries, bottom up: each folder is one target and uses only those above it.
 add_subdirectory(base)      # errors, file I/O, number text, parallelFor, did-you-mean
-add_subdirectory(cage)      # cage, OBJ/OFF/PLY, validation, refinement
+add_subdirectory(cage)      # cage, OBJ/OFF/PLY, validation
+add_subdirectory(subdiv)    # refinement and the limit surface
 add_subdirectory(scene)     # the authoring data and its JSON
 add_subdirectory(deformer)  # compile a scene into a Rig; evaluate per frame
 add_subdirectory(regression)  # limit-surface samples, goldens and their comparison

@@ -9,7 +9,11 @@ squashpose_add_library(bake
     bake_memory.cpp
     export_csv.cpp
     export_glb.cpp
+    export_glb_animation.cpp
+    export_glb_mesh.cpp
+    export_glb_nodes.cpp
     export_glb_stream.cpp
+    export_glb_targets.cpp
     export_obj_sequence.cpp
     export_obj_sequence_commits.cpp
     export_plot.cpp
@@ -17,6 +21,7 @@ squashpose_add_library(bake
     export_plot_font.cpp
     text_fields.cpp
     # private headers
+    export_glb_parts.h
     export_glb_stream.h
     export_obj_sequence_commits.h
     export_plot_canvas.h

@@ -162,7 +162,7 @@ void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, P
   const int count = plan.frames.count();
   std::vector<std::string> paths(count);
   std::vector<std::uint64_t> sizes(count, 0);
-  const cage::Refiner& refiner = rig.refiner();
+  const subdiv::Refiner& refiner = rig.refiner();
   const std::string kind = plan.limit ? "limit surface" : "level-" + std::to_string(plan.level) + " vertices";
   int done = 0;  // counted by the committers, one report at a time
   detail::BackgroundCommits commits(kObjCommitters, kPendingObjFiles, [&] { reporter.report("obj", ++done, count, true); });

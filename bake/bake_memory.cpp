@@ -7,7 +7,7 @@
 
 #include "bake/bake.h"
 #include "base/memory_limit.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 
 namespace squashpose::bake {
 namespace {
@@ -27,15 +27,15 @@ std::uint64_t estimateBakeMemory(const scene::Scene& scene, const BakeOptions& o
   const std::vector<std::string>& formats = options.formats ? *options.formats : scene.output.formats;
   const scene::FrameRange frames = options.frames.value_or(scene.animation.range);
   const auto frameCount = static_cast<std::uint64_t>(std::max(1, frames.count()));
-  cage::RefinerOptions refinerOptions;
+  subdiv::RefinerOptions refinerOptions;
   refinerOptions.level = std::clamp(options.level.value_or(scene.output.level), 0, 6);
   refinerOptions.limit = options.limit.value_or(scene.output.limit);
 
   std::uint64_t bytes = saturatingMulAdd(kSampleBytesPerFramePerLayer * (scene.layers.size() + 1), frameCount);
   const bool glb = wants(formats, "glb"), obj = wants(formats, "obj");
   if (!glb && !obj) return bytes;
-  bytes = saturatingMulAdd(1, cage::estimateRefinerBytes(scene.cage, refinerOptions), bytes);
-  const std::uint64_t vertices = cage::countRefinement(scene.cage, refinerOptions.level).vertices;
+  bytes = saturatingMulAdd(1, subdiv::estimateRefinerBytes(scene.cage, refinerOptions), bytes);
+  const std::uint64_t vertices = subdiv::countRefinement(scene.cage, refinerOptions.level).vertices;
   if (obj) {
     const auto threads = static_cast<std::uint64_t>(std::clamp(options.threads, 1, 64));
     bytes = saturatingMulAdd(saturatingMulAdd(threads, vertices), 24 + kObjBytesPerVertex, bytes);

@@ -1,20 +1,7 @@
 #pragma once
-// Internal to the GLB exporter: the GLB container written around a tinygltf
-// model whose binary buffer is never in the model. The buffer is described as
-// a list of pieces, in order: arrays of the exporter (pointed at, not copied)
-// and producers that make their bytes only when the file is written (a morph
-// target, refined into a reused buffer). The pieces go straight to the output,
-// so the binary chunk is never in memory whole.
-//
-// A producer may also give the min/max of its views (a target's POSITION
-// bounds, known only once it is refined), so the JSON chunk is written last:
-// room for it is kept ahead of the binary chunk, sized for the widest text any
-// bounds can take, and the JSON goes there once every piece is out, padded
-// with trailing spaces (glTF's padding of the JSON chunk). Every target is
-// thus refined once. Without such bounds the room is exactly the JSON, and the
-// bytes are those tinygltf's WriteGltfSceneToStream(model, stream, false,
-// true) writes for the model holding the buffer itself; with them, the JSON
-// chunk is that JSON followed by spaces.
+// Internal to the GLB exporter: the GLB container around a tinygltf model whose
+// binary buffer is streamed piece by piece, so it is never whole in memory
+// (why, and how the JSON chunk is written last: docs/bake.md, "How the files are written").
 #include <tiny_gltf.h>
 
 #include <cstdint>

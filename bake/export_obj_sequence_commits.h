@@ -1,14 +1,8 @@
 #pragma once
-// Internal to the bake: the OBJ sequence's files put in place (flushed to
-// disk, renamed) by threads of their own, so the threads formatting frames
-// never wait on the disk: a frame's bytes go to its temporary (the page
-// cache, the disk already started on them) and the next frame is formatted
-// while the disk catches up. Several committers wait in fsync at once, so
-// the files' flushes overlap instead of queueing one behind the other (a
-// journalling file system also folds them into one commit); they sleep there
-// and cost no CPU the formatting threads could use. Files are put in place
-// in no particular order: the bake writes them into its staging folder,
-// which shows all of them or none.
+// Internal to the bake: the OBJ sequence's files flushed to disk and renamed
+// by committer threads of their own, so the threads formatting frames never
+// wait on the disk (why several, and why in no particular order:
+// docs/bake.md, "How the files are written").
 #include <condition_variable>
 #include <cstddef>
 #include <deque>

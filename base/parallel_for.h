@@ -4,7 +4,7 @@
 // item is done by exactly one thread. Callers keep results per item, so what
 // they produce never depends on the thread count.
 // Two threads in the project are not loops over items and do not use it: the
-// Refiner's persistent pool (cage/refiner_pool.h), which dispatches a frame
+// Refiner's persistent pool (subdiv/refiner_pool.h), which dispatches a frame
 // without starting threads or allocating, and the bake's one background
 // committer of written files (bake/export_obj_sequence_commits.h).
 #include <algorithm>

@@ -14,7 +14,7 @@ foreach(src ${BENCH_SOURCES})
   string(REGEX REPLACE "^bench_" "" short ${name})
   set(target squashpose_bench_${short})
   add_executable(${target} ${src})
-  target_link_libraries(${target} PRIVATE squashpose_bench_support squashpose::cage
+  target_link_libraries(${target} PRIVATE squashpose_bench_support squashpose::subdiv squashpose::cage
                         OpenSubdiv::osdCPU benchmark::benchmark Threads::Threads)
   target_link_libraries(${target} PRIVATE squashpose::bake)
   # The bundled examples (assets/) are read from the source tree.

@@ -207,7 +207,7 @@ GlbFloor glbFloor(const Workload& w, const fs::path& dir, std::uint64_t glbBytes
   const Rig rig = Rig::compile(w.scene, refinerOptions(w.scene, BakeOptions{}));
   floor.compilePeakKb = residentKb("VmHWM") - before;
   const GlbPlan plan = planGlb(rig, w.frames, !w.scene.animation.perVertex.empty());
-  const cage::Refiner& refiner = rig.refiner();
+  const subdiv::Refiner& refiner = rig.refiner();
   const int n = refiner.outputVertexCount();
   cage::Points3f p(n, 3), nrm(n, 3);
   const Points3d& rest = w.scene.cage.restPositions;
@@ -247,7 +247,7 @@ GlbFloor glbFloor(const Workload& w, const fs::path& dir, std::uint64_t glbBytes
 // into a buffer reused per thread: formatting and nothing else.
 double toCharsSeconds(const Workload& w, int threads, std::uint64_t& bytes) {
   const Rig rig = Rig::compile(w.scene, refinerOptions(w.scene, BakeOptions{}));
-  const cage::Refiner& refiner = rig.refiner();
+  const subdiv::Refiner& refiner = rig.refiner();
   const int n = refiner.outputVertexCount();
   const int frameCount = w.frames.count();
   std::vector<cage::Points3f> positions(frameCount, cage::Points3f(n, 3)), normals(frameCount, cage::Points3f(n, 3));

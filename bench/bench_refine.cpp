@@ -53,7 +53,7 @@
 #include <vector>
 
 #include "bench/reference_cage.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 
 namespace {
 
@@ -122,7 +122,7 @@ struct Workload {
   cage::Cage cage = bench::makeQuadSphere(kSphereK);
   std::vector<cage::Points3d> frames;
   std::vector<std::vector<float>> framesFloat;
-  std::unique_ptr<cage::Refiner> limit, refined;
+  std::unique_ptr<subdiv::Refiner> limit, refined;
   double limitSetupMs = 0, refinedSetupMs = 0;
   cage::Points3f pos, nrm;
   std::vector<float> copyDst;
@@ -140,10 +140,10 @@ struct Workload {
       framesFloat.push_back(std::move(ff));
     }
     auto t0 = Clock::now();
-    limit = std::make_unique<cage::Refiner>(cage, cage::RefinerOptions{.level = kLevel, .limit = true});
+    limit = std::make_unique<subdiv::Refiner>(cage, subdiv::RefinerOptions{.level = kLevel, .limit = true});
     limitSetupMs = msSince(t0);
     t0 = Clock::now();
-    refined = std::make_unique<cage::Refiner>(cage, cage::RefinerOptions{.level = kLevel, .limit = false});
+    refined = std::make_unique<subdiv::Refiner>(cage, subdiv::RefinerOptions{.level = kLevel, .limit = false});
     refinedSetupMs = msSince(t0);
     pos.resize(limit->outputVertexCount(), 3);
     nrm.resize(limit->outputVertexCount(), 3);
@@ -198,7 +198,7 @@ Workload& workload() {
 
 void Evaluate(benchmark::State& state, bool limit) {
   Workload& w = workload();
-  const cage::Refiner& r = limit ? *w.limit : *w.refined;
+  const subdiv::Refiner& r = limit ? *w.limit : *w.refined;
   int frame = 0;
   double best = 1e300, sum = 0;
   long long n = 0;
@@ -299,7 +299,7 @@ double setupOnceMs(bool ours, bool limit) {
   const cage::Cage c = bench::makeQuadSphere(kSphereK);
   const auto t0 = Clock::now();
   if (ours) {
-    cage::Refiner r(c, {.level = kLevel, .limit = limit});
+    subdiv::Refiner r(c, {.level = kLevel, .limit = limit});
     benchmark::DoNotOptimize(r.tableBytes());
   } else {
     benchmark::DoNotOptimize(osdSetup(c, limit));

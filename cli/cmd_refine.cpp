@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "bake/export_obj_sequence.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "cli/args.h"
 #include "cage/scheme_names.h"
 #include "cli/cage_options.h"
@@ -38,7 +38,7 @@ int runRefine(Args args) {
   }
   applyMemoryOption(parser, parsed);
   const std::string& cagePath = parsed.positional[0];
-  cage::RefinerOptions options;
+  subdiv::RefinerOptions options;
   options.level = parser.intValue(parsed, "--level", 2, 0, 6);
   options.limit = parsed.has("--limit");
   options.triangulate = parsed.has("--triangulate");
@@ -48,7 +48,7 @@ int runRefine(Args args) {
 
   const auto start = std::chrono::steady_clock::now();
   const cage::Cage cage = loadCageWithScheme(parser, parsed, cagePath);
-  const cage::Refiner refiner(cage, options);
+  const subdiv::Refiner refiner(cage, options);
   cage::Points3f positions(refiner.outputVertexCount(), 3);
   cage::Points3f normals(refiner.outputVertexCount(), 3);
   refiner.evaluate(cage.restPositions, positions, normals);

@@ -25,4 +25,4 @@ squashpose_add_library(deformer
     rig.h
     shot_samples.h
     weight_mode.h
-  PUBLIC_LIBS squashpose::scene squashpose::cage Eigen3::Eigen)
+  PUBLIC_LIBS squashpose::scene squashpose::subdiv Eigen3::Eigen)

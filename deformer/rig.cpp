@@ -21,7 +21,7 @@ struct Rig::Impl {
   std::vector<CompiledLayer> layers;
   std::vector<Trajectory> trackerPaths;  ///< per layer, world space, one row per frame
   std::vector<Points3d> carrierZeros;    ///< per layer, what a Null instance's carrier delta is
-  std::optional<cage::Refiner> refiner;
+  std::optional<subdiv::Refiner> refiner;
   Points3d zero;  ///< what a Null instance's delta is
   /// A term α_i·d_i whose every component is below this is skipped per frame:
   /// 1e-15 of the cage's largest coordinate, under double rounding of the
@@ -136,7 +136,7 @@ Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
   }
 
   if (options.buildRefiner) {
-    cage::RefinerOptions ro;
+    subdiv::RefinerOptions ro;
     ro.level = options.level.value_or(scene.output.level);
     ro.limit = options.limit.value_or(scene.output.limit);
     ro.triangulate = options.triangulate;
@@ -233,7 +233,7 @@ const Lattice* Rig::lattice(int layer) const {
   return impl_->layers[static_cast<std::size_t>(layer)].lattice.get();
 }
 
-const cage::Refiner& Rig::refiner() const {
+const subdiv::Refiner& Rig::refiner() const {
   assert(impl_->refiner);
   return *impl_->refiner;
 }

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "deformer/diagnostics.h"
 #include "deformer/lattice.h"
 #include "deformer/pose_features.h"
@@ -103,7 +103,7 @@ class Rig {
   const Lattice* lattice(int layer) const;
 
   /// Only when compiled with buildRefiner.
-  const cage::Refiner& refiner() const;
+  const subdiv::Refiner& refiner() const;
 
   bool hasRefiner() const;
 

@@ -19,7 +19,7 @@ pybind11_add_module(squashpose_python
   bind_regression.cpp
   bindings.h)
 set_target_properties(squashpose_python PROPERTIES OUTPUT_NAME squashpose)
-target_link_libraries(squashpose_python PRIVATE squashpose::regression squashpose::deformer squashpose::scene squashpose::cage
+target_link_libraries(squashpose_python PRIVATE squashpose::regression squashpose::deformer squashpose::scene squashpose::subdiv squashpose::cage
                                                 squashpose::base)
 squashpose_target_options(squashpose_python)
 # The folder holding the module, for tests and the add-on package.

@@ -40,7 +40,7 @@ struct PyRig {
       throw py::index_error("instance " + std::to_string(i) + " out of range (layer " + std::to_string(layer) +
                             " has " + std::to_string(rig.instanceCount(layer)) + " enabled)");
   }
-  const cage::Refiner& refiner() const {
+  const subdiv::Refiner& refiner() const {
     if (!rig.hasRefiner()) throw InputError("the rig was compiled without a refiner (build_refiner=False)");
     return rig.refiner();
   }

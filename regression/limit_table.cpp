@@ -18,7 +18,7 @@ constexpr std::string_view kFramePrefix = "# frame ";
 
 // The refiner numbers the sample within the call ("refiner: sample 0: ...");
 // the message keeps what follows and names the sample as its set does.
-[[noreturn]] void rethrowNamingSample(const cage::Refiner& refiner,
+[[noreturn]] void rethrowNamingSample(const subdiv::Refiner& refiner,
                                       const Eigen::Ref<const Points3d>& cagePositions,
                                       const SampleSet& set, const InputError& error) {
   Points3d p(1, 3), n(1, 3);
@@ -71,7 +71,7 @@ struct BlockBuilder {
 
 }  // namespace
 
-LimitFrame evaluateLimit(const cage::Refiner& refiner, const Eigen::Ref<const Points3d>& cagePositions,
+LimitFrame evaluateLimit(const subdiv::Refiner& refiner, const Eigen::Ref<const Points3d>& cagePositions,
                          const SampleSet& samples) {
   LimitFrame out;
   const auto rows = static_cast<Eigen::Index>(samples.size());
@@ -87,7 +87,7 @@ LimitFrame evaluateLimit(const cage::Refiner& refiner, const Eigen::Ref<const Po
 
 LimitTable limitOfCage(const cage::Cage& cage, const SampleSet& samples) {
   // The limit is exact whatever the level; level 0 keeps the tables small.
-  const cage::Refiner refiner(cage, {.level = 0, .limit = true});
+  const subdiv::Refiner refiner(cage, {.level = 0, .limit = true});
   return {evaluateLimit(refiner, cage.restPositions, samples)};
 }
 

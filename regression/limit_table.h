@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "cage/cage.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "regression/sample_file.h"
 #include "scene/scene.h"
 
@@ -35,7 +35,7 @@ using LimitTable = std::vector<LimitFrame>;
 /// `refiner.evaluateLimitAt` at `samples` on `cagePositions`, with any refusal
 /// (a (u, v) outside its face, a hole) named as the sample set names it
 /// ("s.csv:12: face 3 has no limit surface (hole)").
-LimitFrame evaluateLimit(const cage::Refiner& refiner, const Eigen::Ref<const Points3d>& cagePositions,
+LimitFrame evaluateLimit(const subdiv::Refiner& refiner, const Eigen::Ref<const Points3d>& cagePositions,
                          const SampleSet& samples);
 
 /// The limit surface of the cage at its rest positions.

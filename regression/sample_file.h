@@ -5,11 +5,11 @@
 #include <string_view>
 #include <vector>
 
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 
 namespace squashpose::regression {
 
-using cage::SurfaceSample;
+using subdiv::SurfaceSample;
 
 /// A set of samples and where each came from, so an error can name it.
 struct SampleSet {

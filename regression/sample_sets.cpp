@@ -8,7 +8,7 @@
 
 #include "base/error.h"
 #include "base/file_io.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 
 namespace squashpose::regression {
 namespace {
@@ -132,7 +132,7 @@ std::string specText(const SampleSetSpec& spec) {
 }
 
 std::vector<int> facesWithLimitSurface(const cage::Cage& cage) {
-  const cage::Refiner refiner(cage, {.level = 0, .limit = true});
+  const subdiv::Refiner refiner(cage, {.level = 0, .limit = true});
   std::vector<bool> hole(static_cast<std::size_t>(cage.faceCount()), false);
   for (int f : cage.holes) hole[static_cast<std::size_t>(f)] = true;
   std::vector<SurfaceSample> probes;
@@ -166,7 +166,7 @@ std::vector<int> facesWithLimitSurface(const cage::Cage& cage) {
 
 std::vector<SurfaceSample> vertexSamples(const cage::Cage& cage, int level) {
   if (level < 0 || level > 6) throw InputError("samples vertices:" + std::to_string(level) + ": expected a level of 0..6");
-  const cage::Refiner refiner(cage, {.level = level, .limit = true});
+  const subdiv::Refiner refiner(cage, {.level = level, .limit = true});
   std::vector<SurfaceSample> samples = refiner.outputVertexSamples();
   std::erase_if(samples, [](const SurfaceSample& s) { return s.face < 0; });
   checkSize(samples.size(), "vertices:" + std::to_string(level));

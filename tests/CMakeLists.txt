@@ -37,6 +37,6 @@ function(squashpose_add_folder_tests area)
 endfunction()
 
 # The folders mirror the libraries, bottom up.
-foreach(area base cage scene deformer regression bake cli viewer python blender install)
+foreach(area base cage subdiv scene deformer regression bake cli viewer python blender install)
   add_subdirectory(${area})
 endforeach()

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   try {
     const sp::scene::Scene scene = sp::scene::loadScene(argv[1]);
     const sp::deformer::Rig rig = sp::deformer::Rig::compile(scene);
-    const sp::cage::Refiner& refiner = rig.refiner();
+    const sp::subdiv::Refiner& refiner = rig.refiner();
 
     sp::cage::Points3f positions(refiner.outputVertexCount(), 3);
     sp::cage::Points3f normals(refiner.outputVertexCount(), 3);

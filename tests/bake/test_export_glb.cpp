@@ -14,7 +14,7 @@
 #include "deformer/rig.h"
 #include "bake/test_export_glb_reader.h"
 #include "bake/test_export_scene.h"
-#include "cage/test_refiner_support.h"
+#include "subdiv/test_refiner_support.h"
 
 namespace sp = squashpose;
 using namespace squashpose::deformer;
@@ -139,7 +139,7 @@ TEST(ExportGlb, HoldsOneNamedTargetPerInstanceAndTheBakeInExtras) {
 }
 
 // The GLB's triangles against OpenSubdiv's own uniform refinement of the cage
-// (an independent conversion, tests/cage/test_refiner_support.h): each
+// (an independent conversion, tests/subdiv/test_refiner_support.h): each
 // level-L face fanned (0,1,2), (0,2,3), in face order. Quads and triangles
 // (Loop), every level, both modes; levels 5 and 6 span several of the
 // exporter's blocks of faces.

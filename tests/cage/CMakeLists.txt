@@ -1,3 +1,3 @@
-# Tests of squashpose::cage. Each may use OpenSubdiv directly for independent
-# cross-checks (Bfr, PrimvarRefiner) against the library's own code path.
-squashpose_add_folder_tests(cage squashpose::cage OpenSubdiv::osdCPU OpenMeshCore)
+# Tests of squashpose::cage. OpenMesh writes the OFF and PLY files the readers
+# are checked on, an independent route to the same meshes.
+squashpose_add_folder_tests(cage squashpose::cage OpenMeshCore)

@@ -11,7 +11,7 @@
 
 #include "cage/cage_io.h"
 #include "base/version.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "cli_process.h"
 
 namespace squashpose {
@@ -74,7 +74,7 @@ TEST(Refine, EveryAssetCageAtLevelOneMatchesTheRefiner) {
                                  dir.path());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const cage::Cage c = cage::loadCage(cagePath.string());
-    const cage::Refiner refiner(c, {.level = 1});
+    const subdiv::Refiner refiner(c, {.level = 1});
     const ObjCounts counts = countObj(slurp(dir / "out.obj"));
     EXPECT_EQ(counts.v, refiner.outputVertexCount());
     EXPECT_EQ(counts.vn, refiner.outputVertexCount());
@@ -134,7 +134,7 @@ TEST(Refine, EveryLevelWithAndWithoutTheLimitMatchesTheLibrary) {
       ASSERT_EQ(r.exitCode, 0) << r.err;
       const std::string text = slurp(dir / "out.obj");
       const cage::Points3d v = objRows(text, "v "), vn = objRows(text, "vn ");
-      const cage::Refiner refiner(c, {.level = level, .limit = limit});
+      const subdiv::Refiner refiner(c, {.level = level, .limit = limit});
       ASSERT_EQ(v.rows(), refiner.outputVertexCount());
       ASSERT_EQ(vn.rows(), refiner.outputVertexCount());
       cage::Points3f p(v.rows(), 3), n(v.rows(), 3);
@@ -229,7 +229,7 @@ TEST(Limit, MatchesTheRefinerExactly) {
   const std::string ball = (kCages / "ball.obj").string();
   const cage::Cage c = cage::loadCage(ball);
   std::string csv = "face,u,v\n";
-  std::vector<cage::SurfaceSample> samples;
+  std::vector<subdiv::SurfaceSample> samples;
   for (int f = 0; f < c.faceCount(); f += 37)
     for (double u : {0.0, 0.3, 1.0}) {
       samples.push_back({f, u, 1.0 - u * 0.5});
@@ -243,16 +243,16 @@ TEST(Limit, MatchesTheRefinerExactly) {
   ASSERT_EQ(rows, static_cast<int>(samples.size()));
 
   // The CSV's u,v are the decimal text, so evaluate what was written.
-  std::vector<cage::SurfaceSample> written;
+  std::vector<subdiv::SurfaceSample> written;
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
-    cage::SurfaceSample s;
+    subdiv::SurfaceSample s;
     std::sscanf(line.c_str(), "%d,%lf,%lf", &s.face, &s.u, &s.v);
     written.push_back(s);
   }
-  const cage::Refiner refiner(c, {.level = 0, .limit = true});
+  const subdiv::Refiner refiner(c, {.level = 0, .limit = true});
   cage::Points3d p(static_cast<Eigen::Index>(written.size()), 3), n(p.rows(), 3);
   refiner.evaluateLimitAt(c.restPositions, written, p, n);
   for (Eigen::Index i = 0; i < p.rows(); ++i)

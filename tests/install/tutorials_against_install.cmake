@@ -12,7 +12,8 @@ function(run)
 endfunction()
 
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
-foreach(f include/squashpose/deformer/rig.h include/squashpose/regression/check.h
+foreach(f include/squashpose/deformer/rig.h include/squashpose/subdiv/refiner.h
+          include/squashpose/regression/check.h
           lib/cmake/squashpose/squashposeConfig.cmake
           lib/cmake/squashpose/FindOpenSubdiv.cmake)
   if(NOT EXISTS ${WORK_DIR}/prefix/${f})
@@ -20,7 +21,7 @@ foreach(f include/squashpose/deformer/rig.h include/squashpose/regression/check.
   endif()
 endforeach()
 # Private headers stay private.
-foreach(f deformer/layer.h cage/refiner_tables.h scene/json_reader.h)
+foreach(f deformer/layer.h subdiv/refiner_tables.h scene/json_reader.h)
   if(EXISTS ${WORK_DIR}/prefix/include/squashpose/${f})
     message(FATAL_ERROR "a private header was installed: ${f}")
   endif()

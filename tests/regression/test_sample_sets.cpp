@@ -10,7 +10,7 @@
 
 #include "base/error.h"
 #include "cage/cage_io.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "regression/sample_sets.h"
 #include "support/regression_shapes.h"
 
@@ -110,7 +110,7 @@ TEST(VertexSamples, AreWhereRefineLimitPutsTheVerticesAtEveryLevel) {
     const cage::Cage c = cage::loadCage(path, scheme);
     for (int level = 0; level <= 3; ++level) {
       SCOPED_TRACE(path + " level " + std::to_string(level));
-      const cage::Refiner refiner(c, {.level = level, .limit = true});
+      const subdiv::Refiner refiner(c, {.level = level, .limit = true});
       cage::Points3f p(refiner.outputVertexCount(), 3), n(refiner.outputVertexCount(), 3);
       refiner.evaluate(c.restPositions, p, n);
       // The vertices refine writes that lie on an output face, in order.
@@ -198,7 +198,7 @@ TEST(GridSamples, NGonsGetAGridPerSubFaceAndHolesNone) {
     for (const SurfaceSample& s : g) EXPECT_TRUE(insideFace(c, s)) << s.face << " " << s.u << " " << s.v;
     for (int h : c.holes) EXPECT_EQ(expected.count(h), 0u);
     // Every sample has a limit surface: the refiner evaluates them all.
-    const cage::Refiner refiner(c, {.level = 0, .limit = true});
+    const subdiv::Refiner refiner(c, {.level = 0, .limit = true});
     cage::Points3d p(static_cast<Eigen::Index>(g.size()), 3), n(p.rows(), 3);
     EXPECT_NO_THROW(refiner.evaluateLimitAt(c.restPositions, g, p, n));
     EXPECT_TRUE(sameSamples(g, gridSamples(c, 2)));
@@ -209,7 +209,7 @@ TEST(FacesWithLimitSurface, AreTheFacesTheRefinerEvaluates) {
   for (const auto& [path, scheme] : variedCages()) {
     SCOPED_TRACE(path);
     const cage::Cage c = cage::loadCage(path, scheme);
-    const cage::Refiner refiner(c, {.level = 0, .limit = true});
+    const subdiv::Refiner refiner(c, {.level = 0, .limit = true});
     std::vector<int> evaluated;
     for (int f = 0; f < c.faceCount(); ++f) {
       // The face's first corner region, asked of the refiner alone.

@@ -30,12 +30,12 @@ bool isCageFile(const std::string& path) {
 }
 
 /// The surface the viewport draws: triangulated, at `level`, limit or not.
-std::unique_ptr<cage::Refiner> displayRefiner(const cage::Cage& cage, int level, bool limit) {
-  cage::RefinerOptions ro;
+std::unique_ptr<subdiv::Refiner> displayRefiner(const cage::Cage& cage, int level, bool limit) {
+  subdiv::RefinerOptions ro;
   ro.level = level;
   ro.limit = limit;
   ro.triangulate = true;
-  return std::make_unique<cage::Refiner>(cage, ro);
+  return std::make_unique<subdiv::Refiner>(cage, ro);
 }
 
 }  // namespace
@@ -77,7 +77,7 @@ bool Session::openCage(const std::string& cagePath) {
 bool Session::setScene(scene::Scene scene) {
   // Build everything aside first, so a failure leaves the session as it was.
   std::unique_ptr<deformer::Rig> rig;
-  std::unique_ptr<cage::Refiner> refiner;
+  std::unique_ptr<subdiv::Refiner> refiner;
   DisplaySettings display = display_;  // the policy while moving carries over
   display.level = std::clamp(scene.output.viewportLevel.value_or(scene.output.level), 0, 5);
   display.limit = scene.output.limit;

@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "deformer/rig.h"
 #include "deformer/shot_samples.h"
 #include "scene/scene.h"
@@ -133,7 +133,7 @@ class Session {
   /// The level the surface is shown at now: display().level, or movingLevel
   /// while the frame is changing under MotionPolicy::LowerLevel.
   int shownLevel() const { return lowered_ ? display_.movingLevel : display_.level; }
-  const cage::Refiner& refiner() const { return *refiner_; }
+  const subdiv::Refiner& refiner() const { return *refiner_; }
   /// Triangles of the display surface (3 indices each), fixed per refiner.
   const std::vector<std::uint32_t>& triangles() const { return triangles_; }
   std::uint64_t topologyVersion() const { return topologyVersion_; }
@@ -359,11 +359,11 @@ class Session {
   scene::Scene scene_;
   std::unique_ptr<deformer::Rig> rig_;
   std::unique_ptr<deformer::Rig::Workspace> workspace_;
-  std::unique_ptr<cage::Refiner> refiner_;
+  std::unique_ptr<subdiv::Refiner> refiner_;
   std::vector<std::uint32_t> triangles_;
   // The other of the display and moving surfaces (built on first use), swapped
   // with refiner_/triangles_ when playback or scrubbing starts or stops.
-  std::unique_ptr<cage::Refiner> parkedRefiner_;
+  std::unique_ptr<subdiv::Refiner> parkedRefiner_;
   std::vector<std::uint32_t> parkedTriangles_;
   bool lowered_ = false;  ///< refiner_ is the moving surface
   void followMotion();            ///< swaps the surfaces as timeline().moving() asks

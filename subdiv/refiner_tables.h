@@ -1,6 +1,6 @@
 #pragma once
 // Internal: the precomputed tables evaluate() runs on, and the kernels that run
-// on them. Built once by refiner.cpp from OpenSubdiv's topology; nothing here
+// on them. Built once by refiner_build.cpp from OpenSubdiv's topology; nothing here
 // refers to OpenSubdiv, so the per-frame code is plain loops over arrays.
 //
 // Per frame, evaluate() does:
@@ -23,7 +23,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace squashpose::cage::detail {
+namespace squashpose::subdiv::detail {
 
 constexpr int kMaxGridDepth = 6;  // 2^6+1 vertices per side; matches the level limit
 
@@ -118,4 +118,4 @@ void runZeroNormals(const Tables& t, const OutView& out);
 /// Floats of per-thread scratch runGrids needs.
 std::size_t gridScratchFloats();
 
-}  // namespace squashpose::cage::detail
+}  // namespace squashpose::subdiv::detail

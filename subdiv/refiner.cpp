@@ -2,7 +2,7 @@
 // refiner_build.cpp), which turns the cage's topology into the flat tables of
 // refiner_tables.h; evaluate() only runs the kernels on them (see
 // refiner_tables.h for the per-frame steps).
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 
 #include <opensubdiv/bfr/parameterization.h>
 
@@ -13,10 +13,10 @@
 
 #include "base/error.h"
 #include "base/memory_limit.h"
-#include "cage/refiner_impl.h"
-#include "cage/refiner_topology.h"
+#include "subdiv/refiner_impl.h"
+#include "subdiv/refiner_topology.h"
 
-namespace squashpose::cage {
+namespace squashpose::subdiv {
 
 namespace {
 
@@ -30,7 +30,7 @@ using detail::Tables;
 
 }  // namespace
 
-Refiner::Refiner(const Cage& cage, const RefinerOptions& options) : impl_(std::make_unique<Impl>()) {
+Refiner::Refiner(const cage::Cage& cage, const RefinerOptions& options) : impl_(std::make_unique<Impl>()) {
   if (options.level >= 0 && options.level <= 6)  // out of range: build() says so
     checkMemoryEstimate("refining " + std::to_string(cage.faceCount()) + " faces to level " +
                             std::to_string(options.level),
@@ -61,8 +61,8 @@ std::size_t Refiner::tableBytes() const {
   return b;
 }
 
-void Refiner::evaluate(const Eigen::Ref<const Points3d>& cagePositions, Eigen::Ref<Points3f> positions,
-                       Eigen::Ref<Points3f> normals) const {
+void Refiner::evaluate(const Eigen::Ref<const cage::Points3d>& cagePositions, Eigen::Ref<cage::Points3f> positions,
+                       Eigen::Ref<cage::Points3f> normals) const {
   const Impl& m = *impl_;
   // Contract violations are programming errors (the sizes are known up front).
   if (cagePositions.rows() != m.cageVertices || positions.rows() != m.outputVertices ||
@@ -115,9 +115,9 @@ std::vector<SurfaceSample> Refiner::outputVertexSamples() const {
   return samples;
 }
 
-void Refiner::evaluateLimitAt(const Eigen::Ref<const Points3d>& cagePositions,
-                              std::span<const SurfaceSample> samples, Eigen::Ref<Points3d> positions,
-                              Eigen::Ref<Points3d> normals) const {
+void Refiner::evaluateLimitAt(const Eigen::Ref<const cage::Points3d>& cagePositions,
+                              std::span<const SurfaceSample> samples, Eigen::Ref<cage::Points3d> positions,
+                              Eigen::Ref<cage::Points3d> normals) const {
   const Impl& m = *impl_;
   if (cagePositions.rows() != m.cageVertices)
     throw std::invalid_argument("Refiner::evaluateLimitAt: cage positions do not match the refiner");
@@ -192,4 +192,4 @@ void Refiner::evaluateLimitAt(const Eigen::Ref<const Points3d>& cagePositions,
   }
 }
 
-}  // namespace squashpose::cage
+}  // namespace squashpose::subdiv

@@ -1,4 +1,4 @@
-#include "cage/refiner_topology.h"
+#include "subdiv/refiner_topology.h"
 
 #include <opensubdiv/far/error.h>
 #include <opensubdiv/far/topologyDescriptor.h>
@@ -10,7 +10,7 @@
 
 #include "base/error.h"
 
-namespace squashpose::cage::detail {
+namespace squashpose::subdiv::detail {
 
 namespace {
 
@@ -35,29 +35,29 @@ void installCallbacksOnce() {
 
 }  // namespace
 
-Osd::Sdc::SchemeType sdcScheme(Scheme scheme) {
+Osd::Sdc::SchemeType sdcScheme(cage::Scheme scheme) {
   switch (scheme) {
-    case Scheme::Loop: return Osd::Sdc::SCHEME_LOOP;
-    case Scheme::Bilinear: return Osd::Sdc::SCHEME_BILINEAR;
-    case Scheme::CatmullClark: break;
+    case cage::Scheme::Loop: return Osd::Sdc::SCHEME_LOOP;
+    case cage::Scheme::Bilinear: return Osd::Sdc::SCHEME_BILINEAR;
+    case cage::Scheme::CatmullClark: break;
   }
   return Osd::Sdc::SCHEME_CATMARK;
 }
 
-Osd::Sdc::Options sdcOptions(const Cage& cage) {
+Osd::Sdc::Options sdcOptions(const cage::Cage& cage) {
   Osd::Sdc::Options o;
   switch (cage.boundaryOrDefault()) {
-    case BoundaryInterpolation::None: o.SetVtxBoundaryInterpolation(Osd::Sdc::Options::VTX_BOUNDARY_NONE); break;
-    case BoundaryInterpolation::EdgeOnly: o.SetVtxBoundaryInterpolation(Osd::Sdc::Options::VTX_BOUNDARY_EDGE_ONLY); break;
-    case BoundaryInterpolation::EdgeAndCorner:
+    case cage::BoundaryInterpolation::None: o.SetVtxBoundaryInterpolation(Osd::Sdc::Options::VTX_BOUNDARY_NONE); break;
+    case cage::BoundaryInterpolation::EdgeOnly: o.SetVtxBoundaryInterpolation(Osd::Sdc::Options::VTX_BOUNDARY_EDGE_ONLY); break;
+    case cage::BoundaryInterpolation::EdgeAndCorner:
       o.SetVtxBoundaryInterpolation(Osd::Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
       break;
   }
-  o.SetCreasingMethod(cage.creaseMethod.value_or(CreaseMethod::Uniform) == CreaseMethod::Chaikin
+  o.SetCreasingMethod(cage.creaseMethod.value_or(cage::CreaseMethod::Uniform) == cage::CreaseMethod::Chaikin
                           ? Osd::Sdc::Options::CREASE_CHAIKIN
                           : Osd::Sdc::Options::CREASE_UNIFORM);
-  o.SetTriangleSubdivision(cage.triangleSubdivision.value_or(TriangleSubdivision::CatmullClark) ==
-                                   TriangleSubdivision::Smooth
+  o.SetTriangleSubdivision(cage.triangleSubdivision.value_or(cage::TriangleSubdivision::CatmullClark) ==
+                                   cage::TriangleSubdivision::Smooth
                                ? Osd::Sdc::Options::TRI_SUB_SMOOTH
                                : Osd::Sdc::Options::TRI_SUB_CATMARK);
   // Face-varying data is not refined here; the setting only has to be valid.
@@ -65,7 +65,7 @@ Osd::Sdc::Options sdcOptions(const Cage& cage) {
   return o;
 }
 
-std::unique_ptr<TopologyRefiner> makeTopologyRefiner(const Cage& cage) {
+std::unique_ptr<TopologyRefiner> makeTopologyRefiner(const cage::Cage& cage) {
   // OpenSubdiv indexes without checking, so everything it will read is checked
   // here first: a bad index must be an InputError, never a crash.
   const int nv = cage.vertexCount();
@@ -75,7 +75,7 @@ std::unique_ptr<TopologyRefiner> makeTopologyRefiner(const Cage& cage) {
   for (int f = 0; f < nf; ++f) {
     const int n = cage.faceVertexCounts[f];
     if (n < 3) fail("face " + std::to_string(f) + " has " + std::to_string(n) + " vertices (need 3 or more)");
-    if (cage.scheme == Scheme::Loop && n != 3)
+    if (cage.scheme == cage::Scheme::Loop && n != 3)
       fail("Loop subdivision needs triangles; face " + std::to_string(f) + " has " + std::to_string(n) +
            " vertices");
     total += static_cast<std::size_t>(n);
@@ -88,7 +88,7 @@ std::unique_ptr<TopologyRefiner> makeTopologyRefiner(const Cage& cage) {
 
   std::vector<int> creasePairs;
   std::vector<float> creaseWeights;
-  for (const EdgeCrease& c : cage.creases) {
+  for (const cage::EdgeCrease& c : cage.creases) {
     if (c.v0 < 0 || c.v0 >= nv || c.v1 < 0 || c.v1 >= nv)
       fail("crease vertex out of range: " + std::to_string(c.v0) + " " + std::to_string(c.v1));
     if (!std::isfinite(c.sharpness) || c.sharpness < 0.0f)
@@ -99,7 +99,7 @@ std::unique_ptr<TopologyRefiner> makeTopologyRefiner(const Cage& cage) {
   }
   std::vector<int> cornerVerts;
   std::vector<float> cornerWeights;
-  for (const VertexCorner& c : cage.corners) {
+  for (const cage::VertexCorner& c : cage.corners) {
     if (c.vertex < 0 || c.vertex >= nv) fail("corner vertex " + std::to_string(c.vertex) + " out of range");
     if (!std::isfinite(c.sharpness) || c.sharpness < 0.0f)
       fail("corner " + std::to_string(c.vertex) + " has invalid sharpness");
@@ -133,10 +133,10 @@ std::unique_ptr<TopologyRefiner> makeTopologyRefiner(const Cage& cage) {
   // OpenSubdiv only warns about a crease on a vertex pair that is not an edge
   // and then ignores it; a tag that silently does nothing is a wrong answer.
   const auto& base = refiner->GetLevel(0);
-  for (const EdgeCrease& c : cage.creases)
+  for (const cage::EdgeCrease& c : cage.creases)
     if (base.FindEdge(c.v0, c.v1) == Osd::Far::INDEX_INVALID)
       fail("crease " + std::to_string(c.v0) + " " + std::to_string(c.v1) + " is not an edge of the cage");
   return refiner;
 }
 
-}  // namespace squashpose::cage::detail
+}  // namespace squashpose::subdiv::detail

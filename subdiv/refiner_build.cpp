@@ -12,10 +12,10 @@
 #include <string>
 
 #include "base/error.h"
-#include "cage/refiner_impl.h"
-#include "cage/refiner_topology.h"
+#include "subdiv/refiner_impl.h"
+#include "subdiv/refiner_topology.h"
 
-namespace squashpose::cage {
+namespace squashpose::subdiv {
 
 namespace detail {
 
@@ -134,7 +134,7 @@ std::vector<Range> splitByCost(const std::vector<double>& cost, int parts, doubl
   return r;
 }
 
-void checkOptions(const RefinerOptions& o, const Cage& cage) {
+void checkOptions(const RefinerOptions& o, const cage::Cage& cage) {
   if (o.level < 0 || o.level > kMaxLevel)
     fail("level " + std::to_string(o.level) + " out of range (0.." + std::to_string(kMaxLevel) + ")");
   if (o.adaptiveIsolation < 0 || o.adaptiveIsolation > kMaxIsolation)
@@ -150,7 +150,7 @@ void checkOptions(const RefinerOptions& o, const Cage& cage) {
 /// level holds little more than its face-vertices, which saves most of the
 /// memory and time of the refinement: the last level has 4x the faces of the
 /// one above.
-std::unique_ptr<Far::TopologyRefiner> refineUniformly(const Cage& cage, int level, bool fullTopology) {
+std::unique_ptr<Far::TopologyRefiner> refineUniformly(const cage::Cage& cage, int level, bool fullTopology) {
   std::unique_ptr<Far::TopologyRefiner> uniform = detail::makeTopologyRefiner(cage);
   Far::TopologyRefiner::UniformOptions uo(level);
   uo.fullTopologyInLastLevel = fullTopology;
@@ -188,7 +188,7 @@ std::vector<int> firstUseOrder(const OutputBuild& b, int outputVertices) {
 
 }  // namespace
 
-void Refiner::Impl::build(const Cage& cage) {
+void Refiner::Impl::build(const cage::Cage& cage) {
   checkOptions(options, cage);
   scheme = cage.scheme;
   level = options.level;
@@ -223,7 +223,7 @@ void Refiner::Impl::build(const Cage& cage) {
 
 // Limit patches, also used by refined output: regular patches there are
 // exactly the B-spline patches whose subdivision is the refinement.
-void Refiner::Impl::buildLimitPatches(const Cage& cage) {
+void Refiner::Impl::buildLimitPatches(const cage::Cage& cage) {
   adaptive = detail::makeTopologyRefiner(cage);
   Far::PatchTableFactory::Options po(static_cast<unsigned>(options.adaptiveIsolation));
   po.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
@@ -276,7 +276,7 @@ void Refiner::Impl::buildControlStencils() {
 void Refiner::Impl::buildPtexTables() {
   const Far::TopologyLevel& base = adaptive->GetLevel(0);
   const int nf = base.GetNumFaces();
-  const int regularSize = scheme == Scheme::Loop ? 3 : 4;
+  const int regularSize = scheme == cage::Scheme::Loop ? 3 : 4;
   Far::PtexIndices ptex(*adaptive);
   ptexBase.resize(nf);
   faceSize.resize(nf);
@@ -402,7 +402,7 @@ bool Refiner::Impl::writeByGrid(OutputBuild& b, int v, const Far::PatchTable::Pa
   const Far::PatchParam param = patches->GetPatchParam(h);
   const auto type = patches->GetPatchDescriptor(h).GetType();
   const int k = level - param.GetDepth();
-  if (scheme != Scheme::CatmullClark || type != Far::PatchDescriptor::REGULAR || k < 0 ||
+  if (scheme != cage::Scheme::CatmullClark || type != Far::PatchDescriptor::REGULAR || k < 0 ||
       k > detail::kMaxGridDepth)
     return false;
   const Loc& l = vertexLoc[v];
@@ -586,4 +586,4 @@ void Refiner::Impl::splitWork() {
   tables.basis.build();
 }
 
-}  // namespace squashpose::cage
+}  // namespace squashpose::subdiv

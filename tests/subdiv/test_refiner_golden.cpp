@@ -15,7 +15,7 @@
 #include <string>
 #include <tuple>
 
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "test_refiner_support.h"
 
 namespace squashpose::testing {
@@ -29,8 +29,8 @@ std::string goldenPath(const std::string& name) {
 
 // Fixed samples inside every face: corners carry the irregular vertices, the
 // interior points the smooth surface.
-std::vector<cage::SurfaceSample> goldenSamples(const cage::Cage& c) {
-  std::vector<cage::SurfaceSample> s;
+std::vector<subdiv::SurfaceSample> goldenSamples(const cage::Cage& c) {
+  std::vector<subdiv::SurfaceSample> s;
   for (int f = 0; f < c.faceCount(); ++f) {
     const int n = c.faceVertexCounts[f];
     if (n == 3 && c.scheme == cage::Scheme::Loop) {
@@ -59,7 +59,7 @@ std::string shapeName(const ::testing::TestParamInfo<NamedCage>& info) { return 
 
 TEST_P(Golden, LimitPositionsAndNormals) {
   const cage::Cage c = GetParam().load();
-  cage::Refiner r(c, {.level = 1, .limit = true, .adaptiveIsolation = 6});
+  subdiv::Refiner r(c, {.level = 1, .limit = true, .adaptiveIsolation = 6});
   const auto samples = goldenSamples(c);
   Points3d p(samples.size(), 3), n(samples.size(), 3);
   r.evaluateLimitAt(c.restPositions, samples, p, n);

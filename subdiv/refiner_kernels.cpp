@@ -1,9 +1,9 @@
 // Per-frame kernels of Refiner::evaluate(). Float, contiguous, no allocation.
 #include <cmath>
 
-#include "cage/refiner_tables.h"
+#include "subdiv/refiner_tables.h"
 
-namespace squashpose::cage::detail {
+namespace squashpose::subdiv::detail {
 
 namespace {
 
@@ -391,4 +391,4 @@ std::size_t Tables::bytes() const {
   return b;
 }
 
-}  // namespace squashpose::cage::detail
+}  // namespace squashpose::subdiv::detail

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "base/memory_limit.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 
-namespace squashpose::cage {
+namespace squashpose::subdiv {
 namespace {
 
 constexpr std::uint64_t kBytesPerTopologyElement = 72;  // every level's vertices, edges, faces
@@ -28,7 +28,7 @@ constexpr std::uint64_t kBaseBytes = std::uint64_t{32} << 20;  // program, libra
 // a pair used otherwise (non-manifold, same direction, collapsed) into as many
 // edges as sides, so those count once per side: exact for manifold cages, an
 // upper bound for the rest.
-std::uint64_t cageEdges(const Cage& cage) {
+std::uint64_t cageEdges(const cage::Cage& cage) {
   struct Side {
     std::uint64_t key;
     bool forward;
@@ -61,24 +61,24 @@ std::uint64_t cageEdges(const Cage& cage) {
 
 // Vertices whose face count is not the regular one (4 quads, 6 triangles),
 // boundary vertices included: each is isolated level by level for the limit.
-std::uint64_t irregularVertices(const Cage& cage) {
+std::uint64_t irregularVertices(const cage::Cage& cage) {
   std::vector<int> valence(static_cast<std::size_t>(cage.vertexCount()), 0);
   for (const int v : cage.faceVertexIndices)
     if (v >= 0 && v < cage.vertexCount()) ++valence[static_cast<std::size_t>(v)];
-  const int regular = cage.scheme == Scheme::Loop ? 6 : 4;
+  const int regular = cage.scheme == cage::Scheme::Loop ? 6 : 4;
   return static_cast<std::uint64_t>(std::count_if(valence.begin(), valence.end(), [&](int n) { return n != regular; }));
 }
 
 }  // namespace
 
-RefinementCounts countRefinement(const Cage& cage, int level) {
+RefinementCounts countRefinement(const cage::Cage& cage, int level) {
   RefinementCounts c;
   c.vertices = static_cast<std::uint64_t>(cage.vertexCount());
   c.edges = cageEdges(cage);
   c.faces = cage.faceVertexCounts.size();
   std::uint64_t corners = cage.faceVertexIndices.size();  // face-vertex pairs of the level
   c.allLevels = c.vertices + c.edges + c.faces;
-  const bool loop = cage.scheme == Scheme::Loop;
+  const bool loop = cage.scheme == cage::Scheme::Loop;
   for (int l = 0; l < level; ++l) {
     RefinementCounts next;
     if (loop) {
@@ -98,7 +98,7 @@ RefinementCounts countRefinement(const Cage& cage, int level) {
   return c;
 }
 
-std::uint64_t estimateRefinerBytes(const Cage& cage, const RefinerOptions& options) {
+std::uint64_t estimateRefinerBytes(const cage::Cage& cage, const RefinerOptions& options) {
   const RefinementCounts counts = countRefinement(cage, std::clamp(options.level, 0, 6));
   const std::uint64_t isolation = static_cast<std::uint64_t>(std::clamp(options.adaptiveIsolation, 0, 10)) + 1;
   std::uint64_t bytes = kBaseBytes;
@@ -109,4 +109,4 @@ std::uint64_t estimateRefinerBytes(const Cage& cage, const RefinerOptions& optio
   return bytes;
 }
 
-}  // namespace squashpose::cage
+}  // namespace squashpose::subdiv

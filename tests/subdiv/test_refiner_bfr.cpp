@@ -41,7 +41,7 @@
 #include <random>
 #include <sstream>
 
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "test_refiner_support.h"
 
 namespace squashpose::testing {
@@ -49,7 +49,7 @@ namespace {
 
 using cage::Points3d;
 using cage::Points3f;
-using cage::Refiner;
+using subdiv::Refiner;
 
 constexpr int kIsolation = 6;
 
@@ -75,7 +75,7 @@ Osd::Sdc::SchemeType sdc(const cage::Cage& c) {
 }
 
 // The normal at s is continuous if a sample nudged into the face agrees.
-bool smoothAt(const BfrReference& bfr, const cage::Cage& c, const cage::SurfaceSample& s,
+bool smoothAt(const BfrReference& bfr, const cage::Cage& c, const subdiv::SurfaceSample& s,
               const double n[3]) {
   const Osd::Bfr::Parameterization param(sdc(c), c.faceVertexCounts[s.face]);
   double uv[2] = {s.u, s.v}, st[2] = {s.u, s.v};
@@ -151,7 +151,7 @@ TEST_P(BfrCrossCheck, EvaluateLimitAtRandomSamples) {
   BfrReference bfr(c, kIsolation, pos);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  std::vector<cage::SurfaceSample> samples;
+  std::vector<subdiv::SurfaceSample> samples;
   for (int f = 0; f < c.faceCount(); ++f) {
     const auto param = bfr.parameterization(f);
     for (int k = 0; k < 6; ++k) {
@@ -168,7 +168,7 @@ TEST_P(BfrCrossCheck, EvaluateLimitAtRandomSamples) {
     }
   }
   // Faces without limit surface (holes) throw; keep only faces Bfr evaluates.
-  std::vector<cage::SurfaceSample> kept;
+  std::vector<subdiv::SurfaceSample> kept;
   std::vector<std::array<double, 6>> ref;
   std::vector<char> regular;
   for (const auto& s : samples) {

@@ -12,7 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "base/error.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "test_refiner_support.h"
 
 namespace squashpose::testing {
@@ -20,8 +20,8 @@ namespace {
 
 using cage::Points3d;
 using cage::Points3f;
-using cage::Refiner;
-using cage::RefinerOptions;
+using subdiv::Refiner;
+using subdiv::RefinerOptions;
 
 // (nx+1) x (ny+1) vertices, nx x ny quads, with a smooth bump so the surface
 // is not planar; boundary left at the default (EdgeAndCorner).
@@ -131,9 +131,9 @@ TEST(RefinerErrors, BadSamples) {
   const cage::Cage c = bumpyGrid(2, 2);
   Refiner r(c, {.level = 1});
   Points3d p(1, 3), n(1, 3);
-  const cage::SurfaceSample outside[] = {{0, 1.5, 0.2}};
+  const subdiv::SurfaceSample outside[] = {{0, 1.5, 0.2}};
   EXPECT_THROW(r.evaluateLimitAt(c.restPositions, outside, p, n), InputError);
-  const cage::SurfaceSample noFace[] = {{4, 0.5, 0.5}};
+  const subdiv::SurfaceSample noFace[] = {{4, 0.5, 0.5}};
   EXPECT_THROW(r.evaluateLimitAt(c.restPositions, noFace, p, n), InputError);
 }
 
@@ -178,7 +178,7 @@ TEST(RefinerAnalytic, InteriorLimitIsBicubicBSpline) {
   Refiner r(c, {.level = 3, .limit = true});
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(0, 1);
-  std::vector<cage::SurfaceSample> samples;
+  std::vector<subdiv::SurfaceSample> samples;
   for (int fj = 1; fj < ny - 1; ++fj)
     for (int fi = 1; fi < nx - 1; ++fi)
       for (int s = 0; s < 5; ++s) samples.push_back({fj * nx + fi, U(rng), U(rng)});
@@ -217,11 +217,11 @@ TEST(RefinerAnalytic, InteriorLimitIsBicubicBSpline) {
 // towards the face's inside has nearly the same normal. Not so on folds and
 // back-to-back faces, where the tangents vanish and the direction is rounding.
 std::vector<char> smoothNormalAt(const cage::Cage& c, const Refiner& r, const Points3d& cagePos,
-                                 const std::vector<cage::SurfaceSample>& samples, const Points3d& n) {
+                                 const std::vector<subdiv::SurfaceSample>& samples, const Points3d& n) {
   const auto scheme = c.scheme == cage::Scheme::Loop       ? Osd::Sdc::SCHEME_LOOP
                       : c.scheme == cage::Scheme::Bilinear ? Osd::Sdc::SCHEME_BILINEAR
                                                            : Osd::Sdc::SCHEME_CATMARK;
-  std::vector<cage::SurfaceSample> nudged = samples;
+  std::vector<subdiv::SurfaceSample> nudged = samples;
   for (auto& s : nudged) {
     const Osd::Bfr::Parameterization param(scheme, c.faceVertexCounts[s.face]);
     double uv[2] = {s.u, s.v}, st[2] = {s.u, s.v};
@@ -345,7 +345,7 @@ TEST_P(EveryShape, LimitEvaluateMatchesEvaluateLimitAt) {
     Points3f pos(r.outputVertexCount(), 3), nrm(r.outputVertexCount(), 3);
     r.evaluate(cagePos, pos, nrm);
     const auto all = r.outputVertexSamples();
-    std::vector<cage::SurfaceSample> samples;
+    std::vector<subdiv::SurfaceSample> samples;
     std::vector<int> which;
     for (int v = 0; v < r.outputVertexCount(); ++v)
       if (all[v].face >= 0) samples.push_back(all[v]), which.push_back(v);

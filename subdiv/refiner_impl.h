@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "base/huge_page_allocator.h"
-#include "cage/refiner.h"
-#include "cage/refiner_pool.h"
-#include "cage/refiner_tables.h"
+#include "subdiv/refiner.h"
+#include "subdiv/refiner_pool.h"
+#include "subdiv/refiner_tables.h"
 
-namespace squashpose::cage {
+namespace squashpose::subdiv {
 
 namespace detail {
 
@@ -43,7 +43,7 @@ struct FaceCorners {
 /// that fails. Runs on up to `threads` threads; the result does not depend on
 /// their number. In refiner_corners.cpp.
 FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vector<int>& ptexBase,
-                             Scheme scheme, int level, int threads);
+                             cage::Scheme scheme, int level, int threads);
 
 struct OutputBuild;  // the build's intermediate state (refiner_build.cpp)
 
@@ -51,7 +51,7 @@ struct OutputBuild;  // the build's intermediate state (refiner_build.cpp)
 
 struct Refiner::Impl {
   RefinerOptions options;
-  Scheme scheme = Scheme::CatmullClark;
+  cage::Scheme scheme = cage::Scheme::CatmullClark;
   int cageVertices = 0;
   int outputVertices = 0;
   int level = 0;
@@ -75,7 +75,7 @@ struct Refiner::Impl {
   std::unique_ptr<detail::WorkerPool> pool;
 
   /// Everything above from the cage and `options`. Throws InputError.
-  void build(const Cage& cage);
+  void build(const cage::Cage& cage);
 
   const detail::Far::PatchTable::PatchHandle* find(const detail::Loc& l) const {
     const double s = static_cast<double>(1 << level);
@@ -84,7 +84,7 @@ struct Refiner::Impl {
 
  private:
   // The steps of build(), in order (refiner_build.cpp).
-  void buildLimitPatches(const Cage& cage);
+  void buildLimitPatches(const cage::Cage& cage);
   void buildControlStencils();
   void buildPtexTables();
   void collectOutputFaces(detail::OutputBuild& b);
@@ -98,4 +98,4 @@ struct Refiner::Impl {
   void splitWork();
 };
 
-}  // namespace squashpose::cage
+}  // namespace squashpose::subdiv

@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-namespace squashpose::cage::detail {
+namespace squashpose::subdiv::detail {
 
 class WorkerPool {
  public:
@@ -65,4 +65,4 @@ class WorkerPool {
   void* ctx_ = nullptr;
 };
 
-}  // namespace squashpose::cage::detail
+}  // namespace squashpose::subdiv::detail

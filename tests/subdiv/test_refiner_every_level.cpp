@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "test_refiner_support.h"
 
 namespace squashpose::testing {
@@ -32,7 +32,7 @@ namespace {
 
 using cage::Points3d;
 using cage::Points3f;
-using cage::Refiner;
+using subdiv::Refiner;
 
 constexpr int kMaxBaseFaces = 24;  // 24 * 4^6 faces at level 6: under 100 000
 constexpr float kInfinitelySharp = 10.0f;

@@ -9,9 +9,9 @@
 
 #include "base/error.h"
 #include "base/parallel_for.h"
-#include "cage/refiner_impl.h"
+#include "subdiv/refiner_impl.h"
 
-namespace squashpose::cage::detail {
+namespace squashpose::subdiv::detail {
 namespace {
 
 // Parent faces per item of the threads' work.
@@ -120,7 +120,7 @@ std::optional<Loc> innerCorner(const ParentFace& p, int child, Far::Index vertex
 /// The corners of level l+1's faces from those of level l's.
 FaceCorners childFaceCorners(const Far::TopologyLevel& pl, const Far::TopologyLevel& cl,
                              const FaceCorners& parent, bool baseLevel,
-                             const std::vector<int>& ptexBase, Scheme scheme, int regularSize,
+                             const std::vector<int>& ptexBase, cage::Scheme scheme, int regularSize,
                              std::int32_t S, int threads) {
   FaceCorners next;
   next.corners.resize(static_cast<std::size_t>(cl.GetNumFaceVertices()));
@@ -130,7 +130,7 @@ FaceCorners childFaceCorners(const Far::TopologyLevel& pl, const Far::TopologyLe
   // The corners of parent face pf's children (and only theirs).
   auto cornersOfChildren = [&](int pf) {
     const ParentFace p{pl, pf, pl.GetFaceVertices(pf), pl.GetFaceEdges(pf), parent.of(pf),
-                       scheme == Scheme::Loop ? Far::INDEX_INVALID : pl.GetFaceChildVertex(pf)};
+                       scheme == cage::Scheme::Loop ? Far::INDEX_INVALID : pl.GetFaceChildVertex(pf)};
     const bool root = baseLevel && p.size() != regularSize;  // children are the sub-faces
     auto kids = pl.GetFaceChildFaces(pf);
     for (int ci = 0; ci < kids.size(); ++ci) {
@@ -170,8 +170,8 @@ FaceCorners childFaceCorners(const Far::TopologyLevel& pl, const Far::TopologyLe
 }  // namespace
 
 FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vector<int>& ptexBase,
-                             Scheme scheme, int level, int threads) {
-  const int regularSize = scheme == Scheme::Loop ? 3 : 4;
+                             cage::Scheme scheme, int level, int threads) {
+  const int regularSize = scheme == cage::Scheme::Loop ? 3 : 4;
   const std::int32_t S = 1 << level;
   FaceCorners corners = baseFaceCorners(uniform.GetLevel(0), ptexBase, regularSize, S);
   for (int l = 0; l < level; ++l)
@@ -180,4 +180,4 @@ FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vec
   return corners;
 }
 
-}  // namespace squashpose::cage::detail
+}  // namespace squashpose::subdiv::detail

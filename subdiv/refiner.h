@@ -11,7 +11,7 @@
 
 #include "cage/cage.h"
 
-namespace squashpose::cage {
+namespace squashpose::subdiv {
 
 struct RefinerOptions {
   int level = 2;            ///< uniform refinement level, 0..6; default 2
@@ -40,21 +40,21 @@ struct RefinementCounts {
   std::uint64_t vertices = 0, edges = 0, faces = 0;  ///< at the last level
   std::uint64_t allLevels = 0;  ///< vertices + edges + faces summed over levels 0..L
 };
-RefinementCounts countRefinement(const Cage& cage, int level);
+RefinementCounts countRefinement(const cage::Cage& cage, int level);
 
 /// Peak memory the Refiner for `cage` and `options` is estimated to take while
 /// it is built and evaluated (OpenSubdiv's refined levels, the tables, one
 /// evaluate()'s outputs), from countRefinement: a closed form of the cage's
 /// faces, vertices and the level, known before anything is allocated. The
 /// constructor refuses (MemoryLimitError) an estimate over memoryLimit().
-std::uint64_t estimateRefinerBytes(const Cage& cage, const RefinerOptions& options);
+std::uint64_t estimateRefinerBytes(const cage::Cage& cage, const RefinerOptions& options);
 
 class Refiner {
  public:
   /// Builds the topology tables for `cage` (its scheme and tags). Throws
   /// InputError if OpenSubdiv cannot refine it or options are out of range,
   /// MemoryLimitError (before allocating) if estimateRefinerBytes is over the limit.
-  Refiner(const Cage& cage, const RefinerOptions& options);
+  Refiner(const cage::Cage& cage, const RefinerOptions& options);
   ~Refiner();
   Refiner(Refiner&&) noexcept;
   Refiner& operator=(Refiner&&) noexcept;
@@ -82,8 +82,8 @@ class Refiner {
   /// Allocation-free and const. Concurrent calls on one Refiner are safe: they
   /// share the internal workspace and worker threads, so they run one after the
   /// other. The same inputs give the same bytes whatever `threads` is.
-  void evaluate(const Eigen::Ref<const Points3d>& cagePositions,
-                Eigen::Ref<Points3f> positions, Eigen::Ref<Points3f> normals) const;
+  void evaluate(const Eigen::Ref<const cage::Points3d>& cagePositions,
+                Eigen::Ref<cage::Points3f> positions, Eigen::Ref<cage::Points3f> normals) const;
 
   /// Where each output vertex lies on the limit surface, as a sample in the
   /// parametrisation evaluateLimitAt() takes (face = -1 for a vertex that belongs
@@ -96,9 +96,9 @@ class Refiner {
   /// without limit surface (a hole). Double precision throughout; allocates, so
   /// it is meant for tools and tests, not the per-frame loop. Const and safe to
   /// call concurrently.
-  void evaluateLimitAt(const Eigen::Ref<const Points3d>& cagePositions,
+  void evaluateLimitAt(const Eigen::Ref<const cage::Points3d>& cagePositions,
                        std::span<const SurfaceSample> samples,
-                       Eigen::Ref<Points3d> positions, Eigen::Ref<Points3d> normals) const;
+                       Eigen::Ref<cage::Points3d> positions, Eigen::Ref<cage::Points3d> normals) const;
 
   /// Bytes held by the precomputed tables (for reports and benchmarks).
   std::size_t tableBytes() const;
@@ -108,4 +108,4 @@ class Refiner {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace squashpose::cage
+}  // namespace squashpose::subdiv

@@ -6,12 +6,15 @@
 
 #include "base/memory_limit.h"
 #include "cage/cage_io.h"
-#include "cage/refiner.h"
-#include "cage/test_refiner_support.h"
+#include "subdiv/refiner.h"
+#include "subdiv/test_refiner_support.h"
 
-namespace squashpose::cage {
+namespace squashpose::subdiv {
 namespace {
 
+using cage::Cage;
+using cage::LoadReport;
+using cage::loadCage;
 using testing::NamedCage;
 
 class RefinementCountsOf : public ::testing::TestWithParam<NamedCage> {};
@@ -92,4 +95,4 @@ TEST(RefinerMemory, HugeCountsSaturateRatherThanWrap) {
 }
 
 }  // namespace
-}  // namespace squashpose::cage
+}  // namespace squashpose::subdiv

@@ -11,15 +11,15 @@
 
 #include "cage/cage.h"
 
-namespace squashpose::cage::detail {
+namespace squashpose::subdiv::detail {
 
 namespace Osd = OpenSubdiv::OPENSUBDIV_VERSION;
 
-Osd::Sdc::SchemeType sdcScheme(Scheme scheme);
-Osd::Sdc::Options sdcOptions(const Cage& cage);
+Osd::Sdc::SchemeType sdcScheme(cage::Scheme scheme);
+Osd::Sdc::Options sdcOptions(const cage::Cage& cage);
 
 /// Checks the cage's indices and tags and builds an unrefined TopologyRefiner.
 /// Throws InputError with OpenSubdiv's own message when it refuses the mesh.
-std::unique_ptr<Osd::Far::TopologyRefiner> makeTopologyRefiner(const Cage& cage);
+std::unique_ptr<Osd::Far::TopologyRefiner> makeTopologyRefiner(const cage::Cage& cage);
 
-}  // namespace squashpose::cage::detail
+}  // namespace squashpose::subdiv::detail

@@ -3,7 +3,7 @@
 // is why this suite is alone in its file).
 #include <gtest/gtest.h>
 
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "support/allocation_counter.h"
 #include "test_refiner_support.h"
 
@@ -23,7 +23,7 @@ TEST(RefinerAllocations, EvaluateAllocatesNothing) {
     const cage::Cage cg = nc.load();
     for (bool limit : {false, true}) {
       for (int threads : {1, 2}) {
-        cage::Refiner r(cg, {.level = 2, .limit = limit, .threads = threads});
+        subdiv::Refiner r(cg, {.level = 2, .limit = limit, .threads = threads});
         cage::Points3f pos(r.outputVertexCount(), 3), nrm(r.outputVertexCount(), 3);
         cage::Points3d cagePos = cg.restPositions * 1.1;
         r.evaluate(cagePos, pos, nrm);  // warm: first use of the workers
