@@ -11,7 +11,7 @@
 
 #include "base/atomic_file.h"
 #include "base/file_io.h"
-#include "base/parallel_for.h"
+#include "base/parallel.h"
 #include "base/error.h"
 #include "base/memory_limit.h"
 #include "bake/export_csv.h"

@@ -5,8 +5,10 @@
 namespace squashpose::bake::detail {
 
 BackgroundCommits::BackgroundCommits(int committers, std::size_t maxPending, std::function<void()> committed)
-    : maxPending_(maxPending < 1 ? 1 : maxPending), committed_(std::move(committed)) {
-  for (int k = 0; k < std::max(committers, 1); ++k) threads_.emplace_back([this] { run(); });
+    : maxPending_(maxPending < 1 ? 1 : maxPending),
+      committed_(std::move(committed)),
+      pool_(std::max(committers, 1) + 1) {  // the workers commit; the caller queues
+  pool_.start(committer_);
 }
 
 BackgroundCommits::~BackgroundCommits() {
@@ -16,7 +18,7 @@ BackgroundCommits::~BackgroundCommits() {
     queue_.clear();  // AtomicFile's destructor removes each temporary
   }
   changed_.notify_all();
-  for (std::thread& thread : threads_) thread.join();
+  pool_.wait();
 }
 
 void BackgroundCommits::add(std::unique_ptr<AtomicFile> file) {

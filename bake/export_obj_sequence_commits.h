@@ -10,10 +10,9 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <thread>
-#include <vector>
 
 #include "base/atomic_file.h"
+#include "base/parallel.h"
 
 namespace squashpose::bake::detail {
 
@@ -47,7 +46,12 @@ class BackgroundCommits {
   int committing_ = 0;  ///< files taken off the queue and not yet done
   bool stopping_ = false;
   std::exception_ptr failure_;
-  std::vector<std::thread> threads_;
+  /// What each of the pool's workers runs until the destructor stops it.
+  struct Committer {
+    BackgroundCommits* commits;
+    void operator()(int) const { commits->run(); }
+  } committer_{this};
+  ThreadPool pool_;  ///< last: its workers stop before the members above go
 };
 
 }  // namespace squashpose::bake::detail

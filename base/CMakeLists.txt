@@ -1,7 +1,7 @@
 # squashpose::base — what every other part needs: the InputError every bad
 # input becomes, file I/O (atomic write, whole-file read), the memory limit,
-# shortest round-trip number text, parallelFor, did-you-mean, the version, the
-# PNG encoder. Standard library only, and stb_image_write (header-only, private).
+# shortest round-trip number text, the thread pool and parallelFor,
+# did-you-mean, the version, the PNG encoder. Standard library only, and stb_image_write (header-only, private).
 find_path(SQUASHPOSE_STB_WRITE_INCLUDE stb_image_write.h PATHS /usr/include/stb REQUIRED)
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/base/version.h @ONLY)
 squashpose_add_library(base
@@ -11,6 +11,7 @@ squashpose_add_library(base
     file_io.cpp
     memory_limit.cpp
     number_text.cpp
+    parallel.cpp
     png_file.cpp
     staging_folder.cpp
     stale_files.cpp
@@ -22,7 +23,7 @@ squashpose_add_library(base
     memory_limit.h
     name_table.h
     number_text.h
-    parallel_for.h
+    parallel.h
     png_file.h
     staging_folder.h
     stale_files.h

@@ -46,7 +46,7 @@
 #include "bake/export_glb.h"
 #include "deformer/shot_samples.h"
 #include "base/file_io.h"
-#include "base/parallel_for.h"
+#include "base/parallel.h"
 #include "deformer/rig.h"
 #include "scene/scene_io.h"
 

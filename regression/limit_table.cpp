@@ -6,7 +6,7 @@
 #include "base/error.h"
 #include "scene/frame_range.h"
 #include "base/file_io.h"
-#include "base/parallel_for.h"
+#include "base/parallel.h"
 #include "deformer/rig.h"
 #include "scene/per_vertex_files.h"
 

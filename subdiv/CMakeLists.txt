@@ -12,7 +12,6 @@ squashpose_add_library(subdiv
     refiner_topology.cpp
     # private headers
     refiner_impl.h
-    refiner_pool.h
     refiner_tables.h
     refiner_topology.h
   PUBLIC_HEADERS

@@ -205,7 +205,8 @@ void Refiner::Impl::build(const cage::Cage& cage) {
   b.uniform = refineUniformly(cage, level, !options.limit);
   b.last = &b.uniform->GetLevel(level);
   outputVertices = b.last->GetNumVertices();
-  b.corners = detail::levelFaceCorners(*b.uniform, ptexBase, scheme, level, options.threads);
+  pool = std::make_unique<ThreadPool>(options.threads);
+  b.corners = detail::levelFaceCorners(*b.uniform, ptexBase, scheme, level, *pool);
 
   collectOutputFaces(b);
   b.corners = {};  // vertexLoc holds what is still needed
@@ -218,7 +219,6 @@ void Refiner::Impl::build(const cage::Cage& cage) {
   const int T = options.threads;
   points.assign(static_cast<std::size_t>(tables.controlPoints + tables.scratchPoints) * 3, 0.0);
   gridScratch.assign(T, std::vector<float>(detail::gridScratchFloats(), 0.0f));
-  pool = std::make_unique<detail::WorkerPool>(T);
 }
 
 // Limit patches, also used by refined output: regular patches there are

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "base/error.h"
-#include "base/parallel_for.h"
 #include "subdiv/refiner_impl.h"
 
 namespace squashpose::subdiv::detail {
@@ -121,7 +120,7 @@ std::optional<Loc> innerCorner(const ParentFace& p, int child, Far::Index vertex
 FaceCorners childFaceCorners(const Far::TopologyLevel& pl, const Far::TopologyLevel& cl,
                              const FaceCorners& parent, bool baseLevel,
                              const std::vector<int>& ptexBase, cage::Scheme scheme, int regularSize,
-                             std::int32_t S, int threads) {
+                             std::int32_t S, ThreadPool& pool) {
   FaceCorners next;
   next.corners.resize(static_cast<std::size_t>(cl.GetNumFaceVertices()));
   next.offset.assign(cl.GetNumFaces() + 1, 0);
@@ -151,7 +150,7 @@ FaceCorners childFaceCorners(const Far::TopologyLevel& pl, const Far::TopologyLe
   const int parents = pl.GetNumFaces();
   const int blocks = (parents + kFacesPerBlock - 1) / kFacesPerBlock;
   std::vector<int> failedFace(static_cast<std::size_t>(blocks), -1);
-  parallelFor(blocks, threads, [&](int block) {
+  parallelFor(pool, blocks, [&](int block) {
     const int end = std::min(parents, (block + 1) * kFacesPerBlock);
     for (int pf = block * kFacesPerBlock; pf < end; ++pf) {
       try {
@@ -170,13 +169,13 @@ FaceCorners childFaceCorners(const Far::TopologyLevel& pl, const Far::TopologyLe
 }  // namespace
 
 FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vector<int>& ptexBase,
-                             cage::Scheme scheme, int level, int threads) {
+                             cage::Scheme scheme, int level, ThreadPool& pool) {
   const int regularSize = scheme == cage::Scheme::Loop ? 3 : 4;
   const std::int32_t S = 1 << level;
   FaceCorners corners = baseFaceCorners(uniform.GetLevel(0), ptexBase, regularSize, S);
   for (int l = 0; l < level; ++l)
     corners = childFaceCorners(uniform.GetLevel(l), uniform.GetLevel(l + 1), corners, l == 0,
-                               ptexBase, scheme, regularSize, S, threads);
+                               ptexBase, scheme, regularSize, S, pool);
   return corners;
 }
 

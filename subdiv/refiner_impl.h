@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "base/huge_page_allocator.h"
+#include "base/parallel.h"
 #include "subdiv/refiner.h"
-#include "subdiv/refiner_pool.h"
 #include "subdiv/refiner_tables.h"
 
 namespace squashpose::subdiv {
@@ -40,10 +40,10 @@ struct FaceCorners {
 /// The corner locations of every level-`level` face of `uniform` (refined
 /// uniformly to `level` with full topology), exact in units of 2^-level.
 /// Throws InputError on topology it cannot follow, naming the first face
-/// that fails. Runs on up to `threads` threads; the result does not depend on
+/// that fails. Runs on `pool`'s threads; the result does not depend on
 /// their number. In refiner_corners.cpp.
 FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vector<int>& ptexBase,
-                             cage::Scheme scheme, int level, int threads);
+                             cage::Scheme scheme, int level, ThreadPool& pool);
 
 struct OutputBuild;  // the build's intermediate state (refiner_build.cpp)
 
@@ -72,7 +72,7 @@ struct Refiner::Impl {
   mutable std::vector<double> points;
   mutable std::vector<std::vector<float>> gridScratch;
   mutable std::mutex mutex;
-  std::unique_ptr<detail::WorkerPool> pool;
+  std::unique_ptr<ThreadPool> pool;  ///< options.threads threads: the build's and every evaluate()'s
 
   /// Everything above from the cage and `options`. Throws InputError.
   void build(const cage::Cage& cage);

@@ -27,7 +27,7 @@ void push(std::vector<float>& dst, double w[4], int f) {
   for (int a = 0; a < 4; ++a) dst.push_back(static_cast<float>(w[a]));
 }
 
-inline void normalizeInto(float x, float y, float z, float* dst) {
+inline void normaliseInto(float x, float y, float z, float* dst) {
   const float len2 = x * x + y * y + z * z;
   if (len2 > 0.0f && std::isfinite(len2)) {
     const float inv = 1.0f / std::sqrt(len2);
@@ -218,7 +218,7 @@ void gridLimit(const Tables& t, const GridPatch& g, const double* points, const 
       dp[0] = p[0][i] + ox;
       dp[1] = p[1][i] + oy;
       dp[2] = p[2][i] + oz;
-      normalizeInto(pu[1][i] * pv[2][i] - pu[2][i] * pv[1][i], pu[2][i] * pv[0][i] - pu[0][i] * pv[2][i],
+      normaliseInto(pu[1][i] * pv[2][i] - pu[2][i] * pv[1][i], pu[2][i] * pv[0][i] - pu[0][i] * pv[2][i],
                     pu[0][i] * pv[1][i] - pu[1][i] * pv[0][i], out.nrm + o * out.nrmStride);
     }
   }
@@ -291,7 +291,7 @@ void gridRefined(const Tables& t, const GridPatch& g, const double* points, cons
         const float* cc = C + c * cs;
         sum[c] = cc[c00] + cc[c00 + 1] + cc[c01] + cc[c01 + 1];
       }
-      normalizeInto(sum[0], sum[1], sum[2], out.nrm + o * out.nrmStride);
+      normaliseInto(sum[0], sum[1], sum[2], out.nrm + o * out.nrmStride);
     }
   }
 }
@@ -366,7 +366,7 @@ void runFaceNormals(const Tables& t, Range r, const OutView& out) {
       s[1] += a[2] * b[0] - a[0] * b[2];
       s[2] += a[0] * b[1] - a[1] * b[0];
     }
-    normalizeInto(s[0], s[1], s[2], out.nrm + t.nrmOut[k] * out.nrmStride);
+    normaliseInto(s[0], s[1], s[2], out.nrm + t.nrmOut[k] * out.nrmStride);
   }
 }
 

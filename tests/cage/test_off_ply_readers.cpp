@@ -316,7 +316,7 @@ bool toOpenMesh(const Cage& cage, Mesh& mesh) {
 
 TEST(CageFiles, WhatOpenMeshWritesReadsBackAsOpenMeshsMesh) {
   int checked = 0;
-  for (const auto& shape : testing::regressionShapes()) {
+  for (const auto& shape : test::regressionShapes()) {
     if (!shape.loadable) continue;
     // OpenMesh asserts on some non-manifold vertices: only clean shapes.
     LoadReport report;

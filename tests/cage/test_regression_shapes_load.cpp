@@ -12,8 +12,8 @@
 namespace squashpose::cage {
 namespace {
 
-using squashpose::testing::RegressionShape;
-using squashpose::testing::regressionShapes;
+using squashpose::test::RegressionShape;
+using squashpose::test::regressionShapes;
 
 class RegressionShapeLoad : public ::testing::TestWithParam<RegressionShape> {};
 
@@ -48,7 +48,7 @@ INSTANTIATE_TEST_SUITE_P(OpenSubdiv, RegressionShapeLoad, ::testing::ValuesIn(re
 
 TEST(RegressionShapes, ListMatchesTheDataDirectory) {
   std::set<std::string> onDisk;
-  for (const auto& entry : std::filesystem::directory_iterator(squashpose::testing::regressionShapesDir()))
+  for (const auto& entry : std::filesystem::directory_iterator(squashpose::test::regressionShapesDir()))
     if (entry.path().extension() == ".obj") onDisk.insert(entry.path().stem().string());
   std::set<std::string> listed;
   for (const auto& shape : regressionShapes()) listed.insert(shape.name);
@@ -65,7 +65,7 @@ TEST(RegressionShapes, SchemeFollowsThePrefix) {
 }
 
 TEST(RegressionShapes, TagsAreRead) {
-  const std::string dir = squashpose::testing::regressionShapesDir();
+  const std::string dir = squashpose::test::regressionShapesDir();
   const Cage holes = loadCage(dir + "/catmark_hole_test3.obj");
   EXPECT_EQ(holes.holes, (std::vector<int>{15, 2, 7, 8, 9, 5, 13, 14}));
   const Cage chaikin = loadCage(dir + "/catmark_chaikin1.obj");
@@ -86,11 +86,11 @@ TEST(RegressionShapes, TagsAreRead) {
 
 TEST(RegressionShapes, NonManifoldShapesWarn) {
   LoadReport report;
-  loadCage(squashpose::testing::regressionShapesDir() + "/catmark_val2_nonman.obj", &report);
+  loadCage(squashpose::test::regressionShapesDir() + "/catmark_val2_nonman.obj", &report);
   ASSERT_EQ(report.warnings.size(), 4u);
   EXPECT_NE(report.warnings[0].find("non-manifold edges"), std::string::npos) << report.warnings[0];
   LoadReport poles;
-  loadCage(squashpose::testing::regressionShapesDir() + "/catmark_nonman_quadpole8.obj", &poles);
+  loadCage(squashpose::test::regressionShapesDir() + "/catmark_nonman_quadpole8.obj", &poles);
   ASSERT_FALSE(poles.warnings.empty());
   EXPECT_NE(poles.warnings[0].find("collapsed edges"), std::string::npos) << poles.warnings[0];
 }

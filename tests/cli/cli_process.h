@@ -11,16 +11,16 @@
 
 #include "support/process.h"
 
-namespace squashpose::clitest {
+namespace squashpose::test {
 
-using CliResult = testing::ProcessResult;
-inline std::string quoted(const std::string& s) { return testing::shellQuote(s); }
-inline std::string slurp(const std::filesystem::path& p) { return testing::fileText(p); }
+using CliResult = ProcessResult;
+inline std::string quoted(const std::string& s) { return shellQuote(s); }
+inline std::string slurp(const std::filesystem::path& p) { return fileText(p); }
 
 /// Runs `squashpose ARGS...` in `cwd`; the captured streams go through files
 /// outside `cwd`, so a test can check that nothing else appeared there.
 inline CliResult runSquashpose(const std::vector<std::string>& args, const std::filesystem::path& cwd) {
-  return testing::runProgram(SQUASHPOSE_CLI, args, cwd);
+  return runProgram(SQUASHPOSE_CLI, args, cwd);
 }
 
 /// A fresh folder for one test, removed afterwards.
@@ -47,11 +47,9 @@ class ScratchFolder {
   std::filesystem::path path_;
 };
 
-}  // namespace squashpose::clitest
 
-namespace squashpose::clitest {
 inline void writeFileForTest(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << text;
 }
-}  // namespace squashpose::clitest
+}  // namespace squashpose::test

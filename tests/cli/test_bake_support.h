@@ -16,11 +16,10 @@
 
 namespace squashpose::test {
 
-using RunResult = testing::ProcessResult;
-using testing::shellQuote;
+using RunResult = ProcessResult;
 
 /// Runs `squashpose ARGS...` with stdout and stderr captured (not a terminal).
-inline RunResult runCli(const std::vector<std::string>& args) { return testing::runProgram(SQUASHPOSE_CLI, args); }
+inline RunResult runCli(const std::vector<std::string>& args) { return runProgram(SQUASHPOSE_CLI, args); }
 
 inline void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;

@@ -10,11 +10,11 @@
 
 namespace {
 
-using squashpose::testing::ProcessResult;
+using squashpose::test::ProcessResult;
 
 TEST(ExamplesGenerator, CommittedAssetsAreWhatTheScriptWritesAndSquashposeChecksThem) {
-  if (squashpose::testing::runShell("python3 --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
-  const ProcessResult r = squashpose::testing::runProgram(
+  if (squashpose::test::runShell("python3 --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
+  const ProcessResult r = squashpose::test::runProgram(
       "python3", {std::string(SQUASHPOSE_SOURCE_DIR) + "/scripts/make_examples.py", "--check", "--squashpose",
                   SQUASHPOSE_CLI});
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;

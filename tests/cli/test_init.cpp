@@ -11,8 +11,8 @@ namespace squashpose {
 namespace {
 
 namespace fs = std::filesystem;
-using clitest::runSquashpose;
-using clitest::ScratchFolder;
+using test::runSquashpose;
+using test::ScratchFolder;
 
 const fs::path kSource = SQUASHPOSE_SOURCE_DIR;
 
@@ -43,7 +43,7 @@ TEST(Init, EveryBundledCageGivesASceneInspectAndBakeAccept) {
 
 TEST(Init, EveryLoadableRegressionShapeGivesAnAcceptedScene) {
   int tried = 0;
-  for (const testing::RegressionShape& shape : testing::regressionShapes()) {
+  for (const test::RegressionShape& shape : test::regressionShapes()) {
     if (!shape.loadable) continue;
     SCOPED_TRACE(shape.name);
     ScratchFolder dir("init_shapes");
@@ -96,20 +96,20 @@ TEST(Init, CageInAnotherFolderIsReferencedRelativeToTheScene) {
 TEST(Init, RefusesToOverwriteUnlessForced) {
   ScratchFolder dir("init_overwrite");
   fs::copy_file(kSource / "assets" / "cages" / "ball.obj", dir / "ball.obj");
-  clitest::writeFileForTest(dir / "ball.json", "mine");
+  test::writeFileForTest(dir / "ball.json", "mine");
   const auto refused = runSquashpose({"init", "ball.obj"}, dir.path());
   EXPECT_EQ(refused.exitCode, 2);
   EXPECT_NE(refused.err.find("ball.json exists; pass --force"), std::string::npos) << refused.err;
-  EXPECT_EQ(clitest::slurp(dir / "ball.json"), "mine");
+  EXPECT_EQ(test::slurp(dir / "ball.json"), "mine");
   const auto forced = runSquashpose({"init", "ball.obj", "--force"}, dir.path());
   EXPECT_EQ(forced.exitCode, 0) << forced.err;
-  EXPECT_NE(clitest::slurp(dir / "ball.json"), "mine");
+  EXPECT_NE(test::slurp(dir / "ball.json"), "mine");
 }
 
 TEST(Init, BadInputExits2AndWritesNothing) {
   ScratchFolder dir("init_bad");
   fs::copy_file(kSource / "assets" / "cages" / "ball.obj", dir / "ball.obj");
-  clitest::writeFileForTest(dir / "broken.obj", "v 0 0 0\nf 1 2 3\n");
+  test::writeFileForTest(dir / "broken.obj", "v 0 0 0\nf 1 2 3\n");
   const std::vector<std::vector<std::string>> cases = {
       {"init", "missing.obj"},
       {"init", "broken.obj"},

@@ -10,8 +10,8 @@ namespace squashpose {
 namespace {
 
 namespace fs = std::filesystem;
-using clitest::runSquashpose;
-using clitest::ScratchFolder;
+using test::runSquashpose;
+using test::ScratchFolder;
 
 const fs::path kSource = SQUASHPOSE_SOURCE_DIR;
 
@@ -52,7 +52,7 @@ std::string droppingBall(const std::string& cage, const std::string& sigma,
 TEST(Inspect, CountsDimensionsInTheSingularForOne) {
   ScratchFolder dir("inspect_plural");
   const std::string cage = (kSource / "assets/cages/ball.obj").string();
-  clitest::writeFileForTest(dir / "one.json", droppingBall(cage, "", R"({"name": "a", "frame": 10, "null": true})"));
+  test::writeFileForTest(dir / "one.json", droppingBall(cage, "", R"({"name": "a", "frame": 10, "null": true})"));
   const auto r = runSquashpose({"inspect", "one.json"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("pose space: 1 dimension, "), std::string::npos) << r.out;
@@ -65,7 +65,7 @@ TEST(Inspect, CountsDimensionsInTheSingularForOne) {
 TEST(Inspect, WarnsAboutCloseInstancesFarSigmaAndFramesOutsideTheShot) {
   ScratchFolder dir("inspect_warnings");
   const std::string cage = (kSource / "assets/cages/ball.obj").string();
-  clitest::writeFileForTest(dir / "close.json",
+  test::writeFileForTest(dir / "close.json",
       droppingBall(cage, R"("sigma": 1, "lambda": 0.01,)",
                    R"({"name": "a", "frame": 10, "null": true},
                       {"name": "b", "frame": 11, "null": true},
@@ -75,7 +75,7 @@ TEST(Inspect, WarnsAboutCloseInstancesFarSigmaAndFramesOutsideTheShot) {
   EXPECT_NE(r.out.find("instances \"a\" (frame 10) and \"b\" (frame 11) are "), std::string::npos)
       << r.out;
 
-  clitest::writeFileForTest(dir / "far.json",
+  test::writeFileForTest(dir / "far.json",
       droppingBall(cage, R"("sigma": 1000,)",
                    R"({"name": "a", "frame": 5, "null": true},
                       {"name": "b", "frame": 40, "null": true})"));
@@ -83,7 +83,7 @@ TEST(Inspect, WarnsAboutCloseInstancesFarSigmaAndFramesOutsideTheShot) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("is far from the suggested"), std::string::npos) << r.out;
 
-  clitest::writeFileForTest(dir / "outside.json",
+  test::writeFileForTest(dir / "outside.json",
       droppingBall(cage, "",
                    R"({"name": "a", "frame": 5, "null": true},
                       {"name": "late", "frame": 60, "null": true},
@@ -111,7 +111,7 @@ TEST(Inspect, EveryRoundingLevelPairIsReported) {
         {"name": "slow-a", "frame": 4, "null": true}, {"name": "slow-b", "frame": 6, "null": true},
         {"name": "fast-a", "frame": 24, "null": true}, {"name": "fast-b", "frame": 27, "null": true}]}]})";
   };
-  clitest::writeFileForTest(dir / "exact.json", scene(""));
+  test::writeFileForTest(dir / "exact.json", scene(""));
   auto r = runSquashpose({"inspect", "exact.json"}, dir.path());
   EXPECT_EQ(r.exitCode, 2);
   for (const char* pair : {"instances[0] \"slow-a\" (frame 4) and instances[1] \"slow-b\" (frame 6)",
@@ -119,7 +119,7 @@ TEST(Inspect, EveryRoundingLevelPairIsReported) {
     EXPECT_NE(r.err.find(pair), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 
-  clitest::writeFileForTest(dir / "regularised.json", scene(R"("lambda": 1e-6,)"));
+  test::writeFileForTest(dir / "regularised.json", scene(R"("lambda": 1e-6,)"));
   r = runSquashpose({"inspect", "regularised.json"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (const char* pair : {"instances \"slow-a\" (frame 4) and \"slow-b\" (frame 6) are ",
@@ -141,7 +141,7 @@ TEST(Inspect, OutOfShotInADisabledLayerAndBakeShowTheSameWarnings) {
   text.insert(text.rfind(']'), R"(, {"name": "off", "enabled": false,
       "pose": {"features": [{"type": "speed"}]},
       "instances": [{"name": "z", "frame": 99, "null": true}]})");
-  clitest::writeFileForTest(dir / "scene.json", text);
+  test::writeFileForTest(dir / "scene.json", text);
   const auto r = runSquashpose({"inspect", "scene.json"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("    - instance \"z\" is at frame 99, outside the animation (1..48)\n"),
@@ -165,14 +165,14 @@ TEST(Inspect, ReportsTheWeightRangeAndWarnsWhenExactWeightsLeaveZeroOne) {
   // exact weight goes negative (φ to the first fades faster than to the second).
   const std::string instances = R"({"name": "a", "frame": 5, "null": true},
                                    {"name": "b", "frame": 15, "null": true})";
-  clitest::writeFileForTest(dir / "exact.json", droppingBall(cage, R"("sigma": 0.5,)", instances));
+  test::writeFileForTest(dir / "exact.json", droppingBall(cage, R"("sigma": 0.5,)", instances));
   auto r = runSquashpose({"inspect", "exact.json"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("weights: exact, over the shot -"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("below 0 a sculpt is applied inverted"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("set \"weights\": \"clamped\""), std::string::npos) << r.out;
 
-  clitest::writeFileForTest(dir / "clamped.json",
+  test::writeFileForTest(dir / "clamped.json",
                             droppingBall(cage, R"("sigma": 0.5, "weights": "clamped",)", instances));
   r = runSquashpose({"inspect", "clamped.json"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -180,7 +180,7 @@ TEST(Inspect, ReportsTheWeightRangeAndWarnsWhenExactWeightsLeaveZeroOne) {
   EXPECT_EQ(r.out.find("exact weights reach"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("warnings: none"), std::string::npos) << r.out;
 
-  clitest::writeFileForTest(dir / "none.json", droppingBall(cage, "", ""));
+  test::writeFileForTest(dir / "none.json", droppingBall(cage, "", ""));
   r = runSquashpose({"inspect", "none.json"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("weights: exact (no enabled instances)"), std::string::npos) << r.out;
@@ -189,7 +189,7 @@ TEST(Inspect, ReportsTheWeightRangeAndWarnsWhenExactWeightsLeaveZeroOne) {
 TEST(Inspect, BadSceneExitsTwoNamingTheJsonPath) {
   ScratchFolder dir("inspect_bad");
   const std::string cage = (kSource / "assets/cages/ball.obj").string();
-  clitest::writeFileForTest(dir / "bad.json",
+  test::writeFileForTest(dir / "bad.json",
       droppingBall(cage, R"("sigma": -1,)", R"({"name": "a", "frame": "5", "null": true})"));
   const auto r = runSquashpose({"inspect", "bad.json"}, dir.path());
   EXPECT_EQ(r.exitCode, 2);

@@ -19,9 +19,9 @@ namespace squashpose {
 namespace {
 
 namespace fs = std::filesystem;
-using clitest::runSquashpose;
-using clitest::ScratchFolder;
-using clitest::slurp;
+using test::runSquashpose;
+using test::ScratchFolder;
+using test::slurp;
 
 const fs::path kAssets = fs::path(SQUASHPOSE_SOURCE_DIR) / "assets";
 const fs::path kShapes = fs::path(SQUASHPOSE_SOURCE_DIR) / "tests" / "data" / "opensubdiv-shapes";
@@ -52,7 +52,7 @@ std::map<int, std::vector<Row>> readLimitCsv(const std::string& text) {
   return blocks;
 }
 
-void expectInputError(const clitest::CliResult& r) {
+void expectInputError(const test::CliResult& r) {
   EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
   EXPECT_EQ(r.err.rfind("squashpose: error: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -67,7 +67,7 @@ void copyBall(const ScratchFolder& dir) {
 void writeBallScene(const ScratchFolder& dir, const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
   nlohmann::json scene = nlohmann::json::parse(slurp(kAssets / "ball" / "ball.json"));
   edit(scene);
-  clitest::writeFileForTest(dir / name, scene.dump(1));
+  test::writeFileForTest(dir / name, scene.dump(1));
 }
 
 // Faces whose limit surface depends on vertex v: the faces that share a vertex
@@ -192,7 +192,7 @@ TEST(LimitGolden, AMovedCageVertexFailsExactlyWhereItReachesAndByFourNinths) {
   const int v = regularBallVertex(c);
   ASSERT_GE(v, 0);
   const double dy = 0.01;
-  clitest::writeFileForTest(dir / "moved.obj", movedVertex(slurp(ballPath), v, dy));
+  test::writeFileForTest(dir / "moved.obj", movedVertex(slurp(ballPath), v, dy));
   ASSERT_EQ(runSquashpose({"limit", ballPath.string(), "--samples", "grid:3", "-o", "grid.csv"}, dir.path()).exitCode, 0);
   const auto r = runSquashpose({"limit", "moved.obj", "--samples", "grid:3", "--expect", "grid.csv", "--tolerance",
                                 "1e-12", "--relative-to", "absolute", "--report", "r.json"},
@@ -249,7 +249,7 @@ TEST(LimitGolden, AChangedCreaseSharpnessFailsAroundTheCrease) {
   const auto at = obj.find(tag);
   ASSERT_NE(at, std::string::npos) << tag;
   obj.replace(at, tag.size(), tag.substr(0, tag.size() - 2) + "2");
-  clitest::writeFileForTest(dir / "softer.obj", obj);
+  test::writeFileForTest(dir / "softer.obj", obj);
   // Sharpness 2 keeps the crease sharp for two levels, so the surface rounds
   // within a quarter of a face of the edge: grid:3's points at 1/6 see it
   // (grid:2's at 1/4 lie where the rounding ends, and do not move).
@@ -367,7 +367,7 @@ TEST(LimitSamples, HolesAreLeftOutOfGeneratedSetsAndRefusedInFiles) {
   while (std::getline(in, line)) faces.insert(std::stoi(line));
   for (int h : c.holes) EXPECT_EQ(faces.count(h), 0u);
   EXPECT_EQ(faces.size(), static_cast<std::size_t>(c.faceCount()) - c.holes.size());
-  clitest::writeFileForTest(dir / "h.csv", "face,u,v\n0,0.5,0.5\n" + std::to_string(c.holes[0]) + ",0.5,0.5\n");
+  test::writeFileForTest(dir / "h.csv", "face,u,v\n0,0.5,0.5\n" + std::to_string(c.holes[0]) + ",0.5,0.5\n");
   const auto r = runSquashpose({"limit", holed, "--samples", "h.csv", "-o", "out.csv"}, dir.path());
   expectInputError(r);
   EXPECT_NE(r.err.find("h.csv:3: face " + std::to_string(c.holes[0]) + " has no limit surface (hole)"), std::string::npos)

@@ -18,9 +18,9 @@ namespace squashpose {
 namespace {
 
 namespace fs = std::filesystem;
-using clitest::runSquashpose;
-using clitest::ScratchFolder;
-using clitest::slurp;
+using test::runSquashpose;
+using test::ScratchFolder;
+using test::slurp;
 
 const fs::path kCages = fs::path(SQUASHPOSE_SOURCE_DIR) / "assets" / "cages";
 
@@ -59,7 +59,7 @@ ObjCounts countObj(const std::string& text) {
   return c;
 }
 
-void expectInputError(const clitest::CliResult& r) {
+void expectInputError(const test::CliResult& r) {
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(r.err.rfind("squashpose: error: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -187,7 +187,7 @@ TEST(Refine, SameInputSameBytes) {
 TEST(Refine, BadInputExitsTwoAndWritesNothing) {
   ScratchFolder dir("refine_errors");
   const std::string ball = (kCages / "ball.obj").string();
-  clitest::writeFileForTest(dir / "keep.obj", "previous contents\n");
+  test::writeFileForTest(dir / "keep.obj", "previous contents\n");
   const std::vector<std::vector<std::string>> bad = {
       {"refine", "missing.obj"},
       {"refine", ball, "--level", "7", "-o", "keep.obj"},
@@ -235,7 +235,7 @@ TEST(Limit, MatchesTheRefinerExactly) {
       samples.push_back({f, u, 1.0 - u * 0.5});
       csv += std::to_string(f) + "," + std::to_string(u) + "," + std::to_string(1.0 - u * 0.5) + "\n";
     }
-  clitest::writeFileForTest(dir / "s.csv", csv);
+  test::writeFileForTest(dir / "s.csv", csv);
   const auto r = runSquashpose({"limit", ball, "--samples", "s.csv"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   int rows = 0;
@@ -269,8 +269,8 @@ TEST(Limit, MatchesTheRefinerExactly) {
 TEST(Limit, HeaderIsOptionalAndBlankLinesAreSkipped) {
   ScratchFolder dir("limit_header");
   const std::string ball = (kCages / "ball.obj").string();
-  clitest::writeFileForTest(dir / "a.csv", "face,u,v\n3,0.5,0.5\n");
-  clitest::writeFileForTest(dir / "b.csv", "\n 3 , 0.5 ,0.5\r\n\n");
+  test::writeFileForTest(dir / "a.csv", "face,u,v\n3,0.5,0.5\n");
+  test::writeFileForTest(dir / "b.csv", "\n 3 , 0.5 ,0.5\r\n\n");
   const auto a = runSquashpose({"limit", ball, "--samples", "a.csv"}, dir.path());
   const auto b = runSquashpose({"limit", ball, "--samples", "b.csv"}, dir.path());
   ASSERT_EQ(a.exitCode, 0) << a.err;
@@ -290,7 +290,7 @@ TEST(Limit, BadSamplesNameTheFileAndLine) {
   };
   for (const auto& [text, expected] : cases) {
     SCOPED_TRACE(expected);
-    clitest::writeFileForTest(dir / "s.csv", text);
+    test::writeFileForTest(dir / "s.csv", text);
     const auto r = runSquashpose({"limit", ball, "--samples", "s.csv", "-o", "out.csv"}, dir.path());
     expectInputError(r);
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;

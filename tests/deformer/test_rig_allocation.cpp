@@ -43,18 +43,18 @@ TEST(Allocation, EvaluateCageAndAlphasAllocateNothing) {
   Points3d world(rig.cageVertexCount(), 3);
   Eigen::VectorXd a(rig.instanceCount(0));
   rig.evaluateCage(1, *ws, world);
-  const long before = squashpose::testing::allocationCount();
+  const long before = squashpose::test::allocationCount();
   double checksum = 0;
   for (int f = 1; f <= 30; ++f) {
     rig.evaluateCage(f, *ws, world);
     rig.alphas(0, f, a);
     checksum += world.sum() + a.sum();
   }
-  EXPECT_EQ(squashpose::testing::allocationCount() - before, 0);
+  EXPECT_EQ(squashpose::test::allocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(checksum));
   // The counter does count: compiling allocates.
   Rig::compile(twoLayers(), o);
-  EXPECT_GT(squashpose::testing::allocationCount() - before, 0);
+  EXPECT_GT(squashpose::test::allocationCount() - before, 0);
 }
 
 TEST(Allocation, EvaluateWithRefinementAllocatesNothing) {
@@ -66,9 +66,9 @@ TEST(Allocation, EvaluateWithRefinementAllocatesNothing) {
   const int n = rig.refiner().outputVertexCount();
   Points3f p(n, 3), nrm(n, 3);
   rig.evaluate(1, *ws, p, nrm);
-  const long before = squashpose::testing::allocationCount();
+  const long before = squashpose::test::allocationCount();
   for (int f = 1; f <= 30; ++f) rig.evaluate(f, *ws, p, nrm);
-  EXPECT_EQ(squashpose::testing::allocationCount() - before, 0);
+  EXPECT_EQ(squashpose::test::allocationCount() - before, 0);
   EXPECT_TRUE(p.allFinite());
 }
 
@@ -80,7 +80,7 @@ TEST(Allocation, EditorPathsAllocateNothing) {
   Points3d world(rig.cageVertexCount(), 3);
   std::vector<Points3d> layerDelta;
   for (int l = 0; l < rig.layerCount(); ++l) layerDelta.emplace_back(rig.carrierPointCount(l), 3);
-  const long before = squashpose::testing::allocationCount();
+  const long before = squashpose::test::allocationCount();
   double checksum = 0;
   for (int f = 1; f <= 30; ++f)
     for (int l = 0; l < rig.layerCount(); ++l) {
@@ -91,6 +91,6 @@ TEST(Allocation, EditorPathsAllocateNothing) {
       rig.evaluateUndeformedCage(f, world);
       checksum += world.sum() + rig.poseDistance(l, f, 1);
     }
-  EXPECT_EQ(squashpose::testing::allocationCount() - before, 0);
+  EXPECT_EQ(squashpose::test::allocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(checksum));
 }

@@ -18,7 +18,7 @@ namespace squashpose::scene {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::expectSameScene;
+using test::expectSameScene;
 
 const std::string kSource = SQUASHPOSE_SOURCE_DIR;
 const std::string kBallCage = kSource + "/assets/cages/ball.obj";

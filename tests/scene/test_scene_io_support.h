@@ -5,9 +5,9 @@
 
 #include "scene/scene.h"
 
-namespace squashpose::scene::testing {
+namespace squashpose::test {
 
-inline void expectSameCurve(const ScalarCurve& a, const ScalarCurve& b, const std::string& what) {
+inline void expectSameCurve(const scene::ScalarCurve& a, const scene::ScalarCurve& b, const std::string& what) {
   EXPECT_EQ(a.interpolation, b.interpolation) << what;
   ASSERT_EQ(a.keys.size(), b.keys.size()) << what;
   for (size_t i = 0; i < a.keys.size(); ++i) {
@@ -20,7 +20,7 @@ inline void expectSameCurve(const ScalarCurve& a, const ScalarCurve& b, const st
 
 /// Everything but Scene::path and the relative spellings of file names
 /// (compared only when `samePaths`).
-inline void expectSameScene(const Scene& a, const Scene& b, bool samePaths = true) {
+inline void expectSameScene(const scene::Scene& a, const scene::Scene& b, bool samePaths = true) {
   if (samePaths) {
     EXPECT_EQ(a.cagePath, b.cagePath);
     EXPECT_EQ(a.animation.perVertex.pattern, b.animation.perVertex.pattern);
@@ -65,8 +65,8 @@ inline void expectSameScene(const Scene& a, const Scene& b, bool samePaths = tru
 
   ASSERT_EQ(a.layers.size(), b.layers.size());
   for (size_t l = 0; l < a.layers.size(); ++l) {
-    const Layer& p = a.layers[l];
-    const Layer& q = b.layers[l];
+    const scene::Layer& p = a.layers[l];
+    const scene::Layer& q = b.layers[l];
     EXPECT_EQ(p.name, q.name);
     EXPECT_EQ(p.enabled, q.enabled);
     EXPECT_EQ(p.sigma, q.sigma);
@@ -88,8 +88,8 @@ inline void expectSameScene(const Scene& a, const Scene& b, bool samePaths = tru
     }
     ASSERT_EQ(p.instances.size(), q.instances.size());
     for (size_t i = 0; i < p.instances.size(); ++i) {
-      const PoseInstance& s = p.instances[i];
-      const PoseInstance& t = q.instances[i];
+      const scene::PoseInstance& s = p.instances[i];
+      const scene::PoseInstance& t = q.instances[i];
       EXPECT_EQ(s.name, t.name);
       EXPECT_EQ(s.frame, t.frame);
       EXPECT_EQ(s.enabled, t.enabled);
@@ -107,4 +107,4 @@ inline void expectSameScene(const Scene& a, const Scene& b, bool samePaths = tru
   EXPECT_EQ(a.output.name, b.output.name);
 }
 
-}  // namespace squashpose::scene::testing
+}  // namespace squashpose::test

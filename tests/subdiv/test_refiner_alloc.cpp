@@ -7,7 +7,7 @@
 #include "support/allocation_counter.h"
 #include "test_refiner_support.h"
 
-namespace squashpose::testing {
+namespace squashpose::test {
 namespace {
 
 TEST(RefinerAllocations, EvaluateAllocatesNothing) {
@@ -39,4 +39,4 @@ TEST(RefinerAllocations, EvaluateAllocatesNothing) {
 }
 
 }  // namespace
-}  // namespace squashpose::testing
+}  // namespace squashpose::test

@@ -15,7 +15,7 @@
 #include "subdiv/refiner.h"
 #include "test_refiner_support.h"
 
-namespace squashpose::testing {
+namespace squashpose::test {
 namespace {
 
 using cage::Points3d;
@@ -393,4 +393,4 @@ TEST_P(EveryShape, SameBytesWhateverTheThreads) {
 INSTANTIATE_TEST_SUITE_P(Cages, EveryShape, ::testing::ValuesIn(allCages()), shapeName);
 
 }  // namespace
-}  // namespace squashpose::testing
+}  // namespace squashpose::test

@@ -44,7 +44,7 @@
 #include "subdiv/refiner.h"
 #include "test_refiner_support.h"
 
-namespace squashpose::testing {
+namespace squashpose::test {
 namespace {
 
 using cage::Points3d;
@@ -229,4 +229,4 @@ TEST_P(BfrCrossCheck, EvaluateLimitAtOutputVertices) {
 INSTANTIATE_TEST_SUITE_P(Cages, BfrCrossCheck, ::testing::ValuesIn(allCages()), shapeName);
 
 }  // namespace
-}  // namespace squashpose::testing
+}  // namespace squashpose::test

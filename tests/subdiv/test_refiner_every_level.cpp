@@ -27,7 +27,7 @@
 #include "subdiv/refiner.h"
 #include "test_refiner_support.h"
 
-namespace squashpose::testing {
+namespace squashpose::test {
 namespace {
 
 using cage::Points3d;
@@ -142,4 +142,4 @@ TEST_P(EveryLevel, BothModesMatchPrimvarRefiner) {
 INSTANTIATE_TEST_SUITE_P(Shapes, EveryLevel, ::testing::ValuesIn(smallRegressionCages()), shapeName);
 
 }  // namespace
-}  // namespace squashpose::testing
+}  // namespace squashpose::test

@@ -18,7 +18,7 @@
 #include "subdiv/refiner.h"
 #include "test_refiner_support.h"
 
-namespace squashpose::testing {
+namespace squashpose::test {
 namespace {
 
 using cage::Points3d;
@@ -106,4 +106,4 @@ INSTANTIATE_TEST_SUITE_P(Assets, Golden, ::testing::ValuesIn(assetCages()), shap
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Golden);
 
 }  // namespace
-}  // namespace squashpose::testing
+}  // namespace squashpose::test

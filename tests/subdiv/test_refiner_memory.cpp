@@ -15,7 +15,7 @@ namespace {
 using cage::Cage;
 using cage::LoadReport;
 using cage::loadCage;
-using testing::NamedCage;
+using test::NamedCage;
 
 class RefinementCountsOf : public ::testing::TestWithParam<NamedCage> {};
 
@@ -28,8 +28,8 @@ TEST_P(RefinementCountsOf, MatchOpenSubdivsTopologyRefiner) {
   const Cage cage = loadCage(GetParam().path, GetParam().scheme, &report);
   const bool exact = report.warnings.empty();
   for (int level = 0; level <= 3; ++level) {
-    auto reference = testing::referenceRefiner(cage);
-    reference->RefineUniform(testing::Osd::Far::TopologyRefiner::UniformOptions(level));
+    auto reference = test::referenceRefiner(cage);
+    reference->RefineUniform(test::Osd::Far::TopologyRefiner::UniformOptions(level));
     std::uint64_t all = 0;
     for (int l = 0; l <= level; ++l) {
       const auto& t = reference->GetLevel(l);
@@ -55,11 +55,11 @@ TEST_P(RefinementCountsOf, MatchOpenSubdivsTopologyRefiner) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cages, RefinementCountsOf, ::testing::ValuesIn(testing::allCages()),
+INSTANTIATE_TEST_SUITE_P(Cages, RefinementCountsOf, ::testing::ValuesIn(test::allCages()),
                          [](const auto& info) { return info.param.name; });
 
 TEST(RefinerMemory, GrowsFourfoldPerLevelAndIsRefusedOverTheLimit) {
-  const Cage cage = testing::assetCages().front().load();  // ball
+  const Cage cage = test::assetCages().front().load();  // ball
   RefinerOptions options;
   options.level = 5;
   const std::uint64_t five = estimateRefinerBytes(cage, options);

@@ -24,7 +24,7 @@
 #include "cage/cage_io.h"
 #include "support/regression_shapes.h"
 
-namespace squashpose::testing {
+namespace squashpose::test {
 
 namespace Osd = OpenSubdiv::OPENSUBDIV_VERSION;
 
@@ -218,4 +218,4 @@ inline double angleBetween(const double a[3], const double b[3]) {
   return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), d);
 }
 
-}  // namespace squashpose::testing
+}  // namespace squashpose::test

@@ -9,25 +9,25 @@
 #include <cstdlib>
 #include <new>
 
-namespace squashpose::testing {
+namespace squashpose::test {
 inline std::atomic<long> gAllocationCount{0};
 /// Allocations so far; compare two readings around the code under test.
 inline long allocationCount() { return gAllocationCount.load(std::memory_order_relaxed); }
-}  // namespace squashpose::testing
+}  // namespace squashpose::test
 
 void* operator new(std::size_t n) {
-  squashpose::testing::gAllocationCount.fetch_add(1, std::memory_order_relaxed);
+  squashpose::test::gAllocationCount.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t n) { return operator new(n); }
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  squashpose::testing::gAllocationCount.fetch_add(1, std::memory_order_relaxed);
+  squashpose::test::gAllocationCount.fetch_add(1, std::memory_order_relaxed);
   return std::malloc(n ? n : 1);
 }
 void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
 void* operator new(std::size_t n, std::align_val_t a) {
-  squashpose::testing::gAllocationCount.fetch_add(1, std::memory_order_relaxed);
+  squashpose::test::gAllocationCount.fetch_add(1, std::memory_order_relaxed);
   const std::size_t al = static_cast<std::size_t>(a);
   if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
   throw std::bad_alloc();

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace squashpose::testing {
+namespace squashpose::test {
 
 struct ProcessResult {
   int exitCode = -1;  ///< -1: ended by a signal, or could not be run
@@ -183,4 +183,4 @@ class ChildProcess {
   int fd_ = -1;
 };
 
-}  // namespace squashpose::testing
+}  // namespace squashpose::test

@@ -12,7 +12,7 @@
 
 #include "cage/cage.h"
 
-namespace squashpose::testing {
+namespace squashpose::test {
 
 struct RegressionShape {
   std::string path;            ///< absolute path of the OBJ file
@@ -174,4 +174,4 @@ inline std::vector<RegressionShape> regressionShapes() {
   return shapes;
 }
 
-}  // namespace squashpose::testing
+}  // namespace squashpose::test

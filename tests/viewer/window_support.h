@@ -29,10 +29,10 @@ struct Image {
 bool readPng(const std::string& path, Image& out);
 
 /// Runs a command through the shell; returns its exit status (or -1).
-inline int run(const std::string& command) { return squashpose::testing::runShell(command); }
+inline int run(const std::string& command) { return squashpose::test::runShell(command); }
 
 /// Output of a command (xdotool search).
-inline std::string capture(const std::string& command) { return squashpose::testing::shellOutput(command); }
+inline std::string capture(const std::string& command) { return squashpose::test::shellOutput(command); }
 
 /// The surface of a clay-coloured object on the viewer's grey background:
 /// warm pixels (red well above green, green above blue), which excludes the grey
@@ -174,7 +174,7 @@ class ViewerProcess {
     widgets_[name] = r;
   }
 
-  squashpose::testing::ChildProcess child_;
+  squashpose::test::ChildProcess child_;
   std::map<std::string, WidgetRect> widgets_;
   std::string pending_;
   std::vector<std::string> lines_;
