@@ -47,7 +47,4 @@ std::string sceneDirectory(const Scene& scene);
 /// scene: "<scene stem>.<layer>.<instance>.obj", names reduced to [A-Za-z0-9_-].
 std::string defaultSculptFile(const Scene& scene, int layer, int instance);
 
-/// Resolves a path as written in a scene against the scene's folder.
-std::string resolveScenePath(const Scene& scene, const std::string& relative);
-
 }  // namespace squashpose::scene

@@ -246,12 +246,6 @@ bool fileHolds(const fs::path& file, const Points3d& shape) {
 
 std::string sceneDirectory(const Scene& scene) { return folderOf(scene.path).string(); }
 
-std::string resolveScenePath(const Scene& scene, const std::string& relative) {
-  const fs::path p(relative);
-  if (p.is_absolute()) return relative;
-  return (fs::path(scene.path).parent_path() / p).lexically_normal().string();
-}
-
 std::string defaultSculptFile(const Scene& scene, int layer, int instance) {
   const auto files = newSculptFiles(scene, scene.path);
   const auto found = files.find({layer, instance});
