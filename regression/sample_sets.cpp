@@ -10,7 +10,7 @@
 #include "base/text_quote.h"
 #include "base/file_io.h"
 #include "base/memory_limit.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 
 namespace squashpose::regression {
 namespace {
@@ -139,7 +139,7 @@ std::uint64_t sampleRunBytes(std::uint64_t samples, std::uint64_t frames) {
 }
 
 std::vector<int> facesWithLimitSurface(const cage::Cage& cage) {
-  const cage::Refiner refiner(cage, {.level = 0, .limit = true});
+  const subdiv::Refiner refiner(cage, {.level = 0, .limit = true});
   std::vector<bool> hole(static_cast<std::size_t>(cage.faceCount()), false);
   for (int f : cage.holes) hole[static_cast<std::size_t>(f)] = true;
   std::vector<SurfaceSample> probes;
@@ -173,7 +173,7 @@ std::vector<int> facesWithLimitSurface(const cage::Cage& cage) {
 
 std::vector<SurfaceSample> vertexSamples(const cage::Cage& cage, int level) {
   if (level < 0 || level > 6) throw InputError("samples vertices:" + std::to_string(level) + ": expected a level of 0..6");
-  const cage::Refiner refiner(cage, {.level = level, .limit = true});
+  const subdiv::Refiner refiner(cage, {.level = level, .limit = true});
   std::vector<SurfaceSample> samples = refiner.outputVertexSamples();
   std::erase_if(samples, [](const SurfaceSample& s) { return s.face < 0; });
   checkSize(samples.size(), "vertices:" + std::to_string(level));

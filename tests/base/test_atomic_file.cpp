@@ -148,7 +148,7 @@ TEST(AtomicFile, AFifoIsWrittenInPlaceAndStaysAFifo) {
   const fs::path fifo = dir / "out.pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_EQ(sp::outputTarget(fifo.string()), sp::OutputTarget::InPlace);
-  std::future<std::string> read = sp::testing::readFifo(fifo, 10);
+  std::future<std::string> read = sp::test::readFifo(fifo, 10);
   {
     sp::AtomicFile file(fifo.string());
     file.write("hello ");

@@ -113,7 +113,7 @@ TEST(StagingFolder, AFinalNameThatIsAPipeOrADeviceIsWrittenInPlace) {
   const fs::path dir = scratch("in-place");
   ASSERT_EQ(::mkfifo((dir / "a.txt").c_str(), 0600), 0);
   fs::create_symlink("/dev/null", dir / "b.txt");
-  std::future<std::string> read = testing::readFifo(dir / "a.txt", 14);
+  std::future<std::string> read = test::readFifo(dir / "a.txt", 14);
   {
     StagingFolder staging(dir, "a");
     writeFileAtomically((staging.path() / "a.txt").string(), "into the pipe\n");

@@ -11,16 +11,16 @@
 
 #include "cage/cage_io.h"
 #include "base/version.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "cli_process.h"
 
 namespace squashpose {
 namespace {
 
 namespace fs = std::filesystem;
-using clitest::runSquashpose;
-using clitest::ScratchFolder;
-using clitest::slurp;
+using test::runSquashpose;
+using test::ScratchFolder;
+using test::slurp;
 
 const fs::path kCages = fs::path(SQUASHPOSE_SOURCE_DIR) / "assets" / "cages";
 
@@ -59,7 +59,7 @@ ObjCounts countObj(const std::string& text) {
   return c;
 }
 
-void expectInputError(const clitest::CliResult& r) {
+void expectInputError(const test::CliResult& r) {
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(r.err.rfind("squashpose: error: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -74,7 +74,7 @@ TEST(Refine, EveryAssetCageAtLevelOneMatchesTheRefiner) {
                                  dir.path());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const cage::Cage c = cage::loadCage(cagePath.string());
-    const cage::Refiner refiner(c, {.level = 1});
+    const subdiv::Refiner refiner(c, {.level = 1});
     const ObjCounts counts = countObj(slurp(dir / "out.obj"));
     EXPECT_EQ(counts.v, refiner.outputVertexCount());
     EXPECT_EQ(counts.vn, refiner.outputVertexCount());
@@ -134,7 +134,7 @@ TEST(Refine, EveryLevelWithAndWithoutTheLimitMatchesTheLibrary) {
       ASSERT_EQ(r.exitCode, 0) << r.err;
       const std::string text = slurp(dir / "out.obj");
       const cage::Points3d v = objRows(text, "v "), vn = objRows(text, "vn ");
-      const cage::Refiner refiner(c, {.level = level, .limit = limit});
+      const subdiv::Refiner refiner(c, {.level = level, .limit = limit});
       ASSERT_EQ(v.rows(), refiner.outputVertexCount());
       ASSERT_EQ(vn.rows(), refiner.outputVertexCount());
       cage::Points3f p(v.rows(), 3), n(v.rows(), 3);
@@ -187,7 +187,7 @@ TEST(Refine, SameInputSameBytes) {
 TEST(Refine, BadInputExitsTwoAndWritesNothing) {
   ScratchFolder dir("refine_errors");
   const std::string ball = (kCages / "ball.obj").string();
-  clitest::writeFileForTest(dir / "keep.obj", "previous contents\n");
+  test::writeFileForTest(dir / "keep.obj", "previous contents\n");
   const std::vector<std::vector<std::string>> bad = {
       {"refine", "missing.obj"},
       {"refine", ball, "--level", "7", "-o", "keep.obj"},
@@ -229,13 +229,13 @@ TEST(Limit, MatchesTheRefinerExactly) {
   const std::string ball = (kCages / "ball.obj").string();
   const cage::Cage c = cage::loadCage(ball);
   std::string csv = "face,u,v\n";
-  std::vector<cage::SurfaceSample> samples;
+  std::vector<subdiv::SurfaceSample> samples;
   for (int f = 0; f < c.faceCount(); f += 37)
     for (double u : {0.0, 0.3, 1.0}) {
       samples.push_back({f, u, 1.0 - u * 0.5});
       csv += std::to_string(f) + "," + std::to_string(u) + "," + std::to_string(1.0 - u * 0.5) + "\n";
     }
-  clitest::writeFileForTest(dir / "s.csv", csv);
+  test::writeFileForTest(dir / "s.csv", csv);
   const auto r = runSquashpose({"limit", ball, "--samples", "s.csv"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   int rows = 0;
@@ -243,16 +243,16 @@ TEST(Limit, MatchesTheRefinerExactly) {
   ASSERT_EQ(rows, static_cast<int>(samples.size()));
 
   // The CSV's u,v are the decimal text, so evaluate what was written.
-  std::vector<cage::SurfaceSample> written;
+  std::vector<subdiv::SurfaceSample> written;
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
-    cage::SurfaceSample s;
+    subdiv::SurfaceSample s;
     std::sscanf(line.c_str(), "%d,%lf,%lf", &s.face, &s.u, &s.v);
     written.push_back(s);
   }
-  const cage::Refiner refiner(c, {.level = 0, .limit = true});
+  const subdiv::Refiner refiner(c, {.level = 0, .limit = true});
   cage::Points3d p(static_cast<Eigen::Index>(written.size()), 3), n(p.rows(), 3);
   refiner.evaluateLimitAt(c.restPositions, written, p, n);
   for (Eigen::Index i = 0; i < p.rows(); ++i)
@@ -269,8 +269,8 @@ TEST(Limit, MatchesTheRefinerExactly) {
 TEST(Limit, HeaderIsOptionalAndBlankLinesAreSkipped) {
   ScratchFolder dir("limit_header");
   const std::string ball = (kCages / "ball.obj").string();
-  clitest::writeFileForTest(dir / "a.csv", "face,u,v\n3,0.5,0.5\n");
-  clitest::writeFileForTest(dir / "b.csv", "\n 3 , 0.5 ,0.5\r\n\n");
+  test::writeFileForTest(dir / "a.csv", "face,u,v\n3,0.5,0.5\n");
+  test::writeFileForTest(dir / "b.csv", "\n 3 , 0.5 ,0.5\r\n\n");
   const auto a = runSquashpose({"limit", ball, "--samples", "a.csv"}, dir.path());
   const auto b = runSquashpose({"limit", ball, "--samples", "b.csv"}, dir.path());
   ASSERT_EQ(a.exitCode, 0) << a.err;
@@ -292,7 +292,7 @@ TEST(Limit, BadSamplesNameTheFileAndLine) {
   };
   for (const auto& [text, expected] : cases) {
     SCOPED_TRACE(expected);
-    clitest::writeFileForTest(dir / "s.csv", text);
+    test::writeFileForTest(dir / "s.csv", text);
     const auto r = runSquashpose({"limit", ball, "--samples", "s.csv", "-o", "out.csv"}, dir.path());
     expectInputError(r);
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;

@@ -6,13 +6,16 @@
 
 #include "base/memory_limit.h"
 #include "cage/cage_io.h"
-#include "cage/refiner.h"
-#include "cage/test_refiner_support.h"
+#include "subdiv/refiner.h"
+#include "subdiv/test_refiner_support.h"
 
-namespace squashpose::cage {
+namespace squashpose::subdiv {
 namespace {
 
-using testing::NamedCage;
+using cage::Cage;
+using cage::LoadReport;
+using cage::loadCage;
+using test::NamedCage;
 
 class RefinementCountsOf : public ::testing::TestWithParam<NamedCage> {};
 
@@ -25,8 +28,8 @@ TEST_P(RefinementCountsOf, MatchOpenSubdivsTopologyRefiner) {
   const Cage cage = loadCage(GetParam().path, GetParam().scheme, &report);
   const bool exact = report.warnings.empty();
   for (int level = 0; level <= 3; ++level) {
-    auto reference = testing::referenceRefiner(cage);
-    reference->RefineUniform(testing::Osd::Far::TopologyRefiner::UniformOptions(level));
+    auto reference = test::referenceRefiner(cage);
+    reference->RefineUniform(test::Osd::Far::TopologyRefiner::UniformOptions(level));
     std::uint64_t all = 0;
     for (int l = 0; l <= level; ++l) {
       const auto& t = reference->GetLevel(l);
@@ -52,11 +55,11 @@ TEST_P(RefinementCountsOf, MatchOpenSubdivsTopologyRefiner) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cages, RefinementCountsOf, ::testing::ValuesIn(testing::allCages()),
+INSTANTIATE_TEST_SUITE_P(Cages, RefinementCountsOf, ::testing::ValuesIn(test::allCages()),
                          [](const auto& info) { return info.param.name; });
 
 TEST(RefinerMemory, GrowsFourfoldPerLevelAndIsRefusedOverTheLimit) {
-  const Cage cage = testing::assetCages().front().load();  // ball
+  const Cage cage = test::assetCages().front().load();  // ball
   RefinerOptions options;
   options.level = 5;
   const std::uint64_t five = estimateRefinerBytes(cage, options);
@@ -92,4 +95,4 @@ TEST(RefinerMemory, HugeCountsSaturateRatherThanWrap) {
 }
 
 }  // namespace
-}  // namespace squashpose::cage
+}  // namespace squashpose::subdiv
