@@ -12,9 +12,13 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(SQUASHPOSE_BUILD_VIEWER "Build the OpenGL viewer" ON)
 option(SQUASHPOSE_BUILD_TESTS "Build the test suite" ON)
 option(SQUASHPOSE_BUILD_BENCH "Build the benchmarks" ON)
+option(SQUASHPOSE_BUILD_PYTHON "Build the Python module and the Blender add-on zip" ON)
 option(SQUASHPOSE_WERROR "Treat the project's warnings as errors (on in CI)" OFF)
 option(SQUASHPOSE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SQUASHPOSE_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; implies the sanitizers)" OFF)
+if(SQUASHPOSE_BUILD_TESTS AND NOT SQUASHPOSE_BUILD_PYTHON)
+  message(FATAL_ERROR "the test suite tests the Python module and the add-on: SQUASHPOSE_BUILD_TESTS needs SQUASHPOSE_BUILD_PYTHON")
+endif()
 if(SQUASHPOSE_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SQUASHPOSE_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
@@ -35,8 +39,10 @@ add_subdirectory(scene)     # the authoring data and its JSON
 add_subdirectory(deformer)  # compile a scene into a Rig; evaluate per frame
 add_subdirectory(regression)  # limit-surface samples, goldens and their comparison
 add_subdirectory(bake)      # the bake and its writers (GLB, OBJ, CSV, PNG)
-add_subdirectory(python)    # the Python module over the libraries (pybind11)
-add_subdirectory(blender)   # the Blender add-on zip (the module inside)
+if(SQUASHPOSE_BUILD_PYTHON)
+  add_subdirectory(python)    # the Python module over the libraries (pybind11)
+  add_subdirectory(blender)   # the Blender add-on zip (the module inside)
+endif()
 
 # Programs on top of the libraries.
 add_subdirectory(cli)
@@ -67,3 +73,6 @@ install(FILES ${PROJECT_BINARY_DIR}/squashposeConfig.cmake
               ${PROJECT_BINARY_DIR}/squashposeConfigVersion.cmake
               cmake/FindOpenSubdiv.cmake
         DESTINATION ${SQUASHPOSE_CMAKE_DIR})
+
+# The Debian package (make package): what is installed beyond the libraries.
+include(Packaging)

@@ -1,5 +1,7 @@
-# make demo — install what is missing, build, bake the bundled scenes into out/
-# make test — install what is missing, build, run the whole suite through ctest
+# make demo — install what the command needs, build only it, bake the bundled scenes into out/
+# make viewer — install what the viewer needs, build squashpose-viewer
+# make test — install everything, build everything, run the whole suite through ctest
+# make package — the Debian package (build/squashpose_<version>_<arch>.deb), checked by lintian
 # make blender-addon — the Blender add-on as an installable zip, the module inside
 # make test-sanitize — the suite again, built with AddressSanitizer + UBSan
 # make fuzz — every libFuzzer target for FUZZ_SECONDS each (clang)
@@ -14,6 +16,12 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 ifeq ($(CI),true)
 CMAKE_FLAGS += -DSQUASHPOSE_WERROR=ON
 endif
+# The parts of the build, all on for make build/test/package. make demo turns
+# off all but the libraries and the command, make viewer turns the viewer on;
+# the same build folder serves all of them, so nothing is compiled twice.
+PARTS = VIEWER TESTS BENCH PYTHON
+ALL_PARTS = $(foreach p,$(PARTS),-DSQUASHPOSE_BUILD_$(p)=ON)
+DEMO_PARTS = $(foreach p,$(PARTS),-DSQUASHPOSE_BUILD_$(p)=OFF)
 # Halt on the first report, with a stack; leaks are reports too.
 SANITIZER_ENV = ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
@@ -33,7 +41,7 @@ FUZZ_FLAGS = $(CLANG) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSQUASHPOSE_FUZZ=ON \
              -DSQUASHPOSE_BUILD_VIEWER=OFF -DSQUASHPOSE_BUILD_TESTS=OFF -DSQUASHPOSE_BUILD_BENCH=OFF
 FUZZ_TARGETS = fuzz_cage fuzz_scene fuzz_obj_frame fuzz_samples_csv
 
-.PHONY: all bootstrap configure build test test-sanitize fuzz-build fuzz fuzz-regression demo bench blender-addon clean
+.PHONY: all bootstrap configure build test test-sanitize fuzz-build fuzz fuzz-regression demo viewer package bench blender-addon clean
 
 all: build
 
@@ -41,7 +49,7 @@ bootstrap:
 	@scripts/bootstrap
 
 configure: bootstrap
-	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) $(ALL_PARTS)
 
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
@@ -65,8 +73,26 @@ fuzz: fuzz-build
 fuzz-regression: fuzz-build
 	@scripts/fuzz $(FUZZ_BUILD) $(FUZZ_REGRESSION_SECONDS) --regression
 
-demo: build
+# The first run: only the command, so that a fresh machine bakes within
+# minutes (docs/getting-started.md has the measured time).
+demo:
+	@scripts/bootstrap --demo
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) $(DEMO_PARTS)
+	@cmake --build $(BUILD) -j$(JOBS) --target squashpose
 	@scripts/demo $(BUILD)
+
+viewer:
+	@scripts/bootstrap --viewer
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DSQUASHPOSE_BUILD_VIEWER=ON
+	@cmake --build $(BUILD) -j$(JOBS) --target squashpose-viewer
+	@echo "viewer: $(BUILD)/viewer/squashpose-viewer assets/ball/ball.json"
+
+# CPack's DEB generator over the install rules (cmake/Packaging.cmake), then
+# lintian; the warnings kept are listed in docs/packaging.md.
+package: build
+	@cd $(BUILD) && cpack -G DEB
+	@lintian --fail-on error $(BUILD)/squashpose_*.deb
+	@ls -l $(BUILD)/squashpose_*.deb
 
 bench: build
 	@scripts/bench $(BUILD)

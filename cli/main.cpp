@@ -33,7 +33,7 @@ void printUsage(std::ostream& out) {
         << "\n";
   }
   out << "\n  squashpose help COMMAND   (or COMMAND --help) describes one command\n"
-         "  squashpose --version      prints the version\n";
+         "  squashpose --version      prints the version and the commit it was built from\n";
 }
 
 [[noreturn]] void unknownCommand(const std::string& name) {
@@ -68,7 +68,7 @@ int run(const std::vector<std::string>& argv) {
     return 0;
   }
   if (argv[0] == "--version") {
-    std::cout << "squashpose " << squashpose::kVersion << "\n";
+    std::cout << "squashpose " << squashpose::versionText() << "\n";
     return 0;
   }
   if (argv[0] == "help") {

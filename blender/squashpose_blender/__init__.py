@@ -4,7 +4,7 @@ data (a Geometry Nodes modifier and keys) that needs no add-on."""
 bl_info = {
     "name": "SquashPose",
     "author": "squashpose",
-    "version": (0, 1, 0),
+    "version": (0, 1, 0),  # the zip's is CMake's project version (blender/set_addon_version.cmake)
     "blender": (3, 4, 0),
     "location": "View3D > Sidebar > SquashPose; File > Import/Export > squashpose scene",
     "description": "Pose-space squash and stretch: sculpt pose instances on an animated cage",

@@ -339,7 +339,9 @@ TEST(Help, VersionUnknownCommandAndNoArguments) {
   ScratchFolder dir("help_misc");
   const auto version = runSquashpose({"--version"}, dir.path());
   EXPECT_EQ(version.exitCode, 0);
-  EXPECT_EQ(version.out, std::string("squashpose ") + squashpose::kVersion + "\n");
+  // The commit after the version is checked against git in tests/install/check_version.cmake.
+  EXPECT_EQ(version.out.rfind(std::string("squashpose ") + squashpose::kVersion, 0), 0u) << version.out;
+  EXPECT_EQ(std::count(version.out.begin(), version.out.end(), '\n'), 1) << version.out;
   const auto unknown = runSquashpose({"refin"}, dir.path());
   expectInputError(unknown);
   EXPECT_EQ(unknown.err, "squashpose: error: unknown command 'refin' (did you mean refine?)\n");

@@ -1,16 +1,47 @@
-# The installable package, as another project uses it: `cmake --install` into
-# a fresh prefix, then the tutorials configured as a project of their own with
-# find_package(squashpose), built and run on the bundled ball. And each
-# tutorial built in-tree, run on the same scene.
-add_test(NAME install.TutorialsBuildAgainstInstalledPackage
+# The Debian package as a user installs it: cpack from this build's install
+# rules, unpacked by dpkg-deb into a throw-away root; from there the command
+# bakes, the tutorials build with find_package(squashpose) and pass, python3
+# imports the module, and nothing names the build or the source tree. Then
+# lintian on the same .deb.
+find_program(SQUASHPOSE_BLENDER blender)
+set(package_work ${CMAKE_CURRENT_BINARY_DIR}/debian_package)
+add_test(NAME install.DebianPackage
   COMMAND ${CMAKE_COMMAND}
-    -DBUILD_DIR=${PROJECT_BINARY_DIR}
-    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed
-    -DCXX=${CMAKE_CXX_COMPILER}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/tutorials_against_install.cmake)
-set_tests_properties(install.TutorialsBuildAgainstInstalledPackage PROPERTIES TIMEOUT 900 LABELS install)
+    -DCPACK=${CMAKE_CPACK_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${package_work} -DVERSION=${PROJECT_VERSION} -DCXX=${CMAKE_CXX_COMPILER}
+    -DPYTHON=${SQUASHPOSE_PYTHON_EXECUTABLE} -DBLENDER=${SQUASHPOSE_BLENDER}
+    -DVIEWER=$<TARGET_EXISTS:squashpose-viewer>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/debian_package.cmake)
+set_tests_properties(install.DebianPackage PROPERTIES TIMEOUT 900 LABELS install
+  FIXTURES_SETUP debian_package)
+find_program(SQUASHPOSE_LINTIAN lintian)
+if(SQUASHPOSE_LINTIAN)
+  # Errors fail; the warnings kept are listed in docs/packaging.md.
+  add_test(NAME install.DebianPackageLintian
+    COMMAND ${SQUASHPOSE_LINTIAN} --fail-on error --no-tag-display-limit ${package_work}/squashpose.deb)
+  set_tests_properties(install.DebianPackageLintian PROPERTIES TIMEOUT 600 LABELS install
+    FIXTURES_REQUIRED debian_package)
+endif()
 
+# One version everywhere: CMake's project(VERSION), with the git commit the
+# build came from in the programs' --version.
+set(check_version ${CMAKE_CURRENT_SOURCE_DIR}/check_version.cmake)
+add_test(NAME version.Command COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:squashpose> -DNAME=squashpose
+  -DVERSION=${PROJECT_VERSION} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${check_version})
+if(TARGET squashpose-viewer)
+  add_test(NAME version.Viewer COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:squashpose-viewer>
+    -DNAME=squashpose-viewer -DVERSION=${PROJECT_VERSION} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${check_version})
+endif()
+add_test(NAME version.BuildCommitWithoutGit COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/build_commit -P ${CMAKE_CURRENT_SOURCE_DIR}/check_build_commit_without_git.cmake)
+add_test(NAME version.AddonZip COMMAND ${CMAKE_COMMAND} -DZIP=${SQUASHPOSE_ADDON_ZIP} -DVERSION=${PROJECT_VERSION}
+  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/addon_version -P ${CMAKE_CURRENT_SOURCE_DIR}/check_addon_version.cmake)
+add_test(NAME version.PythonModule COMMAND ${SQUASHPOSE_PYTHON_EXECUTABLE} -c
+  "import squashpose; v = squashpose.__version__; assert v == '${PROJECT_VERSION}', v; print(v)")
+set_tests_properties(version.PythonModule PROPERTIES LABELS python
+  ENVIRONMENT "PYTHONPATH=${SQUASHPOSE_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1")
+
+# Each tutorial built in-tree, run on the bundled ball.
 set(ball ${PROJECT_SOURCE_DIR}/assets/ball/ball.json)
 add_test(NAME tutorials.LoadScene COMMAND tutorial_0_load_scene ${ball})
 set_tests_properties(tutorials.LoadScene PROPERTIES PASS_REGULAR_EXPRESSION "layer squash-stretch: [1-9]")

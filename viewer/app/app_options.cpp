@@ -17,6 +17,7 @@ const char* appUsage() {
          "  --side-by-side        compare with and without the deformation\n"
          "  --samples N           multisampling (default 4; off when interactive on\n"
          "                        software GL such as llvmpipe; 0 = off)\n"
+         "  --version             print the version and the commit it was built from\n"
          "  --test-hooks          print state lines on stdout for scripted tests\n"
          "  --test-stop-in-save N stop the process (SIGSTOP) at step N of the Ctrl+S saves\n"
          "                        (counted from 0 over them all), for tests that kill a save there\n";
@@ -35,6 +36,7 @@ std::string parseAppOptions(int argc, char** argv, AppOptions& o) {
     const std::string_view a = argv[i];
     auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
     if (a == "--help" || a == "-h") return "help";
+    if (a == "--version") return "version";
     if (a == "--screenshot") {
       const char* v = next();
       if (!v) return "--screenshot needs a file name";

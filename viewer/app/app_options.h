@@ -23,7 +23,7 @@ struct AppOptions {
 };
 
 /// Parses argv. Returns an error message, or "" (and fills options). "--help"
-/// returns "help".
+/// returns "help", "--version" returns "version".
 std::string parseAppOptions(int argc, char** argv, AppOptions& options);
 const char* appUsage();
 

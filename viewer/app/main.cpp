@@ -1,6 +1,8 @@
 // squashpose-viewer: the authoring viewer. A thin shell: options, then the app.
 #include <cstdio>
 
+#include "base/version.h"
+
 #include "viewer/app/app_options.h"
 #include "viewer/app/viewer_app.h"
 
@@ -9,6 +11,10 @@ int main(int argc, char** argv) {
   const std::string err = squashpose::viewer::parseAppOptions(argc, argv, options);
   if (err == "help") {
     std::fputs(squashpose::viewer::appUsage(), stdout);
+    return 0;
+  }
+  if (err == "version") {
+    std::printf("squashpose-viewer %s\n", squashpose::versionText().c_str());
     return 0;
   }
   if (!err.empty()) {

@@ -1,0 +1,27 @@
+# cmake -P script: PROGRAM --version prints "NAME VERSION" on one line, VERSION
+# being CMake's project version, followed by " (commit HASH)" when the build
+# came from a git checkout; git itself confirms HASH is a commit of SOURCE_DIR.
+execute_process(COMMAND ${PROGRAM} --version RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${PROGRAM} --version failed (${rc}): ${err}")
+endif()
+string(REPLACE "." "\\." version_pattern "${VERSION}")
+if(NOT out MATCHES "^${NAME} ${version_pattern}( \\(commit ([0-9a-f]+)(-dirty)?\\))?\n$")
+  message(FATAL_ERROR "${NAME} --version printed '${out}', expected '${NAME} ${VERSION} (commit ...)'")
+endif()
+set(commit "${CMAKE_MATCH_2}")
+find_program(GIT git)
+if(GIT)
+  execute_process(COMMAND ${GIT} -C ${SOURCE_DIR} rev-parse --show-toplevel
+                  RESULT_VARIABLE in_checkout OUTPUT_VARIABLE top OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(in_checkout EQUAL 0 AND top STREQUAL SOURCE_DIR)
+    if(NOT commit MATCHES "^[0-9a-f]{12}$")
+      message(FATAL_ERROR "built from the checkout ${SOURCE_DIR}, but --version names no commit: '${out}'")
+    endif()
+    execute_process(COMMAND ${GIT} -C ${SOURCE_DIR} cat-file -e "${commit}^{commit}" RESULT_VARIABLE known)
+    if(NOT known EQUAL 0)
+      message(FATAL_ERROR "--version names ${commit}, which is no commit of ${SOURCE_DIR}")
+    endif()
+  endif()
+endif()
+message(STATUS "${out}")
