@@ -81,12 +81,16 @@ set(CPACK_PACKAGE_NAME squashpose)
 set(CPACK_PACKAGE_VENDOR squashpose)
 set(CPACK_PACKAGE_CONTACT "${SQUASHPOSE_MAINTAINER}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "pose-space squash and stretch for subdivision surfaces")
-set(CPACK_PACKAGE_DESCRIPTION "Sculpted pose instances of a subdivision cage, tied to the pose of an \
-animation at their frame and blended per frame by a Gaussian RBF in that pose space (Roberts & \
-Mallett, A Pose Space for Squash and Stretch Deformation). OpenSubdiv refines the cage. \
-The package holds the squashpose command (bake to glTF, OBJ, CSV and PNG; refine; inspect), \
-the squashpose-viewer authoring viewer, the C++ libraries with their CMake package, the Python \
-module and the Blender add-on.")
+# Debian's extended description: lines under 80 columns, as lintian wants.
+string(JOIN "\n" CPACK_PACKAGE_DESCRIPTION
+  "Sculpted pose instances of a subdivision cage are tied to the pose of an"
+  "animation at their frame and blended per frame by a Gaussian RBF in that"
+  "pose space (Roberts & Mallett, A Pose Space for Squash and Stretch"
+  "Deformation); OpenSubdiv refines the cage."
+  "."
+  "The package holds the squashpose command (bake to glTF, OBJ, CSV and PNG;"
+  "refine; inspect), the squashpose-viewer authoring viewer, the C++ libraries"
+  "with their CMake package, the Python module and the Blender add-on.")
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
