@@ -101,13 +101,13 @@ run(gzip -dc ${usr}/share/man/man1/squashpose.1.gz)
 expect_match("${last_output}" "\\.SS bake" "squashpose.1")
 expect_match("${last_output}" "\\.SS refine\n.*--level" "squashpose.1")
 
-# Bash completion, with the package's command first on PATH.
-set(complete "source ${usr}/share/bash-completion/completions/squashpose
-  complete_words() { COMP_WORDS=(\"$@\"); COMP_CWORD=$((${#COMP_WORDS[@]} - 1)); _squashpose; echo \"\${COMPREPLY[*]}\"; }
-  complete_words squashpose ''; complete_words squashpose refine --le; complete_words squashpose help ba")
-set(ENV{PATH} "${usr}/bin:$ENV{PATH}")
-run(bash -c "${complete}")
-expect_match("${last_output}" "^[^\n]*bake[^\n]* inspect [^\n]*refine[^\n]*\n--level\nbake\n$" "completion")
+# Bash completion: subcommands, a subcommand's flag, the viewer's flag.
+run(bash ${CMAKE_CURRENT_LIST_DIR}/check_completion.sh ${root})
+set(expected "^[^\n]*bake[^\n]* inspect [^\n]*refine[^\n]*\n--level\nbake\n")
+if(VIEWER)
+  string(APPEND expected "--screenshot\n")
+endif()
+expect_match("${last_output}" "${expected}$" "completion")
 
 # The tutorials against the package: find_package(squashpose) from the root.
 set(cmake_dir ${usr}/lib/cmake/squashpose)
@@ -129,11 +129,12 @@ message(STATUS "the tutorials built against the package pass (${count} vertices 
 
 # The module, from the root's dist-packages only.
 set(ENV{PYTHONPATH} ${usr}/lib/python3/dist-packages)
-run(${PYTHON} -c "import squashpose; print(squashpose.__file__); print(squashpose.__version__)")
+# (newlines, not semicolons, between statements: run() gets its command as a list)
+run(${PYTHON} -c "import squashpose\nprint(squashpose.__file__)\nprint(squashpose.__version__)")
 expect_match("${last_output}" "^${usr}/lib/python3/dist-packages/squashpose[^\n]*\\.so\n${VERSION}\n$" "import squashpose")
 # Debian's Blender searches the folder the package installs the module into.
 if(BLENDER)
   run(${BLENDER} -b --factory-startup --python-exit-code 1 --python-expr
-      "import sys; assert '/usr/lib/python3/dist-packages' in sys.path, sys.path")
+      "import sys\nassert '/usr/lib/python3/dist-packages' in sys.path, sys.path")
 endif()
 message(STATUS "python3 imports the package's module")
