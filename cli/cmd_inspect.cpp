@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "base/number_text.h"
+#include "base/problem_list.h"
 #include "cli/args.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
@@ -24,11 +25,6 @@ namespace {
 using scene::Layer;
 using deformer::Rig;
 using scene::Scene;
-
-/// Exact weights further than this outside [0, 1] are reported: a hundredth of
-/// a sculpt, inverted or added, is below what shows on screen, and reporting
-/// every rounding-level overshoot would bury the warnings that matter.
-constexpr double kWeightSlack = 0.01;
 
 ArgParser inspectParser() {
   ArgParser p("inspect", "SCENE",
@@ -82,6 +78,7 @@ std::string trackerText(const scene::Tracker& t) {
 std::string normalisationText(const scene::PoseSpaceSpec& p) {
   switch (p.normalisation) {
     case scene::Normalisation::StdDev: return "standard deviation over the shot";
+    case scene::Normalisation::Instances: return "standard deviation over the instance poses";
     case scene::Normalisation::None: return "none (raw units)";
     case scene::Normalisation::Explicit: return "explicit scales";
   }
@@ -102,15 +99,12 @@ void reportWeights(std::ostream& out, const Rig& rig, int l, std::vector<std::st
   if (mode != scene::WeightMode::Exact)
     out << " (solved " << readableNumber(d.exactWeightMin) << " .. " << readableNumber(d.exactWeightMax) << ")";
   out << "\n";
-  const bool below = d.exactWeightMin < -kWeightSlack, above = d.exactWeightMax > 1 + kWeightSlack;
-  if (mode == scene::WeightMode::Exact && (below || above))
-    warnings.push_back("exact weights reach " + readableNumber(d.exactWeightMin) + " .. " + readableNumber(d.exactWeightMax) +
-                       " over the shot: " +
-                       (below ? std::string("below 0 a sculpt is applied inverted") : std::string()) +
-                       (below && above ? ", " : "") +
-                       (above ? std::string("above 1 a sculpt is exaggerated") : std::string()) +
-                       "; set \"weights\": \"clamped\" (or \"normalised\") to stay within what was "
-                       "sculpted");
+  if (mode == scene::WeightMode::Exact)
+    if (const std::string w = deformer::overshootWarning(d, mode); !w.empty()) warnings.push_back(w);
+  const std::vector<std::string> returns = deformer::recurrenceLines(d);
+  out << "  comes back (weight >= " << readableNumber(deformer::kActsStrongly)
+      << " away from its own frame):" << (returns.empty() ? " nowhere\n" : "\n");
+  for (const std::string& line : returns) out << "    " << line << "\n";
 }
 
 void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
@@ -131,6 +125,7 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
       << ", " << n << " of " << layer.instances.size() << " instances enabled\n";
   out << "  tracker: " << trackerText(layer.poseSpace.tracker) << "\n  features:";
   for (const scene::Feature& f : layer.poseSpace.features) out << " " << featureText(f) << ";";
+  out << "\n  velocity: " << nameOf(scene::kDifferenceNames, layer.poseSpace.difference) << " difference";
   out << "\n  pose space: " << space.dimensionNames.size()
       << (space.dimensionNames.size() == 1 ? " dimension" : " dimensions") << ", normalised by "
       << normalisationText(layer.poseSpace) << "\n";
@@ -153,12 +148,16 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
     if (!inst.enabled) out << "    " << pad(inst.name, nameWidth) << "(disabled)\n";
 
   if (n >= 2 && d.poseDistances.rows() == n) {
-    out << "  distances between instance poses (normalised units):\n    " << pad("", nameWidth + 5);
-    for (int j = 0; j < n; ++j) out << pad(bracketed(j), 9);
+    // The table is N x N: past the cap on listed problems only its corner is shown.
+    const int shown = std::min(n, static_cast<int>(kMaxListedProblems));
+    out << "  distances between instance poses (normalised units"
+        << (shown < n ? ", the first " + std::to_string(shown) + " of " + std::to_string(n) + " instances" : "")
+        << "):\n    " << pad("", nameWidth + 5);
+    for (int j = 0; j < shown; ++j) out << pad(bracketed(j), 9);
     out << "\n";
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < shown; ++i) {
       out << "    " << pad(bracketed(i) + " " + rig.instanceName(l, i), nameWidth + 5);
-      for (int j = 0; j < n; ++j) out << pad(i == j ? "-" : readableNumber(d.poseDistances(i, j)), 9);
+      for (int j = 0; j < shown; ++j) out << pad(i == j ? "-" : readableNumber(d.poseDistances(i, j)), 9);
       out << "\n";
     }
   }
