@@ -13,9 +13,9 @@ bl_info = {
 
 import bpy  # noqa: E402
 
-from . import operators, properties, ui  # noqa: E402
+from . import handlers, operators, properties, ui  # noqa: E402
 
-MODULES = (properties, operators, ui)
+MODULES = (properties, operators, ui, handlers)
 
 
 def register():

@@ -13,7 +13,7 @@ import struct
 import bpy
 import numpy as np
 
-from . import axes, instances, sampling, scene_build
+from . import axes, creases, instances, layer_defaults, sampling, scene_build
 from .sp_module import sp
 
 
@@ -58,6 +58,9 @@ def _write_pc2(path, frames, first, fps):
 
 
 def _object_from_cage(context, cage, name):
+    if cage.holes:
+        raise ValueError(f"{name}: cage: faces {', '.join(map(str, cage.holes[:8]))} are holes; "
+                         "a Blender mesh cannot carry holes (delete those faces instead)")
     mesh = bpy.data.meshes.new(name)
     counts = np.array(cage.face_vertex_counts, dtype=np.int32)
     mesh.vertices.add(cage.vertex_count)
@@ -69,6 +72,7 @@ def _object_from_cage(context, cage, name):
     mesh.polygons.foreach_set("loop_total", counts)
     mesh.update(calc_edges=True)
     mesh.validate()
+    creases.write(mesh, cage.creases, cage.corners)
     obj = bpy.data.objects.new(name, mesh)
     context.collection.objects.link(obj)
     return obj
@@ -93,34 +97,9 @@ def _key_transform(obj, keys):
             fc.update()
 
 
-FEATURE_NAMES = {v: k for k, v in scene_build.FEATURE_KINDS.items()}
-NORMALISATION_NAMES = {v: k for k, v in scene_build.NORMALISATIONS.items()}
-
-
 def _import_layer(obj, scene, rig, rig_index, layer):
     target = obj.squashpose.layers.add()
-    target.name, target.enabled = layer.name, layer.enabled
-    tracker = layer.pose_space.tracker
-    if tracker.kind == sp.TrackerKind.VERTEX:
-        target.tracker, target.vertex = "VERTEX", tracker.vertices[0]
-    elif tracker.kind == sp.TrackerKind.CENTROID:
-        group = obj.vertex_groups.new(name=f"squashpose {layer.name}")
-        group.add(list(tracker.vertices), 1.0, "REPLACE")
-        target.tracker, target.vertex_group = "GROUP", group.name
-    target.normalisation = NORMALISATION_NAMES[layer.pose_space.normalisation]
-    scales = list(layer.pose_space.scales)
-    for feature in layer.pose_space.features:
-        f = target.features.add()
-        f.kind = FEATURE_NAMES[feature.kind]
-        f.channel = feature.channel
-        if f.kind in scene_build.SCALAR_FEATURES:
-            f.scale = scales.pop(0) if scales else 1.0
-        else:
-            f.use_x, f.use_y, f.use_z = axes.mask_to_blender(feature.mask)
-            per_axis = {a: (scales.pop(0) if scales else 1.0) for a in "xyz" if a in feature.mask}
-            f.scale_x, f.scale_z, f.scale_y = (per_axis.get(a, 1.0) for a in "xyz")
-    target.use_sigma, target.sigma = layer.sigma is not None, layer.sigma or 1.0
-    target.lambda_ = layer.lambda_
+    layer_defaults.settings_from_library(obj, target, layer)
     deltas = {}
     if layer.enabled and rig_index < rig.layer_count:
         for i, scene_index in enumerate(rig.instance_scene_indices(rig_index)):

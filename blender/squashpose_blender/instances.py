@@ -1,10 +1,13 @@
 """Pose instances the way corrective shapes are made in Blender: store the
-evaluated cage at a frame as a separate mesh object, sculpt it with Blender's
-own tools, then store sculpted minus original (object space) as the delta."""
+evaluated cage at a frame as a separate mesh object (sculpt_objects.py keeps
+it out of sight and out of renders), sculpt it with Blender's own tools, then
+store sculpted minus original (object space), mirrored and masked as the
+instance says (shape_edits.py), as the delta. A sculpt object is named
+"<cage>.<instance>" and follows renames of either."""
 import bpy
 import numpy as np
 
-from . import sampling, scene_build
+from . import sampling, scene_build, sculpt_objects, shape_edits
 
 ORIGINAL = "squashpose_original"
 
@@ -34,8 +37,32 @@ def add_instance(context, obj, layer, name, null=False):
     settings.next_uid += 1
     layer.active_instance = len(layer.instances) - 1
     if not null:
-        inst.sculpt_object = make_sculpt_object(context, obj, f"{obj.name}.{name}")
+        inst.sculpt_object = make_sculpt_object(context, obj, sculpt_name(obj, inst))
     return inst
+
+
+def sculpt_name(obj, inst):
+    return f"{obj.name}.{inst.name}"
+
+
+def follow_name(obj, inst):
+    sculpt = inst.sculpt_object
+    if sculpt is not None and sculpt.name != sculpt_name(obj, inst):
+        sculpt.name = sculpt.data.name = sculpt_name(obj, inst)
+
+
+def follow_names(obj):
+    for layer in obj.squashpose.layers:
+        for inst in layer.instances:
+            follow_name(obj, inst)
+
+
+def find(obj, uid):
+    for layer in obj.squashpose.layers:
+        for inst in layer.instances:
+            if inst.uid == uid:
+                return layer, inst
+    return None, None
 
 
 def make_sculpt_object(context, obj, name):
@@ -52,23 +79,34 @@ def make_sculpt_object(context, obj, name):
     _vector_attribute(mesh, ORIGINAL, original)
     sculpt = bpy.data.objects.new(name, mesh)
     sculpt.matrix_world = obj.matrix_world.copy()
-    for collection in obj.users_collection:
-        collection.objects.link(sculpt)
+    sculpt_objects.link(context, sculpt, obj)
     return sculpt
 
 
 def store(obj, inst):
-    """Delta = sculpted − original, object space, onto the cage mesh as a point attribute."""
+    """Delta = sculpted − original, object space, mirrored and masked, onto the cage mesh as a point attribute."""
     sculpt = inst.sculpt_object
     if sculpt is None or sculpt.type != "MESH":
         raise ValueError(f"instance {inst.name}: it has no sculpt object to store")
+    if sculpt.mode == "EDIT":
+        sculpt.update_from_editmode()  # edit mode keeps its changes off the mesh until then
     original = sculpt.data.attributes.get(ORIGINAL)
     if original is None or len(sculpt.data.vertices) != len(obj.data.vertices):
         raise ValueError(f"instance {inst.name}: {sculpt.name} is not the cage's topology any more "
                          f"({len(sculpt.data.vertices)} vertices, the cage {len(obj.data.vertices)})")
     base = np.empty(len(sculpt.data.vertices) * 3, dtype=np.float32)
     original.data.foreach_get("vector", base)
-    set_delta(obj, inst, _positions(sculpt.data).astype(np.float64) - base.reshape(-1, 3))
+    delta = _positions(sculpt.data).astype(np.float64) - base.reshape(-1, 3)
+    set_delta(obj, inst, shape_edits.shaped(obj, inst, delta))
+
+
+def restore_delta(obj, inst):
+    """After a change of the mask or the mirror: the stored delta again from the sculpt object."""
+    if inst.stored and inst.sculpt_object is not None:
+        try:
+            store(obj, inst)
+        except ValueError as e:
+            obj.squashpose.last_error = str(e)
 
 
 def set_delta(obj, inst, delta):
@@ -76,11 +114,18 @@ def set_delta(obj, inst, delta):
     inst.stored = True
 
 
-def delete(obj, layer, index):
-    inst = layer.instances[index]
+def unstore(obj, inst):
     attr = obj.data.attributes.get(scene_build.delta_attribute(inst))
     if attr is not None:
         obj.data.attributes.remove(attr)
+    inst.stored = False
+
+
+def delete(obj, layer, index):
+    inst = layer.instances[index]
+    unstore(obj, inst)
+    if obj.squashpose.editing_uid == inst.uid:
+        sculpt_objects.end_editing(bpy.context, obj)
     sculpt = inst.sculpt_object
     if sculpt is not None:
         mesh = sculpt.data

@@ -2,14 +2,15 @@
 nothing more); a refused solve is reported in the library's words and changes
 nothing that plays."""
 import bpy
-from bpy.props import BoolProperty, StringProperty
+from bpy.props import BoolProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ExportHelper, ImportHelper
 
-from . import instances, solver
+from . import instances, sculpt_objects, solver
 
 
 def _cage(context):
-    obj = context.active_object
+    """The active mesh, or the cage of the active sculpt object."""
+    obj = sculpt_objects.owner(context.active_object)
     return obj if obj is not None and obj.type == "MESH" else None
 
 
@@ -35,18 +36,16 @@ class CageOperator:
 
 
 class SQUASHPOSE_OT_layer_add(CageOperator, bpy.types.Operator):
-    """Add a pose-space layer (object origin, position Z, speed)"""
+    """Add a pose-space layer with the library's defaults for a new layer"""
     bl_idname = "squashpose.layer_add"
     bl_label = "Add layer"
 
     def execute(self, context):
+        from . import layer_defaults
         obj = _cage(context)
         with solver.suspended():
             layer = obj.squashpose.layers.add()
-            layer.name = f"layer{len(obj.squashpose.layers)}"
-            position = layer.features.add()
-            position.kind, position.use_x, position.use_y = "POSITION", False, False
-            layer.features.add().kind = "SPEED"
+            layer_defaults.apply(obj, layer, f"layer{len(obj.squashpose.layers)}")
             obj.squashpose.active_layer = len(obj.squashpose.layers) - 1
         return {"FINISHED"}
 
@@ -96,27 +95,70 @@ class SQUASHPOSE_OT_feature_remove(CageOperator, bpy.types.Operator):
         return {"FINISHED"}
 
 
+def _refused(op, context, obj, layer, inst):
+    """A solve refused the instance just added or first stored: it leaves the list again."""
+    message = obj.squashpose.last_error
+    name = inst.name
+    if sculpt_objects.owner(context.active_object) is obj and context.active_object is not obj:
+        sculpt_objects.end_editing(context, obj)
+    with solver.suspended():
+        instances.delete(obj, layer, list(layer.instances).index(inst))
+    obj.squashpose.last_error = f"{message} ({name} was removed)"
+    op.report({"ERROR"}, obj.squashpose.last_error)
+    return {"CANCELLED"}
+
+
+def _add_instance(op, context, null, name, frame):
+    obj = _cage(context)
+    layer = _layer(obj)
+    if layer is None:
+        op.report({"ERROR"}, "add a layer first")
+        return {"CANCELLED"}
+    if frame >= 0 and frame != context.scene.frame_current:
+        context.scene.frame_set(frame)
+    name = name or f"{'null' if null else 'pose'}-{context.scene.frame_current}"
+    try:
+        with solver.suspended():
+            inst = instances.add_instance(context, obj, layer, name, null)
+    except ValueError as e:
+        op.report({"ERROR"}, str(e))
+        return {"CANCELLED"}
+    if not null:
+        sculpt_objects.begin_editing(context, obj, inst)
+        return {"FINISHED"}
+    if solver.solve(context, obj, resample=False):
+        return _refused(op, context, obj, layer, inst)
+    return {"FINISHED"}
+
+
 class SQUASHPOSE_OT_instance_add(CageOperator, bpy.types.Operator):
-    """Add a pose instance at this frame: stores the evaluated cage as a mesh to sculpt"""
+    """Add a pose instance at this frame: the evaluated cage as a mesh to sculpt, shown for editing"""
     bl_idname = "squashpose.instance_add"
     bl_label = "Add instance at this frame"
     null: BoolProperty(name="Null", description="A null instance: no sculpt, pins the deformation to zero")
     name: StringProperty(name="Name")
+    frame: IntProperty(name="Frame", description="The instance's frame (-1: the current frame)", default=-1)
+
+    def execute(self, context):
+        return _add_instance(self, context, self.null, self.name, self.frame)
+
+
+class SQUASHPOSE_OT_instance_edit(CageOperator, bpy.types.Operator):
+    """Show the active instance's sculpt object (and only it), at its frame, to edit it"""
+    bl_idname = "squashpose.instance_edit"
+    bl_label = "Edit sculpt"
 
     def execute(self, context):
         obj = _cage(context)
         layer = _layer(obj)
-        if layer is None:
-            self.report({"ERROR"}, "add a layer first")
+        if layer is None or not (0 <= layer.active_instance < len(layer.instances)):
             return {"CANCELLED"}
-        name = self.name or f"{'null' if self.null else 'pose'}-{context.scene.frame_current}"
-        try:
-            with solver.suspended():
-                instances.add_instance(context, obj, layer, name, self.null)
-        except ValueError as e:
-            self.report({"ERROR"}, str(e))
+        inst = layer.instances[layer.active_instance]
+        if inst.sculpt_object is None:
+            self.report({"ERROR"}, f"instance {inst.name}: it has no sculpt object")
             return {"CANCELLED"}
-        return _finish(self, context, obj) if self.null else {"FINISHED"}
+        sculpt_objects.begin_editing(context, obj, inst)
+        return {"FINISHED"}
 
 
 class SQUASHPOSE_OT_instance_store(CageOperator, bpy.types.Operator):
@@ -132,13 +174,20 @@ class SQUASHPOSE_OT_instance_store(CageOperator, bpy.types.Operator):
         inst = layer.instances[layer.active_instance]
         if context.mode != "OBJECT":
             bpy.ops.object.mode_set(mode="OBJECT")  # sculpt and edit modes keep changes off the mesh
+        first_store = not inst.stored
         try:
             with solver.suspended():
                 instances.store(obj, inst)
         except ValueError as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
-        return _finish(self, context, obj)
+        if solver.solve(context, obj, resample=False):
+            if first_store:
+                return _refused(self, context, obj, layer, inst)
+            self.report({"ERROR"}, obj.squashpose.last_error)
+            return {"CANCELLED"}
+        sculpt_objects.end_editing(context, obj)
+        return {"FINISHED"}
 
 
 class SQUASHPOSE_OT_instance_delete(CageOperator, bpy.types.Operator):
@@ -167,6 +216,20 @@ class SQUASHPOSE_OT_instance_goto(CageOperator, bpy.types.Operator):
             return {"CANCELLED"}
         context.scene.frame_set(layer.instances[layer.active_instance].frame)
         return {"FINISHED"}
+
+
+class SQUASHPOSE_OT_null_at(CageOperator, bpy.types.Operator):
+    """Add a null instance at a frame the solve flagged (the effect must not act there)"""
+    bl_idname = "squashpose.null_at"
+    bl_label = "Add null here"
+    frame: IntProperty(name="Frame")
+    layer: IntProperty(name="Layer", default=-1, description="Layer index (-1: the active layer)")
+
+    def execute(self, context):
+        obj = _cage(context)
+        if 0 <= self.layer < len(obj.squashpose.layers):
+            obj.squashpose.active_layer = self.layer
+        return _add_instance(self, context, True, f"null-{self.frame}", self.frame)
 
 
 class SQUASHPOSE_OT_solve(CageOperator, bpy.types.Operator):
@@ -214,8 +277,9 @@ class SQUASHPOSE_OT_import(ImportHelper, bpy.types.Operator):
 
 
 CLASSES = (SQUASHPOSE_OT_layer_add, SQUASHPOSE_OT_layer_remove, SQUASHPOSE_OT_feature_add,
-           SQUASHPOSE_OT_feature_remove, SQUASHPOSE_OT_instance_add, SQUASHPOSE_OT_instance_store,
-           SQUASHPOSE_OT_instance_delete, SQUASHPOSE_OT_instance_goto, SQUASHPOSE_OT_solve,
+           SQUASHPOSE_OT_feature_remove, SQUASHPOSE_OT_instance_add, SQUASHPOSE_OT_instance_edit,
+           SQUASHPOSE_OT_instance_store, SQUASHPOSE_OT_instance_delete, SQUASHPOSE_OT_instance_goto,
+           SQUASHPOSE_OT_null_at, SQUASHPOSE_OT_solve,
            SQUASHPOSE_OT_export, SQUASHPOSE_OT_import)
 
 

@@ -1,14 +1,41 @@
 """The solve's result, in plain Blender data so it plays without the add-on:
 a Geometry Nodes modifier "SquashPose" right before the subdivision that adds
 Σ α_i·delta_i (each delta a point attribute of the mesh, object space) to the
-evaluated cage, its weight inputs keyed once per frame with linear keys.
+evaluated cage. Each weight α_i is a custom property of the object,
+"squashpose: <layer> / <instance>", keyed once per frame with linear keys (so
+the Graph Editor shows and edits them by name); the modifier's input is driven
+by it times the instance's influence (a driver's simple expression, evaluated
+without Python). Muting turns the modifier off in the viewport and the render.
 Socket limits are Blender's widest, so nothing clamps a weight outside [0, 1]."""
+from dataclasses import dataclass
+
 import bpy
 import numpy as np
 
 from .sampling import MODIFIER_NAME, first_subdivision_index, result_modifier
 
 WIDEST = 3.4028234663852886e38
+WEIGHT_PREFIX = "squashpose: "
+
+
+@dataclass
+class Term:
+    layer: object      # the add-on's layer
+    instance: object   # the add-on's instance
+    weights: np.ndarray  # (frames,) α
+
+    @property
+    def input_name(self):
+        return f"{self.layer.name} / {self.instance.name}"
+
+    @property
+    def attribute(self):
+        from .scene_build import delta_attribute
+        return delta_attribute(self.instance)
+
+
+def weight_property(layer, inst):
+    return f"{WEIGHT_PREFIX}{layer.name} / {inst.name}"
 
 
 def _new_input(tree, socket_type, name):
@@ -27,10 +54,9 @@ def _vector_output(node):
     return next(o for o in node.outputs if o.type == "VECTOR" and o.enabled)
 
 
-def build_tree(name, terms):
-    """A node group: Geometry -> Set Position(offset = Σ weight_k · attribute_k) -> remove the attributes.
-    terms: [(input name, attribute name)]. Returns (tree, [input identifier per term])."""
-    tree = bpy.data.node_groups.get(name) or bpy.data.node_groups.new(name, "GeometryNodeTree")
+def build_tree(tree, terms):
+    """Fills a node group: Geometry -> Set Position(offset = Σ weight_k · attribute_k) -> remove the
+    attributes. terms: [(input name, attribute name)]. Returns (tree, [input identifier per term])."""
     tree.nodes.clear()
     if hasattr(tree, "interface"):
         tree.interface.clear()
@@ -126,39 +152,120 @@ def _action(obj):
     return obj.animation_data.action
 
 
-def remove_weight_keys(obj):
+def remove_weights(obj):
+    """The previous solve's weight keys, properties and drivers (and keys on the inputs, as once written)."""
     ad = obj.animation_data
-    if ad is None or ad.action is None:
-        return
-    prefix = f'modifiers["{MODIFIER_NAME}"]'
-    for fc in [fc for fc in ad.action.fcurves if fc.data_path.startswith(prefix)]:
-        ad.action.fcurves.remove(fc)
+    if ad is not None and ad.action is not None:
+        for fc in [fc for fc in ad.action.fcurves if fc.data_path.startswith(
+                (f'modifiers["{MODIFIER_NAME}"]', f'["{WEIGHT_PREFIX}'))]:
+            ad.action.fcurves.remove(fc)
+    if ad is not None:
+        for fc in [fc for fc in ad.drivers if fc.data_path.startswith(f'modifiers["{MODIFIER_NAME}"]')]:
+            ad.drivers.remove(fc)
+    for name in [k for k in obj.keys() if k.startswith(WEIGHT_PREFIX)]:
+        del obj[name]
 
 
-def key_weights(obj, identifiers, first, weights):
-    """weights: (frames, terms); one linear key per frame on each modifier input."""
-    remove_weight_keys(obj)
+def _key_property(action, name, frames, values):
+    fc = action.fcurves.new(f'["{name}"]', index=0, action_group=MODIFIER_NAME)
+    fc.keyframe_points.add(len(frames))
+    co = np.empty(2 * len(frames), dtype=np.float32)
+    co[0::2], co[1::2] = frames, values
+    fc.keyframe_points.foreach_set("co", co)
+    for kp in fc.keyframe_points:
+        kp.interpolation = "LINEAR"
+    fc.extrapolation = "CONSTANT"
+    fc.update()
+
+
+def _expression(influence):
+    return "w" if influence == 1.0 else f"w * {influence!r}"
+
+
+def _drive(obj, identifier, name, influence):
+    fc = obj.driver_add(f'modifiers["{MODIFIER_NAME}"]["{identifier}"]')
+    driver = fc.driver
+    driver.type = "SCRIPTED"
+    var = driver.variables.new()
+    var.name, var.type = "w", "SINGLE_PROP"
+    var.targets[0].id_type, var.targets[0].id = "OBJECT", obj
+    var.targets[0].data_path = f'["{name}"]'
+    driver.expression = _expression(influence)
+    for m in list(fc.modifiers):  # driver_add adds a Generator; the value is the expression's
+        fc.modifiers.remove(m)
+    return fc
+
+
+def key_weights(obj, first, terms, identifiers):
+    """One linear key per frame on each weight property, each driving its modifier input."""
+    remove_weights(obj)
     action = _action(obj)
-    frames = np.arange(first, first + weights.shape[0], dtype=np.float32)
-    for k, identifier in enumerate(identifiers):
-        fc = action.fcurves.new(f'modifiers["{MODIFIER_NAME}"]["{identifier}"]', index=0,
-                                action_group=MODIFIER_NAME)
-        fc.keyframe_points.add(len(frames))
-        co = np.empty(2 * len(frames), dtype=np.float32)
-        co[0::2], co[1::2] = frames, weights[:, k]
-        fc.keyframe_points.foreach_set("co", co)
-        for kp in fc.keyframe_points:
-            kp.interpolation = "LINEAR"
-        fc.extrapolation = "CONSTANT"
-        fc.update()
+    frames = np.arange(first, first + (len(terms[0].weights) if terms else 0), dtype=np.float32)
+    for term, identifier in zip(terms, identifiers):
+        name = weight_property(term.layer, term.instance)
+        obj[name] = 0.0
+        obj.id_properties_ui(name).update(min=-WIDEST, max=WIDEST, soft_min=-1.0, soft_max=2.0,
+                                          description=f"SquashPose weight of {term.input_name}")
+        _key_property(action, name, frames, term.weights)
+        _drive(obj, identifier, name, term.instance.influence)
 
 
-def write_result(obj, first, terms, weights):
-    """terms: [(input name, attribute)], weights: (frames, len(terms)) float64."""
+def _tree_of(obj, mod):
+    """The modifier's own node group, named after the object (it follows a rename)."""
+    name = f"SquashPose {obj.name}"
+    tree = mod.node_group
+    if tree is None or tree.users > 1:
+        tree = bpy.data.node_groups.get(name)
+        if tree is not None and tree.users > 0 and tree is not mod.node_group:
+            tree = None
+    if tree is None:
+        tree = bpy.data.node_groups.new(name, "GeometryNodeTree")
+    if tree.name != name:
+        tree.name = name
+    return tree
+
+
+def write_result(obj, first, frame_count, terms):
+    """terms: [Term]; each Term's weights (frame_count,) float64."""
     mod = ensure_modifier(obj)
-    tree, identifiers = build_tree(f"SquashPose {obj.name}", terms)
+    tree, identifiers = build_tree(_tree_of(obj, mod), [(t.input_name, t.attribute) for t in terms])
     mod.node_group = tree
     for identifier in identifiers:
         mod[identifier] = 0.0
-    key_weights(obj, identifiers, first, weights)
+    key_weights(obj, first, terms, identifiers)
+    update_mute(obj)
     obj.update_tag()
+
+
+def _driver_of(obj, identifier):
+    ad = obj.animation_data
+    return None if ad is None else ad.drivers.find(f'modifiers["{MODIFIER_NAME}"]["{identifier}"]')
+
+
+def update_influences(obj):
+    """Each instance's influence into its driver's expression (no solve: the weights stay)."""
+    mod = result_modifier(obj)
+    if mod is None or mod.node_group is None:
+        return
+    by_property = {weight_property(l, i): i for l in obj.squashpose.layers for i in l.instances}
+    for fc in (obj.animation_data.drivers if obj.animation_data else ()):
+        if not fc.data_path.startswith(f'modifiers["{MODIFIER_NAME}"]') or not fc.driver.variables:
+            continue
+        inst = by_property.get(fc.driver.variables[0].targets[0].data_path[2:-2])
+        if inst is not None:
+            fc.driver.expression = _expression(inst.influence)
+    obj.update_tag()
+
+
+def update_mute(obj):
+    mod = result_modifier(obj)
+    if mod is not None:
+        mod.show_viewport = mod.show_render = not obj.squashpose.mute
+        obj.update_tag()
+
+
+def weight_at(obj, layer, inst, frame):
+    """The keyed weight of an instance at a frame, or None before it has one."""
+    ad = obj.animation_data
+    fc = None if ad is None or ad.action is None else ad.action.fcurves.find(f'["{weight_property(layer, inst)}"]')
+    return None if fc is None else fc.evaluate(frame)

@@ -71,10 +71,12 @@ class BlenderShot:
     first: int
     last: int
     world: np.ndarray                 # (F, 4, 4), Blender axes
+    parent_world: np.ndarray = None   # (F, 4, 4) the parent's world matrix, or None without a parent
     cages: np.ndarray = None          # (F, V, 3) object space, or None when not deformed
     bone_heads: dict = field(default_factory=dict)  # (armature name, bone) -> (F, 3) world
     channels: dict = field(default_factory=dict)    # custom property -> (F,)
     seconds: float = 0.0
+    fingerprint: bytes = b""          # animation_fingerprint() when sampled
 
     @property
     def frame_count(self):
@@ -128,7 +130,9 @@ def sample_shot(context, obj, deformed=None):
     if bones:
         deformed = True  # a bone-head tracker is exported with per-frame cages (see scene_build)
     n = last - first + 1
-    shot = BlenderShot(fps_of(scene), first, last, np.empty((n, 4, 4)))
+    shot = BlenderShot(fps_of(scene), first, last, np.empty((n, 4, 4)), fingerprint=animation_fingerprint(obj))
+    if obj.parent is not None:
+        shot.parent_world = np.empty((n, 4, 4))
     if deformed:
         shot.cages = np.empty((n, len(obj.data.vertices), 3))
     for key in bones:
@@ -143,6 +147,8 @@ def sample_shot(context, obj, deformed=None):
                 depsgraph = context.evaluated_depsgraph_get()
                 evaluated = obj.evaluated_get(depsgraph)
                 shot.world[i] = np.array(evaluated.matrix_world)
+                if shot.parent_world is not None:
+                    shot.parent_world[i] = np.array(obj.parent.evaluated_get(depsgraph).matrix_world)
                 if deformed:
                     shot.cages[i] = evaluated_cage(obj, depsgraph)
                 for (armature, bone) in bones:
@@ -154,3 +160,49 @@ def sample_shot(context, obj, deformed=None):
         scene.frame_set(current[0], subframe=current[1])
     shot.seconds = time.perf_counter() - start
     return shot
+
+
+OWN_PATH_PREFIXES = ('modifiers["SquashPose"]', '["squashpose: ')
+
+
+def animation_sources(obj):
+    """The objects whose animation moves the cage: itself, its parents, the armatures and
+    other objects its modifiers and the layers' bone trackers use, their parents."""
+    found, todo = [], [obj]
+    while todo:
+        o = todo.pop()
+        if o is None or o in found:
+            continue
+        found.append(o)
+        todo.append(o.parent)
+        todo += [getattr(m, "object", None) for m in getattr(o, "modifiers", ())]
+        todo += [getattr(c, "target", None) for c in getattr(o, "constraints", ())]
+        if o is obj:
+            todo += [l.armature for l in obj.squashpose.layers if l.tracker == "BONE"]
+    return found
+
+
+def animation_fingerprint(obj):
+    """Bytes that change when the keys (or, for an object without animation, the transform) of
+    anything that moves the cage change; the add-on's own weight curves are left out."""
+    import hashlib
+    digest = hashlib.sha1()
+    for o in animation_sources(obj):
+        digest.update(o.name.encode())
+        action = o.animation_data.action if o.animation_data is not None else None
+        if action is None:
+            digest.update(np.array(o.matrix_basis, dtype=np.float64).tobytes())
+            continue
+        for fc in action.fcurves:
+            if fc.data_path.startswith(OWN_PATH_PREFIXES):
+                continue
+            points = fc.keyframe_points
+            values = np.empty(6 * len(points), dtype=np.float32)
+            for name, part in (("co", 0), ("handle_left", 1), ("handle_right", 2)):
+                flat = np.empty(2 * len(points), dtype=np.float32)
+                points.foreach_get(name, flat)
+                values[2 * part * len(points):2 * (part + 1) * len(points)] = flat
+            digest.update(f"{fc.data_path}[{fc.array_index}]{fc.mute}{fc.extrapolation}".encode())
+            digest.update(values.tobytes())
+            digest.update("".join(k.interpolation for k in points).encode())
+    return digest.digest()

@@ -11,7 +11,7 @@ puts every vertex where Blender has it and leaves deltas in object space.
 import mathutils
 import numpy as np
 
-from . import axes
+from . import axes, creases
 from .sp_module import sp
 
 FEATURE_KINDS = {
@@ -19,9 +19,14 @@ FEATURE_KINDS = {
     "ACCELERATION": sp.FeatureKind.ACCELERATION, "SPEED": sp.FeatureKind.SPEED,
     "DIRECTION": sp.FeatureKind.DIRECTION, "CHANNEL": sp.FeatureKind.CHANNEL,
 }
-NORMALISATIONS = {"STDDEV": sp.Normalisation.STDDEV, "NONE": sp.Normalisation.NONE,
-                  "EXPLICIT": sp.Normalisation.EXPLICIT}
-SCALAR_FEATURES = {"SPEED", "CHANNEL"}
+NORMALISATIONS = {name: getattr(sp.Normalisation, name) for name in ("STDDEV", "NONE", "EXPLICIT", "INSTANCES")
+                  if hasattr(sp.Normalisation, name)}
+DIFFERENCES = ({name: getattr(sp.Difference, name) for name in ("CENTRAL", "BACKWARD", "FORWARD")}
+               if hasattr(sp, "Difference") else {})
+WEIGHT_MODES = {"EXACT": sp.WeightMode.EXACT, "CLAMPED": sp.WeightMode.CLAMPED,
+                "NORMALISED": sp.WeightMode.NORMALISED}
+SCALAR_FEATURES = {"SPEED", "CHANNEL"}  # one dimension each, one scale
+MASKED_FEATURES = {"POSITION", "VELOCITY", "ACCELERATION", "SPEED", "DIRECTION"}
 
 
 def delta_attribute(instance):
@@ -39,7 +44,7 @@ def read_delta(mesh, instance):
 
 
 def cage_of(obj):
-    """The mesh as a squashpose cage in Blender's vertex and face order, Y-up."""
+    """The mesh as a squashpose cage in Blender's vertex and face order, Y-up, with its creases."""
     mesh = obj.data
     co = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
     mesh.vertices.foreach_get("co", co)
@@ -53,6 +58,8 @@ def cage_of(obj):
     if sub is not None:
         cage.boundary = (sp.BoundaryInterpolation.EDGE_ONLY if sub.boundary_smooth == "ALL"
                          else sp.BoundaryInterpolation.EDGE_AND_CORNER)
+    if sub is None or sub.use_creases:
+        cage.creases, cage.corners = creases.read(mesh)
     return cage
 
 
@@ -71,30 +78,43 @@ def decompose(matrix):
     return np.array(t), np.array([q.w, q.x, q.y, q.z]), np.array(s)
 
 
-def bone_tracker_of(obj):
-    """(armature name, bone) of the object's bone-head tracker, or None; at most one, and alone."""
-    bones = {(l.armature.name, l.bone) for l in obj.squashpose.layers if l.enabled and l.tracker == "BONE"}
+def bone_tracker_of(layers):
+    """(armature name, bone) of the layers' bone-head tracker, or None; at most one, and alone."""
+    bones = {(l.armature.name, l.bone) for l in layers if l.tracker == "BONE"}
     if not bones:
         return None
     if len(bones) > 1:
         raise ValueError("layers track different bones; a cage's layers can follow one bone head at most")
-    if any(l.enabled and l.tracker == "ORIGIN" for l in obj.squashpose.layers):
+    if any(l.tracker == "ORIGIN" for l in layers):
         raise ValueError("a layer tracks the object origin and another a bone head; "
                          "use a vertex or vertex-group tracker beside a bone-head tracker")
     return bones.pop()
 
 
-def transform_and_cages(obj, shot):
-    """Per-frame squashpose transform keys and (when deformed) object-local cages."""
+def space_matrices(shot, space):
+    """(F, 4, 4) Blender matrices S(t) whose inverse takes world space to the layer's `space`."""
+    if space == "LOCAL":
+        return shot.world
+    if space == "PARENT" and shot.parent_world is not None:
+        return shot.parent_world
+    return None  # world
+
+
+def transform_and_cages(shot, layers, space="WORLD"):
+    """Per-frame squashpose transform keys, in `space`, and (when deformed) object-local cages."""
     n = shot.frame_count
+    spaces = space_matrices(shot, space)
+    world = shot.world if spaces is None else np.linalg.solve(spaces, shot.world)
     translations, quaternions, scales = np.empty((n, 3)), np.empty((n, 4)), np.empty((n, 3))
     for i in range(n):
-        t, q, s = decompose(shot.world[i])
+        t, q, s = decompose(world[i])
         translations[i], quaternions[i], scales[i] = t, q, s
     cages = None if shot.cages is None else axes.points_to_squashpose(shot.cages)
-    bone = bone_tracker_of(obj)
+    bone = bone_tracker_of(layers)
     if bone is not None:
         heads = shot.bone_heads[bone]
+        if spaces is not None:
+            heads = np.einsum("fij,fj->fi", np.linalg.inv(spaces), np.c_[heads, np.ones(n)])[:, :3]
         for i in range(n):
             # base_s = C·local + L_s⁻¹·C·(T_obj − head): the same world cage, origin at the head.
             rotation = mathutils.Quaternion(quaternions[i]).to_matrix()
@@ -120,21 +140,38 @@ def tracker_of(obj, layer):
     return sp.Tracker(sp.TrackerKind.CENTROID, sorted(members))
 
 
+def _feature(layer, f):
+    """(sp.Feature, its scales in squashpose order) of one add-on feature."""
+    if f.kind == "CHANNEL":
+        return sp.Feature(FEATURE_KINDS[f.kind], "xyz", f.channel), [f.scale]
+    mask = axes.mask_to_squashpose(f.use_x, f.use_y, f.use_z)
+    if not mask:
+        raise ValueError(f"layer {layer.name}: feature {f.kind.lower()}: no axis is on")
+    if f.kind == "SPEED":  # the length of the masked velocity: one dimension
+        return sp.Feature(FEATURE_KINDS[f.kind], mask), [f.scale]
+    return sp.Feature(FEATURE_KINDS[f.kind], mask), axes.scales_to_squashpose(f.scale_x, f.scale_y, f.scale_z, mask)
+
+
+def _library_choice(table, value, what, layer):
+    if value not in table:
+        raise ValueError(f"layer {layer.name}: {what} {value.lower()} is not in this squashpose module")
+    return table[value]
+
+
 def pose_space_of(obj, layer):
     features, scales = [], []
     for f in layer.features:
-        if f.kind in SCALAR_FEATURES:
-            features.append(sp.Feature(FEATURE_KINDS[f.kind], "xyz", f.channel))
-            scales.append(f.scale)
-        else:
-            mask = axes.mask_to_squashpose(f.use_x, f.use_y, f.use_z)
-            if not mask:
-                raise ValueError(f"layer {layer.name}: feature {f.kind.lower()}: no axis is on")
-            features.append(sp.Feature(FEATURE_KINDS[f.kind], mask))
-            scales += axes.scales_to_squashpose(f.scale_x, f.scale_y, f.scale_z, mask)
-    normalisation = NORMALISATIONS[layer.normalisation]
-    return sp.PoseSpace(tracker_of(obj, layer), features, normalisation,
-                        scales if normalisation == sp.Normalisation.EXPLICIT else [])
+        feature, feature_scales = _feature(layer, f)
+        features.append(feature)
+        scales += feature_scales
+    normalisation = _library_choice(NORMALISATIONS, layer.normalisation, "normalisation", layer)
+    space = sp.PoseSpace(tracker_of(obj, layer), features, normalisation,
+                         scales if normalisation == sp.Normalisation.EXPLICIT else [])
+    if DIFFERENCES:
+        space.difference = DIFFERENCES[layer.difference]
+    elif layer.difference != "CENTRAL":
+        raise ValueError(f"layer {layer.name}: velocity {layer.difference.lower()} is not in this squashpose module")
+    return space
 
 
 def instances_of(obj, layer):
@@ -150,11 +187,25 @@ def instances_of(obj, layer):
     return out
 
 
-def build_scene(obj, shot):
-    """(sp.Scene, layers) where layers[k] is (add-on layer, [add-on instance per scene instance])."""
+def spaces_of(obj):
+    """The spaces the enabled layers measure their motion in, in the order first used."""
+    return list(dict.fromkeys(l.space for l in obj.squashpose.layers if l.enabled)) or ["WORLD"]
+
+
+def build_scene(obj, shot, space=None):
+    """(sp.Scene, layers) where layers[k] is (add-on layer, [add-on instance per scene instance]).
+    The scene holds the enabled layers of `space`, its transform in that space; space None: the
+    one space of every enabled layer (several are refused: a scene has one transform)."""
+    if space is None:
+        spaces = spaces_of(obj)
+        if len(spaces) > 1:
+            raise ValueError(f"{obj.name}: layers measure their motion in different spaces "
+                             f"({', '.join(s.lower() for s in spaces)}); a squashpose scene has one")
+        space = spaces[0]
+    chosen = [l for l in obj.squashpose.layers if l.enabled and l.space == space]
     scene = sp.Scene(cage_of(obj), fps=shot.fps, frames=(shot.first, shot.last))
     frames = list(range(shot.first, shot.last + 1))
-    translations, quaternions, scales, cages = transform_and_cages(obj, shot)
+    translations, quaternions, scales, cages = transform_and_cages(shot, chosen, space)
     scene.set_transform_keys(frames, translations=translations, quaternions=quaternions, scales=scales,
                              interpolation=sp.Interpolation.LINEAR)
     if cages is not None:
@@ -162,12 +213,11 @@ def build_scene(obj, shot):
     for name, values in shot.channels.items():
         scene.set_channel(name, frames, values.tolist(), sp.Interpolation.LINEAR)
     layers, mapping = [], []
-    for layer in obj.squashpose.layers:
-        if not layer.enabled:
-            continue
+    for layer in chosen:
         pairs = instances_of(obj, layer)
         layers.append(sp.Layer(layer.name, pose_space_of(obj, layer), [p for p, _ in pairs],
-                               sigma=layer.sigma if layer.use_sigma else None, lambda_=layer.lambda_))
+                               sigma=layer.sigma if layer.use_sigma else None, lambda_=layer.lambda_,
+                               weights=WEIGHT_MODES[layer.weights]))
         mapping.append((layer, [i for _, i in pairs]))
     scene.layers = layers
     sub = subdivision_modifier(obj)

@@ -26,7 +26,7 @@ def build_ball():
     layer = ball.squashpose.layers[0]
     layer.name = "squash-stretch"
     layer.features.clear()
-    for kind, axes in (("POSITION", "Z"), ("DIRECTION", "Z"), ("SPEED", "")):
+    for kind, axes in (("POSITION", "Z"), ("DIRECTION", "Z"), ("SPEED", "XYZ")):
         f = layer.features.add()
         f.kind = kind
         f.use_x, f.use_y, f.use_z = "X" in axes, "Y" in axes, "Z" in axes

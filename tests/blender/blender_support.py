@@ -107,6 +107,23 @@ def evaluated_world(obj, frame):
     return np.stack([p[:, 0], p[:, 2], -p[:, 1]], axis=1)
 
 
+WEIGHT_PREFIX = "squashpose: "
+
+
+def weight_curves(obj):
+    """The keyed weights, by their property's name without the prefix ("layer / instance")."""
+    return {fc.data_path[2 + len(WEIGHT_PREFIX):-2]: np.array([kp.co[1] for kp in fc.keyframe_points])
+            for fc in obj.animation_data.action.fcurves if fc.data_path.startswith(f'["{WEIGHT_PREFIX}')}
+
+
+def driven_input(obj, name):
+    """The modifier input identifier the weight "layer / instance" drives."""
+    for fc in obj.animation_data.drivers:
+        if fc.driver.variables and fc.driver.variables[0].targets[0].data_path == f'["{WEIGHT_PREFIX}{name}"]':
+            return fc.data_path.split('"]["')[1].rstrip('"]')
+    raise AssertionError(f"no modifier input is driven by {name}")
+
+
 def read_obj_vertices(path):
     rows = []
     with open(path) as f:

@@ -40,24 +40,19 @@ def test_subdivision_on_matches_the_limit_bake():
     print(f"  level 2 limit: worst {worst:.2e} of the bounding box")
 
 
-def weights(obj):
-    action = obj.animation_data.action
-    return {fc.data_path: np.array([kp.co[1] for kp in fc.keyframe_points])
-            for fc in action.fcurves if fc.data_path.startswith('modifiers["SquashPose"]')}
-
-
 def test_squash_deforms_at_contact_and_weights_leave_zero_to_one():
     ball = build_ball()
-    curves = weights(ball)
+    curves = bs.weight_curves(ball)
     assert len(curves) == 3, f"one keyed weight per sculpted instance, got {sorted(curves)}"
     values = np.concatenate(list(curves.values()))
     assert values.min() < -1e-3 or values.max() > 1 + 1e-3, "expected RBF weights outside [0, 1]"
     # The evaluated weight is the keyed value, unclamped, at a frame where it leaves [0, 1].
-    path, curve = max(curves.items(), key=lambda kv: np.abs(kv[1] - 0.5).max())
+    name, curve = max(curves.items(), key=lambda kv: np.abs(kv[1] - 0.5).max())
     frame = FIRST + int(np.abs(curve - 0.5).argmax())
     bpy.context.scene.frame_set(frame)
-    identifier = path.split('"]["')[1].rstrip('"]')
-    assert abs(ball.modifiers["SquashPose"][identifier] - curve[frame - FIRST]) < 1e-6
+    identifier = bs.driven_input(ball, name)
+    driven = ball.evaluated_get(bpy.context.evaluated_depsgraph_get()).modifiers["SquashPose"][identifier]
+    assert abs(driven - curve[frame - FIRST]) < 1e-6, (driven, curve[frame - FIRST])
     ball.modifiers["Subdivision"].show_viewport = False
     height = np.ptp(bs.evaluated_world(ball, 15)[:, 1])
     assert abs(height - 0.5 * 0.55) < 1e-4, f"squash height {height} at contact"

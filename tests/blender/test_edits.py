@@ -16,12 +16,7 @@ CLI, OUT = bs.args()
 bs.enable_addon()
 
 
-def weight_curves(obj):
-    """Keyed weights by the modifier input's name ("layer / instance")."""
-    tree = obj.modifiers["SquashPose"].node_group
-    names = {s.identifier: s.name for s in tree.inputs}
-    return {names[fc.data_path.split('"]["')[1].rstrip('"]')]: np.array([kp.co[1] for kp in fc.keyframe_points])
-            for fc in obj.animation_data.action.fcurves if fc.data_path.startswith('modifiers["SquashPose"]')}
+weight_curves = bs.weight_curves
 
 
 def shot(obj):
@@ -82,7 +77,10 @@ def test_coincident_poses_are_refused_and_change_nothing():
     assert after_curves.keys() == curves.keys()
     assert all(np.array_equal(after_curves[k], curves[k]) for k in curves)
     assert all(np.array_equal(after[f], before[f]) for f in before)
-    assert len(layer.instances) == 5  # the artist's instance stays, to fix or delete
+    assert [i.name for i in layer.instances] == ["stretch-before", "squash", "stretch-after", "at-rest"], \
+        "the refused instance left the list"
+    assert "squash-again" in message and "removed" in message, message
+    assert "Ball.squash-again" not in bpy.data.objects
 
 
 def test_export_bake_import_round_trip():
