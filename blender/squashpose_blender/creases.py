@@ -51,30 +51,43 @@ def read(mesh):
     return creases, corners
 
 
-def _ensure_layer(mesh, kind):
-    ensure = getattr(mesh, f"{kind}_creases_ensure", None)
-    if ensure is not None:
-        return ensure().data
-    name = "crease_edge" if kind == "edge" else "crease_vert"
-    attr = mesh.attributes.get(name) or mesh.attributes.new(name, "FLOAT", "EDGE" if kind == "edge" else "POINT")
-    return attr.data
+def _write_values(mesh, edge_values, vertex_values):
+    """Per-edge and per-vertex creases (either None) onto the mesh."""
+    if hasattr(mesh, "edge_creases"):  # Blender 3.4 .. 3.6: crease layers, made through BMesh
+        import bmesh
+        bm = bmesh.new()
+        bm.from_mesh(mesh)
+        for elements, values in ((bm.edges, edge_values), (bm.verts, vertex_values)):
+            if values is not None:
+                layer = elements.layers.crease.verify()
+                elements.ensure_lookup_table()
+                for element, value in zip(elements, values):
+                    element[layer] = float(value)
+        bm.to_mesh(mesh)
+        bm.free()
+        return
+    for name, domain, values in (("crease_edge", "EDGE", edge_values), ("crease_vert", "POINT", vertex_values)):
+        if values is not None:
+            attr = mesh.attributes.get(name) or mesh.attributes.new(name, "FLOAT", domain)
+            attr.data.foreach_set("value", values)
 
 
 def write(mesh, creases, corners):
     """The cage's creases onto the mesh's edges (found by their two vertices) and vertices."""
+    edge_values = vertex_values = None
     if creases:
         pairs = np.empty(2 * len(mesh.edges), dtype=np.int32)
         mesh.edges.foreach_get("vertices", pairs)
         index = {tuple(sorted(p)): e for e, p in enumerate(pairs.reshape(-1, 2).tolist())}
-        values = np.zeros(len(mesh.edges), dtype=np.float32)
+        edge_values = np.zeros(len(mesh.edges), dtype=np.float32)
         for v0, v1, sharpness in creases:
             e = index.get(tuple(sorted((v0, v1))))
             if e is None:
                 raise ValueError(f"crease {v0}-{v1}: the mesh has no edge between these vertices")
-            values[e] = to_crease(sharpness)
-        _ensure_layer(mesh, "edge").foreach_set("value", values)
+            edge_values[e] = to_crease(sharpness)
     if corners:
-        values = np.zeros(len(mesh.vertices), dtype=np.float32)
+        vertex_values = np.zeros(len(mesh.vertices), dtype=np.float32)
         for v, sharpness in corners:
-            values[v] = to_crease(sharpness)
-        _ensure_layer(mesh, "vertex").foreach_set("value", values)
+            vertex_values[v] = to_crease(sharpness)
+    if edge_values is not None or vertex_values is not None:
+        _write_values(mesh, edge_values, vertex_values)

@@ -77,6 +77,7 @@ def make_sculpt_object(context, obj, name):
         raise ValueError(f"{obj.name}: the evaluated cage has {len(mesh.vertices)} vertices, "
                          f"the mesh {len(original)}")
     _vector_attribute(mesh, ORIGINAL, original)
+    mesh.name = name
     sculpt = bpy.data.objects.new(name, mesh)
     sculpt.matrix_world = obj.matrix_world.copy()
     sculpt_objects.link(context, sculpt, obj)
@@ -111,6 +112,7 @@ def restore_delta(obj, inst):
 
 def set_delta(obj, inst, delta):
     _vector_attribute(obj.data, scene_build.delta_attribute(inst), delta)
+    obj.data.update_tag()  # foreach_set alone does not tell the depsgraph
     inst.stored = True
 
 

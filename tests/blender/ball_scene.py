@@ -9,13 +9,13 @@ FIRST, LAST = 1, 72
 BOUNCES = [(1, 2.0), (15, 0.25), (27, 1.2), (39, 0.25), (48, 0.6), (57, 0.25), (72, 0.25)]
 
 
-def build_ball():
-    bs.fresh_file()
+def build_ball(bounces=BOUNCES, new_file=None):
+    (new_file or bs.fresh_file)()
     scene = bpy.context.scene
     scene.frame_start, scene.frame_end = FIRST, LAST
     scene.render.fps = 24
     ball = bs.quad_ball()
-    for frame, z in BOUNCES:
+    for frame, z in bounces:
         ball.location = (0.03 * (frame - 1), 0.0, z)
         ball.keyframe_insert("location", frame=frame)
     for fc in ball.animation_data.action.fcurves:  # contacts are sharp, flights smooth
