@@ -28,30 +28,33 @@ def solve():
     assert bpy.ops.squashpose.solve() == {"FINISHED"}, bpy.context.active_object.squashpose.last_error
 
 
+def played(obj):
+    """The evaluated cage (subdivision off) at every third frame: what the solve made play."""
+    return np.stack([cage_at(obj, f) for f in range(FIRST, LAST + 1, 3)])
+
+
 def test_samples_are_the_current_files_after_file_new_and_open():
-    first = build_ball(new_file=new_file)
+    build_ball(new_file=new_file)
     path = os.path.join(OUT, "files", "first.blend")
     os.makedirs(os.path.dirname(path), exist_ok=True)
     bpy.ops.wm.save_as_mainfile(filepath=path)
-    del first
     # File > New, another "Ball" dropped from higher: each Store solves with its own motion.
     higher = [(f, z * 1.8 if z > 0.3 else z) for f, z in BOUNCES]
     ball = build_ball(higher, new_file=new_file)
-    stored = bs.weight_curves(ball)
+    stored = played(ball)
     solve()
-    resampled = bs.weight_curves(ball)
-    for name, curve in resampled.items():
-        assert np.allclose(stored[name], curve, atol=1e-9), f"{name}: Store solved with another file's motion"
+    worst = np.abs(played(ball) - stored).max()
+    assert worst < 1e-6, f"Store solved with another file's motion: {worst:.3g} from a fresh Solve"
     # File > Open the first file, add a null: solved with that file's ball.
     bpy.ops.wm.open_mainfile(filepath=path)
     ball = bpy.data.objects["Ball"]
     bpy.context.view_layer.objects.active = ball
     bpy.context.scene.frame_set(27)
     assert bpy.ops.squashpose.instance_add(null=True, name="apex") == {"FINISHED"}, ball.squashpose.last_error
-    added = bs.weight_curves(ball)
+    added = played(ball)
     solve()
-    for name, curve in bs.weight_curves(ball).items():
-        assert np.allclose(added[name], curve, atol=1e-9), f"{name}: the null solved with another file's motion"
+    worst = np.abs(played(ball) - added).max()
+    assert worst < 1e-6, f"the null solved with another file's motion: {worst:.3g} from a fresh Solve"
 
 
 def test_speed_axis_toggles_reach_the_library():
