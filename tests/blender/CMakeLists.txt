@@ -17,6 +17,18 @@ foreach(file ${blender_tests})
     LABELS blender TIMEOUT 1200 FAIL_REGULAR_EXPRESSION "^FAIL ")
 endforeach()
 
+# Undo needs a window: Blender with its interface, under Xvfb.
+find_program(SQUASHPOSE_XVFB_RUN xvfb-run)
+if(SQUASHPOSE_XVFB_RUN)
+  add_test(NAME blender_window_undo
+           COMMAND ${SQUASHPOSE_XVFB_RUN} -a ${BLENDER_EXECUTABLE} --factory-startup --python-exit-code 1
+                   --python ${CMAKE_CURRENT_SOURCE_DIR}/window_undo.py
+                   -- $<TARGET_FILE:squashpose> ${CMAKE_CURRENT_BINARY_DIR}/window_undo)
+  set_tests_properties(blender_window_undo PROPERTIES
+    ENVIRONMENT "SQUASHPOSE_PYTHON_PATH=${SQUASHPOSE_PYTHON_MODULE_DIR};SQUASHPOSE_ADDON_DIR=${PROJECT_SOURCE_DIR}/blender;PYTHONDONTWRITEBYTECODE=1"
+    LABELS blender TIMEOUT 600 FAIL_REGULAR_EXPRESSION "^FAIL ")
+endif()
+
 # The zip a user installs (blender/CMakeLists.txt), into a fresh user folder,
 # enabled, one solve: the add-on and the module come from the zip alone.
 add_test(NAME blender_addon_zip_install
