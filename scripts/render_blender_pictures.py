@@ -72,10 +72,6 @@ def render(scene, frame, name):
 arm = build_punch()
 scene = bpy.context.scene
 camera = setup_render(scene)
-for inst in arm.squashpose.layers[0].instances:  # the sculpt objects are hidden, as after Store
-    if inst.sculpt_object:
-        inst.sculpt_object.hide_render = True
-
 mod = arm.modifiers["SquashPose"]
 mod.show_render = False
 render(scene, 13, "blender-punch-impact-armature-only.png")
@@ -88,6 +84,11 @@ layer = arm.squashpose.layers[0]
 impact = next(i for i in layer.instances if i.name == "impact")
 sculpt = impact.sculpt_object
 if sculpt is not None:
+    # Shown as Edit shows it; sculpt objects are never rendered, so this picture lets it be.
+    layer.active_instance = list(layer.instances).index(impact)
+    bpy.context.view_layer.objects.active = arm
+    bpy.ops.squashpose.instance_edit()
+    sculpt.users_collection[0].hide_render = False
     sculpt.hide_render = False
     sculpt.location.y += 0.45
     mod.show_render = False
