@@ -1,12 +1,14 @@
-"""Renders the pictures of docs/blender.md's armature walkthrough with
-Blender's own renderer (Workbench), from the punching arm the Blender tests
-build (tests/blender/punch_scene.py), solved by the add-on:
+"""Renders the pictures of docs/blender.md with Blender's own renderer
+(Workbench), from the scenes the Blender tests build, solved by the add-on:
+the bouncing ball of the walkthrough (tests/blender/recipe_scene.py) and the
+punching arm (tests/blender/punch_scene.py):
 
   blender -b --factory-startup --python scripts/render_blender_pictures.py -- BUILD_DIR OUT_DIR
 
-Writes OUT_DIR/blender-punch-*.png: the impact with the armature alone and
-with the solved deltas, the stretch before it, and the sculpt object of the
-impact instance beside the skinned arm."""
+Writes OUT_DIR/blender-ball-<keying>-<frame>.png: the later bounces' contact,
+apex and in-between frames, each keying; and OUT_DIR/blender-punch-*.png: the
+impact with the armature alone and with the solved deltas, the stretch before
+it, and the sculpt object of the impact instance beside the skinned arm."""
 import os
 import sys
 
@@ -23,6 +25,7 @@ import mathutils  # noqa: E402
 
 import blender_support as bs  # noqa: E402
 from punch_scene import build_punch  # noqa: E402
+from recipe_scene import BALL_PICTURE_FRAMES, KEYINGS, build_recipe  # noqa: E402
 
 bs.enable_addon()
 
@@ -68,6 +71,28 @@ def render(scene, frame, name):
     bpy.ops.render.render(write_still=True)
     print(f"wrote {scene.render.filepath}")
 
+
+def render_ball(keying):
+    ball = build_recipe(keying)
+    scene = bpy.context.scene
+    camera = setup_render(scene)
+    scene.render.resolution_x, scene.render.resolution_y = 200, 170
+    camera.data.ortho_scale = 0.95
+    camera.rotation_euler = (1.45, 0.0, 0.0)  # from the front (−Y), a little above the ground
+    ground = bpy.data.objects.new("Ground", bpy.data.meshes.new("Ground"))
+    ground.data.from_pydata([(-10, -1, 0), (10, -1, 0), (10, 3, 0), (-10, 3, 0)], [], [(0, 1, 2, 3)])
+    scene.collection.objects.link(ground)
+    scene.display.shading.color_type = "OBJECT"
+    ball.color, ground.color = (0.8, 0.55, 0.35, 1.0), (0.45, 0.45, 0.48, 1.0)
+    for frame in BALL_PICTURE_FRAMES:
+        scene.frame_set(frame)
+        x, z = ball.matrix_world.translation.x, ball.matrix_world.translation.z
+        camera.location = (x, -5.0, max(z, 0.3) + 0.55)  # follows the ball, the ground in view near it
+        render(scene, frame, f"blender-ball-{keying}-{frame}.png")
+
+
+for keying in KEYINGS:
+    render_ball(keying)
 
 arm = build_punch()
 scene = bpy.context.scene

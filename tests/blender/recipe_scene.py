@@ -19,6 +19,8 @@ KEYINGS = ("default", "vector")
 # Sculpts: (frame, name, height / width, about the bottom)
 SCULPTS = ((12, "stretch-before", 1.59, False), (13, "squash", 0.42, True), (14, "stretch-after", 1.48, False))
 NULL_FRAME = 70
+# The later bounces in pictures (docs/blender.md): before, at and after the contacts, apexes, in-between.
+BALL_PICTURE_FRAMES = (37, 41, 46, 50, 55, 56)
 
 
 def key_bounces(ball, keying):
