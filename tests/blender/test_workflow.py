@@ -292,10 +292,14 @@ def test_an_edit_of_the_keys_marks_the_solve_stale():
     bpy.context.view_layer.update()
     assert s.stale, "an edit of the keys marks the solve stale"
     assert all(np.array_equal(before[k], v) for k, v in bs.weight_curves(ball).items()), "nothing re-solved yet"
-    solve()  # the panel's "Sample again"
+    # An edit that re-solves (a null) uses the keys as they are now, as Solve does.
+    bpy.context.scene.frame_set(27)
+    assert bpy.ops.squashpose.instance_add(null=True, name="apex") == {"FINISHED"}, s.last_error
     assert not s.stale
-    resampled = bs.weight_curves(ball)
-    assert any(np.abs(resampled[k] - before[k]).max() > 1e-3 for k in before)
+    with_null = bs.weight_curves(ball)
+    assert any(np.abs(with_null[k] - before[k]).max() > 1e-3 for k in before)
+    solve()  # the panel's "Sample again"
+    assert all(np.allclose(with_null[k], v, atol=1e-9) for k, v in bs.weight_curves(ball).items())
     s.auto_resample = True
     z.keyframe_points[2].co[1] = 1.0
     z.update()
