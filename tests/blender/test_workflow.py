@@ -2,7 +2,7 @@
 between solves, Speed's axis toggles, sculpt objects kept out of renders,
 creases, renames and refusals, the weights in the Graph Editor with an
 influence and a mute, live sculpting, a stale solve, pose spaces, masks and
-mirror, undo. Each check fails on the add-on as it was before these."""
+mirror, the panel, undo (Edit > Undo itself: window_undo.py). Each check fails on the add-on as it was before these."""
 import os
 import sys
 import time
@@ -373,6 +373,76 @@ def bs_delta(obj, inst):
     return scene_build.read_delta(obj.data, inst)
 
 
+class CheckingLayout:
+    """Stands in for Blender's UILayout (headless Blender draws no panel): every property and
+    operator the panel names must exist, and an operator's settings must be its own."""
+    def __init__(self, log):
+        self.log = log
+
+    def __getattr__(self, name):  # row, column, box, separator, ...: a sub-layout
+        return lambda *args, **kwargs: CheckingLayout(self.log)
+
+    def prop(self, data, name, **kwargs):
+        assert name in data.bl_rna.properties, f"{data.bl_rna.identifier} has no property {name}"
+        self.log.append(name)
+
+    def prop_search(self, data, name, search_data, search_name, **kwargs):
+        self.prop(data, name)
+        assert search_name in search_data.bl_rna.properties, search_name
+
+    def template_list(self, list_type, list_id, data, name, active_data, active_name, **kwargs):
+        self.prop(data, name)
+        self.prop(active_data, active_name)
+        ui_list = getattr(bpy.types, list_type)
+        for item in getattr(data, name):
+            ui_list.draw_item(None, bpy.context, CheckingLayout(self.log), data, item, 0, active_data, active_name)
+
+    def operator(self, idname, **kwargs):
+        module, name = idname.split(".")
+        rna = getattr(getattr(bpy.ops, module), name).get_rna_type()
+        self.log.append(idname)
+
+        class Settings:
+            def __setattr__(self, key, value):
+                assert key in rna.properties, f"{idname} has no setting {key}"
+        return Settings()
+
+    def label(self, text="", **kwargs):
+        self.log.append(text)
+
+
+def draw_panel():
+    from squashpose_blender import ui
+    log = []
+    methods = {k: v for k, v in vars(ui.SQUASHPOSE_PT_panel).items() if k.startswith("draw")}
+    panel = type("Panel", (), dict(methods, layout=CheckingLayout(log)))()
+    assert ui.SQUASHPOSE_PT_panel.poll(bpy.context)
+    ui.SQUASHPOSE_PT_panel.draw(panel, bpy.context)
+    return log
+
+
+def test_the_panel_draws_in_every_state():
+    ball = build_ball()
+    layer = ball.squashpose.layers[0]
+    bpy.context.scene.frame_set(15)
+    drawn = draw_panel()
+    assert {"squashpose.solve", "squashpose.layer_add", "difference", "normalisation", "weights", "space",
+            "mute", "auto_resample"} <= set(drawn), drawn
+    weight = ball["squashpose: squash-stretch / squash"]
+    assert f"{weight:.2f}" in drawn, "the instance list shows the weight at the current frame"
+    speed = next(f for f in layer.features if f.kind == "SPEED")
+    assert speed.kind == "SPEED" and drawn.count("use_x") == 3, "Speed shows its axis toggles"
+    layer.flagged_frames = "30\tstretch-before acts at frame 30"
+    ball.squashpose.stale, ball.squashpose.last_error = True, "first line\nsecond line"
+    layer.active_instance = 1
+    drawn = draw_panel()
+    assert {"squashpose.null_at", "stretch-before acts at frame 30", "second line", "influence", "mirror",
+            "vertex_group", "squashpose.instance_edit"} <= set(drawn), drawn
+    bpy.ops.squashpose.instance_edit()
+    assert bpy.context.active_object.name == "Ball.squash"
+    assert "squashpose.instance_store" in draw_panel(), "the panel follows the sculpt to its cage"
+
+
 def test_every_operator_registers_for_undo():
     import squashpose_blender.operators as ops
     for cls in ops.CLASSES:
@@ -393,4 +463,5 @@ bs.run([test_samples_are_the_current_files_after_file_new_and_open, test_speed_a
         test_creases_go_to_the_cage_and_back, test_renames_and_refusals, test_old_files_tracker_group_reads_as_centroid,
         test_weights_in_the_graph_editor_influence_and_mute, test_live_sculpt_shows_on_the_cage_before_store,
         test_an_edit_of_the_keys_marks_the_solve_stale, test_pose_features_in_parent_space,
-        test_vertex_group_mask_and_mirror, test_every_operator_registers_for_undo])
+        test_vertex_group_mask_and_mirror, test_the_panel_draws_in_every_state,
+        test_every_operator_registers_for_undo])
