@@ -144,17 +144,17 @@ struct Editing {
     if (std::getenv("SQUASHPOSE_BENCH_BARE")) view.grid = view.cage = view.path = false;
     ok = session.setScene(std::move(scene));
     if (!ok) return;
-    camera.frame(session.currentBounds(), viewport.aspect());
+    camera.frame(session.view().currentBounds(), viewport.aspect());
   }
   /// Selects the points above the centre and starts a grab at the viewport centre.
   void beginGrab() {
-    const Eigen::Vector3d c = session.currentBounds().center();
-    const double top = session.currentBounds().max().y();
-    session.changeSelection([&](Selection& sel) {
-      for (int i = 0; i < session.carrierPointCount(); ++i)
-        if (session.carrierWorld()(i, 1) > c.y() + 0.8 * (top - c.y())) sel.add(std::vector<int>{i});
+    const Eigen::Vector3d c = session.view().currentBounds().center();
+    const double top = session.view().currentBounds().max().y();
+    session.sculpt().changeSelection([&](Selection& sel) {
+      for (int i = 0; i < session.view().carrierPointCount(); ++i)
+        if (session.view().carrierWorld()(i, 1) > c.y() + 0.8 * (top - c.y())) sel.add(std::vector<int>{i});
     });
-    session.beginTransform(TransformMode::Grab, {kWidth / 2.0, kHeight / 2.0}, camera, viewport);
+    session.sculpt().beginTransform(TransformMode::Grab, {kWidth / 2.0, kHeight / 2.0}, camera, viewport);
   }
   void drawFrame(Gl& gl) {
     gl.target->bindForDrawing();
@@ -179,18 +179,18 @@ void BM_GrabToUpload(benchmark::State& state) {
   Gl& gl = Gl::get();
   Editing e(referenceScene());
   if (!e.ok) return state.SkipWithError(e.session.error().c_str());
-  e.session.setFrame(30);
+  e.session.sculpt().setFrame(30);
   e.beginGrab();
-  const FrameOutput& out = e.session.output();
+  const FrameOutput& out = e.session.view().output();
   const std::size_t bytes = static_cast<std::size_t>(out.positions.size() + out.normals.size()) * sizeof(float);
   std::vector<char> a(bytes, 1), b(bytes);
   double grab = 0, evaluate = 0, upload = 0, copy = 0;
   int i = 0;
-  gl.renderer->setTopology(kSlotSurface, e.session.triangles(), e.session.topologyVersion());
+  gl.renderer->setTopology(kSlotSurface, e.session.view().triangles(), e.session.view().surfaceRevision());
   for (auto _ : state) {
     const auto t0 = Clock::now();
-    e.session.tool().setMouse({kWidth / 2.0 + 3 * (i % 20), kHeight / 2.0 - 2 * (i % 20)});
-    e.session.updateTransform();
+    e.session.sculpt().tool().setMouse({kWidth / 2.0 + 3 * (i % 20), kHeight / 2.0 - 2 * (i % 20)});
+    e.session.sculpt().updateTransform();
     const auto t1 = Clock::now();
     gl.renderer->upload(kSlotSurface, out.positions, out.normals, out.positionsVersion);
     sqgl::glFinish();
@@ -204,7 +204,7 @@ void BM_GrabToUpload(benchmark::State& state) {
     copy += ms(t3 - t2);
     ++i;
   }
-  e.session.cancelTransform();
+  e.session.sculpt().cancelTransform();
   state.counters["grab_ms"] = grab / i;
   state.counters["evaluate_ms"] = evaluate / i;
   state.counters["upload_ms"] = upload / i;
@@ -218,20 +218,20 @@ void BM_Playback(benchmark::State& state) {
   Editing e(referenceScene());
   if (!e.ok) return state.SkipWithError(e.session.error().c_str());
   const int level = static_cast<int>(state.range(0));
-  if (!e.session.setDisplay({level, e.session.display().limit}, false))
+  if (!e.session.view().setDisplay({level, e.session.view().display().limit}, false))
     return state.SkipWithError(e.session.error().c_str());
   int f = 0;
   const auto start = Clock::now();
   for (auto _ : state) {
-    e.session.setFrame(1 + (f++ % kFrames));
+    e.session.sculpt().setFrame(1 + (f++ % kFrames));
     e.session.evaluate();
     e.drawFrame(gl);
   }
   const double fps = f / std::chrono::duration<double>(Clock::now() - start).count();
   state.counters["fps"] = fps;
-  state.counters["shown_pct"] = 100.0 * std::min(1.0, fps / e.session.timeline().fps());
+  state.counters["shown_pct"] = 100.0 * std::min(1.0, fps / e.session.view().timeline().fps());
   state.counters["level"] = level;
-  state.counters["vertices"] = static_cast<double>(e.session.output().positions.rows());
+  state.counters["vertices"] = static_cast<double>(e.session.view().output().positions.rows());
 }
 
 void BM_PlaybackLowered(benchmark::State& state) {
@@ -240,22 +240,22 @@ void BM_PlaybackLowered(benchmark::State& state) {
   Editing e(referenceScene());
   if (!e.ok) return state.SkipWithError(e.session.error().c_str());
   const int level = static_cast<int>(state.range(0));
-  if (!e.session.setDisplay({level, e.session.display().limit}, false))
+  if (!e.session.view().setDisplay({level, e.session.view().display().limit}, false))
     return state.SkipWithError(e.session.error().c_str());
-  e.session.setMotionPolicy(MotionPolicy::LowerLevel, 1);
-  e.session.timeline().togglePlay();
+  e.session.view().setMotionPolicy(MotionPolicy::LowerLevel, 1);
+  e.session.view().timeline().togglePlay();
   int f = 0;
   const auto start = Clock::now();
   for (auto _ : state) {
-    e.session.tick(1.0 / e.session.timeline().fps());
+    e.session.sculpt().tick(1.0 / e.session.view().timeline().fps());
     e.drawFrame(gl);
     ++f;
   }
   const double fps = f / std::chrono::duration<double>(Clock::now() - start).count();
   state.counters["fps"] = fps;
-  state.counters["shown_pct"] = 100.0 * std::min(1.0, fps / e.session.timeline().fps());
-  state.counters["shown_level"] = e.session.shownLevel();
-  e.session.timeline().stop();
+  state.counters["shown_pct"] = 100.0 * std::min(1.0, fps / e.session.view().timeline().fps());
+  state.counters["shown_level"] = e.session.view().shownLevel();
+  e.session.view().timeline().stop();
 }
 
 void BM_BallEditing(benchmark::State& state) {
@@ -265,18 +265,18 @@ void BM_BallEditing(benchmark::State& state) {
   if (!probe.open(SQUASHPOSE_SOURCE_DIR "/assets/ball/ball.json")) return state.SkipWithError(probe.error().c_str());
   Editing e(probe.scene());
   if (!e.ok) return state.SkipWithError(e.session.error().c_str());
-  e.session.setFrame(15);
+  e.session.sculpt().setFrame(15);
   e.beginGrab();
   int i = 0;
   const auto start = Clock::now();
   for (auto _ : state) {
-    e.session.tool().setMouse({kWidth / 2.0 + 3 * (i % 20), kHeight / 2.0 - 2 * (i % 20)});
-    e.session.updateTransform();
+    e.session.sculpt().tool().setMouse({kWidth / 2.0 + 3 * (i % 20), kHeight / 2.0 - 2 * (i % 20)});
+    e.session.sculpt().updateTransform();
     e.drawFrame(gl);
     ++i;
   }
   const double fps = i / std::chrono::duration<double>(Clock::now() - start).count();
-  e.session.cancelTransform();
+  e.session.sculpt().cancelTransform();
   state.counters["fps"] = fps;
   state.counters["floor_ok"] = fps > 30.0 ? 1 : 0;
 }

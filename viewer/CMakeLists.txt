@@ -1,31 +1,34 @@
 # squashpose-viewer, the authoring viewer. Three layers, one folder each:
 #   viewer/core/ squashpose_viewer_core: camera, selection, tools, undo,
-#                timeline, the editing session. No GL, no window: unit-tested
-#                without a GPU.
+#                timeline, the editing session (Document, FrameView, Sculpt).
+#                No GL, no window: unit-tested without a GPU.
 #   viewer/gl/   squashpose_viewer_gl: the OpenGL 3.3 core renderer behind
 #                the small interface of viewer/core/renderer.h, and PNG capture.
-#   viewer/app/  the executable: GLFW window, Dear ImGui panels, input mapping.
+#   viewer/app/  the executable: GLFW window, Dear ImGui panels (one file each),
+#                input mapping.
 # A new source file goes into its list here (headers too, so IDEs see them).
 add_library(squashpose_viewer_core STATIC
+  core/cached.h
   core/camera.cpp core/camera.h
   core/controller.cpp core/controller.h
+  core/document.cpp core/document.h
+  core/document_save.cpp
+  core/document_structure.cpp
   core/edit_state.h
+  core/frame_view.cpp core/frame_view.h
+  core/frame_view_shot.cpp
   core/instance_edits.cpp core/instance_edits.h
   core/mesh_volume.cpp core/mesh_volume.h
   core/motion_policy.h
   core/overlay_geometry.cpp core/overlay_geometry.h
   core/pivot.cpp core/pivot.h
   core/renderer.h
+  core/sculpt.cpp core/sculpt.h
+  core/sculpt_item.cpp
   core/selection.cpp core/selection.h
   core/session.cpp core/session.h
-  core/session_caches.h
-  core/session_edits.cpp
-  core/session_evaluation.cpp
-  core/session_item.cpp
-  core/session_save.cpp
-  core/session_structure.cpp
-  core/session_views.cpp
   core/stats_line.cpp core/stats_line.h
+  core/status.h
   core/timeline.cpp core/timeline.h
   core/transform_tool.cpp core/transform_tool.h
   core/undo_stack.h
@@ -78,14 +81,23 @@ squashpose_target_options(squashpose_viewer_gl)
 
 add_executable(squashpose-viewer
   app/app_options.cpp app/app_options.h
+  app/carrier_panel.cpp app/carrier_panel.h
   app/channels_panel.cpp app/channels_panel.h
+  app/display_panel.cpp app/display_panel.h
+  app/file_dialogs.cpp app/file_dialogs.h
   app/imgui_helpers.h
+  app/instances_panel.cpp app/instances_panel.h
   app/item_panel.cpp app/item_panel.h
   app/key_map.cpp app/key_map.h
   app/layers_panel.cpp app/layers_panel.h
   app/main.cpp
+  app/menu_bar.cpp app/menu_bar.h
   app/panels.cpp app/panels.h
+  app/pose_space_panel.cpp app/pose_space_panel.h
+  app/sculpt_panel.cpp app/sculpt_panel.h
+  app/shot_panel.cpp app/shot_panel.h
   app/viewer_app.cpp app/viewer_app.h
+  app/viewport_overlays.cpp app/viewport_overlays.h
   app/widget_hooks.cpp app/widget_hooks.h)
 target_link_libraries(squashpose-viewer PRIVATE squashpose::viewer_gl squashpose_imgui_backends
   Threads::Threads)

@@ -26,7 +26,7 @@ struct Rig {
   }
   // The screen position of a pickable point (the first one facing the camera).
   int visiblePoint(Eigen::Vector2d* at) {
-    const auto pts = session.pickablePoints(camera, controller.viewport(), false);
+    const auto pts = session.sculpt().pickablePoints(camera, controller.viewport(), false);
     for (int i = 0; i < static_cast<int>(pts.size()); ++i)
       if (pts[i].pickable && pickNearest(pts, pts[i].pixel, 12) == i) {
         *at = pts[i].pixel;
@@ -48,19 +48,19 @@ TEST(ViewerController, ClickSelectsShiftClickTogglesAllAndNone) {
   ASSERT_GE(v, 0);
   r.controller.mouseButton(MouseButton::Left, true, at, kNone);
   r.controller.mouseButton(MouseButton::Left, false, at, kNone);
-  EXPECT_EQ(r.session.selection().indices(), std::vector<int>{v});
+  EXPECT_EQ(r.session.sculpt().selection().indices(), std::vector<int>{v});
   r.controller.mouseButton(MouseButton::Left, true, at, kShift);
   r.controller.mouseButton(MouseButton::Left, false, at, kShift);
-  EXPECT_TRUE(r.session.selection().empty());
+  EXPECT_TRUE(r.session.sculpt().selection().empty());
   r.controller.key(Key::A, kNone);
-  EXPECT_EQ(r.session.selection().count(), r.session.carrierPointCount());
+  EXPECT_EQ(r.session.sculpt().selection().count(), r.session.view().carrierPointCount());
   r.controller.key(Key::A, kAlt);
-  EXPECT_TRUE(r.session.selection().empty());
+  EXPECT_TRUE(r.session.sculpt().selection().empty());
   // A click on empty space clears.
   r.controller.key(Key::A, kNone);
   r.controller.mouseButton(MouseButton::Left, true, {2, 2}, kNone);
   r.controller.mouseButton(MouseButton::Left, false, {2, 2}, kNone);
-  EXPECT_TRUE(r.session.selection().empty());
+  EXPECT_TRUE(r.session.sculpt().selection().empty());
 }
 
 TEST(ViewerController, BoxSelect) {
@@ -71,78 +71,78 @@ TEST(ViewerController, BoxSelect) {
   r.controller.mouseMove({400, 600});
   EXPECT_TRUE(r.controller.boxActive());
   r.controller.mouseButton(MouseButton::Left, false, {400, 600}, kNone);
-  const int n = r.session.selection().count();
+  const int n = r.session.sculpt().selection().count();
   EXPECT_GT(n, 0);
-  EXPECT_LT(n, r.session.carrierPointCount());
-  for (int i : r.session.selection().indices()) EXPECT_LE(r.session.pickablePoints(r.camera, r.controller.viewport(), false)[i].pixel.x(), 400);
+  EXPECT_LT(n, r.session.view().carrierPointCount());
+  for (int i : r.session.sculpt().selection().indices()) EXPECT_LE(r.session.sculpt().pickablePoints(r.camera, r.controller.viewport(), false)[i].pixel.x(), 400);
 }
 
 TEST(ViewerController, GrabWithAxisAndTypedDistanceThenStoreUndoRedo) {
   Rig r;
-  r.session.setFrame(9);
+  r.session.sculpt().setFrame(9);
   Eigen::Vector2d at;
   const int v = r.visiblePoint(&at);
   r.controller.mouseButton(MouseButton::Left, true, at, kNone);
   r.controller.mouseButton(MouseButton::Left, false, at, kNone);
-  const double y0 = r.session.carrierWorld()(v, 1);
+  const double y0 = r.session.view().carrierWorld()(v, 1);
   r.controller.key(Key::G, kNone);
-  ASSERT_TRUE(r.session.tool().active());
+  ASSERT_TRUE(r.session.sculpt().tool().active());
   r.controller.key(Key::Y, kNone);
   r.type("0.25");
   EXPECT_NE(r.controller.headerText().find("0.25"), std::string::npos) << r.controller.headerText();
   r.controller.key(Key::Enter, kNone);
-  EXPECT_FALSE(r.session.tool().active());
-  EXPECT_NEAR(r.session.carrierWorld()(v, 1), y0 + 0.25, 1e-9);
+  EXPECT_FALSE(r.session.sculpt().tool().active());
+  EXPECT_NEAR(r.session.view().carrierWorld()(v, 1), y0 + 0.25, 1e-9);
   r.controller.key(Key::I, kNone);
-  EXPECT_EQ(r.session.scene().layers[0].instances.size(), 2u);
+  EXPECT_EQ(r.session.document().scene().layers[0].instances.size(), 2u);
   r.controller.key(Key::Z, kCtrl);
-  EXPECT_EQ(r.session.scene().layers[0].instances.size(), 1u);
+  EXPECT_EQ(r.session.document().scene().layers[0].instances.size(), 1u);
   r.controller.key(Key::Z, kCtrlShift);
-  EXPECT_EQ(r.session.scene().layers[0].instances.size(), 2u);
+  EXPECT_EQ(r.session.document().scene().layers[0].instances.size(), 2u);
 }
 
 TEST(ViewerController, RRotatesTheSelectionByTypedDegrees) {
   Rig r;
   r.controller.key(Key::A, kNone);
-  const Points3d before = r.session.carrierWorld();
+  const Points3d before = r.session.view().carrierWorld();
   const Eigen::Vector3d median = before.colwise().mean().transpose();
   r.controller.mouseMove({400, 300});
   EXPECT_TRUE(r.controller.key(Key::R, kNone));
-  ASSERT_TRUE(r.session.tool().active());
-  EXPECT_EQ(r.session.tool().mode(), TransformMode::Rotate);
+  ASSERT_TRUE(r.session.sculpt().tool().active());
+  EXPECT_EQ(r.session.sculpt().tool().mode(), TransformMode::Rotate);
   r.type("90");
   EXPECT_NE(r.controller.headerText().find("Rotate  90 deg (typed) about the view"), std::string::npos);
   r.controller.key(Key::Enter, kNone);
   // The camera looks down -Z: a quarter turn counter-clockwise on screen is
   // (x, y) -> (-y, x) about the median, z unchanged.
-  const Points3d& after = r.session.carrierWorld();
+  const Points3d& after = r.session.view().carrierWorld();
   for (Eigen::Index v = 0; v < before.rows(); ++v) {
     const Eigen::Vector3d d = before.row(v).transpose() - median;
     EXPECT_NEAR(after(v, 0), median.x() - d.y(), 1e-9);
     EXPECT_NEAR(after(v, 1), median.y() + d.x(), 1e-9);
     EXPECT_NEAR(after(v, 2), before(v, 2), 1e-9);
   }
-  EXPECT_TRUE(r.session.editPending());
+  EXPECT_TRUE(r.session.sculpt().editPending());
   r.controller.key(Key::Z, kCtrl);
-  EXPECT_TRUE(r.session.carrierWorld().isApprox(before));
+  EXPECT_TRUE(r.session.view().carrierWorld().isApprox(before));
 }
 
 TEST(ViewerController, EscapeAndRightClickCancel) {
   Rig r;
   r.controller.key(Key::A, kNone);
-  const Points3d before = r.session.carrierWorld();
+  const Points3d before = r.session.view().carrierWorld();
   r.controller.mouseMove({400, 300});
   r.controller.key(Key::S, kNone);
   r.controller.mouseMove({600, 300});
-  EXPECT_FALSE(r.session.carrierWorld().isApprox(before));
+  EXPECT_FALSE(r.session.view().carrierWorld().isApprox(before));
   r.controller.key(Key::Escape, kNone);
-  EXPECT_TRUE(r.session.carrierWorld().isApprox(before));
+  EXPECT_TRUE(r.session.view().carrierWorld().isApprox(before));
   r.controller.key(Key::G, kNone);
   r.controller.mouseMove({500, 200});
   r.controller.mouseButton(MouseButton::Right, true, {500, 200}, kNone);
-  EXPECT_FALSE(r.session.tool().active());
-  EXPECT_TRUE(r.session.carrierWorld().isApprox(before));
-  EXPECT_FALSE(r.session.editPending());
+  EXPECT_FALSE(r.session.sculpt().tool().active());
+  EXPECT_TRUE(r.session.view().carrierWorld().isApprox(before));
+  EXPECT_FALSE(r.session.sculpt().editPending());
 }
 
 TEST(ViewerController, LeftClickConfirmsAndWheelSetsProportionalRadius) {
@@ -152,48 +152,48 @@ TEST(ViewerController, LeftClickConfirmsAndWheelSetsProportionalRadius) {
   r.controller.mouseButton(MouseButton::Left, true, at, kNone);
   r.controller.mouseButton(MouseButton::Left, false, at, kNone);
   r.controller.key(Key::O, kNone);
-  EXPECT_TRUE(r.session.proportional().enabled);
-  const double radius = r.session.proportional().radius;
+  EXPECT_TRUE(r.session.sculpt().proportional().enabled);
+  const double radius = r.session.sculpt().proportional().radius;
   r.controller.key(Key::G, kNone);
   r.controller.scroll(2, kNone);
-  EXPECT_GT(r.session.tool().proportional().radius, radius);
+  EXPECT_GT(r.session.sculpt().tool().proportional().radius, radius);
   r.controller.mouseMove(at + Eigen::Vector2d(0, -30));
   r.controller.mouseButton(MouseButton::Left, true, at + Eigen::Vector2d(0, -30), kNone);
-  EXPECT_FALSE(r.session.tool().active());
-  EXPECT_TRUE(r.session.editPending());
-  EXPECT_GT(r.session.proportional().radius, radius);  // the radius sticks for the next move
+  EXPECT_FALSE(r.session.sculpt().tool().active());
+  EXPECT_TRUE(r.session.sculpt().editPending());
+  EXPECT_GT(r.session.sculpt().proportional().radius, radius);  // the radius sticks for the next move
 }
 
 TEST(ViewerController, TimelineKeys) {
   Rig r;
-  r.session.setFrame(5);
-  ASSERT_TRUE(r.session.storeNullInstance());  // instances at 1 and 5
-  r.session.setFrame(9);
-  ASSERT_TRUE(r.session.storeNullInstance());  // and 9
+  r.session.sculpt().setFrame(5);
+  ASSERT_TRUE(r.session.sculpt().storeNullInstance());  // instances at 1 and 5
+  r.session.sculpt().setFrame(9);
+  ASSERT_TRUE(r.session.sculpt().storeNullInstance());  // and 9
   r.controller.key(Key::Left, kNone);
-  EXPECT_EQ(r.session.frame(), 8);
+  EXPECT_EQ(r.session.view().frame(), 8);
   r.controller.key(Key::Left, kShift);
-  EXPECT_EQ(r.session.frame(), 5);
+  EXPECT_EQ(r.session.view().frame(), 5);
   r.controller.key(Key::Right, kShift);
-  EXPECT_EQ(r.session.frame(), 9);
+  EXPECT_EQ(r.session.view().frame(), 9);
   r.controller.key(Key::Space, kNone);
-  EXPECT_TRUE(r.session.timeline().playing());
+  EXPECT_TRUE(r.session.view().timeline().playing());
   r.controller.update(2.0 / 24 + 1e-6);
-  EXPECT_EQ(r.session.frame(), 11);
+  EXPECT_EQ(r.session.view().frame(), 11);
   r.controller.key(Key::Space, kNone);
-  EXPECT_FALSE(r.session.timeline().playing());
+  EXPECT_FALSE(r.session.view().timeline().playing());
 }
 
 TEST(ViewerController, DeleteRemovesTheChosenOrTheFramesInstance) {
   Rig r;
-  r.session.setFrame(5);
+  r.session.sculpt().setFrame(5);
   r.controller.key(Key::I, kShift);
-  EXPECT_EQ(r.session.scene().layers[0].instances.size(), 2u);
+  EXPECT_EQ(r.session.document().scene().layers[0].instances.size(), 2u);
   r.controller.key(Key::Delete, kNone);  // the instance at this frame
-  EXPECT_EQ(r.session.scene().layers[0].instances.size(), 1u);
+  EXPECT_EQ(r.session.document().scene().layers[0].instances.size(), 1u);
   r.controller.chosenInstance = 0;
   r.controller.key(Key::Delete, kNone);
-  EXPECT_TRUE(r.session.scene().layers[0].instances.empty());
+  EXPECT_TRUE(r.session.document().scene().layers[0].instances.empty());
 }
 
 TEST(ViewerController, CameraDragsAndFraming) {
@@ -213,12 +213,12 @@ TEST(ViewerController, CameraDragsAndFraming) {
   r.controller.mouseMove({400, 340});
   r.controller.mouseButton(MouseButton::Left, false, {400, 340}, kAlt);
   EXPECT_NE(r.camera.pitch, pitch);
-  EXPECT_TRUE(r.session.selection().empty());  // Alt+drag orbits, does not select
+  EXPECT_TRUE(r.session.sculpt().selection().empty());  // Alt+drag orbits, does not select
   const double d = r.camera.distance;
   r.controller.scroll(1, kNone);
   EXPECT_LT(r.camera.distance, d);
   r.controller.key(Key::F, kNone);
-  EXPECT_TRUE(r.camera.target.isApprox(r.session.currentBounds().center(), 1e-9));
+  EXPECT_TRUE(r.camera.target.isApprox(r.session.view().currentBounds().center(), 1e-9));
 }
 
 TEST(ViewerController, ComparisonAndXrayToggles) {

@@ -33,33 +33,33 @@ const char* kTurnedScene = R"({
 
 /// World position of rest vertex `v` under kTurnedScene's M = T·R·S.
 Eigen::Vector3d turnedWorld(const Session& s, int v) {
-  const Eigen::Vector3d p = s.scene().cage.restPositions.row(v);
+  const Eigen::Vector3d p = s.document().scene().cage.restPositions.row(v);
   // Ry(90°): (x, y, z) -> (z, y, -x), after scaling x by 2.
   return Eigen::Vector3d(1, 2, 3) + Eigen::Vector3d(p.z(), p.y(), -2 * p.x());
 }
 
 void grabY(Session& s, const std::string& typed) {
   OrbitCamera cam;
-  cam.frame(s.currentBounds(), kView.aspect());
-  s.beginTransform(TransformMode::Grab, {400, 300}, cam, kView);
-  ASSERT_TRUE(s.tool().active());
-  s.tool().toggleAxis(Axis::Y);
-  for (char c : typed) s.tool().typeCharacter(c);
-  s.updateTransform();
-  s.confirmTransform();
+  cam.frame(s.view().currentBounds(), kView.aspect());
+  s.sculpt().beginTransform(TransformMode::Grab, {400, 300}, cam, kView);
+  ASSERT_TRUE(s.sculpt().tool().active());
+  s.sculpt().tool().toggleAxis(Axis::Y);
+  for (char c : typed) s.sculpt().tool().typeCharacter(c);
+  s.sculpt().updateTransform();
+  s.sculpt().confirmTransform();
 }
 
 /// Rest vertex `vertex` under the bounce's linear translation: y 2 at frame 1 to 0.5 at frame 9.
 Eigen::Vector3d bounceOriginal(const Session& s, int frame, int vertex) {
-  Eigen::Vector3d p = s.scene().cage.restPositions.row(vertex).transpose();
+  Eigen::Vector3d p = s.document().scene().cage.restPositions.row(vertex).transpose();
   p.y() += 2.0 - 1.5 * (frame - 1) / 8.0;
   return p;
 }
 
 int topVertex(const Session& s) {
   int best = 0;
-  for (int i = 0; i < s.carrierWorld().rows(); ++i)
-    if (s.carrierWorld()(i, 1) > s.carrierWorld()(best, 1)) best = i;
+  for (int i = 0; i < s.view().carrierWorld().rows(); ++i)
+    if (s.view().carrierWorld()(i, 1) > s.view().carrierWorld()(best, 1)) best = i;
   return best;
 }
 
@@ -69,118 +69,118 @@ TEST(ViewerSessionItem, TheTypedMedianMovesTheSelectionThereInOneStep) {
   Session s;
   ASSERT_TRUE(s.setScene(scene::parseScene(kTurnedScene, fixtures::sourceDir() + "/assets/cages/turned.json")))
       << s.error();
-  EXPECT_FALSE(s.selectionMedian());
+  EXPECT_FALSE(s.sculpt().selectionMedian());
   const std::vector<int> picked{0, 3, 7};
-  s.changeSelection([&](Selection& sel) { sel.add(picked); });
+  s.sculpt().changeSelection([&](Selection& sel) { sel.add(picked); });
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (int v : picked) mean += turnedWorld(s, v) / 3.0;
-  ASSERT_TRUE(s.selectionMedian());
-  EXPECT_LT((*s.selectionMedian() - mean).norm(), 1e-12);
+  ASSERT_TRUE(s.sculpt().selectionMedian());
+  EXPECT_LT((*s.sculpt().selectionMedian() - mean).norm(), 1e-12);
 
   const Eigen::Vector3d offset(0.25, -0.5, 0.125);
-  const Points3d before = s.carrierWorld();
-  ASSERT_TRUE(s.setSelectionMedian(mean + offset));
-  EXPECT_TRUE(s.editPending());
-  EXPECT_LT((*s.selectionMedian() - (mean + offset)).norm(), 1e-12);
+  const Points3d before = s.view().carrierWorld();
+  ASSERT_TRUE(s.sculpt().setSelectionMedian(mean + offset));
+  EXPECT_TRUE(s.sculpt().editPending());
+  EXPECT_LT((*s.sculpt().selectionMedian() - (mean + offset)).norm(), 1e-12);
   for (int v = 0; v < before.rows(); ++v) {
     const bool moved = std::find(picked.begin(), picked.end(), v) != picked.end();
     const Eigen::Vector3d expected = turnedWorld(s, v) + (moved ? offset : Eigen::Vector3d::Zero());
-    EXPECT_LT((s.carrierWorld().row(v).transpose() - expected).norm(), 1e-12) << v;
+    EXPECT_LT((s.view().carrierWorld().row(v).transpose() - expected).norm(), 1e-12) << v;
   }
   // Stored, the instance's sculpt is object-local: the offset undone by R·S.
-  ASSERT_TRUE(s.storeInstance()) << s.error();
-  const scene::PoseInstance& inst = s.scene().layers[0].instances[0];
-  const Eigen::Vector3d local = inst.shape.row(picked[0]).transpose() - s.scene().cage.restPositions.row(picked[0]).transpose();
+  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
+  const scene::PoseInstance& inst = s.document().scene().layers[0].instances[0];
+  const Eigen::Vector3d local = inst.shape.row(picked[0]).transpose() - s.document().scene().cage.restPositions.row(picked[0]).transpose();
   EXPECT_LT((local - Eigen::Vector3d(-0.0625, -0.5, 0.25)).norm(), 1e-12) << local.transpose();
 
-  ASSERT_TRUE(s.undo());  // the store
-  ASSERT_TRUE(s.undo());  // the median: one step
-  EXPECT_FALSE(s.editPending());
-  EXPECT_LT((s.carrierWorld() - before).norm(), 1e-12);
-  ASSERT_TRUE(s.undo());  // the selection
-  EXPECT_FALSE(s.canUndo());
+  ASSERT_TRUE(s.document().undo());  // the store
+  ASSERT_TRUE(s.document().undo());  // the median: one step
+  EXPECT_FALSE(s.sculpt().editPending());
+  EXPECT_LT((s.view().carrierWorld() - before).norm(), 1e-12);
+  ASSERT_TRUE(s.document().undo());  // the selection
+  EXPECT_FALSE(s.document().canUndo());
   // Nothing selected: nothing to move.
-  EXPECT_FALSE(s.setSelectionMedian(mean));
+  EXPECT_FALSE(s.sculpt().setSelectionMedian(mean));
 }
 
 TEST(ViewerSessionItem, ResetPutsTheSelectionBackToTheAnimationAlone) {
   Session s;
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
   // A squash stored at the contact frame (9) with every vertex moved down.
-  s.setFrame(9);
-  s.changeSelection([](Selection& sel) { sel.selectAll(); });
+  s.sculpt().setFrame(9);
+  s.sculpt().changeSelection([](Selection& sel) { sel.selectAll(); });
   grabY(s, "-0.2");
-  ASSERT_TRUE(s.storeInstance()) << s.error();
-  s.setFrame(8);  // the blend is there too
+  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
+  s.sculpt().setFrame(8);  // the blend is there too
   const int v = topVertex(s);
-  ASSERT_GT((s.carrierWorld().row(v).transpose() - bounceOriginal(s, 8, v)).norm(), 1e-3);
-  s.changeSelection([&](Selection& sel) { sel.selectOnly(v); });
-  const Points3d blended = s.carrierWorld();
-  ASSERT_TRUE(s.resetSelectionToOriginal());
-  EXPECT_TRUE(s.editPending());
-  EXPECT_LT((s.carrierWorld().row(v).transpose() - bounceOriginal(s, 8, v)).norm(), 1e-12);
+  ASSERT_GT((s.view().carrierWorld().row(v).transpose() - bounceOriginal(s, 8, v)).norm(), 1e-3);
+  s.sculpt().changeSelection([&](Selection& sel) { sel.selectOnly(v); });
+  const Points3d blended = s.view().carrierWorld();
+  ASSERT_TRUE(s.sculpt().resetSelectionToOriginal());
+  EXPECT_TRUE(s.sculpt().editPending());
+  EXPECT_LT((s.view().carrierWorld().row(v).transpose() - bounceOriginal(s, 8, v)).norm(), 1e-12);
   for (int w = 0; w < blended.rows(); ++w)
     if (w != v) {
-      EXPECT_EQ(s.carrierWorld().row(w), blended.row(w)) << w;
+      EXPECT_EQ(s.view().carrierWorld().row(w), blended.row(w)) << w;
     }
-  ASSERT_TRUE(s.storeInstance()) << s.error();
-  EXPECT_LT((s.scene().layers[0].instances.back().shape.row(v) - s.scene().cage.restPositions.row(v)).norm(), 1e-12);
-  ASSERT_TRUE(s.undo());
-  ASSERT_TRUE(s.undo());
-  EXPECT_FALSE(s.editPending());
-  EXPECT_EQ(s.carrierWorld(), blended);
+  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
+  EXPECT_LT((s.document().scene().layers[0].instances.back().shape.row(v) - s.document().scene().cage.restPositions.row(v)).norm(), 1e-12);
+  ASSERT_TRUE(s.document().undo());
+  ASSERT_TRUE(s.document().undo());
+  EXPECT_FALSE(s.sculpt().editPending());
+  EXPECT_EQ(s.view().carrierWorld(), blended);
 }
 
 TEST(ViewerSessionItem, ANewInstanceStartsFromTheBlendOrTheOriginal) {
   Session s;
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
-  EXPECT_EQ(s.sculptStart(), Session::SculptStart::CurrentBlend);  // as before the choice existed
-  s.setFrame(9);
-  s.changeSelection([](Selection& sel) { sel.selectAll(); });
+  EXPECT_EQ(s.sculpt().start(), Sculpt::Start::CurrentBlend);  // as before the choice existed
+  s.sculpt().setFrame(9);
+  s.sculpt().changeSelection([](Selection& sel) { sel.selectAll(); });
   grabY(s, "-0.2");
-  ASSERT_TRUE(s.storeInstance()) << s.error();
+  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
 
   // Current blend: a move at frame 7 starts from what the layer gives there.
-  s.setFrame(7);
-  const Points3d blend7 = s.carrierWorld();
+  s.sculpt().setFrame(7);
+  const Points3d blend7 = s.view().carrierWorld();
   const int v = topVertex(s);
-  s.changeSelection([&](Selection& sel) { sel.selectOnly(v); });
+  s.sculpt().changeSelection([&](Selection& sel) { sel.selectOnly(v); });
   grabY(s, "0.1");
-  EXPECT_NEAR(s.carrierWorld()(v, 1), blend7(v, 1) + 0.1, 1e-12);
+  EXPECT_NEAR(s.view().carrierWorld()(v, 1), blend7(v, 1) + 0.1, 1e-12);
   const int other = v == 0 ? 1 : 0;
-  EXPECT_EQ(s.carrierWorld().row(other), blend7.row(other));
-  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.view().carrierWorld().row(other), blend7.row(other));
+  ASSERT_TRUE(s.document().undo());
 
   // Original: the same move starts from the undeformed shape at this frame.
-  s.setSculptStart(Session::SculptStart::Original);
-  EXPECT_EQ(s.carrierWorld(), blend7);  // choosing changes nothing shown
+  s.sculpt().setStart(Sculpt::Start::Original);
+  EXPECT_EQ(s.view().carrierWorld(), blend7);  // choosing changes nothing shown
   grabY(s, "0.1");
-  EXPECT_LT((s.carrierWorld().row(v).transpose() - (bounceOriginal(s, 7, v) + Eigen::Vector3d(0, 0.1, 0))).norm(), 1e-12);
-  EXPECT_LT((s.carrierWorld().row(other).transpose() - bounceOriginal(s, 7, other)).norm(), 1e-12);
-  ASSERT_TRUE(s.undo());
-  EXPECT_EQ(s.carrierWorld(), blend7);
+  EXPECT_LT((s.view().carrierWorld().row(v).transpose() - (bounceOriginal(s, 7, v) + Eigen::Vector3d(0, 0.1, 0))).norm(), 1e-12);
+  EXPECT_LT((s.view().carrierWorld().row(other).transpose() - bounceOriginal(s, 7, other)).norm(), 1e-12);
+  ASSERT_TRUE(s.document().undo());
+  EXPECT_EQ(s.view().carrierWorld(), blend7);
 
   // A cancelled move shows the blend again.
   {
     OrbitCamera cam;
-    cam.frame(s.currentBounds(), kView.aspect());
-    s.beginTransform(TransformMode::Grab, {400, 300}, cam, kView);
-    s.cancelTransform();
+    cam.frame(s.view().currentBounds(), kView.aspect());
+    s.sculpt().beginTransform(TransformMode::Grab, {400, 300}, cam, kView);
+    s.sculpt().cancelTransform();
   }
-  EXPECT_FALSE(s.editPending());
-  EXPECT_EQ(s.carrierWorld(), blend7);
+  EXPECT_FALSE(s.sculpt().editPending());
+  EXPECT_EQ(s.view().carrierWorld(), blend7);
 
   // I without an edit stores the original there; at a frame with an instance
   // the sculpt starts from that instance's shape as the rig gives it.
-  ASSERT_TRUE(s.storeInstance()) << s.error();
-  const scene::PoseInstance& at7 = s.scene().layers[0].instances.back();
+  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
+  const scene::PoseInstance& at7 = s.document().scene().layers[0].instances.back();
   ASSERT_EQ(at7.frame, 7);
-  EXPECT_LT((at7.shape - s.scene().cage.restPositions).norm(), 1e-12);
-  s.setFrame(9);
-  const Points3d squash = s.carrierWorld();
-  s.changeSelection([&](Selection& sel) { sel.selectOnly(v); });
+  EXPECT_LT((at7.shape - s.document().scene().cage.restPositions).norm(), 1e-12);
+  s.sculpt().setFrame(9);
+  const Points3d squash = s.view().carrierWorld();
+  s.sculpt().changeSelection([&](Selection& sel) { sel.selectOnly(v); });
   grabY(s, "0.1");
-  EXPECT_EQ(s.carrierWorld().row(other), squash.row(other));
+  EXPECT_EQ(s.view().carrierWorld().row(other), squash.row(other));
 }
 
 // The window's warnings are the library's list, out-of-shot instances included.
@@ -194,7 +194,7 @@ TEST(ViewerSessionItem, WarningsAreTheShotsWarnings) {
   Session s;
   ASSERT_TRUE(s.setScene(scene)) << s.error();
   bool named = false;
-  for (const std::string& w : s.warnings()) named = named || (w.find("late") != std::string::npos && w.find("40") != std::string::npos);
+  for (const std::string& w : s.document().warnings()) named = named || (w.find("late") != std::string::npos && w.find("40") != std::string::npos);
   EXPECT_TRUE(named) << "no warning names the instance outside the shot";
-  EXPECT_EQ(s.warnings(), deformer::shotWarnings(s.scene(), s.rig()));
+  EXPECT_EQ(s.document().warnings(), deformer::shotWarnings(s.document().scene(), s.document().rig()));
 }

@@ -37,19 +37,19 @@ int quadCageVerticesAtLevel(const cage::Cage& cage, int level) {
 }
 
 void expectConsistentSurface(const Session& s) {
-  const int n = s.refiner().outputVertexCount();
-  ASSERT_EQ(s.output().positions.rows(), n);
-  const auto& tris = s.triangles();
+  const int n = s.view().refiner().outputVertexCount();
+  ASSERT_EQ(s.view().output().positions.rows(), n);
+  const auto& tris = s.view().triangles();
   ASSERT_FALSE(tris.empty());
   EXPECT_LT(*std::max_element(tris.begin(), tris.end()), static_cast<std::uint32_t>(n));
 }
 
 void openAtLevel(Session& s, int level) {
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
-  DisplaySettings d = s.display();
+  DisplaySettings d = s.view().display();
   d.level = level;
   d.limit = false;
-  ASSERT_TRUE(s.setDisplay(d, false)) << s.error();
+  ASSERT_TRUE(s.view().setDisplay(d, false)) << s.error();
 }
 
 }  // namespace
@@ -57,11 +57,11 @@ void openAtLevel(Session& s, int level) {
 TEST(ViewerMotion, SkipFramesKeepsTheDisplayLevelWhilePlaying) {
   Session s;
   openAtLevel(s, 3);
-  const int atThree = quadCageVerticesAtLevel(s.scene().cage, 3);
-  s.timeline().togglePlay();
-  s.tick(0.2);
-  EXPECT_EQ(s.shownLevel(), 3);
-  EXPECT_EQ(s.refiner().outputVertexCount(), atThree);
+  const int atThree = quadCageVerticesAtLevel(s.document().scene().cage, 3);
+  s.view().timeline().togglePlay();
+  s.sculpt().tick(0.2);
+  EXPECT_EQ(s.view().shownLevel(), 3);
+  EXPECT_EQ(s.view().refiner().outputVertexCount(), atThree);
   expectConsistentSurface(s);
 }
 
@@ -70,54 +70,54 @@ TEST(ViewerMotion, LowerLevelWhilePlayingAndBackWhenStopped) {
     SCOPED_TRACE(moving);
     Session s;
     openAtLevel(s, 3);
-    s.setFrame(5);
-    const Points3f idle = s.output().positions;
-    s.setMotionPolicy(MotionPolicy::LowerLevel, moving);
-    EXPECT_EQ(s.shownLevel(), 3) << "idle stays at the display level";
-    s.timeline().togglePlay();
-    s.tick(0.0);
-    EXPECT_EQ(s.shownLevel(), moving);
-    EXPECT_EQ(s.refiner().outputVertexCount(), quadCageVerticesAtLevel(s.scene().cage, moving));
+    s.sculpt().setFrame(5);
+    const Points3f idle = s.view().output().positions;
+    s.view().setMotionPolicy(MotionPolicy::LowerLevel, moving);
+    EXPECT_EQ(s.view().shownLevel(), 3) << "idle stays at the display level";
+    s.view().timeline().togglePlay();
+    s.sculpt().tick(0.0);
+    EXPECT_EQ(s.view().shownLevel(), moving);
+    EXPECT_EQ(s.view().refiner().outputVertexCount(), quadCageVerticesAtLevel(s.document().scene().cage, moving));
     expectConsistentSurface(s);
-    s.tick(1.0 / 24);
-    EXPECT_EQ(s.frame(), 6);
-    s.timeline().stop();
-    s.setFrame(5);
-    s.tick(0.0);
-    EXPECT_EQ(s.shownLevel(), 3);
-    EXPECT_EQ(s.refiner().outputVertexCount(), quadCageVerticesAtLevel(s.scene().cage, 3));
+    s.sculpt().tick(1.0 / 24);
+    EXPECT_EQ(s.view().frame(), 6);
+    s.view().timeline().stop();
+    s.sculpt().setFrame(5);
+    s.sculpt().tick(0.0);
+    EXPECT_EQ(s.view().shownLevel(), 3);
+    EXPECT_EQ(s.view().refiner().outputVertexCount(), quadCageVerticesAtLevel(s.document().scene().cage, 3));
     expectConsistentSurface(s);
-    EXPECT_EQ(s.output().positions, idle) << "back at the display level, the frame is as before playing";
+    EXPECT_EQ(s.view().output().positions, idle) << "back at the display level, the frame is as before playing";
   }
 }
 
 TEST(ViewerMotion, ScrubbingLowersTheLevelToo) {
   Session s;
   openAtLevel(s, 2);
-  s.setMotionPolicy(MotionPolicy::LowerLevel, 0);
-  s.timeline().setScrubbing(true);
-  s.tick(0.0);
-  EXPECT_EQ(s.shownLevel(), 0);
-  EXPECT_EQ(s.refiner().outputVertexCount(), s.scene().cage.vertexCount());
-  s.setFrame(9);
+  s.view().setMotionPolicy(MotionPolicy::LowerLevel, 0);
+  s.view().timeline().setScrubbing(true);
+  s.sculpt().tick(0.0);
+  EXPECT_EQ(s.view().shownLevel(), 0);
+  EXPECT_EQ(s.view().refiner().outputVertexCount(), s.document().scene().cage.vertexCount());
+  s.sculpt().setFrame(9);
   expectConsistentSurface(s);
-  s.timeline().setScrubbing(false);
-  s.tick(0.0);
-  EXPECT_EQ(s.shownLevel(), 2);
+  s.view().timeline().setScrubbing(false);
+  s.sculpt().tick(0.0);
+  EXPECT_EQ(s.view().shownLevel(), 2);
   expectConsistentSurface(s);
 }
 
 TEST(ViewerMotion, AMovingLevelNotBelowTheDisplayLevelChangesNothing) {
   Session s;
   openAtLevel(s, 1);
-  s.setMotionPolicy(MotionPolicy::LowerLevel, 1);
-  s.timeline().togglePlay();
-  s.tick(0.0);
-  EXPECT_EQ(s.shownLevel(), 1);
-  s.setMotionPolicy(MotionPolicy::LowerLevel, 4);
-  EXPECT_EQ(s.display().movingLevel, 4);
-  EXPECT_EQ(s.shownLevel(), 1);
-  EXPECT_EQ(s.refiner().outputVertexCount(), quadCageVerticesAtLevel(s.scene().cage, 1));
+  s.view().setMotionPolicy(MotionPolicy::LowerLevel, 1);
+  s.view().timeline().togglePlay();
+  s.sculpt().tick(0.0);
+  EXPECT_EQ(s.view().shownLevel(), 1);
+  s.view().setMotionPolicy(MotionPolicy::LowerLevel, 4);
+  EXPECT_EQ(s.view().display().movingLevel, 4);
+  EXPECT_EQ(s.view().shownLevel(), 1);
+  EXPECT_EQ(s.view().refiner().outputVertexCount(), quadCageVerticesAtLevel(s.document().scene().cage, 1));
 }
 
 // A display change while playing at the lowered level is the new display
@@ -125,27 +125,27 @@ TEST(ViewerMotion, AMovingLevelNotBelowTheDisplayLevelChangesNothing) {
 TEST(ViewerMotion, ADisplayChangeWhileLoweredIsKept) {
   Session s;
   openAtLevel(s, 3);
-  s.setMotionPolicy(MotionPolicy::LowerLevel, 1);
-  s.timeline().togglePlay();
-  s.tick(0.0);
-  ASSERT_EQ(s.shownLevel(), 1);
-  DisplaySettings d = s.display();
+  s.view().setMotionPolicy(MotionPolicy::LowerLevel, 1);
+  s.view().timeline().togglePlay();
+  s.sculpt().tick(0.0);
+  ASSERT_EQ(s.view().shownLevel(), 1);
+  DisplaySettings d = s.view().display();
   d.level = 2;
-  ASSERT_TRUE(s.setDisplay(d, false)) << s.error();
-  s.tick(0.0);
-  EXPECT_EQ(s.shownLevel(), 1);
-  s.timeline().stop();
-  s.tick(0.0);
-  EXPECT_EQ(s.shownLevel(), 2);
-  EXPECT_EQ(s.refiner().outputVertexCount(), quadCageVerticesAtLevel(s.scene().cage, 2));
+  ASSERT_TRUE(s.view().setDisplay(d, false)) << s.error();
+  s.sculpt().tick(0.0);
+  EXPECT_EQ(s.view().shownLevel(), 1);
+  s.view().timeline().stop();
+  s.sculpt().tick(0.0);
+  EXPECT_EQ(s.view().shownLevel(), 2);
+  EXPECT_EQ(s.view().refiner().outputVertexCount(), quadCageVerticesAtLevel(s.document().scene().cage, 2));
   expectConsistentSurface(s);
 }
 
 TEST(ViewerMotion, ThePolicyCarriesOverToTheNextScene) {
   Session s;
   openAtLevel(s, 3);
-  s.setMotionPolicy(MotionPolicy::LowerLevel, 1);
+  s.view().setMotionPolicy(MotionPolicy::LowerLevel, 1);
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
-  EXPECT_EQ(s.display().whileMoving, MotionPolicy::LowerLevel);
-  EXPECT_EQ(s.display().movingLevel, 1);
+  EXPECT_EQ(s.view().display().whileMoving, MotionPolicy::LowerLevel);
+  EXPECT_EQ(s.view().display().movingLevel, 1);
 }

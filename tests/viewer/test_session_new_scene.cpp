@@ -18,29 +18,29 @@ TEST(ViewerNewScene, ABareCageOpensAsAnUntitledStarterScene) {
   const fs::path dir = fixtures::copyAsset("cages", "new-scene");
   Session s;
   ASSERT_TRUE(s.open((dir / "ball.obj").string())) << s.error();
-  EXPECT_TRUE(s.untitled());
-  EXPECT_TRUE(s.modified());  // nothing of it is on disk yet
-  EXPECT_EQ(s.scene().path, (dir / "ball.json").string());
-  ASSERT_EQ(s.scene().layers.size(), 1u);
-  EXPECT_EQ(s.scene().layers[0].name, "squash-stretch");
-  EXPECT_EQ(s.rig().frames().first, 1);
-  EXPECT_EQ(s.rig().frames().last, 48);
-  EXPECT_EQ(s.carrierPointCount(), s.scene().cage.vertexCount());
+  EXPECT_TRUE(s.document().untitled());
+  EXPECT_TRUE(s.document().modified());  // nothing of it is on disk yet
+  EXPECT_EQ(s.document().scene().path, (dir / "ball.json").string());
+  ASSERT_EQ(s.document().scene().layers.size(), 1u);
+  EXPECT_EQ(s.document().scene().layers[0].name, "squash-stretch");
+  EXPECT_EQ(s.document().rig().frames().first, 1);
+  EXPECT_EQ(s.document().rig().frames().last, 48);
+  EXPECT_EQ(s.view().carrierPointCount(), s.document().scene().cage.vertexCount());
 
   // Save refuses: the artist says where first.
-  EXPECT_FALSE(s.save());
+  EXPECT_FALSE(s.document().save());
   EXPECT_NE(s.error().find("save as"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "ball.json"));
 
   const fs::path saved = dir / "shots" / "jump.json";
-  ASSERT_TRUE(s.saveAs(saved.string())) << s.error();
-  EXPECT_FALSE(s.untitled());
-  EXPECT_FALSE(s.modified());
-  EXPECT_TRUE(s.save()) << s.error();
+  ASSERT_TRUE(s.document().saveAs(saved.string())) << s.error();
+  EXPECT_FALSE(s.document().untitled());
+  EXPECT_FALSE(s.document().modified());
+  EXPECT_TRUE(s.document().save()) << s.error();
 
   const scene::Scene reloaded = scene::loadScene(saved.string());
   EXPECT_EQ(reloaded.cagePath, "../ball.obj");
-  EXPECT_EQ(reloaded.cage.vertexCount(), s.scene().cage.vertexCount());
+  EXPECT_EQ(reloaded.cage.vertexCount(), s.document().scene().cage.vertexCount());
   // The same document `squashpose init ball.obj -o shots/jump.json` writes.
   const scene::Scene init = scene::makeStarterScene((dir / "ball.obj").string(), saved.string());
   EXPECT_EQ(scene::sceneToJson(reloaded), scene::sceneToJson(init));
@@ -52,13 +52,13 @@ TEST(ViewerNewScene, ACageThatDoesNotLoadKeepsWhatWasOpen) {
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
   EXPECT_FALSE(s.open((dir / "missing.obj").string()));
   EXPECT_NE(s.error().find("missing.obj"), std::string::npos) << s.error();
-  EXPECT_EQ(s.scene().layers[0].name, "squash");
-  EXPECT_FALSE(s.untitled());
+  EXPECT_EQ(s.document().scene().layers[0].name, "squash");
+  EXPECT_FALSE(s.document().untitled());
   // Upper-case extensions are cages too.
   fs::copy_file(dir / "tri_cage.obj", dir / "TRI.OBJ");
   ASSERT_TRUE(s.open((dir / "TRI.OBJ").string())) << s.error();
-  EXPECT_TRUE(s.untitled());
+  EXPECT_TRUE(s.document().untitled());
   // Opening a saved scene afterwards is titled again.
   ASSERT_TRUE(s.setScene(fixtures::bounceScene()));
-  EXPECT_FALSE(s.untitled());
+  EXPECT_FALSE(s.document().untitled());
 }

@@ -37,16 +37,16 @@ bool bitwiseEqual(const Points3d& a, const Points3d& b) {
 
 // G, X, 0.1, Enter on carrier point 0.
 void grabFirstPoint(Session& s) {
-  s.changeSelection([](Selection& sel) { sel.selectOnly(0); });
+  s.sculpt().changeSelection([](Selection& sel) { sel.selectOnly(0); });
   OrbitCamera cam;
-  cam.frame(s.currentBounds(), kView.aspect());
-  s.beginTransform(TransformMode::Grab, {400, 300}, cam, kView);
-  ASSERT_TRUE(s.tool().active());
-  s.tool().toggleAxis(Axis::X);
-  for (char c : std::string("0.1")) s.tool().typeCharacter(c);
-  s.updateTransform();
-  s.confirmTransform();
-  ASSERT_TRUE(s.editPending());
+  cam.frame(s.view().currentBounds(), kView.aspect());
+  s.sculpt().beginTransform(TransformMode::Grab, {400, 300}, cam, kView);
+  ASSERT_TRUE(s.sculpt().tool().active());
+  s.sculpt().tool().toggleAxis(Axis::X);
+  for (char c : std::string("0.1")) s.sculpt().tool().typeCharacter(c);
+  s.sculpt().updateTransform();
+  s.sculpt().confirmTransform();
+  ASSERT_TRUE(s.sculpt().editPending());
 }
 
 // The scene with layer `layer`'s instances replaced by one Delta instance.
@@ -89,19 +89,19 @@ void checkExample(const std::string& name) {
   ASSERT_TRUE(s.open(path)) << s.error();
   const scene::FrameRange shot = reference.frames();
   for (int layer = 0; layer < reference.layerCount(); ++layer) {
-    s.setActiveLayer(layer);
-    ASSERT_EQ(s.activeLayer(), layer);
+    s.sculpt().setActiveLayer(layer);
+    ASSERT_EQ(s.sculpt().activeLayer(), layer);
     for (int f = shot.first; f <= shot.last; ++f) {
       SCOPED_TRACE(name + " layer " + std::to_string(layer) + " frame " + std::to_string(f));
-      s.setFrame(f);
-      ASSERT_FALSE(s.editPending());
-      ASSERT_TRUE(bitwiseEqual(s.output().worldCage, rigCage(reference, f)));
+      s.sculpt().setFrame(f);
+      ASSERT_FALSE(s.sculpt().editPending());
+      ASSERT_TRUE(bitwiseEqual(s.view().output().worldCage, rigCage(reference, f)));
 
       grabFirstPoint(s);
-      const Points3d edited = s.output().worldCage;
-      const deformer::Rig stored = cageRig(withSculptStored(scene, layer, f, s.editDelta()));
+      const Points3d edited = s.view().output().worldCage;
+      const deformer::Rig stored = cageRig(withSculptStored(scene, layer, f, s.sculpt().editDelta()));
       ASSERT_TRUE(bitwiseEqual(edited, rigCage(stored, f)));
-      const Points3d byHand = composedByHand(reference, f, layer, s.editDelta());
+      const Points3d byHand = composedByHand(reference, f, layer, s.sculpt().editDelta());
       const double scale = 1.0 + byHand.cwiseAbs().maxCoeff();
       ASSERT_LT((edited - byHand).cwiseAbs().maxCoeff(), 1e-12 * scale);
     }
@@ -120,19 +120,19 @@ TEST(ViewerRigParity, SculptStartsFromTheLayersDeltaAtTheFrame) {
   for (const std::string name : {"ball", "punch"}) {
     Session s;
     ASSERT_TRUE(s.open(fixtures::sourceDir() + "/assets/" + name + "/" + name + ".json")) << s.error();
-    const int layer = s.rig().layerCount() - 1;
-    s.setActiveLayer(layer);
-    s.setFrame(s.rig().frames().first + 7);
-    const deformer::Rig& rig = s.rig();
+    const int layer = s.document().rig().layerCount() - 1;
+    s.sculpt().setActiveLayer(layer);
+    s.sculpt().setFrame(s.document().rig().frames().first + 7);
+    const deformer::Rig& rig = s.document().rig();
     Eigen::VectorXd alpha(rig.instanceCount(layer));
-    rig.alphas(layer, s.frame(), alpha);
+    rig.alphas(layer, s.view().frame(), alpha);
     Points3d expected = Points3d::Zero(rig.carrierPointCount(layer), 3);
     for (int i = 0; i < alpha.size(); ++i) expected += alpha[i] * rig.instanceCarrierDelta(layer, i);
-    EXPECT_LT((s.editDelta() - expected).cwiseAbs().maxCoeff(), 1e-12) << name;
+    EXPECT_LT((s.sculpt().editDelta() - expected).cwiseAbs().maxCoeff(), 1e-12) << name;
 
-    const Points3d before = s.carrierWorld();
+    const Points3d before = s.view().carrierWorld();
     grabFirstPoint(s);
-    const Points3d moved = s.carrierWorld() - before;
+    const Points3d moved = s.view().carrierWorld() - before;
     EXPECT_NEAR(moved(0, 0), 0.1, 1e-9) << name;
     EXPECT_NEAR(moved.row(0).tail<2>().norm(), 0.0, 1e-9) << name;
     EXPECT_LT(moved.bottomRows(moved.rows() - 1).cwiseAbs().maxCoeff(), 1e-9) << name;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "session_fixtures.h"
+#include "viewer/core/session.h"
 #include "viewer/core/unsaved_changes.h"
 
 using namespace squashpose;
@@ -15,9 +16,9 @@ using Answer = UnsavedChangesGuard::Answer;
 TEST(ViewerUnsavedChanges, NothingUnsavedGoesAheadAtOnce) {
   Session s;
   UnsavedChangesGuard guard;
-  EXPECT_TRUE(guard.request(s, {Kind::Quit, {}}));  // no scene
+  EXPECT_TRUE(guard.request(s.document(), {Kind::Quit, {}}));  // no scene
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
-  EXPECT_TRUE(guard.request(s, {Kind::Open, "other.json"}));
+  EXPECT_TRUE(guard.request(s.document(), {Kind::Open, "other.json"}));
   EXPECT_FALSE(guard.asking());
 }
 
@@ -26,17 +27,17 @@ TEST(ViewerUnsavedChanges, ReloadWithEditsAsksAndCancelKeepsThem) {
   const std::string path = (dir / "ball.json").string();
   Session s;
   ASSERT_TRUE(s.open(path)) << s.error();
-  s.setFrame(30);
-  ASSERT_TRUE(s.storeNullInstance());
-  const std::size_t edited = s.scene().layers[0].instances.size();
+  s.sculpt().setFrame(30);
+  ASSERT_TRUE(s.sculpt().storeNullInstance());
+  const std::size_t edited = s.document().scene().layers[0].instances.size();
   UnsavedChangesGuard guard;
-  EXPECT_FALSE(guard.request(s, {Kind::Open, path}));
+  EXPECT_FALSE(guard.request(s.document(), {Kind::Open, path}));
   ASSERT_TRUE(guard.asking());
   EXPECT_EQ(guard.pending().path, path);
-  EXPECT_FALSE(guard.answer(s, Answer::Cancel).has_value());
+  EXPECT_FALSE(guard.answer(s.document(), Answer::Cancel).has_value());
   EXPECT_FALSE(guard.asking());
-  EXPECT_TRUE(s.modified());
-  EXPECT_EQ(s.scene().layers[0].instances.size(), edited);
+  EXPECT_TRUE(s.document().modified());
+  EXPECT_EQ(s.document().scene().layers[0].instances.size(), edited);
 }
 
 TEST(ViewerUnsavedChanges, DiscardGoesAheadWithoutSaving) {
@@ -44,16 +45,16 @@ TEST(ViewerUnsavedChanges, DiscardGoesAheadWithoutSaving) {
   const std::string path = (dir / "ball.json").string();
   Session s;
   ASSERT_TRUE(s.open(path)) << s.error();
-  const std::size_t before = s.scene().layers[0].instances.size();
-  s.setFrame(30);
-  ASSERT_TRUE(s.storeNullInstance());
+  const std::size_t before = s.document().scene().layers[0].instances.size();
+  s.sculpt().setFrame(30);
+  ASSERT_TRUE(s.sculpt().storeNullInstance());
   UnsavedChangesGuard guard;
-  ASSERT_FALSE(guard.request(s, {Kind::Open, path}));
-  const auto go = guard.answer(s, Answer::Discard);
+  ASSERT_FALSE(guard.request(s.document(), {Kind::Open, path}));
+  const auto go = guard.answer(s.document(), Answer::Discard);
   ASSERT_TRUE(go.has_value());
   EXPECT_EQ(go->kind, Kind::Open);
   ASSERT_TRUE(s.open(go->path)) << s.error();
-  EXPECT_EQ(s.scene().layers[0].instances.size(), before);  // the file was not written
+  EXPECT_EQ(s.document().scene().layers[0].instances.size(), before);  // the file was not written
 }
 
 TEST(ViewerUnsavedChanges, SaveSavesThenGoesAhead) {
@@ -61,17 +62,17 @@ TEST(ViewerUnsavedChanges, SaveSavesThenGoesAhead) {
   const std::string path = (dir / "ball.json").string();
   Session s;
   ASSERT_TRUE(s.open(path)) << s.error();
-  const std::size_t before = s.scene().layers[0].instances.size();
-  s.setFrame(30);
-  ASSERT_TRUE(s.storeNullInstance());
+  const std::size_t before = s.document().scene().layers[0].instances.size();
+  s.sculpt().setFrame(30);
+  ASSERT_TRUE(s.sculpt().storeNullInstance());
   UnsavedChangesGuard guard;
-  ASSERT_FALSE(guard.request(s, {Kind::Quit, {}}));
-  const auto go = guard.answer(s, Answer::Save);
+  ASSERT_FALSE(guard.request(s.document(), {Kind::Quit, {}}));
+  const auto go = guard.answer(s.document(), Answer::Save);
   ASSERT_TRUE(go.has_value());
   EXPECT_EQ(go->kind, Kind::Quit);
   Session reread;
   ASSERT_TRUE(reread.open(path)) << reread.error();
-  EXPECT_EQ(reread.scene().layers[0].instances.size(), before + 1);
+  EXPECT_EQ(reread.document().scene().layers[0].instances.size(), before + 1);
 }
 
 TEST(ViewerUnsavedChanges, AFailedSaveKeepsAsking) {
@@ -79,15 +80,15 @@ TEST(ViewerUnsavedChanges, AFailedSaveKeepsAsking) {
   const std::filesystem::path path = dir / "ball.json";
   Session s;
   ASSERT_TRUE(s.open(path.string())) << s.error();
-  s.setFrame(30);
-  ASSERT_TRUE(s.storeNullInstance());
+  s.sculpt().setFrame(30);
+  ASSERT_TRUE(s.sculpt().storeNullInstance());
   // The scene's file is now a folder that is not empty: the save cannot replace it.
   std::filesystem::remove(path);
   std::filesystem::create_directories(path / "in-the-way");
   UnsavedChangesGuard guard;
-  ASSERT_FALSE(guard.request(s, {Kind::Quit, {}}));
-  EXPECT_FALSE(guard.answer(s, Answer::Save).has_value());
+  ASSERT_FALSE(guard.request(s.document(), {Kind::Quit, {}}));
+  EXPECT_FALSE(guard.answer(s.document(), Answer::Save).has_value());
   EXPECT_TRUE(guard.asking());
   EXPECT_FALSE(s.error().empty());
-  EXPECT_TRUE(s.modified());
+  EXPECT_TRUE(s.document().modified());
 }

@@ -61,7 +61,7 @@ TEST(ViewerViewportPainter, UploadsOnlyWhatChanged) {
   p.paint(r, s, o, cam, {0, 0, 800, 600}, true, true);
   EXPECT_EQ(r.uploads[kSlotSurface], 1);
   EXPECT_EQ(r.draws[kSlotSurface], 2);
-  s.setFrame(4);
+  s.sculpt().setFrame(4);
   p.paint(r, s, o, cam, {0, 0, 800, 600}, true, true);
   EXPECT_EQ(r.uploads[kSlotSurface], 2);
   EXPECT_EQ(r.grids, 3);
@@ -84,7 +84,7 @@ TEST(ViewerViewportPainter, WithoutDrawsTheUndeformedSlotAndNoCarrier) {
 TEST(ViewerViewportPainter, GhostsAreTheKNearestAndTransparent) {
   Session s;
   ASSERT_TRUE(s.open(fixtures::sourceDir() + "/assets/ball/ball.json")) << s.error();
-  s.setFrame(20);
+  s.sculpt().setFrame(20);
   RecordingRenderer r;
   ViewportPainter p;
   ViewOptions o;
@@ -103,20 +103,20 @@ TEST(ViewerViewportPainter, GhostsAreTheKNearestAndTransparent) {
   p.paint(all, s, o, OrbitCamera{}, {0, 0, 800, 600}, true, true);
   int allGhosts = 0;
   for (const auto& [slot, n] : all.draws) allGhosts += slot >= kSlotGhostFirst;
-  EXPECT_EQ(allGhosts, s.rig().instanceCount(0));  // no instance at frame 20
+  EXPECT_EQ(allGhosts, s.document().rig().instanceCount(0));  // no instance at frame 20
 }
 
 TEST(ViewerViewportPainter, SelectionAndPathMarks) {
   Session s;
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
-  s.changeSelection([](Selection& x) { x.selectOnly(3); });
+  s.sculpt().changeSelection([](Selection& x) { x.selectOnly(3); });
   RecordingRenderer r;
   ViewportPainter p;
   ViewOptions o;
   p.paint(r, s, o, OrbitCamera{}, {0, 0, 800, 600}, true, true);
   // Cage points (hidden, visible, selected) + path ticks, instance marks, tracker.
   EXPECT_GE(r.pointCalls, 5);
-  EXPECT_GE(r.points, static_cast<std::size_t>(s.carrierPointCount() + 17 + 1 + 1));
+  EXPECT_GE(r.points, static_cast<std::size_t>(s.view().carrierPointCount() + 17 + 1 + 1));
 }
 
 namespace {
@@ -137,15 +137,15 @@ void expectDrawnAt(const std::vector<OverlayVertex>& drawn, const Points3d& allo
 }
 
 void grabFirstPointUp(Session& s) {
-  s.changeSelection([](Selection& sel) { sel.selectOnly(0); });
+  s.sculpt().changeSelection([](Selection& sel) { sel.selectOnly(0); });
   OrbitCamera cam;
-  cam.frame(s.currentBounds(), 4.0 / 3.0);
-  s.beginTransform(TransformMode::Grab, {400, 300}, cam, {0, 0, 800, 600});
-  s.tool().toggleAxis(Axis::Y);
-  for (char c : std::string("0.4")) s.tool().typeCharacter(c);
-  s.updateTransform();
-  s.confirmTransform();
-  ASSERT_TRUE(s.editPending());
+  cam.frame(s.view().currentBounds(), 4.0 / 3.0);
+  s.sculpt().beginTransform(TransformMode::Grab, {400, 300}, cam, {0, 0, 800, 600});
+  s.sculpt().tool().toggleAxis(Axis::Y);
+  for (char c : std::string("0.4")) s.sculpt().tool().typeCharacter(c);
+  s.sculpt().updateTransform();
+  s.sculpt().confirmTransform();
+  ASSERT_TRUE(s.sculpt().editPending());
 }
 
 }  // namespace
@@ -158,8 +158,8 @@ TEST(ViewerViewportPainter, WithoutShowsTheUndeformedCageLatticeAndVolume) {
     const std::string name = lattice ? "punch" : "ball";
     Session s;
     ASSERT_TRUE(s.open(fixtures::sourceDir() + "/assets/" + name + "/" + name + ".json")) << s.error();
-    ASSERT_EQ(s.activeIsLattice(), lattice);
-    s.setFrame(lattice ? 30 : 15);
+    ASSERT_EQ(s.sculpt().activeIsLattice(), lattice);
+    s.sculpt().setFrame(lattice ? 30 : 15);
     grabFirstPointUp(s);
     ViewOptions o;
     o.path = false;
@@ -167,20 +167,20 @@ TEST(ViewerViewportPainter, WithoutShowsTheUndeformedCageLatticeAndVolume) {
     RecordingRenderer r;
     ViewportPainter p;
     p.paint(r, s, o, OrbitCamera{}, {0, 0, 800, 600}, false, true);
-    const FrameOutput& rest = s.undeformed();
-    ASSERT_FALSE(rest.worldCage.isApprox(s.output().worldCage));
+    const FrameOutput& rest = s.view().undeformed();
+    ASSERT_FALSE(rest.worldCage.isApprox(s.view().output().worldCage));
     std::vector<OverlayVertex> cageLines(r.lineVertices.begin(), r.lineVertices.begin() + 2 * static_cast<long>(
-                                                                     cageEdges(s.scene().cage).size()));
+                                                                     cageEdges(s.document().scene().cage).size()));
     expectDrawnAt(cageLines, rest.worldCage, lattice ? "cage (lattice layer)" : "cage");
     expectDrawnAt(r.pointVertices, rest.carrierWorld, lattice ? "lattice points" : "cage points");
     EXPECT_EQ(r.draws[kSlotUndeformed], 1);
     EXPECT_EQ(r.draws.count(kSlotSurface), 0u);
 
     FrameStats stats;
-    const std::vector<std::string> without = statsParts(s, o, stats);
+    const std::vector<std::string> without = statsParts(s.view(), o, stats);
     EXPECT_EQ(without[2], "volume 100.0%");
     o.comparison = Comparison::With;
-    EXPECT_NE(statsParts(s, o, stats)[2], "volume 100.0%");
+    EXPECT_NE(statsParts(s.view(), o, stats)[2], "volume 100.0%");
   }
 }
 

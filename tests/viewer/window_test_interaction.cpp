@@ -76,19 +76,19 @@ TEST(ViewerWindowInput, GrabStoreSaveQuitThenReload) {
   viewer::Session before, after;
   ASSERT_TRUE(before.open((fs::path(fixtures::sourceDir()) / "assets/ball/ball.json").string())) << before.error();
   ASSERT_TRUE(after.open(scene)) << after.error();
-  const auto& inst = after.scene().layers[0].instances;
+  const auto& inst = after.document().scene().layers[0].instances;
   ASSERT_EQ(static_cast<int>(inst.size()), instancesBefore + 1);
   EXPECT_EQ(inst.back().frame, frame);
-  before.setFrame(frame);
-  after.setFrame(frame);
-  const Eigen::Vector3d p0 = before.output().worldCage.row(vertex), p1 = after.output().worldCage.row(vertex);
+  before.sculpt().setFrame(frame);
+  after.sculpt().setFrame(frame);
+  const Eigen::Vector3d p0 = before.view().output().worldCage.row(vertex), p1 = after.view().output().worldCage.row(vertex);
   EXPECT_NEAR(p1.x(), p0.x(), 1e-9);
   EXPECT_NEAR(p1.y(), p0.y() + 0.3, 1e-9);
   EXPECT_NEAR(p1.z(), p0.z(), 1e-9);
   // Everything else at that frame is as it was.
-  for (int v = 0; v < before.output().worldCage.rows(); ++v)
+  for (int v = 0; v < before.view().output().worldCage.rows(); ++v)
     if (v != vertex) {
-      EXPECT_NEAR((after.output().worldCage.row(v) - before.output().worldCage.row(v)).norm(), 0.0, 1e-9) << v;
+      EXPECT_NEAR((after.view().output().worldCage.row(v) - before.view().output().worldCage.row(v)).norm(), 0.0, 1e-9) << v;
     }
 }
 
@@ -121,7 +121,7 @@ TEST(ViewerWindowInput, QuittingWithUnsavedChangesAsks) {
   // The question is on screen; nothing was written.
   Session untouched;
   ASSERT_TRUE(untouched.open((dir / "ball.json").string())) << untouched.error();
-  EXPECT_EQ(untouched.scene().layers[0].instances.size(), before);
+  EXPECT_EQ(untouched.document().scene().layers[0].instances.size(), before);
 }
 
 // File ▸ Reload from disk with unsaved edits asks first, as quitting does;

@@ -139,7 +139,7 @@ TEST(ViewerWindowSave, KilledAtAnyStepOfASaveLeavesTheOldOrTheNewScene) {
     if (sawNew) {
       EXPECT_TRUE(isNew);
     }
-    EXPECT_EQ(reopened.scene().layers[0].instances.size(), isNew ? 5u : 4u);
+    EXPECT_EQ(reopened.document().scene().layers[0].instances.size(), isNew ? 5u : 4u);
     fs::remove_all(copy.parent_path());
   }
   // The folder made, the files staged, the journal, three files moved.

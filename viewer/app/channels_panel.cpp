@@ -20,27 +20,27 @@ const scene::ScalarKey* keyAt(const scene::ScalarCurve& curve, int frame) {
 
 }  // namespace
 
-void ChannelsPanel::draw(Session& s, WidgetHooks* hooks) {
-  const auto& channels = s.scene().animation.channels;
+void ChannelsPanel::draw(Document& doc, const FrameView& view, WidgetHooks* hooks) {
+  const auto& channels = doc.scene().animation.channels;
   // The chosen channel stays chosen while it exists (renamed: see below).
   if (!channels.count(selected_)) selected_ = channels.empty() ? std::string() : channels.begin()->first;
   const bool open = ImGui::CollapsingHeader("Channels", ImGuiTreeNodeFlags_DefaultOpen);
   noteWidget(hooks, "channels");
   if (!open) return;
-  channelRows(s, hooks);
+  channelRows(doc, hooks);
   if (ImGui::SmallButton("+ channel")) {
-    std::snprintf(newName_, sizeof newName_, "%s", scene::unusedChannelName(s.scene(), "channel").c_str());
+    std::snprintf(newName_, sizeof newName_, "%s", scene::unusedChannelName(doc.scene(), "channel").c_str());
     newValue_ = 0.0;
     newInterpolation_ = scene::kNewSceneInterpolation;
     ImGui::OpenPopup("New channel");
   }
   noteWidget(hooks, "channels.add");
-  newChannelPopup(s, hooks);
-  if (!selected_.empty()) selectedChannel(s, hooks);
+  newChannelPopup(doc, view, hooks);
+  if (!selected_.empty()) selectedChannel(doc, view, hooks);
 }
 
-void ChannelsPanel::channelRows(Session& s, WidgetHooks* hooks) {
-  const auto& channels = s.scene().animation.channels;
+void ChannelsPanel::channelRows(const Document& doc, WidgetHooks* hooks) {
+  const auto& channels = doc.scene().animation.channels;
   if (channels.empty()) ImGui::TextDisabled("no channels: a channel feature reads one");
   int row = 0;
   for (const auto& [name, curve] : channels) {
@@ -57,9 +57,9 @@ void ChannelsPanel::channelRows(Session& s, WidgetHooks* hooks) {
 
 // The chosen channel: name, interpolation, the value at this frame with
 // key / delete key, and delete.
-void ChannelsPanel::selectedChannel(Session& s, WidgetHooks* hooks) {
+void ChannelsPanel::selectedChannel(Document& doc, const FrameView& view, WidgetHooks* hooks) {
   // A copy: an edit below may replace the scene's channels while this is drawn.
-  const scene::ScalarCurve curve = s.scene().animation.channels.at(selected_);
+  const scene::ScalarCurve curve = doc.scene().animation.channels.at(selected_);
   ImGui::Separator();
   if (renameFor_ != selected_) {
     std::snprintf(rename_, sizeof rename_, "%s", selected_.c_str());
@@ -69,37 +69,37 @@ void ChannelsPanel::selectedChannel(Session& s, WidgetHooks* hooks) {
   if (ImGui::InputText("channel name", rename_, sizeof rename_,
                        ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll)) {
     const std::string to = rename_;
-    if (s.renameChannel(selected_, to)) selected_ = to;
+    if (doc.renameChannel(selected_, to)) selected_ = to;
     renameFor_.clear();  // refill from the (new or kept) name
   }
   noteWidget(hooks, "channels.name");
   scene::Interpolation interpolation = curve.interpolation;
   ImGui::SetNextItemWidth(170);
   if (tableCombo("interpolation", scene::kInterpolationNames, interpolation))
-    s.setChannelInterpolation(selected_, interpolation);
+    doc.setChannelInterpolation(selected_, interpolation);
   noteWidget(hooks, "channels.interpolation");
 
   // The value here: the curve's, or what is being typed (Enter keys it).
-  const std::vector<double> values = s.channelCurve(selected_);
-  const int i = s.frame() - s.timeline().first();
+  const std::vector<double> values = view.channelCurve(selected_);
+  const int i = view.frame() - view.timeline().first();
   double value = i >= 0 && i < static_cast<int>(values.size()) ? values[static_cast<std::size_t>(i)] : 0.0;
-  const scene::ScalarKey* key = keyAt(curve, s.frame());
+  const scene::ScalarKey* key = keyAt(curve, view.frame());
   ImGui::SetNextItemWidth(120);
   char label[64];
-  std::snprintf(label, sizeof label, "at frame %d%s###value", s.frame(), key ? " (key)" : "");
+  std::snprintf(label, sizeof label, "at frame %d%s###value", view.frame(), key ? " (key)" : "");
   if (ImGui::InputDouble(label, &value, 0.0, 0.0, "%.6g",
                          ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll))
-    s.keyChannel(selected_, value);
+    doc.keyChannel(selected_, view.frame(), value);
   noteWidget(hooks, "channels.value");
-  if (ImGui::SmallButton("key")) s.keyChannel(selected_, value);
+  if (ImGui::SmallButton("key")) doc.keyChannel(selected_, view.frame(), value);
   noteWidget(hooks, "channels.key");
   ImGui::SameLine();
   ImGui::BeginDisabled(!key || curve.keys.size() <= 1);
-  if (ImGui::SmallButton("delete key")) s.removeChannelKey(selected_);
+  if (ImGui::SmallButton("delete key")) doc.removeChannelKey(selected_, view.frame());
   noteWidget(hooks, "channels.unkey");
   ImGui::EndDisabled();
   ImGui::SameLine();
-  if (ImGui::SmallButton("delete channel")) s.removeChannel(selected_);  // refused while read: says by what
+  if (ImGui::SmallButton("delete channel")) doc.removeChannel(selected_);  // refused while read: says by what
   noteWidget(hooks, "channels.remove");
   std::string frames;
   for (const scene::ScalarKey& k : curve.keys) {
@@ -108,24 +108,24 @@ void ChannelsPanel::selectedChannel(Session& s, WidgetHooks* hooks) {
     frames += f;
   }
   ImGui::TextDisabled("keys at %s", frames.c_str());
-  const std::vector<std::string> readers = scene::channelReaders(s.scene(), selected_);
+  const std::vector<std::string> readers = scene::channelReaders(doc.scene(), selected_);
   if (readers.empty()) ImGui::TextDisabled("no feature reads it yet (Pose space: + feature, channel)");
 }
 
-void ChannelsPanel::newChannelPopup(Session& s, WidgetHooks* hooks) {
+void ChannelsPanel::newChannelPopup(Document& doc, const FrameView& view, WidgetHooks* hooks) {
   if (!ImGui::BeginPopup("New channel")) return;
   ImGui::SetNextItemWidth(170);
   ImGui::InputText("name", newName_, sizeof newName_);
   noteWidget(hooks, "channels.new.name");
   ImGui::SetNextItemWidth(120);
   char label[48];
-  std::snprintf(label, sizeof label, "value at frame %d", s.frame());
+  std::snprintf(label, sizeof label, "value at frame %d", view.frame());
   ImGui::InputDouble(label, &newValue_, 0.0, 0.0, "%.6g", ImGuiInputTextFlags_AutoSelectAll);
   noteWidget(hooks, "channels.new.value");
   ImGui::SetNextItemWidth(170);
   tableCombo("interpolation", scene::kInterpolationNames, newInterpolation_);
   if (ImGui::Button("Create", ImVec2(100, 0))) {
-    if (s.addChannel(newName_, newValue_, newInterpolation_)) selected_ = newName_;
+    if (doc.addChannel(newName_, view.frame(), newValue_, newInterpolation_)) selected_ = newName_;
     ImGui::CloseCurrentPopup();
   }
   noteWidget(hooks, "channels.new.create");

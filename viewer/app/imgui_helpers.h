@@ -1,13 +1,17 @@
 #pragma once
-// Small Dear ImGui pieces the panels share: a combo over one of scene/names.h's
-// tables (so a panel spells each name as the scene file does) and the "(?)"
-// help marker.
+// Small Dear ImGui pieces the panels share: the flags of the fixed windows, a
+// combo over one of scene/names.h's tables (so a panel spells each name as the
+// scene file does) and the "(?)" help marker.
 #include <imgui.h>
 
 #include <array>
 #include <cstddef>
 
 namespace squashpose::viewer {
+
+/// The window's panels do not move, resize, collapse or remember anything.
+inline constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                           ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
 
 // Table names are string literals: .data() ends in '\0'.
 template <typename Row, std::size_t N>

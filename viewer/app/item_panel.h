@@ -6,7 +6,7 @@
 // frame. N shows and hides it.
 #include "viewer/app/widget_hooks.h"
 #include "viewer/core/camera.h"
-#include "viewer/core/session.h"
+#include "viewer/core/sculpt.h"
 
 namespace squashpose::viewer {
 
@@ -14,7 +14,7 @@ class ItemPanel {
  public:
   static constexpr float kWidth = 250.0f;
   /// Drawn at the top right of `viewport`.
-  void draw(Session& session, const Viewport& viewport, WidgetHooks* hooks);
+  void draw(Sculpt& sculpt, const Viewport& viewport, WidgetHooks* hooks);
 };
 
 }  // namespace squashpose::viewer

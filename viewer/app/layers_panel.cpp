@@ -10,62 +10,62 @@
 
 namespace squashpose::viewer {
 
-void LayersPanel::draw(Session& s, WidgetHooks* hooks) {
+void LayersPanel::draw(Document& doc, Sculpt& sculpt, WidgetHooks* hooks) {
   const bool open = ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen);
   noteWidget(hooks, "layers");
   if (!open) return;
-  layerRows(s, hooks);
-  activeLayerRow(s, hooks);
-  newLayerPopup(s, hooks);
-  warnings(s);
+  layerRows(doc, sculpt, hooks);
+  activeLayerRow(doc, sculpt, hooks);
+  newLayerPopup(doc, hooks);
+  warnings(doc);
 }
 
-void LayersPanel::layerRows(Session& s, WidgetHooks* hooks) {
-  const auto& layers = s.scene().layers;
+void LayersPanel::layerRows(Document& doc, Sculpt& sculpt, WidgetHooks* hooks) {
+  const auto& layers = doc.scene().layers;
   for (int l = 0; l < static_cast<int>(layers.size()); ++l) {
     ImGui::PushID(l);
     bool enabled = layers[l].enabled;
     if (ImGui::Checkbox("##on", &enabled))
-      s.editLayer(l, [&](scene::Layer& x) { x.enabled = enabled; }, (enabled ? "enable " : "disable ") + layers[l].name);
+      doc.editLayer(l, [&](scene::Layer& x) { x.enabled = enabled; }, (enabled ? "enable " : "disable ") + layers[l].name);
     noteWidget(hooks, "layers.enable." + std::to_string(l));
     ImGui::SameLine();
     const std::string label = layers[l].name + "  (" + std::to_string(layers[l].instances.size()) + " instances, " +
                               std::string(nameOf(scene::kCarrierNames, layers[l].carrier)) + ")";
-    if (ImGui::Selectable(label.c_str(), s.activeLayer() == l)) s.setActiveLayer(l);
+    if (ImGui::Selectable(label.c_str(), sculpt.activeLayer() == l)) sculpt.setActiveLayer(l);
     noteWidget(hooks, "layers.row." + std::to_string(l));
     ImGui::PopID();
   }
 }
 
 // Add, remove, up, down; the active layer's name.
-void LayersPanel::activeLayerRow(Session& s, WidgetHooks* hooks) {
-  const int active = s.activeLayer();
-  const int count = static_cast<int>(s.scene().layers.size());
+void LayersPanel::activeLayerRow(Document& doc, Sculpt& sculpt, WidgetHooks* hooks) {
+  const int active = sculpt.activeLayer();
+  const int count = static_cast<int>(doc.scene().layers.size());
   if (ImGui::SmallButton("+ layer")) {
     newLayer_ = {};
-    std::snprintf(newName_, sizeof newName_, "%s", scene::unusedLayerName(s.scene(), "layer").c_str());
+    std::snprintf(newName_, sizeof newName_, "%s", scene::unusedLayerName(doc.scene(), "layer").c_str());
     ImGui::OpenPopup("New layer");
   }
   noteWidget(hooks, "layers.add");
   ImGui::SameLine();
   ImGui::BeginDisabled(count <= 1);
-  if (ImGui::SmallButton("remove")) s.removeLayer(active);
+  if (ImGui::SmallButton("remove")) doc.removeLayer(active);
   noteWidget(hooks, "layers.remove");
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(active == 0);
-  if (ImGui::SmallButton("up")) s.moveLayer(active, active - 1);
+  if (ImGui::SmallButton("up")) doc.moveLayer(active, active - 1);
   noteWidget(hooks, "layers.up");
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(active + 1 >= count);
-  if (ImGui::SmallButton("down")) s.moveLayer(active, active + 1);
+  if (ImGui::SmallButton("down")) doc.moveLayer(active, active + 1);
   noteWidget(hooks, "layers.down");
   ImGui::EndDisabled();
 
   // (The buttons may have removed or moved the layer: the active one now.)
-  const int now = s.activeLayer();
-  const std::string name = s.scene().layers[now].name;
+  const int now = sculpt.activeLayer();
+  const std::string name = doc.scene().layers[now].name;
   if (renameLayer_ != now || renameFor_ != name) {
     std::snprintf(rename_, sizeof rename_, "%s", name.c_str());
     renameLayer_ = now;
@@ -74,13 +74,13 @@ void LayersPanel::activeLayerRow(Session& s, WidgetHooks* hooks) {
   ImGui::SetNextItemWidth(200);
   if (ImGui::InputText("layer name", rename_, sizeof rename_,
                        ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll))
-    if (!s.renameLayer(now, rename_)) renameLayer_ = -1;  // refused: show the name again
+    if (!doc.renameLayer(now, rename_)) renameLayer_ = -1;  // refused: show the name again
   noteWidget(hooks, "layers.name");
 }
 
 // The new layer's name and carrier. Its pose space is the starter one
 // (height, vertical direction, speed), edited in Pose space afterwards.
-void LayersPanel::newLayerPopup(Session& s, WidgetHooks* hooks) {
+void LayersPanel::newLayerPopup(Document& doc, WidgetHooks* hooks) {
   if (!ImGui::BeginPopup("New layer")) return;
   ImGui::SetNextItemWidth(200);
   ImGui::InputText("name", newName_, sizeof newName_);
@@ -108,7 +108,7 @@ void LayersPanel::newLayerPopup(Session& s, WidgetHooks* hooks) {
   ImGui::TextDisabled("pose space: height, vertical direction, speed");
   if (ImGui::Button("Add", ImVec2(100, 0))) {
     newLayer_.name = newName_;
-    s.addLayer(newLayer_);  // a refusal shows in the error box
+    doc.addLayer(newLayer_);  // a refusal shows in the error box
     ImGui::CloseCurrentPopup();
   }
   noteWidget(hooks, "layers.new.add");
@@ -118,8 +118,8 @@ void LayersPanel::newLayerPopup(Session& s, WidgetHooks* hooks) {
 }
 
 // Every layer's warnings (deformer::shotWarnings), each naming its layer.
-void LayersPanel::warnings(Session& s) {
-  for (const std::string& w : s.warnings()) {
+void LayersPanel::warnings(const Document& doc) {
+  for (const std::string& w : doc.warnings()) {
     ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 200, 90, 255));
     ImGui::TextWrapped("%s", w.c_str());
     ImGui::PopStyleColor();

@@ -123,7 +123,7 @@ bool ViewerApp::initWindow(std::string* error) {
 
 void ViewerApp::openScene(const std::string& path) {
   if (session_.open(path)) {
-    if (options_.level) session_.setDisplay({*options_.level, session_.display().limit}, false);
+    if (options_.level) session_.view().setDisplay({*options_.level, session_.view().display().limit}, false);
     controller_.chosenInstance = -1;
     layout(options_.width, options_.height);
     controller_.frameObject();
@@ -139,17 +139,17 @@ void ViewerApp::onKey(int key, int action, int mods) {
     onClose();
     return;
   }
-  if (key == GLFW_KEY_ESCAPE && panels_.cancelQuestion(session_)) return;
+  if (key == GLFW_KEY_ESCAPE && panels_.files().cancelQuestion(session_.document())) return;
   if (key == GLFW_KEY_F12) {
     captureRequested_ = true;  // written after the next frame is drawn
     return;
   }
-  if (uiWantsKeyboard() && !session_.tool().active()) return;
+  if (uiWantsKeyboard() && !session_.sculpt().tool().active()) return;
   controller_.key(keyFromGlfw(key), modifiersFromGlfw(mods));
 }
 
 void ViewerApp::onChar(unsigned codepoint) {
-  if (uiWantsKeyboard() && !session_.tool().active()) return;
+  if (uiWantsKeyboard() && !session_.sculpt().tool().active()) return;
   controller_.character(codepoint);
 }
 
@@ -157,10 +157,10 @@ void ViewerApp::onMouseButton(int button, int action, int mods) {
   const bool pressed = action == GLFW_PRESS;
   // A press over a panel belongs to the panel; a release always reaches the
   // controller so a drag that ends over a panel still ends.
-  if (pressed && uiWantsMouse() && !session_.tool().active()) return;
+  if (pressed && uiWantsMouse() && !session_.sculpt().tool().active()) return;
   const MouseButton b = button == GLFW_MOUSE_BUTTON_LEFT ? MouseButton::Left
                         : button == GLFW_MOUSE_BUTTON_MIDDLE ? MouseButton::Middle : MouseButton::Right;
-  if (pressed && !viewport_.contains(cursor_) && !rightViewport_.contains(cursor_) && !session_.tool().active()) return;
+  if (pressed && !viewport_.contains(cursor_) && !rightViewport_.contains(cursor_) && !session_.sculpt().tool().active()) return;
   controller_.mouseButton(b, pressed, cursor_, modifiersFromGlfw(mods));
 }
 
@@ -170,14 +170,14 @@ void ViewerApp::onCursor(double x, double y) {
 }
 
 void ViewerApp::onScroll(double dy) {
-  if (uiWantsMouse() && !session_.tool().active()) return;
+  if (uiWantsMouse() && !session_.sculpt().tool().active()) return;
   controller_.scroll(dy, {});
 }
 
-void ViewerApp::onDrop(const char* path) { panels_.requestOpen(session_, path); }
+void ViewerApp::onDrop(const char* path) { panels_.files().requestOpen(session_.document(), path); }
 
 void ViewerApp::onClose() {
-  if (panels_.requestClose(session_)) {
+  if (panels_.files().requestClose(session_.document())) {
     quit_ = true;
   } else if (!options_.ui) {
     quit_ = true;  // no UI to ask with
@@ -225,7 +225,7 @@ void ViewerApp::printHooks() {
   Eigen::Vector2d pick = Eigen::Vector2d::Zero();
   if (session_.hasScene()) {
     // The pickable point nearest the viewport centre: a deterministic target to click.
-    const std::vector<PickablePoint> pts = session_.pickablePoints(camera_, viewport_, view_.xray);
+    const std::vector<PickablePoint> pts = session_.sculpt().pickablePoints(camera_, viewport_, view_.xray);
     const Eigen::Vector2d centre(viewport_.x + viewport_.width / 2, viewport_.y + viewport_.height / 2);
     double best = 1e300;
     for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
@@ -242,7 +242,7 @@ void ViewerApp::printHooks() {
       }
     }
   }
-  const std::vector<int> sel = session_.hasScene() ? session_.selection().indices() : std::vector<int>{};
+  const std::vector<int> sel = session_.hasScene() ? session_.sculpt().selection().indices() : std::vector<int>{};
   std::string selText;
   for (std::size_t i = 0; i < sel.size() && i < 8; ++i) {
     if (i) selText += ',';
@@ -250,9 +250,9 @@ void ViewerApp::printHooks() {
   }
   std::snprintf(line, sizeof line,
                 "state scene=%d frame=%d selected=%s instances=%d pending=%d modified=%d tool=%d pick=%d,%.0f,%.0f error=%s",
-                session_.hasScene() ? 1 : 0, session_.frame(), selText.empty() ? "-" : selText.c_str(),
-                session_.hasScene() ? static_cast<int>(session_.scene().layers[session_.activeLayer()].instances.size()) : 0,
-                session_.editPending() ? 1 : 0, session_.modified() ? 1 : 0, session_.tool().active() ? 1 : 0, pickIndex,
+                session_.hasScene() ? 1 : 0, session_.view().frame(), selText.empty() ? "-" : selText.c_str(),
+                session_.hasScene() ? static_cast<int>(session_.document().scene().layers[session_.sculpt().activeLayer()].instances.size()) : 0,
+                session_.sculpt().editPending() ? 1 : 0, session_.document().modified() ? 1 : 0, session_.sculpt().tool().active() ? 1 : 0, pickIndex,
                 pick.x(), pick.y(), session_.error().empty() ? "-" : "yes");
   const std::string full = line + sceneHookFields();
   for (const std::string& w : widgetHooks_.takeChanges()) std::printf("%s\n", w.c_str());
@@ -269,8 +269,8 @@ void ViewerApp::printHooks() {
 // instance's start, the selection's median, the undo depth.
 std::string ViewerApp::sceneHookFields() const {
   if (!session_.hasScene()) return {};
-  const scene::Scene& scene = session_.scene();
-  const scene::Layer& layer = scene.layers[session_.activeLayer()];
+  const scene::Scene& scene = session_.document().scene();
+  const scene::Layer& layer = scene.layers[session_.sculpt().activeLayer()];
   int keys = 0;
   for (const auto& [name, curve] : scene.animation.channels) keys += static_cast<int>(curve.keys.size());
   char sigma[48];
@@ -279,14 +279,14 @@ std::string ViewerApp::sceneHookFields() const {
   else
     std::snprintf(sigma, sizeof sigma, "suggested");
   char median[96] = "-";
-  if (const auto m = session_.selectionMedian()) std::snprintf(median, sizeof median, "%.6f,%.6f,%.6f", m->x(), m->y(), m->z());
-  std::string pivot = pivotModeName(session_.pivot().mode);
+  if (const auto m = session_.sculpt().selectionMedian()) std::snprintf(median, sizeof median, "%.6f,%.6f,%.6f", m->x(), m->y(), m->z());
+  std::string pivot = pivotModeName(session_.sculpt().pivot().mode);
   std::replace(pivot.begin(), pivot.end(), ' ', '-');
   char out[512];
   std::snprintf(out, sizeof out, " layers=%d layer=%s channels=%d keys=%d sigma=%s pivot=%s start=%s median=%s undo=%d item=%d",
                 static_cast<int>(scene.layers.size()), layer.name.c_str(), static_cast<int>(scene.animation.channels.size()),
-                keys, sigma, pivot.c_str(), session_.sculptStart() == Session::SculptStart::Original ? "original" : "blend",
-                median, session_.undoSteps(), view_.itemPanel ? 1 : 0);
+                keys, sigma, pivot.c_str(), session_.sculpt().start() == Sculpt::Start::Original ? "original" : "blend",
+                median, session_.document().undoSteps(), view_.itemPanel ? 1 : 0);
   return out;
 }
 
@@ -295,19 +295,19 @@ void ViewerApp::save() {
     stopAtSaveStep = *options_.stopInSave;
     setStagingStepObserver(stopAtStep);
   }
-  session_.save();
+  session_.document().save();
   setStagingStepObserver(nullptr);
 }
 
 void ViewerApp::saveWindowCapture() {
   // "<scene stem>-<frame>.png" in the working directory, never over an existing file.
   std::string stem = "squashpose";
-  if (session_.hasScene() && !session_.scene().path.empty())
-    stem = std::filesystem::path(session_.scene().path).stem().string();
+  if (session_.hasScene() && !session_.document().scene().path.empty())
+    stem = std::filesystem::path(session_.document().scene().path).stem().string();
   std::string path;
   for (int k = 0;; ++k) {
     char name[64];
-    std::snprintf(name, sizeof name, k ? "-%d-%d.png" : "-%d.png", session_.frame(), k);
+    std::snprintf(name, sizeof name, k ? "-%d-%d.png" : "-%d.png", session_.view().frame(), k);
     path = stem;
     path += name;
     if (!std::filesystem::exists(path)) break;
@@ -332,98 +332,114 @@ int ViewerApp::run() {
     if (!session_.hasScene()) std::fprintf(stderr, "squashpose-viewer: error: %s\n", session_.error().c_str());
   }
   if (options_.frame && session_.hasScene()) {
-    session_.setFrame(*options_.frame);
+    session_.sculpt().setFrame(*options_.frame);
     controller_.frameObject();
   }
+  loop_ = LoopState{};
+  loop_.last = glfwGetTime();
+  lastAutosave_ = loop_.last;
+  return options_.screenshot ? runScreenshot(*options_.screenshot) : runInteractive();
+}
 
-  FrameStats stats;
-  double last = glfwGetTime();
-  lastAutosave_ = last;
-  int framesDrawn = 0;
-  double lastEvaluateMs = 0, lastUploadMs = 0;
-  std::uint64_t shownVersion = 0;
+int ViewerApp::runInteractive() {
   while (!quit_) {
-    if (options_.screenshot)
-      glfwPollEvents();
-    else if (session_.timeline().playing() || session_.tool().active())
+    if (session_.view().timeline().playing() || session_.sculpt().tool().active())
       glfwPollEvents();
     else
       glfwWaitEventsTimeout(1.0 / 30.0);  // idle: keep the volume curve and autosave going, cheaply
-    const double now = glfwGetTime();
-    const double dt = now - last;
-    last = now;
-    stats.fps = stats.fps * 0.9 + (dt > 0 ? 0.1 / dt : 0.0);
-
-    controller_.update(dt);
-    session_.evaluate();
-    session_.advanceVolumeCurve(session_.timeline().playing() ? 1.0 : 6.0);
-    if (now - lastAutosave_ > kAutosaveSeconds) {
-      session_.autosave();
-      lastAutosave_ = now;
-    }
-    const std::string open = panels_.takeOpenRequest();
-    if (!open.empty()) openScene(open);
-    if (controller_.saveRequested) {
-      controller_.saveRequested = false;
-      if (session_.untitled())
-        panels_.requestSaveAs(session_);  // a scene from a bare cage: ask where first
-      else
-        save();
-    }
-
-    int fbw = 0, fbh = 0;
-    glfwGetFramebufferSize(window_, &fbw, &fbh);
-    if (fbw <= 0 || fbh <= 0) continue;  // minimised
-    layout(fbw, fbh);
-
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    if (session_.output().positionsVersion != shownVersion) {
-      lastEvaluateMs = session_.output().evaluateMs;
-      shownVersion = session_.output().positionsVersion;
-    }
-    stats.evaluateMs = lastEvaluateMs;
-    stats.uploadMs = lastUploadMs;
-    panels_.draw(session_, controller_, view_, camera_, stats, viewport_, rightViewport_, options_.ui);
-    if (panels_.closeConfirmed()) quit_ = true;
-    session_.evaluate();  // the panels may have edited
-
-    // The title says which scene and whether it has unsaved edits.
-    const std::string title = session_.hasScene() && !session_.scene().path.empty()
-                                  ? session_.scene().path + (session_.modified() ? " * " : " ") + "- squashpose-viewer"
-                                  : std::string("squashpose-viewer");
-    if (title != title_) {
-      glfwSetWindowTitle(window_, title.c_str());
-      title_ = title;
-    }
-    renderFrame(fbw, fbh);
-    if (painter_.lastUploadMs() > 0) lastUploadMs = painter_.lastUploadMs();
-    target_->blitToWindow(fbw, fbh);
-    glfwSwapBuffers(window_);
-    ++framesDrawn;
-    if (captureRequested_ || panels_.takeCaptureRequest()) {
-      captureRequested_ = false;
-      saveWindowCapture();
-    }
-    if (options_.testHooks) printHooks();
-
-    // A few frames first, so the panels have laid themselves out (and the
-    // volume curve is complete in the capture).
-    if (options_.screenshot && framesDrawn == 1)
-      while (session_.advanceVolumeCurve(1000.0)) {
-      }
-    if (options_.screenshot && framesDrawn >= 3) {
-      try {
-        writePngAtomically(*options_.screenshot, target_->width(), target_->height(), target_->readPixels());
-      } catch (const InputError& e) {
-        std::fprintf(stderr, "squashpose-viewer: error: %s\n", e.what());
-        return 2;
-      }
-      return session_.hasScene() || options_.scenePath.empty() ? 0 : 2;
-    }
+    step();
   }
   return 0;
+}
+
+// The window is drawn as in use, never waiting for events; the capture is
+// the third frame drawn, so the panels have laid themselves out (and the
+// volume curve, completed after the first, is whole in it).
+int ViewerApp::runScreenshot(const std::string& path) {
+  int framesDrawn = 0;
+  while (!quit_) {
+    glfwPollEvents();
+    if (!step()) continue;
+    ++framesDrawn;
+    if (framesDrawn == 1)
+      while (session_.view().advanceVolumeCurve(1000.0)) {
+      }
+    if (framesDrawn < 3) continue;
+    try {
+      writePngAtomically(path, target_->width(), target_->height(), target_->readPixels());
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "squashpose-viewer: error: %s\n", e.what());
+      return 2;
+    }
+    return session_.hasScene() || options_.scenePath.empty() ? 0 : 2;
+  }
+  return 0;
+}
+
+bool ViewerApp::step() {
+  const double now = glfwGetTime();
+  const double dt = now - loop_.last;
+  loop_.last = now;
+  loop_.stats.fps = loop_.stats.fps * 0.9 + (dt > 0 ? 0.1 / dt : 0.0);
+
+  controller_.update(dt);
+  session_.evaluate();
+  session_.view().advanceVolumeCurve(session_.view().timeline().playing() ? 1.0 : 6.0);
+  if (now - lastAutosave_ > kAutosaveSeconds) {
+    session_.document().autosave();
+    lastAutosave_ = now;
+  }
+  const std::string open = panels_.files().takeOpenRequest();
+  if (!open.empty()) openScene(open);
+  if (controller_.saveRequested) {
+    controller_.saveRequested = false;
+    if (session_.document().untitled())
+      panels_.files().requestSaveAs(session_.document());  // a scene from a bare cage: ask where first
+    else
+      save();
+  }
+
+  int fbw = 0, fbh = 0;
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  if (fbw <= 0 || fbh <= 0) return false;  // minimised
+  layout(fbw, fbh);
+  drawFrame(fbw, fbh);
+  if (captureRequested_ || panels_.takeCaptureRequest()) {
+    captureRequested_ = false;
+    saveWindowCapture();
+  }
+  if (options_.testHooks) printHooks();
+  return true;
+}
+
+void ViewerApp::drawFrame(int fbw, int fbh) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  const FrameOutput& output = session_.view().output();
+  if (output.positionsVersion != loop_.shownVersion) {
+    loop_.lastEvaluateMs = output.evaluateMs;
+    loop_.shownVersion = output.positionsVersion;
+  }
+  loop_.stats.evaluateMs = loop_.lastEvaluateMs;
+  loop_.stats.uploadMs = loop_.lastUploadMs;
+  panels_.draw(session_, controller_, view_, camera_, loop_.stats, viewport_, rightViewport_, options_.ui);
+  if (panels_.files().closeConfirmed()) quit_ = true;
+  session_.evaluate();  // the panels may have edited
+
+  // The title says which scene and whether it has unsaved edits.
+  const Document& doc = session_.document();
+  const std::string title = doc.hasScene() && !doc.scene().path.empty()
+                                ? doc.scene().path + (doc.modified() ? " * " : " ") + "- squashpose-viewer"
+                                : std::string("squashpose-viewer");
+  if (title != title_) {
+    glfwSetWindowTitle(window_, title.c_str());
+    title_ = title;
+  }
+  renderFrame(fbw, fbh);
+  if (painter_.lastUploadMs() > 0) loop_.lastUploadMs = painter_.lastUploadMs();
+  target_->blitToWindow(fbw, fbh);
+  glfwSwapBuffers(window_);
 }
 
 }  // namespace squashpose::viewer

@@ -1,7 +1,9 @@
 #pragma once
 // The squashpose-viewer window: GLFW, an OpenGL 3.3 core context, Dear ImGui.
 // It owns the editing session and forwards input to the controller; all the
-// editing rules live in the GPU-free viewer core.
+// editing rules live in the GPU-free viewer core. The screenshot mode
+// (--screenshot) and the interactive loop share one pass (step) and differ
+// only in how they wait and when they end.
 #include <memory>
 #include <string>
 
@@ -37,6 +39,14 @@ class ViewerApp {
 
  private:
   bool initWindow(std::string* error);
+  /// The window in use: waits for events when idle, until it closes.
+  int runInteractive();
+  /// --screenshot: draws a few frames without waiting, writes the capture, exits.
+  int runScreenshot(const std::string& path);
+  /// One pass: playback, evaluation, autosave, requests; then the frame drawn
+  /// and shown. False when minimised (nothing drawn).
+  bool step();
+  void drawFrame(int width, int height);
   void openScene(const std::string& path);
   void layout(int width, int height);
   void renderFrame(int width, int height);
@@ -64,6 +74,13 @@ class ViewerApp {
   bool captureRequested_ = false;
   Viewport viewport_, rightViewport_;
   double lastAutosave_ = 0.0;
+  /// What the passes of the loop carry from one to the next.
+  struct LoopState {
+    FrameStats stats;
+    double last = 0.0;  ///< glfwGetTime() of the previous pass
+    double lastEvaluateMs = 0.0, lastUploadMs = 0.0;
+    std::uint64_t shownVersion = 0;  ///< the surface positions the stats describe
+  } loop_;
   std::string lastHook_, title_;
   Eigen::Vector2d cursor_ = Eigen::Vector2d::Zero();
 };

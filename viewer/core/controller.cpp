@@ -15,7 +15,7 @@ Controller::Controller(Session& session, OrbitCamera& camera, ViewOptions& optio
     : session_(session), camera_(camera), options_(options) {}
 
 bool Controller::key(Key key, Modifiers mods) {
-  TransformTool& tool = session_.tool();
+  TransformTool& tool = sculpt().tool();
   if (tool.active()) {
     switch (key) {
       case Key::X: tool.toggleAxis(Axis::X); break;
@@ -23,11 +23,11 @@ bool Controller::key(Key key, Modifiers mods) {
       case Key::Z: tool.toggleAxis(Axis::Z); break;
       case Key::O: tool.toggleProportional(); break;
       case Key::Backspace: tool.backspace(); break;
-      case Key::Enter: session_.confirmTransform(); return true;
-      case Key::Escape: session_.cancelTransform(); return true;
+      case Key::Enter: sculpt().confirmTransform(); return true;
+      case Key::Escape: sculpt().cancelTransform(); return true;
       default: return false;
     }
-    session_.updateTransform();
+    sculpt().updateTransform();
     return true;
   }
   if (boxArmed_ && key == Key::Escape) {
@@ -36,8 +36,8 @@ bool Controller::key(Key key, Modifiers mods) {
   }
   if (mods.ctrl) {
     switch (key) {
-      case Key::Z: return mods.shift ? session_.redo() : session_.undo();
-      case Key::Y: return session_.redo();
+      case Key::Z: return mods.shift ? session_.document().redo() : session_.document().undo();
+      case Key::Y: return session_.document().redo();
       case Key::S: saveRequested = true; return true;
       default: return false;
     }
@@ -52,13 +52,13 @@ bool Controller::key(Key key, Modifiers mods) {
         session_.setMessage("the view is without deformation: press W to sculpt");
         return true;
       }
-      session_.beginTransform(key == Key::G   ? TransformMode::Grab
+      sculpt().beginTransform(key == Key::G   ? TransformMode::Grab
                               : key == Key::S ? TransformMode::Scale
                                               : TransformMode::Rotate,
                               mouse_, camera_, viewport_);
       return true;
     case Key::A:
-      session_.changeSelection([&](Selection& s) { mods.alt ? s.clear() : s.selectAll(); });
+      sculpt().changeSelection([&](Selection& s) { mods.alt ? s.clear() : s.selectAll(); });
       return true;
     case Key::B:
       boxArmed_ = true;
@@ -69,26 +69,26 @@ bool Controller::key(Key key, Modifiers mods) {
       return true;
     case Key::Home: frameShot(); return true;
     case Key::O:
-      session_.proportional().enabled = !session_.proportional().enabled;
+      sculpt().proportional().enabled = !sculpt().proportional().enabled;
       return true;
     case Key::I:
-      return mods.shift ? session_.storeNullInstance() : session_.storeInstance();
+      return mods.shift ? sculpt().storeNullInstance() : sculpt().storeInstance();
     case Key::Delete:
       removeChosenInstance();
       return true;
     case Key::Space:
-      session_.timeline().togglePlay();
+      session_.view().timeline().togglePlay();
       return true;
     case Key::Left:
     case Key::Right: {
       const int dir = key == Key::Left ? -1 : 1;
-      session_.timeline().stop();
+      session_.view().timeline().stop();
       if (mods.shift) {
-        const std::vector<int> frames = session_.instanceFrames();
-        const Timeline& t = session_.timeline();
-        return session_.setFrame(dir < 0 ? t.previousOf(frames) : t.nextOf(frames));
+        const std::vector<int> frames = sculpt().instanceFrames();
+        const Timeline& t = session_.view().timeline();
+        return sculpt().setFrame(dir < 0 ? t.previousOf(frames) : t.nextOf(frames));
       }
-      return session_.setFrame(session_.frame() + dir);
+      return sculpt().setFrame(session_.view().frame() + dir);
     }
     case Key::W:
       if (mods.shift)
@@ -108,48 +108,48 @@ bool Controller::key(Key key, Modifiers mods) {
 }
 
 bool Controller::character(unsigned codepoint) {
-  if (!session_.tool().active() || codepoint > 127) return false;
+  if (!sculpt().tool().active() || codepoint > 127) return false;
   const char c = static_cast<char>(codepoint);
-  if (!session_.tool().typeCharacter(c)) return false;
-  session_.updateTransform();
+  if (!sculpt().tool().typeCharacter(c)) return false;
+  sculpt().updateTransform();
   return true;
 }
 
 void Controller::removeChosenInstance() {
   if (!session_.hasScene()) return;
   int index = chosenInstance;
-  const auto& instances = session_.scene().layers[session_.activeLayer()].instances;
+  const auto& instances = session_.document().scene().layers[sculpt().activeLayer()].instances;
   if (index < 0 || index >= static_cast<int>(instances.size()))
-    index = instanceAtFrame(session_.scene().layers[session_.activeLayer()], session_.frame());
+    index = instanceAtFrame(session_.document().scene().layers[sculpt().activeLayer()], session_.view().frame());
   if (index < 0) return;
-  session_.removeInstance(index);
+  session_.document().removeInstance(sculpt().activeLayer(), index);
   chosenInstance = -1;
 }
 
 void Controller::mouseButton(MouseButton button, bool pressed, const Eigen::Vector2d& pos, Modifiers mods) {
   mouse_ = pos;
-  TransformTool& tool = session_.tool();
+  TransformTool& tool = sculpt().tool();
   if (tool.active()) {
     if (!pressed) return;
-    if (button == MouseButton::Left) session_.confirmTransform();
-    if (button == MouseButton::Right) session_.cancelTransform();
+    if (button == MouseButton::Left) sculpt().confirmTransform();
+    if (button == MouseButton::Right) sculpt().cancelTransform();
     return;
   }
   if (!pressed) {
     if (drag_ == Drag::Box) {
-      const std::vector<PickablePoint> pts = session_.pickablePoints(camera_, viewport_, options_.xray, options_.comparison != Comparison::Without);
+      const std::vector<PickablePoint> pts = sculpt().pickablePoints(camera_, viewport_, options_.xray, options_.comparison != Comparison::Without);
       const std::vector<int> inside = pointsInBox(pts, boxStart_, pos);
       const bool extend = boxShift_ || boxArmed_;
-      session_.changeSelection([&](Selection& s) {
+      sculpt().changeSelection([&](Selection& s) {
         if (!extend) s.clear();
         s.add(inside);
       });
       boxArmed_ = false;
     } else if (drag_ == Drag::LeftPending && session_.hasScene()) {
       // A click, not a drag: pick the nearest point.
-      const std::vector<PickablePoint> pts = session_.pickablePoints(camera_, viewport_, options_.xray, options_.comparison != Comparison::Without);
+      const std::vector<PickablePoint> pts = sculpt().pickablePoints(camera_, viewport_, options_.xray, options_.comparison != Comparison::Without);
       const int hit = pickNearest(pts, pos, kPickRadius);
-      session_.changeSelection([&](Selection& s) {
+      sculpt().changeSelection([&](Selection& s) {
         if (pressMods_.shift)
           s.toggle(hit);
         else
@@ -183,9 +183,9 @@ void Controller::mouseButton(MouseButton button, bool pressed, const Eigen::Vect
 void Controller::mouseMove(const Eigen::Vector2d& pos) {
   const Eigen::Vector2d d = pos - mouse_;
   mouse_ = pos;
-  if (session_.tool().active()) {
-    session_.tool().setMouse(pos);
-    session_.updateTransform();
+  if (sculpt().tool().active()) {
+    sculpt().tool().setMouse(pos);
+    sculpt().updateTransform();
     return;
   }
   switch (drag_) {
@@ -205,52 +205,52 @@ void Controller::mouseMove(const Eigen::Vector2d& pos) {
 }
 
 void Controller::scroll(double steps, Modifiers) {
-  TransformTool& tool = session_.tool();
+  TransformTool& tool = sculpt().tool();
   if (tool.active()) {
     if (tool.proportional().enabled) {
       tool.scaleProportionalRadius(steps);
-      session_.updateTransform();
+      sculpt().updateTransform();
     }
     return;
   }
   camera_.zoom(steps);
 }
 
-void Controller::update(double seconds) { session_.tick(seconds); }
+void Controller::update(double seconds) { sculpt().tick(seconds); }
 
 void Controller::frameObject() {
   if (!session_.hasScene()) return;
   Eigen::AlignedBox3d box;
-  const Selection& sel = session_.selection();
+  const Selection& sel = sculpt().selection();
   if (!sel.empty()) {
-    for (int i : sel.indices()) box.extend(session_.carrierWorld().row(i).transpose());
+    for (int i : sel.indices()) box.extend(session_.view().carrierWorld().row(i).transpose());
     // A single point has no extent: frame a neighbourhood of a tenth of the object.
-    const double minRadius = 0.1 * session_.currentBounds().diagonal().norm();
+    const double minRadius = 0.1 * session_.view().currentBounds().diagonal().norm();
     if (box.diagonal().norm() < minRadius) {
       const Eigen::Vector3d c = box.center();
       box.extend(c + Eigen::Vector3d::Constant(minRadius / 2));
       box.extend(c - Eigen::Vector3d::Constant(minRadius / 2));
     }
   } else {
-    box = session_.currentBounds();
+    box = session_.view().currentBounds();
   }
   camera_.frame(box, viewport_.aspect());
 }
 
 void Controller::frameShot() {
   if (!session_.hasScene()) return;
-  Eigen::AlignedBox3d box = session_.shotBounds();
-  box.extend(session_.currentBounds());
+  Eigen::AlignedBox3d box = session_.view().shotBounds();
+  box.extend(session_.view().currentBounds());
   camera_.frame(box, viewport_.aspect());
 }
 
 std::string Controller::headerText() const {
-  if (session_.tool().active()) return session_.tool().statusText() + "   (Enter/click confirm, Esc/right click cancel)";
+  if (sculpt().tool().active()) return sculpt().tool().statusText() + "   (Enter/click confirm, Esc/right click cancel)";
   if (boxArmed_ || boxDragging_) return "Box select: drag a rectangle (Esc cancels)";
   if (!session_.hasScene()) return "Open a scene (File > Open, or drop a .json on the window)";
   std::string s;
-  if (session_.editPending()) s = "Unstored sculpt at this frame: I stores it as a pose instance   ";
-  if (session_.proportional().enabled) s += "[proportional O]  ";
+  if (sculpt().editPending()) s = "Unstored sculpt at this frame: I stores it as a pose instance   ";
+  if (sculpt().proportional().enabled) s += "[proportional O]  ";
   return s;
 }
 

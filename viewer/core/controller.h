@@ -1,6 +1,7 @@
 #pragma once
-// Keyboard and mouse of the viewport, mapped to the session and the camera the
-// way Blender maps them. The window translates its events into these calls;
+// Keyboard and mouse of the viewport, mapped to the session's parts (mostly
+// the Sculpt; undo is the Document's, the timeline the FrameView's) and the
+// camera the way Blender maps them. The window translates its events into these calls;
 // nothing here knows GLFW or GL, so key sequences are unit-tested as they are.
 //
 //   middle drag orbit · Shift+middle drag pan · wheel zoom · Alt+left drag orbit
@@ -75,6 +76,8 @@ class Controller {
 
  private:
   void removeChosenInstance();
+  Sculpt& sculpt() { return session_.sculpt(); }
+  const Sculpt& sculpt() const { return session_.sculpt(); }
 
   Session& session_;
   OrbitCamera& camera_;

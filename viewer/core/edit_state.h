@@ -1,9 +1,9 @@
 #pragma once
 // What one undo step restores: the authoring data the viewer edits (the layers,
-// with their pose spaces and instances), where the artist was (active layer,
-// frame) and the unstored sculpt in progress with its selection, and the
-// custom channels. The cage and the rest of the animation are never edited in
-// the viewer, so they are not part of it.
+// with their pose spaces and instances, and the custom channels), and the
+// Sculpt's part: where the artist was (active layer, frame) and the unstored
+// sculpt in progress with its selection. The cage and the rest of the
+// animation are never edited in the viewer, so they are not part of it.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -14,13 +14,8 @@
 
 namespace squashpose::viewer {
 
-struct EditState {
-  std::vector<scene::Layer> layers;
-  /// The custom channels (animation.channels): the one part of the animation
-  /// the viewer edits.
-  std::map<std::string, scene::ScalarCurve> channels;
-  /// Session::structureId_ of this state: equal ids, same layer order and channels.
-  std::uint64_t structureId = 0;
+/// The Sculpt's part of an undo step (Sculpt::state(), Sculpt::restore()).
+struct SculptState {
   int activeLayer = 0;
   int frame = 1;
   /// The active layer's carrier delta being sculpted (dofs by 3, object-local).
@@ -28,6 +23,16 @@ struct EditState {
   /// True when editDelta holds changes not yet stored as an instance (I).
   bool editPending = false;
   Selection selection;
+};
+
+struct EditState {
+  std::vector<scene::Layer> layers;
+  /// The custom channels (animation.channels): the one part of the animation
+  /// the viewer edits.
+  std::map<std::string, scene::ScalarCurve> channels;
+  /// Document::structureId_ of this state: equal ids, same layer order and channels.
+  std::uint64_t structureId = 0;
+  SculptState sculpt;
 };
 
 }  // namespace squashpose::viewer

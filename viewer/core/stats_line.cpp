@@ -4,7 +4,7 @@
 
 namespace squashpose::viewer {
 
-std::vector<std::string> statsParts(Session& s, const ViewOptions& view, const FrameStats& stats) {
+std::vector<std::string> statsParts(FrameView& s, const ViewOptions& view, const FrameStats& stats) {
   const FrameOutput& shown = view.comparison == Comparison::Without ? s.undeformed() : s.output();
   char buf[128];
   std::vector<std::string> parts;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "viewer/core/session.h"
+#include "viewer/core/frame_view.h"
 #include "viewer/core/view_options.h"
 
 namespace squashpose::viewer {
@@ -20,7 +20,7 @@ struct FrameStats {
 
 /// The line's parts, in reading order ("evaluate 0.19 ms + upload 0.020 ms",
 /// "1538 vertices (level 2, limit)", "volume 100.0%", "60 fps").
-std::vector<std::string> statsParts(Session& session, const ViewOptions& view, const FrameStats& stats);
+std::vector<std::string> statsParts(FrameView& frame, const ViewOptions& view, const FrameStats& stats);
 
 /// Joins `parts` with `separator` into as few lines as fit in `width` (as
 /// `textWidth` measures text); a part wider than `width` alone is a line of its

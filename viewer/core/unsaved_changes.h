@@ -6,11 +6,11 @@
 #include <optional>
 #include <string>
 
-#include "viewer/core/session.h"
+#include "viewer/core/document.h"
 
 namespace squashpose::viewer {
 
-/// An action that replaces or ends the session.
+/// An action that replaces or ends the document.
 struct DiscardingAction {
   enum class Kind { Quit, Open } kind = Kind::Quit;
   std::string path;  ///< Open: the scene to open (reload: the scene's own file)
@@ -22,14 +22,14 @@ class UnsavedChangesGuard {
 
   /// The user asks for `action`. True: carry it out now (nothing unsaved).
   /// False: it waits for answer(); asking() is then true.
-  bool request(const Session& session, DiscardingAction action);
+  bool request(const Document& document, DiscardingAction action);
   bool asking() const { return pending_.has_value(); }
   /// The action waiting for the answer (asking() must be true).
   const DiscardingAction& pending() const { return *pending_; }
   /// Save: saves, then the action goes ahead (a failed save keeps asking, with
-  /// session.error() saying why). Discard: it goes ahead. Cancel: nothing
+  /// the status error saying why). Discard: it goes ahead. Cancel: nothing
   /// happens and the edits stay. Returns the action to carry out now, if any.
-  std::optional<DiscardingAction> answer(Session& session, Answer answer);
+  std::optional<DiscardingAction> answer(Document& document, Answer answer);
 
  private:
   std::optional<DiscardingAction> pending_;

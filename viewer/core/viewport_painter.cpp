@@ -33,8 +33,8 @@ void ViewportPainter::paint(Renderer& r, Session& s, const ViewOptions& o, const
   if (o.surface) {
     const auto t0 = std::chrono::steady_clock::now();
     const int slot = deformed ? kSlotSurface : kSlotUndeformed;
-    const FrameOutput& out = deformed ? s.output() : s.undeformed();
-    r.setTopology(slot, s.triangles(), s.topologyVersion());
+    const FrameOutput& out = deformed ? s.view().output() : s.view().undeformed();
+    r.setTopology(slot, s.view().triangles(), s.view().surfaceRevision());
     r.upload(slot, out.positions, out.normals, out.positionsVersion);
     uploadMs_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     MeshStyle style;
@@ -43,21 +43,21 @@ void ViewportPainter::paint(Renderer& r, Session& s, const ViewOptions& o, const
     r.drawMesh(slot, style);
   }
   if (o.path) paintPath(r, s);
-  if (editable && o.cage) paintCarrier(r, s, o, deformed ? s.output() : s.undeformed());
+  if (editable && o.cage) paintCarrier(r, s, o, deformed ? s.view().output() : s.view().undeformed());
   if (deformed && o.ghosts) paintGhosts(r, s, o);
 }
 
 void ViewportPainter::paintCarrier(Renderer& r, Session& s, const ViewOptions& o, const FrameOutput& shown) {
-  const scene::Scene& scene = s.scene();
-  if (edgesTopology_ != s.topologyVersion() || edgesScene_ != &scene.cage ||
+  const scene::Scene& scene = s.document().scene();
+  if (edgesTopology_ != s.view().surfaceRevision() || edgesScene_ != &scene.cage ||
       cageEdges_.empty()) {
     cageEdges_ = cageEdges(scene.cage);
-    edgesTopology_ = s.topologyVersion();
+    edgesTopology_ = s.view().surfaceRevision();
     edgesScene_ = &scene.cage;
   }
   const Points3d& cage = shown.worldCage;
-  const deformer::Lattice* lattice = s.activeLattice();
-  const Selection& sel = s.selection();
+  const deformer::Lattice* lattice = s.sculpt().activeLattice();
+  const Selection& sel = s.sculpt().selection();
 
   // The cage: a lattice layer shows it faintly (its vertices are not editable there).
   lines_.clear();
@@ -101,7 +101,7 @@ void ViewportPainter::paintCarrier(Renderer& r, Session& s, const ViewOptions& o
 }
 
 void ViewportPainter::paintPath(Renderer& r, Session& s) {
-  const std::vector<Eigen::Vector3d>& path = s.trackerPath();
+  const std::vector<Eigen::Vector3d>& path = s.view().trackerPath();
   if (path.size() < 2) return;
   lines_.clear();
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
@@ -119,8 +119,8 @@ void ViewportPainter::paintPath(Renderer& r, Session& s) {
   r.drawPoints(points_, 3.0f, true);
 
   points_.clear();
-  const int first = s.timeline().first();
-  const scene::Layer& layer = s.scene().layers[s.activeLayer()];
+  const int first = s.view().timeline().first();
+  const scene::Layer& layer = s.document().scene().layers[s.sculpt().activeLayer()];
   for (const scene::PoseInstance& inst : layer.instances) {
     const int i = inst.frame - first;
     if (i < 0 || i >= static_cast<int>(path.size())) continue;
@@ -131,18 +131,18 @@ void ViewportPainter::paintPath(Renderer& r, Session& s) {
   }
   r.drawPoints(points_, 10.0f, true);
   points_.clear();
-  points_.push_back(vertex(path[s.frame() - first], palette::kTracker));
+  points_.push_back(vertex(path[s.view().frame() - first], palette::kTracker));
   r.drawPoints(points_, 9.0f, true);
 }
 
 void ViewportPainter::paintGhosts(Renderer& r, Session& s, const ViewOptions& o) {
-  const std::vector<Ghost> ghosts = s.ghosts(o.ghostCount);
+  const std::vector<Ghost> ghosts = s.view().ghosts(o.ghostCount);
   int slot = kSlotGhostFirst;
   for (const Ghost& g : ghosts) {
-    if (g.frame == s.frame()) continue;  // the instance at this frame is the surface itself
-    const std::uint64_t id = (s.rigVersion() << 24) ^ (s.topologyVersion() << 12) ^ static_cast<std::uint64_t>(g.sceneIndex);
+    if (g.frame == s.view().frame()) continue;  // the instance at this frame is the surface itself
+    const std::uint64_t id = (s.document().rigRevision() << 24) ^ (s.view().surfaceRevision() << 12) ^ static_cast<std::uint64_t>(g.sceneIndex);
     const auto t0 = std::chrono::steady_clock::now();
-    r.setTopology(slot, s.triangles(), s.topologyVersion());
+    r.setTopology(slot, s.view().triangles(), s.view().surfaceRevision());
     r.upload(slot, *g.positions, *g.normals, id);
     uploadMs_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     MeshStyle style;

@@ -1,14 +1,13 @@
 #include <algorithm>
 
 #include "base/error.h"
-#include "deformer/animation.h"
 #include "scene/scene_edits.h"
 #include "scene/starter_scene.h"
-#include "viewer/core/session.h"
+#include "viewer/core/document.h"
 
 // Edits of the scene's structure, the Layers and Channels panels' work: adding,
 // removing, renaming and reordering layers, and making, keying and removing
-// channels. The rules are scene/scene_edits.h's; the session makes each one
+// channels. The rules are scene/scene_edits.h's; the document makes each one
 // undo step and compiles the rig again (the layers' order and the channels'
 // curves are read by every layer's compile).
 namespace squashpose::viewer {
@@ -19,10 +18,10 @@ std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 }  // namespace
 
-bool Session::editStructure(const std::function<void(scene::Scene&)>& change, const std::string& label,
-                            int activeAfter, bool keepSculpt) {
+bool Document::editStructure(const std::function<void(scene::Scene&)>& change, const std::string& label,
+                             int activeAfter, bool keepSculpt) {
   if (!rig_) return false;
-  if (tool_.active()) cancelTransform();
+  editor_->cancelTransform();
   const EditState undoState = snapshot();
   std::vector<scene::Layer> layersBefore = scene_.layers;
   std::map<std::string, scene::ScalarCurve> channelsBefore = scene_.animation.channels;
@@ -37,30 +36,26 @@ bool Session::editStructure(const std::function<void(scene::Scene&)>& change, co
   if (!err.empty()) {
     scene_.layers = std::move(layersBefore);
     scene_.animation.channels = std::move(channelsBefore);
-    error_ = label + " refused: " + err;
+    status_.error = label + " refused: " + err;
     return false;
   }
   undo_.push(undoState, label);
   structureId_ = ++structureSerial_;
-  activeLayer_ = std::clamp(activeAfter, 0, static_cast<int>(scene_.layers.size()) - 1);
+  markChanged();
+  status_.error.clear();
+  status_.message = label;
   // A sculpt in progress belongs to its layer; when that layer is no longer
   // the active one it is left behind (the undo step has it).
-  if (!keepSculpt) editPending_ = false;
-  modified_ = true;
-  autosaved_ = false;
-  error_.clear();
-  message_ = label;
-  cachedRigVersion_ = ~0ull;
-  evaluate();
+  editor_->edited(std::clamp(activeAfter, 0, static_cast<int>(scene_.layers.size()) - 1), keepSculpt);
   return true;
 }
 
 // ----------------------------------------------------------------- layers
 
-bool Session::addLayer(const NewLayer& spec) {
+bool Document::addLayer(const NewLayer& spec) {
   if (!rig_) return false;
   const std::string name = scene::unusedLayerName(scene_, spec.name.empty() ? "layer" : spec.name);
-  const int at = activeLayer_ + 1;
+  const int at = editor_->activeLayer() + 1;
   return editStructure(
       [&](scene::Scene& s) {
         scene::Layer layer = scene::makeStarterLayer(name);
@@ -71,31 +66,32 @@ bool Session::addLayer(const NewLayer& spec) {
       "add layer " + quoted(name), at, /*keepSculpt=*/false);
 }
 
-bool Session::removeLayer(int layer) {
-  if (!rig_ || layer < 0 || layer >= static_cast<int>(scene_.layers.size())) return false;
+bool Document::removeLayer(int layer) {
+  if (!validLayer(layer)) return false;
   const std::string label = "remove layer " + quoted(scene_.layers[layer].name);
   if (scene_.layers.size() == 1) {
-    error_ = label + " refused: it is the only layer (add another first)";
+    status_.error = label + " refused: it is the only layer (add another first)";
     return false;
   }
-  const int active = layer < activeLayer_ ? activeLayer_ - 1 : std::min(activeLayer_, static_cast<int>(scene_.layers.size()) - 2);
+  const int current = editor_->activeLayer();
+  const int active = layer < current ? current - 1 : std::min(current, static_cast<int>(scene_.layers.size()) - 2);
   return editStructure([&](scene::Scene& s) { scene::removeLayer(s, layer); }, label, active,
-                       /*keepSculpt=*/layer != activeLayer_);
+                       /*keepSculpt=*/layer != current);
 }
 
-bool Session::renameLayer(int layer, const std::string& name) {
-  if (!rig_ || layer < 0 || layer >= static_cast<int>(scene_.layers.size())) return false;
+bool Document::renameLayer(int layer, const std::string& name) {
+  if (!validLayer(layer)) return false;
   if (scene_.layers[layer].name == name) return false;
   return editStructure([&](scene::Scene& s) { scene::renameLayer(s, layer, name); },
-                       "rename layer " + quoted(scene_.layers[layer].name) + " to " + quoted(name), activeLayer_,
-                       /*keepSculpt=*/true);
+                       "rename layer " + quoted(scene_.layers[layer].name) + " to " + quoted(name),
+                       editor_->activeLayer(), /*keepSculpt=*/true);
 }
 
-bool Session::moveLayer(int from, int to) {
+bool Document::moveLayer(int from, int to) {
   const int n = static_cast<int>(scene_.layers.size());
   if (!rig_ || from < 0 || from >= n || to < 0 || to >= n || from == to) return false;
   // Where the active layer ends up once layers[from] is at `to`.
-  int active = activeLayer_;
+  int active = editor_->activeLayer();
   if (active == from)
     active = to;
   else if (from < active && active <= to)
@@ -109,53 +105,54 @@ bool Session::moveLayer(int from, int to) {
 
 // --------------------------------------------------------------- channels
 
-bool Session::addChannel(const std::string& name, double value, scene::Interpolation interpolation) {
-  return editStructure(
-      [&](scene::Scene& s) { scene::addChannel(s, name, timeline_.frame(), value, interpolation); },
-      "add channel " + quoted(name), activeLayer_, /*keepSculpt=*/true);
+bool Document::addChannel(const std::string& name, int frame, double value, scene::Interpolation interpolation) {
+  if (!rig_) return false;
+  return editStructure([&](scene::Scene& s) { scene::addChannel(s, name, frame, value, interpolation); },
+                       "add channel " + quoted(name), editor_->activeLayer(), /*keepSculpt=*/true);
 }
 
-bool Session::renameChannel(const std::string& from, const std::string& to) {
-  if (from == to) return false;
+bool Document::renameChannel(const std::string& from, const std::string& to) {
+  if (from == to || !rig_) return false;
   return editStructure([&](scene::Scene& s) { scene::renameChannel(s, from, to); },
-                       "rename channel " + quoted(from) + " to " + quoted(to), activeLayer_, /*keepSculpt=*/true);
+                       "rename channel " + quoted(from) + " to " + quoted(to), editor_->activeLayer(),
+                       /*keepSculpt=*/true);
 }
 
-bool Session::removeChannel(const std::string& name) {
+bool Document::removeChannel(const std::string& name) {
+  if (!rig_) return false;
   return editStructure([&](scene::Scene& s) { scene::removeChannel(s, name); }, "remove channel " + quoted(name),
-                       activeLayer_, /*keepSculpt=*/true);
+                       editor_->activeLayer(), /*keepSculpt=*/true);
 }
 
-bool Session::editChannel(const std::string& name, const std::function<void(scene::ScalarCurve&)>& change,
-                          const std::string& label) {
+bool Document::editChannel(const std::string& name, const std::function<void(scene::ScalarCurve&)>& change,
+                           const std::string& label) {
+  if (!rig_) return false;
   return editStructure(
       [&](scene::Scene& s) {
         const auto found = s.animation.channels.find(name);
         if (found == s.animation.channels.end()) throw InputError("no channel " + quoted(name));
         change(found->second);
       },
-      label, activeLayer_, /*keepSculpt=*/true);
+      label, editor_->activeLayer(), /*keepSculpt=*/true);
 }
 
-bool Session::keyChannel(const std::string& name, double value) {
-  const int frame = timeline_.frame();
+bool Document::keyChannel(const std::string& name, int frame, double value) {
   return editChannel(name, [&](scene::ScalarCurve& c) { scene::keyChannel(c, frame, value); },
                      "key " + quoted(name) + " at frame " + std::to_string(frame));
 }
 
-bool Session::removeChannelKey(const std::string& name) {
-  const int frame = timeline_.frame();
+bool Document::removeChannelKey(const std::string& name, int frame) {
   return editChannel(name, [&](scene::ScalarCurve& c) { scene::removeChannelKey(c, frame); },
                      "remove the key of " + quoted(name) + " at frame " + std::to_string(frame));
 }
 
-bool Session::setChannelInterpolation(const std::string& name, scene::Interpolation interpolation) {
+bool Document::setChannelInterpolation(const std::string& name, scene::Interpolation interpolation) {
   return editChannel(name, [&](scene::ScalarCurve& c) { c.interpolation = interpolation; },
                      "interpolation of " + quoted(name));
 }
 
-bool Session::readChannel(int layer, int feature, const std::string& channel) {
-  if (!rig_ || layer < 0 || layer >= static_cast<int>(scene_.layers.size()) || feature < 0 ||
+bool Document::readChannel(int layer, int feature, const std::string& channel, int frame) {
+  if (!validLayer(layer) || feature < 0 ||
       feature >= static_cast<int>(scene_.layers[layer].poseSpace.features.size()))
     return false;
   const std::string name = channel.empty() ? scene::unusedChannelName(scene_, "channel") : channel;
@@ -164,21 +161,12 @@ bool Session::readChannel(int layer, int feature, const std::string& channel) {
   return editStructure(
       [&](scene::Scene& s) {
         // Keyed 0 at this frame: a flat channel, for the artist to key.
-        if (channel.empty()) scene::addChannel(s, name, timeline_.frame(), 0.0, scene::kNewSceneInterpolation);
+        if (channel.empty()) scene::addChannel(s, name, frame, 0.0, scene::kNewSceneInterpolation);
         scene::Feature& f = s.layers[layer].poseSpace.features[feature];
         f.kind = scene::FeatureKind::Channel;
         f.channel = name;
       },
-      label, activeLayer_, /*keepSculpt=*/true);
-}
-
-std::vector<double> Session::channelCurve(const std::string& name) const {
-  std::vector<double> values;
-  const auto found = scene_.animation.channels.find(name);
-  if (!rig_ || found == scene_.animation.channels.end()) return values;
-  for (int f = timeline_.first(); f <= timeline_.last(); ++f)
-    values.push_back(deformer::evaluateCurve(found->second, f));
-  return values;
+      label, editor_->activeLayer(), /*keepSculpt=*/true);
 }
 
 }  // namespace squashpose::viewer

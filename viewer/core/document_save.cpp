@@ -7,18 +7,18 @@
 #include "base/error.h"
 #include "scene/scene_edits.h"
 #include "scene/scene_io.h"
-#include "viewer/core/session.h"
+#include "viewer/core/document.h"
 
-// Saving: the scene (atomically, by saveScene), the sculpt files this session
+// Saving: the scene (atomically, by saveScene), the sculpt files this document
 // created and renames with their instances, and the self-contained autosave.
 namespace squashpose::viewer {
 
 // ------------------------------------------------------------------- save
 
-bool Session::save() {
+bool Document::save() {
   if (!rig_) return false;
   if (scene_.path.empty() || untitled_) {
-    error_ = "the scene has no file yet: use save as";
+    status_.error = "the scene has no file yet: use save as";
     return false;
   }
   return saveAs(scene_.path);
@@ -50,7 +50,7 @@ std::vector<std::vector<std::string>> sculptFilesOf(const scene::Scene& scene, c
 }
 
 /// A sculpt file name for a new instance that does not overwrite a file this
-/// session did not write: `name` itself, or name-2, name-3, ... before ".obj".
+/// document did not write: `name` itself, or name-2, name-3, ... before ".obj".
 std::string freeSculptName(const fs::path& folder, const std::string& name, const std::set<std::string>& taken,
                            const std::map<std::string, std::string>& own, const std::string& sceneFile) {
   const std::string stem = fs::path(name).stem().string(), ext = fs::path(name).extension().string();
@@ -67,8 +67,8 @@ std::string freeSculptName(const fs::path& folder, const std::string& name, cons
 }  // namespace
 
 // New sculpts are written under saveScene's names, except where a file the
-// session did not write already has that name: then under a free one.
-void Session::avoidForeignFiles(scene::Scene& copy) const {
+// document did not write already has that name: then under a free one.
+void Document::avoidForeignFiles(scene::Scene& copy) const {
   if (scene_.path.empty()) return;  // nothing on disk is the scene's yet
   const fs::path oldFolder = fs::path(scene::sceneDirectory(scene_));
   const fs::path newFolder = fs::path(scene::sceneDirectory(copy));
@@ -92,14 +92,14 @@ void Session::avoidForeignFiles(scene::Scene& copy) const {
     }
 }
 
-bool Session::saveAs(const std::string& path) {
+bool Document::saveAs(const std::string& path) {
   if (!rig_) return false;
   scene::Scene copy = scene_;
   copy.path = path;
   avoidForeignFiles(copy);
   const fs::path oldFolder = fs::path(scene::sceneDirectory(scene_));
   const auto files = sculptFilesOf(copy, oldFolder);
-  // The files this save creates are the session's own (it may rename them later).
+  // The files this save creates are the document's own (it may rename them later).
   std::vector<std::string> created;
   for (std::size_t l = 0; l < files.size(); ++l)
     for (std::size_t i = 0; i < files[l].size(); ++i) {
@@ -117,7 +117,7 @@ bool Session::saveAs(const std::string& path) {
   try {
     scene::saveScene(written, path);
   } catch (const InputError& e) {
-    error_ = e.what();
+    status_.error = e.what();
     return false;
   }
   scene_.path = path;
@@ -131,7 +131,7 @@ bool Session::saveAs(const std::string& path) {
   untitled_ = false;
   const std::string sceneFile = absolutePath(path);
   for (const std::string& f : created) ownSculptFiles_[f] = sceneFile;
-  // Only now that the scene on disk names the new files: drop the session's own
+  // Only now that the scene on disk names the new files: drop the document's own
   // files it no longer names (an instance renamed or removed since they were written).
   std::set<std::string> named;
   for (const auto& layer : files) named.insert(layer.begin(), layer.end());
@@ -145,17 +145,17 @@ bool Session::saveAs(const std::string& path) {
     }
   }
   modified_ = false;
-  message_ = "saved " + path + (editPending_ ? " (the unstored sculpt is not in it: press I)" : "");
+  status_.message = "saved " + path + (editor_->sculptPending() ? " (the unstored sculpt is not in it: press I)" : "");
   return true;
 }
 
-std::string Session::autosavePath() const {
+std::string Document::autosavePath() const {
   if (scene_.path.empty()) return {};
   const std::filesystem::path p(scene_.path);
   return (p.parent_path() / (p.stem().string() + ".autosave.json")).string();
 }
 
-bool Session::autosave() {
+bool Document::autosave() {
   if (!rig_ || autosaved_ || scene_.path.empty()) return false;
   try {
     scene::Scene copy = scene_;
@@ -173,7 +173,7 @@ bool Session::autosave() {
     copy.path = path;
     scene::saveScene(copy, path);
   } catch (const InputError& e) {
-    error_ = "autosave: " + std::string(e.what());
+    status_.error = "autosave: " + std::string(e.what());
     return false;
   }
   autosaved_ = true;

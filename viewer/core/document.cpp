@@ -1,0 +1,252 @@
+#include "viewer/core/document.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "base/error.h"
+#include "deformer/diagnostics.h"
+#include "viewer/core/instance_edits.h"
+
+// The scene with its rig: adopting one, the dirty state, edits of one layer
+// and its instances, and the undo history over every edit.
+namespace squashpose::viewer {
+
+Document::Document(Status& status) : status_(status) {}
+Document::~Document() = default;
+
+// -------------------------------------------------------------- the scene
+
+std::unique_ptr<deformer::Rig> Document::compile(const scene::Scene& scene) {
+  deformer::RigOptions options;
+  options.buildRefiner = false;  // the display refiner is the FrameView's own
+  return std::make_unique<deformer::Rig>(deformer::Rig::compile(scene, options));
+}
+
+void Document::adopt(scene::Scene scene, std::unique_ptr<deformer::Rig> rig) {
+  scene_ = std::move(scene);
+  rig_ = std::move(rig);
+  ++rigRevision_;
+  undo_.clear();
+  continuousBefore_.reset();
+  modified_ = false;
+  untitled_ = false;
+  autosaved_ = true;
+}
+
+std::vector<std::string> Document::warnings() const {
+  if (!rig_) return {};
+  return deformer::shotWarnings(scene_, *rig_);
+}
+
+// ------------------------------------------------------------ dirty state
+
+void Document::markChanged() {
+  modified_ = true;
+  autosaved_ = false;
+}
+
+void Document::markUntitled() {
+  untitled_ = true;
+  markChanged();
+}
+
+void Document::setViewportLevel(int level) {
+  if (level == scene_.output.viewportLevel.value_or(scene_.output.level)) return;
+  scene_.output.viewportLevel = level;
+  markChanged();
+}
+
+// -------------------------------------------------------------- compiling
+
+bool Document::compileAll(std::string* error) {
+  try {
+    rig_ = compile(scene_);
+  } catch (const InputError& e) {
+    *error = e.what();
+    return false;
+  }
+  ++rigRevision_;
+  return true;
+}
+
+bool Document::resolveLayer(int layer, const std::vector<int>* edited, std::string* error) {
+  try {
+    if (edited)
+      rig_->recompileLayer(scene_, layer, *edited);
+    else
+      rig_->recompileLayer(scene_, layer);
+  } catch (const InputError& e) {
+    *error = e.what();
+    return false;
+  }
+  ++rigRevision_;
+  return true;
+}
+
+// ------------------------------------------------------------ layer edits
+
+namespace {
+
+/// What the artist is told when storing an instance moved a σ that follows
+/// the suggestion: the falloff of every instance of the layer changed with it.
+std::string sigmaChangeNote(bool following, double before, double after) {
+  if (!following || std::abs(after - before) <= 1e-9 * std::max(1.0, std::abs(before))) return {};
+  char note[200];
+  std::snprintf(note, sizeof note,
+                "; sigma follows the suggestion and moved %.3g -> %.3g, changing every instance's falloff "
+                "(Pose space: lock sigma)",
+                before, after);
+  return note;
+}
+
+}  // namespace
+
+bool Document::validLayer(int layer) const {
+  return rig_ && layer >= 0 && layer < static_cast<int>(scene_.layers.size());
+}
+
+bool Document::validInstance(int layer, int sceneIndex) const {
+  return validLayer(layer) && sceneIndex >= 0 &&
+         sceneIndex < static_cast<int>(scene_.layers[layer].instances.size());
+}
+
+bool Document::commitLayers(std::vector<scene::Layer> before, int layer, const std::vector<int>* edited,
+                            const std::string& label) {
+  std::string err;
+  if (!resolveLayer(layer, edited, &err)) {
+    scene_.layers = std::move(before);
+    std::string ignored;
+    resolveLayer(layer, nullptr, &ignored);
+    status_.error = label + " refused: " + err;
+    editor_->edited(editor_->activeLayer(), /*keepSculpt=*/true);
+    return false;
+  }
+  markChanged();
+  status_.error.clear();
+  status_.message = label;
+  return true;
+}
+
+bool Document::addInstance(const EditState& undoState, int layerIndex, int frame, const std::string& verb,
+                           const std::function<int(scene::Layer&, int frame)>& add) {
+  std::vector<scene::Layer> before = scene_.layers;
+  scene::Layer& layer = scene_.layers[layerIndex];
+  const bool following = !layer.sigma;
+  const double sigmaBefore = rig_->diagnostics(layerIndex).sigma;
+  const int index = add(layer, frame);
+  const std::string label = verb + " " + layer.instances[index].name + " at frame " + std::to_string(frame);
+  const std::vector<int> edited{index};
+  if (!commitLayers(std::move(before), layerIndex, &edited, label)) return false;
+  undo_.push(undoState, label);
+  status_.message = label + sigmaChangeNote(following, sigmaBefore, rig_->diagnostics(layerIndex).sigma);
+  return true;
+}
+
+bool Document::editLayer(int layerIndex, const std::function<void(scene::Layer&)>& change,
+                         const std::string& label) {
+  if (!validLayer(layerIndex)) return false;
+  const EditState undoState = snapshot();
+  std::vector<scene::Layer> before = scene_.layers;
+  change(scene_.layers[layerIndex]);
+  if (!commitLayers(std::move(before), layerIndex, nullptr, label)) return false;
+  if (!continuousBefore_) undo_.push(undoState, label);
+  editor_->edited(editor_->activeLayer(), /*keepSculpt=*/true);
+  return true;
+}
+
+bool Document::removeInstance(int layer, int sceneIndex) {
+  if (!validInstance(layer, sceneIndex)) return false;
+  const std::string name = scene_.layers[layer].instances[sceneIndex].name;
+  return editLayer(layer, [&](scene::Layer& l) { viewer::removeInstance(l, sceneIndex); }, "remove " + name);
+}
+
+bool Document::renameInstance(int layer, int sceneIndex, const std::string& name) {
+  if (!validLayer(layer)) return false;
+  scene::Layer copy = scene_.layers[layer];
+  if (auto err = viewer::renameInstance(copy, sceneIndex, name)) {
+    status_.error = *err;
+    return false;
+  }
+  return editLayer(layer, [&](scene::Layer& l) { l = copy; }, "rename to " + name);
+}
+
+bool Document::retimeInstance(int layer, int sceneIndex, int frame) {
+  if (!validLayer(layer)) return false;
+  scene::Layer copy = scene_.layers[layer];
+  const scene::FrameRange shot = rig_->frames();
+  if (auto err = viewer::retimeInstance(copy, sceneIndex, frame, shot.first, shot.last)) {
+    status_.error = *err;
+    return false;
+  }
+  return editLayer(layer, [&](scene::Layer& l) { l = copy; },
+                   "move " + copy.instances[sceneIndex].name + " to frame " + std::to_string(frame));
+}
+
+bool Document::setInstanceEnabled(int layer, int sceneIndex, bool enabled) {
+  if (!validInstance(layer, sceneIndex)) return false;
+  const std::string name = scene_.layers[layer].instances[sceneIndex].name;
+  return editLayer(layer, [&](scene::Layer& l) { l.instances[sceneIndex].enabled = enabled; },
+                   (enabled ? "enable " : "disable ") + name);
+}
+
+void Document::beginContinuousEdit(const std::string& label) {
+  if (!rig_ || continuousBefore_) return;
+  continuousBefore_ = snapshot();
+  continuousLabel_ = label;
+}
+
+void Document::endContinuousEdit() {
+  if (!continuousBefore_) return;
+  // Only a drag that changed something is an undo step.
+  if (modified_) undo_.push(std::move(*continuousBefore_), continuousLabel_);
+  continuousBefore_.reset();
+}
+
+// ------------------------------------------------------------------- undo
+
+EditState Document::snapshot() const {
+  EditState s;
+  s.layers = scene_.layers;
+  s.channels = scene_.animation.channels;
+  s.structureId = structureId_;
+  if (editor_) s.sculpt = editor_->state();
+  return s;
+}
+
+void Document::pushUndo(EditState before, const std::string& label) { undo_.push(std::move(before), label); }
+
+void Document::restore(EditState state) {
+  // Another order of layers or other channels: the rig is compiled again.
+  const bool structureChanged = state.structureId != structureId_;
+  scene_.layers = std::move(state.layers);
+  scene_.animation.channels = std::move(state.channels);
+  structureId_ = state.structureId;
+  std::string err;
+  bool ok = true;
+  if (structureChanged) {
+    ok = compileAll(&err);
+  } else {
+    for (int l = 0; l < static_cast<int>(scene_.layers.size()) && ok; ++l) ok = resolveLayer(l, nullptr, &err);
+  }
+  if (!ok) status_.error = "undo: " + err;  // cannot happen for states that solved before
+  editor_->restore(std::move(state.sculpt));
+  markChanged();
+}
+
+bool Document::undo() { return stepHistory(/*forward=*/false); }
+bool Document::redo() { return stepHistory(/*forward=*/true); }
+
+// Undo and redo differ only in the direction they walk the history: both put
+// the current state on the other stack and restore the one they take off.
+bool Document::stepHistory(bool forward) {
+  if (!rig_ || !(forward ? undo_.canRedo() : undo_.canUndo())) return false;
+  editor_->cancelTransform();
+  EditState current = snapshot();
+  const std::string label = forward ? undo_.redo(current) : undo_.undo(current);
+  restore(std::move(current));
+  status_.message = (forward ? "redo " : "undo ") + label;
+  return true;
+}
+
+}  // namespace squashpose::viewer
