@@ -28,7 +28,9 @@ constexpr std::uint64_t kGlbLimit = 0xFFFFFFFFull;
 // cage when layer < 0) and its name in the file.
 struct TargetJob {
   std::string name;
-  int layer = -1, instance = -1, frame = 0;
+  int layer = -1;
+  deformer::EnabledInstanceIndex instance;
+  int frame = 0;
 };
 
 // Per-thread buffers of one target's refinement.
@@ -76,13 +78,13 @@ void normaliseRows(cage::Points3f& normals) {
 // importer shows as a shape key that does nothing; its weight moves nothing.
 struct MorphInstance {
   int layer = 0;
-  int instance = 0;
+  deformer::EnabledInstanceIndex instance;
 };
 
 std::vector<MorphInstance> morphInstances(const deformer::Rig& rig) {
   std::vector<MorphInstance> out;
   for (int l = 0; l < rig.layerCount(); ++l)
-    for (int i = 0; i < rig.instanceCount(l); ++i)
+    for (const deformer::EnabledInstanceIndex i : rig.enabledInstances(l))
       if (!rig.instanceCageDelta(l, i).isZero(0.0)) out.push_back({l, i});
   return out;
 }
@@ -105,7 +107,7 @@ std::vector<TargetJob> targetJobs(const deformer::Rig& rig, const deformer::Shot
     for (int f = samples.frames.first; f <= samples.frames.last; ++f) {
       char label[32];
       std::snprintf(label, sizeof label, "frame %04d", f);
-      jobs.push_back({uniqueName(label), -1, -1, f});
+      jobs.push_back({uniqueName(label), -1, {}, f});
     }
   return jobs;
 }
@@ -305,7 +307,7 @@ void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, con
     float* row = weights.data() + std::size_t(k) * targetCount;
     int column = 0;
     for (const MorphInstance& m : morphed)
-      row[column++] = static_cast<float>(samples.layers[static_cast<std::size_t>(m.layer)].alphas(k, m.instance));
+      row[column++] = static_cast<float>(samples.layers[static_cast<std::size_t>(m.layer)].alphas(k, m.instance.value()));
     if (options.perVertexFrames) row[plan.instanceTargets + k] = 1.0f;
   }
   const int timeAccessor = bin.addAccessor(

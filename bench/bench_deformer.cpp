@@ -123,7 +123,7 @@ void BM_RecompileAfterOneEdit(benchmark::State& state) {
   Clock::duration total{};
   for (auto _ : state) {
     scene.layers[0].instances[static_cast<std::size_t>(edit)].shape(0, 1) += 1e-3;
-    const int edited[] = {edit};
+    const SceneInstanceIndex edited[] = {SceneInstanceIndex(edit)};
     const auto t0 = Clock::now();
     rig.recompileLayer(scene, 0, edited);
     total += Clock::now() - t0;

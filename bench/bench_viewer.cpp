@@ -263,7 +263,7 @@ void BM_BallEditing(benchmark::State& state) {
   Gl& gl = Gl::get();
   Session probe;
   if (!probe.open(SQUASHPOSE_SOURCE_DIR "/assets/ball/ball.json")) return state.SkipWithError(probe.error().c_str());
-  Editing e(probe.scene());
+  Editing e(probe.document().scene());
   if (!e.ok) return state.SkipWithError(e.session.error().c_str());
   e.session.sculpt().setFrame(15);
   e.beginGrab();

@@ -140,10 +140,11 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
 
   out << "  instances (pose at the instance's frame, raw and normalised):\n";
   std::size_t nameWidth = 8;
-  for (int i = 0; i < n; ++i) nameWidth = std::max(nameWidth, rig.instanceName(l, i).size() + 2);
-  for (int i = 0; i < n; ++i) {
+  for (const deformer::EnabledInstanceIndex i : rig.enabledInstances(l))
+    nameWidth = std::max(nameWidth, rig.instanceName(l, i).size() + 2);
+  for (const deformer::EnabledInstanceIndex i : rig.enabledInstances(l)) {
     const int frame = rig.instanceFrame(l, i);
-    const auto& inst = layer.instances[static_cast<std::size_t>(rig.instanceSceneIndex(l, i))];
+    const auto& inst = layer.instances[static_cast<std::size_t>(rig.instanceSceneIndex(l, i).value())];
     const std::string kind(nameOf(scene::kInstanceShapeNames, inst.kind));
     out << "    " << pad(rig.instanceName(l, i), nameWidth) << pad(kind, 7) << " frame "
         << pad(std::to_string(frame), 5) << "raw " << vectorText(rig.rawPose(l, frame))
@@ -157,7 +158,7 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
     for (int j = 0; j < n; ++j) out << pad(bracketed(j), 9);
     out << "\n";
     for (int i = 0; i < n; ++i) {
-      out << "    " << pad(bracketed(i) + " " + rig.instanceName(l, i), nameWidth + 5);
+      out << "    " << pad(bracketed(i) + " " + rig.instanceName(l, deformer::EnabledInstanceIndex(i)), nameWidth + 5);
       for (int j = 0; j < n; ++j) out << pad(i == j ? "-" : readableNumber(d.poseDistances(i, j)), 9);
       out << "\n";
     }

@@ -18,6 +18,7 @@ squashpose_add_library(deformer
   PUBLIC_HEADERS
     animation.h
     diagnostics.h
+    instance_index.h
     lattice.h
     per_vertex.h
     pose_features.h

@@ -164,8 +164,9 @@ void Rig::recompileLayer(const scene::Scene& scene, int layerIndex) {
   impl_->recompile(scene, layerIndex, nullptr);
 }
 
-void Rig::recompileLayer(const scene::Scene& scene, int layerIndex, std::span<const int> editedInstances) {
-  const std::vector<int> edited(editedInstances.begin(), editedInstances.end());
+void Rig::recompileLayer(const scene::Scene& scene, int layerIndex, std::span<const SceneInstanceIndex> editedInstances) {
+  std::vector<int> edited;
+  for (const SceneInstanceIndex i : editedInstances) edited.push_back(i.value());
   impl_->recompile(scene, layerIndex, &edited);
 }
 
@@ -178,16 +179,15 @@ int Rig::instanceCount(int layer) const {
   checkLayerIndex(*this, layer);
   return static_cast<int>(impl_->layers[static_cast<std::size_t>(layer)].instances.size());
 }
-const std::string& Rig::instanceName(int layer, int i) const {
-  return impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i)].name;
+const std::string& Rig::instanceName(int layer, EnabledInstanceIndex i) const {
+  return impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())].name;
 }
-int Rig::instanceFrame(int layer, int i) const {
-  return impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i)].frame;
+int Rig::instanceFrame(int layer, EnabledInstanceIndex i) const {
+  return impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())].frame;
 }
-int Rig::instanceSceneIndex(int layer, int i) const {
-  return impl_->layers[static_cast<std::size_t>(layer)]
-      .instances[static_cast<std::size_t>(i)]
-      .sceneIndex;
+SceneInstanceIndex Rig::instanceSceneIndex(int layer, EnabledInstanceIndex i) const {
+  return SceneInstanceIndex(
+      impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())].sceneIndex);
 }
 const PoseSpaceInfo& Rig::poseSpace(int layer) const {
   return impl_->layers[static_cast<std::size_t>(layer)].info;
@@ -224,9 +224,9 @@ Eigen::Affine3d Rig::objectTransform(int frame) const {
 const Points3d& Rig::baseCage(int frame) const {
   return baseCageAt(impl_->perVertex, impl_->rest, impl_->range.first + impl_->frameIndex(frame));
 }
-const Points3d& Rig::instanceCageDelta(int layer, int i) const {
+const Points3d& Rig::instanceCageDelta(int layer, EnabledInstanceIndex i) const {
   const CompiledInstance& ci =
-      impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i)];
+      impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())];
   return ci.cageDelta ? *ci.cageDelta : impl_->zero;
 }
 const Lattice* Rig::lattice(int layer) const {
@@ -373,9 +373,9 @@ const Points3d& Rig::carrierOriginal(int layer, int frame) const {
   return baseCage(frame);
 }
 
-const Points3d& Rig::instanceCarrierDelta(int layer, int i) const {
+const Points3d& Rig::instanceCarrierDelta(int layer, EnabledInstanceIndex i) const {
   const CompiledInstance& ci =
-      impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i)];
+      impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())];
   if (ci.carrierDelta) return *ci.carrierDelta;
   return impl_->carrierZeros[static_cast<std::size_t>(layer)];
 }

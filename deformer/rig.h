@@ -21,6 +21,7 @@
 
 #include "cage/refiner.h"
 #include "deformer/diagnostics.h"
+#include "deformer/instance_index.h"
 #include "deformer/lattice.h"
 #include "deformer/pose_features.h"
 #include "scene/scene.h"
@@ -55,13 +56,13 @@ class Rig {
   void recompileLayer(const scene::Scene& scene, int layerIndex);
 
   /// The same, when the caller knows which instances' shapes were edited in
-  /// place: `editedInstances` are indices into scene.layers[layerIndex].instances.
+  /// place: `editedInstances` are their places in scene.layers[layerIndex].instances.
   /// Every other instance keeps its compiled delta when its name, frame, kind and
   /// shape size are unchanged (instances added, removed, reordered, moved in time
   /// or disabled are detected without being listed), which makes an edit of one
   /// instance cost one delta instead of N. An unlisted in-place shape edit is
   /// not seen: list it, or call the overload above.
-  void recompileLayer(const scene::Scene& scene, int layerIndex, std::span<const int> editedInstances);
+  void recompileLayer(const scene::Scene& scene, int layerIndex, std::span<const SceneInstanceIndex> editedInstances);
 
   Rig(Rig&&) noexcept;
   Rig& operator=(Rig&&) noexcept;
@@ -71,10 +72,14 @@ class Rig {
   double fps() const;
   int cageVertexCount() const;
   int layerCount() const;
-  int instanceCount(int layer) const;              ///< enabled instances, in scene order
-  const std::string& instanceName(int layer, int i) const;
-  int instanceFrame(int layer, int i) const;
-  int instanceSceneIndex(int layer, int i) const;  ///< index in scene.layers[layer].instances
+  /// The layer's enabled instances, in scene order: what α has rows for and
+  /// the instance queries below take (deformer/instance_index.h).
+  int instanceCount(int layer) const;
+  EnabledInstances enabledInstances(int layer) const { return EnabledInstances(instanceCount(layer)); }
+  const std::string& instanceName(int layer, EnabledInstanceIndex i) const;
+  int instanceFrame(int layer, EnabledInstanceIndex i) const;
+  /// Where the enabled instance `i` is in scene.layers[layer].instances.
+  SceneInstanceIndex instanceSceneIndex(int layer, EnabledInstanceIndex i) const;
   const PoseSpaceInfo& poseSpace(int layer) const;
   const LayerDiagnostics& diagnostics(int layer) const;
   scene::WeightMode weightMode(int layer) const;  ///< as compiled from the scene layer
@@ -86,7 +91,7 @@ class Rig {
 
   /// The layer's weights at `frame`: the coefficient form (Φ+λI)⁻¹ φ(p(frame)),
   /// then the layer's weight mode (exact, clamped, normalised) — the weights the
-  /// deformed cage uses. out must have instanceCount(layer) rows.
+  /// deformed cage uses. out must have instanceCount(layer) rows (row i: EnabledInstanceIndex(i)).
   void alphas(int layer, int frame, Eigen::Ref<Eigen::VectorXd> out) const;
 
   /// Object transform M(frame) (identity without transform animation).
@@ -98,7 +103,7 @@ class Rig {
   /// per-vertex animation a lattice delta is mapped through the weights of the
   /// rest cage and added to every frame's base alike (the lattice is built
   /// around the rest cage and moves with the object transform).
-  const Points3d& instanceCageDelta(int layer, int i) const;
+  const Points3d& instanceCageDelta(int layer, EnabledInstanceIndex i) const;
   /// The layer's lattice (rest points, weights), or nullptr for a cage layer.
   const Lattice* lattice(int layer) const;
 
@@ -151,7 +156,7 @@ class Rig {
   /// base(frame). carrierPointCount(layer) by 3. A sculpt is these plus a delta.
   const Points3d& carrierOriginal(int layer, int frame) const;
   /// Instance i's delta on the carrier (zero for a null), carrierPointCount by 3.
-  const Points3d& instanceCarrierDelta(int layer, int i) const;
+  const Points3d& instanceCarrierDelta(int layer, EnabledInstanceIndex i) const;
   /// The carrier delta a scene instance of `layer` stands for, by compile()'s
   /// rule (its deltas; a sculpt minus carrierOriginal at its frame; zero for a
   /// null) — also for an instance compile() leaves out (a disabled one).

@@ -20,7 +20,7 @@ ShotSamples sampleShot(const Rig& rig, scene::FrameRange frames) {
     layer.weights = rig.weightMode(l);
     layer.dimensionNames = rig.poseSpace(l).dimensionNames;
     const int n = rig.instanceCount(l);
-    for (int i = 0; i < n; ++i) {
+    for (const EnabledInstanceIndex i : rig.enabledInstances(l)) {
       layer.instanceNames.push_back(rig.instanceName(l, i));
       layer.instanceFrames.push_back(rig.instanceFrame(l, i));
     }

@@ -131,8 +131,11 @@ void bindRig(py::module_& m) {
           "recompile_layer",
           [](PyRig& r, const scene::Scene& scene, int layer, std::optional<std::vector<int>> edited) {
             r.checkLayer(layer);
-            if (edited) r.rig.recompileLayer(scene, layer, *edited);
-            else r.rig.recompileLayer(scene, layer);
+            if (!edited) return r.rig.recompileLayer(scene, layer);
+            // Python speaks plain ints: these are places in the scene layer's instances.
+            std::vector<deformer::SceneInstanceIndex> indices;
+            for (const int i : *edited) indices.emplace_back(i);
+            r.rig.recompileLayer(scene, layer, indices);
           },
           py::arg("scene"), py::arg("layer"), py::arg("edited_instances") = py::none(),
           "Redoes one layer after an edit; on an error the rig is unchanged.")
@@ -146,7 +149,7 @@ void bindRig(py::module_& m) {
           [](const PyRig& r, int layer) {
             r.checkLayer(layer);
             std::vector<std::string> names;
-            for (int i = 0; i < r.rig.instanceCount(layer); ++i) names.push_back(r.rig.instanceName(layer, i));
+            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer)) names.push_back(r.rig.instanceName(layer, i));
             return names;
           },
           py::arg("layer"), "Enabled instances, in the order of α.")
@@ -155,7 +158,7 @@ void bindRig(py::module_& m) {
           [](const PyRig& r, int layer) {
             r.checkLayer(layer);
             std::vector<int> frames;
-            for (int i = 0; i < r.rig.instanceCount(layer); ++i) frames.push_back(r.rig.instanceFrame(layer, i));
+            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer)) frames.push_back(r.rig.instanceFrame(layer, i));
             return frames;
           },
           py::arg("layer"))
@@ -164,7 +167,8 @@ void bindRig(py::module_& m) {
           [](const PyRig& r, int layer) {
             r.checkLayer(layer);
             std::vector<int> indices;
-            for (int i = 0; i < r.rig.instanceCount(layer); ++i) indices.push_back(r.rig.instanceSceneIndex(layer, i));
+            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer))
+              indices.push_back(r.rig.instanceSceneIndex(layer, i).value());
             return indices;
           },
           py::arg("layer"), "Index of each α's instance in the scene layer's instances.")
@@ -223,7 +227,7 @@ void bindRig(py::module_& m) {
           [](py::object self, int layer, int i) {
             const PyRig& r = self.cast<const PyRig&>();
             r.checkInstance(layer, i);
-            const cage::Points3d& d = r.rig.instanceCageDelta(layer, i);
+            const cage::Points3d& d = r.rig.instanceCageDelta(layer, deformer::EnabledInstanceIndex(i));
             return viewRows3(d.data(), d.rows(), self, false);
           },
           py::arg("layer"), py::arg("instance"), "Object-local delta on the cage, (V, 3) read-only view.")

@@ -31,8 +31,9 @@ int main(int argc, char** argv) {
       Eigen::VectorXd alpha(rig.instanceCount(layer));
       rig.alphas(layer, frame, alpha);
       std::cout << "layer " << layer << " pose " << rig.rawPose(layer, frame).transpose() << "\n";
-      for (int i = 0; i < rig.instanceCount(layer); ++i)
-        std::cout << "  alpha[" << rig.instanceName(layer, i) << "] = " << alpha[i] << "\n";
+      // alpha's rows are the layer's enabled instances, in scene order.
+      for (const sp::deformer::EnabledInstanceIndex i : rig.enabledInstances(layer))
+        std::cout << "  alpha[" << rig.instanceName(layer, i) << "] = " << alpha[i.value()] << "\n";
     }
 
     auto workspace = rig.makeWorkspace();

@@ -20,6 +20,7 @@
 
 namespace {
 
+using squashpose::deformer::EnabledInstanceIndex;
 using squashpose::deformer::Points3d;
 using squashpose::deformer::Rig;
 using squashpose::deformer::RigOptions;
@@ -44,13 +45,13 @@ int layerIndex(const Scene& scene, const std::string& name) {
 
 int instanceIndex(const Rig& rig, int layer, const std::string& name) {
   for (int i = 0; i < rig.instanceCount(layer); ++i)
-    if (rig.instanceName(layer, i) == name) return i;
+    if (rig.instanceName(layer, EnabledInstanceIndex(i)) == name) return i;
   ADD_FAILURE() << "no instance named " << name << " in layer " << layer;
   return 0;
 }
 
 int instanceFrame(const Rig& rig, int layer, const std::string& name) {
-  return rig.instanceFrame(layer, instanceIndex(rig, layer, name));
+  return rig.instanceFrame(layer, EnabledInstanceIndex(instanceIndex(rig, layer, name)));
 }
 
 /// Evaluates the world-space deformed cage and the undeformed one, M(t)·base(t).
@@ -194,9 +195,9 @@ TEST_F(BallExample, LaterBouncesDeformLessAndTheBallEndsAtRest) {
   for (int f = c.back() + 1; f <= rig_->frames().last; ++f) {
     rig_->alphas(ss, f, a);
     for (int i = 0; i < a.size(); ++i) {
-      if (scene_->layers[ss].instances[rig_->instanceSceneIndex(ss, i)].kind !=
+      if (scene_->layers[ss].instances[rig_->instanceSceneIndex(ss, EnabledInstanceIndex(i)).value()].kind !=
           squashpose::scene::InstanceShape::Null) {
-        EXPECT_NEAR(a[i], 0.0, 1e-9) << "frame " << f << " " << rig_->instanceName(ss, i);
+        EXPECT_NEAR(a[i], 0.0, 1e-9) << "frame " << f << " " << rig_->instanceName(ss, EnabledInstanceIndex(i));
       }
     }
   }
@@ -283,10 +284,10 @@ TEST_F(WalkExample, TheHandTellsLeftStepsFromRightSteps) {
   const auto range = rig_->frames();
   Eigen::VectorXd a(rig_->instanceCount(0));
   for (int i = 0; i < rig_->instanceCount(0); ++i) {
-    const std::string& name = rig_->instanceName(0, i);
+    const std::string& name = rig_->instanceName(0, EnabledInstanceIndex(i));
     const bool left = name.rfind("left", 0) == 0;
     ASSERT_TRUE(left || name.rfind("right", 0) == 0) << name;
-    const int taught = rig_->instanceFrame(0, i);
+    const int taught = rig_->instanceFrame(0, EnabledInstanceIndex(i));
     for (int repeat = taught; repeat <= range.last; repeat += kCycle) {
       rig_->alphas(0, repeat, a);
       EXPECT_NEAR(a[i], 1.0, 1e-6) << name << " at frame " << repeat;
@@ -308,10 +309,10 @@ TEST_F(WalkExample, SquashAndStretchRepeatOnEveryStep) {
   Sampler s{*rig_};
   const auto range = rig_->frames();
   for (int i = 0; i < rig_->instanceCount(0); ++i) {
-    const std::string name = rig_->instanceName(0, i);
+    const std::string name = rig_->instanceName(0, EnabledInstanceIndex(i));
     const bool left = name.rfind("left", 0) == 0;
     const bool squash = name.find("squash") != std::string::npos;
-    for (int f = rig_->instanceFrame(0, i); f <= range.last; f += kCycle) {
+    for (int f = rig_->instanceFrame(0, EnabledInstanceIndex(i)); f <= range.last; f += kCycle) {
       const Points3d& d = s.at(f);
       const Points3d u = s.undeformed(f);
       const double height = extent(d, 1) / extent(u, 1);
@@ -360,8 +361,8 @@ TEST_F(PunchExample, HasTheAgreedShape) {
   ASSERT_NE(rig_->lattice(0), nullptr);
   EXPECT_EQ(rig_->lattice(0)->pointCount(), 5 * 3 * 3);
   const char* order[] = {"guard", "inflate-drawing-back", "drawn-back", "stretch-strike", "squash-slowing"};
-  for (int i = 0; i < 5; ++i) EXPECT_EQ(rig_->instanceName(0, i), order[i]);
-  for (int i = 1; i < 5; ++i) EXPECT_LT(rig_->instanceFrame(0, i - 1), rig_->instanceFrame(0, i));
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(rig_->instanceName(0, EnabledInstanceIndex(i)), order[i]);
+  for (int i = 1; i < 5; ++i) EXPECT_LT(rig_->instanceFrame(0, EnabledInstanceIndex(i - 1)), rig_->instanceFrame(0, EnabledInstanceIndex(i)));
   EXPECT_FALSE(fist().empty());
   for (const std::string& w : rig_->diagnostics(0).warnings) ADD_FAILURE() << w;
 }

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <optional>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "base/error.h"
 #include "deformer/rbf.h"
@@ -48,7 +50,7 @@ Points3d layerDelta(const Rig& rig, int layer, int frame) {
   Eigen::VectorXd a(rig.instanceCount(layer));
   rig.alphas(layer, frame, a);
   Points3d d = Points3d::Zero(rig.cageVertexCount(), 3);
-  for (int i = 0; i < rig.instanceCount(layer); ++i) d += a[i] * rig.instanceCageDelta(layer, i);
+  for (int i = 0; i < rig.instanceCount(layer); ++i) d += a[i] * rig.instanceCageDelta(layer, EnabledInstanceIndex(i));
   return d;
 }
 
@@ -212,15 +214,26 @@ TEST(Rig, DisabledInstancesAndLayersAreLeftOut) {
   s.layers[0].instances[1].enabled = false;
   const Rig rig = Rig::compile(s, noRefiner());
   ASSERT_EQ(rig.instanceCount(0), 2);
-  EXPECT_EQ(rig.instanceName(0, 1), "twist");
-  EXPECT_EQ(rig.instanceSceneIndex(0, 1), 2);
-  EXPECT_EQ(rig.instanceFrame(0, 1), 33);
+  EXPECT_EQ(rig.instanceName(0, EnabledInstanceIndex(1)), "twist");
+  EXPECT_EQ(rig.instanceSceneIndex(0, EnabledInstanceIndex(1)), SceneInstanceIndex(2));
+  EXPECT_EQ(rig.instanceFrame(0, EnabledInstanceIndex(1)), 33);
+  std::vector<int> sceneIndices;
+  for (const EnabledInstanceIndex i : rig.enabledInstances(0)) sceneIndices.push_back(rig.instanceSceneIndex(0, i).value());
+  EXPECT_EQ(sceneIndices, (std::vector<int>{0, 2}));
   s.layers[0].enabled = false;
   s.layers[0].sigma = -1;  // a disabled layer is not checked
   const Rig off = Rig::compile(s, noRefiner());
   EXPECT_EQ(off.instanceCount(0), 0);
   EXPECT_LT(relErr(localCage(off, 5), s.cage.restPositions), 1e-15);
 }
+
+// The two numberings of a layer's instances do not mix: neither converts to
+// the other or to and from a plain int without saying which it is.
+static_assert(!std::is_convertible_v<EnabledInstanceIndex, SceneInstanceIndex>);
+static_assert(!std::is_convertible_v<SceneInstanceIndex, EnabledInstanceIndex>);
+static_assert(!std::is_constructible_v<SceneInstanceIndex, EnabledInstanceIndex>);
+static_assert(!std::is_convertible_v<int, EnabledInstanceIndex> && !std::is_convertible_v<EnabledInstanceIndex, int>);
+static_assert(!std::is_convertible_v<int, SceneInstanceIndex> && !std::is_convertible_v<SceneInstanceIndex, int>);
 
 TEST(Rig, DuplicatePosesGiveTheNamedError) {
   Scene s = threeSculpts();
@@ -384,7 +397,7 @@ TEST(Rig, RecompileLayerChangesOnlyThatLayerAndMatchesACompile) {
 
   // An in-place sculpt edit, announced: only that delta is redone, result as a compile.
   s.layers[0].instances[1].shape(0, 1) -= 0.25;
-  const int edited[] = {1};
+  const SceneInstanceIndex edited[] = {SceneInstanceIndex(1)};
   rig.recompileLayer(s, 0, edited);
   const Rig fresh2 = Rig::compile(s, noRefiner());
   for (int f = 1; f <= 40; ++f) EXPECT_LT((localCage(rig, f) - localCage(fresh2, f)).norm(), 1e-13) << f;
@@ -393,7 +406,7 @@ TEST(Rig, RecompileLayerChangesOnlyThatLayerAndMatchesACompile) {
   // Instances removed and moved in time are noticed without being listed.
   s.layers[0].instances.erase(s.layers[0].instances.begin());
   s.layers[0].instances[1].frame = 30;
-  rig.recompileLayer(s, 0, std::span<const int>());
+  rig.recompileLayer(s, 0, std::span<const SceneInstanceIndex>());
   const Rig fresh3 = Rig::compile(s, noRefiner());
   for (int f = 1; f <= 40; ++f) EXPECT_LT((localCage(rig, f) - localCage(fresh3, f)).norm(), 1e-13) << f;
 

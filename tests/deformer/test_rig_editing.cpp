@@ -55,8 +55,8 @@ TEST(RigEditing, CarrierDeltasAreSculptMinusOriginal) {
   const Scene s = bouncing();
   const Rig rig = Rig::compile(s, cageOnly());
   ASSERT_EQ(rig.instanceCount(0), 2);  // "high" is disabled
-  EXPECT_TRUE(rig.instanceCarrierDelta(0, 0) == s.layers[0].instances[0].shape - s.cage.restPositions);
-  EXPECT_EQ(rig.instanceCarrierDelta(0, 1).cwiseAbs().maxCoeff(), 0.0);  // the null
+  EXPECT_TRUE(rig.instanceCarrierDelta(0, EnabledInstanceIndex(0)) == s.layers[0].instances[0].shape - s.cage.restPositions);
+  EXPECT_EQ(rig.instanceCarrierDelta(0, EnabledInstanceIndex(1)).cwiseAbs().maxCoeff(), 0.0);  // the null
   EXPECT_TRUE(rig.carrierDeltaOf(0, s.layers[0].instances[1]) ==
               s.layers[0].instances[1].shape - s.cage.restPositions);
   PoseInstance delta;

@@ -57,7 +57,7 @@ Eigen::VectorXd referenceExactAlphas(const Rig& rig, const Layer& layer, int l, 
     return std::exp(-(a - b).squaredNorm() / (2 * sigma * sigma));
   };
   std::vector<Eigen::VectorXd> poses;
-  for (int i = 0; i < n; ++i) poses.push_back(rig.normalisedPose(l, rig.instanceFrame(l, i)));
+  for (int i = 0; i < n; ++i) poses.push_back(rig.normalisedPose(l, rig.instanceFrame(l, EnabledInstanceIndex(i))));
   Eigen::MatrixXd system(n, n);
   for (int j = 0; j < n; ++j)
     for (int k = 0; k < n; ++k) system(j, k) = phi(poses[j], poses[k]) + (j == k ? layer.lambda : 0.0);
@@ -124,7 +124,7 @@ std::pair<double, double> checkEveryFrame(const Scene& scene, WeightMode mode, c
       const LayerDiagnostics& d = rig.diagnostics(l);
       EXPECT_GE(got.minCoeff(), d.weightMin) << what;
       EXPECT_LE(got.maxCoeff(), d.weightMax) << what;
-      for (int i = 0; i < n; ++i) expected += got[i] * rig.instanceCageDelta(l, i);
+      for (int i = 0; i < n; ++i) expected += got[i] * rig.instanceCageDelta(l, EnabledInstanceIndex(i));
     }
     const double size = std::max(1.0, expected.cwiseAbs().maxCoeff());
     EXPECT_LT((localCage(rig, f) - expected).cwiseAbs().maxCoeff(), 1e-11 * size)

@@ -2,9 +2,11 @@
 
 #include <filesystem>
 #include <set>
+#include <tuple>
 
 #include "base/file_io.h"
 #include "session_fixtures.h"
+#include "viewer/core/cached.h"
 #include "viewer/core/session.h"
 
 using namespace squashpose;
@@ -367,4 +369,40 @@ TEST(ViewerSession, TheDisplayLevelIsTheScenesViewportLevelAndIsSaved) {
   ASSERT_TRUE(again.view().setDisplay({viewport == 1 ? 2 : 1, again.view().display().limit}, false));
   EXPECT_FALSE(again.document().modified());
   EXPECT_EQ(again.document().scene().output.viewportLevel, viewport);
+}
+
+// The one cache-validity rule of the session's parts: a value is rebuilt when,
+// and only when, it is asked for with another key than it was built for.
+TEST(ViewerCached, RebuildsOnlyForAnotherKey) {
+  Cached<int, std::tuple<Revision, int>> cached;
+  int builds = 0;
+  const auto build = [&](int& v) { v = ++builds * 10; };
+  EXPECT_FALSE(cached.builtFor({0, 0}));
+  EXPECT_EQ(cached.get({0, 0}, build), 10);  // never built: builds
+  EXPECT_EQ(cached.get({0, 0}, build), 10);
+  EXPECT_EQ(cached.get({1, 0}, build), 20);  // another revision
+  EXPECT_EQ(cached.get({1, 3}, build), 30);  // another frame
+  EXPECT_EQ(cached.get({1, 3}, build), 30);
+  cached.value() = 7;  // edited in place: still built for its key
+  EXPECT_EQ(cached.get({1, 3}, build), 7);
+  cached.forget();
+  EXPECT_EQ(cached.get({1, 3}, build), 40);
+  EXPECT_EQ(builds, 4);
+}
+
+// The session's caches follow their sources without being reset: an edit
+// that re-solves the rig changes the plot, and undoing it gives the first
+// plot's values back.
+TEST(ViewerSession, ViewsFollowTheRigRevision) {
+  Session s;
+  ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
+  const Revision before = s.document().rigRevision();
+  const Eigen::MatrixXd alphas = s.view().posePlot().alphas;
+  s.sculpt().setFrame(9);
+  ASSERT_TRUE(s.sculpt().storeNullInstance()) << s.error();
+  EXPECT_NE(s.document().rigRevision(), before);
+  EXPECT_EQ(s.view().posePlot().alphas.cols(), alphas.cols() + 1);
+  ASSERT_TRUE(s.document().undo());
+  ASSERT_EQ(s.view().posePlot().alphas.cols(), alphas.cols());
+  EXPECT_EQ(s.view().posePlot().alphas, alphas);
 }

@@ -13,6 +13,7 @@
 
 using namespace squashpose;
 using namespace squashpose::viewer;
+using squashpose::deformer::EnabledInstanceIndex;
 
 namespace {
 
@@ -75,7 +76,7 @@ Points3d composedByHand(const deformer::Rig& rig, int frame, int edited, const P
     }
     Eigen::VectorXd alpha(rig.instanceCount(l));
     rig.alphas(l, frame, alpha);
-    for (int i = 0; i < alpha.size(); ++i) local += alpha[i] * rig.instanceCageDelta(l, i);
+    for (int i = 0; i < alpha.size(); ++i) local += alpha[i] * rig.instanceCageDelta(l, EnabledInstanceIndex(i));
   }
   const Eigen::Affine3d m = rig.objectTransform(frame);
   return (local * m.linear().transpose()).rowwise() + m.translation().transpose();
@@ -127,7 +128,7 @@ TEST(ViewerRigParity, SculptStartsFromTheLayersDeltaAtTheFrame) {
     Eigen::VectorXd alpha(rig.instanceCount(layer));
     rig.alphas(layer, s.view().frame(), alpha);
     Points3d expected = Points3d::Zero(rig.carrierPointCount(layer), 3);
-    for (int i = 0; i < alpha.size(); ++i) expected += alpha[i] * rig.instanceCarrierDelta(layer, i);
+    for (int i = 0; i < alpha.size(); ++i) expected += alpha[i] * rig.instanceCarrierDelta(layer, EnabledInstanceIndex(i));
     EXPECT_LT((s.sculpt().editDelta() - expected).cwiseAbs().maxCoeff(), 1e-12) << name;
 
     const Points3d before = s.view().carrierWorld();

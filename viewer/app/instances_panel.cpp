@@ -18,7 +18,8 @@ void InstancesPanel::draw(Document& doc, Sculpt& sculpt, const FrameView& view, 
   std::vector<double> alpha(layer.instances.size(), 0.0);
   Eigen::VectorXd a(doc.rig().instanceCount(li));
   doc.rig().alphas(li, view.frame(), a);
-  for (int i = 0; i < a.size(); ++i) alpha[doc.rig().instanceSceneIndex(li, i)] = a[i];
+  for (const deformer::EnabledInstanceIndex i : doc.rig().enabledInstances(li))
+    alpha[static_cast<std::size_t>(doc.rig().instanceSceneIndex(li, i).value())] = a[i.value()];
 
   if (ImGui::BeginTable("instances", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingFixedFit)) {
     ImGui::TableSetupColumn("on");
@@ -33,7 +34,7 @@ void InstancesPanel::draw(Document& doc, Sculpt& sculpt, const FrameView& view, 
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       bool on = inst.enabled;
-      if (ImGui::Checkbox("##on", &on)) doc.setInstanceEnabled(li, i, on);
+      if (ImGui::Checkbox("##on", &on)) doc.setInstanceEnabled(li, deformer::SceneInstanceIndex(i), on);
       ImGui::TableNextColumn();
       const bool here = inst.frame == view.frame();
       if (ImGui::Selectable(inst.name.c_str(), c.chosenInstance == i || (c.chosenInstance < 0 && here),
@@ -68,10 +69,10 @@ void InstancesPanel::draw(Document& doc, Sculpt& sculpt, const FrameView& view, 
   }
   ImGui::SetNextItemWidth(170);
   if (ImGui::InputText("name", renameBuffer_, sizeof renameBuffer_, ImGuiInputTextFlags_EnterReturnsTrue))
-    if (!doc.renameInstance(li, chosen, renameBuffer_)) renameFor_ = -1;
+    if (!doc.renameInstance(li, deformer::SceneInstanceIndex(chosen), renameBuffer_)) renameFor_ = -1;
   int frame = inst.frame;
   ImGui::SetNextItemWidth(170);
-  if (ImGui::InputInt("frame", &frame, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue)) doc.retimeInstance(li, chosen, frame);
+  if (ImGui::InputInt("frame", &frame, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue)) doc.retimeInstance(li, deformer::SceneInstanceIndex(chosen), frame);
   if (ImGui::Button("go to")) sculpt.setFrame(inst.frame);
   ImGui::SameLine();
   if (ImGui::Button("make null")) {
@@ -82,7 +83,7 @@ void InstancesPanel::draw(Document& doc, Sculpt& sculpt, const FrameView& view, 
   }
   ImGui::SameLine();
   if (ImGui::Button("delete")) {
-    doc.removeInstance(li, chosen);
+    doc.removeInstance(li, deformer::SceneInstanceIndex(chosen));
     c.chosenInstance = -1;
   }
 }

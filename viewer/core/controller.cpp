@@ -122,7 +122,7 @@ void Controller::removeChosenInstance() {
   if (index < 0 || index >= static_cast<int>(instances.size()))
     index = instanceAtFrame(session_.document().scene().layers[sculpt().activeLayer()], session_.view().frame());
   if (index < 0) return;
-  session_.document().removeInstance(sculpt().activeLayer(), index);
+  session_.document().removeInstance(sculpt().activeLayer(), deformer::SceneInstanceIndex(index));
   chosenInstance = -1;
 }
 

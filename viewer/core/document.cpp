@@ -70,7 +70,7 @@ bool Document::compileAll(std::string* error) {
   return true;
 }
 
-bool Document::resolveLayer(int layer, const std::vector<int>* edited, std::string* error) {
+bool Document::resolveLayer(int layer, const std::vector<deformer::SceneInstanceIndex>* edited, std::string* error) {
   try {
     if (edited)
       rig_->recompileLayer(scene_, layer, *edited);
@@ -106,12 +106,13 @@ bool Document::validLayer(int layer) const {
   return rig_ && layer >= 0 && layer < static_cast<int>(scene_.layers.size());
 }
 
-bool Document::validInstance(int layer, int sceneIndex) const {
-  return validLayer(layer) && sceneIndex >= 0 &&
-         sceneIndex < static_cast<int>(scene_.layers[layer].instances.size());
+bool Document::validInstance(int layer, deformer::SceneInstanceIndex instance) const {
+  return validLayer(layer) && instance.value() >= 0 &&
+         instance.value() < static_cast<int>(scene_.layers[layer].instances.size());
 }
 
-bool Document::commitLayers(std::vector<scene::Layer> before, int layer, const std::vector<int>* edited,
+bool Document::commitLayers(std::vector<scene::Layer> before, int layer,
+                            const std::vector<deformer::SceneInstanceIndex>* edited,
                             const std::string& label) {
   std::string err;
   if (!resolveLayer(layer, edited, &err)) {
@@ -136,7 +137,7 @@ bool Document::addInstance(const EditState& undoState, int layerIndex, int frame
   const double sigmaBefore = rig_->diagnostics(layerIndex).sigma;
   const int index = add(layer, frame);
   const std::string label = verb + " " + layer.instances[index].name + " at frame " + std::to_string(frame);
-  const std::vector<int> edited{index};
+  const std::vector<deformer::SceneInstanceIndex> edited{deformer::SceneInstanceIndex(index)};
   if (!commitLayers(std::move(before), layerIndex, &edited, label)) return false;
   undo_.push(undoState, label);
   status_.message = label + sigmaChangeNote(following, sigmaBefore, rig_->diagnostics(layerIndex).sigma);
@@ -155,38 +156,41 @@ bool Document::editLayer(int layerIndex, const std::function<void(scene::Layer&)
   return true;
 }
 
-bool Document::removeInstance(int layer, int sceneIndex) {
-  if (!validInstance(layer, sceneIndex)) return false;
-  const std::string name = scene_.layers[layer].instances[sceneIndex].name;
-  return editLayer(layer, [&](scene::Layer& l) { viewer::removeInstance(l, sceneIndex); }, "remove " + name);
+bool Document::removeInstance(int layer, deformer::SceneInstanceIndex instance) {
+  if (!validInstance(layer, instance)) return false;
+  const int i = instance.value();
+  const std::string name = scene_.layers[layer].instances[i].name;
+  return editLayer(layer, [&](scene::Layer& l) { viewer::removeInstance(l, i); }, "remove " + name);
 }
 
-bool Document::renameInstance(int layer, int sceneIndex, const std::string& name) {
+bool Document::renameInstance(int layer, deformer::SceneInstanceIndex instance, const std::string& name) {
   if (!validLayer(layer)) return false;
   scene::Layer copy = scene_.layers[layer];
-  if (auto err = viewer::renameInstance(copy, sceneIndex, name)) {
+  if (auto err = viewer::renameInstance(copy, instance.value(), name)) {
     status_.error = *err;
     return false;
   }
   return editLayer(layer, [&](scene::Layer& l) { l = copy; }, "rename to " + name);
 }
 
-bool Document::retimeInstance(int layer, int sceneIndex, int frame) {
+bool Document::retimeInstance(int layer, deformer::SceneInstanceIndex instance, int frame) {
+  const int i = instance.value();
   if (!validLayer(layer)) return false;
   scene::Layer copy = scene_.layers[layer];
   const scene::FrameRange shot = rig_->frames();
-  if (auto err = viewer::retimeInstance(copy, sceneIndex, frame, shot.first, shot.last)) {
+  if (auto err = viewer::retimeInstance(copy, i, frame, shot.first, shot.last)) {
     status_.error = *err;
     return false;
   }
   return editLayer(layer, [&](scene::Layer& l) { l = copy; },
-                   "move " + copy.instances[sceneIndex].name + " to frame " + std::to_string(frame));
+                   "move " + copy.instances[i].name + " to frame " + std::to_string(frame));
 }
 
-bool Document::setInstanceEnabled(int layer, int sceneIndex, bool enabled) {
-  if (!validInstance(layer, sceneIndex)) return false;
-  const std::string name = scene_.layers[layer].instances[sceneIndex].name;
-  return editLayer(layer, [&](scene::Layer& l) { l.instances[sceneIndex].enabled = enabled; },
+bool Document::setInstanceEnabled(int layer, deformer::SceneInstanceIndex instance, bool enabled) {
+  if (!validInstance(layer, instance)) return false;
+  const int i = instance.value();
+  const std::string name = scene_.layers[layer].instances[i].name;
+  return editLayer(layer, [&](scene::Layer& l) { l.instances[i].enabled = enabled; },
                    (enabled ? "enable " : "disable ") + name);
 }
 

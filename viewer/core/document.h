@@ -51,6 +51,7 @@ class Document {
   ~Document();
   Document(const Document&) = delete;
   Document& operator=(const Document&) = delete;
+  /// Set before any edit (the Sculpt sets itself); every edit and undo tells it.
   void setEditor(Editor* editor) { editor_ = editor; }
 
   // ------------------------------------------------------------- the scene
@@ -90,10 +91,12 @@ class Document {
   /// "VERB NAME at frame F". The editor is not told: it shows the new instance itself.
   bool addInstance(const EditState& undoState, int layer, int frame, const std::string& verb,
                    const std::function<int(scene::Layer&, int frame)>& add);
-  bool removeInstance(int layer, int sceneIndex);
-  bool renameInstance(int layer, int sceneIndex, const std::string& name);
-  bool retimeInstance(int layer, int sceneIndex, int frame);
-  bool setInstanceEnabled(int layer, int sceneIndex, bool enabled);
+  /// The instance edits of the Instances panel and Delete; `instance` is its
+  /// place in the scene layer's instances (enabled or not).
+  bool removeInstance(int layer, deformer::SceneInstanceIndex instance);
+  bool renameInstance(int layer, deformer::SceneInstanceIndex instance, const std::string& name);
+  bool retimeInstance(int layer, deformer::SceneInstanceIndex instance, int frame);
+  bool setInstanceEnabled(int layer, deformer::SceneInstanceIndex instance, bool enabled);
   /// The display level kept in the scene (output.viewportLevel): an unsaved
   /// edit, not an undo step.
   void setViewportLevel(int level);
@@ -172,12 +175,12 @@ class Document {
                      int activeAfter, bool keepSculpt);
   bool editChannel(const std::string& name, const std::function<void(scene::ScalarCurve&)>& change,
                    const std::string& label);
-  bool commitLayers(std::vector<scene::Layer> before, int layer, const std::vector<int>* edited,
+  bool commitLayers(std::vector<scene::Layer> before, int layer, const std::vector<deformer::SceneInstanceIndex>* edited,
                     const std::string& label);
   bool compileAll(std::string* error);
-  bool resolveLayer(int layer, const std::vector<int>* edited, std::string* error);
+  bool resolveLayer(int layer, const std::vector<deformer::SceneInstanceIndex>* edited, std::string* error);
   bool validLayer(int layer) const;
-  bool validInstance(int layer, int sceneIndex) const;
+  bool validInstance(int layer, deformer::SceneInstanceIndex instance) const;
   void avoidForeignFiles(scene::Scene& copy) const;
 
   Status& status_;

@@ -69,7 +69,7 @@ struct CarrierEdit {
 
 /// One pose instance as a ghost: its sculpt at its frame, refined.
 struct Ghost {
-  int sceneIndex = 0;       ///< in the active layer's instances
+  deformer::SceneInstanceIndex sceneIndex;  ///< in the active layer's instances
   std::string name;
   int frame = 0;
   bool null = false;
@@ -204,7 +204,7 @@ class FrameView {
     Points3f positions, normals;
   };
   /// By rig, surface, layer; the meshes by the rig's (enabled) instance index.
-  Cached<std::map<int, GhostMesh>, std::tuple<Revision, Revision, int>> ghostMeshes_;
+  Cached<std::map<deformer::EnabledInstanceIndex, GhostMesh>, std::tuple<Revision, Revision, int>> ghostMeshes_;
   Points3d ghostCage_;
   Cached<deformer::ShotSamples, Revision> plot_;  // by rig
 };

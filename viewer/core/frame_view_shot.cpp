@@ -22,14 +22,14 @@ std::vector<Ghost> FrameView::ghosts(int k) {
   std::vector<Ghost> out;
   if (!document_.hasScene()) return out;
   const int layerIndex = lastEdit_.layer;
-  std::map<int, GhostMesh>& meshes = ghostMeshes_.get({document_.rigRevision(), surfaceRevision_, layerIndex},
-                                                      [](std::map<int, GhostMesh>& m) { m.clear(); });
+  auto& meshes = ghostMeshes_.get({document_.rigRevision(), surfaceRevision_, layerIndex},
+                                  [](auto& m) { m.clear(); });
   struct Candidate {
-    int rigIndex;
+    deformer::EnabledInstanceIndex rigIndex;
     double distance;
   };
   std::vector<Candidate> candidates;
-  for (int i = 0; i < rig().instanceCount(layerIndex); ++i)
+  for (const deformer::EnabledInstanceIndex i : rig().enabledInstances(layerIndex))
     candidates.push_back(
         {i, rig().poseDistance(layerIndex, rig().instanceFrame(layerIndex, i), timeline_.frame())});
   std::stable_sort(candidates.begin(), candidates.end(),
@@ -37,7 +37,7 @@ std::vector<Ghost> FrameView::ghosts(int k) {
   if (k > 0 && static_cast<int>(candidates.size()) > k) candidates.resize(k);
   const scene::Layer& layer = document_.scene().layers[layerIndex];
   for (const Candidate& cand : candidates) {
-    const int i = cand.rigIndex;
+    const deformer::EnabledInstanceIndex i = cand.rigIndex;
     const int frame = rig().instanceFrame(layerIndex, i);
     auto it = meshes.find(i);
     if (it == meshes.end()) {
@@ -55,7 +55,7 @@ std::vector<Ghost> FrameView::ghosts(int k) {
     g.sceneIndex = rig().instanceSceneIndex(layerIndex, i);
     g.name = rig().instanceName(layerIndex, i);
     g.frame = frame;
-    g.null = layer.instances[g.sceneIndex].kind == scene::InstanceShape::Null;
+    g.null = layer.instances[static_cast<std::size_t>(g.sceneIndex.value())].kind == scene::InstanceShape::Null;
     g.poseDistance = cand.distance;
     g.positions = &it->second.positions;
     g.normals = &it->second.normals;

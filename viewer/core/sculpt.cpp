@@ -165,7 +165,7 @@ void Sculpt::beginTransform(TransformMode mode, const Eigen::Vector2d& mouse, co
                             const Viewport& viewport) {
   if (!document_.hasScene() || tool_.active()) return;
   if (selection_.empty()) {
-    status_.message = "select points first (click, B, A)";
+    status_.message = kSelectFirst;
     return;
   }
   startSculpt();
@@ -173,7 +173,7 @@ void Sculpt::beginTransform(TransformMode mode, const Eigen::Vector2d& mouse, co
   tool_.begin(mode, selection_, view_.carrierWorld(), mouse, camera, viewport, proportional_, pivotContext());
   if (!tool_.active()) {
     if (!editPending_) backToTheRig();  // the sculpt may have started from the original
-    status_.message = "select points first (click, B, A)";
+    status_.message = kSelectFirst;
     return;
   }
   editBeforeTransform_ = delta_.value();

@@ -131,7 +131,9 @@ class Sculpt final : public Document::Editor {
  private:
   const deformer::Rig& rig() const { return document_.rig(); }
   void startSculpt();
+  bool readyForPointEdit();
   bool finishPointEdit(EditState before, const std::string& label);
+  static constexpr const char* kSelectFirst = "select points first (click, B, A)";
   void deltaChanged();    ///< the delta was edited in place
   void backToTheRig();    ///< the next evaluate() takes the layer's blend again
   bool showStored(bool stored);  ///< after I / Shift+I: the re-solved layer's shape

@@ -43,13 +43,19 @@ bool Sculpt::finishPointEdit(EditState before, const std::string& label) {
   return true;
 }
 
-bool Sculpt::setSelectionMedian(const Eigen::Vector3d& world) {
+// A point edit needs a scene and a selection; a move in progress ends first.
+bool Sculpt::readyForPointEdit() {
   if (!document_.hasScene()) return false;
   if (selection_.empty()) {
-    status_.message = "select points first (click, B, A)";
+    status_.message = kSelectFirst;
     return false;
   }
   if (tool_.active()) cancelTransform();
+  return true;
+}
+
+bool Sculpt::setSelectionMedian(const Eigen::Vector3d& world) {
+  if (!readyForPointEdit()) return false;
   const EditState before = document_.snapshot();
   startSculpt();
   evaluate();
@@ -64,12 +70,7 @@ bool Sculpt::setSelectionMedian(const Eigen::Vector3d& world) {
 }
 
 bool Sculpt::resetSelectionToOriginal() {
-  if (!document_.hasScene()) return false;
-  if (selection_.empty()) {
-    status_.message = "select points first (click, B, A)";
-    return false;
-  }
-  if (tool_.active()) cancelTransform();
+  if (!readyForPointEdit()) return false;
   const EditState before = document_.snapshot();
   evaluate();
   for (int i : selection_.indices()) delta_.value().row(i).setZero();

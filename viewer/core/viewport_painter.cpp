@@ -48,13 +48,9 @@ void ViewportPainter::paint(Renderer& r, Session& s, const ViewOptions& o, const
 }
 
 void ViewportPainter::paintCarrier(Renderer& r, Session& s, const ViewOptions& o, const FrameOutput& shown) {
-  const scene::Scene& scene = s.document().scene();
-  if (edgesTopology_ != s.view().surfaceRevision() || edgesScene_ != &scene.cage ||
-      cageEdges_.empty()) {
-    cageEdges_ = cageEdges(scene.cage);
-    edgesTopology_ = s.view().surfaceRevision();
-    edgesScene_ = &scene.cage;
-  }
+  // (A new scene is a new surface too.)
+  const Edges& edges =
+      cageEdges_.get(s.view().surfaceRevision(), [&](Edges& e) { e = cageEdges(s.document().scene().cage); });
   const Points3d& cage = shown.worldCage;
   const deformer::Lattice* lattice = s.sculpt().activeLattice();
   const Selection& sel = s.sculpt().selection();
@@ -62,7 +58,7 @@ void ViewportPainter::paintCarrier(Renderer& r, Session& s, const ViewOptions& o
   // The cage: a lattice layer shows it faintly (its vertices are not editable there).
   lines_.clear();
   const Rgba wire = lattice ? withAlpha(palette::kCageWire, 0.25f) : palette::kCageWire;
-  for (const auto& [a, b] : cageEdges_) {
+  for (const auto& [a, b] : edges) {
     lines_.push_back(vertex(cage.row(a).transpose(), wire));
     lines_.push_back(vertex(cage.row(b).transpose(), wire));
   }
@@ -74,12 +70,10 @@ void ViewportPainter::paintCarrier(Renderer& r, Session& s, const ViewOptions& o
 
   const Points3d& pts = shown.carrierWorld;
   if (lattice) {
-    if (latticeDims_ != lattice->spec.points || latticeEdges_.empty()) {
-      latticeEdges_ = latticeEdges(lattice->spec.points);
-      latticeDims_ = lattice->spec.points;
-    }
+    const std::array<int, 3>& dims = lattice->spec.points;
+    const Edges& grid = latticeEdges_.get(dims, [&](Edges& e) { e = latticeEdges(dims); });
     lines_.clear();
-    for (const auto& [a, b] : latticeEdges_) {
+    for (const auto& [a, b] : grid) {
       lines_.push_back(vertex(pts.row(a).transpose(), palette::kLattice));
       lines_.push_back(vertex(pts.row(b).transpose(), palette::kLattice));
     }
@@ -140,7 +134,7 @@ void ViewportPainter::paintGhosts(Renderer& r, Session& s, const ViewOptions& o)
   int slot = kSlotGhostFirst;
   for (const Ghost& g : ghosts) {
     if (g.frame == s.view().frame()) continue;  // the instance at this frame is the surface itself
-    const std::uint64_t id = (s.document().rigRevision() << 24) ^ (s.view().surfaceRevision() << 12) ^ static_cast<std::uint64_t>(g.sceneIndex);
+    const std::uint64_t id = (s.document().rigRevision() << 24) ^ (s.view().surfaceRevision() << 12) ^ static_cast<std::uint64_t>(g.sceneIndex.value());
     const auto t0 = std::chrono::steady_clock::now();
     r.setTopology(slot, s.view().triangles(), s.view().surfaceRevision());
     r.upload(slot, *g.positions, *g.normals, id);

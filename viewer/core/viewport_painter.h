@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "viewer/core/cached.h"
 #include "viewer/core/renderer.h"
 #include "viewer/core/session.h"
 #include "viewer/core/view_options.h"
@@ -50,10 +51,9 @@ class ViewportPainter {
   void paintPath(Renderer& r, Session& s);
   void paintGhosts(Renderer& r, Session& s, const ViewOptions& o);
 
-  std::vector<std::pair<int, int>> cageEdges_, latticeEdges_;
-  std::uint64_t edgesTopology_ = ~0ull;
-  const void* edgesScene_ = nullptr;
-  std::array<int, 3> latticeDims_{0, 0, 0};
+  using Edges = std::vector<std::pair<int, int>>;
+  Cached<Edges, Revision> cageEdges_;               // by surface
+  Cached<Edges, std::array<int, 3>> latticeEdges_;  // by the lattice's points
   std::vector<OverlayVertex> lines_, points_;
   double uploadMs_ = 0.0;
 };
