@@ -163,14 +163,14 @@ TEST(ViewerSession, InstanceListEdits) {
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
   s.sculpt().setFrame(5);
   ASSERT_TRUE(s.sculpt().storeNullInstance());
-  EXPECT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), 1, "falling"));
-  EXPECT_FALSE(s.document().renameInstance(s.sculpt().activeLayer(), 1, "top"));
-  EXPECT_FALSE(s.document().retimeInstance(s.sculpt().activeLayer(), 1, 1));
-  EXPECT_TRUE(s.document().retimeInstance(s.sculpt().activeLayer(), 1, 6));
+  EXPECT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(1), "falling"));
+  EXPECT_FALSE(s.document().renameInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(1), "top"));
+  EXPECT_FALSE(s.document().retimeInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(1), 1));
+  EXPECT_TRUE(s.document().retimeInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(1), 6));
   EXPECT_EQ(s.document().scene().layers[0].instances[1].frame, 6);
-  EXPECT_TRUE(s.document().setInstanceEnabled(s.sculpt().activeLayer(), 1, false));
+  EXPECT_TRUE(s.document().setInstanceEnabled(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(1), false));
   EXPECT_EQ(s.document().rig().instanceCount(0), 1);
-  EXPECT_TRUE(s.document().removeInstance(s.sculpt().activeLayer(), 1));
+  EXPECT_TRUE(s.document().removeInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(1)));
   EXPECT_EQ(s.document().scene().layers[0].instances.size(), 1u);
   while (s.document().canUndo()) s.document().undo();
   EXPECT_EQ(s.document().scene().layers[0].instances.size(), 1u);
@@ -317,9 +317,9 @@ TEST(ViewerSession, RenamingAnInstanceRenamesTheSculptFileTheSessionWrote) {
   expected.insert("ball.squash-stretch.pose-31.obj");
   EXPECT_EQ(objFiles(dir), expected);
 
-  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), index, "squash-land")) << s.error();
+  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(index), "squash-land")) << s.error();
   // A sculpt loaded from its own file keeps that file under any name.
-  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), 1, "the-squash")) << s.error();
+  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(1), "the-squash")) << s.error();
   ASSERT_TRUE(s.document().save()) << s.error();
   expected.erase("ball.squash-stretch.pose-31.obj");
   expected.insert("ball.squash-stretch.squash-land.obj");
@@ -327,7 +327,7 @@ TEST(ViewerSession, RenamingAnInstanceRenamesTheSculptFileTheSessionWrote) {
 
   // Renamed onto the name of a file the session did not write: that file is
   // kept and the sculpt goes to a free name; nothing the session did not write is deleted.
-  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), index, "landing")) << s.error();
+  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(index), "landing")) << s.error();
   ASSERT_TRUE(s.document().save()) << s.error();
   expected.erase("ball.squash-stretch.squash-land.obj");
   expected.insert("ball.squash-stretch.landing-2.obj");
