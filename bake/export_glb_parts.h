@@ -13,6 +13,7 @@
 
 #include "bake/export_glb.h"
 #include "bake/export_glb_stream.h"
+#include "deformer/instance_index.h"
 
 namespace squashpose::bake::detail {
 
@@ -24,7 +25,7 @@ namespace squashpose::bake::detail {
 /// nothing; its weight moves nothing.
 struct MorphInstance {
   int layer = 0;
-  int instance = 0;
+  deformer::EnabledInstanceIndex instance;
 };
 /// The morph instances, layer by layer in instance order.
 std::vector<MorphInstance> morphInstances(const deformer::Rig& rig);
@@ -33,7 +34,9 @@ std::vector<MorphInstance> morphInstances(const deformer::Rig& rig);
 /// cage when layer < 0) and its name in the file.
 struct TargetJob {
   std::string name;
-  int layer = -1, instance = -1, frame = 0;
+  int layer = -1;
+  deformer::EnabledInstanceIndex instance;
+  int frame = 0;
 };
 /// Every target: the morph instances layer by layer, then the frames when
 /// options.perVertexFrames; names made unique with ".2", ".3", ...

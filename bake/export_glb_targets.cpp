@@ -34,7 +34,7 @@ std::string_view bytesOf(const cage::Points3f& rows) {
 std::vector<MorphInstance> morphInstances(const deformer::Rig& rig) {
   std::vector<MorphInstance> out;
   for (int l = 0; l < rig.layerCount(); ++l)
-    for (int i = 0; i < rig.instanceCount(l); ++i)
+    for (const deformer::EnabledInstanceIndex i : rig.enabledInstances(l))
       if (!rig.instanceCageDelta(l, i).isZero(0.0)) out.push_back({l, i});
   return out;
 }
@@ -56,7 +56,7 @@ std::vector<TargetJob> targetJobs(const deformer::Rig& rig, const deformer::Shot
     for (int f = samples.frames.first; f <= samples.frames.last; ++f) {
       char label[32];
       std::snprintf(label, sizeof label, "frame %04d", f);
-      jobs.push_back({uniqueName(label), -1, -1, f});
+      jobs.push_back({uniqueName(label), -1, deformer::EnabledInstanceIndex(), f});
     }
   return jobs;
 }

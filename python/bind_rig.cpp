@@ -171,8 +171,11 @@ void bindRig(py::module_& m) {
           "recompile_layer",
           [](PyRig& r, const scene::Scene& scene, int layer, std::optional<std::vector<int>> edited) {
             r.checkLayer(layer);
-            if (edited) r.rig.recompileLayer(scene, layer, *edited);
-            else r.rig.recompileLayer(scene, layer);
+            if (!edited) return r.rig.recompileLayer(scene, layer);
+            // Python speaks plain ints: these are places in the scene layer's instances.
+            std::vector<deformer::SceneInstanceIndex> indices;
+            for (const int i : *edited) indices.emplace_back(i);
+            r.rig.recompileLayer(scene, layer, indices);
           },
           py::arg("scene"), py::arg("layer"), py::arg("edited_instances") = py::none(),
           "Redoes one layer after an edit; on an error the rig is unchanged.")
@@ -186,7 +189,7 @@ void bindRig(py::module_& m) {
           [](const PyRig& r, int layer) {
             r.checkLayer(layer);
             std::vector<std::string> names;
-            for (int i = 0; i < r.rig.instanceCount(layer); ++i) names.push_back(r.rig.instanceName(layer, i));
+            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer)) names.push_back(r.rig.instanceName(layer, i));
             return names;
           },
           py::arg("layer"), "Enabled instances, in the order of α.")
@@ -195,7 +198,7 @@ void bindRig(py::module_& m) {
           [](const PyRig& r, int layer) {
             r.checkLayer(layer);
             std::vector<int> frames;
-            for (int i = 0; i < r.rig.instanceCount(layer); ++i) frames.push_back(r.rig.instanceFrame(layer, i));
+            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer)) frames.push_back(r.rig.instanceFrame(layer, i));
             return frames;
           },
           py::arg("layer"))
@@ -204,7 +207,8 @@ void bindRig(py::module_& m) {
           [](const PyRig& r, int layer) {
             r.checkLayer(layer);
             std::vector<int> indices;
-            for (int i = 0; i < r.rig.instanceCount(layer); ++i) indices.push_back(r.rig.instanceSceneIndex(layer, i));
+            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer))
+              indices.push_back(r.rig.instanceSceneIndex(layer, i).value());
             return indices;
           },
           py::arg("layer"), "Index of each α's instance in the scene layer's instances.")
@@ -264,7 +268,7 @@ void bindRig(py::module_& m) {
           "instance_cage_delta",
           [](const PyRig& r, int layer, int i) {
             r.checkInstance(layer, i);
-            return readOnlyCopy(r.rig.instanceCageDelta(layer, i));  // recompile_layer replaces it
+            return readOnlyCopy(r.rig.instanceCageDelta(layer, deformer::EnabledInstanceIndex(i)));  // recompile_layer replaces it
           },
           py::arg("layer"), py::arg("instance"), "Object-local delta on the cage, (V, 3) read-only copy.")
       .def("evaluate_cage", &evaluateCage, py::arg("frame"), py::arg("out") = py::none(),
