@@ -25,6 +25,10 @@ def build_ball(bounces=BOUNCES, new_file=None):
     bpy.ops.squashpose.layer_add()
     layer = ball.squashpose.layers[0]
     layer.name = "squash-stretch"
+    # This scene's own pose space, whole: the paper's features over the shot's
+    # spread with exact weights, which leave [0, 1] (what the playback tests
+    # need to see carried unclamped), not a new layer's defaults.
+    layer.normalisation, layer.difference, layer.weights = "STDDEV", "CENTRAL", "EXACT"
     layer.features.clear()
     for kind, axes in (("POSITION", "Z"), ("DIRECTION", "Z"), ("SPEED", "XYZ")):
         f = layer.features.add()

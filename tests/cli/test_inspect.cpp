@@ -31,7 +31,7 @@ TEST(Inspect, BundledScenesShowEveryLayerAndEnabledInstance) {
     }
     for (const char* part : {"pose space:", "scale ", "raw [", "normalised [",
                              "condition estimate of (Phi + lambda I): ", "suggested ",
-                             "weights: exact, over the shot ", "warnings"})
+                             "weights: ", ", over the shot ", "comes back", "warnings"})
       EXPECT_NE(r.out.find(part), std::string::npos) << part;
   }
   EXPECT_TRUE(dir.entries().empty());  // inspect writes nothing

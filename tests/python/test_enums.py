@@ -11,7 +11,7 @@ from support import SOURCE_DIR
 
 TABLE_HEADERS = ["scene/names.h", "cage/scheme_names.h"]
 # The C++ enum a table names -> the module's enum, where they differ.
-MODULE_ENUM = {"InstanceShape": "InstanceKind"}
+MODULE_ENUM = {"InstanceShape": "InstanceKind", "VelocityDifference": "Difference"}
 # Members spelled otherwise than upper-casing the table name (python/bind_enums.h says why).
 SPELLINGS = {"catmark": "CATMULL_CLARK", "deltas": "DELTA"}
 # Values a table has no name for: an explicit normalisation is written as its array of scales.
