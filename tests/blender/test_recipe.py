@@ -55,6 +55,27 @@ def check(ratios):
     return failures
 
 
+def test_add_layer_takes_the_librarys_new_layer():
+    """Every setting of Add layer's layer is sp.new_layer's, as the exported scene shows."""
+    import bpy
+    from squashpose_blender.sp_module import sp
+    bs.fresh_file()
+    ball = bs.quad_ball()
+    ball.keyframe_insert("location", frame=1)
+    ball.location.z = 1.0
+    ball.keyframe_insert("location", frame=10)
+    bpy.context.scene.frame_start, bpy.context.scene.frame_end = 1, 10
+    assert bpy.ops.squashpose.layer_add() == {"FINISHED"}
+    path = bs.export(ball, OUT, "new-layer")
+    ours, theirs = sp.load_scene(path).layers[0], sp.new_layer("layer1")
+    assert [(f.kind, f.mask, f.channel) for f in ours.pose_space.features] == \
+        [(f.kind, f.mask, f.channel) for f in theirs.pose_space.features]
+    for name in ("normalisation", "difference", "scales"):
+        assert getattr(ours.pose_space, name) == getattr(theirs.pose_space, name), name
+    assert ours.pose_space.tracker.kind == theirs.pose_space.tracker.kind
+    assert (ours.weights, ours.sigma, ours.lambda_) == (theirs.weights, theirs.sigma, theirs.lambda_)
+
+
 def make_test(keying):
     def test():
         failures = check(table(keying))
@@ -63,4 +84,4 @@ def make_test(keying):
     return test
 
 
-bs.run([make_test(k) for k in KEYINGS])
+bs.run([test_add_layer_takes_the_librarys_new_layer] + [make_test(k) for k in KEYINGS])
