@@ -10,7 +10,7 @@
 #include "base/error.h"
 #include "base/number_text.h"
 #include "base/text_quote.h"
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "cli/args.h"
 #include "cli/command.h"
 #include "cli/flag_errors.h"
@@ -76,7 +76,7 @@ int runInit(Args args) {
   if (!isValidUtf8(scene.cagePath))
     throw InputError(cagePath + ": the cage's file name is not UTF-8, which a scene file cannot name; rename the file");
   // The checks bake makes of the cage: its topology refines to the scene's level.
-  const cage::Refiner refiner(scene.cage, {.level = scene.output.level, .limit = scene.output.limit});
+  const subdiv::Refiner refiner(scene.cage, {.level = scene.output.level, .limit = scene.output.limit});
   scene::saveScene(scene, scenePath);
   std::cout << "init: wrote " << scenePath << " (" << scene.cage.vertexCount() << " cage vertices, frames "
             << options.frames.first << ".." << options.frames.last << "); next: squashpose-viewer "

@@ -11,7 +11,7 @@
 #include <future>
 #include <string>
 
-namespace squashpose::testing {
+namespace squashpose::test {
 
 inline std::future<std::string> readFifo(const std::filesystem::path& fifo, std::size_t bytes, int seconds = 10) {
   const int fd = ::open(fifo.c_str(), O_RDWR | O_CLOEXEC);
@@ -30,4 +30,4 @@ inline std::future<std::string> readFifo(const std::filesystem::path& fifo, std:
   });
 }
 
-}  // namespace squashpose::testing
+}  // namespace squashpose::test

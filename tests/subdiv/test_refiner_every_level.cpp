@@ -24,15 +24,15 @@
 #include <string>
 #include <vector>
 
-#include "cage/refiner.h"
+#include "subdiv/refiner.h"
 #include "test_refiner_support.h"
 
-namespace squashpose::testing {
+namespace squashpose::test {
 namespace {
 
 using cage::Points3d;
 using cage::Points3f;
-using cage::Refiner;
+using subdiv::Refiner;
 
 constexpr int kMaxBaseFaces = 24;  // 24 * 4^6 faces at level 6: under 100 000
 constexpr float kInfinitelySharp = 10.0f;
@@ -142,4 +142,4 @@ TEST_P(EveryLevel, BothModesMatchPrimvarRefiner) {
 INSTANTIATE_TEST_SUITE_P(Shapes, EveryLevel, ::testing::ValuesIn(smallRegressionCages()), shapeName);
 
 }  // namespace
-}  // namespace squashpose::testing
+}  // namespace squashpose::test

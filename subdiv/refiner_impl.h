@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "base/huge_page_allocator.h"
-#include "cage/refiner.h"
-#include "cage/refiner_pool.h"
-#include "cage/refiner_tables.h"
+#include "base/parallel.h"
+#include "subdiv/refiner.h"
+#include "subdiv/refiner_tables.h"
 
-namespace squashpose::cage {
+namespace squashpose::subdiv {
 
 namespace detail {
 
@@ -40,10 +40,10 @@ struct FaceCorners {
 /// The corner locations of every level-`level` face of `uniform` (refined
 /// uniformly to `level` with full topology), exact in units of 2^-level.
 /// Throws InputError on topology it cannot follow, naming the first face
-/// that fails. Runs on up to `threads` threads; the result does not depend on
+/// that fails. Runs on `pool`'s threads; the result does not depend on
 /// their number. In refiner_corners.cpp.
 FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vector<int>& ptexBase,
-                             Scheme scheme, int level, int threads);
+                             cage::Scheme scheme, int level, ThreadPool& pool);
 
 struct OutputBuild;  // the build's intermediate state (refiner_build.cpp)
 
@@ -51,7 +51,7 @@ struct OutputBuild;  // the build's intermediate state (refiner_build.cpp)
 
 struct Refiner::Impl {
   RefinerOptions options;
-  Scheme scheme = Scheme::CatmullClark;
+  cage::Scheme scheme = cage::Scheme::CatmullClark;
   int cageVertices = 0;
   int outputVertices = 0;
   int level = 0;
@@ -72,10 +72,10 @@ struct Refiner::Impl {
   mutable std::vector<double> points;
   mutable std::vector<std::vector<float>> gridScratch;
   mutable std::mutex mutex;
-  std::unique_ptr<detail::WorkerPool> pool;
+  std::unique_ptr<ThreadPool> pool;  ///< options.threads threads: the build's and every evaluate()'s
 
   /// Everything above from the cage and `options`. Throws InputError.
-  void build(const Cage& cage);
+  void build(const cage::Cage& cage);
 
   const detail::Far::PatchTable::PatchHandle* find(const detail::Loc& l) const {
     const double s = static_cast<double>(1 << level);
@@ -84,7 +84,7 @@ struct Refiner::Impl {
 
  private:
   // The steps of build(), in order (refiner_build.cpp).
-  void buildLimitPatches(const Cage& cage);
+  void buildLimitPatches(const cage::Cage& cage);
   void buildControlStencils();
   void buildPtexTables();
   void collectOutputFaces(detail::OutputBuild& b);
@@ -98,4 +98,4 @@ struct Refiner::Impl {
   void splitWork();
 };
 
-}  // namespace squashpose::cage
+}  // namespace squashpose::subdiv
