@@ -173,7 +173,7 @@ TEST(ExportGlb, TrianglesFanOpenSubdivsRefinedFacesAtEveryLevel) {
         std::memcpy(written.data(), glb.model.buffers.at(0).data.data() + v.byteOffset + a.byteOffset,
                     written.size() * sizeof(std::uint32_t));
 
-        auto reference = sp::testing::referenceRefiner(scene.cage);
+        auto reference = sp::test::referenceRefiner(scene.cage);
         reference->RefineUniform(OpenSubdiv::Far::TopologyRefiner::UniformOptions(level));
         const OpenSubdiv::Far::TopologyLevel& last = reference->GetLevel(level);
         std::vector<std::uint32_t> expected;

@@ -21,19 +21,19 @@ int validate(const fs::path& file, std::string& report) {
   const fs::path out = file.string() + ".validator.txt";
   const std::string command = "node " + sp::test::shellQuote(script) + " " + sp::test::shellQuote(file.string()) +
                               " > " + sp::test::shellQuote(out.string()) + " 2>&1";
-  const int code = sp::testing::runShell(command);
+  const int code = sp::test::runShell(command);
   report = sp::test::fileBytes(out);
   fs::remove(out);
   return code;
 }
 
 bool haveValidator(std::string& why) {
-  if (sp::testing::runShell("node --version > /dev/null 2>&1") != 0) {
+  if (sp::test::runShell("node --version > /dev/null 2>&1") != 0) {
     why = "node is not installed";
     return false;
   }
   const fs::path package = fs::path(SQUASHPOSE_SOURCE_DIR) / ".deps/node_modules/gltf-validator";
-  if (!fs::exists(package) && sp::testing::runShell("node -e \"require('gltf-validator')\" > /dev/null 2>&1") != 0) {
+  if (!fs::exists(package) && sp::test::runShell("node -e \"require('gltf-validator')\" > /dev/null 2>&1") != 0) {
     why = "the gltf-validator package is not installed (scripts/bootstrap installs it into .deps/)";
     return false;
   }
@@ -78,7 +78,7 @@ TEST(BakeCommand, QuietPrintsNothingAndOptionsOverrideTheScene) {
 }
 
 TEST(BakeCommand, ShowsAProgressBarOnATerminal) {
-  if (sp::testing::runShell("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "util-linux script is not installed";
+  if (sp::test::runShell("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "util-linux script is not installed";
   const fs::path dir = sp::test::freshDir("cli-bake-progress");
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(24));
   // script(1) gives the command a pseudo-terminal and copies what it shows.
@@ -86,7 +86,7 @@ TEST(BakeCommand, ShowsAProgressBarOnATerminal) {
                             " -o " + sp::test::shellQuote((dir / "out").string());
   const std::string command = "script -qec " + sp::test::shellQuote(inner) + " /dev/null > " +
                               sp::test::shellQuote((dir / "tty.txt").string()) + " 2>&1 < /dev/null";
-  ASSERT_EQ(sp::testing::runShell(command), 0);
+  ASSERT_EQ(sp::test::runShell(command), 0);
   const std::string shown = sp::test::fileBytes(dir / "tty.txt");
   EXPECT_NE(shown.find("obj ["), std::string::npos) << shown;
   EXPECT_NE(shown.find("/24 frames"), std::string::npos) << shown;
@@ -158,9 +158,9 @@ TEST(BakeCommand, AKilledBakeLeavesNothingUnderAFinalNameAndTheNextBakeCleansUp)
   sp::test::writeText(out / "keep.txt", "the user's own file\n");
   // Killed at a different point each time: after 1, 4 and 9 staged frames.
   for (const std::size_t staged : {1u, 4u, 9u}) {
-    sp::testing::ChildProcess bake;
+    sp::test::ChildProcess bake;
     ASSERT_TRUE(bake.start({SQUASHPOSE_CLI, "bake", scene.string(), "-o", out.string(), "--quiet"},
-                           sp::testing::ChildProcess::Output::Discard));
+                           sp::test::ChildProcess::Output::Discard));
     const pid_t child = bake.pid();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (std::chrono::steady_clock::now() < deadline) {

@@ -46,7 +46,7 @@ BlenderView readBlenderCsv(const fs::path& path) {
   return view;
 }
 
-bool haveBlender() { return sp::testing::runShell("command -v blender > /dev/null 2>&1") == 0; }
+bool haveBlender() { return sp::test::runShell("command -v blender > /dev/null 2>&1") == 0; }
 
 // Imports `glb` into Blender and reads back the evaluated mesh at `frame`.
 BlenderView blenderAt(const fs::path& glb, int frame, const fs::path& scratch) {
@@ -57,7 +57,7 @@ BlenderView blenderAt(const fs::path& glb, int frame, const fs::path& scratch) {
                               sp::test::shellQuote(glb.string()) + " " + std::to_string(frame) + " " +
                               sp::test::shellQuote(csv.string()) + " > " + sp::test::shellQuote(log.string()) +
                               " 2>&1";
-  EXPECT_EQ(sp::testing::runShell(command), 0) << sp::test::fileBytes(log);
+  EXPECT_EQ(sp::test::runShell(command), 0) << sp::test::fileBytes(log);
   EXPECT_TRUE(fs::exists(csv)) << sp::test::fileBytes(log);
   return readBlenderCsv(csv);
 }

@@ -31,16 +31,16 @@ inline void expectSameScene(const scene::Scene& a, const scene::Scene& b, bool s
   EXPECT_EQ(a.cage.faceVertexIndices, b.cage.faceVertexIndices);
   EXPECT_TRUE(a.cage.restPositions == b.cage.restPositions);
 
-  const Animation& x = a.animation;
-  const Animation& y = b.animation;
+  const scene::Animation& x = a.animation;
+  const scene::Animation& y = b.animation;
   EXPECT_EQ(x.fps, y.fps);
   EXPECT_EQ(x.range.first, y.range.first);
   EXPECT_EQ(x.range.last, y.range.last);
   EXPECT_EQ(x.transform.interpolation, y.transform.interpolation);
   EXPECT_EQ(x.transform.keys.size(), y.transform.keys.size());
   for (size_t i = 0; i < std::min(x.transform.keys.size(), y.transform.keys.size()); ++i) {
-    const TransformKey& p = x.transform.keys[i];
-    const TransformKey& q = y.transform.keys[i];
+    const scene::TransformKey& p = x.transform.keys[i];
+    const scene::TransformKey& q = y.transform.keys[i];
     EXPECT_EQ(p.frame, q.frame);
     EXPECT_EQ(p.translation, q.translation);
     EXPECT_EQ(p.scale, q.scale);
