@@ -9,6 +9,7 @@
 #include "scene/scene_io.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_reader.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::scene {
 
@@ -31,6 +32,14 @@ void SceneReader::read(const Json& doc) {
     for (std::size_t i = 0; i < layers.size(); ++i) readLayer(layers[i], indexPath("layers", i));
   }
   if (doc.contains("output")) readOutput(doc["output"], "output");
+  // What the document's own checks let through is checked as every scene is
+  // (scene_validation.h), so a file is refused for exactly what a scene built
+  // in code is refused for. The cage file was validated as it loaded.
+  if (r_.ok()) {
+    ValidationScope scope;
+    scope.cage = false;
+    for (const SceneProblem& p : findSceneProblems(scene_, scope)) r_.problem(p.path, p.message);
+  }
   r_.throwIfProblems();
 }
 
@@ -41,7 +50,11 @@ std::string SceneReader::existingFile(const std::string& written, const std::str
   fs::path p(written);
   if (p.is_relative()) p = (dir_ / p).lexically_normal();
   std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) {
+  if (const std::string problem = notAnInputFile(p.string()); !problem.empty()) {
+    r_.problem(path, p.string() + ": " + problem);
+    return "";
+  }
+  if (!fs::exists(p, ec)) {
     r_.problem(path, "file not found: " + p.string() +
                          (fs::path(written).is_relative() ? " (relative to the scene file)" : ""));
     return "";
@@ -80,8 +93,8 @@ Scene parseScene(std::string_view text, const std::string& path) {
 
 Scene loadScene(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path + ": scene file not found");
+  if (const std::string problem = notAnInputFile(path); !problem.empty()) throw InputError(path + ": " + problem);
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": scene file not found");
   return parseScene(readWholeFile(path), path);
 }
 

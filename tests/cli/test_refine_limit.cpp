@@ -283,7 +283,9 @@ TEST(Limit, BadSamplesNameTheFileAndLine) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"0,0.5,0.5\n1,0.5\n", "s.csv:2: expected 3 fields face,u,v, got 2"},
       {"0,0.5,0.5\nx,0.5,0.5\n", "s.csv:2: face: expected a 0-based face index, got 'x'"},
-      {"0,0.5,0.5\n\n0,0.5,abc\n", "s.csv:3: v: expected a number, got 'abc'"},
+      {"0,0.5,0.5\n\n0,0.5,abc\n", "s.csv:3: v: expected a finite number, got 'abc'"},
+      {"0,0.5,nan\n", "s.csv:1: v: expected a finite number, got 'nan'"},
+      {"+0,+0.5,.5\n0,0x1,0.5\n", "s.csv:2: u: expected a finite number, got '0x1'"},
       {"0,0.5,0.5\n-1,0.5,0.5\n", "s.csv:2: face: expected a 0-based face index, got '-1'"},
       {"384,0.5,0.5\n", "s.csv:1: face 384 out of range (the cage has faces 0..383)"},
       {"1,0.5,0.5\n2,1.5,0.5\n", "s.csv:2: "},
@@ -339,7 +341,9 @@ TEST(Help, VersionUnknownCommandAndNoArguments) {
   ScratchFolder dir("help_misc");
   const auto version = runSquashpose({"--version"}, dir.path());
   EXPECT_EQ(version.exitCode, 0);
-  EXPECT_EQ(version.out, std::string("squashpose ") + squashpose::kVersion + "\n");
+  // The commit after the version is checked against git in tests/install/check_version.cmake.
+  EXPECT_EQ(version.out.rfind(std::string("squashpose ") + squashpose::kVersion, 0), 0u) << version.out;
+  EXPECT_EQ(std::count(version.out.begin(), version.out.end(), '\n'), 1) << version.out;
   const auto unknown = runSquashpose({"refin"}, dir.path());
   expectInputError(unknown);
   EXPECT_EQ(unknown.err, "squashpose: error: unknown command 'refin' (did you mean refine?)\n");
