@@ -3,8 +3,9 @@
 # bench_*.cpp, named squashpose_bench_<name>; all share the reference cage.
 find_package(benchmark REQUIRED)
 
-add_library(squashpose_bench_support STATIC reference_cage.cpp)
+add_library(squashpose_bench_support STATIC reference_cage.cpp blender_subsurf.cpp peak_memory.cpp)
 target_include_directories(squashpose_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(squashpose_bench_support PRIVATE SQUASHPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(squashpose_bench_support PUBLIC squashpose::cage)
 squashpose_target_options(squashpose_bench_support)
 

@@ -9,8 +9,19 @@
 //   Evaluate/limit, Evaluate/refined   Refiner::evaluate, positions + normals
 //     ms                 best per-frame time
 //     ms_mean            mean per-frame time
-//     memcpy_ms          memcpy of the same output bytes (positions + normals)
+//     memcpy_ms          memcpy of the same output bytes (positions + normals), one thread
 //     ratio_to_memcpy    ms / memcpy_ms
+//     floor_ms           the design's floor: read the per-frame tables once
+//                        (Refiner::frameBytes()) and write the output once, on
+//                        the Refiner's threads, with no arithmetic
+//     ratio_to_floor     ms / floor_ms
+//     frame_MB           Refiner::frameBytes(): what evaluate() reads per frame
+//                        besides the cage (table_MB also holds the output faces
+//                        and the limit patches, which evaluate() does not read)
+//     blender_ms, x_blender  when Blender is installed (bench/blender_subsurf.py,
+//                        limit only): its time per frame for 8 keyed shape keys
+//                        and a Subdivision Surface modifier at the level, and
+//                        blender_ms / ms (SQUASHPOSE_BENCH_BLENDER=0 skips it)
 //     evalstencils_ms    Far::StencilTable + Osd::CpuEvaluator::EvalStencils, positions only
 //     ratio_to_evalstencils  ms / evalstencils_ms (below 1: faster than OpenSubdiv's path)
 //     primvar_ms         Far::PrimvarRefiner level by level, positions only
@@ -29,6 +40,8 @@
 //                        TopologyRefinerFactory + RefineUniform(L) +
 //                        StencilTableFactory
 //     x_osd              ms / osd_ms (the goal: at most 2)
+//   Threads/limit, Threads/refined   the same evaluate() on a 1-thread and a
+//     2-thread Refiner, alternating: ms_1, ms_2 (best), speedup = ms_1 / ms_2
 //   Baseline/*           the baselines on their own
 #include <benchmark/benchmark.h>
 
@@ -46,12 +59,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "base/parallel.h"
+#include "bench/blender_subsurf.h"
+#include "bench/peak_memory.h"
 #include "bench/reference_cage.h"
 #include "subdiv/refiner.h"
 
@@ -123,6 +138,9 @@ struct Workload {
   std::vector<cage::Points3d> frames;
   std::vector<std::vector<float>> framesFloat;
   std::unique_ptr<subdiv::Refiner> limit, refined;
+  std::unique_ptr<subdiv::Refiner> limitOneThread, refinedOneThread;
+  std::vector<std::uint64_t> frameTables;  ///< as many bytes as the limit Refiner's frameBytes()
+  ThreadPool floorPool{subdiv::RefinerOptions{}.threads};
   double limitSetupMs = 0, refinedSetupMs = 0;
   cage::Points3f pos, nrm;
   std::vector<float> copyDst;
@@ -145,6 +163,11 @@ struct Workload {
     t0 = Clock::now();
     refined = std::make_unique<subdiv::Refiner>(cage, subdiv::RefinerOptions{.level = kLevel, .limit = false});
     refinedSetupMs = msSince(t0);
+    limitOneThread = std::make_unique<subdiv::Refiner>(
+        cage, subdiv::RefinerOptions{.level = kLevel, .limit = true, .threads = 1});
+    refinedOneThread = std::make_unique<subdiv::Refiner>(
+        cage, subdiv::RefinerOptions{.level = kLevel, .limit = false, .threads = 1});
+    frameTables.assign(limit->frameBytes() / sizeof(std::uint64_t), 1);
     pos.resize(limit->outputVertexCount(), 3);
     nrm.resize(limit->outputVertexCount(), 3);
     pos.setZero();
@@ -164,6 +187,23 @@ struct Workload {
   void memcpyOutput() {
     std::memcpy(copyDst.data(), pos.data(), sizeof(float) * pos.size());
     std::memcpy(copyDst.data() + pos.size(), nrm.data(), sizeof(float) * nrm.size());
+    benchmark::DoNotOptimize(copyDst.data());
+    benchmark::ClobberMemory();
+  }
+  // The floor of a design that reads its tables once and writes its output
+  // once: each thread streams its share of the tables and fills its share of
+  // the output, with nothing computed between.
+  void tablesAndOutput(std::size_t tableWords) {
+    auto share = [&](int t) {
+      const int n = floorPool.size();
+      const std::size_t w0 = tableWords * t / n, w1 = tableWords * (t + 1) / n;
+      std::uint64_t sum = 0;
+      for (std::size_t i = w0; i < w1; ++i) sum += frameTables[i];
+      const std::size_t f0 = copyDst.size() * t / n, f1 = copyDst.size() * (t + 1) / n;
+      std::fill(copyDst.begin() + static_cast<std::ptrdiff_t>(f0), copyDst.begin() + static_cast<std::ptrdiff_t>(f1),
+                static_cast<float>(sum & 1));
+    };
+    floorPool.run(share);
     benchmark::DoNotOptimize(copyDst.data());
     benchmark::ClobberMemory();
   }
@@ -196,6 +236,12 @@ Workload& workload() {
   return w;
 }
 
+/// Blender on the same workload, measured once per run (about 20 s).
+const std::optional<double>& blenderMs() {
+  static const std::optional<double> ms = bench::blenderSubsurfMsPerFrame(kSphereK, kLevel, kFrames, 48);
+  return ms;
+}
+
 void Evaluate(benchmark::State& state, bool limit) {
   Workload& w = workload();
   const subdiv::Refiner& r = limit ? *w.limit : *w.refined;
@@ -213,6 +259,8 @@ void Evaluate(benchmark::State& state, bool limit) {
   }
   // Baselines, measured now, in this process, on the same data sizes.
   const double memcpyMs = bestMs([&] { w.memcpyOutput(); }, 30);
+  const std::size_t tableWords = std::min(w.frameTables.size(), r.frameBytes() / sizeof(std::uint64_t));
+  const double floorMs = bestMs([&] { w.tablesAndOutput(tableWords); }, 30);
   int f = 0;
   const double stencilMs = bestMs([&] { w.evalStencils(f++); }, 8);
   const double primvarMs = bestMs([&] { w.primvar(f++); }, 8);
@@ -220,6 +268,13 @@ void Evaluate(benchmark::State& state, bool limit) {
   state.counters["ms_mean"] = n ? sum / n : 0.0;
   state.counters["memcpy_ms"] = memcpyMs;
   state.counters["ratio_to_memcpy"] = best / memcpyMs;
+  state.counters["floor_ms"] = floorMs;
+  state.counters["ratio_to_floor"] = best / floorMs;
+  state.counters["frame_MB"] = static_cast<double>(r.frameBytes()) / 1e6;
+  if (limit && blenderMs()) {
+    state.counters["blender_ms"] = *blenderMs();
+    state.counters["x_blender"] = *blenderMs() / best;
+  }
   state.counters["evalstencils_ms"] = stencilMs;
   state.counters["ratio_to_evalstencils"] = best / stencilMs;
   state.counters["primvar_ms"] = primvarMs;
@@ -231,6 +286,31 @@ void Evaluate(benchmark::State& state, bool limit) {
 
 void EvaluateLimit(benchmark::State& s) { Evaluate(s, true); }
 void EvaluateRefined(benchmark::State& s) { Evaluate(s, false); }
+
+// One thread against two, alternating frame by frame so both meet the same load.
+void Threads(benchmark::State& state, bool limit) {
+  Workload& w = workload();
+  const subdiv::Refiner& one = limit ? *w.limitOneThread : *w.refinedOneThread;
+  const subdiv::Refiner& two = limit ? *w.limit : *w.refined;
+  int frame = 0;
+  double best1 = 1e300, best2 = 1e300;
+  for (auto _ : state) {
+    auto t0 = Clock::now();
+    one.evaluate(w.frames[frame % kFrames], w.pos, w.nrm);
+    benchmark::ClobberMemory();
+    best1 = std::min(best1, msSince(t0));
+    t0 = Clock::now();
+    two.evaluate(w.frames[frame++ % kFrames], w.pos, w.nrm);
+    benchmark::ClobberMemory();
+    best2 = std::min(best2, msSince(t0));
+  }
+  state.counters["ms_1"] = best1;
+  state.counters["ms_2"] = best2;
+  state.counters["speedup"] = best1 / best2;
+}
+
+void ThreadsLimit(benchmark::State& s) { Threads(s, true); }
+void ThreadsRefined(benchmark::State& s) { Threads(s, false); }
 
 void BaselineMemcpy(benchmark::State& state) {
   Workload& w = workload();
@@ -309,15 +389,8 @@ double setupOnceMs(bool ours, bool limit) {
 
 // The same in a new process of this executable (its --setup-once mode).
 double freshSetupMs(bool ours, bool limit) {
-  static const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  const std::string command = "'" + self + "' --setup-once " + (ours ? "ours" : "osd") + " " +
-                              (limit ? "limit" : "refined");
-  FILE* child = ::popen(command.c_str(), "r");
-  if (!child) throw std::runtime_error("cannot run " + command);
-  double ms = -1;
-  if (std::fscanf(child, "%lf", &ms) != 1) ms = -1;
-  if (::pclose(child) != 0 || ms < 0) throw std::runtime_error(command + " failed");
-  return ms;
+  return bench::runSelf(std::string("--setup-once ") + (ours ? "ours" : "osd") + " " + (limit ? "limit" : "refined"))
+      .front();
 }
 
 void Setup(benchmark::State& state, bool limit) {
@@ -338,6 +411,8 @@ void SetupRefined(benchmark::State& s) { Setup(s, false); }
 
 BENCHMARK(EvaluateLimit)->Name("Evaluate/limit")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(EvaluateRefined)->Name("Evaluate/refined")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(ThreadsLimit)->Name("Threads/limit")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(ThreadsRefined)->Name("Threads/refined")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BaselineMemcpy)->Name("Baseline/memcpy")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BaselineEvalStencils)->Name("Baseline/EvalStencils")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BaselinePrimvarRefiner)->Name("Baseline/PrimvarRefiner")->Unit(benchmark::kMillisecond)->UseRealTime();

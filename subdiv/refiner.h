@@ -100,8 +100,12 @@ class Refiner {
                        std::span<const SurfaceSample> samples,
                        Eigen::Ref<cage::Points3d> positions, Eigen::Ref<cage::Points3d> normals) const;
 
-  /// Bytes held by the precomputed tables (for reports and benchmarks).
+  /// Bytes held by the precomputed tables (for reports and benchmarks), the
+  /// output faces and the limit patches kept for evaluateLimitAt() included.
   std::size_t tableBytes() const;
+  /// Bytes evaluate() reads per frame besides the cage and its outputs: the
+  /// per-frame tables and the control-point buffer (a part of tableBytes()).
+  std::size_t frameBytes() const;
 
  private:
   struct Impl;
