@@ -7,6 +7,7 @@ squashpose_add_library(subdiv
     refiner.cpp
     refiner_build.cpp
     refiner_corners.cpp
+    refiner_grids.cpp
     refiner_kernels.cpp
     refiner_memory.cpp
     refiner_topology.cpp
@@ -18,3 +19,6 @@ squashpose_add_library(subdiv
     refiner.h
   PUBLIC_LIBS squashpose::cage Eigen3::Eigen
   PRIVATE_LIBS OpenSubdiv::osdCPU Threads::Threads)
+# sqrt without errno, so that the grid kernels' square roots vectorise (the
+# results are the same: IEEE square roots either way).
+set_source_files_properties(refiner_grids.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -7,6 +7,7 @@
 #include <opensubdiv/far/stencilTable.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -584,6 +585,12 @@ void Refiner::Impl::splitWork() {
   tables.genSplit = splitByCost(genCost, T, 0.0);
   tables.nrmSplit = splitEven(static_cast<int>(tables.nrmOut.size()), T);
   tables.basis.build();
+  if (limit) {
+    std::array<bool, detail::kMaxGridDepth + 1> used{};
+    for (const detail::GridPatch& g : tables.grids) used[g.k] = true;
+    for (int k = 0; k <= detail::kMaxGridDepth; ++k)
+      if (used[k]) tables.basis.buildSpread(k);
+  }
 }
 
 }  // namespace squashpose::subdiv

@@ -19,6 +19,7 @@
 // Every output vertex has exactly one writer per quantity, so the output does not
 // depend on how the work is split between threads.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -33,7 +34,13 @@ struct Basis1D {
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> value;  ///< (2^k+1) rows, B(i/2^k)
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> deriv;  ///< (2^k+1) rows, B'(i/2^k)
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> refine; ///< (2^k+3) rows: 1D subdivision, positions -1..2^k+1
+  /// The limit grid's v weights spread over its (2^k+1)^2 points, so that its
+  /// second pass is one loop over all of them rather than 2^k+1 short ones:
+  /// 8 planes of (2^k+1)^2, plane r < 4 the value weight of control row r at
+  /// point j (2^k+1) + i, plane 4 + r its derivative. Empty for a k no grid has.
+  std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> spread;
   void build();
+  void buildSpread(int k);  ///< spread[k] from value[k] and deriv[k]
 };
 
 struct GridPatch {
@@ -114,6 +121,25 @@ void runGrids(const Tables& t, Range r, const double* points, const OutView& out
 void runGeneric(const Tables& t, Range r, const double* points, const OutView& out);
 void runFaceNormals(const Tables& t, Range r, const OutView& out);
 void runZeroNormals(const Tables& t, const OutView& out);
+
+/// x, y, z / |(x, y, z)| into dst, or zero when the length is zero or not finite.
+inline void normaliseInto(float x, float y, float z, float* dst) {
+  const float len2 = x * x + y * y + z * z;
+  if (len2 > 0.0f && std::isfinite(len2)) {
+    const float inv = 1.0f / std::sqrt(len2);
+    dst[0] = x * inv;
+    dst[1] = y * inv;
+    dst[2] = z * inv;
+  } else {
+    dst[0] = dst[1] = dst[2] = 0.0f;
+  }
+}
+
+/// Whether the grid kernels run their AVX2 build (chosen once per process from
+/// the CPU; SQUASHPOSE_SIMD=baseline forces the baseline build). Both builds
+/// give the same bytes: the same operations in the same order, no fused
+/// multiply-add in either.
+bool gridsUseAvx2();
 
 /// Floats of per-thread scratch runGrids needs.
 std::size_t gridScratchFloats();

@@ -1,0 +1,360 @@
+// The grid kernels of Refiner::evaluate() (refiner_tables.h, step 2) and the
+// shared 1D tables they run on: every regular B-spline patch's output
+// vertices from two passes of a table shared by all patches of its depth and
+// boundary, float, no allocation. The kernels are built twice, for the
+// baseline x86-64 and for AVX2, and the CPU chooses (gridsUseAvx2).
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "subdiv/refiner_tables.h"
+
+namespace squashpose::subdiv::detail {
+
+namespace {
+
+// Phantom points outside a boundary edge are linear extrapolations
+// (P0 = 2 P1 - P2), so folding them into the weights keeps everything separable.
+void fold(double w[4], int f) {
+  if (f & 1) {
+    w[1] += 2.0 * w[0];
+    w[2] -= w[0];
+    w[0] = 0.0;
+  }
+  if (f & 2) {
+    w[2] += 2.0 * w[3];
+    w[1] -= w[3];
+    w[3] = 0.0;
+  }
+}
+
+void push(std::vector<float>& dst, double w[4], int f) {
+  fold(w, f);
+  for (int a = 0; a < 4; ++a) dst.push_back(static_cast<float>(w[a]));
+}
+
+constexpr int kMaxN = 1 << kMaxGridDepth;
+constexpr int kMaxExt = kMaxN + 3;
+
+}  // namespace
+
+void Basis1D::build() {
+  for (int k = 0; k <= kMaxGridDepth; ++k) {
+    const int n = 1 << k;
+    // 1D B-spline subdivision of control points at positions -1,0,1,2 (level-d
+    // spacing): each step keeps the span whose points depend on these four only.
+    // After k steps that span is positions -1..n+1 in level-L spacing.
+    std::vector<std::array<double, 4>> pts(4);
+    for (int i = 0; i < 4; ++i) pts[i] = {i == 0 ? 1.0 : 0.0, i == 1 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0, i == 3 ? 1.0 : 0.0};
+    for (int s = 0; s < k; ++s) {
+      std::vector<std::array<double, 4>> next;
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        if (i > 0) {  // vertex point at old point i: (1,6,1)/8
+          std::array<double, 4> v{};
+          for (int a = 0; a < 4; ++a) v[a] = (pts[i - 1][a] + 6.0 * pts[i][a] + pts[i + 1][a]) / 8.0;
+          next.push_back(v);
+        }
+        std::array<double, 4> e{};  // edge point between i and i+1
+        for (int a = 0; a < 4; ++a) e[a] = 0.5 * (pts[i][a] + pts[i + 1][a]);
+        next.push_back(e);
+      }
+      pts = std::move(next);
+    }
+    for (int f = 0; f < 4; ++f) {
+      auto& val = value[k][f];
+      auto& der = deriv[k][f];
+      auto& ref = refine[k][f];
+      val.clear();
+      der.clear();
+      ref.clear();
+      for (int i = 0; i <= n; ++i) {
+        const double t = static_cast<double>(i) / n, t2 = t * t, t3 = t2 * t, s = 1.0 - t;
+        double w[4] = {s * s * s / 6.0, (3.0 * t3 - 6.0 * t2 + 4.0) / 6.0, (-3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0) / 6.0,
+                       t3 / 6.0};
+        double d[4] = {-0.5 * s * s, 1.5 * t2 - 2.0 * t, -1.5 * t2 + t + 0.5, 0.5 * t2};
+        push(val, w, f);
+        push(der, d, f);
+      }
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        double w[4] = {pts[i][0], pts[i][1], pts[i][2], pts[i][3]};
+        push(ref, w, f);
+      }
+    }
+  }
+}
+
+std::size_t gridScratchFloats() {
+  // R: 3 x 4 x kMaxExt, E: 3 x kMaxExt^2, cell area vectors: 3 x (kMaxExt-1)^2
+  return static_cast<std::size_t>(3 * 4 * kMaxExt + 3 * kMaxExt * kMaxExt + 3 * (kMaxExt - 1) * (kMaxExt - 1));
+}
+
+void Basis1D::buildSpread(int k) {
+  const int m = (1 << k) + 1, all = m * m;
+  for (int f = 0; f < 4; ++f) {
+    std::vector<float>& s = spread[k][f];
+    s.assign(static_cast<std::size_t>(8 * all), 0.0f);
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i)
+        for (int r = 0; r < 4; ++r) {
+          s[static_cast<std::size_t>(r * all + j * m + i)] = value[k][f][static_cast<std::size_t>(4 * j + r)];
+          s[static_cast<std::size_t>((4 + r) * all + j * m + i)] = deriv[k][f][static_cast<std::size_t>(4 * j + r)];
+        }
+  }
+}
+
+namespace {
+
+// The 16 control points as float offsets from the first, which they are close to.
+[[gnu::always_inline]] inline void loadRelative(const GridPatch& g, const double* points, float P[16][3], double origin[3]) {
+  const double* o = points + 3 * g.cv[0];
+  origin[0] = o[0];
+  origin[1] = o[1];
+  origin[2] = o[2];
+  for (int q = 0; q < 16; ++q) {
+    const double* p = points + 3 * g.cv[q];
+    P[q][0] = static_cast<float>(p[0] - origin[0]);
+    P[q][1] = static_cast<float>(p[1] - origin[1]);
+    P[q][2] = static_cast<float>(p[2] - origin[2]);
+  }
+}
+
+inline float masked(float v, std::uint32_t keep) {
+  return std::bit_cast<float>(std::bit_cast<std::uint32_t>(v) & keep);
+}
+
+constexpr int kBlock = 128;  // limit grid points per block of whole rows
+
+// The grid's points one block of whole rows at a time, as flat loops over the
+// block's points (they vectorise; loops over one row of 2^k+1 points barely do).
+// K is the grid's k, a constant so that the loops' lengths are.
+template <int K>
+[[gnu::always_inline]] inline void gridLimit(const Tables& t, const GridPatch& g, const double* points,
+                                             const OutView& out) {
+  constexpr int n = 1 << K, m = n + 1, all = m * m;
+  const float* bu = t.basis.value[g.k][g.ufold].data();
+  const float* du = t.basis.deriv[g.k][g.ufold].data();
+  const float* spread = t.basis.spread[g.k][g.vfold].data();
+  float P[16][3];
+  double origin[3];
+  loadRelative(g, points, P, origin);
+  // Basis weights sum to one, so offsets in, offsets out.
+  const float ox = static_cast<float>(origin[0]), oy = static_cast<float>(origin[1]), oz = static_cast<float>(origin[2]);
+  // First pass along u for each of the 4 control rows: value Q and u-derivative
+  // dQ, in planes per coordinate.
+  float Q[3][4][m], dQ[3][4][m];
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 4; ++r) {
+      const float p0 = P[4 * r][c], p1 = P[4 * r + 1][c], p2 = P[4 * r + 2][c], p3 = P[4 * r + 3][c];
+      float* q = Q[c][r];
+      float* dq = dQ[c][r];
+      for (int i = 0; i < m; ++i) {
+        q[i] = bu[4 * i] * p0 + bu[4 * i + 1] * p1 + bu[4 * i + 2] * p2 + bu[4 * i + 3] * p3;
+        dq[i] = du[4 * i] * p0 + du[4 * i + 1] * p1 + du[4 * i + 2] * p2 + du[4 * i + 3] * p3;
+      }
+    }
+  const int* owned = t.gridOwned.data() + g.owned;
+  constexpr int rowsPerBlock = std::max(1, kBlock / m);
+  float Qb[3][4][kBlock], dQb[3][4][kBlock];
+  float p[3][kBlock], pu[3][kBlock], pv[3][kBlock], nrm[3][kBlock];
+  for (int j0 = 0; j0 < m; j0 += rowsPerBlock) {
+    const int count = std::min(rowsPerBlock, m - j0) * m, first = j0 * m;
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 4; ++r)
+        for (int at = 0; at < count; at += m)
+          for (int i = 0; i < m; ++i) {
+            Qb[c][r][at + i] = Q[c][r][i];
+            dQb[c][r][at + i] = dQ[c][r][i];
+          }
+    const float* b0 = spread + first;
+    const float *b1 = b0 + all, *b2 = b1 + all, *b3 = b2 + all;
+    const float *d0 = b3 + all, *d1 = d0 + all, *d2 = d1 + all, *d3 = d2 + all;
+    for (int c = 0; c < 3; ++c) {
+      const float *q0 = Qb[c][0], *q1 = Qb[c][1], *q2 = Qb[c][2], *q3 = Qb[c][3];
+      const float *e0 = dQb[c][0], *e1 = dQb[c][1], *e2 = dQb[c][2], *e3 = dQb[c][3];
+      for (int x = 0; x < count; ++x) {
+        p[c][x] = b0[x] * q0[x] + b1[x] * q1[x] + b2[x] * q2[x] + b3[x] * q3[x];
+        pu[c][x] = b0[x] * e0[x] + b1[x] * e1[x] + b2[x] * e2[x] + b3[x] * e3[x];
+        pv[c][x] = d0[x] * q0[x] + d1[x] * q1[x] + d2[x] * q2[x] + d3[x] * q3[x];
+      }
+    }
+    // normaliseInto's arithmetic, computed for every point and then masked to
+    // zero where the length is zero or not finite, so that the loop has no
+    // branch and vectorises (float compares and selects do not: they may trap).
+    for (int x = 0; x < count; ++x) {
+      const float nx = pu[1][x] * pv[2][x] - pu[2][x] * pv[1][x];
+      const float ny = pu[2][x] * pv[0][x] - pu[0][x] * pv[2][x];
+      const float nz = pu[0][x] * pv[1][x] - pu[1][x] * pv[0][x];
+      const float len2 = nx * nx + ny * ny + nz * nz;
+      const float inv = 1.0f / std::sqrt(len2);
+      // Positive finite floats are the bit patterns 1..0x7f7fffff.
+      const std::uint32_t keep = 0u - static_cast<std::uint32_t>(std::bit_cast<std::uint32_t>(len2) - 1u < 0x7f7fffffu);
+      nrm[0][x] = masked(nx * inv, keep);
+      nrm[1][x] = masked(ny * inv, keep);
+      nrm[2][x] = masked(nz * inv, keep);
+    }
+    for (int x = 0; x < count; ++x) {
+      const int o = owned[first + x];
+      if (o < 0) continue;
+      float* dp = out.pos + o * out.posStride;
+      dp[0] = p[0][x] + ox;
+      dp[1] = p[1][x] + oy;
+      dp[2] = p[2][x] + oz;
+      float* dn = out.nrm + o * out.nrmStride;
+      dn[0] = nrm[0][x];
+      dn[1] = nrm[1][x];
+      dn[2] = nrm[2][x];
+    }
+  }
+}
+
+template <int K>
+[[gnu::always_inline]] inline void gridRefined(const Tables& t, const GridPatch& g, const double* points,
+                                               const OutView& out, float* scratch) {
+  constexpr int n = 1 << K, m = n + 1, e = n + 3, ce = e - 1;
+  const float* mu = t.basis.refine[g.k][g.ufold].data();
+  const float* mv = t.basis.refine[g.k][g.vfold].data();
+  // Planes per coordinate (x, y, z) so the loops over a row are contiguous and
+  // vectorise: R[c][r][i] rows refined along u, E[c][j][i] the extended grid of
+  // level-L points, C[c][j][i] the area vectors of its cells.
+  float* R = scratch;                          // 3 x 4 x e
+  float* E = R + 3 * 4 * kMaxExt;              // 3 x e x e
+  float* C = E + 3 * kMaxExt * kMaxExt;        // 3 x ce x ce
+  const int rs = 4 * e, es = e * e, cs = ce * ce;
+  float P[16][3];
+  double origin[3];
+  loadRelative(g, points, P, origin);
+  const float ox = static_cast<float>(origin[0]), oy = static_cast<float>(origin[1]), oz = static_cast<float>(origin[2]);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 4; ++r) {
+      const float p0 = P[4 * r][c], p1 = P[4 * r + 1][c], p2 = P[4 * r + 2][c], p3 = P[4 * r + 3][c];
+      float* d = R + c * rs + r * e;
+      for (int i = 0; i < e; ++i) d[i] = mu[4 * i] * p0 + mu[4 * i + 1] * p1 + mu[4 * i + 2] * p2 + mu[4 * i + 3] * p3;
+    }
+  for (int c = 0; c < 3; ++c) {
+    const float* r0 = R + c * rs;
+    const float* r1 = r0 + e;
+    const float* r2 = r1 + e;
+    const float* r3 = r2 + e;
+    for (int j = 0; j < e; ++j) {
+      const float b0 = mv[4 * j], b1 = mv[4 * j + 1], b2 = mv[4 * j + 2], b3 = mv[4 * j + 3];
+      float* d = E + c * es + j * e;
+      for (int i = 0; i < e; ++i) d[i] = b0 * r0[i] + b1 * r1[i] + b2 * r2[i] + b3 * r3[i];
+    }
+  }
+  // Area vector of each level-L quad (a, b, c, d counter-clockwise from (i, j)):
+  // cross of its diagonals c - a and d - b.
+  const float* ex = E;
+  const float* ey = E + es;
+  const float* ez = E + 2 * es;
+  for (int j = 0; j < ce; ++j) {
+    float* cx = C + j * ce;
+    float* cy = cx + cs;
+    float* cz = cy + cs;
+    const int r0 = j * e, r1 = (j + 1) * e;
+    for (int i = 0; i < ce; ++i) {
+      const float d1x = ex[r1 + i + 1] - ex[r0 + i], d1y = ey[r1 + i + 1] - ey[r0 + i], d1z = ez[r1 + i + 1] - ez[r0 + i];
+      const float d2x = ex[r1 + i] - ex[r0 + i + 1], d2y = ey[r1 + i] - ey[r0 + i + 1], d2z = ez[r1 + i] - ez[r0 + i + 1];
+      cx[i] = d1y * d2z - d1z * d2y;
+      cy[i] = d1z * d2x - d1x * d2z;
+      cz[i] = d1x * d2y - d1y * d2x;
+    }
+  }
+  const int* owned = t.gridOwned.data() + g.owned;
+  for (int j = 0; j < m; ++j) {
+    for (int i = 0; i < m; ++i) {
+      const int o = owned[j * m + i];
+      if (o < 0) continue;
+      const int pe = (j + 1) * e + (i + 1);
+      float* dp = out.pos + o * out.posStride;
+      dp[0] = ex[pe] + ox;
+      dp[1] = ey[pe] + oy;
+      dp[2] = ez[pe] + oz;
+      // The four cells around ext vertex (i+1, j+1) have lower corners (i..i+1, j..j+1).
+      const int c00 = j * ce + i, c01 = c00 + ce;
+      float sum[3];
+      for (int c = 0; c < 3; ++c) {
+        const float* cc = C + c * cs;
+        sum[c] = cc[c00] + cc[c00 + 1] + cc[c01] + cc[c01 + 1];
+      }
+      normaliseInto(sum[0], sum[1], sum[2], out.nrm + o * out.nrmStride);
+    }
+  }
+}
+
+}  // namespace
+
+bool gridsUseAvx2() {
+  static const bool avx2 = [] {
+    const char* simd = std::getenv("SQUASHPOSE_SIMD");
+    if (simd && std::strcmp(simd, "baseline") == 0) return false;
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return avx2;
+}
+
+namespace {
+
+// A grid's kernel with its k as a constant (no lambdas here: they would be
+// compiled for the baseline whatever calls them).
+[[gnu::always_inline]] inline void limitGrid(const Tables& t, const GridPatch& g, const double* points,
+                                             const OutView& out) {
+  static_assert(kMaxGridDepth == 6);
+  switch (g.k) {
+    case 0: gridLimit<0>(t, g, points, out); break;
+    case 1: gridLimit<1>(t, g, points, out); break;
+    case 2: gridLimit<2>(t, g, points, out); break;
+    case 3: gridLimit<3>(t, g, points, out); break;
+    case 4: gridLimit<4>(t, g, points, out); break;
+    case 5: gridLimit<5>(t, g, points, out); break;
+    default: gridLimit<6>(t, g, points, out); break;
+  }
+}
+
+[[gnu::always_inline]] inline void refinedGrid(const Tables& t, const GridPatch& g, const double* points,
+                                               const OutView& out, float* scratch) {
+  switch (g.k) {
+    case 0: gridRefined<0>(t, g, points, out, scratch); break;
+    case 1: gridRefined<1>(t, g, points, out, scratch); break;
+    case 2: gridRefined<2>(t, g, points, out, scratch); break;
+    case 3: gridRefined<3>(t, g, points, out, scratch); break;
+    case 4: gridRefined<4>(t, g, points, out, scratch); break;
+    case 5: gridRefined<5>(t, g, points, out, scratch); break;
+    default: gridRefined<6>(t, g, points, out, scratch); break;
+  }
+}
+
+// One body, compiled twice: for the baseline x86-64 and for AVX2 (without FMA,
+// so that the two round alike), chosen at run time by gridsUseAvx2().
+[[gnu::always_inline]] inline void gridsBody(const Tables& t, Range r, const double* points, const OutView& out,
+                                             float* scratch) {
+  if (t.limit) {
+    for (int g = r.begin; g < r.end; ++g)
+      limitGrid(t, t.grids[g], points, out);
+  } else {
+    for (int g = r.begin; g < r.end; ++g)
+      refinedGrid(t, t.grids[g], points, out, scratch);
+  }
+}
+
+[[gnu::target("avx2")]] void gridsAvx2(const Tables& t, Range r, const double* points, const OutView& out,
+                                       float* scratch) {
+  gridsBody(t, r, points, out, scratch);
+}
+
+void gridsBaseline(const Tables& t, Range r, const double* points, const OutView& out, float* scratch) {
+  gridsBody(t, r, points, out, scratch);
+}
+
+}  // namespace
+
+void runGrids(const Tables& t, Range r, const double* points, const OutView& out, float* scratch) {
+  if (gridsUseAvx2())
+    gridsAvx2(t, r, points, out, scratch);
+  else
+    gridsBaseline(t, r, points, out, scratch);
+}
+
+}  // namespace squashpose::subdiv::detail
