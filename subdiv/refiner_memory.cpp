@@ -2,11 +2,14 @@
 // a vertex per vertex, edge and face (Catmull-Clark, bilinear) or per vertex and
 // edge (Loop) of the level before; each face of n sides becomes n quads (or 4
 // triangles) and each edge two, plus the new edges inside the faces. OpenSubdiv
-// keeps every level's topology; the Refiner's tables and outputs are per
-// vertex of the last level; the limit patches are per face of the adaptive
-// refinement, which is at most a constant per cage face and isolation level.
-// The bytes per element were measured on the bundled cages (peak RSS of
-// `squashpose refine`, levels 3-6) and rounded up; see docs/limits.md.
+// keeps every level's topology (for limit output the last level's face
+// vertices only); the Refiner's tables and outputs are per vertex of the last
+// level; the limit patches are per face of the adaptive refinement, which is
+// at most a constant per cage face and isolation level. The bytes per element
+// were measured on the bundled cages (refined: peak RSS of `squashpose refine`,
+// levels 3-6, rounded up) and on quad spheres of 10k to 160k faces (limit:
+// peak RSS of bench/bench_refine_scale.cpp's --peak-once, levels 2-3, fitted
+// to within 3% above); see docs/limits.md.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -17,11 +20,17 @@
 namespace squashpose::subdiv {
 namespace {
 
-constexpr std::uint64_t kBytesPerTopologyElement = 72;  // every level's vertices, edges, faces
+constexpr std::uint64_t kBytesPerTopologyElement = 72;  // a level's vertices, edges, faces
+// Refined output: every level's full topology (incident faces for the normals).
 constexpr std::uint64_t kBytesPerOutputVertex = 200;    // tables, stencil rows, positions, normals
-constexpr std::uint64_t kBytesPerCageFace = 512;  // a regular limit patch
-constexpr std::uint64_t kBytesPerIrregularVertexPerIsolation = 4096;  // patches isolating it
-constexpr std::uint64_t kBaseBytes = std::uint64_t{32} << 20;  // program, libraries
+constexpr std::uint64_t kBytesPerCageFace = 512;        // a regular limit patch
+// Limit output: the levels above the last in full, the last one's face
+// vertices, the corners' locations, grids and outputs per vertex of the last.
+constexpr std::uint64_t kBytesPerLimitOutputVertex = 128;
+constexpr std::uint64_t kBytesPerLimitOutputFace = 16;  // its corners (a triangle cage has twice the faces)
+constexpr std::uint64_t kBytesPerLimitCageFace = 720;   // its patch, grid and build-time lists
+constexpr std::uint64_t kBytesPerIrregularPointPerIsolation = 12288;  // patches isolating it
+constexpr std::uint64_t kBaseBytes = std::uint64_t{8} << 20;  // program, libraries
 
 // The edges OpenSubdiv makes of the faces' sides: a vertex pair that one side
 // uses, or two sides in opposite directions, is one edge; OpenSubdiv may split
@@ -59,14 +68,21 @@ std::uint64_t cageEdges(const cage::Cage& cage) {
   return edges;
 }
 
-// Vertices whose face count is not the regular one (4 quads, 6 triangles),
-// boundary vertices included: each is isolated level by level for the limit.
-std::uint64_t irregularVertices(const cage::Cage& cage) {
+// Extraordinary points, each isolated level by level for the limit: vertices
+// whose face count is not the regular one (4 quads, 6 triangles), boundary
+// vertices included, and faces that are not quads (Catmull-Clark), whose
+// centre is one after the first level.
+std::uint64_t irregularPoints(const cage::Cage& cage) {
   std::vector<int> valence(static_cast<std::size_t>(cage.vertexCount()), 0);
   for (const int v : cage.faceVertexIndices)
     if (v >= 0 && v < cage.vertexCount()) ++valence[static_cast<std::size_t>(v)];
-  const int regular = cage.scheme == cage::Scheme::Loop ? 6 : 4;
-  return static_cast<std::uint64_t>(std::count_if(valence.begin(), valence.end(), [&](int n) { return n != regular; }));
+  const bool loop = cage.scheme == cage::Scheme::Loop;
+  const int regular = loop ? 6 : 4;
+  auto points = static_cast<std::uint64_t>(std::count_if(valence.begin(), valence.end(), [&](int n) { return n != regular; }));
+  if (!loop)
+    points += static_cast<std::uint64_t>(
+        std::count_if(cage.faceVertexCounts.begin(), cage.faceVertexCounts.end(), [](int n) { return n != 4; }));
+  return points;
 }
 
 }  // namespace
@@ -99,13 +115,22 @@ RefinementCounts countRefinement(const cage::Cage& cage, int level) {
 }
 
 std::uint64_t estimateRefinerBytes(const cage::Cage& cage, const RefinerOptions& options) {
-  const RefinementCounts counts = countRefinement(cage, std::clamp(options.level, 0, 6));
+  const int level = std::clamp(options.level, 0, 6);
+  const RefinementCounts counts = countRefinement(cage, level);
   const std::uint64_t isolation = static_cast<std::uint64_t>(std::clamp(options.adaptiveIsolation, 0, 10)) + 1;
   std::uint64_t bytes = kBaseBytes;
-  bytes = saturatingMulAdd(kBytesPerTopologyElement, counts.allLevels, bytes);
-  bytes = saturatingMulAdd(kBytesPerOutputVertex, counts.vertices, bytes);
-  bytes = saturatingMulAdd(kBytesPerCageFace, cage.faceVertexCounts.size(), bytes);
-  bytes = saturatingMulAdd(kBytesPerIrregularVertexPerIsolation * isolation, irregularVertices(cage), bytes);
+  if (options.limit) {
+    const std::uint64_t above = level > 0 ? countRefinement(cage, level - 1).allLevels : 0;
+    bytes = saturatingMulAdd(kBytesPerTopologyElement, above, bytes);
+    bytes = saturatingMulAdd(kBytesPerLimitOutputVertex, counts.vertices, bytes);
+    bytes = saturatingMulAdd(kBytesPerLimitOutputFace, counts.faces, bytes);
+    bytes = saturatingMulAdd(kBytesPerLimitCageFace, cage.faceVertexCounts.size(), bytes);
+  } else {
+    bytes = saturatingMulAdd(kBytesPerTopologyElement, counts.allLevels, bytes);
+    bytes = saturatingMulAdd(kBytesPerOutputVertex, counts.vertices, bytes);
+    bytes = saturatingMulAdd(kBytesPerCageFace, cage.faceVertexCounts.size(), bytes);
+  }
+  bytes = saturatingMulAdd(kBytesPerIrregularPointPerIsolation * isolation, irregularPoints(cage), bytes);
   return bytes;
 }
 
