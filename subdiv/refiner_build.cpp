@@ -34,6 +34,7 @@ struct OutputBuild {
   std::vector<char> needsRow;                     ///< refined value from stencil rows
   std::vector<char> needsFaceNormal;              ///< normal from the incident faces
   std::vector<int> gridOfPatch;                   ///< per patch, its grid (-1: none)
+  HugePageVector<int> gridOwned;                  ///< per grid point, its output vertex (-1: none)
 };
 
 }  // namespace detail
@@ -213,6 +214,7 @@ void Refiner::Impl::build(const cage::Cage& cage) {
   b.corners = {};  // vertexLoc holds what is still needed
   buildCallerFaces(b);
   assignVertexWriters(b);
+  packGridOwned(b);
   buildRefinedRows(b);
   buildNormals(b);
   splitWork();
@@ -425,14 +427,53 @@ bool Refiner::Impl::writeByGrid(OutputBuild& b, int v, const Far::PatchTable::Pa
     gp.k = static_cast<std::uint8_t>(k);
     gp.ufold = static_cast<std::uint8_t>(((bnd >> 3) & 1) | (((bnd >> 1) & 1) << 1));
     gp.vfold = static_cast<std::uint8_t>((bnd & 1) | (((bnd >> 2) & 1) << 1));
-    gp.owned = static_cast<int>(tables.gridOwned.size());
-    tables.gridOwned.resize(tables.gridOwned.size() + static_cast<std::size_t>((n + 1) * (n + 1)), -1);
+    gp.owned = static_cast<int>(b.gridOwned.size());
+    b.gridOwned.resize(b.gridOwned.size() + static_cast<std::size_t>((n + 1) * (n + 1)), -1);
     tables.grids.push_back(gp);
   }
   const detail::GridPatch& gp = tables.grids[g];
-  tables.gridOwned[gp.owned + j * (n + 1) + i] = v;
+  b.gridOwned[static_cast<std::size_t>(gp.owned + j * (n + 1) + i)] = v;
   if (!options.limit && !gridSeesAllFaces(b, v, i, j, n, bnd)) b.needsFaceNormal[v] = 1;
   return true;
+}
+
+// Each grid's output indices as 16-bit codes over a few bases
+// (refiner_tables.h, kNotOwned): the bases are where the sorted indices jump
+// by more than 255. A grid that would need more than kMaxGridBases keeps its
+// indices as they are (wide).
+void Refiner::Impl::packGridOwned(const OutputBuild& b) {
+  tables.gridOwned.clear();
+  tables.gridBases.clear();
+  tables.gridOwnedWide.clear();
+  std::vector<int> sorted;
+  for (detail::GridPatch& g : tables.grids) {
+    const int m = (1 << g.k) + 1;
+    const int* owned = b.gridOwned.data() + g.owned;
+    sorted.assign(owned, owned + m * m);
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t firstBase = tables.gridBases.size();
+    for (int o : sorted)
+      if (o >= 0 && (tables.gridBases.size() == firstBase || o - tables.gridBases.back() > 0xff))
+        tables.gridBases.push_back(o);
+    g.bases = static_cast<std::int32_t>(firstBase);
+    const auto bases = tables.gridBases.begin() + static_cast<std::ptrdiff_t>(firstBase);
+    if (tables.gridBases.size() - firstBase > static_cast<std::size_t>(detail::kMaxGridBases)) {
+      tables.gridBases.resize(firstBase);
+      g.wide = 1;
+      g.owned = static_cast<std::int32_t>(tables.gridOwnedWide.size());
+      tables.gridOwnedWide.insert(tables.gridOwnedWide.end(), owned, owned + m * m);
+      continue;
+    }
+    g.owned = static_cast<std::int32_t>(tables.gridOwned.size());
+    for (int x = 0; x < m * m; ++x) {
+      if (owned[x] < 0) {
+        tables.gridOwned.push_back(detail::kNotOwned);
+        continue;
+      }
+      const auto base = std::upper_bound(bases, tables.gridBases.end(), owned[x]) - 1;
+      tables.gridOwned.push_back(static_cast<std::uint16_t>(((base - bases) << 8) | (owned[x] - *base)));
+    }
+  }
 }
 
 // A limit vertex from its own patch basis weights (value, d/du, d/dv).

@@ -121,6 +121,24 @@ namespace {
   }
 }
 
+// A grid's points' output indices (-1: another writer owns the point), from
+// their 16-bit codes or, for a wide grid, as they are.
+struct Owned {
+  const std::uint16_t* narrow;
+  const std::int32_t* bases;
+  const std::int32_t* wide;
+  int operator[](int x) const {
+    if (wide) return wide[x];
+    const std::uint16_t c = narrow[x];
+    return c == kNotOwned ? -1 : bases[c >> 8] + (c & 0xff);
+  }
+};
+
+inline Owned ownedOf(const Tables& t, const GridPatch& g) {
+  if (g.wide) return {nullptr, nullptr, t.gridOwnedWide.data() + g.owned};
+  return {t.gridOwned.data() + g.owned, t.gridBases.data() + g.bases, nullptr};
+}
+
 inline float masked(float v, std::uint32_t keep) {
   return std::bit_cast<float>(std::bit_cast<std::uint32_t>(v) & keep);
 }
@@ -155,7 +173,7 @@ template <int K>
         dq[i] = du[4 * i] * p0 + du[4 * i + 1] * p1 + du[4 * i + 2] * p2 + du[4 * i + 3] * p3;
       }
     }
-  const int* owned = t.gridOwned.data() + g.owned;
+  const Owned owned = ownedOf(t, g);
   constexpr int rowsPerBlock = std::max(1, kBlock / m);
   float Qb[3][4][kBlock], dQb[3][4][kBlock];
   float p[3][kBlock], pu[3][kBlock], pv[3][kBlock], nrm[3][kBlock];
@@ -262,7 +280,7 @@ template <int K>
       cz[i] = d1x * d2y - d1y * d2x;
     }
   }
-  const int* owned = t.gridOwned.data() + g.owned;
+  const Owned owned = ownedOf(t, g);
   for (int j = 0; j < m; ++j) {
     for (int i = 0; i < m; ++i) {
       const int o = owned[j * m + i];

@@ -92,6 +92,7 @@ struct Refiner::Impl {
   void assignVertexWriters(detail::OutputBuild& b);
   bool writeByGrid(detail::OutputBuild& b, int v, const detail::Far::PatchTable::PatchHandle& h);
   void writeByBasis(int v, const detail::Far::PatchTable::PatchHandle& h);
+  void packGridOwned(const detail::OutputBuild& b);
   void buildRefinedRows(const detail::OutputBuild& b);
   void buildCageCopyRows(const detail::OutputBuild& b);
   void buildNormals(const detail::OutputBuild& b);

@@ -45,11 +45,20 @@ struct Basis1D {
 
 struct GridPatch {
   std::int32_t cv[16];      ///< control point indices, row-major, row = v
-  std::int32_t owned;       ///< offset into Tables::gridOwned of (2^k+1)^2 output indices (-1: not owned)
+  std::int32_t owned;       ///< offset of its (2^k+1)^2 points in Tables::gridOwned (gridOwnedWide if wide)
+  std::int32_t bases;       ///< offset of its bases in Tables::gridBases
   std::uint8_t k;           ///< L - patch depth
   std::uint8_t ufold;       ///< phantom folds along u
   std::uint8_t vfold;       ///< phantom folds along v
+  std::uint8_t wide;        ///< 1: its output indices did not fit 16 bits, they are in gridOwnedWide
 };
+
+/// A grid point's output vertex in 16 bits: the output indices of one grid
+/// fall in a few short runs (OpenSubdiv numbers a level's vertices by the
+/// kind of parent, face, edge or vertex, each in its parent's order), so each
+/// is one of the grid's bases (high byte) plus an offset below 256 (low byte).
+constexpr std::uint16_t kNotOwned = 0xffff;
+constexpr int kMaxGridBases = 255;  // base 255 would make kNotOwned ambiguous
 
 /// Half-open range per thread.
 struct Range {
@@ -73,7 +82,9 @@ struct Tables {
   // 2. grid patches
   Basis1D basis;
   std::vector<GridPatch> grids;
-  std::vector<int> gridOwned;
+  std::vector<std::uint16_t> gridOwned;  ///< per grid point: kNotOwned, or base << 8 | offset
+  std::vector<std::int32_t> gridBases;   ///< each grid's bases, sorted
+  std::vector<std::int32_t> gridOwnedWide;  ///< per point of a wide grid: its output index, -1 if not owned
 
   // 3a. generic limit points
   std::vector<int> genOut;      ///< output index per point
