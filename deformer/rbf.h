@@ -38,13 +38,16 @@ double suggestSigma(const Eigen::Ref<const Eigen::MatrixXd>& poses);
 
 /// What suggestSigma is multiplied by when the pose space is scaled by the
 /// instances' own spread (Normalisation::Instances, docs/design.md §3.9). In
-/// those units every dimension has unit spread over the instances, so
-/// neighbouring instances sit about two units apart and a kernel that wide
-/// reaches frames well outside the sculpted poses (a low bounce's apex takes
-/// the take-off's stretch); at 0.6 of the spacing a neighbour sits at
-/// φ = e^{-1/0.72} ≈ 0.25. On the first-shot ball 0.55 to 0.65 passes every
-/// check for both keyings and every variant studied; 0.5 and 0.7 do not.
-inline constexpr double kInstanceUnitsSigmaFactor = 0.6;
+/// those units the poses a shot passes through far from every sculpt (an apex:
+/// no speed, only gravity's pull) sit by the null the recipe puts at rest, so
+/// a kernel a little wider than the spacing blends between the sculpts without
+/// reaching the air; a neighbour sits at φ = e^{-1/2.88} ≈ 0.71, and Φ stays
+/// well conditioned for a few instances (condition ~15 on the first-shot ball).
+/// With the starter pose space the first-shot ball passes every check for both
+/// keyings from 1 to 4 times the spacing (0.9 fails the frame before a Bézier
+/// contact); the wider the kernel, the more a fast mid-flight frame stretches,
+/// so the factor sits near the low end with a margin.
+inline constexpr double kInstanceUnitsSigmaFactor = 1.2;
 
 /// How an instance is named in messages: `instances[2] "squash" (frame 12)`.
 struct RbfLabel {

@@ -128,7 +128,7 @@ enum class Normalisation {
 /// across the frame: a contact's impulse lands on the contact frame.
 enum class VelocityDifference {
   Central,   ///< (x[t+1] - x[t-1]) / 2Δt: smooth, but averages a bounce's arrival and departure (file default)
-  Backward,  ///< (x[t] - x[t-1]) / Δt: the motion arriving at the frame (new layers)
+  Backward,  ///< (x[t] - x[t-1]) / Δt: the motion arriving at the frame
   Forward,   ///< (x[t+1] - x[t]) / Δt: the motion leaving the frame
 };
 

@@ -37,10 +37,10 @@ Layer makeStarterLayer(const std::string& name) {
   layer.name = name;
   layer.poseSpace.tracker.kind = TrackerKind::Origin;
   constexpr int kUp = 1;  // scenes are Y-up
-  layer.poseSpace.features = {axisFeature(FeatureKind::Position, kUp),
-                              axisFeature(FeatureKind::Velocity, kUp),
+  layer.poseSpace.features = {axisFeature(FeatureKind::Velocity, kUp),
+                              axisFeature(FeatureKind::Speed, kUp),
                               axisFeature(FeatureKind::Acceleration, kUp)};
-  layer.poseSpace.difference = VelocityDifference::Backward;
+  layer.poseSpace.difference = VelocityDifference::Central;
   layer.poseSpace.normalisation = Normalisation::Instances;
   layer.weights = WeightMode::Normalised;
   return layer;

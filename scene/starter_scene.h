@@ -17,12 +17,11 @@ struct StarterOptions {
 
 /// A new layer: the one source of what a layer starts with, in `init`, the
 /// viewer's Add layer, the Python module's `new_layer` and the Blender add-on.
-/// The pose space tells a bounce's contact from the frames around it and from
-/// its apex (docs/design.md §3.9): the object's origin tracked for height
-/// (position y), vertical velocity arriving at the frame (velocity y, backward
-/// difference) and vertical acceleration (acceleration y, the contact's
-/// impulse), each scaled by its spread over the instance poses; normalised
-/// weights (no shape beyond the sculpts); σ left to the suggestion; no instances.
+/// The pose space is the motion's, not the place's (docs/design.md §3.9): the
+/// object's origin tracked for vertical velocity (central difference), vertical
+/// speed and vertical acceleration (the contact's impulse), each scaled by its
+/// spread over the instance poses; normalised weights (no shape beyond the
+/// sculpts); σ left to the suggestion; no instances.
 Layer makeStarterLayer(const std::string& name);
 
 /// A scene for the cage file `cagePath` (loaded here, OBJ/OFF/PLY), to be saved

@@ -19,8 +19,8 @@ a second implementation of the rig. Without a squashpose command (--squashpose,
 $SQUASHPOSE_CLI, build/cli/squashpose or PATH) only the bytes are compared.
 
 The examples:
-  ball/   a bouncing ball: squash & stretch on (height, vertical direction,
-          speed) taught on the first bounce only, plus a secondary wobble on
+  ball/   a bouncing ball: squash & stretch on (vertical velocity, speed and
+          acceleration, a new layer's pose space) taught on the first bounce only, plus a secondary wobble on
           (time since contact, speed).
   walk/   a small creature walking in place (per-vertex animation): squash at
           each weight shift, stretch before and after it, on the right hand's

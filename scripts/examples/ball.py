@@ -148,10 +148,10 @@ def make_ball():
              # A new layer's pose space as it comes (docs/design.md §3.9):
              # nothing here is tuned by hand.
              "pose": {"tracker": "origin",
-                      "features": [{"type": "position", "mask": "y"},
-                                   {"type": "velocity", "mask": "y"},
+                      "features": [{"type": "velocity", "mask": "y"},
+                                   {"type": "speed", "mask": "y"},
                                    {"type": "acceleration", "mask": "y"}],
-                      "difference": "backward",
+                      "difference": "central",
                       "normalise": "instances"},
              "lambda": 0.0, "weights": "normalised",
              "carrier": "cage",

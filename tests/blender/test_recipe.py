@@ -10,13 +10,8 @@ contacts), judged on the evaluated mesh's height over width:
   contact is where the ball comes to rest, so it does not leave the ground;
 - no frame beyond the sculpts' range [0.42, 1.59].
 
-With Vector handles at the contacts the shot does not pass yet in Blender:
-its last, low hop (0.35 above the ground) stretches in mid-air (apex 46 at
-1.17), where the closed-form keys of tests/deformer/test_bouncing_ball.cpp
-give 1.02; Blender's handles hold the apex longer than a third of the way.
-That keying is checked as an expected failure: it fails only on mid-air
-stretch, so anything else that breaks is still caught, and the day it passes
-the test says so."""
+The same keys in squashpose alone: tests/deformer/test_bouncing_ball.cpp
+(`FirstShot`), whose closed-form curves are Blender's to within 3e-7."""
 import os
 import sys
 
@@ -66,16 +61,6 @@ def check(ratios):
     return failures
 
 
-def mid_air_stretch(failure):
-    """A failure of the known kind: an apex stretched (taller than wide), never squashed."""
-    if not failure.startswith("apex "):
-        return False
-    return float(failure.split(": ")[1].split()[0]) > 1.0
-
-
-EXPECTED_TO_FAIL = {"vector": mid_air_stretch}
-
-
 def test_add_layer_takes_the_librarys_new_layer():
     """Every setting of Add layer's layer is sp.new_layer's, as the exported scene shows."""
     import bpy
@@ -100,14 +85,7 @@ def test_add_layer_takes_the_librarys_new_layer():
 def make_test(keying):
     def test():
         failures = check(table(keying))
-        known = EXPECTED_TO_FAIL.get(keying)
-        if known is None:
-            assert not failures, "; ".join(failures)
-            return
-        print(f"  {keying}: expected failure: " + "; ".join(failures))
-        assert failures, f"{keying} keys now pass: remove them from EXPECTED_TO_FAIL"
-        others = [f for f in failures if not known(f)]
-        assert not others, "; ".join(others)
+        assert not failures, "; ".join(failures)
     test.__name__ = f"test_the_recipe_with_{keying}_keys"
     return test
 

@@ -86,13 +86,13 @@ TEST(Init, TheSceneHoldsTheDocumentedStarterPoseSpace) {
   EXPECT_TRUE(layer.instances.empty());
   EXPECT_EQ(layer.poseSpace.tracker.kind, scene::TrackerKind::Origin);
   ASSERT_EQ(layer.poseSpace.features.size(), 3u);
-  EXPECT_EQ(layer.poseSpace.features[0].kind, scene::FeatureKind::Position);
+  EXPECT_EQ(layer.poseSpace.features[0].kind, scene::FeatureKind::Velocity);
   EXPECT_EQ(layer.poseSpace.features[0].mask, (std::array<bool, 3>{false, true, false}));
-  EXPECT_EQ(layer.poseSpace.features[1].kind, scene::FeatureKind::Velocity);
+  EXPECT_EQ(layer.poseSpace.features[1].kind, scene::FeatureKind::Speed);
   EXPECT_EQ(layer.poseSpace.features[1].mask, (std::array<bool, 3>{false, true, false}));
   EXPECT_EQ(layer.poseSpace.features[2].kind, scene::FeatureKind::Acceleration);
   EXPECT_EQ(layer.poseSpace.features[2].mask, (std::array<bool, 3>{false, true, false}));
-  EXPECT_EQ(layer.poseSpace.difference, scene::VelocityDifference::Backward);
+  EXPECT_EQ(layer.poseSpace.difference, scene::VelocityDifference::Central);
   EXPECT_EQ(layer.poseSpace.normalisation, scene::Normalisation::Instances);
   EXPECT_EQ(layer.weights, scene::WeightMode::Normalised);
 }

@@ -153,8 +153,10 @@ namespace {
 /// Blender's F-curves for the keys below, in closed form: a segment's handles
 /// reach a third of the way along in frames, so frame is linear in the curve
 /// parameter and the value is the cubic Bézier of its four heights. An
-/// auto-clamped handle at an extreme is flat; a Vector handle points a third of
-/// the way to the neighbouring key (a kink: the bounce).
+/// auto-clamped handle at an extreme is flat; a Vector handle points at the
+/// neighbouring key's (flat) handle and reaches half way to it, so its height
+/// is half way to the neighbour's (a kink: the bounce). These are Blender 3.4's
+/// curves for the walkthrough's keys to within 3e-7 (its F-curves are floats).
 struct Key {
   int frame;
   double value;
@@ -167,8 +169,8 @@ double bezierCurve(const std::vector<Key>& keys, double f) {
     const Key& b = keys[k + 1];
     if (f < a.frame || f > b.frame) continue;
     const double s = (f - a.frame) / (b.frame - a.frame);
-    const double c0 = a.vectorHandles ? a.value + (b.value - a.value) / 3 : a.value;
-    const double c1 = b.vectorHandles ? b.value + (a.value - b.value) / 3 : b.value;
+    const double c0 = a.vectorHandles ? a.value + (b.value - a.value) / 2 : a.value;
+    const double c1 = b.vectorHandles ? b.value + (a.value - b.value) / 2 : b.value;
     const double u = 1 - s;
     return u * u * u * a.value + 3 * u * u * s * c0 + 3 * u * s * s * c1 + s * s * s * b.value;
   }
@@ -274,16 +276,11 @@ TEST(FirstShot, OldStarterPoseSpaceFailsTheShot) {
   const std::vector<double> r = heightOverWidth(s);
   EXPECT_GT(r[37], 0.95);
 }
-// The physically simulated ball of the first test, with a new layer's every
-// default instead of hand-set scales and σ. Its first contact is fast (8 m/s:
-// the ball falls 0.34 m in the frame before it), so the apexes of the later,
-// low hops are nearer the take-off's pose than the rest's and take its
-// stretch. The diagnostics name those frames (what `inspect`, the viewer and
-// the add-on show), and a null at each named peak — the one click they offer —
-// makes the ball round there, while every contact still squashes less and less.
-TEST(BouncingBall, ANewLayersDefaultsAndTheNullsTheDiagnosticsAskFor) {
-  const int frames = 150;
-  const Ball ball = simulate(frames);
+namespace {
+
+// The physically simulated ball of the first test as a new layer's every
+// default sees it, sculpted on the first contact, a null where it rests.
+Scene simulatedShot(const Ball& ball, int frames) {
   Scene s = test::makeScene(0, frames - 1, [&](int f) {
     return Eigen::Vector3d(0, ball.height[static_cast<std::size_t>(f)], 0);
   }, kFps);
@@ -296,28 +293,37 @@ TEST(BouncingBall, ANewLayersDefaultsAndTheNullsTheDiagnosticsAskFor) {
                  test::sculpt("follow-through", c1 + 1, test::scaledCube(0.85, 1.35, 0.85)),
                  test::nullInstance("at-rest", frames - 1)};
   s.layers = {l};
-  auto apexOf = [&](std::size_t b) { return (ball.contacts[b] + ball.contacts[b + 1]) / 2; };
+  return s;
+}
+
+int apexOf(const Ball& ball, std::size_t b) { return (ball.contacts[b] + ball.contacts[b + 1]) / 2; }
+
+// The peaks of the spans where a sculpt comes back in mid-air: around a later
+// hop's apex, not on the ground.
+std::vector<int> midAirRecurrences(const Scene& s, const Ball& ball) {
   RigOptions o;
   o.buildRefiner = false;
-  // Where a sculpt comes back in mid-air, the diagnostics say so.
-  const Rig first = Rig::compile(s, o);
-  std::vector<int> nullFrames;
-  for (const Recurrence& r : first.diagnostics(0).recurrences)
+  const Rig rig = Rig::compile(s, o);
+  std::vector<int> peaks;
+  for (const Recurrence& r : rig.diagnostics(0).recurrences)
     for (const FrameSpan& span : r.spans) {
       const bool onTheGround = std::find(ball.contacts.begin(), ball.contacts.end(), span.peakFrame) !=
                                ball.contacts.end();
       bool inTheAir = false;
       for (std::size_t b = 1; b + 1 < ball.contacts.size(); ++b)
-        inTheAir |= span.first <= apexOf(b) && apexOf(b) <= span.last;
-      if (inTheAir && !onTheGround) nullFrames.push_back(span.peakFrame);
+        inTheAir |= span.first <= apexOf(ball, b) && apexOf(ball, b) <= span.last;
+      if (inTheAir && !onTheGround) peaks.push_back(span.peakFrame);
     }
-  ASSERT_FALSE(nullFrames.empty()) << "the low hops' apexes are listed";
-  for (int f : nullFrames) s.layers[0].instances.push_back(test::nullInstance("air-" + std::to_string(f), f));
+  return peaks;
+}
 
+// Every contact squashed, less each time (the first three below 0.95), every
+// later apex round, no frame beyond the sculpts.
+void expectBouncesSquashOnlyOnTheGround(const Scene& s, const Ball& ball, int frames) {
   const std::vector<double> r = heightOverWidth(s);
   auto at = [&](int f) { return r[static_cast<std::size_t>(f)]; };
   const double squashed = 0.6 / 1.3;
-  EXPECT_NEAR(at(c1), squashed, 1e-9);
+  EXPECT_NEAR(at(ball.contacts[0]), squashed, 1e-9);
   for (std::size_t b = 1; b + 1 < ball.contacts.size(); ++b) {
     const int c = ball.contacts[b];
     SCOPED_TRACE("contact " + std::to_string(b + 1) + " at frame " + std::to_string(c));
@@ -325,10 +331,49 @@ TEST(BouncingBall, ANewLayersDefaultsAndTheNullsTheDiagnosticsAskFor) {
     if (b <= 3) {
       EXPECT_LT(at(c), 0.95);
     }
-    EXPECT_NEAR(at(apexOf(b)), 1.0, 0.05) << "apex " << apexOf(b);
+    EXPECT_NEAR(at(apexOf(ball, b)), 1.0, 0.05) << "apex " << apexOf(ball, b);
   }
   for (int f = 0; f < frames; ++f) {
     EXPECT_GE(at(f), squashed - 1e-9) << f;
     EXPECT_LE(at(f), 1.35 / 0.85 + 1e-9) << f;
   }
+}
+
+}  // namespace
+
+// A new layer's defaults, no hand-set scale or σ, on a physically simulated
+// ball whose first contact is fast (8 m/s) and whose later hops are low: the
+// pose is the motion's (velocity, speed, acceleration), so an apex (no speed,
+// gravity's pull) sits by the resting null, and nothing comes back mid-air.
+TEST(BouncingBall, ANewLayersDefaultsSquashOnTheGroundAlone) {
+  const int frames = 150;
+  const Ball ball = simulate(frames);
+  const Scene s = simulatedShot(ball, frames);
+  EXPECT_TRUE(midAirRecurrences(s, ball).empty());
+  expectBouncesSquashOnlyOnTheGround(s, ball, frames);
+}
+
+// Where a sculpt does come back in mid-air — here because height is in the
+// pose, σ is half the suggestion, and a fast first contact puts the low hops'
+// apexes nearer the take-off's height than the rest's — the diagnostics name those frames (what
+// `inspect`, the viewer and the add-on show), and a null at each named peak,
+// the one click they offer (again while the list is not empty), makes the
+// ball round there while every contact still squashes less and less.
+TEST(BouncingBall, TheNullsTheDiagnosticsAskForMakeTheAirRound) {
+  const int frames = 150;
+  const Ball ball = simulate(frames);
+  Scene s = simulatedShot(ball, frames);
+  Layer& l = s.layers[0];
+  l.poseSpace.features[1] = {FeatureKind::Position, {false, true, false}, ""};
+  RigOptions o;
+  o.buildRefiner = false;
+  l.sigma = Rig::compile(s, o).diagnostics(0).suggestedSigma / 2;
+  ASSERT_FALSE(midAirRecurrences(s, ball).empty()) << "the low hops' apexes are listed";
+  // Click "null here" on every listed frame, solve, look again: a new null
+  // moves the solve, so a second look may list a frame the first did not.
+  for (int round = 0; round < 3; ++round)
+    for (int f : midAirRecurrences(s, ball))
+      s.layers[0].instances.push_back(test::nullInstance("air-" + std::to_string(f), f));
+  EXPECT_TRUE(midAirRecurrences(s, ball).empty());
+  expectBouncesSquashOnlyOnTheGround(s, ball, frames);
 }

@@ -130,7 +130,7 @@ Rig* BallExample::rig_ = nullptr;
 TEST_F(BallExample, HasTheAgreedShape) {
   ASSERT_EQ(rig_->layerCount(), 2);
   const int ss = layerIndex(*scene_, "squash-stretch");
-  EXPECT_EQ(rig_->poseSpace(ss).dimensionNames.size(), 3u);  // height, direction.y, speed
+  EXPECT_EQ(rig_->poseSpace(ss).dimensionNames.size(), 3u);  // velocity.y, speed.y, acceleration.y
   EXPECT_GE(contacts().size(), 4u) << "at least three bounces after the drop";
   EXPECT_GE(rig_->frames().count(), 90);
   EXPECT_EQ(rig_->fps(), 24.0);
@@ -155,24 +155,28 @@ TEST_F(BallExample, SquashedAtFirstContactStretchedBeforeAndAfter) {
   EXPECT_NEAR(s.at(contact).col(1).minCoeff(), s.undeformed(contact).col(1).minCoeff(), 1e-6);
 }
 
-TEST_F(BallExample, RoundInTheAirOnTheFirstBounce) {
+TEST_F(BallExample, RoundAtEveryApexStretchedByTheFallsSpeed) {
   const double rest = extent(scene_->cage.restPositions, 1);
   const auto c = contacts();
   Sampler s{*rig_};
-  // Near the top of the drop and of the first bounce (the upper quarter of
-  // each) the ball is round within 5% — the first-shot outcome's "round at
-  // the apex" (docs/design.md §3.9). The stretches reach about three frames
-  // from each contact, where the ball moves fastest.
   auto height = [&](int f) { return rig_->objectTransform(f).translation().y(); };
-  const double ground = height(c[0]);
-  double apex = ground;
-  for (int f = c[0]; f <= c[1]; ++f) apex = std::max(apex, height(f));
-  for (int f = rig_->frames().first; f <= c[1]; ++f) {
-    const double top = f < c[0] ? height(rig_->frames().first) : apex;
-    if (height(f) - ground > 0.75 * (top - ground)) {
-      EXPECT_NEAR(extent(s.at(f), 1), rest, 0.05 * rest) << "frame " << f;
-    }
+  // At rest before the drop and at the top of every flight, the frame on
+  // either side included, the ball is round within 5% — the first-shot
+  // outcome's "round at the apex" (docs/design.md §3.9).
+  std::vector<int> apexes = {rig_->frames().first};
+  for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+    int top = c[k];
+    for (int f = c[k]; f <= c[k + 1]; ++f)
+      if (height(f) > height(top)) top = f;
+    apexes.push_back(top);
   }
+  for (int a : apexes)
+    for (int f = std::max(a - 1, rig_->frames().first); f <= a + 1; ++f)
+      EXPECT_NEAR(extent(s.at(f), 1), rest, 0.05 * rest) << "frame " << f << " by the apex at " << a;
+  // The stretch is the motion's: falling from rest it grows with the speed,
+  // frame by frame, up to the sculpt the frame before contact.
+  for (int f = rig_->frames().first + 1; f < c[0]; ++f)
+    EXPECT_GT(extent(s.at(f), 1), extent(s.at(f - 1), 1)) << "frame " << f;
 }
 
 TEST_F(BallExample, LaterBouncesDeformLessAndTheBallEndsAtRest) {

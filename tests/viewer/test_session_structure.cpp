@@ -80,15 +80,16 @@ TEST(ViewerSessionLayers, ANewLayerChoosesItsCarrierAndIsOneUndoStep) {
   EXPECT_EQ(lattice["points"], nlohmann::json({4, 4, 5}));
   EXPECT_DOUBLE_EQ(lattice["padding"].get<double>(), 0.25);
   EXPECT_EQ(lattice["basis"], "bspline");
-  // A new layer's pose space: height, vertical velocity arriving at the frame
-  // and vertical acceleration of the origin, over the instances' spread.
+  // A new layer's pose space: vertical velocity, speed and acceleration of
+  // the origin, central differences, over the instances' spread.
   const nlohmann::json& pose = doc["layers"][2]["pose"];
   const nlohmann::json& features = pose["features"];
   ASSERT_EQ(features.size(), 3u);
-  EXPECT_EQ(features[0]["type"], "position");
-  EXPECT_EQ(features[1]["type"], "velocity");
+  EXPECT_EQ(features[0]["type"], "velocity");
+  EXPECT_EQ(features[1]["type"], "speed");
+  EXPECT_EQ(features[1]["mask"], "y");
   EXPECT_EQ(features[2]["type"], "acceleration");
-  EXPECT_EQ(pose["difference"], "backward");
+  EXPECT_EQ(pose["difference"], "central");
   EXPECT_EQ(pose["normalise"], "instances");
   EXPECT_EQ(doc["layers"][2]["weights"], "normalised");
 

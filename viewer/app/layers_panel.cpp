@@ -5,10 +5,32 @@
 #include <cstdio>
 
 #include "scene/names.h"
+#include "scene/pose_dimensions.h"
 #include "scene/scene_edits.h"
+#include "scene/starter_scene.h"
 #include "viewer/app/imgui_helpers.h"
 
 namespace squashpose::viewer {
+
+namespace {
+
+// "pose space: velocity.y, speed, acceleration.y": what a new layer starts
+// with, named from the one source of it.
+const std::string& starterPoseSpaceText() {
+  static const std::string text = [] {
+    std::string out = "pose space:";
+    const char* separator = " ";
+    for (const scene::Feature& f : scene::makeStarterLayer("").poseSpace.features)
+      for (const std::string& name : scene::featureDimensionNames(f)) {
+        out += separator + name;
+        separator = ", ";
+      }
+    return out;
+  }();
+  return text;
+}
+
+}  // namespace
 
 void LayersPanel::draw(Document& doc, Sculpt& sculpt, WidgetHooks* hooks) {
   const bool open = ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen);
@@ -79,7 +101,7 @@ void LayersPanel::activeLayerRow(Document& doc, Sculpt& sculpt, WidgetHooks* hoo
 }
 
 // The new layer's name and carrier. Its pose space is the starter one
-// (height, vertical direction, speed), edited in Pose space afterwards.
+// (scene::makeStarterLayer), edited in Pose space afterwards.
 void LayersPanel::newLayerPopup(Document& doc, WidgetHooks* hooks) {
   if (!ImGui::BeginPopup("New layer")) return;
   ImGui::SetNextItemWidth(200);
@@ -105,7 +127,7 @@ void LayersPanel::newLayerPopup(Document& doc, WidgetHooks* hooks) {
     ImGui::SetNextItemWidth(160);
     tableCombo("basis", scene::kLatticeBasisNames, lattice.basis);
   }
-  ImGui::TextDisabled("pose space: height, vertical direction, speed");
+  ImGui::TextDisabled("%s", starterPoseSpaceText().c_str());
   if (ImGui::Button("Add", ImVec2(100, 0))) {
     newLayer_.name = newName_;
     doc.addLayer(newLayer_);  // a refusal shows in the error box
