@@ -139,7 +139,7 @@ struct Workload {
   std::vector<std::vector<float>> framesFloat;
   std::unique_ptr<subdiv::Refiner> limit, refined;
   std::unique_ptr<subdiv::Refiner> limitOneThread, refinedOneThread;
-  std::vector<std::uint64_t> frameTables;  ///< as many bytes as the limit Refiner's frameBytes()
+  std::vector<std::uint64_t> frameTables;  ///< as many bytes as the larger Refiner's frameBytes()
   ThreadPool floorPool{subdiv::RefinerOptions{}.threads};
   double limitSetupMs = 0, refinedSetupMs = 0;
   cage::Points3f pos, nrm;
@@ -167,7 +167,7 @@ struct Workload {
         cage, subdiv::RefinerOptions{.level = kLevel, .limit = true, .threads = 1});
     refinedOneThread = std::make_unique<subdiv::Refiner>(
         cage, subdiv::RefinerOptions{.level = kLevel, .limit = false, .threads = 1});
-    frameTables.assign(limit->frameBytes() / sizeof(std::uint64_t), 1);
+    frameTables.assign(std::max(limit->frameBytes(), refined->frameBytes()) / sizeof(std::uint64_t), 1);
     pos.resize(limit->outputVertexCount(), 3);
     nrm.resize(limit->outputVertexCount(), 3);
     pos.setZero();
@@ -259,7 +259,7 @@ void Evaluate(benchmark::State& state, bool limit) {
   }
   // Baselines, measured now, in this process, on the same data sizes.
   const double memcpyMs = bestMs([&] { w.memcpyOutput(); }, 30);
-  const std::size_t tableWords = std::min(w.frameTables.size(), r.frameBytes() / sizeof(std::uint64_t));
+  const std::size_t tableWords = r.frameBytes() / sizeof(std::uint64_t);
   const double floorMs = bestMs([&] { w.tablesAndOutput(tableWords); }, 30);
   int f = 0;
   const double stencilMs = bestMs([&] { w.evalStencils(f++); }, 8);
