@@ -22,21 +22,25 @@ endif
 PARTS = VIEWER TESTS BENCH PYTHON
 ALL_PARTS = $(foreach p,$(PARTS),-DSQUASHPOSE_BUILD_$(p)=ON)
 DEMO_PARTS = $(foreach p,$(PARTS),-DSQUASHPOSE_BUILD_$(p)=OFF)
-# Halt on the first report, with a stack; leaks are reports too.
+# Halt on the first report, with a stack; leaks are reports too (but in the
+# Python tests, which set their own options: tests/python/CMakeLists.txt).
 SANITIZER_ENV = ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 CLANG = -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang
 # The instrumented suite: clang at -O1 with line tables, the optimisation the
 # sanitizers' authors recommend; it compiles in about half the time of -O3 and
-# keeps assert() on. Blender's import tests stay with the plain build (Blender
-# is not instrumented), and so do the install test (it builds the tutorials
-# against the installed, uninstrumented package) and the Python module's (an
-# instrumented module cannot load into Debian's python3). The C++ the module
-# calls is the libraries' own, which the suite here covers.
+# keeps assert() on. The Python module is instrumented too and its tests run
+# in Debian's python3 with ASan's runtime preloaded (tests/python/CMakeLists.txt:
+# clang's runtime, leaks off there, as CPython frees little at exit). Blender's
+# tests stay with the plain build: Blender brings its own malloc (jemalloc),
+# which the preloaded runtime would have to displace inside a program that is
+# not ours, and they are the suite's slowest tests; the module they drive is
+# checked here through its own tests. The install test stays too: it builds the
+# tutorials against the installed, uninstrumented package.
 SANITIZE_FLAGS = $(CLANG) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
                  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
                  -DSQUASHPOSE_SANITIZE=ON -DSQUASHPOSE_BUILD_BENCH=OFF
-SANITIZE_EXCLUDED_LABELS = blender|install|python
+SANITIZE_EXCLUDED_LABELS = blender|install
 FUZZ_FLAGS = $(CLANG) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSQUASHPOSE_FUZZ=ON \
              -DSQUASHPOSE_BUILD_VIEWER=OFF -DSQUASHPOSE_BUILD_TESTS=OFF -DSQUASHPOSE_BUILD_BENCH=OFF
 FUZZ_TARGETS = fuzz_cage fuzz_scene fuzz_obj_frame fuzz_samples_csv fuzz_limit_table fuzz_sample_spec
