@@ -23,14 +23,14 @@ PARTS = VIEWER TESTS BENCH PYTHON
 ALL_PARTS = $(foreach p,$(PARTS),-DSQUASHPOSE_BUILD_$(p)=ON)
 DEMO_PARTS = $(foreach p,$(PARTS),-DSQUASHPOSE_BUILD_$(p)=OFF)
 # Halt on the first report, with a stack; leaks are reports too (but in the
-# Python tests, which set their own options: tests/python/CMakeLists.txt).
+# Python tests, which set their own options: tests/CMakeLists.txt).
 SANITIZER_ENV = ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 CLANG = -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang
 # The instrumented suite: clang at -O1 with line tables, the optimisation the
 # sanitizers' authors recommend; it compiles in about half the time of -O3 and
 # keeps assert() on. The Python module is instrumented too and its tests run
-# in Debian's python3 with ASan's runtime preloaded (tests/python/CMakeLists.txt:
+# in Debian's python3 with ASan's runtime preloaded (tests/CMakeLists.txt:
 # clang's runtime, leaks off there, as CPython frees little at exit). Blender's
 # tests stay with the plain build: Blender brings its own malloc (jemalloc),
 # which the preloaded runtime would have to displace inside a program that is

@@ -39,7 +39,7 @@ add_test(NAME version.AddonZip COMMAND ${CMAKE_COMMAND} -DZIP=${SQUASHPOSE_ADDON
 add_test(NAME version.PythonModule COMMAND ${SQUASHPOSE_PYTHON_EXECUTABLE} -c
   "import squashpose; v = squashpose.__version__; assert v == '${PROJECT_VERSION}', v; print(v)")
 set_tests_properties(version.PythonModule PROPERTIES LABELS python
-  ENVIRONMENT "PYTHONPATH=${SQUASHPOSE_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  ENVIRONMENT "${SQUASHPOSE_PYTHON_TEST_ENVIRONMENT}")
 
 # Each tutorial built in-tree, run on the bundled ball.
 set(ball ${PROJECT_SOURCE_DIR}/assets/ball/ball.json)

@@ -195,11 +195,11 @@ class EveryArrayOutlivesItsOwner(unittest.TestCase):
         self.assertEqual(alive() is not None, source.view, "a view keeps its owner alive, a copy lets it go")
         np.testing.assert_array_equal(array, expected)
         if array.flags.writeable:
-            array[...] = 1.5
-            self.assertTrue((array == 1.5).all())
+            array[...] = 3
+            self.assertTrue((array == 3).all())
         else:
             with self.assertRaises(ValueError):
-                array[...] = 1.5
+                array[...] = 3
         if source.view:
             del array
             churn()
