@@ -34,9 +34,9 @@ int runInit(Args args) {
   ArgParser parser(
       "init", "CAGE [options]",
       "Writes a starter scene for a cage (OBJ, OFF or PLY): the cage, an unanimated\n"
-      "shot, one layer whose pose space is the paper's bouncing-ball choice (height,\n"
-      "vertical direction and speed of the object's origin, normalised by standard\n"
-      "deviation), sigma left to the suggestion, no pose instances yet. Animate and\n"
+      "shot, one layer whose pose space is a new layer's (vertical velocity, speed\n"
+      "and acceleration of the object's origin, each scaled by its spread over the\n"
+      "instance poses), sigma left to the suggestion, no pose instances yet. Animate and\n"
       "sculpt it in squashpose-viewer; docs/scene-format.md documents every key.\n"
       "An existing file is never overwritten unless --force is given.");
   parser.positional("CAGE", "the control cage (OBJ, OFF or PLY)")

@@ -3,8 +3,15 @@
 // shape; never overwriting a file unless told to; bad input leaves nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "bake/test_export_scene.h"
 #include "cli_process.h"
 #include "scene/scene_io.h"
+#include "support/blender_curves.h"
 #include "support/regression_shapes.h"
 
 namespace squashpose {
@@ -165,6 +172,113 @@ TEST(Init, BadInputExits2AndWritesNothing) {
   EXPECT_NE(runSquashpose({"init", "uni\xff.obj", "-o", "uni.json"}, dir.path()).err.find("is not UTF-8"),
             std::string::npos);
 }
+
+
+// ---------------------------------------------------------------------------
+// The first shot from the command line (docs/examples.md): `init` a cube the
+// size of the walkthrough's ball, write the walkthrough's keys, three sculpts
+// and the null into the scene it wrote, keep everything else, and bake OBJ
+// frames at level 0. The default keys are written as the seven keys with
+// `monotone` interpolation (flat at every extreme, as Blender's auto-clamped
+// handles are, but the first key takes its segment's slope where Blender's is
+// flat, so the drop and the poses sculpted on it differ a little); Vector
+// contacts, which a transform key cannot hold, as Blender's curve sampled on
+// every frame (the figures are then Blender's). The baked cage is judged as the
+// Blender test judges the evaluated mesh.
+class FirstShotFromTheCommandLine : public ::testing::TestWithParam<bool> {};
+
+constexpr double kBallHalf = 0.25;
+
+// The cube of half size kBallHalf, its vertices scaled by `sx`, `sy` about the
+// centre (y about the bottom when `aboutBottom`), as OBJ text.
+std::string cubeObj(double sx, double sy, bool aboutBottom) {
+  std::string text;
+  for (int i = 0; i < 8; ++i) {
+    const double x = (i & 1 ? 1 : -1) * kBallHalf * sx;
+    double y = (i & 2 ? 1 : -1) * kBallHalf * sy;
+    if (aboutBottom) y += kBallHalf * (sy - 1);
+    const double z = (i & 4 ? 1 : -1) * kBallHalf * sx;
+    char line[96];
+    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", x, y, z);
+    text += line;
+  }
+  text += "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  return text;
+}
+
+// A volume-kept sculpt of height / width `ratio`.
+std::string sculptObj(double ratio, bool aboutBottom) {
+  const double s = std::pow(ratio, 2.0 / 3.0);
+  return cubeObj(1 / std::sqrt(s), s, aboutBottom);
+}
+
+nlohmann::json transformKeys(bool vector) {
+  const auto height = test::firstShotHeightKeys(vector);
+  const auto forward = test::firstShotForwardKeys();
+  std::vector<int> frames;
+  if (vector) {
+    for (int f = 1; f <= 72; ++f) frames.push_back(f);
+  } else {
+    for (const test::BezierKey& k : height) frames.push_back(k.frame);
+  }
+  nlohmann::json keys = nlohmann::json::array();
+  for (int f : frames)
+    keys.push_back({{"frame", f},
+                    {"translate", {test::bezierCurve(forward, f), test::bezierCurve(height, f), 0.0}}});
+  return {{"interpolation", vector ? "linear" : "monotone"}, {"keys", keys}};
+}
+
+TEST_P(FirstShotFromTheCommandLine, SquashesOnEveryContactAndNowhereElse) {
+  const bool vector = GetParam();
+  ScratchFolder dir("init_first_shot");
+  std::ofstream(dir / "ball.obj") << cubeObj(1, 1, false);
+  std::ofstream(dir / "stretch_before.obj") << sculptObj(1.59, false);
+  std::ofstream(dir / "squash.obj") << sculptObj(0.42, true);
+  std::ofstream(dir / "stretch_after.obj") << sculptObj(1.48, false);
+  const auto init = runSquashpose({"init", "ball.obj", "--frames", "1:72"}, dir.path());
+  ASSERT_EQ(init.exitCode, 0) << init.err;
+  nlohmann::json scene = nlohmann::json::parse(std::ifstream(dir / "ball.json"));
+  scene["animation"]["transform"] = transformKeys(vector);
+  scene["layers"][0]["instances"] = {
+      {{"name", "stretch-before"}, {"frame", 12}, {"sculpt", "stretch_before.obj"}},
+      {{"name", "squash"}, {"frame", 13}, {"sculpt", "squash.obj"}},
+      {{"name", "stretch-after"}, {"frame", 14}, {"sculpt", "stretch_after.obj"}},
+      {{"name", "at-rest"}, {"frame", 70}, {"null", true}}};
+  std::ofstream(dir / "ball.json") << scene.dump(2);
+  const auto baked = runSquashpose({"bake", "ball.json", "-o", "out", "--formats", "obj", "--level", "0"}, dir.path());
+  ASSERT_EQ(baked.exitCode, 0) << baked.err;
+
+  std::vector<double> r(73, 0.0);
+  for (int f = 1; f <= 72; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "ball_%04d.obj", f);
+    const test::ObjVertices obj = test::readObjVertices(dir / "out" / name);
+    ASSERT_EQ(obj.positions.size(), 8u) << name;
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (const Eigen::Vector3d& p : obj.positions)
+      for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+    r[static_cast<std::size_t>(f)] = (hi[1] - lo[1]) / (hi[0] - lo[0]);
+  }
+  auto at = [&](int f) { return r[static_cast<std::size_t>(f)]; };
+  constexpr double kWritten = 1e-6;  // the OBJ frames' rounding
+  EXPECT_NEAR(at(13), 0.42, kWritten);
+  EXPECT_LE(at(37), 0.85);
+  EXPECT_GE(at(55), at(37));
+  EXPECT_LT(at(55), 0.95);
+  for (int c : {13, 37, 55}) EXPECT_GE(at(c - 1), 0.95) << "squashed before contact " << c;
+  for (int c : {13, 37}) EXPECT_GT(at(c + 1), 1.05) << "not stretched leaving contact " << c;
+  for (int a : {25, 46}) EXPECT_NEAR(at(a), 1.0, 0.05) << "apex " << a;
+  for (int f = 1; f <= 72; ++f) {
+    EXPECT_GE(at(f), 0.42 - kWritten) << f;
+    EXPECT_LE(at(f), 1.59 + kWritten) << f;
+  }
+  std::printf("  %s keys:", vector ? "vector" : "default");
+  for (int f : {25, 36, 37, 38, 46, 54, 55}) std::printf(" %d:%.2f", f, at(f));
+  std::printf("\n");
+}
+
+INSTANTIATE_TEST_SUITE_P(Keyings, FirstShotFromTheCommandLine, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "VectorContacts" : "DefaultBezier"; });
 
 }  // namespace
 }  // namespace squashpose

@@ -11,6 +11,7 @@
 #include "deformer/rig.h"
 #include "scene/starter_scene.h"
 #include "fixtures.h"
+#include "support/blender_curves.h"
 
 using namespace squashpose;
 using namespace squashpose::deformer;
@@ -150,35 +151,7 @@ TEST(BouncingBall, DeformationReappearsOnLaterBouncesSmallerAndDiesOut) {
 // it rests, and a new layer's every default. Nothing is tuned.
 namespace {
 
-/// Blender's F-curves for the keys below, in closed form: a segment's handles
-/// reach a third of the way along in frames, so frame is linear in the curve
-/// parameter and the value is the cubic Bézier of its four heights. An
-/// auto-clamped handle at an extreme is flat; a Vector handle points at the
-/// neighbouring key's (flat) handle and reaches half way to it, so its height
-/// is half way to the neighbour's (a kink: the bounce). These are Blender 3.4's
-/// curves for the walkthrough's keys to within 3e-7 (its F-curves are floats).
-struct Key {
-  int frame;
-  double value;
-  bool vectorHandles;
-};
-
-double bezierCurve(const std::vector<Key>& keys, double f) {
-  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
-    const Key& a = keys[k];
-    const Key& b = keys[k + 1];
-    if (f < a.frame || f > b.frame) continue;
-    const double s = (f - a.frame) / (b.frame - a.frame);
-    const double c0 = a.vectorHandles ? a.value + (b.value - a.value) / 2 : a.value;
-    const double c1 = b.vectorHandles ? b.value + (a.value - b.value) / 2 : b.value;
-    const double u = 1 - s;
-    return u * u * u * a.value + 3 * u * u * s * c0 + 3 * u * s * s * c1 + s * s * s * b.value;
-  }
-  return f < keys.front().frame ? keys.front().value : keys.back().value;
-}
-
 constexpr double kHalf = 0.25;     // the ball of the Blender walkthrough has radius 0.25
-constexpr double kContact = kHalf; // its bottom on the ground
 constexpr int kContacts[] = {13, 37, 55};
 constexpr int kApexes[] = {25, 46};
 
@@ -186,12 +159,10 @@ constexpr int kApexes[] = {25, 46};
 /// 0.6, at rest from 55; X travels 0 → 3 over frames 1..72 with Blender's
 /// default ease. `vector`: Vector handles at the contacts.
 Scene firstShot(bool vector) {
-  const std::vector<Key> height = {{1, 2.0, false},       {13, kContact, vector}, {25, 1.2, false},
-                                   {37, kContact, vector}, {46, 0.6, false},      {55, kContact, vector},
-                                   {72, kContact, false}};
-  const std::vector<Key> forward = {{1, 0.0, false}, {72, 3.0, false}};
+  const std::vector<test::BezierKey> height = test::firstShotHeightKeys(vector);
+  const std::vector<test::BezierKey> forward = test::firstShotForwardKeys();
   Scene s = test::makeScene(1, 72, [&](int f) {
-    return Eigen::Vector3d(bezierCurve(forward, f), bezierCurve(height, f), 0);
+    return Eigen::Vector3d(test::bezierCurve(forward, f), test::bezierCurve(height, f), 0);
   });
   s.cage = test::makeCube(kHalf);
   Layer l = makeStarterLayer("squash-stretch");
