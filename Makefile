@@ -5,6 +5,7 @@
 # make blender-addon — the Blender add-on as an installable zip, the module inside
 # make test-sanitize — the suite again, built with AddressSanitizer + UBSan
 # make fuzz — every libFuzzer target for FUZZ_SECONDS each (clang)
+# make format — clang-format the C++ sources; make format-check — say which differ (CI)
 BUILD ?= build
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_BUILD ?= build-fuzz
@@ -41,7 +42,7 @@ FUZZ_FLAGS = $(CLANG) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSQUASHPOSE_FUZZ=ON \
              -DSQUASHPOSE_BUILD_VIEWER=OFF -DSQUASHPOSE_BUILD_TESTS=OFF -DSQUASHPOSE_BUILD_BENCH=OFF
 FUZZ_TARGETS = fuzz_cage fuzz_scene fuzz_obj_frame fuzz_samples_csv fuzz_limit_table fuzz_sample_spec
 
-.PHONY: all bootstrap configure build test test-sanitize fuzz-build fuzz fuzz-regression demo viewer package bench blender-addon clean
+.PHONY: all bootstrap configure build test test-sanitize format format-check fuzz-build fuzz fuzz-regression demo viewer package bench blender-addon clean
 
 all: build
 
@@ -101,6 +102,12 @@ bench: build
 blender-addon: configure
 	@cmake --build $(BUILD) -j$(JOBS) --target blender_addon
 	@echo "blender-addon: $(BUILD)/squashpose_blender.zip"
+
+format: bootstrap
+	@scripts/format
+
+format-check: bootstrap
+	@scripts/format --check
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD) out
