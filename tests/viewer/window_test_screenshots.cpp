@@ -141,3 +141,22 @@ TEST(ViewerWindow, PlotAndTimelineShareTheFrameAxis) {
     EXPECT_NEAR(plot, timeline, 1.5) << "frame " << frame;
   }
 }
+
+// Options are refused before a window opens, with the flag's own message and
+// exit code 2; numbers go through the project's one grammar, so a value that
+// does not fit an int, a float where an integer is meant or trailing text is
+// refused, never truncated.
+TEST(ViewerWindow, BadArgumentsExitTwoNamingTheFlag) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"--frame 99999999999", "--frame needs an integer"}, {"--frame 1e3", "--frame needs an integer"},
+      {"--frame 12x", "--frame needs an integer"},         {"--size 1280x800x2", "--size needs WxH"},
+      {"--size 1280x", "--size needs WxH"},                {"--size 0x800", "--size needs WxH"},
+      {"--size +1280x+800junk", "--size needs WxH"},       {"--level 6", "--level needs 0..5"},
+      {"--samples -1", "--samples needs 0..16"},           {"--levle 2", "unknown option --levle"}};
+  for (const auto& [args, message] : cases) {
+    SCOPED_TRACE(args);
+    const std::string command = "'" + kViewer + "' " + args;
+    EXPECT_EQ(window::run(command + " > /dev/null 2>&1"), 2);
+    EXPECT_NE(window::capture(command + " 2>&1").find(message), std::string::npos);
+  }
+}

@@ -1,8 +1,10 @@
 #include "viewer/app/app_options.h"
 
 #include <cstdio>
-#include <cstdlib>
+#include <limits>
 #include <string_view>
+
+#include "base/number_text.h"
 
 namespace squashpose::viewer {
 
@@ -24,13 +26,17 @@ const char* appUsage() {
 }
 
 std::string parseAppOptions(int argc, char** argv, AppOptions& o) {
+  // Every number through the project's one grammar (base/number_text.h), as
+  // the command's flags take them.
   auto intArg = [](std::string_view s, int* out) {
-    char* end = nullptr;
-    const std::string str(s);
-    const long v = std::strtol(str.c_str(), &end, 10);
-    if (end == str.c_str() || *end) return false;
-    *out = static_cast<int>(v);
+    const auto v = parseInteger(s, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+    if (!v) return false;
+    *out = static_cast<int>(*v);
     return true;
+  };
+  auto sizeArg = [&](std::string_view s, int* w, int* h) {
+    const std::size_t x = s.find('x');
+    return x != std::string_view::npos && intArg(s.substr(0, x), w) && intArg(s.substr(x + 1), h);
   };
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
@@ -49,7 +55,7 @@ std::string parseAppOptions(int argc, char** argv, AppOptions& o) {
     } else if (a == "--size") {
       const char* v = next();
       int w = 0, h = 0;
-      if (!v || std::sscanf(v, "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192)
+      if (!v || !sizeArg(v, &w, &h) || w < 64 || h < 64 || w > 8192 || h > 8192)
         return "--size needs WxH (64..8192), e.g. 1280x800";
       o.width = w;
       o.height = h;

@@ -8,6 +8,8 @@
 #include <limits>
 #include <numbers>
 
+#include "base/number_text.h"
+
 namespace squashpose::viewer {
 
 double proportionalWeight(double distance, double radius) {
@@ -101,8 +103,10 @@ void TransformTool::backspace() {
 }
 
 double TransformTool::typedValue() const {
-  const std::string digits = typed_ == "-" ? std::string("-0") : typed_;
-  return std::strtod(digits.c_str(), nullptr);
+  // What can be typed (digits, one '.', a leading '-') is the project's number
+  // grammar but for a lone '-' or '.', which mean 0 until a digit follows.
+  if (typed_.empty() || typed_ == "-" || typed_ == "." || typed_ == "-.") return 0.0;
+  return parseDouble(typed_).value_or(0.0);
 }
 
 void TransformTool::scaleProportionalRadius(double steps) {
