@@ -151,7 +151,7 @@ def make_punch():
                       "features": [{"type": "position", "mask": "x"},
                                    {"type": "velocity", "mask": "x"}],
                       "normalise": PUNCH_SCALES},
-             "sigma": PUNCH_SIGMA, "lambda": 0.0,
+             "sigma": PUNCH_SIGMA, "lambda": 0.0, "weights": "normalised",
              "carrier": {"lattice": {"points": PUNCH_LATTICE, "padding": PUNCH_PADDING,
                                      "basis": "bernstein"}},
              "instances": [

@@ -199,7 +199,7 @@ def make_walk():
              "pose": {"tracker": {"centroid": hand},
                       "features": [{"type": "position", "mask": "xz"}],
                       "normalise": "stddev"},
-             "sigma": WALK_SIGMA, "lambda": 0.0,
+             "sigma": WALK_SIGMA, "lambda": 0.0, "weights": "normalised",
              "carrier": "cage",
              "instances": instances},
         ],
