@@ -34,7 +34,8 @@ std::optional<double> blenderSubsurfMsPerFrame(int k, int level, int keys, int f
   std::optional<double> ms;
   char line[512];
   while (std::fgets(line, sizeof line, child))
-    if (const char* at = std::strstr(line, "SUBSURF ms_per_frame=")) ms = std::atof(at + std::strlen("SUBSURF ms_per_frame="));
+    if (const char* at = std::strstr(line, "SUBSURF ms_per_frame="))
+      ms = std::atof(at + std::strlen("SUBSURF ms_per_frame="));
   if (::pclose(child) != 0) return std::nullopt;
   return ms;
 }

@@ -48,7 +48,8 @@ void Basis1D::build() {
     // spacing): each step keeps the span whose points depend on these four only.
     // After k steps that span is positions -1..n+1 in level-L spacing.
     std::vector<std::array<double, 4>> pts(4);
-    for (int i = 0; i < 4; ++i) pts[i] = {i == 0 ? 1.0 : 0.0, i == 1 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0, i == 3 ? 1.0 : 0.0};
+    for (int i = 0; i < 4; ++i)
+      pts[i] = {i == 0 ? 1.0 : 0.0, i == 1 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0, i == 3 ? 1.0 : 0.0};
     for (int s = 0; s < k; ++s) {
       std::vector<std::array<double, 4>> next;
       for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
@@ -108,7 +109,8 @@ void Basis1D::buildSpread(int k) {
 namespace {
 
 // The 16 control points as float offsets from the first, which they are close to.
-[[gnu::always_inline]] inline void loadRelative(const GridPatch& g, const double* points, float P[16][3], double origin[3]) {
+[[gnu::always_inline]] inline void loadRelative(const GridPatch& g, const double* points, float P[16][3],
+                                                double origin[3]) {
   const double* o = points + 3 * g.cv[0];
   origin[0] = o[0];
   origin[1] = o[1];
@@ -159,7 +161,8 @@ template <int K>
   double origin[3];
   loadRelative(g, points, P, origin);
   // Basis weights sum to one, so offsets in, offsets out.
-  const float ox = static_cast<float>(origin[0]), oy = static_cast<float>(origin[1]), oz = static_cast<float>(origin[2]);
+  const float ox = static_cast<float>(origin[0]), oy = static_cast<float>(origin[1]),
+              oz = static_cast<float>(origin[2]);
   // First pass along u for each of the 4 control rows: value Q and u-derivative
   // dQ, in planes per coordinate.
   float Q[3][4][m], dQ[3][4][m];
@@ -237,14 +240,15 @@ template <int K>
   // Planes per coordinate (x, y, z) so the loops over a row are contiguous and
   // vectorise: R[c][r][i] rows refined along u, E[c][j][i] the extended grid of
   // level-L points, C[c][j][i] the area vectors of its cells.
-  float* R = scratch;                          // 3 x 4 x e
-  float* E = R + 3 * 4 * kMaxExt;              // 3 x e x e
-  float* C = E + 3 * kMaxExt * kMaxExt;        // 3 x ce x ce
+  float* R = scratch;                    // 3 x 4 x e
+  float* E = R + 3 * 4 * kMaxExt;        // 3 x e x e
+  float* C = E + 3 * kMaxExt * kMaxExt;  // 3 x ce x ce
   const int rs = 4 * e, es = e * e, cs = ce * ce;
   float P[16][3];
   double origin[3];
   loadRelative(g, points, P, origin);
-  const float ox = static_cast<float>(origin[0]), oy = static_cast<float>(origin[1]), oz = static_cast<float>(origin[2]);
+  const float ox = static_cast<float>(origin[0]), oy = static_cast<float>(origin[1]),
+              oz = static_cast<float>(origin[2]);
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 4; ++r) {
       const float p0 = P[4 * r][c], p1 = P[4 * r + 1][c], p2 = P[4 * r + 2][c], p3 = P[4 * r + 3][c];
@@ -273,8 +277,10 @@ template <int K>
     float* cz = cy + cs;
     const int r0 = j * e, r1 = (j + 1) * e;
     for (int i = 0; i < ce; ++i) {
-      const float d1x = ex[r1 + i + 1] - ex[r0 + i], d1y = ey[r1 + i + 1] - ey[r0 + i], d1z = ez[r1 + i + 1] - ez[r0 + i];
-      const float d2x = ex[r1 + i] - ex[r0 + i + 1], d2y = ey[r1 + i] - ey[r0 + i + 1], d2z = ez[r1 + i] - ez[r0 + i + 1];
+      const float d1x = ex[r1 + i + 1] - ex[r0 + i], d1y = ey[r1 + i + 1] - ey[r0 + i],
+                  d1z = ez[r1 + i + 1] - ez[r0 + i];
+      const float d2x = ex[r1 + i] - ex[r0 + i + 1], d2y = ey[r1 + i] - ey[r0 + i + 1],
+                  d2z = ez[r1 + i] - ez[r0 + i + 1];
       cx[i] = d1y * d2z - d1z * d2y;
       cy[i] = d1z * d2x - d1x * d2z;
       cz[i] = d1x * d2y - d1y * d2x;
@@ -321,26 +327,54 @@ namespace {
                                              const OutView& out) {
   static_assert(kMaxGridDepth == 6);
   switch (g.k) {
-    case 0: gridLimit<0>(t, g, points, out); break;
-    case 1: gridLimit<1>(t, g, points, out); break;
-    case 2: gridLimit<2>(t, g, points, out); break;
-    case 3: gridLimit<3>(t, g, points, out); break;
-    case 4: gridLimit<4>(t, g, points, out); break;
-    case 5: gridLimit<5>(t, g, points, out); break;
-    default: gridLimit<6>(t, g, points, out); break;
+    case 0:
+      gridLimit<0>(t, g, points, out);
+      break;
+    case 1:
+      gridLimit<1>(t, g, points, out);
+      break;
+    case 2:
+      gridLimit<2>(t, g, points, out);
+      break;
+    case 3:
+      gridLimit<3>(t, g, points, out);
+      break;
+    case 4:
+      gridLimit<4>(t, g, points, out);
+      break;
+    case 5:
+      gridLimit<5>(t, g, points, out);
+      break;
+    default:
+      gridLimit<6>(t, g, points, out);
+      break;
   }
 }
 
 [[gnu::always_inline]] inline void refinedGrid(const Tables& t, const GridPatch& g, const double* points,
                                                const OutView& out, float* scratch) {
   switch (g.k) {
-    case 0: gridRefined<0>(t, g, points, out, scratch); break;
-    case 1: gridRefined<1>(t, g, points, out, scratch); break;
-    case 2: gridRefined<2>(t, g, points, out, scratch); break;
-    case 3: gridRefined<3>(t, g, points, out, scratch); break;
-    case 4: gridRefined<4>(t, g, points, out, scratch); break;
-    case 5: gridRefined<5>(t, g, points, out, scratch); break;
-    default: gridRefined<6>(t, g, points, out, scratch); break;
+    case 0:
+      gridRefined<0>(t, g, points, out, scratch);
+      break;
+    case 1:
+      gridRefined<1>(t, g, points, out, scratch);
+      break;
+    case 2:
+      gridRefined<2>(t, g, points, out, scratch);
+      break;
+    case 3:
+      gridRefined<3>(t, g, points, out, scratch);
+      break;
+    case 4:
+      gridRefined<4>(t, g, points, out, scratch);
+      break;
+    case 5:
+      gridRefined<5>(t, g, points, out, scratch);
+      break;
+    default:
+      gridRefined<6>(t, g, points, out, scratch);
+      break;
   }
 }
 
@@ -349,11 +383,9 @@ namespace {
 [[gnu::always_inline]] inline void gridsBody(const Tables& t, Range r, const double* points, const OutView& out,
                                              float* scratch) {
   if (t.limit) {
-    for (int g = r.begin; g < r.end; ++g)
-      limitGrid(t, t.grids[g], points, out);
+    for (int g = r.begin; g < r.end; ++g) limitGrid(t, t.grids[g], points, out);
   } else {
-    for (int g = r.begin; g < r.end; ++g)
-      refinedGrid(t, t.grids[g], points, out, scratch);
+    for (int g = r.begin; g < r.end; ++g) refinedGrid(t, t.grids[g], points, out, scratch);
   }
 }
 
