@@ -31,7 +31,7 @@ SANITIZE_FLAGS = $(CLANG) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 SANITIZE_EXCLUDED_LABELS = blender|install|python
 FUZZ_FLAGS = $(CLANG) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSQUASHPOSE_FUZZ=ON \
              -DSQUASHPOSE_BUILD_VIEWER=OFF -DSQUASHPOSE_BUILD_TESTS=OFF -DSQUASHPOSE_BUILD_BENCH=OFF
-FUZZ_TARGETS = fuzz_cage fuzz_scene fuzz_obj_frame fuzz_samples_csv
+FUZZ_TARGETS = fuzz_cage fuzz_scene fuzz_obj_frame fuzz_samples_csv fuzz_gltf
 
 .PHONY: all bootstrap configure build test test-sanitize fuzz-build fuzz fuzz-regression demo bench blender-addon clean
 

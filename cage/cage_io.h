@@ -16,6 +16,9 @@ namespace squashpose::cage {
 /// can still refine). Each is one line naming the file.
 struct LoadReport {
   std::vector<std::string> warnings;
+  /// Non-manifold edges, mis-wound edges and non-manifold vertices found (each
+  /// also a warning): a reader that needs a manifold cage refuses when > 0.
+  std::size_t nonManifold = 0;
 };
 
 /// Reads an OBJ (with OpenSubdiv's `t` tags), OFF or PLY file, chosen by

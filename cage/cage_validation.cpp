@@ -275,6 +275,7 @@ void checkManifoldness(const Cage& cage, const Locator& at, const std::vector<Ed
       if (unusedExamples.size() < kWarningExamples) unusedExamples.push_back(std::to_string(v));
       ++unused;
     }
+  if (report != nullptr) report->nonManifold += nonManifoldEdges + misWound + nonManifoldVertices;
   warn(report, at, nonManifoldVertices, "non-manifold vertices (faces around them form several fans)",
        vertexExamples, "OpenSubdiv refines them as non-manifold (sharp) vertices");
   warn(report, at, unused, "vertices used by no face (0-based)", unusedExamples,
