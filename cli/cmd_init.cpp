@@ -39,12 +39,17 @@ int runInit(Args args) {
       "vertical direction and speed of the object's origin, normalised by standard\n"
       "deviation), sigma left to the suggestion, no pose instances yet. Animate and\n"
       "sculpt it in squashpose-viewer; docs/scene-format.md documents every key.\n"
+      "A glTF character (.gltf, .glb) gives its mesh, welded into a cage, animated by\n"
+      "its clip (skinning, node and morph animation) over the frames the clip spans;\n"
+      "the layer then tracks the joint the clip translates (the hips).\n"
       "An existing file is never overwritten unless --force is given.");
-  parser.positional("CAGE", "the control cage (OBJ, OFF or PLY)")
+  parser.positional("CAGE", "the control cage (OBJ, OFF or PLY), or a glTF character (.gltf, .glb)")
       .option("--output", "SCENE", "the scene file to write (default CAGE's name with .json)", "-o")
       .option("--fps", "F", "frames per second (default 24)")
       .option("--frames", "A:B", "the shot's frames (default 1:48)")
       .option("--layer", "NAME", "the layer's name (default squash-stretch)")
+      .option("--mesh", "NAME", "glTF: the mesh to use as the cage (default the first skinned mesh)")
+      .option("--clip", "NAME", "glTF: the animation clip (default the file's first)")
       .flag("--force", "overwrite SCENE if it exists");
   const ParsedArgs parsed = parser.parse(args);
   if (parsed.helpRequested) {
@@ -68,10 +73,12 @@ int runInit(Args args) {
     if (layer->empty()) parser.fail("--layer: the name is empty");
     options.layerName = *layer;
   }
+  if (const auto mesh = parsed.value("--mesh")) options.mesh = *mesh;
+  if (const auto clip = parsed.value("--clip")) options.clip = *clip;
   const scene::Scene scene = scene::makeStarterScene(cagePath, scenePath, options);
   scene::saveScene(scene, scenePath);
   std::cout << "init: wrote " << scenePath << " (" << scene.cage.vertexCount() << " cage vertices, frames "
-            << options.frames.first << ".." << options.frames.last << "); next: squashpose-viewer "
+            << scene.animation.range.first << ".." << scene.animation.range.last << "); next: squashpose-viewer "
             << scenePath << "\n";
   return 0;
 }

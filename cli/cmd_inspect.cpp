@@ -73,6 +73,7 @@ std::string featureText(const scene::Feature& f) {
 
 std::string trackerText(const scene::Tracker& t) {
   if (t.kind == scene::TrackerKind::Origin) return "the object's origin";
+  if (t.kind == scene::TrackerKind::Joint) return "joint " + t.joint;
   std::string list;
   for (int v : t.vertices) list += (list.empty() ? "" : ", ") + std::to_string(v);
   return t.kind == scene::TrackerKind::Vertex ? "cage vertex " + list

@@ -5,6 +5,7 @@ squashpose_add_library(deformer
   SOURCES
     animation.cpp
     diagnostics.cpp
+    gltf_clip.cpp
     lattice.cpp
     layer.cpp
     per_vertex.cpp
@@ -12,17 +13,20 @@ squashpose_add_library(deformer
     rbf.cpp
     rig.cpp
     shot_samples.cpp
+    skinning.cpp
     weight_mode.cpp
     # private headers
     layer.h
   PUBLIC_HEADERS
     animation.h
     diagnostics.h
+    gltf_clip.h
     lattice.h
     per_vertex.h
     pose_features.h
     rbf.h
     rig.h
     shot_samples.h
+    skinning.h
     weight_mode.h
   PUBLIC_LIBS squashpose::scene squashpose::cage Eigen3::Eigen)

@@ -123,6 +123,10 @@ GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext&
       // shape again would cost more than the whole edit.
       if (from < 0 && !inst.shape.allFinite())
         throw InputError(iwhere + ": shape contains NaN or infinity");
+      if (from < 0 && ctx.bindMaps && !out.lattice) {
+        const std::string refusal = bindSpaceRefusal(inst, ctx.animation.perVertex, *ctx.bindMaps);
+        if (!refusal.empty()) throw InputError(iwhere + ": " + refusal);
+      }
     }
     g.reuseFrom.push_back(from);
     out.instances.push_back(std::move(ci));
@@ -191,7 +195,7 @@ void compileDeltas(const scene::Layer& layer, const LayerContext& ctx, const Com
     }
     if (!ci.carrierDelta)
       ci.carrierDelta = std::make_shared<const Points3d>(
-          carrierDeltaOfInstance(inst, out.lattice.get(), ctx.animation.perVertex, ctx.rest));
+          carrierDeltaOfInstance(inst, out.lattice.get(), ctx.animation.perVertex, ctx.rest, ctx.bindMaps));
     if (!ci.cageDelta) {
       ci.maxAbs = -1;  // computed below
       // A lattice delta maps onto the cage through the rest-cage weights; with
@@ -230,14 +234,62 @@ void layerAlphas(const CompiledLayer& layer, Eigen::Index frameIndex, Eigen::Ref
   applyWeightMode(layer.weights, out);
 }
 
+namespace {
+
+/// Vertex v's blended linear map at the frame.
+Eigen::Matrix3d linearMapOf(const LinearMaps& maps, Eigen::Index v) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(maps.row(v).data());
+}
+
+/// A map is refused when its determinant is below 1e-12 of its scale cubed
+/// (the scale: its Frobenius norm / √3, 1 for a rotation): relative, so a
+/// character modelled in millimetres is judged as one modelled in metres.
+bool invertible(const Eigen::Matrix3d& m) {
+  const double scale = m.norm() / std::sqrt(3.0);
+  return scale > 0 && std::abs(m.determinant()) > 1e-12 * scale * scale * scale;
+}
+
+const LinearMaps& mapsAt(const std::vector<LinearMaps>& bindMaps, const scene::PerVertexAnimation& perVertex,
+                         int frame) {
+  return bindMaps[static_cast<std::size_t>(frame - perVertex.firstFrame)];
+}
+
+}  // namespace
+
+std::string bindSpaceRefusal(const scene::PoseInstance& instance, const scene::PerVertexAnimation& perVertex,
+                             const std::vector<LinearMaps>& bindMaps) {
+  if (instance.kind != scene::InstanceShape::Sculpt) return "";
+  const Points3d& base = perVertex.positions[static_cast<std::size_t>(instance.frame - perVertex.firstFrame)];
+  const LinearMaps& maps = mapsAt(bindMaps, perVertex, instance.frame);
+  std::vector<Eigen::Index> bad;
+  for (Eigen::Index v = 0; v < base.rows(); ++v)
+    if (instance.shape.row(v) != base.row(v) && !invertible(linearMapOf(maps, v))) bad.push_back(v);
+  if (bad.empty()) return "";
+  std::string list;
+  for (std::size_t i = 0; i < bad.size() && i < 8; ++i) list += (i ? ", " : "") + std::to_string(bad[i]);
+  if (bad.size() > 8) list += ", ...";
+  return "at frame " + std::to_string(instance.frame) + " the skinning of " + std::to_string(bad.size()) +
+         " sculpted vertices (" + list +
+         ") flattens space (their blended joint matrices cannot be inverted), so the sculpt cannot be "
+         "stored in bind space: sculpt at another frame, or leave those vertices unmoved";
+}
+
 Points3d carrierDeltaOfInstance(const scene::PoseInstance& instance, const Lattice* lattice,
-                                const scene::PerVertexAnimation& perVertex, const Points3d& rest) {
+                                const scene::PerVertexAnimation& perVertex, const Points3d& rest,
+                                const std::vector<LinearMaps>* bindMaps) {
   switch (instance.kind) {
     case scene::InstanceShape::Delta:
       return instance.shape;
-    case scene::InstanceShape::Sculpt:
+    case scene::InstanceShape::Sculpt: {
       if (lattice) return instance.shape - lattice->restPoints;
-      return instance.shape - baseCageAt(perVertex, rest, instance.frame);
+      Points3d delta = instance.shape - baseCageAt(perVertex, rest, instance.frame);
+      if (!bindMaps) return delta;
+      const LinearMaps& maps = mapsAt(*bindMaps, perVertex, instance.frame);
+      for (Eigen::Index v = 0; v < delta.rows(); ++v)
+        if (delta.row(v).squaredNorm() != 0.0)
+          delta.row(v) = linearMapOf(maps, v).partialPivLu().solve(delta.row(v).transpose()).transpose();
+      return delta;
+    }
     case scene::InstanceShape::Null:
       break;
   }

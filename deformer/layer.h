@@ -13,6 +13,7 @@
 #include "deformer/lattice.h"
 #include "deformer/pose_features.h"
 #include "deformer/rbf.h"
+#include "deformer/skinning.h"
 #include "scene/scene.h"
 
 namespace squashpose::deformer {
@@ -54,17 +55,30 @@ void layerAlphas(const CompiledLayer& layer, Eigen::Index frameIndex, Eigen::Ref
 
 /// What a layer compile reads besides the layer itself (fixed at Rig::compile).
 struct LayerContext {
-  const scene::Animation& animation;
+  const scene::Animation& animation;               ///< its perVertex holds the shot's base cages
   const Points3d& rest;                            ///< #V by 3
   const std::vector<Eigen::Affine3d>& transforms;  ///< one per frame of the shot
+  /// A glTF shot's blended linear maps, one per frame (skinning.h); null
+  /// otherwise. With them a cage layer's deltas are in bind space.
+  const std::vector<LinearMaps>* bindMaps = nullptr;
 };
 
 /// The delta on the carrier's points that `instance` stands for: its deltas; a
 /// sculpt minus the carrier's original shape at its frame — the rest lattice
 /// (it rides with the object transform) or base(frame) for the cage; zero for
-/// a null. `lattice` is the layer's, or nullptr for a cage layer.
+/// a null. `lattice` is the layer's, or nullptr for a cage layer. With
+/// `bindMaps` (a glTF shot) a cage layer's sculpt delta is taken into bind
+/// space: vertex v's delta through the inverse of its blended linear map at
+/// the instance's frame (deltas given as such are bind space already). The
+/// maps must be invertible where the delta is not zero (bindSpaceRefusal).
 Points3d carrierDeltaOfInstance(const scene::PoseInstance& instance, const Lattice* lattice,
-                                const scene::PerVertexAnimation& perVertex, const Points3d& rest);
+                                const scene::PerVertexAnimation& perVertex, const Points3d& rest,
+                                const std::vector<LinearMaps>* bindMaps = nullptr);
+
+/// "" when every vertex a cage sculpt moves has an invertible blended map at
+/// the sculpt's frame, else the message naming the vertices that have not.
+std::string bindSpaceRefusal(const scene::PoseInstance& instance, const scene::PerVertexAnimation& perVertex,
+                             const std::vector<LinearMaps>& bindMaps);
 
 /// Compiles `layer` (the scene's layers[layerIndex]). With `previous` (the same
 /// layer compiled before), the lattice is reused if its spec is unchanged, and —

@@ -5,6 +5,7 @@
 #include "base/error.h"
 #include "deformer/animation.h"
 #include "deformer/per_vertex.h"
+#include "deformer/skinning.h"
 #include "scene/pose_dimensions.h"
 #include "scene/names.h"
 
@@ -54,7 +55,7 @@ Trajectory trackerTrajectory(const scene::Tracker& tracker, const std::vector<Ei
                      std::to_string(tracker.vertices.size()));
   if (tracker.kind == scene::TrackerKind::Centroid && tracker.vertices.empty())
     throw InputError(where + ": poseSpace.tracker: a centroid tracker needs at least one vertex");
-  if (tracker.kind != scene::TrackerKind::Origin) {
+  if (tracker.kind == scene::TrackerKind::Vertex || tracker.kind == scene::TrackerKind::Centroid) {
     for (std::size_t i = 0; i < tracker.vertices.size(); ++i) {
       const int v = tracker.vertices[i];
       if (v < 0 || v >= nv)
@@ -65,8 +66,15 @@ Trajectory trackerTrajectory(const scene::Tracker& tracker, const std::vector<Ei
   }
   const int frames = animation.range.count();
   Trajectory x(frames, 3);
+  const Trajectory joint = tracker.kind == scene::TrackerKind::Joint
+                               ? gltfJointPath(animation, tracker.joint, where)
+                               : Trajectory();
   for (int t = 0; t < frames; ++t) {
     const Eigen::Affine3d& m = transforms[static_cast<std::size_t>(t)];
+    if (tracker.kind == scene::TrackerKind::Joint) {
+      x.row(t) = (m * joint.row(t).transpose()).transpose();
+      continue;
+    }
     Eigen::Vector3d local = Eigen::Vector3d::Zero();
     if (tracker.kind != scene::TrackerKind::Origin) {
       const Points3d& base = baseCageAt(animation.perVertex, rest, animation.range.first + t);

@@ -9,6 +9,7 @@
 #include "deformer/animation.h"
 #include "deformer/layer.h"
 #include "deformer/per_vertex.h"
+#include "deformer/skinning.h"
 
 namespace squashpose::deformer {
 
@@ -16,7 +17,11 @@ struct Rig::Impl {
   scene::FrameRange range;
   double fps = 24.0;
   Points3d rest;
-  scene::PerVertexAnimation perVertex;
+  /// The shot's animation as compiled: a glTF source's skinned cages are its
+  /// perVertex frames (one per frame of the shot), so base(t) is read one way.
+  scene::Animation shot;
+  /// A glTF shot's blended linear maps, one per frame (skinning.h); empty otherwise.
+  std::vector<LinearMaps> bindMaps;
   std::vector<Eigen::Affine3d> transforms;  ///< one per frame of the shot
   std::vector<CompiledLayer> layers;
   std::vector<Trajectory> trackerPaths;  ///< per layer, world space, one row per frame
@@ -29,6 +34,7 @@ struct Rig::Impl {
   /// instances fall below it, and then their deltas need not be read at all.
   double negligible = 0.0;
 
+  const std::vector<LinearMaps>* bindMapsOrNull() const { return bindMaps.empty() ? nullptr : &bindMaps; }
   int frameIndex(int frame) const {
     return std::clamp(frame, range.first, range.last) - range.first;
   }
@@ -44,7 +50,9 @@ struct Term {
 
 struct Rig::Workspace::Scratch {
   std::vector<Eigen::VectorXd> alpha;  ///< per layer, N
-  std::vector<Term> terms;             ///< capacity: all active instances
+  std::vector<Term> terms;             ///< capacity: all active instances; object space
+  std::vector<Term> bindTerms;         ///< a glTF shot's cage-layer terms, in bind space
+  Points3d bindSum;                    ///< #V by 3, Σ of the bind-space terms
   Points3d local;                      ///< #V by 3, object-local deformed cage
   Points3d world;                      ///< #V by 3, for evaluate()
   Points3d edit;                       ///< #V by 3, an edited lattice delta on the cage
@@ -65,6 +73,8 @@ struct Rig::Workspace::Scratch {
       active += rig.layers[l].active.size();
     }
     if (terms.capacity() < active) terms.reserve(active);
+    if (bindTerms.capacity() < active) bindTerms.reserve(active);
+    if (!rig.bindMaps.empty() && bindSum.rows() != nv) bindSum.resize(nv, 3);
     if (local.rows() != nv) local.resize(nv, 3);
     if (world.rows() != nv) world.resize(nv, 3);
     if (edit.rows() != nv) edit.resize(nv, 3);
@@ -79,6 +89,23 @@ void applyTransform(const Eigen::Affine3d& m, const Eigen::Ref<const Points3d>& 
   const Eigen::Vector3d tr = m.translation();
   for (Eigen::Index v = 0; v < local.rows(); ++v)
     world.row(v).noalias() = (lin * local.row(v).transpose() + tr).transpose();
+}
+
+/// y += Σ terms, four deltas per sweep so the sum is read and written N/4
+/// times instead of N (the deltas dominate the memory traffic).
+void addTerms(double* y, std::size_t n, const std::vector<Term>& terms) {
+  const Term* t = terms.data();
+  std::size_t left = terms.size();
+  for (; left >= 4; left -= 4, t += 4) {
+    const double a0 = t[0].weight, a1 = t[1].weight, a2 = t[2].weight, a3 = t[3].weight;
+    const double *d0 = t[0].delta, *d1 = t[1].delta, *d2 = t[2].delta, *d3 = t[3].delta;
+    for (std::size_t i = 0; i < n; ++i) y[i] += a0 * d0[i] + a1 * d1[i] + a2 * d2[i] + a3 * d3[i];
+  }
+  for (; left > 0; --left, ++t) {
+    const double a = t->weight;
+    const double* d = t->delta;
+    for (std::size_t i = 0; i < n; ++i) y[i] += a * d[i];
+  }
 }
 
 void checkLayerIndex(const Rig& rig, int layer) {
@@ -109,17 +136,25 @@ Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
   if (scene.cage.vertexCount() == 0) throw InputError("cage: has no vertices");
   if (!scene.cage.restPositions.allFinite())
     throw InputError("cage: rest positions contain NaN or infinity");
-  validatePerVertex(anim.perVertex, anim.range, scene.cage.vertexCount());
+  if (anim.gltf.empty()) validatePerVertex(anim.perVertex, anim.range, scene.cage.vertexCount());
 
   Rig rig;
   Impl& r = *rig.impl_;
   r.range = anim.range;
   r.fps = anim.fps;
   r.rest = scene.cage.restPositions;
-  r.perVertex = anim.perVertex;
+  r.shot = anim;
+  if (!anim.gltf.empty()) {
+    if (anim.gltf.character->cage.vertexCount() != scene.cage.vertexCount())
+      throw InputError("cage: the glTF character has " + std::to_string(anim.gltf.character->cage.vertexCount()) +
+                       " vertices, the scene's cage " + std::to_string(scene.cage.vertexCount()));
+    SkinnedShot skinned = skinGltfShot(anim);
+    r.shot.perVertex = {"", r.range.first, std::move(skinned.positions)};
+    r.bindMaps = std::move(skinned.linear);
+  }
   r.zero = Points3d::Zero(r.rest.rows(), 3);
   double magnitude = r.rest.cwiseAbs().maxCoeff();
-  for (const Points3d& p : r.perVertex.positions) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+  for (const Points3d& p : r.shot.perVertex.positions) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
   r.negligible = 1e-15 * std::max(magnitude, 1e-300);
   r.transforms.reserve(static_cast<std::size_t>(r.range.count()));
   for (int f = r.range.first; f <= r.range.last; ++f) {
@@ -128,7 +163,7 @@ Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
       throw InputError("animation.transform: NaN or infinity at frame " + std::to_string(f));
   }
 
-  const LayerContext ctx{anim, r.rest, r.transforms};
+  const LayerContext ctx{r.shot, r.rest, r.transforms, r.bindMapsOrNull()};
   r.layers.reserve(scene.layers.size());
   for (std::size_t l = 0; l < scene.layers.size(); ++l) {
     r.layers.push_back(compileLayer(scene.layers[l], static_cast<int>(l), ctx, nullptr, nullptr));
@@ -153,7 +188,9 @@ void Rig::Impl::recompile(const scene::Scene& scene, int layerIndex, const std::
       scene.animation.fps != fps)
     throw InputError("recompileLayer: the scene's layers, shot or cage changed since the rig "
                      "was compiled; compile it again");
-  const LayerContext ctx{scene.animation, rest, transforms};
+  // A glTF shot's base cages are the compiled ones; otherwise the scene's
+  // animation is read as given (its per-vertex frames are the compiled ones).
+  const LayerContext ctx{bindMaps.empty() ? scene.animation : shot, rest, transforms, bindMapsOrNull()};
   const std::size_t l = static_cast<std::size_t>(layerIndex);
   CompiledLayer fresh = compileLayer(scene.layers[l], layerIndex, ctx, &layers[l], edited);
   const CompiledLayer previous = std::exchange(layers[l], std::move(fresh));
@@ -222,7 +259,7 @@ Eigen::Affine3d Rig::objectTransform(int frame) const {
   return impl_->transforms[static_cast<std::size_t>(impl_->frameIndex(frame))];
 }
 const Points3d& Rig::baseCage(int frame) const {
-  return baseCageAt(impl_->perVertex, impl_->rest, impl_->range.first + impl_->frameIndex(frame));
+  return baseCageAt(impl_->shot.perVertex, impl_->rest, impl_->range.first + impl_->frameIndex(frame));
 }
 const Points3d& Rig::instanceCageDelta(int layer, int i) const {
   const CompiledInstance& ci =
@@ -248,8 +285,11 @@ std::unique_ptr<Rig::Workspace> Rig::makeWorkspace() const {
 void Rig::Workspace::Scratch::gatherTerms(const Impl& r, int fi, const LayerEdit* edited) {
   // α per layer, then one flat list of (α_i, d_i) over all layers: the layers' deltas add.
   terms.clear();
+  bindTerms.clear();
   for (std::size_t l = 0; l < r.layers.size(); ++l) {
     const CompiledLayer& L = r.layers[l];
+    // A cage layer of a glTF shot holds bind-space deltas (docs/design.md §3.5).
+    std::vector<Term>& into = !r.bindMaps.empty() && !L.lattice ? bindTerms : terms;
     if (edited && static_cast<int>(l) == edited->layer) {
       if (!L.enabled) continue;
       // As a compiled Delta instance with α = 1: mapped by the lattice
@@ -262,7 +302,7 @@ void Rig::Workspace::Scratch::gatherTerms(const Impl& r, int fi, const LayerEdit
       const std::size_t n = static_cast<std::size_t>(r.rest.size());
       double maxAbs = 0.0;
       for (std::size_t i = 0; i < n; ++i) maxAbs = std::max(maxAbs, std::abs(delta[i]));
-      if (maxAbs > r.negligible) terms.push_back({1.0, delta});
+      if (maxAbs > r.negligible) into.push_back({1.0, delta});
       continue;
     }
     if (edited && !edited->otherLayers) continue;
@@ -271,32 +311,27 @@ void Rig::Workspace::Scratch::gatherTerms(const Impl& r, int fi, const LayerEdit
     for (int k : L.active) {
       const CompiledInstance& ci = L.instances[static_cast<std::size_t>(k)];
       const double a = alpha[l][k];
-      if (std::abs(a) * ci.maxAbs > r.negligible) terms.push_back({a, ci.cageDelta->data()});
+      if (std::abs(a) * ci.maxAbs > r.negligible) into.push_back({a, ci.cageDelta->data()});
     }
   }
 }
 
 void Rig::Workspace::Scratch::compose(const Impl& r, int fi, Eigen::Ref<Points3d> worldCage) {
-  // local = base + Σ α_i d_i, four deltas per sweep so the sum is read and
-  // written N/4 times instead of N (the deltas dominate the memory traffic).
-  const Points3d& base = baseCageAt(r.perVertex, r.rest, r.range.first + fi);
+  const Points3d& base = baseCageAt(r.shot.perVertex, r.rest, r.range.first + fi);
   const std::size_t n = static_cast<std::size_t>(base.size());
-  double* y = local.data();
-  const double* b = base.data();
-  const Term* t = terms.data();
-  std::size_t left = terms.size();
-  std::copy(b, b + n, y);
-  for (; left >= 4; left -= 4, t += 4) {
-    const double a0 = t[0].weight, a1 = t[1].weight, a2 = t[2].weight, a3 = t[3].weight;
-    const double *d0 = t[0].delta, *d1 = t[1].delta, *d2 = t[2].delta, *d3 = t[3].delta;
-    for (std::size_t i = 0; i < n; ++i) y[i] += a0 * d0[i] + a1 * d1[i] + a2 * d2[i] + a3 * d3[i];
+  std::copy(base.data(), base.data() + n, local.data());
+  addTerms(local.data(), n, terms);
+  if (!bindTerms.empty()) {
+    // Bind-space deltas ride the bones: each vertex's sum through its blended map at this frame.
+    bindSum.setZero();
+    addTerms(bindSum.data(), n, bindTerms);
+    const LinearMaps& maps = r.bindMaps[static_cast<std::size_t>(fi)];
+    for (Eigen::Index v = 0; v < local.rows(); ++v)
+      local.row(v).noalias() +=
+          (Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(maps.row(v).data()) *
+           bindSum.row(v).transpose())
+              .transpose();
   }
-  for (; left > 0; --left, ++t) {
-    const double a = t->weight;
-    const double* d = t->delta;
-    for (std::size_t i = 0; i < n; ++i) y[i] += a * d[i];
-  }
-
   applyTransform(r.transforms[static_cast<std::size_t>(fi)], local, worldCage);  // world space
 }
 
@@ -341,10 +376,6 @@ void Rig::Impl::addEditorData(const scene::Layer& layer, std::size_t l, const Co
   if (trackerPaths.size() <= l) trackerPaths.resize(l + 1);
   if (carrierZeros.size() <= l) carrierZeros.resize(l + 1);
   carrierZeros[l] = L.lattice ? Points3d::Zero(L.lattice->pointCount(), 3) : zero;
-  scene::Animation shot;
-  shot.range = range;
-  shot.fps = fps;
-  shot.perVertex = perVertex;
   try {
     trackerPaths[l] = trackerTrajectory(layer.poseSpace.tracker, transforms, shot, rest, layer.name);
   } catch (const InputError&) {
@@ -361,7 +392,12 @@ bool Rig::layerEnabled(int layer) const {
   return impl_->layers[static_cast<std::size_t>(layer)].enabled;
 }
 const Points3d& Rig::restCage() const { return impl_->rest; }
-bool Rig::hasPerVertexAnimation() const { return !impl_->perVertex.empty(); }
+bool Rig::hasPerVertexAnimation() const { return !impl_->shot.perVertex.empty(); }
+bool Rig::hasBindSpace() const { return !impl_->bindMaps.empty(); }
+const LinearMaps& Rig::bindMaps(int frame) const {
+  assert(hasBindSpace());
+  return impl_->bindMaps[static_cast<std::size_t>(impl_->frameIndex(frame))];
+}
 
 int Rig::carrierPointCount(int layer) const {
   const Lattice* lat = lattice(layer);
@@ -382,7 +418,7 @@ const Points3d& Rig::instanceCarrierDelta(int layer, int i) const {
 
 Points3d Rig::carrierDeltaOf(int layer, const scene::PoseInstance& instance) const {
   assert(instance.kind == scene::InstanceShape::Null || instance.shape.rows() == carrierPointCount(layer));
-  return carrierDeltaOfInstance(instance, lattice(layer), impl_->perVertex, impl_->rest);
+  return carrierDeltaOfInstance(instance, lattice(layer), impl_->shot.perVertex, impl_->rest, impl_->bindMapsOrNull());
 }
 
 void Rig::layerCarrierDelta(int layer, int frame, Workspace& workspace, Eigen::Ref<Points3d> out) const {

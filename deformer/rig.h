@@ -23,6 +23,7 @@
 #include "deformer/diagnostics.h"
 #include "deformer/lattice.h"
 #include "deformer/pose_features.h"
+#include "deformer/skinning.h"
 #include "scene/scene.h"
 
 namespace squashpose::deformer {
@@ -141,8 +142,17 @@ class Rig {
   const std::string& layerName(int layer) const;  ///< the scene layer's name
   bool layerEnabled(int layer) const;             ///< a disabled layer adds nothing
   const Points3d& restCage() const;               ///< #V by 3
-  /// True when base(t) is the shot's per-vertex frame, not the rest cage.
+  /// True when base(t) is the shot's per-vertex frame, not the rest cage
+  /// (per-vertex files, or a glTF source's skinned cages).
   bool hasPerVertexAnimation() const;
+  /// True for a glTF shot: its cage layers' deltas (instanceCageDelta,
+  /// instanceCarrierDelta, carrierDeltaOf, an edit's carrierDelta) are in bind
+  /// space, and a frame adds vertex v's delta through bindMaps(frame) row v.
+  /// Lattice layers stay in object space (added to the skinned cage as they are).
+  bool hasBindSpace() const;
+  /// Per vertex, the linear part of its blended skinning matrix at `frame`
+  /// (row-major 3×3 per row; skinning.h). Only with hasBindSpace().
+  const LinearMaps& bindMaps(int frame) const;
   /// The layer's carrier degrees of freedom: its lattice points, or #V.
   /// A disabled lattice layer has its lattice too (when its spec builds), so
   /// that it can be sculpted before it is switched on.

@@ -31,11 +31,12 @@ inline constexpr std::array<Named<WeightMode>, 3> kWeightModeNames = {{
 }};
 inline std::string weightModeName(WeightMode mode) { return std::string(nameOf(kWeightModeNames, mode)); }
 
-/// How a tracker is written: "origin", {"vertex": N} or {"centroid": [N, ...]}.
-inline constexpr std::array<Named<TrackerKind>, 3> kTrackerNames = {{
+/// How a tracker is written: "origin", {"vertex": N}, {"centroid": [N, ...]} or {"joint": "NAME"}.
+inline constexpr std::array<Named<TrackerKind>, 4> kTrackerNames = {{
     {"origin", TrackerKind::Origin},
     {"vertex", TrackerKind::Vertex},
     {"centroid", TrackerKind::Centroid},
+    {"joint", TrackerKind::Joint},
 }};
 
 /// The named normalisations; Explicit is written as an array of scales instead.

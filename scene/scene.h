@@ -7,11 +7,13 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "cage/cage.h"
+#include "cage/gltf.h"
 
 namespace squashpose::scene {
 
@@ -74,6 +76,20 @@ struct PerVertexAnimation {
   bool empty() const { return positions.empty(); }
 };
 
+/// A character's clip from the glTF file the scene's cage is: the skinned,
+/// node-animated and morphed mesh per frame is the object-local base cage of
+/// that frame (docs/design.md §3.1). Frame f samples the clip at
+/// (f − first frame of the shot) / fps seconds.
+struct GltfSource {
+  std::string mesh;  ///< the scene's "mesh": a mesh name (or index); "" = the first skinned mesh
+  std::string clip;  ///< animation "clip": a clip name (or index when unnamed); "" = the rest pose
+  /// The clip the layers' pose-space scales are measured on ("scalesClip"); ""
+  /// = `clip`. Set when instances sculpted on one clip are seen on another.
+  std::string scalesClip;
+  std::shared_ptr<const cage::GltfCharacter> character;  ///< loaded with the cage; null: not a glTF cage
+  bool empty() const { return character == nullptr; }
+};
+
 struct FrameRange {
   int first = 1;  ///< inclusive
   int last = 1;   ///< inclusive
@@ -90,6 +106,7 @@ struct Animation {
   FrameRange range;           ///< the shot's frames
   TransformTrack transform;   ///< object transform (may be empty)
   PerVertexAnimation perVertex;                  ///< may be empty
+  GltfSource gltf;                               ///< empty unless the cage is a glTF file
   std::map<std::string, ScalarCurve> channels;   ///< custom scalar channels ("exhale")
 };
 
@@ -99,11 +116,13 @@ enum class TrackerKind {
   Origin,    ///< the object's origin, M(t)·0
   Vertex,    ///< one cage vertex, in world space
   Centroid,  ///< the centroid of a vertex set, in world space
+  Joint,     ///< a glTF joint's world position (its node's origin), M(t) applied
 };
 
 struct Tracker {
   TrackerKind kind = TrackerKind::Origin;
   std::vector<int> vertices;  ///< Vertex: exactly one; Centroid: one or more
+  std::string joint;          ///< Joint: the joint node's name
 };
 
 enum class FeatureKind { Position, Velocity, Acceleration, Speed, Direction, Channel };

@@ -6,8 +6,8 @@ namespace squashpose::scene {
 
 const std::vector<SceneKeyPlace>& sceneKeyPlaces() {
   static const std::vector<SceneKeyPlace> places = {
-      {"", {"squashpose", "cage", "scheme", "animation", "layers", "output"}},
-      {"animation", {"fps", "frames", "transform", "vertices", "channels"}},
+      {"", {"squashpose", "cage", "mesh", "scheme", "animation", "layers", "output"}},
+      {"animation", {"fps", "frames", "clip", "scalesClip", "transform", "vertices", "channels"}},
       {"animation.transform", {"interpolation", "keys"}},
       {"animation.transform.keys[]", {"frame", "translate", "rotate", "quaternion", "scale"}},
       {"animation.vertices", {"pattern", "first"}},
@@ -15,7 +15,7 @@ const std::vector<SceneKeyPlace>& sceneKeyPlaces() {
       {"animation.channels.*.keys[]", {"frame", "value", "in", "out"}},
       {"layers[]", {"name", "enabled", "pose", "sigma", "lambda", "weights", "carrier", "instances"}},
       {"layers[].pose", {"tracker", "features", "normalise"}},
-      {"layers[].pose.tracker", {"vertex", "centroid"}},
+      {"layers[].pose.tracker", {"vertex", "centroid", "joint"}},
       {"layers[].pose.features[]", {"type", "mask", "name"}},
       {"layers[].carrier", {"lattice"}},
       {"layers[].carrier.lattice", {"points", "padding", "basis"}},

@@ -24,6 +24,8 @@ void SceneReader::readAnimation(const Json& v, const std::string& path) {
       else r_.problem(childPath(path, "fps"), "must be > 0, got " + describeJson(v["fps"]));
     }
   if (v.contains("frames")) readFrames(v["frames"], childPath(path, "frames"));
+  if (v.contains("clip")) readClip(v["clip"], "clip", a.gltf.clip);
+  if (v.contains("scalesClip")) readClip(v["scalesClip"], "scalesClip", a.gltf.scalesClip);
   if (v.contains("transform")) readTransform(v["transform"], childPath(path, "transform"));
   if (v.contains("channels")) readChannels(v["channels"], childPath(path, "channels"));
   if (v.contains("vertices")) readVertices(v["vertices"], childPath(path, "vertices"));
@@ -176,6 +178,27 @@ void SceneReader::readVertices(const Json& v, const std::string& path) {
     return;
   }
   vertices_ = path;
+}
+
+/// animation.clip / scalesClip: a clip of the glTF cage, by name (or index).
+void SceneReader::readClip(const Json& v, const std::string& key, std::string& clip) {
+  const std::string path = childPath("animation", key);
+  const auto name = r_.string(v, path);
+  if (!name) return;
+  const auto& character = scene_.animation.gltf.character;
+  if (cageLoaded_ && !character) {
+    r_.problem(path, "a clip needs a glTF cage (the cage is " + scene_.cagePath + ")");
+    return;
+  }
+  if (character) {
+    try {
+      (void)cage::findGltfClip(*character, *name);
+    } catch (const InputError& e) {
+      r_.problem(path, e.what());
+      return;
+    }
+  }
+  clip = *name;
 }
 
 // Runs after the whole animation is read: the frame range decides which files.

@@ -41,22 +41,24 @@ void SceneReader::readPose(const Json& v, const std::string& path, PoseSpaceSpec
 void SceneReader::readTracker(const Json& v, const std::string& path, Tracker& t) {
   if (v.is_string()) {
     if (valueNamed(kTrackerNames, v.get<std::string>()) == TrackerKind::Origin) return;
-    r_.problem(path, "expected \"origin\", {\"vertex\": N} or {\"centroid\": [N, ...]}, got " +
+    r_.problem(path, "expected \"origin\", {\"vertex\": N}, {\"centroid\": [N, ...]} or {\"joint\": \"NAME\"}, got " +
                          describeJson(v) +
                          (didYouMean(v.get<std::string>(), {"origin"}) ? " (did you mean \"origin\"?)" : ""));
     return;
   }
   if (!v.is_object()) {
-    r_.problem(path, "expected \"origin\", {\"vertex\": N} or {\"centroid\": [N, ...]}, got " +
+    r_.problem(path, "expected \"origin\", {\"vertex\": N}, {\"centroid\": [N, ...]} or {\"joint\": \"NAME\"}, got " +
                          describeJson(v));
     return;
   }
   if (!r_.object(v, path, sceneKeys("layers[].pose.tracker"))) return;
   if (v.size() != 1) {
-    r_.problem(path, "give exactly one of \"vertex\" or \"centroid\"");
+    r_.problem(path, "give exactly one of \"vertex\", \"centroid\" or \"joint\"");
     return;
   }
-  if (v.contains("vertex")) {
+  if (v.contains("joint")) {
+    readJointTracker(v["joint"], childPath(path, "joint"), t);
+  } else if (v.contains("vertex")) {
     const auto i = r_.integer(v["vertex"], childPath(path, "vertex"));
     if (!i || !checkVertex(*i, childPath(path, "vertex"))) return;
     t.kind = TrackerKind::Vertex;
@@ -78,6 +80,26 @@ void SceneReader::readTracker(const Json& v, const std::string& path, Tracker& t
     t.kind = TrackerKind::Centroid;
     t.vertices = vertices;
   }
+}
+
+void SceneReader::readJointTracker(const Json& v, const std::string& path, Tracker& t) {
+  const auto name = r_.string(v, path);
+  if (!name) return;
+  const auto& character = scene_.animation.gltf.character;
+  if (cageLoaded_ && !character) {
+    r_.problem(path, "a joint tracker needs a glTF cage (the cage is " + scene_.cagePath + ")");
+    return;
+  }
+  if (character && character->jointNamed(*name) < 0) {
+    std::vector<std::string> joints;
+    for (int node : character->jointNodes) joints.push_back(character->nodes[static_cast<std::size_t>(node)].name);
+    const auto hint = didYouMean(*name, joints);
+    r_.problem(path, "no joint named \"" + *name + "\" in the skin of " + scene_.cagePath +
+                         (hint ? " (did you mean \"" + *hint + "\"?)" : ""));
+    return;
+  }
+  t.kind = TrackerKind::Joint;
+  t.joint = *name;
 }
 
 bool SceneReader::checkVertex(int i, const std::string& path) {

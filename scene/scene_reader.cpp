@@ -6,6 +6,7 @@
 #include "base/error.h"
 #include "base/file_io.h"
 #include "cage/cage_io.h"
+#include "cage/gltf.h"
 #include "scene/scene_io.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_reader.h"
@@ -24,6 +25,8 @@ void SceneReader::read(const Json& doc) {
                                    " (this build reads version " +
                                    std::to_string(kSceneVersion) + ")");
   if (doc.contains("scheme")) scene_.schemeOverride = r_.choice(doc["scheme"], "scheme", cage::kSchemeNames);
+  if (doc.contains("mesh"))
+    if (const auto mesh = r_.string(doc["mesh"], "mesh")) scene_.animation.gltf.mesh = *mesh;
   if (doc.contains("cage")) readCage(doc["cage"]);
   if (doc.contains("animation")) readAnimation(doc["animation"], "animation");
   if (doc.contains("layers") && r_.array(doc["layers"], "layers")) {
@@ -61,8 +64,16 @@ void SceneReader::readCage(const Json& v) {
   if (file.empty()) return;
   try {
     cage::LoadReport report;  // non-fatal findings are the viewer's and inspect's to show
-    scene_.cage = cage::loadCage(file, scene_.schemeOverride.value_or(cage::Scheme::CatmullClark),
-                                 &report);
+    const cage::Scheme scheme = scene_.schemeOverride.value_or(cage::Scheme::CatmullClark);
+    if (cage::isGltfPath(file)) {
+      auto character = std::make_shared<cage::GltfCharacter>(
+          cage::loadGltf(file, {scene_.animation.gltf.mesh, scheme}, &report));
+      scene_.cage = character->cage;
+      scene_.animation.gltf.character = std::move(character);
+    } else {
+      if (!scene_.animation.gltf.mesh.empty()) r_.problem("mesh", "a mesh is chosen only in a glTF cage");
+      scene_.cage = cage::loadCage(file, scheme, &report);
+    }
     cageLoaded_ = true;
   } catch (const InputError& e) {
     r_.problem("cage", e.what());

@@ -41,6 +41,7 @@ class SceneReader {
   void readCurve(const Json& v, const std::string& path, ScalarCurve& c);
   void readVertices(const Json& v, const std::string& path);
   void loadVertices();
+  void readClip(const Json& v, const std::string& key, std::string& clip);
 
   // layers and carriers (scene_read_layers.cpp)
   void readLayer(const Json& v, const std::string& path);
@@ -49,6 +50,7 @@ class SceneReader {
   // pose space (scene_read_pose.cpp)
   void readPose(const Json& v, const std::string& path, PoseSpaceSpec& pose);
   void readTracker(const Json& v, const std::string& path, Tracker& t);
+  void readJointTracker(const Json& v, const std::string& path, Tracker& t);
   bool checkVertex(int i, const std::string& path);
   bool readFeature(const Json& v, const std::string& path, Feature& f);
   void readNormalise(const Json& v, const std::string& path, PoseSpaceSpec& pose,

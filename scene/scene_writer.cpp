@@ -79,6 +79,8 @@ Json curveJson(const ScalarCurve& c) {
 
 Json animationJson(const Animation& a, const Rebase& rebase) {
   Json out = {{"fps", a.fps}, {"frames", Json::array({a.range.first, a.range.last})}};
+  if (!a.gltf.clip.empty()) out["clip"] = a.gltf.clip;
+  if (!a.gltf.scalesClip.empty()) out["scalesClip"] = a.gltf.scalesClip;
   if (!a.transform.keys.empty()) {
     Json keys = Json::array();
     for (const TransformKey& k : a.transform.keys) {
@@ -116,6 +118,7 @@ Json poseJson(const PoseSpaceSpec& p) {
     case TrackerKind::Centroid:
       tracker = {{named(nameOf(kTrackerNames, TrackerKind::Centroid)), p.tracker.vertices}};
       break;
+    case TrackerKind::Joint: tracker = {{named(nameOf(kTrackerNames, TrackerKind::Joint)), p.tracker.joint}}; break;
   }
   Json features = Json::array();
   for (const Feature& f : p.features) {
@@ -185,6 +188,7 @@ Json layerJson(const Layer& l, int layerIndex, const Rebase& rebase,
 std::string sceneText(const Scene& scene, const Rebase& rebase,
                       const std::map<std::pair<int, int>, std::string>& newFiles) {
   Json doc = {{"squashpose", 1}, {"cage", rebase(scene.cagePath)}};
+  if (!scene.animation.gltf.mesh.empty()) doc["mesh"] = scene.animation.gltf.mesh;
   if (scene.schemeOverride) doc["scheme"] = named(cage::schemeName(*scene.schemeOverride));
   doc["animation"] = animationJson(scene.animation, rebase);
   Json layers = Json::array();

@@ -5,6 +5,7 @@
 
 #include "base/error.h"
 #include "cage/cage_io.h"
+#include "cage/gltf.h"
 
 namespace squashpose::scene {
 
@@ -30,6 +31,39 @@ Feature axisFeature(FeatureKind kind, int axis) {
   return f;
 }
 
+/// The joint a character's starter layer tracks: the first of the skin that
+/// the clip translates (the hips carry the body's motion), else the first.
+std::string starterJoint(const cage::GltfCharacter& c, int clip) {
+  if (clip >= 0)
+    for (int node : c.jointNodes)
+      for (const cage::GltfChannel& ch : c.clips[static_cast<std::size_t>(clip)].channels)
+        if (ch.node == node && ch.path == cage::GltfChannelPath::Translation)
+          return c.nodes[static_cast<std::size_t>(node)].name;
+  return c.nodes[static_cast<std::size_t>(c.jointNodes.front())].name;
+}
+
+/// A glTF cage: the mesh, its clip and the range the clip spans.
+void useGltf(Scene& scene, const std::string& cagePath, const StarterOptions& options) {
+  auto character = std::make_shared<cage::GltfCharacter>(cage::loadGltf(cagePath, {options.mesh}));
+  scene.cage = character->cage;
+  GltfSource& gltf = scene.animation.gltf;
+  gltf.mesh = options.mesh.empty() ? (character->meshName.empty() ? std::to_string(character->meshIndex)
+                                                                 : character->meshName)
+                                   : options.mesh;
+  int clip = -1;
+  if (!options.clip.empty()) clip = cage::findGltfClip(*character, options.clip);
+  else if (!character->clips.empty()) clip = 0;
+  if (clip >= 0) gltf.clip = cage::gltfClipLabel(*character, clip);
+  if (!options.frames && clip >= 0)
+    scene.animation.range = {1, 1 + static_cast<int>(std::lround(
+                                        character->clips[static_cast<std::size_t>(clip)].duration * options.fps))};
+  if (character->skinned && !scene.layers.empty()) {
+    scene.layers[0].poseSpace.tracker.kind = TrackerKind::Joint;
+    scene.layers[0].poseSpace.tracker.joint = starterJoint(*character, clip);
+  }
+  gltf.character = std::move(character);
+}
+
 }  // namespace
 
 Layer makeStarterLayer(const std::string& name) {
@@ -48,17 +82,22 @@ Scene makeStarterScene(const std::string& cagePath, const std::string& scenePath
                        const StarterOptions& options) {
   if (!(options.fps > 0) || !std::isfinite(options.fps))
     throw InputError("fps must be a finite number > 0");
-  if (options.frames.first > options.frames.last)
-    throw InputError("the frame range " + std::to_string(options.frames.first) + ":" +
-                     std::to_string(options.frames.last) + " starts after it ends");
+  if (options.frames && options.frames->first > options.frames->last)
+    throw InputError("the frame range " + std::to_string(options.frames->first) + ":" +
+                     std::to_string(options.frames->last) + " starts after it ends");
   Scene scene;
   scene.path = scenePath;
-  scene.cage = cage::loadCage(cagePath);
   scene.cagePath = cageReference(cagePath, scenePath);
   scene.animation.fps = options.fps;
-  scene.animation.range = options.frames;
-
+  scene.animation.range = options.frames.value_or(FrameRange{1, 48});
   scene.layers.push_back(makeStarterLayer(options.layerName));
+  if (cage::isGltfPath(cagePath)) {
+    useGltf(scene, cagePath, options);
+  } else {
+    if (!options.mesh.empty() || !options.clip.empty())
+      throw InputError(cagePath + ": a mesh and a clip are chosen only in a glTF file");
+    scene.cage = cage::loadCage(cagePath);
+  }
   return scene;
 }
 

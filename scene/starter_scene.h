@@ -3,6 +3,7 @@
 // viewer's File ▸ New from cage opens. Valid as it stands (inspect and bake
 // accept it), with the pose space the paper's bouncing ball uses, so the
 // artist's next step is animating and sculpting, not writing JSON.
+#include <optional>
 #include <string>
 
 #include "scene/scene.h"
@@ -11,8 +12,12 @@ namespace squashpose::scene {
 
 struct StarterOptions {
   double fps = 24.0;             ///< frames per second; default 24
-  FrameRange frames = {1, 48};   ///< the shot; default 1..48 (two seconds at 24 fps)
+  /// The shot; default 1..48 (two seconds at 24 fps), or for a glTF cage with
+  /// a clip every frame the clip spans: 1 .. 1 + round(duration × fps).
+  std::optional<FrameRange> frames;
   std::string layerName = "squash-stretch";  ///< the one layer's name
+  std::string mesh;  ///< glTF only: the mesh ("" = the first skinned mesh)
+  std::string clip;  ///< glTF only: the clip ("" = the file's first clip, if it has any)
 };
 
 /// A layer with the starter pose space: the object's origin tracked for height
@@ -21,13 +26,16 @@ struct StarterOptions {
 /// scene's layer is, and what the viewer adds as a new layer.
 Layer makeStarterLayer(const std::string& name);
 
-/// A scene for the cage file `cagePath` (loaded here, OBJ/OFF/PLY), to be saved
+/// A scene for the cage file `cagePath` (loaded here, OBJ/OFF/PLY or glTF), to be saved
 /// as `scenePath`: the cage referenced relative to the scene's folder, an
 /// unanimated shot of `options.frames`, and one enabled cage layer whose pose
 /// space tracks the object's origin with the paper's three features — height
 /// (position y), vertical direction (direction y) and speed — normalised by
-/// standard deviation, σ left to the suggestion, no instances yet. Throws
-/// InputError for a bad cage, fps or frame range.
+/// standard deviation, σ left to the suggestion, no instances yet. A glTF cage
+/// (.gltf, .glb) is its mesh welded, animated by its clip; the tracker is then
+/// the first joint of the skin the clip moves by translation (a character's
+/// hips), or the skin's first joint. Throws InputError for a bad cage, mesh,
+/// clip, fps or frame range.
 Scene makeStarterScene(const std::string& cagePath, const std::string& scenePath,
                        const StarterOptions& options = {});
 

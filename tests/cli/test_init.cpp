@@ -133,3 +133,42 @@ TEST(Init, BadInputExits2AndWritesNothing) {
 
 }  // namespace
 }  // namespace squashpose
+
+namespace squashpose {
+namespace {
+
+// A glTF character: the welded mesh, the clip over the frames it spans, the
+// hips as tracker; inspect and a bake accept it as it stands.
+TEST(Init, AGltfCharacterGivesItsClipsSceneAndBadNamesAreRefused) {
+  ScratchFolder dir("init_gltf");
+  const fs::path fox = kSource / "tests" / "data" / "gltf-samples" / "Fox" / "Fox.gltf";
+  const auto init = runSquashpose({"init", fox.string(), "--clip", "Walk", "-o", "fox.json"}, dir.path());
+  ASSERT_EQ(init.exitCode, 0) << init.err;
+  EXPECT_NE(init.out.find("290 cage vertices, frames 1..18"), std::string::npos) << init.out;  // 0.708 s at 24 fps
+  const scene::Scene scene = scene::loadScene((dir / "fox.json").string());
+  EXPECT_EQ(scene.animation.gltf.mesh, "fox1");
+  EXPECT_EQ(scene.animation.gltf.clip, "Walk");
+  EXPECT_EQ(scene.layers[0].poseSpace.tracker.kind, scene::TrackerKind::Joint);
+  EXPECT_EQ(scene.layers[0].poseSpace.tracker.joint, "b_Hip_01");
+  const auto inspect = runSquashpose({"inspect", "fox.json"}, dir.path());
+  EXPECT_EQ(inspect.exitCode, 0) << inspect.err;
+  EXPECT_NE(inspect.out.find("joint b_Hip_01"), std::string::npos) << inspect.out;
+  const auto baked =
+      runSquashpose({"bake", "fox.json", "-o", "out", "--formats", "csv,obj", "--frames", "1:2", "--level", "1"},
+                    dir.path());
+  EXPECT_EQ(baked.exitCode, 0) << baked.err;
+
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--clip", "Trot"}, std::vector<std::string>{"--mesh", "cat"}}) {
+    std::vector<std::string> args = {"init", fox.string(), "-o", "bad.json"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const auto refused = runSquashpose(args, dir.path());
+    EXPECT_EQ(refused.exitCode, 2);
+    EXPECT_EQ(refused.err.rfind("squashpose: error: " + fox.string() + ": ", 0), 0u) << refused.err;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+    EXPECT_FALSE(fs::exists(dir / "bad.json"));
+  }
+}
+
+}  // namespace
+}  // namespace squashpose

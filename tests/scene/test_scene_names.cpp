@@ -42,7 +42,7 @@ std::string documentedChoices(const std::array<Row, N>& table) {
 TEST(SceneNames, EveryValueHasExactlyOneName) {
   expectOneNamePerValue(cage::kSchemeNames, 3);
   expectOneNamePerValue(kInterpolationNames, 5);
-  expectOneNamePerValue(kTrackerNames, 3);
+  expectOneNamePerValue(kTrackerNames, 4);
   expectOneNamePerValue(kNormalisationNames, 2);  // Explicit is written as an array
   expectOneNamePerValue(kCarrierNames, 2);
   expectOneNamePerValue(kLatticeBasisNames, 2);
@@ -61,7 +61,7 @@ TEST(SceneNames, TheFormatPageListsEachTable) {
   std::string formats;
   for (std::string_view f : kOutputFormatNames) formats += (formats.empty() ? "`\"" : ", `\"") + std::string(f) + "\"`";
   EXPECT_NE(kDoc.find("array of distinct " + formats + " |"), std::string::npos) << formats;
-  EXPECT_NE(kDoc.find("| `\"origin\"` \\| `{\"vertex\": N}` \\| `{\"centroid\": [N, ...]}` |"),
+  EXPECT_NE(kDoc.find("| `\"origin\"` \\| `{\"vertex\": N}` \\| `{\"centroid\": [N, ...]}` \\| `{\"joint\": \"NAME\"}` |"),
             std::string::npos);
   for (const auto& row : kInstanceShapeNames)
     EXPECT_NE(kDoc.find("| `" + std::string(row.name) + "` |"), std::string::npos) << row.name;
