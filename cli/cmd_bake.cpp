@@ -13,6 +13,7 @@
 #include "cli/command.h"
 #include "cli/flag_errors.h"
 #include "bake/bake.h"
+#include "scene/scene_edits.h"
 #include "scene/scene_io.h"
 
 namespace squashpose::cli {
@@ -83,6 +84,8 @@ int runBake(Args args) {
   parser.positional("SCENE", "the scene file (JSON)")
       .option("--output", "DIR", "folder for the files, created if missing (default .)", "-o")
       .option("--frames", "A:B", "frames to bake, inside the shot (default the whole shot)")
+      .option("--clip", "NAME", "glTF scenes: bake another clip of the skeleton with the same instances\n"
+                                "(their poses and scales from the clip they were sculpted on)")
       .option("--level", "L", "refinement level 0..6 (default the scene's)")
       .flag("--limit", "limit surface positions and normals")
       .flag("--no-limit", "the level-L vertices instead of the limit surface")
@@ -112,7 +115,12 @@ int runBake(Args args) {
   options.threads = parser.intValue(parsed, "--threads", 2, 1, 64);
   const bool quiet = parsed.has("--quiet");
 
-  const scene::Scene scene = scene::loadScene(parsed.positional[0]);
+  scene::Scene scene = scene::loadScene(parsed.positional[0]);
+  if (const auto clip = parsed.value("--clip")) try {
+      scene::showGltfClip(scene, *clip);
+    } catch (const InputError& e) {
+      throw InputError("--clip " + *clip + ": " + e.what());
+    }
   ProgressBar bar;
   if (!quiet && isatty(STDERR_FILENO))
     options.progress = [&bar](const bake::BakeProgress& p) { bar.update(p); };

@@ -30,11 +30,30 @@ void checkRbfParameters(const scene::Layer& layer, const std::string& where) {
 
 void compilePoseSpace(const scene::Layer& layer, const LayerContext& ctx, const std::string& where,
                       CompiledLayer& out) {
+  if (ctx.sculpted) {
+    // Instances from another clip: its poses and scales, this shot's poses divided by the same scales.
+    const LayerContext& on = *ctx.sculpted;
+    PoseTrack sculpted = computePoseTrack(layer.poseSpace, on.transforms, on.animation, on.rest, where);
+    scene::PoseSpaceSpec fixed = layer.poseSpace;
+    fixed.normalisation = scene::Normalisation::Explicit;
+    fixed.scales.assign(sculpted.scales.data(), sculpted.scales.data() + sculpted.scales.size());
+    PoseTrack track = computePoseTrack(fixed, ctx.transforms, ctx.animation, ctx.rest, where);
+    out.info.dimensionNames = std::move(track.names);
+    out.info.scales = track.scales;
+    out.raw = std::move(track.raw);
+    out.normalised = std::move(track.normalised);
+    out.instancePoses = std::move(sculpted.normalised);
+    out.instanceFirstFrame = on.animation.range.first;
+    out.diagnostics.warnings = std::move(sculpted.warnings);
+    return;
+  }
   PoseTrack track = computePoseTrack(layer.poseSpace, ctx.transforms, ctx.animation, ctx.rest, where);
   out.info.dimensionNames = std::move(track.names);
   out.info.scales = track.scales;
   out.raw = std::move(track.raw);
   out.normalised = std::move(track.normalised);
+  out.instancePoses = out.normalised;
+  out.instanceFirstFrame = ctx.animation.range.first;
   out.diagnostics.warnings = std::move(track.warnings);
 }
 
@@ -92,7 +111,7 @@ struct GatheredInstances {
 GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext& ctx,
                                   const std::string& where, InstanceReuse& reuse,
                                   CompiledLayer& out) {
-  const scene::FrameRange range = ctx.animation.range;
+  const scene::FrameRange range = ctx.instances().animation.range;
   const Eigen::Index dofs = out.lattice ? out.lattice->pointCount() : ctx.rest.rows();
   const char* dofWhat = out.lattice ? "lattice points" : "cage vertices";
   GatheredInstances g;
@@ -123,8 +142,9 @@ GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext&
       // shape again would cost more than the whole edit.
       if (from < 0 && !inst.shape.allFinite())
         throw InputError(iwhere + ": shape contains NaN or infinity");
-      if (from < 0 && ctx.bindMaps && !out.lattice) {
-        const std::string refusal = bindSpaceRefusal(inst, ctx.animation.perVertex, *ctx.bindMaps);
+      if (from < 0 && ctx.instances().bindMaps && !out.lattice) {
+        const std::string refusal =
+            bindSpaceRefusal(inst, ctx.instances().animation.perVertex, *ctx.instances().bindMaps);
         if (!refusal.empty()) throw InputError(iwhere + ": " + refusal);
       }
     }
@@ -137,13 +157,12 @@ GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext&
 
 /// The RBF over the instances' normalised poses, σ as given or suggested, and
 /// the warnings its numbers call for.
-void solveRbf(const scene::Layer& layer, const LayerContext& ctx, const std::string& where,
+void solveRbf(const scene::Layer& layer, const LayerContext&, const std::string& where,
               const std::vector<RbfLabel>& labels, CompiledLayer& out) {
   const Eigen::Index n = static_cast<Eigen::Index>(out.instances.size());
   Eigen::MatrixXd poses(n, out.normalised.cols());
   for (Eigen::Index k = 0; k < n; ++k)
-    poses.row(k) = out.normalised.row(out.instances[static_cast<std::size_t>(k)].frame -
-                                      ctx.animation.range.first);
+    poses.row(k) = out.instancePoses.row(out.instances[static_cast<std::size_t>(k)].frame - out.instanceFirstFrame);
 
   LayerDiagnostics& diag = out.diagnostics;
   diag.suggestedSigma = suggestSigma(poses);
@@ -195,7 +214,8 @@ void compileDeltas(const scene::Layer& layer, const LayerContext& ctx, const Com
     }
     if (!ci.carrierDelta)
       ci.carrierDelta = std::make_shared<const Points3d>(
-          carrierDeltaOfInstance(inst, out.lattice.get(), ctx.animation.perVertex, ctx.rest, ctx.bindMaps));
+          carrierDeltaOfInstance(inst, out.lattice.get(), ctx.instances().animation.perVertex, ctx.rest,
+                                 ctx.instances().bindMaps));
     if (!ci.cageDelta) {
       ci.maxAbs = -1;  // computed below
       // A lattice delta maps onto the cage through the rest-cage weights; with

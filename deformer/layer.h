@@ -40,6 +40,10 @@ struct CompiledLayer {
   PoseSpaceInfo info;
   PoseTable raw;         ///< frames by D
   PoseTable normalised;  ///< frames by D
+  /// The normalised poses of the shot the instances were sculpted on (frames
+  /// by D; the same as `normalised` unless they come from another clip).
+  PoseTable instancePoses;
+  int instanceFirstFrame = 0;  ///< the frame of instancePoses' first row
   std::vector<CompiledInstance> instances;  ///< enabled instances, scene order
   std::vector<int> active;                  ///< instances with a delta (not Null)
   GaussianRbf rbf;
@@ -61,6 +65,11 @@ struct LayerContext {
   /// A glTF shot's blended linear maps, one per frame (skinning.h); null
   /// otherwise. With them a cage layer's deltas are in bind space.
   const std::vector<LinearMaps>* bindMaps = nullptr;
+  /// When the instances were sculpted on another clip (animation.gltf.scalesClip):
+  /// that clip's shot, on which their frames, poses and shapes are read and the
+  /// pose scales measured. Null: the instances belong to this shot.
+  const LayerContext* sculpted = nullptr;
+  const LayerContext& instances() const { return sculpted ? *sculpted : *this; }
 };
 
 /// The delta on the carrier's points that `instance` stands for: its deltas; a

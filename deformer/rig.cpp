@@ -22,6 +22,20 @@ struct Rig::Impl {
   scene::Animation shot;
   /// A glTF shot's blended linear maps, one per frame (skinning.h); empty otherwise.
   std::vector<LinearMaps> bindMaps;
+  /// The clip the instances were sculpted on, when the shot shows another
+  /// (animation.gltf.scalesClip): its shot, maps and transforms.
+  struct SculptedClip {
+    scene::Animation shot;
+    std::vector<LinearMaps> bindMaps;
+    std::vector<Eigen::Affine3d> transforms;
+  };
+  std::optional<SculptedClip> sculpted;
+  /// The shot of the clip `anim.gltf.scalesClip` names, over the frames that
+  /// clip spans from the shot's first frame: the instances' own shot.
+  static SculptedClip sculptedClipOf(const scene::Animation& anim);
+  LayerContext sculptedContext() const {
+    return {sculpted->shot, rest, sculpted->transforms, &sculpted->bindMaps};
+  }
   std::vector<Eigen::Affine3d> transforms;  ///< one per frame of the shot
   std::vector<CompiledLayer> layers;
   std::vector<Trajectory> trackerPaths;  ///< per layer, world space, one row per frame
@@ -116,6 +130,20 @@ void checkLayerIndex(const Rig& rig, int layer) {
 
 }  // namespace
 
+Rig::Impl::SculptedClip Rig::Impl::sculptedClipOf(const scene::Animation& anim) {
+  SculptedClip c;
+  c.shot = anim;
+  c.shot.gltf.clip = anim.gltf.scalesClip;
+  const int clip = gltfClipIndex(anim, anim.gltf.scalesClip);
+  const double duration = anim.gltf.character->clips[static_cast<std::size_t>(clip)].duration;
+  c.shot.range = {anim.range.first, anim.range.first + static_cast<int>(std::lround(duration * anim.fps))};
+  SkinnedShot skinned = skinGltfShot(c.shot);
+  c.shot.perVertex = {"", c.shot.range.first, std::move(skinned.positions)};
+  c.bindMaps = std::move(skinned.linear);
+  for (int f = c.shot.range.first; f <= c.shot.range.last; ++f) c.transforms.push_back(evaluateTransform(anim.transform, f));
+  return c;
+}
+
 Rig::Workspace::Workspace() : scratch_(std::make_unique<Scratch>()) {}
 Rig::Workspace::~Workspace() = default;
 Rig::Workspace::Workspace(Workspace&&) noexcept = default;
@@ -151,6 +179,7 @@ Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
     SkinnedShot skinned = skinGltfShot(anim);
     r.shot.perVertex = {"", r.range.first, std::move(skinned.positions)};
     r.bindMaps = std::move(skinned.linear);
+    if (!anim.gltf.scalesClip.empty() && anim.gltf.scalesClip != anim.gltf.clip) r.sculpted = Impl::sculptedClipOf(anim);
   }
   r.zero = Points3d::Zero(r.rest.rows(), 3);
   double magnitude = r.rest.cwiseAbs().maxCoeff();
@@ -163,7 +192,10 @@ Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
       throw InputError("animation.transform: NaN or infinity at frame " + std::to_string(f));
   }
 
-  const LayerContext ctx{r.shot, r.rest, r.transforms, r.bindMapsOrNull()};
+  LayerContext ctx{r.shot, r.rest, r.transforms, r.bindMapsOrNull()};
+  const std::optional<LayerContext> sculptedCtx =
+      r.sculpted ? std::optional<LayerContext>(r.sculptedContext()) : std::nullopt;
+  if (sculptedCtx) ctx.sculpted = &*sculptedCtx;
   r.layers.reserve(scene.layers.size());
   for (std::size_t l = 0; l < scene.layers.size(); ++l) {
     r.layers.push_back(compileLayer(scene.layers[l], static_cast<int>(l), ctx, nullptr, nullptr));
@@ -190,7 +222,10 @@ void Rig::Impl::recompile(const scene::Scene& scene, int layerIndex, const std::
                      "was compiled; compile it again");
   // A glTF shot's base cages are the compiled ones; otherwise the scene's
   // animation is read as given (its per-vertex frames are the compiled ones).
-  const LayerContext ctx{bindMaps.empty() ? scene.animation : shot, rest, transforms, bindMapsOrNull()};
+  LayerContext ctx{bindMaps.empty() ? scene.animation : shot, rest, transforms, bindMapsOrNull()};
+  const std::optional<LayerContext> sculptedCtx =
+      sculpted ? std::optional<LayerContext>(sculptedContext()) : std::nullopt;
+  if (sculptedCtx) ctx.sculpted = &*sculptedCtx;
   const std::size_t l = static_cast<std::size_t>(layerIndex);
   CompiledLayer fresh = compileLayer(scene.layers[l], layerIndex, ctx, &layers[l], edited);
   const CompiledLayer previous = std::exchange(layers[l], std::move(fresh));
@@ -418,7 +453,10 @@ const Points3d& Rig::instanceCarrierDelta(int layer, int i) const {
 
 Points3d Rig::carrierDeltaOf(int layer, const scene::PoseInstance& instance) const {
   assert(instance.kind == scene::InstanceShape::Null || instance.shape.rows() == carrierPointCount(layer));
-  return carrierDeltaOfInstance(instance, lattice(layer), impl_->shot.perVertex, impl_->rest, impl_->bindMapsOrNull());
+  const Impl& r = *impl_;
+  if (r.sculpted)
+    return carrierDeltaOfInstance(instance, lattice(layer), r.sculpted->shot.perVertex, r.rest, &r.sculpted->bindMaps);
+  return carrierDeltaOfInstance(instance, lattice(layer), r.shot.perVertex, r.rest, r.bindMapsOrNull());
 }
 
 void Rig::layerCarrierDelta(int layer, int frame, Workspace& workspace, Eigen::Ref<Points3d> out) const {

@@ -1,6 +1,7 @@
 #include "scene/scene_edits.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "base/error.h"
@@ -186,6 +187,17 @@ void removeChannelKey(ScalarCurve& curve, double frame) {
   if (curve.keys.size() == 1)
     throw InputError("a channel needs at least one key: remove the channel instead");
   curve.keys.erase(at);
+}
+
+void showGltfClip(Scene& scene, const std::string& clip) {
+  GltfSource& gltf = scene.animation.gltf;
+  if (gltf.empty()) throw InputError("a clip can be chosen only for a glTF cage (the cage is " + scene.cagePath + ")");
+  const int index = cage::findGltfClip(*gltf.character, clip);
+  if (gltf.scalesClip.empty()) gltf.scalesClip = gltf.clip;
+  gltf.clip = cage::gltfClipLabel(*gltf.character, index);
+  const double duration = gltf.character->clips[static_cast<std::size_t>(index)].duration;
+  const int first = scene.animation.range.first;
+  scene.animation.range = {first, first + static_cast<int>(std::lround(duration * scene.animation.fps))};
 }
 
 }  // namespace squashpose::scene

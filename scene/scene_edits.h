@@ -48,4 +48,11 @@ void keyChannel(ScalarCurve& curve, double frame, double value);
 /// key (a channel needs one; remove the channel instead).
 void removeChannelKey(ScalarCurve& curve, double frame);
 
+/// A glTF scene shown on another clip of the same skeleton, its instances
+/// kept: `scalesClip` keeps the clip they were sculpted on (the scene's clip,
+/// unless already set), `clip` becomes `clip`, and the shot the frames the new
+/// clip spans from the shot's first frame. Throws InputError for a scene
+/// without a glTF cage or a clip the file does not have.
+void showGltfClip(Scene& scene, const std::string& clip);
+
 }  // namespace squashpose::scene

@@ -157,6 +157,15 @@ TEST(Init, AGltfCharacterGivesItsClipsSceneAndBadNamesAreRefused) {
       runSquashpose({"bake", "fox.json", "-o", "out", "--formats", "csv,obj", "--frames", "1:2", "--level", "1"},
                     dir.path());
   EXPECT_EQ(baked.exitCode, 0) << baked.err;
+  // The same scene on the Run, and a clip the file does not have.
+  const auto run = runSquashpose({"bake", "fox.json", "--clip", "Run", "-o", "run", "--formats", "csv"}, dir.path());
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  const std::string csv = clitest::slurp(dir / "run" / "fox.squash-stretch.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 29) << csv.substr(0, 300);  // header + 1..29 (1.158 s)
+  const auto trot = runSquashpose({"bake", "fox.json", "--clip", "Trot", "-o", "trot"}, dir.path());
+  EXPECT_EQ(trot.exitCode, 2);
+  EXPECT_EQ(trot.err.rfind("squashpose: error: --clip Trot: ", 0), 0u) << trot.err;
+  EXPECT_FALSE(fs::exists(dir / "trot"));
 
   for (const std::vector<std::string>& bad :
        {std::vector<std::string>{"--clip", "Trot"}, std::vector<std::string>{"--mesh", "cat"}}) {

@@ -10,6 +10,7 @@
 #include "base/error.h"
 #include "deformer/rig.h"
 #include "deformer/skinning.h"
+#include "scene/scene_edits.h"
 #include "scene/scene_io.h"
 #include "support/gltf_builder.h"
 
@@ -300,6 +301,82 @@ TEST(GltfScene, AGltfCageWithMeshClipAndJointTrackerReadsAndWritesBack) {
   std::string unknownMesh = text;
   unknownMesh.replace(unknownMesh.find("fox1"), 4, "cat1");
   EXPECT_NE(errorOf(unknownMesh).find("no mesh named 'cat1'"), std::string::npos) << errorOf(unknownMesh);
+}
+
+/// A tetrahedron on one joint; clip "up" raises the joint from y = 0 to 2 over
+/// one second, clip "down" lowers it from 2 to 0: at 0.5 s both are at y = 1.
+scene::Scene upAndDown() {
+  GltfBuilder b;
+  const int p = b.floats(test::tetraCorners(), "VEC3");
+  const int t = b.ushorts(test::tetraTriangles(), "SCALAR");
+  const int j = b.ubytes(std::vector<std::uint8_t>(16, 0), "VEC4");
+  const int w = b.floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
+  b.doc["meshes"] = Json::array(
+      {{{"primitives", Json::array({{{"attributes", {{"POSITION", p}, {"JOINTS_0", j}, {"WEIGHTS_0", w}}},
+                                     {"indices", t}}})}}});
+  b.doc["nodes"] = Json::array({{{"mesh", 0}, {"skin", 0}}, {{"name", "bone"}}});
+  b.doc["skins"] = Json::array({{{"joints", {1}}}});
+  const int times = b.floats({0, 1}, "SCALAR");
+  auto clip = [&](const char* name, float from, float to) {
+    const int values = b.floats({0, from, 0, 0, to, 0}, "VEC3");
+    return Json{{"name", name},
+                {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}}})},
+                {"samplers", Json::array({{{"input", times}, {"output", values}}})}};
+  };
+  b.doc["animations"] = Json::array({clip("up", 0, 2), clip("down", 2, 0)});
+  scene::Scene s;
+  auto character = std::make_shared<cage::GltfCharacter>(cage::parseGltf(b.gltfText(), false, "t.gltf", ""));
+  s.cage = character->cage;
+  s.animation.gltf = {"", "up", "", character};
+  s.animation.range = {1, 25};
+  scene::Layer layer;
+  layer.name = "height";
+  layer.poseSpace.tracker.kind = scene::TrackerKind::Joint;
+  layer.poseSpace.tracker.joint = "bone";
+  layer.poseSpace.features = {scene::Feature{scene::FeatureKind::Position, {false, true, false}, ""}};
+  layer.sigma = 0.5;
+  scene::PoseInstance sculpt;
+  sculpt.name = "squash";
+  sculpt.frame = 13;  // y = 1 on "up"
+  sculpt.kind = scene::InstanceShape::Sculpt;
+  sculpt.shape = Rig::compile(s, cageOnly()).baseCage(13);
+  sculpt.shape.col(0) *= 1.5;
+  sculpt.shape.col(1).array() -= 0.2;
+  layer.instances = {sculpt};
+  s.layers.push_back(layer);
+  return s;
+}
+
+TEST(GltfClips, AnInstanceSculptedOnOneClipReturnsOnAnotherWhereThePoseReturns) {
+  scene::Scene s = upAndDown();
+  const Points3d sculpt = s.layers[0].instances[0].shape;
+  scene::showGltfClip(s, "down");
+  EXPECT_EQ(s.animation.gltf.clip, "down");
+  EXPECT_EQ(s.animation.gltf.scalesClip, "up");
+  EXPECT_EQ(s.animation.range.last, 25);
+  const Rig rig = Rig::compile(s, cageOnly());
+  // The scale is the standard deviation of the height over "up": y_f = 2(f-1)/24.
+  double mean = 0, var = 0;
+  for (int f = 1; f <= 25; ++f) mean += 2.0 * (f - 1) / 24 / 25;
+  for (int f = 1; f <= 25; ++f) var += std::pow(2.0 * (f - 1) / 24 - mean, 2) / 25;
+  const double scale = std::sqrt(var);
+  EXPECT_NEAR(rig.poseSpace(0).scales[0], scale, 1e-12);
+  Eigen::VectorXd alpha(1);
+  auto ws = rig.makeWorkspace();
+  Points3d cage(4, 3);
+  // Frame 13 of "down" is at y = 1 too: the pose returns exactly, so does the sculpt.
+  rig.alphas(0, 13, alpha);
+  EXPECT_NEAR(alpha[0], 1.0, 1e-12);
+  rig.evaluateCage(13, *ws, cage);
+  EXPECT_LT((cage - sculpt).cwiseAbs().maxCoeff(), 1e-12);
+  // Elsewhere the weight is the Gaussian of the normalised distance (one instance, λ = 0).
+  for (int f : {1, 7, 20, 25}) {
+    const double y = 2.0 - 2.0 * (f - 1) / 24;
+    const double d = (y - 1.0) / scale;
+    rig.alphas(0, f, alpha);
+    EXPECT_NEAR(alpha[0], std::exp(-d * d / (2 * 0.5 * 0.5)), 1e-12) << f;
+  }
+  EXPECT_THROW(scene::showGltfClip(s, "sideways"), InputError);
 }
 
 }  // namespace
