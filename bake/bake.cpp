@@ -195,6 +195,21 @@ void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, P
   }
 }
 
+/// The blend-shape GLB adds each instance's delta unchanged to every frame,
+/// but a glTF scene's cage deltas are in bind space and turn with the bones:
+/// the GLB that keeps the rig (skin, joints, clips) is what carries them, and
+/// it is not written yet. Refused rather than written wrong.
+void refuseBindSpaceGlb(const deformer::Rig& rig) {
+  for (int l = 0; l < rig.layerCount(); ++l) {
+    if (rig.lattice(l)) continue;  // lattice layers stay in object space
+    for (int i = 0; i < rig.instanceCount(l); ++i)
+      if (!rig.instanceCageDelta(l, i).isZero(0.0))
+        throw InputError("formats: glb: the cage deltas of a glTF character's scene ride its bones, which the "
+                         "blend-shape GLB cannot carry (layers[" + std::to_string(l) + "] instance \"" +
+                         rig.instanceName(l, i) + "\"); bake obj, csv or png");
+  }
+}
+
 }  // namespace
 
 std::string defaultBakeName(const scene::Scene& scene) {
@@ -252,6 +267,7 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
   const deformer::Rig rig = deformer::Rig::compile(scene, rigOptions);
   const bool perVertex = rig.hasPerVertexAnimation();
   const double compileSeconds = std::chrono::duration<double>(Clock::now() - compileStart).count();
+  if (glb && rig.hasBindSpace()) refuseBindSpaceGlb(rig);
   if (glb) planGlb(rig, plan.frames, perVertex);  // size check before anything is written
 
   BakeResult result;
