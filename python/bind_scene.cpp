@@ -41,7 +41,8 @@ void bindEnums(py::module_& m) {
   py::enum_<TrackerKind>(m, "TrackerKind")
       .value("ORIGIN", TrackerKind::Origin)
       .value("VERTEX", TrackerKind::Vertex)
-      .value("CENTROID", TrackerKind::Centroid);
+      .value("CENTROID", TrackerKind::Centroid)
+      .value("JOINT", TrackerKind::Joint);
   py::enum_<FeatureKind>(m, "FeatureKind")
       .value("POSITION", FeatureKind::Position)
       .value("VELOCITY", FeatureKind::Velocity)
@@ -68,11 +69,12 @@ void bindEnums(py::module_& m) {
 }
 
 void bindPoseSpace(py::module_& m) {
-  py::class_<Tracker>(m, "Tracker", "ORIGIN, VERTEX (one vertex) or CENTROID (of vertices), 0-based.")
+  py::class_<Tracker>(m, "Tracker", "ORIGIN, VERTEX (one vertex), CENTROID (of vertices), 0-based, or JOINT (a glTF joint named by joint).")
       .def(py::init([](TrackerKind kind, std::vector<int> vertices) { return Tracker{kind, std::move(vertices)}; }),
            py::arg("kind") = TrackerKind::Origin, py::arg("vertices") = std::vector<int>{})
       .def_readwrite("kind", &Tracker::kind)
-      .def_readwrite("vertices", &Tracker::vertices);
+      .def_readwrite("vertices", &Tracker::vertices)
+      .def_readwrite("joint", &Tracker::joint);
   py::class_<Feature>(m, "Feature", "A pose feature; mask is a string of axes (\"y\", \"xz\").")
       .def(py::init([](FeatureKind kind, const std::string& mask, std::string channel) {
              return Feature{kind, parseMask(mask), std::move(channel)};

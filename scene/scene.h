@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cage/cage.h"
@@ -123,6 +124,11 @@ struct Tracker {
   TrackerKind kind = TrackerKind::Origin;
   std::vector<int> vertices;  ///< Vertex: exactly one; Centroid: one or more
   std::string joint;          ///< Joint: the joint node's name
+
+  // A constructor, so that {kind, vertices} still reads as it did before the joint.
+  Tracker() = default;
+  Tracker(TrackerKind k, std::vector<int> v = {}, std::string j = {})
+      : kind(k), vertices(std::move(v)), joint(std::move(j)) {}
 };
 
 enum class FeatureKind { Position, Velocity, Acceleration, Speed, Direction, Channel };
