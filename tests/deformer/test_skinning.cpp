@@ -379,5 +379,25 @@ TEST(GltfClips, AnInstanceSculptedOnOneClipReturnsOnAnotherWhereThePoseReturns) 
   EXPECT_THROW(scene::showGltfClip(s, "sideways"), InputError);
 }
 
+TEST(GltfClips, TheBundledFoxSquashesAtTheWalksFootfallsAndAgainOnTheRun) {
+  scene::Scene s = scene::loadScene(std::string(SQUASHPOSE_SOURCE_DIR) + "/assets/fox/fox.json");
+  const Rig walk = Rig::compile(s, cageOnly());
+  Eigen::VectorXd alpha(2);
+  walk.alphas(0, 8, alpha);
+  EXPECT_NEAR(alpha[0], 1.0, 1e-9);
+  EXPECT_NEAR(alpha[1], 0.0, 1e-9);
+  walk.alphas(0, 17, alpha);
+  EXPECT_NEAR(alpha[1], 1.0, 1e-9);
+  scene::showGltfClip(s, "Run");
+  const Rig run = Rig::compile(s, cageOnly());
+  EXPECT_EQ(run.frames().last, 29);
+  double most = 0;
+  for (int f = 1; f <= 29; ++f) {
+    run.alphas(0, f, alpha);
+    most = std::max(most, alpha.maxCoeff());
+  }
+  EXPECT_GT(most, 0.5);  // the Run's hips pass near a footfall pose of the Walk
+}
+
 }  // namespace
 }  // namespace squashpose::deformer
