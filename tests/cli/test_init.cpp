@@ -162,6 +162,12 @@ TEST(Init, AGltfCharacterGivesItsClipsSceneAndBadNamesAreRefused) {
   EXPECT_EQ(run.exitCode, 0) << run.err;
   const std::string csv = clitest::slurp(dir / "run" / "fox.squash-stretch.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 29) << csv.substr(0, 300);  // header + 1..29 (1.158 s)
+  // The fox's bind-space squashes cannot go into the blend-shape GLB: refused, nothing written.
+  const fs::path fox2 = kSource / "assets" / "fox" / "fox.json";
+  const auto glb = runSquashpose({"bake", fox2.string(), "--formats", "glb", "-o", "glb"}, dir.path());
+  EXPECT_EQ(glb.exitCode, 2);
+  EXPECT_NE(glb.err.find("squashpose: error: formats: glb: "), std::string::npos) << glb.err;
+  EXPECT_FALSE(fs::exists(dir / "glb"));
   const auto trot = runSquashpose({"bake", "fox.json", "--clip", "Trot", "-o", "trot"}, dir.path());
   EXPECT_EQ(trot.exitCode, 2);
   EXPECT_EQ(trot.err.rfind("squashpose: error: --clip Trot: ", 0), 0u) << trot.err;
