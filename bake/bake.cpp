@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
+#include <climits>
 #include <chrono>
 #include <exception>
 #include <filesystem>
@@ -11,7 +11,7 @@
 
 #include "base/atomic_file.h"
 #include "base/file_io.h"
-#include "base/parallel_for.h"
+#include "base/parallel.h"
 #include "base/error.h"
 #include "base/memory_limit.h"
 #include "bake/export_csv.h"
@@ -23,6 +23,7 @@
 #include "deformer/shot_samples.h"
 #include "bake/text_fields.h"
 #include "base/number_text.h"
+#include "base/text_quote.h"
 #include "deformer/diagnostics.h"
 #include "deformer/rig.h"
 #include "scene/frame_range.h"
@@ -57,12 +58,9 @@ std::string formatList(const char* lastJoin) {
 }
 
 int parseInt(std::string_view text, std::string_view whole) {
-  int value = 0;
-  const char* end = text.data() + text.size();
-  const auto result = std::from_chars(text.data(), end, value);
-  if (text.empty() || result.ec != std::errc() || result.ptr != end)
-    throw InputError("frame range: expected A:B with integer frames, got '" + std::string(whole) + "'");
-  return value;
+  const std::optional<long long> value = parseInteger(text, INT_MIN, INT_MAX);
+  if (!value) throw InputError("frame range: expected A:B with integer frames, got " + quotedToken(whole));
+  return static_cast<int>(*value);
 }
 
 // A name as a message can show it: quoted, NUL and other control bytes as \xNN.
@@ -162,7 +160,7 @@ void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, P
   const int count = plan.frames.count();
   std::vector<std::string> paths(count);
   std::vector<std::uint64_t> sizes(count, 0);
-  const cage::Refiner& refiner = rig.refiner();
+  const subdiv::Refiner& refiner = rig.refiner();
   const std::string kind = plan.limit ? "limit surface" : "level-" + std::to_string(plan.level) + " vertices";
   int done = 0;  // counted by the committers, one report at a time
   detail::BackgroundCommits commits(kObjCommitters, kPendingObjFiles, [&] { reporter.report("obj", ++done, count, true); });
@@ -202,7 +200,7 @@ void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, P
 void refuseBindSpaceGlb(const deformer::Rig& rig) {
   for (int l = 0; l < rig.layerCount(); ++l) {
     if (rig.lattice(l)) continue;  // lattice layers stay in object space
-    for (int i = 0; i < rig.instanceCount(l); ++i)
+    for (const deformer::EnabledInstanceIndex i : rig.enabledInstances(l))
       if (!rig.instanceCageDelta(l, i).isZero(0.0))
         throw InputError("formats: glb: the cage deltas of a glTF character's scene ride its bones, which the "
                          "blend-shape GLB cannot carry (layers[" + std::to_string(l) + "] instance \"" +

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "base/error.h"
+#include "base/text_quote.h"
 #include "cage/gltf_accessor.h"
 #include "cage/gltf_parts.h"
 
@@ -39,12 +40,13 @@ int chooseMesh(const tinygltf::Model& model, const std::string& file, const std:
   if (wanted.find_first_not_of("0123456789") == std::string::npos && wanted.size() < 9 &&
       std::stoi(wanted) < count)
     return std::stoi(wanted);
-  std::string names;
+  std::vector<std::string> names;
   for (int m = 0; m < count; ++m) {
     const std::string& name = model.meshes[static_cast<std::size_t>(m)].name;
-    names += (m ? ", " : "") + (name.empty() ? std::to_string(m) : name);
+    names.push_back(name.empty() ? std::to_string(m) : name);
   }
-  throw InputError(file + ": meshes: no mesh named '" + wanted + "' (the file has: " + names + ")");
+  throw InputError(file + ": meshes: no mesh named " + quotedToken(wanted) + " (the file has: " +
+                   gltfNamesText(names) + ")");
 }
 
 /// The node that places the mesh: the first with a skin, else the first at all.

@@ -4,10 +4,15 @@
 #include <tiny_gltf.h>
 
 #include <string>
+#include <vector>
 
 #include "cage/gltf.h"
 
 namespace squashpose::cage {
+
+/// "'A', 'B', 'C'": the names of a file's meshes or clips in a message, each
+/// quoted (quotedToken) and at most kMaxListedProblems of them, then a count.
+std::string gltfNamesText(const std::vector<std::string>& names);
 
 /// The nodes with parents filled in; throws on a child out of range, a node
 /// with two parents or a cycle.

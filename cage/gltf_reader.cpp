@@ -10,6 +10,8 @@
 
 #include "base/error.h"
 #include "base/file_io.h"
+#include "base/problem_list.h"
+#include "base/text_quote.h"
 #include "cage/gltf.h"
 #include "cage/gltf_parts.h"
 
@@ -58,10 +60,15 @@ bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int
   return true;
 }
 
+/// tinygltf's first line of error, cut as a quoted token is: its parse errors
+/// echo what they last read of the file.
 std::string firstLine(const std::string& text) {
+  constexpr std::size_t kMaxChars = 120;
   std::string line = text.substr(0, text.find('\n'));
   while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
-  return line.empty() ? "not a glTF file tinygltf can parse" : line;
+  if (line.empty()) return "not a glTF file tinygltf can parse";
+  if (line.size() > kMaxChars) line = line.substr(0, kMaxChars) + "...";
+  return line;
 }
 
 tinygltf::Model parseModel(const std::string& bytes, bool binary, const std::string& name, const std::string& baseDir) {
@@ -82,7 +89,8 @@ tinygltf::Model parseModel(const std::string& bytes, bool binary, const std::str
   // it kept is the index of the one that failed.
   const std::string buffer = "buffers[" + std::to_string(model.buffers.size()) + "]";
   if (!files.missing.empty())
-    throw InputError(name + ": " + buffer + ".uri: external buffer not found: " + files.missing);
+    throw InputError(name + ": " + buffer + ".uri: external buffer not found: " +
+                     quotedToken(fs::path(files.missing).lexically_relative(files.folder).generic_string()));
   if (err.find("buffer") != std::string::npos || err.find("File size mismatch") != std::string::npos ||
       err.find("size mismatch") != std::string::npos)
     throw InputError(name + ": " + buffer + ": " + firstLine(err));
@@ -108,15 +116,23 @@ std::string gltfClipLabel(const GltfCharacter& character, int clip) {
   return name.empty() ? std::to_string(clip) : name;
 }
 
+std::string gltfNamesText(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size() && i < kMaxListedProblems; ++i)
+    text += (i ? ", " : "") + quotedToken(names[i]);
+  if (const std::string more = moreProblemsText(names.size(), "names"); !more.empty()) text += ", " + more;
+  return text;
+}
+
 int findGltfClip(const GltfCharacter& character, const std::string& label) {
-  std::string names;
+  std::vector<std::string> names;
   for (int c = 0; c < static_cast<int>(character.clips.size()); ++c) {
     if (gltfClipLabel(character, c) == label) return c;
-    names += (c ? ", " : "") + gltfClipLabel(character, c);
+    names.push_back(gltfClipLabel(character, c));
   }
-  if (character.clips.empty())
-    throw InputError(character.file + ": animations: no clip named '" + label + "' (the file has no animation)");
-  throw InputError(character.file + ": animations: no clip named '" + label + "' (the file has: " + names + ")");
+  const std::string what = ": animations: no clip named " + quotedToken(label);
+  if (character.clips.empty()) throw InputError(character.file + what + " (the file has no animation)");
+  throw InputError(character.file + what + " (the file has: " + gltfNamesText(names) + ")");
 }
 
 bool isGltfPath(const std::string& path) {
@@ -140,7 +156,7 @@ GltfCharacter loadGltf(const std::string& path, const GltfReadOptions& options, 
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a glTF file");
   const std::string ext = lowerExtension(path);
   if (ext != ".gltf" && ext != ".glb")
-    throw InputError(path + ": unknown glTF file type '" + ext + "' (expected .gltf or .glb)");
+    throw InputError(path + ": unknown glTF file type " + quotedToken(ext) + " (expected .gltf or .glb)");
   const std::string folder = fs::absolute(fs::path(path)).parent_path().lexically_normal().string();
   return parseGltf(readWholeFile(path), ext == ".glb", path, folder, options, report);
 }

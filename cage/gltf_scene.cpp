@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "base/error.h"
+#include "base/text_quote.h"
 #include "cage/gltf_accessor.h"
 #include "cage/gltf_parts.h"
 
@@ -50,7 +51,7 @@ GltfInterpolation samplerInterpolation(const std::string& name, const std::strin
   if (name == "LINEAR" || name.empty()) return GltfInterpolation::Linear;
   if (name == "STEP") return GltfInterpolation::Step;
   if (name == "CUBICSPLINE") return GltfInterpolation::CubicSpline;
-  throw InputError(at + ": unknown interpolation \"" + name + "\" (LINEAR, STEP or CUBICSPLINE)");
+  throw InputError(at + ": unknown interpolation " + quotedToken(name) + " (LINEAR, STEP or CUBICSPLINE)");
 }
 
 GltfChannel readChannel(const tinygltf::Model& model, const tinygltf::Animation& anim, std::size_t c,

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "base/number_text.h"
+#include "base/problem_list.h"
 #include "cli/args.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
@@ -24,11 +25,6 @@ namespace {
 using scene::Layer;
 using deformer::Rig;
 using scene::Scene;
-
-/// Exact weights further than this outside [0, 1] are reported: a hundredth of
-/// a sculpt, inverted or added, is below what shows on screen, and reporting
-/// every rounding-level overshoot would bury the warnings that matter.
-constexpr double kWeightSlack = 0.01;
 
 ArgParser inspectParser() {
   ArgParser p("inspect", "SCENE",
@@ -83,6 +79,7 @@ std::string trackerText(const scene::Tracker& t) {
 std::string normalisationText(const scene::PoseSpaceSpec& p) {
   switch (p.normalisation) {
     case scene::Normalisation::StdDev: return "standard deviation over the shot";
+    case scene::Normalisation::Instances: return "standard deviation over the instance poses";
     case scene::Normalisation::None: return "none (raw units)";
     case scene::Normalisation::Explicit: return "explicit scales";
   }
@@ -103,15 +100,12 @@ void reportWeights(std::ostream& out, const Rig& rig, int l, std::vector<std::st
   if (mode != scene::WeightMode::Exact)
     out << " (solved " << readableNumber(d.exactWeightMin) << " .. " << readableNumber(d.exactWeightMax) << ")";
   out << "\n";
-  const bool below = d.exactWeightMin < -kWeightSlack, above = d.exactWeightMax > 1 + kWeightSlack;
-  if (mode == scene::WeightMode::Exact && (below || above))
-    warnings.push_back("exact weights reach " + readableNumber(d.exactWeightMin) + " .. " + readableNumber(d.exactWeightMax) +
-                       " over the shot: " +
-                       (below ? std::string("below 0 a sculpt is applied inverted") : std::string()) +
-                       (below && above ? ", " : "") +
-                       (above ? std::string("above 1 a sculpt is exaggerated") : std::string()) +
-                       "; set \"weights\": \"clamped\" (or \"normalised\") to stay within what was "
-                       "sculpted");
+  if (mode == scene::WeightMode::Exact)
+    if (const std::string w = deformer::overshootWarning(d, mode); !w.empty()) warnings.push_back(w);
+  const std::vector<std::string> returns = deformer::recurrenceLines(d);
+  out << "  comes back (weight >= " << readableNumber(deformer::kActsStrongly)
+      << " away from its own frame):" << (returns.empty() ? " nowhere\n" : "\n");
+  for (const std::string& line : returns) out << "    " << line << "\n";
 }
 
 void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
@@ -132,6 +126,7 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
       << ", " << n << " of " << layer.instances.size() << " instances enabled\n";
   out << "  tracker: " << trackerText(layer.poseSpace.tracker) << "\n  features:";
   for (const scene::Feature& f : layer.poseSpace.features) out << " " << featureText(f) << ";";
+  out << "\n  velocity: " << nameOf(scene::kDifferenceNames, layer.poseSpace.difference) << " difference";
   out << "\n  pose space: " << space.dimensionNames.size()
       << (space.dimensionNames.size() == 1 ? " dimension" : " dimensions") << ", normalised by "
       << normalisationText(layer.poseSpace) << "\n";
@@ -141,10 +136,11 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
 
   out << "  instances (pose at the instance's frame, raw and normalised):\n";
   std::size_t nameWidth = 8;
-  for (int i = 0; i < n; ++i) nameWidth = std::max(nameWidth, rig.instanceName(l, i).size() + 2);
-  for (int i = 0; i < n; ++i) {
+  for (const deformer::EnabledInstanceIndex i : rig.enabledInstances(l))
+    nameWidth = std::max(nameWidth, rig.instanceName(l, i).size() + 2);
+  for (const deformer::EnabledInstanceIndex i : rig.enabledInstances(l)) {
     const int frame = rig.instanceFrame(l, i);
-    const auto& inst = layer.instances[static_cast<std::size_t>(rig.instanceSceneIndex(l, i))];
+    const auto& inst = layer.instances[static_cast<std::size_t>(rig.instanceSceneIndex(l, i).value())];
     const std::string kind(nameOf(scene::kInstanceShapeNames, inst.kind));
     out << "    " << pad(rig.instanceName(l, i), nameWidth) << pad(kind, 7) << " frame "
         << pad(std::to_string(frame), 5) << "raw " << vectorText(rig.rawPose(l, frame))
@@ -154,12 +150,16 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
     if (!inst.enabled) out << "    " << pad(inst.name, nameWidth) << "(disabled)\n";
 
   if (n >= 2 && d.poseDistances.rows() == n) {
-    out << "  distances between instance poses (normalised units):\n    " << pad("", nameWidth + 5);
-    for (int j = 0; j < n; ++j) out << pad(bracketed(j), 9);
+    // The table is N x N: past the cap on listed problems only its corner is shown.
+    const int shown = std::min(n, static_cast<int>(kMaxListedProblems));
+    out << "  distances between instance poses (normalised units"
+        << (shown < n ? ", the first " + std::to_string(shown) + " of " + std::to_string(n) + " instances" : "")
+        << "):\n    " << pad("", nameWidth + 5);
+    for (int j = 0; j < shown; ++j) out << pad(bracketed(j), 9);
     out << "\n";
-    for (int i = 0; i < n; ++i) {
-      out << "    " << pad(bracketed(i) + " " + rig.instanceName(l, i), nameWidth + 5);
-      for (int j = 0; j < n; ++j) out << pad(i == j ? "-" : readableNumber(d.poseDistances(i, j)), 9);
+    for (int i = 0; i < shown; ++i) {
+      out << "    " << pad(bracketed(i) + " " + rig.instanceName(l, deformer::EnabledInstanceIndex(i)), nameWidth + 5);
+      for (int j = 0; j < shown; ++j) out << pad(i == j ? "-" : readableNumber(d.poseDistances(i, j)), 9);
       out << "\n";
     }
   }

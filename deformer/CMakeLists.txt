@@ -21,6 +21,7 @@ squashpose_add_library(deformer
     animation.h
     diagnostics.h
     gltf_clip.h
+    instance_index.h
     lattice.h
     per_vertex.h
     pose_features.h
@@ -29,4 +30,4 @@ squashpose_add_library(deformer
     shot_samples.h
     skinning.h
     weight_mode.h
-  PUBLIC_LIBS squashpose::scene squashpose::cage Eigen3::Eigen)
+  PUBLIC_LIBS squashpose::scene squashpose::subdiv Eigen3::Eigen)

@@ -6,10 +6,13 @@
 #include <utility>
 
 #include "base/error.h"
+#include "base/memory_limit.h"
 #include "deformer/animation.h"
 #include "deformer/layer.h"
 #include "deformer/per_vertex.h"
 #include "deformer/skinning.h"
+#include "scene/frame_range.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::deformer {
 
@@ -40,7 +43,7 @@ struct Rig::Impl {
   std::vector<CompiledLayer> layers;
   std::vector<Trajectory> trackerPaths;  ///< per layer, world space, one row per frame
   std::vector<Points3d> carrierZeros;    ///< per layer, what a Null instance's carrier delta is
-  std::optional<cage::Refiner> refiner;
+  std::optional<subdiv::Refiner> refiner;
   Points3d zero;  ///< what a Null instance's delta is
   /// A term α_i·d_i whose every component is below this is skipped per frame:
   /// 1e-15 of the cage's largest coordinate, under double rounding of the
@@ -134,9 +137,8 @@ Rig::Impl::SculptedClip Rig::Impl::sculptedClipOf(const scene::Animation& anim) 
   SculptedClip c;
   c.shot = anim;
   c.shot.gltf.clip = anim.gltf.scalesClip;
-  const int clip = gltfClipIndex(anim, anim.gltf.scalesClip);
-  const double duration = anim.gltf.character->clips[static_cast<std::size_t>(clip)].duration;
-  c.shot.range = {anim.range.first, anim.range.first + static_cast<int>(std::lround(duration * anim.fps))};
+  c.shot.range = scene::gltfClipFrames(*anim.gltf.character, gltfClipIndex(anim, anim.gltf.scalesClip),
+                                       anim.range.first, anim.fps);
   SkinnedShot skinned = skinGltfShot(c.shot);
   c.shot.perVertex = {"", c.shot.range.first, std::move(skinned.positions)};
   c.bindMaps = std::move(skinned.linear);
@@ -155,6 +157,7 @@ Rig& Rig::operator=(Rig&&) noexcept = default;
 Rig::~Rig() = default;
 
 Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
+  scene::validateScene(scene);  // what the loader refuses, however the scene was made
   const scene::Animation& anim = scene.animation;
   if (!(anim.fps > 0) || !std::isfinite(anim.fps))
     throw InputError("animation.fps: must be > 0, got " + std::to_string(anim.fps));
@@ -176,6 +179,7 @@ Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
     if (anim.gltf.character->cage.vertexCount() != scene.cage.vertexCount())
       throw InputError("cage: the glTF character has " + std::to_string(anim.gltf.character->cage.vertexCount()) +
                        " vertices, the scene's cage " + std::to_string(scene.cage.vertexCount()));
+    checkMemoryEstimate("skinning the glTF clip", estimateGltfShotBytes(anim));
     SkinnedShot skinned = skinGltfShot(anim);
     r.shot.perVertex = {"", r.range.first, std::move(skinned.positions)};
     r.bindMaps = std::move(skinned.linear);
@@ -203,7 +207,7 @@ Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
   }
 
   if (options.buildRefiner) {
-    cage::RefinerOptions ro;
+    subdiv::RefinerOptions ro;
     ro.level = options.level.value_or(scene.output.level);
     ro.limit = options.limit.value_or(scene.output.limit);
     ro.triangulate = options.triangulate;
@@ -220,6 +224,12 @@ void Rig::Impl::recompile(const scene::Scene& scene, int layerIndex, const std::
       scene.animation.fps != fps)
     throw InputError("recompileLayer: the scene's layers, shot or cage changed since the rig "
                      "was compiled; compile it again");
+  // The layer, and the animation it samples (a per-vertex sequence replaced
+  // since the compile must still cover the shot).
+  scene::ValidationScope scope;
+  scope.cage = scope.output = false;
+  scope.layer = static_cast<std::size_t>(layerIndex);
+  scene::validateScene(scene, scope);
   // A glTF shot's base cages are the compiled ones; otherwise the scene's
   // animation is read as given (its per-vertex frames are the compiled ones).
   LayerContext ctx{bindMaps.empty() ? scene.animation : shot, rest, transforms, bindMapsOrNull()};
@@ -236,8 +246,9 @@ void Rig::recompileLayer(const scene::Scene& scene, int layerIndex) {
   impl_->recompile(scene, layerIndex, nullptr);
 }
 
-void Rig::recompileLayer(const scene::Scene& scene, int layerIndex, std::span<const int> editedInstances) {
-  const std::vector<int> edited(editedInstances.begin(), editedInstances.end());
+void Rig::recompileLayer(const scene::Scene& scene, int layerIndex, std::span<const SceneInstanceIndex> editedInstances) {
+  std::vector<int> edited;
+  for (const SceneInstanceIndex i : editedInstances) edited.push_back(i.value());
   impl_->recompile(scene, layerIndex, &edited);
 }
 
@@ -250,16 +261,15 @@ int Rig::instanceCount(int layer) const {
   checkLayerIndex(*this, layer);
   return static_cast<int>(impl_->layers[static_cast<std::size_t>(layer)].instances.size());
 }
-const std::string& Rig::instanceName(int layer, int i) const {
-  return impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i)].name;
+const std::string& Rig::instanceName(int layer, EnabledInstanceIndex i) const {
+  return impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())].name;
 }
-int Rig::instanceFrame(int layer, int i) const {
-  return impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i)].frame;
+int Rig::instanceFrame(int layer, EnabledInstanceIndex i) const {
+  return impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())].frame;
 }
-int Rig::instanceSceneIndex(int layer, int i) const {
-  return impl_->layers[static_cast<std::size_t>(layer)]
-      .instances[static_cast<std::size_t>(i)]
-      .sceneIndex;
+SceneInstanceIndex Rig::instanceSceneIndex(int layer, EnabledInstanceIndex i) const {
+  return SceneInstanceIndex(
+      impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())].sceneIndex);
 }
 const PoseSpaceInfo& Rig::poseSpace(int layer) const {
   return impl_->layers[static_cast<std::size_t>(layer)].info;
@@ -296,16 +306,16 @@ Eigen::Affine3d Rig::objectTransform(int frame) const {
 const Points3d& Rig::baseCage(int frame) const {
   return baseCageAt(impl_->shot.perVertex, impl_->rest, impl_->range.first + impl_->frameIndex(frame));
 }
-const Points3d& Rig::instanceCageDelta(int layer, int i) const {
+const Points3d& Rig::instanceCageDelta(int layer, EnabledInstanceIndex i) const {
   const CompiledInstance& ci =
-      impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i)];
+      impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())];
   return ci.cageDelta ? *ci.cageDelta : impl_->zero;
 }
 const Lattice* Rig::lattice(int layer) const {
   return impl_->layers[static_cast<std::size_t>(layer)].lattice.get();
 }
 
-const cage::Refiner& Rig::refiner() const {
+const subdiv::Refiner& Rig::refiner() const {
   assert(impl_->refiner);
   return *impl_->refiner;
 }
@@ -444,9 +454,9 @@ const Points3d& Rig::carrierOriginal(int layer, int frame) const {
   return baseCage(frame);
 }
 
-const Points3d& Rig::instanceCarrierDelta(int layer, int i) const {
+const Points3d& Rig::instanceCarrierDelta(int layer, EnabledInstanceIndex i) const {
   const CompiledInstance& ci =
-      impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i)];
+      impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())];
   if (ci.carrierDelta) return *ci.carrierDelta;
   return impl_->carrierZeros[static_cast<std::size_t>(layer)];
 }

@@ -3,7 +3,9 @@
 #include <thread>
 
 #include "base/error.h"
-#include "base/parallel_for.h"
+#include "base/memory_limit.h"
+#include "base/parallel.h"
+#include "scene/frame_range.h"
 
 namespace squashpose::deformer {
 
@@ -54,6 +56,20 @@ SkinnedShot skinGltfShot(const scene::Animation& animation) {
                  &shot.linear[static_cast<std::size_t>(i)]);
   });
   return shot;
+}
+
+std::uint64_t estimateGltfShotBytes(const scene::Animation& animation) {
+  if (animation.gltf.empty()) return 0;
+  constexpr std::uint64_t kBytesPerVertexPerFrame = 24 + 72;
+  const auto vertices = static_cast<std::uint64_t>(animation.gltf.character->cage.vertexCount());
+  std::uint64_t frames = static_cast<std::uint64_t>(std::max(1, animation.range.count()));
+  if (!animation.gltf.scalesClip.empty() && animation.gltf.scalesClip != animation.gltf.clip)
+    frames = saturatingMulAdd(1, scene::gltfClipFrames(*animation.gltf.character,
+                                                       gltfClipIndex(animation, animation.gltf.scalesClip),
+                                                       animation.range.first, animation.fps)
+                                     .count(),
+                              frames);
+  return saturatingMulAdd(saturatingMulAdd(vertices, frames), kBytesPerVertexPerFrame);
 }
 
 Trajectory gltfJointPath(const scene::Animation& animation, const std::string& jointName, const std::string& where) {

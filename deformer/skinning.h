@@ -12,6 +12,7 @@
 // the morph targets live, and a delta d in bind space is B_v(t)'s linear part
 // times d in object space.
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,12 @@ struct SkinnedShot {
 /// animation.gltf's clip (by name; none = the rest pose) over animation.range
 /// at animation.fps. Throws InputError if the clip does not exist.
 SkinnedShot skinGltfShot(const scene::Animation& animation);
+
+/// What skinGltfShot and a shown clip's sculpted one (animation.gltf.scalesClip)
+/// take: 96 bytes per cage vertex per frame (a position and a 3×3 map);
+/// saturating, for checkMemoryEstimate before they are made. 0 without a glTF
+/// source.
+std::uint64_t estimateGltfShotBytes(const scene::Animation& animation);
 
 /// The world position (before M(t)) of joint `jointName` at each frame of the
 /// shot. Throws InputError ("where: poseSpace.tracker.joint: ...") if the shot

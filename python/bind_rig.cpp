@@ -8,8 +8,13 @@
 
 #include "bindings.h"
 #include "bind_arrays.h"
+#include "bake/bake.h"
+#include "base/memory_limit.h"
+#include "deformer/diagnostics.h"
 #include "deformer/rig.h"
 #include "deformer/shot_samples.h"
+#include "scene/frame_range.h"
+#include "scene/scene_validation.h"
 
 namespace squashpose::python {
 
@@ -28,11 +33,11 @@ struct PyRig {
       throw py::index_error("layer " + std::to_string(layer) + " out of range (the rig has " +
                             std::to_string(rig.layerCount()) + ")");
   }
+  // A frame is a value, not an index: one outside the shot is bad input.
   void checkFrame(int frame) const {
     const scene::FrameRange r = rig.frames();
     if (frame < r.first || frame > r.last)
-      throw py::index_error("frame " + std::to_string(frame) + " outside the shot " + std::to_string(r.first) +
-                            ".." + std::to_string(r.last));
+      throw InputError("frame " + std::to_string(frame) + ": outside the shot's frames " + scene::frameRangeText(r));
   }
   void checkInstance(int layer, int i) const {
     checkLayer(layer);
@@ -40,7 +45,7 @@ struct PyRig {
       throw py::index_error("instance " + std::to_string(i) + " out of range (layer " + std::to_string(layer) +
                             " has " + std::to_string(rig.instanceCount(layer)) + " enabled)");
   }
-  const cage::Refiner& refiner() const {
+  const subdiv::Refiner& refiner() const {
     if (!rig.hasRefiner()) throw InputError("the rig was compiled without a refiner (build_refiner=False)");
     return rig.refiner();
   }
@@ -53,6 +58,16 @@ std::unique_ptr<PyRig> compile(const scene::Scene& scene, bool buildRefiner, std
   options.level = level;
   options.limit = limit;
   options.triangulate = triangulate;
+  scene::validateScene(scene);  // before the estimate, which trusts the frame range
+  // The estimate `squashpose inspect` prints and `bake` refuses by, before anything is allocated.
+  bake::BakeOptions bakeOptions;
+  bakeOptions.level = level;
+  bakeOptions.limit = limit;
+  if (!buildRefiner) bakeOptions.formats = std::vector<std::string>{};  // no surface: the per-frame data only
+  checkMemoryEstimate("compiling " + std::to_string(scene.animation.range.count()) + " frames of " +
+                          std::to_string(scene.layers.size()) + " layers" +
+                          (buildRefiner ? " at level " + std::to_string(level.value_or(scene.output.level)) : ""),
+                      bake::estimateBakeMemory(scene, bakeOptions));
   return std::make_unique<PyRig>(Rig::compile(scene, options));
 }
 
@@ -83,6 +98,21 @@ py::array alphas(const PyRig& r, int layer, int frame) {
   return adoptVector(std::move(a));
 }
 
+/// Frame spans as dicts: first, last, peak_frame, peak_weight (and instance, for overshoots).
+py::list spanList(const std::vector<deformer::FrameSpan>& spans) {
+  py::list out;
+  for (const deformer::FrameSpan& s : spans) {
+    py::dict item;
+    item["first"] = s.first;
+    item["last"] = s.last;
+    item["peak_frame"] = s.peakFrame;
+    item["peak_weight"] = s.peakWeight;
+    if (!s.instance.empty()) item["instance"] = s.instance;
+    out.append(item);
+  }
+  return out;
+}
+
 py::dict diagnostics(const PyRig& r, int layer) {
   r.checkLayer(layer);
   const deformer::LayerDiagnostics& d = r.rig.diagnostics(layer);
@@ -94,15 +124,25 @@ py::dict diagnostics(const PyRig& r, int layer) {
   out["warnings"] = d.warnings;
   out["weight_range"] = py::make_tuple(d.weightMin, d.weightMax);
   out["exact_weight_range"] = py::make_tuple(d.exactWeightMin, d.exactWeightMax);
+  out["overshoots"] = spanList(d.overshoots);
+  out["overshoot_warning"] = deformer::overshootWarning(d, r.rig.weightMode(layer));
+  py::list recurrences;
+  for (const deformer::Recurrence& rec : d.recurrences) {
+    py::dict item;
+    item["instance"] = rec.sceneIndex;
+    item["name"] = rec.name;
+    item["frame"] = rec.frame;
+    item["spans"] = spanList(rec.spans);
+    recurrences.append(item);
+  }
+  out["recurrences"] = recurrences;
   return out;
 }
 
 // The scene argument is kept for callers written before the Rig held everything sampling needs.
 py::list sample(const PyRig& r, [[maybe_unused]] const scene::Scene& scene, std::optional<std::pair<int, int>> frames) {
   const scene::FrameRange range = frames ? scene::FrameRange{frames->first, frames->second} : r.rig.frames();
-  r.checkFrame(range.first);
-  r.checkFrame(range.last);
-  if (range.first > range.last) throw InputError("frames: first is after last");
+  scene::requireFramesInShot(range, r.rig.frames());
   deformer::ShotSamples shot = deformer::sampleShot(r.rig, range);
   py::list layers;
   for (deformer::LayerSamples& l : shot.layers) {
@@ -131,8 +171,11 @@ void bindRig(py::module_& m) {
           "recompile_layer",
           [](PyRig& r, const scene::Scene& scene, int layer, std::optional<std::vector<int>> edited) {
             r.checkLayer(layer);
-            if (edited) r.rig.recompileLayer(scene, layer, *edited);
-            else r.rig.recompileLayer(scene, layer);
+            if (!edited) return r.rig.recompileLayer(scene, layer);
+            // Python speaks plain ints: these are places in the scene layer's instances.
+            std::vector<deformer::SceneInstanceIndex> indices;
+            for (const int i : *edited) indices.emplace_back(i);
+            r.rig.recompileLayer(scene, layer, indices);
           },
           py::arg("scene"), py::arg("layer"), py::arg("edited_instances") = py::none(),
           "Redoes one layer after an edit; on an error the rig is unchanged.")
@@ -146,7 +189,7 @@ void bindRig(py::module_& m) {
           [](const PyRig& r, int layer) {
             r.checkLayer(layer);
             std::vector<std::string> names;
-            for (int i = 0; i < r.rig.instanceCount(layer); ++i) names.push_back(r.rig.instanceName(layer, i));
+            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer)) names.push_back(r.rig.instanceName(layer, i));
             return names;
           },
           py::arg("layer"), "Enabled instances, in the order of α.")
@@ -155,7 +198,7 @@ void bindRig(py::module_& m) {
           [](const PyRig& r, int layer) {
             r.checkLayer(layer);
             std::vector<int> frames;
-            for (int i = 0; i < r.rig.instanceCount(layer); ++i) frames.push_back(r.rig.instanceFrame(layer, i));
+            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer)) frames.push_back(r.rig.instanceFrame(layer, i));
             return frames;
           },
           py::arg("layer"))
@@ -164,7 +207,8 @@ void bindRig(py::module_& m) {
           [](const PyRig& r, int layer) {
             r.checkLayer(layer);
             std::vector<int> indices;
-            for (int i = 0; i < r.rig.instanceCount(layer); ++i) indices.push_back(r.rig.instanceSceneIndex(layer, i));
+            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer))
+              indices.push_back(r.rig.instanceSceneIndex(layer, i).value());
             return indices;
           },
           py::arg("layer"), "Index of each α's instance in the scene layer's instances.")
@@ -184,7 +228,9 @@ void bindRig(py::module_& m) {
           py::arg("layer"))
       .def("diagnostics", &diagnostics, py::arg("layer"),
            "dict: sigma, suggested_sigma, condition_estimate, pose_distances (N, N), warnings, "
-           "weight_range and exact_weight_range (min, max) over the shot")
+           "weight_range and exact_weight_range (min, max) over the shot, overshoots (frame spans "
+           "where exact weights leave [0, 1]) and overshoot_warning, recurrences (per sculpted "
+           "instance, the frame spans away from its own frame where it acts with weight >= 0.5)")
       .def(
           "raw_pose",
           [](const PyRig& r, int layer, int frame) {
@@ -215,18 +261,16 @@ void bindRig(py::module_& m) {
             const PyRig& r = self.cast<const PyRig&>();
             r.checkFrame(frame);
             const cage::Points3d& base = r.rig.baseCage(frame);
-            return viewRows3(base.data(), base.rows(), self, false);
+            return viewRows3(base.data(), base.rows(), self);  // a Rig's base cages never change
           },
           py::arg("frame"), "Object-local base cage, (V, 3) read-only view (no copy).")
       .def(
           "instance_cage_delta",
-          [](py::object self, int layer, int i) {
-            const PyRig& r = self.cast<const PyRig&>();
+          [](const PyRig& r, int layer, int i) {
             r.checkInstance(layer, i);
-            const cage::Points3d& d = r.rig.instanceCageDelta(layer, i);
-            return viewRows3(d.data(), d.rows(), self, false);
+            return readOnlyCopy(r.rig.instanceCageDelta(layer, deformer::EnabledInstanceIndex(i)));  // recompile_layer replaces it
           },
-          py::arg("layer"), py::arg("instance"), "Object-local delta on the cage, (V, 3) read-only view.")
+          py::arg("layer"), py::arg("instance"), "Object-local delta on the cage, (V, 3) read-only copy.")
       .def("evaluate_cage", &evaluateCage, py::arg("frame"), py::arg("out") = py::none(),
            "World-space deformed cage (V, 3) float64, written into `out` when given (no allocation).")
       .def("evaluate", &evaluate, py::arg("frame"), py::arg("positions") = py::none(),

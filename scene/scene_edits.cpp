@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "base/error.h"
+#include "scene/frame_range.h"
 
 namespace squashpose::scene {
 
@@ -195,9 +196,7 @@ void showGltfClip(Scene& scene, const std::string& clip) {
   const int index = cage::findGltfClip(*gltf.character, clip);
   if (gltf.scalesClip.empty()) gltf.scalesClip = gltf.clip;
   gltf.clip = cage::gltfClipLabel(*gltf.character, index);
-  const double duration = gltf.character->clips[static_cast<std::size_t>(index)].duration;
-  const int first = scene.animation.range.first;
-  scene.animation.range = {first, first + static_cast<int>(std::lround(duration * scene.animation.fps))};
+  scene.animation.range = gltfClipFrames(*gltf.character, index, scene.animation.range.first, scene.animation.fps);
 }
 
 }  // namespace squashpose::scene

@@ -6,6 +6,7 @@
 #include "base/error.h"
 #include "cage/cage_io.h"
 #include "cage/gltf.h"
+#include "scene/frame_range.h"
 
 namespace squashpose::scene {
 
@@ -54,9 +55,7 @@ void useGltf(Scene& scene, const std::string& cagePath, const StarterOptions& op
   if (!options.clip.empty()) clip = cage::findGltfClip(*character, options.clip);
   else if (!character->clips.empty()) clip = 0;
   if (clip >= 0) gltf.clip = cage::gltfClipLabel(*character, clip);
-  if (!options.frames && clip >= 0)
-    scene.animation.range = {1, 1 + static_cast<int>(std::lround(
-                                        character->clips[static_cast<std::size_t>(clip)].duration * options.fps))};
+  if (!options.frames && clip >= 0) scene.animation.range = gltfClipFrames(*character, clip, 1, options.fps);
   if (character->skinned && !scene.layers.empty()) {
     scene.layers[0].poseSpace.tracker.kind = TrackerKind::Joint;
     scene.layers[0].poseSpace.tracker.joint = starterJoint(*character, clip);
@@ -72,9 +71,11 @@ Layer makeStarterLayer(const std::string& name) {
   layer.poseSpace.tracker.kind = TrackerKind::Origin;
   constexpr int kUp = 1;  // scenes are Y-up
   layer.poseSpace.features = {axisFeature(FeatureKind::Position, kUp),
-                              axisFeature(FeatureKind::Direction, kUp),
-                              Feature{FeatureKind::Speed, {true, true, true}, ""}};
-  layer.poseSpace.normalisation = Normalisation::StdDev;
+                              axisFeature(FeatureKind::Velocity, kUp),
+                              axisFeature(FeatureKind::Acceleration, kUp)};
+  layer.poseSpace.difference = VelocityDifference::Backward;
+  layer.poseSpace.normalisation = Normalisation::Instances;
+  layer.weights = WeightMode::Normalised;
   return layer;
 }
 

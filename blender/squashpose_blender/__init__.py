@@ -4,7 +4,7 @@ data (a Geometry Nodes modifier and keys) that needs no add-on."""
 bl_info = {
     "name": "SquashPose",
     "author": "squashpose",
-    "version": (0, 1, 0),
+    "version": (0, 1, 0),  # the zip's is CMake's project version (blender/set_addon_version.cmake)
     "blender": (3, 4, 0),
     "location": "View3D > Sidebar > SquashPose; File > Import/Export > squashpose scene",
     "description": "Pose-space squash and stretch: sculpt pose instances on an animated cage",
@@ -13,9 +13,9 @@ bl_info = {
 
 import bpy  # noqa: E402
 
-from . import operators, properties, ui  # noqa: E402
+from . import handlers, operators, properties, ui  # noqa: E402
 
-MODULES = (properties, operators, ui)
+MODULES = (properties, operators, ui, handlers)
 
 
 def register():

@@ -14,7 +14,7 @@
 #include "deformer/rig.h"
 #include "bake/test_export_glb_reader.h"
 #include "bake/test_export_scene.h"
-#include "cage/test_refiner_support.h"
+#include "subdiv/test_refiner_support.h"
 
 namespace sp = squashpose;
 using namespace squashpose::deformer;
@@ -139,7 +139,7 @@ TEST(ExportGlb, HoldsOneNamedTargetPerInstanceAndTheBakeInExtras) {
 }
 
 // The GLB's triangles against OpenSubdiv's own uniform refinement of the cage
-// (an independent conversion, tests/cage/test_refiner_support.h): each
+// (an independent conversion, tests/subdiv/test_refiner_support.h): each
 // level-L face fanned (0,1,2), (0,2,3), in face order. Quads and triangles
 // (Loop), every level, both modes; levels 5 and 6 span several of the
 // exporter's blocks of faces.
@@ -173,7 +173,7 @@ TEST(ExportGlb, TrianglesFanOpenSubdivsRefinedFacesAtEveryLevel) {
         std::memcpy(written.data(), glb.model.buffers.at(0).data.data() + v.byteOffset + a.byteOffset,
                     written.size() * sizeof(std::uint32_t));
 
-        auto reference = sp::testing::referenceRefiner(scene.cage);
+        auto reference = sp::test::referenceRefiner(scene.cage);
         reference->RefineUniform(OpenSubdiv::Far::TopologyRefiner::UniformOptions(level));
         const OpenSubdiv::Far::TopologyLevel& last = reference->GetLevel(level);
         std::vector<std::uint32_t> expected;

@@ -148,7 +148,7 @@ TEST(GltfReader, BadInputsNameTheFileAndTheJsonPath) {
   EXPECT_EQ(errorOf(R"({"asset":{"version":"2.0"}})"), "t.gltf: meshes: the file has no mesh");
 
   EXPECT_NE(errorOf(tetra().gltfText(), {"horse", Scheme::CatmullClark})
-                .find("t.gltf: meshes: no mesh named 'horse' (the file has: tetra)"),
+                .find("t.gltf: meshes: no mesh named 'horse' (the file has: 'tetra')"),
             std::string::npos);
 
   GltfBuilder nan = tetra();
@@ -195,8 +195,7 @@ TEST(GltfReader, ATruncatedGlbAndAMissingExternalBufferAreNamed) {
     loadGltf(file);
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), file + ": buffers[0].uri: external buffer not found: " +
-                                         fs::absolute(dir).lexically_normal().string() + "/t.bin");
+    EXPECT_EQ(std::string(e.what()), file + ": buffers[0].uri: external buffer not found: 't.bin'");
   }
   GltfBuilder::write((dir / "t.bin").string(), b.bin);
   EXPECT_EQ(loadGltf(file).cage.vertexCount(), 4);
@@ -209,8 +208,8 @@ TEST(GltfReader, UnknownClipNamesTheClipsThereAre) {
     findGltfClip(fox, "Trot");
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), kSamples + "Fox/Fox.gltf: animations: no clip named 'Trot' (the file has: Survey, "
-                                                "Walk, Run)");
+    EXPECT_EQ(std::string(e.what()), kSamples + "Fox/Fox.gltf: animations: no clip named 'Trot' (the file has: 'Survey', "
+                                                "'Walk', 'Run')");
   }
 }
 

@@ -143,7 +143,7 @@ TEST(OffReader, BrokenFilesAreRefusedWithTheirLine) {
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n# a comment as long as a face\n", "b.off:7: the file ends after 0 of 1 faces"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "b.off:6: face 0: vertex index 7 out of range (valid 0..2)"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n2 0 1\n", "b.off:6: face 0 lists 2 of its 3 vertices"},
-      {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1e400 0\n3 0 1 2\n", "b.off:5: vertex 2: bad coordinate '1e400'"},
+      {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1e400 0\n3 0 1 2\n", "b.off:5: vertex 2: expected a coordinate, got '1e400' (out of range)"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n70000 0 1 2\n", "b.off:6: face 0 has 70000 vertices"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", "b.off:7: unexpected '3' after the 1 faces"},
       {"OFF\n0 0 0\n", "b.off: empty mesh: no vertices"},
@@ -264,13 +264,13 @@ TEST(PlyReader, BrokenHeadersAndDataAreRefusedWithOneLine) {
        "0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n",
        "b.ply:13: negative list length -3"},
       {"ply\nformat ascii 1.0\n" + vertex3 + face1 + "end_header\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n",
-       "b.ply:13: bad uchar value '-3'"},
+       "b.ply:13: expected a uchar value, got '-3'"},
       {"ply\nformat ascii 1.0\n" + vertex3 + face1 + "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n",
        "b.ply:13: vertex index 5 out of range (valid 0..2)"},
       {"ply\nformat ascii 1.0\n" + vertex3 + face1 + "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n9\n",
        "b.ply:14: unexpected '9' after the last element"},
       {"ply\nformat ascii 1.0\n" + vertex3 + face1 + "end_header\n0 0 0\n1 0 0\n0 1 0\n300 0 1 2\n",
-       "b.ply:13: bad uchar value '300'"},
+       "b.ply:13: expected a uchar value, got '300'"},
       {"ply\nformat binary_little_endian 1.0\n" + vertex3 + face1 + "end_header\n" + std::string(36, '\0') + "\x02",
        "b.ply: face 0: face has 2 vertices"},
       {"ply\nformat binary_little_endian 1.0\n" + vertex3 + face1 + "end_header\n" + std::string(36, '\0') + "\x03",
@@ -316,7 +316,7 @@ bool toOpenMesh(const Cage& cage, Mesh& mesh) {
 
 TEST(CageFiles, WhatOpenMeshWritesReadsBackAsOpenMeshsMesh) {
   int checked = 0;
-  for (const auto& shape : testing::regressionShapes()) {
+  for (const auto& shape : test::regressionShapes()) {
     if (!shape.loadable) continue;
     // OpenMesh asserts on some non-manifold vertices: only clean shapes.
     LoadReport report;

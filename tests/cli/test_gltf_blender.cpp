@@ -41,7 +41,7 @@ class Scratch {
   fs::path path_;
 };
 
-bool haveBlender() { return sp::testing::runShell("command -v blender > /dev/null 2>&1") == 0; }
+bool haveBlender() { return sp::test::runShell("command -v blender > /dev/null 2>&1") == 0; }
 
 using Frames = std::map<int, std::vector<Eigen::Vector3d>>;
 
@@ -55,7 +55,7 @@ Frames blenderFrames(const fs::path& file, const std::string& clip, sp::scene::F
                               sp::test::shellQuote(clip) + " 24 " + std::to_string(range.first) + ":" +
                               std::to_string(range.last) + " " + sp::test::shellQuote(csv.string()) + " > " +
                               sp::test::shellQuote(log.string()) + " 2>&1";
-  EXPECT_EQ(sp::testing::runShell(command), 0) << sp::test::fileBytes(log);
+  EXPECT_EQ(sp::test::runShell(command), 0) << sp::test::fileBytes(log);
   Frames frames;
   std::ifstream in(csv);
   std::string line;

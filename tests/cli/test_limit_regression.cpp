@@ -4,6 +4,7 @@
 // the instance frames λ = 0 pins, the B-spline basis maximum 4/9); the sample
 // sets against `refine --limit`; bad input exiting 2 with nothing written.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <fstream>
@@ -14,14 +15,15 @@
 
 #include "cage/cage_io.h"
 #include "cli_process.h"
+#include "support/fifo_reader.h"
 
 namespace squashpose {
 namespace {
 
 namespace fs = std::filesystem;
-using clitest::runSquashpose;
-using clitest::ScratchFolder;
-using clitest::slurp;
+using test::runSquashpose;
+using test::ScratchFolder;
+using test::slurp;
 
 const fs::path kAssets = fs::path(SQUASHPOSE_SOURCE_DIR) / "assets";
 const fs::path kShapes = fs::path(SQUASHPOSE_SOURCE_DIR) / "tests" / "data" / "opensubdiv-shapes";
@@ -52,7 +54,7 @@ std::map<int, std::vector<Row>> readLimitCsv(const std::string& text) {
   return blocks;
 }
 
-void expectInputError(const clitest::CliResult& r) {
+void expectInputError(const test::CliResult& r) {
   EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
   EXPECT_EQ(r.err.rfind("squashpose: error: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -67,7 +69,7 @@ void copyBall(const ScratchFolder& dir) {
 void writeBallScene(const ScratchFolder& dir, const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
   nlohmann::json scene = nlohmann::json::parse(slurp(kAssets / "ball" / "ball.json"));
   edit(scene);
-  clitest::writeFileForTest(dir / name, scene.dump(1));
+  test::writeFileForTest(dir / name, scene.dump(1));
 }
 
 // Faces whose limit surface depends on vertex v: the faces that share a vertex
@@ -170,6 +172,41 @@ TEST(LimitGolden, WrittenThenComparedHasZeroError) {
   }
 }
 
+// A tolerance of -0 is 0, and says so; outputs onto a device or a pipe are
+// written into it, the device left a device.
+TEST(LimitGolden, MinusZeroToleranceAndOutputsOntoDevices) {
+  ScratchFolder dir("limit_golden_devices");
+  const std::string ball = (kAssets / "cages" / "ball.obj").string();
+  ASSERT_EQ(runSquashpose({"limit", ball, "--samples", "grid:1", "-o", "g.csv"}, dir.path()).exitCode, 0);
+  const auto zero = runSquashpose({"limit", ball, "--samples", "grid:1", "--expect", "g.csv", "--tolerance", "-0",
+                                   "--normal-tolerance", "-0"}, dir.path());
+  EXPECT_EQ(zero.exitCode, 0) << zero.err;
+  EXPECT_NE(zero.out.find("(position 0 of the bounding box, normal 0 deg)"), std::string::npos) << zero.out;
+  EXPECT_EQ(zero.out.find("-0"), std::string::npos) << zero.out;
+  ASSERT_TRUE(fs::is_character_file("/dev/null"));
+  const auto devNull = runSquashpose({"limit", ball, "--samples", "grid:1", "--expect", "g.csv", "-o", "/dev/null",
+                                      "--write-samples", "/dev/null", "--report", "/dev/null"}, dir.path());
+  EXPECT_EQ(devNull.exitCode, 0) << devNull.err;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  ASSERT_EQ(::mkfifo((dir / "pipe.csv").c_str(), 0600), 0);
+  const std::string expected = slurp(dir / "g.csv");
+  std::future<std::string> piped = test::readFifo(dir / "pipe.csv", expected.size());
+  const auto fifo = runSquashpose({"limit", ball, "--samples", "grid:1", "-o", "pipe.csv"}, dir.path());
+  EXPECT_EQ(fifo.exitCode, 0) << fifo.err;
+  EXPECT_EQ(piped.get(), expected);
+  EXPECT_TRUE(fs::is_fifo(dir / "pipe.csv"));
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"g.csv", "pipe.csv"}));
+  // /dev/stdout prints, before what the command says about it.
+  const auto printed = runSquashpose({"limit", ball, "--samples", "grid:1", "-o", "/dev/stdout"}, dir.path());
+  EXPECT_EQ(printed.exitCode, 0) << printed.err;
+  EXPECT_EQ(printed.out.substr(0, expected.size()), expected);
+  EXPECT_EQ(printed.out.substr(expected.size()), "limit: wrote /dev/stdout: 384 samples\n");
+  const auto refined = runSquashpose({"refine", ball, "-o", "/dev/null"}, dir.path());
+  EXPECT_EQ(refined.exitCode, 0) << refined.err;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+}
+
 TEST(LimitGolden, OneFilePerFrameRoundTrip) {
   ScratchFolder dir("limit_golden_per_frame");
   const std::string scene = (kAssets / "ball" / "ball.json").string();
@@ -192,7 +229,7 @@ TEST(LimitGolden, AMovedCageVertexFailsExactlyWhereItReachesAndByFourNinths) {
   const int v = regularBallVertex(c);
   ASSERT_GE(v, 0);
   const double dy = 0.01;
-  clitest::writeFileForTest(dir / "moved.obj", movedVertex(slurp(ballPath), v, dy));
+  test::writeFileForTest(dir / "moved.obj", movedVertex(slurp(ballPath), v, dy));
   ASSERT_EQ(runSquashpose({"limit", ballPath.string(), "--samples", "grid:3", "-o", "grid.csv"}, dir.path()).exitCode, 0);
   const auto r = runSquashpose({"limit", "moved.obj", "--samples", "grid:3", "--expect", "grid.csv", "--tolerance",
                                 "1e-12", "--relative-to", "absolute", "--report", "r.json"},
@@ -249,7 +286,7 @@ TEST(LimitGolden, AChangedCreaseSharpnessFailsAroundTheCrease) {
   const auto at = obj.find(tag);
   ASSERT_NE(at, std::string::npos) << tag;
   obj.replace(at, tag.size(), tag.substr(0, tag.size() - 2) + "2");
-  clitest::writeFileForTest(dir / "softer.obj", obj);
+  test::writeFileForTest(dir / "softer.obj", obj);
   // Sharpness 2 keeps the crease sharp for two levels, so the surface rounds
   // within a quarter of a face of the edge: grid:3's points at 1/6 see it
   // (grid:2's at 1/4 lie where the rounding ends, and do not move).
@@ -367,7 +404,7 @@ TEST(LimitSamples, HolesAreLeftOutOfGeneratedSetsAndRefusedInFiles) {
   while (std::getline(in, line)) faces.insert(std::stoi(line));
   for (int h : c.holes) EXPECT_EQ(faces.count(h), 0u);
   EXPECT_EQ(faces.size(), static_cast<std::size_t>(c.faceCount()) - c.holes.size());
-  clitest::writeFileForTest(dir / "h.csv", "face,u,v\n0,0.5,0.5\n" + std::to_string(c.holes[0]) + ",0.5,0.5\n");
+  test::writeFileForTest(dir / "h.csv", "face,u,v\n0,0.5,0.5\n" + std::to_string(c.holes[0]) + ",0.5,0.5\n");
   const auto r = runSquashpose({"limit", holed, "--samples", "h.csv", "-o", "out.csv"}, dir.path());
   expectInputError(r);
   EXPECT_NE(r.err.find("h.csv:3: face " + std::to_string(c.holes[0]) + " has no limit surface (hole)"), std::string::npos)
@@ -381,6 +418,8 @@ TEST(LimitScene, BadInputExitsTwoAndWritesNothing) {
   const std::string ball = (kAssets / "cages" / "ball.obj").string();
   ASSERT_EQ(runSquashpose({"limit", ball, "--samples", "grid:1", "-o", "cage_golden.csv"}, dir.path()).exitCode, 0);
   ASSERT_EQ(runSquashpose({"limit", scene, "--frames", "1:2", "--samples", "grid:1", "-o", "g.csv"}, dir.path()).exitCode, 0);
+  test::writeFileForTest(dir / "empty.csv", "");
+  test::writeFileForTest(dir / "header.csv", "face,u,v\n\n");
   const std::vector<std::string> before = dir.entries();
   const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
       {{"limit", scene, "--samples", "grid:1", "--frames", "0:3"}, "outside the shot's frames 1:96"},
@@ -396,8 +435,21 @@ TEST(LimitScene, BadInputExitsTwoAndWritesNothing) {
       {{"limit", ball, "--samples", "grid:1", "--expect", "cage_golden.csv", "--tolerance", "-1", "--report", "r.json"},
        "--tolerance: expected a number >= 0"},
       {{"limit", ball, "--samples", "grid:1", "--expect", "cage_golden.csv", "--relative-to", "box"}, "bbox|absolute"},
+      {{"limit", ball, "--samples", "grid:1", "--expect", "cage_golden.csv", "--normal-tolerance", "360"},
+       "--normal-tolerance: expected an angle in degrees, 0..180, got '360'"},
+      {{"limit", ball, "--samples", "grid:1", "--expect", "cage_golden.csv", "--normal-tolerance", "nan"},
+       "--normal-tolerance: expected an angle in degrees, 0..180, got 'nan'"},
+      {{"limit", ball, "--samples", "grid:1", "--expect", "cage_golden.csv", "--tolerance", "0x1p-3"},
+       "--tolerance: expected a number >= 0, got '0x1p-3'"},
+      {{"limit", ball, "--samples", "empty.csv", "--expect", "cage_golden.csv"}, "empty.csv: no samples"},
+      {{"limit", ball, "--samples", "header.csv", "--expect", "cage_golden.csv"}, "header.csv: no samples"},
+      {{"limit", ball, "--samples", "random:5000000:1", "--max-memory", "100M"},
+       "samples random:5000000:1 (5000000 samples) needs an estimated 1.88 GB of memory, over the limit of 100 MB"},
+      {{"limit", ball, "--samples", "grid:114", "--max-memory", "100M"}, "samples grid:114 (4990464 samples) needs an estimated"},
+      {{"limit", scene, "--samples", "grid:20", "--frames", "1:96", "--max-memory", "100M"},
+       "the limit at 153600 samples over 96 frames needs an estimated"},
       {{"limit", ball, "--samples", "grid:2", "--expect", "cage_golden.csv", "--report", "r.json"},
-       "cage_golden.csv: the cage has 384 rows, but the samples grid:2 are 1536"},
+       "cage_golden.csv: the golden has 384 rows, but the samples grid:2 are 1536"},
       {{"limit", scene, "--frames", "1:3", "--samples", "grid:1", "--expect", "g.csv", "-o", "new.csv"},
        "g.csv: 2 frame block(s), but 3 frame(s) are compared"},
       {{"limit", scene, "--frames", "1:2", "--samples", "grid:1", "--expect", "cage_golden.csv"},

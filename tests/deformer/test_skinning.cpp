@@ -12,6 +12,8 @@
 #include "deformer/skinning.h"
 #include "scene/scene_edits.h"
 #include "scene/scene_io.h"
+#include "scene/scene_validation.h"
+#include "scene/starter_scene.h"
 #include "support/gltf_builder.h"
 
 namespace squashpose::deformer {
@@ -301,6 +303,40 @@ TEST(GltfScene, AGltfCageWithMeshClipAndJointTrackerReadsAndWritesBack) {
   std::string unknownMesh = text;
   unknownMesh.replace(unknownMesh.find("fox1"), 4, "cat1");
   EXPECT_NE(errorOf(unknownMesh).find("no mesh named 'cat1'"), std::string::npos) << errorOf(unknownMesh);
+}
+
+// The glTF keys follow the one scene validation: a scene made in code (as the
+// module and the viewer make them) is refused for what its file would be, in
+// the file's JSON paths.
+TEST(GltfScene, TheOneValidationNamesTheGltfKeysOfASceneMadeInCode) {
+  scene::Scene fox = scene::parseScene(R"({"squashpose": 1, "cage": ")" + kSamples +
+                                           R"(Fox/Fox.gltf", "animation": {"fps": 24, "frames": [1, 18], "clip": "Walk"}})",
+                                       "/tmp/fox.json");
+  fox.layers.push_back(scene::makeStarterLayer("l"));
+  fox.layers[0].poseSpace.tracker = {scene::TrackerKind::Joint, {}, "b_Hip_0"};
+  fox.animation.gltf.scalesClip = "Trot";
+  auto problems = [](const scene::Scene& s) {
+    std::string all;
+    for (const scene::SceneProblem& p : scene::findSceneProblems(s)) all += p.path + ": " + p.message + "\n";
+    return all;
+  };
+  const std::string found = problems(fox);
+  EXPECT_NE(found.find("animation.scalesClip: " + kSamples + "Fox/Fox.gltf: animations: no clip named 'Trot'"),
+            std::string::npos) << found;
+  EXPECT_NE(found.find("layers[0].pose.tracker.joint: no joint named \"b_Hip_0\" in the skin (did you mean "
+                       "\"b_Hip_01\"?)"),
+            std::string::npos) << found;
+
+  scene::Scene plain = fox;
+  plain.animation.gltf = {};
+  plain.animation.gltf.mesh = "fox1";
+  plain.animation.gltf.clip = "Walk";
+  const std::string notGltf = problems(plain);
+  EXPECT_NE(notGltf.find("mesh: a mesh is chosen only in a glTF cage"), std::string::npos) << notGltf;
+  EXPECT_NE(notGltf.find("animation.clip: a clip needs a glTF cage"), std::string::npos) << notGltf;
+  EXPECT_NE(notGltf.find("layers[0].pose.tracker.joint: a joint tracker needs a glTF cage"), std::string::npos)
+      << notGltf;
+  EXPECT_THROW(deformer::Rig::compile(plain), InputError);
 }
 
 /// A tetrahedron on one joint; clip "up" raises the joint from y = 0 to 2 over

@@ -57,7 +57,7 @@ Eigen::VectorXd referenceExactAlphas(const Rig& rig, const Layer& layer, int l, 
     return std::exp(-(a - b).squaredNorm() / (2 * sigma * sigma));
   };
   std::vector<Eigen::VectorXd> poses;
-  for (int i = 0; i < n; ++i) poses.push_back(rig.normalisedPose(l, rig.instanceFrame(l, i)));
+  for (int i = 0; i < n; ++i) poses.push_back(rig.normalisedPose(l, rig.instanceFrame(l, EnabledInstanceIndex(i))));
   Eigen::MatrixXd system(n, n);
   for (int j = 0; j < n; ++j)
     for (int k = 0; k < n; ++k) system(j, k) = phi(poses[j], poses[k]) + (j == k ? layer.lambda : 0.0);
@@ -124,7 +124,7 @@ std::pair<double, double> checkEveryFrame(const Scene& scene, WeightMode mode, c
       const LayerDiagnostics& d = rig.diagnostics(l);
       EXPECT_GE(got.minCoeff(), d.weightMin) << what;
       EXPECT_LE(got.maxCoeff(), d.weightMax) << what;
-      for (int i = 0; i < n; ++i) expected += got[i] * rig.instanceCageDelta(l, i);
+      for (int i = 0; i < n; ++i) expected += got[i] * rig.instanceCageDelta(l, EnabledInstanceIndex(i));
     }
     const double size = std::max(1.0, expected.cwiseAbs().maxCoeff());
     EXPECT_LT((localCage(rig, f) - expected).cwiseAbs().maxCoeff(), 1e-11 * size)
@@ -213,7 +213,7 @@ TEST(WeightModeRule, ExactLeavesTheWeightsAndEmptyListsAreFine) {
 }
 
 TEST(WeightModes, TheBallsExactWeightsGoNegativeSoTheModesMatter) {
-  const auto [lo, hi] = checkEveryFrame(asset("ball/ball.json"), WeightMode::Exact, "ball exact");
+  const auto [lo, hi] = checkEveryFrame(withMode(asset("ball/ball.json"), WeightMode::Exact), WeightMode::Exact, "ball exact");
   EXPECT_LT(lo, -0.01);
   EXPECT_GT(hi, 1.0 - 1e-9);  // 1 at each instance's own frame
 }
@@ -288,7 +288,7 @@ TEST(WeightModes, ClampedGivesTheSculptAtItsPoseOnRandomScenes) {
 }
 
 TEST(WeightModes, DiagnosticsReportBothRanges) {
-  const Scene ball = asset("ball/ball.json");
+  const Scene ball = withMode(asset("ball/ball.json"), WeightMode::Exact);
   const Rig exact = Rig::compile(ball, cageOnly());
   const Rig clamped = Rig::compile(withMode(ball, WeightMode::Clamped), cageOnly());
   for (int l = 0; l < exact.layerCount(); ++l) {
@@ -311,7 +311,7 @@ TEST(WeightModes, DiagnosticsReportBothRanges) {
 }
 
 TEST(WeightModes, ARecompiledLayerTakesItsNewMode) {
-  Scene ball = asset("ball/ball.json");
+  Scene ball = withMode(asset("ball/ball.json"), WeightMode::Exact);
   Rig rig = Rig::compile(ball, cageOnly());
   const int before = rig.diagnostics(0).weightMin < 0 ? 1 : 0;
   ASSERT_EQ(before, 1) << "the ball's first layer should have negative exact weights";
