@@ -12,6 +12,8 @@ squashpose_add_library(bake
     export_glb_animation.cpp
     export_glb_mesh.cpp
     export_glb_nodes.cpp
+    export_glb_rig.cpp
+    export_glb_skin.cpp
     export_glb_stream.cpp
     export_glb_targets.cpp
     export_obj_sequence.cpp

@@ -193,18 +193,18 @@ void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, P
   }
 }
 
-/// The blend-shape GLB adds each instance's delta unchanged to every frame,
-/// but a glTF scene's cage deltas are in bind space and turn with the bones:
-/// the GLB that keeps the rig (skin, joints, clips) is what carries them, and
-/// it is not written yet. Refused rather than written wrong.
-void refuseBindSpaceGlb(const deformer::Rig& rig) {
+/// A glTF character's GLB keeps its rig, its morph targets applied before
+/// skinning (bind space, as its cage deltas are). A lattice layer's deltas
+/// stay in object space, after the skinning: no morph target of the skinned
+/// mesh is them, so such a layer with shapes is refused rather than written wrong.
+void refuseObjectSpaceTargets(const deformer::Rig& rig) {
   for (int l = 0; l < rig.layerCount(); ++l) {
-    if (rig.lattice(l)) continue;  // lattice layers stay in object space
+    if (!rig.lattice(l)) continue;
     for (const deformer::EnabledInstanceIndex i : rig.enabledInstances(l))
       if (!rig.instanceCageDelta(l, i).isZero(0.0))
-        throw InputError("formats: glb: the cage deltas of a glTF character's scene ride its bones, which the "
-                         "blend-shape GLB cannot carry (layers[" + std::to_string(l) + "] instance \"" +
-                         rig.instanceName(l, i) + "\"); bake obj, csv or png");
+        throw InputError("formats: glb: layers[" + std::to_string(l) + "] is a lattice layer, whose deltas stay in "
+                         "object space, after the skin: the glTF character's GLB carries bind-space cage deltas "
+                         "only; bake obj, csv or png");
   }
 }
 
@@ -265,8 +265,9 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
   const deformer::Rig rig = deformer::Rig::compile(scene, rigOptions);
   const bool perVertex = rig.hasPerVertexAnimation();
   const double compileSeconds = std::chrono::duration<double>(Clock::now() - compileStart).count();
-  if (glb && rig.hasBindSpace()) refuseBindSpaceGlb(rig);
-  if (glb) planGlb(rig, plan.frames, perVertex);  // size check before anything is written
+  const cage::GltfCharacter* character = scene.animation.gltf.character.get();
+  if (glb && character) refuseObjectSpaceTargets(rig);
+  if (glb) planGlb(rig, plan.frames, perVertex && !character, character);  // size check before anything is written
 
   BakeResult result;
   result.compileSeconds = compileSeconds;
@@ -294,8 +295,11 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
     if (glb) {
       GlbOptions glbOptions;
       glbOptions.name = plan.name;
-      glbOptions.perVertexFrames = perVertex;
+      glbOptions.perVertexFrames = perVertex && !character;
       glbOptions.restCage = &rig.restCage();
+      glbOptions.character = character;
+      if (character && !scene.animation.gltf.clip.empty())
+        glbOptions.clip = cage::findGltfClip(*character, scene.animation.gltf.clip);
       glbOptions.progress = [&](int done, int total) { reporter.report("glb", done, total, false); };
       const std::string path = (staged.outDir / (plan.name + ".glb")).string();
       result.bytes += writeGlbFile(rig, samples, glbOptions, path);

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "bake/bake.h"
+#include "bake/export_glb_parts.h"
 #include "base/memory_limit.h"
 #include "deformer/skinning.h"
 #include "subdiv/refiner.h"
@@ -47,6 +48,13 @@ std::uint64_t estimateBakeMemory(const scene::Scene& scene, const BakeOptions& o
     const auto buffers = static_cast<std::uint64_t>(2 + std::clamp(options.threads, 1, 64));
     bytes = saturatingMulAdd(saturatingMulAdd(vertices, buffers), kGlbBytesPerVertexPerTarget, bytes);
     bytes = saturatingMulAdd(vertices, kGlbIndexBytesPerVertex, bytes);
+    if (const cage::GltfCharacter* character = scene.animation.gltf.character.get()) {
+      // The refined skin (export_glb_skin.cpp): each refined vertex's list of
+      // influences while it is made (a vector and 8 bytes an influence), then
+      // 24 bytes per set of four; at most every joint, in sets of four.
+      const auto sets = static_cast<std::uint64_t>(detail::maxSkinSets(*character));
+      bytes = saturatingMulAdd(vertices, 24 + 8 * 4 * sets + 24 * sets, bytes);
+    }
   }
   return bytes;
 }

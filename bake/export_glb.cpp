@@ -32,7 +32,8 @@ void decomposeTrs(const Eigen::Affine3d& m, Eigen::Vector3d& translation,
   rotation = Eigen::Quaterniond(r).normalized();
 }
 
-GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVertexFrames) {
+GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVertexFrames,
+                const cage::GltfCharacter* character) {
   const subdiv::Refiner& refiner = rig.refiner();
   GlbPlan plan;
   plan.vertexCount = refiner.outputVertexCount();
@@ -40,13 +41,23 @@ GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVert
   plan.triangleCount = static_cast<int>(refiner.outputFaceIndices().size() / n) * (n - 2);
   plan.instanceTargets = static_cast<int>(detail::morphInstances(rig).size());
   plan.frameTargets = perVertexFrames ? frames.count() : 0;
+  plan.characterTargets = character ? static_cast<int>(character->morphTargets.size()) : 0;
   const std::uint64_t v = plan.vertexCount;
-  const std::uint64_t targets = plan.instanceTargets + plan.frameTargets;
+  const std::uint64_t targets = plan.instanceTargets + plan.frameTargets + plan.characterTargets;
   const std::uint64_t frameCount = frames.count();
   plan.bytes = v * 24 * (1 + targets)                     // positions + normals, base and targets
                + std::uint64_t(plan.triangleCount) * 12   // indices
                + frameCount * 4 * (1 + 3 + 4 + 3 + targets)  // times, TRS, weights
                + 4096 + targets * 512;                    // JSON
+  if (character) {
+    // JOINTS (8 bytes) and WEIGHTS (16) per set of four, at most every joint;
+    // the skin's matrices; each clip channel at every frame, its JSON.
+    std::uint64_t channels = 0;
+    for (const cage::GltfClip& clip : character->clips) channels = std::max<std::uint64_t>(channels, clip.channels.size());
+    plan.bytes += v * 24 * static_cast<std::uint64_t>(detail::maxSkinSets(*character)) +
+                  character->jointNodes.size() * 64 + channels * (frameCount * 16 + 512) +
+                  character->nodes.size() * 256;
+  }
   if (plan.bytes > kGlbLimit) {
     std::ostringstream message;
     message << "GLB of " << plan.vertexCount << " vertices with " << targets
@@ -64,9 +75,40 @@ namespace {
 // The GLB's bytes, in order, to `out`: the mesh and its targets, the
 // animation, the node and scene (export_glb_parts.h). Every array the binary
 // chunk is made of is held here until the end, so the chunk is never copied whole.
+/// A glTF character's GLB, which keeps its rig (export_glb.h, GlbOptions::character).
+void emitRiggedGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options,
+                   const detail::GlbOutput& out) {
+  const cage::GltfCharacter& character = *options.character;
+  const GlbPlan plan = planGlb(rig, samples.frames, false, &character);
+  const subdiv::Refiner& refiner = rig.refiner();
+  cage::Points3f basePositions(refiner.outputVertexCount(), 3), baseNormals(refiner.outputVertexCount(), 3);
+  refiner.evaluate(*options.restCage, basePositions, baseNormals);
+  detail::normaliseRows(baseNormals);
+  detail::MorphTargets targets(rig, detail::targetJobs(rig, samples, options), *options.restCage, basePositions,
+                               baseNormals, options.progress, &character);
+  const detail::RefinedSkin skin = detail::refineSkin(refiner, character);
+
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = std::string("squashpose ") + kVersion;
+  detail::GlbBinary bin(model);
+  tinygltf::Mesh mesh =
+      detail::glbMesh(bin, refiner, basePositions, baseNormals, plan.triangleCount, targets, options.name);
+  const std::vector<detail::MorphInstance> morphed = detail::morphInstances(rig);
+  const detail::FrameTracks tracks =
+      detail::frameTracks(samples, morphed, static_cast<int>(morphed.size()), -1);
+  const detail::RigTracks rigTracks = detail::rigTracks(character, options.clip, samples, tracks);
+  tinygltf::Value extras = detail::sceneExtras(rig, samples, plan.instanceTargets, 0);
+  const std::string clipName = options.clip >= 0 ? cage::gltfClipLabel(character, options.clip) : "rest";
+  detail::addRiggedNodesAndScene(model, bin, std::move(mesh), skin, character, clipName, tracks, rigTracks,
+                                 std::move(extras), options.name);
+  detail::writeGlb(bin, out);
+}
+
 void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options,
              const detail::GlbOutput& out) {
   if (!options.restCage) throw InputError("GLB export: no rest cage given");
+  if (options.character) return emitRiggedGlb(rig, samples, options, out);
   const GlbPlan plan = planGlb(rig, samples.frames, options.perVertexFrames);
   const subdiv::Refiner& refiner = rig.refiner();
   cage::Points3f basePositions(refiner.outputVertexCount(), 3), baseNormals(refiner.outputVertexCount(), 3);

@@ -24,6 +24,7 @@
 #include <string>
 
 #include "deformer/shot_samples.h"
+#include "cage/gltf.h"
 #include "deformer/rig.h"
 
 namespace squashpose::bake {
@@ -35,6 +36,13 @@ struct GlbOptions {
   /// Called after each target is refined and written (done, total targets),
   /// on the calling thread.
   std::function<void(int, int)> progress;
+  /// A glTF character's scene: the GLB keeps its rig (export_glb_rig.cpp,
+  /// docs/bake.md "A glTF character's GLB"): the character's nodes, skin and
+  /// inverse bind matrices, the refined mesh skinned by refined weights, its
+  /// own morph targets and the instances' bind-space deltas as targets, and
+  /// the clip `clip` (-1: the rest pose) resampled at every baked frame.
+  const cage::GltfCharacter* character = nullptr;
+  int clip = -1;
 };
 
 /// Sizes of the GLB a bake would write, known before any refinement.
@@ -43,12 +51,15 @@ struct GlbPlan {
   int triangleCount = 0;
   int instanceTargets = 0;
   int frameTargets = 0;
+  int characterTargets = 0;  ///< a glTF character's own morph targets
   std::uint64_t bytes = 0;   ///< upper estimate of the file size
 };
 
 /// The Rig must be compiled with its refiner. Throws InputError when the file
 /// would exceed glTF's 4 GiB limit (naming the size and what to lower).
-GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVertexFrames);
+/// With `character`, the GLB that keeps its rig (GlbOptions::character).
+GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVertexFrames,
+                const cage::GltfCharacter* character = nullptr);
 
 /// GLB bytes of the bake over samples.frames. Deterministic: the same inputs
 /// give the same bytes, whatever the Refiner's thread count.

@@ -38,29 +38,39 @@ FrameTracks frameTracks(const deformer::ShotSamples& samples, const std::vector<
   return tracks;
 }
 
+int glbTimes(GlbBinary& bin, const std::vector<float>& times) {
+  return bin.addAccessor(times.data(), times.size(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0,
+                         {static_cast<double>(times.front())}, {static_cast<double>(times.back())});
+}
+
+void addLinearChannel(GlbBinary& bin, tinygltf::Animation& animation, int times, const std::vector<float>& values,
+                      int components, int node, const char* path) {
+  const int type = components == 4 ? TINYGLTF_TYPE_VEC4 : components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_SCALAR;
+  tinygltf::AnimationSampler sampler;
+  sampler.input = times;
+  sampler.output =
+      bin.addAccessor(values.data(), values.size() / components, TINYGLTF_COMPONENT_TYPE_FLOAT, type, components, 0);
+  sampler.interpolation = "LINEAR";
+  animation.samplers.push_back(sampler);
+  tinygltf::AnimationChannel channel;
+  channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
+  channel.target_node = node;
+  channel.target_path = path;
+  animation.channels.push_back(channel);
+}
+
+void addNodeTracks(GlbBinary& bin, tinygltf::Animation& animation, int times, const FrameTracks& tracks, int node) {
+  addLinearChannel(bin, animation, times, tracks.translations, 3, node, "translation");
+  addLinearChannel(bin, animation, times, tracks.rotations, 4, node, "rotation");
+  addLinearChannel(bin, animation, times, tracks.scales, 3, node, "scale");
+}
+
 tinygltf::Animation glbAnimation(GlbBinary& bin, const FrameTracks& tracks) {
-  const int timeAccessor = bin.addAccessor(
-      tracks.times.data(), tracks.times.size(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0,
-      {static_cast<double>(tracks.times.front())}, {static_cast<double>(tracks.times.back())});
+  const int times = glbTimes(bin, tracks.times);
   tinygltf::Animation animation;
   animation.name = "bake";
-  auto addChannel = [&](const std::vector<float>& values, int type, int components, const char* path) {
-    tinygltf::AnimationSampler sampler;
-    sampler.input = timeAccessor;
-    sampler.output = bin.addAccessor(values.data(), values.size() / components, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                     type, components, 0);
-    sampler.interpolation = "LINEAR";
-    animation.samplers.push_back(sampler);
-    tinygltf::AnimationChannel channel;
-    channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
-    channel.target_node = 0;
-    channel.target_path = path;
-    animation.channels.push_back(channel);
-  };
-  addChannel(tracks.translations, TINYGLTF_TYPE_VEC3, 3, "translation");
-  addChannel(tracks.rotations, TINYGLTF_TYPE_VEC4, 4, "rotation");
-  addChannel(tracks.scales, TINYGLTF_TYPE_VEC3, 3, "scale");
-  if (tracks.targetCount > 0) addChannel(tracks.weights, TINYGLTF_TYPE_SCALAR, 1, "weights");
+  addNodeTracks(bin, animation, times, tracks, 0);
+  if (tracks.targetCount > 0) addLinearChannel(bin, animation, times, tracks.weights, 1, 0, "weights");
   return animation;
 }
 

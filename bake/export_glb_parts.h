@@ -30,15 +30,18 @@ struct MorphInstance {
 /// The morph instances, layer by layer in instance order.
 std::vector<MorphInstance> morphInstances(const deformer::Rig& rig);
 
-/// One morph target: the cage it refines (an instance's, or a frame's base
-/// cage when layer < 0) and its name in the file.
+/// One morph target: the cage it refines (an instance's; a glTF character's
+/// own morph target when sourceTarget >= 0; else a frame's base cage) and its
+/// name in the file.
 struct TargetJob {
   std::string name;
   int layer = -1;
   deformer::EnabledInstanceIndex instance;
   int frame = 0;
+  int sourceTarget = -1;
 };
-/// Every target: the morph instances layer by layer, then the frames when
+/// Every target: a glTF character's own morph targets (options.character),
+/// the morph instances layer by layer, then the frames when
 /// options.perVertexFrames; names made unique with ".2", ".3", ...
 std::vector<TargetJob> targetJobs(const deformer::Rig& rig, const deformer::ShotSamples& samples,
                                   const GlbOptions& options);
@@ -53,10 +56,11 @@ void normaliseRows(cage::Points3f& normals);
 /// unit normal at weight 1. A target's bytes depend only on the target.
 class MorphTargets {
  public:
-  /// The references must outlive the write.
+  /// The references must outlive the write; `character` (may be null) has
+  /// the displacements of the jobs' source targets.
   MorphTargets(const deformer::Rig& rig, std::vector<TargetJob> jobs, const cage::Points3d& rest,
                const cage::Points3f& basePositions, const cage::Points3f& baseNormals,
-               std::function<void(int, int)> progress);
+               std::function<void(int, int)> progress, const cage::GltfCharacter* character = nullptr);
 
   const std::vector<TargetJob>& jobs() const { return jobs_; }
   int count() const { return static_cast<int>(jobs_.size()); }
@@ -72,6 +76,7 @@ class MorphTargets {
   const cage::Points3f& basePositions_;
   const cage::Points3f& baseNormals_;
   std::function<void(int, int)> progress_;
+  const cage::GltfCharacter* character_;
   cage::Points3d cage_;
   cage::Points3f positions_, normals_;
   int produced_ = 0;
@@ -103,6 +108,15 @@ FrameTracks frameTracks(const deformer::ShotSamples& samples, const std::vector<
 /// The animation "bake" of node 0, LINEAR: translation, rotation, scale and,
 /// with targets, weights. The tracks must outlive the write.
 tinygltf::Animation glbAnimation(GlbBinary& bin, const FrameTracks& tracks);
+/// The frames' times as an animation input (with its min and max).
+int glbTimes(GlbBinary& bin, const std::vector<float>& times);
+/// One LINEAR channel of `node`'s `path` ("translation", "rotation", "scale",
+/// "weights") over the input `times`, `components` floats per key (1: weights).
+/// The values must outlive the write.
+void addLinearChannel(GlbBinary& bin, tinygltf::Animation& animation, int times, const std::vector<float>& values,
+                      int components, int node, const char* path);
+/// The tracks' translation, rotation and scale as `node`'s channels.
+void addNodeTracks(GlbBinary& bin, tinygltf::Animation& animation, int times, const FrameTracks& tracks, int node);
 
 // ---- Node and scene (export_glb_nodes.cpp)
 
@@ -116,5 +130,47 @@ tinygltf::Value sceneExtras(const deformer::Rig& rig, const deformer::ShotSample
 /// show the first baked frame to viewers that do not play the animation.
 void addNodeAndScene(tinygltf::Model& model, tinygltf::Mesh mesh, tinygltf::Animation animation,
                      const FrameTracks& tracks, tinygltf::Value extras, const std::string& name);
+
+// ---- A glTF character's rig (export_glb_skin.cpp, export_glb_rig.cpp)
+
+/// The refined mesh's skin: the character's per-joint weights refined as the
+/// positions are (a linear map of the cage, so partition of unity and
+/// non-negativity carry over), each refined vertex's non-zero weights in
+/// decreasing order in `sets` JOINTS_n/WEIGHTS_n sets of four, unused slots
+/// joint 0 at weight 0 (the validator warns of another joint at weight 0).
+struct RefinedSkin {
+  int sets = 0;
+  std::vector<std::vector<std::uint16_t>> joints;  ///< per set, 4 per refined vertex
+  std::vector<std::vector<float>> weights;         ///< per set, 4 per refined vertex, summing to 1
+};
+RefinedSkin refineSkin(const subdiv::Refiner& refiner, const cage::GltfCharacter& character);
+/// Sets of four a refined vertex may need at most: the bound planGlb uses.
+int maxSkinSets(const cage::GltfCharacter& character);
+
+/// The per-frame values a rigged GLB animates, made before the write and held
+/// through it: the clip's channels resampled at every baked frame, the mesh
+/// weights (the character's own, then α).
+struct RigTracks {
+  struct Channel {
+    int node = 0;  ///< a character node
+    const char* path = "translation";
+    int components = 3;
+    std::vector<float> values;
+  };
+  std::vector<Channel> channels;
+  std::vector<float> weights;  ///< per frame: the character's targets, then the instances
+  std::vector<float> inverseBinds;  ///< the skin's, 16 per joint
+};
+RigTracks rigTracks(const cage::GltfCharacter& character, int clip, const deformer::ShotSamples& samples,
+                    const FrameTracks& tracks);
+
+/// Nodes, skin, the mesh's node and the scene of a rigged GLB: node 0 the
+/// shot's object transform M(t) over the character's node tree; the mesh on
+/// a root node of its own with the skin (a skinned mesh ignores its node),
+/// else on the character's mesh node; the animation named after the clip.
+void addRiggedNodesAndScene(tinygltf::Model& model, GlbBinary& bin, tinygltf::Mesh mesh, const RefinedSkin& skin,
+                            const cage::GltfCharacter& character, const std::string& clipName,
+                            const FrameTracks& tracks, const RigTracks& rig, tinygltf::Value extras,
+                            const std::string& name);
 
 }  // namespace squashpose::bake::detail

@@ -34,6 +34,11 @@ void putU32(std::string& out, std::uint32_t value) {
   for (int b = 0; b < 4; ++b) out.push_back(static_cast<char>((value >> (8 * b)) & 0xFF));
 }
 
+// Bytes of one component: 2 for the skin's unsigned-short JOINTS, 4 for the rest.
+std::size_t componentBytes(int componentType) {
+  return componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2 : 4;
+}
+
 std::uint64_t roundUpTo4(std::uint64_t n) { return (n + 3) / 4 * 4; }
 
 std::uint32_t readU32(const std::string& bytes, std::size_t at) {
@@ -92,14 +97,14 @@ int GlbBinary::addAccessor(const void* bytes, std::size_t count, int componentTy
                            int components, int target, std::vector<double> minValues,
                            std::vector<double> maxValues) {
   if (unproduced_ > 0) throw std::logic_error("GLB export: an array follows views without their producer");
-  const std::size_t length = count * static_cast<std::size_t>(components) * 4;
+  const std::size_t length = count * static_cast<std::size_t>(components) * componentBytes(componentType);
   pieces_.push_back({std::string_view(static_cast<const char*>(bytes), length), {}, length});
   return addView(length, count, componentType, type, target, std::move(minValues), std::move(maxValues));
 }
 
 int GlbBinary::addLaterAccessor(std::size_t count, int componentType, int type, int components, int target,
                                 std::vector<double> minValues, std::vector<double> maxValues) {
-  const std::size_t length = count * static_cast<std::size_t>(components) * 4;
+  const std::size_t length = count * static_cast<std::size_t>(components) * componentBytes(componentType);
   unproduced_ += length;
   return addView(length, count, componentType, type, target, std::move(minValues), std::move(maxValues));
 }

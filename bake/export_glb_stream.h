@@ -27,7 +27,8 @@ struct GlbOutput {
 using BytesProducer = std::function<void(const ByteSink&)>;
 
 /// The model's single binary buffer as pieces. Every view is 4-byte aligned
-/// (all components are 4 bytes), so the pieces follow one another unpadded.
+/// (components are 4 bytes, but for the skin's JOINTS: 4 unsigned shorts, 8
+/// bytes an element), so the pieces follow one another unpadded.
 /// The arrays given must outlive the write (writeGlb).
 class GlbBinary {
  public:

@@ -49,6 +49,12 @@ std::vector<TargetJob> targetJobs(const deformer::Rig& rig, const deformer::Shot
     used.insert(candidate);
     return candidate;
   };
+  if (options.character)
+    for (std::size_t k = 0; k < options.character->morphTargets.size(); ++k) {
+      TargetJob job{uniqueName("source/" + std::to_string(k)), -1, deformer::EnabledInstanceIndex(), 0};
+      job.sourceTarget = static_cast<int>(k);
+      jobs.push_back(std::move(job));
+    }
   for (const MorphInstance& m : morphInstances(rig))
     jobs.push_back({uniqueName(samples.layers[m.layer].name + "/" + rig.instanceName(m.layer, m.instance)),
                     m.layer, m.instance, 0});
@@ -73,20 +79,23 @@ void normaliseRows(cage::Points3f& normals) {
 
 MorphTargets::MorphTargets(const deformer::Rig& rig, std::vector<TargetJob> jobs, const cage::Points3d& rest,
                            const cage::Points3f& basePositions, const cage::Points3f& baseNormals,
-                           std::function<void(int, int)> progress)
+                           std::function<void(int, int)> progress, const cage::GltfCharacter* character)
     : rig_(rig),
       jobs_(std::move(jobs)),
       rest_(rest),
       basePositions_(basePositions),
       baseNormals_(baseNormals),
       progress_(std::move(progress)),
+      character_(character),
       cage_(rest.rows(), 3),
       positions_(rig.refiner().outputVertexCount(), 3),
       normals_(rig.refiner().outputVertexCount(), 3) {}
 
 void MorphTargets::produce(std::size_t j, GlbBinary& bin, int positionAccessor, const ByteSink& out) {
   const TargetJob& job = jobs_[j];
-  if (job.layer >= 0)
+  if (job.sourceTarget >= 0)
+    cage_ = rest_ + character_->morphTargets[static_cast<std::size_t>(job.sourceTarget)];
+  else if (job.layer >= 0)
     cage_ = rest_ + rig_.instanceCageDelta(job.layer, job.instance);
   else
     cage_ = rig_.baseCage(job.frame);

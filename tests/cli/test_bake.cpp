@@ -259,4 +259,23 @@ TEST(BakeCommand, EveryBakedGlbPassesTheKhronosValidator) {
     EXPECT_EQ(validate(out / (name + ".glb"), report), 0) << report;
     EXPECT_NE(report.find(" 0 errors"), std::string::npos) << report;
   }
+  // A glTF character's GLB, which keeps the rig: at the scene's level 2 on
+  // the limit surface (three JOINTS/WEIGHTS sets), on another clip, at level 0,
+  // and a rig with matrix nodes (RiggedSimple); not even a warning.
+  const fs::path fox = fs::path(SQUASHPOSE_SOURCE_DIR) / "assets" / "fox" / "fox.json";
+  const fs::path rigged = fs::path(SQUASHPOSE_SOURCE_DIR) / "tests/data/gltf-samples/RiggedSimple/RiggedSimple.gltf";
+  ASSERT_EQ(sp::test::runCli({"init", rigged.string(), "-o", (dir / "rigged.json").string()}).exitCode, 0);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> characters = {
+      {"fox", {fox.string()}},
+      {"fox-run", {fox.string(), "--clip", "Run", "--level", "0"}},
+      {"rigged", {(dir / "rigged.json").string(), "--level", "1"}}};
+  for (const auto& [name, scene] : characters) {
+    std::vector<std::string> args = {"bake", "-o", (dir / name).string(), "--formats", "glb", "--name", name, "--quiet"};
+    args.insert(args.begin() + 1, scene.begin(), scene.end());
+    const sp::test::RunResult r = sp::test::runCli(args);
+    ASSERT_EQ(r.exitCode, 0) << name << ": " << r.err;
+    std::string report;
+    EXPECT_EQ(validate(dir / name / (name + ".glb"), report), 0) << report;
+    EXPECT_NE(report.find(" 0 errors, 0 warnings"), std::string::npos) << report;
+  }
 }

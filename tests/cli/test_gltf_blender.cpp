@@ -11,6 +11,8 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <climits>
 #include <map>
 #include <unistd.h>
 
@@ -207,6 +209,119 @@ TEST(GltfBlender, CubicSplineJointsAndMorphWeightsUnderAScaledRotatedParent) {
   const double worst = worstRelativeDistance(file, "bend", {1, 25}, scratch.path());
   EXPECT_LT(worst, 1e-5);
   std::printf("CUBICSPLINE column: largest distance to Blender %.3g of the bounding box\n", worst);
+}
+
+/// The vertices of an OBJ frame squashpose baked, in file order.
+std::vector<Eigen::Vector3d> objVertices(const fs::path& file) {
+  std::vector<Eigen::Vector3d> out;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    Eigen::Vector3d v;
+    if (std::sscanf(line.c_str(), "v %lf %lf %lf", &v.x(), &v.y(), &v.z()) == 3) out.push_back(v);
+  }
+  return out;
+}
+
+/// How far Blender's import of a rigged GLB is from the OBJ frames of the
+/// same bake: per frame, each vertex against the OBJ's same vertex, relative
+/// to the frame's bounding-box diagonal.
+struct Agreement {
+  double worst = 0.0;   ///< over every vertex of every frame
+  double median = 0.0;  ///< of every vertex of every frame
+  int frames = 0;
+};
+
+/// Bakes `scene` to GLB and OBJ with `flags` (level, limit, clip) into
+/// scratch/`name`, imports the GLB into Blender (armature, skin, shape keys)
+/// and measures it against the OBJ frames at every baked frame.
+Agreement rigAgainstObj(const fs::path& scene, const std::string& clip, std::vector<std::string> flags,
+                        const std::string& name, const fs::path& scratch) {
+  const fs::path out = scratch / name;
+  std::vector<std::string> args = {"bake", scene.string(), "--formats", "glb,obj", "--name", "shot", "-o",
+                                   out.string(), "--quiet"};
+  args.insert(args.end(), flags.begin(), flags.end());
+  const auto bake = sp::test::runCli(args);
+  EXPECT_EQ(bake.exitCode, 0) << bake.err;
+  int first = INT_MAX, last = INT_MIN;
+  for (const auto& entry : fs::directory_iterator(out))
+    if (entry.path().extension() == ".obj") {
+      const int frame = std::stoi(entry.path().stem().string().substr(5));
+      first = std::min(first, frame);
+      last = std::max(last, frame);
+    }
+  const Frames blender = blenderFrames(out / "shot.glb", clip, {first, last}, scratch);
+  Agreement a;
+  std::vector<double> all;
+  for (const auto& [frame, points] : blender) {
+    char file[32];
+    std::snprintf(file, sizeof file, "shot_%04d.obj", frame);
+    const std::vector<Eigen::Vector3d> obj = objVertices(out / file);
+    EXPECT_EQ(points.size(), obj.size()) << frame;
+    if (points.size() != obj.size() || obj.empty()) continue;
+    Eigen::Vector3d lo = obj[0], hi = obj[0];
+    for (const Eigen::Vector3d& p : obj) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const double diagonal = (hi - lo).norm();
+    for (std::size_t v = 0; v < obj.size(); ++v) all.push_back((points[v] - obj[v]).norm() / diagonal);
+    ++a.frames;
+  }
+  EXPECT_EQ(a.frames, last - first + 1);
+  if (all.empty()) return a;
+  std::sort(all.begin(), all.end());
+  a.worst = all.back();
+  a.median = all[all.size() / 2];
+  std::printf("%s: Blender's import of the GLB against the OBJ frames, %d frames: largest %.3g, median %.3g of "
+              "the bounding box\n",
+              name.c_str(), a.frames, a.worst, a.median);
+  return a;
+}
+
+// The GLB that keeps the rig, as an engine plays it: Blender's importer
+// (armature from the skin, shape keys from the morph targets, their weights
+// animated) against squashpose's OBJ frames of the same bake. At level 0 the
+// two are one computation (morph targets before skinning, as the Rig adds
+// bind-space deltas) and agree to float precision. With refinement the GLB
+// skins refined vertices with refined weights, the OBJ refines the skinned
+// cage: not the same surface where the weights vary across a bent joint, by
+// what docs/bake.md reports.
+TEST(GltfBlender, TheRiggedGlbPlaysAsTheObjFramesOfItsBake) {
+  if (!haveBlender()) GTEST_SKIP() << "blender is not installed";
+  Scratch scratch("gltf_blender_rig");
+  const fs::path fox = fs::path(SQUASHPOSE_SOURCE_DIR) / "assets" / "fox" / "fox.json";
+  EXPECT_LT(rigAgainstObj(fox, "Walk", {"--level", "0", "--no-limit"}, "fox-walk-level0", scratch.path()).worst, 1e-5);
+  EXPECT_LT(rigAgainstObj(fox, "Run", {"--clip", "Run", "--level", "0", "--no-limit"}, "fox-run-level0",
+                          scratch.path()).worst,
+            1e-5);
+  const Agreement level2 = rigAgainstObj(fox, "Walk", {"--level", "2", "--no-limit"}, "fox-walk-level2", scratch.path());
+  EXPECT_LT(level2.worst, 0.035);  // measured 0.029 (docs/bake.md)
+  EXPECT_LT(level2.median, 0.003);
+  EXPECT_GT(level2.worst, 1e-4);  // refinement and skinning do not commute: if they agreed, this test measures nothing
+
+  // RiggedSimple: a root given by a matrix, an unnamed clip.
+  const fs::path rigged = scratch.path() / "rigged.json";
+  ASSERT_EQ(sp::test::runCli({"init", (kSamples / "RiggedSimple" / "RiggedSimple.gltf").string(), "-o", rigged.string()})
+                .exitCode,
+            0);
+  EXPECT_LT(rigAgainstObj(rigged, "0", {"--level", "0", "--no-limit"}, "rigged-level0", scratch.path()).worst, 1e-5);
+
+  // The CUBICSPLINE column: the character's own morph target and its weights
+  // carried with the squash targets, under a scaled, rotated parent.
+  const fs::path column = scratch.path() / "column.gltf";
+  sp::test::GltfBuilder::write(column.string(), cubicColumn().gltfText());
+  const auto init = sp::test::runCli({"init", column.string(), "--clip", "bend"});
+  ASSERT_EQ(init.exitCode, 0) << init.err;
+  const fs::path columnScene = scratch.path() / "column.json";
+  EXPECT_LT(rigAgainstObj(columnScene, "bend", {"--level", "0", "--no-limit"}, "column-level0", scratch.path()).worst,
+            1e-5);
+  // A 45° bend over one cage span, weights 0, 0.5, 1 on its three rings:
+  // refinement and skinning part the most here (measured 0.082, docs/bake.md).
+  const Agreement columnLevel2 =
+      rigAgainstObj(columnScene, "bend", {"--level", "2", "--no-limit"}, "column-level2", scratch.path());
+  EXPECT_LT(columnLevel2.worst, 0.1);
+  EXPECT_GT(columnLevel2.worst, 1e-4);
 }
 
 }  // namespace

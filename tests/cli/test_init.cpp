@@ -197,12 +197,25 @@ TEST(Init, AGltfCharacterGivesItsClipsSceneAndBadNamesAreRefused) {
   EXPECT_EQ(run.exitCode, 0) << run.err;
   const std::string csv = test::slurp(dir / "run" / "fox.squash-stretch.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 29) << csv.substr(0, 300);  // header + 1..29 (1.158 s)
-  // The fox's bind-space squashes cannot go into the blend-shape GLB: refused, nothing written.
+  // The fox's bind-space squashes go into the GLB that keeps the rig; a
+  // lattice layer's object-space shapes cannot ride the skin: refused, nothing written.
   const fs::path fox2 = kSource / "assets" / "fox" / "fox.json";
   const auto glb = runSquashpose({"bake", fox2.string(), "--formats", "glb", "-o", "glb"}, dir.path());
-  EXPECT_EQ(glb.exitCode, 2);
-  EXPECT_NE(glb.err.find("squashpose: error: formats: glb: "), std::string::npos) << glb.err;
-  EXPECT_FALSE(fs::exists(dir / "glb"));
+  EXPECT_EQ(glb.exitCode, 0) << glb.err;
+  EXPECT_TRUE(fs::exists(dir / "glb" / "fox.glb"));
+  std::string lattice = test::slurp(fox2);
+  lattice.replace(lattice.find("\"layers\": ["), 11,
+                  R"("layers": [{"name": "box", "pose": {"features": [{"type": "position", "mask": "y"}]},
+                    "carrier": {"lattice": {"points": [2, 2, 2]}},
+                    "instances": [{"name": "up", "frame": 3, "deltas": [[0, 1, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0],
+                                   [0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0]]}]},)");
+  test::writeFileForTest(dir / "lattice.json", lattice);
+  fs::copy_file(kSource / "assets" / "fox" / "Fox.gltf", dir / "Fox.gltf");
+  const auto refusedGlb = runSquashpose({"bake", "lattice.json", "--formats", "glb", "-o", "lattice"}, dir.path());
+  EXPECT_EQ(refusedGlb.exitCode, 2);
+  EXPECT_EQ(refusedGlb.err.rfind("squashpose: error: formats: glb: layers[0] is a lattice layer", 0), 0u)
+      << refusedGlb.err;
+  EXPECT_FALSE(fs::exists(dir / "lattice"));
   const auto trot = runSquashpose({"bake", "fox.json", "--clip", "Trot", "-o", "trot"}, dir.path());
   EXPECT_EQ(trot.exitCode, 2);
   EXPECT_EQ(trot.err.rfind("squashpose: error: --clip Trot: ", 0), 0u) << trot.err;

@@ -9,7 +9,8 @@
 # (f - FIRST) / FPS, Blender frame (f - FIRST) at render.fps = FPS (the importer
 # keys time t on frame t * fps). OUT.csv: "# frame=F" before each frame, then
 # one row "x,y,z" per vertex of every mesh in world space, converted back to
-# glTF's Y-up axes.
+# glTF's Y-up axes. A .glb is taken to be squashpose's bake (LINEAR keys at
+# every frame) and imported as it is.
 #
 # Blender 3.4's importer departs from the glTF specification in two samplers:
 # it gives CUBICSPLINE keys AUTO Bezier handles (the file's tangents are
@@ -201,9 +202,14 @@ def main():
     scene = bpy.context.scene
     scene.render.fps = max(1, int(round(fps)))
     scene.render.fps_base = scene.render.fps / fps
-    copy = resampled_file(path, fps, first, last)
-    bpy.ops.import_scene.gltf(filepath=copy, merge_vertices=False)
-    os.unlink(copy)
+    if path.endswith(".glb"):
+        # squashpose's own GLB: every channel is LINEAR with a key at each
+        # baked frame already, so there is nothing to resample.
+        bpy.ops.import_scene.gltf(filepath=path, merge_vertices=False)
+    else:
+        copy = resampled_file(path, fps, first, last)
+        bpy.ops.import_scene.gltf(filepath=copy, merge_vertices=False)
+        os.unlink(copy)
     choose_clip(clip)
     meshes = [o for o in scene.objects if o.type == "MESH"]
     with open(out_path, "w") as out:
