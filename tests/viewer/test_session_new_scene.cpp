@@ -62,3 +62,46 @@ TEST(ViewerNewScene, ACageThatDoesNotLoadKeepsWhatWasOpen) {
   ASSERT_TRUE(s.setScene(fixtures::bounceScene()));
   EXPECT_FALSE(s.document().untitled());
 }
+
+// A glTF character opens as `squashpose init` makes its scene; the Clip menu
+// shows the same instances on another clip as `bake --clip` does; the
+// tracker's joint is one of the skin's, by name.
+TEST(ViewerNewScene, AGltfCharacterOpensOnItsClipAndShowsTheOthers) {
+  const fs::path dir = fixtures::copyAsset("fox", "new-scene-gltf");
+  Session s;
+  ASSERT_TRUE(s.open((dir / "Fox.gltf").string())) << s.error();
+  EXPECT_TRUE(s.document().untitled());
+  const scene::Scene& opened = s.document().scene();
+  EXPECT_EQ(opened.cage.vertexCount(), 290);
+  EXPECT_EQ(opened.animation.gltf.clip, "Survey");  // the file's first clip, as init takes it
+  EXPECT_EQ(opened.layers[0].poseSpace.tracker.kind, scene::TrackerKind::Joint);
+  // The same document `squashpose init Fox.gltf` writes.
+  const scene::Scene init = scene::makeStarterScene((dir / "Fox.gltf").string(), (dir / "Fox.json").string());
+  EXPECT_EQ(scene::sceneToJson(opened), scene::sceneToJson(init));
+
+  // The Fox's own scene, on the Walk; shown on the Run, then back.
+  ASSERT_TRUE(s.open((dir / "fox.json").string())) << s.error();
+  EXPECT_EQ(s.view().timeline().last(), 18);
+  s.view().timeline().setFrame(12);
+  ASSERT_TRUE(s.showClip("Run")) << s.error();
+  EXPECT_EQ(s.document().scene().animation.gltf.clip, "Run");
+  EXPECT_EQ(s.document().scene().animation.gltf.scalesClip, "Walk");
+  EXPECT_EQ(s.document().rig().frames().last, 29);  // 1.158 s at 24 fps, as bake --clip Run
+  EXPECT_EQ(s.view().timeline().last(), 29);
+  EXPECT_EQ(s.view().timeline().frame(), 12);
+  EXPECT_TRUE(s.document().modified());
+  EXPECT_FALSE(s.showClip("Trot"));
+  EXPECT_NE(s.error().find("show clip 'Trot' refused: "), std::string::npos) << s.error();
+  EXPECT_EQ(s.document().scene().animation.gltf.clip, "Run");
+  ASSERT_TRUE(s.showClip("Walk")) << s.error();
+  EXPECT_EQ(s.view().timeline().last(), 18);
+
+  // The tracker's joint: another of the skin's is taken, a name it lacks refused.
+  EXPECT_TRUE(s.document().editLayer(
+      0, [](scene::Layer& l) { l.poseSpace.tracker.joint = "b_Spine01_02"; }, "track joint"))
+      << s.error();
+  EXPECT_EQ(s.document().scene().layers[0].poseSpace.tracker.joint, "b_Spine01_02");
+  EXPECT_FALSE(s.document().editLayer(0, [](scene::Layer& l) { l.poseSpace.tracker.joint = "tail"; }, "track joint"));
+  EXPECT_NE(s.error().find("no joint named \"tail\""), std::string::npos) << s.error();
+  EXPECT_EQ(s.document().scene().layers[0].poseSpace.tracker.joint, "b_Spine01_02");
+}

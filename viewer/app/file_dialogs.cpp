@@ -101,7 +101,7 @@ void FileDialogs::draw(Document& doc) {
   };
   static constexpr PathDialogText kPathDialogs[] = {
       {PathDialog::Open, "Open scene or cage", "Open"},
-      {PathDialog::New, "New scene from cage (.obj, .off, .ply)", "Create"},
+      {PathDialog::New, "New scene from cage (.obj, .off, .ply, .gltf, .glb)", "Create"},
       {PathDialog::SaveAs, "Save scene as", "Save"}};
   for (const PathDialogText& d : kPathDialogs) {
     bool& requested = d.kind == PathDialog::Open ? openDialog_ : d.kind == PathDialog::New ? newDialog_ : saveAsDialog_;

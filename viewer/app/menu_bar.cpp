@@ -4,9 +4,32 @@
 
 #include <string>
 
+#include "cage/gltf.h"
+
 namespace squashpose::viewer {
 
-void MenuBar::draw(Document& doc, Sculpt& sculpt, Controller& c, ViewOptions& v, FileDialogs& files) {
+namespace {
+
+// A glTF scene's clips, the one shown checked: another one shows the same
+// instances on it, as `bake --clip` does.
+void clipMenu(Session& session) {
+  const scene::GltfSource& gltf = session.document().scene().animation.gltf;
+  if (gltf.empty() || gltf.character->clips.empty()) return;
+  if (!ImGui::BeginMenu("Clip")) return;
+  std::string chosen;
+  for (int k = 0; k < static_cast<int>(gltf.character->clips.size()); ++k) {
+    const std::string label = cage::gltfClipLabel(*gltf.character, k);
+    if (ImGui::MenuItem(label.c_str(), nullptr, label == gltf.clip)) chosen = label;
+  }
+  ImGui::EndMenu();
+  if (!chosen.empty()) session.showClip(chosen);  // after the menu: it replaces the scene `gltf` is in
+}
+
+}  // namespace
+
+void MenuBar::draw(Session& session, Controller& c, ViewOptions& v, FileDialogs& files) {
+  Document& doc = session.document();
+  Sculpt& sculpt = session.sculpt();
   if (!ImGui::BeginMainMenuBar()) return;
   height_ = ImGui::GetWindowSize().y;
   if (ImGui::BeginMenu("File")) {
@@ -52,6 +75,7 @@ void MenuBar::draw(Document& doc, Sculpt& sculpt, Controller& c, ViewOptions& v,
     if (ImGui::MenuItem("Save screenshot", "F12")) captureRequest_ = true;
     ImGui::EndMenu();
   }
+  if (doc.hasScene()) clipMenu(session);
   if (doc.hasScene()) {
     const std::string title = (doc.scene().path.empty() ? std::string("(unsaved scene)") : doc.scene().path) +
                               (doc.modified() ? "  *" : "");

@@ -9,7 +9,7 @@ namespace squashpose::viewer {
 void Panels::draw(Session& s, Controller& c, ViewOptions& v, OrbitCamera& cam, const FrameStats& stats,
                   const Viewport& viewport, const Viewport& right, bool showUi) {
   if (showUi) {
-    menu_.draw(s.document(), s.sculpt(), c, v, files_);
+    menu_.draw(s, c, v, files_);
     sidebar(s, c, v);
     shot_.draw(s.document(), s.sculpt(), s.view(), channels_.selected());
     if (v.itemPanel && s.hasScene()) item_.draw(s.sculpt(), viewport, hooks_);
@@ -26,7 +26,7 @@ void Panels::sidebar(Session& s, Controller& c, ViewOptions& v) {
   ImGui::Begin("Authoring", nullptr, kFixed);
   if (!s.hasScene()) {
     ImGui::TextWrapped("No scene open. File > Open a scene or a cage, File > New from cage, or drop a "
-                       "scene (.json) or cage (.obj, .off, .ply) on the window.");
+                       "scene (.json) or cage (.obj, .off, .ply, .gltf, .glb) on the window.");
     ImGui::End();
     return;
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "scene/names.h"
 #include "viewer/app/imgui_helpers.h"
@@ -42,7 +43,19 @@ void PoseSpacePanel::recurrenceRows(const Document& doc, Sculpt& sculpt) {
   if (nullAt >= 0 && sculpt.setFrame(nullAt)) sculpt.storeNullInstance();
 }
 
-// The tracker (origin, vertex, centroid) and "track selection".
+namespace {
+
+// The joints of a glTF scene's skin, in the skin's order; none for another cage.
+std::vector<std::string> jointNames(const scene::Scene& scene) {
+  std::vector<std::string> names;
+  if (const auto& character = scene.animation.gltf.character)
+    for (int node : character->jointNodes) names.push_back(character->nodes[static_cast<std::size_t>(node)].name);
+  return names;
+}
+
+}  // namespace
+
+// The tracker (origin, vertex, centroid, a glTF skin's joint) and "track selection".
 void PoseSpacePanel::trackerRow(Document& doc, const Sculpt& sculpt) {
   const int li = sculpt.activeLayer();
   const scene::PoseSpaceSpec& ps = doc.scene().layers[li].poseSpace;
@@ -50,15 +63,34 @@ void PoseSpacePanel::trackerRow(Document& doc, const Sculpt& sculpt) {
   // Tracker.
   scene::TrackerKind tracker = ps.tracker.kind;
   ImGui::SetNextItemWidth(110);
+  const std::vector<std::string> joints = jointNames(doc.scene());
   if (tableCombo("tracker", scene::kTrackerNames, tracker)) {
     edit("tracker", [&](scene::Layer& x) {
       x.poseSpace.tracker.kind = tracker;
+      if (tracker == scene::TrackerKind::Joint) {
+        // The skin's first joint to start from (a scene without a skin refuses it, saying why).
+        if (x.poseSpace.tracker.joint.empty() && !joints.empty()) x.poseSpace.tracker.joint = joints.front();
+        x.poseSpace.tracker.vertices.clear();
+        return;
+      }
       if (tracker != scene::TrackerKind::Origin && x.poseSpace.tracker.vertices.empty())
         x.poseSpace.tracker.vertices = {0};
       if (tracker == scene::TrackerKind::Vertex) x.poseSpace.tracker.vertices.resize(1);
     });
   }
-  if (ps.tracker.kind != scene::TrackerKind::Origin) {
+  if (ps.tracker.kind == scene::TrackerKind::Joint) {
+    // The skin's joints by name, as `{"joint": "NAME"}` names them.
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::BeginCombo("##joint", ps.tracker.joint.c_str())) {
+      std::string chosen;
+      for (const std::string& name : joints)
+        if (ImGui::Selectable(name.c_str(), name == ps.tracker.joint)) chosen = name;
+      ImGui::EndCombo();
+      if (!chosen.empty() && chosen != ps.tracker.joint)
+        edit("track joint " + chosen, [&](scene::Layer& x) { x.poseSpace.tracker.joint = chosen; });
+    }
+  } else if (ps.tracker.kind != scene::TrackerKind::Origin) {
     ImGui::SameLine();
     std::string verts;
     for (std::size_t i = 0; i < ps.tracker.vertices.size() && i < 6; ++i) {

@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "base/error.h"
+#include "base/text_quote.h"
+#include "scene/scene_edits.h"
 #include "deformer/diagnostics.h"
 #include "viewer/core/instance_edits.h"
 
@@ -55,6 +57,32 @@ void Document::setViewportLevel(int level) {
   if (level == scene_.output.viewportLevel.value_or(scene_.output.level)) return;
   scene_.output.viewportLevel = level;
   markChanged();
+}
+
+bool Document::showClip(const std::string& clip) {
+  if (!rig_ || scene_.animation.gltf.empty()) return false;
+  if (clip == scene_.animation.gltf.clip) return true;
+  editor_->cancelTransform();
+  scene::Scene shown = scene_;
+  std::unique_ptr<deformer::Rig> rig;
+  try {
+    scene::showGltfClip(shown, clip);
+    rig = compile(shown);
+  } catch (const InputError& e) {
+    status_.error = "show clip " + quotedToken(clip) + " refused: " + e.what();
+    return false;
+  }
+  scene_ = std::move(shown);
+  rig_ = std::move(rig);
+  ++rigRevision_;
+  undo_.clear();
+  continuousBefore_.reset();
+  markChanged();
+  status_.error.clear();
+  status_.message = "showing clip " + quotedToken(clip) + ", frames " + std::to_string(scene_.animation.range.first) +
+                    ".." + std::to_string(scene_.animation.range.last);
+  editor_->edited(editor_->activeLayer(), /*keepSculpt=*/false);
+  return true;
 }
 
 // -------------------------------------------------------------- compiling

@@ -100,6 +100,13 @@ class Document {
   /// The display level kept in the scene (output.viewportLevel): an unsaved
   /// edit, not an undo step.
   void setViewportLevel(int level);
+  /// A glTF scene shown on another clip of its skeleton, as `bake --clip`
+  /// shows it (scene::showGltfClip: the instances keep the clip they were
+  /// sculpted on): the shot becomes the frames that clip spans. An unsaved
+  /// edit; the undo steps, made on the other clip's frames, are dropped.
+  /// Refused (the status says why, nothing changes) when the scene does not
+  /// compile on it.
+  bool showClip(const std::string& clip);
 
   // --------------------------------------------------- layers and channels
   // Edits of the scene's structure (document_structure.cpp): each is one undo

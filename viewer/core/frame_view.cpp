@@ -61,6 +61,13 @@ void FrameView::adopt(Surface surface) {
   lastEdit_ = {};
 }
 
+void FrameView::followShotRange() {
+  const scene::FrameRange shot = rig().frames();
+  const int frame = std::clamp(timeline_.frame(), shot.first, shot.last);
+  timeline_.setRange(shot.first, shot.last, rig().fps());
+  timeline_.setFrame(frame);
+}
+
 // ---------------------------------------------------------------- display
 
 bool FrameView::setDisplay(const DisplaySettings& display, bool keepInScene) {

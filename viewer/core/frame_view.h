@@ -100,6 +100,9 @@ class FrameView {
   /// After the Document adopted the scene `surface` was prepared for: its
   /// shot on the timeline, at the first frame, stopped. Evaluates nothing yet.
   void adopt(Surface surface);
+  /// After the shot's frames changed (Document::showClip): the timeline
+  /// spans them, at the frame it was on if it is still in the shot.
+  void followShotRange();
 
   // -------------------------------------------------------------- display
   const DisplaySettings& display() const { return display_; }

@@ -6,6 +6,7 @@
 
 #include "base/error.h"
 #include "base/stale_files.h"
+#include "cage/gltf.h"
 #include "scene/scene_io.h"
 #include "scene/starter_scene.h"
 
@@ -15,10 +16,12 @@ Session::Session() : document_(status_), view_(document_, status_), sculpt_(docu
 
 namespace {
 
+/// A cage opens as `squashpose init` would make its scene: OBJ, OFF, PLY, or a
+/// glTF character (its first skinned mesh and first clip).
 bool isCageFile(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext == ".obj" || ext == ".off" || ext == ".ply";
+  return ext == ".obj" || ext == ".off" || ext == ".ply" || cage::isGltfPath(path);
 }
 
 }  // namespace
@@ -52,6 +55,12 @@ bool Session::openCage(const std::string& cagePath) {
   if (!setScene(std::move(scene))) return false;
   document_.markUntitled();  // nothing of it is on disk yet
   status_.message = "new scene from " + cagePath + ": File > Save As to keep it";
+  return true;
+}
+
+bool Session::showClip(const std::string& clip) {
+  if (!document_.showClip(clip)) return false;
+  view_.followShotRange();
   return true;
 }
 

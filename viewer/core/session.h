@@ -47,6 +47,8 @@ class Session {
   /// (scene::makeStarterScene) for the cage, untitled until saved as a scene
   /// file. Same failure rules as open().
   bool openCage(const std::string& cagePath);
+  /// A glTF scene shown on another clip (Document::showClip), the timeline following.
+  bool showClip(const std::string& clip);
   /// Takes an already loaded scene (tests, tools). Same failure rules as open().
   bool setScene(scene::Scene scene);
   bool hasScene() const { return document_.hasScene(); }
