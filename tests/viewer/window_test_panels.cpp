@@ -249,3 +249,33 @@ TEST(ViewerWindowPanels, BareCageToSavedSceneAndBackThroughEveryUndo) {
     EXPECT_FALSE(viewer.waitFor(present, 20.0, absent).empty()) << present.front() << ": " << viewer.last();
   }
 }
+
+// A glTF character in the window: the Fox's scene opens on its Walk; the Clip
+// menu shows it on the Run (the shot becomes the Run's 29 frames, as bake
+// --clip Run) and back; the tracker's joint is picked from the skin's joints.
+// Then the .gltf itself opens as a new scene, as init makes it.
+TEST(ViewerWindowPanels, AGltfCharactersClipMenuAndJoints) {
+  const fs::path dir = fixtures::copyAsset("fox", "panels-gltf");
+  window::ViewerProcess viewer;
+  ASSERT_TRUE(viewer.start({kViewer, (dir / "fox.json").string(), "--size", "1280x1000", "--test-hooks"}));
+  ASSERT_FALSE(viewer.waitFor({"scene=1", "clip=Walk ", "shotLast=18 ", "joint=b_Hip_01"}).empty()) << viewer.last();
+  const std::string wid = window::capture("xdotool search --sync --onlyvisible --name squashpose-viewer | head -1");
+  ASSERT_FALSE(wid.empty());
+  Window w(viewer, wid);
+
+  ASSERT_TRUE(w.click("clip.menu"));
+  ASSERT_TRUE(w.click("clip.Run"));
+  ASSERT_FALSE(viewer.waitFor({"clip=Run ", "shotLast=29 ", "modified=1"}).empty()) << viewer.last();
+  ASSERT_TRUE(w.click("clip.menu"));
+  ASSERT_TRUE(w.click("clip.Walk"));
+  ASSERT_FALSE(viewer.waitFor({"clip=Walk ", "shotLast=18 "}).empty()) << viewer.last();
+
+  ASSERT_TRUE(w.click("tracker.joint"));
+  ASSERT_TRUE(w.click("tracker.joint.b_Spine01_02"));
+  ASSERT_FALSE(viewer.waitFor({"joint=b_Spine01_02", "undo=1 "}).empty()) << viewer.last();
+
+  window::ViewerProcess fresh;
+  ASSERT_TRUE(fresh.start({kViewer, (dir / "Fox.gltf").string(), "--size", "900x700", "--test-hooks"}));
+  EXPECT_FALSE(fresh.waitFor({"scene=1", "clip=Survey ", "shotLast=83 ", "layers=1 ", "error=-"}).empty())
+      << fresh.last();
+}

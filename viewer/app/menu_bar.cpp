@@ -12,14 +12,17 @@ namespace {
 
 // A glTF scene's clips, the one shown checked: another one shows the same
 // instances on it, as `bake --clip` does.
-void clipMenu(Session& session) {
+void clipMenu(Session& session, WidgetHooks* hooks) {
   const scene::GltfSource& gltf = session.document().scene().animation.gltf;
   if (gltf.empty() || gltf.character->clips.empty()) return;
-  if (!ImGui::BeginMenu("Clip")) return;
+  const bool open = ImGui::BeginMenu("Clip");
+  noteWidget(hooks, "clip.menu");
+  if (!open) return;
   std::string chosen;
   for (int k = 0; k < static_cast<int>(gltf.character->clips.size()); ++k) {
     const std::string label = cage::gltfClipLabel(*gltf.character, k);
     if (ImGui::MenuItem(label.c_str(), nullptr, label == gltf.clip)) chosen = label;
+    noteWidget(hooks, "clip." + label);
   }
   ImGui::EndMenu();
   if (!chosen.empty()) session.showClip(chosen);  // after the menu: it replaces the scene `gltf` is in
@@ -27,7 +30,7 @@ void clipMenu(Session& session) {
 
 }  // namespace
 
-void MenuBar::draw(Session& session, Controller& c, ViewOptions& v, FileDialogs& files) {
+void MenuBar::draw(Session& session, Controller& c, ViewOptions& v, FileDialogs& files, WidgetHooks* hooks) {
   Document& doc = session.document();
   Sculpt& sculpt = session.sculpt();
   if (!ImGui::BeginMainMenuBar()) return;
@@ -75,7 +78,7 @@ void MenuBar::draw(Session& session, Controller& c, ViewOptions& v, FileDialogs&
     if (ImGui::MenuItem("Save screenshot", "F12")) captureRequest_ = true;
     ImGui::EndMenu();
   }
-  if (doc.hasScene()) clipMenu(session);
+  if (doc.hasScene()) clipMenu(session, hooks);
   if (doc.hasScene()) {
     const std::string title = (doc.scene().path.empty() ? std::string("(unsaved scene)") : doc.scene().path) +
                               (doc.modified() ? "  *" : "");

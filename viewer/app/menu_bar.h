@@ -4,6 +4,7 @@
 // Clip (a glTF scene's clips), and the scene's path with its unsaved mark at
 // the right.
 #include "viewer/app/file_dialogs.h"
+#include "viewer/app/widget_hooks.h"
 #include "viewer/core/controller.h"
 #include "viewer/core/document.h"
 #include "viewer/core/sculpt.h"
@@ -14,7 +15,7 @@ namespace squashpose::viewer {
 
 class MenuBar {
  public:
-  void draw(Session& session, Controller& c, ViewOptions& v, FileDialogs& files);
+  void draw(Session& session, Controller& c, ViewOptions& v, FileDialogs& files, WidgetHooks* hooks = nullptr);
   float height() const { return height_; }
   /// View > Save screenshot was chosen; consumed by the app.
   bool takeCaptureRequest() {

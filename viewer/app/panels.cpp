@@ -9,7 +9,7 @@ namespace squashpose::viewer {
 void Panels::draw(Session& s, Controller& c, ViewOptions& v, OrbitCamera& cam, const FrameStats& stats,
                   const Viewport& viewport, const Viewport& right, bool showUi) {
   if (showUi) {
-    menu_.draw(s, c, v, files_);
+    menu_.draw(s, c, v, files_, hooks_);
     sidebar(s, c, v);
     shot_.draw(s.document(), s.sculpt(), s.view(), channels_.selected());
     if (v.itemPanel && s.hasScene()) item_.draw(s.sculpt(), viewport, hooks_);

@@ -16,7 +16,7 @@ namespace squashpose::viewer {
 
 void PoseSpacePanel::draw(Document& doc, Sculpt& sculpt, const FrameView& view, Status& status,
                           WidgetHooks* hooks) {
-  trackerRow(doc, sculpt);
+  trackerRow(doc, sculpt, hooks);
   featureRows(doc, sculpt.activeLayer(), view.frame(), status);
   normalisationRows(doc, sculpt.activeLayer());
   sigmaLambdaRows(doc, sculpt.activeLayer(), hooks);
@@ -56,7 +56,7 @@ std::vector<std::string> jointNames(const scene::Scene& scene) {
 }  // namespace
 
 // The tracker (origin, vertex, centroid, a glTF skin's joint) and "track selection".
-void PoseSpacePanel::trackerRow(Document& doc, const Sculpt& sculpt) {
+void PoseSpacePanel::trackerRow(Document& doc, const Sculpt& sculpt, WidgetHooks* hooks) {
   const int li = sculpt.activeLayer();
   const scene::PoseSpaceSpec& ps = doc.scene().layers[li].poseSpace;
   const auto edit = [&](const std::string& label, auto&& change) { doc.editLayer(li, change, label); };
@@ -82,10 +82,14 @@ void PoseSpacePanel::trackerRow(Document& doc, const Sculpt& sculpt) {
     // The skin's joints by name, as `{"joint": "NAME"}` names them.
     ImGui::SameLine();
     ImGui::SetNextItemWidth(140);
-    if (ImGui::BeginCombo("##joint", ps.tracker.joint.c_str())) {
+    const bool open = ImGui::BeginCombo("##joint", ps.tracker.joint.c_str());
+    noteWidget(hooks, "tracker.joint");
+    if (open) {
       std::string chosen;
-      for (const std::string& name : joints)
+      for (const std::string& name : joints) {
         if (ImGui::Selectable(name.c_str(), name == ps.tracker.joint)) chosen = name;
+        noteWidget(hooks, "tracker.joint." + name);
+      }
       ImGui::EndCombo();
       if (!chosen.empty() && chosen != ps.tracker.joint)
         edit("track joint " + chosen, [&](scene::Layer& x) { x.poseSpace.tracker.joint = chosen; });

@@ -17,7 +17,7 @@ class PoseSpacePanel {
   void draw(Document& doc, Sculpt& sculpt, const FrameView& view, Status& status, WidgetHooks* hooks);
 
  private:
-  void trackerRow(Document& doc, const Sculpt& sculpt);
+  void trackerRow(Document& doc, const Sculpt& sculpt, WidgetHooks* hooks);
   void featureRows(Document& doc, int layer, int frame, Status& status);
   void normalisationRows(Document& doc, int layer);
   void sigmaLambdaRows(Document& doc, int layer, WidgetHooks* hooks);

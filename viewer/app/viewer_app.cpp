@@ -266,7 +266,8 @@ void ViewerApp::printHooks() {
 // The scene's structure and the sculpt, for tests that edit them: layers (and
 // the active one), channels with their key count, the active layer's σ
 // (locked at a value, or following the suggestion), the pivot, the new
-// instance's start, the selection's median, the undo depth.
+// instance's start, the selection's median, the undo depth; a glTF scene's clip,
+// its shot's last frame and the joint tracked.
 std::string ViewerApp::sceneHookFields() const {
   if (!session_.hasScene()) return {};
   const scene::Scene& scene = session_.document().scene();
@@ -282,11 +283,18 @@ std::string ViewerApp::sceneHookFields() const {
   if (const auto m = session_.sculpt().selectionMedian()) std::snprintf(median, sizeof median, "%.6f,%.6f,%.6f", m->x(), m->y(), m->z());
   std::string pivot = pivotModeName(session_.sculpt().pivot().mode);
   std::replace(pivot.begin(), pivot.end(), ' ', '-');
-  char out[512];
-  std::snprintf(out, sizeof out, " layers=%d layer=%s channels=%d keys=%d sigma=%s pivot=%s start=%s median=%s undo=%d item=%d",
+  // A glTF scene's clip and the joint the active layer tracks ("-": none).
+  const std::string& clip = scene.animation.gltf.clip;
+  const std::string& joint = layer.poseSpace.tracker.joint;
+  char out[768];
+  std::snprintf(out, sizeof out,
+                " layers=%d layer=%s channels=%d keys=%d sigma=%s pivot=%s start=%s median=%s undo=%d item=%d clip=%s "
+                "shotLast=%d joint=%s",
                 static_cast<int>(scene.layers.size()), layer.name.c_str(), static_cast<int>(scene.animation.channels.size()),
                 keys, sigma, pivot.c_str(), session_.sculpt().start() == Sculpt::Start::Original ? "original" : "blend",
-                median, session_.document().undoSteps(), view_.itemPanel ? 1 : 0);
+                median, session_.document().undoSteps(), view_.itemPanel ? 1 : 0, clip.empty() ? "-" : clip.c_str(),
+                session_.document().rig().frames().last,
+                layer.poseSpace.tracker.kind == scene::TrackerKind::Joint ? joint.c_str() : "-");
   return out;
 }
 
