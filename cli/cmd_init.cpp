@@ -34,9 +34,9 @@ int runInit(Args args) {
   ArgParser parser(
       "init", "CAGE [options]",
       "Writes a starter scene for a cage (OBJ, OFF or PLY): the cage, an unanimated\n"
-      "shot, one layer whose pose space is the paper's bouncing-ball choice (height,\n"
-      "vertical direction and speed of the object's origin, normalised by standard\n"
-      "deviation), sigma left to the suggestion, no pose instances yet. Animate and\n"
+      "shot, one layer whose pose space is a new layer's (vertical velocity, speed\n"
+      "and acceleration of the object's origin, each scaled by its spread over the\n"
+      "instance poses), sigma left to the suggestion, no pose instances yet. Animate and\n"
       "sculpt it in squashpose-viewer; docs/scene-format.md documents every key.\n"
       "A glTF character (.gltf, .glb) gives its mesh, welded into a cage, animated by\n"
       "its clip (skinning, node and morph animation) over the frames the clip spans;\n"
