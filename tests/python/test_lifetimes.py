@@ -226,7 +226,7 @@ def public_names(owner):
 NO_ARRAYS = {
     "squashpose": ["check_limit", "default_sculpt_file", "load_cage", "load_scene", "memory_limit", "new_layer",
                    "parse_obj", "parse_scene", "save_obj", "save_scene", "set_memory_limit", "write_limit_golden"],
-    "Tracker": ["kind", "vertices"],
+    "Tracker": ["joint", "kind", "vertices"],
     "Feature": ["channel", "kind", "mask"],
     "PoseSpace": ["difference", "features", "normalisation", "scales", "tracker"],
     "LatticeSpec": ["basis", "padding", "points"],
