@@ -193,6 +193,21 @@ void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, P
   }
 }
 
+/// A glTF character's GLB keeps its rig, its morph targets applied before
+/// skinning (bind space, as its cage deltas are). A lattice layer's deltas
+/// stay in object space, after the skinning: no morph target of the skinned
+/// mesh is them, so such a layer with shapes is refused rather than written wrong.
+void refuseObjectSpaceTargets(const deformer::Rig& rig) {
+  for (int l = 0; l < rig.layerCount(); ++l) {
+    if (!rig.lattice(l)) continue;
+    for (const deformer::EnabledInstanceIndex i : rig.enabledInstances(l))
+      if (!rig.instanceCageDelta(l, i).isZero(0.0))
+        throw InputError("formats: glb: layers[" + std::to_string(l) + "] is a lattice layer, whose deltas stay in "
+                         "object space, after the skin: the glTF character's GLB carries bind-space cage deltas "
+                         "only; bake obj, csv or png");
+  }
+}
+
 }  // namespace
 
 std::string defaultBakeName(const scene::Scene& scene) {
@@ -250,7 +265,9 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
   const deformer::Rig rig = deformer::Rig::compile(scene, rigOptions);
   const bool perVertex = rig.hasPerVertexAnimation();
   const double compileSeconds = std::chrono::duration<double>(Clock::now() - compileStart).count();
-  if (glb) planGlb(rig, plan.frames, perVertex);  // size check before anything is written
+  const cage::GltfCharacter* character = scene.animation.gltf.character.get();
+  if (glb && character) refuseObjectSpaceTargets(rig);
+  if (glb) planGlb(rig, plan.frames, perVertex && !character, character);  // size check before anything is written
 
   BakeResult result;
   result.compileSeconds = compileSeconds;
@@ -278,8 +295,11 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
     if (glb) {
       GlbOptions glbOptions;
       glbOptions.name = plan.name;
-      glbOptions.perVertexFrames = perVertex;
+      glbOptions.perVertexFrames = perVertex && !character;
       glbOptions.restCage = &rig.restCage();
+      glbOptions.character = character;
+      if (character && !scene.animation.gltf.clip.empty())
+        glbOptions.clip = cage::findGltfClip(*character, scene.animation.gltf.clip);
       glbOptions.progress = [&](int done, int total) { reporter.report("glb", done, total, false); };
       const std::string path = (staged.outDir / (plan.name + ".glb")).string();
       result.bytes += writeGlbFile(rig, samples, glbOptions, path);

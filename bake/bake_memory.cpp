@@ -6,7 +6,9 @@
 #include <algorithm>
 
 #include "bake/bake.h"
+#include "bake/export_glb_parts.h"
 #include "base/memory_limit.h"
+#include "deformer/skinning.h"
 #include "subdiv/refiner.h"
 
 namespace squashpose::bake {
@@ -32,6 +34,7 @@ std::uint64_t estimateBakeMemory(const scene::Scene& scene, const BakeOptions& o
   refinerOptions.limit = options.limit.value_or(scene.output.limit);
 
   std::uint64_t bytes = saturatingMulAdd(kSampleBytesPerFramePerLayer * (scene.layers.size() + 1), frameCount);
+  bytes = saturatingMulAdd(1, deformer::estimateGltfShotBytes(scene.animation), bytes);
   const bool glb = wants(formats, "glb"), obj = wants(formats, "obj");
   if (!glb && !obj) return bytes;
   bytes = saturatingMulAdd(1, subdiv::estimateRefinerBytes(scene.cage, refinerOptions), bytes);
@@ -45,6 +48,13 @@ std::uint64_t estimateBakeMemory(const scene::Scene& scene, const BakeOptions& o
     const auto buffers = static_cast<std::uint64_t>(2 + std::clamp(options.threads, 1, 64));
     bytes = saturatingMulAdd(saturatingMulAdd(vertices, buffers), kGlbBytesPerVertexPerTarget, bytes);
     bytes = saturatingMulAdd(vertices, kGlbIndexBytesPerVertex, bytes);
+    if (const cage::GltfCharacter* character = scene.animation.gltf.character.get()) {
+      // The refined skin (export_glb_skin.cpp): each refined vertex's list of
+      // influences while it is made (a vector and 8 bytes an influence), then
+      // 24 bytes per set of four; at most every joint, in sets of four.
+      const auto sets = static_cast<std::uint64_t>(detail::maxSkinSets(*character));
+      bytes = saturatingMulAdd(vertices, 24 + 8 * 4 * sets + 24 * sets, bytes);
+    }
   }
   return bytes;
 }

@@ -5,6 +5,7 @@ squashpose_add_library(deformer
   SOURCES
     animation.cpp
     diagnostics.cpp
+    gltf_clip.cpp
     lattice.cpp
     layer.cpp
     per_vertex.cpp
@@ -12,12 +13,14 @@ squashpose_add_library(deformer
     rbf.cpp
     rig.cpp
     shot_samples.cpp
+    skinning.cpp
     weight_mode.cpp
     # private headers
     layer.h
   PUBLIC_HEADERS
     animation.h
     diagnostics.h
+    gltf_clip.h
     instance_index.h
     lattice.h
     per_vertex.h
@@ -25,5 +28,6 @@ squashpose_add_library(deformer
     rbf.h
     rig.h
     shot_samples.h
+    skinning.h
     weight_mode.h
   PUBLIC_LIBS squashpose::scene squashpose::subdiv Eigen3::Eigen)

@@ -34,12 +34,32 @@ void compilePoseSpace(const scene::Layer& layer, const LayerContext& ctx, const 
   std::vector<int> instanceFrames;
   for (const scene::PoseInstance& inst : layer.instances)
     if (inst.enabled) instanceFrames.push_back(inst.frame);
+  if (ctx.sculpted) {
+    // Instances from another clip: its poses and scales, this shot's poses divided by the same scales.
+    const LayerContext& on = *ctx.sculpted;
+    PoseTrack sculpted =
+        computePoseTrack(layer.poseSpace, on.transforms, on.animation, on.rest, instanceFrames, where);
+    scene::PoseSpaceSpec fixed = layer.poseSpace;
+    fixed.normalisation = scene::Normalisation::Explicit;
+    fixed.scales.assign(sculpted.scales.data(), sculpted.scales.data() + sculpted.scales.size());
+    PoseTrack track = computePoseTrack(fixed, ctx.transforms, ctx.animation, ctx.rest, instanceFrames, where);
+    out.info.dimensionNames = std::move(track.names);
+    out.info.scales = track.scales;
+    out.raw = std::move(track.raw);
+    out.normalised = std::move(track.normalised);
+    out.instancePoses = std::move(sculpted.normalised);
+    out.instanceFirstFrame = on.animation.range.first;
+    out.diagnostics.warnings = std::move(sculpted.warnings);
+    return;
+  }
   PoseTrack track =
       computePoseTrack(layer.poseSpace, ctx.transforms, ctx.animation, ctx.rest, instanceFrames, where);
   out.info.dimensionNames = std::move(track.names);
   out.info.scales = track.scales;
   out.raw = std::move(track.raw);
   out.normalised = std::move(track.normalised);
+  out.instancePoses = out.normalised;
+  out.instanceFirstFrame = ctx.animation.range.first;
   out.diagnostics.warnings = std::move(track.warnings);
 }
 
@@ -97,7 +117,7 @@ struct GatheredInstances {
 GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext& ctx,
                                   const std::string& where, InstanceReuse& reuse,
                                   CompiledLayer& out) {
-  const scene::FrameRange range = ctx.animation.range;
+  const scene::FrameRange range = ctx.instances().animation.range;
   const Eigen::Index dofs = out.lattice ? out.lattice->pointCount() : ctx.rest.rows();
   const char* dofWhat = out.lattice ? "lattice points" : "cage vertices";
   GatheredInstances g;
@@ -128,6 +148,11 @@ GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext&
       // shape again would cost more than the whole edit.
       if (from < 0 && !inst.shape.allFinite())
         throw InputError(iwhere + ": shape contains NaN or infinity");
+      if (from < 0 && ctx.instances().bindMaps && !out.lattice) {
+        const std::string refusal =
+            bindSpaceRefusal(inst, ctx.instances().animation.perVertex, *ctx.instances().bindMaps);
+        if (!refusal.empty()) throw InputError(iwhere + ": " + refusal);
+      }
     }
     g.reuseFrom.push_back(from);
     out.instances.push_back(std::move(ci));
@@ -138,7 +163,7 @@ GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext&
 
 /// The RBF over the instances' normalised poses, σ as given or suggested, and
 /// the warnings its numbers call for.
-void solveRbf(const scene::Layer& layer, const LayerContext& ctx, const std::string& where,
+void solveRbf(const scene::Layer& layer, const LayerContext&, const std::string& where,
               const std::vector<RbfLabel>& labels, CompiledLayer& out) {
   const Eigen::Index n = static_cast<Eigen::Index>(out.instances.size());
   // The RBF's n x n matrices (distances, system, factor, inverse and their
@@ -147,8 +172,7 @@ void solveRbf(const scene::Layer& layer, const LayerContext& ctx, const std::str
   checkMemoryEstimate(where + ": the RBF of " + std::to_string(n) + " instances", saturatingMulAdd(count * count, 64));
   Eigen::MatrixXd poses(n, out.normalised.cols());
   for (Eigen::Index k = 0; k < n; ++k)
-    poses.row(k) = out.normalised.row(out.instances[static_cast<std::size_t>(k)].frame -
-                                      ctx.animation.range.first);
+    poses.row(k) = out.instancePoses.row(out.instances[static_cast<std::size_t>(k)].frame - out.instanceFirstFrame);
 
   LayerDiagnostics& diag = out.diagnostics;
   diag.suggestedSigma = suggestSigma(poses);
@@ -202,7 +226,8 @@ void compileDeltas(const scene::Layer& layer, const LayerContext& ctx, const Com
     }
     if (!ci.carrierDelta)
       ci.carrierDelta = std::make_shared<const Points3d>(
-          carrierDeltaOfInstance(inst, out.lattice.get(), ctx.animation.perVertex, ctx.rest));
+          carrierDeltaOfInstance(inst, out.lattice.get(), ctx.instances().animation.perVertex, ctx.rest,
+                                 ctx.instances().bindMaps));
     if (!ci.cageDelta) {
       ci.maxAbs = -1;  // computed below
       // A lattice delta maps onto the cage through the rest-cage weights; with
@@ -298,14 +323,62 @@ void layerAlphas(const CompiledLayer& layer, Eigen::Index frameIndex, Eigen::Ref
   applyWeightMode(layer.weights, out);
 }
 
+namespace {
+
+/// Vertex v's blended linear map at the frame.
+Eigen::Matrix3d linearMapOf(const LinearMaps& maps, Eigen::Index v) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(maps.row(v).data());
+}
+
+/// A map is refused when its determinant is below 1e-12 of its scale cubed
+/// (the scale: its Frobenius norm / √3, 1 for a rotation): relative, so a
+/// character modelled in millimetres is judged as one modelled in metres.
+bool invertible(const Eigen::Matrix3d& m) {
+  const double scale = m.norm() / std::sqrt(3.0);
+  return scale > 0 && std::abs(m.determinant()) > 1e-12 * scale * scale * scale;
+}
+
+const LinearMaps& mapsAt(const std::vector<LinearMaps>& bindMaps, const scene::PerVertexAnimation& perVertex,
+                         int frame) {
+  return bindMaps[static_cast<std::size_t>(frame - perVertex.firstFrame)];
+}
+
+}  // namespace
+
+std::string bindSpaceRefusal(const scene::PoseInstance& instance, const scene::PerVertexAnimation& perVertex,
+                             const std::vector<LinearMaps>& bindMaps) {
+  if (instance.kind != scene::InstanceShape::Sculpt) return "";
+  const Points3d& base = perVertex.positions[static_cast<std::size_t>(instance.frame - perVertex.firstFrame)];
+  const LinearMaps& maps = mapsAt(bindMaps, perVertex, instance.frame);
+  std::vector<Eigen::Index> bad;
+  for (Eigen::Index v = 0; v < base.rows(); ++v)
+    if (instance.shape.row(v) != base.row(v) && !invertible(linearMapOf(maps, v))) bad.push_back(v);
+  if (bad.empty()) return "";
+  std::string list;
+  for (std::size_t i = 0; i < bad.size() && i < 8; ++i) list += (i ? ", " : "") + std::to_string(bad[i]);
+  if (bad.size() > 8) list += ", ...";
+  return "at frame " + std::to_string(instance.frame) + " the skinning of " + std::to_string(bad.size()) +
+         " sculpted vertices (" + list +
+         ") flattens space (their blended joint matrices cannot be inverted), so the sculpt cannot be "
+         "stored in bind space: sculpt at another frame, or leave those vertices unmoved";
+}
+
 Points3d carrierDeltaOfInstance(const scene::PoseInstance& instance, const Lattice* lattice,
-                                const scene::PerVertexAnimation& perVertex, const Points3d& rest) {
+                                const scene::PerVertexAnimation& perVertex, const Points3d& rest,
+                                const std::vector<LinearMaps>* bindMaps) {
   switch (instance.kind) {
     case scene::InstanceShape::Delta:
       return instance.shape;
-    case scene::InstanceShape::Sculpt:
+    case scene::InstanceShape::Sculpt: {
       if (lattice) return instance.shape - lattice->restPoints;
-      return instance.shape - baseCageAt(perVertex, rest, instance.frame);
+      Points3d delta = instance.shape - baseCageAt(perVertex, rest, instance.frame);
+      if (!bindMaps) return delta;
+      const LinearMaps& maps = mapsAt(*bindMaps, perVertex, instance.frame);
+      for (Eigen::Index v = 0; v < delta.rows(); ++v)
+        if (delta.row(v).squaredNorm() != 0.0)
+          delta.row(v) = linearMapOf(maps, v).partialPivLu().solve(delta.row(v).transpose()).transpose();
+      return delta;
+    }
     case scene::InstanceShape::Null:
       break;
   }

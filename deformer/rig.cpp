@@ -6,9 +6,12 @@
 #include <utility>
 
 #include "base/error.h"
+#include "base/memory_limit.h"
 #include "deformer/animation.h"
 #include "deformer/layer.h"
 #include "deformer/per_vertex.h"
+#include "deformer/skinning.h"
+#include "scene/frame_range.h"
 #include "scene/scene_validation.h"
 
 namespace squashpose::deformer {
@@ -17,7 +20,25 @@ struct Rig::Impl {
   scene::FrameRange range;
   double fps = 24.0;
   Points3d rest;
-  scene::PerVertexAnimation perVertex;
+  /// The shot's animation as compiled: a glTF source's skinned cages are its
+  /// perVertex frames (one per frame of the shot), so base(t) is read one way.
+  scene::Animation shot;
+  /// A glTF shot's blended linear maps, one per frame (skinning.h); empty otherwise.
+  std::vector<LinearMaps> bindMaps;
+  /// The clip the instances were sculpted on, when the shot shows another
+  /// (animation.gltf.scalesClip): its shot, maps and transforms.
+  struct SculptedClip {
+    scene::Animation shot;
+    std::vector<LinearMaps> bindMaps;
+    std::vector<Eigen::Affine3d> transforms;
+  };
+  std::optional<SculptedClip> sculpted;
+  /// The shot of the clip `anim.gltf.scalesClip` names, over the frames that
+  /// clip spans from the shot's first frame: the instances' own shot.
+  static SculptedClip sculptedClipOf(const scene::Animation& anim);
+  LayerContext sculptedContext() const {
+    return {sculpted->shot, rest, sculpted->transforms, &sculpted->bindMaps};
+  }
   std::vector<Eigen::Affine3d> transforms;  ///< one per frame of the shot
   std::vector<CompiledLayer> layers;
   std::vector<Trajectory> trackerPaths;  ///< per layer, world space, one row per frame
@@ -30,6 +51,7 @@ struct Rig::Impl {
   /// instances fall below it, and then their deltas need not be read at all.
   double negligible = 0.0;
 
+  const std::vector<LinearMaps>* bindMapsOrNull() const { return bindMaps.empty() ? nullptr : &bindMaps; }
   int frameIndex(int frame) const {
     return std::clamp(frame, range.first, range.last) - range.first;
   }
@@ -45,7 +67,9 @@ struct Term {
 
 struct Rig::Workspace::Scratch {
   std::vector<Eigen::VectorXd> alpha;  ///< per layer, N
-  std::vector<Term> terms;             ///< capacity: all active instances
+  std::vector<Term> terms;             ///< capacity: all active instances; object space
+  std::vector<Term> bindTerms;         ///< a glTF shot's cage-layer terms, in bind space
+  Points3d bindSum;                    ///< #V by 3, Σ of the bind-space terms
   Points3d local;                      ///< #V by 3, object-local deformed cage
   Points3d world;                      ///< #V by 3, for evaluate()
   Points3d edit;                       ///< #V by 3, an edited lattice delta on the cage
@@ -66,6 +90,8 @@ struct Rig::Workspace::Scratch {
       active += rig.layers[l].active.size();
     }
     if (terms.capacity() < active) terms.reserve(active);
+    if (bindTerms.capacity() < active) bindTerms.reserve(active);
+    if (!rig.bindMaps.empty() && bindSum.rows() != nv) bindSum.resize(nv, 3);
     if (local.rows() != nv) local.resize(nv, 3);
     if (world.rows() != nv) world.resize(nv, 3);
     if (edit.rows() != nv) edit.resize(nv, 3);
@@ -82,6 +108,23 @@ void applyTransform(const Eigen::Affine3d& m, const Eigen::Ref<const Points3d>& 
     world.row(v).noalias() = (lin * local.row(v).transpose() + tr).transpose();
 }
 
+/// y += Σ terms, four deltas per sweep so the sum is read and written N/4
+/// times instead of N (the deltas dominate the memory traffic).
+void addTerms(double* y, std::size_t n, const std::vector<Term>& terms) {
+  const Term* t = terms.data();
+  std::size_t left = terms.size();
+  for (; left >= 4; left -= 4, t += 4) {
+    const double a0 = t[0].weight, a1 = t[1].weight, a2 = t[2].weight, a3 = t[3].weight;
+    const double *d0 = t[0].delta, *d1 = t[1].delta, *d2 = t[2].delta, *d3 = t[3].delta;
+    for (std::size_t i = 0; i < n; ++i) y[i] += a0 * d0[i] + a1 * d1[i] + a2 * d2[i] + a3 * d3[i];
+  }
+  for (; left > 0; --left, ++t) {
+    const double a = t->weight;
+    const double* d = t->delta;
+    for (std::size_t i = 0; i < n; ++i) y[i] += a * d[i];
+  }
+}
+
 void checkLayerIndex(const Rig& rig, int layer) {
   assert(layer >= 0 && layer < rig.layerCount());
   (void)rig;
@@ -89,6 +132,19 @@ void checkLayerIndex(const Rig& rig, int layer) {
 }
 
 }  // namespace
+
+Rig::Impl::SculptedClip Rig::Impl::sculptedClipOf(const scene::Animation& anim) {
+  SculptedClip c;
+  c.shot = anim;
+  c.shot.gltf.clip = anim.gltf.scalesClip;
+  c.shot.range = scene::gltfClipFrames(*anim.gltf.character, gltfClipIndex(anim, anim.gltf.scalesClip),
+                                       anim.range.first, anim.fps);
+  SkinnedShot skinned = skinGltfShot(c.shot);
+  c.shot.perVertex = {"", c.shot.range.first, std::move(skinned.positions)};
+  c.bindMaps = std::move(skinned.linear);
+  for (int f = c.shot.range.first; f <= c.shot.range.last; ++f) c.transforms.push_back(evaluateTransform(anim.transform, f));
+  return c;
+}
 
 Rig::Workspace::Workspace() : scratch_(std::make_unique<Scratch>()) {}
 Rig::Workspace::~Workspace() = default;
@@ -111,17 +167,27 @@ Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
   if (scene.cage.vertexCount() == 0) throw InputError("cage: has no vertices");
   if (!scene.cage.restPositions.allFinite())
     throw InputError("cage: rest positions contain NaN or infinity");
-  validatePerVertex(anim.perVertex, anim.range, scene.cage.vertexCount());
+  if (anim.gltf.empty()) validatePerVertex(anim.perVertex, anim.range, scene.cage.vertexCount());
 
   Rig rig;
   Impl& r = *rig.impl_;
   r.range = anim.range;
   r.fps = anim.fps;
   r.rest = scene.cage.restPositions;
-  r.perVertex = anim.perVertex;
+  r.shot = anim;
+  if (!anim.gltf.empty()) {
+    if (anim.gltf.character->cage.vertexCount() != scene.cage.vertexCount())
+      throw InputError("cage: the glTF character has " + std::to_string(anim.gltf.character->cage.vertexCount()) +
+                       " vertices, the scene's cage " + std::to_string(scene.cage.vertexCount()));
+    checkMemoryEstimate("skinning the glTF clip", estimateGltfShotBytes(anim));
+    SkinnedShot skinned = skinGltfShot(anim);
+    r.shot.perVertex = {"", r.range.first, std::move(skinned.positions)};
+    r.bindMaps = std::move(skinned.linear);
+    if (!anim.gltf.scalesClip.empty() && anim.gltf.scalesClip != anim.gltf.clip) r.sculpted = Impl::sculptedClipOf(anim);
+  }
   r.zero = Points3d::Zero(r.rest.rows(), 3);
   double magnitude = r.rest.cwiseAbs().maxCoeff();
-  for (const Points3d& p : r.perVertex.positions) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+  for (const Points3d& p : r.shot.perVertex.positions) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
   r.negligible = 1e-15 * std::max(magnitude, 1e-300);
   r.transforms.reserve(static_cast<std::size_t>(r.range.count()));
   for (int f = r.range.first; f <= r.range.last; ++f) {
@@ -130,7 +196,10 @@ Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
       throw InputError("animation.transform: NaN or infinity at frame " + std::to_string(f));
   }
 
-  const LayerContext ctx{anim, r.rest, r.transforms};
+  LayerContext ctx{r.shot, r.rest, r.transforms, r.bindMapsOrNull()};
+  const std::optional<LayerContext> sculptedCtx =
+      r.sculpted ? std::optional<LayerContext>(r.sculptedContext()) : std::nullopt;
+  if (sculptedCtx) ctx.sculpted = &*sculptedCtx;
   r.layers.reserve(scene.layers.size());
   for (std::size_t l = 0; l < scene.layers.size(); ++l) {
     r.layers.push_back(compileLayer(scene.layers[l], static_cast<int>(l), ctx, nullptr, nullptr));
@@ -161,7 +230,12 @@ void Rig::Impl::recompile(const scene::Scene& scene, int layerIndex, const std::
   scope.cage = scope.output = false;
   scope.layer = static_cast<std::size_t>(layerIndex);
   scene::validateScene(scene, scope);
-  const LayerContext ctx{scene.animation, rest, transforms};
+  // A glTF shot's base cages are the compiled ones; otherwise the scene's
+  // animation is read as given (its per-vertex frames are the compiled ones).
+  LayerContext ctx{bindMaps.empty() ? scene.animation : shot, rest, transforms, bindMapsOrNull()};
+  const std::optional<LayerContext> sculptedCtx =
+      sculpted ? std::optional<LayerContext>(sculptedContext()) : std::nullopt;
+  if (sculptedCtx) ctx.sculpted = &*sculptedCtx;
   const std::size_t l = static_cast<std::size_t>(layerIndex);
   CompiledLayer fresh = compileLayer(scene.layers[l], layerIndex, ctx, &layers[l], edited);
   const CompiledLayer previous = std::exchange(layers[l], std::move(fresh));
@@ -230,7 +304,7 @@ Eigen::Affine3d Rig::objectTransform(int frame) const {
   return impl_->transforms[static_cast<std::size_t>(impl_->frameIndex(frame))];
 }
 const Points3d& Rig::baseCage(int frame) const {
-  return baseCageAt(impl_->perVertex, impl_->rest, impl_->range.first + impl_->frameIndex(frame));
+  return baseCageAt(impl_->shot.perVertex, impl_->rest, impl_->range.first + impl_->frameIndex(frame));
 }
 const Points3d& Rig::instanceCageDelta(int layer, EnabledInstanceIndex i) const {
   const CompiledInstance& ci =
@@ -256,8 +330,11 @@ std::unique_ptr<Rig::Workspace> Rig::makeWorkspace() const {
 void Rig::Workspace::Scratch::gatherTerms(const Impl& r, int fi, const LayerEdit* edited) {
   // α per layer, then one flat list of (α_i, d_i) over all layers: the layers' deltas add.
   terms.clear();
+  bindTerms.clear();
   for (std::size_t l = 0; l < r.layers.size(); ++l) {
     const CompiledLayer& L = r.layers[l];
+    // A cage layer of a glTF shot holds bind-space deltas (docs/design.md §3.5).
+    std::vector<Term>& into = !r.bindMaps.empty() && !L.lattice ? bindTerms : terms;
     if (edited && static_cast<int>(l) == edited->layer) {
       if (!L.enabled) continue;
       // As a compiled Delta instance with α = 1: mapped by the lattice
@@ -270,7 +347,7 @@ void Rig::Workspace::Scratch::gatherTerms(const Impl& r, int fi, const LayerEdit
       const std::size_t n = static_cast<std::size_t>(r.rest.size());
       double maxAbs = 0.0;
       for (std::size_t i = 0; i < n; ++i) maxAbs = std::max(maxAbs, std::abs(delta[i]));
-      if (maxAbs > r.negligible) terms.push_back({1.0, delta});
+      if (maxAbs > r.negligible) into.push_back({1.0, delta});
       continue;
     }
     if (edited && !edited->otherLayers) continue;
@@ -279,32 +356,27 @@ void Rig::Workspace::Scratch::gatherTerms(const Impl& r, int fi, const LayerEdit
     for (int k : L.active) {
       const CompiledInstance& ci = L.instances[static_cast<std::size_t>(k)];
       const double a = alpha[l][k];
-      if (std::abs(a) * ci.maxAbs > r.negligible) terms.push_back({a, ci.cageDelta->data()});
+      if (std::abs(a) * ci.maxAbs > r.negligible) into.push_back({a, ci.cageDelta->data()});
     }
   }
 }
 
 void Rig::Workspace::Scratch::compose(const Impl& r, int fi, Eigen::Ref<Points3d> worldCage) {
-  // local = base + Σ α_i d_i, four deltas per sweep so the sum is read and
-  // written N/4 times instead of N (the deltas dominate the memory traffic).
-  const Points3d& base = baseCageAt(r.perVertex, r.rest, r.range.first + fi);
+  const Points3d& base = baseCageAt(r.shot.perVertex, r.rest, r.range.first + fi);
   const std::size_t n = static_cast<std::size_t>(base.size());
-  double* y = local.data();
-  const double* b = base.data();
-  const Term* t = terms.data();
-  std::size_t left = terms.size();
-  std::copy(b, b + n, y);
-  for (; left >= 4; left -= 4, t += 4) {
-    const double a0 = t[0].weight, a1 = t[1].weight, a2 = t[2].weight, a3 = t[3].weight;
-    const double *d0 = t[0].delta, *d1 = t[1].delta, *d2 = t[2].delta, *d3 = t[3].delta;
-    for (std::size_t i = 0; i < n; ++i) y[i] += a0 * d0[i] + a1 * d1[i] + a2 * d2[i] + a3 * d3[i];
+  std::copy(base.data(), base.data() + n, local.data());
+  addTerms(local.data(), n, terms);
+  if (!bindTerms.empty()) {
+    // Bind-space deltas ride the bones: each vertex's sum through its blended map at this frame.
+    bindSum.setZero();
+    addTerms(bindSum.data(), n, bindTerms);
+    const LinearMaps& maps = r.bindMaps[static_cast<std::size_t>(fi)];
+    for (Eigen::Index v = 0; v < local.rows(); ++v)
+      local.row(v).noalias() +=
+          (Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(maps.row(v).data()) *
+           bindSum.row(v).transpose())
+              .transpose();
   }
-  for (; left > 0; --left, ++t) {
-    const double a = t->weight;
-    const double* d = t->delta;
-    for (std::size_t i = 0; i < n; ++i) y[i] += a * d[i];
-  }
-
   applyTransform(r.transforms[static_cast<std::size_t>(fi)], local, worldCage);  // world space
 }
 
@@ -349,10 +421,6 @@ void Rig::Impl::addEditorData(const scene::Layer& layer, std::size_t l, const Co
   if (trackerPaths.size() <= l) trackerPaths.resize(l + 1);
   if (carrierZeros.size() <= l) carrierZeros.resize(l + 1);
   carrierZeros[l] = L.lattice ? Points3d::Zero(L.lattice->pointCount(), 3) : zero;
-  scene::Animation shot;
-  shot.range = range;
-  shot.fps = fps;
-  shot.perVertex = perVertex;
   try {
     trackerPaths[l] = trackerTrajectory(layer.poseSpace.tracker, transforms, shot, rest, layer.name);
   } catch (const InputError&) {
@@ -369,7 +437,12 @@ bool Rig::layerEnabled(int layer) const {
   return impl_->layers[static_cast<std::size_t>(layer)].enabled;
 }
 const Points3d& Rig::restCage() const { return impl_->rest; }
-bool Rig::hasPerVertexAnimation() const { return !impl_->perVertex.empty(); }
+bool Rig::hasPerVertexAnimation() const { return !impl_->shot.perVertex.empty(); }
+bool Rig::hasBindSpace() const { return !impl_->bindMaps.empty(); }
+const LinearMaps& Rig::bindMaps(int frame) const {
+  assert(hasBindSpace());
+  return impl_->bindMaps[static_cast<std::size_t>(impl_->frameIndex(frame))];
+}
 
 int Rig::carrierPointCount(int layer) const {
   const Lattice* lat = lattice(layer);
@@ -390,7 +463,10 @@ const Points3d& Rig::instanceCarrierDelta(int layer, EnabledInstanceIndex i) con
 
 Points3d Rig::carrierDeltaOf(int layer, const scene::PoseInstance& instance) const {
   assert(instance.kind == scene::InstanceShape::Null || instance.shape.rows() == carrierPointCount(layer));
-  return carrierDeltaOfInstance(instance, lattice(layer), impl_->perVertex, impl_->rest);
+  const Impl& r = *impl_;
+  if (r.sculpted)
+    return carrierDeltaOfInstance(instance, lattice(layer), r.sculpted->shot.perVertex, r.rest, &r.sculpted->bindMaps);
+  return carrierDeltaOfInstance(instance, lattice(layer), r.shot.perVertex, r.rest, r.bindMapsOrNull());
 }
 
 void Rig::layerCarrierDelta(int layer, int frame, Workspace& workspace, Eigen::Ref<Points3d> out) const {

@@ -21,3 +21,4 @@ squashpose_add_fuzzer(fuzz_obj_frame SOURCES fuzz_obj_frame.cpp LIBS squashpose:
 squashpose_add_fuzzer(fuzz_samples_csv SOURCES fuzz_samples_csv.cpp LIBS squashpose::regression)
 squashpose_add_fuzzer(fuzz_limit_table SOURCES fuzz_limit_table.cpp LIBS squashpose::regression)
 squashpose_add_fuzzer(fuzz_sample_spec SOURCES fuzz_sample_spec.cpp LIBS squashpose::regression)
+squashpose_add_fuzzer(fuzz_gltf SOURCES fuzz_gltf.cpp LIBS squashpose::cage)

@@ -19,6 +19,7 @@ squashpose_add_library(scene
     scene_read_pose.cpp
     scene_reader.cpp
     scene_validation.cpp
+    scene_validation_gltf.cpp
     scene_validation_layers.cpp
     scene_writer.cpp
     starter_scene.cpp

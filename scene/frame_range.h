@@ -18,4 +18,9 @@ std::string frameRangeText(FrameRange frames);
 /// non-empty sub-range of `shot` (its ends included).
 void requireFramesInShot(FrameRange frames, FrameRange shot);
 
+/// The frames clip `clip` of `character` spans at `fps` from frame `first`:
+/// first .. first + round(duration × fps). Throws InputError "clip 'NAME':
+/// ... over the limit of 1000000 frames per shot" for a longer clip.
+FrameRange gltfClipFrames(const cage::GltfCharacter& character, int clip, int first, double fps);
+
 }  // namespace squashpose::scene

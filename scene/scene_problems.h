@@ -32,6 +32,14 @@ class SceneProblems {
 void findLayerProblems(const Scene& scene, std::size_t layer, SceneProblems& out,
                        std::unordered_map<std::string, std::size_t>* firstWithName = nullptr);
 
+/// The glTF source's names (scene_validation_gltf.cpp): "mesh", and
+/// animation.clip and scalesClip, each a clip of the glTF cage; a scene whose
+/// cage is not glTF names none of them.
+void findGltfSourceProblems(const Scene& scene, SceneProblems& out);
+/// A joint tracker's joint: one of the glTF cage's skin.
+void findJointTrackerProblems(const Scene& scene, const Tracker& tracker, const std::string& path,
+                              SceneProblems& out);
+
 /// "[1, inf, 0]": a vector as a message shows it.
 std::string vectorText(const Eigen::Vector3d& v);
 

@@ -17,6 +17,8 @@ void SceneReader::readAnimation(const Json& v, const std::string& path) {
       else r_.problem(childPath(path, "fps"), "must be > 0, got " + describeJson(v["fps"]));
     }
   if (v.contains("frames")) readFrames(v["frames"], childPath(path, "frames"));
+  if (v.contains("clip")) readClip(v["clip"], "clip", a.gltf.clip);
+  if (v.contains("scalesClip")) readClip(v["scalesClip"], "scalesClip", a.gltf.scalesClip);
   if (v.contains("transform")) readTransform(v["transform"], childPath(path, "transform"));
   if (v.contains("channels")) readChannels(v["channels"], childPath(path, "channels"));
   if (v.contains("vertices")) readVertices(v["vertices"], childPath(path, "vertices"));
@@ -157,6 +159,12 @@ void SceneReader::readVertices(const Json& v, const std::string& path) {
     return;
   }
   vertices_ = path;
+}
+
+/// animation.clip / scalesClip: a clip of the glTF cage, by name (or index);
+/// whether the cage has it is the scene validation's rule (gltfSourceProblems).
+void SceneReader::readClip(const Json& v, const std::string& key, std::string& clip) {
+  if (const auto name = r_.string(v, childPath("animation", key))) clip = *name;
 }
 
 // Runs after the whole animation is read: the frame range decides which files.

@@ -131,6 +131,7 @@ void findAnimationProblems(const Scene& scene, SceneProblems& out) {
     else findCurveProblems(curve, childPath("animation.channels", name), out);
   }
   findPerVertexProblems(scene, out);
+  findGltfSourceProblems(scene, out);
 }
 
 void findOutputProblems(const OutputSettings& o, SceneProblems& out) {

@@ -161,6 +161,8 @@ void findLayerProblems(const Scene& scene, std::size_t index, SceneProblems& out
   }
   const std::string pose = childPath(path, "pose");
   findTrackerProblems(layer.poseSpace.tracker, scene.cage.vertexCount(), childPath(pose, "tracker"), out);
+  if (layer.poseSpace.tracker.kind == TrackerKind::Joint)
+    findJointTrackerProblems(scene, layer.poseSpace.tracker, childPath(childPath(pose, "tracker"), "joint"), out);
   findFeatureProblems(scene, layer.poseSpace, pose, out);
   findNormaliseProblems(layer.poseSpace, childPath(pose, "normalise"), out);
   if (layer.sigma && (!(*layer.sigma > 0) || !std::isfinite(*layer.sigma)))

@@ -282,3 +282,70 @@ INSTANTIATE_TEST_SUITE_P(Keyings, FirstShotFromTheCommandLine, ::testing::Values
 
 }  // namespace
 }  // namespace squashpose
+
+namespace squashpose {
+namespace {
+
+// A glTF character: the welded mesh, the clip over the frames it spans, the
+// hips as tracker; inspect and a bake accept it as it stands.
+TEST(Init, AGltfCharacterGivesItsClipsSceneAndBadNamesAreRefused) {
+  ScratchFolder dir("init_gltf");
+  const fs::path fox = kSource / "tests" / "data" / "gltf-samples" / "Fox" / "Fox.gltf";
+  const auto init = runSquashpose({"init", fox.string(), "--clip", "Walk", "-o", "fox.json"}, dir.path());
+  ASSERT_EQ(init.exitCode, 0) << init.err;
+  EXPECT_NE(init.out.find("290 cage vertices, frames 1..18"), std::string::npos) << init.out;  // 0.708 s at 24 fps
+  const scene::Scene scene = scene::loadScene((dir / "fox.json").string());
+  EXPECT_EQ(scene.animation.gltf.mesh, "fox1");
+  EXPECT_EQ(scene.animation.gltf.clip, "Walk");
+  EXPECT_EQ(scene.layers[0].poseSpace.tracker.kind, scene::TrackerKind::Joint);
+  EXPECT_EQ(scene.layers[0].poseSpace.tracker.joint, "b_Hip_01");
+  const auto inspect = runSquashpose({"inspect", "fox.json"}, dir.path());
+  EXPECT_EQ(inspect.exitCode, 0) << inspect.err;
+  EXPECT_NE(inspect.out.find("joint b_Hip_01"), std::string::npos) << inspect.out;
+  const auto baked =
+      runSquashpose({"bake", "fox.json", "-o", "out", "--formats", "csv,obj", "--frames", "1:2", "--level", "1"},
+                    dir.path());
+  EXPECT_EQ(baked.exitCode, 0) << baked.err;
+  // The same scene on the Run, and a clip the file does not have.
+  const auto run = runSquashpose({"bake", "fox.json", "--clip", "Run", "-o", "run", "--formats", "csv"}, dir.path());
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  const std::string csv = test::slurp(dir / "run" / "fox.squash-stretch.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 29) << csv.substr(0, 300);  // header + 1..29 (1.158 s)
+  // The fox's bind-space squashes go into the GLB that keeps the rig; a
+  // lattice layer's object-space shapes cannot ride the skin: refused, nothing written.
+  const fs::path fox2 = kSource / "assets" / "fox" / "fox.json";
+  const auto glb = runSquashpose({"bake", fox2.string(), "--formats", "glb", "-o", "glb"}, dir.path());
+  EXPECT_EQ(glb.exitCode, 0) << glb.err;
+  EXPECT_TRUE(fs::exists(dir / "glb" / "fox.glb"));
+  std::string lattice = test::slurp(fox2);
+  lattice.replace(lattice.find("\"layers\": ["), 11,
+                  R"("layers": [{"name": "box", "pose": {"features": [{"type": "position", "mask": "y"}]},
+                    "carrier": {"lattice": {"points": [2, 2, 2]}},
+                    "instances": [{"name": "up", "frame": 3, "deltas": [[0, 1, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0],
+                                   [0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0]]}]},)");
+  test::writeFileForTest(dir / "lattice.json", lattice);
+  fs::copy_file(kSource / "assets" / "fox" / "Fox.gltf", dir / "Fox.gltf");
+  const auto refusedGlb = runSquashpose({"bake", "lattice.json", "--formats", "glb", "-o", "lattice"}, dir.path());
+  EXPECT_EQ(refusedGlb.exitCode, 2);
+  EXPECT_EQ(refusedGlb.err.rfind("squashpose: error: formats: glb: layers[0] is a lattice layer", 0), 0u)
+      << refusedGlb.err;
+  EXPECT_FALSE(fs::exists(dir / "lattice"));
+  const auto trot = runSquashpose({"bake", "fox.json", "--clip", "Trot", "-o", "trot"}, dir.path());
+  EXPECT_EQ(trot.exitCode, 2);
+  EXPECT_EQ(trot.err.rfind("squashpose: error: --clip Trot: ", 0), 0u) << trot.err;
+  EXPECT_FALSE(fs::exists(dir / "trot"));
+
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--clip", "Trot"}, std::vector<std::string>{"--mesh", "cat"}}) {
+    std::vector<std::string> args = {"init", fox.string(), "-o", "bad.json"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const auto refused = runSquashpose(args, dir.path());
+    EXPECT_EQ(refused.exitCode, 2);
+    EXPECT_EQ(refused.err.rfind("squashpose: error: " + fox.string() + ": ", 0), 0u) << refused.err;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+    EXPECT_FALSE(fs::exists(dir / "bad.json"));
+  }
+}
+
+}  // namespace
+}  // namespace squashpose
