@@ -93,8 +93,7 @@ struct Plan {
 Plan makePlan(const scene::Scene& scene, const BakeOptions& options) {
   Plan plan;
   plan.formats = options.formats ? *options.formats : scene.output.formats;
-  if (plan.formats.empty())
-    throw InputError("formats: nothing to bake (give some of " + formatList(", ") + ")");
+  if (plan.formats.empty()) throw InputError("formats: nothing to bake (give some of " + formatList(", ") + ")");
   for (const std::string& format : plan.formats)
     if (!scene::isOutputFormat(format))
       throw InputError("formats: unknown format '" + format + "' (expected " + formatList(" or ") + ")");
@@ -104,14 +103,14 @@ Plan makePlan(const scene::Scene& scene, const BakeOptions& options) {
   scene::requireFramesInShot(plan.frames, shot);
 
   plan.level = options.level.value_or(scene.output.level);
-  if (plan.level < 0 || plan.level > 6)
-    throw InputError("level " + std::to_string(plan.level) + ": expected 0..6");
+  if (plan.level < 0 || plan.level > 6) throw InputError("level " + std::to_string(plan.level) + ": expected 0..6");
   plan.limit = options.limit.value_or(scene.output.limit);
 
   plan.name = options.name.empty() ? defaultBakeName(scene) : options.name;
   if (plan.name.empty() || plan.name == "." || plan.name == ".." ||
       plan.name.find_first_of("/\\") != std::string::npos || plan.name.find('\0') != std::string::npos)
-    throw InputError("output name " + printableName(plan.name) + ": expected a file name without folders or NUL characters");
+    throw InputError("output name " + printableName(plan.name) +
+                     ": expected a file name without folders or NUL characters");
 
   plan.outDir = options.outDir.empty() ? fs::path(".") : fs::path(options.outDir);
   std::error_code ec;
@@ -163,7 +162,8 @@ void writeObjSequence(const deformer::Rig& rig, const Plan& plan, int threads, P
   const subdiv::Refiner& refiner = rig.refiner();
   const std::string kind = plan.limit ? "limit surface" : "level-" + std::to_string(plan.level) + " vertices";
   int done = 0;  // counted by the committers, one report at a time
-  detail::BackgroundCommits commits(kObjCommitters, kPendingObjFiles, [&] { reporter.report("obj", ++done, count, true); });
+  detail::BackgroundCommits commits(kObjCommitters, kPendingObjFiles,
+                                    [&] { reporter.report("obj", ++done, count, true); });
 
   struct FrameState {
     std::unique_ptr<deformer::Rig::Workspace> workspace;
@@ -202,7 +202,8 @@ void refuseObjectSpaceTargets(const deformer::Rig& rig) {
     if (!rig.lattice(l)) continue;
     for (const deformer::EnabledInstanceIndex i : rig.enabledInstances(l))
       if (!rig.instanceCageDelta(l, i).isZero(0.0))
-        throw InputError("formats: glb: layers[" + std::to_string(l) + "] is a lattice layer, whose deltas stay in "
+        throw InputError("formats: glb: layers[" + std::to_string(l) +
+                         "] is a lattice layer, whose deltas stay in "
                          "object space, after the skin: the glTF character's GLB carries bind-space cage deltas "
                          "only; bake obj, csv or png");
   }
@@ -254,9 +255,9 @@ BakeResult bake(const scene::Scene& scene, const BakeOptions& options) {
   const bool glb = wants(plan.formats, "glb"), obj = wants(plan.formats, "obj");
   const bool csv = wants(plan.formats, "csv"), png = wants(plan.formats, "png");
 
-  checkMemoryEstimate("baking " + std::to_string(plan.frames.count()) + " frames at level " +
-                          std::to_string(plan.level),
-                      estimateBakeMemory(scene, options));
+  checkMemoryEstimate(
+      "baking " + std::to_string(plan.frames.count()) + " frames at level " + std::to_string(plan.level),
+      estimateBakeMemory(scene, options));
   deformer::RigOptions rigOptions;
   rigOptions.buildRefiner = glb || obj;
   rigOptions.level = plan.level;

@@ -29,13 +29,13 @@ struct BakeProgress {
 };
 
 struct BakeOptions {
-  std::string outDir = ".";                ///< created if missing; default "."
-  std::optional<scene::FrameRange> frames;        ///< inside the shot; default the whole shot
-  std::optional<int> level;                ///< 0..6; default scene.output.level
-  std::optional<bool> limit;               ///< default scene.output.limit
+  std::string outDir = ".";                         ///< created if missing; default "."
+  std::optional<scene::FrameRange> frames;          ///< inside the shot; default the whole shot
+  std::optional<int> level;                         ///< 0..6; default scene.output.level
+  std::optional<bool> limit;                        ///< default scene.output.limit
   std::optional<std::vector<std::string>> formats;  ///< of glb, obj, csv, png; default scene.output.formats
-  std::string name;                        ///< file base name; default scene.output.name, else the scene file's stem
-  int threads = 2;                         ///< threads over frames; output bytes do not depend on it. Default 2
+  std::string name;  ///< file base name; default scene.output.name, else the scene file's stem
+  int threads = 2;   ///< threads over frames; output bytes do not depend on it. Default 2
   /// Called from the baking threads, one call at a time. Default none.
   std::function<void(const BakeProgress&)> progress;
 };

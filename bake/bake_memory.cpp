@@ -14,9 +14,9 @@
 namespace squashpose::bake {
 namespace {
 
-constexpr std::uint64_t kObjBytesPerVertex = 120;  // "v" and "vn" lines and a face's share
-constexpr std::uint64_t kGlbBytesPerVertexPerTarget = 24;  // float positions and normals
-constexpr std::uint64_t kGlbIndexBytesPerVertex = 24;      // about two triangles per vertex
+constexpr std::uint64_t kObjBytesPerVertex = 120;            // "v" and "vn" lines and a face's share
+constexpr std::uint64_t kGlbBytesPerVertexPerTarget = 24;    // float positions and normals
+constexpr std::uint64_t kGlbIndexBytesPerVertex = 24;        // about two triangles per vertex
 constexpr std::uint64_t kSampleBytesPerFramePerLayer = 512;  // poses, weights, CSV text
 
 bool wants(const std::vector<std::string>& formats, const char* format) {

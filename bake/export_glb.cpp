@@ -20,8 +20,8 @@ constexpr std::uint64_t kGlbLimit = 0xFFFFFFFFull;
 
 }  // namespace
 
-void decomposeTrs(const Eigen::Affine3d& m, Eigen::Vector3d& translation,
-                  Eigen::Quaterniond& rotation, Eigen::Vector3d& scale) {
+void decomposeTrs(const Eigen::Affine3d& m, Eigen::Vector3d& translation, Eigen::Quaterniond& rotation,
+                  Eigen::Vector3d& scale) {
   translation = m.translation();
   Eigen::Matrix3d linear = m.linear();
   for (int c = 0; c < 3; ++c) scale[c] = linear.col(c).norm();
@@ -45,24 +45,24 @@ GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVert
   const std::uint64_t v = plan.vertexCount;
   const std::uint64_t targets = plan.instanceTargets + plan.frameTargets + plan.characterTargets;
   const std::uint64_t frameCount = frames.count();
-  plan.bytes = v * 24 * (1 + targets)                     // positions + normals, base and targets
-               + std::uint64_t(plan.triangleCount) * 12   // indices
+  plan.bytes = v * 24 * (1 + targets)                        // positions + normals, base and targets
+               + std::uint64_t(plan.triangleCount) * 12      // indices
                + frameCount * 4 * (1 + 3 + 4 + 3 + targets)  // times, TRS, weights
-               + 4096 + targets * 512;                    // JSON
+               + 4096 + targets * 512;                       // JSON
   if (character) {
     // JOINTS (8 bytes) and WEIGHTS (16) per set of four, at most every joint;
     // the skin's matrices; each clip channel at every frame, its JSON.
     std::uint64_t channels = 0;
-    for (const cage::GltfClip& clip : character->clips) channels = std::max<std::uint64_t>(channels, clip.channels.size());
+    for (const cage::GltfClip& clip : character->clips)
+      channels = std::max<std::uint64_t>(channels, clip.channels.size());
     plan.bytes += v * 24 * static_cast<std::uint64_t>(detail::maxSkinSets(*character)) +
                   character->jointNodes.size() * 64 + channels * (frameCount * 16 + 512) +
                   character->nodes.size() * 256;
   }
   if (plan.bytes > kGlbLimit) {
     std::ostringstream message;
-    message << "GLB of " << plan.vertexCount << " vertices with " << targets
-            << " morph targets would be " << (plan.bytes >> 20)
-            << " MiB, over glTF's 4 GiB limit: lower the level, bake fewer frames"
+    message << "GLB of " << plan.vertexCount << " vertices with " << targets << " morph targets would be "
+            << (plan.bytes >> 20) << " MiB, over glTF's 4 GiB limit: lower the level, bake fewer frames"
             << (perVertexFrames ? " (a per-vertex animated cage costs one target per frame)" : "")
             << ", or bake the obj format";
     throw InputError(message.str());
@@ -95,8 +95,7 @@ void emitRiggedGlb(const deformer::Rig& rig, const deformer::ShotSamples& sample
   tinygltf::Mesh mesh =
       detail::glbMesh(bin, refiner, basePositions, baseNormals, plan.triangleCount, targets, options.name);
   const std::vector<detail::MorphInstance> morphed = detail::morphInstances(rig);
-  const detail::FrameTracks tracks =
-      detail::frameTracks(samples, morphed, static_cast<int>(morphed.size()), -1);
+  const detail::FrameTracks tracks = detail::frameTracks(samples, morphed, static_cast<int>(morphed.size()), -1);
   const detail::RigTracks rigTracks = detail::rigTracks(character, options.clip, samples, tracks);
   tinygltf::Value extras = detail::sceneExtras(rig, samples, plan.instanceTargets, 0);
   const std::string clipName = options.clip >= 0 ? cage::gltfClipLabel(character, options.clip) : "rest";
@@ -134,14 +133,15 @@ void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, con
 
 std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options) {
   std::string bytes;
-  const detail::GlbOutput out{[&](std::string_view piece) { bytes += piece; },
-                              [&](std::uint64_t at, std::string_view piece) { bytes.replace(at, piece.size(), piece); }};
+  const detail::GlbOutput out{
+      [&](std::string_view piece) { bytes += piece; },
+      [&](std::uint64_t at, std::string_view piece) { bytes.replace(at, piece.size(), piece); }};
   emitGlb(rig, samples, options, out);
   return bytes;
 }
 
-std::uint64_t writeGlbFile(const deformer::Rig& rig, const deformer::ShotSamples& samples,
-                           const GlbOptions& options, const std::string& path) {
+std::uint64_t writeGlbFile(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options,
+                           const std::string& path) {
   AtomicFile file(path);
   const detail::GlbOutput out{[&](std::string_view piece) { file.write(piece); },
                               [&](std::uint64_t at, std::string_view piece) { file.writeAt(at, piece); }};

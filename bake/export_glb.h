@@ -30,8 +30,8 @@
 namespace squashpose::bake {
 
 struct GlbOptions {
-  std::string name = "squashpose";     ///< node and mesh name; default "squashpose"
-  bool perVertexFrames = false;        ///< add the per-frame base targets; default false
+  std::string name = "squashpose";           ///< node and mesh name; default "squashpose"
+  bool perVertexFrames = false;              ///< add the per-frame base targets; default false
   const cage::Points3d* restCage = nullptr;  ///< #V by 3 object-local rest cage; required
   /// Called after each target is refined and written (done, total targets),
   /// on the calling thread.
@@ -69,12 +69,12 @@ std::string exportGlb(const deformer::Rig& rig, const deformer::ShotSamples& sam
 /// renamed), the binary chunk streamed from the refined arrays: the file is
 /// never whole in memory. Returns its size. Throws as exportGlb, and
 /// InputError naming `path` if it cannot be written (nothing left behind).
-std::uint64_t writeGlbFile(const deformer::Rig& rig, const deformer::ShotSamples& samples,
-                           const GlbOptions& options, const std::string& path);
+std::uint64_t writeGlbFile(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options,
+                           const std::string& path);
 
 /// M = T·R·S split into glTF's translation, rotation (x, y, z, w) and scale.
 /// A negative determinant goes into the x scale.
-void decomposeTrs(const Eigen::Affine3d& m, Eigen::Vector3d& translation,
-                  Eigen::Quaterniond& rotation, Eigen::Vector3d& scale);
+void decomposeTrs(const Eigen::Affine3d& m, Eigen::Vector3d& translation, Eigen::Quaterniond& rotation,
+                  Eigen::Vector3d& scale);
 
 }  // namespace squashpose::bake

@@ -32,7 +32,8 @@ FrameTracks frameTracks(const deformer::ShotSamples& samples, const std::vector<
     float* row = tracks.weights.data() + std::size_t(k) * targetCount;
     int column = 0;
     for (const MorphInstance& m : morphed)
-      row[column++] = static_cast<float>(samples.layers[static_cast<std::size_t>(m.layer)].alphas(k, m.instance.value()));
+      row[column++] =
+          static_cast<float>(samples.layers[static_cast<std::size_t>(m.layer)].alphas(k, m.instance.value()));
     if (frameTargetsFrom >= 0) row[frameTargetsFrom + k] = 1.0f;
   }
   return tracks;

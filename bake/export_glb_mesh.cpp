@@ -36,8 +36,8 @@ void sendTriangles(const subdiv::Refiner& refiner, const ByteSink& out) {
 // One target's POSITION and NORMAL accessors, their bytes made by `targets`.
 std::map<std::string, int> addTarget(GlbBinary& bin, int vertexCount, MorphTargets& targets, std::size_t j) {
   std::map<std::string, int> attributes;
-  const int position = bin.addLaterAccessorWithBounds(vertexCount, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                                       TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER);
+  const int position = bin.addLaterAccessorWithBounds(vertexCount, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
+                                                      TINYGLTF_TARGET_ARRAY_BUFFER);
   attributes["POSITION"] = position;
   attributes["NORMAL"] = bin.addLaterAccessor(vertexCount, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
                                               TINYGLTF_TARGET_ARRAY_BUFFER);

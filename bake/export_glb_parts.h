@@ -158,7 +158,7 @@ struct RigTracks {
     std::vector<float> values;
   };
   std::vector<Channel> channels;
-  std::vector<float> weights;  ///< per frame: the character's targets, then the instances
+  std::vector<float> weights;       ///< per frame: the character's targets, then the instances
   std::vector<float> inverseBinds;  ///< the skin's, 16 per joint
 };
 RigTracks rigTracks(const cage::GltfCharacter& character, int clip, const deformer::ShotSamples& samples,

@@ -14,10 +14,14 @@ using tinygltf::Value;
 
 const char* channelPath(cage::GltfChannelPath path) {
   switch (path) {
-    case cage::GltfChannelPath::Translation: return "translation";
-    case cage::GltfChannelPath::Rotation: return "rotation";
-    case cage::GltfChannelPath::Scale: return "scale";
-    case cage::GltfChannelPath::Weights: return "weights";
+    case cage::GltfChannelPath::Translation:
+      return "translation";
+    case cage::GltfChannelPath::Rotation:
+      return "rotation";
+    case cage::GltfChannelPath::Scale:
+      return "scale";
+    case cage::GltfChannelPath::Weights:
+      return "weights";
   }
   return "translation";
 }
@@ -52,7 +56,8 @@ tinygltf::Node copiedNode(const cage::GltfNode& source, int offset) {
     node.matrix.assign(source.matrix->data(), source.matrix->data() + 16);  // column-major, as glTF's
     return node;
   }
-  if (!source.translation.isZero(0.0)) node.translation.assign(source.translation.data(), source.translation.data() + 3);
+  if (!source.translation.isZero(0.0))
+    node.translation.assign(source.translation.data(), source.translation.data() + 3);
   if (!source.rotation.coeffs().isApprox(Eigen::Quaterniond::Identity().coeffs(), 0.0))
     node.rotation.assign(source.rotation.coeffs().data(), source.rotation.coeffs().data() + 4);  // x, y, z, w
   if (!source.scale.isOnes(0.0)) node.scale.assign(source.scale.data(), source.scale.data() + 3);
@@ -143,11 +148,14 @@ void addRiggedNodesAndScene(tinygltf::Model& model, GlbBinary& bin, tinygltf::Me
     holder.name = name + " mesh";
     model.nodes.push_back(std::move(holder));
     meshNode = static_cast<int>(model.nodes.size()) - 1;
-    if (character.skinned) scene.nodes.push_back(meshNode);
-    else model.nodes[0].children.push_back(meshNode);
+    if (character.skinned)
+      scene.nodes.push_back(meshNode);
+    else
+      model.nodes[0].children.push_back(meshNode);
   }
   model.nodes[static_cast<std::size_t>(meshNode)].mesh = 0;
-  if (character.skinned) model.nodes[static_cast<std::size_t>(meshNode)].skin = addSkin(model, bin, character, rig, kOffset);
+  if (character.skinned)
+    model.nodes[static_cast<std::size_t>(meshNode)].skin = addSkin(model, bin, character, rig, kOffset);
 
   tinygltf::Animation animation;
   animation.name = clipName;

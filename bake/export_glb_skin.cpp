@@ -43,7 +43,8 @@ std::vector<std::vector<Influence>> refinedInfluences(const subdiv::Refiner& ref
         if (refined(r, c) > 0.0f) out[static_cast<std::size_t>(r)].push_back({first + c, refined(r, c)});
   }
   for (std::vector<Influence>& list : out)
-    std::stable_sort(list.begin(), list.end(), [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
+    std::stable_sort(list.begin(), list.end(),
+                     [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
   return out;
 }
 
@@ -88,7 +89,6 @@ RefinedSkin refineSkin(const subdiv::Refiner& refiner, const cage::GltfCharacter
         skin.joints[set][at] = static_cast<std::uint16_t>(list[slot].joint);
         skin.weights[set][at] = list[slot].weight;
       }  // an empty slot: joint 0 at weight 0, as the validator asks
-
     }
   }
   return skin;

@@ -26,7 +26,7 @@ constexpr std::string_view kPlaceholderBuffers = "\"buffers\":[{\"byteLength\":1
 // bounds can make it.
 constexpr double kWidestNumber = -1.2345678901234567e-300;
 
-constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr std::uint32_t kGlbMagic = 0x46546C67;   // "glTF"
 constexpr std::uint32_t kJsonChunk = 0x4E4F534A;  // "JSON"
 constexpr std::uint32_t kBinChunk = 0x004E4942;   // "BIN\0"
 
@@ -60,8 +60,7 @@ std::string modelJson(const tinygltf::Model& model, std::uint64_t binaryBytes) {
   const std::size_t at = json.find(kPlaceholderBuffers);
   if (at == std::string::npos || json.find(kPlaceholderBuffers, at + 1) != std::string::npos)
     throw std::logic_error("GLB export: the buffer's placeholder is not in tinygltf's JSON once");
-  json.replace(at, kPlaceholderBuffers.size(),
-               "\"buffers\":[{\"byteLength\":" + std::to_string(binaryBytes) + "}]");
+  json.replace(at, kPlaceholderBuffers.size(), "\"buffers\":[{\"byteLength\":" + std::to_string(binaryBytes) + "}]");
   return json;
 }
 
@@ -93,9 +92,8 @@ int GlbBinary::addView(std::size_t length, std::size_t count, int componentType,
   return static_cast<int>(model_.accessors.size()) - 1;
 }
 
-int GlbBinary::addAccessor(const void* bytes, std::size_t count, int componentType, int type,
-                           int components, int target, std::vector<double> minValues,
-                           std::vector<double> maxValues) {
+int GlbBinary::addAccessor(const void* bytes, std::size_t count, int componentType, int type, int components,
+                           int target, std::vector<double> minValues, std::vector<double> maxValues) {
   if (unproduced_ > 0) throw std::logic_error("GLB export: an array follows views without their producer");
   const std::size_t length = count * static_cast<std::size_t>(components) * componentBytes(componentType);
   pieces_.push_back({std::string_view(static_cast<const char*>(bytes), length), {}, length});
@@ -109,8 +107,7 @@ int GlbBinary::addLaterAccessor(std::size_t count, int componentType, int type, 
   return addView(length, count, componentType, type, target, std::move(minValues), std::move(maxValues));
 }
 
-int GlbBinary::addLaterAccessorWithBounds(std::size_t count, int componentType, int type, int components,
-                                          int target) {
+int GlbBinary::addLaterAccessorWithBounds(std::size_t count, int componentType, int type, int components, int target) {
   const std::vector<double> widest(static_cast<std::size_t>(components), kWidestNumber);
   const int accessor = addLaterAccessor(count, componentType, type, components, target, widest, widest);
   laterBounds_.push_back({accessor, components, false});

@@ -36,8 +36,8 @@ class GlbBinary {
   explicit GlbBinary(tinygltf::Model& model);
 
   /// One bufferView and one accessor over count × components 4-byte values at `bytes`.
-  int addAccessor(const void* bytes, std::size_t count, int componentType, int type, int components,
-                  int target, std::vector<double> minValues = {}, std::vector<double> maxValues = {});
+  int addAccessor(const void* bytes, std::size_t count, int componentType, int type, int components, int target,
+                  std::vector<double> minValues = {}, std::vector<double> maxValues = {});
   /// Float VEC3 rows, with min/max when `bounds` (POSITION requires them).
   int addVec3(const cage::Points3f& rows, int target, bool bounds);
 
@@ -65,8 +65,8 @@ class GlbBinary {
 
  private:
   struct Piece {
-    std::string_view bytes;   ///< an array of the exporter, or
-    BytesProducer producer;   ///< bytes made at write time
+    std::string_view bytes;  ///< an array of the exporter, or
+    BytesProducer producer;  ///< bytes made at write time
     std::uint64_t length = 0;
   };
   int addView(std::size_t length, std::size_t count, int componentType, int type, int target,

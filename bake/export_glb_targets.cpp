@@ -56,8 +56,8 @@ std::vector<TargetJob> targetJobs(const deformer::Rig& rig, const deformer::Shot
       jobs.push_back(std::move(job));
     }
   for (const MorphInstance& m : morphInstances(rig))
-    jobs.push_back({uniqueName(samples.layers[m.layer].name + "/" + rig.instanceName(m.layer, m.instance)),
-                    m.layer, m.instance, 0});
+    jobs.push_back({uniqueName(samples.layers[m.layer].name + "/" + rig.instanceName(m.layer, m.instance)), m.layer,
+                    m.instance, 0});
   if (options.perVertexFrames)
     for (int f = samples.frames.first; f <= samples.frames.last; ++f) {
       char label[32];

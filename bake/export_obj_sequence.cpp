@@ -87,9 +87,8 @@ void putObjText(char* buffer, std::size_t size, const cage::Points3f& positions,
 
 }  // namespace
 
-void objFrameText(const cage::Points3f& positions, const cage::Points3f& normals,
-                  int verticesPerFace, const std::vector<int>& faces,
-                  const std::string& comment, std::string& out) {
+void objFrameText(const cage::Points3f& positions, const cage::Points3f& normals, int verticesPerFace,
+                  const std::vector<int>& faces, const std::string& comment, std::string& out) {
   out.clear();
   const std::size_t size = std::max(kObjPieceBytes, 2 * longestLine(verticesPerFace, comment));
   std::unique_ptr<char[]> buffer(new char[size]);

@@ -19,9 +19,8 @@ namespace squashpose::bake {
 /// first as `# comment`. Numbers are shortest round-trip floats.
 /// `out` is cleared and reused, so a caller looping over frames allocates
 /// only while it grows.
-void objFrameText(const cage::Points3f& positions, const cage::Points3f& normals,
-                  int verticesPerFace, const std::vector<int>& faces,
-                  const std::string& comment, std::string& out);
+void objFrameText(const cage::Points3f& positions, const cage::Points3f& normals, int verticesPerFace,
+                  const std::vector<int>& faces, const std::string& comment, std::string& out);
 
 /// The same text in pieces of at most kObjPieceBytes, each handed to `sink`
 /// as soon as it is full: a bake writes a frame of any size through one

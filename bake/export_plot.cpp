@@ -18,9 +18,8 @@ constexpr Rgb kBackground = {255, 255, 255};
 constexpr Rgb kInk = {40, 40, 40};
 constexpr Rgb kGrid = {228, 228, 228};
 constexpr Rgb kFaint = {120, 120, 120};
-constexpr Rgb kPalette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
-                            {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
-                            {188, 189, 34}, {23, 190, 207}};
+constexpr Rgb kPalette[] = {{31, 119, 180}, {255, 127, 14},  {44, 160, 44},   {214, 39, 40},  {148, 103, 189},
+                            {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
 constexpr int kPaletteSize = sizeof kPalette / sizeof kPalette[0];
 constexpr int kText = 2;  // font scale
 constexpr int kLeft = 84, kRight = 300, kChartGap = 44, kTitle = 34;
@@ -63,9 +62,7 @@ struct Chart {
     const int span = std::max(1, lastFrame - firstFrame);
     return x0 + static_cast<int>(std::lround((frame - firstFrame) * (x1 - x0) / span));
   }
-  int py(double v) const {
-    return y1 - static_cast<int>(std::lround((v - lo) * (y1 - y0) / (hi - lo)));
-  }
+  int py(double v) const { return y1 - static_cast<int>(std::lround((v - lo) * (y1 - y0) / (hi - lo))); }
 };
 
 void valueRange(const Eigen::MatrixXd& m, double& lo, double& hi, bool includeUnit) {
@@ -104,11 +101,9 @@ void drawAxes(Canvas& c, const Chart& chart, const std::string& yTitle) {
   c.text(chart.x1 + 24, chart.y0 - Canvas::textHeight(kText) - 6, yTitle, kFaint, kText);
 }
 
-void drawCurve(Canvas& c, const Chart& chart, int first, const Eigen::MatrixXd& m, Eigen::Index column,
-               Rgb colour) {
+void drawCurve(Canvas& c, const Chart& chart, int first, const Eigen::MatrixXd& m, Eigen::Index column, Rgb colour) {
   for (Eigen::Index k = 1; k < m.rows(); ++k)
-    c.line(chart.px(first + k - 1), chart.py(m(k - 1, column)), chart.px(first + k), chart.py(m(k, column)),
-           colour, 2);
+    c.line(chart.px(first + k - 1), chart.py(m(k - 1, column)), chart.px(first + k), chart.py(m(k, column)), colour, 2);
   if (m.rows() == 1) c.disc(chart.px(first), chart.py(m(0, column)), 2, colour);
 }
 
@@ -148,7 +143,8 @@ void drawLegend(Canvas& c, int x, int y, int maxY, const std::vector<std::string
   }
 }
 
-void drawPanel(Canvas& c, const deformer::ShotSamples& samples, const deformer::LayerSamples& layer, int top, int height) {
+void drawPanel(Canvas& c, const deformer::ShotSamples& samples, const deformer::LayerSamples& layer, int top,
+               int height) {
   const int first = samples.frames.first, last = samples.frames.last;
   std::string title = "LAYER ";
   title += layer.name;

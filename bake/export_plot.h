@@ -13,9 +13,9 @@
 namespace squashpose::bake {
 
 struct PlotOptions {
-  int width = 1280;        ///< image width in pixels; default 1280
-  int panelHeight = 460;   ///< height of one layer's panel; default 460
-  std::string title;       ///< drawn at the top; default none
+  int width = 1280;       ///< image width in pixels; default 1280
+  int panelHeight = 460;  ///< height of one layer's panel; default 460
+  std::string title;      ///< drawn at the top; default none
 };
 
 /// PNG bytes (RGB, 8 bit). Deterministic: the same samples give the same bytes.

@@ -82,8 +82,7 @@ void Canvas::text(int x, int y, const std::string& s, Rgb colour, int scale) {
     for (int r = 0; r < plotfont::kHeight; ++r)
       for (int col = 0; col < plotfont::kWidth; ++col)
         if (rows[r] & (0x10 >> col))
-          fillRect(x + col * scale, y + r * scale, x + (col + 1) * scale - 1,
-                   y + (r + 1) * scale - 1, colour);
+          fillRect(x + col * scale, y + r * scale, x + (col + 1) * scale - 1, y + (r + 1) * scale - 1, colour);
     x += (plotfont::kWidth + 1) * scale;
   }
 }

@@ -22,8 +22,8 @@ class Canvas {
   const std::vector<std::uint8_t>& pixels() const { return pixels_; }  ///< row-major RGB
 
   void set(int x, int y, Rgb colour);
-  void fillRect(int x0, int y0, int x1, int y1, Rgb colour);   ///< inclusive corners
-  void rect(int x0, int y0, int x1, int y1, Rgb colour);       ///< outline
+  void fillRect(int x0, int y0, int x1, int y1, Rgb colour);  ///< inclusive corners
+  void rect(int x0, int y0, int x1, int y1, Rgb colour);      ///< outline
   /// A line from (x0,y0) to (x1,y1), `width` pixels thick (square brush).
   void line(int x0, int y0, int x1, int y1, Rgb colour, int width = 1);
   /// A vertical rule at x from y0 to y1, `dash` pixels on and off.

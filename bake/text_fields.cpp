@@ -1,14 +1,13 @@
 #include "bake/text_fields.h"
 
-
 namespace squashpose::bake {
 
 std::string fileSafe(const std::string& name) {
   if (name.empty()) return "layer";
   std::string safe = name;
   for (char& c : safe) {
-    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      c == '-' || c == '_' || c == '.';
+    const bool keep =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
     if (!keep) c = '_';
   }
   return safe;

@@ -28,8 +28,7 @@ std::string lower(std::string_view s) {
 }
 }  // namespace
 
-std::optional<std::string> didYouMean(std::string_view word,
-                                      const std::vector<std::string>& candidates) {
+std::optional<std::string> didYouMean(std::string_view word, const std::vector<std::string>& candidates) {
   const int limit = std::max<int>(1, static_cast<int>(word.size()) / 3);
   std::optional<std::string> best;
   int bestDistance = limit + 1;

@@ -28,10 +28,20 @@ struct Unit {
 };
 // Longest suffixes first, so "MiB" is not read as "M" followed by junk.
 constexpr Unit kUnits[] = {
-    {"KiB", 1024.0}, {"MiB", 1048576.0}, {"GiB", 1073741824.0}, {"TiB", 1099511627776.0},
-    {"KB", 1e3},     {"MB", 1e6},        {"GB", 1e9},           {"TB", 1e12},
-    {"K", 1e3},      {"M", 1e6},         {"G", 1e9},            {"T", 1e12},
-    {"B", 1.0},      {"", 1.0},
+    {"KiB", 1024.0},
+    {"MiB", 1048576.0},
+    {"GiB", 1073741824.0},
+    {"TiB", 1099511627776.0},
+    {"KB", 1e3},
+    {"MB", 1e6},
+    {"GB", 1e9},
+    {"TB", 1e12},
+    {"K", 1e3},
+    {"M", 1e6},
+    {"G", 1e9},
+    {"T", 1e12},
+    {"B", 1.0},
+    {"", 1.0},
 };
 
 }  // namespace
@@ -60,8 +70,7 @@ std::string byteSizeText(std::uint64_t bytes) {
     ++unit;
   }
   char text[32];
-  std::snprintf(text, sizeof text, value < 10 ? "%.2f %s" : value < 100 ? "%.1f %s" : "%.0f %s", value,
-                kNames[unit]);
+  std::snprintf(text, sizeof text, value < 10 ? "%.2f %s" : value < 100 ? "%.1f %s" : "%.0f %s", value, kNames[unit]);
   return text;
 }
 

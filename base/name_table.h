@@ -38,8 +38,7 @@ constexpr const Row& rowOf(const std::array<Row, N>& table, decltype(Row::value)
 
 /// The value named `name` in `table`, if any.
 template <typename Row, std::size_t N>
-constexpr std::optional<decltype(Row::value)> valueNamed(const std::array<Row, N>& table,
-                                                         std::string_view name) {
+constexpr std::optional<decltype(Row::value)> valueNamed(const std::array<Row, N>& table, std::string_view name) {
   for (const Row& row : table)
     if (row.name == name) return row.value;
   return std::nullopt;

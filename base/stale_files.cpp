@@ -60,9 +60,7 @@ void completeMoves(const fs::path& staging, const fs::path& dir) {
 
 }  // namespace
 
-std::string stagingFolderName(const std::string& name) {
-  return name + ".staging." + std::to_string(::getpid());
-}
+std::string stagingFolderName(const std::string& name) { return name + ".staging." + std::to_string(::getpid()); }
 
 std::vector<std::string> removeStaleLeftovers(const std::string& dir, const std::string& prefix) {
   // Found first, dealt with after: completing a staging folder adds files to `dir`.

@@ -173,9 +173,7 @@ double memcpySecondsPerFrame(const Scene& scene) {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 RigOptions refinerOptions(const Scene& scene, const BakeOptions& bakeOptions) {
   RigOptions options;
@@ -277,7 +275,7 @@ double toCharsSeconds(const Workload& w, int threads, std::uint64_t& bytes) {
   auto formatInto = [&](std::vector<char>* buffer, int k) { format(*buffer, k); };
   auto makeState = [&] { return &takeBuffer(); };
   parallelFor(frameCount, threads, makeState, formatInto);  // warm: caches, the library's tables
-  double seconds = 1e300;  // the best of kBestOf rounds, as for the GLB floor
+  double seconds = 1e300;                                   // the best of kBestOf rounds, as for the GLB floor
   for (int round = 0; round < kBestOf; ++round) {
     nextBuffer = 0;
     const auto start = Clock::now();

@@ -80,9 +80,7 @@ constexpr int kSphereK = 41;
 constexpr int kLevel = 3;
 constexpr int kFrames = 8;
 
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 template <class F>
 double bestMs(F&& f, int reps) {
@@ -163,10 +161,10 @@ struct Workload {
     t0 = Clock::now();
     refined = std::make_unique<subdiv::Refiner>(cage, subdiv::RefinerOptions{.level = kLevel, .limit = false});
     refinedSetupMs = msSince(t0);
-    limitOneThread = std::make_unique<subdiv::Refiner>(
-        cage, subdiv::RefinerOptions{.level = kLevel, .limit = true, .threads = 1});
-    refinedOneThread = std::make_unique<subdiv::Refiner>(
-        cage, subdiv::RefinerOptions{.level = kLevel, .limit = false, .threads = 1});
+    limitOneThread =
+        std::make_unique<subdiv::Refiner>(cage, subdiv::RefinerOptions{.level = kLevel, .limit = true, .threads = 1});
+    refinedOneThread =
+        std::make_unique<subdiv::Refiner>(cage, subdiv::RefinerOptions{.level = kLevel, .limit = false, .threads = 1});
     frameTables.assign(std::max(limit->frameBytes(), refined->frameBytes()) / sizeof(std::uint64_t), 1);
     pos.resize(limit->outputVertexCount(), 3);
     nrm.resize(limit->outputVertexCount(), 3);

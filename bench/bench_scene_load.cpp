@@ -54,8 +54,8 @@ std::string list(int count, const std::function<std::string(int)>& item) {
 std::string channel(int i) { return cat({"\"c", std::to_string(i), "\": {\"keys\": [[1, 0]]}"}); }
 
 std::string layer(const std::string& name, const std::string& features, const std::string& instances) {
-  return cat({"{\"name\": \"", name, "\", \"pose\": {\"features\": [", features, "]}, \"instances\": [", instances,
-              "]}"});
+  return cat(
+      {"{\"name\": \"", name, "\", \"pose\": {\"features\": [", features, "]}, \"instances\": [", instances, "]}"});
 }
 
 std::string scene(const std::string& animation, const std::string& layers) {
@@ -68,14 +68,20 @@ const std::string kPosition = "{\"type\": \"position\", \"mask\": \"y\"}";
 std::string sceneWith(const std::string& what, int n) {
   if (what == "channels") return scene(cat({", \"channels\": {", list(n, channel), "}"}), "");
   if (what == "transform_keys")
-    return scene(cat({", \"transform\": {\"keys\": [", list(n, [](int i) {
-                        return cat({"{\"frame\": ", std::to_string(i), ", \"translate\": [0, 1, 0]}"});
-                      }),
+    return scene(cat({", \"transform\": {\"keys\": [",
+                      list(n,
+                           [](int i) {
+                             return cat({"{\"frame\": ", std::to_string(i), ", \"translate\": [0, 1, 0]}"});
+                           }),
                       "]}"}),
                  "");
   if (what == "channel_keys")
     return scene(cat({", \"channels\": {\"c\": {\"keys\": [",
-                      list(n, [](int i) { return cat({"[", std::to_string(i), ", 0.5]"}); }), "]}}"}),
+                      list(n,
+                           [](int i) {
+                             return cat({"[", std::to_string(i), ", 0.5]"});
+                           }),
+                      "]}}"}),
                  "");
   if (what == "layers")
     return scene("", list(n, [](int i) { return layer(cat({"l", std::to_string(i)}), kPosition, ""); }));
@@ -85,7 +91,11 @@ std::string sceneWith(const std::string& what, int n) {
                            })));
   // features: one channel feature per channel, each its own dimension
   return scene(cat({", \"channels\": {", list(n, channel), "}"}),
-               layer("l", list(n, [](int i) { return cat({"{\"type\": \"channel\", \"name\": \"c", std::to_string(i), "\"}"}); }),
+               layer("l",
+                     list(n,
+                          [](int i) {
+                            return cat({"{\"type\": \"channel\", \"name\": \"c", std::to_string(i), "\"}"});
+                          }),
                      ""));
 }
 
@@ -102,8 +112,7 @@ void load(benchmark::State& state, const std::string& what) {
 
 void registerAll() {
   for (const char* what : {"channels", "transform_keys", "channel_keys", "layers", "instances", "features"})
-    benchmark::RegisterBenchmark(cat({"BM_LoadScene/", what}).c_str(),
-                                 [what](benchmark::State& s) { load(s, what); })
+    benchmark::RegisterBenchmark(cat({"BM_LoadScene/", what}).c_str(), [what](benchmark::State& s) { load(s, what); })
         ->RangeMultiplier(2)
         ->Range(10000, 160000)
         ->Unit(benchmark::kMillisecond)

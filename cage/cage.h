@@ -37,13 +37,13 @@ struct VertexCorner {
 };
 
 struct Cage {
-  Scheme scheme = Scheme::CatmullClark;           ///< default Catmull-Clark
-  std::vector<int> faceVertexCounts;              ///< #F, each >= 3
-  std::vector<int> faceVertexIndices;             ///< sum(faceVertexCounts), 0-based
-  Points3d restPositions;                         ///< #V by 3
-  std::vector<EdgeCrease> creases;                ///< from `t crease`
-  std::vector<VertexCorner> corners;              ///< from `t corner`
-  std::vector<int> holes;                         ///< 0-based face indices, from `t hole`
+  Scheme scheme = Scheme::CatmullClark;  ///< default Catmull-Clark
+  std::vector<int> faceVertexCounts;     ///< #F, each >= 3
+  std::vector<int> faceVertexIndices;    ///< sum(faceVertexCounts), 0-based
+  Points3d restPositions;                ///< #V by 3
+  std::vector<EdgeCrease> creases;       ///< from `t crease`
+  std::vector<VertexCorner> corners;     ///< from `t corner`
+  std::vector<int> holes;                ///< 0-based face indices, from `t hole`
   /// From `t interpolateboundary`; absent means EdgeAndCorner, but absence is
   /// kept so that a file written back says what the file read said.
   std::optional<BoundaryInterpolation> boundary;
@@ -52,9 +52,7 @@ struct Cage {
 
   int vertexCount() const { return static_cast<int>(restPositions.rows()); }
   int faceCount() const { return static_cast<int>(faceVertexCounts.size()); }
-  BoundaryInterpolation boundaryOrDefault() const {
-    return boundary.value_or(BoundaryInterpolation::EdgeAndCorner);
-  }
+  BoundaryInterpolation boundaryOrDefault() const { return boundary.value_or(BoundaryInterpolation::EdgeAndCorner); }
 };
 
 }  // namespace squashpose::cage

@@ -39,8 +39,6 @@ Cage loadCage(const std::string& path, Scheme scheme, LoadReport* report) {
   throw InputError(path + ": unknown cage file type '" + ext + "' (expected .obj, .off or .ply)");
 }
 
-Cage loadCage(const std::string& path, LoadReport* report) {
-  return loadCage(path, Scheme::CatmullClark, report);
-}
+Cage loadCage(const std::string& path, LoadReport* report) { return loadCage(path, Scheme::CatmullClark, report); }
 
 }  // namespace squashpose::cage

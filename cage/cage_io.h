@@ -40,8 +40,7 @@ Cage loadCage(const std::string& path, Scheme scheme, LoadReport* report = nullp
 /// take any number of indices. Face-varying tags are ignored with a warning
 /// (the cage has no face-varying data); hierarchical edits are refused.
 Cage parseObj(std::string_view text, const std::string& name, LoadReport* report = nullptr);
-Cage parseObj(std::string_view text, const std::string& name, Scheme scheme,
-              LoadReport* report = nullptr);
+Cage parseObj(std::string_view text, const std::string& name, Scheme scheme, LoadReport* report = nullptr);
 
 /// Parses ASCII OFF text (`[ST][C][N]OFF`, counts, one vertex and one face per
 /// line, `#` comments, 0-based indices; extra vertex fields of the ST/C/N

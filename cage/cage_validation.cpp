@@ -63,9 +63,7 @@ std::string edgeName(std::uint64_t key) {
 struct EdgeUse {
   std::uint64_t key;
   bool forward;  // true when the face walks it from the lower vertex index
-  bool operator<(const EdgeUse& o) const {
-    return key != o.key ? key < o.key : forward < o.forward;
-  }
+  bool operator<(const EdgeUse& o) const { return key != o.key ? key < o.key : forward < o.forward; }
 };
 
 struct UnionFind {
@@ -89,9 +87,7 @@ void checkFaces(const Cage& cage, const Locator& at, LoadReport* report) {
   std::vector<int> sorted;
   for (int f = 0; f < cage.faceCount(); ++f) {
     const int n = cage.faceVertexCounts[static_cast<std::size_t>(f)];
-    if (n < 3)
-      throw InputError(at.face(f) + "face has " + std::to_string(n) +
-                       " vertices (at least 3 needed)");
+    if (n < 3) throw InputError(at.face(f) + "face has " + std::to_string(n) + " vertices (at least 3 needed)");
     if (n > kValenceLimit)
       throw InputError(at.face(f) + "face has " + std::to_string(n) + " vertices (OpenSubdiv allows at most " +
                        std::to_string(kValenceLimit) + ")");
@@ -109,8 +105,10 @@ void checkFaces(const Cage& cage, const Locator& at, LoadReport* report) {
     sorted.clear();
     for (int k = 0; k < n; ++k) {
       const int v = cage.faceVertexIndices[offset + static_cast<std::size_t>(k)];
-      if (v != cage.faceVertexIndices[offset + static_cast<std::size_t>((k + 1) % n)]) sorted.push_back(v);
-      else ++collapsedEdges;
+      if (v != cage.faceVertexIndices[offset + static_cast<std::size_t>((k + 1) % n)])
+        sorted.push_back(v);
+      else
+        ++collapsedEdges;
     }
     std::sort(sorted.begin(), sorted.end());
     const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
@@ -155,8 +153,7 @@ void checkTags(const Cage& cage, const Locator& at, const std::vector<EdgeUse>& 
     const std::string where = at.crease(static_cast<int>(i));
     for (int v : {c.v0, c.v1})
       if (!vertexExists(v))
-        throw InputError(where + "crease names vertex " + std::to_string(v) + ", which does not exist" +
-                         validVertices);
+        throw InputError(where + "crease names vertex " + std::to_string(v) + ", which does not exist" + validVertices);
     const std::uint64_t key = edgeKey(c.v0, c.v1);
     if (c.v0 == c.v1)
       throw InputError(where + "crease names " + edgeName(key) + ", which is not an edge (same vertex twice)");
@@ -195,8 +192,7 @@ void warn(LoadReport* report, const Locator& at, std::size_t count, const std::s
   report->warnings.push_back(line + "; " + consequence);
 }
 
-void checkManifoldness(const Cage& cage, const Locator& at, const std::vector<EdgeUse>& uses,
-                       LoadReport* report) {
+void checkManifoldness(const Cage& cage, const Locator& at, const std::vector<EdgeUse>& uses, LoadReport* report) {
   // Edges: more than two faces, or two faces walking it the same way.
   std::size_t nonManifoldEdges = 0, misWound = 0;
   std::vector<std::string> nonManifoldExamples, misWoundExamples;
@@ -215,8 +211,8 @@ void checkManifoldness(const Cage& cage, const Locator& at, const std::vector<Ed
   }
   warn(report, at, nonManifoldEdges, "non-manifold edges (more than two faces)", nonManifoldExamples,
        "OpenSubdiv refines them as non-manifold (sharp) edges");
-  warn(report, at, misWound, "edges walked the same way by both their faces (inconsistent winding)",
-       misWoundExamples, "OpenSubdiv refines them as non-manifold (sharp) edges");
+  warn(report, at, misWound, "edges walked the same way by both their faces (inconsistent winding)", misWoundExamples,
+       "OpenSubdiv refines them as non-manifold (sharp) edges");
 
   // Vertices: the face corners around a vertex must form one fan, i.e. be
   // connected through the edges they share at that vertex.
@@ -248,8 +244,8 @@ void checkManifoldness(const Cage& cage, const Locator& at, const std::vector<Ed
   for (int v = 0; v < cage.vertexCount(); ++v)
     if (valence[static_cast<std::size_t>(v)] > kValenceLimit)
       throw InputError(at.file() + "vertex " + std::to_string(v) + " is used by " +
-                       std::to_string(valence[static_cast<std::size_t>(v)]) +
-                       " faces (OpenSubdiv allows at most " + std::to_string(kValenceLimit) + ")");
+                       std::to_string(valence[static_cast<std::size_t>(v)]) + " faces (OpenSubdiv allows at most " +
+                       std::to_string(kValenceLimit) + ")");
   std::sort(cornerEdges.begin(), cornerEdges.end());
   UnionFind fans(cornerCount);
   for (std::size_t i = 1; i < cornerEdges.size(); ++i)
@@ -276,16 +272,15 @@ void checkManifoldness(const Cage& cage, const Locator& at, const std::vector<Ed
       ++unused;
     }
   if (report != nullptr) report->nonManifold += nonManifoldEdges + misWound + nonManifoldVertices;
-  warn(report, at, nonManifoldVertices, "non-manifold vertices (faces around them form several fans)",
-       vertexExamples, "OpenSubdiv refines them as non-manifold (sharp) vertices");
+  warn(report, at, nonManifoldVertices, "non-manifold vertices (faces around them form several fans)", vertexExamples,
+       "OpenSubdiv refines them as non-manifold (sharp) vertices");
   warn(report, at, unused, "vertices used by no face (0-based)", unusedExamples,
        "they are kept, unrefined, so vertex numbering stays as in the file");
 }
 
 }  // namespace
 
-void validateCage(const Cage& cage, const std::string& name, const CageSourceLines& lines,
-                  LoadReport* report) {
+void validateCage(const Cage& cage, const std::string& name, const CageSourceLines& lines, LoadReport* report) {
   const Locator at(name, lines);
   if (cage.vertexCount() == 0) throw InputError(at.file() + "empty mesh: no vertices");
   if (cage.faceCount() == 0) throw InputError(at.file() + "empty mesh: no faces");

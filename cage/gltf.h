@@ -19,8 +19,8 @@
 namespace squashpose::cage {
 
 struct GltfNode {
-  std::string name;       ///< as in the file; may be empty
-  int parent = -1;        ///< index into GltfCharacter::nodes, -1 for a root
+  std::string name;  ///< as in the file; may be empty
+  int parent = -1;   ///< index into GltfCharacter::nodes, -1 for a root
   std::vector<int> children;
   /// The node's rest TRS (identity when absent). A node given by `matrix` has it
   /// here instead; the specification does not let such a node be animated.
@@ -38,7 +38,7 @@ struct GltfChannel {
   int node = 0;
   GltfChannelPath path = GltfChannelPath::Translation;
   GltfInterpolation interpolation = GltfInterpolation::Linear;
-  std::vector<double> times;   ///< seconds, non-decreasing
+  std::vector<double> times;  ///< seconds, non-decreasing
   /// Per key `width` values; CUBICSPLINE keys hold in-tangent, value, out-tangent
   /// (3 × width per key), as the specification lays out the sampler output.
   std::vector<double> values;
@@ -60,20 +60,20 @@ struct GltfSkinWeights {
 };
 
 struct GltfCharacter {
-  std::string file;        ///< the path read (used in messages)
-  int meshIndex = 0;       ///< index of the mesh in the file's meshes
-  std::string meshName;    ///< as in the file; may be empty
-  int meshNode = -1;       ///< the node that places the mesh (-1: no node uses it)
-  Cage cage;               ///< welded vertices, the primitives' triangles in file order
+  std::string file;      ///< the path read (used in messages)
+  int meshIndex = 0;     ///< index of the mesh in the file's meshes
+  std::string meshName;  ///< as in the file; may be empty
+  int meshNode = -1;     ///< the node that places the mesh (-1: no node uses it)
+  Cage cage;             ///< welded vertices, the primitives' triangles in file order
   /// For every vertex of the file's primitives, concatenated in primitive order:
   /// the cage vertex it was welded into.
   std::vector<int> cageVertexOfFileVertex;
   int weldedVertices = 0;  ///< file vertices minus cage vertices
 
-  bool skinned = false;              ///< the mesh node has a skin
-  std::vector<int> jointNodes;       ///< the skin's joints, node indices
+  bool skinned = false;                              ///< the mesh node has a skin
+  std::vector<int> jointNodes;                       ///< the skin's joints, node indices
   std::vector<Eigen::Matrix4d> inverseBindMatrices;  ///< one per joint (identity when the file has none)
-  GltfSkinWeights skin;              ///< skinned only
+  GltfSkinWeights skin;                              ///< skinned only
 
   std::vector<Points3d> morphTargets;  ///< per target, #V by 3 position displacements
   std::vector<double> morphWeights;    ///< default weights (node's, else mesh's, else 0), one per target
@@ -103,14 +103,12 @@ struct GltfReadOptions {
 /// buffer, a node tree with a cycle, or a mesh that does not weld into a
 /// manifold cage (the cage validation's messages). The report says how many
 /// vertices were welded.
-GltfCharacter loadGltf(const std::string& path, const GltfReadOptions& options = {},
-                       LoadReport* report = nullptr);
+GltfCharacter loadGltf(const std::string& path, const GltfReadOptions& options = {}, LoadReport* report = nullptr);
 
 /// The same from bytes: `binary` for GLB. `name` stands for the file in
 /// messages; external buffers are looked up in `baseDir` ("" = none allowed).
-GltfCharacter parseGltf(const std::string& bytes, bool binary, const std::string& name,
-                        const std::string& baseDir, const GltfReadOptions& options = {},
-                        LoadReport* report = nullptr);
+GltfCharacter parseGltf(const std::string& bytes, bool binary, const std::string& name, const std::string& baseDir,
+                        const GltfReadOptions& options = {}, LoadReport* report = nullptr);
 
 /// True for the extensions loadGltf reads (.gltf, .glb), case-insensitive.
 bool isGltfPath(const std::string& path);

@@ -37,16 +37,15 @@ int chooseMesh(const tinygltf::Model& model, const std::string& file, const std:
   }
   for (int m = 0; m < count; ++m)
     if (model.meshes[static_cast<std::size_t>(m)].name == wanted) return m;
-  if (wanted.find_first_not_of("0123456789") == std::string::npos && wanted.size() < 9 &&
-      std::stoi(wanted) < count)
+  if (wanted.find_first_not_of("0123456789") == std::string::npos && wanted.size() < 9 && std::stoi(wanted) < count)
     return std::stoi(wanted);
   std::vector<std::string> names;
   for (int m = 0; m < count; ++m) {
     const std::string& name = model.meshes[static_cast<std::size_t>(m)].name;
     names.push_back(name.empty() ? std::to_string(m) : name);
   }
-  throw InputError(file + ": meshes: no mesh named " + quotedToken(wanted) + " (the file has: " +
-                   gltfNamesText(names) + ")");
+  throw InputError(file + ": meshes: no mesh named " + quotedToken(wanted) + " (the file has: " + gltfNamesText(names) +
+                   ")");
 }
 
 /// The node that places the mesh: the first with a skin, else the first at all.
@@ -61,8 +60,8 @@ int meshNodeOf(const tinygltf::Model& model, int mesh) {
 }
 
 /// The triangles of one primitive as its own vertex indices (strips and fans unrolled).
-std::vector<int> primitiveTriangles(const tinygltf::Model& model, const tinygltf::Primitive& p,
-                                    std::size_t vertexCount, const std::string& file, const std::string& where) {
+std::vector<int> primitiveTriangles(const tinygltf::Model& model, const tinygltf::Primitive& p, std::size_t vertexCount,
+                                    const std::string& file, const std::string& where) {
   std::vector<int> index;
   if (p.indices >= 0) {
     const std::vector<double> raw = readAccessor(model, p.indices, {1, false, false}, file, where + ".indices");
@@ -106,7 +105,8 @@ void readSkin(const tinygltf::Model& model, const tinygltf::Primitive& p, std::s
     const std::string jw = where + ".attributes.JOINTS_" + std::to_string(set);
     const std::string ww = where + ".attributes.WEIGHTS_" + std::to_string(set);
     if (j == p.attributes.end() || w == p.attributes.end())
-      throw InputError(file + ": " + (j == p.attributes.end() ? jw : ww) + ": missing (JOINTS_n and WEIGHTS_n go in pairs)");
+      throw InputError(file + ": " + (j == p.attributes.end() ? jw : ww) +
+                       ": missing (JOINTS_n and WEIGHTS_n go in pairs)");
     const std::vector<double> js = readAccessor(model, j->second, {4, false, false}, file, jw);
     const std::vector<double> ws = readAccessor(model, w->second, {4, true, false}, file, ww);
     if (js.size() != 4 * vertexCount || ws.size() != 4 * vertexCount)
@@ -132,8 +132,10 @@ void readSkin(const tinygltf::Model& model, const tinygltf::Primitive& p, std::s
     std::vector<std::pair<int, double>> merged;  // a joint named twice adds its weights
     double sum = 0.0;
     for (const auto& [joint, weight] : influences) {
-      if (!merged.empty() && merged.back().first == joint) merged.back().second += weight;
-      else merged.push_back({joint, weight});
+      if (!merged.empty() && merged.back().first == joint)
+        merged.back().second += weight;
+      else
+        merged.push_back({joint, weight});
       sum += weight;
     }
     if (sum <= 0.0)
@@ -216,7 +218,8 @@ void weld(const FileVertices& in, GltfCharacter& out) {
   if (in.skin.empty()) out.skin.offsets.clear();
   out.cage.faceVertexCounts.assign(in.triangles.size() / 3, 3);
   out.cage.faceVertexIndices.clear();
-  for (int v : in.triangles) out.cage.faceVertexIndices.push_back(out.cageVertexOfFileVertex[static_cast<std::size_t>(v)]);
+  for (int v : in.triangles)
+    out.cage.faceVertexIndices.push_back(out.cageVertexOfFileVertex[static_cast<std::size_t>(v)]);
 }
 
 /// The morph weights a player starts from: the node's, else the mesh's, else 0.
@@ -227,8 +230,8 @@ std::vector<double> defaultMorphWeights(const tinygltf::Model& model, const Gltf
     w = model.nodes[static_cast<std::size_t>(c.meshNode)].weights;
   if (w.empty()) w.assign(targets, 0.0);
   if (w.size() != targets)
-    throw InputError(file + ": " + meshPath(c.meshIndex) + ".weights: " + std::to_string(w.size()) +
-                     " weights for " + std::to_string(targets) + " morph targets");
+    throw InputError(file + ": " + meshPath(c.meshIndex) + ".weights: " + std::to_string(w.size()) + " weights for " +
+                     std::to_string(targets) + " morph targets");
   for (double x : w)
     if (!std::isfinite(x)) throw InputError(file + ": " + meshPath(c.meshIndex) + ".weights: not a finite number");
   return w;
@@ -270,7 +273,8 @@ void readGltfMesh(const tinygltf::Model& model, const std::string& file, const G
     const std::string where = meshPath(out.meshIndex) + ".primitives[" + std::to_string(p) + "]";
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-      if (report) report->warnings.push_back(file + ": " + where + ": points or lines, not faces; left out of the cage");
+      if (report)
+        report->warnings.push_back(file + ": " + where + ": points or lines, not faces; left out of the cage");
       continue;
     }
     readPrimitive(model, prim, file, where, out, vertices);

@@ -80,10 +80,10 @@ tinygltf::Model parseModel(const std::string& bytes, bool binary, const std::str
   std::string err, warn;
   if (bytes.size() > 0xffffffffu) throw InputError(name + ": larger than 4 GB, which glTF cannot address");
   const bool ok =
-      binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                           static_cast<unsigned>(bytes.size()), baseDir)
-             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()),
-                                          baseDir);
+      binary
+          ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                        static_cast<unsigned>(bytes.size()), baseDir)
+          : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), baseDir);
   if (ok) return model;
   // tinygltf reads the buffers in order and keeps each it read, so the count
   // it kept is the index of the one that failed.

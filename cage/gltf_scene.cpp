@@ -29,7 +29,8 @@ GltfNode restOfNode(const tinygltf::Node& n, const std::string& at) {
     for (int c = 0; c < 16; ++c) m(c % 4, c / 4) = n.matrix[static_cast<std::size_t>(c)];  // column-major
     node.matrix = m;
   }
-  if (finite(n.translation, 3, "translation")) node.translation = {n.translation[0], n.translation[1], n.translation[2]};
+  if (finite(n.translation, 3, "translation"))
+    node.translation = {n.translation[0], n.translation[1], n.translation[2]};
   if (finite(n.rotation, 4, "rotation")) {
     node.rotation = Eigen::Quaterniond(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
     if (node.rotation.norm() < 1e-12) throw InputError(at + ".rotation: a zero quaternion");
@@ -85,8 +86,8 @@ GltfChannel readChannel(const tinygltf::Model& model, const tinygltf::Animation&
     if (outputs != keys * perKey)
       throw InputError(file + ": " + sw + ".output: " + std::to_string(outputs) + " values for " +
                        std::to_string(keys) + " keys (" + std::to_string(keys * perKey) + " expected)");
-    out.values = readAccessor(model, s.output, {out.width, true, out.path != GltfChannelPath::Rotation}, file,
-                              sw + ".output");
+    out.values =
+        readAccessor(model, s.output, {out.width, true, out.path != GltfChannelPath::Rotation}, file, sw + ".output");
   }
   return out;
 }
@@ -136,17 +137,17 @@ void readGltfSkin(const tinygltf::Model& model, const std::string& file, GltfCha
   if (s.joints.empty()) throw InputError(file + ": " + where + ".joints: a skin needs at least one joint");
   for (std::size_t j = 0; j < s.joints.size(); ++j)
     if (s.joints[j] < 0 || s.joints[j] >= static_cast<int>(out.nodes.size()))
-      throw InputError(file + ": " + where + ".joints[" + std::to_string(j) + "]: node " +
-                       std::to_string(s.joints[j]) + " does not exist");
+      throw InputError(file + ": " + where + ".joints[" + std::to_string(j) + "]: node " + std::to_string(s.joints[j]) +
+                       " does not exist");
   out.skinned = true;
   out.jointNodes = s.joints;
   out.inverseBindMatrices.assign(s.joints.size(), Eigen::Matrix4d::Identity());
   if (s.inverseBindMatrices < 0) return;
-  const std::vector<double> m = readAccessor(model, s.inverseBindMatrices, {16, false, true}, file,
-                                             where + ".inverseBindMatrices");
+  const std::vector<double> m =
+      readAccessor(model, s.inverseBindMatrices, {16, false, true}, file, where + ".inverseBindMatrices");
   if (m.size() < 16 * s.joints.size())
-    throw InputError(file + ": " + where + ".inverseBindMatrices: " + std::to_string(m.size() / 16) +
-                     " matrices for " + std::to_string(s.joints.size()) + " joints");
+    throw InputError(file + ": " + where + ".inverseBindMatrices: " + std::to_string(m.size() / 16) + " matrices for " +
+                     std::to_string(s.joints.size()) + " joints");
   for (std::size_t j = 0; j < s.joints.size(); ++j)
     out.inverseBindMatrices[j] = Eigen::Map<const Eigen::Matrix4d>(m.data() + 16 * j);  // column-major
 }
@@ -162,8 +163,8 @@ void readGltfClips(const tinygltf::Model& model, const std::string& file, GltfCh
       const int node = anim.channels[c].target_node;
       if (node < 0) continue;  // a channel without a node targets an extension's object
       if (node >= static_cast<int>(out.nodes.size()))
-        throw InputError(file + ": " + where + ".channels[" + std::to_string(c) + "].target.node: " +
-                         std::to_string(node) + " does not exist");
+        throw InputError(file + ": " + where + ".channels[" + std::to_string(c) +
+                         "].target.node: " + std::to_string(node) + " does not exist");
       clip.channels.push_back(readChannel(model, anim, c, file, where));
       if (clip.channels.back().path != GltfChannelPath::Weights && out.nodes[static_cast<std::size_t>(node)].matrix)
         throw InputError(file + ": " + where + ".channels[" + std::to_string(c) + "]: animates " + nodePath(node) +

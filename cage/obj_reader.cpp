@@ -21,7 +21,6 @@
 namespace squashpose::cage {
 namespace {
 
-
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
 // A vertex a face visits twice at positions that are not cyclically adjacent
@@ -84,8 +83,7 @@ class ObjParser {
     } else if (keyword == "t") {
       tag();
     } else if (keyword == "vt" || keyword == "vn" || keyword == "vp" || keyword == "o" || keyword == "g" ||
-               keyword == "s" || keyword == "usemtl" || keyword == "mtllib" || keyword == "l" ||
-               keyword == "p") {
+               keyword == "s" || keyword == "usemtl" || keyword == "mtllib" || keyword == "l" || keyword == "p") {
       // Texture coordinates, normals, grouping, materials, smoothing groups,
       // polylines and points do not affect the cage.
     } else {
@@ -164,8 +162,7 @@ class ObjParser {
       }
       cage_.faceVertexIndices.push_back(resolved);
     }
-    if (const int repeated = repeatedVertexApart(std::span(cage_.faceVertexIndices).subspan(first));
-        repeated >= 0)
+    if (const int repeated = repeatedVertexApart(std::span(cage_.faceVertexIndices).subspan(first)); repeated >= 0)
       fail("face uses vertex " + std::to_string(repeated + 1) +
            " twice, not side by side (only a collapsed edge, a vertex repeated next to itself, is allowed)");
     cage_.faceVertexCounts.push_back(static_cast<int>(n));
@@ -212,8 +209,8 @@ class ObjParser {
              "2k/1/0 or 2k/k/0 (k vertex pairs, then one sharpness or one per pair)");
       for (int e = 0; e < edges; ++e) {
         const float s = sharpness(floats[nfloat == 1 ? 0 : static_cast<std::size_t>(e)]);
-        cage_.creases.push_back({integer(ints[2 * static_cast<std::size_t>(e)]),
-                                 integer(ints[2 * static_cast<std::size_t>(e) + 1]), s});
+        cage_.creases.push_back(
+            {integer(ints[2 * static_cast<std::size_t>(e)]), integer(ints[2 * static_cast<std::size_t>(e) + 1]), s});
         lines_.creases.push_back(lineNumber_);
       }
     } else if (tagName == "corner") {
@@ -234,8 +231,7 @@ class ObjParser {
       expect(nint == 1 && nfloat == 0 && nstring == 0, "1/0/0");
       const int value = integer(ints[0]);
       if (value < 0 || value > 2)
-        fail("interpolateboundary " + std::to_string(value) +
-             " is not 0 (none), 1 (edge and corner) or 2 (edge only)");
+        fail("interpolateboundary " + std::to_string(value) + " is not 0 (none), 1 (edge and corner) or 2 (edge only)");
       if (cage_.boundary) warn("interpolateboundary given again; this one replaces the earlier one");
       cage_.boundary = static_cast<BoundaryInterpolation>(value);
     } else if (tagName == "creasemethod") {
@@ -278,8 +274,7 @@ class ObjParser {
         const int v = cage_.faceVertexIndices[offset++];
         if (v >= vertexCount) {
           lineNumber_ = lines_.faces[f];
-          fail("face index " + std::to_string(v + 1) + " out of range (valid 1.." + std::to_string(vertexCount) +
-               ")");
+          fail("face index " + std::to_string(v + 1) + " out of range (valid 1.." + std::to_string(vertexCount) + ")");
         }
       }
     }

@@ -18,9 +18,7 @@ namespace squashpose::cage {
 namespace {
 
 const char* creaseMethodWord(CreaseMethod m) { return m == CreaseMethod::Chaikin ? "chaikin" : "normal"; }
-const char* triangleWord(TriangleSubdivision t) {
-  return t == TriangleSubdivision::Smooth ? "smooth" : "catmark";
-}
+const char* triangleWord(TriangleSubdivision t) { return t == TriangleSubdivision::Smooth ? "smooth" : "catmark"; }
 
 }  // namespace
 
@@ -32,8 +30,8 @@ std::string writeObjText(const Cage& cage) {
                      std::to_string(cage.faceVertexIndices.size()) + " face vertex indices");
   std::string out;
   out.reserve(static_cast<std::size_t>(cage.vertexCount()) * 48 + total * 8 + 256);
-  out += "# squashpose cage: " + std::to_string(cage.vertexCount()) + " vertices, " +
-         std::to_string(cage.faceCount()) + " faces\n";
+  out += "# squashpose cage: " + std::to_string(cage.vertexCount()) + " vertices, " + std::to_string(cage.faceCount()) +
+         " faces\n";
   for (int v = 0; v < cage.vertexCount(); ++v) {
     out += 'v';
     for (int c = 0; c < 3; ++c) {
@@ -69,8 +67,7 @@ std::string writeObjText(const Cage& cage) {
     for (int f : cage.holes) out += ' ' + std::to_string(f);
     out += '\n';
   }
-  if (cage.boundary)
-    out += "t interpolateboundary 1/0/0 " + std::to_string(static_cast<int>(*cage.boundary)) + '\n';
+  if (cage.boundary) out += "t interpolateboundary 1/0/0 " + std::to_string(static_cast<int>(*cage.boundary)) + '\n';
   if (cage.creaseMethod) out += std::string("t creasemethod 0/0/1 ") + creaseMethodWord(*cage.creaseMethod) + '\n';
   if (cage.triangleSubdivision)
     out += std::string("t smoothtriangles 0/0/1 ") + triangleWord(*cage.triangleSubdivision) + '\n';

@@ -96,10 +96,12 @@ class OffParser {
     cage_.restPositions.resize(vertexCount_, 3);
     for (int v = 0; v < vertexCount_; ++v) {
       const std::string_view first = scan_.next();
-      if (first.empty()) fail("the file ends after " + std::to_string(v) + " of " + std::to_string(vertexCount_) + " vertices");
+      if (first.empty())
+        fail("the file ends after " + std::to_string(v) + " of " + std::to_string(vertexCount_) + " vertices");
       for (int c = 0; c < 3; ++c) {
         const std::string_view token = c == 0 ? first : scan_.nextOnLine();
-        if (token.empty()) fail("vertex " + std::to_string(v) + " has " + std::to_string(c) + " coordinates, expected 3");
+        if (token.empty())
+          fail("vertex " + std::to_string(v) + " has " + std::to_string(c) + " coordinates, expected 3");
         const auto x = parseDouble(token);
         if (!x) fail("vertex " + std::to_string(v) + ": " + expectedNumber("a coordinate", token));
         cage_.restPositions(v, c) = *x;
@@ -117,7 +119,8 @@ class OffParser {
     lines_.faces.reserve(static_cast<std::size_t>(faceCount_));
     for (int f = 0; f < faceCount_; ++f) {
       const std::string_view first = scan_.next();
-      if (first.empty()) fail("the file ends after " + std::to_string(f) + " of " + std::to_string(faceCount_) + " faces");
+      if (first.empty())
+        fail("the file ends after " + std::to_string(f) + " of " + std::to_string(faceCount_) + " faces");
       const auto n = parseInteger(first);
       if (!n) fail("face " + std::to_string(f) + ": expected its vertex count, found " + quotedToken(first));
       if (*n < 3 || *n > kMaxFaceVertices)
@@ -127,7 +130,8 @@ class OffParser {
       for (std::int64_t k = 0; k < *n; ++k) {
         const std::string_view token = scan_.nextOnLine();
         if (token.empty())
-          fail("face " + std::to_string(f) + " lists " + std::to_string(k) + " of its " + std::to_string(*n) + " vertices");
+          fail("face " + std::to_string(f) + " lists " + std::to_string(k) + " of its " + std::to_string(*n) +
+               " vertices");
         const auto index = parseInteger(token);
         if (!index) fail("face " + std::to_string(f) + ": bad vertex index " + quotedToken(token));
         if (*index < 0 || *index >= vertexCount_)

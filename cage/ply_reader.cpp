@@ -39,10 +39,10 @@ struct ScalarType {
 };
 // The PLY scalar types, by both of their names.
 constexpr ScalarType kScalarTypes[] = {
-    {"char", "int8", 1, Kind::Int, true},        {"uchar", "uint8", 1, Kind::Int, false},
-    {"short", "int16", 2, Kind::Int, true},      {"ushort", "uint16", 2, Kind::Int, false},
-    {"int", "int32", 4, Kind::Int, true},        {"uint", "uint32", 4, Kind::Int, false},
-    {"float", "float32", 4, Kind::Float, true},  {"double", "float64", 8, Kind::Float, true},
+    {"char", "int8", 1, Kind::Int, true},       {"uchar", "uint8", 1, Kind::Int, false},
+    {"short", "int16", 2, Kind::Int, true},     {"ushort", "uint16", 2, Kind::Int, false},
+    {"int", "int32", 4, Kind::Int, true},       {"uint", "uint32", 4, Kind::Int, false},
+    {"float", "float32", 4, Kind::Float, true}, {"double", "float64", 8, Kind::Float, true},
 };
 
 enum class Format { Ascii, BinaryLittle, BinaryBig };
@@ -160,7 +160,8 @@ class HeaderParser {
     const FormatName* found = nullptr;
     for (const FormatName& f : kFormats)
       if (w[1] == f.name) found = &f;
-    if (!found) fail("unknown PLY format " + quotedToken(w[1]) + " (expected ascii, binary_little_endian or binary_big_endian)");
+    if (!found)
+      fail("unknown PLY format " + quotedToken(w[1]) + " (expected ascii, binary_little_endian or binary_big_endian)");
     if (w[2] != "1.0") fail("PLY version " + quotedToken(w[2]) + " is not supported (expected 1.0)");
     header_.format = found->format;
   }
@@ -188,7 +189,8 @@ class HeaderParser {
     if (!p.type) fail("unknown property type " + quotedToken(w[list ? 3 : 1]));
     if (list) {
       p.countType = scalarType(w[2]);
-      if (!p.countType || p.countType->kind != Kind::Int) fail("a list's count type must be an integer type, got " + quotedToken(w[2]));
+      if (!p.countType || p.countType->kind != Kind::Int)
+        fail("a list's count type must be an integer type, got " + quotedToken(w[2]));
     }
     for (const Property& q : element.properties)
       if (q.name == p.name) fail("property " + quotedToken(p.name) + " is declared twice in element " + element.name);
@@ -234,17 +236,19 @@ class DataReader {
   double number(const ScalarType& type, const std::string& element, std::int64_t index) {
     if (binary()) return decode(type, element, index);
     const std::string_view token = scan_.next();
-    if (token.empty()) throw InputError(where(element, index) + "the file ends inside element " + element + " " + std::to_string(index));
-    const std::optional<double> value =
-        type.kind == Kind::Int ? integerToken(token, type) : parseDouble(token);
-    if (!value) throw InputError(where(element, index) + expectedNumber(std::string("a ") + type.name + " value", token));
+    if (token.empty())
+      throw InputError(where(element, index) + "the file ends inside element " + element + " " + std::to_string(index));
+    const std::optional<double> value = type.kind == Kind::Int ? integerToken(token, type) : parseDouble(token);
+    if (!value)
+      throw InputError(where(element, index) + expectedNumber(std::string("a ") + type.name + " value", token));
     return *value;
   }
 
   void expectEnd() {
     if (binary()) {
       if (at_ != data_.size())
-        throw InputError(name_ + ": " + std::to_string(data_.size() - at_) + " bytes after the last element the header declares");
+        throw InputError(name_ + ": " + std::to_string(data_.size() - at_) +
+                         " bytes after the last element the header declares");
       return;
     }
     if (const std::string_view extra = scan_.next(); !extra.empty())
@@ -279,9 +283,12 @@ class DataReader {
     };
     if (type.kind == Kind::Float) return size == 4 ? as(float{}) : as(double{});
     switch (size) {
-      case 1: return type.isSigned ? as(std::int8_t{}) : as(std::uint8_t{});
-      case 2: return type.isSigned ? as(std::int16_t{}) : as(std::uint16_t{});
-      default: return type.isSigned ? as(std::int32_t{}) : as(std::uint32_t{});
+      case 1:
+        return type.isSigned ? as(std::int8_t{}) : as(std::uint8_t{});
+      case 2:
+        return type.isSigned ? as(std::int16_t{}) : as(std::uint16_t{});
+      default:
+        return type.isSigned ? as(std::int32_t{}) : as(std::uint32_t{});
     }
   }
 
@@ -361,7 +368,8 @@ class PlyParser {
         }
         const double value = data.number(*p.type, element.name, i);
         if (p.role == Role::X || p.role == Role::Y || p.role == Role::Z)
-          cage_.restPositions(static_cast<Eigen::Index>(i), static_cast<int>(p.role) - static_cast<int>(Role::X)) = value;
+          cage_.restPositions(static_cast<Eigen::Index>(i), static_cast<int>(p.role) - static_cast<int>(Role::X)) =
+              value;
       }
       if (face && !data.binary()) lines_.faces.push_back(data.line());  // the line of its last value
     }

@@ -28,8 +28,7 @@ std::string_view TokenScanner::next() {
   skipBlanks(false);
   tokenLine_ = line_;
   const std::size_t start = at_;
-  while (at_ < text_.size() && !isBlank(text_[at_]) && text_[at_] != '\n' && !(comments_ && text_[at_] == '#'))
-    ++at_;
+  while (at_ < text_.size() && !isBlank(text_[at_]) && text_[at_] != '\n' && !(comments_ && text_[at_] == '#')) ++at_;
   return text_.substr(start, at_ - start);
 }
 

@@ -22,16 +22,14 @@ std::optional<std::string> ParsedArgs::value(std::string_view name) const {
 }
 
 ArgParser::ArgParser(std::string command, std::string synopsis, std::string description)
-    : command_(std::move(command)), synopsis_(std::move(synopsis)),
-      description_(std::move(description)) {}
+    : command_(std::move(command)), synopsis_(std::move(synopsis)), description_(std::move(description)) {}
 
 ArgParser& ArgParser::flag(std::string name, std::string help) {
   options_.push_back({std::move(name), "", "", std::move(help), false});
   return *this;
 }
 
-ArgParser& ArgParser::option(std::string name, std::string metavar, std::string help,
-                             std::string alias) {
+ArgParser& ArgParser::option(std::string name, std::string metavar, std::string help, std::string alias) {
   options_.push_back({std::move(name), std::move(alias), std::move(metavar), std::move(help), true});
   return *this;
 }
@@ -47,9 +45,7 @@ const ArgParser::Spec* ArgParser::find(std::string_view name) const {
   return nullptr;
 }
 
-void ArgParser::fail(const std::string& message) const {
-  throw ArgumentError(command_ + ": " + message);
-}
+void ArgParser::fail(const std::string& message) const { throw ArgumentError(command_ + ": " + message); }
 
 ParsedArgs ArgParser::parse(Args args) const {
   ParsedArgs out;
@@ -83,8 +79,10 @@ ParsedArgs ArgParser::parse(Args args) const {
         if (!s.alias.empty()) names.push_back(s.alias);
       }
       std::string message = "unknown option " + name;
-      if (auto hint = didYouMean(name, names)) message += " (did you mean " + *hint + "?)";
-      else message += " (see squashpose " + command_ + " --help)";
+      if (auto hint = didYouMean(name, names))
+        message += " (did you mean " + *hint + "?)";
+      else
+        message += " (see squashpose " + command_ + " --help)";
       fail(message);
     }
     if (!spec->takesValue) {
@@ -99,8 +97,7 @@ ParsedArgs ArgParser::parse(Args args) const {
     out.given.emplace_back(spec->name, *inlineValue);
   }
   if (out.positional.size() < positionals_.size())
-    fail("missing " + positionals_[out.positional.size()].first + " (see squashpose " + command_ +
-         " --help)");
+    fail("missing " + positionals_[out.positional.size()].first + " (see squashpose " + command_ + " --help)");
   if (out.positional.size() > positionals_.size())
     fail("unexpected argument '" + out.positional[positionals_.size()] + "'");
   return out;
@@ -112,8 +109,10 @@ std::string ArgParser::help() const {
     << description_ << "\n";
   auto row = [&](const std::string& left, const std::string& text) {
     s << "  " << left;
-    if (left.size() < 22) s << std::string(22 - left.size(), ' ');
-    else s << "\n" << std::string(24, ' ');
+    if (left.size() < 22)
+      s << std::string(22 - left.size(), ' ');
+    else
+      s << "\n" << std::string(24, ' ');
     s << text << "\n";
   };
   if (!positionals_.empty()) {
@@ -130,17 +129,17 @@ std::string ArgParser::help() const {
   return s.str();
 }
 
-int ArgParser::intValue(const ParsedArgs& parsed, std::string_view name, int fallback, int min,
-                        int max) const {
+int ArgParser::intValue(const ParsedArgs& parsed, std::string_view name, int fallback, int min, int max) const {
   const auto text = parsed.value(name);
   if (!text) return fallback;
   const std::optional<long long> v = parseInteger(*text, min, max);
-  if (!v) fail(std::string(name) + ": " + expectedNumber("an integer " + std::to_string(min) + ".." + std::to_string(max), *text));
+  if (!v)
+    fail(std::string(name) + ": " +
+         expectedNumber("an integer " + std::to_string(min) + ".." + std::to_string(max), *text));
   return static_cast<int>(*v);
 }
 
-std::string ArgParser::choiceValue(const ParsedArgs& parsed, std::string_view name,
-                                   const std::string& fallback,
+std::string ArgParser::choiceValue(const ParsedArgs& parsed, std::string_view name, const std::string& fallback,
                                    const std::vector<std::string>& choices) const {
   const auto text = parsed.value(name);
   if (!text) return fallback;

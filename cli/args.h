@@ -22,8 +22,8 @@ class ArgumentError : public InputError {
 
 class ParsedArgs {
  public:
-  bool helpRequested = false;            ///< --help / -h was given: print help, do nothing else
-  std::vector<std::string> positional;   ///< in declaration order, all present unless helpRequested
+  bool helpRequested = false;           ///< --help / -h was given: print help, do nothing else
+  std::vector<std::string> positional;  ///< in declaration order, all present unless helpRequested
 
   bool has(std::string_view name) const;  ///< a flag or option was given
   /// Value of an option, if given (the last one wins when repeated).
@@ -40,8 +40,7 @@ class ArgParser {
   /// A boolean flag, e.g. "--limit".
   ArgParser& flag(std::string name, std::string help);
   /// An option taking a value, e.g. ("--level", "L", "..."); `alias` e.g. "-o".
-  ArgParser& option(std::string name, std::string metavar, std::string help,
-                    std::string alias = "");
+  ArgParser& option(std::string name, std::string metavar, std::string help, std::string alias = "");
   /// A required positional argument, e.g. ("CAGE", "the cage (OBJ, OFF or PLY)").
   ArgParser& positional(std::string name, std::string help);
 
@@ -57,11 +56,9 @@ class ArgParser {
   [[noreturn]] void fail(const std::string& message) const;
 
   /// Parses an integer option value in [min, max]; fails naming the option.
-  int intValue(const ParsedArgs& parsed, std::string_view name, int fallback, int min,
-               int max) const;
+  int intValue(const ParsedArgs& parsed, std::string_view name, int fallback, int min, int max) const;
   /// The option's value, which must be one of `choices`; fails with a hint.
-  std::string choiceValue(const ParsedArgs& parsed, std::string_view name,
-                          const std::string& fallback,
+  std::string choiceValue(const ParsedArgs& parsed, std::string_view name, const std::string& fallback,
                           const std::vector<std::string>& choices) const;
 
  private:

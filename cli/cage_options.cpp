@@ -20,13 +20,12 @@ void addSchemeOption(ArgParser& parser) {
 }
 
 cage::Scheme schemeValue(const ArgParser& parser, const ParsedArgs& args) {
-  const std::string name = parser.choiceValue(args, "--scheme", std::string(cage::kSchemeNames[0].name),
-                                              namesOf(cage::kSchemeNames));
+  const std::string name =
+      parser.choiceValue(args, "--scheme", std::string(cage::kSchemeNames[0].name), namesOf(cage::kSchemeNames));
   return valueNamed(cage::kSchemeNames, name).value_or(cage::Scheme::CatmullClark);
 }
 
-cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args,
-                              const std::string& path) {
+cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args, const std::string& path) {
   cage::LoadReport report;
   cage::Cage cage = cage::loadCage(path, schemeValue(parser, args), &report);
   for (const std::string& w : report.warnings) std::cerr << "squashpose: warning: " << w << "\n";

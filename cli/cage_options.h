@@ -19,8 +19,7 @@ cage::Scheme schemeValue(const ArgParser& parser, const ParsedArgs& args);
 /// the loader's warnings to stderr (`squashpose: warning: …`).
 /// The --scheme given (one of cage::kSchemeNames), Catmull-Clark by default.
 cage::Scheme schemeValue(const ArgParser& parser, const ParsedArgs& args);
-cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args,
-                              const std::string& path);
+cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args, const std::string& path);
 
 /// Adds --max-memory SIZE (the memory a run may plan to use; see docs/limits.md).
 void addMemoryOption(ArgParser& parser);

@@ -57,9 +57,11 @@ class ProgressBar {
     const int filled = p.total > 0 ? width * p.done / p.total : width;
     char line[160];
     std::snprintf(line, sizeof line, "\r%s [%s%s] %d/%d %s  %.1f/s  %s left\033[K", stage_.c_str(),
-                  std::string(filled, '#').c_str(), std::string(width - filled, '-').c_str(), p.done,
-                  p.total, frames ? "frames" : p.stage == "glb" ? "targets" : "files", rate,
-                  clock(rate > 0 ? (p.total - p.done) / rate : 0).c_str());
+                  std::string(filled, '#').c_str(), std::string(width - filled, '-').c_str(), p.done, p.total,
+                  frames             ? "frames"
+                  : p.stage == "glb" ? "targets"
+                                     : "files",
+                  rate, clock(rate > 0 ? (p.total - p.done) / rate : 0).c_str());
     std::fputs(line, stderr);
     std::fflush(stderr);
   }
@@ -75,17 +77,17 @@ class ProgressBar {
 };
 
 int runBake(Args args) {
-  ArgParser parser(
-      "bake", "SCENE [options]",
-      "Bakes a scene's shot to files: a GLB blend-shape animation (glTF 2.0), an OBJ per\n"
-      "frame, the pose features and instance weights as CSV, and a PNG plot of them.\n"
-      "Options default to the scene's \"output\" settings. Nothing is written when the\n"
-      "scene or an option is bad (exit 2); the files are written all together or not at all.");
+  ArgParser parser("bake", "SCENE [options]",
+                   "Bakes a scene's shot to files: a GLB blend-shape animation (glTF 2.0), an OBJ per\n"
+                   "frame, the pose features and instance weights as CSV, and a PNG plot of them.\n"
+                   "Options default to the scene's \"output\" settings. Nothing is written when the\n"
+                   "scene or an option is bad (exit 2); the files are written all together or not at all.");
   parser.positional("SCENE", "the scene file (JSON)")
       .option("--output", "DIR", "folder for the files, created if missing (default .)", "-o")
       .option("--frames", "A:B", "frames to bake, inside the shot (default the whole shot)")
-      .option("--clip", "NAME", "glTF scenes: bake another clip of the skeleton with the same instances\n"
-                                "(their poses and scales from the clip they were sculpted on)")
+      .option("--clip", "NAME",
+              "glTF scenes: bake another clip of the skeleton with the same instances\n"
+              "(their poses and scales from the clip they were sculpted on)")
       .option("--level", "L", "refinement level 0..6 (default the scene's)")
       .flag("--limit", "limit surface positions and normals")
       .flag("--no-limit", "the level-L vertices instead of the limit surface")
@@ -122,8 +124,7 @@ int runBake(Args args) {
       throw InputError("--clip " + *clip + ": " + e.what());
     }
   ProgressBar bar;
-  if (!quiet && isatty(STDERR_FILENO))
-    options.progress = [&bar](const bake::BakeProgress& p) { bar.update(p); };
+  if (!quiet && isatty(STDERR_FILENO)) options.progress = [&bar](const bake::BakeProgress& p) { bar.update(p); };
   bake::BakeResult result;
   try {
     // Only --frames gives the bake a frame range, so the range the library
@@ -140,9 +141,8 @@ int runBake(Args args) {
   std::snprintf(rate, sizeof rate, "%.1f", result.seconds > 0 ? result.frames / result.seconds : 0.0);
   char seconds[32];
   std::snprintf(seconds, sizeof seconds, "%.2f", result.seconds);
-  std::cout << "bake: " << result.files.size() << " files (" << megabytes(result.bytes) << ") for "
-            << result.frames << " frames in " << seconds << " s (" << rate << " frames/s) in "
-            << options.outDir << "\n";
+  std::cout << "bake: " << result.files.size() << " files (" << megabytes(result.bytes) << ") for " << result.frames
+            << " frames in " << seconds << " s (" << rate << " frames/s) in " << options.outDir << "\n";
   return 0;
 }
 

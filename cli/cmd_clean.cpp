@@ -21,8 +21,8 @@ int runClean(Args args) {
                    "every other file are left alone.");
   parser.positional("DIR", "the folder to clean (default .)");
   // DIR is optional: an empty argument list is the current folder.
-  const std::vector<std::string> withDefault = args.empty() ? std::vector<std::string>{"."}
-                                                            : std::vector<std::string>(args.begin(), args.end());
+  const std::vector<std::string> withDefault =
+      args.empty() ? std::vector<std::string>{"."} : std::vector<std::string>(args.begin(), args.end());
   const ParsedArgs parsed = parser.parse(withDefault);
   if (parsed.helpRequested) {
     std::cout << parser.help();

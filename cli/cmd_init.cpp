@@ -31,17 +31,16 @@ double fpsValue(const ArgParser& parser, const std::string& text) {
 }
 
 int runInit(Args args) {
-  ArgParser parser(
-      "init", "CAGE [options]",
-      "Writes a starter scene for a cage (OBJ, OFF or PLY): the cage, an unanimated\n"
-      "shot, one layer whose pose space is a new layer's (vertical velocity, speed\n"
-      "and acceleration of the object's origin, each scaled by its spread over the\n"
-      "instance poses), sigma left to the suggestion, no pose instances yet. Animate and\n"
-      "sculpt it in squashpose-viewer; docs/scene-format.md documents every key.\n"
-      "A glTF character (.gltf, .glb) gives its mesh, welded into a cage, animated by\n"
-      "its clip (skinning, node and morph animation) over the frames the clip spans;\n"
-      "the layer then tracks the joint the clip translates (the hips).\n"
-      "An existing file is never overwritten unless --force is given.");
+  ArgParser parser("init", "CAGE [options]",
+                   "Writes a starter scene for a cage (OBJ, OFF or PLY): the cage, an unanimated\n"
+                   "shot, one layer whose pose space is a new layer's (vertical velocity, speed\n"
+                   "and acceleration of the object's origin, each scaled by its spread over the\n"
+                   "instance poses), sigma left to the suggestion, no pose instances yet. Animate and\n"
+                   "sculpt it in squashpose-viewer; docs/scene-format.md documents every key.\n"
+                   "A glTF character (.gltf, .glb) gives its mesh, welded into a cage, animated by\n"
+                   "its clip (skinning, node and morph animation) over the frames the clip spans;\n"
+                   "the layer then tracks the joint the clip translates (the hips).\n"
+                   "An existing file is never overwritten unless --force is given.");
   parser.positional("CAGE", "the control cage (OBJ, OFF or PLY), or a glTF character (.gltf, .glb)")
       .option("--output", "SCENE", "the scene file to write (default CAGE's name with .json)", "-o")
       .option("--fps", "F", "frames per second (default 24)")
@@ -58,8 +57,7 @@ int runInit(Args args) {
   const std::string cagePath = parsed.positional[0];
   const std::string scenePath =
       parsed.value("--output").value_or(fs::path(cagePath).replace_extension(".json").string());
-  if (fs::path(scenePath).extension() != ".json")
-    parser.fail("--output " + scenePath + ": a scene file ends in .json");
+  if (fs::path(scenePath).extension() != ".json") parser.fail("--output " + scenePath + ": a scene file ends in .json");
   std::error_code ec;
   if (fs::exists(scenePath, ec) && !parsed.has("--force"))
     parser.fail(scenePath + " exists; pass --force to overwrite it");
@@ -76,8 +74,9 @@ int runInit(Args args) {
   if (const auto clip = parsed.value("--clip")) options.clip = *clip;
   if (options.frames &&
       static_cast<long long>(options.frames->last) - options.frames->first + 1 > scene::kMaxShotFrames)
-    parser.fail("--frames: " + std::to_string(static_cast<long long>(options.frames->last) - options.frames->first + 1) +
-                " frames, over the limit of " + std::to_string(scene::kMaxShotFrames) + " frames per shot");
+    parser.fail(
+        "--frames: " + std::to_string(static_cast<long long>(options.frames->last) - options.frames->first + 1) +
+        " frames, over the limit of " + std::to_string(scene::kMaxShotFrames) + " frames per shot");
   const scene::Scene scene = scene::makeStarterScene(cagePath, scenePath, options);
   // A scene file is JSON, which names files in UTF-8 only: a name in another
   // encoding would be written as one no file has.

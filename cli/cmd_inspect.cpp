@@ -22,8 +22,8 @@
 namespace squashpose::cli {
 namespace {
 
-using scene::Layer;
 using deformer::Rig;
+using scene::Layer;
 using scene::Scene;
 
 ArgParser inspectParser() {
@@ -72,16 +72,19 @@ std::string trackerText(const scene::Tracker& t) {
   if (t.kind == scene::TrackerKind::Joint) return "joint " + t.joint;
   std::string list;
   for (int v : t.vertices) list += (list.empty() ? "" : ", ") + std::to_string(v);
-  return t.kind == scene::TrackerKind::Vertex ? "cage vertex " + list
-                                                 : "centroid of vertices " + list;
+  return t.kind == scene::TrackerKind::Vertex ? "cage vertex " + list : "centroid of vertices " + list;
 }
 
 std::string normalisationText(const scene::PoseSpaceSpec& p) {
   switch (p.normalisation) {
-    case scene::Normalisation::StdDev: return "standard deviation over the shot";
-    case scene::Normalisation::Instances: return "standard deviation over the instance poses";
-    case scene::Normalisation::None: return "none (raw units)";
-    case scene::Normalisation::Explicit: return "explicit scales";
+    case scene::Normalisation::StdDev:
+      return "standard deviation over the shot";
+    case scene::Normalisation::Instances:
+      return "standard deviation over the instance poses";
+    case scene::Normalisation::None:
+      return "none (raw units)";
+    case scene::Normalisation::Explicit:
+      return "explicit scales";
   }
   return "";
 }
@@ -108,21 +111,18 @@ void reportWeights(std::ostream& out, const Rig& rig, int l, std::vector<std::st
   for (const std::string& line : returns) out << "    " << line << "\n";
 }
 
-void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
-                std::vector<std::string> warnings) {
+void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l, std::vector<std::string> warnings) {
   const Layer& layer = scene.layers[static_cast<std::size_t>(l)];
   const deformer::PoseSpaceInfo& space = rig.poseSpace(l);
   const deformer::LayerDiagnostics& d = rig.diagnostics(l);
   const int n = rig.instanceCount(l);
 
-  out << "\nlayer " << l << " \"" << layer.name << "\"" << (layer.enabled ? "" : " (disabled)")
-      << ": "
+  out << "\nlayer " << l << " \"" << layer.name << "\"" << (layer.enabled ? "" : " (disabled)") << ": "
       << (layer.carrier == scene::CarrierKind::Cage
               ? std::string("cage carrier")
               : "lattice carrier " + std::to_string(layer.lattice.points[0]) + "x" +
-                    std::to_string(layer.lattice.points[1]) + "x" +
-                    std::to_string(layer.lattice.points[2]) +
-                    " " + std::string(nameOf(scene::kLatticeBasisNames, layer.lattice.basis)))
+                    std::to_string(layer.lattice.points[1]) + "x" + std::to_string(layer.lattice.points[2]) + " " +
+                    std::string(nameOf(scene::kLatticeBasisNames, layer.lattice.basis)))
       << ", " << n << " of " << layer.instances.size() << " instances enabled\n";
   out << "  tracker: " << trackerText(layer.poseSpace.tracker) << "\n  features:";
   for (const scene::Feature& f : layer.poseSpace.features) out << " " << featureText(f) << ";";
@@ -143,8 +143,8 @@ void printLayer(std::ostream& out, const Scene& scene, const Rig& rig, int l,
     const auto& inst = layer.instances[static_cast<std::size_t>(rig.instanceSceneIndex(l, i).value())];
     const std::string kind(nameOf(scene::kInstanceShapeNames, inst.kind));
     out << "    " << pad(rig.instanceName(l, i), nameWidth) << pad(kind, 7) << " frame "
-        << pad(std::to_string(frame), 5) << "raw " << vectorText(rig.rawPose(l, frame))
-        << "  normalised " << vectorText(rig.normalisedPose(l, frame)) << "\n";
+        << pad(std::to_string(frame), 5) << "raw " << vectorText(rig.rawPose(l, frame)) << "  normalised "
+        << vectorText(rig.normalisedPose(l, frame)) << "\n";
   }
   for (const auto& inst : layer.instances)
     if (!inst.enabled) out << "    " << pad(inst.name, nameWidth) << "(disabled)\n";
@@ -201,25 +201,22 @@ int runInspect(Args args) {
   std::ostringstream out;
   const auto& a = scene.animation;
   out << "scene " << scene.path << "\n";
-  out << "cage " << scene.cagePath << ": " << scene.cage.vertexCount() << " vertices, "
-      << scene.cage.faceCount() << " faces, " << cage::schemeName(scene.cage.scheme) << "\n";
-  out << "animation: frames " << a.range.first << ".." << a.range.last << " at " << readableNumber(a.fps)
-      << " fps; " << a.transform.keys.size() << " transform keys"
-      << (a.perVertex.empty() ? std::string("")
-                              : "; per-vertex frames " + a.perVertex.pattern)
-      << "; " << a.channels.size() << " channels\n";
+  out << "cage " << scene.cagePath << ": " << scene.cage.vertexCount() << " vertices, " << scene.cage.faceCount()
+      << " faces, " << cage::schemeName(scene.cage.scheme) << "\n";
+  out << "animation: frames " << a.range.first << ".." << a.range.last << " at " << readableNumber(a.fps) << " fps; "
+      << a.transform.keys.size() << " transform keys"
+      << (a.perVertex.empty() ? std::string("") : "; per-vertex frames " + a.perVertex.pattern) << "; "
+      << a.channels.size() << " channels\n";
   out << "memory: a bake at level " << scene.output.level << (scene.output.limit ? " (limit)" : "")
-      << " needs an estimated " << byteSizeText(bake::estimateBakeMemory(scene, bake::BakeOptions{}))
-      << " (limit " << byteSizeText(memoryLimit()) << ")\n";
-  for (int l = 0; l < rig.layerCount(); ++l)
-    printLayer(out, scene, rig, l, outOfShot[static_cast<std::size_t>(l)]);
+      << " needs an estimated " << byteSizeText(bake::estimateBakeMemory(scene, bake::BakeOptions{})) << " (limit "
+      << byteSizeText(memoryLimit()) << ")\n";
+  for (int l = 0; l < rig.layerCount(); ++l) printLayer(out, scene, rig, l, outOfShot[static_cast<std::size_t>(l)]);
   std::cout << out.str();
   return 0;
 }
 
 }  // namespace
 
-SQUASHPOSE_COMMAND("inspect", "print a scene's pose spaces, instance poses and warnings",
-                   runInspect);
+SQUASHPOSE_COMMAND("inspect", "print a scene's pose spaces, instance poses and warnings", runInspect);
 
 }  // namespace squashpose::cli

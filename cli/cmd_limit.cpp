@@ -54,8 +54,8 @@ ArgParser limitParser() {
 }
 
 // A value of [0, max]; `what` is how the message names that range.
-double rangeValue(const ArgParser& parser, const ParsedArgs& parsed, std::string_view name, double fallback,
-                  double max, const std::string& what) {
+double rangeValue(const ArgParser& parser, const ParsedArgs& parsed, std::string_view name, double fallback, double max,
+                  const std::string& what) {
   const auto text = parsed.value(name);
   if (!text) return fallback;
   const std::optional<double> v = parseDouble(*text);
@@ -85,10 +85,11 @@ regression::ShotCheck shotCheck(const ArgParser& parser, const ParsedArgs& parse
   check.tolerance.position = rangeValue(parser, parsed, "--tolerance", check.tolerance.position,
                                         std::numeric_limits<double>::max(), "a number >= 0");
   // Two unit normals are at most 180 degrees apart: a larger tolerance says nothing more.
-  check.tolerance.normalDegrees = rangeValue(parser, parsed, "--normal-tolerance", check.tolerance.normalDegrees,
-                                             180, "an angle in degrees, 0..180");
-  const std::string scale = parser.choiceValue(parsed, "--relative-to", std::string(regression::kToleranceScaleNames[0].name),
-                                               namesOf(regression::kToleranceScaleNames));
+  check.tolerance.normalDegrees = rangeValue(parser, parsed, "--normal-tolerance", check.tolerance.normalDegrees, 180,
+                                             "an angle in degrees, 0..180");
+  const std::string scale =
+      parser.choiceValue(parsed, "--relative-to", std::string(regression::kToleranceScaleNames[0].name),
+                         namesOf(regression::kToleranceScaleNames));
   check.tolerance.relativeTo = valueNamed(regression::kToleranceScaleNames, scale).value_or(check.tolerance.relativeTo);
   check.threads = parser.intValue(parsed, "--threads", 2, 1, 64);
   return check;
@@ -128,7 +129,8 @@ int runLimit(Args args) {
   const auto output = parsed.value("--output");
   if (output)
     for (auto& file : regression::limitTableFiles(run.table, *output)) files.push_back(std::move(file));
-  if (const auto report = parsed.value("--report")) files.emplace_back(*report, regression::comparisonJson(*comparison));
+  if (const auto report = parsed.value("--report"))
+    files.emplace_back(*report, regression::comparisonJson(*comparison));
   for (const auto& [path, text] : files) writeOutputFile(path, text);
 
   if (output) std::cout << "limit: wrote " << *output << ": " << countText(run) << "\n";
@@ -142,7 +144,6 @@ int runLimit(Args args) {
 
 }  // namespace
 
-SQUASHPOSE_COMMAND("limit", "limit surface of a cage or a scene's frames at samples; compare with goldens",
-                   runLimit);
+SQUASHPOSE_COMMAND("limit", "limit surface of a cage or a scene's frames at samples; compare with goldens", runLimit);
 
 }  // namespace squashpose::cli

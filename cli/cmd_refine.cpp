@@ -23,8 +23,7 @@ ArgParser refineParser() {
   p.option("--level", "L", "refinement level 0..6 (default 2)");
   p.flag("--limit", "positions and normals on the limit surface (default: level-L vertices)");
   p.flag("--triangulate", "write triangles instead of the scheme's native faces");
-  p.option("--output", "OUT.obj",
-           "where to write (default <cage stem>_L<level>.obj in the current folder)", "-o");
+  p.option("--output", "OUT.obj", "where to write (default <cage stem>_L<level>.obj in the current folder)", "-o");
   addMemoryOption(p);
   return p;
 }
@@ -42,9 +41,9 @@ int runRefine(Args args) {
   options.level = parser.intValue(parsed, "--level", 2, 0, 6);
   options.limit = parsed.has("--limit");
   options.triangulate = parsed.has("--triangulate");
-  const std::string output = parsed.value("--output").value_or(
-      std::filesystem::path(cagePath).stem().string() + "_L" + std::to_string(options.level) +
-      ".obj");
+  const std::string output =
+      parsed.value("--output")
+          .value_or(std::filesystem::path(cagePath).stem().string() + "_L" + std::to_string(options.level) + ".obj");
 
   const auto start = std::chrono::steady_clock::now();
   const cage::Cage cage = loadCageWithScheme(parser, parsed, cagePath);
@@ -54,24 +53,20 @@ int runRefine(Args args) {
   refiner.evaluate(cage.restPositions, positions, normals);
 
   const std::string comment = "squashpose refine " + cagePath + " --scheme " +
-                              std::string(cage::schemeName(cage.scheme)) + " --level " +
-                              std::to_string(options.level) + (options.limit ? " --limit" : "") +
-                              (options.triangulate ? " --triangulate" : "");
+                              std::string(cage::schemeName(cage.scheme)) + " --level " + std::to_string(options.level) +
+                              (options.limit ? " --limit" : "") + (options.triangulate ? " --triangulate" : "");
   std::string text;
-  bake::objFrameText(positions, normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(), comment,
-                     text);
+  bake::objFrameText(positions, normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(), comment, text);
   writeOutputFile(output, text);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-  const size_t faces = refiner.outputFaceIndices().size() /
-                       static_cast<size_t>(std::max(1, refiner.outputVerticesPerFace()));
+  const size_t faces =
+      refiner.outputFaceIndices().size() / static_cast<size_t>(std::max(1, refiner.outputVerticesPerFace()));
   char timing[32];
   std::snprintf(timing, sizeof timing, "%.1f ms", ms);
-  std::cout << "refine: wrote " << output << ": " << faces << " faces, "
-            << refiner.outputVertexCount() << " vertices (" << cage::schemeName(cage.scheme)
-            << ", level " << options.level << (options.limit ? ", limit" : "") << ") in "
-            << timing << "\n";
+  std::cout << "refine: wrote " << output << ": " << faces << " faces, " << refiner.outputVertexCount() << " vertices ("
+            << cage::schemeName(cage.scheme) << ", level " << options.level << (options.limit ? ", limit" : "")
+            << ") in " << timing << "\n";
   return 0;
 }
 

@@ -22,8 +22,7 @@ CommandRegistration::CommandRegistration(const Command& command) {
 
 std::vector<Command> commands() {
   std::vector<Command> sorted = registry();
-  std::sort(sorted.begin(), sorted.end(),
-            [](const Command& a, const Command& b) { return a.name < b.name; });
+  std::sort(sorted.begin(), sorted.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
   return sorted;
 }
 

@@ -40,8 +40,7 @@ struct CommandRegistration {
 ///   SQUASHPOSE_COMMAND("bake", "bake a scene to GLB/OBJ/CSV/PNG", runBake);
 /// The command's .cpp must be compiled into the executable itself (listed in
 /// cli/CMakeLists.txt), not into a static library, or the registration is dropped.
-#define SQUASHPOSE_COMMAND(name, summary, fn)                                     \
-  static const ::squashpose::cli::CommandRegistration SQUASHPOSE_CLI_CONCAT(      \
-      squashposeCommand_, __LINE__) {                                             \
-    ::squashpose::cli::Command { name, summary, fn }                              \
+#define SQUASHPOSE_COMMAND(name, summary, fn)                                                               \
+  static const ::squashpose::cli::CommandRegistration SQUASHPOSE_CLI_CONCAT(squashposeCommand_, __LINE__) { \
+    ::squashpose::cli::Command { name, summary, fn }                                                        \
   }

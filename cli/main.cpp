@@ -29,8 +29,7 @@ void printUsage(std::ostream& out) {
          "Pose-space squash and stretch for subdivision surfaces.\n\ncommands:\n";
   for (const auto& c : commands()) {
     std::string name(c.name);
-    out << "  " << name << std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') << c.summary
-        << "\n";
+    out << "  " << name << std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') << c.summary << "\n";
   }
   out << "\n  squashpose help COMMAND   (or COMMAND --help) describes one command\n"
          "  squashpose --version      prints the version and the commit it was built from\n";
@@ -40,8 +39,10 @@ void printUsage(std::ostream& out) {
   std::vector<std::string> names;
   for (const auto& c : commands()) names.emplace_back(c.name);
   std::string message = "unknown command '" + name + "'";
-  if (auto hint = squashpose::didYouMean(name, names)) message += " (did you mean " + *hint + "?)";
-  else message += " (see squashpose --help)";
+  if (auto hint = squashpose::didYouMean(name, names))
+    message += " (did you mean " + *hint + "?)";
+  else
+    message += " (see squashpose --help)";
   throw squashpose::cli::ArgumentError(message);
 }
 
@@ -106,8 +107,9 @@ int main(int argc, char** argv) {
     // An estimate let it through but the machine had less to give: still the
     // input's size, not a fault of the program.
     std::cout.flush();
-    printError(std::string("out of memory: the machine could not provide what this input needs; lower the "
-                           "level, bake fewer frames, or lower --max-memory so that it is refused up front"));
+    printError(
+        std::string("out of memory: the machine could not provide what this input needs; lower the "
+                    "level, bake fewer frames, or lower --max-memory so that it is refused up front"));
     return kInputErrorExit;
   } catch (const squashpose::InputError& e) {
     std::cout.flush();

@@ -12,8 +12,7 @@ namespace {
 // keys[0].frame <= frame < keys.back().frame hold here.
 template <class Keys>
 std::size_t segmentOf(const Keys& keys, double frame) {
-  auto it = std::upper_bound(keys.begin(), keys.end(), frame,
-                             [](double f, const auto& k) { return f < k.frame; });
+  auto it = std::upper_bound(keys.begin(), keys.end(), frame, [](double f, const auto& k) { return f < k.frame; });
   return static_cast<std::size_t>(std::distance(keys.begin(), it)) - 1;
 }
 
@@ -55,18 +54,15 @@ Value clampedSlope(const Keys& keys, std::size_t i, GetValue value) {
 }
 
 template <class Value>
-Value hermite(const Value& v0, const Value& m0, const Value& v1, const Value& m1, double h,
-              double s) {
+Value hermite(const Value& v0, const Value& m0, const Value& v1, const Value& m1, double h, double s) {
   const double s2 = s * s, s3 = s2 * s;
-  return (2 * s3 - 3 * s2 + 1) * v0 + (s3 - 2 * s2 + s) * h * m0 + (-2 * s3 + 3 * s2) * v1 +
-         (s3 - s2) * h * m1;
+  return (2 * s3 - 3 * s2 + 1) * v0 + (s3 - 2 * s2 + s) * h * m0 + (-2 * s3 + 3 * s2) * v1 + (s3 - s2) * h * m1;
 }
 
 // Shared by scalar curves and the vector components of transforms. `value`
 // reads a key's value; `slopes` gives a segment's (out of i, in of i+1).
 template <class Value, class Keys, class GetValue, class GetSlopes>
-Value interpolate(const Keys& keys, scene::Interpolation mode, double frame, GetValue value,
-                  GetSlopes bezierSlopes) {
+Value interpolate(const Keys& keys, scene::Interpolation mode, double frame, GetValue value, GetSlopes bezierSlopes) {
   if (frame <= keys.front().frame || keys.size() == 1) return value(keys.front());
   if (frame >= keys.back().frame) return value(keys.back());
   const std::size_t i = segmentOf(keys, frame);
@@ -80,11 +76,9 @@ Value interpolate(const Keys& keys, scene::Interpolation mode, double frame, Get
     case scene::Interpolation::Linear:
       return (1 - s) * v0 + s * v1;
     case scene::Interpolation::CatmullRom:
-      return hermite<Value>(v0, autoSlope<Value>(keys, i, value), v1,
-                            autoSlope<Value>(keys, i + 1, value), h, s);
+      return hermite<Value>(v0, autoSlope<Value>(keys, i, value), v1, autoSlope<Value>(keys, i + 1, value), h, s);
     case scene::Interpolation::Monotone:
-      return hermite<Value>(v0, clampedSlope<Value>(keys, i, value), v1,
-                            clampedSlope<Value>(keys, i + 1, value), h, s);
+      return hermite<Value>(v0, clampedSlope<Value>(keys, i, value), v1, clampedSlope<Value>(keys, i + 1, value), h, s);
     case scene::Interpolation::Bezier: {
       const auto [m0, m1] = bezierSlopes(i);
       return hermite<Value>(v0, m0, v1, m1, h, s);
@@ -101,8 +95,7 @@ double evaluateCurve(const scene::ScalarCurve& curve, double frame) {
   auto value = [](const scene::ScalarKey& k) { return k.value; };
   auto slopes = [&](std::size_t i) {
     const double out = keys[i].outSlope ? *keys[i].outSlope : autoSlope<double>(keys, i, value);
-    const double in =
-        keys[i + 1].inSlope ? *keys[i + 1].inSlope : autoSlope<double>(keys, i + 1, value);
+    const double in = keys[i + 1].inSlope ? *keys[i + 1].inSlope : autoSlope<double>(keys, i + 1, value);
     return std::pair<double, double>(out, in);
   };
   return interpolate<double>(keys, curve.interpolation, frame, value, slopes);

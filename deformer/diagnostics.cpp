@@ -7,8 +7,7 @@
 
 namespace squashpose::deformer {
 
-std::vector<std::string> tooCloseWarnings(const std::vector<std::string>& names,
-                                          const std::vector<int>& frames,
+std::vector<std::string> tooCloseWarnings(const std::vector<std::string>& names, const std::vector<int>& frames,
                                           const Eigen::MatrixXd& distances, double sigma) {
   std::vector<std::string> out;
   const Eigen::Index n = static_cast<Eigen::Index>(names.size());
@@ -18,12 +17,11 @@ std::vector<std::string> tooCloseWarnings(const std::vector<std::string>& names,
     for (Eigen::Index j = i + 1; j < n; ++j) {
       if (!(distances(i, j) < kTooCloseInSigma * sigma)) continue;
       if (total++ >= kMaxListedProblems) continue;
-      out.push_back("instances \"" + names[i] + "\" (frame " + std::to_string(frames[i]) +
-                      ") and \"" + names[j] + "\" (frame " + std::to_string(frames[j]) + ") are " +
-                      readableNumber(distances(i, j)) + " apart, under " +
-                      readableNumber(kTooCloseInSigma) +
-                      " sigma: nearly the same pose (remove one, add a pose dimension, or set "
-                      "lambda)");
+      out.push_back("instances \"" + names[i] + "\" (frame " + std::to_string(frames[i]) + ") and \"" + names[j] +
+                    "\" (frame " + std::to_string(frames[j]) + ") are " + readableNumber(distances(i, j)) +
+                    " apart, under " + readableNumber(kTooCloseInSigma) +
+                    " sigma: nearly the same pose (remove one, add a pose dimension, or set "
+                    "lambda)");
     }
   if (total > kMaxListedProblems) out.push_back(moreProblemsText(total, "pairs of instances that close"));
   return out;
@@ -47,13 +45,12 @@ std::string describeSpans(const std::vector<FrameSpan>& spans, std::size_t limit
 
 std::string overshootWarning(const LayerDiagnostics& d, scene::WeightMode mode) {
   if (d.overshoots.empty()) return "";
-  const bool below = d.exactWeightMin < -kWeightSlack, above = d.exactWeightMax > 1 + kWeightSlack;
+  const bool below = d.exactWeightMin<-kWeightSlack, above = d.exactWeightMax> 1 + kWeightSlack;
   std::string what = below && above ? "below 0 a sculpt is applied inverted, above 1 exaggerated"
                      : below        ? "below 0 a sculpt is applied inverted"
                                     : "above 1 a sculpt is exaggerated";
   std::string out = d.label + ": exact weights reach " + readableNumber(d.exactWeightMin) + " .. " +
-                    readableNumber(d.exactWeightMax) + " at frames " + describeSpans(d.overshoots) +
-                    " (" + what + ")";
+                    readableNumber(d.exactWeightMax) + " at frames " + describeSpans(d.overshoots) + " (" + what + ")";
   if (mode == scene::WeightMode::Exact)
     return out + "; set \"weights\": \"normalised\" (or \"clamped\") to stay within what was sculpted";
   return out + "; the layer's \"" + scene::weightModeName(mode) + "\" weights keep them within [0, 1]";
@@ -63,8 +60,8 @@ std::vector<std::string> recurrenceLines(const LayerDiagnostics& d) {
   std::vector<std::string> out;
   std::size_t total = 0;
   for (const Recurrence& r : d.recurrences)
-    listProblem(out, total, "\"" + r.name + "\" (frame " + std::to_string(r.frame) + ") comes back at " +
-                                describeSpans(r.spans));
+    listProblem(out, total,
+                "\"" + r.name + "\" (frame " + std::to_string(r.frame) + ") comes back at " + describeSpans(r.spans));
   if (total > kMaxListedProblems) out.push_back(moreProblemsText(total, "instances that come back"));
   return out;
 }
@@ -79,9 +76,8 @@ std::vector<std::vector<std::string>> outOfShotWarnings(const scene::Scene& scen
         const bool refused = i.enabled && scene.layers[l].enabled;
         if (total++ >= kMaxListedProblems) continue;
         warnings[l].push_back("instance \"" + i.name + "\" is at frame " + std::to_string(i.frame) +
-                              ", outside the animation (" + std::to_string(r.first) + ".." +
-                              std::to_string(r.last) + ")" +
-                              (refused ? ": left out here; compile and bake refuse it" : ""));
+                              ", outside the animation (" + std::to_string(r.first) + ".." + std::to_string(r.last) +
+                              ")" + (refused ? ": left out here; compile and bake refuse it" : ""));
       }
     if (total > kMaxListedProblems) warnings[l].push_back(moreProblemsText(total, "instances outside the animation"));
   }
@@ -104,8 +100,8 @@ std::vector<std::string> shotWarnings(const scene::Scene& scene, const Rig& rig)
       for (const std::string& w : outOfShot[static_cast<std::size_t>(l)]) out.push_back(d.label + ": " + w);
     for (const std::string& w : d.tooClose) out.push_back(d.label + ": " + w);
     for (const std::string& w : d.warnings) out.push_back(w);
-    if (const std::string w = overshootWarning(d, rig.weightMode(l)); !w.empty() &&
-        rig.weightMode(l) == scene::WeightMode::Exact)
+    if (const std::string w = overshootWarning(d, rig.weightMode(l));
+        !w.empty() && rig.weightMode(l) == scene::WeightMode::Exact)
       out.push_back(w);
   }
   return out;

@@ -52,7 +52,7 @@ struct FrameSpan {
 struct Recurrence {
   int sceneIndex = 0;  ///< into the layer's instances
   std::string name;
-  int frame = 0;       ///< its own frame
+  int frame = 0;  ///< its own frame
   std::vector<FrameSpan> spans;
 };
 
@@ -97,8 +97,7 @@ std::vector<std::string> recurrenceLines(const LayerDiagnostics& d);
 
 /// The tooClose lines for instances named `names` at `frames` with the given
 /// pose distances (N by N) and σ.
-std::vector<std::string> tooCloseWarnings(const std::vector<std::string>& names,
-                                          const std::vector<int>& frames,
+std::vector<std::string> tooCloseWarnings(const std::vector<std::string>& names, const std::vector<int>& frames,
                                           const Eigen::MatrixXd& distances, double sigma);
 
 /// Per layer of `scene` (enabled or not), one line per instance whose frame is

@@ -61,9 +61,9 @@ void sampleGltfChannel(const cage::GltfChannel& ch, double seconds, double* out)
     const double td = ch.times[k + 1] - ch.times[k];
     const double s2 = s * s, s3 = s2 * s;
     const double* v0 = value(k);
-    const double* b0 = ch.values.data() + (3 * k + 2) * w;    // out-tangent of key k
+    const double* b0 = ch.values.data() + (3 * k + 2) * w;  // out-tangent of key k
     const double* v1 = value(k + 1);
-    const double* a1 = ch.values.data() + (3 * k + 3) * w;    // in-tangent of key k+1
+    const double* a1 = ch.values.data() + (3 * k + 3) * w;  // in-tangent of key k+1
     for (std::size_t c = 0; c < w; ++c)
       out[c] = (2 * s3 - 3 * s2 + 1) * v0[c] + td * (s3 - 2 * s2 + s) * b0[c] + (-2 * s3 + 3 * s2) * v1[c] +
                td * (s3 - s2) * a1[c];
@@ -87,8 +87,8 @@ void sampleGltfChannel(const cage::GltfChannel& ch, double seconds, double* out)
 GltfPose sampleGltfPose(const cage::GltfCharacter& character, int clip, double seconds) {
   const std::size_t n = character.nodes.size();
   std::vector<NodeTrs> trs(n);
-  for (std::size_t i = 0; i < n; ++i) trs[i] = {character.nodes[i].translation, character.nodes[i].rotation,
-                                                 character.nodes[i].scale};
+  for (std::size_t i = 0; i < n; ++i)
+    trs[i] = {character.nodes[i].translation, character.nodes[i].rotation, character.nodes[i].scale};
   GltfPose pose;
   pose.morphWeights = character.morphWeights;
   if (clip >= 0) {

@@ -44,14 +44,12 @@ Lattice buildLattice(const Points3d& restCage, const scene::LatticeSpec& spec, c
   for (int a = 0; a < 3; ++a) {
     const int n = spec.points[static_cast<std::size_t>(a)];
     if (n < minPoints || n > 64)
-      throw InputError(where + ": lattice.points[" + std::to_string(a) + "]: must be " +
-                       std::to_string(minPoints) + ".." + "64" +
-                       (spec.basis == scene::LatticeBasis::BSpline ? " for a B-spline lattice" : "") +
+      throw InputError(where + ": lattice.points[" + std::to_string(a) + "]: must be " + std::to_string(minPoints) +
+                       ".." + "64" + (spec.basis == scene::LatticeBasis::BSpline ? " for a B-spline lattice" : "") +
                        ", got " + std::to_string(n));
   }
   if (!(spec.padding >= 0) || !std::isfinite(spec.padding))
-    throw InputError(where + ": lattice.padding: must be a finite number >= 0, got " +
-                     std::to_string(spec.padding));
+    throw InputError(where + ": lattice.padding: must be a finite number >= 0, got " + std::to_string(spec.padding));
   if (restCage.rows() == 0) throw InputError(where + ": lattice: the cage has no vertices");
 
   Lattice lat;
@@ -76,8 +74,7 @@ Lattice buildLattice(const Points3d& restCage, const scene::LatticeSpec& spec, c
   lat.restPoints.resize(l * m * n, 3);
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < m; ++j)
-      for (int i = 0; i < l; ++i)
-        lat.restPoints.row(lat.index(i, j, k)) << coord(0, i), coord(1, j), coord(2, k);
+      for (int i = 0; i < l; ++i) lat.restPoints.row(lat.index(i, j, k)) << coord(0, i), coord(1, j), coord(2, k);
 
   const Eigen::Index nv = restCage.rows();
   // Every weight is a triplet while the matrix is built (16 bytes) and an entry
@@ -92,8 +89,7 @@ Lattice buildLattice(const Points3d& restCage, const scene::LatticeSpec& spec, c
   std::vector<double> bs(l), bt(m), bu(n);
   for (Eigen::Index v = 0; v < nv; ++v) {
     double st[3];
-    for (int a = 0; a < 3; ++a)
-      st[a] = lat.boxSize[a] > 0 ? (restCage(v, a) - lat.boxMin[a]) / lat.boxSize[a] : 0.0;
+    for (int a = 0; a < 3; ++a) st[a] = lat.boxSize[a] > 0 ? (restCage(v, a) - lat.boxMin[a]) / lat.boxSize[a] : 0.0;
     latticeBasis1d(spec.basis, l, st[0], bs.data());
     latticeBasis1d(spec.basis, m, st[1], bt.data());
     latticeBasis1d(spec.basis, n, st[2], bu.data());
@@ -102,8 +98,7 @@ Lattice buildLattice(const Points3d& restCage, const scene::LatticeSpec& spec, c
       for (int j = 0; j < m; ++j) {
         if (bt[j] == 0) continue;
         for (int i = 0; i < l; ++i)
-          if (bs[i] != 0)
-            triplets.emplace_back(static_cast<int>(v), lat.index(i, j, k), bs[i] * bt[j] * bu[k]);
+          if (bs[i] != 0) triplets.emplace_back(static_cast<int>(v), lat.index(i, j, k), bs[i] * bt[j] * bu[k]);
       }
     }
   }

@@ -37,8 +37,7 @@ void compilePoseSpace(const scene::Layer& layer, const LayerContext& ctx, const 
   if (ctx.sculpted) {
     // Instances from another clip: its poses and scales, this shot's poses divided by the same scales.
     const LayerContext& on = *ctx.sculpted;
-    PoseTrack sculpted =
-        computePoseTrack(layer.poseSpace, on.transforms, on.animation, on.rest, instanceFrames, where);
+    PoseTrack sculpted = computePoseTrack(layer.poseSpace, on.transforms, on.animation, on.rest, instanceFrames, where);
     scene::PoseSpaceSpec fixed = layer.poseSpace;
     fixed.normalisation = scene::Normalisation::Explicit;
     fixed.scales.assign(sculpted.scales.data(), sculpted.scales.data() + sculpted.scales.size());
@@ -52,8 +51,7 @@ void compilePoseSpace(const scene::Layer& layer, const LayerContext& ctx, const 
     out.diagnostics.warnings = std::move(sculpted.warnings);
     return;
   }
-  PoseTrack track =
-      computePoseTrack(layer.poseSpace, ctx.transforms, ctx.animation, ctx.rest, instanceFrames, where);
+  PoseTrack track = computePoseTrack(layer.poseSpace, ctx.transforms, ctx.animation, ctx.rest, instanceFrames, where);
   out.info.dimensionNames = std::move(track.names);
   out.info.scales = track.scales;
   out.raw = std::move(track.raw);
@@ -78,9 +76,10 @@ void compileLattice(const scene::Layer& layer, const LayerContext& ctx, const st
 /// previous instance at most once (see layer.h for the rule).
 class InstanceReuse {
  public:
-  InstanceReuse(const CompiledLayer* previous, const std::vector<int>* edited,
-                scene::CarrierKind carrier)
-      : previous_(previous), edited_(edited), carrier_(carrier),
+  InstanceReuse(const CompiledLayer* previous, const std::vector<int>* edited, scene::CarrierKind carrier)
+      : previous_(previous),
+        edited_(edited),
+        carrier_(carrier),
         used_(previous ? previous->instances.size() : 0, false) {}
 
   /// The index in previous->instances whose deltas `ci` keeps, or -1.
@@ -114,9 +113,8 @@ struct GatheredInstances {
   std::vector<RbfLabel> labels;
 };
 
-GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext& ctx,
-                                  const std::string& where, InstanceReuse& reuse,
-                                  CompiledLayer& out) {
+GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext& ctx, const std::string& where,
+                                  InstanceReuse& reuse, CompiledLayer& out) {
   const scene::FrameRange range = ctx.instances().animation.range;
   const Eigen::Index dofs = out.lattice ? out.lattice->pointCount() : ctx.rest.rows();
   const char* dofWhat = out.lattice ? "lattice points" : "cage vertices";
@@ -124,12 +122,10 @@ GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext&
   for (std::size_t i = 0; i < layer.instances.size(); ++i) {
     const scene::PoseInstance& inst = layer.instances[i];
     if (!inst.enabled) continue;
-    const std::string iwhere =
-        where + ": instances[" + std::to_string(i) + "] \"" + inst.name + "\"";
+    const std::string iwhere = where + ": instances[" + std::to_string(i) + "] \"" + inst.name + "\"";
     if (inst.frame < range.first || inst.frame > range.last)
-      throw InputError(iwhere + ": frame " + std::to_string(inst.frame) +
-                       " is outside the shot (" + std::to_string(range.first) + ".." +
-                       std::to_string(range.last) + ")");
+      throw InputError(iwhere + ": frame " + std::to_string(inst.frame) + " is outside the shot (" +
+                       std::to_string(range.first) + ".." + std::to_string(range.last) + ")");
     CompiledInstance ci;
     ci.sceneIndex = static_cast<int>(i);
     ci.name = inst.name;
@@ -139,15 +135,13 @@ GatheredInstances gatherInstances(const scene::Layer& layer, const LayerContext&
     int from = -1;
     if (inst.kind != scene::InstanceShape::Null) {
       if (inst.shape.rows() != dofs)
-        throw InputError(iwhere + ": " +
-                         (inst.kind == scene::InstanceShape::Sculpt ? "sculpt" : "delta") + " has " +
-                         std::to_string(inst.shape.rows()) + " rows, the carrier has " +
-                         std::to_string(dofs) + " " + dofWhat);
+        throw InputError(iwhere + ": " + (inst.kind == scene::InstanceShape::Sculpt ? "sculpt" : "delta") + " has " +
+                         std::to_string(inst.shape.rows()) + " rows, the carrier has " + std::to_string(dofs) + " " +
+                         dofWhat);
       from = reuse.match(ci);
       // A reused delta's shape was checked when it was compiled; reading every
       // shape again would cost more than the whole edit.
-      if (from < 0 && !inst.shape.allFinite())
-        throw InputError(iwhere + ": shape contains NaN or infinity");
+      if (from < 0 && !inst.shape.allFinite()) throw InputError(iwhere + ": shape contains NaN or infinity");
       if (from < 0 && ctx.instances().bindMaps && !out.lattice) {
         const std::string refusal =
             bindSpaceRefusal(inst, ctx.instances().animation.perVertex, *ctx.instances().bindMaps);
@@ -190,19 +184,17 @@ void solveRbf(const scene::Layer& layer, const LayerContext&, const std::string&
   }
   diag.tooClose = tooCloseWarnings(names, frames, diag.poseDistances, diag.sigma);
   if (out.rbf.conditionEstimate() > 1e8)
-    diag.warnings.push_back(
-        where + ": the RBF system is ill-conditioned (condition ~" +
-        readableNumber(out.rbf.conditionEstimate()) +
-        "), so the deformation between instances may overshoot: set lambda > 0, reduce sigma, "
-        "or remove instances with nearly the same pose");
+    diag.warnings.push_back(where + ": the RBF system is ill-conditioned (condition ~" +
+                            readableNumber(out.rbf.conditionEstimate()) +
+                            "), so the deformation between instances may overshoot: set lambda > 0, reduce sigma, "
+                            "or remove instances with nearly the same pose");
   if (layer.sigma && n >= 2) {
     const double ratio = *layer.sigma / diag.suggestedSigma;
     if (ratio > 10 || ratio < 0.1)
-      diag.warnings.push_back(
-          where + ": sigma " + readableNumber(*layer.sigma) + " is far from the suggested " +
-          readableNumber(diag.suggestedSigma) +
-          (ratio > 10 ? " (every instance will bleed into every frame)"
-                      : " (each instance will act only at its own frame)"));
+      diag.warnings.push_back(where + ": sigma " + readableNumber(*layer.sigma) + " is far from the suggested " +
+                              readableNumber(diag.suggestedSigma) +
+                              (ratio > 10 ? " (every instance will bleed into every frame)"
+                                          : " (each instance will act only at its own frame)"));
   }
 }
 
@@ -225,16 +217,14 @@ void compileDeltas(const scene::Layer& layer, const LayerContext& ctx, const Com
       }
     }
     if (!ci.carrierDelta)
-      ci.carrierDelta = std::make_shared<const Points3d>(
-          carrierDeltaOfInstance(inst, out.lattice.get(), ctx.instances().animation.perVertex, ctx.rest,
-                                 ctx.instances().bindMaps));
+      ci.carrierDelta = std::make_shared<const Points3d>(carrierDeltaOfInstance(
+          inst, out.lattice.get(), ctx.instances().animation.perVertex, ctx.rest, ctx.instances().bindMaps));
     if (!ci.cageDelta) {
       ci.maxAbs = -1;  // computed below
       // A lattice delta maps onto the cage through the rest-cage weights; with
       // per-vertex animation the same mapped delta is added to every frame's base.
-      ci.cageDelta = out.lattice
-                         ? std::make_shared<const Points3d>(applyLattice(*out.lattice, *ci.carrierDelta))
-                         : ci.carrierDelta;
+      ci.cageDelta = out.lattice ? std::make_shared<const Points3d>(applyLattice(*out.lattice, *ci.carrierDelta))
+                                 : ci.carrierDelta;
     }
     if (ci.maxAbs < 0) ci.maxAbs = ci.cageDelta->cwiseAbs().maxCoeff();
     out.active.push_back(static_cast<int>(k));
@@ -265,8 +255,7 @@ bool largerOvershoot(double a, double b) { return overshootOf(a) > overshootOf(b
 
 /// The recurrences from each instance's spans of strong weight: every span
 /// but the one holding the instance's own frame.
-void keepRecurrences(const CompiledLayer& layer, std::vector<std::vector<FrameSpan>>& strong,
-                     LayerDiagnostics& d) {
+void keepRecurrences(const CompiledLayer& layer, std::vector<std::vector<FrameSpan>>& strong, LayerDiagnostics& d) {
   for (std::size_t k = 0; k < layer.instances.size(); ++k) {
     const CompiledInstance& ci = layer.instances[k];
     if (ci.kind == scene::InstanceShape::Null) continue;

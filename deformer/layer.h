@@ -29,7 +29,7 @@ struct CompiledInstance {
   /// Shared so that a recompile can keep an unedited instance's deltas without copying.
   std::shared_ptr<const Points3d> carrierDelta;  ///< carrier dofs by 3; null for Null
   std::shared_ptr<const Points3d> cageDelta;     ///< #V by 3; null for Null
-  double maxAbs = 0.0;  ///< largest |component| of cageDelta: bounds what α·delta can add
+  double maxAbs = 0.0;                           ///< largest |component| of cageDelta: bounds what α·delta can add
 };
 
 struct CompiledLayer {
@@ -43,11 +43,11 @@ struct CompiledLayer {
   /// The normalised poses of the shot the instances were sculpted on (frames
   /// by D; the same as `normalised` unless they come from another clip).
   PoseTable instancePoses;
-  int instanceFirstFrame = 0;  ///< the frame of instancePoses' first row
+  int instanceFirstFrame = 0;               ///< the frame of instancePoses' first row
   std::vector<CompiledInstance> instances;  ///< enabled instances, scene order
   std::vector<int> active;                  ///< instances with a delta (not Null)
   GaussianRbf rbf;
-  std::shared_ptr<const Lattice> lattice;   ///< Lattice carrier only
+  std::shared_ptr<const Lattice> lattice;  ///< Lattice carrier only
   LayerDiagnostics diagnostics;
 };
 

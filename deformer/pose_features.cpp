@@ -19,8 +19,8 @@ Eigen::Vector3d masked(const Eigen::Vector3d& v, const std::array<bool, 3>& m) {
 
 }  // namespace
 
-void differentiate(const Trajectory& x, double fps, Trajectory& velocity,
-                   Trajectory& acceleration, scene::VelocityDifference difference) {
+void differentiate(const Trajectory& x, double fps, Trajectory& velocity, Trajectory& acceleration,
+                   scene::VelocityDifference difference) {
   const Eigen::Index n = x.rows();
   velocity.setZero(n, 3);
   acceleration.setZero(n, 3);
@@ -40,10 +40,8 @@ void differentiate(const Trajectory& x, double fps, Trajectory& velocity,
   if (n == 3) {
     acceleration.row(0) = acceleration.row(e) = (x.row(0) - 2 * x.row(1) + x.row(2)) / (dt * dt);
   } else {
-    acceleration.row(0) =
-        (2 * x.row(0) - 5 * x.row(1) + 4 * x.row(2) - x.row(3)) / (dt * dt);
-    acceleration.row(e) =
-        (2 * x.row(e) - 5 * x.row(e - 1) + 4 * x.row(e - 2) - x.row(e - 3)) / (dt * dt);
+    acceleration.row(0) = (2 * x.row(0) - 5 * x.row(1) + 4 * x.row(2) - x.row(3)) / (dt * dt);
+    acceleration.row(e) = (2 * x.row(e) - 5 * x.row(e - 1) + 4 * x.row(e - 2) - x.row(e - 3)) / (dt * dt);
   }
   if (difference == scene::VelocityDifference::Central) return;
   // One-sided first differences: backward v[t] is forward v[t-1]. The frame with
@@ -56,8 +54,7 @@ void differentiate(const Trajectory& x, double fps, Trajectory& velocity,
 }
 
 Trajectory trackerTrajectory(const scene::Tracker& tracker, const std::vector<Eigen::Affine3d>& transforms,
-                             const scene::Animation& animation, const Points3d& rest,
-                             const std::string& where) {
+                             const scene::Animation& animation, const Points3d& rest, const std::string& where) {
   const int nv = static_cast<int>(rest.rows());
   if (tracker.kind == scene::TrackerKind::Vertex && tracker.vertices.size() != 1)
     throw InputError(where + ": poseSpace.tracker: a vertex tracker needs exactly one vertex, got " +
@@ -68,16 +65,14 @@ Trajectory trackerTrajectory(const scene::Tracker& tracker, const std::vector<Ei
     for (std::size_t i = 0; i < tracker.vertices.size(); ++i) {
       const int v = tracker.vertices[i];
       if (v < 0 || v >= nv)
-        throw InputError(where + ": poseSpace.tracker.vertices[" + std::to_string(i) +
-                         "]: vertex " + std::to_string(v) + " out of range (0.." +
-                         std::to_string(nv - 1) + ")");
+        throw InputError(where + ": poseSpace.tracker.vertices[" + std::to_string(i) + "]: vertex " +
+                         std::to_string(v) + " out of range (0.." + std::to_string(nv - 1) + ")");
     }
   }
   const int frames = animation.range.count();
   Trajectory x(frames, 3);
-  const Trajectory joint = tracker.kind == scene::TrackerKind::Joint
-                               ? gltfJointPath(animation, tracker.joint, where)
-                               : Trajectory();
+  const Trajectory joint =
+      tracker.kind == scene::TrackerKind::Joint ? gltfJointPath(animation, tracker.joint, where) : Trajectory();
   for (int t = 0; t < frames; ++t) {
     const Eigen::Affine3d& m = transforms[static_cast<std::size_t>(t)];
     if (tracker.kind == scene::TrackerKind::Joint) {
@@ -99,8 +94,7 @@ namespace {
 
 /// The checks of a pose space that need no sampling: one message each, naming
 /// the feature. The tracker's vertices are checked by trackerTrajectory.
-void checkPoseSpace(const scene::PoseSpaceSpec& spec, const scene::Animation& animation,
-                    const std::string& where) {
+void checkPoseSpace(const scene::PoseSpaceSpec& spec, const scene::Animation& animation, const std::string& where) {
   if (spec.features.empty())
     throw InputError(where + ": poseSpace.features: " + std::string(scene::kNoFeaturesMessage));
   // Each dimension once: a repeated one is a duplicate column everywhere it is shown.
@@ -112,35 +106,34 @@ void checkPoseSpace(const scene::PoseSpaceSpec& spec, const scene::Animation& an
     const scene::Feature& f = spec.features[fi];
     const std::string fwhere = where + ": poseSpace.features[" + std::to_string(fi) + "]";
     if (scene::featureTakesMask(f.kind) && !f.mask[0] && !f.mask[1] && !f.mask[2])
-      throw InputError(fwhere + ": the " + std::string(scene::featureKindName(f.kind)) +
-                       " mask selects no axis");
+      throw InputError(fwhere + ": the " + std::string(scene::featureKindName(f.kind)) + " mask selects no axis");
     if (f.kind == scene::FeatureKind::Channel && !animation.channels.count(f.channel))
       throw InputError(fwhere + ": channel \"" + f.channel + "\" not found in animation.channels");
     dims += scene::featureDimensions(f);
   }
   if (spec.normalisation != scene::Normalisation::Explicit) return;
   if (static_cast<int>(spec.scales.size()) != dims)
-    throw InputError(where + ": poseSpace.scales: " + std::to_string(spec.scales.size()) +
-                     " scales for " + std::to_string(dims) + " pose dimensions");
+    throw InputError(where + ": poseSpace.scales: " + std::to_string(spec.scales.size()) + " scales for " +
+                     std::to_string(dims) + " pose dimensions");
   for (std::size_t d = 0; d < spec.scales.size(); ++d) {
     const double s = spec.scales[d];
     if (!(s > 0) || !std::isfinite(s))
-      throw InputError(where + ": poseSpace.scales[" + std::to_string(d) +
-                       "]: must be a finite number > 0, got " + std::to_string(s));
+      throw InputError(where + ": poseSpace.scales[" + std::to_string(d) + "]: must be a finite number > 0, got " +
+                       std::to_string(s));
   }
 }
 
 /// The pose dimensions of one feature, one column each, appended to `columns`.
-void appendFeatureColumns(const scene::Feature& f, const Trajectory& x, const Trajectory& v,
-                          const Trajectory& a, const scene::Animation& animation,
-                          std::vector<Eigen::VectorXd>& columns) {
+void appendFeatureColumns(const scene::Feature& f, const Trajectory& x, const Trajectory& v, const Trajectory& a,
+                          const scene::Animation& animation, std::vector<Eigen::VectorXd>& columns) {
   const Eigen::Index frames = x.rows();
   switch (f.kind) {
     case scene::FeatureKind::Position:
     case scene::FeatureKind::Velocity:
     case scene::FeatureKind::Acceleration: {
-      const Trajectory& src = f.kind == scene::FeatureKind::Position ? x
-                              : f.kind == scene::FeatureKind::Velocity ? v : a;
+      const Trajectory& src = f.kind == scene::FeatureKind::Position   ? x
+                              : f.kind == scene::FeatureKind::Velocity ? v
+                                                                       : a;
       for (int ax = 0; ax < 3; ++ax)
         if (f.mask[ax]) columns.push_back(src.col(ax));
       return;
@@ -200,8 +193,7 @@ Eigen::MatrixXd instanceRows(const PoseTable& raw, const scene::FrameRange& rang
 
 /// Each dimension's scale s_d under the spec's normalisation (docs/design.md §3.3).
 void scaleDimensions(const scene::PoseSpaceSpec& spec, const scene::FrameRange& range,
-                     const std::vector<int>& instanceFrames, const std::string& where,
-                     PoseTrack& track) {
+                     const std::vector<int>& instanceFrames, const std::string& where, PoseTrack& track) {
   const Eigen::Index dims = track.raw.cols();
   track.scales = Eigen::VectorXd::Ones(dims);
   if (spec.normalisation == scene::Normalisation::None) return;
@@ -209,9 +201,9 @@ void scaleDimensions(const scene::PoseSpaceSpec& spec, const scene::FrameRange& 
     for (Eigen::Index d = 0; d < dims; ++d) track.scales[d] = spec.scales[static_cast<std::size_t>(d)];
     return;
   }
-  const Eigen::MatrixXd instances =
-      spec.normalisation == scene::Normalisation::Instances
-          ? instanceRows(track.raw, range, instanceFrames) : Eigen::MatrixXd();
+  const Eigen::MatrixXd instances = spec.normalisation == scene::Normalisation::Instances
+                                        ? instanceRows(track.raw, range, instanceFrames)
+                                        : Eigen::MatrixXd();
   for (Eigen::Index d = 0; d < dims; ++d) {
     const std::string& name = track.names[static_cast<std::size_t>(d)];
     if (instances.rows() >= 2) {
@@ -227,8 +219,7 @@ void scaleDimensions(const scene::PoseSpaceSpec& spec, const scene::FrameRange& 
     if (!overShot.constant)
       track.scales[d] = overShot.deviation;
     else
-      track.warnings.push_back(where + ": pose dimension \"" + name +
-                               "\" is constant over the shot; its scale is 1");
+      track.warnings.push_back(where + ": pose dimension \"" + name + "\" is constant over the shot; its scale is 1");
   }
 }
 

@@ -37,8 +37,7 @@ void differentiate(const Trajectory& x, double fps, Trajectory& velocity, Trajec
 /// the deformation, so it must not depend on it. `transforms` has one M per frame;
 /// `where` prefixes messages. Throws InputError for vertex indices out of range.
 Trajectory trackerTrajectory(const scene::Tracker& tracker, const std::vector<Eigen::Affine3d>& transforms,
-                             const scene::Animation& animation, const Points3d& rest,
-                             const std::string& where);
+                             const scene::Animation& animation, const Points3d& rest, const std::string& where);
 
 /// A layer's pose space sampled over the shot.
 struct PoseTrack {

@@ -16,8 +16,7 @@ namespace {
 std::atomic<std::uint64_t> gFactorisations{0};
 
 std::string label(const RbfLabel& l) {
-  return "instances[" + std::to_string(l.index) + "] \"" + l.name + "\" (frame " +
-         std::to_string(l.frame) + ")";
+  return "instances[" + std::to_string(l.index) + "] \"" + l.name + "\" (frame " + std::to_string(l.frame) + ")";
 }
 
 /// Exact interpolation of two coinciding poses asks for two values at one
@@ -78,8 +77,8 @@ double suggestSigma(const Eigen::Ref<const Eigen::MatrixXd>& poses) {
   return s > 0 && std::isfinite(s) ? s : 1.0;
 }
 
-GaussianRbf::GaussianRbf(const Eigen::MatrixXd& poses, double sigma, double lambda,
-                         const std::vector<RbfLabel>& labels, const std::string& where)
+GaussianRbf::GaussianRbf(const Eigen::MatrixXd& poses, double sigma, double lambda, const std::vector<RbfLabel>& labels,
+                         const std::string& where)
     : poses_(poses), sigma_(sigma), lambda_(lambda) {
   const Eigen::Index n = poses.rows();
   distances_.resize(n, n);
@@ -105,11 +104,10 @@ GaussianRbf::GaussianRbf(const Eigen::MatrixXd& poses, double sigma, double lamb
         if (distances_(j, k) < distances_(a, b)) a = j, b = k;
     std::string msg = where + ": ";
     if (n > 1) {
-      msg += label(labels[static_cast<std::size_t>(a)]) + " and " +
-             label(labels[static_cast<std::size_t>(b)]) +
-             (distances_(a, b) == 0 ? " have the same pose" : " have nearly the same pose") +
-             " (distance " + readableNumber(distances_(a, b)) + " in normalised pose units, sigma " +
-             readableNumber(sigma) + "), so the RBF system is singular (condition " +
+      msg += label(labels[static_cast<std::size_t>(a)]) + " and " + label(labels[static_cast<std::size_t>(b)]) +
+             (distances_(a, b) == 0 ? " have the same pose" : " have nearly the same pose") + " (distance " +
+             readableNumber(distances_(a, b)) + " in normalised pose units, sigma " + readableNumber(sigma) +
+             "), so the RBF system is singular (condition " +
              (std::isfinite(condition_) ? readableNumber(condition_) : std::string("infinite")) +
              "): remove one of them, add a pose dimension that tells them apart, or set "
              "lambda > 0 (e.g. 1e-6)";
@@ -122,8 +120,7 @@ GaussianRbf::GaussianRbf(const Eigen::MatrixXd& poses, double sigma, double lamb
   // Symmetrise: rounding makes the two triangles differ by ~eps, and the
   // inverse of a symmetric matrix is symmetric.
   inverse_ = (0.5 * (inverse_ + inverse_.transpose())).eval();
-  if (!inverse_.allFinite())
-    throw InputError(where + ": the RBF solve produced non-finite values; set lambda > 0");
+  if (!inverse_.allFinite()) throw InputError(where + ": the RBF solve produced non-finite values; set lambda > 0");
 }
 
 void GaussianRbf::alphas(const double* pose, Eigen::Ref<Eigen::VectorXd> out) const {

@@ -65,8 +65,8 @@ class GaussianRbf {
   /// to do, if λ = 0 and poses coincide (coincidentPoses), whatever σ; otherwise if
   /// the system is singular or nearly so (reciprocal condition below 1e-12), naming
   /// the closest pair. labels: N entries.
-  GaussianRbf(const Eigen::MatrixXd& poses, double sigma, double lambda,
-              const std::vector<RbfLabel>& labels, const std::string& where);
+  GaussianRbf(const Eigen::MatrixXd& poses, double sigma, double lambda, const std::vector<RbfLabel>& labels,
+              const std::string& where);
 
   int size() const { return static_cast<int>(poses_.rows()); }
   int dimensions() const { return static_cast<int>(poses_.cols()); }
@@ -74,7 +74,7 @@ class GaussianRbf {
   double lambda() const { return lambda_; }
   /// 1-norm condition estimate of (Φ+λI) from the factorisation; 1 when N <= 1.
   double conditionEstimate() const { return condition_; }
-  const Eigen::MatrixXd& distances() const { return distances_; }  ///< N by N
+  const Eigen::MatrixXd& distances() const { return distances_; }          ///< N by N
   const Eigen::MatrixXd& coefficientOperator() const { return inverse_; }  ///< (Φ+λI)⁻¹
 
   /// out = (Φ+λI)⁻¹ φ(pose), φ_k = φ(‖pose − p_k‖). pose: D entries; out: N.

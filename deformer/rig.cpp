@@ -36,9 +36,7 @@ struct Rig::Impl {
   /// The shot of the clip `anim.gltf.scalesClip` names, over the frames that
   /// clip spans from the shot's first frame: the instances' own shot.
   static SculptedClip sculptedClipOf(const scene::Animation& anim);
-  LayerContext sculptedContext() const {
-    return {sculpted->shot, rest, sculpted->transforms, &sculpted->bindMaps};
-  }
+  LayerContext sculptedContext() const { return {sculpted->shot, rest, sculpted->transforms, &sculpted->bindMaps}; }
   std::vector<Eigen::Affine3d> transforms;  ///< one per frame of the shot
   std::vector<CompiledLayer> layers;
   std::vector<Trajectory> trackerPaths;  ///< per layer, world space, one row per frame
@@ -52,9 +50,7 @@ struct Rig::Impl {
   double negligible = 0.0;
 
   const std::vector<LinearMaps>* bindMapsOrNull() const { return bindMaps.empty() ? nullptr : &bindMaps; }
-  int frameIndex(int frame) const {
-    return std::clamp(frame, range.first, range.last) - range.first;
-  }
+  int frameIndex(int frame) const { return std::clamp(frame, range.first, range.last) - range.first; }
   void recompile(const scene::Scene& scene, int layerIndex, const std::vector<int>* edited);
   void addEditorData(const scene::Layer& layer, std::size_t l, const CompiledLayer* previous);
 };
@@ -142,7 +138,8 @@ Rig::Impl::SculptedClip Rig::Impl::sculptedClipOf(const scene::Animation& anim) 
   SkinnedShot skinned = skinGltfShot(c.shot);
   c.shot.perVertex = {"", c.shot.range.first, std::move(skinned.positions)};
   c.bindMaps = std::move(skinned.linear);
-  for (int f = c.shot.range.first; f <= c.shot.range.last; ++f) c.transforms.push_back(evaluateTransform(anim.transform, f));
+  for (int f = c.shot.range.first; f <= c.shot.range.last; ++f)
+    c.transforms.push_back(evaluateTransform(anim.transform, f));
   return c;
 }
 
@@ -162,11 +159,10 @@ Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
   if (!(anim.fps > 0) || !std::isfinite(anim.fps))
     throw InputError("animation.fps: must be > 0, got " + std::to_string(anim.fps));
   if (anim.range.last < anim.range.first)
-    throw InputError("animation.range: last frame " + std::to_string(anim.range.last) +
-                     " is before first frame " + std::to_string(anim.range.first));
+    throw InputError("animation.range: last frame " + std::to_string(anim.range.last) + " is before first frame " +
+                     std::to_string(anim.range.first));
   if (scene.cage.vertexCount() == 0) throw InputError("cage: has no vertices");
-  if (!scene.cage.restPositions.allFinite())
-    throw InputError("cage: rest positions contain NaN or infinity");
+  if (!scene.cage.restPositions.allFinite()) throw InputError("cage: rest positions contain NaN or infinity");
   if (anim.gltf.empty()) validatePerVertex(anim.perVertex, anim.range, scene.cage.vertexCount());
 
   Rig rig;
@@ -183,7 +179,8 @@ Rig Rig::compile(const scene::Scene& scene, const RigOptions& options) {
     SkinnedShot skinned = skinGltfShot(anim);
     r.shot.perVertex = {"", r.range.first, std::move(skinned.positions)};
     r.bindMaps = std::move(skinned.linear);
-    if (!anim.gltf.scalesClip.empty() && anim.gltf.scalesClip != anim.gltf.clip) r.sculpted = Impl::sculptedClipOf(anim);
+    if (!anim.gltf.scalesClip.empty() && anim.gltf.scalesClip != anim.gltf.clip)
+      r.sculpted = Impl::sculptedClipOf(anim);
   }
   r.zero = Points3d::Zero(r.rest.rows(), 3);
   double magnitude = r.rest.cwiseAbs().maxCoeff();
@@ -220,10 +217,10 @@ void Rig::Impl::recompile(const scene::Scene& scene, int layerIndex, const std::
   if (layerIndex < 0 || layerIndex >= static_cast<int>(layers.size()))
     throw InputError("layers[" + std::to_string(layerIndex) + "]: no such layer in the compiled rig");
   if (scene.layers.size() != layers.size() || scene.animation.range.first != range.first ||
-      scene.animation.range.last != range.last || scene.cage.vertexCount() != rest.rows() ||
-      scene.animation.fps != fps)
-    throw InputError("recompileLayer: the scene's layers, shot or cage changed since the rig "
-                     "was compiled; compile it again");
+      scene.animation.range.last != range.last || scene.cage.vertexCount() != rest.rows() || scene.animation.fps != fps)
+    throw InputError(
+        "recompileLayer: the scene's layers, shot or cage changed since the rig "
+        "was compiled; compile it again");
   // The layer, and the animation it samples (a per-vertex sequence replaced
   // since the compile must still cover the shot).
   scene::ValidationScope scope;
@@ -242,11 +239,10 @@ void Rig::Impl::recompile(const scene::Scene& scene, int layerIndex, const std::
   addEditorData(scene.layers[l], l, &previous);
 }
 
-void Rig::recompileLayer(const scene::Scene& scene, int layerIndex) {
-  impl_->recompile(scene, layerIndex, nullptr);
-}
+void Rig::recompileLayer(const scene::Scene& scene, int layerIndex) { impl_->recompile(scene, layerIndex, nullptr); }
 
-void Rig::recompileLayer(const scene::Scene& scene, int layerIndex, std::span<const SceneInstanceIndex> editedInstances) {
+void Rig::recompileLayer(const scene::Scene& scene, int layerIndex,
+                         std::span<const SceneInstanceIndex> editedInstances) {
   std::vector<int> edited;
   for (const SceneInstanceIndex i : editedInstances) edited.push_back(i.value());
   impl_->recompile(scene, layerIndex, &edited);
@@ -271,16 +267,12 @@ SceneInstanceIndex Rig::instanceSceneIndex(int layer, EnabledInstanceIndex i) co
   return SceneInstanceIndex(
       impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())].sceneIndex);
 }
-const PoseSpaceInfo& Rig::poseSpace(int layer) const {
-  return impl_->layers[static_cast<std::size_t>(layer)].info;
-}
+const PoseSpaceInfo& Rig::poseSpace(int layer) const { return impl_->layers[static_cast<std::size_t>(layer)].info; }
 const LayerDiagnostics& Rig::diagnostics(int layer) const {
   return impl_->layers[static_cast<std::size_t>(layer)].diagnostics;
 }
 
-scene::WeightMode Rig::weightMode(int layer) const {
-  return impl_->layers[static_cast<std::size_t>(layer)].weights;
-}
+scene::WeightMode Rig::weightMode(int layer) const { return impl_->layers[static_cast<std::size_t>(layer)].weights; }
 
 Eigen::VectorXd Rig::rawPose(int layer, int frame) const {
   const CompiledLayer& L = impl_->layers[static_cast<std::size_t>(layer)];
@@ -311,9 +303,7 @@ const Points3d& Rig::instanceCageDelta(int layer, EnabledInstanceIndex i) const 
       impl_->layers[static_cast<std::size_t>(layer)].instances[static_cast<std::size_t>(i.value())];
   return ci.cageDelta ? *ci.cageDelta : impl_->zero;
 }
-const Lattice* Rig::lattice(int layer) const {
-  return impl_->layers[static_cast<std::size_t>(layer)].lattice.get();
-}
+const Lattice* Rig::lattice(int layer) const { return impl_->layers[static_cast<std::size_t>(layer)].lattice.get(); }
 
 const subdiv::Refiner& Rig::refiner() const {
   assert(impl_->refiner);
@@ -372,10 +362,9 @@ void Rig::Workspace::Scratch::compose(const Impl& r, int fi, Eigen::Ref<Points3d
     addTerms(bindSum.data(), n, bindTerms);
     const LinearMaps& maps = r.bindMaps[static_cast<std::size_t>(fi)];
     for (Eigen::Index v = 0; v < local.rows(); ++v)
-      local.row(v).noalias() +=
-          (Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(maps.row(v).data()) *
-           bindSum.row(v).transpose())
-              .transpose();
+      local.row(v).noalias() += (Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(maps.row(v).data()) *
+                                 bindSum.row(v).transpose())
+                                    .transpose();
   }
   applyTransform(r.transforms[static_cast<std::size_t>(fi)], local, worldCage);  // world space
 }
@@ -390,8 +379,7 @@ void Rig::evaluateCage(int frame, Workspace& workspace, Eigen::Ref<Points3d> wor
   ws.compose(r, fi, worldCage);
 }
 
-void Rig::evaluate(int frame, Workspace& ws, Eigen::Ref<Points3f> positions,
-                   Eigen::Ref<Points3f> normals) const {
+void Rig::evaluate(int frame, Workspace& ws, Eigen::Ref<Points3f> positions, Eigen::Ref<Points3f> normals) const {
   assert(impl_->refiner);
   Workspace::Scratch& scratch = *ws.scratch_;
   scratch.fit(*impl_);

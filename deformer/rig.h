@@ -34,10 +34,10 @@ using cage::Points3d;
 using cage::Points3f;
 
 struct RigOptions {
-  bool buildRefiner = true;     ///< false: cage-only rig (pose, α, cage positions); default true
-  std::optional<int> level;     ///< overrides scene.output.level; default: the scene's
-  std::optional<bool> limit;    ///< overrides scene.output.limit; default: the scene's
-  bool triangulate = false;     ///< refiner output as triangles (GLB needs them); default false
+  bool buildRefiner = true;   ///< false: cage-only rig (pose, α, cage positions); default true
+  std::optional<int> level;   ///< overrides scene.output.level; default: the scene's
+  std::optional<bool> limit;  ///< overrides scene.output.limit; default: the scene's
+  bool triangulate = false;   ///< refiner output as triangles (GLB needs them); default false
 };
 
 class Rig {
@@ -136,8 +136,7 @@ class Rig {
   void evaluateCage(int frame, Workspace& ws, Eigen::Ref<Points3d> worldCage) const;
   /// Deformed cage, then refined/limit positions and normals (refiner().outputVertexCount() by 3).
   /// Allocation-free.
-  void evaluate(int frame, Workspace& ws, Eigen::Ref<Points3f> positions,
-                Eigen::Ref<Points3f> normals) const;
+  void evaluate(int frame, Workspace& ws, Eigen::Ref<Points3f> positions, Eigen::Ref<Points3f> normals) const;
 
   // ----------------------------------------------------------- for editors
   // What an authoring tool (the viewer) needs to show a shot and sculpt one
@@ -194,8 +193,7 @@ class Rig {
   /// (nothing, if that layer is disabled). With otherLayers, bit for bit the
   /// evaluateCage() of a rig whose edit.layer holds the one Delta instance
   /// carrierDelta at `frame` (its α is exactly 1 there). out: #V by 3. Allocation-free.
-  void evaluateEditedCage(int frame, const LayerEdit& edit, Workspace& ws,
-                          Eigen::Ref<Points3d> worldCage) const;
+  void evaluateEditedCage(int frame, const LayerEdit& edit, Workspace& ws, Eigen::Ref<Points3d> worldCage) const;
   /// M(frame)·base(frame): the cage without any layer's deformation. #V by 3.
   void evaluateUndeformedCage(int frame, Eigen::Ref<Points3d> worldCage) const;
   /// M(frame) applied to object-local points (#P by 3 each), e.g. lattice points.

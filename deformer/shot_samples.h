@@ -16,19 +16,19 @@ namespace squashpose::deformer {
 using cage::Points3d;
 
 struct LayerSamples {
-  std::string name;                          ///< Rig::layerName
+  std::string name;                                      ///< Rig::layerName
   scene::WeightMode weights = scene::WeightMode::Exact;  ///< the mode `alphas` are under
-  std::vector<std::string> dimensionNames;   ///< from Rig::poseSpace
-  std::vector<std::string> instanceNames;    ///< enabled instances, Rig order
-  std::vector<int> instanceFrames;           ///< frame each instance was sculpted at
-  Eigen::MatrixXd raw;                       ///< #frames by #dimensions, scene units per second
-  Eigen::MatrixXd normalised;                ///< #frames by #dimensions
-  Eigen::MatrixXd alphas;                    ///< #frames by #instances, under the layer's weight mode
+  std::vector<std::string> dimensionNames;               ///< from Rig::poseSpace
+  std::vector<std::string> instanceNames;                ///< enabled instances, Rig order
+  std::vector<int> instanceFrames;                       ///< frame each instance was sculpted at
+  Eigen::MatrixXd raw;                                   ///< #frames by #dimensions, scene units per second
+  Eigen::MatrixXd normalised;                            ///< #frames by #dimensions
+  Eigen::MatrixXd alphas;                                ///< #frames by #instances, under the layer's weight mode
 };
 
 struct ShotSamples {
-  scene::FrameRange frames;       ///< the sampled frames (a sub-range of the shot)
-  scene::FrameRange shot;         ///< the whole shot; time 0 is shot.first
+  scene::FrameRange frames;  ///< the sampled frames (a sub-range of the shot)
+  scene::FrameRange shot;    ///< the whole shot; time 0 is shot.first
   double fps = 24.0;
   std::vector<Eigen::Affine3d> transforms;  ///< #frames, M(frame)
   std::vector<LayerSamples> layers;         ///< Rig::layerCount()

@@ -20,13 +20,15 @@ void skinGltfCage(const cage::GltfCharacter& c, const GltfPose& pose, Points3d& 
   if (c.skinned)
     for (std::size_t j = 0; j < c.jointNodes.size(); ++j)
       joint.push_back(pose.world[static_cast<std::size_t>(c.jointNodes[j])] * c.inverseBindMatrices[j]);
-  const Eigen::Matrix4d placed = c.meshNode >= 0 ? pose.world[static_cast<std::size_t>(c.meshNode)]
-                                                 : Eigen::Matrix4d::Identity();
+  const Eigen::Matrix4d placed =
+      c.meshNode >= 0 ? pose.world[static_cast<std::size_t>(c.meshNode)] : Eigen::Matrix4d::Identity();
   for (Eigen::Index v = 0; v < nv; ++v) {
     Eigen::Matrix4d blend = Eigen::Matrix4d::Zero();
     if (c.skinned) {
-      for (int k = c.skin.offsets[static_cast<std::size_t>(v)]; k < c.skin.offsets[static_cast<std::size_t>(v) + 1]; ++k)
-        blend += c.skin.weights[static_cast<std::size_t>(k)] * joint[static_cast<std::size_t>(c.skin.joints[static_cast<std::size_t>(k)])];
+      for (int k = c.skin.offsets[static_cast<std::size_t>(v)]; k < c.skin.offsets[static_cast<std::size_t>(v) + 1];
+           ++k)
+        blend += c.skin.weights[static_cast<std::size_t>(k)] *
+                 joint[static_cast<std::size_t>(c.skin.joints[static_cast<std::size_t>(k)])];
     } else {
       blend = placed;
     }
@@ -64,17 +66,17 @@ std::uint64_t estimateGltfShotBytes(const scene::Animation& animation) {
   const auto vertices = static_cast<std::uint64_t>(animation.gltf.character->cage.vertexCount());
   std::uint64_t frames = static_cast<std::uint64_t>(std::max(1, animation.range.count()));
   if (!animation.gltf.scalesClip.empty() && animation.gltf.scalesClip != animation.gltf.clip)
-    frames = saturatingMulAdd(1, scene::gltfClipFrames(*animation.gltf.character,
-                                                       gltfClipIndex(animation, animation.gltf.scalesClip),
-                                                       animation.range.first, animation.fps)
-                                     .count(),
-                              frames);
+    frames = saturatingMulAdd(
+        1,
+        scene::gltfClipFrames(*animation.gltf.character, gltfClipIndex(animation, animation.gltf.scalesClip),
+                              animation.range.first, animation.fps)
+            .count(),
+        frames);
   return saturatingMulAdd(saturatingMulAdd(vertices, frames), kBytesPerVertexPerFrame);
 }
 
 Trajectory gltfJointPath(const scene::Animation& animation, const std::string& jointName, const std::string& where) {
-  if (animation.gltf.empty())
-    throw InputError(where + ": poseSpace.tracker.joint: a joint tracker needs a glTF cage");
+  if (animation.gltf.empty()) throw InputError(where + ": poseSpace.tracker.joint: a joint tracker needs a glTF cage");
   const cage::GltfCharacter& c = *animation.gltf.character;
   const int joint = c.jointNamed(jointName);
   if (joint < 0)
@@ -84,7 +86,9 @@ Trajectory gltfJointPath(const scene::Animation& animation, const std::string& j
   for (int i = 0; i < animation.range.count(); ++i) {
     const GltfPose pose =
         sampleGltfPose(c, clip, gltfClipSeconds(animation.range.first + i, animation.range.first, animation.fps));
-    x.row(i) = pose.world[static_cast<std::size_t>(c.jointNodes[static_cast<std::size_t>(joint)])].block<3, 1>(0, 3).transpose();
+    x.row(i) = pose.world[static_cast<std::size_t>(c.jointNodes[static_cast<std::size_t>(joint)])]
+                   .block<3, 1>(0, 3)
+                   .transpose();
   }
   return x;
 }

@@ -30,8 +30,7 @@ using LinearMaps = Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::RowMajor>;
 inline double gltfClipSeconds(int frame, int first, double fps) { return (frame - first) / fps; }
 
 /// The cage at `pose` (#V by 3) and, if `linear` is given, every vertex's blended linear map.
-void skinGltfCage(const cage::GltfCharacter& character, const GltfPose& pose, Points3d& positions,
-                  LinearMaps* linear);
+void skinGltfCage(const cage::GltfCharacter& character, const GltfPose& pose, Points3d& positions, LinearMaps* linear);
 
 /// The shot's base cages from its glTF source: one per frame of the range.
 struct SkinnedShot {

@@ -35,7 +35,8 @@ fs::path makeSceneFolder() {
   fs::create_directories(dir / "frames");
   std::error_code ec;
   fs::create_directory_symlink(source / "assets", root / "assets", ec);
-  for (const char* folder : {"assets/ball", "assets/punch", "assets/walk", "assets/cages"}) linkEach(source / folder, dir);
+  for (const char* folder : {"assets/ball", "assets/punch", "assets/walk", "assets/cages"})
+    linkEach(source / folder, dir);
   linkEach(source / "assets/walk/frames", dir / "frames");
   linkEach(source / "tests/scene/broken_scenes/frames", dir / "frames");
   fs::create_directory_symlink(source / "tests/scene/broken_scenes/files", dir / "files", ec);

@@ -72,8 +72,8 @@ py::array adoptMatrix(Matrix&& matrix) {
   const py::ssize_t rows = owned->rows(), cols = owned->cols();
   const py::ssize_t s = sizeof(Scalar);
   const bool rowMajor = std::decay_t<Matrix>::IsRowMajor;
-  std::vector<py::ssize_t> strides = rowMajor ? std::vector<py::ssize_t>{cols * s, s}
-                                              : std::vector<py::ssize_t>{s, rows * s};
+  std::vector<py::ssize_t> strides =
+      rowMajor ? std::vector<py::ssize_t>{cols * s, s} : std::vector<py::ssize_t>{s, rows * s};
   return py::array_t<Scalar>({rows, cols}, strides, owned->data(), owner);
 }
 
@@ -92,8 +92,8 @@ inline void makeReadOnly(py::array& a) {
 /// `owner` alive. Only for memory that stays in place for the owner's life.
 template <typename T>
 py::array viewRows3(const T* data, py::ssize_t rows, py::handle owner) {
-  py::array a(py::dtype::of<T>(), {rows, py::ssize_t{3}}, {py::ssize_t{3 * sizeof(T)}, py::ssize_t{sizeof(T)}},
-              data, owner);
+  py::array a(py::dtype::of<T>(), {rows, py::ssize_t{3}}, {py::ssize_t{3 * sizeof(T)}, py::ssize_t{sizeof(T)}}, data,
+              owner);
   makeReadOnly(a);
   return a;
 }

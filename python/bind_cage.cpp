@@ -45,13 +45,12 @@ void bindCage(py::module_& m) {
                    "The control cage. `positions` is a read-only (V, 3) float64 copy of the rest "
                    "positions: to change them, assign an array (`c.positions = p`). Vertex order is "
                    "the identity of every degree of freedom.")
-      .def(py::init(&makeCage), py::arg("positions"), py::arg("face_vertex_counts"),
-           py::arg("face_vertex_indices"), py::arg("scheme") = cage::Scheme::CatmullClark,
+      .def(py::init(&makeCage), py::arg("positions"), py::arg("face_vertex_counts"), py::arg("face_vertex_indices"),
+           py::arg("scheme") = cage::Scheme::CatmullClark,
            "positions (V, 3) is copied; faces as counts and 0-based indices.")
       .def_readwrite("scheme", &Cage::scheme)
       .def_property(
-          "positions",
-          [](const Cage& c) { return readOnlyCopy(c.restPositions); },
+          "positions", [](const Cage& c) { return readOnlyCopy(c.restPositions); },
           [](Cage& c, const py::handle& value) { c.restPositions = toPoints3d(value, -1, "positions"); },
           "read-only copy; assign to change")
       .def_readwrite("face_vertex_counts", &Cage::faceVertexCounts, "list copy")

@@ -68,8 +68,8 @@ void bindRegression(py::module_& m) {
       .def_property_readonly("report_json", &comparisonJson, "The full report `limit --report` writes.")
       .def("__bool__", &Comparison::passed)
       .def("__repr__", [](const Comparison& c) {
-        return "<LimitComparison " + std::to_string(c.differences.size()) + " samples, " +
-               std::to_string(c.failures) + " beyond tolerance>";
+        return "<LimitComparison " + std::to_string(c.differences.size()) + " samples, " + std::to_string(c.failures) +
+               " beyond tolerance>";
       });
 
   const Tolerance defaults;
@@ -78,7 +78,8 @@ void bindRegression(py::module_& m) {
       [](const std::string& input, const std::string& golden, const std::string& samples,
          std::optional<std::pair<int, int>> frames, double tolerance, const std::string& relativeTo,
          double normalDegrees, int threads) {
-        const ShotCheck check = makeCheck(input, golden, samples, frames, tolerance, relativeTo, normalDegrees, threads);
+        const ShotCheck check =
+            makeCheck(input, golden, samples, frames, tolerance, relativeTo, normalDegrees, threads);
         py::gil_scoped_release release;
         return checkAgainstGolden(check);
       },
@@ -93,8 +94,8 @@ void bindRegression(py::module_& m) {
       [](const std::string& input, const std::string& golden, const std::string& samples,
          std::optional<std::pair<int, int>> frames, int threads) {
         const Tolerance unused;  // a golden is written, not compared
-        const ShotCheck check = makeCheck(input, golden, samples, frames, unused.position, "bbox",
-                                          unused.normalDegrees, threads);
+        const ShotCheck check =
+            makeCheck(input, golden, samples, frames, unused.position, "bbox", unused.normalDegrees, threads);
         py::gil_scoped_release release;
         writeGolden(check);
       },

@@ -189,7 +189,8 @@ void bindRig(py::module_& m) {
           [](const PyRig& r, int layer) {
             r.checkLayer(layer);
             std::vector<std::string> names;
-            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer)) names.push_back(r.rig.instanceName(layer, i));
+            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer))
+              names.push_back(r.rig.instanceName(layer, i));
             return names;
           },
           py::arg("layer"), "Enabled instances, in the order of α.")
@@ -198,7 +199,8 @@ void bindRig(py::module_& m) {
           [](const PyRig& r, int layer) {
             r.checkLayer(layer);
             std::vector<int> frames;
-            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer)) frames.push_back(r.rig.instanceFrame(layer, i));
+            for (const deformer::EnabledInstanceIndex i : r.rig.enabledInstances(layer))
+              frames.push_back(r.rig.instanceFrame(layer, i));
             return frames;
           },
           py::arg("layer"))
@@ -268,27 +270,29 @@ void bindRig(py::module_& m) {
           "instance_cage_delta",
           [](const PyRig& r, int layer, int i) {
             r.checkInstance(layer, i);
-            return readOnlyCopy(r.rig.instanceCageDelta(layer, deformer::EnabledInstanceIndex(i)));  // recompile_layer replaces it
+            return readOnlyCopy(
+                r.rig.instanceCageDelta(layer, deformer::EnabledInstanceIndex(i)));  // recompile_layer replaces it
           },
           py::arg("layer"), py::arg("instance"), "Object-local delta on the cage, (V, 3) read-only copy.")
       .def("evaluate_cage", &evaluateCage, py::arg("frame"), py::arg("out") = py::none(),
            "World-space deformed cage (V, 3) float64, written into `out` when given (no allocation).")
-      .def("evaluate", &evaluate, py::arg("frame"), py::arg("positions") = py::none(),
-           py::arg("normals") = py::none(),
+      .def("evaluate", &evaluate, py::arg("frame"), py::arg("positions") = py::none(), py::arg("normals") = py::none(),
            "Refined or limit positions and normals, each (output_vertex_count, 3) float32, "
            "written into the given arrays when given.")
       .def_property_readonly("has_refiner", [](const PyRig& r) { return r.rig.hasRefiner(); })
-      .def_property_readonly("output_vertex_count",
-                             [](const PyRig& r) { return r.refiner().outputVertexCount(); })
+      .def_property_readonly("output_vertex_count", [](const PyRig& r) { return r.refiner().outputVertexCount(); })
       .def_property_readonly("output_vertices_per_face",
                              [](const PyRig& r) { return r.refiner().outputVerticesPerFace(); })
-      .def_property_readonly("output_face_indices", [](const PyRig& r) {
-        const std::vector<int>& f = r.refiner().outputFaceIndices();
-        const py::ssize_t k = r.refiner().outputVerticesPerFace();
-        py::array_t<int> a({static_cast<py::ssize_t>(f.size()) / k, k});
-        std::copy(f.begin(), f.end(), a.mutable_data());
-        return a;
-      }, "(faces, vertices per face) int32, a copy");
+      .def_property_readonly(
+          "output_face_indices",
+          [](const PyRig& r) {
+            const std::vector<int>& f = r.refiner().outputFaceIndices();
+            const py::ssize_t k = r.refiner().outputVerticesPerFace();
+            py::array_t<int> a({static_cast<py::ssize_t>(f.size()) / k, k});
+            std::copy(f.begin(), f.end(), a.mutable_data());
+            return a;
+          },
+          "(faces, vertices per face) int32, a copy");
 }
 
 }  // namespace squashpose::python

@@ -63,8 +63,12 @@ void bindEnums(py::module_& m) {
 }
 
 void bindPoseSpace(py::module_& m) {
-  py::class_<Tracker>(m, "Tracker", "ORIGIN, VERTEX (one vertex), CENTROID (of vertices), 0-based, or JOINT (a glTF joint named by joint).")
-      .def(py::init([](TrackerKind kind, std::vector<int> vertices) { return Tracker{kind, std::move(vertices)}; }),
+  py::class_<Tracker>(
+      m, "Tracker",
+      "ORIGIN, VERTEX (one vertex), CENTROID (of vertices), 0-based, or JOINT (a glTF joint named by joint).")
+      .def(py::init([](TrackerKind kind, std::vector<int> vertices) {
+             return Tracker{kind, std::move(vertices)};
+           }),
            py::arg("kind") = TrackerKind::Origin, py::arg("vertices") = std::vector<int>{})
       .def_readwrite("kind", &Tracker::kind)
       .def_readwrite("vertices", &Tracker::vertices)
@@ -80,14 +84,15 @@ void bindPoseSpace(py::module_& m) {
           [](Feature& f, const std::string& text) { f.mask = parseMask(text); })
       .def_readwrite("channel", &Feature::channel);
   py::class_<PoseSpaceSpec> poseClass(m, "PoseSpace");
-  poseClass.def(py::init([](Tracker tracker, std::vector<Feature> features, Normalisation normalisation,
-                            std::vector<double> scales, VelocityDifference difference) {
-             return PoseSpaceSpec{std::move(tracker), std::move(features), normalisation, std::move(scales),
-                                  difference};
-           }),
-           py::arg("tracker") = Tracker{}, py::arg("features") = std::vector<Feature>{},
-           py::arg("normalisation") = Normalisation::StdDev, py::arg("scales") = std::vector<double>{},
-           py::arg("difference") = VelocityDifference::Central)
+  poseClass
+      .def(
+          py::init([](Tracker tracker, std::vector<Feature> features, Normalisation normalisation,
+                      std::vector<double> scales, VelocityDifference difference) {
+            return PoseSpaceSpec{std::move(tracker), std::move(features), normalisation, std::move(scales), difference};
+          }),
+          py::arg("tracker") = Tracker{}, py::arg("features") = std::vector<Feature>{},
+          py::arg("normalisation") = Normalisation::StdDev, py::arg("scales") = std::vector<double>{},
+          py::arg("difference") = VelocityDifference::Central)
       .def_readwrite("difference", &PoseSpaceSpec::difference)
       .def_readwrite("tracker", &PoseSpaceSpec::tracker)
       .def_readwrite("normalisation", &PoseSpaceSpec::normalisation)
@@ -114,20 +119,20 @@ void bindLayer(py::module_& m) {
              if (!shape.is_none()) i.shape = toPoints3d(shape, -1, "shape");
              return i;
            }),
-           py::arg("name"), py::arg("frame"), py::arg("kind") = InstanceShape::Null,
-           py::arg("shape") = py::none(), py::arg("enabled") = true, py::arg("sculpt_file") = "")
+           py::arg("name"), py::arg("frame"), py::arg("kind") = InstanceShape::Null, py::arg("shape") = py::none(),
+           py::arg("enabled") = true, py::arg("sculpt_file") = "")
       .def_readwrite("name", &PoseInstance::name)
       .def_readwrite("frame", &PoseInstance::frame)
       .def_readwrite("enabled", &PoseInstance::enabled)
       .def_readwrite("kind", &PoseInstance::kind)
       .def_property(
-          "shape",
-          [](const PoseInstance& i) { return readOnlyCopy(i.shape); },
+          "shape", [](const PoseInstance& i) { return readOnlyCopy(i.shape); },
           [](PoseInstance& i, const py::handle& value) { i.shape = toPoints3d(value, -1, "shape"); },
           "read-only copy; assign to change")
       .def_readwrite("sculpt_file", &PoseInstance::sculptFile);
   py::class_<Layer> layerClass(m, "Layer");
-  layerClass.def(py::init([](std::string name, PoseSpaceSpec pose, std::vector<PoseInstance> instances,
+  layerClass
+      .def(py::init([](std::string name, PoseSpaceSpec pose, std::vector<PoseInstance> instances,
                        std::optional<double> sigma, double lambda, CarrierKind carrier, LatticeSpec lattice,
                        bool enabled, WeightMode weights) {
              Layer layer;
@@ -142,10 +147,9 @@ void bindLayer(py::module_& m) {
              layer.instances = std::move(instances);
              return layer;
            }),
-           py::arg("name"), py::arg("pose_space") = PoseSpaceSpec{},
-           py::arg("instances") = std::vector<PoseInstance>{}, py::arg("sigma") = py::none(),
-           py::arg("lambda_") = 0.0, py::arg("carrier") = CarrierKind::Cage, py::arg("lattice") = LatticeSpec{},
-           py::arg("enabled") = true, py::arg("weights") = WeightMode::Exact)
+           py::arg("name"), py::arg("pose_space") = PoseSpaceSpec{}, py::arg("instances") = std::vector<PoseInstance>{},
+           py::arg("sigma") = py::none(), py::arg("lambda_") = 0.0, py::arg("carrier") = CarrierKind::Cage,
+           py::arg("lattice") = LatticeSpec{}, py::arg("enabled") = true, py::arg("weights") = WeightMode::Exact)
       .def_readwrite("name", &Layer::name)
       .def_readwrite("enabled", &Layer::enabled)
       .def_readwrite("pose_space", &Layer::poseSpace)
@@ -175,7 +179,8 @@ void setTransformKeys(Scene& s, const std::vector<double>& frames, const py::obj
   }
   if (!eulerDegrees.is_none()) {
     const auto a = rows3<double>(eulerDegrees, n, "euler_degrees");
-    for (py::ssize_t k = 0; k < n; ++k) track.keys[k].rotation.eulerXyzDegrees = Eigen::Vector3d(a.at(k, 0), a.at(k, 1), a.at(k, 2));
+    for (py::ssize_t k = 0; k < n; ++k)
+      track.keys[k].rotation.eulerXyzDegrees = Eigen::Vector3d(a.at(k, 0), a.at(k, 1), a.at(k, 2));
   }
   if (!quaternions.is_none()) {
     auto q = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(quaternions);
@@ -198,7 +203,8 @@ py::dict transformKeys(const Scene& s) {
     f(k) = keys[k].frame;
     for (int a = 0; a < 3; ++a) tt(k, a) = keys[k].translation[a], ss(k, a) = keys[k].scale[a];
     Eigen::Quaterniond r = Eigen::Quaterniond::Identity();
-    if (keys[k].rotation.quaternion) r = *keys[k].rotation.quaternion;
+    if (keys[k].rotation.quaternion)
+      r = *keys[k].rotation.quaternion;
     else if (keys[k].rotation.eulerXyzDegrees) {
       const Eigen::Vector3d e = *keys[k].rotation.eulerXyzDegrees * (EIGEN_PI / 180.0);
       r = Eigen::AngleAxisd(e.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(e.y(), Eigen::Vector3d::UnitY()) *
@@ -222,8 +228,7 @@ void setPerVertex(Scene& s, int firstFrame, const py::handle& positions, const s
   anim.pattern = pattern;
   anim.firstFrame = firstFrame;
   anim.positions.resize(static_cast<std::size_t>(a.shape(0)));
-  for (py::ssize_t f = 0; f < a.shape(0); ++f)
-    anim.positions[f] = Eigen::Map<const Points3d>(a.data(f, 0, 0), v, 3);
+  for (py::ssize_t f = 0; f < a.shape(0); ++f) anim.positions[f] = Eigen::Map<const Points3d>(a.data(f, 0, 0), v, 3);
   s.animation.perVertex = std::move(anim);
 }
 
@@ -232,14 +237,15 @@ py::array perVertexPositions(const Scene& s, int frame) {
   const long long i = static_cast<long long>(frame) - pv.firstFrame;
   if (i < 0 || i >= static_cast<long long>(pv.positions.size()))
     throw InputError("frame " + std::to_string(frame) + " has no per-vertex positions" +
-                     (pv.empty() ? std::string(" (the scene has none)")
-                                 : " (they cover frames " + std::to_string(pv.firstFrame) + ".." +
-                                       std::to_string(pv.firstFrame + static_cast<long long>(pv.positions.size()) - 1) + ")"));
+                     (pv.empty()
+                          ? std::string(" (the scene has none)")
+                          : " (they cover frames " + std::to_string(pv.firstFrame) + ".." +
+                                std::to_string(pv.firstFrame + static_cast<long long>(pv.positions.size()) - 1) + ")"));
   return readOnlyCopy(pv.positions[static_cast<std::size_t>(i)]);
 }
 
-void setChannel(Scene& s, const std::string& name, const std::vector<double>& frames,
-                const std::vector<double>& values, Interpolation interpolation) {
+void setChannel(Scene& s, const std::string& name, const std::vector<double>& frames, const std::vector<double>& values,
+                Interpolation interpolation) {
   if (frames.size() != values.size())
     throw InputError("channel " + name + ": " + std::to_string(frames.size()) + " frames but " +
                      std::to_string(values.size()) + " values");
@@ -274,10 +280,10 @@ Scene makeScene(cage::Cage cage, double fps, std::pair<int, int> frames) {
 
 void bindSceneClass(py::module_& m) {
   py::class_<Scene> sceneClass(m, "Scene",
-                          "A shot's authoring data. Lists of layers/instances/features and arrays are copies.");
+                               "A shot's authoring data. Lists of layers/instances/features and arrays are copies.");
   defListOfCopies(sceneClass, "layers", &Scene::layers);
-  sceneClass.def(py::init(&makeScene), py::arg("cage"), py::arg("fps") = 24.0,
-           py::arg("frames") = std::pair<int, int>{1, 1})
+  sceneClass
+      .def(py::init(&makeScene), py::arg("cage"), py::arg("fps") = 24.0, py::arg("frames") = std::pair<int, int>{1, 1})
       .def_readwrite("path", &Scene::path)
       .def_readwrite("cage_path", &Scene::cagePath, "where save_scene writes the cage (relative to the scene)")
       .def_readwrite("cage", &Scene::cage, "the scene's own Cage (not a copy; it keeps the scene alive)")
@@ -289,8 +295,8 @@ void bindSceneClass(py::module_& m) {
           [](Scene& s, std::pair<int, int> r) { s.animation.range = shotFrames(r); },
           "(first, last), inclusive; at most 1,000,000 frames")
       .def("set_transform_keys", &setTransformKeys, py::arg("frames"), py::arg("translations") = py::none(),
-           py::arg("quaternions") = py::none(), py::arg("euler_degrees") = py::none(),
-           py::arg("scales") = py::none(), py::arg("interpolation") = Interpolation::Linear,
+           py::arg("quaternions") = py::none(), py::arg("euler_degrees") = py::none(), py::arg("scales") = py::none(),
+           py::arg("interpolation") = Interpolation::Linear,
            "Replaces the object transform track: K frames, (K, 3) translations, (K, 4) quaternions "
            "(w, x, y, z) or (K, 3) Euler XYZ degrees, (K, 3) scales. Copies.")
       .def("transform_keys", &transformKeys, "The track as arrays (rotations as quaternions). Copies.")

@@ -20,13 +20,13 @@
 namespace squashpose::regression {
 
 struct ShotCheck {
-  std::string input;    ///< a scene (.json) or a cage (OBJ, OFF, PLY)
+  std::string input;                        ///< a scene (.json) or a cage (OBJ, OFF, PLY)
   std::optional<scene::FrameRange> frames;  ///< scene only; default the whole shot
   std::optional<cage::Scheme> scheme;       ///< cage only; default Catmull-Clark (a scene names its own)
-  std::string samples = "grid:3";  ///< as `--samples` takes it: vertices:L, grid:N, random:K:SEED or a file
-  std::string golden;   ///< a file of blocks, or a frame pattern ("golden_%04d.csv")
+  std::string samples = "grid:3";           ///< as `--samples` takes it: vertices:L, grid:N, random:K:SEED or a file
+  std::string golden;                       ///< a file of blocks, or a frame pattern ("golden_%04d.csv")
   Tolerance tolerance;
-  int threads = 2;      ///< over frames; results do not depend on it
+  int threads = 2;  ///< over frames; results do not depend on it
 };
 
 /// Whether `path` names a scene (its extension is .json, in any case).

@@ -39,8 +39,8 @@ void checkShapes(const LimitTable& expected, const LimitTable& actual, const Sam
     if (static_cast<std::size_t>(expected[f].positions.rows()) != samples.size())
       throw InputError(name + ": the golden has " + std::to_string(expected[f].positions.rows()) + " rows" +
                        (expected[f].frame ? " at " + frameName(expected[f].frame) : std::string()) +
-                       ", but the samples " + samples.name +
-                       " are " + std::to_string(samples.size()) + " (was the golden written with other samples?)");
+                       ", but the samples " + samples.name + " are " + std::to_string(samples.size()) +
+                       " (was the golden written with other samples?)");
   }
 }
 

@@ -37,13 +37,13 @@ struct Tolerance {
 };
 
 struct SampleDifference {
-  std::optional<int> frame;   ///< absent for a bare cage
-  std::size_t index = 0;      ///< in the sample set
+  std::optional<int> frame;  ///< absent for a bare cage
+  std::size_t index = 0;     ///< in the sample set
   SurfaceSample sample;
   Eigen::Vector3d expectedPosition, actualPosition;
   Eigen::Vector3d expectedNormal, actualNormal;
-  double positionError = 0.0;      ///< |actual - expected|, scene units
-  double normalErrorDegrees = 0.0; ///< angle between the normals; 180 when only one is zero
+  double positionError = 0.0;       ///< |actual - expected|, scene units
+  double normalErrorDegrees = 0.0;  ///< angle between the normals; 180 when only one is zero
   bool withinTolerance = true;
 };
 
@@ -53,13 +53,13 @@ struct FrameTolerance {
 };
 
 struct Comparison {
-  std::string samplesName;              ///< the sample set's name
+  std::string samplesName;  ///< the sample set's name
   Tolerance tolerance;
-  std::vector<FrameTolerance> frames;   ///< one per compared frame, in order
+  std::vector<FrameTolerance> frames;         ///< one per compared frame, in order
   std::vector<SampleDifference> differences;  ///< frame by frame, each in sample order
-  std::size_t failures = 0;             ///< differences beyond tolerance
-  std::size_t worstPosition = 0;        ///< index into differences (0 when empty)
-  std::size_t worstNormal = 0;          ///< index into differences (0 when empty)
+  std::size_t failures = 0;                   ///< differences beyond tolerance
+  std::size_t worstPosition = 0;              ///< index into differences (0 when empty)
+  std::size_t worstNormal = 0;                ///< index into differences (0 when empty)
 
   bool passed() const { return failures == 0; }
 };

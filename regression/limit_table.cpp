@@ -23,8 +23,7 @@ constexpr std::string_view kFramePrefix = "# frame ";
 
 // The refiner numbers the sample within the call ("refiner: sample 0: ...");
 // the message keeps what follows and names the sample as its set does.
-[[noreturn]] void rethrowNamingSample(const subdiv::Refiner& refiner,
-                                      const Eigen::Ref<const Points3d>& cagePositions,
+[[noreturn]] void rethrowNamingSample(const subdiv::Refiner& refiner, const Eigen::Ref<const Points3d>& cagePositions,
                                       const SampleSet& set, const InputError& error) {
   Points3d p(1, 3), n(1, 3);
   for (std::size_t i = 0; i < set.size(); ++i) {
@@ -96,8 +95,7 @@ LimitTable limitOfCage(const cage::Cage& cage, const SampleSet& samples) {
   return {evaluateLimit(refiner, cage.restPositions, samples)};
 }
 
-LimitTable limitOfShot(const scene::Scene& scene, scene::FrameRange frames, const SampleSet& samples,
-                       int threads) {
+LimitTable limitOfShot(const scene::Scene& scene, scene::FrameRange frames, const SampleSet& samples, int threads) {
   const scene::FrameRange shot = scene.animation.range;
   scene::requireFramesInShot(frames, shot);
   for (std::size_t i = 0; i < samples.size(); ++i)
@@ -105,9 +103,9 @@ LimitTable limitOfShot(const scene::Scene& scene, scene::FrameRange frames, cons
       throw InputError(samples.where(i) + ": face " + std::to_string(samples.samples[i].face) +
                        " out of range (the cage has faces 0.." + std::to_string(scene.cage.faceCount() - 1) + ")");
 
-  checkMemoryEstimate("the limit at " + std::to_string(samples.size()) + " samples over " +
-                          std::to_string(frames.count()) + " frames",
-                      sampleRunBytes(samples.size(), static_cast<std::uint64_t>(frames.count())));
+  checkMemoryEstimate(
+      "the limit at " + std::to_string(samples.size()) + " samples over " + std::to_string(frames.count()) + " frames",
+      sampleRunBytes(samples.size(), static_cast<std::uint64_t>(frames.count())));
   deformer::RigOptions options;
   options.level = 0;  // the limit surface does not depend on the level
   options.limit = true;
@@ -119,7 +117,9 @@ LimitTable limitOfShot(const scene::Scene& scene, scene::FrameRange frames, cons
   };
   parallelFor(
       frames.count(), threads,
-      [&] { return State{rig.makeWorkspace(), Points3d(rig.cageVertexCount(), 3)}; },
+      [&] {
+        return State{rig.makeWorkspace(), Points3d(rig.cageVertexCount(), 3)};
+      },
       [&](State& state, int item) {
         const int frame = frames.first + item;
         rig.evaluateCage(frame, *state.workspace, state.cage);
@@ -138,8 +138,8 @@ std::string limitBlockText(const LimitFrame& frame) {
   for (Eigen::Index i = 0; i < frame.positions.rows(); ++i) {
     const auto& p = frame.positions;
     const auto& n = frame.normals;
-    std::snprintf(buffer, sizeof buffer, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", p(i, 0), p(i, 1), p(i, 2),
-                  n(i, 0), n(i, 1), n(i, 2));
+    std::snprintf(buffer, sizeof buffer, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", p(i, 0), p(i, 1), p(i, 2), n(i, 0),
+                  n(i, 1), n(i, 2));
     out += buffer;
   }
   return out;
@@ -206,8 +206,7 @@ LimitTable parseLimitTable(std::string_view text, const std::string& name) {
       if (comma == std::string_view::npos) break;
       fieldStart = comma + 1;
     }
-    if (fields != 6)
-      throw InputError(where + "expected 6 numbers x,y,z,nx,ny,nz, got " + std::to_string(fields));
+    if (fields != 6) throw InputError(where + "expected 6 numbers x,y,z,nx,ny,nz, got " + std::to_string(fields));
   }
   if (block) table.push_back(block->finish());
   if (table.empty()) throw InputError(name + ": no values (expected the header " + std::string(kHeader) + ")");

@@ -46,8 +46,7 @@ LimitTable limitOfCage(const cage::Cage& cage, const SampleSet& samples);
 /// world space, M(t)·(base(t) + Σ α d). Frames are spread over `threads`
 /// threads; the result does not depend on it. Throws InputError for a bad
 /// scene (as the bake does) or a frame range outside the shot.
-LimitTable limitOfShot(const scene::Scene& scene, scene::FrameRange frames, const SampleSet& samples,
-                       int threads = 2);
+LimitTable limitOfShot(const scene::Scene& scene, scene::FrameRange frames, const SampleSet& samples, int threads = 2);
 
 /// One block: the header and the rows, without a frame line.
 std::string limitBlockText(const LimitFrame& frame);

@@ -27,7 +27,6 @@ std::vector<std::string_view> splitFields(std::string_view line) {
   return fields;
 }
 
-
 double finiteField(std::string_view field, const std::string& where) {
   const std::optional<double> value = parseDouble(field);
   if (!value || !std::isfinite(*value)) throw InputError(where + expectedNumber("a finite number", field));
@@ -60,8 +59,8 @@ SampleSet parseSampleFile(std::string_view text, const std::string& name) {
     if (first && f.size() == 3 && f[0] == "face" && f[1] == "u" && f[2] == "v") continue;
     const std::string where = name + ":" + std::to_string(lineNumber) + ": ";
     if (f.size() != 3)
-      throw InputError(where + "expected 3 fields face,u,v, got " + std::to_string(f.size()) +
-                       " in '" + std::string(line.substr(0, 60)) + "'");
+      throw InputError(where + "expected 3 fields face,u,v, got " + std::to_string(f.size()) + " in '" +
+                       std::string(line.substr(0, 60)) + "'");
     SurfaceSample sample;
     const std::optional<long long> face = parseInteger(f[0], 0, INT_MAX);
     if (!face) throw InputError(where + "face: " + expectedNumber("a 0-based face index", f[0]));

@@ -20,9 +20,12 @@ namespace Sdc = OpenSubdiv::Sdc;
 
 Sdc::SchemeType sdcScheme(cage::Scheme scheme) {
   switch (scheme) {
-    case cage::Scheme::CatmullClark: return Sdc::SCHEME_CATMARK;
-    case cage::Scheme::Loop: return Sdc::SCHEME_LOOP;
-    case cage::Scheme::Bilinear: return Sdc::SCHEME_BILINEAR;
+    case cage::Scheme::CatmullClark:
+      return Sdc::SCHEME_CATMARK;
+    case cage::Scheme::Loop:
+      return Sdc::SCHEME_LOOP;
+    case cage::Scheme::Bilinear:
+      return Sdc::SCHEME_BILINEAR;
   }
   return Sdc::SCHEME_CATMARK;
 }
@@ -106,8 +109,8 @@ SampleSetSpec parseSampleSetSpec(std::string_view text) {
     spec.kind = SampleSetSpec::Kind::Grid;
     spec.grid = boundedInt(parts[1], text, 1, kMaxGrid, expected);
   } else if (parts[0] == "random") {
-    const std::string expected = "random:K:SEED with K samples, 1.." + std::to_string(kMaxSamples) +
-                                 ", and an integer SEED >= 0";
+    const std::string expected =
+        "random:K:SEED with K samples, 1.." + std::to_string(kMaxSamples) + ", and an integer SEED >= 0";
     if (parts.size() != 3) badSpec(text, expected);
     spec.kind = SampleSetSpec::Kind::Random;
     spec.count = boundedInt(parts[1], text, 1, static_cast<int>(kMaxSamples), expected);
@@ -122,9 +125,12 @@ SampleSetSpec parseSampleSetSpec(std::string_view text) {
 
 std::string specText(const SampleSetSpec& spec) {
   switch (spec.kind) {
-    case SampleSetSpec::Kind::File: return spec.path;
-    case SampleSetSpec::Kind::Vertices: return "vertices:" + std::to_string(spec.level);
-    case SampleSetSpec::Kind::Grid: return "grid:" + std::to_string(spec.grid);
+    case SampleSetSpec::Kind::File:
+      return spec.path;
+    case SampleSetSpec::Kind::Vertices:
+      return "vertices:" + std::to_string(spec.level);
+    case SampleSetSpec::Kind::Grid:
+      return "grid:" + std::to_string(spec.grid);
     case SampleSetSpec::Kind::Random:
       return "random:" + std::to_string(spec.count) + ":" + std::to_string(spec.seed);
   }
@@ -146,8 +152,7 @@ std::vector<int> facesWithLimitSurface(const cage::Cage& cage) {
   for (int f = 0; f < cage.faceCount(); ++f) {
     if (hole[static_cast<std::size_t>(f)]) continue;
     const Bfr::Parameterization param = parameterization(cage, f);
-    probes.push_back(param.HasSubFaces() ? onSubFace(param, f, 0, 0.5, 0.5)
-                                         : SurfaceSample{f, 1.0 / 3.0, 1.0 / 3.0});
+    probes.push_back(param.HasSubFaces() ? onSubFace(param, f, 0, 0.5, 0.5) : SurfaceSample{f, 1.0 / 3.0, 1.0 / 3.0});
   }
   // Holes are known from the tags; only boundary faces under interpolateboundary 0
   // are found by asking the refiner, one face at a time when the whole set fails.
@@ -172,7 +177,8 @@ std::vector<int> facesWithLimitSurface(const cage::Cage& cage) {
 }
 
 std::vector<SurfaceSample> vertexSamples(const cage::Cage& cage, int level) {
-  if (level < 0 || level > 6) throw InputError("samples vertices:" + std::to_string(level) + ": expected a level of 0..6");
+  if (level < 0 || level > 6)
+    throw InputError("samples vertices:" + std::to_string(level) + ": expected a level of 0..6");
   const subdiv::Refiner refiner(cage, {.level = level, .limit = true});
   std::vector<SurfaceSample> samples = refiner.outputVertexSamples();
   std::erase_if(samples, [](const SurfaceSample& s) { return s.face < 0; });
@@ -181,7 +187,8 @@ std::vector<SurfaceSample> vertexSamples(const cage::Cage& cage, int level) {
 }
 
 std::vector<SurfaceSample> gridSamples(const cage::Cage& cage, int n) {
-  if (n < 1 || n > kMaxGrid) throw InputError("samples grid:" + std::to_string(n) + ": expected N of 1.." + std::to_string(kMaxGrid));
+  if (n < 1 || n > kMaxGrid)
+    throw InputError("samples grid:" + std::to_string(n) + ": expected N of 1.." + std::to_string(kMaxGrid));
   const std::vector<int> faces = facesWithLimitSurface(cage);
   std::size_t total = 0;
   for (int f : faces) {
@@ -257,12 +264,17 @@ SampleSet makeSampleSet(const cage::Cage& cage, const SampleSetSpec& spec) {
   SampleSet set;
   set.name = specText(spec);
   switch (spec.kind) {
-    case SampleSetSpec::Kind::Vertices: set.samples = vertexSamples(cage, spec.level); break;
-    case SampleSetSpec::Kind::Grid: set.samples = gridSamples(cage, spec.grid); break;
+    case SampleSetSpec::Kind::Vertices:
+      set.samples = vertexSamples(cage, spec.level);
+      break;
+    case SampleSetSpec::Kind::Grid:
+      set.samples = gridSamples(cage, spec.grid);
+      break;
     case SampleSetSpec::Kind::Random:
       set.samples = randomSamples(cage, static_cast<std::size_t>(spec.count), spec.seed);
       break;
-    case SampleSetSpec::Kind::File: break;
+    case SampleSetSpec::Kind::File:
+      break;
   }
   if (set.samples.empty()) throw InputError("samples " + set.name + ": the cage has no face with a limit surface");
   return set;

@@ -71,8 +71,7 @@ std::vector<SurfaceSample> gridSamples(const cage::Cage& cage, int n);
 /// n-gon: a sub-face drawn uniformly, then a point of it). The generator is
 /// std::mt19937_64 seeded with `seed`, and the mapping from its outputs is the
 /// project's own, so the set is the same on every platform and compiler.
-std::vector<SurfaceSample> randomSamples(const cage::Cage& cage, std::size_t count,
-                                         std::uint64_t seed);
+std::vector<SurfaceSample> randomSamples(const cage::Cage& cage, std::size_t count, std::uint64_t seed);
 
 /// The faces of `cage` that have a limit surface, in increasing order.
 std::vector<int> facesWithLimitSurface(const cage::Cage& cage);

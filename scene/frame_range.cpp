@@ -24,9 +24,8 @@ FrameRange gltfClipFrames(const cage::GltfCharacter& character, int clip, int fi
   const double span = std::round(character.clips[static_cast<std::size_t>(clip)].duration * fps);
   if (!(span + 1 <= kMaxShotFrames) || !(first + span <= std::numeric_limits<int>::max()))
     throw InputError("clip " + quotedToken(cage::gltfClipLabel(character, clip)) + ": " +
-                     numberText(character.clips[static_cast<std::size_t>(clip)].duration) + " s at " +
-                     numberText(fps) + " fps spans over the limit of " + std::to_string(kMaxShotFrames) +
-                     " frames per shot");
+                     numberText(character.clips[static_cast<std::size_t>(clip)].duration) + " s at " + numberText(fps) +
+                     " fps spans over the limit of " + std::to_string(kMaxShotFrames) + " frames per shot");
   return {first, first + static_cast<int>(span)};
 }
 

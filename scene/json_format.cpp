@@ -18,8 +18,7 @@ int depth(const Json& v) {
 std::string scalar(const Json& v) {
   if (v.is_number_float()) {
     const double x = v.get<double>();
-    if (x == std::floor(x) && std::abs(x) < 1e15)
-      return std::to_string(static_cast<std::int64_t>(x));
+    if (x == std::floor(x) && std::abs(x) < 1e15) return std::to_string(static_cast<std::int64_t>(x));
   }
   return v.dump(-1, ' ', false, Json::error_handler_t::replace);
 }

@@ -26,8 +26,8 @@ bool isIdentifier(std::string_view s) {
 struct PathTracker {
   struct Frame {
     bool isArray = false;
-    std::size_t count = 0;    // array: elements completed so far
-    std::string key;          // object: the current key
+    std::size_t count = 0;  // array: elements completed so far
+    std::string key;        // object: the current key
     std::unordered_set<std::string> keys;
   };
   std::vector<Frame> frames;
@@ -146,8 +146,10 @@ std::optional<std::size_t> firstOverflowingNumber(std::string_view text, std::st
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (inString) {
-      if (c == '\\') ++i;
-      else if (c == '"') inString = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
       continue;
     }
     if (c == '"') {
@@ -180,21 +182,23 @@ std::string childPath(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : path + "." + std::string(key);
 }
 
-std::string indexPath(const std::string& path, std::size_t index) {
-  return path + "[" + std::to_string(index) + "]";
-}
+std::string indexPath(const std::string& path, std::size_t index) { return path + "[" + std::to_string(index) + "]"; }
 
 std::string describeJson(const Json& value) {
   switch (value.type()) {
-    case Json::value_t::object: return "an object";
-    case Json::value_t::array: return "an array";
-    case Json::value_t::null: return "null";
+    case Json::value_t::object:
+      return "an object";
+    case Json::value_t::array:
+      return "an array";
+    case Json::value_t::null:
+      return "null";
     case Json::value_t::string: {
       std::string s = value.dump(-1, ' ', false, Json::error_handler_t::replace);
       if (s.size() > 42) s = s.substr(0, 38) + "...\"";
       return s;
     }
-    default: return value.dump();
+    default:
+      return value.dump();
   }
 }
 
@@ -215,15 +219,15 @@ Json parseJsonText(std::string_view text, const std::string& file) {
       }
     std::string what = e.what();
     // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error while ..."
-    if (const std::size_t colon = what.find(": "); colon != std::string::npos)
-      what = what.substr(colon + 2);
+    if (const std::size_t colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
     if (what.rfind("syntax error ", 0) == 0) what = what.substr(13);
     // nlohmann quotes what it last read whole (a long string, a line of a
     // file that is not JSON): shown the way every message quotes a token.
     constexpr std::string_view kLastRead = "; last read: '";
     if (const std::size_t read = what.find(kLastRead); read != std::string::npos && what.back() == '\'') {
       const std::size_t from = read + kLastRead.size();
-      what = what.substr(0, read) + "; last read: " + quotedToken(std::string_view(what).substr(from, what.size() - 1 - from));
+      what = what.substr(0, read) +
+             "; last read: " + quotedToken(std::string_view(what).substr(from, what.size() - 1 - from));
     }
     throw InputError(file + ":" + std::to_string(line) + ":" + std::to_string(at - lineStart + 1) +
                      ": JSON syntax error " + what);
@@ -237,8 +241,7 @@ Json parseJsonText(std::string_view text, const std::string& file) {
                      " is out of range (a number must lie within about ±1.8e308)");
   }
   if (!builder.duplicate().empty())
-    throw InputError(file + ": " + builder.duplicate() +
-                     ": duplicate key (a JSON object may give each key once)");
+    throw InputError(file + ": " + builder.duplicate() + ": duplicate key (a JSON object may give each key once)");
   return doc;
 }
 
@@ -251,8 +254,7 @@ void JsonReader::throwIfProblems() const {
   throw InputError(problemsText(problems_, file_));
 }
 
-bool JsonReader::object(const Json& v, const std::string& path,
-                        const std::vector<std::string>& allowed,
+bool JsonReader::object(const Json& v, const std::string& path, const std::vector<std::string>& allowed,
                         std::initializer_list<std::string_view> required) {
   if (!v.is_object()) {
     problem(path, "expected an object, got " + describeJson(v));
@@ -263,8 +265,10 @@ bool JsonReader::object(const Json& v, const std::string& path,
     for (const std::string& a : allowed) known = known || a == key;
     if (known) continue;
     std::string message = "unknown key";
-    if (auto hint = didYouMean(key, allowed)) message += " (did you mean \"" + *hint + "\"?)";
-    else message += " (expected " + quotedList(allowed) + ")";
+    if (auto hint = didYouMean(key, allowed))
+      message += " (did you mean \"" + *hint + "\"?)";
+    else
+      message += " (expected " + quotedList(allowed) + ")";
     problem(childPath(path, key), message);
   }
   for (std::string_view r : required)
@@ -322,11 +326,9 @@ std::optional<std::string> JsonReader::string(const Json& v, const std::string& 
   return std::nullopt;
 }
 
-std::optional<std::vector<double>> JsonReader::numbers(const Json& v, const std::string& path,
-                                                       std::size_t count) {
+std::optional<std::vector<double>> JsonReader::numbers(const Json& v, const std::string& path, std::size_t count) {
   bool good = v.is_array() && v.size() == count;
-  for (std::size_t i = 0; good && i < count; ++i)
-    good = v[i].is_number() && std::isfinite(v[i].get<double>());
+  for (std::size_t i = 0; good && i < count; ++i) good = v[i].is_number() && std::isfinite(v[i].get<double>());
   if (!good) {
     problem(path, "expected an array of " + std::to_string(count) + " numbers, got " +
                       (v.is_array() ? "an array of " + std::to_string(v.size()) +
@@ -345,8 +347,7 @@ std::optional<Eigen::Vector3d> JsonReader::vector3(const Json& v, const std::str
   return Eigen::Vector3d((*n)[0], (*n)[1], (*n)[2]);
 }
 
-void JsonReader::unknownChoice(const std::string& path, const std::string& got,
-                               const std::vector<std::string>& names) {
+void JsonReader::unknownChoice(const std::string& path, const std::string& got, const std::vector<std::string>& names) {
   std::string message = "expected " + quotedList(names) + ", got " + describeJson(Json(got));
   if (auto hint = didYouMean(got, names)) message += " (did you mean \"" + *hint + "\"?)";
   problem(path, message);

@@ -59,13 +59,11 @@ class JsonReader {
   /// [x, y, z] of numbers.
   std::optional<Eigen::Vector3d> vector3(const Json& v, const std::string& path);
   /// A fixed number of numbers, e.g. a quaternion [w, x, y, z].
-  std::optional<std::vector<double>> numbers(const Json& v, const std::string& path,
-                                             std::size_t count);
+  std::optional<std::vector<double>> numbers(const Json& v, const std::string& path, std::size_t count);
 
   /// A string that must be one of `table`'s names; a problem with a hint otherwise.
   template <typename Row, std::size_t N>
-  std::optional<decltype(Row::value)> choice(const Json& v, const std::string& path,
-                                             const std::array<Row, N>& table) {
+  std::optional<decltype(Row::value)> choice(const Json& v, const std::string& path, const std::array<Row, N>& table) {
     const auto text = string(v, path);
     if (!text) return std::nullopt;
     if (const auto value = valueNamed(table, *text)) return value;
@@ -75,8 +73,7 @@ class JsonReader {
 
   /// The problem for a string that is none of `names` ("expected "a", "b" or
   /// "c", got "x" (did you mean "a"?)").
-  void unknownChoice(const std::string& path, const std::string& got,
-                     const std::vector<std::string>& names);
+  void unknownChoice(const std::string& path, const std::string& got, const std::vector<std::string>& names);
 
  private:
   std::string file_;

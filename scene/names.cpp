@@ -16,13 +16,10 @@ std::string maskedFeatureList() {
   return out;
 }
 
-std::vector<std::string> outputFormatNames() {
-  return {kOutputFormatNames.begin(), kOutputFormatNames.end()};
-}
+std::vector<std::string> outputFormatNames() { return {kOutputFormatNames.begin(), kOutputFormatNames.end()}; }
 
 bool isOutputFormat(std::string_view name) {
-  return std::find(kOutputFormatNames.begin(), kOutputFormatNames.end(), name) !=
-         kOutputFormatNames.end();
+  return std::find(kOutputFormatNames.begin(), kOutputFormatNames.end(), name) != kOutputFormatNames.end();
 }
 
 }  // namespace squashpose::scene

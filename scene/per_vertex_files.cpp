@@ -36,8 +36,7 @@ std::string formatFramePath(const std::string& pattern, int frame) {
       width = std::min(width * 10 + (pattern[j++] - '0'), 1000);
     }
     if (j >= pattern.size() || pattern[j] != 'd')
-      throw InputError("per-vertex pattern \"" + pattern +
-                       "\": only %d or %0Nd may stand for the frame number");
+      throw InputError("per-vertex pattern \"" + pattern + "\": only %d or %0Nd may stand for the frame number");
     if (width > kMaxWidth)
       throw InputError("per-vertex pattern \"" + pattern + "\": field width " +
                        (width >= 1000 ? std::string("1000 or more") : std::to_string(width)) +
@@ -49,18 +48,18 @@ std::string formatFramePath(const std::string& pattern, int frame) {
     i = j;
   }
   if (fields != 1)
-    throw InputError("per-vertex pattern \"" + pattern + "\": needs exactly one frame field "
-                     "such as %04d, found " + std::to_string(fields));
+    throw InputError("per-vertex pattern \"" + pattern +
+                     "\": needs exactly one frame field "
+                     "such as %04d, found " +
+                     std::to_string(fields));
   return out;
 }
 
-PerVertexAnimation loadPerVertexSequence(const std::string& pattern, int firstFrame,
-                                         int lastFrame, const cage::Cage& cage,
-                                         const std::string& sceneDir) {
+PerVertexAnimation loadPerVertexSequence(const std::string& pattern, int firstFrame, int lastFrame,
+                                         const cage::Cage& cage, const std::string& sceneDir) {
   if (lastFrame < firstFrame)
-    throw InputError("per-vertex pattern \"" + pattern + "\": last frame " +
-                     std::to_string(lastFrame) + " is before first frame " +
-                     std::to_string(firstFrame));
+    throw InputError("per-vertex pattern \"" + pattern + "\": last frame " + std::to_string(lastFrame) +
+                     " is before first frame " + std::to_string(firstFrame));
   const auto frames = static_cast<std::uint64_t>(lastFrame) - static_cast<std::uint64_t>(firstFrame) + 1;
   checkMemoryEstimate("a per-vertex sequence of " + std::to_string(frames) + " frames of " +
                           std::to_string(cage.vertexCount()) + " vertices",
@@ -75,11 +74,10 @@ PerVertexAnimation loadPerVertexSequence(const std::string& pattern, int firstFr
     const std::string file = p.string();
     cage::Cage frame = cage::loadCage(file);
     if (frame.vertexCount() != cage.vertexCount())
-      throw InputError(file + ": " + std::to_string(frame.vertexCount()) +
-                       " vertices, the cage has " + std::to_string(cage.vertexCount()) +
+      throw InputError(file + ": " + std::to_string(frame.vertexCount()) + " vertices, the cage has " +
+                       std::to_string(cage.vertexCount()) +
                        " (every frame must have the cage's vertices in the cage's order)");
-    if (frame.faceVertexCounts != cage.faceVertexCounts ||
-        frame.faceVertexIndices != cage.faceVertexIndices) {
+    if (frame.faceVertexCounts != cage.faceVertexCounts || frame.faceVertexIndices != cage.faceVertexIndices) {
       std::size_t face = 0, offset = 0;
       const std::size_t nf = std::min(frame.faceVertexCounts.size(), cage.faceVertexCounts.size());
       for (; face < nf; ++face) {

@@ -20,8 +20,7 @@ std::string formatFramePath(const std::string& pattern, int frame);
 /// extension). Each frame must have the cage's vertex count and faces; any
 /// difference is an InputError naming the file. Result: pattern as given,
 /// firstFrame, one #V by 3 position set per frame (object-local).
-PerVertexAnimation loadPerVertexSequence(const std::string& pattern, int firstFrame,
-                                         int lastFrame, const cage::Cage& cage,
-                                         const std::string& sceneDir);
+PerVertexAnimation loadPerVertexSequence(const std::string& pattern, int firstFrame, int lastFrame,
+                                         const cage::Cage& cage, const std::string& sceneDir);
 
 }  // namespace squashpose::scene

@@ -33,21 +33,19 @@ PointFile parsePointFile(std::string_view text, const std::string& name) {
     while (true) {
       while (!line.empty() && isSpace(line.front())) line.remove_prefix(1);
       if (line.empty()) break;
-      if (count == 4)
-        throw InputError(name + ":" + std::to_string(lineNumber) + ": too many numbers on a v line");
+      if (count == 4) throw InputError(name + ":" + std::to_string(lineNumber) + ": too many numbers on a v line");
       std::size_t length = 0;
       while (length < line.size() && !isSpace(line[length])) ++length;
       const std::string_view token = line.substr(0, length);
       const std::optional<double> value = parseDouble(token);
       if (!value || !std::isfinite(*value))
-        throw InputError(name + ":" + std::to_string(lineNumber) + ": v line: " +
-                         expectedNumber("a finite number", token));
+        throw InputError(name + ":" + std::to_string(lineNumber) +
+                         ": v line: " + expectedNumber("a finite number", token));
       values[count] = *value;
       line.remove_prefix(length);
       ++count;
     }
-    if (count < 3)
-      throw InputError(name + ":" + std::to_string(lineNumber) + ": a v line needs x y z");
+    if (count < 3) throw InputError(name + ":" + std::to_string(lineNumber) + ": a v line needs x y z");
     xyz.insert(xyz.end(), values, values + 3);
   }
   out.points = Eigen::Map<const cage::Points3d>(xyz.data(), static_cast<Eigen::Index>(xyz.size() / 3), 3);

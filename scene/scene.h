@@ -64,15 +64,15 @@ struct TransformKey {
 
 /// Object transform over time: M(t) = T · R · S. No keys = identity.
 struct TransformTrack {
-  std::vector<TransformKey> keys;                          ///< sorted by frame
+  std::vector<TransformKey> keys;                        ///< sorted by frame
   Interpolation interpolation = kNewSceneInterpolation;  ///< translation, scale, Euler angles; not Bezier
 };
 
 /// One cage position set per frame (skinning, simulation, motion capture),
 /// object-local, same topology as the cage.
 struct PerVertexAnimation {
-  std::string pattern;   ///< as written in the scene, e.g. "walk/walk_%04d.obj"; empty = none
-  int firstFrame = 1;    ///< frame of positions[0]
+  std::string pattern;              ///< as written in the scene, e.g. "walk/walk_%04d.obj"; empty = none
+  int firstFrame = 1;               ///< frame of positions[0]
   std::vector<Points3d> positions;  ///< loaded frames, each #V by 3
   bool empty() const { return positions.empty(); }
 };
@@ -103,12 +103,12 @@ struct FrameRange {
 inline constexpr int kMaxShotFrames = 1000000;
 
 struct Animation {
-  double fps = 24.0;          ///< frames per second; Δt = 1/fps
-  FrameRange range;           ///< the shot's frames
-  TransformTrack transform;   ///< object transform (may be empty)
-  PerVertexAnimation perVertex;                  ///< may be empty
-  GltfSource gltf;                               ///< empty unless the cage is a glTF file
-  std::map<std::string, ScalarCurve> channels;   ///< custom scalar channels ("exhale")
+  double fps = 24.0;                            ///< frames per second; Δt = 1/fps
+  FrameRange range;                             ///< the shot's frames
+  TransformTrack transform;                     ///< object transform (may be empty)
+  PerVertexAnimation perVertex;                 ///< may be empty
+  GltfSource gltf;                              ///< empty unless the cage is a glTF file
+  std::map<std::string, ScalarCurve> channels;  ///< custom scalar channels ("exhale")
 };
 
 // --------------------------------------------------------------- pose space
@@ -159,7 +159,7 @@ enum class VelocityDifference {
 
 struct PoseSpaceSpec {
   Tracker tracker;
-  std::vector<Feature> features;                      ///< at least one
+  std::vector<Feature> features;  ///< at least one
   Normalisation normalisation = Normalisation::StdDev;
   std::vector<double> scales;  ///< Explicit only: one per pose dimension, > 0
   VelocityDifference difference = VelocityDifference::Central;
@@ -179,7 +179,7 @@ enum class LatticeBasis {
 
 struct LatticeSpec {
   std::array<int, 3> points = {4, 4, 4};  ///< lattice points per axis, each >= 2
-  double padding = 0.1;  ///< added on every side, as a fraction of the rest bbox's largest extent
+  double padding = 0.1;                   ///< added on every side, as a fraction of the rest bbox's largest extent
   LatticeBasis basis = LatticeBasis::Bernstein;
 };
 
@@ -215,30 +215,30 @@ struct Layer {
   std::string name;
   bool enabled = true;
   PoseSpaceSpec poseSpace;
-  std::optional<double> sigma;  ///< Gaussian width in normalised pose units; absent = suggested
-  double lambda = 0.0;          ///< regularisation, >= 0; 0 = exact interpolation (the paper)
+  std::optional<double> sigma;             ///< Gaussian width in normalised pose units; absent = suggested
+  double lambda = 0.0;                     ///< regularisation, >= 0; 0 = exact interpolation (the paper)
   WeightMode weights = WeightMode::Exact;  ///< what is done with α after the solve
   CarrierKind carrier = CarrierKind::Cage;
-  LatticeSpec lattice;          ///< Lattice carrier only
+  LatticeSpec lattice;  ///< Lattice carrier only
   std::vector<PoseInstance> instances;
 };
 
 // ------------------------------------------------------------------- output
 
 struct OutputSettings {
-  int level = 2;                  ///< refinement level 0..6
+  int level = 2;  ///< refinement level 0..6
   /// The viewer's display level 0..6, as Blender's "Levels Viewport" beside
   /// its render level; absent: `level`. Bakes never read it.
   std::optional<int> viewportLevel;
-  bool limit = true;              ///< limit surface (true) or level-L vertices
+  bool limit = true;                                         ///< limit surface (true) or level-L vertices
   std::vector<std::string> formats = {"glb", "csv", "png"};  ///< of glb, obj, csv, png
-  std::string name;               ///< base name of output files; "" = scene file's stem
+  std::string name;                                          ///< base name of output files; "" = scene file's stem
 };
 
 struct Scene {
-  std::string path;       ///< the scene file (paths inside are relative to it); "" if unsaved
-  std::string cagePath;   ///< as written in the scene
-  cage::Cage cage;        ///< loaded from cagePath (scheme override applied)
+  std::string path;      ///< the scene file (paths inside are relative to it); "" if unsaved
+  std::string cagePath;  ///< as written in the scene
+  cage::Cage cage;       ///< loaded from cagePath (scheme override applied)
   std::optional<cage::Scheme> schemeOverride;
   Animation animation;
   std::vector<Layer> layers;

@@ -81,8 +81,8 @@ std::filesystem::path folderOfScene(const std::string& scenePath) {
 void relocateScene(Scene& scene, const std::string& newPath) {
   const std::filesystem::path oldDir = folderOfScene(scene.path), newDir = folderOfScene(newPath);
   std::error_code ec;
-  if (std::filesystem::equivalent(oldDir, newDir, ec) ||
-      std::filesystem::absolute(oldDir, ec).lexically_normal() == std::filesystem::absolute(newDir, ec).lexically_normal()) {
+  if (std::filesystem::equivalent(oldDir, newDir, ec) || std::filesystem::absolute(oldDir, ec).lexically_normal() ==
+                                                             std::filesystem::absolute(newDir, ec).lexically_normal()) {
     scene.path = newPath;  // the same folder: every path reads as written
     return;
   }
@@ -127,8 +127,7 @@ void moveLayer(Scene& scene, int from, int to) {
   scene.layers.insert(scene.layers.begin() + to, std::move(moved));
 }
 
-void addChannel(Scene& scene, const std::string& name, double frame, double value,
-                Interpolation interpolation) {
+void addChannel(Scene& scene, const std::string& name, double frame, double value, Interpolation interpolation) {
   checkChannelName(scene, name);
   ScalarCurve curve;
   curve.interpolation = interpolation;
@@ -166,8 +165,7 @@ void removeChannel(Scene& scene, const std::string& name) {
   if (!readers.empty()) {
     std::string list;
     for (const std::string& r : readers) list += (list.empty() ? "" : ", ") + r;
-    throw InputError("channel " + quoted(name) + " is read by " + list +
-                     ": change those features first");
+    throw InputError("channel " + quoted(name) + " is read by " + list + ": change those features first");
   }
   scene.animation.channels.erase(name);
 }
@@ -185,8 +183,7 @@ void keyChannel(ScalarCurve& curve, double frame, double value) {
 void removeChannelKey(ScalarCurve& curve, double frame) {
   auto at = std::find_if(curve.keys.begin(), curve.keys.end(), [&](const ScalarKey& k) { return k.frame == frame; });
   if (at == curve.keys.end()) throw InputError("no key at frame " + std::to_string(frame));
-  if (curve.keys.size() == 1)
-    throw InputError("a channel needs at least one key: remove the channel instead");
+  if (curve.keys.size() == 1) throw InputError("a channel needs at least one key: remove the channel instead");
   curve.keys.erase(at);
 }
 

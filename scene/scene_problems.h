@@ -37,8 +37,7 @@ void findLayerProblems(const Scene& scene, std::size_t layer, SceneProblems& out
 /// cage is not glTF names none of them.
 void findGltfSourceProblems(const Scene& scene, SceneProblems& out);
 /// A joint tracker's joint: one of the glTF cage's skin.
-void findJointTrackerProblems(const Scene& scene, const Tracker& tracker, const std::string& path,
-                              SceneProblems& out);
+void findJointTrackerProblems(const Scene& scene, const Tracker& tracker, const std::string& path, SceneProblems& out);
 
 /// "[1, inf, 0]": a vector as a message shows it.
 std::string vectorText(const Eigen::Vector3d& v);

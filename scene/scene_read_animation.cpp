@@ -13,8 +13,10 @@ void SceneReader::readAnimation(const Json& v, const std::string& path) {
   Animation& a = scene_.animation;
   if (v.contains("fps"))
     if (const auto fps = r_.number(v["fps"], childPath(path, "fps"))) {
-      if (*fps > 0) a.fps = *fps;
-      else r_.problem(childPath(path, "fps"), "must be > 0, got " + describeJson(v["fps"]));
+      if (*fps > 0)
+        a.fps = *fps;
+      else
+        r_.problem(childPath(path, "fps"), "must be > 0, got " + describeJson(v["fps"]));
     }
   if (v.contains("frames")) readFrames(v["frames"], childPath(path, "frames"));
   if (v.contains("clip")) readClip(v["clip"], "clip", a.gltf.clip);
@@ -48,7 +50,8 @@ void SceneReader::readTransform(const Json& v, const std::string& path) {
     if (auto i = r_.choice(v["interpolation"], childPath(path, "interpolation"), kInterpolationNames)) {
       if (*i == Interpolation::Bezier)
         r_.problem(childPath(path, "interpolation"), kTransformBezierRefusal);
-      else t.interpolation = *i;
+      else
+        t.interpolation = *i;
     }
   if (!v.contains("keys") || !r_.array(v["keys"], childPath(path, "keys"))) return;
   const Json& keys = v["keys"];
@@ -65,21 +68,19 @@ void SceneReader::readTransform(const Json& v, const std::string& path) {
       r_.problem(childPath(kp, "frame"), keyOrderMessage(describeJson(k["frame"])));
     if (k.contains("translate"))
       if (auto x = r_.vector3(k["translate"], childPath(kp, "translate"))) key.translation = *x;
-    if (k.contains("rotate") && k.contains("quaternion"))
-      r_.problem(kp, "give \"rotate\" or \"quaternion\", not both");
-    if (k.contains("rotate"))
-      key.rotation.eulerXyzDegrees = r_.vector3(k["rotate"], childPath(kp, "rotate"));
+    if (k.contains("rotate") && k.contains("quaternion")) r_.problem(kp, "give \"rotate\" or \"quaternion\", not both");
+    if (k.contains("rotate")) key.rotation.eulerXyzDegrees = r_.vector3(k["rotate"], childPath(kp, "rotate"));
     if (k.contains("quaternion"))
       if (auto q = r_.numbers(k["quaternion"], childPath(kp, "quaternion"), 4)) {
         const Eigen::Quaterniond quat((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
         if (quat.norm() < 1e-12)
           r_.problem(childPath(kp, "quaternion"), kZeroQuaternionMessage);
-        else key.rotation.quaternion = quat;
+        else
+          key.rotation.quaternion = quat;
       }
     if (k.contains("scale"))
       if (auto s = r_.vector3(k["scale"], childPath(kp, "scale"))) {
-        if ((s->array() == 0).any())
-          r_.problem(childPath(kp, "scale"), kZeroScaleMessage);
+        if ((s->array() == 0).any()) r_.problem(childPath(kp, "scale"), kZeroScaleMessage);
         key.scale = *s;
       }
     t.keys.push_back(key);
@@ -133,8 +134,7 @@ void SceneReader::readCurve(const Json& v, const std::string& path, ScalarCurve&
       if (k.contains("in")) key.inSlope = r_.number(k["in"], childPath(kp, "in"));
       if (k.contains("out")) key.outSlope = r_.number(k["out"], childPath(kp, "out"));
     } else {
-      r_.problem(kp, "expected [frame, value] or {\"frame\": ..., \"value\": ...}, got " +
-                         describeJson(keys[i]));
+      r_.problem(kp, "expected [frame, value] or {\"frame\": ..., \"value\": ...}, got " + describeJson(keys[i]));
       continue;
     }
     if (!c.keys.empty() && key.frame <= c.keys.back().frame)
@@ -173,9 +173,9 @@ void SceneReader::loadVertices() {
   PerVertexAnimation& pv = scene_.animation.perVertex;
   const FrameRange range = scene_.animation.range;
   if (pv.firstFrame > range.first) {
-    r_.problem(childPath(vertices_, "first"),
-               std::to_string(pv.firstFrame) + " is after the shot's first frame " +
-                   std::to_string(range.first) + " (the sequence must cover every frame)");
+    r_.problem(childPath(vertices_, "first"), std::to_string(pv.firstFrame) + " is after the shot's first frame " +
+                                                  std::to_string(range.first) +
+                                                  " (the sequence must cover every frame)");
     return;
   }
   try {

@@ -35,7 +35,8 @@ void SceneReader::readInstance(const Json& v, const std::string& path, Layer& la
   if (v.contains("name"))
     if (auto name = r_.string(v["name"], childPath(path, "name"))) {
       inst.name = *name;
-      if (name->empty()) r_.problem(childPath(path, "name"), kEmptyNameMessage);
+      if (name->empty())
+        r_.problem(childPath(path, "name"), kEmptyNameMessage);
       else if (const auto [it, added] = instanceNames_.emplace(*name, layer.instances.size()); !added)
         r_.problem(childPath(path, "name"), duplicateNameMessage(*name, "instances", it->second));
     }
@@ -61,8 +62,8 @@ void SceneReader::readInstance(const Json& v, const std::string& path, Layer& la
   layer.instances.push_back(std::move(inst));
 }
 
-void SceneReader::readSculpt(const Json& v, const std::string& path, const Layer& layer,
-                std::optional<int> dofs, PoseInstance& inst) {
+void SceneReader::readSculpt(const Json& v, const std::string& path, const Layer& layer, std::optional<int> dofs,
+                             PoseInstance& inst) {
   const auto written = r_.string(v, path);
   if (!written) return;
   inst.sculptFile = *written;
@@ -72,16 +73,17 @@ void SceneReader::readSculpt(const Json& v, const std::string& path, const Layer
     const std::string text = readWholeFile(file, plausibleSculptBytes(dofs, scene_.cage));
     PointFile points = parsePointFile(text, file);
     if (dofs && points.points.rows() != *dofs) {
-      r_.problem(path, file + " has " + std::to_string(points.points.rows()) +
-                           " points, the carrier has " + carrierDofsText(layer, *dofs));
+      r_.problem(path, file + " has " + std::to_string(points.points.rows()) + " points, the carrier has " +
+                           carrierDofsText(layer, *dofs));
       return;
     }
     if (layer.carrier == CarrierKind::Cage && points.hasFaces && cageLoaded_) {
       const cage::Cage sculpt = cage::parseObj(text, file);
       if (sculpt.faceVertexCounts != scene_.cage.faceVertexCounts ||
           sculpt.faceVertexIndices != scene_.cage.faceVertexIndices) {
-        r_.problem(path, file + ": faces differ from the cage's (a sculpt must keep the cage's "
-                                "vertex order and faces)");
+        r_.problem(path, file +
+                             ": faces differ from the cage's (a sculpt must keep the cage's "
+                             "vertex order and faces)");
         return;
       }
     }
@@ -91,8 +93,7 @@ void SceneReader::readSculpt(const Json& v, const std::string& path, const Layer
   }
 }
 
-void SceneReader::readDeltas(const Json& v, const std::string& path, std::optional<int> dofs,
-                PoseInstance& inst) {
+void SceneReader::readDeltas(const Json& v, const std::string& path, std::optional<int> dofs, PoseInstance& inst) {
   if (!r_.array(v, path)) return;
   Points3d deltas(static_cast<Eigen::Index>(v.size()), 3);
   bool good = true;

@@ -17,7 +17,8 @@ void SceneReader::readLayer(const Json& v, const std::string& path) {
   if (v.contains("name"))
     if (auto name = r_.string(v["name"], childPath(path, "name"))) {
       layer.name = *name;
-      if (name->empty()) r_.problem(childPath(path, "name"), kEmptyNameMessage);
+      if (name->empty())
+        r_.problem(childPath(path, "name"), kEmptyNameMessage);
       else if (const auto [it, added] = layerNames_.emplace(*name, scene_.layers.size()); !added)
         r_.problem(childPath(path, "name"), duplicateNameMessage(*name, "layers", it->second));
     }
@@ -26,20 +27,23 @@ void SceneReader::readLayer(const Json& v, const std::string& path) {
   if (v.contains("pose")) readPose(v["pose"], childPath(path, "pose"), layer.poseSpace);
   if (v.contains("sigma"))
     if (auto s = r_.number(v["sigma"], childPath(path, "sigma"))) {
-      if (*s > 0) layer.sigma = *s;
-      else r_.problem(childPath(path, "sigma"), "must be > 0, got " + describeJson(v["sigma"]) +
-                                                    " (omit it to use the suggested σ)");
+      if (*s > 0)
+        layer.sigma = *s;
+      else
+        r_.problem(childPath(path, "sigma"),
+                   "must be > 0, got " + describeJson(v["sigma"]) + " (omit it to use the suggested σ)");
     }
   if (v.contains("lambda"))
     if (auto l = r_.number(v["lambda"], childPath(path, "lambda"))) {
-      if (*l >= 0) layer.lambda = *l;
-      else r_.problem(childPath(path, "lambda"), "must be >= 0, got " + describeJson(v["lambda"]));
+      if (*l >= 0)
+        layer.lambda = *l;
+      else
+        r_.problem(childPath(path, "lambda"), "must be >= 0, got " + describeJson(v["lambda"]));
     }
   if (v.contains("weights"))
     if (auto w = r_.choice(v["weights"], childPath(path, "weights"), kWeightModeNames)) layer.weights = *w;
   bool carrierKnown = true;
-  if (v.contains("carrier"))
-    carrierKnown = readCarrier(v["carrier"], childPath(path, "carrier"), layer);
+  if (v.contains("carrier")) carrierKnown = readCarrier(v["carrier"], childPath(path, "carrier"), layer);
   std::optional<int> dofs;
   if (carrierKnown && (layer.carrier == CarrierKind::Lattice || cageLoaded_)) dofs = carrierDofs(layer, scene_.cage);
   if (v.contains("instances") && r_.array(v["instances"], childPath(path, "instances"))) {
@@ -64,8 +68,7 @@ bool SceneReader::readCarrier(const Json& v, const std::string& path, Layer& lay
     r_.problem(path, "expected \"cage\" or {\"lattice\": {...}}, got " + describeJson(v));
     return false;
   }
-  if (!r_.object(v, path, sceneKeys("layers[].carrier"), {"lattice"}) || !v.contains("lattice"))
-    return false;
+  if (!r_.object(v, path, sceneKeys("layers[].carrier"), {"lattice"}) || !v.contains("lattice")) return false;
   const std::string lp = childPath(path, "lattice");
   const Json& l = v["lattice"];
   if (!r_.object(l, lp, sceneKeys("layers[].carrier.lattice"))) return false;
@@ -79,10 +82,11 @@ bool SceneReader::readCarrier(const Json& v, const std::string& path, Layer& lay
     } else {
       for (std::size_t k = 0; k < 3; ++k) {
         const auto n = r_.integer(l["points"][k], indexPath(pp, k));
-        if (!n) good = false;
+        if (!n)
+          good = false;
         else if (*n < 2 || *n > kMaxLatticePoints) {
-          r_.problem(indexPath(pp, k), "expected 2.." + std::to_string(kMaxLatticePoints) +
-                                           " points per axis, got " + std::to_string(*n));
+          r_.problem(indexPath(pp, k), "expected 2.." + std::to_string(kMaxLatticePoints) + " points per axis, got " +
+                                           std::to_string(*n));
           good = false;
         } else {
           layer.lattice.points[k] = *n;
@@ -92,8 +96,10 @@ bool SceneReader::readCarrier(const Json& v, const std::string& path, Layer& lay
   }
   if (l.contains("padding"))
     if (auto p = r_.number(l["padding"], childPath(lp, "padding"))) {
-      if (*p >= 0) layer.lattice.padding = *p;
-      else r_.problem(childPath(lp, "padding"), "must be >= 0, got " + describeJson(l["padding"]));
+      if (*p >= 0)
+        layer.lattice.padding = *p;
+      else
+        r_.problem(childPath(lp, "padding"), "must be >= 0, got " + describeJson(l["padding"]));
     }
   if (l.contains("basis"))
     if (auto b = r_.choice(l["basis"], childPath(lp, "basis"), kLatticeBasisNames)) layer.lattice.basis = *b;

@@ -11,13 +11,17 @@ void SceneReader::readOutput(const Json& v, const std::string& path) {
   OutputSettings& o = scene_.output;
   if (v.contains("level"))
     if (auto l = r_.integer(v["level"], childPath(path, "level"))) {
-      if (*l >= 0 && *l <= 6) o.level = *l;
-      else r_.problem(childPath(path, "level"), "expected 0..6, got " + std::to_string(*l));
+      if (*l >= 0 && *l <= 6)
+        o.level = *l;
+      else
+        r_.problem(childPath(path, "level"), "expected 0..6, got " + std::to_string(*l));
     }
   if (v.contains("viewportLevel"))
     if (auto l = r_.integer(v["viewportLevel"], childPath(path, "viewportLevel"))) {
-      if (*l >= 0 && *l <= 6) o.viewportLevel = static_cast<int>(*l);
-      else r_.problem(childPath(path, "viewportLevel"), "expected 0..6, got " + std::to_string(*l));
+      if (*l >= 0 && *l <= 6)
+        o.viewportLevel = static_cast<int>(*l);
+      else
+        r_.problem(childPath(path, "viewportLevel"), "expected 0..6, got " + std::to_string(*l));
     }
   if (v.contains("limit"))
     if (auto l = r_.boolean(v["limit"], childPath(path, "limit"))) o.limit = *l;
@@ -34,18 +38,21 @@ void SceneReader::readOutput(const Json& v, const std::string& path) {
       }
       if (std::find(o.formats.begin(), o.formats.end(), *f) != o.formats.end())
         r_.problem(fp, "\"" + *f + "\" is listed twice");
-      else o.formats.push_back(*f);
+      else
+        o.formats.push_back(*f);
     }
   }
   if (v.contains("name"))
     if (auto n = r_.string(v["name"], childPath(path, "name"))) {
       if (n->empty())
-        r_.problem(childPath(path, "name"), "a base name must not be empty (leave \"name\" out to use the "
-                                            "scene file's name)");
+        r_.problem(childPath(path, "name"),
+                   "a base name must not be empty (leave \"name\" out to use the "
+                   "scene file's name)");
       else if (n->find_first_of(std::string("/\\\0", 3)) != std::string::npos || *n == "." || *n == "..")
-        r_.problem(childPath(path, "name"), "a file name without folders or NUL characters, got " +
-                                                describeJson(v["name"]));
-      else o.name = *n;
+        r_.problem(childPath(path, "name"),
+                   "a file name without folders or NUL characters, got " + describeJson(v["name"]));
+      else
+        o.name = *n;
     }
 }
 

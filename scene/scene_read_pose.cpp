@@ -34,8 +34,7 @@ void SceneReader::readPose(const Json& v, const std::string& path, PoseSpaceSpec
       r_.problem(indexPath(childPath(path, "features"), static_cast<std::size_t>(repeated->feature)),
                  repeatedDimensionMessage(*repeated));
   if (v.contains("difference"))
-    if (auto d = r_.choice(v["difference"], childPath(path, "difference"), kDifferenceNames))
-      pose.difference = *d;
+    if (auto d = r_.choice(v["difference"], childPath(path, "difference"), kDifferenceNames)) pose.difference = *d;
   if (v.contains("normalise"))
     readNormalise(v["normalise"], childPath(path, "normalise"), pose,
                   dimensionsKnown ? std::optional<int>(dimensions) : std::nullopt);
@@ -76,8 +75,7 @@ void SceneReader::readTracker(const Json& v, const std::string& path, Tracker& t
     for (std::size_t k = 0; k < list.size(); ++k) {
       const auto i = r_.integer(list[k], indexPath(cp, k));
       if (!i || !checkVertex(*i, indexPath(cp, k))) continue;
-      if (!seen.insert(*i).second)
-        r_.problem(indexPath(cp, k), "vertex " + std::to_string(*i) + " is listed twice");
+      if (!seen.insert(*i).second) r_.problem(indexPath(cp, k), "vertex " + std::to_string(*i) + " is listed twice");
       vertices.push_back(*i);
     }
     t.kind = TrackerKind::Centroid;
@@ -127,12 +125,14 @@ bool SceneReader::readFeature(const Json& v, const std::string& path, Feature& f
       bool valid = !mask->empty();
       for (char c : *mask) {
         const int axis = c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : -1;
-        if (axis < 0 || f.mask[axis]) valid = false;
-        else f.mask[axis] = true;
+        if (axis < 0 || f.mask[axis])
+          valid = false;
+        else
+          f.mask[axis] = true;
       }
       if (!valid) {
-        r_.problem(mp, "expected a non-empty subset of \"xyz\" such as \"y\" or \"xz\", got " +
-                           describeJson(v["mask"]));
+        r_.problem(mp,
+                   "expected a non-empty subset of \"xyz\" such as \"y\" or \"xz\", got " + describeJson(v["mask"]));
         good = false;
       }
     } else {
@@ -160,15 +160,13 @@ bool SceneReader::readFeature(const Json& v, const std::string& path, Feature& f
 }
 
 void SceneReader::readNormalise(const Json& v, const std::string& path, PoseSpaceSpec& pose,
-                   std::optional<int> dimensions) {
+                                std::optional<int> dimensions) {
   if (v.is_string()) {
-    if (auto n = r_.choice(v, path, kNormalisationNames))
-      pose.normalisation = *n;
+    if (auto n = r_.choice(v, path, kNormalisationNames)) pose.normalisation = *n;
     return;
   }
   if (!v.is_array()) {
-    r_.problem(path, "expected \"stddev\", \"instances\", \"none\" or an array of scales, got " +
-                         describeJson(v));
+    r_.problem(path, "expected \"stddev\", \"instances\", \"none\" or an array of scales, got " + describeJson(v));
     return;
   }
   pose.normalisation = Normalisation::Explicit;
@@ -179,8 +177,8 @@ void SceneReader::readNormalise(const Json& v, const std::string& path, PoseSpac
     pose.scales.push_back(*s);
   }
   if (dimensions && static_cast<int>(v.size()) != *dimensions)
-    r_.problem(path, std::to_string(v.size()) + " scales for a pose space of " +
-                         std::to_string(*dimensions) + " dimensions (one scale per dimension)");
+    r_.problem(path, std::to_string(v.size()) + " scales for a pose space of " + std::to_string(*dimensions) +
+                         " dimensions (one scale per dimension)");
 }
 
 }  // namespace squashpose::scene

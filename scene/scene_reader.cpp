@@ -22,8 +22,7 @@ void SceneReader::read(const Json& doc) {
   }
   if (doc.contains("squashpose"))
     if (const auto v = r_.integer(doc["squashpose"], "squashpose"); v && *v != kSceneVersion)
-      r_.problem("squashpose", "unsupported scene version " + std::to_string(*v) +
-                                   " (this build reads version " +
+      r_.problem("squashpose", "unsupported scene version " + std::to_string(*v) + " (this build reads version " +
                                    std::to_string(kSceneVersion) + ")");
   if (doc.contains("scheme")) scene_.schemeOverride = r_.choice(doc["scheme"], "scheme", cage::kSchemeNames);
   if (doc.contains("mesh"))
@@ -45,7 +44,6 @@ void SceneReader::read(const Json& doc) {
   }
   r_.throwIfProblems();
 }
-
 
 /// The path as written, resolved against the scene's folder; "" (after a
 /// problem) if the file does not exist.
@@ -79,8 +77,8 @@ void SceneReader::readCage(const Json& v) {
     cage::LoadReport report;  // non-fatal findings are the viewer's and inspect's to show
     const cage::Scheme scheme = scene_.schemeOverride.value_or(cage::Scheme::CatmullClark);
     if (cage::isGltfPath(file)) {
-      auto character = std::make_shared<cage::GltfCharacter>(
-          cage::loadGltf(file, {scene_.animation.gltf.mesh, scheme}, &report));
+      auto character =
+          std::make_shared<cage::GltfCharacter>(cage::loadGltf(file, {scene_.animation.gltf.mesh, scheme}, &report));
       scene_.cage = character->cage;
       scene_.animation.gltf.character = std::move(character);
     } else {

@@ -54,15 +54,13 @@ class SceneReader {
   void readJointTracker(const Json& v, const std::string& path, Tracker& t);
   bool checkVertex(int i, const std::string& path);
   bool readFeature(const Json& v, const std::string& path, Feature& f);
-  void readNormalise(const Json& v, const std::string& path, PoseSpaceSpec& pose,
-                     std::optional<int> dimensions);
+  void readNormalise(const Json& v, const std::string& path, PoseSpaceSpec& pose, std::optional<int> dimensions);
 
   // pose instances (scene_read_instances.cpp)
   void readInstance(const Json& v, const std::string& path, Layer& layer, std::optional<int> dofs);
-  void readSculpt(const Json& v, const std::string& path, const Layer& layer,
-                  std::optional<int> dofs, PoseInstance& inst);
-  void readDeltas(const Json& v, const std::string& path, std::optional<int> dofs,
+  void readSculpt(const Json& v, const std::string& path, const Layer& layer, std::optional<int> dofs,
                   PoseInstance& inst);
+  void readDeltas(const Json& v, const std::string& path, std::optional<int> dofs, PoseInstance& inst);
 
   // output (scene_read_output.cpp)
   void readOutput(const Json& v, const std::string& path);

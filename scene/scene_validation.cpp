@@ -25,7 +25,8 @@ const char* const kEmptyNameMessage = "must not be empty";
 
 std::optional<std::string> frameRangeProblem(long long first, long long last) {
   // Appended, not `"[" + text + ...`: gcc 12 warns falsely (-Wrestrict) on that form.
-  const std::string range = std::string(1, '[').append(std::to_string(first)).append(", ").append(std::to_string(last)) + "]";
+  const std::string range =
+      std::string(1, '[').append(std::to_string(first)).append(", ").append(std::to_string(last)) + "]";
   if (first > last) return "reversed range " + range + " (the first frame must not be after the last)";
   if (last - first + 1 > kMaxShotFrames)
     return range + " spans " + std::to_string(last - first + 1) + " frames, over the limit of " +
@@ -45,8 +46,12 @@ std::string duplicateNameMessage(const std::string& name, const std::string& lis
 }
 
 std::string vectorText(const Eigen::Vector3d& v) {
-  return std::string(1, '[').append(numberText(v.x())).append(", ").append(numberText(v.y())).append(", ").append(
-             numberText(v.z())) +
+  return std::string(1, '[')
+             .append(numberText(v.x()))
+             .append(", ")
+             .append(numberText(v.y()))
+             .append(", ")
+             .append(numberText(v.z())) +
          "]";
 }
 
@@ -60,11 +65,12 @@ void findTransformProblems(const TransformTrack& t, SceneProblems& out) {
   for (std::size_t i = 0; i < t.keys.size() && !out.full(); ++i) {
     const TransformKey& k = t.keys[i];
     const std::string kp = indexPath(childPath(path, "keys"), i);
-    if (!std::isfinite(k.frame)) out.add(childPath(kp, "frame"), "expected a finite number, got " + numberText(k.frame));
-    else if (i > 0 && !(k.frame > t.keys[i - 1].frame)) out.add(childPath(kp, "frame"), keyOrderMessage(numberText(k.frame)));
+    if (!std::isfinite(k.frame))
+      out.add(childPath(kp, "frame"), "expected a finite number, got " + numberText(k.frame));
+    else if (i > 0 && !(k.frame > t.keys[i - 1].frame))
+      out.add(childPath(kp, "frame"), keyOrderMessage(numberText(k.frame)));
     if (!k.translation.allFinite()) out.add(childPath(kp, "translate"), kNotFinite + vectorText(k.translation));
-    if (k.rotation.eulerXyzDegrees && k.rotation.quaternion)
-      out.add(kp, "give \"rotate\" or \"quaternion\", not both");
+    if (k.rotation.eulerXyzDegrees && k.rotation.quaternion) out.add(kp, "give \"rotate\" or \"quaternion\", not both");
     if (k.rotation.eulerXyzDegrees && !k.rotation.eulerXyzDegrees->allFinite())
       out.add(childPath(kp, "rotate"), kNotFinite + vectorText(*k.rotation.eulerXyzDegrees));
     if (const auto& q = k.rotation.quaternion) {
@@ -72,10 +78,13 @@ void findTransformProblems(const TransformTrack& t, SceneProblems& out) {
         out.add(childPath(kp, "quaternion"), std::string(kNotFinite) + "[" + numberText(q->w()) + ", " +
                                                  numberText(q->x()) + ", " + numberText(q->y()) + ", " +
                                                  numberText(q->z()) + "]");
-      else if (q->norm() < 1e-12) out.add(childPath(kp, "quaternion"), kZeroQuaternionMessage);
+      else if (q->norm() < 1e-12)
+        out.add(childPath(kp, "quaternion"), kZeroQuaternionMessage);
     }
-    if (!k.scale.allFinite()) out.add(childPath(kp, "scale"), kNotFinite + vectorText(k.scale));
-    else if ((k.scale.array() == 0).any()) out.add(childPath(kp, "scale"), kZeroScaleMessage);
+    if (!k.scale.allFinite())
+      out.add(childPath(kp, "scale"), kNotFinite + vectorText(k.scale));
+    else if ((k.scale.array() == 0).any())
+      out.add(childPath(kp, "scale"), kZeroScaleMessage);
   }
 }
 
@@ -114,9 +123,10 @@ void findPerVertexProblems(const Scene& scene, SceneProblems& out) {
     const Points3d& p = pv.positions[i];
     const std::string where = "frame " + std::to_string(pv.firstFrame + static_cast<long long>(i)) + ": ";
     if (p.rows() != scene.cage.vertexCount())
-      out.add(path, where + std::to_string(p.rows()) + " vertices, the cage has " +
-                        std::to_string(scene.cage.vertexCount()));
-    else if (!p.allFinite()) out.add(path, where + "positions contain NaN or infinity");
+      out.add(path,
+              where + std::to_string(p.rows()) + " vertices, the cage has " + std::to_string(scene.cage.vertexCount()));
+    else if (!p.allFinite())
+      out.add(path, where + "positions contain NaN or infinity");
   }
 }
 
@@ -127,8 +137,10 @@ void findAnimationProblems(const Scene& scene, SceneProblems& out) {
   findTransformProblems(a.transform, out);
   for (const auto& [name, curve] : a.channels) {
     if (out.full()) return;
-    if (name.empty()) out.add("animation.channels", kEmptyChannelNameMessage);
-    else findCurveProblems(curve, childPath("animation.channels", name), out);
+    if (name.empty())
+      out.add("animation.channels", kEmptyChannelNameMessage);
+    else
+      findCurveProblems(curve, childPath("animation.channels", name), out);
   }
   findPerVertexProblems(scene, out);
   findGltfSourceProblems(scene, out);
@@ -148,8 +160,8 @@ void findOutputProblems(const OutputSettings& o, SceneProblems& out) {
         break;
       }
   }
-  if (!o.name.empty() && (o.name.find_first_of(std::string("/\\\0", 3)) != std::string::npos || o.name == "." ||
-                          o.name == ".."))
+  if (!o.name.empty() &&
+      (o.name.find_first_of(std::string("/\\\0", 3)) != std::string::npos || o.name == "." || o.name == ".."))
     out.add("output.name", "a file name without folders or NUL characters, got " + describeJson(Json(o.name)));
 }
 
@@ -192,7 +204,8 @@ void validateScene(const Scene& scene, const ValidationScope& scope, const std::
   if (problems.empty()) return;
   const std::string name = !given.empty() ? given : scene.path.empty() ? "scene" : scene.path;
   std::vector<std::string> lines;
-  for (const SceneProblem& p : problems) lines.push_back(name + ": " + (p.path.empty() ? "" : p.path + ": ") + p.message);
+  for (const SceneProblem& p : problems)
+    lines.push_back(name + ": " + (p.path.empty() ? "" : p.path + ": ") + p.message);
   throw InputError(problemsText(lines, name, problems.size() >= kLimit));
 }
 

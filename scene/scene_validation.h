@@ -25,10 +25,10 @@ struct SceneProblem {
 /// Which parts findSceneProblems looks at. The reader has validated the cage
 /// file already and leaves it out; Rig::recompileLayer checks one layer.
 struct ValidationScope {
-  bool cage = true;                ///< cage::validateCage on the scene's cage
-  bool animation = true;           ///< fps, frames, transform, channels, per-vertex frames
+  bool cage = true;                  ///< cage::validateCage on the scene's cage
+  bool animation = true;             ///< fps, frames, transform, channels, per-vertex frames
   std::optional<std::size_t> layer;  ///< only this layer (and its names among the others); all if absent
-  bool output = true;              ///< level, formats, base name
+  bool output = true;                ///< level, formats, base name
 };
 
 /// Every problem of `scene` that the scene loader refuses, in the order of the

@@ -40,13 +40,13 @@ void findClipProblem(const Scene& scene, const std::string& clip, const std::str
 
 void findGltfSourceProblems(const Scene& scene, SceneProblems& out) {
   const GltfSource& gltf = scene.animation.gltf;
-  if (!gltf.mesh.empty() && !gltf.character) out.add("mesh", std::string("a mesh is chosen only in a glTF cage") + kNotGltf);
+  if (!gltf.mesh.empty() && !gltf.character)
+    out.add("mesh", std::string("a mesh is chosen only in a glTF cage") + kNotGltf);
   findClipProblem(scene, gltf.clip, "animation.clip", false, out);
   findClipProblem(scene, gltf.scalesClip, "animation.scalesClip", true, out);
 }
 
-void findJointTrackerProblems(const Scene& scene, const Tracker& tracker, const std::string& path,
-                              SceneProblems& out) {
+void findJointTrackerProblems(const Scene& scene, const Tracker& tracker, const std::string& path, SceneProblems& out) {
   const auto& character = scene.animation.gltf.character;
   if (!character) {
     out.add(path, std::string("a joint tracker needs a glTF cage") + kNotGltf);

@@ -34,7 +34,8 @@ int carrierDofs(const Layer& layer, const cage::Cage& cage) {
 namespace {
 
 void findVertexProblem(int v, int vertexCount, const std::string& path, SceneProblems& out) {
-  if (v < 0) out.add(path, "vertex " + std::to_string(v) + " is negative (vertices are 0-based)");
+  if (v < 0)
+    out.add(path, "vertex " + std::to_string(v) + " is negative (vertices are 0-based)");
   else if (v >= vertexCount)
     out.add(path, "vertex " + std::to_string(v) + " out of range (the cage has vertices 0.." +
                       std::to_string(vertexCount - 1) + ")");
@@ -44,7 +45,8 @@ void findTrackerProblems(const Tracker& t, int vertexCount, const std::string& p
   if (t.kind == TrackerKind::Vertex) {
     if (t.vertices.size() != 1)
       out.add(path, "a vertex tracker needs exactly one vertex, got " + std::to_string(t.vertices.size()));
-    else findVertexProblem(t.vertices[0], vertexCount, childPath(path, "vertex"), out);
+    else
+      findVertexProblem(t.vertices[0], vertexCount, childPath(path, "vertex"), out);
   } else if (t.kind == TrackerKind::Centroid) {
     const std::string cp = childPath(path, "centroid");
     if (t.vertices.empty()) out.add(cp, "needs at least one vertex");
@@ -115,7 +117,8 @@ void findShapeProblems(const Layer& layer, const PoseInstance& inst, int dofs, c
   if (inst.kind == InstanceShape::Null) return;
   const std::string sp = childPath(path, nameOf(kInstanceShapeNames, inst.kind));
   if (inst.shape.rows() != dofs) {
-    if (inst.kind == InstanceShape::Delta) out.add(sp, deltaCountMessage(static_cast<std::size_t>(inst.shape.rows()), dofs));
+    if (inst.kind == InstanceShape::Delta)
+      out.add(sp, deltaCountMessage(static_cast<std::size_t>(inst.shape.rows()), dofs));
     else
       out.add(sp, "the sculpt has " + std::to_string(inst.shape.rows()) + " points, the carrier has " +
                       carrierDofsText(layer, dofs));
@@ -132,7 +135,8 @@ void findInstanceProblems(const Scene& scene, const Layer& layer, const std::str
   for (std::size_t i = 0; i < layer.instances.size() && !out.full(); ++i) {
     const PoseInstance& inst = layer.instances[i];
     const std::string p = indexPath(ip, i);
-    if (inst.name.empty()) out.add(childPath(p, "name"), kEmptyNameMessage);
+    if (inst.name.empty())
+      out.add(childPath(p, "name"), kEmptyNameMessage);
     else if (const auto [it, added] = firstWithName.emplace(inst.name, i); !added)
       out.add(childPath(p, "name"), duplicateNameMessage(inst.name, "instances", it->second));
     findShapeProblems(layer, inst, dofs, p, out);
@@ -166,7 +170,8 @@ void findLayerProblems(const Scene& scene, std::size_t index, SceneProblems& out
   findFeatureProblems(scene, layer.poseSpace, pose, out);
   findNormaliseProblems(layer.poseSpace, childPath(pose, "normalise"), out);
   if (layer.sigma && (!(*layer.sigma > 0) || !std::isfinite(*layer.sigma)))
-    out.add(childPath(path, "sigma"), "must be > 0, got " + numberText(*layer.sigma) + " (omit it to use the suggested σ)");
+    out.add(childPath(path, "sigma"),
+            "must be > 0, got " + numberText(*layer.sigma) + " (omit it to use the suggested σ)");
   if (!(layer.lambda >= 0) || !std::isfinite(layer.lambda))
     out.add(childPath(path, "lambda"), "must be >= 0, got " + numberText(layer.lambda));
   findCarrierProblems(layer, path, out);

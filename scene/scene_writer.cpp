@@ -29,8 +29,8 @@ Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()});
 std::string slug(const std::string& name) {
   std::string out;
   for (char c : name) {
-    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      c == '_' || c == '-';
+    const bool keep =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
     out += keep ? c : '_';
   }
   return out.empty() ? "_" : out;
@@ -38,8 +38,7 @@ std::string slug(const std::string& name) {
 
 /// Sculpt file names (relative to the written scene) of the instances that have
 /// no sculptFile, unique among themselves and the files already referenced.
-std::map<std::pair<int, int>, std::string> newSculptFiles(const Scene& scene,
-                                                          const std::string& scenePath) {
+std::map<std::pair<int, int>, std::string> newSculptFiles(const Scene& scene, const std::string& scenePath) {
   std::set<std::string> used;
   for (const Layer& l : scene.layers)
     for (const PoseInstance& i : l.instances)
@@ -114,15 +113,19 @@ Json animationJson(const Animation& a, const Rebase& rebase) {
 Json poseJson(const PoseSpaceSpec& p) {
   Json tracker;
   switch (p.tracker.kind) {
-    case TrackerKind::Origin: tracker = named(nameOf(kTrackerNames, TrackerKind::Origin)); break;
+    case TrackerKind::Origin:
+      tracker = named(nameOf(kTrackerNames, TrackerKind::Origin));
+      break;
     case TrackerKind::Vertex:
-      tracker = {{named(nameOf(kTrackerNames, TrackerKind::Vertex)),
-                  p.tracker.vertices.empty() ? 0 : p.tracker.vertices[0]}};
+      tracker = {
+          {named(nameOf(kTrackerNames, TrackerKind::Vertex)), p.tracker.vertices.empty() ? 0 : p.tracker.vertices[0]}};
       break;
     case TrackerKind::Centroid:
       tracker = {{named(nameOf(kTrackerNames, TrackerKind::Centroid)), p.tracker.vertices}};
       break;
-    case TrackerKind::Joint: tracker = {{named(nameOf(kTrackerNames, TrackerKind::Joint)), p.tracker.joint}}; break;
+    case TrackerKind::Joint:
+      tracker = {{named(nameOf(kTrackerNames, TrackerKind::Joint)), p.tracker.joint}};
+      break;
   }
   Json features = Json::array();
   for (const Feature& f : p.features) {
@@ -140,8 +143,12 @@ Json poseJson(const PoseSpaceSpec& p) {
   switch (p.normalisation) {
     case Normalisation::StdDev:
     case Normalisation::Instances:
-    case Normalisation::None: normalise = named(nameOf(kNormalisationNames, p.normalisation)); break;
-    case Normalisation::Explicit: normalise = p.scales; break;
+    case Normalisation::None:
+      normalise = named(nameOf(kNormalisationNames, p.normalisation));
+      break;
+    case Normalisation::Explicit:
+      normalise = p.scales;
+      break;
   }
   return {{"tracker", tracker},
           {"features", features},
@@ -152,8 +159,12 @@ Json poseJson(const PoseSpaceSpec& p) {
 Json instanceJson(const PoseInstance& i, const std::string& sculptRef) {
   Json out = {{"name", i.name}, {"frame", i.frame}, {"enabled", i.enabled}};
   switch (i.kind) {
-    case InstanceShape::Null: out[std::string(nameOf(kInstanceShapeNames, i.kind))] = true; break;
-    case InstanceShape::Sculpt: out[std::string(nameOf(kInstanceShapeNames, i.kind))] = sculptRef; break;
+    case InstanceShape::Null:
+      out[std::string(nameOf(kInstanceShapeNames, i.kind))] = true;
+      break;
+    case InstanceShape::Sculpt:
+      out[std::string(nameOf(kInstanceShapeNames, i.kind))] = sculptRef;
+      break;
     case InstanceShape::Delta: {
       Json deltas = Json::array();
       for (Eigen::Index r = 0; r < i.shape.rows(); ++r)
@@ -229,16 +240,14 @@ fs::path pathInside(const fs::path& file, const fs::path& folder) {
 /// The text a sculpt file holds: the cage with the sculpted positions (so it
 /// opens in any modeller with its faces and tags), or bare lattice points.
 std::string sculptText(const Scene& scene, const Layer& layer, const PoseInstance& i) {
-  if (layer.carrier == CarrierKind::Cage && i.shape.rows() == scene.cage.vertexCount() &&
-      scene.cage.faceCount() > 0) {
+  if (layer.carrier == CarrierKind::Cage && i.shape.rows() == scene.cage.vertexCount() && scene.cage.faceCount() > 0) {
     cage::Cage sculpt = scene.cage;
     sculpt.restPositions = i.shape;
-    return "# squashpose sculpt \"" + i.name + "\" of layer \"" + layer.name + "\", frame " +
-           std::to_string(i.frame) + "\n" + cage::writeObjText(sculpt);
+    return "# squashpose sculpt \"" + i.name + "\" of layer \"" + layer.name + "\", frame " + std::to_string(i.frame) +
+           "\n" + cage::writeObjText(sculpt);
   }
-  return writePointFile(i.shape, "squashpose lattice sculpt \"" + i.name + "\" of layer \"" +
-                                     layer.name + "\", frame " + std::to_string(i.frame) +
-                                     ": points x fastest, then y, then z");
+  return writePointFile(i.shape, "squashpose lattice sculpt \"" + i.name + "\" of layer \"" + layer.name +
+                                     "\", frame " + std::to_string(i.frame) + ": points x fastest, then y, then z");
 }
 
 /// True if `file` already holds exactly `shape` (then it is left untouched,
@@ -268,8 +277,8 @@ std::string defaultSculptFile(const Scene& scene, int layer, int instance) {
 }
 
 std::string sceneToJson(const Scene& scene) {
-  return sceneText(scene, [](const std::string& p) { return p; },
-                   newSculptFiles(scene, scene.path));
+  return sceneText(
+      scene, [](const std::string& p) { return p; }, newSculptFiles(scene, scene.path));
 }
 
 void saveScene(const Scene& scene, const std::string& path) {

@@ -48,12 +48,14 @@ void useGltf(Scene& scene, const std::string& cagePath, const StarterOptions& op
   auto character = std::make_shared<cage::GltfCharacter>(cage::loadGltf(cagePath, {options.mesh}));
   scene.cage = character->cage;
   GltfSource& gltf = scene.animation.gltf;
-  gltf.mesh = options.mesh.empty() ? (character->meshName.empty() ? std::to_string(character->meshIndex)
-                                                                 : character->meshName)
-                                   : options.mesh;
+  gltf.mesh = options.mesh.empty()
+                  ? (character->meshName.empty() ? std::to_string(character->meshIndex) : character->meshName)
+                  : options.mesh;
   int clip = -1;
-  if (!options.clip.empty()) clip = cage::findGltfClip(*character, options.clip);
-  else if (!character->clips.empty()) clip = 0;
+  if (!options.clip.empty())
+    clip = cage::findGltfClip(*character, options.clip);
+  else if (!character->clips.empty())
+    clip = 0;
   if (clip >= 0) gltf.clip = cage::gltfClipLabel(*character, clip);
   if (!options.frames && clip >= 0) scene.animation.range = gltfClipFrames(*character, clip, 1, options.fps);
   if (character->skinned && !scene.layers.empty()) {
@@ -70,8 +72,7 @@ Layer makeStarterLayer(const std::string& name) {
   layer.name = name;
   layer.poseSpace.tracker.kind = TrackerKind::Origin;
   constexpr int kUp = 1;  // scenes are Y-up
-  layer.poseSpace.features = {axisFeature(FeatureKind::Velocity, kUp),
-                              axisFeature(FeatureKind::Speed, kUp),
+  layer.poseSpace.features = {axisFeature(FeatureKind::Velocity, kUp), axisFeature(FeatureKind::Speed, kUp),
                               axisFeature(FeatureKind::Acceleration, kUp)};
   layer.poseSpace.difference = VelocityDifference::Central;
   layer.poseSpace.normalisation = Normalisation::Instances;
@@ -79,10 +80,8 @@ Layer makeStarterLayer(const std::string& name) {
   return layer;
 }
 
-Scene makeStarterScene(const std::string& cagePath, const std::string& scenePath,
-                       const StarterOptions& options) {
-  if (!(options.fps > 0) || !std::isfinite(options.fps))
-    throw InputError("fps must be a finite number > 0");
+Scene makeStarterScene(const std::string& cagePath, const std::string& scenePath, const StarterOptions& options) {
+  if (!(options.fps > 0) || !std::isfinite(options.fps)) throw InputError("fps must be a finite number > 0");
   if (options.frames && options.frames->first > options.frames->last)
     throw InputError("the frame range " + std::to_string(options.frames->first) + ":" +
                      std::to_string(options.frames->last) + " starts after it ends");

@@ -11,13 +11,13 @@
 namespace squashpose::scene {
 
 struct StarterOptions {
-  double fps = 24.0;             ///< frames per second; default 24
+  double fps = 24.0;  ///< frames per second; default 24
   /// The shot; default 1..48 (two seconds at 24 fps), or for a glTF cage with
   /// a clip every frame the clip spans: 1 .. 1 + round(duration × fps).
   std::optional<FrameRange> frames;
   std::string layerName = "squash-stretch";  ///< the one layer's name
-  std::string mesh;  ///< glTF only: the mesh ("" = the first skinned mesh)
-  std::string clip;  ///< glTF only: the clip ("" = the file's first clip, if it has any)
+  std::string mesh;                          ///< glTF only: the mesh ("" = the first skinned mesh)
+  std::string clip;                          ///< glTF only: the clip ("" = the file's first clip, if it has any)
 };
 
 /// A new layer: the one source of what a layer starts with, in `init`, the
@@ -37,7 +37,6 @@ Layer makeStarterLayer(const std::string& name);
 /// of the skin the clip moves by translation (a character's hips), or the
 /// skin's first joint. Throws InputError for a bad cage, mesh, clip, fps or
 /// frame range.
-Scene makeStarterScene(const std::string& cagePath, const std::string& scenePath,
-                       const StarterOptions& options = {});
+Scene makeStarterScene(const std::string& cagePath, const std::string& scenePath, const StarterOptions& options = {});
 
 }  // namespace squashpose::scene

@@ -32,9 +32,9 @@ using detail::Tables;
 
 Refiner::Refiner(const cage::Cage& cage, const RefinerOptions& options) : impl_(std::make_unique<Impl>()) {
   if (options.level >= 0 && options.level <= 6)  // out of range: build() says so
-    checkMemoryEstimate("refining " + std::to_string(cage.faceCount()) + " faces to level " +
-                            std::to_string(options.level),
-                        estimateRefinerBytes(cage, options));
+    checkMemoryEstimate(
+        "refining " + std::to_string(cage.faceCount()) + " faces to level " + std::to_string(options.level),
+        estimateRefinerBytes(cage, options));
   impl_->options = options;
   impl_->build(cage);
 }
@@ -61,9 +61,7 @@ std::size_t Refiner::tableBytes() const {
   return b;
 }
 
-std::size_t Refiner::frameBytes() const {
-  return impl_->tables.bytes() + impl_->points.size() * sizeof(double);
-}
+std::size_t Refiner::frameBytes() const { return impl_->tables.bytes() + impl_->points.size() * sizeof(double); }
 
 void Refiner::evaluate(const Eigen::Ref<const cage::Points3d>& cagePositions, Eigen::Ref<cage::Points3f> positions,
                        Eigen::Ref<cage::Points3f> normals) const {
@@ -149,8 +147,7 @@ void Refiner::evaluateLimitAt(const Eigen::Ref<const cage::Points3d>& cagePositi
     if (smp.face < 0 || smp.face >= nf)
       fail("sample " + std::to_string(i) + ": face " + std::to_string(smp.face) + " out of range (0.." +
            std::to_string(nf - 1) + ")");
-    if (!std::isfinite(smp.u) || !std::isfinite(smp.v))
-      fail("sample " + std::to_string(i) + ": (u,v) is not finite");
+    if (!std::isfinite(smp.u) || !std::isfinite(smp.v)) fail("sample " + std::to_string(i) + ": (u,v) is not finite");
     Osd::Bfr::Parameterization param(sdc, m.faceSize[smp.face]);
     const double uv[2] = {smp.u, smp.v};
     double st[2] = {smp.u, smp.v};

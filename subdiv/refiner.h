@@ -14,12 +14,12 @@
 namespace squashpose::subdiv {
 
 struct RefinerOptions {
-  int level = 2;            ///< uniform refinement level, 0..6; default 2
-  bool limit = false;       ///< true: limit-surface positions and limit normals at the
-                            ///< level-L vertices; false: the level-L vertices themselves
-                            ///< with normals averaged from the level-L faces. Default false.
-  bool triangulate = false; ///< output faces as triangles (each quad split on a fixed
-                            ///< diagonal) instead of the scheme's native faces. Default false.
+  int level = 2;              ///< uniform refinement level, 0..6; default 2
+  bool limit = false;         ///< true: limit-surface positions and limit normals at the
+                              ///< level-L vertices; false: the level-L vertices themselves
+                              ///< with normals averaged from the level-L faces. Default false.
+  bool triangulate = false;   ///< output faces as triangles (each quad split on a fixed
+                              ///< diagonal) instead of the scheme's native faces. Default false.
   int adaptiveIsolation = 6;  ///< isolation level of the limit patches (and of the
                               ///< Bfr approximation they are checked against), 0..10. Default 6.
   int threads = 2;            ///< threads evaluate() uses, counting the caller, 1..64.
@@ -38,7 +38,7 @@ struct SurfaceSample {
 /// Far::TopologyRefiner::RefineUniform will create, before it runs).
 struct RefinementCounts {
   std::uint64_t vertices = 0, edges = 0, faces = 0;  ///< at the last level
-  std::uint64_t allLevels = 0;  ///< vertices + edges + faces summed over levels 0..L
+  std::uint64_t allLevels = 0;                       ///< vertices + edges + faces summed over levels 0..L
 };
 RefinementCounts countRefinement(const cage::Cage& cage, int level);
 
@@ -82,8 +82,8 @@ class Refiner {
   /// Allocation-free and const. Concurrent calls on one Refiner are safe: they
   /// share the internal workspace and worker threads, so they run one after the
   /// other. The same inputs give the same bytes whatever `threads` is.
-  void evaluate(const Eigen::Ref<const cage::Points3d>& cagePositions,
-                Eigen::Ref<cage::Points3f> positions, Eigen::Ref<cage::Points3f> normals) const;
+  void evaluate(const Eigen::Ref<const cage::Points3d>& cagePositions, Eigen::Ref<cage::Points3f> positions,
+                Eigen::Ref<cage::Points3f> normals) const;
 
   /// Where each output vertex lies on the limit surface, as a sample in the
   /// parametrisation evaluateLimitAt() takes (face = -1 for a vertex that belongs
@@ -96,8 +96,7 @@ class Refiner {
   /// without limit surface (a hole). Double precision throughout; allocates, so
   /// it is meant for tools and tests, not the per-frame loop. Const and safe to
   /// call concurrently.
-  void evaluateLimitAt(const Eigen::Ref<const cage::Points3d>& cagePositions,
-                       std::span<const SurfaceSample> samples,
+  void evaluateLimitAt(const Eigen::Ref<const cage::Points3d>& cagePositions, std::span<const SurfaceSample> samples,
                        Eigen::Ref<cage::Points3d> positions, Eigen::Ref<cage::Points3d> normals) const;
 
   /// Bytes held by the precomputed tables (for reports and benchmarks), the

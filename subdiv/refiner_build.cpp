@@ -230,7 +230,7 @@ void Refiner::Impl::buildLimitPatches(const cage::Cage& cage) {
   adaptive = detail::makeTopologyRefiner(cage);
   Far::PatchTableFactory::Options po(static_cast<unsigned>(options.adaptiveIsolation));
   po.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
-  po.useInfSharpPatch = true;                  // as Bfr: sharp creases are regular boundaries
+  po.useInfSharpPatch = true;                   // as Bfr: sharp creases are regular boundaries
   po.generateLegacySharpCornerPatches = false;  // as Bfr: smooth corners stay smooth
   po.generateVaryingTables = false;
   po.SetPatchPrecision<double>();
@@ -316,8 +316,8 @@ void Refiner::Impl::collectOutputFaces(OutputBuild& b) {
       ca += c[j].a;
       cb += c[j].b;
     }
-    const auto* h = samePtex ? patchMap->FindPatch(c[0].ptex, ca / n / s, cb / n / s)
-                             : patchMap->FindPatch(c[0].ptex, 0.5, 0.5);
+    const auto* h =
+        samePtex ? patchMap->FindPatch(c[0].ptex, ca / n / s, cb / n / s) : patchMap->FindPatch(c[0].ptex, 0.5, 0.5);
     if (!h) continue;
     b.isOutputFace[f] = 1;
     if (b.nativeSize == 0) b.nativeSize = n;
@@ -415,8 +415,7 @@ bool Refiner::Impl::writeByGrid(OutputBuild& b, int v, const Far::PatchTable::Pa
   const int n = 1 << k;
   const double fi = ps * n, fj = pt * n;
   const int i = static_cast<int>(std::lround(fi)), j = static_cast<int>(std::lround(fj));
-  if (!(std::abs(fi - i) < 1e-9 && std::abs(fj - j) < 1e-9 && i >= 0 && j >= 0 && i <= n && j <= n))
-    return false;
+  if (!(std::abs(fi - i) < 1e-9 && std::abs(fj - j) < 1e-9 && i >= 0 && j >= 0 && i <= n && j <= n)) return false;
   const int bnd = param.GetBoundary();
   int& g = b.gridOfPatch[h.patchIndex];
   if (g < 0) {

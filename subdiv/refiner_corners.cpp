@@ -46,8 +46,8 @@ Loc baseCorner(int ptexBase, int j, int n, int regularSize, std::int32_t S) {
   return c;
 }
 
-FaceCorners baseFaceCorners(const Far::TopologyLevel& l0, const std::vector<int>& ptexBase,
-                            int regularSize, std::int32_t S) {
+FaceCorners baseFaceCorners(const Far::TopologyLevel& l0, const std::vector<int>& ptexBase, int regularSize,
+                            std::int32_t S) {
   FaceCorners fc;
   fc.offset.assign(1, 0);
   for (int f = 0; f < l0.GetNumFaces(); ++f) {
@@ -72,17 +72,21 @@ int subFaceOf(const ParentFace& p, Far::ConstIndexArray cv) {
 /// A child vertex of an irregular base face in sub-face `sub`, whose ptex face
 /// has the corner's vertex at (0,0), the next edge's midpoint at (S,0), the
 /// face centre at (S,S) and the previous edge's midpoint at (0,S).
-std::optional<Loc> subFaceCorner(const ParentFace& p, int ptex, int sub, Far::Index vertex,
-                                 std::int32_t S) {
+std::optional<Loc> subFaceCorner(const ParentFace& p, int ptex, int sub, Far::Index vertex, std::int32_t S) {
   const int n = p.size();
   const int prev = (sub + n - 1) % n;
   Loc c;
   c.ptex = ptex;
-  if (vertex == p.level.GetVertexChildVertex(p.vertices[sub])) c.a = 0, c.b = 0;
-  else if (vertex == p.level.GetEdgeChildVertex(p.edges[sub])) c.a = S, c.b = 0;
-  else if (vertex == p.faceChild) c.a = S, c.b = S;
-  else if (vertex == p.level.GetEdgeChildVertex(p.edges[prev])) c.a = 0, c.b = S;
-  else return std::nullopt;
+  if (vertex == p.level.GetVertexChildVertex(p.vertices[sub]))
+    c.a = 0, c.b = 0;
+  else if (vertex == p.level.GetEdgeChildVertex(p.edges[sub]))
+    c.a = S, c.b = 0;
+  else if (vertex == p.faceChild)
+    c.a = S, c.b = S;
+  else if (vertex == p.level.GetEdgeChildVertex(p.edges[prev]))
+    c.a = 0, c.b = S;
+  else
+    return std::nullopt;
   return c;
 }
 
@@ -117,18 +121,20 @@ std::optional<Loc> innerCorner(const ParentFace& p, int child, Far::Index vertex
 }
 
 /// The corners of level l+1's faces from those of level l's.
-FaceCorners childFaceCorners(const Far::TopologyLevel& pl, const Far::TopologyLevel& cl,
-                             const FaceCorners& parent, bool baseLevel,
-                             const std::vector<int>& ptexBase, cage::Scheme scheme, int regularSize,
+FaceCorners childFaceCorners(const Far::TopologyLevel& pl, const Far::TopologyLevel& cl, const FaceCorners& parent,
+                             bool baseLevel, const std::vector<int>& ptexBase, cage::Scheme scheme, int regularSize,
                              std::int32_t S, ThreadPool& pool) {
   FaceCorners next;
   next.corners.resize(static_cast<std::size_t>(cl.GetNumFaceVertices()));
   next.offset.assign(cl.GetNumFaces() + 1, 0);
-  for (int f = 0; f < cl.GetNumFaces(); ++f)
-    next.offset[f + 1] = next.offset[f] + cl.GetFaceVertices(f).size();
+  for (int f = 0; f < cl.GetNumFaces(); ++f) next.offset[f + 1] = next.offset[f] + cl.GetFaceVertices(f).size();
   // The corners of parent face pf's children (and only theirs).
   auto cornersOfChildren = [&](int pf) {
-    const ParentFace p{pl, pf, pl.GetFaceVertices(pf), pl.GetFaceEdges(pf), parent.of(pf),
+    const ParentFace p{pl,
+                       pf,
+                       pl.GetFaceVertices(pf),
+                       pl.GetFaceEdges(pf),
+                       parent.of(pf),
                        scheme == cage::Scheme::Loop ? Far::INDEX_INVALID : pl.GetFaceChildVertex(pf)};
     const bool root = baseLevel && p.size() != regularSize;  // children are the sub-faces
     auto kids = pl.GetFaceChildFaces(pf);
@@ -168,14 +174,14 @@ FaceCorners childFaceCorners(const Far::TopologyLevel& pl, const Far::TopologyLe
 
 }  // namespace
 
-FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vector<int>& ptexBase,
-                             cage::Scheme scheme, int level, ThreadPool& pool) {
+FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vector<int>& ptexBase, cage::Scheme scheme,
+                             int level, ThreadPool& pool) {
   const int regularSize = scheme == cage::Scheme::Loop ? 3 : 4;
   const std::int32_t S = 1 << level;
   FaceCorners corners = baseFaceCorners(uniform.GetLevel(0), ptexBase, regularSize, S);
   for (int l = 0; l < level; ++l)
-    corners = childFaceCorners(uniform.GetLevel(l), uniform.GetLevel(l + 1), corners, l == 0,
-                               ptexBase, scheme, regularSize, S, pool);
+    corners = childFaceCorners(uniform.GetLevel(l), uniform.GetLevel(l + 1), corners, l == 0, ptexBase, scheme,
+                               regularSize, S, pool);
   return corners;
 }
 

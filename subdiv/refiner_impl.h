@@ -42,8 +42,8 @@ struct FaceCorners {
 /// Throws InputError on topology it cannot follow, naming the first face
 /// that fails. Runs on `pool`'s threads; the result does not depend on
 /// their number. In refiner_corners.cpp.
-FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vector<int>& ptexBase,
-                             cage::Scheme scheme, int level, ThreadPool& pool);
+FaceCorners levelFaceCorners(const Far::TopologyRefiner& uniform, const std::vector<int>& ptexBase, cage::Scheme scheme,
+                             int level, ThreadPool& pool);
 
 struct OutputBuild;  // the build's intermediate state (refiner_build.cpp)
 
@@ -62,11 +62,11 @@ struct Refiner::Impl {
   std::unique_ptr<detail::Far::TopologyRefiner> adaptive;
   std::unique_ptr<detail::Far::PatchTable> patches;
   std::unique_ptr<detail::Far::PatchMap> patchMap;
-  std::vector<int> ptexBase;          ///< per base face, first ptex face
-  std::vector<int> ptexFace;          ///< per ptex face, base face
-  std::vector<int> ptexSub;           ///< per ptex face, sub-face within the base face
-  std::vector<int> faceSize;          ///< per base face
-  std::vector<detail::Loc> vertexLoc; ///< per output vertex (ptex -1: in no output face)
+  std::vector<int> ptexBase;           ///< per base face, first ptex face
+  std::vector<int> ptexFace;           ///< per ptex face, base face
+  std::vector<int> ptexSub;            ///< per ptex face, sub-face within the base face
+  std::vector<int> faceSize;           ///< per base face
+  std::vector<detail::Loc> vertexLoc;  ///< per output vertex (ptex -1: in no output face)
 
   detail::Tables tables;
   mutable std::vector<double> points;

@@ -22,15 +22,15 @@ namespace {
 
 constexpr std::uint64_t kBytesPerTopologyElement = 72;  // a level's vertices, edges, faces
 // Refined output: every level's full topology (incident faces for the normals).
-constexpr std::uint64_t kBytesPerOutputVertex = 200;    // tables, stencil rows, positions, normals
-constexpr std::uint64_t kBytesPerCageFace = 512;        // a regular limit patch
+constexpr std::uint64_t kBytesPerOutputVertex = 200;  // tables, stencil rows, positions, normals
+constexpr std::uint64_t kBytesPerCageFace = 512;      // a regular limit patch
 // Limit output: the levels above the last in full, the last one's face
 // vertices, the corners' locations, grids and outputs per vertex of the last.
 constexpr std::uint64_t kBytesPerLimitOutputVertex = 128;
 constexpr std::uint64_t kBytesPerLimitOutputFace = 16;  // its corners (a triangle cage has twice the faces)
 constexpr std::uint64_t kBytesPerLimitCageFace = 720;   // its patch, grid and build-time lists
 constexpr std::uint64_t kBytesPerIrregularPointPerIsolation = 12288;  // patches isolating it
-constexpr std::uint64_t kBaseBytes = std::uint64_t{8} << 20;  // program, libraries
+constexpr std::uint64_t kBaseBytes = std::uint64_t{8} << 20;          // program, libraries
 
 // The edges OpenSubdiv makes of the faces' sides: a vertex pair that one side
 // uses, or two sides in opposite directions, is one edge; OpenSubdiv may split
@@ -78,7 +78,8 @@ std::uint64_t irregularPoints(const cage::Cage& cage) {
     if (v >= 0 && v < cage.vertexCount()) ++valence[static_cast<std::size_t>(v)];
   const bool loop = cage.scheme == cage::Scheme::Loop;
   const int regular = loop ? 6 : 4;
-  auto points = static_cast<std::uint64_t>(std::count_if(valence.begin(), valence.end(), [&](int n) { return n != regular; }));
+  auto points =
+      static_cast<std::uint64_t>(std::count_if(valence.begin(), valence.end(), [&](int n) { return n != regular; }));
   if (!loop)
     points += static_cast<std::uint64_t>(
         std::count_if(cage.faceVertexCounts.begin(), cage.faceVertexCounts.end(), [](int n) { return n != 4; }));
@@ -108,7 +109,8 @@ RefinementCounts countRefinement(const cage::Cage& cage, int level) {
       next.faces = corners;
       corners = saturatingMulAdd(4, next.faces);
     }
-    next.allLevels = saturatingMulAdd(1, c.allLevels, saturatingMulAdd(1, next.vertices, saturatingMulAdd(1, next.edges, next.faces)));
+    next.allLevels = saturatingMulAdd(1, c.allLevels,
+                                      saturatingMulAdd(1, next.vertices, saturatingMulAdd(1, next.edges, next.faces)));
     c = next;
   }
   return c;

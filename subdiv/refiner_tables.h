@@ -33,7 +33,8 @@ constexpr int kMaxGridDepth = 6;  // 2^6+1 vertices per side; matches the level 
 struct Basis1D {
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> value;  ///< (2^k+1) rows, B(i/2^k)
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> deriv;  ///< (2^k+1) rows, B'(i/2^k)
-  std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> refine; ///< (2^k+3) rows: 1D subdivision, positions -1..2^k+1
+  std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1>
+      refine;  ///< (2^k+3) rows: 1D subdivision, positions -1..2^k+1
   /// The limit grid's v weights spread over its (2^k+1)^2 points, so that its
   /// second pass is one loop over all of them rather than 2^k+1 short ones:
   /// 8 planes of (2^k+1)^2, plane r < 4 the value weight of control row r at
@@ -44,13 +45,13 @@ struct Basis1D {
 };
 
 struct GridPatch {
-  std::int32_t cv[16];      ///< control point indices, row-major, row = v
-  std::int32_t owned;       ///< offset of its (2^k+1)^2 points in Tables::gridOwned (gridOwnedWide if wide)
-  std::int32_t bases;       ///< offset of its bases in Tables::gridBases
-  std::uint8_t k;           ///< L - patch depth
-  std::uint8_t ufold;       ///< phantom folds along u
-  std::uint8_t vfold;       ///< phantom folds along v
-  std::uint8_t wide;        ///< 1: its output indices did not fit 16 bits, they are in gridOwnedWide
+  std::int32_t cv[16];  ///< control point indices, row-major, row = v
+  std::int32_t owned;   ///< offset of its (2^k+1)^2 points in Tables::gridOwned (gridOwnedWide if wide)
+  std::int32_t bases;   ///< offset of its bases in Tables::gridBases
+  std::uint8_t k;       ///< L - patch depth
+  std::uint8_t ufold;   ///< phantom folds along u
+  std::uint8_t vfold;   ///< phantom folds along v
+  std::uint8_t wide;    ///< 1: its output indices did not fit 16 bits, they are in gridOwnedWide
 };
 
 /// A grid point's output vertex in 16 bits: the output indices of one grid
@@ -82,14 +83,14 @@ struct Tables {
   // 2. grid patches
   Basis1D basis;
   std::vector<GridPatch> grids;
-  std::vector<std::uint16_t> gridOwned;  ///< per grid point: kNotOwned, or base << 8 | offset
-  std::vector<std::int32_t> gridBases;   ///< each grid's bases, sorted
+  std::vector<std::uint16_t> gridOwned;     ///< per grid point: kNotOwned, or base << 8 | offset
+  std::vector<std::int32_t> gridBases;      ///< each grid's bases, sorted
   std::vector<std::int32_t> gridOwnedWide;  ///< per point of a wide grid: its output index, -1 if not owned
 
   // 3a. generic limit points
-  std::vector<int> genOut;      ///< output index per point
-  std::vector<int> genOffsets;  ///< points + 1
-  std::vector<int> genIndices;  ///< control point indices
+  std::vector<int> genOut;         ///< output index per point
+  std::vector<int> genOffsets;     ///< points + 1
+  std::vector<int> genIndices;     ///< control point indices
   std::vector<double> genWeights;  ///< 3 per index: P, dP/du, dP/dv
 
   // 3b. refined stencil rows, in OpenSubdiv's order (a row may read rows above it).
@@ -100,11 +101,11 @@ struct Tables {
   std::vector<double> rowWeights;
 
   // 4. normals from incident faces
-  int facesPerNormal = 4;        ///< vertices per incident face (4 quads, 3 triangles)
-  std::vector<int> nrmOut;       ///< output vertex
-  std::vector<int> nrmOffsets;   ///< entries + 1, in faces
-  std::vector<int> nrmFaces;     ///< facesPerNormal vertex indices per face
-  std::vector<int> zeroNormal;   ///< vertices in no output face
+  int facesPerNormal = 4;       ///< vertices per incident face (4 quads, 3 triangles)
+  std::vector<int> nrmOut;      ///< output vertex
+  std::vector<int> nrmOffsets;  ///< entries + 1, in faces
+  std::vector<int> nrmFaces;    ///< facesPerNormal vertex indices per face
+  std::vector<int> zeroNormal;  ///< vertices in no output face
 
   // Work split, one range per thread (chosen once; output does not depend on it).
   std::vector<Range> gridSplit, genSplit, nrmSplit;

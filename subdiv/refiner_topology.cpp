@@ -37,9 +37,12 @@ void installCallbacksOnce() {
 
 Osd::Sdc::SchemeType sdcScheme(cage::Scheme scheme) {
   switch (scheme) {
-    case cage::Scheme::Loop: return Osd::Sdc::SCHEME_LOOP;
-    case cage::Scheme::Bilinear: return Osd::Sdc::SCHEME_BILINEAR;
-    case cage::Scheme::CatmullClark: break;
+    case cage::Scheme::Loop:
+      return Osd::Sdc::SCHEME_LOOP;
+    case cage::Scheme::Bilinear:
+      return Osd::Sdc::SCHEME_BILINEAR;
+    case cage::Scheme::CatmullClark:
+      break;
   }
   return Osd::Sdc::SCHEME_CATMARK;
 }
@@ -47,8 +50,12 @@ Osd::Sdc::SchemeType sdcScheme(cage::Scheme scheme) {
 Osd::Sdc::Options sdcOptions(const cage::Cage& cage) {
   Osd::Sdc::Options o;
   switch (cage.boundaryOrDefault()) {
-    case cage::BoundaryInterpolation::None: o.SetVtxBoundaryInterpolation(Osd::Sdc::Options::VTX_BOUNDARY_NONE); break;
-    case cage::BoundaryInterpolation::EdgeOnly: o.SetVtxBoundaryInterpolation(Osd::Sdc::Options::VTX_BOUNDARY_EDGE_ONLY); break;
+    case cage::BoundaryInterpolation::None:
+      o.SetVtxBoundaryInterpolation(Osd::Sdc::Options::VTX_BOUNDARY_NONE);
+      break;
+    case cage::BoundaryInterpolation::EdgeOnly:
+      o.SetVtxBoundaryInterpolation(Osd::Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+      break;
     case cage::BoundaryInterpolation::EdgeAndCorner:
       o.SetVtxBoundaryInterpolation(Osd::Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
       break;
@@ -76,15 +83,15 @@ std::unique_ptr<TopologyRefiner> makeTopologyRefiner(const cage::Cage& cage) {
     const int n = cage.faceVertexCounts[f];
     if (n < 3) fail("face " + std::to_string(f) + " has " + std::to_string(n) + " vertices (need 3 or more)");
     if (cage.scheme == cage::Scheme::Loop && n != 3)
-      fail("Loop subdivision needs triangles; face " + std::to_string(f) + " has " + std::to_string(n) +
-           " vertices");
+      fail("Loop subdivision needs triangles; face " + std::to_string(f) + " has " + std::to_string(n) + " vertices");
     total += static_cast<std::size_t>(n);
   }
   if (total != cage.faceVertexIndices.size())
     fail("face vertex counts sum to " + std::to_string(total) + " but " +
          std::to_string(cage.faceVertexIndices.size()) + " indices are given");
   for (int idx : cage.faceVertexIndices)
-    if (idx < 0 || idx >= nv) fail("face vertex index " + std::to_string(idx) + " out of range (0.." + std::to_string(nv - 1) + ")");
+    if (idx < 0 || idx >= nv)
+      fail("face vertex index " + std::to_string(idx) + " out of range (0.." + std::to_string(nv - 1) + ")");
 
   std::vector<int> creasePairs;
   std::vector<float> creaseWeights;
@@ -127,7 +134,8 @@ std::unique_ptr<TopologyRefiner> makeTopologyRefiner(const cage::Cage& cage) {
   t_osdMessage.clear();
   TopologyRefinerFactory<TopologyDescriptor>::Options options(sdcScheme(cage.scheme), sdcOptions(cage));
   std::unique_ptr<TopologyRefiner> refiner(TopologyRefinerFactory<TopologyDescriptor>::Create(desc, options));
-  if (!refiner) fail("OpenSubdiv refused the cage: " + (t_osdMessage.empty() ? std::string("no reason given") : t_osdMessage));
+  if (!refiner)
+    fail("OpenSubdiv refused the cage: " + (t_osdMessage.empty() ? std::string("no reason given") : t_osdMessage));
   t_osdMessage.clear();
 
   // OpenSubdiv only warns about a crease on a vertex pair that is not an edge

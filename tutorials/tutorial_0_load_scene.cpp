@@ -19,8 +19,8 @@ int main(int argc, char** argv) {
   try {
     const squashpose::scene::Scene scene = squashpose::scene::loadScene(argv[1]);
     std::cout << "cage: " << scene.cagePath << ", " << scene.cage.vertexCount() << " vertices\n";
-    std::cout << "frames " << scene.animation.range.first << ".." << scene.animation.range.last
-              << " at " << scene.animation.fps << " fps\n";
+    std::cout << "frames " << scene.animation.range.first << ".." << scene.animation.range.last << " at "
+              << scene.animation.fps << " fps\n";
     for (const squashpose::scene::Layer& layer : scene.layers)
       std::cout << "layer " << layer.name << ": " << layer.instances.size() << " pose instances\n";
   } catch (const squashpose::InputError& e) {

@@ -26,9 +26,8 @@ int main(int argc, char** argv) {
     const sp::deformer::Rig rig = sp::deformer::Rig::compile(scene, options);
     for (int layer = 0; layer < rig.layerCount(); ++layer) {
       const sp::deformer::LayerDiagnostics& d = rig.diagnostics(layer);
-      std::cout << "layer " << layer << ": " << rig.instanceCount(layer) << " instances, sigma "
-                << d.sigma << " (suggested " << d.suggestedSigma << "), condition "
-                << d.conditionEstimate << "\n";
+      std::cout << "layer " << layer << ": " << rig.instanceCount(layer) << " instances, sigma " << d.sigma
+                << " (suggested " << d.suggestedSigma << "), condition " << d.conditionEstimate << "\n";
       for (const std::string& warning : d.warnings) std::cout << "  warning: " << warning << "\n";
     }
   } catch (const sp::InputError& e) {

@@ -39,8 +39,8 @@ int main(int argc, char** argv) {
     auto workspace = rig.makeWorkspace();
     sp::cage::Points3d cage(rig.cageVertexCount(), 3);
     rig.evaluateCage(frame, *workspace, cage);
-    std::cout << "deformed cage: lowest point " << cage.col(1).minCoeff() << ", highest "
-              << cage.col(1).maxCoeff() << "\n";
+    std::cout << "deformed cage: lowest point " << cage.col(1).minCoeff() << ", highest " << cage.col(1).maxCoeff()
+              << "\n";
   } catch (const sp::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -29,8 +29,7 @@ int main(int argc, char** argv) {
     sp::cage::Points3f positions(count, 3), normals(count, 3);
     auto workspace = rig.makeWorkspace();
     rig.evaluate(std::stoi(argv[2]), *workspace, positions, normals);
-    std::cout << count << " surface points; first at " << positions.row(0) << ", normal "
-              << normals.row(0) << "\n";
+    std::cout << count << " surface points; first at " << positions.row(0) << ", normal " << normals.row(0) << "\n";
   } catch (const sp::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

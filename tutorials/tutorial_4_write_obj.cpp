@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
     rig.evaluate(std::stoi(argv[2]), *workspace, positions, normals);
 
     std::string text;
-    sp::bake::objFrameText(positions, normals, refiner.outputVerticesPerFace(),
-                           refiner.outputFaceIndices(), "written by tutorial_4_write_obj", text);
+    sp::bake::objFrameText(positions, normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(),
+                           "written by tutorial_4_write_obj", text);
     sp::writeFileAtomically(argv[3], text);
     std::cout << "wrote " << argv[3] << " (" << text.size() << " bytes)\n";
   } catch (const sp::InputError& e) {

@@ -25,9 +25,9 @@ TEST(BallRegression, FramesOneToTwentyFourMatchTheGolden) {
   reg::ShotCheck check;
   check.input = scenePath;
   check.frames = squashpose::scene::FrameRange{1, 24};
-  check.samples = "grid:3";          // as written; vertices:L, random:K:SEED or a file work too
+  check.samples = "grid:3";  // as written; vertices:L, random:K:SEED or a file work too
   check.golden = goldenPath;
-  check.tolerance.position = 1e-6;   // of each frame's bounding box: above float rounding
+  check.tolerance.position = 1e-6;  // of each frame's bounding box: above float rounding
   const reg::Comparison result = reg::checkAgainstGolden(check);
   EXPECT_TRUE(result.passed()) << reg::comparisonSummary(result);
 }

@@ -39,7 +39,8 @@ TEST(Bake, WritesEveryFormatWithTheDocumentedNames) {
   EXPECT_EQ(result.frames, 12);
   EXPECT_EQ(result.files.size(), 12u + 1u + 2u + 1u);
   std::vector<std::string> expected;
-  for (int f = 1; f <= 12; ++f) expected.push_back("cube_" + std::string(f < 10 ? "000" : "00") + std::to_string(f) + ".obj");
+  for (int f = 1; f <= 12; ++f)
+    expected.push_back("cube_" + std::string(f < 10 ? "000" : "00") + std::to_string(f) + ".obj");
   expected.push_back("cube.glb");
   expected.push_back("cube.png");
   expected.push_back("cube.squash-stretch.csv");

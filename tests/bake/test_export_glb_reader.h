@@ -19,8 +19,7 @@ inline std::vector<float> accessorFloats(const tinygltf::Model& m, int index) {
   const int components = tinygltf::GetNumComponentsInType(a.type);
   if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) throw std::runtime_error("not float");
   std::vector<float> out(a.count * components);
-  std::memcpy(out.data(), m.buffers.at(v.buffer).data.data() + v.byteOffset + a.byteOffset,
-              out.size() * sizeof(float));
+  std::memcpy(out.data(), m.buffers.at(v.buffer).data.data() + v.byteOffset + a.byteOffset, out.size() * sizeof(float));
   return out;
 }
 
@@ -33,8 +32,7 @@ inline LoadedGlb loadGlb(const std::string& bytes) {
   LoadedGlb g;
   tinygltf::TinyGLTF loader;
   std::string err, warn;
-  if (!loader.LoadBinaryFromMemory(&g.model, &err, &warn,
-                                   reinterpret_cast<const unsigned char*>(bytes.data()),
+  if (!loader.LoadBinaryFromMemory(&g.model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                    static_cast<unsigned int>(bytes.size())))
     throw std::runtime_error("tinygltf: " + err);
   const tinygltf::Animation& a = g.model.animations.at(0);
@@ -61,7 +59,8 @@ inline std::vector<Eigen::Vector3d> evaluateGlb(const LoadedGlb& g, int k) {
       for (std::size_t i = 0; i < targetCount; ++i) weights[i] = out[k * targetCount + i];
   }
   std::vector<Eigen::Vector3d> local(base.size() / 3);
-  for (std::size_t v = 0; v < local.size(); ++v) local[v] = Eigen::Vector3d(base[3 * v], base[3 * v + 1], base[3 * v + 2]);
+  for (std::size_t v = 0; v < local.size(); ++v)
+    local[v] = Eigen::Vector3d(base[3 * v], base[3 * v + 1], base[3 * v + 2]);
   for (std::size_t i = 0; i < targetCount; ++i) {
     if (weights[i] == 0.0) continue;
     const std::vector<float> d = accessorFloats(m, p.targets[i].at("POSITION"));

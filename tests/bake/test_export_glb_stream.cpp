@@ -26,12 +26,11 @@ namespace {
 
 std::string streamed(detail::GlbBinary& binary) {
   std::string bytes;
-  const detail::GlbOutput out{
-      [&](std::string_view piece) { bytes += piece; },
-      [&](std::uint64_t at, std::string_view piece) {
-        ASSERT_LE(at + piece.size(), bytes.size()) << "overwrite past the bytes appended";
-        bytes.replace(at, piece.size(), piece);
-      }};
+  const detail::GlbOutput out{[&](std::string_view piece) { bytes += piece; },
+                              [&](std::uint64_t at, std::string_view piece) {
+                                ASSERT_LE(at + piece.size(), bytes.size()) << "overwrite past the bytes appended";
+                                bytes.replace(at, piece.size(), piece);
+                              }};
   detail::writeGlb(binary, out);
   return bytes;
 }
@@ -57,8 +56,8 @@ TEST(GlbStream, WritesWhatTinygltfWritesForTheSameBuffer) {
   rows << 0.1f, -2.5f, 3.0f, 1e-7f, 4.0f, -0.0f, 7.0f, 8.0f, 9.0f, -1.0f, 0.5f, 0.25f, 3e8f, -3e-8f, 1.0f;
   binary.addVec3(rows, TINYGLTF_TARGET_ARRAY_BUFFER, true);
   const std::vector<std::uint32_t> indices = {0, 1, 2, 2, 3, 4, 0, 4, 1};
-  binary.addAccessor(indices.data(), indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
-                     TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  binary.addAccessor(indices.data(), indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 1,
+                     TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   // Two views made at write time by one producer, in two sends.
   const float later[4] = {1.5f, -2.0f, 0.0f, 8.0f};
   binary.addLaterAccessor(1, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0, {1.5}, {1.5});

@@ -34,8 +34,7 @@ Image decode(const std::string& png) {
   Image image;
   int channels = 0;
   unsigned char* data = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(png.data()),
-                                              static_cast<int>(png.size()), &image.width, &image.height,
-                                              &channels, 3);
+                                              static_cast<int>(png.size()), &image.width, &image.height, &channels, 3);
   if (data) {
     image.rgb.assign(data, data + std::size_t(image.width) * image.height * 3);
     stbi_image_free(data);

@@ -104,8 +104,7 @@ inline scene::Scene makeExportScene(int frames = 48, bool latticeLayer = false) 
   }
 
   // A short shot keeps only the instances inside it.
-  for (Layer& l : s.layers)
-    std::erase_if(l.instances, [&](const PoseInstance& i) { return i.frame > frames; });
+  for (Layer& l : s.layers) std::erase_if(l.instances, [&](const PoseInstance& i) { return i.frame > frames; });
 
   s.output.level = 2;
   s.output.limit = true;

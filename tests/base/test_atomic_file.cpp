@@ -166,7 +166,10 @@ TEST(AtomicFile, AFifoWithoutCommitGetsNothing) {
   const fs::path dir = freshDir("fifo-abandon");
   const fs::path fifo = dir / "out.pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  { sp::AtomicFile file(fifo.string()); file.write("half"); }
+  {
+    sp::AtomicFile file(fifo.string());
+    file.write("half");
+  }
   // Nothing was opened on the FIFO: a reader that opens it now would block,
   // so open it without waiting and find no writer.
   const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);

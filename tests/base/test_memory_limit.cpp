@@ -23,8 +23,8 @@ TEST(MemoryLimit, ParsesSizesAsWritten) {
   // The number takes the one grammar of number_text.h, exponent and sign too.
   EXPECT_EQ(parseByteSize("1e3"), 1000u);
   EXPECT_EQ(parseByteSize("+2.5e-1K"), 250u);
-  for (const char* bad : {"", "0", "G", "-1G", "lots", "8 G B", "8g", "0.0000001", "99999999999T", "nan", "infG",
-                          "0x10M", "1e400"})
+  for (const char* bad :
+       {"", "0", "G", "-1G", "lots", "8 G B", "8g", "0.0000001", "99999999999T", "nan", "infG", "0x10M", "1e400"})
     EXPECT_FALSE(parseByteSize(bad)) << bad;
 }
 
@@ -36,7 +36,8 @@ TEST(MemoryLimit, RefusesAnEstimateOverTheLimitNamingBoth) {
     checkMemoryEstimate("refining 6 faces to level 6", 9100000000);
     FAIL();
   } catch (const MemoryLimitError& e) {
-    EXPECT_STREQ(e.what(), "refining 6 faces to level 6 needs an estimated 9.10 GB of memory, over the limit of 1.00 MB");
+    EXPECT_STREQ(e.what(),
+                 "refining 6 faces to level 6 needs an estimated 9.10 GB of memory, over the limit of 1.00 MB");
   }
   setMemoryLimit(0);  // back to the machine's memory
   EXPECT_GT(memoryLimit(), 1000000u);

@@ -117,9 +117,10 @@ using squashpose::parseFloat;
 using squashpose::parseInteger;
 
 TEST(NumberRead, DecimalFormsReadAsStrtodReadsThem) {
-  for (const char* text : {"0", "1", "+1", "-1", "1.", ".5", "-.5", "+.5e1", "1e5", "1E+5", "1e-5", "007",
-                           "2.2250738585072014e-308", "4.9406564584124654e-324", "2.4703282292062328e-324",
-                           "1.7976931348623157e308", "0.1000000000000000055511151231257827", "123456789012345678901234"}) {
+  for (const char* text :
+       {"0", "1", "+1", "-1", "1.", ".5", "-.5", "+.5e1", "1e5", "1E+5", "1e-5", "007", "2.2250738585072014e-308",
+        "4.9406564584124654e-324", "2.4703282292062328e-324", "1.7976931348623157e308",
+        "0.1000000000000000055511151231257827", "123456789012345678901234"}) {
     const auto value = parseDouble(text);
     ASSERT_TRUE(value) << text;
     EXPECT_EQ(*value, std::strtod(text, nullptr)) << text;
@@ -160,7 +161,8 @@ TEST(NumberRead, SubnormalsAreValuesAndUnderflowAndOverflowAreRefused) {
   EXPECT_EQ(parseDouble("1e-310"), std::strtod("1e-310", nullptr));
   EXPECT_EQ(parseFloat("1.4e-45"), FLT_TRUE_MIN);
   EXPECT_EQ(parseFloat("1e-40"), std::strtof("1e-40", nullptr));
-  for (const char* text : {"1e309", "-1e309", "1e-400", "2e-324", "1e99999999999"}) EXPECT_FALSE(parseDouble(text)) << text;
+  for (const char* text : {"1e309", "-1e309", "1e-400", "2e-324", "1e99999999999"})
+    EXPECT_FALSE(parseDouble(text)) << text;
   for (const char* text : {"3.5e38", "1e-46", "1e39"}) EXPECT_FALSE(parseFloat(text)) << text;
   EXPECT_EQ(squashpose::expectedNumber("a number", "1e309"), "expected a number, got '1e309' (out of range)");
   EXPECT_EQ(squashpose::expectedNumber("a number", "1x"), "expected a number, got '1x'");
@@ -182,9 +184,9 @@ TEST(NumberRead, SignsZeroAndNonFinite) {
 }
 
 TEST(NumberRead, WhatTheGrammarRefuses) {
-  for (const char* text : {"", "+", "-", ".", "e5", "1e", "1e+", "1.5.", "--1", "+-1", "-+1", "++1", " 1", "1 ",
-                           "1,5", "0x10", "0x1p3", "0X1P-2", "nan(1)", "nanx", "infinit", "in", "1_000", "١",
-                           "1e5x", "1\n", "\t1", "1d", "1f"}) {
+  for (const char* text : {"",        "+",   "-",     ".",  "e5",   "1e",   "1e+",   "1.5.",   "--1",    "+-1",
+                           "-+1",     "++1", " 1",    "1 ", "1,5",  "0x10", "0x1p3", "0X1P-2", "nan(1)", "nanx",
+                           "infinit", "in",  "1_000", "١",  "1e5x", "1\n",  "\t1",   "1d",     "1f"}) {
     EXPECT_FALSE(parseDouble(text)) << "'" << text << "'";
     EXPECT_FALSE(parseFloat(text)) << "'" << text << "'";
     EXPECT_FALSE(parseInteger(text)) << "'" << text << "'";

@@ -36,9 +36,9 @@ GltfBuilder tetra(bool split = false) {
   }
   const int position = b.floats(p, "VEC3");
   const int indices = b.ushorts(t, "SCALAR");
-  b.doc["meshes"] = Json::array({{{"name", "tetra"},
-                                  {"primitives", Json::array({{{"attributes", {{"POSITION", position}}},
-                                                               {"indices", indices}}})}}});
+  b.doc["meshes"] =
+      Json::array({{{"name", "tetra"},
+                    {"primitives", Json::array({{{"attributes", {{"POSITION", position}}}, {"indices", indices}}})}}});
   b.doc["nodes"] = Json::array({{{"mesh", 0}}});
   return b;
 }
@@ -65,7 +65,8 @@ TEST(GltfReader, FoxWeldsIntoAManifoldCageWithItsSkinAndClips) {
   EXPECT_EQ(fox.cage.faceCount(), 576);
   EXPECT_EQ(report.nonManifold, 0u);
   bool said = false;
-  for (const std::string& w : report.warnings) said |= w.find("welded 1438 of 1728 vertices into 290") != std::string::npos;
+  for (const std::string& w : report.warnings)
+    said |= w.find("welded 1438 of 1728 vertices into 290") != std::string::npos;
   EXPECT_TRUE(said);
   ASSERT_TRUE(fox.skinned);
   EXPECT_EQ(fox.jointNodes.size(), 24u);
@@ -155,8 +156,9 @@ TEST(GltfReader, BadInputsNameTheFileAndTheJsonPath) {
   std::vector<float> p = tetraCorners();
   p[4] = std::numeric_limits<float>::quiet_NaN();
   nan.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = nan.floats(p, "VEC3");
-  EXPECT_NE(errorOf(nan.gltfText()).find("t.gltf: meshes[0].primitives[0].attributes.POSITION (accessors[2]): element 1 "
-                                        "is not a finite number"),
+  EXPECT_NE(errorOf(nan.gltfText())
+                .find("t.gltf: meshes[0].primitives[0].attributes.POSITION (accessors[2]): element 1 "
+                      "is not a finite number"),
             std::string::npos);
 
   GltfBuilder range = tetra();
@@ -166,14 +168,16 @@ TEST(GltfReader, BadInputsNameTheFileAndTheJsonPath) {
 
   GltfBuilder view = tetra();
   view.doc["bufferViews"][0]["byteLength"] = 200;  // past the buffer's end
-  EXPECT_NE(errorOf(view.gltfText()).find("t.gltf: meshes[0].primitives[0].attributes.POSITION (accessors[0]): "
-                                          "bufferViews[0] ends at byte 200"),
+  EXPECT_NE(errorOf(view.gltfText())
+                .find("t.gltf: meshes[0].primitives[0].attributes.POSITION (accessors[0]): "
+                      "bufferViews[0] ends at byte 200"),
             std::string::npos);
 
   GltfBuilder element = tetra();
   element.doc["accessors"][0]["count"] = 40;  // more elements than the view holds
-  EXPECT_NE(errorOf(element.gltfText()).find("meshes[0].primitives[0].attributes.POSITION (accessors[0]): reads 480 bytes"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(element.gltfText()).find("meshes[0].primitives[0].attributes.POSITION (accessors[0]): reads 480 bytes"),
+      std::string::npos);
 }
 
 TEST(GltfReader, ATruncatedGlbAndAMissingExternalBufferAreNamed) {
@@ -208,8 +212,9 @@ TEST(GltfReader, UnknownClipNamesTheClipsThereAre) {
     findGltfClip(fox, "Trot");
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), kSamples + "Fox/Fox.gltf: animations: no clip named 'Trot' (the file has: 'Survey', "
-                                                "'Walk', 'Run')");
+    EXPECT_EQ(std::string(e.what()), kSamples +
+                                         "Fox/Fox.gltf: animations: no clip named 'Trot' (the file has: 'Survey', "
+                                         "'Walk', 'Run')");
   }
 }
 

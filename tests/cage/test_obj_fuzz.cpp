@@ -51,9 +51,15 @@ TEST(ObjFuzz, SingleByteMutations) {
     for (int e = 0; e < edits; ++e) {
       const std::size_t at = random() % text.size();
       switch (random() % 3) {
-        case 0: text[at] = alphabet[random() % alphabet.size()]; break;
-        case 1: text.erase(at, 1 + random() % 8); break;
-        default: text.insert(at, 1, alphabet[random() % alphabet.size()]); break;
+        case 0:
+          text[at] = alphabet[random() % alphabet.size()];
+          break;
+        case 1:
+          text.erase(at, 1 + random() % 8);
+          break;
+        default:
+          text.insert(at, 1, alphabet[random() % alphabet.size()]);
+          break;
       }
       if (text.empty()) text.push_back('v');
     }
@@ -72,9 +78,10 @@ TEST(ObjFuzz, RandomBytes) {
 
 TEST(ObjFuzz, RandomTokens) {
   std::mt19937 random(13);
-  const char* tokens[] = {"v",  "f",     "t",  "crease", "corner", "hole", "interpolateboundary", "2/1/0",
-                          "1/1/0", "1/0/0", "0",  "1",      "2",      "3",    "-1",  "-7",  "1e309", "nan",
-                          "1/2/3", "1//2",  "//", "/",      "4294967297", "-2147483649", "\n", "\n", "\n"};
+  const char* tokens[] = {"v",     "f",          "t",           "crease", "corner", "hole", "interpolateboundary",
+                          "2/1/0", "1/1/0",      "1/0/0",       "0",      "1",      "2",    "3",
+                          "-1",    "-7",         "1e309",       "nan",    "1/2/3",  "1//2", "//",
+                          "/",     "4294967297", "-2147483649", "\n",     "\n",     "\n"};
   int parsed = 0;
   for (int i = 0; i < 20000; ++i) {
     std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";

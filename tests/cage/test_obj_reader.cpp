@@ -86,7 +86,7 @@ TEST(ObjReader, EveryTagKind) {
                                  "v 2 0 0\nv 2 1 0\n"
                                  "f 1 2 3 4\nf 2 5 6 3\n"
                                  "t crease 2/1/0 0 1 10.000000\n"
-                                 "t crease 4/1/0 1 2 4 5 2.5\n"  // two edges, one sharpness
+                                 "t crease 4/1/0 1 2 4 5 2.5\n"    // two edges, one sharpness
                                  "t crease 4/2/0 2 3 3 0 1 0.5\n"  // two edges, one sharpness each
                                  "t corner 1/1/0 4 3\n"
                                  "t corner 2/2/0 0 5 1 2\n"
@@ -147,8 +147,8 @@ TEST(ObjReader, TagSpellingsOfOpenSubdiv) {
 
 TEST(ObjReader, FaceVaryingTagIsIgnoredWithAWarning) {
   LoadReport report;
-  const Cage cage = parseObj(std::string(kSquare) + "f 1 2 3 4\nt facevaryinginterpolateboundary 1/0/0 1\n",
-                             "fvar.obj", &report);
+  const Cage cage =
+      parseObj(std::string(kSquare) + "f 1 2 3 4\nt facevaryinginterpolateboundary 1/0/0 1\n", "fvar.obj", &report);
   ASSERT_EQ(report.warnings.size(), 1u);
   EXPECT_EQ(report.warnings[0].rfind("fvar.obj:6: ", 0), 0u) << report.warnings[0];
 }

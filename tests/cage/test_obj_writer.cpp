@@ -68,11 +68,11 @@ Cage taggedCage() {
   Cage cage;
   cage.restPositions.resize(7, 3);
   cage.restPositions << 0.1, 0.2, 0.30000000000000004,  //
-      1.0 / 3.0, -0.0, 1e-310,                           // a subnormal
-      1e300, -2.5, std::nextafter(1.0, 2.0),             //
-      0, 1, 0,                                           //
-      2, 0, std::numeric_limits<double>::min(),          //
-      2, 1, -std::numeric_limits<double>::max(),         //
+      1.0 / 3.0, -0.0, 1e-310,                          // a subnormal
+      1e300, -2.5, std::nextafter(1.0, 2.0),            //
+      0, 1, 0,                                          //
+      2, 0, std::numeric_limits<double>::min(),         //
+      2, 1, -std::numeric_limits<double>::max(),        //
       3, 0.5, 123456789.123456789;
   cage.faceVertexCounts = {4, 4, 3};
   cage.faceVertexIndices = {0, 1, 2, 3, 1, 4, 5, 2, 4, 6, 5};

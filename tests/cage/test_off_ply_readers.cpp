@@ -38,13 +38,13 @@ std::string writeTemp(const std::string& name, const std::string& bytes) {
 // reader that renumbers or rotates would be caught.
 const char* kCubeVertices =
     "0.1 0.2 0.30000000000000004\n"  // 0: not a float
-    "1 1 1\n"                         // 1
-    "1 0 0\n"                         // 2
-    "0 1 1\n"                         // 3
-    "1 1 0\n"                         // 4
-    "0 0 1\n"                         // 5
-    "0 1 0\n"                         // 6
-    "1 0 1\n";                        // 7
+    "1 1 1\n"                        // 1
+    "1 0 0\n"                        // 2
+    "0 1 1\n"                        // 3
+    "1 1 0\n"                        // 4
+    "0 0 1\n"                        // 5
+    "0 1 0\n"                        // 6
+    "1 0 1\n";                       // 7
 const std::vector<int> kCubeFaces = {0, 6, 4, 2, /**/ 7, 1, 3, 5, /**/ 0, 2, 7, 5,
                                      4, 6, 3, 1, /**/ 3, 6, 0, 5, /**/ 2, 4, 1, 7};
 
@@ -89,8 +89,7 @@ TEST(OffReader, KeepsOrderAndDoublePrecisionWithoutWarnings) {
 }
 
 TEST(OffReader, CommentsCountsOnTheKeywordLineAndVariants) {
-  expectCube(parseOff("# made by hand\nOFF 8 6 0 # counts here\n" + std::string(kCubeVertices) + facesText(),
-                      "a.off"));
+  expectCube(parseOff("# made by hand\nOFF 8 6 0 # counts here\n" + std::string(kCubeVertices) + facesText(), "a.off"));
   // NOFF: a normal after each vertex; face colours after the indices.
   std::string normals;
   for (const char* line = kCubeVertices; *line;) {
@@ -100,8 +99,9 @@ TEST(OffReader, CommentsCountsOnTheKeywordLineAndVariants) {
   }
   expectCube(parseOff("NOFF\n8 6 0\n" + normals + facesText(" 255 0 0"), "n.off"));
   // A plain OFF vertex with a fourth number is a different format, not a colour.
-  EXPECT_NE(refusal([&] { parseOff("OFF\n8 6 0\n" + normals + facesText(), "x.off"); })
-                .find("x.off:3: vertex 0 has more than 3 coordinates"),
+  EXPECT_NE(refusal([&] {
+              parseOff("OFF\n8 6 0\n" + normals + facesText(), "x.off");
+            }).find("x.off:3: vertex 0 has more than 3 coordinates"),
             std::string::npos);
 }
 
@@ -115,10 +115,12 @@ TEST(OffReader, NonManifoldTopologyIsKeptAsWrittenLikeObj) {
   // Three triangles on one edge: a half-edge mesh would have to copy vertices.
   const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n";
   LoadReport offReport, objReport;
-  const Cage off = parseOff("OFF\n6 3 0\n" + vertices + "3 0 1 2\n3 1 0 3\n3 0 1 4\n", "fin.off",
-                            Scheme::CatmullClark, &offReport);
-  const Cage obj = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
-                            "f 1 2 3\nf 2 1 4\nf 1 2 5\n", "fin.obj", &objReport);
+  const Cage off =
+      parseOff("OFF\n6 3 0\n" + vertices + "3 0 1 2\n3 1 0 3\n3 0 1 4\n", "fin.off", Scheme::CatmullClark, &offReport);
+  const Cage obj = parseObj(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
+      "f 1 2 3\nf 2 1 4\nf 1 2 5\n",
+      "fin.obj", &objReport);
   EXPECT_EQ(off.vertexCount(), 6);
   EXPECT_EQ(off.faceVertexIndices, obj.faceVertexIndices);
   EXPECT_EQ(off.restPositions, obj.restPositions);
@@ -137,13 +139,17 @@ TEST(OffReader, BrokenFilesAreRefusedWithTheirLine) {
       {"NOT AN OFF\n", "b.off:1: not an OFF file"},
       {"4OFF\n", "b.off:1: '4OFF': OFF in other than three dimensions"},
       {"OFF\n-4 -1 0\n", "b.off:2: negative vertex count -4"},
-      {"OFF\n2000000000 2000000000 0\n0 0 0\n", "b.off:2: the header declares 2000000000 vertices and 2000000000 faces, more than the 7 bytes after it can hold"},
+      {"OFF\n2000000000 2000000000 0\n0 0 0\n",
+       "b.off:2: the header declares 2000000000 vertices and 2000000000 faces, more than the 7 bytes after it can "
+       "hold"},
       {"OFF\n99999999999999999999 1 0\n", "b.off:2: expected the vertex count"},
-      {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n", "b.off:2: the header declares 3 vertices and 1 faces, more than the 19 bytes"},
+      {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n",
+       "b.off:2: the header declares 3 vertices and 1 faces, more than the 19 bytes"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n# a comment as long as a face\n", "b.off:7: the file ends after 0 of 1 faces"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "b.off:6: face 0: vertex index 7 out of range (valid 0..2)"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n2 0 1\n", "b.off:6: face 0 lists 2 of its 3 vertices"},
-      {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1e400 0\n3 0 1 2\n", "b.off:5: vertex 2: expected a coordinate, got '1e400' (out of range)"},
+      {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1e400 0\n3 0 1 2\n",
+       "b.off:5: vertex 2: expected a coordinate, got '1e400' (out of range)"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n70000 0 1 2\n", "b.off:6: face 0 has 70000 vertices"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", "b.off:7: unexpected '3' after the 1 faces"},
       {"OFF\n0 0 0\n", "b.off: empty mesh: no vertices"},
@@ -197,19 +203,18 @@ TEST(PlyReader, ElementsInAnyOrderOtherElementsAndPropertiesReadPast) {
 // The cube as binary PLY with the given byte order and types, written by hand.
 template <typename Coordinate, typename Count, typename Index>
 std::string binaryCube(std::endian order, const char* coordinate, const char* count, const char* index) {
-  std::string bytes = std::string("ply\nformat ") +
-                      (order == std::endian::little ? "binary_little_endian" : "binary_big_endian") +
-                      " 1.0\nelement vertex 8\nproperty " + coordinate + " x\nproperty " + coordinate +
-                      " y\nproperty " + coordinate + " z\nelement face 6\nproperty list " + count + " " + index +
-                      " vertex_indices\nend_header\n";
+  std::string bytes =
+      std::string("ply\nformat ") + (order == std::endian::little ? "binary_little_endian" : "binary_big_endian") +
+      " 1.0\nelement vertex 8\nproperty " + coordinate + " x\nproperty " + coordinate + " y\nproperty " + coordinate +
+      " z\nelement face 6\nproperty list " + count + " " + index + " vertex_indices\nend_header\n";
   auto put = [&]<typename T>(T value) {
     char raw[sizeof value];
     std::memcpy(raw, &value, sizeof value);
     if (order != std::endian::native) std::reverse(raw, raw + sizeof value);
     bytes.append(raw, sizeof value);
   };
-  const double positions[8][3] = {{0.1, 0.2, 0.30000000000000004}, {1, 1, 1}, {1, 0, 0}, {0, 1, 1},
-                                  {1, 1, 0}, {0, 0, 1}, {0, 1, 0}, {1, 0, 1}};
+  const double positions[8][3] = {
+      {0.1, 0.2, 0.30000000000000004}, {1, 1, 1}, {1, 0, 0}, {0, 1, 1}, {1, 1, 0}, {0, 0, 1}, {0, 1, 0}, {1, 0, 1}};
   for (const auto& p : positions)
     for (double c : p) put(static_cast<Coordinate>(c));
   for (std::size_t f = 0; f < 6; ++f) {
@@ -222,10 +227,12 @@ std::string binaryCube(std::endian order, const char* coordinate, const char* co
 TEST(PlyReader, BinaryOfBothByteOrdersAndEveryType) {
   for (const std::endian order : {std::endian::little, std::endian::big}) {
     expectCube(parsePly(binaryCube<double, std::uint8_t, std::int32_t>(order, "double", "uchar", "int"), "d.ply"));
-    const Cage f = parsePly(binaryCube<float, std::uint32_t, std::uint16_t>(order, "float32", "uint", "ushort"), "f.ply");
+    const Cage f =
+        parsePly(binaryCube<float, std::uint32_t, std::uint16_t>(order, "float32", "uint", "ushort"), "f.ply");
     EXPECT_EQ(f.faceVertexIndices, kCubeFaces);
     EXPECT_EQ(f.restPositions(0, 2), static_cast<double>(0.30000000000000004f));  // as stored
-    const Cage i = parsePly(binaryCube<std::int16_t, std::int8_t, std::uint8_t>(order, "short", "char", "uint8"), "i.ply");
+    const Cage i =
+        parsePly(binaryCube<std::int16_t, std::int8_t, std::uint8_t>(order, "short", "char", "uint8"), "i.ply");
     EXPECT_EQ(i.faceVertexIndices, kCubeFaces);
     EXPECT_EQ(i.restPositions(1, 0), 1.0);
   }
@@ -255,13 +262,14 @@ TEST(PlyReader, BrokenHeadersAndDataAreRefusedWithOneLine) {
        "b.ply:3: element vertex declares 3 elements, more than the 12 bytes of data can hold"},
       {"ply\nformat ascii 1.0\n" + vertex3 + face1 + "end_header\n0 0 0\n1 0 0\n" + std::string(20, ' '),
        "b.ply:12: the file ends inside element vertex 2"},
-      {"ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\nproperty float z\n" + face1 +
-           "end_header\n0 0 0\n",
+      {"ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\nproperty float z\n" +
+           face1 + "end_header\n0 0 0\n",
        "b.ply:3: element vertex declares 2000000000 elements, more than the 6 bytes of data can hold"},
       {"ply\nformat ascii 1.0\n" + vertex3 + "element junk 99999999999\nend_header\n",
        "b.ply:7: element junk has no properties"},
-      {"ply\nformat ascii 1.0\n" + vertex3 + "element face 1\nproperty list int int vertex_indices\nend_header\n"
-       "0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n",
+      {"ply\nformat ascii 1.0\n" + vertex3 +
+           "element face 1\nproperty list int int vertex_indices\nend_header\n"
+           "0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n",
        "b.ply:13: negative list length -3"},
       {"ply\nformat ascii 1.0\n" + vertex3 + face1 + "end_header\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n",
        "b.ply:13: expected a uchar value, got '-3'"},
@@ -330,12 +338,12 @@ TEST(CageFiles, WhatOpenMeshWritesReadsBackAsOpenMeshsMesh) {
       const char* ext;
       OpenMesh::IO::Options::Flag flags;
     };
-    for (const Variant variant : {Variant{".off", OpenMesh::IO::Options::Default},
-                                  Variant{".ply", OpenMesh::IO::Options::Default},
-                                  Variant{".ply", OpenMesh::IO::Options::Binary},
-                                  Variant{".ply", OpenMesh::IO::Options::Flag(OpenMesh::IO::Options::Binary |
-                                                                              OpenMesh::IO::Options::MSB)}}) {
-      const std::string path = ::testing::TempDir() + "/om_" + shape.name + "_" + std::to_string(variant.flags) + variant.ext;
+    for (const Variant variant :
+         {Variant{".off", OpenMesh::IO::Options::Default}, Variant{".ply", OpenMesh::IO::Options::Default},
+          Variant{".ply", OpenMesh::IO::Options::Binary},
+          Variant{".ply", OpenMesh::IO::Options::Flag(OpenMesh::IO::Options::Binary | OpenMesh::IO::Options::MSB)}}) {
+      const std::string path =
+          ::testing::TempDir() + "/om_" + shape.name + "_" + std::to_string(variant.flags) + variant.ext;
       ASSERT_TRUE(OpenMesh::IO::write_mesh(mesh, path, OpenMesh::IO::Options(variant.flags), 17)) << path;
       const Cage read = loadCage(path, shape.scheme);
       ASSERT_EQ(read.vertexCount(), static_cast<int>(mesh.n_vertices())) << path;

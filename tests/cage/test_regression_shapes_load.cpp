@@ -58,9 +58,12 @@ TEST(RegressionShapes, ListMatchesTheDataDirectory) {
 
 TEST(RegressionShapes, SchemeFollowsThePrefix) {
   for (const auto& shape : regressionShapes()) {
-    if (shape.name.rfind("catmark_", 0) == 0) EXPECT_EQ(shape.scheme, Scheme::CatmullClark);
-    else if (shape.name.rfind("loop_", 0) == 0) EXPECT_EQ(shape.scheme, Scheme::Loop);
-    else EXPECT_EQ(shape.scheme, Scheme::Bilinear) << shape.name;
+    if (shape.name.rfind("catmark_", 0) == 0)
+      EXPECT_EQ(shape.scheme, Scheme::CatmullClark);
+    else if (shape.name.rfind("loop_", 0) == 0)
+      EXPECT_EQ(shape.scheme, Scheme::Loop);
+    else
+      EXPECT_EQ(shape.scheme, Scheme::Bilinear) << shape.name;
   }
 }
 

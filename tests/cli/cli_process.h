@@ -27,8 +27,7 @@ inline CliResult runSquashpose(const std::vector<std::string>& args, const std::
 class ScratchFolder {
  public:
   explicit ScratchFolder(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              ("squashpose_" + name + "_" + std::to_string(::getpid()))) {
+      : path_(std::filesystem::temp_directory_path() / ("squashpose_" + name + "_" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -46,7 +45,6 @@ class ScratchFolder {
  private:
   std::filesystem::path path_;
 };
-
 
 inline void writeFileForTest(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::create_directories(path.parent_path());

@@ -34,8 +34,9 @@ TEST(BadInput, MalformedCagesExitTwoForEveryCommandThatReadsOne) {
   };
   const File files[] = {
       // A mangled header keyword and a negative count; face before vertex with stray tokens.
-      {"mangled.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\npropurty float z\n"
-                      "element face -1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n",
+      {"mangled.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\npropurty float z\n"
+       "element face -1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n",
        "mangled.ply:6: unknown header keyword 'propurty'"},
       {"stray.ply", "ply\nformat binary_little_endian 1.0\nelement face 1 t\nelement vertex 3\nend_header\n\x01\x02",
        "stray.ply:3: expected 'element NAME COUNT'"},
@@ -44,12 +45,15 @@ TEST(BadInput, MalformedCagesExitTwoForEveryCommandThatReadsOne) {
   };
   for (const File& f : files) {
     sp::test::writeText(dir / f.name, f.bytes);
-    expectOneErrorLine(sp::test::runCli({"refine", (dir / f.name).string(), "-o", (dir / "out.obj").string()}), f.piece);
+    expectOneErrorLine(sp::test::runCli({"refine", (dir / f.name).string(), "-o", (dir / "out.obj").string()}),
+                       f.piece);
     sp::test::writeText(dir / "s.csv", "0,0.5,0.5\n");
-    expectOneErrorLine(sp::test::runCli({"limit", (dir / f.name).string(), "--samples", (dir / "s.csv").string()}), f.piece);
+    expectOneErrorLine(sp::test::runCli({"limit", (dir / f.name).string(), "--samples", (dir / "s.csv").string()}),
+                       f.piece);
     sp::test::writeText(dir / "scene.json", std::string("{\"squashpose\": 1, \"cage\": \"") + f.name + "\"}");
     expectOneErrorLine(sp::test::runCli({"inspect", (dir / "scene.json").string()}), f.piece);
-    expectOneErrorLine(sp::test::runCli({"bake", (dir / "scene.json").string(), "-o", (dir / "out").string()}), f.piece);
+    expectOneErrorLine(sp::test::runCli({"bake", (dir / "scene.json").string(), "-o", (dir / "out").string()}),
+                       f.piece);
     EXPECT_FALSE(fs::exists(dir / "out.obj"));
     EXPECT_FALSE(fs::exists(dir / "out"));
   }
@@ -92,9 +96,9 @@ TEST(BadInput, AHugeSculptIsRefusedFromItsSizeBeforeItIsRead) {
 TEST(BadInput, ARefinementOverTheMemoryLimitIsRefusedUpFrontAndInspectSaysTheEstimate) {
   const fs::path dir = sp::test::freshDir("cli-bad-memory");
   const std::string ball = std::string(SQUASHPOSE_SOURCE_DIR) + "/assets/cages/ball.obj";
-  expectOneErrorLine(sp::test::runCli({"refine", ball, "--level", "6", "--max-memory", "100M", "-o",
-                                       (dir / "out.obj").string()}),
-                     "refining 384 faces to level 6 needs an estimated ");
+  expectOneErrorLine(
+      sp::test::runCli({"refine", ball, "--level", "6", "--max-memory", "100M", "-o", (dir / "out.obj").string()}),
+      "refining 384 faces to level 6 needs an estimated ");
   EXPECT_FALSE(fs::exists(dir / "out.obj"));
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(6));
   const sp::test::RunResult r = sp::test::runCli({"inspect", scene.string(), "--max-memory", "4G"});
@@ -114,7 +118,8 @@ TEST(BadInput, ADeviceAsAnInputIsRefusedUnreadWhereverItIsNamed) {
   ASSERT_EQ(sp::test::runCli({"limit", ball, "--samples", "grid:1", "-o", (dir / "g.csv").string()}).exitCode, 0);
   expectOneErrorLine(sp::test::runCli({"refine", zeroCage, "-o", (dir / "out.obj").string()}),
                      zeroCage + ": is a character device, not a file");
-  expectOneErrorLine(sp::test::runCli({"limit", ball, "--samples", zeroCsv}), zeroCsv + ": is a character device, not a file");
+  expectOneErrorLine(sp::test::runCli({"limit", ball, "--samples", zeroCsv}),
+                     zeroCsv + ": is a character device, not a file");
   expectOneErrorLine(sp::test::runCli({"limit", ball, "--samples", "grid:1", "--expect", zeroCsv}),
                      zeroCsv + ": is a character device, not a file");
   expectOneErrorLine(sp::test::runCli({"init", zeroCage, "-o", (dir / "init.json").string()}),
@@ -155,8 +160,9 @@ TEST(BadInput, AnEndlessPipeIsReadOnlyUpToTheMemoryLimit) {
 TEST(BadInput, ErrorsQuoteNoFileContents) {
   const fs::path dir = sp::test::freshDir("cli-bad-quote");
   // A password file where a cage belongs (as a link to /etc/shadow would be).
-  sp::test::writeText(dir / "secret.txt", "root:$y$j9T$SECRETHASHSECRETHASH:19000:0:99999:7:::\n"
-                                          "daemon:*:19000:0:99999:7:::\n");
+  sp::test::writeText(dir / "secret.txt",
+                      "root:$y$j9T$SECRETHASHSECRETHASH:19000:0:99999:7:::\n"
+                      "daemon:*:19000:0:99999:7:::\n");
   fs::create_symlink(dir / "secret.txt", dir / "shadow.obj");
   fs::create_symlink(dir / "secret.txt", dir / "shadow.off");
   for (const char* cage : {"shadow.obj", "shadow.off"}) {
@@ -166,12 +172,14 @@ TEST(BadInput, ErrorsQuoteNoFileContents) {
     EXPECT_EQ(r.err.find("root"), std::string::npos) << r.err;
   }
   sp::test::writeText(dir / "binary.obj", std::string("v 0 0 0\n\0\x01\x02\x03\x04\x05\x06\x07 SECRET", 24));
-  const sp::test::RunResult binary = sp::test::runCli({"refine", (dir / "binary.obj").string(), "-o", (dir / "o.obj").string()});
+  const sp::test::RunResult binary =
+      sp::test::runCli({"refine", (dir / "binary.obj").string(), "-o", (dir / "o.obj").string()});
   expectOneErrorLine(binary, "binary.obj: is not a text file (an OBJ file is text)");
   EXPECT_EQ(binary.err.find("SECRET"), std::string::npos) << binary.err;
   // A long token is cut; control bytes and a newline are escaped, on one line.
   sp::test::writeText(dir / "long.obj", "v 1" + std::string(5000, '7') + "x\x1b[31m 0 0\n");
-  const sp::test::RunResult longToken = sp::test::runCli({"refine", (dir / "long.obj").string(), "-o", (dir / "o.obj").string()});
+  const sp::test::RunResult longToken =
+      sp::test::runCli({"refine", (dir / "long.obj").string(), "-o", (dir / "o.obj").string()});
   expectOneErrorLine(longToken, "long.obj:1: expected a number, got '1" + std::string(39, '7') + "...' (5007 bytes)");
   EXPECT_LT(longToken.err.size(), 200u) << longToken.err;
   EXPECT_EQ(longToken.err.find('\x1b'), std::string::npos);
@@ -203,8 +211,8 @@ std::string sceneWithInstances(const fs::path& dir, int count, bool sameFrame) {
   const std::size_t to = json.find(']', from);
   std::string instances;
   for (int i = 0; i < count; ++i)
-    instances += (i ? ", " : "") + std::string("{\"name\": \"i") + std::to_string(i) + "\", \"frame\": " +
-                 std::to_string(sameFrame ? 1 : i + 1) + ", \"null\": true}";
+    instances += (i ? ", " : "") + std::string("{\"name\": \"i") + std::to_string(i) +
+                 "\", \"frame\": " + std::to_string(sameFrame ? 1 : i + 1) + ", \"null\": true}";
   json.replace(from, to - from, instances);
   sp::test::writeText(scene, json);
   return scene.string();

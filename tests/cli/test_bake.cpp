@@ -63,9 +63,9 @@ TEST(BakeCommand, WritesTheFilesAndOneSummaryLine) {
 TEST(BakeCommand, QuietPrintsNothingAndOptionsOverrideTheScene) {
   const fs::path dir = sp::test::freshDir("cli-bake-quiet");
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(12));
-  const sp::test::RunResult r = sp::test::runCli(
-      {"bake", scene.string(), "-o", (dir / "out").string(), "--formats", "obj", "--frames", "3:5", "--level", "1",
-       "--no-limit", "--name", "small", "--quiet"});
+  const sp::test::RunResult r =
+      sp::test::runCli({"bake", scene.string(), "-o", (dir / "out").string(), "--formats", "obj", "--frames", "3:5",
+                        "--level", "1", "--no-limit", "--name", "small", "--quiet"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, "");
@@ -78,7 +78,8 @@ TEST(BakeCommand, QuietPrintsNothingAndOptionsOverrideTheScene) {
 }
 
 TEST(BakeCommand, ShowsAProgressBarOnATerminal) {
-  if (sp::test::runShell("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "util-linux script is not installed";
+  if (sp::test::runShell("command -v script > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "util-linux script is not installed";
   const fs::path dir = sp::test::freshDir("cli-bake-progress");
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(24));
   // script(1) gives the command a pseudo-terminal and copies what it shows.
@@ -129,7 +130,8 @@ TEST(BakeCommand, SplitFrameRangesGiveTheSameFramesAndRows) {
   for (int f = 1; f <= 40; ++f) {
     char name[32];
     std::snprintf(name, sizeof name, "cube_%04d.obj", f);
-    EXPECT_EQ(sp::test::fileBytes(dir / "whole" / name), sp::test::fileBytes(dir / (f <= 17 ? "first" : "second") / name))
+    EXPECT_EQ(sp::test::fileBytes(dir / "whole" / name),
+              sp::test::fileBytes(dir / (f <= 17 ? "first" : "second") / name))
         << name;
   }
   const std::string all = sp::test::fileBytes(dir / "whole" / "cube.squash-stretch.csv");
@@ -176,8 +178,7 @@ TEST(BakeCommand, AKilledBakeLeavesNothingUnderAFinalNameAndTheNextBakeCleansUp)
     EXPECT_EQ(left[1], "keep.txt");
   }
   // The next bake removes the dead bake's staging folder and succeeds.
-  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "csv,png", "--quiet"})
-                .exitCode,
+  ASSERT_EQ(sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "csv,png", "--quiet"}).exitCode,
             0);
   const std::vector<std::string> after = sp::test::listDir(out);
   for (const std::string& name : after) {
@@ -212,12 +213,18 @@ TEST(BakeCommand, BadScenesAndArgumentsExitTwoAndWriteNothing) {
       {"negative sigma", edited("\"sigma\": 1.0", "\"sigma\": -1.0"), {}},
       {"unknown format in the scene", edited("\"png\"]", "\"fbx\"]"), {}},
       // The library says "frame range" and "formats"; the command names its flags.
-      {"frames outside the shot", goodJson, {"--frames", "10:99"},
+      {"frames outside the shot",
+       goodJson,
+       {"--frames", "10:99"},
        "squashpose: error: --frames 10:99: outside the shot's frames 1:30\n"},
-      {"reversed frames", goodJson, {"--frames", "10:5"},
+      {"reversed frames",
+       goodJson,
+       {"--frames", "10:5"},
        "squashpose: error: --frames 10:5: the first frame is after the last\n"},
       {"bad level", goodJson, {"--level", "9"}},
-      {"unknown format", goodJson, {"--formats", "glb,fbx"},
+      {"unknown format",
+       goodJson,
+       {"--formats", "glb,fbx"},
        "squashpose: error: --formats: unknown format 'fbx' (expected glb, obj, csv or png)\n"},
       {"unknown option", goodJson, {"--levle", "2"}},
   };
@@ -236,7 +243,8 @@ TEST(BakeCommand, BadScenesAndArgumentsExitTwoAndWriteNothing) {
     }
     EXPECT_FALSE(fs::exists(out)) << c.what << ": wrote " << sp::test::listDir(out).size() << " files";
   }
-  const sp::test::RunResult missing = sp::test::runCli({"bake", (dir / "absent.json").string(), "-o", (dir / "out").string()});
+  const sp::test::RunResult missing =
+      sp::test::runCli({"bake", (dir / "absent.json").string(), "-o", (dir / "out").string()});
   EXPECT_EQ(missing.exitCode, 2);
   EXPECT_NE(missing.err.find("absent.json"), std::string::npos) << missing.err;
 }
@@ -245,7 +253,8 @@ TEST(BakeCommand, EveryBakedGlbPassesTheKhronosValidator) {
   std::string why;
   if (!haveValidator(why)) GTEST_SKIP() << why;
   const fs::path dir = sp::test::freshDir("cli-bake-validator");
-  std::vector<std::pair<std::string, fs::path>> scenes = {{"cube", sp::test::writeCubeScene(dir, sp::test::cubeFrames(48))}};
+  std::vector<std::pair<std::string, fs::path>> scenes = {
+      {"cube", sp::test::writeCubeScene(dir, sp::test::cubeFrames(48))}};
   for (const char* example : {"ball", "walk", "punch"}) {
     const fs::path path = fs::path(SQUASHPOSE_SOURCE_DIR) / "assets" / example / (std::string(example) + ".json");
     if (fs::exists(path)) scenes.emplace_back(example, path);
@@ -270,7 +279,8 @@ TEST(BakeCommand, EveryBakedGlbPassesTheKhronosValidator) {
       {"fox-run", {fox.string(), "--clip", "Run", "--level", "0"}},
       {"rigged", {(dir / "rigged.json").string(), "--level", "1"}}};
   for (const auto& [name, scene] : characters) {
-    std::vector<std::string> args = {"bake", "-o", (dir / name).string(), "--formats", "glb", "--name", name, "--quiet"};
+    std::vector<std::string> args = {"bake", "-o",     (dir / name).string(), "--formats", "glb", "--name",
+                                     name,   "--quiet"};
     args.insert(args.begin() + 1, scene.begin(), scene.end());
     const sp::test::RunResult r = sp::test::runCli(args);
     ASSERT_EQ(r.exitCode, 0) << name << ": " << r.err;

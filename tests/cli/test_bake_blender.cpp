@@ -55,15 +55,13 @@ BlenderView blenderAt(const fs::path& glb, int frame, const fs::path& scratch) {
   const std::string script = std::string(SQUASHPOSE_SOURCE_DIR) + "/tests/tools/blender_import.py";
   const std::string command = "blender -b --factory-startup --python " + sp::test::shellQuote(script) + " -- " +
                               sp::test::shellQuote(glb.string()) + " " + std::to_string(frame) + " " +
-                              sp::test::shellQuote(csv.string()) + " > " + sp::test::shellQuote(log.string()) +
-                              " 2>&1";
+                              sp::test::shellQuote(csv.string()) + " > " + sp::test::shellQuote(log.string()) + " 2>&1";
   EXPECT_EQ(sp::test::runShell(command), 0) << sp::test::fileBytes(log);
   EXPECT_TRUE(fs::exists(csv)) << sp::test::fileBytes(log);
   return readBlenderCsv(csv);
 }
 
-void expectBlenderMatches(const Scene& scene, const std::string& name, const std::vector<int>& frames,
-                          int instances) {
+void expectBlenderMatches(const Scene& scene, const std::string& name, const std::vector<int>& frames, int instances) {
   const fs::path dir = sp::test::freshDir("blender-" + name);
   BakeOptions options;
   options.outDir = dir.string();

@@ -120,7 +120,8 @@ TEST(BakeFaults, AnEstimateOverTheMemoryLimitIsRefusedBeforeAnythingIsMade) {
   ::setenv("SQUASHPOSE_MAX_MEMORY", "1M", 1);
   r = sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "obj", "--quiet"});
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  r = sp::test::runCli({"bake", scene.string(), "-o", out.string(), "--formats", "obj", "--quiet", "--max-memory", "8G"});
+  r = sp::test::runCli(
+      {"bake", scene.string(), "-o", out.string(), "--formats", "obj", "--quiet", "--max-memory", "8G"});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   ::setenv("SQUASHPOSE_MAX_MEMORY", "lots", 1);
   r = sp::test::runCli({"bake", scene.string(), "-o", out.string()});
@@ -138,9 +139,9 @@ TEST(BakeFaults, DeadBakesLeftoversAreRemovedByTheNextBakeOfTheName) {
   const fs::path out = dir / "out";
   const std::string live = std::to_string(::getpid());  // this test is running
   fs::create_directories(out);
-  for (const std::string& name : {"cube.glb.tmp." + kDeadPid, "cube_0001.obj.tmp." + kDeadPid,
-                                  "cube.glb.tmp." + live, "other.glb.tmp." + kDeadPid, std::string("cube.tmp.notapid"),
-                                  std::string("keep.txt")})
+  for (const std::string& name :
+       {"cube.glb.tmp." + kDeadPid, "cube_0001.obj.tmp." + kDeadPid, "cube.glb.tmp." + live,
+        "other.glb.tmp." + kDeadPid, std::string("cube.tmp.notapid"), std::string("keep.txt")})
     sp::test::writeText(out / name, "x\n");
   fs::create_directories(out / ("cube.staging." + kDeadPid));
   sp::test::writeText(out / ("cube.staging." + kDeadPid) / "cube_0002.obj", "x\n");

@@ -76,10 +76,9 @@ inline std::filesystem::path writeCubeScene(const std::filesystem::path& dir, co
   }
   // Like makeExportScene, a short shot keeps only the instances inside it.
   std::string instances;
-  const std::pair<int, const char*> all[] = {
-      {20, R"({"name": "stretch", "frame": 20, "sculpt": "cube_stretch.obj"})"},
-      {25, R"({"name": "squash", "frame": 25, "sculpt": "cube_squash.obj"})"},
-      {13, R"({"name": "rest-high", "frame": 13, "null": true})"}};
+  const std::pair<int, const char*> all[] = {{20, R"({"name": "stretch", "frame": 20, "sculpt": "cube_stretch.obj"})"},
+                                             {25, R"({"name": "squash", "frame": 25, "sculpt": "cube_squash.obj"})"},
+                                             {13, R"({"name": "rest-high", "frame": 13, "null": true})"}};
   for (const auto& [frame, text] : all)
     if (frame <= o.frames) {
       if (!instances.empty()) instances += ",\n                   ";
@@ -92,9 +91,11 @@ inline std::filesystem::path writeCubeScene(const std::filesystem::path& dir, co
   "scheme": "catmark",
   "animation": {
     "fps": 24,
-    "frames": [1, )" << o.frames << R"(],
+    "frames": [1, )"
+       << o.frames << R"(],
     "transform": {"interpolation": "linear", "keys": [
-        )" << keys.str() << R"(]}
+        )"
+       << keys.str() << R"(]}
   },
   "layers": [
     {"name": "squash-stretch", "enabled": true,
@@ -102,9 +103,11 @@ inline std::filesystem::path writeCubeScene(const std::filesystem::path& dir, co
               "features": [{"type": "position", "mask": "y"}, {"type": "speed"}],
               "normalise": "stddev"},
      "sigma": 1.0, "lambda": 0.0, "carrier": "cage",
-     "instances": [)" << instances << R"(]}
+     "instances": [)"
+       << instances << R"(]}
   ],
-  "output": {"level": )" << o.level << R"(, "limit": true, "formats": )" << o.formats << R"(, "name": "cube"}
+  "output": {"level": )"
+       << o.level << R"(, "limit": true, "formats": )" << o.formats << R"(, "name": "cube"}
 }
 )";
   writeText(dir / "cube.json", json.str());

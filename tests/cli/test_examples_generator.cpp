@@ -15,8 +15,8 @@ using squashpose::test::ProcessResult;
 TEST(ExamplesGenerator, CommittedAssetsAreWhatTheScriptWritesAndSquashposeChecksThem) {
   if (squashpose::test::runShell("python3 --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
   const ProcessResult r = squashpose::test::runProgram(
-      "python3", {std::string(SQUASHPOSE_SOURCE_DIR) + "/scripts/make_examples.py", "--check", "--squashpose",
-                  SQUASHPOSE_CLI});
+      "python3",
+      {std::string(SQUASHPOSE_SOURCE_DIR) + "/scripts/make_examples.py", "--check", "--squashpose", SQUASHPOSE_CLI});
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("make_examples: assets are up to date"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("squashpose inspect accepts the examples"), std::string::npos) << r.out;

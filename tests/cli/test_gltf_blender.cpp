@@ -142,14 +142,16 @@ sp::test::GltfBuilder cubicColumn() {
   const int j = b.ubytes(joints, "VEC4");
   const int w = b.floats(weights, "VEC4");
   const int target = b.floats(morph, "VEC3");
-  b.doc["meshes"] = Json::array({{{"name", "column"},
-                                  {"weights", {0.0}},
-                                  {"primitives", Json::array({{{"attributes", {{"POSITION", position}, {"JOINTS_0", j}, {"WEIGHTS_0", w}}},
-                                                               {"indices", indices},
-                                                               {"targets", Json::array({{{"POSITION", target}}})}}})}}});
+  b.doc["meshes"] = Json::array(
+      {{{"name", "column"},
+        {"weights", {0.0}},
+        {"primitives", Json::array({{{"attributes", {{"POSITION", position}, {"JOINTS_0", j}, {"WEIGHTS_0", w}}},
+                                     {"indices", indices},
+                                     {"targets", Json::array({{{"POSITION", target}}})}}})}}});
   // Parent: translated, rotated 30° about x, scaled (1.5, 0.8, 1.2); joints at y = 0 and y = 1 below it.
   const Eigen::Quaterniond tilt(Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitX()));
-  const Eigen::Affine3d parent = Eigen::Translation3d(0.3, -0.2, 0.5) * tilt * Eigen::Scaling(Eigen::Vector3d(1.5, 0.8, 1.2));
+  const Eigen::Affine3d parent =
+      Eigen::Translation3d(0.3, -0.2, 0.5) * tilt * Eigen::Scaling(Eigen::Vector3d(1.5, 0.8, 1.2));
   const Eigen::Affine3d joint0 = parent;
   const Eigen::Affine3d joint1 = parent * Eigen::Translation3d(0, 1, 0);
   std::vector<float> ibm;
@@ -158,8 +160,11 @@ sp::test::GltfBuilder cubicColumn() {
     for (int c = 0; c < 16; ++c) ibm.push_back(static_cast<float>(inverse(c % 4, c / 4)));
   }
   b.doc["nodes"] = Json::array({{{"name", "column"}, {"mesh", 0}, {"skin", 0}},
-                                {{"name", "rig"}, {"children", {2}}, {"translation", {0.3, -0.2, 0.5}},
-                                 {"rotation", {tilt.x(), tilt.y(), tilt.z(), tilt.w()}}, {"scale", {1.5, 0.8, 1.2}}},
+                                {{"name", "rig"},
+                                 {"children", {2}},
+                                 {"translation", {0.3, -0.2, 0.5}},
+                                 {"rotation", {tilt.x(), tilt.y(), tilt.z(), tilt.w()}},
+                                 {"scale", {1.5, 0.8, 1.2}}},
                                 {{"name", "lower"}, {"children", {3}}},
                                 {{"name", "upper"}, {"translation", {0, 1, 0}}}});
   b.doc["scenes"] = Json::array({{{"nodes", {0, 1}}}});
@@ -168,15 +173,13 @@ sp::test::GltfBuilder cubicColumn() {
   const int times = b.floats({0, 0.5f, 1}, "SCALAR");
   const double s = std::sin(M_PI / 8), c = std::cos(M_PI / 8);
   // Per key: in-tangent, value, out-tangent.
-  const int rotation = b.floats({0, 0, 0, 0,   0, 0, 0, 1,   0, 0, 0.8f, 0,
-                                 0, 0, 0.3f, -0.1f,   0, 0, float(s), float(c),   0, 0, 0.3f, -0.1f,
-                                 0, 0, -0.5f, 0,   0, 0, 0, 1,   0, 0, 0, 0},
-                                "VEC4");
-  const int translation = b.floats({0, 0, 0,   0, 0, 0,   0.4f, 0.6f, 0,
-                                    0, 0, 0,   0.1f, 0.3f, 0,   -0.5f, 0, 0.2f,
-                                    0.3f, 0, 0,   0, 0, 0,   0, 0, 0},
-                                   "VEC3");
-  const int morphWeights = b.floats({0, 0, 1.5f,   0, 1, -2,   0, 0, 0}, "SCALAR");
+  const int rotation =
+      b.floats({0,        0,        0, 0, 0,    0,     0, 1, 0,     0, 0.8f, 0, 0, 0, 0.3f, -0.1f, 0, 0,
+                float(s), float(c), 0, 0, 0.3f, -0.1f, 0, 0, -0.5f, 0, 0,    0, 0, 1, 0,    0,     0, 0},
+               "VEC4");
+  const int translation = b.floats(
+      {0, 0, 0, 0, 0, 0, 0.4f, 0.6f, 0, 0, 0, 0, 0.1f, 0.3f, 0, -0.5f, 0, 0.2f, 0.3f, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC3");
+  const int morphWeights = b.floats({0, 0, 1.5f, 0, 1, -2, 0, 0, 0}, "SCALAR");
   b.doc["animations"] = Json::array(
       {{{"name", "bend"},
         {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 3}, {"path", "rotation"}}}},
@@ -191,7 +194,8 @@ sp::test::GltfBuilder cubicColumn() {
 TEST(GltfBlender, TheSamplesClipsSkinAsBlendersImporterSkinsThem) {
   if (!haveBlender()) GTEST_SKIP() << "blender is not installed";
   Scratch scratch("gltf_blender_samples");
-  const double rigged = worstRelativeDistance(kSamples / "RiggedSimple" / "RiggedSimple.gltf", "0", {1, 51}, scratch.path());
+  const double rigged =
+      worstRelativeDistance(kSamples / "RiggedSimple" / "RiggedSimple.gltf", "0", {1, 51}, scratch.path());
   EXPECT_LT(rigged, 1e-5);
   for (const auto& [clip, frames] : {std::pair{"Survey", 83}, {"Walk", 18}, {"Run", 29}}) {
     const double fox = worstRelativeDistance(kSamples / "Fox" / "Fox.gltf", clip, {1, frames}, scratch.path());
@@ -238,8 +242,8 @@ struct Agreement {
 Agreement rigAgainstObj(const fs::path& scene, const std::string& clip, std::vector<std::string> flags,
                         const std::string& name, const fs::path& scratch) {
   const fs::path out = scratch / name;
-  std::vector<std::string> args = {"bake", scene.string(), "--formats", "glb,obj", "--name", "shot", "-o",
-                                   out.string(), "--quiet"};
+  std::vector<std::string> args = {"bake", scene.string(), "--formats",  "glb,obj", "--name",
+                                   "shot", "-o",           out.string(), "--quiet"};
   args.insert(args.end(), flags.begin(), flags.end());
   const auto bake = sp::test::runCli(args);
   EXPECT_EQ(bake.exitCode, 0) << bake.err;
@@ -273,9 +277,10 @@ Agreement rigAgainstObj(const fs::path& scene, const std::string& clip, std::vec
   std::sort(all.begin(), all.end());
   a.worst = all.back();
   a.median = all[all.size() / 2];
-  std::printf("%s: Blender's import of the GLB against the OBJ frames, %d frames: largest %.3g, median %.3g of "
-              "the bounding box\n",
-              name.c_str(), a.frames, a.worst, a.median);
+  std::printf(
+      "%s: Blender's import of the GLB against the OBJ frames, %d frames: largest %.3g, median %.3g of "
+      "the bounding box\n",
+      name.c_str(), a.frames, a.worst, a.median);
   return a;
 }
 
@@ -292,19 +297,21 @@ TEST(GltfBlender, TheRiggedGlbPlaysAsTheObjFramesOfItsBake) {
   Scratch scratch("gltf_blender_rig");
   const fs::path fox = fs::path(SQUASHPOSE_SOURCE_DIR) / "assets" / "fox" / "fox.json";
   EXPECT_LT(rigAgainstObj(fox, "Walk", {"--level", "0", "--no-limit"}, "fox-walk-level0", scratch.path()).worst, 1e-5);
-  EXPECT_LT(rigAgainstObj(fox, "Run", {"--clip", "Run", "--level", "0", "--no-limit"}, "fox-run-level0",
-                          scratch.path()).worst,
+  EXPECT_LT(rigAgainstObj(fox, "Run", {"--clip", "Run", "--level", "0", "--no-limit"}, "fox-run-level0", scratch.path())
+                .worst,
             1e-5);
-  const Agreement level2 = rigAgainstObj(fox, "Walk", {"--level", "2", "--no-limit"}, "fox-walk-level2", scratch.path());
+  const Agreement level2 =
+      rigAgainstObj(fox, "Walk", {"--level", "2", "--no-limit"}, "fox-walk-level2", scratch.path());
   EXPECT_LT(level2.worst, 0.035);  // measured 0.029 (docs/bake.md)
   EXPECT_LT(level2.median, 0.003);
   EXPECT_GT(level2.worst, 1e-4);  // refinement and skinning do not commute: if they agreed, this test measures nothing
 
   // RiggedSimple: a root given by a matrix, an unnamed clip.
   const fs::path rigged = scratch.path() / "rigged.json";
-  ASSERT_EQ(sp::test::runCli({"init", (kSamples / "RiggedSimple" / "RiggedSimple.gltf").string(), "-o", rigged.string()})
-                .exitCode,
-            0);
+  ASSERT_EQ(
+      sp::test::runCli({"init", (kSamples / "RiggedSimple" / "RiggedSimple.gltf").string(), "-o", rigged.string()})
+          .exitCode,
+      0);
   EXPECT_LT(rigAgainstObj(rigged, "0", {"--level", "0", "--no-limit"}, "rigged-level0", scratch.path()).worst, 1e-5);
 
   // The CUBICSPLINE column: the character's own morph target and its weights

@@ -33,8 +33,7 @@ void expectUsableStarter(const fs::path& cage, const ScratchFolder& dir, bool ba
   EXPECT_EQ(inspect.exitCode, 0) << inspect.err;
   if (bake) {
     const auto baked = runSquashpose(
-        {"bake", "shot.json", "-o", "out", "--formats", "csv,obj", "--frames", "1:1", "--level", "1"},
-        dir.path());
+        {"bake", "shot.json", "-o", "out", "--formats", "csv,obj", "--frames", "1:1", "--level", "1"}, dir.path());
     EXPECT_EQ(baked.exitCode, 0) << baked.err;
     EXPECT_TRUE(fs::exists(dir / "out" / "shot.squash-stretch.csv"));
   }
@@ -78,8 +77,7 @@ TEST(Init, EveryLoadableRegressionShapeGivesAnAcceptedScene) {
 TEST(Init, TheSceneHoldsTheDocumentedStarterPoseSpace) {
   ScratchFolder dir("init_content");
   fs::copy_file(kSource / "assets" / "cages" / "ball.obj", dir / "ball.obj");
-  const auto r = runSquashpose({"init", "ball.obj", "--fps", "30", "--frames", "10:70", "--layer", "jump"},
-                               dir.path());
+  const auto r = runSquashpose({"init", "ball.obj", "--fps", "30", "--frames", "10:70", "--layer", "jump"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const scene::Scene scene = scene::loadScene((dir / "ball.json").string());
   EXPECT_EQ(scene.cagePath, "ball.obj");  // relative to the scene, so the pair can move
@@ -173,7 +171,6 @@ TEST(Init, BadInputExits2AndWritesNothing) {
             std::string::npos);
 }
 
-
 // ---------------------------------------------------------------------------
 // The first shot from the command line (docs/examples.md): `init` a cube the
 // size of the walkthrough's ball, write the walkthrough's keys, three sculpts
@@ -223,8 +220,7 @@ nlohmann::json transformKeys(bool vector) {
   }
   nlohmann::json keys = nlohmann::json::array();
   for (int f : frames)
-    keys.push_back({{"frame", f},
-                    {"translate", {test::bezierCurve(forward, f), test::bezierCurve(height, f), 0.0}}});
+    keys.push_back({{"frame", f}, {"translate", {test::bezierCurve(forward, f), test::bezierCurve(height, f), 0.0}}});
   return {{"interpolation", vector ? "linear" : "monotone"}, {"keys", keys}};
 }
 
@@ -239,11 +235,10 @@ TEST_P(FirstShotFromTheCommandLine, SquashesOnEveryContactAndNowhereElse) {
   ASSERT_EQ(init.exitCode, 0) << init.err;
   nlohmann::json scene = nlohmann::json::parse(std::ifstream(dir / "ball.json"));
   scene["animation"]["transform"] = transformKeys(vector);
-  scene["layers"][0]["instances"] = {
-      {{"name", "stretch-before"}, {"frame", 12}, {"sculpt", "stretch_before.obj"}},
-      {{"name", "squash"}, {"frame", 13}, {"sculpt", "squash.obj"}},
-      {{"name", "stretch-after"}, {"frame", 14}, {"sculpt", "stretch_after.obj"}},
-      {{"name", "at-rest"}, {"frame", 70}, {"null", true}}};
+  scene["layers"][0]["instances"] = {{{"name", "stretch-before"}, {"frame", 12}, {"sculpt", "stretch_before.obj"}},
+                                     {{"name", "squash"}, {"frame", 13}, {"sculpt", "squash.obj"}},
+                                     {{"name", "stretch-after"}, {"frame", 14}, {"sculpt", "stretch_after.obj"}},
+                                     {{"name", "at-rest"}, {"frame", 70}, {"null", true}}};
   std::ofstream(dir / "ball.json") << scene.dump(2);
   const auto baked = runSquashpose({"bake", "ball.json", "-o", "out", "--formats", "obj", "--level", "0"}, dir.path());
   ASSERT_EQ(baked.exitCode, 0) << baked.err;
@@ -302,9 +297,8 @@ TEST(Init, AGltfCharacterGivesItsClipsSceneAndBadNamesAreRefused) {
   const auto inspect = runSquashpose({"inspect", "fox.json"}, dir.path());
   EXPECT_EQ(inspect.exitCode, 0) << inspect.err;
   EXPECT_NE(inspect.out.find("joint b_Hip_01"), std::string::npos) << inspect.out;
-  const auto baked =
-      runSquashpose({"bake", "fox.json", "-o", "out", "--formats", "csv,obj", "--frames", "1:2", "--level", "1"},
-                    dir.path());
+  const auto baked = runSquashpose(
+      {"bake", "fox.json", "-o", "out", "--formats", "csv,obj", "--frames", "1:2", "--level", "1"}, dir.path());
   EXPECT_EQ(baked.exitCode, 0) << baked.err;
   // The same scene on the Run, and a clip the file does not have.
   const auto run = runSquashpose({"bake", "fox.json", "--clip", "Run", "-o", "run", "--formats", "csv"}, dir.path());

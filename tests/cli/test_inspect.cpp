@@ -24,14 +24,12 @@ TEST(Inspect, BundledScenesShowEveryLayerAndEnabledInstance) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const scene::Scene scene = scene::loadScene(path);
     for (size_t l = 0; l < scene.layers.size(); ++l) {
-      EXPECT_NE(r.out.find("layer " + std::to_string(l) + " \"" + scene.layers[l].name + "\""),
-                std::string::npos);
-      for (const auto& i : scene.layers[l].instances)
-        EXPECT_NE(r.out.find(i.name), std::string::npos) << i.name;
+      EXPECT_NE(r.out.find("layer " + std::to_string(l) + " \"" + scene.layers[l].name + "\""), std::string::npos);
+      for (const auto& i : scene.layers[l].instances) EXPECT_NE(r.out.find(i.name), std::string::npos) << i.name;
     }
-    for (const char* part : {"pose space:", "scale ", "raw [", "normalised [",
-                             "condition estimate of (Phi + lambda I): ", "suggested ",
-                             "weights: ", ", over the shot ", "comes back", "warnings"})
+    for (const char* part :
+         {"pose space:", "scale ", "raw [", "normalised [", "condition estimate of (Phi + lambda I): ", "suggested ",
+          "weights: ", ", over the shot ", "comes back", "warnings"})
       EXPECT_NE(r.out.find(part), std::string::npos) << part;
   }
   EXPECT_TRUE(dir.entries().empty());  // inspect writes nothing
@@ -39,14 +37,14 @@ TEST(Inspect, BundledScenesShowEveryLayerAndEnabledInstance) {
 
 // A ball dropping along y at constant speed, with instances chosen to trip
 // each warning.
-std::string droppingBall(const std::string& cage, const std::string& sigma,
-                         const std::string& instances) {
+std::string droppingBall(const std::string& cage, const std::string& sigma, const std::string& instances) {
   return R"({"squashpose": 1, "cage": ")" + cage + R"(",
     "animation": {"fps": 24, "frames": [1, 48], "transform": {"interpolation": "linear",
        "keys": [{"frame": 1, "translate": [0, 2, 0]}, {"frame": 48, "translate": [0, 0, 0]}]}},
     "layers": [{"name": "drop", "pose": {"features": [{"type": "position", "mask": "y"}],
                                           "normalise": "none"},
-                )" + sigma + R"( "instances": [)" + instances + "]}]}";
+                )" +
+         sigma + R"( "instances": [)" + instances + "]}]}";
 }
 
 TEST(Inspect, CountsDimensionsInTheSingularForOne) {
@@ -65,33 +63,28 @@ TEST(Inspect, CountsDimensionsInTheSingularForOne) {
 TEST(Inspect, WarnsAboutCloseInstancesFarSigmaAndFramesOutsideTheShot) {
   ScratchFolder dir("inspect_warnings");
   const std::string cage = (kSource / "assets/cages/ball.obj").string();
-  test::writeFileForTest(dir / "close.json",
-      droppingBall(cage, R"("sigma": 1, "lambda": 0.01,)",
-                   R"({"name": "a", "frame": 10, "null": true},
+  test::writeFileForTest(dir / "close.json", droppingBall(cage, R"("sigma": 1, "lambda": 0.01,)",
+                                                          R"({"name": "a", "frame": 10, "null": true},
                       {"name": "b", "frame": 11, "null": true},
                       {"name": "c", "frame": 40, "null": true})"));
   auto r = runSquashpose({"inspect", "close.json"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("instances \"a\" (frame 10) and \"b\" (frame 11) are "), std::string::npos)
-      << r.out;
+  EXPECT_NE(r.out.find("instances \"a\" (frame 10) and \"b\" (frame 11) are "), std::string::npos) << r.out;
 
-  test::writeFileForTest(dir / "far.json",
-      droppingBall(cage, R"("sigma": 1000,)",
-                   R"({"name": "a", "frame": 5, "null": true},
+  test::writeFileForTest(dir / "far.json", droppingBall(cage, R"("sigma": 1000,)",
+                                                        R"({"name": "a", "frame": 5, "null": true},
                       {"name": "b", "frame": 40, "null": true})"));
   r = runSquashpose({"inspect", "far.json"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("is far from the suggested"), std::string::npos) << r.out;
 
-  test::writeFileForTest(dir / "outside.json",
-      droppingBall(cage, "",
-                   R"({"name": "a", "frame": 5, "null": true},
+  test::writeFileForTest(dir / "outside.json", droppingBall(cage, "",
+                                                            R"({"name": "a", "frame": 5, "null": true},
                       {"name": "late", "frame": 60, "null": true},
                       {"name": "b", "frame": 40, "null": true})"));
   r = runSquashpose({"inspect", "outside.json"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("instance \"late\" is at frame 60, outside the animation (1..48)"),
-            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("instance \"late\" is at frame 60, outside the animation (1..48)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(suggested, none given)"), std::string::npos) << r.out;
 }
 
@@ -144,18 +137,20 @@ TEST(Inspect, OutOfShotInADisabledLayerAndBakeShowTheSameWarnings) {
   test::writeFileForTest(dir / "scene.json", text);
   const auto r = runSquashpose({"inspect", "scene.json"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("    - instance \"z\" is at frame 99, outside the animation (1..48)\n"),
-            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("    - instance \"z\" is at frame 99, outside the animation (1..48)\n"), std::string::npos)
+      << r.out;
   EXPECT_EQ(r.out.find("refuse"), std::string::npos) << r.out;
 
   const auto baked = runSquashpose({"bake", "scene.json", "-o", "out", "--formats", "csv"}, dir.path());
   ASSERT_EQ(baked.exitCode, 0) << baked.err;
   EXPECT_NE(baked.err.find("squashpose: warning: layers[0] \"drop\": instances \"a\" (frame 10) and "
                            "\"b\" (frame 11) are 0.04255 apart, under 0.1 sigma"),
-            std::string::npos) << baked.err;
+            std::string::npos)
+      << baked.err;
   EXPECT_NE(baked.err.find("squashpose: warning: layers[1] \"off\": instance \"z\" is at frame 99, "
                            "outside the animation (1..48)\n"),
-            std::string::npos) << baked.err;
+            std::string::npos)
+      << baked.err;
 }
 
 TEST(Inspect, ReportsTheWeightRangeAndWarnsWhenExactWeightsLeaveZeroOne) {
@@ -174,8 +169,7 @@ TEST(Inspect, ReportsTheWeightRangeAndWarnsWhenExactWeightsLeaveZeroOne) {
   EXPECT_NE(r.out.find("exact weights reach -"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" at frames "), std::string::npos) << "the overshoot names its frames\n" << r.out;
 
-  test::writeFileForTest(dir / "clamped.json",
-                            droppingBall(cage, R"("sigma": 0.5, "weights": "clamped",)", instances));
+  test::writeFileForTest(dir / "clamped.json", droppingBall(cage, R"("sigma": 0.5, "weights": "clamped",)", instances));
   r = runSquashpose({"inspect", "clamped.json"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("weights: clamped, over the shot 0 .. 1 (solved -"), std::string::npos) << r.out;
@@ -192,7 +186,7 @@ TEST(Inspect, BadSceneExitsTwoNamingTheJsonPath) {
   ScratchFolder dir("inspect_bad");
   const std::string cage = (kSource / "assets/cages/ball.obj").string();
   test::writeFileForTest(dir / "bad.json",
-      droppingBall(cage, R"("sigma": -1,)", R"({"name": "a", "frame": "5", "null": true})"));
+                         droppingBall(cage, R"("sigma": -1,)", R"({"name": "a", "frame": "5", "null": true})"));
   const auto r = runSquashpose({"inspect", "bad.json"}, dir.path());
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.err,

@@ -45,9 +45,8 @@ std::map<int, std::vector<Row>> readLimitCsv(const std::string& text) {
     }
     if (line == "x,y,z,nx,ny,nz" || line.empty()) continue;
     Row r;
-    EXPECT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &r.x[0], &r.x[1], &r.x[2], &r.n[0], &r.n[1],
-                          &r.n[2]),
-              6)
+    EXPECT_EQ(
+        std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &r.x[0], &r.x[1], &r.x[2], &r.n[0], &r.n[1], &r.n[2]), 6)
         << line;
     blocks[frame].push_back(r);
   }
@@ -62,11 +61,13 @@ void expectInputError(const test::CliResult& r) {
 
 // A copy of the ball's scene folder, so a test can edit the scene or cage.
 void copyBall(const ScratchFolder& dir) {
-  for (const auto& e : fs::directory_iterator(kAssets / "ball")) fs::copy_file(e.path(), dir / e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(kAssets / "ball"))
+    fs::copy_file(e.path(), dir / e.path().filename().string());
 }
 
 // The ball's scene with one edit made to its JSON.
-void writeBallScene(const ScratchFolder& dir, const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+void writeBallScene(const ScratchFolder& dir, const std::string& name,
+                    const std::function<void(nlohmann::json&)>& edit) {
   nlohmann::json scene = nlohmann::json::parse(slurp(kAssets / "ball" / "ball.json"));
   edit(scene);
   test::writeFileForTest(dir / name, scene.dump(1));
@@ -178,14 +179,16 @@ TEST(LimitGolden, MinusZeroToleranceAndOutputsOntoDevices) {
   ScratchFolder dir("limit_golden_devices");
   const std::string ball = (kAssets / "cages" / "ball.obj").string();
   ASSERT_EQ(runSquashpose({"limit", ball, "--samples", "grid:1", "-o", "g.csv"}, dir.path()).exitCode, 0);
-  const auto zero = runSquashpose({"limit", ball, "--samples", "grid:1", "--expect", "g.csv", "--tolerance", "-0",
-                                   "--normal-tolerance", "-0"}, dir.path());
+  const auto zero = runSquashpose(
+      {"limit", ball, "--samples", "grid:1", "--expect", "g.csv", "--tolerance", "-0", "--normal-tolerance", "-0"},
+      dir.path());
   EXPECT_EQ(zero.exitCode, 0) << zero.err;
   EXPECT_NE(zero.out.find("(position 0 of the bounding box, normal 0 deg)"), std::string::npos) << zero.out;
   EXPECT_EQ(zero.out.find("-0"), std::string::npos) << zero.out;
   ASSERT_TRUE(fs::is_character_file("/dev/null"));
   const auto devNull = runSquashpose({"limit", ball, "--samples", "grid:1", "--expect", "g.csv", "-o", "/dev/null",
-                                      "--write-samples", "/dev/null", "--report", "/dev/null"}, dir.path());
+                                      "--write-samples", "/dev/null", "--report", "/dev/null"},
+                                     dir.path());
   EXPECT_EQ(devNull.exitCode, 0) << devNull.err;
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
   ASSERT_EQ(::mkfifo((dir / "pipe.csv").c_str(), 0600), 0);
@@ -210,8 +213,8 @@ TEST(LimitGolden, MinusZeroToleranceAndOutputsOntoDevices) {
 TEST(LimitGolden, OneFilePerFrameRoundTrip) {
   ScratchFolder dir("limit_golden_per_frame");
   const std::string scene = (kAssets / "ball" / "ball.json").string();
-  const auto w = runSquashpose({"limit", scene, "--frames", "14:16", "--samples", "grid:1", "-o", "g/ball_%04d.csv"},
-                               dir.path());
+  const auto w =
+      runSquashpose({"limit", scene, "--frames", "14:16", "--samples", "grid:1", "-o", "g/ball_%04d.csv"}, dir.path());
   ASSERT_EQ(w.exitCode, 0) << w.err;
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"g", "g/ball_0014.csv", "g/ball_0015.csv", "g/ball_0016.csv"}));
   // Each file is the plain form of its frame's block.
@@ -230,7 +233,8 @@ TEST(LimitGolden, AMovedCageVertexFailsExactlyWhereItReachesAndByFourNinths) {
   ASSERT_GE(v, 0);
   const double dy = 0.01;
   test::writeFileForTest(dir / "moved.obj", movedVertex(slurp(ballPath), v, dy));
-  ASSERT_EQ(runSquashpose({"limit", ballPath.string(), "--samples", "grid:3", "-o", "grid.csv"}, dir.path()).exitCode, 0);
+  ASSERT_EQ(runSquashpose({"limit", ballPath.string(), "--samples", "grid:3", "-o", "grid.csv"}, dir.path()).exitCode,
+            0);
   const auto r = runSquashpose({"limit", "moved.obj", "--samples", "grid:3", "--expect", "grid.csv", "--tolerance",
                                 "1e-12", "--relative-to", "absolute", "--report", "r.json"},
                                dir.path());
@@ -245,12 +249,13 @@ TEST(LimitGolden, AMovedCageVertexFailsExactlyWhereItReachesAndByFourNinths) {
 
   // At the vertex itself the surface moves by the largest value of the bicubic
   // B-spline basis, (2/3)² = 4/9 of the move: a tolerance just above passes.
-  ASSERT_EQ(runSquashpose({"limit", ballPath.string(), "--samples", "vertices:2", "-o", "v.csv"}, dir.path()).exitCode, 0);
+  ASSERT_EQ(runSquashpose({"limit", ballPath.string(), "--samples", "vertices:2", "-o", "v.csv"}, dir.path()).exitCode,
+            0);
   auto compare = [&](double factor) {
-    return runSquashpose({"limit", "moved.obj", "--samples", "vertices:2", "--expect", "v.csv", "--relative-to",
-                          "absolute", "--tolerance", std::to_string(4.0 / 9.0 * dy * factor), "--normal-tolerance",
-                          "180"},
-                         dir.path());
+    return runSquashpose(
+        {"limit", "moved.obj", "--samples", "vertices:2", "--expect", "v.csv", "--relative-to", "absolute",
+         "--tolerance", std::to_string(4.0 / 9.0 * dy * factor), "--normal-tolerance", "180"},
+        dir.path());
   };
   const auto above = compare(1.0001);
   EXPECT_EQ(above.exitCode, 0) << above.out << above.err;
@@ -264,8 +269,8 @@ TEST(LimitGolden, AChangedSigmaFailsOffTheInstanceFramesOnly) {
   copyBall(dir);
   writeBallScene(dir, "wider.json", [](nlohmann::json& s) { s["layers"][0]["sigma"] = 1.5; });
   ASSERT_EQ(runSquashpose({"limit", "ball.json", "--samples", "grid:1", "-o", "g.csv"}, dir.path()).exitCode, 0);
-  const auto r = runSquashpose({"limit", "wider.json", "--samples", "grid:1", "--expect", "g.csv", "--report", "r.json"},
-                               dir.path());
+  const auto r = runSquashpose(
+      {"limit", "wider.json", "--samples", "grid:1", "--expect", "g.csv", "--report", "r.json"}, dir.path());
   EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
   const Failing failing = failingSamples(dir / "r.json");
   EXPECT_FALSE(failing.frames.empty());
@@ -291,8 +296,8 @@ TEST(LimitGolden, AChangedCreaseSharpnessFailsAroundTheCrease) {
   // within a quarter of a face of the edge: grid:3's points at 1/6 see it
   // (grid:2's at 1/4 lie where the rounding ends, and do not move).
   ASSERT_EQ(runSquashpose({"limit", boxPath.string(), "--samples", "grid:3", "-o", "g.csv"}, dir.path()).exitCode, 0);
-  const auto r =
-      runSquashpose({"limit", "softer.obj", "--samples", "grid:3", "--expect", "g.csv", "--report", "r.json"}, dir.path());
+  const auto r = runSquashpose(
+      {"limit", "softer.obj", "--samples", "grid:3", "--expect", "g.csv", "--report", "r.json"}, dir.path());
   EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
   const Failing failing = failingSamples(dir / "r.json");
   const std::set<int> reach = facesReaching(c, {crease.v0, crease.v1});
@@ -332,10 +337,10 @@ RefinedObj readRefinedObj(const std::string& text) {
 TEST(LimitSamples, VerticesAreThePointsRefineLimitWrites) {
   ScratchFolder dir("limit_vertices");
   const std::vector<std::pair<fs::path, std::string>> cages = {
-      {kAssets / "cages" / "ball.obj", "catmark"},         {kAssets / "cages" / "creased_box.obj", "catmark"},
-      {kAssets / "cages" / "open_cage.obj", "catmark"},    {kAssets / "cages" / "tri_cage.obj", "loop"},
-      {kShapes / "catmark_nonquads.obj", "catmark"},       {kShapes / "catmark_hole_test1.obj", "catmark"},
-      {kShapes / "catmark_edgenone.obj", "catmark"},       {kShapes / "bilinear_nonquads0.obj", "bilinear"}};
+      {kAssets / "cages" / "ball.obj", "catmark"},      {kAssets / "cages" / "creased_box.obj", "catmark"},
+      {kAssets / "cages" / "open_cage.obj", "catmark"}, {kAssets / "cages" / "tri_cage.obj", "loop"},
+      {kShapes / "catmark_nonquads.obj", "catmark"},    {kShapes / "catmark_hole_test1.obj", "catmark"},
+      {kShapes / "catmark_edgenone.obj", "catmark"},    {kShapes / "bilinear_nonquads0.obj", "bilinear"}};
   for (const auto& [cagePath, scheme] : cages) {
     for (int level : {0, 1, 3}) {
       SCOPED_TRACE(cagePath.filename().string() + " level " + std::to_string(level));
@@ -369,14 +374,14 @@ TEST(LimitSamples, GeneratedSetsAreDeterministicAndWritten) {
   const std::string cagePath = (kShapes / "catmark_nonquads.obj").string();
   for (const std::string set : {"grid:3", "random:200:42", "vertices:2"}) {
     SCOPED_TRACE(set);
-    ASSERT_EQ(runSquashpose({"limit", cagePath, "--samples", set, "--write-samples", "a.csv", "-o", "a_out.csv"},
-                            dir.path())
-                  .exitCode,
-              0);
-    ASSERT_EQ(runSquashpose({"limit", cagePath, "--samples", set, "--write-samples", "b.csv", "-o", "b_out.csv"},
-                            dir.path())
-                  .exitCode,
-              0);
+    ASSERT_EQ(
+        runSquashpose({"limit", cagePath, "--samples", set, "--write-samples", "a.csv", "-o", "a_out.csv"}, dir.path())
+            .exitCode,
+        0);
+    ASSERT_EQ(
+        runSquashpose({"limit", cagePath, "--samples", set, "--write-samples", "b.csv", "-o", "b_out.csv"}, dir.path())
+            .exitCode,
+        0);
     EXPECT_EQ(slurp(dir / "a.csv"), slurp(dir / "b.csv"));
     EXPECT_EQ(slurp(dir / "a_out.csv"), slurp(dir / "b_out.csv"));
     // The written samples, given back as a file, evaluate to the same values.
@@ -385,7 +390,8 @@ TEST(LimitSamples, GeneratedSetsAreDeterministicAndWritten) {
     EXPECT_EQ(again.out, slurp(dir / "a_out.csv"));
     EXPECT_EQ(slurp(dir / "a.csv").rfind("face,u,v\n", 0), 0u);
   }
-  const auto other = runSquashpose({"limit", cagePath, "--samples", "random:200:43", "--write-samples", "c.csv"}, dir.path());
+  const auto other =
+      runSquashpose({"limit", cagePath, "--samples", "random:200:43", "--write-samples", "c.csv"}, dir.path());
   ASSERT_EQ(other.exitCode, 0);
   EXPECT_NE(slurp(dir / "c.csv"), slurp(dir / "a.csv"));
 }
@@ -407,7 +413,8 @@ TEST(LimitSamples, HolesAreLeftOutOfGeneratedSetsAndRefusedInFiles) {
   test::writeFileForTest(dir / "h.csv", "face,u,v\n0,0.5,0.5\n" + std::to_string(c.holes[0]) + ",0.5,0.5\n");
   const auto r = runSquashpose({"limit", holed, "--samples", "h.csv", "-o", "out.csv"}, dir.path());
   expectInputError(r);
-  EXPECT_NE(r.err.find("h.csv:3: face " + std::to_string(c.holes[0]) + " has no limit surface (hole)"), std::string::npos)
+  EXPECT_NE(r.err.find("h.csv:3: face " + std::to_string(c.holes[0]) + " has no limit surface (hole)"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "out.csv"));
 }
@@ -417,7 +424,8 @@ TEST(LimitScene, BadInputExitsTwoAndWritesNothing) {
   const std::string scene = (kAssets / "ball" / "ball.json").string();
   const std::string ball = (kAssets / "cages" / "ball.obj").string();
   ASSERT_EQ(runSquashpose({"limit", ball, "--samples", "grid:1", "-o", "cage_golden.csv"}, dir.path()).exitCode, 0);
-  ASSERT_EQ(runSquashpose({"limit", scene, "--frames", "1:2", "--samples", "grid:1", "-o", "g.csv"}, dir.path()).exitCode, 0);
+  ASSERT_EQ(
+      runSquashpose({"limit", scene, "--frames", "1:2", "--samples", "grid:1", "-o", "g.csv"}, dir.path()).exitCode, 0);
   test::writeFileForTest(dir / "empty.csv", "");
   test::writeFileForTest(dir / "header.csv", "face,u,v\n\n");
   const std::vector<std::string> before = dir.entries();
@@ -445,7 +453,8 @@ TEST(LimitScene, BadInputExitsTwoAndWritesNothing) {
       {{"limit", ball, "--samples", "header.csv", "--expect", "cage_golden.csv"}, "header.csv: no samples"},
       {{"limit", ball, "--samples", "random:5000000:1", "--max-memory", "100M"},
        "samples random:5000000:1 (5000000 samples) needs an estimated 1.88 GB of memory, over the limit of 100 MB"},
-      {{"limit", ball, "--samples", "grid:114", "--max-memory", "100M"}, "samples grid:114 (4990464 samples) needs an estimated"},
+      {{"limit", ball, "--samples", "grid:114", "--max-memory", "100M"},
+       "samples grid:114 (4990464 samples) needs an estimated"},
       {{"limit", scene, "--samples", "grid:20", "--frames", "1:96", "--max-memory", "100M"},
        "the limit at 153600 samples over 96 frames needs an estimated"},
       {{"limit", ball, "--samples", "grid:2", "--expect", "cage_golden.csv", "--report", "r.json"},
@@ -483,7 +492,8 @@ TEST(LimitScene, AnInstanceFrameIsTheLimitSurfaceOfItsSculpt) {
   for (const auto& [frame, instance] : instances) {
     SCOPED_TRACE(frame);
     const std::string f = std::to_string(frame);
-    const auto shot = runSquashpose({"limit", "one_layer.json", "--frames", f + ":" + f, "--samples", "grid:3"}, dir.path());
+    const auto shot =
+        runSquashpose({"limit", "one_layer.json", "--frames", f + ":" + f, "--samples", "grid:3"}, dir.path());
     ASSERT_EQ(shot.exitCode, 0) << shot.err;
     const auto sculpt = runSquashpose({"limit", instance.first, "--samples", "grid:3"}, dir.path());
     ASSERT_EQ(sculpt.exitCode, 0) << sculpt.err;
@@ -505,8 +515,8 @@ TEST(LimitScene, AnInstanceFrameIsTheLimitSurfaceOfItsSculpt) {
 TEST(LimitScene, FramesAreTheSurfaceTheBakeWrites) {
   ScratchFolder dir("limit_scene_bake");
   const std::string scene = (kAssets / "ball" / "ball.json").string();
-  ASSERT_EQ(runSquashpose({"bake", scene, "--formats", "obj", "--level", "1", "--limit", "--frames", "18:19", "-o", "bake",
-                           "--quiet"},
+  ASSERT_EQ(runSquashpose({"bake", scene, "--formats", "obj", "--level", "1", "--limit", "--frames", "18:19", "-o",
+                           "bake", "--quiet"},
                           dir.path())
                 .exitCode,
             0);

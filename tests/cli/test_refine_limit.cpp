@@ -50,8 +50,8 @@ ObjCounts countObj(const std::string& text) {
       int n = 0;
       for (std::string w; words >> w; ++n) {
         const auto slash = w.find("//");
-        c.facesHaveNormals = c.facesHaveNormals && slash != std::string::npos &&
-                             w.substr(0, slash) == w.substr(slash + 2);
+        c.facesHaveNormals =
+            c.facesHaveNormals && slash != std::string::npos && w.substr(0, slash) == w.substr(slash + 2);
       }
       c.faceSizes.push_back(n);
     }
@@ -70,19 +70,16 @@ TEST(Refine, EveryAssetCageAtLevelOneMatchesTheRefiner) {
   ScratchFolder dir("refine_assets");
   for (const fs::path& cagePath : assetCages()) {
     SCOPED_TRACE(cagePath.string());
-    const auto r = runSquashpose({"refine", cagePath.string(), "--level", "1", "-o", "out.obj"},
-                                 dir.path());
+    const auto r = runSquashpose({"refine", cagePath.string(), "--level", "1", "-o", "out.obj"}, dir.path());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const cage::Cage c = cage::loadCage(cagePath.string());
     const subdiv::Refiner refiner(c, {.level = 1});
     const ObjCounts counts = countObj(slurp(dir / "out.obj"));
     EXPECT_EQ(counts.v, refiner.outputVertexCount());
     EXPECT_EQ(counts.vn, refiner.outputVertexCount());
-    EXPECT_EQ(counts.f * refiner.outputVerticesPerFace(),
-              static_cast<int>(refiner.outputFaceIndices().size()));
+    EXPECT_EQ(counts.f * refiner.outputVerticesPerFace(), static_cast<int>(refiner.outputFaceIndices().size()));
     EXPECT_TRUE(counts.facesHaveNormals);
-    EXPECT_NE(r.out.find(std::to_string(counts.f) + " faces, " + std::to_string(counts.v) +
-                         " vertices"),
+    EXPECT_NE(r.out.find(std::to_string(counts.f) + " faces, " + std::to_string(counts.v) + " vertices"),
               std::string::npos)
         << r.out;
   }
@@ -159,18 +156,15 @@ TEST(Refine, DefaultOutputNameInTheCurrentFolder) {
 
 TEST(Refine, TriangulateLimitAndSchemes) {
   ScratchFolder dir("refine_options");
-  auto r = runSquashpose({"refine", (kCages / "ball.obj").string(), "--triangulate", "--limit",
-                          "-o", "sub/tri.obj"},
+  auto r = runSquashpose({"refine", (kCages / "ball.obj").string(), "--triangulate", "--limit", "-o", "sub/tri.obj"},
                          dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const ObjCounts tri = countObj(slurp(dir / "sub/tri.obj"));
   EXPECT_TRUE(std::all_of(tri.faceSizes.begin(), tri.faceSizes.end(), [](int n) { return n == 3; }));
-  r = runSquashpose({"refine", (kCages / "tri_cage.obj").string(), "--scheme", "loop", "-o", "loop.obj"},
-                    dir.path());
+  r = runSquashpose({"refine", (kCages / "tri_cage.obj").string(), "--scheme", "loop", "-o", "loop.obj"}, dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   // Loop on a quad cage is bad input, named by file and line.
-  r = runSquashpose({"refine", (kCages / "ball.obj").string(), "--scheme", "loop", "-o", "bad.obj"},
-                    dir.path());
+  r = runSquashpose({"refine", (kCages / "ball.obj").string(), "--scheme", "loop", "-o", "bad.obj"}, dir.path());
   expectInputError(r);
   EXPECT_NE(r.err.find("ball.obj"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "bad.obj"));
@@ -298,7 +292,7 @@ TEST(Limit, BadSamplesNameTheFileAndLine) {
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "out.csv"));
   }
-  expectInputError(runSquashpose({"limit", ball}, dir.path()));                        // no --samples
+  expectInputError(runSquashpose({"limit", ball}, dir.path()));  // no --samples
   expectInputError(runSquashpose({"limit", ball, "--samples", "nope.csv"}, dir.path()));
 }
 

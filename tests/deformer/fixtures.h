@@ -12,17 +12,14 @@ inline cage::Cage makeCube(double half = 0.5) {
   cage::Cage c;
   c.restPositions.resize(8, 3);
   for (int i = 0; i < 8; ++i)
-    c.restPositions.row(i) << ((i & 1) ? half : -half), ((i & 2) ? half : -half),
-        ((i & 4) ? half : -half);
+    c.restPositions.row(i) << ((i & 1) ? half : -half), ((i & 2) ? half : -half), ((i & 4) ? half : -half);
   c.faceVertexCounts = {4, 4, 4, 4, 4, 4};
   c.faceVertexIndices = {0, 2, 3, 1, 4, 5, 7, 6, 0, 1, 5, 4, 2, 6, 7, 3, 0, 4, 6, 2, 1, 3, 7, 5};
   return c;
 }
 
 /// Scene over frames first..last whose object origin follows `path(frame)`.
-inline scene::Scene makeScene(int first, int last,
-                                 const std::function<Eigen::Vector3d(int)>& path,
-                                 double fps = 24.0) {
+inline scene::Scene makeScene(int first, int last, const std::function<Eigen::Vector3d(int)>& path, double fps = 24.0) {
   scene::Scene s;
   s.cage = makeCube();
   s.animation.fps = fps;

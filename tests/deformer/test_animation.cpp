@@ -161,14 +161,15 @@ TEST(Transform, EulerKeysInterpolateEachAngle) {
   const TransformTrack across = eulerTrack(Interpolation::CatmullRom, {{0, {0, 0, 170}}, {2, {0, 0, -170}}});
   EXPECT_TRUE(evaluateTransform(across, 1).linear().isApprox(eulerMatrix(0, 0, 0), 1e-12));  // through 0°
   // All three angles at once, with a curve's interpolation (3 keys, Catmull-Rom).
-  const TransformTrack three = eulerTrack(
-      Interpolation::CatmullRom, {{0, {0, 0, 0}}, {4, {40, -80, 200}}, {8, {120, 10, 360}}});
+  const TransformTrack three =
+      eulerTrack(Interpolation::CatmullRom, {{0, {0, 0, 0}}, {4, {40, -80, 200}}, {8, {120, 10, 360}}});
   ScalarCurve cx = curve(Interpolation::CatmullRom, {{0, 0}, {4, 40}, {8, 120}});
   ScalarCurve cy = curve(Interpolation::CatmullRom, {{0, 0}, {4, -80}, {8, 10}});
   ScalarCurve cz = curve(Interpolation::CatmullRom, {{0, 0}, {4, 200}, {8, 360}});
   for (double f : {1.0, 3.5, 6.25})
     EXPECT_TRUE(evaluateTransform(three, f).linear().isApprox(
-        eulerMatrix(evaluateCurve(cx, f), evaluateCurve(cy, f), evaluateCurve(cz, f)), 1e-12)) << f;
+        eulerMatrix(evaluateCurve(cx, f), evaluateCurve(cy, f), evaluateCurve(cz, f)), 1e-12))
+        << f;
 }
 
 // Transform keys have no slopes, so Bezier on a transform is refused rather

@@ -21,8 +21,8 @@ ScalarCurve curve(Interpolation mode, std::vector<std::pair<double, double>> kv)
 }
 
 // A ball keyed every few frames: on the ground, a jump to 1.2 m, landing, rest.
-const std::vector<std::pair<double, double>> kJump = {{0, 0},    {6, 0},   {9, 0.9}, {12, 1.2},
-                                                      {15, 0.9}, {18, 0},  {21, 0},  {30, 0}};
+const std::vector<std::pair<double, double>> kJump = {{0, 0},    {6, 0},  {9, 0.9}, {12, 1.2},
+                                                      {15, 0.9}, {18, 0}, {21, 0},  {30, 0}};
 
 /// The lowest value between each pair of neighbouring keys minus the lower
 /// key, and the highest minus the higher, sampled at 1/64 frame: both <= 0

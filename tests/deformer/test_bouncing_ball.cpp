@@ -73,11 +73,10 @@ TEST(BouncingBall, DeformationReappearsOnLaterBouncesSmallerAndDiesOut) {
   auto flight = [&](std::size_t k) { return ball.contacts[k + 1] - ball.contacts[k]; };
   for (std::size_t k = 1; k + 2 < ball.contacts.size(); ++k)
     ASSERT_LT(flight(k) - flight(k + 1), flight(k - 1) - flight(k));  // contact speeds shrink
-  ASSERT_LT(ball.contacts.back(), frames - 30);  // a stretch of rest at the end
+  ASSERT_LT(ball.contacts.back(), frames - 30);                       // a stretch of rest at the end
 
-  Scene s = test::makeScene(0, frames - 1, [&](int f) {
-    return Eigen::Vector3d(0, ball.height[static_cast<std::size_t>(f)], 0);
-  }, kFps);
+  Scene s = test::makeScene(
+      0, frames - 1, [&](int f) { return Eigen::Vector3d(0, ball.height[static_cast<std::size_t>(f)], 0); }, kFps);
   Layer l;
   l.name = "squash-stretch";
   l.sigma = 1.0;
@@ -114,10 +113,10 @@ TEST(BouncingBall, DeformationReappearsOnLaterBouncesSmallerAndDiesOut) {
 
   // Per bounce: the stretch just before contact, the squash at contact, the
   // stretch just after.
-  struct Phases { double before, squash, after; };
-  auto phases = [&](int c) {
-    return Phases{std::max(at(c - 2), at(c - 1)), at(c), std::max(at(c + 1), at(c + 2))};
+  struct Phases {
+    double before, squash, after;
   };
+  auto phases = [&](int c) { return Phases{std::max(at(c - 2), at(c - 1)), at(c), std::max(at(c + 1), at(c + 2))}; };
   // Bounces 2 and 3: all three come back with the authored signs, each weaker
   // than on the bounce before.
   Phases previous = phases(c1);
@@ -151,7 +150,7 @@ TEST(BouncingBall, DeformationReappearsOnLaterBouncesSmallerAndDiesOut) {
 // it rests, and a new layer's every default. Nothing is tuned.
 namespace {
 
-constexpr double kHalf = 0.25;     // the ball of the Blender walkthrough has radius 0.25
+constexpr double kHalf = 0.25;  // the ball of the Blender walkthrough has radius 0.25
 constexpr int kContacts[] = {13, 37, 55};
 constexpr int kApexes[] = {25, 46};
 
@@ -161,9 +160,8 @@ constexpr int kApexes[] = {25, 46};
 Scene firstShot(bool vector) {
   const std::vector<test::BezierKey> height = test::firstShotHeightKeys(vector);
   const std::vector<test::BezierKey> forward = test::firstShotForwardKeys();
-  Scene s = test::makeScene(1, 72, [&](int f) {
-    return Eigen::Vector3d(test::bezierCurve(forward, f), test::bezierCurve(height, f), 0);
-  });
+  Scene s = test::makeScene(
+      1, 72, [&](int f) { return Eigen::Vector3d(test::bezierCurve(forward, f), test::bezierCurve(height, f), 0); });
   s.cage = test::makeCube(kHalf);
   Layer l = makeStarterLayer("squash-stretch");
   // Volume-kept sculpts with the height/width ratios r = s^1.5; the
@@ -252,9 +250,8 @@ namespace {
 // The physically simulated ball of the first test as a new layer's every
 // default sees it, sculpted on the first contact, a null where it rests.
 Scene simulatedShot(const Ball& ball, int frames) {
-  Scene s = test::makeScene(0, frames - 1, [&](int f) {
-    return Eigen::Vector3d(0, ball.height[static_cast<std::size_t>(f)], 0);
-  }, kFps);
+  Scene s = test::makeScene(
+      0, frames - 1, [&](int f) { return Eigen::Vector3d(0, ball.height[static_cast<std::size_t>(f)], 0); }, kFps);
   Layer l = makeStarterLayer("squash-stretch");
   const int c1 = ball.contacts[0];
   Points3d squash = test::scaledCube(1.3, 0.6, 1.3);
@@ -278,8 +275,8 @@ std::vector<int> midAirRecurrences(const Scene& s, const Ball& ball) {
   std::vector<int> peaks;
   for (const Recurrence& r : rig.diagnostics(0).recurrences)
     for (const FrameSpan& span : r.spans) {
-      const bool onTheGround = std::find(ball.contacts.begin(), ball.contacts.end(), span.peakFrame) !=
-                               ball.contacts.end();
+      const bool onTheGround =
+          std::find(ball.contacts.begin(), ball.contacts.end(), span.peakFrame) != ball.contacts.end();
       bool inTheAir = false;
       for (std::size_t b = 1; b + 1 < ball.contacts.size(); ++b)
         inTheAir |= span.first <= apexOf(ball, b) && apexOf(ball, b) <= span.last;

@@ -22,8 +22,7 @@ Scene risingScene() {
   layer.lambda = 0.01;
   layer.poseSpace.features.push_back({FeatureKind::Position, {false, true, false}, ""});
   layer.poseSpace.normalisation = Normalisation::None;
-  layer.instances = {test::nullInstance("a", 10), test::nullInstance("b", 11),
-                     test::nullInstance("c", 40)};
+  layer.instances = {test::nullInstance("a", 10), test::nullInstance("b", 11), test::nullInstance("c", 40)};
   s.layers.push_back(layer);
   return s;
 }
@@ -56,8 +55,7 @@ TEST(Diagnostics, CompiledLayerReportsItsClosePairs) {
   EXPECT_EQ(d.label, "layers[0] \"rise\"");
   EXPECT_NEAR(d.poseDistances(0, 1), 1.0, 1e-12);
   ASSERT_EQ(d.tooClose.size(), 1u);
-  EXPECT_EQ(d.tooClose[0].rfind("instances \"a\" (frame 10) and \"b\" (frame 11) are 1 apart", 0), 0u)
-      << d.tooClose[0];
+  EXPECT_EQ(d.tooClose[0].rfind("instances \"a\" (frame 10) and \"b\" (frame 11) are 1 apart", 0), 0u) << d.tooClose[0];
 
   s.layers[0].sigma = 9.0;  // 1 is not under 0.9
   EXPECT_TRUE(Rig::compile(s, cageOnly()).diagnostics(0).tooClose.empty());
@@ -66,8 +64,8 @@ TEST(Diagnostics, CompiledLayerReportsItsClosePairs) {
 TEST(Diagnostics, OutOfShotCoversBothEndsAndSaysWhenCompileRefuses) {
   Scene s = risingScene();
   Layer& on = s.layers[0];
-  on.instances = {test::nullInstance("first", 1), test::nullInstance("last", 48),
-                  test::nullInstance("before", 0), test::nullInstance("after", 49)};
+  on.instances = {test::nullInstance("first", 1), test::nullInstance("last", 48), test::nullInstance("before", 0),
+                  test::nullInstance("after", 49)};
   on.instances[3].enabled = false;
   Layer off = on;
   off.name = "off";
@@ -82,9 +80,8 @@ TEST(Diagnostics, OutOfShotCoversBothEndsAndSaysWhenCompileRefuses) {
       "instance \"after\" is at frame 49, outside the animation (1..48)"};
   EXPECT_EQ(w[0], wantOn);
   // A disabled layer is not compiled, so nothing in it is refused.
-  const std::vector<std::string> wantOff = {
-      "instance \"before\" is at frame 0, outside the animation (1..48)",
-      "instance \"after\" is at frame 49, outside the animation (1..48)"};
+  const std::vector<std::string> wantOff = {"instance \"before\" is at frame 0, outside the animation (1..48)",
+                                            "instance \"after\" is at frame 49, outside the animation (1..48)"};
   EXPECT_EQ(w[1], wantOff);
 
   EXPECT_THROW(Rig::compile(s, cageOnly()), InputError);

@@ -79,9 +79,7 @@ struct Sampler {
   }
 };
 
-double extent(const Points3d& points, int axis) {
-  return points.col(axis).maxCoeff() - points.col(axis).minCoeff();
-}
+double extent(const Points3d& points, int axis) { return points.col(axis).maxCoeff() - points.col(axis).minCoeff(); }
 
 double extentOf(const Points3d& points, const std::vector<int>& vertices, int axis) {
   double lo = INFINITY, hi = -INFINITY;
@@ -188,8 +186,7 @@ TEST_F(BallExample, LaterBouncesDeformLessAndTheBallEndsAtRest) {
   std::vector<double> around;
   for (int contact : c) {
     double worst = 0.0;
-    for (int f = contact - 1; f <= contact + 1; ++f)
-      worst = std::max(worst, std::abs(extent(s.at(f), 1) - rest));
+    for (int f = contact - 1; f <= contact + 1; ++f) worst = std::max(worst, std::abs(extent(s.at(f), 1) - rest));
     around.push_back(worst);
   }
   for (size_t k = 1; k < around.size(); ++k) {
@@ -222,9 +219,7 @@ TEST_F(BallExample, WobbleFollowsEachContactAndFades) {
   const int taught = instanceFrame(*rig_, wl, "wobble");
   const auto c = contacts();
   Sampler s{*rig_};
-  auto lean = [&](int f) {
-    return s.at(f).col(0).mean() - rig_->objectTransform(f).translation().x();
-  };
+  auto lean = [&](int f) { return s.at(f).col(0).mean() - rig_->objectTransform(f).translation().x(); };
   auto peak = [&](int from, int to) {
     double best = 0.0;
     for (int f = from; f <= to; ++f) best = std::max(best, lean(f));
@@ -374,7 +369,8 @@ TEST_F(PunchExample, HasTheAgreedShape) {
   EXPECT_EQ(rig_->lattice(0)->pointCount(), 5 * 3 * 3);
   const char* order[] = {"guard", "inflate-drawing-back", "drawn-back", "stretch-strike", "squash-slowing"};
   for (int i = 0; i < 5; ++i) EXPECT_EQ(rig_->instanceName(0, EnabledInstanceIndex(i)), order[i]);
-  for (int i = 1; i < 5; ++i) EXPECT_LT(rig_->instanceFrame(0, EnabledInstanceIndex(i - 1)), rig_->instanceFrame(0, EnabledInstanceIndex(i)));
+  for (int i = 1; i < 5; ++i)
+    EXPECT_LT(rig_->instanceFrame(0, EnabledInstanceIndex(i - 1)), rig_->instanceFrame(0, EnabledInstanceIndex(i)));
   EXPECT_FALSE(fist().empty());
   for (const std::string& w : rig_->diagnostics(0).warnings) ADD_FAILURE() << w;
 }

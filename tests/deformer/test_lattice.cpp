@@ -54,8 +54,7 @@ TEST_P(LatticeBases, ReproducesAffineMapsOfTheLatticePoints) {
   EXPECT_LT((applyLattice(lat, mapped) - expect).cwiseAbs().maxCoeff(), 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(Basis, LatticeBases,
-                         ::testing::Values(LatticeBasis::Bernstein, LatticeBasis::BSpline));
+INSTANTIATE_TEST_SUITE_P(Basis, LatticeBases, ::testing::Values(LatticeBasis::Bernstein, LatticeBasis::BSpline));
 
 TEST(Lattice, BernsteinBoxSpansThePaddedBbox) {
   Points3d p(2, 3);
@@ -83,8 +82,7 @@ TEST(Lattice, Errors) {
   EXPECT_THROW(buildLattice(p, spec(LatticeBasis::Bernstein, {1, 4, 4}), "l"), InputError);
   EXPECT_THROW(buildLattice(p, spec(LatticeBasis::BSpline, {3, 4, 4}), "l"), InputError);
   EXPECT_THROW(buildLattice(p, spec(LatticeBasis::Bernstein, {4, 4, 4}, -1), "l"), InputError);
-  EXPECT_THROW(buildLattice(Points3d::Zero(3, 3), spec(LatticeBasis::Bernstein, {4, 4, 4}), "l"),
-               InputError);
+  EXPECT_THROW(buildLattice(Points3d::Zero(3, 3), spec(LatticeBasis::Bernstein, {4, 4, 4}), "l"), InputError);
   try {
     buildLattice(p, spec(LatticeBasis::BSpline, {4, 2, 4}), "layers[0] \"x\"");
   } catch (const InputError& e) {

@@ -113,7 +113,8 @@ TEST(Differentiate, OneSidedShortShots) {
 // arrives going down, forward that it leaves going up; the acceleration is
 // the impulse, on the contact frame, whichever way velocity is taken.
 TEST(PoseTrack, DifferenceDecidesWhatAContactFrameIsMovingLike) {
-  Scene s = test::makeScene(0, 8, [](int f) { return Eigen::Vector3d(0, std::abs(f - 4), 0); }, 1.0);
+  Scene s = test::makeScene(
+      0, 8, [](int f) { return Eigen::Vector3d(0, std::abs(f - 4), 0); }, 1.0);
   PoseSpaceSpec spec;
   spec.normalisation = Normalisation::None;
   spec.features = {{FeatureKind::Direction, {false, true, false}, ""},
@@ -122,9 +123,8 @@ TEST(PoseTrack, DifferenceDecidesWhatAContactFrameIsMovingLike) {
   const struct {
     VelocityDifference difference;
     double direction, speed;
-  } cases[] = {{VelocityDifference::Central, 0, 0},
-               {VelocityDifference::Backward, -1, 1},
-               {VelocityDifference::Forward, 1, 1}};
+  } cases[] = {
+      {VelocityDifference::Central, 0, 0}, {VelocityDifference::Backward, -1, 1}, {VelocityDifference::Forward, 1, 1}};
   for (const auto& c : cases) {
     spec.difference = c.difference;
     const PoseTrack t = track(s, spec);
@@ -142,8 +142,8 @@ TEST(PoseTrack, InstancesScalesAreTheSpreadOverTheInstancePoses) {
   PoseSpaceSpec spec;
   spec.normalisation = Normalisation::Instances;
   spec.features = {{FeatureKind::Position, {true, true, true}, ""}};
-  const PoseTrack t = computePoseTrack(spec, transformsOf(s), s.animation, s.cage.restPositions,
-                                       {1, 3, 3, 42}, "layers[0] \"l\"");
+  const PoseTrack t =
+      computePoseTrack(spec, transformsOf(s), s.animation, s.cage.restPositions, {1, 3, 3, 42}, "layers[0] \"l\"");
   // Frames 1, 3, 3 (42 is outside the shot and left out): x = 1, 3, 3.
   const double mx = 7.0 / 3, sx = std::sqrt(((1 - mx) * (1 - mx) + 2 * (3 - mx) * (3 - mx)) / 3);
   EXPECT_NEAR(t.scales[0], sx, 1e-12);
@@ -156,8 +156,8 @@ TEST(PoseTrack, InstancesScalesAreTheSpreadOverTheInstancePoses) {
   EXPECT_NE(t.warnings[1].find("\"position.z\" is constant over the shot"), std::string::npos);
 
   // One instance has no spread: the shot's standard deviation, and no warning.
-  const PoseTrack one = computePoseTrack(spec, transformsOf(s), s.animation, s.cage.restPositions, {4},
-                                         "layers[0] \"l\"");
+  const PoseTrack one =
+      computePoseTrack(spec, transformsOf(s), s.animation, s.cage.restPositions, {4}, "layers[0] \"l\"");
   spec.normalisation = Normalisation::StdDev;
   const PoseTrack shot = track(s, spec);
   EXPECT_EQ(one.scales, shot.scales);
@@ -166,7 +166,8 @@ TEST(PoseTrack, InstancesScalesAreTheSpreadOverTheInstancePoses) {
 
 TEST(PoseTrack, FeaturesMasksAndNames) {
   const double fps = 24;
-  Scene s = test::makeScene(1, 20, [&](int f) { return quad((f - 1) / fps); }, fps);
+  Scene s = test::makeScene(
+      1, 20, [&](int f) { return quad((f - 1) / fps); }, fps);
   PoseSpaceSpec spec;
   spec.normalisation = Normalisation::None;
   spec.features = {{FeatureKind::Position, {false, true, false}, ""},
@@ -175,9 +176,8 @@ TEST(PoseTrack, FeaturesMasksAndNames) {
                    {FeatureKind::Speed, {true, true, true}, ""},
                    {FeatureKind::Direction, {false, true, false}, ""}};
   const PoseTrack t = track(s, spec);
-  const std::vector<std::string> names = {"position.y", "velocity.x", "velocity.z",
-                                          "acceleration.x", "acceleration.y", "acceleration.z",
-                                          "speed", "direction.y"};
+  const std::vector<std::string> names = {"position.y",     "velocity.x",     "velocity.z", "acceleration.x",
+                                          "acceleration.y", "acceleration.z", "speed",      "direction.y"};
   EXPECT_EQ(t.names, names);
   ASSERT_EQ(t.raw.cols(), 8);
   for (int i = 0; i < 20; ++i) {
@@ -283,7 +283,8 @@ TEST(PoseTrack, ARepeatedDimensionIsRefused) {
             std::string::npos);
   // Different kinds on one axis are different dimensions.
   PoseSpaceSpec spec;
-  spec.features = {px, {FeatureKind::Velocity, {true, false, false}, ""}, {FeatureKind::Direction, {true, false, false}, ""}};
+  spec.features = {
+      px, {FeatureKind::Velocity, {true, false, false}, ""}, {FeatureKind::Direction, {true, false, false}, ""}};
   EXPECT_EQ(track(s, spec).names, (std::vector<std::string>{"position.x", "position.y", "velocity.x", "direction.x"}));
 }
 
@@ -292,7 +293,8 @@ TEST(PoseTrack, ARepeatedDimensionIsRefused) {
 // speed √(3² + 12²)·fps and full speed 13·fps.
 TEST(PoseTrack, MaskedSpeedIsTheLengthOfTheMaskedVelocity) {
   const double fps = 24;
-  const Scene s = test::makeScene(1, 5, [](int f) { return Eigen::Vector3d(3 * f, 4 * f, 12 * f); }, fps);
+  const Scene s = test::makeScene(
+      1, 5, [](int f) { return Eigen::Vector3d(3 * f, 4 * f, 12 * f); }, fps);
   // One speed per pose space: a speed is one dimension whatever its mask.
   const auto speedTrack = [&](std::array<bool, 3> mask) {
     PoseSpaceSpec spec;

@@ -32,7 +32,7 @@ Eigen::VectorXd alphasAt(const GaussianRbf& rbf, const Eigen::VectorXd& p) {
 TEST(Rbf, KernelIsTheTrueGaussian) {
   EXPECT_DOUBLE_EQ(gaussian(0.0, 0.7), 1.0);
   EXPECT_DOUBLE_EQ(gaussian(0.7 * 0.7, 0.7), std::exp(-0.5));  // r = σ
-  EXPECT_DOUBLE_EQ(gaussian(4.0, 1.0), std::exp(-2.0));       // r = 2, not exp(-r/σ²)
+  EXPECT_DOUBLE_EQ(gaussian(4.0, 1.0), std::exp(-2.0));        // r = 2, not exp(-r/σ²)
 }
 
 TEST(Rbf, InterpolatesExactlyAtInstancePoses) {
@@ -75,7 +75,8 @@ TEST(Rbf, CoincidentPosesNameBothInstancesAndSayWhatToDo) {
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("layers[1] \"wobble\": instances[0] \"i0\" (frame 1) and instances[2] \"i2\" (frame 21)"),
-              std::string::npos) << m;
+              std::string::npos)
+        << m;
     EXPECT_NE(m.find("remove one"), std::string::npos) << m;
     EXPECT_NE(m.find("add a pose dimension"), std::string::npos) << m;
     EXPECT_NE(m.find("lambda"), std::string::npos) << m;
@@ -138,9 +139,11 @@ TEST(Rbf, RoundingLevelPairsAreRefusedWhateverSigma) {
     } catch (const InputError& e) {
       const std::string m = e.what();
       EXPECT_NE(m.find("instances[0] \"i0\" (frame 1) and instances[1] \"i1\" (frame 11) have the same pose"),
-                std::string::npos) << m;
+                std::string::npos)
+          << m;
       EXPECT_NE(m.find("instances[2] \"i2\" (frame 21) and instances[3] \"i3\" (frame 31) have the same pose"),
-                std::string::npos) << m;
+                std::string::npos)
+          << m;
       EXPECT_EQ(m.find('\n'), std::string::npos) << m;
     }
   }

@@ -29,9 +29,7 @@ RigOptions noRefiner() {
 }
 
 // A wandering 3-D path, so that every frame has a distinct position pose.
-Eigen::Vector3d wander(int f) {
-  return {std::sin(0.2 * f) * 2, 0.05 * f * f - f, std::cos(0.13 * f)};
-}
+Eigen::Vector3d wander(int f) { return {std::sin(0.2 * f) * 2, 0.05 * f * f - f, std::cos(0.13 * f)}; }
 
 /// Object-local deformed cage: M(t)⁻¹ · evaluateCage.
 Points3d localCage(const Rig& rig, int frame) {
@@ -40,8 +38,7 @@ Points3d localCage(const Rig& rig, int frame) {
   rig.evaluateCage(frame, *ws, world);
   const Eigen::Affine3d inv = rig.objectTransform(frame).inverse();
   Points3d local(world.rows(), 3);
-  for (Eigen::Index v = 0; v < world.rows(); ++v)
-    local.row(v) = (inv * world.row(v).transpose()).transpose();
+  for (Eigen::Index v = 0; v < world.rows(); ++v) local.row(v) = (inv * world.row(v).transpose()).transpose();
   return local;
 }
 
@@ -54,9 +51,7 @@ Points3d layerDelta(const Rig& rig, int layer, int frame) {
   return d;
 }
 
-double relErr(const Points3d& got, const Points3d& want) {
-  return (got - want).norm() / std::max(want.norm(), 1e-300);
-}
+double relErr(const Points3d& got, const Points3d& want) { return (got - want).norm() / std::max(want.norm(), 1e-300); }
 
 std::string compileError(const Scene& s) {
   try {
@@ -70,8 +65,7 @@ std::string compileError(const Scene& s) {
 Scene threeSculpts() {
   Scene s = makeScene(1, 40, wander);
   Layer l = positionLayer("squash-stretch", 0.7);
-  l.instances = {sculpt("stretch", 5, scaledCube(0.8, 1.4, 0.8)),
-                 sculpt("squash", 20, scaledCube(1.3, 0.6, 1.3)),
+  l.instances = {sculpt("stretch", 5, scaledCube(0.8, 1.4, 0.8)), sculpt("squash", 20, scaledCube(1.3, 0.6, 1.3)),
                  sculpt("twist", 33, scaledCube(1.0, 1.0, 1.0))};
   l.instances[2].shape(3, 0) += 0.2;
   s.layers.push_back(l);
@@ -201,8 +195,7 @@ TEST(Rig, LayersAdd) {
   both.layers.push_back(wobble);
   Scene only = s;
   only.layers = {wobble};
-  const Rig a = Rig::compile(s, noRefiner()), b = Rig::compile(only, noRefiner()),
-            ab = Rig::compile(both, noRefiner());
+  const Rig a = Rig::compile(s, noRefiner()), b = Rig::compile(only, noRefiner()), ab = Rig::compile(both, noRefiner());
   for (int f = 1; f <= 40; f += 3) {
     const Points3d sum = s.cage.restPositions + layerDelta(a, 0, f) + layerDelta(b, 0, f);
     EXPECT_LT((localCage(ab, f) - sum).cwiseAbs().maxCoeff(), 1e-12) << f;
@@ -218,7 +211,8 @@ TEST(Rig, DisabledInstancesAndLayersAreLeftOut) {
   EXPECT_EQ(rig.instanceSceneIndex(0, EnabledInstanceIndex(1)), SceneInstanceIndex(2));
   EXPECT_EQ(rig.instanceFrame(0, EnabledInstanceIndex(1)), 33);
   std::vector<int> sceneIndices;
-  for (const EnabledInstanceIndex i : rig.enabledInstances(0)) sceneIndices.push_back(rig.instanceSceneIndex(0, i).value());
+  for (const EnabledInstanceIndex i : rig.enabledInstances(0))
+    sceneIndices.push_back(rig.instanceSceneIndex(0, i).value());
   EXPECT_EQ(sceneIndices, (std::vector<int>{0, 2}));
   s.layers[0].enabled = false;
   s.layers[0].sigma = -1;  // a disabled layer is checked as the loader checks it (a file could not hold it)
@@ -244,9 +238,10 @@ TEST(Rig, DuplicatePosesGiveTheNamedError) {
   const std::string m = compileError(s);
   EXPECT_NE(m.find("layers[0] \"squash-stretch\": instances[1] \"squash\" (frame 20) and "
                    "instances[2] \"twist\" (frame 20) have the same pose"),
-            std::string::npos) << m;
-  EXPECT_NE(m.find("remove one of them, add a pose dimension that tells them apart, or set lambda"),
-            std::string::npos) << m;
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("remove one of them, add a pose dimension that tells them apart, or set lambda"), std::string::npos)
+      << m;
   s.layers[0].lambda = 1e-6;  // regularised: allowed, and finite
   const Rig rig = Rig::compile(s, noRefiner());
   EXPECT_TRUE(localCage(rig, 20).allFinite());
@@ -257,9 +252,7 @@ TEST(Rig, DuplicatePosesGiveTheNamedError) {
 // refused with both pairs named, as with σ = 1. With λ > 0 the suggestion is
 // the distance between the segments' poses, not the rounding.
 TEST(Rig, RoundingLevelDuplicatePosesAreRefusedWhenSigmaIsSuggested) {
-  Scene s = makeScene(1, 40, [](int f) {
-    return Eigen::Vector3d(f <= 20 ? 0.1 * f : 2.0 + 0.3 * (f - 20), 0, 0);
-  });
+  Scene s = makeScene(1, 40, [](int f) { return Eigen::Vector3d(f <= 20 ? 0.1 * f : 2.0 + 0.3 * (f - 20), 0, 0); });
   Layer l;
   l.name = "run";
   l.poseSpace.features.push_back({FeatureKind::Velocity, {true, false, false}, ""});
@@ -284,9 +277,11 @@ TEST(Rig, RoundingLevelDuplicatePosesAreRefusedWhenSigmaIsSuggested) {
     const std::string m = compileError(s);
     EXPECT_NE(m.find("layers[0] \"run\": instances[0] \"slow-a\" (frame 4) and instances[1] \"slow-b\" "
                      "(frame 6) have the same pose"),
-              std::string::npos) << m;
+              std::string::npos)
+        << m;
     EXPECT_NE(m.find("instances[2] \"fast-a\" (frame 24) and instances[3] \"fast-b\" (frame 25) have the same pose"),
-              std::string::npos) << m;
+              std::string::npos)
+        << m;
   }
 }
 
@@ -305,19 +300,22 @@ TEST(Rig, ValidationMessagesNameLayerAndInstance) {
   EXPECT_EQ(compileError(s), "scene: layers[0].lambda: must be >= 0, got -0.5");
   s = good;
   s.layers[0].instances[1].shape.conservativeResize(7, 3);
-  EXPECT_EQ(compileError(s), "scene: layers[0].instances[1].sculpt: the sculpt has 7 points, the carrier has 8 "
-                             "cage vertices");
+  EXPECT_EQ(compileError(s),
+            "scene: layers[0].instances[1].sculpt: the sculpt has 7 points, the carrier has 8 "
+            "cage vertices");
   s = good;
   s.layers[0].instances[2].frame = 41;
-  EXPECT_EQ(compileError(s), "layers[0] \"squash-stretch\": instances[2] \"twist\": frame 41 is "
-                             "outside the shot (1..40)");
+  EXPECT_EQ(compileError(s),
+            "layers[0] \"squash-stretch\": instances[2] \"twist\": frame 41 is "
+            "outside the shot (1..40)");
   s = good;
   s.layers[0].poseSpace.features = {{FeatureKind::Channel, {true, true, true}, "exhale"}};
   EXPECT_EQ(compileError(s), "scene: layers[0].pose.features[0].name: no channel \"exhale\" in animation.channels");
   s = good;
   s.layers[0].poseSpace.tracker = {TrackerKind::Vertex, {9}};
-  EXPECT_EQ(compileError(s), "scene: layers[0].pose.tracker.vertex: vertex 9 out of range (the cage has vertices "
-                             "0..7)");
+  EXPECT_EQ(compileError(s),
+            "scene: layers[0].pose.tracker.vertex: vertex 9 out of range (the cage has vertices "
+            "0..7)");
   s = good;
   s.layers[0].poseSpace.features.clear();
   EXPECT_EQ(compileError(s), "scene: layers[0].pose.features: a pose space needs at least one feature");

@@ -18,8 +18,7 @@ Scene twoLayers() {
   for (int i = 0; i < 6; ++i) {
     std::string name = "s";
     name += std::to_string(i);  // not "s" + …: GCC 12's -Wrestrict misfires on that
-    cageLayer.instances.push_back(test::sculpt(name, 2 + 5 * i,
-                                               test::scaledCube(1 + 0.1 * i, 1 - 0.05 * i, 1)));
+    cageLayer.instances.push_back(test::sculpt(name, 2 + 5 * i, test::scaledCube(1 + 0.1 * i, 1 - 0.05 * i, 1)));
   }
   cageLayer.instances.push_back(test::nullInstance("calm", 29));
   Layer lattice = test::positionLayer("lattice", 0.6);

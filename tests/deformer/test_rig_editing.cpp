@@ -15,8 +15,7 @@ Scene bouncing() {
   Scene s = test::makeScene(1, 20, [](int f) { return Eigen::Vector3d(0.1 * f, std::abs(std::sin(0.4 * f)), 0); });
   Layer cage = test::positionLayer("squash", 0.7);
   cage.instances = {test::sculpt("low", 8, test::scaledCube(1.3, 0.7, 1.3)),
-                    test::sculpt("high", 4, test::scaledCube(0.9, 1.2, 0.9)),
-                    test::nullInstance("calm", 16)};
+                    test::sculpt("high", 4, test::scaledCube(0.9, 1.2, 0.9)), test::nullInstance("calm", 16)};
   cage.instances[1].enabled = false;  // compiled out, but still an instance of the layer
   Layer lattice = test::positionLayer("bend", 0.7);
   lattice.carrier = CarrierKind::Lattice;
@@ -55,10 +54,10 @@ TEST(RigEditing, CarrierDeltasAreSculptMinusOriginal) {
   const Scene s = bouncing();
   const Rig rig = Rig::compile(s, cageOnly());
   ASSERT_EQ(rig.instanceCount(0), 2);  // "high" is disabled
-  EXPECT_TRUE(rig.instanceCarrierDelta(0, EnabledInstanceIndex(0)) == s.layers[0].instances[0].shape - s.cage.restPositions);
+  EXPECT_TRUE(rig.instanceCarrierDelta(0, EnabledInstanceIndex(0)) ==
+              s.layers[0].instances[0].shape - s.cage.restPositions);
   EXPECT_EQ(rig.instanceCarrierDelta(0, EnabledInstanceIndex(1)).cwiseAbs().maxCoeff(), 0.0);  // the null
-  EXPECT_TRUE(rig.carrierDeltaOf(0, s.layers[0].instances[1]) ==
-              s.layers[0].instances[1].shape - s.cage.restPositions);
+  EXPECT_TRUE(rig.carrierDeltaOf(0, s.layers[0].instances[1]) == s.layers[0].instances[1].shape - s.cage.restPositions);
   PoseInstance delta;
   delta.kind = InstanceShape::Delta;
   delta.shape = Points3d::Constant(rig.carrierPointCount(1), 3, 0.25);
@@ -108,6 +107,5 @@ TEST(RigEditing, ALoneEditIsTheTransformedRestPlusTheDelta) {
   rig.evaluateEditedCage(11, {1, &big, false}, *ws, world);
   EXPECT_LT(((s.cage.restPositions.rowwise() + t.transpose()) - world).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_EQ(rig.poseDistance(0, 11, 11), 0.0);
-  EXPECT_NEAR(rig.poseDistance(0, 4, 8),
-              (rig.normalisedPose(0, 4) - rig.normalisedPose(0, 8)).norm(), 1e-15);
+  EXPECT_NEAR(rig.poseDistance(0, 4, 8), (rig.normalisedPose(0, 4) - rig.normalisedPose(0, 8)).norm(), 1e-15);
 }

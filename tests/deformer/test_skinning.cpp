@@ -45,7 +45,8 @@ GltfChannel channel(GltfChannelPath path, GltfInterpolation interpolation, std::
 }
 
 TEST(GltfSampler, LinearAndStepHoldTheEndsAndInterpolateBetween) {
-  const GltfChannel linear = channel(GltfChannelPath::Translation, GltfInterpolation::Linear, {1, 2}, {0, 0, 0, 2, 4, 6});
+  const GltfChannel linear =
+      channel(GltfChannelPath::Translation, GltfInterpolation::Linear, {1, 2}, {0, 0, 0, 2, 4, 6});
   double v[3];
   sampleGltfChannel(linear, 1.25, v);
   EXPECT_DOUBLE_EQ(v[0], 0.5);
@@ -64,7 +65,8 @@ TEST(GltfSampler, LinearAndStepHoldTheEndsAndInterpolateBetween) {
 TEST(GltfSampler, LinearRotationsSlerpAlongTheShorterArc) {
   const double h = std::sqrt(0.5);
   // Identity to 90° about z; the second key written negated (the same rotation).
-  const GltfChannel r = channel(GltfChannelPath::Rotation, GltfInterpolation::Linear, {0, 1}, {0, 0, 0, 1, 0, 0, -h, -h});
+  const GltfChannel r =
+      channel(GltfChannelPath::Rotation, GltfInterpolation::Linear, {0, 1}, {0, 0, 0, 1, 0, 0, -h, -h});
   double q[4];
   sampleGltfChannel(r, 0.5, q);  // 45° about z: (0, 0, sin 22.5°, cos 22.5°), up to sign
   const double sign = q[3] < 0 ? -1 : 1;
@@ -81,8 +83,8 @@ TEST(GltfSampler, CubicSplineIsTheSpecificationsHermiteWithTangentsScaledByTheIn
                           {9, 9, 9, 1, 1, 1, 5, 5, 5, -1, -1, -1, 3, 3, 3, 9, 9, 9});
   for (double s : {0.0, 0.25, 0.5, 0.9}) {
     const double s2 = s * s, s3 = s2 * s;
-    const double expected = (2 * s3 - 3 * s2 + 1) * 1 + 2 * (s3 - 2 * s2 + s) * 5 + (-2 * s3 + 3 * s2) * 3 +
-                            2 * (s3 - s2) * -1;
+    const double expected =
+        (2 * s3 - 3 * s2 + 1) * 1 + 2 * (s3 - 2 * s2 + s) * 5 + (-2 * s3 + 3 * s2) * 3 + 2 * (s3 - s2) * -1;
     double v[3];
     sampleGltfChannel(c, 2 * s, v);
     EXPECT_NEAR(v[0], expected, 1e-14) << s;
@@ -104,9 +106,9 @@ GltfBuilder nestedTetra() {
   const int t = b.ushorts(test::tetraTriangles(), "SCALAR");
   b.doc["meshes"] = Json::array({{{"primitives", Json::array({{{"attributes", {{"POSITION", p}}}, {"indices", t}}})}}});
   const double h = std::sqrt(0.5);
-  b.doc["nodes"] = Json::array({{{"children", {1}}, {"translation", {1, 2, 3}}, {"rotation", {0, h, 0, h}},
-                                 {"scale", {2, 3, 0.5}}},
-                                {{"mesh", 0}, {"translation", {0, 0, 1}}}});
+  b.doc["nodes"] =
+      Json::array({{{"children", {1}}, {"translation", {1, 2, 3}}, {"rotation", {0, h, 0, h}}, {"scale", {2, 3, 0.5}}},
+                   {{"mesh", 0}, {"translation", {0, 0, 1}}}});
   return b;
 }
 
@@ -114,8 +116,7 @@ TEST(GltfSkinning, AMeshUnderAScaledRotatedParentIsPlacedByTheWholeHierarchy) {
   const cage::GltfCharacter c = cage::parseGltf(nestedTetra().gltfText(), false, "t.gltf", "");
   Points3d placed;
   skinGltfCage(c, sampleGltfPose(c, -1, 0), placed, nullptr);
-  const Eigen::Affine3d parent = Eigen::Translation3d(1, 2, 3) *
-                                 Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()) *
+  const Eigen::Affine3d parent = Eigen::Translation3d(1, 2, 3) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()) *
                                  Eigen::Scaling(Eigen::Vector3d(2, 3, 0.5));
   const Eigen::Affine3d world = parent * Eigen::Translation3d(0, 0, 1);
   for (int v = 0; v < 4; ++v) {
@@ -219,9 +220,9 @@ TEST(GltfRig, ASculptIsExactAtItsFrameAndRidesItsBoneElsewhere) {
   const auto rigid = rigidVertices(fox);
   ASSERT_FALSE(rigid.empty());
   for (const auto& [v, joint] : rigid) {
-    const Eigen::Vector3d expected =
-        rig.baseCage(12).row(v).transpose() +
-        weightAt12[0] * jointLinear(joint, 12) * jointLinear(joint, 5).inverse() * offset.transpose();
+    const Eigen::Vector3d expected = rig.baseCage(12).row(v).transpose() + weightAt12[0] * jointLinear(joint, 12) *
+                                                                               jointLinear(joint, 5).inverse() *
+                                                                               offset.transpose();
     EXPECT_LT((cage.row(v).transpose() - expected).norm(), 1e-9) << v;
   }
 }
@@ -234,15 +235,16 @@ TEST(GltfRig, ASculptWhereTheSkinFlattensSpaceIsRefusedNamingTheVertices) {
   const int j = b.ubytes(std::vector<std::uint8_t>(16, 0), "VEC4");
   const int w = b.floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
   b.doc["meshes"] = Json::array(
-      {{{"primitives", Json::array({{{"attributes", {{"POSITION", p}, {"JOINTS_0", j}, {"WEIGHTS_0", w}}},
-                                     {"indices", t}}})}}});
+      {{{"primitives",
+         Json::array({{{"attributes", {{"POSITION", p}, {"JOINTS_0", j}, {"WEIGHTS_0", w}}}, {"indices", t}}})}}});
   b.doc["nodes"] = Json::array({{{"mesh", 0}, {"skin", 0}}, Json::object()});
   b.doc["skins"] = Json::array({{{"joints", {1}}}});
   const int times = b.floats({0, 1}, "SCALAR");
   const int scales = b.floats({1, 1, 1, 0, 0, 0}, "VEC3");
-  b.doc["animations"] = Json::array({{{"name", "shrink"},
-                                      {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 1}, {"path", "scale"}}}}})},
-                                      {"samplers", Json::array({{{"input", times}, {"output", scales}}})}}});
+  b.doc["animations"] =
+      Json::array({{{"name", "shrink"},
+                    {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 1}, {"path", "scale"}}}}})},
+                    {"samplers", Json::array({{{"input", times}, {"output", scales}}})}}});
   scene::Scene s;
   auto character = std::make_shared<cage::GltfCharacter>(cage::parseGltf(b.gltfText(), false, "t.gltf", ""));
   s.cage = character->cage;
@@ -262,7 +264,8 @@ TEST(GltfRig, ASculptWhereTheSkinFlattensSpaceIsRefusedNamingTheVertices) {
     Rig::compile(s, cageOnly());
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("instances[0] \"flat\": at frame 25 the skinning of 4 sculpted vertices (0, 1, 2, 3)"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "instances[0] \"flat\": at frame 25 the skinning of 4 sculpted vertices (0, 1, 2, 3)"),
               std::string::npos)
         << e.what();
   }
@@ -309,9 +312,10 @@ TEST(GltfScene, AGltfCageWithMeshClipAndJointTrackerReadsAndWritesBack) {
 // module and the viewer make them) is refused for what its file would be, in
 // the file's JSON paths.
 TEST(GltfScene, TheOneValidationNamesTheGltfKeysOfASceneMadeInCode) {
-  scene::Scene fox = scene::parseScene(R"({"squashpose": 1, "cage": ")" + kSamples +
-                                           R"(Fox/Fox.gltf", "animation": {"fps": 24, "frames": [1, 18], "clip": "Walk"}})",
-                                       "/tmp/fox.json");
+  scene::Scene fox =
+      scene::parseScene(R"({"squashpose": 1, "cage": ")" + kSamples +
+                            R"(Fox/Fox.gltf", "animation": {"fps": 24, "frames": [1, 18], "clip": "Walk"}})",
+                        "/tmp/fox.json");
   fox.layers.push_back(scene::makeStarterLayer("l"));
   fox.layers[0].poseSpace.tracker = {scene::TrackerKind::Joint, {}, "b_Hip_0"};
   fox.animation.gltf.scalesClip = "Trot";
@@ -322,10 +326,12 @@ TEST(GltfScene, TheOneValidationNamesTheGltfKeysOfASceneMadeInCode) {
   };
   const std::string found = problems(fox);
   EXPECT_NE(found.find("animation.scalesClip: " + kSamples + "Fox/Fox.gltf: animations: no clip named 'Trot'"),
-            std::string::npos) << found;
+            std::string::npos)
+      << found;
   EXPECT_NE(found.find("layers[0].pose.tracker.joint: no joint named \"b_Hip_0\" in the skin (did you mean "
                        "\"b_Hip_01\"?)"),
-            std::string::npos) << found;
+            std::string::npos)
+      << found;
 
   scene::Scene plain = fox;
   plain.animation.gltf = {};
@@ -348,8 +354,8 @@ scene::Scene upAndDown() {
   const int j = b.ubytes(std::vector<std::uint8_t>(16, 0), "VEC4");
   const int w = b.floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
   b.doc["meshes"] = Json::array(
-      {{{"primitives", Json::array({{{"attributes", {{"POSITION", p}, {"JOINTS_0", j}, {"WEIGHTS_0", w}}},
-                                     {"indices", t}}})}}});
+      {{{"primitives",
+         Json::array({{{"attributes", {{"POSITION", p}, {"JOINTS_0", j}, {"WEIGHTS_0", w}}}, {"indices", t}}})}}});
   b.doc["nodes"] = Json::array({{{"mesh", 0}, {"skin", 0}}, {{"name", "bone"}}});
   b.doc["skins"] = Json::array({{{"joints", {1}}}});
   const int times = b.floats({0, 1}, "SCALAR");

@@ -213,7 +213,8 @@ TEST(WeightModeRule, ExactLeavesTheWeightsAndEmptyListsAreFine) {
 }
 
 TEST(WeightModes, TheBallsExactWeightsGoNegativeSoTheModesMatter) {
-  const auto [lo, hi] = checkEveryFrame(withMode(asset("ball/ball.json"), WeightMode::Exact), WeightMode::Exact, "ball exact");
+  const auto [lo, hi] =
+      checkEveryFrame(withMode(asset("ball/ball.json"), WeightMode::Exact), WeightMode::Exact, "ball exact");
   EXPECT_LT(lo, -0.01);
   EXPECT_GT(hi, 1.0 - 1e-9);  // 1 at each instance's own frame
 }

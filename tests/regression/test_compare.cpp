@@ -127,11 +127,13 @@ TEST(Compare, AGoldenOfOtherFramesOrSamplesIsBadInput) {
   LimitTable shortGolden = shot(1, 1);
   shortGolden[0].positions.conservativeResize(7, 3);
   shortGolden[0].normals.conservativeResize(7, 3);
-  EXPECT_NE(message(shortGolden, shot(1, 1)).find("golden.csv: the golden has 7 rows at frame 1, but the samples corners are 8"),
+  EXPECT_NE(message(shortGolden, shot(1, 1))
+                .find("golden.csv: the golden has 7 rows at frame 1, but the samples corners are 8"),
             std::string::npos);
   EXPECT_EQ(message({cubeFrame(std::nullopt)}, shot(1, 1)),
             "golden.csv: holds a cage's values where a scene's frames are compared");
-  EXPECT_EQ(message(shot(1, 1), {cubeFrame(std::nullopt)}), "golden.csv: holds a scene's frames where a cage is compared");
+  EXPECT_EQ(message(shot(1, 1), {cubeFrame(std::nullopt)}),
+            "golden.csv: holds a scene's frames where a cage is compared");
   Tolerance negative;
   negative.position = -1;
   EXPECT_THROW(compareLimitTables(shot(1, 1), shot(1, 1), samples, negative, "g"), InputError);
@@ -226,7 +228,8 @@ TEST(Report, JsonHoldsEverySampleAndTheSettings) {
   EXPECT_EQ(d["expected"][0].get<double>(), 1.0);
   EXPECT_EQ(d["actual"][0].get<double>(), 1.5);
   EXPECT_EQ(j["worst_position"], d);
-  const Comparison cage = compareLimitTables({cubeFrame(std::nullopt)}, {cubeFrame(std::nullopt)}, cubeSamples(), {}, "g");
+  const Comparison cage =
+      compareLimitTables({cubeFrame(std::nullopt)}, {cubeFrame(std::nullopt)}, cubeSamples(), {}, "g");
   EXPECT_TRUE(nlohmann::json::parse(comparisonJson(cage))["differences"][0]["frame"].is_null());
 }
 
@@ -256,7 +259,8 @@ TEST(LimitText, BadGoldensNameTheLine) {
       {"x,y,z,nx,ny,nz\n1,2,3,0,0\n", "g.csv:2: expected 6 numbers x,y,z,nx,ny,nz, got 5"},
       {"x,y,z,nx,ny,nz\n1,2,3,0,0,1,7\n", "g.csv:2: expected 6 numbers x,y,z,nx,ny,nz, got 7"},
       {"x,y,z,nx,ny,nz\n1,2,x,0,0,1\n", "g.csv:2: expected a number, got 'x'"},
-      {"# frame 2\nx,y,z,nx,ny,nz\n# frame 2\nx,y,z,nx,ny,nz\n", "g.csv:3: frame 2 after frame 2: frames must increase"},
+      {"# frame 2\nx,y,z,nx,ny,nz\n# frame 2\nx,y,z,nx,ny,nz\n",
+       "g.csv:3: frame 2 after frame 2: frames must increase"},
       {"# frame two\n", "g.csv:1: expected '# frame F'"},
       {"# frame 1\nx,y,z,nx,ny,nz\nx,y,z,nx,ny,nz\n", "g.csv:3: a second header in one block"},
   };

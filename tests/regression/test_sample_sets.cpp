@@ -28,7 +28,9 @@ const std::string kCages = std::string(SQUASHPOSE_SOURCE_DIR) + "/assets/cages/"
 const std::string kShapes = std::string(SQUASHPOSE_SOURCE_DIR) + "/tests/data/opensubdiv-shapes/";
 
 Sdc::SchemeType sdc(cage::Scheme s) {
-  return s == cage::Scheme::Loop ? Sdc::SCHEME_LOOP : s == cage::Scheme::Bilinear ? Sdc::SCHEME_BILINEAR : Sdc::SCHEME_CATMARK;
+  return s == cage::Scheme::Loop       ? Sdc::SCHEME_LOOP
+         : s == cage::Scheme::Bilinear ? Sdc::SCHEME_BILINEAR
+                                       : Sdc::SCHEME_CATMARK;
 }
 
 // Inside the face's domain as Bfr defines it: a sub-face's normalised
@@ -64,11 +66,16 @@ bool sameSamples(const std::vector<SurfaceSample>& a, const std::vector<SurfaceS
 // Loop, holes, boundaries without limit surface, creases.
 std::vector<std::pair<std::string, cage::Scheme>> variedCages() {
   using S = cage::Scheme;
-  return {{kCages + "ball.obj", S::CatmullClark},           {kCages + "creased_box.obj", S::CatmullClark},
-          {kCages + "open_cage.obj", S::CatmullClark},      {kCages + "tri_cage.obj", S::Loop},
-          {kShapes + "catmark_nonquads.obj", S::CatmullClark}, {kShapes + "catmark_hole_test1.obj", S::CatmullClark},
-          {kShapes + "catmark_hole_test4.obj", S::CatmullClark}, {kShapes + "catmark_edgenone.obj", S::CatmullClark},
-          {kShapes + "loop_triangle_edgenone.obj", S::Loop}, {kShapes + "bilinear_nonquads0.obj", S::Bilinear},
+  return {{kCages + "ball.obj", S::CatmullClark},
+          {kCages + "creased_box.obj", S::CatmullClark},
+          {kCages + "open_cage.obj", S::CatmullClark},
+          {kCages + "tri_cage.obj", S::Loop},
+          {kShapes + "catmark_nonquads.obj", S::CatmullClark},
+          {kShapes + "catmark_hole_test1.obj", S::CatmullClark},
+          {kShapes + "catmark_hole_test4.obj", S::CatmullClark},
+          {kShapes + "catmark_edgenone.obj", S::CatmullClark},
+          {kShapes + "loop_triangle_edgenone.obj", S::Loop},
+          {kShapes + "bilinear_nonquads0.obj", S::Bilinear},
           {kShapes + "catmark_fan.obj", S::CatmullClark}};
 }
 
@@ -90,10 +97,18 @@ TEST(SampleSetSpec, NamesGeneratedSetsAndFiles) {
 
 TEST(SampleSetSpec, MalformedSetsAreInputErrorsSayingWhatIsExpected) {
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"vertices:7", "level L of 0..6"},  {"vertices:-1", "level L of 0..6"}, {"vertices", "vertices:L"},
-      {"vertices:1:2", "vertices:L"},     {"grid:0", "grid:N"},              {"grid:1025", "1..1024"},
-      {"grid:two", "grid:N"},             {"grid:", "grid:N"},               {"random:10", "random:K:SEED"},
-      {"random:0:1", "random:K:SEED"},    {"random:5:-1", "SEED >= 0"},      {"random:50000001:1", "1..50000000"},
+      {"vertices:7", "level L of 0..6"},
+      {"vertices:-1", "level L of 0..6"},
+      {"vertices", "vertices:L"},
+      {"vertices:1:2", "vertices:L"},
+      {"grid:0", "grid:N"},
+      {"grid:1025", "1..1024"},
+      {"grid:two", "grid:N"},
+      {"grid:", "grid:N"},
+      {"random:10", "random:K:SEED"},
+      {"random:0:1", "random:K:SEED"},
+      {"random:5:-1", "SEED >= 0"},
+      {"random:50000001:1", "1..50000000"},
       {"random:5:1.5", "random:K:SEED"},
   };
   for (const auto& [text, expected] : bad) {
@@ -277,9 +292,9 @@ TEST(RandomSamples, UniformOverFacesAndOverTheQuad) {
     lowerLeft += x.u < 0.5 && x.v < 0.5;
   }
   const double k = static_cast<double>(s.size());
-  EXPECT_NEAR(mu / k, 0.5, 0.005);        // sd of the mean 0.001
+  EXPECT_NEAR(mu / k, 0.5, 0.005);  // sd of the mean 0.001
   EXPECT_NEAR(mv / k, 0.5, 0.005);
-  EXPECT_NEAR(muv / k, 0.25, 0.005);       // u and v independent
+  EXPECT_NEAR(muv / k, 0.25, 0.005);  // u and v independent
   EXPECT_NEAR(lowerLeft / k, 0.25, 0.01);
 }
 
@@ -354,10 +369,11 @@ bool offTakes(const std::string& token) {
 
 bool plyTakes(const std::string& token) {
   try {
-    cage::parsePly("ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
-                   "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
-                       token + " 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
-                   "t.ply", cage::Scheme::Loop);
+    cage::parsePly(
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+        "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+            token + " 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+        "t.ply", cage::Scheme::Loop);
     return true;
   } catch (const InputError&) {
     return false;
@@ -374,9 +390,9 @@ bool samplesTake(const std::string& token) {
 }
 
 TEST(ReadersAgree, OnEveryTokenOfTheGrammarAndOffIt) {
-  const char* tokens[] = {"0",   "+1",    "-0",   "1.",     ".5",  "-.5e-1", "1E2",   "007",  "4.9e-324",
-                          "1e",  "1e+",   "+",    "-",      ".",   "0x1",    "0x1p3", "+-1",  "--1",
-                          "1e400", "-1e400", "1e-400", "1,5", "nan(1)", "1d",   "١",     "infinit"};
+  const char* tokens[] = {"0",     "+1",     "-0",     "1.",  ".5",     "-.5e-1", "1E2",   "007",    "4.9e-324",
+                          "1e",    "1e+",    "+",      "-",   ".",      "0x1",    "0x1p3", "+-1",    "--1",
+                          "1e400", "-1e400", "1e-400", "1,5", "nan(1)", "1d",     "١",     "infinit"};
   for (const std::string token : tokens) {
     const auto value = parseDouble(token);
     const bool finite = value && std::isfinite(*value);
@@ -401,9 +417,11 @@ TEST(ReadersAgree, OneWordingForABadNumber) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message([] { cage::parseObj("v 1x 0 0\n", "t.obj"); }).find("expected a number, got '1x'"), std::string::npos);
-  EXPECT_NE(message([] { cage::parseOff("OFF\n3 1 0\n1x 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "t.off"); })
-                .find("expected a coordinate, got '1x'"),
+  EXPECT_NE(message([] { cage::parseObj("v 1x 0 0\n", "t.obj"); }).find("expected a number, got '1x'"),
+            std::string::npos);
+  EXPECT_NE(message([] {
+              cage::parseOff("OFF\n3 1 0\n1x 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "t.off");
+            }).find("expected a coordinate, got '1x'"),
             std::string::npos);
   EXPECT_NE(message([] { parseSampleFile("0,1x,0\n", "s.csv"); }).find("expected a finite number, got '1x'"),
             std::string::npos);

@@ -27,9 +27,8 @@ const std::string kBallCage = kSource + "/assets/cages/ball.obj";
 class SceneIoTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("squashpose_scene_io_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("squashpose_scene_io_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -97,11 +96,13 @@ TEST_F(SceneIoTest, DefaultsAndKeyOrderOfTheWriter) {
   EXPECT_EQ(text,
             "{\n"
             "  \"squashpose\": 1,\n"
-            "  \"cage\": \"" + kBallCage + "\",\n"
-            "  \"animation\": {\"fps\": 24, \"frames\": [1, 1]},\n"
-            "  \"layers\": [],\n"
-            "  \"output\": {\"level\": 2, \"limit\": true, \"formats\": [\"glb\", \"csv\", \"png\"]}\n"
-            "}\n");
+            "  \"cage\": \"" +
+                kBallCage +
+                "\",\n"
+                "  \"animation\": {\"fps\": 24, \"frames\": [1, 1]},\n"
+                "  \"layers\": [],\n"
+                "  \"output\": {\"level\": 2, \"limit\": true, \"formats\": [\"glb\", \"csv\", \"png\"]}\n"
+                "}\n");
 }
 
 // A file that does not name an interpolation keeps meaning Catmull-Rom; a
@@ -109,7 +110,8 @@ TEST_F(SceneIoTest, DefaultsAndKeyOrderOfTheWriter) {
 TEST_F(SceneIoTest, InterpolationDefaultsKeepOldFilesAndMakeNewScenesMonotone) {
   const Scene old = parseScene(R"({"squashpose": 1, "cage": ")" + kBallCage + R"(",
       "animation": {"transform": {"keys": [{"frame": 1}]}, "channels": {"c": {"keys": [[1, 0]]}}},
-      "layers": []})", file("old.json"));
+      "layers": []})",
+                               file("old.json"));
   EXPECT_EQ(old.animation.transform.interpolation, Interpolation::CatmullRom);
   EXPECT_EQ(old.animation.channels.at("c").interpolation, Interpolation::CatmullRom);
   EXPECT_NE(sceneToJson(old).find("\"transform\": {\n      \"interpolation\": \"catmull-rom\""), std::string::npos);
@@ -156,7 +158,8 @@ TEST_F(SceneIoTest, EveryOptionRoundTrips) {
                              "normalise": "none"},
        "weights": "normalised",
        "carrier": {"lattice": {"points": [4, 3, 2], "padding": 0.25}},
-       "instances": [{"name": "d", "frame": 7, "deltas": [)" + deltas + R"(]}]}],
+       "instances": [{"name": "d", "frame": 7, "deltas": [)" +
+                           deltas + R"(]}]}],
     "output": {"level": 3, "viewportLevel": 1, "limit": false, "formats": ["obj"], "name": "shot"}})";
   const Scene s = parseScene(text, file("s.json"));
   EXPECT_EQ(s.cage.scheme, cage::Scheme::Bilinear);
@@ -260,7 +263,8 @@ TEST_F(SceneIoTest, SyntaxErrorsGiveLineAndColumn) {
   const std::string text = "{\n  \"squashpose\": 1,\n  \"cage\": \"x.obj\"\n  \"layers\": []\n}\n";
   const std::string message = messageOf([&] { parseScene(text, "bad.json"); });
   // The position is where the parser gave up: just past the unexpected token.
-  EXPECT_EQ(message.rfind("bad.json:4:10: JSON syntax error while parsing object - unexpected string literal", 0), 0u) << message;
+  EXPECT_EQ(message.rfind("bad.json:4:10: JSON syntax error while parsing object - unexpected string literal", 0), 0u)
+      << message;
 }
 
 TEST_F(SceneIoTest, ReportsEveryProblemOnItsOwnLine) {
@@ -269,15 +273,14 @@ TEST_F(SceneIoTest, ReportsEveryProblemOnItsOwnLine) {
     "output": {"level": 9}})";
   const std::string message = messageOf([&] { parseScene(text, "s.json"); });
   EXPECT_NE(message.find("s.json: animation.fps: must be > 0, got 0"), std::string::npos) << message;
-  EXPECT_NE(message.find("s.json: animation.frame: unknown key (did you mean \"frames\"?)"),
-            std::string::npos) << message;
+  EXPECT_NE(message.find("s.json: animation.frame: unknown key (did you mean \"frames\"?)"), std::string::npos)
+      << message;
   EXPECT_NE(message.find("s.json: output.level: expected 0..6, got 9"), std::string::npos) << message;
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 2) << message;
 }
 
 TEST_F(SceneIoTest, MissingSceneFileNamesIt) {
-  EXPECT_EQ(messageOf([&] { loadScene(file("nope.json")); }),
-            file("nope.json") + ": scene file not found");
+  EXPECT_EQ(messageOf([&] { loadScene(file("nope.json")); }), file("nope.json") + ": scene file not found");
 }
 
 TEST_F(SceneIoTest, DuplicateKeysAreRefused) {

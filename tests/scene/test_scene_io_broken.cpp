@@ -99,7 +99,6 @@ TEST(BrokenSceneCorpus, EveryTruncationOfAValidSceneIsAnInputError) {
   }
 }
 
-
 // One validation, whatever made the scene: a valid scene built in code is
 // broken one way at a time; validateScene refuses it, saveScene refuses it and
 // writes nothing, and the same scene written as text (sceneToJson does not
@@ -112,8 +111,10 @@ struct Breakage {
 
 Scene validSceneInCode(const fs::path& dir) {
   Scene s;
-  s.cage = cage::parseObj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
-                          "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n", "cube.obj");
+  s.cage = cage::parseObj(
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+      "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n",
+      "cube.obj");
   cage::saveObj(s.cage, (dir / "cube.obj").string());
   s.cagePath = "cube.obj";
   s.path = (dir / "shot.json").string();
@@ -132,23 +133,37 @@ Scene validSceneInCode(const fs::path& dir) {
 std::vector<Breakage> breakages() {
   return {
       {"unsorted transform keys", [](Scene& s) { s.animation.transform.keys[2].frame = 5; },
-       "animation.transform.keys[2].frame: 5 is not after the previous key's frame (keys go in increasing frame order)"},
-      {"zero quaternion", [](Scene& s) { s.animation.transform.keys[1].rotation.quaternion = Eigen::Quaterniond(0, 0, 0, 0); },
+       "animation.transform.keys[2].frame: 5 is not after the previous key's frame (keys go in increasing frame "
+       "order)"},
+      {"zero quaternion",
+       [](Scene& s) { s.animation.transform.keys[1].rotation.quaternion = Eigen::Quaterniond(0, 0, 0, 0); },
        "animation.transform.keys[1].quaternion: must not be zero ([w, x, y, z])"},
-      {"zero scale", [](Scene& s) { s.animation.transform.keys[0].scale = {1, 0, 1}; },
+      {"zero scale",
+       [](Scene& s) {
+         s.animation.transform.keys[0].scale = {1, 0, 1};
+       },
        "animation.transform.keys[0].scale: a zero scale flattens the object; use a small non-zero value"},
       {"bezier transform", [](Scene& s) { s.animation.transform.interpolation = Interpolation::Bezier; },
        std::string("animation.transform.interpolation: ") + kTransformBezierRefusal},
       {"duplicate channel frames", [](Scene& s) { s.animation.channels["exhale"].keys[1].frame = 1; },
        "animation.channels.exhale.keys[1]: frame 1.0 is not after the previous key's frame (keys go in increasing "
        "frame order)"},
-      {"empty channel name", [](Scene& s) { s.animation.channels[""].keys = {{1, 0, {}, {}}}; },
+      {"empty channel name",
+       [](Scene& s) {
+         s.animation.channels[""].keys = {{1, 0, {}, {}}};
+       },
        "animation.channels: a channel needs a non-empty name"},
       {"a channel without keys", [](Scene& s) { s.animation.channels["exhale"].keys.clear(); },
        "animation.channels.exhale.keys: a channel needs at least one key"},
-      {"1,000,001 frames", [](Scene& s) { s.animation.range = {1, 1000001}; },
+      {"1,000,001 frames",
+       [](Scene& s) {
+         s.animation.range = {1, 1000001};
+       },
        "animation.frames: [1, 1000001] spans 1000001 frames, over the limit of 1000000 frames per shot"},
-      {"reversed frames", [](Scene& s) { s.animation.range = {5, 1}; },
+      {"reversed frames",
+       [](Scene& s) {
+         s.animation.range = {5, 1};
+       },
        "animation.frames: reversed range [5, 1] (the first frame must not be after the last)"},
       {"zero fps", [](Scene& s) { s.animation.fps = 0; }, "animation.fps: must be > 0, got 0"},
       {"duplicate instance names", [](Scene& s) { s.layers[0].instances[1].name = "up"; },
@@ -165,10 +180,14 @@ std::vector<Breakage> breakages() {
       {"no features", [](Scene& s) { s.layers[0].poseSpace.features.clear(); },
        "layers[0].pose.features: a pose space needs at least one feature"},
       {"unknown channel feature",
-       [](Scene& s) { s.layers[0].poseSpace.features.push_back({FeatureKind::Channel, {true, true, true}, "qq"}); },
+       [](Scene& s) {
+         s.layers[0].poseSpace.features.push_back({FeatureKind::Channel, {true, true, true}, "qq"});
+       },
        "layers[0].pose.features[1].name: no channel \"qq\" in animation.channels"},
       {"repeated dimension",
-       [](Scene& s) { s.layers[0].poseSpace.features.push_back({FeatureKind::Position, {true, true, false}, ""}); },
+       [](Scene& s) {
+         s.layers[0].poseSpace.features.push_back({FeatureKind::Position, {true, true, false}, ""});
+       },
        "layers[0].pose.features[1]: repeats dimension \"position.y\" of features[0]"},
       {"scales count",
        [](Scene& s) {
@@ -177,10 +196,14 @@ std::vector<Breakage> breakages() {
        },
        "layers[0].pose.normalise: 2 scales for a pose space of 1 dimensions (one scale per dimension)"},
       {"tracker vertex out of range",
-       [](Scene& s) { s.layers[0].poseSpace.tracker = {TrackerKind::Vertex, {8}}; },
+       [](Scene& s) {
+         s.layers[0].poseSpace.tracker = {TrackerKind::Vertex, {8}};
+       },
        "layers[0].pose.tracker.vertex: vertex 8 out of range (the cage has vertices 0..7)"},
       {"centroid repeats a vertex",
-       [](Scene& s) { s.layers[0].poseSpace.tracker = {TrackerKind::Centroid, {1, 2, 1}}; },
+       [](Scene& s) {
+         s.layers[0].poseSpace.tracker = {TrackerKind::Centroid, {1, 2, 1}};
+       },
        "layers[0].pose.tracker.centroid[2]: vertex 1 is listed twice"},
       {"lattice of one point",
        [](Scene& s) {
@@ -191,7 +214,10 @@ std::vector<Breakage> breakages() {
        },
        "layers[0].carrier.lattice.points[0]: expected 2..64 points per axis, got 1"},
       {"output level", [](Scene& s) { s.output.level = 7; }, "output.level: expected 0..6, got 7"},
-      {"output format", [](Scene& s) { s.output.formats = {"glb", "zzzz"}; },
+      {"output format",
+       [](Scene& s) {
+         s.output.formats = {"glb", "zzzz"};
+       },
        "output.formats[1]: expected \"glb\", \"obj\", \"csv\" or \"png\", got \"zzzz\""},
   };
 }

@@ -45,8 +45,7 @@ TEST(SceneDocs, SchemaPropertiesAreExactlyTheAcceptedKeys) {
   std::set<std::string> properties;
   collectProperties(schema, properties);
   const std::set<std::string> keys = loaderKeys();
-  for (const std::string& key : keys)
-    EXPECT_TRUE(properties.count(key)) << "scene.schema.json lacks \"" << key << "\"";
+  for (const std::string& key : keys) EXPECT_TRUE(properties.count(key)) << "scene.schema.json lacks \"" << key << "\"";
   for (const std::string& p : properties)
     EXPECT_TRUE(keys.count(p)) << "scene.schema.json has \"" << p << "\", which the loader refuses";
 }
@@ -55,18 +54,18 @@ TEST(SceneDocs, SchemaObjectsAreClosedLikeTheLoader) {
   // The loader refuses unknown keys; a schema object that allowed them would
   // call a broken scene valid.
   const auto schema = nlohmann::json::parse(readWholeFile(kDocs + "scene.schema.json"));
-  std::function<void(const nlohmann::json&, const std::string&)> check =
-      [&](const nlohmann::json& node, const std::string& where) {
-        if (node.is_object()) {
-          if (node.contains("properties")) {
-            EXPECT_EQ(node.value("additionalProperties", true), false) << where;
-          }
-          for (const auto& [key, value] : node.items())
-            if (key != "if") check(value, where + "/" + key);  // a condition, not a document shape
-        } else if (node.is_array()) {
-          for (std::size_t i = 0; i < node.size(); ++i) check(node[i], where + "/" + std::to_string(i));
-        }
-      };
+  std::function<void(const nlohmann::json&, const std::string&)> check = [&](const nlohmann::json& node,
+                                                                             const std::string& where) {
+    if (node.is_object()) {
+      if (node.contains("properties")) {
+        EXPECT_EQ(node.value("additionalProperties", true), false) << where;
+      }
+      for (const auto& [key, value] : node.items())
+        if (key != "if") check(value, where + "/" + key);  // a condition, not a document shape
+    } else if (node.is_array()) {
+      for (std::size_t i = 0; i < node.size(); ++i) check(node[i], where + "/" + std::to_string(i));
+    }
+  };
   check(schema, "#");
 }
 

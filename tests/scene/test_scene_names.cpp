@@ -53,17 +53,17 @@ TEST(SceneNames, EveryValueHasExactlyOneName) {
 }
 
 TEST(SceneNames, TheFormatPageListsEachTable) {
-  for (const std::string& choices :
-       {documentedChoices(cage::kSchemeNames), documentedChoices(kInterpolationNames),
-        documentedChoices(kFeatureKindNames), documentedChoices(kLatticeBasisNames),
-        documentedChoices(kWeightModeNames), documentedChoices(kDifferenceNames),
-        documentedChoices(kNormalisationNames) + " \\| `[s1, s2, ...]`"})
+  for (const std::string& choices : {documentedChoices(cage::kSchemeNames), documentedChoices(kInterpolationNames),
+                                     documentedChoices(kFeatureKindNames), documentedChoices(kLatticeBasisNames),
+                                     documentedChoices(kWeightModeNames), documentedChoices(kDifferenceNames),
+                                     documentedChoices(kNormalisationNames) + " \\| `[s1, s2, ...]`"})
     EXPECT_NE(kDoc.find("| " + choices + " |"), std::string::npos) << choices;
   std::string formats;
   for (std::string_view f : kOutputFormatNames) formats += (formats.empty() ? "`\"" : ", `\"") + std::string(f) + "\"`";
   EXPECT_NE(kDoc.find("array of distinct " + formats + " |"), std::string::npos) << formats;
-  EXPECT_NE(kDoc.find("| `\"origin\"` \\| `{\"vertex\": N}` \\| `{\"centroid\": [N, ...]}` \\| `{\"joint\": \"NAME\"}` |"),
-            std::string::npos);
+  EXPECT_NE(
+      kDoc.find("| `\"origin\"` \\| `{\"vertex\": N}` \\| `{\"centroid\": [N, ...]}` \\| `{\"joint\": \"NAME\"}` |"),
+      std::string::npos);
   for (const auto& row : kInstanceShapeNames)
     EXPECT_NE(kDoc.find("| `" + std::string(row.name) + "` |"), std::string::npos) << row.name;
 }
@@ -80,15 +80,16 @@ TEST(SceneNames, MaskedSpeedIsOneDimensionAndChannelTakesNoMask) {
 std::string sceneWithFeatures(const std::string& features, const std::string& normalise) {
   return R"({"squashpose": 1, "cage": ")" + kSource + R"(/assets/cages/ball.obj",
     "animation": {"frames": [1, 4], "channels": {"c": {"keys": [[1, 0], [4, 1]]}}},
-    "layers": [{"name": "L", "pose": {"features": [)" + features + R"(], "normalise": )" + normalise + "}}]}";
+    "layers": [{"name": "L", "pose": {"features": [)" +
+         features + R"(], "normalise": )" + normalise + "}}]}";
 }
 
 TEST(SceneNames, ReaderAndWriterFollowTheMaskRule) {
   // Speed with a mask reads, counts as one dimension (two scales for speed + channel),
   // and is written back with its mask.
-  const Scene s = parseScene(sceneWithFeatures(R"({"type": "speed", "mask": "zx"}, {"type": "channel", "name": "c"})",
-                                               "[2, 3]"),
-                             kSource + "/scene.json");
+  const Scene s =
+      parseScene(sceneWithFeatures(R"({"type": "speed", "mask": "zx"}, {"type": "channel", "name": "c"})", "[2, 3]"),
+                 kSource + "/scene.json");
   ASSERT_EQ(s.layers[0].poseSpace.features.size(), 2u);
   EXPECT_EQ(s.layers[0].poseSpace.features[0].mask, (std::array<bool, 3>{true, false, true}));
   const std::string text = sceneToJson(s);

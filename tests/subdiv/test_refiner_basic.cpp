@@ -229,8 +229,10 @@ std::vector<char> smoothNormalAt(const cage::Cage& c, const Refiner& r, const Po
     const double mid = param.GetType() == Osd::Bfr::Parameterization::TRI ? 1.0 / 3.0 : 0.5;
     st[0] += 1e-4 * (mid - st[0]);
     st[1] += 1e-4 * (mid - st[1]);
-    if (param.HasSubFaces()) param.ConvertNormalizedSubFaceToCoord(sub, st, uv);
-    else uv[0] = st[0], uv[1] = st[1];
+    if (param.HasSubFaces())
+      param.ConvertNormalizedSubFaceToCoord(sub, st, uv);
+    else
+      uv[0] = st[0], uv[1] = st[1];
     s.u = uv[0];
     s.v = uv[1];
   }
@@ -285,8 +287,7 @@ TEST_P(EveryShape, RefinedMatchesPrimvarRefiner) {
         first += static_cast<std::size_t>(count);
         if (!output.count({fv[0], fv[1], fv[2]})) continue;
         Eigen::Vector3d a = Eigen::Vector3d::Zero();
-        for (int k = 0; k < count; ++k)
-          a += own.row(fv[k]).transpose().cross(own.row(fv[(k + 1) % count]).transpose());
+        for (int k = 0; k < count; ++k) a += own.row(fv[k]).transpose().cross(own.row(fv[(k + 1) % count]).transpose());
         for (int k = 0; k < count; ++k) acc.row(fv[k]) += a.transpose(), mag(fv[k]) += a.norm();
       }
     }

@@ -75,8 +75,7 @@ Osd::Sdc::SchemeType sdc(const cage::Cage& c) {
 }
 
 // The normal at s is continuous if a sample nudged into the face agrees.
-bool smoothAt(const BfrReference& bfr, const cage::Cage& c, const subdiv::SurfaceSample& s,
-              const double n[3]) {
+bool smoothAt(const BfrReference& bfr, const cage::Cage& c, const subdiv::SurfaceSample& s, const double n[3]) {
   const Osd::Bfr::Parameterization param(sdc(c), c.faceVertexCounts[s.face]);
   double uv[2] = {s.u, s.v}, st[2] = {s.u, s.v};
   const int sub = param.HasSubFaces() ? param.ConvertCoordToNormalizedSubFace(uv, st) : 0;
@@ -98,9 +97,9 @@ struct Miss {
   int compared = 0;
 };
 
-const char* const kKnownMisses[] = {"loop_val2_interior", "catmark_val2_back2back",
-                                    "catmark_val2_nonman", "catmark_chaikin1", "loop_chaikin1",
-                                    "catmark_edgeonly", "loop_nonman_edges"};
+const char* const kKnownMisses[] = {"loop_val2_interior", "catmark_val2_back2back", "catmark_val2_nonman",
+                                    "catmark_chaikin1",   "loop_chaikin1",          "catmark_edgeonly",
+                                    "loop_nonman_edges"};
 
 bool knownMiss(const std::string& name) {
   for (const char* k : kKnownMisses)
@@ -112,8 +111,8 @@ bool knownMiss(const std::string& name) {
 // miss that misses is reported and skipped; one that passes is reported too,
 // so the list in the header comment can be shortened.
 void check(const std::string& name, const Miss& m, double slackPos, double slackAngle, const std::string& where) {
-  const bool ok = m.regularPos < 1e-6 + slackPos && m.pos < 5e-5 + slackPos &&
-                  m.regularAngle < 1e-5 + slackAngle && m.angle < 5e-3 + slackAngle;
+  const bool ok = m.regularPos < 1e-6 + slackPos && m.pos < 5e-5 + slackPos && m.regularAngle < 1e-5 + slackAngle &&
+                  m.angle < 5e-3 + slackAngle;
   std::ostringstream msg;
   msg << where << ": regular pos " << m.regularPos << ", irregular pos " << m.pos << ", regular angle "
       << m.regularAngle << ", irregular angle " << m.angle << " (" << m.compared << " normals compared)";

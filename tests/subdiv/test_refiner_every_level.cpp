@@ -47,8 +47,8 @@ float largestFiniteSharpness(const cage::Cage& c) {
   return s;
 }
 
-const char* const kLimitMasksMiss[] = {"catmark_cubes_infsharp", "catmark_gregory_test8", "catmark_inf_crease0",
-                                       "catmark_inf_crease1", "catmark_val2_back2back", "catmark_val2_nonman"};
+const char* const kLimitMasksMiss[] = {"catmark_cubes_infsharp", "catmark_gregory_test8",  "catmark_inf_crease0",
+                                       "catmark_inf_crease1",    "catmark_val2_back2back", "catmark_val2_nonman"};
 
 bool limitMasksExact(const cage::Cage& c, const std::string& name, int level) {
   for (const char* miss : kLimitMasksMiss)

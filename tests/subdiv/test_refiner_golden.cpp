@@ -39,9 +39,8 @@ std::vector<subdiv::SurfaceSample> goldenSamples(const cage::Cage& c) {
       for (auto uv : {std::pair{0.0, 0.0}, {0.25, 0.25}, {0.5, 0.5}, {0.8, 0.1}}) s.push_back({f, uv.first, uv.second});
     } else {
       // An n-gon is tiled into quad sub-faces; place points through Bfr's map.
-      const Osd::Bfr::Parameterization param(c.scheme == cage::Scheme::Bilinear ? Osd::Sdc::SCHEME_BILINEAR
-                                                                                : Osd::Sdc::SCHEME_CATMARK,
-                                             n);
+      const Osd::Bfr::Parameterization param(
+          c.scheme == cage::Scheme::Bilinear ? Osd::Sdc::SCHEME_BILINEAR : Osd::Sdc::SCHEME_CATMARK, n);
       for (auto [sub, a, b] : {std::tuple{0, 0.0, 0.0}, {0, 0.3, 0.6}, {n - 1, 0.5, 0.5}}) {
         const double st[2] = {a, b};
         double uv[2];

@@ -13,8 +13,8 @@ namespace squashpose::subdiv {
 namespace {
 
 using cage::Cage;
-using cage::LoadReport;
 using cage::loadCage;
+using cage::LoadReport;
 using test::NamedCage;
 
 class RefinementCountsOf : public ::testing::TestWithParam<NamedCage> {};
@@ -71,7 +71,9 @@ TEST(RefinerMemory, GrowsFourfoldPerLevelAndIsRefusedOverTheLimit) {
     const Refiner refiner(cage, options);
     FAIL() << "built";
   } catch (const MemoryLimitError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("refining " + std::to_string(cage.faceCount()) + " faces to level 6 needs an estimated ", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  "refining " + std::to_string(cage.faceCount()) + " faces to level 6 needs an estimated ", 0),
+              0u)
         << e.what();
   }
   setMemoryLimit(six);

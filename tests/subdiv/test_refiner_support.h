@@ -78,19 +78,19 @@ inline std::vector<NamedCage> allCages() {
   return a;
 }
 
-inline double bboxSize(const cage::Points3d& p) {
-  return (p.colwise().maxCoeff() - p.colwise().minCoeff()).norm();
-}
+inline double bboxSize(const cage::Points3d& p) { return (p.colwise().maxCoeff() - p.colwise().minCoeff()).norm(); }
 
 /// An independent conversion of the cage to OpenSubdiv (not the library's).
 inline std::unique_ptr<Osd::Far::TopologyRefiner> referenceRefiner(const cage::Cage& c) {
   using namespace Osd;
   Sdc::Options so;
   const auto b = c.boundaryOrDefault();
-  so.SetVtxBoundaryInterpolation(b == cage::BoundaryInterpolation::None       ? Sdc::Options::VTX_BOUNDARY_NONE
-                                 : b == cage::BoundaryInterpolation::EdgeOnly ? Sdc::Options::VTX_BOUNDARY_EDGE_ONLY
-                                                                              : Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
-  if (c.creaseMethod && *c.creaseMethod == cage::CreaseMethod::Chaikin) so.SetCreasingMethod(Sdc::Options::CREASE_CHAIKIN);
+  so.SetVtxBoundaryInterpolation(b == cage::BoundaryInterpolation::None ? Sdc::Options::VTX_BOUNDARY_NONE
+                                 : b == cage::BoundaryInterpolation::EdgeOnly
+                                     ? Sdc::Options::VTX_BOUNDARY_EDGE_ONLY
+                                     : Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
+  if (c.creaseMethod && *c.creaseMethod == cage::CreaseMethod::Chaikin)
+    so.SetCreasingMethod(Sdc::Options::CREASE_CHAIKIN);
   if (c.triangleSubdivision && *c.triangleSubdivision == cage::TriangleSubdivision::Smooth)
     so.SetTriangleSubdivision(Sdc::Options::TRI_SUB_SMOOTH);
   const Sdc::SchemeType scheme = c.scheme == cage::Scheme::Loop       ? Sdc::SCHEME_LOOP

@@ -39,8 +39,8 @@ inline double bezierCurve(const std::vector<BezierKey>& keys, double f) {
 /// contacts when `vector`; and its forward travel, 0 → 3 over frames 1..72.
 inline std::vector<BezierKey> firstShotHeightKeys(bool vector) {
   constexpr double kContact = 0.25;
-  return {{1, 2.0, false},       {13, kContact, vector}, {25, 1.2, false}, {37, kContact, vector},
-          {46, 0.6, false},      {55, kContact, vector}, {72, kContact, false}};
+  return {{1, 2.0, false},  {13, kContact, vector}, {25, 1.2, false},     {37, kContact, vector},
+          {46, 0.6, false}, {55, kContact, vector}, {72, kContact, false}};
 }
 inline std::vector<BezierKey> firstShotForwardKeys() { return {{1, 0.0, false}, {72, 3.0, false}}; }
 

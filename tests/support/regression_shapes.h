@@ -15,11 +15,11 @@
 namespace squashpose::test {
 
 struct RegressionShape {
-  std::string path;            ///< absolute path of the OBJ file
-  std::string name;            ///< file name without .obj, e.g. "catmark_cube"
-  cage::Scheme scheme;         ///< from the name's prefix: catmark_, loop_, bilinear_
-  bool loadable;               ///< false: loadCage refuses it, see `refusal`
-  std::string refusal;         ///< when not loadable, a part of loadCage's message
+  std::string path;     ///< absolute path of the OBJ file
+  std::string name;     ///< file name without .obj, e.g. "catmark_cube"
+  cage::Scheme scheme;  ///< from the name's prefix: catmark_, loop_, bilinear_
+  bool loadable;        ///< false: loadCage refuses it, see `refusal`
+  std::string refusal;  ///< when not loadable, a part of loadCage's message
 };
 
 /// For GoogleTest's messages about parameterised tests.
@@ -168,9 +168,9 @@ inline std::vector<RegressionShape> regressionShapes() {
   std::vector<RegressionShape> shapes;
   for (const Entry& e : entries)
     shapes.push_back({regressionShapesDir() + "/" + e.name + ".obj", e.name, e.scheme, e.loadable,
-                      e.loadable                          ? ""
+                      e.loadable                                               ? ""
                       : std::string(e.name).find("hedit") != std::string::npos ? "OpenSubdiv 3 cannot do"
-                                                                                : "twice, not side by side"});
+                                                                               : "twice, not side by side"});
   return shapes;
 }
 

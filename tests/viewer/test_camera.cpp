@@ -52,7 +52,8 @@ TEST(ViewerOrbitCamera, FrameFitsTheSphereInsideTheView) {
   c.frame(Eigen::Vector3d(5, 1, -2), 2.0, kView.aspect());
   EXPECT_EQ(c.target, Eigen::Vector3d(5, 1, -2));
   // The sphere's silhouette stays inside the viewport, and fills a good part of it.
-  for (const Eigen::Vector3d& d : {Eigen::Vector3d(c.up()), Eigen::Vector3d(-c.up()), Eigen::Vector3d(c.right()), Eigen::Vector3d(-c.right())}) {
+  for (const Eigen::Vector3d& d :
+       {Eigen::Vector3d(c.up()), Eigen::Vector3d(-c.up()), Eigen::Vector3d(c.right()), Eigen::Vector3d(-c.right())}) {
     const ScreenPoint p = c.project(c.target + 2.0 * d, kView);
     EXPECT_GT(p.pixel.x(), 0);
     EXPECT_LT(p.pixel.x(), 800);

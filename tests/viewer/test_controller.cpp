@@ -74,7 +74,8 @@ TEST(ViewerController, BoxSelect) {
   const int n = r.session.sculpt().selection().count();
   EXPECT_GT(n, 0);
   EXPECT_LT(n, r.session.view().carrierPointCount());
-  for (int i : r.session.sculpt().selection().indices()) EXPECT_LE(r.session.sculpt().pickablePoints(r.camera, r.controller.viewport(), false)[i].pixel.x(), 400);
+  for (int i : r.session.sculpt().selection().indices())
+    EXPECT_LE(r.session.sculpt().pickablePoints(r.camera, r.controller.viewport(), false)[i].pixel.x(), 400);
 }
 
 TEST(ViewerController, GrabWithAxisAndTypedDistanceThenStoreUndoRedo) {

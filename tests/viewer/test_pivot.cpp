@@ -56,7 +56,7 @@ TEST(ViewerPivot, GroupsAreTheSelectedPointsJoinedBySelectedEdges) {
 
 TEST(ViewerPivot, GroundIsTheMedianDroppedToTheLowestSelectedPoint) {
   Points3d p(4, 3);
-  p << 0, 1, 0,  2, 3, 0,  4, 2, 2,  9, -5, 9;
+  p << 0, 1, 0, 2, 3, 0, 4, 2, 2, 9, -5, 9;
   const Eigen::Vector3d g = groundPivot(select(4, {0, 1, 2}), p, Eigen::Vector3d::UnitY());
   EXPECT_NEAR(g.x(), 2.0, 1e-12);
   EXPECT_NEAR(g.y(), 1.0, 1e-12);  // point 3 (y = -5) is not selected
@@ -112,7 +112,7 @@ TEST(ViewerPivot, ScalingAboutTheGroundKeepsEverySelectedPointAboveIt) {
 
 TEST(ViewerPivot, ActiveElementCursorAndIndividualOrigins) {
   Points3d p(4, 3);
-  p << 0, 0, 0,  1, 0, 0,  4, 0, 0,  6, 0, 0;
+  p << 0, 0, 0, 1, 0, 0, 4, 0, 0, 6, 0, 0;
   const Selection all = select(4, {0, 1, 2, 3});
   auto scaledBy2 = [&](const PivotContext& pivot) {
     TransformTool t;
@@ -136,7 +136,7 @@ TEST(ViewerPivot, ActiveElementCursorAndIndividualOrigins) {
 
 TEST(ViewerRotate, TypedDegreesTurnCounterClockwiseOnScreenAboutTheView) {
   Points3d p(2, 3);
-  p << 1, 0, 0,  0, 0, 0;
+  p << 1, 0, 0, 0, 0, 0;
   PivotContext cursor = pivotOf(PivotMode::Cursor);  // the origin
   TransformTool t;
   t.begin(TransformMode::Rotate, select(2, {0}), p, {400, 300}, frontCamera(), kView, {}, cursor);
@@ -154,8 +154,7 @@ TEST(ViewerRotate, TheMouseSweepIsTheAngle) {
   TransformTool t;
   // The pivot (the origin) projects to the viewport's centre; the mouse goes
   // from right of it to above it: a quarter turn counter-clockwise.
-  t.begin(TransformMode::Rotate, select(1, {0}), p, {500, 300}, frontCamera(), kView, {},
-          pivotOf(PivotMode::Cursor));
+  t.begin(TransformMode::Rotate, select(1, {0}), p, {500, 300}, frontCamera(), kView, {}, pivotOf(PivotMode::Cursor));
   t.setMouse({400, 200});
   EXPECT_NEAR(t.amount().x(), 90.0, 1e-9);
   EXPECT_NEAR(t.current()(0, 0), 0.0, 1e-12);
@@ -169,13 +168,12 @@ TEST(ViewerRotate, TheMouseSweepIsTheAngle) {
 
 TEST(ViewerRotate, AboutAWorldAxisRightHandedWithProportionalShares) {
   Points3d p(3, 3);
-  p << 1, 0, 0,  1, 0.5, 0,  0, 0, 0;
+  p << 1, 0, 0, 1, 0.5, 0, 0, 0, 0;
   ProportionalSettings prop;
   prop.enabled = true;
   prop.radius = 1.0;  // point 1 is 0.5 from point 0: weight 0.5
   TransformTool t;
-  t.begin(TransformMode::Rotate, select(3, {0}), p, {400, 300}, frontCamera(), kView, prop,
-          pivotOf(PivotMode::Cursor));
+  t.begin(TransformMode::Rotate, select(3, {0}), p, {400, 300}, frontCamera(), kView, prop, pivotOf(PivotMode::Cursor));
   t.toggleAxis(Axis::Y);
   for (char c : std::string("90")) t.typeCharacter(c);
   EXPECT_NEAR(t.current()(0, 0), 0.0, 1e-12);
@@ -191,7 +189,7 @@ TEST(ViewerRotate, AboutTheGroundPivotTurnsAboutTheFeet) {
   // A post standing on y = 0: tipped over about its foot by 90° about Z, its
   // top goes to where the post's height lies along -X.
   Points3d p(2, 3);
-  p << 0, 0, 0,  0, 2, 0;
+  p << 0, 0, 0, 0, 2, 0;
   TransformTool t;
   t.begin(TransformMode::Rotate, select(2, {0, 1}), p, {400, 300}, frontCamera(), kView, {},
           pivotOf(PivotMode::Ground));

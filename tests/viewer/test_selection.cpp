@@ -8,8 +8,11 @@ using namespace squashpose::viewer;
 
 namespace {
 std::vector<PickablePoint> points() {
-  return {{{10, 10}, 1.0, true}, {{50, 50}, 2.0, true}, {{50.5, 50}, 1.0, true},
-          {{200, 200}, 1.0, false}, {{100, 20}, 1.0, true}};
+  return {{{10, 10}, 1.0, true},
+          {{50, 50}, 2.0, true},
+          {{50.5, 50}, 1.0, true},
+          {{200, 200}, 1.0, false},
+          {{100, 20}, 1.0, true}};
 }
 }  // namespace
 

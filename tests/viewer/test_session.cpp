@@ -146,7 +146,8 @@ TEST(ViewerSession, UnsolvableEditIsRefusedAndRolledBack) {
   Session s;
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
   // Frame 17 has the same height as frame 1; with velocity masked out it has the same pose.
-  ASSERT_TRUE(s.document().editLayer(0, [](scene::Layer& l) { l.poseSpace.features.resize(1); }, "drop velocity"))
+  ASSERT_TRUE(s.document().editLayer(
+      0, [](scene::Layer& l) { l.poseSpace.features.resize(1); }, "drop velocity"))
       << s.error();
   s.sculpt().setFrame(17);
   EXPECT_FALSE(s.sculpt().storeNullInstance());
@@ -182,7 +183,8 @@ TEST(ViewerSession, ContinuousEditIsOneUndoStep) {
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
   s.document().beginContinuousEdit("sigma");
   for (double sigma : {0.5, 0.7, 0.9})
-    ASSERT_TRUE(s.document().editLayer(0, [&](scene::Layer& l) { l.sigma = sigma; }, "sigma"));
+    ASSERT_TRUE(s.document().editLayer(
+        0, [&](scene::Layer& l) { l.sigma = sigma; }, "sigma"));
   s.document().endContinuousEdit();
   EXPECT_EQ(s.document().rig().diagnostics(0).sigma, 0.9);
   ASSERT_TRUE(s.document().undo());
@@ -317,9 +319,11 @@ TEST(ViewerSession, RenamingAnInstanceRenamesTheSculptFileTheSessionWrote) {
   expected.insert("ball.squash-stretch.pose-31.obj");
   EXPECT_EQ(objFiles(dir), expected);
 
-  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(index), "squash-land")) << s.error();
+  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(index), "squash-land"))
+      << s.error();
   // A sculpt loaded from its own file keeps that file under any name.
-  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(1), "the-squash")) << s.error();
+  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(1), "the-squash"))
+      << s.error();
   ASSERT_TRUE(s.document().save()) << s.error();
   expected.erase("ball.squash-stretch.pose-31.obj");
   expected.insert("ball.squash-stretch.squash-land.obj");
@@ -327,7 +331,8 @@ TEST(ViewerSession, RenamingAnInstanceRenamesTheSculptFileTheSessionWrote) {
 
   // Renamed onto the name of a file the session did not write: that file is
   // kept and the sculpt goes to a free name; nothing the session did not write is deleted.
-  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(index), "landing")) << s.error();
+  ASSERT_TRUE(s.document().renameInstance(s.sculpt().activeLayer(), deformer::SceneInstanceIndex(index), "landing"))
+      << s.error();
   ASSERT_TRUE(s.document().save()) << s.error();
   expected.erase("ball.squash-stretch.squash-land.obj");
   expected.insert("ball.squash-stretch.landing-2.obj");
@@ -357,8 +362,7 @@ TEST(ViewerSession, TheDisplayLevelIsTheScenesViewportLevelAndIsSaved) {
   EXPECT_NE(s.view().refiner().outputVertexCount(), verticesBefore);
   EXPECT_TRUE(s.document().modified());
   ASSERT_TRUE(s.document().save()) << s.error();
-  EXPECT_NE(squashpose::readWholeFile(path).find("\"viewportLevel\": " + std::to_string(viewport)),
-            std::string::npos);
+  EXPECT_NE(squashpose::readWholeFile(path).find("\"viewportLevel\": " + std::to_string(viewport)), std::string::npos);
 
   Session again;
   ASSERT_TRUE(again.open(path)) << again.error();

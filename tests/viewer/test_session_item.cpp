@@ -90,7 +90,8 @@ TEST(ViewerSessionItem, TheTypedMedianMovesTheSelectionThereInOneStep) {
   // Stored, the instance's sculpt is object-local: the offset undone by R·S.
   ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
   const scene::PoseInstance& inst = s.document().scene().layers[0].instances[0];
-  const Eigen::Vector3d local = inst.shape.row(picked[0]).transpose() - s.document().scene().cage.restPositions.row(picked[0]).transpose();
+  const Eigen::Vector3d local =
+      inst.shape.row(picked[0]).transpose() - s.document().scene().cage.restPositions.row(picked[0]).transpose();
   EXPECT_LT((local - Eigen::Vector3d(-0.0625, -0.5, 0.25)).norm(), 1e-12) << local.transpose();
 
   ASSERT_TRUE(s.document().undo());  // the store
@@ -124,7 +125,10 @@ TEST(ViewerSessionItem, ResetPutsTheSelectionBackToTheAnimationAlone) {
       EXPECT_EQ(s.view().carrierWorld().row(w), blended.row(w)) << w;
     }
   ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
-  EXPECT_LT((s.document().scene().layers[0].instances.back().shape.row(v) - s.document().scene().cage.restPositions.row(v)).norm(), 1e-12);
+  EXPECT_LT(
+      (s.document().scene().layers[0].instances.back().shape.row(v) - s.document().scene().cage.restPositions.row(v))
+          .norm(),
+      1e-12);
   ASSERT_TRUE(s.document().undo());
   ASSERT_TRUE(s.document().undo());
   EXPECT_FALSE(s.sculpt().editPending());
@@ -155,7 +159,9 @@ TEST(ViewerSessionItem, ANewInstanceStartsFromTheBlendOrTheOriginal) {
   s.sculpt().setStart(Sculpt::Start::Original);
   EXPECT_EQ(s.view().carrierWorld(), blend7);  // choosing changes nothing shown
   grabY(s, "0.1");
-  EXPECT_LT((s.view().carrierWorld().row(v).transpose() - (bounceOriginal(s, 7, v) + Eigen::Vector3d(0, 0.1, 0))).norm(), 1e-12);
+  EXPECT_LT(
+      (s.view().carrierWorld().row(v).transpose() - (bounceOriginal(s, 7, v) + Eigen::Vector3d(0, 0.1, 0))).norm(),
+      1e-12);
   EXPECT_LT((s.view().carrierWorld().row(other).transpose() - bounceOriginal(s, 7, other)).norm(), 1e-12);
   ASSERT_TRUE(s.document().undo());
   EXPECT_EQ(s.view().carrierWorld(), blend7);
@@ -194,7 +200,8 @@ TEST(ViewerSessionItem, WarningsAreTheShotsWarnings) {
   Session s;
   ASSERT_TRUE(s.setScene(scene)) << s.error();
   bool named = false;
-  for (const std::string& w : s.document().warnings()) named = named || (w.find("late") != std::string::npos && w.find("40") != std::string::npos);
+  for (const std::string& w : s.document().warnings())
+    named = named || (w.find("late") != std::string::npos && w.find("40") != std::string::npos);
   EXPECT_TRUE(named) << "no warning names the instance outside the shot";
   EXPECT_EQ(s.document().warnings(), deformer::shotWarnings(s.document().scene(), s.document().rig()));
 }

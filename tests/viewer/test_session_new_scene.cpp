@@ -101,7 +101,8 @@ TEST(ViewerNewScene, AGltfCharacterOpensOnItsClipAndShowsTheOthers) {
       0, [](scene::Layer& l) { l.poseSpace.tracker.joint = "b_Spine01_02"; }, "track joint"))
       << s.error();
   EXPECT_EQ(s.document().scene().layers[0].poseSpace.tracker.joint, "b_Spine01_02");
-  EXPECT_FALSE(s.document().editLayer(0, [](scene::Layer& l) { l.poseSpace.tracker.joint = "tail"; }, "track joint"));
+  EXPECT_FALSE(s.document().editLayer(
+      0, [](scene::Layer& l) { l.poseSpace.tracker.joint = "tail"; }, "track joint"));
   EXPECT_NE(s.error().find("no joint named \"tail\""), std::string::npos) << s.error();
   EXPECT_EQ(s.document().scene().layers[0].poseSpace.tracker.joint, "b_Spine01_02");
 }

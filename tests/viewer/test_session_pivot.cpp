@@ -60,7 +60,8 @@ TEST(ViewerSessionSigma, StoringSaysWhenAFollowingSigmaMovedAndALockedOneStays) 
   EXPECT_NE(s.message().find("sigma follows the suggestion and moved 1 -> "), std::string::npos) << s.message();
   // Locked at its value in one edit: the next instance leaves it alone.
   const double sigma = s.document().rig().diagnostics(0).sigma;
-  ASSERT_TRUE(s.document().editLayer(0, [&](scene::Layer& l) { l.sigma = sigma; }, "lock sigma"));
+  ASSERT_TRUE(s.document().editLayer(
+      0, [&](scene::Layer& l) { l.sigma = sigma; }, "lock sigma"));
   s.sculpt().setFrame(5);
   ASSERT_TRUE(s.sculpt().storeNullInstance()) << s.error();
   EXPECT_EQ(s.message().find("sigma"), std::string::npos) << s.message();

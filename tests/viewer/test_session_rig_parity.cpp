@@ -128,7 +128,8 @@ TEST(ViewerRigParity, SculptStartsFromTheLayersDeltaAtTheFrame) {
     Eigen::VectorXd alpha(rig.instanceCount(layer));
     rig.alphas(layer, s.view().frame(), alpha);
     Points3d expected = Points3d::Zero(rig.carrierPointCount(layer), 3);
-    for (int i = 0; i < alpha.size(); ++i) expected += alpha[i] * rig.instanceCarrierDelta(layer, EnabledInstanceIndex(i));
+    for (int i = 0; i < alpha.size(); ++i)
+      expected += alpha[i] * rig.instanceCarrierDelta(layer, EnabledInstanceIndex(i));
     EXPECT_LT((s.sculpt().editDelta() - expected).cwiseAbs().maxCoeff(), 1e-12) << name;
 
     const Points3d before = s.view().carrierWorld();

@@ -103,7 +103,8 @@ TEST(ViewerSessionLayers, ANewLayerChoosesItsCarrierAndIsOneUndoStep) {
   EXPECT_FALSE(s.document().canUndo());
   ASSERT_TRUE(s.document().redo());
   EXPECT_EQ(rigLayerNames(s), (std::vector<std::string>{"squash", "layer"}));
-  EXPECT_EQ(s.view().carrierPointCount(), s.document().scene().cage.vertexCount());  // redo returns to the active layer it left
+  EXPECT_EQ(s.view().carrierPointCount(),
+            s.document().scene().cage.vertexCount());  // redo returns to the active layer it left
 }
 
 TEST(ViewerSessionLayers, RenameMoveRemoveKeepTheActiveLayerAndUndo) {
@@ -139,9 +140,13 @@ TEST(ViewerSessionLayers, RenameMoveRemoveKeepTheActiveLayerAndUndo) {
   EXPECT_NE(s.error().find("only layer"), std::string::npos) << s.error();
 
   // Every step back, in order.
-  const std::vector<std::vector<std::string>> history = {
-      {"feet", "squash"}, {"feet", "arms", "squash"}, {"feet", "squash", "arms"},
-      {"squash", "arms", "feet"}, {"squash", "arms", "legs"}, {"squash", "arms"}, {"squash"}};
+  const std::vector<std::vector<std::string>> history = {{"feet", "squash"},
+                                                         {"feet", "arms", "squash"},
+                                                         {"feet", "squash", "arms"},
+                                                         {"squash", "arms", "feet"},
+                                                         {"squash", "arms", "legs"},
+                                                         {"squash", "arms"},
+                                                         {"squash"}};
   for (const auto& names : history) {
     ASSERT_TRUE(s.document().undo());
     EXPECT_EQ(layerNames(s), names);
@@ -183,7 +188,7 @@ TEST(ViewerSessionChannels, CreateKeyInterpolateAndRemove) {
   for (int f = 1; f <= 17; ++f) EXPECT_NEAR(curve[f - 1], (f - 1) / 8.0, 1e-12) << f;
   ASSERT_TRUE(s.document().setChannelInterpolation("exhale", scene::Interpolation::Step));
   curve = s.view().channelCurve("exhale");
-  EXPECT_EQ(curve[8], 0.0);   // held from the first key
+  EXPECT_EQ(curve[8], 0.0);  // held from the first key
   EXPECT_EQ(curve[16], 2.0);
   s.sculpt().setFrame(5);
   EXPECT_FALSE(s.document().removeChannelKey("exhale", s.view().frame()));  // no key at frame 5

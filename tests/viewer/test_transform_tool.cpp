@@ -111,7 +111,7 @@ TEST(ViewerGrab, ProportionalFalloffAndWheelRadius) {
   EXPECT_GT(t.current()(1, 1), 0.0);
   EXPECT_LT(t.current()(1, 1), 1.0);
   EXPECT_EQ(t.current()(2, 1), 0.0);  // beyond the radius
-  t.scaleProportionalRadius(5);        // radius 1.5 * 1.15^5 ≈ 3.02
+  t.scaleProportionalRadius(5);       // radius 1.5 * 1.15^5 ≈ 3.02
   EXPECT_GT(t.current()(2, 1), 0.0);
   EXPECT_GT(t.current()(3, 1), 0.0);
   EXPECT_NE(t.statusText().find("proportional"), std::string::npos);

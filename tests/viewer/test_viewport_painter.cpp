@@ -169,8 +169,9 @@ TEST(ViewerViewportPainter, WithoutShowsTheUndeformedCageLatticeAndVolume) {
     p.paint(r, s, o, OrbitCamera{}, {0, 0, 800, 600}, false, true);
     const FrameOutput& rest = s.view().undeformed();
     ASSERT_FALSE(rest.worldCage.isApprox(s.view().output().worldCage));
-    std::vector<OverlayVertex> cageLines(r.lineVertices.begin(), r.lineVertices.begin() + 2 * static_cast<long>(
-                                                                     cageEdges(s.document().scene().cage).size()));
+    std::vector<OverlayVertex> cageLines(
+        r.lineVertices.begin(),
+        r.lineVertices.begin() + 2 * static_cast<long>(cageEdges(s.document().scene().cage).size()));
     expectDrawnAt(cageLines, rest.worldCage, lattice ? "cage (lattice layer)" : "cage");
     expectDrawnAt(r.pointVertices, rest.carrierWorld, lattice ? "lattice points" : "cage points");
     EXPECT_EQ(r.draws[kSlotUndeformed], 1);

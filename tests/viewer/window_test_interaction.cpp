@@ -47,7 +47,8 @@ TEST(ViewerWindowInput, GrabStoreSaveQuitThenReload) {
   // Frame the object so the vertex is large on screen, then click the vertex the hooks name.
   keys(wid, "f");
   // Before F the ball may be out of view (no pick); after it, a vertex is named.
-  const std::string pick = window::field(viewer.waitFor({"frame=" + std::to_string(frame) + " "}, 20.0, {"pick=-1"}), "pick");
+  const std::string pick =
+      window::field(viewer.waitFor({"frame=" + std::to_string(frame) + " "}, 20.0, {"pick=-1"}), "pick");
   ASSERT_FALSE(pick.empty()) << viewer.last();
   const int vertex = std::stoi(pick.substr(0, pick.find(',')));
   ASSERT_GE(vertex, 0) << viewer.last();
@@ -81,14 +82,16 @@ TEST(ViewerWindowInput, GrabStoreSaveQuitThenReload) {
   EXPECT_EQ(inst.back().frame, frame);
   before.sculpt().setFrame(frame);
   after.sculpt().setFrame(frame);
-  const Eigen::Vector3d p0 = before.view().output().worldCage.row(vertex), p1 = after.view().output().worldCage.row(vertex);
+  const Eigen::Vector3d p0 = before.view().output().worldCage.row(vertex),
+                        p1 = after.view().output().worldCage.row(vertex);
   EXPECT_NEAR(p1.x(), p0.x(), 1e-9);
   EXPECT_NEAR(p1.y(), p0.y() + 0.3, 1e-9);
   EXPECT_NEAR(p1.z(), p0.z(), 1e-9);
   // Everything else at that frame is as it was.
   for (int v = 0; v < before.view().output().worldCage.rows(); ++v)
     if (v != vertex) {
-      EXPECT_NEAR((after.view().output().worldCage.row(v) - before.view().output().worldCage.row(v)).norm(), 0.0, 1e-9) << v;
+      EXPECT_NEAR((after.view().output().worldCage.row(v) - before.view().output().worldCage.row(v)).norm(), 0.0, 1e-9)
+          << v;
     }
 }
 
@@ -149,7 +152,8 @@ TEST(ViewerWindowInput, ReloadWithUnsavedChangesAsks) {
   keys(wid, "ctrl+s");
   ASSERT_FALSE(viewer.waitFor({"modified=0"}).empty()) << viewer.last();
   reload();
-  EXPECT_FALSE(viewer.waitFor({"frame=1 ", "modified=0"}).empty()) << "the menu entry was not reached: " << viewer.last();
+  EXPECT_FALSE(viewer.waitFor({"frame=1 ", "modified=0"}).empty())
+      << "the menu entry was not reached: " << viewer.last();
   keys(wid, "ctrl+q");
   EXPECT_EQ(viewer.waitExit(20), 0);
 }

@@ -34,9 +34,12 @@ class Window {
   /// Enter for a text field: held over a few frames, since ImGui 1.86 loses
   /// a key pressed and released within one frame (characters are queued).
   void enter() {
-    window::run("xdotool windowfocus --sync " + wid_ + " >/dev/null 2>&1; xdotool keydown Return; sleep 0.15; xdotool keyup Return");
+    window::run("xdotool windowfocus --sync " + wid_ +
+                " >/dev/null 2>&1; xdotool keydown Return; sleep 0.15; xdotool keyup Return");
   }
-  void moveTo(int x, int y) { window::run("xdotool mousemove --window " + wid_ + " " + std::to_string(x) + " " + std::to_string(y)); }
+  void moveTo(int x, int y) {
+    window::run("xdotool mousemove --window " + wid_ + " " + std::to_string(x) + " " + std::to_string(y));
+  }
 
   /// Clicks the widget the hooks name, scrolling the sidebar down (wheel) to
   /// bring it into view if it is below. False if it never shows.
@@ -105,7 +108,8 @@ std::vector<Eigen::Vector3d> expectedSculpt(std::vector<Eigen::Vector3d> points,
   const double a = 10.0 * M_PI / 180.0;
   for (Eigen::Vector3d& p : points) {
     const Eigen::Vector3d d = p - pivot;
-    p = pivot + Eigen::Vector3d(std::cos(a) * d.x() - std::sin(a) * d.y(), std::sin(a) * d.x() + std::cos(a) * d.y(), d.z());
+    p = pivot +
+        Eigen::Vector3d(std::cos(a) * d.x() - std::sin(a) * d.y(), std::sin(a) * d.x() + std::cos(a) * d.y(), d.z());
   }
   const double shift = medianY - medianOf(points).y();
   for (Eigen::Vector3d& p : points) p.y() += shift;
@@ -218,30 +222,33 @@ TEST(ViewerWindowPanels, BareCageToSavedSceneAndBackThroughEveryUndo) {
   // The ground pivot kept the feet down: after the scale alone nothing went
   // below the lowest point (checked on the cage scaled the same way).
   for (const Eigen::Vector3d& p : objVertices(dir / "ball.obj")) floorY = std::min(floorY, p.y());
-  for (const Eigen::Vector3d& p : objVertices(dir / "ball.obj")) lowest = std::min(lowest, floorY + 0.8 * (p.y() - floorY));
+  for (const Eigen::Vector3d& p : objVertices(dir / "ball.obj"))
+    lowest = std::min(lowest, floorY + 0.8 * (p.y() - floorY));
   EXPECT_NEAR(lowest, floorY, 1e-12);
 
   // The saved scene opens in the viewer as it was left.
   {
     window::ViewerProcess again;
     ASSERT_TRUE(again.start({kViewer, (dir / "ball.json").string(), "--size", "900x700", "--test-hooks"}));
-    EXPECT_FALSE(again.waitFor({"scene=1", "layers=2 ", "layer=squash-stretch ", "channels=1 ", "keys=2 ", "instances=1 ",
-                                "modified=0", "error=-"}, 30.0, {"sigma=suggested"})
+    EXPECT_FALSE(again
+                     .waitFor({"scene=1", "layers=2 ", "layer=squash-stretch ", "channels=1 ", "keys=2 ",
+                               "instances=1 ", "modified=0", "error=-"},
+                              30.0, {"sigma=suggested"})
                      .empty())
         << again.last();
   }
 
   // Every step undone, newest first, each seen on the state line.
   const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> undos = {
-      {{"sigma=suggested", "undo=8 "}, {}},           // lock σ
+      {{"sigma=suggested", "undo=8 "}, {}},            // lock σ
       {{"instances=0 ", "pending=1", "undo=7 "}, {}},  // store
-      {{"undo=6 "}, {"median=" + median}},            // median
-      {{"undo=5 ", "pending=1"}, {}},                 // rotate
-      {{"undo=4 ", "pending=0"}, {}},                 // scale
-      {{"undo=3 ", "median=- "}, {}},                 // select all
-      {{"keys=1 ", "undo=2 "}, {}},                   // the key at frame 20
-      {{"channels=0 ", "keys=0 ", "undo=1 "}, {}},    // the channel
-      {{"layers=1 ", "undo=0 "}, {}},                 // the layer
+      {{"undo=6 "}, {"median=" + median}},             // median
+      {{"undo=5 ", "pending=1"}, {}},                  // rotate
+      {{"undo=4 ", "pending=0"}, {}},                  // scale
+      {{"undo=3 ", "median=- "}, {}},                  // select all
+      {{"keys=1 ", "undo=2 "}, {}},                    // the key at frame 20
+      {{"channels=0 ", "keys=0 ", "undo=1 "}, {}},     // the channel
+      {{"layers=1 ", "undo=0 "}, {}},                  // the layer
   };
   for (const auto& [present, absent] : undos) {
     w.moveTo(800, 300);

@@ -66,7 +66,8 @@ bool sculptAt(window::ViewerProcess& viewer, const std::string& wid, int from, i
   const std::string xy = pick.substr(pick.find(',') + 1);
   const std::string x = xy.substr(0, xy.find(',')), y = xy.substr(xy.find(',') + 1);
   window::run("xdotool mousemove --window " + wid + " " + x + " " + y + " click 1");
-  if (viewer.waitFor({"selected=" + std::to_string(vertex) + " "}).empty()) return note = "select " + viewer.last(), false;
+  if (viewer.waitFor({"selected=" + std::to_string(vertex) + " "}).empty())
+    return note = "select " + viewer.last(), false;
   window::run("xdotool mousemove --window " + wid + " " + x + " " + std::to_string(std::stoi(y) - 60));
   keys(wid, "g y 0 period 3 Return");
   if (viewer.waitFor({"pending=1", "tool=0"}).empty()) return note = "grab " + viewer.last(), false;
@@ -82,8 +83,8 @@ enum class Outcome { Stopped, Saved, Failed };
 // Saved: the save had fewer steps and finished.
 Outcome editAndSave(const fs::path& scene, int step, std::string& note) {
   window::ViewerProcess viewer;
-  if (!viewer.start({kViewer, scene.string(), "--size", "1280x800", "--test-hooks", "--test-stop-in-save",
-                     std::to_string(step)}))
+  if (!viewer.start(
+          {kViewer, scene.string(), "--size", "1280x800", "--test-hooks", "--test-stop-in-save", std::to_string(step)}))
     return note = "cannot start the viewer", Outcome::Failed;
   const std::string state = viewer.waitFor({"scene=1", "frame=1 "});
   if (state.empty()) return note = "viewer did not start: " + viewer.last(), Outcome::Failed;
@@ -91,7 +92,7 @@ Outcome editAndSave(const fs::path& scene, int step, std::string& note) {
   const std::string wid = window::capture("xdotool search --sync --onlyvisible --name squashpose-viewer | head -1");
   if (wid.empty()) return note = "no window", Outcome::Failed;
   window::run("xdotool mousemove --window " + wid + " 800 300");
-  if (!sculptAt(viewer, wid, 1, 15, instances, note)) return Outcome::Failed;  // the squash, edited
+  if (!sculptAt(viewer, wid, 1, 15, instances, note)) return Outcome::Failed;       // the squash, edited
   if (!sculptAt(viewer, wid, 15, 40, instances + 1, note)) return Outcome::Failed;  // a new sculpt
   keys(wid, "ctrl+s");
   // Either it stops at the step, or (past the save's last step) it finishes.

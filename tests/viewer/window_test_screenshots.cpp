@@ -56,7 +56,8 @@ TEST(ViewerWindow, BallIsFramedAndSquashedAtContact) {
   const window::Image contact = shoot(scene, "--frame 15 --no-ui --size 640x480", "ball-contact");
   expectFramed(contact, "ball at contact");
   const window::SurfaceStats s = window::surfaceStats(contact);
-  EXPECT_GT(s.width(), 1.2 * s.height()) << "the ball should be wider than tall at contact: " << s.width() << "x" << s.height();
+  EXPECT_GT(s.width(), 1.2 * s.height()) << "the ball should be wider than tall at contact: " << s.width() << "x"
+                                         << s.height();
 
   // High in the air, before the stretch: round.
   const window::Image top = shoot(scene, "--frame 1 --no-ui --size 640x480", "ball-top");
@@ -119,9 +120,9 @@ TEST(ViewerWindow, BrokenSceneShowsTheErrorInTheWindow) {
 // frame's cursor (blue) is at the same column in both.
 TEST(ViewerWindow, PlotAndTimelineShareTheFrameAxis) {
   for (const int frame : {1, 31, 96}) {
-    const window::Image im = shoot(kSource + "/assets/ball/ball.json",
-                                   "--frame " + std::to_string(frame) + " --size 1280x800",
-                                   "axis-" + std::to_string(frame));
+    const window::Image im =
+        shoot(kSource + "/assets/ball/ball.json", "--frame " + std::to_string(frame) + " --size 1280x800",
+              "axis-" + std::to_string(frame));
     ASSERT_EQ(im.height, 800);
     // The bottom panel is 250 pixels: the plot, then the timeline's row under it.
     // The cursor is a vertical bar: the column with the most cursor-blue pixels.
@@ -147,12 +148,16 @@ TEST(ViewerWindow, PlotAndTimelineShareTheFrameAxis) {
 // does not fit an int, a float where an integer is meant or trailing text is
 // refused, never truncated.
 TEST(ViewerWindow, BadArgumentsExitTwoNamingTheFlag) {
-  const std::pair<const char*, const char*> cases[] = {
-      {"--frame 99999999999", "--frame needs an integer"}, {"--frame 1e3", "--frame needs an integer"},
-      {"--frame 12x", "--frame needs an integer"},         {"--size 1280x800x2", "--size needs WxH"},
-      {"--size 1280x", "--size needs WxH"},                {"--size 0x800", "--size needs WxH"},
-      {"--size +1280x+800junk", "--size needs WxH"},       {"--level 6", "--level needs 0..5"},
-      {"--samples -1", "--samples needs 0..16"},           {"--levle 2", "unknown option --levle"}};
+  const std::pair<const char*, const char*> cases[] = {{"--frame 99999999999", "--frame needs an integer"},
+                                                       {"--frame 1e3", "--frame needs an integer"},
+                                                       {"--frame 12x", "--frame needs an integer"},
+                                                       {"--size 1280x800x2", "--size needs WxH"},
+                                                       {"--size 1280x", "--size needs WxH"},
+                                                       {"--size 0x800", "--size needs WxH"},
+                                                       {"--size +1280x+800junk", "--size needs WxH"},
+                                                       {"--level 6", "--level needs 0..5"},
+                                                       {"--samples -1", "--samples needs 0..16"},
+                                                       {"--levle 2", "unknown option --levle"}};
   for (const auto& [args, message] : cases) {
     SCOPED_TRACE(args);
     const std::string command = "'" + kViewer + "' " + args;

@@ -30,8 +30,9 @@ void DisplayPanel::draw(FrameView& view, ViewOptions& v) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);
   ImGui::SliderInt("nearest", &v.ghostCount, 0, 10, v.ghostCount <= 0 ? "all" : "%d");
-  helpMarker("Ghosts show the pose instances' sculpts at their frames (paper Fig. 5); only the k "
-             "nearest in pose space to the current frame, so the view does not clutter.");
+  helpMarker(
+      "Ghosts show the pose instances' sculpts at their frames (paper Fig. 5); only the k "
+      "nearest in pose space to the current frame, so the view does not clutter.");
   int cmp = static_cast<int>(v.comparison);
   ImGui::RadioButton("with", &cmp, 0);
   ImGui::SameLine();

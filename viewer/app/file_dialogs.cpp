@@ -64,7 +64,7 @@ void FileDialogs::unsavedChangesDialog(Document& doc) {
   const DiscardingAction& action = unsaved_.pending();
   const std::string before = action.kind == DiscardingAction::Kind::Quit ? "closing"
                              : action.path == doc.scene().path           ? "reloading it from disk"
-                                                                       : "opening " + action.path;
+                                                                         : "opening " + action.path;
   ImGui::Text("Save the changes to %s before %s?", scene.c_str(), before.c_str());
   std::optional<UnsavedChangesGuard::Answer> answer;
   if (ImGui::Button("Save", ImVec2(100, 0))) {

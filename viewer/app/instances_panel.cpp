@@ -21,7 +21,8 @@ void InstancesPanel::draw(Document& doc, Sculpt& sculpt, const FrameView& view, 
   for (const deformer::EnabledInstanceIndex i : doc.rig().enabledInstances(li))
     alpha[static_cast<std::size_t>(doc.rig().instanceSceneIndex(li, i).value())] = a[i.value()];
 
-  if (ImGui::BeginTable("instances", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingFixedFit)) {
+  if (ImGui::BeginTable("instances", 5,
+                        ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingFixedFit)) {
     ImGui::TableSetupColumn("on");
     ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableSetupColumn("frame");
@@ -59,7 +60,8 @@ void InstancesPanel::draw(Document& doc, Sculpt& sculpt, const FrameView& view, 
   ImGui::TextDisabled("I store · Shift+I null · Delete remove · double-click go to");
 
   const int chosen = c.chosenInstance >= 0 && c.chosenInstance < static_cast<int>(layer.instances.size())
-                         ? c.chosenInstance : instanceAtFrame(layer, view.frame());
+                         ? c.chosenInstance
+                         : instanceAtFrame(layer, view.frame());
   if (chosen < 0) return;
   const scene::PoseInstance& inst = layer.instances[chosen];
   ImGui::Separator();
@@ -72,7 +74,8 @@ void InstancesPanel::draw(Document& doc, Sculpt& sculpt, const FrameView& view, 
     if (!doc.renameInstance(li, deformer::SceneInstanceIndex(chosen), renameBuffer_)) renameFor_ = -1;
   int frame = inst.frame;
   ImGui::SetNextItemWidth(170);
-  if (ImGui::InputInt("frame", &frame, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue)) doc.retimeInstance(li, deformer::SceneInstanceIndex(chosen), frame);
+  if (ImGui::InputInt("frame", &frame, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue))
+    doc.retimeInstance(li, deformer::SceneInstanceIndex(chosen), frame);
   if (ImGui::Button("go to")) sculpt.setFrame(inst.frame);
   ImGui::SameLine();
   if (ImGui::Button("make null")) {

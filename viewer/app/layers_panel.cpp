@@ -48,7 +48,8 @@ void LayersPanel::layerRows(Document& doc, Sculpt& sculpt, WidgetHooks* hooks) {
     ImGui::PushID(l);
     bool enabled = layers[l].enabled;
     if (ImGui::Checkbox("##on", &enabled))
-      doc.editLayer(l, [&](scene::Layer& x) { x.enabled = enabled; }, (enabled ? "enable " : "disable ") + layers[l].name);
+      doc.editLayer(
+          l, [&](scene::Layer& x) { x.enabled = enabled; }, (enabled ? "enable " : "disable ") + layers[l].name);
     noteWidget(hooks, "layers.enable." + std::to_string(l));
     ImGui::SameLine();
     const std::string label = layers[l].name + "  (" + std::to_string(layers[l].instances.size()) + " instances, " +

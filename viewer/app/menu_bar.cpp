@@ -44,7 +44,8 @@ void MenuBar::draw(Session& session, Controller& c, ViewOptions& v, FileDialogs&
     }
     if (ImGui::MenuItem("Save", "Ctrl+S", false, doc.hasScene())) c.saveRequested = true;
     if (ImGui::MenuItem("Save As...", nullptr, false, doc.hasScene())) files.requestSaveAs(doc);
-    if (ImGui::MenuItem("Reload from disk", nullptr, false, doc.hasScene() && !doc.scene().path.empty() && !doc.untitled()))
+    if (ImGui::MenuItem("Reload from disk", nullptr, false,
+                        doc.hasScene() && !doc.scene().path.empty() && !doc.untitled()))
       files.requestOpen(doc, doc.scene().path);
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) files.requestClose(doc);
@@ -57,11 +58,14 @@ void MenuBar::draw(Session& session, Controller& c, ViewOptions& v, FileDialogs&
     if (ImGui::MenuItem("Store pose instance", "I", false, doc.hasScene())) sculpt.storeInstance();
     if (ImGui::MenuItem("Null pose instance", "Shift+I", false, doc.hasScene())) sculpt.storeNullInstance();
     ImGui::Separator();
-    if (ImGui::MenuItem("Select all", "A", false, doc.hasScene())) sculpt.changeSelection([](Selection& x) { x.selectAll(); });
-    if (ImGui::MenuItem("Select none", "Alt+A", false, doc.hasScene())) sculpt.changeSelection([](Selection& x) { x.clear(); });
+    if (ImGui::MenuItem("Select all", "A", false, doc.hasScene()))
+      sculpt.changeSelection([](Selection& x) { x.selectAll(); });
+    if (ImGui::MenuItem("Select none", "Alt+A", false, doc.hasScene()))
+      sculpt.changeSelection([](Selection& x) { x.clear(); });
     if (ImGui::MenuItem("Reset selection to original", nullptr, false, doc.hasScene() && !sculpt.selection().empty()))
       sculpt.resetSelectionToOriginal();
-    if (ImGui::MenuItem("Proportional editing", "O", sculpt.proportional().enabled)) sculpt.proportional().enabled = !sculpt.proportional().enabled;
+    if (ImGui::MenuItem("Proportional editing", "O", sculpt.proportional().enabled))
+      sculpt.proportional().enabled = !sculpt.proportional().enabled;
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -80,8 +84,8 @@ void MenuBar::draw(Session& session, Controller& c, ViewOptions& v, FileDialogs&
   }
   if (doc.hasScene()) clipMenu(session, hooks);
   if (doc.hasScene()) {
-    const std::string title = (doc.scene().path.empty() ? std::string("(unsaved scene)") : doc.scene().path) +
-                              (doc.modified() ? "  *" : "");
+    const std::string title =
+        (doc.scene().path.empty() ? std::string("(unsaved scene)") : doc.scene().path) + (doc.modified() ? "  *" : "");
     ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16);
     ImGui::TextDisabled("%s", title.c_str());
   }

@@ -25,8 +25,9 @@ void Panels::sidebar(Session& s, Controller& c, ViewOptions& v) {
   ImGui::SetNextWindowSize(ImVec2(kSidebarWidth, display.y - top - kBottomHeight));
   ImGui::Begin("Authoring", nullptr, kFixed);
   if (!s.hasScene()) {
-    ImGui::TextWrapped("No scene open. File > Open a scene or a cage, File > New from cage, or drop a "
-                       "scene (.json) or cage (.obj, .off, .ply, .gltf, .glb) on the window.");
+    ImGui::TextWrapped(
+        "No scene open. File > Open a scene or a cage, File > New from cage, or drop a "
+        "scene (.json) or cage (.obj, .off, .ply, .gltf, .glb) on the window.");
     ImGui::End();
     return;
   }

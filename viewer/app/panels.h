@@ -38,8 +38,8 @@ class Panels {
 
   /// Draws everything for this frame. `viewport` / `right` are the 3D areas
   /// (right.width == 0 unless side by side).
-  void draw(Session& session, Controller& controller, ViewOptions& view, OrbitCamera& camera,
-            const FrameStats& stats, const Viewport& viewport, const Viewport& right, bool showUi);
+  void draw(Session& session, Controller& controller, ViewOptions& view, OrbitCamera& camera, const FrameStats& stats,
+            const Viewport& viewport, const Viewport& right, bool showUi);
 
   /// The file dialogs: the app asks them before closing, opening a dropped
   /// file, saving an untitled scene; the paths chosen come out of them.

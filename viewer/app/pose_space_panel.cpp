@@ -14,8 +14,7 @@
 
 namespace squashpose::viewer {
 
-void PoseSpacePanel::draw(Document& doc, Sculpt& sculpt, const FrameView& view, Status& status,
-                          WidgetHooks* hooks) {
+void PoseSpacePanel::draw(Document& doc, Sculpt& sculpt, const FrameView& view, Status& status, WidgetHooks* hooks) {
   trackerRow(doc, sculpt, hooks);
   featureRows(doc, sculpt.activeLayer(), view.frame(), status);
   normalisationRows(doc, sculpt.activeLayer());
@@ -155,7 +154,8 @@ void PoseSpacePanel::featureRows(Document& doc, int li, int frame, Status& statu
           if (!m[0] && !m[1] && !m[2]) {
             status.error.clear();
           } else {
-            edit(std::string(scene::featureKindName(feat.kind)) + " mask", [&](scene::Layer& x) { x.poseSpace.features[f].mask = m; });
+            edit(std::string(scene::featureKindName(feat.kind)) + " mask",
+                 [&](scene::Layer& x) { x.poseSpace.features[f].mask = m; });
           }
         }
       }
@@ -183,7 +183,8 @@ void PoseSpacePanel::featureRows(Document& doc, int li, int frame, Status& statu
     ImGui::PopID();
   }
   if (remove >= 0)
-    edit("remove a feature", [&](scene::Layer& x) { x.poseSpace.features.erase(x.poseSpace.features.begin() + remove); });
+    edit("remove a feature",
+         [&](scene::Layer& x) { x.poseSpace.features.erase(x.poseSpace.features.begin() + remove); });
   if (ImGui::SmallButton("+ feature"))
     edit("add a feature", [&](scene::Layer& x) {
       scene::Feature f;
@@ -201,9 +202,8 @@ void PoseSpacePanel::normalisationRows(Document& doc, int li) {
   const char* differences[] = {"central", "backward (arriving)", "forward (leaving)"};
   ImGui::SetNextItemWidth(160);
   if (ImGui::Combo("velocity", &difference, differences, 3))
-    edit(std::string("velocity ") + differences[difference], [&](scene::Layer& x) {
-      x.poseSpace.difference = static_cast<scene::VelocityDifference>(difference);
-    });
+    edit(std::string("velocity ") + differences[difference],
+         [&](scene::Layer& x) { x.poseSpace.difference = static_cast<scene::VelocityDifference>(difference); });
   // Normalisation, in scene::Normalisation's order.
   int norm = static_cast<int>(ps.normalisation);
   const char* norms[] = {"standard deviation", "none", "explicit scales", "instance spread"};
@@ -221,7 +221,8 @@ void PoseSpacePanel::normalisationRows(Document& doc, int li) {
     if (ps.normalisation == scene::Normalisation::Explicit && d < static_cast<int>(ps.scales.size())) {
       float scale = static_cast<float>(ps.scales[d]);
       ImGui::SetNextItemWidth(110);
-      if (ImGui::DragFloat(info.dimensionNames[d].c_str(), &scale, 0.005f, 1e-4f, 1e4f, "%.4g", ImGuiSliderFlags_Logarithmic))
+      if (ImGui::DragFloat(info.dimensionNames[d].c_str(), &scale, 0.005f, 1e-4f, 1e4f, "%.4g",
+                           ImGuiSliderFlags_Logarithmic))
         edit("scale of " + info.dimensionNames[d], [&](scene::Layer& x) { x.poseSpace.scales[d] = scale; });
       if (ImGui::IsItemActivated()) doc.beginContinuousEdit("scale of " + info.dimensionNames[d]);
       if (ImGui::IsItemDeactivated()) doc.endContinuousEdit();
@@ -251,8 +252,8 @@ void PoseSpacePanel::sigmaLambdaRows(Document& doc, int li, WidgetHooks* hooks_)
     const float w = smax.x - smin.x - ImGui::GetStyle().GrabMinSize;
     const float t = std::clamp(static_cast<float>(std::log(diag.suggestedSigma / lo) / std::log(hi / lo)), 0.0f, 1.0f);
     const float x = smin.x + ImGui::GetStyle().GrabMinSize * 0.5f + t * w;
-    ImGui::GetWindowDrawList()->AddTriangleFilled(ImVec2(x - 4, smax.y + 5), ImVec2(x + 4, smax.y + 5), ImVec2(x, smax.y - 1),
-                                                  IM_COL32(120, 230, 140, 255));
+    ImGui::GetWindowDrawList()->AddTriangleFilled(ImVec2(x - 4, smax.y + 5), ImVec2(x + 4, smax.y + 5),
+                                                  ImVec2(x, smax.y - 1), IM_COL32(120, 230, 140, 255));
   }
   char sugg[64];
   std::snprintf(sugg, sizeof sugg, "use suggested %.3g", diag.suggestedSigma);
@@ -278,9 +279,10 @@ void PoseSpacePanel::sigmaLambdaRows(Document& doc, int li, WidgetHooks* hooks_)
     }
     ImGui::EndCombo();
   }
-  helpMarker("exact: the paper's interpolation, which can go below 0 (a sculpt inverted) or above 1; "
-             "clamped: each weight kept in [0, 1]; normalised: negatives cut, then divided by "
-             "max(1, sum).");
+  helpMarker(
+      "exact: the paper's interpolation, which can go below 0 (a sculpt inverted) or above 1; "
+      "clamped: each weight kept in [0, 1]; normalised: negatives cut, then divided by "
+      "max(1, sum).");
   ImGui::TextDisabled("weights over the shot %.3g .. %.3g", diag.weightMin, diag.weightMax);
   if (layer.weights == scene::WeightMode::Exact && !diag.overshoots.empty()) {
     ImGui::SameLine();
@@ -293,8 +295,9 @@ void PoseSpacePanel::sigmaLambdaRows(Document& doc, int li, WidgetHooks* hooks_)
   if (ImGui::IsItemActivated()) doc.beginContinuousEdit("lambda");
   if (lchanged) edit("lambda", [&](scene::Layer& x) { x.lambda = std::max(0.0f, lambda); });
   if (ImGui::IsItemDeactivated()) doc.endContinuousEdit();
-  helpMarker("lambda > 0 regularises the RBF solve: instances are then approximated, not matched, "
-             "which tames overshoot between instances with nearly the same pose.");
+  helpMarker(
+      "lambda > 0 regularises the RBF solve: instances are then approximated, not matched, "
+      "which tames overshoot between instances with nearly the same pose.");
   ImGui::TextDisabled("condition ~%.3g (warnings: under Layers)", diag.conditionEstimate);
 }
 

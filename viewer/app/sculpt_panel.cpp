@@ -38,9 +38,10 @@ void SculptPanel::draw(Sculpt& sculpt, const FrameView& view, WidgetHooks* hooks
   ImGui::SetNextItemWidth(140);
   if (ImGui::Combo("new instance from", &start, starts, 2)) sculpt.setStart(static_cast<Sculpt::Start>(start));
   noteWidget(hooks_, "start");
-  helpMarker("At a frame without an instance of the layer, the first move (or I) starts from what the "
-             "layer's instances blend to there, or from the original shape (no delta). The frame "
-             "shows the blend until then.");
+  helpMarker(
+      "At a frame without an instance of the layer, the first move (or I) starts from what the "
+      "layer's instances blend to there, or from the original shape (no delta). The frame "
+      "shows the blend until then.");
 }
 
 }  // namespace squashpose::viewer

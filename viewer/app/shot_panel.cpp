@@ -93,13 +93,15 @@ void ShotPanel::plot(const Document& doc, Sculpt& sculpt, FrameView& view, const
       std::vector<ImVec2> pts;
       for (int i = 0; i < static_cast<int>(volume.size()); ++i) {
         if (std::isnan(volume[i])) {
-          if (pts.size() > 1) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(240, 200, 120, 255), 0, 1.5f);
+          if (pts.size() > 1)
+            dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(240, 200, 120, 255), 0, 1.5f);
           pts.clear();
           continue;
         }
         pts.emplace_back(xOf(first + i), yOf(volume[i], lo, hi));
       }
-      if (pts.size() > 1) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(240, 200, 120, 255), 0, 1.5f);
+      if (pts.size() > 1)
+        dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(240, 200, 120, 255), 0, 1.5f);
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * view.output().volumeRatio);
       dl->AddText(ImVec2(p0.x + 8, top + 16), IM_COL32(240, 200, 120, 255), buf);
@@ -110,7 +112,8 @@ void ShotPanel::plot(const Document& doc, Sculpt& sculpt, FrameView& view, const
     const float x = xOf(data.instanceFrames[n]);
     dl->AddLine(ImVec2(x, p0.y + 4), ImVec2(x, p1.y - 4), seriesColour(n + 3, 0.55f), 1.0f);
     // Staggered, so the names of neighbouring instances do not overprint.
-    dl->AddText(ImVec2(x + 3, p0.y + 4 + laneH + 2 + 13.0f * (n % 3)), seriesColour(n + 3, 0.9f), data.instanceNames[n].c_str());
+    dl->AddText(ImVec2(x + 3, p0.y + 4 + laneH + 2 + 13.0f * (n % 3)), seriesColour(n + 3, 0.9f),
+                data.instanceNames[n].c_str());
   }
   // Current-frame cursor.
   const float cx = xOf(view.frame());
@@ -126,14 +129,17 @@ void ShotPanel::plot(const Document& doc, Sculpt& sculpt, FrameView& view, const
   }
   if (ImGui::IsItemHovered()) {
     const float mx = ImGui::GetIO().MousePos.x;
-    const int f = std::clamp(static_cast<int>(std::lround(first + (mx - x0) / std::max(1.0f, x1 - x0) * (last - first))), first, last);
+    const int f = std::clamp(
+        static_cast<int>(std::lround(first + (mx - x0) / std::max(1.0f, x1 - x0) * (last - first))), first, last);
     ImGui::BeginTooltip();
     ImGui::Text("frame %d", f);
     const int i = f - first;
     for (int d = 0; d < data.normalised.cols(); ++d)
-      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(seriesColour(d)), "%s %.3f", data.dimensionNames[d].c_str(), data.normalised(i, d));
+      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(seriesColour(d)), "%s %.3f", data.dimensionNames[d].c_str(),
+                         data.normalised(i, d));
     for (int n = 0; n < data.alphas.cols(); ++n)
-      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(seriesColour(n + 3)), "alpha %s %.3f", data.instanceNames[n].c_str(), data.alphas(i, n));
+      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(seriesColour(n + 3)), "alpha %s %.3f",
+                         data.instanceNames[n].c_str(), data.alphas(i, n));
     if (i < static_cast<int>(volume.size()) && !std::isnan(volume[i])) ImGui::Text("volume %.2f%%", 100.0 * volume[i]);
     ImGui::EndTooltip();
   }
@@ -142,7 +148,8 @@ void ShotPanel::plot(const Document& doc, Sculpt& sculpt, FrameView& view, const
 
 // The channel chosen in the Channels panel, over the pose lane: its curve
 // (dashed white, scaled to the lane as the dimensions are) and its keys.
-void ShotPanel::channelCurve(const Document& doc, const FrameView& view, const std::string& name, ImDrawList* dl, float x0, float x1, float top, float bottom) {
+void ShotPanel::channelCurve(const Document& doc, const FrameView& view, const std::string& name, ImDrawList* dl,
+                             float x0, float x1, float top, float bottom) {
   const std::vector<double> values = view.channelCurve(name);
   if (values.empty()) return;
   const int first = view.timeline().first(), last = view.timeline().last();
@@ -177,7 +184,9 @@ void ShotPanel::timeline(const Document& doc, Sculpt& sculpt, FrameView& view) {
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   const float w = frameAxis_[1] - frameAxis_[0] + 12, h = ImGui::GetFrameHeight();
   const int first = t.first(), last = t.last();
-  auto xOf = [&](double f) { return static_cast<float>(p0.x + 6 + (w - 12) * (f - first) / std::max(1, last - first)); };
+  auto xOf = [&](double f) {
+    return static_cast<float>(p0.x + 6 + (w - 12) * (f - first) / std::max(1, last - first));
+  };
   ImGui::InvisibleButton("scrub", ImVec2(std::max(1.0f, w), h));
   t.setScrubbing(ImGui::IsItemActive());
   if (ImGui::IsItemActive()) {
@@ -195,9 +204,9 @@ void ShotPanel::timeline(const Document& doc, Sculpt& sculpt, FrameView& view) {
   }
   for (const scene::PoseInstance& inst : doc.scene().layers[sculpt.activeLayer()].instances) {
     const float x = xOf(inst.frame), y = p0.y + h * 0.5f;
-    const ImU32 c = !inst.enabled ? IM_COL32(100, 100, 105, 255)
+    const ImU32 c = !inst.enabled                             ? IM_COL32(100, 100, 105, 255)
                     : inst.kind == scene::InstanceShape::Null ? IM_COL32(190, 190, 200, 255)
-                                                                 : IM_COL32(90, 240, 115, 255);
+                                                              : IM_COL32(90, 240, 115, 255);
     dl->AddQuadFilled(ImVec2(x, y - 6), ImVec2(x + 5, y), ImVec2(x, y + 6), ImVec2(x - 5, y), c);
   }
   const float cx = xOf(view.frame());

@@ -34,8 +34,7 @@ void stopAtStep(StagingStep) {
 }
 }  // namespace
 
-ViewerApp::ViewerApp(const AppOptions& options)
-    : options_(options), controller_(session_, camera_, view_) {
+ViewerApp::ViewerApp(const AppOptions& options) : options_(options), controller_(session_, camera_, view_) {
   view_.ghosts = options.ghosts;
   if (options.sideBySide) view_.comparison = Comparison::SideBySide;
   if (options.testHooks) panels_.setHooks(&widgetHooks_);
@@ -56,7 +55,8 @@ ViewerApp::~ViewerApp() {
 }
 
 bool ViewerApp::initWindow(std::string* error) {
-  glfwSetErrorCallback([](int code, const char* what) { std::fprintf(stderr, "squashpose-viewer: GLFW %d: %s\n", code, what); });
+  glfwSetErrorCallback(
+      [](int code, const char* what) { std::fprintf(stderr, "squashpose-viewer: GLFW %d: %s\n", code, what); });
   if (!glfwInit()) {
     *error = "cannot initialise GLFW (is there a display? try xvfb-run)";
     return false;
@@ -116,8 +116,7 @@ bool ViewerApp::initWindow(std::string* error) {
     return false;
   }
   target_ = std::make_unique<gl::FrameTarget>();
-  if (options_.samples < 0)
-    options_.samples = options_.screenshot || !sqgl::isSoftwareRenderer() ? 4 : 0;
+  if (options_.samples < 0) options_.samples = options_.screenshot || !sqgl::isSoftwareRenderer() ? 4 : 0;
   return true;
 }
 
@@ -158,9 +157,12 @@ void ViewerApp::onMouseButton(int button, int action, int mods) {
   // A press over a panel belongs to the panel; a release always reaches the
   // controller so a drag that ends over a panel still ends.
   if (pressed && uiWantsMouse() && !session_.sculpt().tool().active()) return;
-  const MouseButton b = button == GLFW_MOUSE_BUTTON_LEFT ? MouseButton::Left
-                        : button == GLFW_MOUSE_BUTTON_MIDDLE ? MouseButton::Middle : MouseButton::Right;
-  if (pressed && !viewport_.contains(cursor_) && !rightViewport_.contains(cursor_) && !session_.sculpt().tool().active()) return;
+  const MouseButton b = button == GLFW_MOUSE_BUTTON_LEFT     ? MouseButton::Left
+                        : button == GLFW_MOUSE_BUTTON_MIDDLE ? MouseButton::Middle
+                                                             : MouseButton::Right;
+  if (pressed && !viewport_.contains(cursor_) && !rightViewport_.contains(cursor_) &&
+      !session_.sculpt().tool().active())
+    return;
   controller_.mouseButton(b, pressed, cursor_, modifiersFromGlfw(mods));
 }
 
@@ -248,12 +250,15 @@ void ViewerApp::printHooks() {
     if (i) selText += ',';
     selText += std::to_string(sel[i]);
   }
-  std::snprintf(line, sizeof line,
-                "state scene=%d frame=%d selected=%s instances=%d pending=%d modified=%d tool=%d pick=%d,%.0f,%.0f error=%s",
-                session_.hasScene() ? 1 : 0, session_.view().frame(), selText.empty() ? "-" : selText.c_str(),
-                session_.hasScene() ? static_cast<int>(session_.document().scene().layers[session_.sculpt().activeLayer()].instances.size()) : 0,
-                session_.sculpt().editPending() ? 1 : 0, session_.document().modified() ? 1 : 0, session_.sculpt().tool().active() ? 1 : 0, pickIndex,
-                pick.x(), pick.y(), session_.error().empty() ? "-" : "yes");
+  std::snprintf(
+      line, sizeof line,
+      "state scene=%d frame=%d selected=%s instances=%d pending=%d modified=%d tool=%d pick=%d,%.0f,%.0f error=%s",
+      session_.hasScene() ? 1 : 0, session_.view().frame(), selText.empty() ? "-" : selText.c_str(),
+      session_.hasScene()
+          ? static_cast<int>(session_.document().scene().layers[session_.sculpt().activeLayer()].instances.size())
+          : 0,
+      session_.sculpt().editPending() ? 1 : 0, session_.document().modified() ? 1 : 0,
+      session_.sculpt().tool().active() ? 1 : 0, pickIndex, pick.x(), pick.y(), session_.error().empty() ? "-" : "yes");
   const std::string full = line + sceneHookFields();
   for (const std::string& w : widgetHooks_.takeChanges()) std::printf("%s\n", w.c_str());
   if (full != lastHook_) {
@@ -280,7 +285,8 @@ std::string ViewerApp::sceneHookFields() const {
   else
     std::snprintf(sigma, sizeof sigma, "suggested");
   char median[96] = "-";
-  if (const auto m = session_.sculpt().selectionMedian()) std::snprintf(median, sizeof median, "%.6f,%.6f,%.6f", m->x(), m->y(), m->z());
+  if (const auto m = session_.sculpt().selectionMedian())
+    std::snprintf(median, sizeof median, "%.6f,%.6f,%.6f", m->x(), m->y(), m->z());
   std::string pivot = pivotModeName(session_.sculpt().pivot().mode);
   std::replace(pivot.begin(), pivot.end(), ' ', '-');
   // A glTF scene's clip and the joint the active layer tracks ("-": none).
@@ -290,9 +296,10 @@ std::string ViewerApp::sceneHookFields() const {
   std::snprintf(out, sizeof out,
                 " layers=%d layer=%s channels=%d keys=%d sigma=%s pivot=%s start=%s median=%s undo=%d item=%d clip=%s "
                 "shotLast=%d joint=%s",
-                static_cast<int>(scene.layers.size()), layer.name.c_str(), static_cast<int>(scene.animation.channels.size()),
-                keys, sigma, pivot.c_str(), session_.sculpt().start() == Sculpt::Start::Original ? "original" : "blend",
-                median, session_.document().undoSteps(), view_.itemPanel ? 1 : 0, clip.empty() ? "-" : clip.c_str(),
+                static_cast<int>(scene.layers.size()), layer.name.c_str(),
+                static_cast<int>(scene.animation.channels.size()), keys, sigma, pivot.c_str(),
+                session_.sculpt().start() == Sculpt::Start::Original ? "original" : "blend", median,
+                session_.document().undoSteps(), view_.itemPanel ? 1 : 0, clip.empty() ? "-" : clip.c_str(),
                 session_.document().rig().frames().last,
                 layer.poseSpace.tracker.kind == scene::TrackerKind::Joint ? joint.c_str() : "-");
   return out;

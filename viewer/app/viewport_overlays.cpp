@@ -23,27 +23,31 @@ void ViewportOverlays::draw(Session& s, const Controller& c, const ViewOptions& 
     const std::string msg = s.error().empty() ? "No scene open" : "Could not open the scene:";
     shadowText(ImVec2(static_cast<float>(vp.x + 24), static_cast<float>(vp.y + 24)), text, msg);
     if (!s.error().empty())
-      shadowText(ImVec2(static_cast<float>(vp.x + 24), static_cast<float>(vp.y + 44)), IM_COL32(255, 120, 110, 255), s.error());
+      shadowText(ImVec2(static_cast<float>(vp.x + 24), static_cast<float>(vp.y + 44)), IM_COL32(255, 120, 110, 255),
+                 s.error());
     shadowText(ImVec2(static_cast<float>(vp.x + 24), static_cast<float>(vp.y + 70)), dim,
                "File > Open, or drop a scene file on the window.");
     return;
   }
   // Header: the layer, the frame, the tool.
   char head[256];
-  std::snprintf(head, sizeof head, "frame %d   layer \"%s\"%s", s.view().frame(), s.document().scene().layers[s.sculpt().activeLayer()].name.c_str(),
+  std::snprintf(head, sizeof head, "frame %d   layer \"%s\"%s", s.view().frame(),
+                s.document().scene().layers[s.sculpt().activeLayer()].name.c_str(),
                 s.sculpt().activeIsLattice() ? " (lattice)" : "");
   shadowText(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + 8)), text, head);
   const std::string hint = c.headerText();
   if (!hint.empty())
-    shadowText(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + 28)), IM_COL32(255, 200, 100, 255), hint);
+    shadowText(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + 28)), IM_COL32(255, 200, 100, 255),
+               hint);
   if (v.comparison == Comparison::SideBySide) {
     shadowText(ImVec2(static_cast<float>(vp.x + vp.width - 60), static_cast<float>(vp.y + 8)), dim, "with");
     shadowText(ImVec2(static_cast<float>(right.x + 12), static_cast<float>(right.y + 8)), dim, "without");
     dl->AddLine(ImVec2(static_cast<float>(right.x), static_cast<float>(right.y)),
-                ImVec2(static_cast<float>(right.x), static_cast<float>(right.y + right.height)), IM_COL32(10, 10, 12, 255), 2.0f);
+                ImVec2(static_cast<float>(right.x), static_cast<float>(right.y + right.height)),
+                IM_COL32(10, 10, 12, 255), 2.0f);
   } else if (v.comparison == Comparison::Without) {
-    shadowText(ImVec2(static_cast<float>(vp.x + vp.width - 170), static_cast<float>(vp.y + 8)), IM_COL32(255, 200, 100, 255),
-               "without deformation (W)");
+    shadowText(ImVec2(static_cast<float>(vp.x + vp.width - 170), static_cast<float>(vp.y + 8)),
+               IM_COL32(255, 200, 100, 255), "without deformation (W)");
   }
   statsLines(s, v, stats, vp, right);
   // Errors stay until dismissed or replaced: a refused edit must be seen.
@@ -62,8 +66,8 @@ void ViewportOverlays::draw(Session& s, const Controller& c, const ViewOptions& 
   for (const std::string& w : s.document().warnings()) {
     (void)w;  // shown in the pose-space section; here only a hint that there are some
     // Above the message line, which sits over the stats line when they do not fit side by side.
-    shadowText(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + vp.height - 62)), IM_COL32(255, 200, 90, 255),
-               "warnings: see Layers");
+    shadowText(ImVec2(static_cast<float>(vp.x + 12), static_cast<float>(vp.y + vp.height - 62)),
+               IM_COL32(255, 200, 90, 255), "warnings: see Layers");
     break;
   }
   // Proportional editing: the radius around the selection, as Blender draws it.
@@ -92,7 +96,7 @@ void ViewportOverlays::draw(Session& s, const Controller& c, const ViewOptions& 
 // right-aligned and wrapped onto more lines rather than cut when the window is
 // narrow; the last message sits left of it, or above it when they would meet.
 void ViewportOverlays::statsLines(Session& s, const ViewOptions& v, const FrameStats& stats, const Viewport& vp,
-                        const Viewport& right) {
+                                  const Viewport& right) {
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   const ImU32 dim = IM_COL32(160, 160, 168, 255);
   auto shadowText = [&](float x, float y, const std::string& str) {

@@ -13,12 +13,11 @@ namespace squashpose::viewer {
 
 class ViewportOverlays {
  public:
-  void draw(Session& s, const Controller& c, const ViewOptions& v, const OrbitCamera& camera,
-            const FrameStats& stats, const Viewport& viewport, const Viewport& right);
+  void draw(Session& s, const Controller& c, const ViewOptions& v, const OrbitCamera& camera, const FrameStats& stats,
+            const Viewport& viewport, const Viewport& right);
 
  private:
-  void statsLines(Session& s, const ViewOptions& v, const FrameStats& stats, const Viewport& vp,
-                  const Viewport& right);
+  void statsLines(Session& s, const ViewOptions& v, const FrameStats& stats, const Viewport& vp, const Viewport& right);
 };
 
 }  // namespace squashpose::viewer

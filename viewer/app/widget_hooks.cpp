@@ -20,8 +20,8 @@ void WidgetHooks::note(const std::string& name) {
   // Whole rows only: a field half scrolled out is scrolled in first.
   if (hi.x - lo.x < 4 || hi.y - lo.y < ImGui::GetItemRectSize().y - 0.5f) return;
   char rect[96];
-  std::snprintf(rect, sizeof rect, "%.0f %.0f %.0f %.0f", std::floor(lo.x), std::floor(lo.y),
-                std::floor(hi.x - lo.x), std::floor(hi.y - lo.y));
+  std::snprintf(rect, sizeof rect, "%.0f %.0f %.0f %.0f", std::floor(lo.x), std::floor(lo.y), std::floor(hi.x - lo.x),
+                std::floor(hi.y - lo.y));
   thisFrame_[name] = rect;
 }
 

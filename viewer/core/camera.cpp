@@ -18,9 +18,7 @@ Eigen::Vector3d OrbitCamera::forward() const {
   return Eigen::Vector3d(-cp * std::sin(yaw), -std::sin(pitch), -cp * std::cos(yaw));
 }
 
-Eigen::Vector3d OrbitCamera::right() const {
-  return Eigen::Vector3d(std::cos(yaw), 0.0, -std::sin(yaw));
-}
+Eigen::Vector3d OrbitCamera::right() const { return Eigen::Vector3d(std::cos(yaw), 0.0, -std::sin(yaw)); }
 
 Eigen::Vector3d OrbitCamera::up() const { return right().cross(forward()).normalized(); }
 
@@ -62,9 +60,7 @@ void OrbitCamera::pan(double dxPixels, double dyPixels, const Viewport& viewport
   target += (-dxPixels * s) * right() + (dyPixels * s) * up();
 }
 
-void OrbitCamera::zoom(double steps) {
-  distance = std::clamp(distance * std::pow(0.85, steps), 1e-3, 1e6);
-}
+void OrbitCamera::zoom(double steps) { distance = std::clamp(distance * std::pow(0.85, steps), 1e-3, 1e6); }
 
 void OrbitCamera::frame(const Eigen::Vector3d& centre, double radius, double aspect) {
   if (!(radius > 0)) radius = 0.5;
@@ -95,8 +91,8 @@ ScreenPoint OrbitCamera::project(const Eigen::Vector3d& world, const Viewport& v
   sp.inFront = sp.depth > nearPlane();
   if (std::abs(clip.w()) < 1e-12) return sp;
   const double nx = clip.x() / clip.w(), ny = clip.y() / clip.w();
-  sp.pixel = Eigen::Vector2d(viewport.x + (nx * 0.5 + 0.5) * viewport.width,
-                             viewport.y + (0.5 - ny * 0.5) * viewport.height);
+  sp.pixel =
+      Eigen::Vector2d(viewport.x + (nx * 0.5 + 0.5) * viewport.width, viewport.y + (0.5 - ny * 0.5) * viewport.height);
   return sp;
 }
 

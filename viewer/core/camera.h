@@ -23,8 +23,8 @@ struct Viewport {
 /// Where a world point lands on screen.
 struct ScreenPoint {
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  ///< window pixels
-  double depth = 0.0;       ///< distance along the view direction (> 0 in front)
-  bool inFront = false;     ///< in front of the near plane
+  double depth = 0.0;                               ///< distance along the view direction (> 0 in front)
+  bool inFront = false;                             ///< in front of the near plane
 };
 
 struct Ray {
@@ -35,10 +35,10 @@ struct Ray {
 class OrbitCamera {
  public:
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< point orbited around
-  double yaw = 0.6;          ///< radians about +Y; 0 looks down -Z from +Z
-  double pitch = 0.35;       ///< radians above the horizon, within ±(π/2 - 0.01)
-  double distance = 5.0;     ///< eye to target, > 0
-  double fovYDegrees = 40.0; ///< vertical field of view
+  double yaw = 0.6;                                  ///< radians about +Y; 0 looks down -Z from +Z
+  double pitch = 0.35;                               ///< radians above the horizon, within ±(π/2 - 0.01)
+  double distance = 5.0;                             ///< eye to target, > 0
+  double fovYDegrees = 40.0;                         ///< vertical field of view
 
   Eigen::Vector3d eye() const;
   Eigen::Vector3d forward() const;  ///< unit, eye towards target

@@ -18,14 +18,29 @@ bool Controller::key(Key key, Modifiers mods) {
   TransformTool& tool = sculpt().tool();
   if (tool.active()) {
     switch (key) {
-      case Key::X: tool.toggleAxis(Axis::X); break;
-      case Key::Y: tool.toggleAxis(Axis::Y); break;
-      case Key::Z: tool.toggleAxis(Axis::Z); break;
-      case Key::O: tool.toggleProportional(); break;
-      case Key::Backspace: tool.backspace(); break;
-      case Key::Enter: sculpt().confirmTransform(); return true;
-      case Key::Escape: sculpt().cancelTransform(); return true;
-      default: return false;
+      case Key::X:
+        tool.toggleAxis(Axis::X);
+        break;
+      case Key::Y:
+        tool.toggleAxis(Axis::Y);
+        break;
+      case Key::Z:
+        tool.toggleAxis(Axis::Z);
+        break;
+      case Key::O:
+        tool.toggleProportional();
+        break;
+      case Key::Backspace:
+        tool.backspace();
+        break;
+      case Key::Enter:
+        sculpt().confirmTransform();
+        return true;
+      case Key::Escape:
+        sculpt().cancelTransform();
+        return true;
+      default:
+        return false;
     }
     sculpt().updateTransform();
     return true;
@@ -36,10 +51,15 @@ bool Controller::key(Key key, Modifiers mods) {
   }
   if (mods.ctrl) {
     switch (key) {
-      case Key::Z: return mods.shift ? session_.document().redo() : session_.document().undo();
-      case Key::Y: return session_.document().redo();
-      case Key::S: saveRequested = true; return true;
-      default: return false;
+      case Key::Z:
+        return mods.shift ? session_.document().redo() : session_.document().undo();
+      case Key::Y:
+        return session_.document().redo();
+      case Key::S:
+        saveRequested = true;
+        return true;
+      default:
+        return false;
     }
   }
   if (!session_.hasScene()) return false;
@@ -63,11 +83,15 @@ bool Controller::key(Key key, Modifiers mods) {
     case Key::B:
       boxArmed_ = true;
       return true;
-    case Key::F: frameObject(); return true;
+    case Key::F:
+      frameObject();
+      return true;
     case Key::N:
       options_.itemPanel = !options_.itemPanel;
       return true;
-    case Key::Home: frameShot(); return true;
+    case Key::Home:
+      frameShot();
+      return true;
     case Key::O:
       sculpt().proportional().enabled = !sculpt().proportional().enabled;
       return true;
@@ -137,7 +161,8 @@ void Controller::mouseButton(MouseButton button, bool pressed, const Eigen::Vect
   }
   if (!pressed) {
     if (drag_ == Drag::Box) {
-      const std::vector<PickablePoint> pts = sculpt().pickablePoints(camera_, viewport_, options_.xray, options_.comparison != Comparison::Without);
+      const std::vector<PickablePoint> pts =
+          sculpt().pickablePoints(camera_, viewport_, options_.xray, options_.comparison != Comparison::Without);
       const std::vector<int> inside = pointsInBox(pts, boxStart_, pos);
       const bool extend = boxShift_ || boxArmed_;
       sculpt().changeSelection([&](Selection& s) {
@@ -147,7 +172,8 @@ void Controller::mouseButton(MouseButton button, bool pressed, const Eigen::Vect
       boxArmed_ = false;
     } else if (drag_ == Drag::LeftPending && session_.hasScene()) {
       // A click, not a drag: pick the nearest point.
-      const std::vector<PickablePoint> pts = sculpt().pickablePoints(camera_, viewport_, options_.xray, options_.comparison != Comparison::Without);
+      const std::vector<PickablePoint> pts =
+          sculpt().pickablePoints(camera_, viewport_, options_.xray, options_.comparison != Comparison::Without);
       const int hit = pickNearest(pts, pos, kPickRadius);
       sculpt().changeSelection([&](Selection& s) {
         if (pressMods_.shift)
@@ -189,8 +215,12 @@ void Controller::mouseMove(const Eigen::Vector2d& pos) {
     return;
   }
   switch (drag_) {
-    case Drag::Orbit: camera_.orbit(d.x(), d.y()); break;
-    case Drag::Pan: camera_.pan(d.x(), d.y(), viewport_); break;
+    case Drag::Orbit:
+      camera_.orbit(d.x(), d.y());
+      break;
+    case Drag::Pan:
+      camera_.pan(d.x(), d.y(), viewport_);
+      break;
     case Drag::LeftPending:
       if ((pos - pressAt_).norm() > kDragThreshold) {
         // Blender's click-drag on empty space: a box that replaces (Shift: extends).
@@ -200,7 +230,8 @@ void Controller::mouseMove(const Eigen::Vector2d& pos) {
         boxShift_ = pressMods_.shift;
       }
       break;
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -245,7 +276,8 @@ void Controller::frameShot() {
 }
 
 std::string Controller::headerText() const {
-  if (sculpt().tool().active()) return sculpt().tool().statusText() + "   (Enter/click confirm, Esc/right click cancel)";
+  if (sculpt().tool().active())
+    return sculpt().tool().statusText() + "   (Enter/click confirm, Esc/right click cancel)";
   if (boxArmed_ || boxDragging_) return "Box select: drag a rectangle (Esc cancels)";
   if (!session_.hasScene()) return "Open a scene (File > Open, or drop a .json on the window)";
   std::string s;

@@ -23,8 +23,27 @@
 namespace squashpose::viewer {
 
 enum class Key {
-  A, B, F, G, I, N, O, R, S, W, X, Y, Z,
-  Space, Left, Right, Enter, Escape, Delete, Backspace, Home,
+  A,
+  B,
+  F,
+  G,
+  I,
+  N,
+  O,
+  R,
+  S,
+  W,
+  X,
+  Y,
+  Z,
+  Space,
+  Left,
+  Right,
+  Enter,
+  Escape,
+  Delete,
+  Backspace,
+  Home,
   Other,
 };
 
@@ -85,7 +104,7 @@ class Controller {
   Viewport viewport_;
   Eigen::Vector2d mouse_ = Eigen::Vector2d::Zero();
   enum class Drag { None, Orbit, Pan, LeftPending, Box } drag_ = Drag::None;
-  bool boxArmed_ = false;     // B pressed: the next left drag is a box
+  bool boxArmed_ = false;  // B pressed: the next left drag is a box
   bool boxDragging_ = false;
   bool boxShift_ = false;
   Eigen::Vector2d boxStart_ = Eigen::Vector2d::Zero();

@@ -140,8 +140,7 @@ bool Document::validInstance(int layer, deformer::SceneInstanceIndex instance) c
 }
 
 bool Document::commitLayers(std::vector<scene::Layer> before, int layer,
-                            const std::vector<deformer::SceneInstanceIndex>* edited,
-                            const std::string& label) {
+                            const std::vector<deformer::SceneInstanceIndex>* edited, const std::string& label) {
   std::string err;
   if (!resolveLayer(layer, edited, &err)) {
     scene_.layers = std::move(before);
@@ -172,8 +171,7 @@ bool Document::addInstance(const EditState& undoState, int layerIndex, int frame
   return true;
 }
 
-bool Document::editLayer(int layerIndex, const std::function<void(scene::Layer&)>& change,
-                         const std::string& label) {
+bool Document::editLayer(int layerIndex, const std::function<void(scene::Layer&)>& change, const std::string& label) {
   if (!validLayer(layerIndex)) return false;
   const EditState undoState = snapshot();
   std::vector<scene::Layer> before = scene_.layers;
@@ -188,7 +186,8 @@ bool Document::removeInstance(int layer, deformer::SceneInstanceIndex instance) 
   if (!validInstance(layer, instance)) return false;
   const int i = instance.value();
   const std::string name = scene_.layers[layer].instances[i].name;
-  return editLayer(layer, [&](scene::Layer& l) { viewer::removeInstance(l, i); }, "remove " + name);
+  return editLayer(
+      layer, [&](scene::Layer& l) { viewer::removeInstance(l, i); }, "remove " + name);
 }
 
 bool Document::renameInstance(int layer, deformer::SceneInstanceIndex instance, const std::string& name) {
@@ -198,7 +197,8 @@ bool Document::renameInstance(int layer, deformer::SceneInstanceIndex instance, 
     status_.error = *err;
     return false;
   }
-  return editLayer(layer, [&](scene::Layer& l) { l = copy; }, "rename to " + name);
+  return editLayer(
+      layer, [&](scene::Layer& l) { l = copy; }, "rename to " + name);
 }
 
 bool Document::retimeInstance(int layer, deformer::SceneInstanceIndex instance, int frame) {
@@ -210,16 +210,17 @@ bool Document::retimeInstance(int layer, deformer::SceneInstanceIndex instance, 
     status_.error = *err;
     return false;
   }
-  return editLayer(layer, [&](scene::Layer& l) { l = copy; },
-                   "move " + copy.instances[i].name + " to frame " + std::to_string(frame));
+  return editLayer(
+      layer, [&](scene::Layer& l) { l = copy; },
+      "move " + copy.instances[i].name + " to frame " + std::to_string(frame));
 }
 
 bool Document::setInstanceEnabled(int layer, deformer::SceneInstanceIndex instance, bool enabled) {
   if (!validInstance(layer, instance)) return false;
   const int i = instance.value();
   const std::string name = scene_.layers[layer].instances[i].name;
-  return editLayer(layer, [&](scene::Layer& l) { l.instances[i].enabled = enabled; },
-                   (enabled ? "enable " : "disable ") + name);
+  return editLayer(
+      layer, [&](scene::Layer& l) { l.instances[i].enabled = enabled; }, (enabled ? "enable " : "disable ") + name);
 }
 
 void Document::beginContinuousEdit(const std::string& label) {

@@ -178,12 +178,12 @@ class Document {
  private:
   bool stepHistory(bool forward);  ///< undo (false) or redo (true)
   void restore(EditState state);
-  bool editStructure(const std::function<void(scene::Scene&)>& change, const std::string& label,
-                     int activeAfter, bool keepSculpt);
+  bool editStructure(const std::function<void(scene::Scene&)>& change, const std::string& label, int activeAfter,
+                     bool keepSculpt);
   bool editChannel(const std::string& name, const std::function<void(scene::ScalarCurve&)>& change,
                    const std::string& label);
-  bool commitLayers(std::vector<scene::Layer> before, int layer, const std::vector<deformer::SceneInstanceIndex>* edited,
-                    const std::string& label);
+  bool commitLayers(std::vector<scene::Layer> before, int layer,
+                    const std::vector<deformer::SceneInstanceIndex>* edited, const std::string& label);
   bool compileAll(std::string* error);
   bool resolveLayer(int layer, const std::vector<deformer::SceneInstanceIndex>* edited, std::string* error);
   bool validLayer(int layer) const;

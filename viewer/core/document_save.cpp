@@ -82,9 +82,9 @@ void Document::avoidForeignFiles(scene::Scene& copy) const {
     for (std::size_t i = 0; i < copy.layers[l].instances.size(); ++i) {
       scene::PoseInstance& inst = copy.layers[l].instances[i];
       if (inst.kind != scene::InstanceShape::Sculpt || !inst.sculptFile.empty()) continue;
-      const std::string name = freeSculptName(
-          newFolder, scene::defaultSculptFile(copy, static_cast<int>(l), static_cast<int>(i)), taken,
-          ownSculptFiles_, sceneFile);
+      const std::string name =
+          freeSculptName(newFolder, scene::defaultSculptFile(copy, static_cast<int>(l), static_cast<int>(i)), taken,
+                         ownSculptFiles_, sceneFile);
       const std::string file = absolutePath(newFolder / name);
       taken.insert(file);
       // saveScene reads an instance's own path relative to the scene's old folder.

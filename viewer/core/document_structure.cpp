@@ -137,27 +137,28 @@ bool Document::editChannel(const std::string& name, const std::function<void(sce
 }
 
 bool Document::keyChannel(const std::string& name, int frame, double value) {
-  return editChannel(name, [&](scene::ScalarCurve& c) { scene::keyChannel(c, frame, value); },
-                     "key " + quoted(name) + " at frame " + std::to_string(frame));
+  return editChannel(
+      name, [&](scene::ScalarCurve& c) { scene::keyChannel(c, frame, value); },
+      "key " + quoted(name) + " at frame " + std::to_string(frame));
 }
 
 bool Document::removeChannelKey(const std::string& name, int frame) {
-  return editChannel(name, [&](scene::ScalarCurve& c) { scene::removeChannelKey(c, frame); },
-                     "remove the key of " + quoted(name) + " at frame " + std::to_string(frame));
+  return editChannel(
+      name, [&](scene::ScalarCurve& c) { scene::removeChannelKey(c, frame); },
+      "remove the key of " + quoted(name) + " at frame " + std::to_string(frame));
 }
 
 bool Document::setChannelInterpolation(const std::string& name, scene::Interpolation interpolation) {
-  return editChannel(name, [&](scene::ScalarCurve& c) { c.interpolation = interpolation; },
-                     "interpolation of " + quoted(name));
+  return editChannel(
+      name, [&](scene::ScalarCurve& c) { c.interpolation = interpolation; }, "interpolation of " + quoted(name));
 }
 
 bool Document::readChannel(int layer, int feature, const std::string& channel, int frame) {
-  if (!validLayer(layer) || feature < 0 ||
-      feature >= static_cast<int>(scene_.layers[layer].poseSpace.features.size()))
+  if (!validLayer(layer) || feature < 0 || feature >= static_cast<int>(scene_.layers[layer].poseSpace.features.size()))
     return false;
   const std::string name = channel.empty() ? scene::unusedChannelName(scene_, "channel") : channel;
-  const std::string label = channel.empty() ? "new channel " + quoted(name) + " for a feature"
-                                            : "feature reads channel " + quoted(name);
+  const std::string label =
+      channel.empty() ? "new channel " + quoted(name) + " for a feature" : "feature reads channel " + quoted(name);
   return editStructure(
       [&](scene::Scene& s) {
         // Keyed 0 at this frame: a flat channel, for the artist to key.

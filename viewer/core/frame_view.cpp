@@ -113,8 +113,8 @@ void FrameView::forgetMovingSurface() {
 
 void FrameView::followMotion() {
   if (!document_.hasScene()) return;
-  const bool lower = timeline_.moving() && display_.whileMoving == MotionPolicy::LowerLevel &&
-                     display_.movingLevel < display_.level;
+  const bool lower =
+      timeline_.moving() && display_.whileMoving == MotionPolicy::LowerLevel && display_.movingLevel < display_.level;
   if (lower == lowered_) return;
   if (!parkedRefiner_) {
     try {
@@ -242,7 +242,8 @@ std::vector<double>& FrameView::volumes() {
 bool FrameView::advanceVolumeCurve(double budgetMs) {
   if (!document_.hasScene()) return false;
   std::vector<double>& curve = volumes();
-  deformer::Rig::Workspace& ws = *curveWorkspace_.get(document_.rigRevision(), [&](auto& w) { w = rig().makeWorkspace(); });
+  deformer::Rig::Workspace& ws =
+      *curveWorkspace_.get(document_.rigRevision(), [&](auto& w) { w = rig().makeWorkspace(); });
   const auto t0 = Clock::now();
   for (int i = 0; i < static_cast<int>(curve.size()); ++i) {
     if (!std::isnan(curve[i])) continue;

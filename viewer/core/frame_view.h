@@ -36,8 +36,8 @@ using cage::Points3f;
 /// as Blender's "Levels Viewport" is from "Render"; the limit setting is a
 /// view setting only.
 struct DisplaySettings {
-  int level = 2;       ///< refinement level 0..5; default the scene's viewport level (clamped)
-  bool limit = true;   ///< limit surface or level-L vertices; default the scene's
+  int level = 2;      ///< refinement level 0..5; default the scene's viewport level (clamped)
+  bool limit = true;  ///< limit surface or level-L vertices; default the scene's
   /// What playing and scrubbing do when a frame takes longer than the scene's
   /// rate: skip frames at this level (the timeline keeps real time), or show
   /// the surface at `movingLevel` until the frame stops changing.
@@ -195,9 +195,9 @@ class FrameView {
   /// By rig, surface, layer, frame, edit revision, whether the edit replaces the layer.
   Cached<FrameOutput, std::tuple<Revision, Revision, int, int, Revision, bool>> output_;
   Cached<FrameOutput, RigFrame> undeformed_;
-  Cached<std::vector<double>, std::tuple<Revision, Revision>> volumeCurve_;   // by rig, surface
-  Cached<std::vector<double>, Revision> undeformedVolumes_;                   // by surface
-  Cached<double, Revision> restVolume_;                                       // by surface
+  Cached<std::vector<double>, std::tuple<Revision, Revision>> volumeCurve_;     // by rig, surface
+  Cached<std::vector<double>, Revision> undeformedVolumes_;                     // by surface
+  Cached<double, Revision> restVolume_;                                         // by surface
   Cached<std::unique_ptr<deformer::Rig::Workspace>, Revision> curveWorkspace_;  // by rig
   Points3d curveCage_;
   Points3f curvePositions_, curveNormals_;

@@ -22,16 +22,14 @@ std::vector<Ghost> FrameView::ghosts(int k) {
   std::vector<Ghost> out;
   if (!document_.hasScene()) return out;
   const int layerIndex = lastEdit_.layer;
-  auto& meshes = ghostMeshes_.get({document_.rigRevision(), surfaceRevision_, layerIndex},
-                                  [](auto& m) { m.clear(); });
+  auto& meshes = ghostMeshes_.get({document_.rigRevision(), surfaceRevision_, layerIndex}, [](auto& m) { m.clear(); });
   struct Candidate {
     deformer::EnabledInstanceIndex rigIndex;
     double distance;
   };
   std::vector<Candidate> candidates;
   for (const deformer::EnabledInstanceIndex i : rig().enabledInstances(layerIndex))
-    candidates.push_back(
-        {i, rig().poseDistance(layerIndex, rig().instanceFrame(layerIndex, i), timeline_.frame())});
+    candidates.push_back({i, rig().poseDistance(layerIndex, rig().instanceFrame(layerIndex, i), timeline_.frame())});
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
   if (k > 0 && static_cast<int>(candidates.size()) > k) candidates.resize(k);
@@ -67,8 +65,8 @@ std::vector<Ghost> FrameView::ghosts(int k) {
 const PosePlotData& FrameView::posePlot() {
   static const PosePlotData kNone;
   if (!document_.hasScene()) return kNone;
-  const deformer::ShotSamples& plot =
-      plot_.get(document_.rigRevision(), [&](deformer::ShotSamples& p) { p = deformer::sampleShot(rig(), rig().frames()); });
+  const deformer::ShotSamples& plot = plot_.get(
+      document_.rigRevision(), [&](deformer::ShotSamples& p) { p = deformer::sampleShot(rig(), rig().frames()); });
   if (lastEdit_.layer >= static_cast<int>(plot.layers.size())) return kNone;
   return plot.layers[static_cast<std::size_t>(lastEdit_.layer)];
 }

@@ -76,12 +76,12 @@ std::optional<std::string> renameInstance(Layer& layer, int index, const std::st
 std::optional<std::string> retimeInstance(Layer& layer, int index, int frame, int first, int last) {
   if (index < 0 || index >= static_cast<int>(layer.instances.size())) return "no such instance";
   if (frame < first || frame > last)
-    return "frame " + std::to_string(frame) + " is outside the shot (" + std::to_string(first) +
-           ".." + std::to_string(last) + ")";
+    return "frame " + std::to_string(frame) + " is outside the shot (" + std::to_string(first) + ".." +
+           std::to_string(last) + ")";
   const int other = instanceAtFrame(layer, frame);
   if (other >= 0 && other != index)
-    return "instance \"" + layer.instances[other].name + "\" is already at frame " +
-           std::to_string(frame) + " (same frame, same pose)";
+    return "instance \"" + layer.instances[other].name + "\" is already at frame " + std::to_string(frame) +
+           " (same frame, same pose)";
   layer.instances[index].frame = frame;
   return std::nullopt;
 }

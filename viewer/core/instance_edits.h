@@ -11,8 +11,8 @@
 
 namespace squashpose::viewer {
 
-using scene::Layer;
 using cage::Points3d;
+using scene::Layer;
 using scene::PoseInstance;
 
 /// Index of the instance of `layer` at `frame`, or -1.

@@ -62,10 +62,13 @@ Eigen::Vector3d mainPivot(const PivotContext& context, const Selection& selectio
       if (selection.isSelected(context.activePoint) && context.activePoint < world.rows())
         return world.row(context.activePoint).transpose();
       break;
-    case PivotMode::Cursor: return context.cursor;
-    case PivotMode::Ground: return groundPivot(selection, world, context.up);
+    case PivotMode::Cursor:
+      return context.cursor;
+    case PivotMode::Ground:
+      return groundPivot(selection, world, context.up);
     case PivotMode::MedianPoint:
-    case PivotMode::IndividualOrigins: break;
+    case PivotMode::IndividualOrigins:
+      break;
   }
   return selectionCentre(selection, world);
 }

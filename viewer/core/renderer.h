@@ -23,8 +23,8 @@ struct OverlayVertex {
 };
 
 struct MeshStyle {
-  Rgba colour;                ///< base colour; alpha < 1 draws transparently (ghosts)
-  bool wireframeOver = false; ///< thin edges of the triangles drawn over the shading
+  Rgba colour;                 ///< base colour; alpha < 1 draws transparently (ghosts)
+  bool wireframeOver = false;  ///< thin edges of the triangles drawn over the shading
 };
 
 class Renderer {

@@ -101,8 +101,7 @@ std::vector<int> Sculpt::instanceFrames() const {
 
 std::vector<PickablePoint> Sculpt::pickablePoints(const OrbitCamera& camera, const Viewport& viewport, bool xray,
                                                   bool deformed) {
-  const Points3d& points =
-      deformed || !document_.hasScene() ? view_.carrierWorld() : view_.undeformed().carrierWorld;
+  const Points3d& points = deformed || !document_.hasScene() ? view_.carrierWorld() : view_.undeformed().carrierWorld;
   const int n = static_cast<int>(points.rows());
   std::vector<PickablePoint> out(n);
   Points3d normals;

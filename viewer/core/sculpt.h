@@ -60,8 +60,8 @@ class Sculpt final : public Document::Editor {
   /// The points as the picker sees them: where they are drawn, deformed or
   /// (`deformed` false, the "without" view) undeformed. Cage vertices facing
   /// away from the camera are not pickable unless xray; lattice points always are.
-  std::vector<PickablePoint> pickablePoints(const OrbitCamera& camera, const Viewport& viewport,
-                                            bool xray, bool deformed = true);
+  std::vector<PickablePoint> pickablePoints(const OrbitCamera& camera, const Viewport& viewport, bool xray,
+                                            bool deformed = true);
   Selection& selection() { return selection_; }
   const Selection& selection() const { return selection_; }
   /// Selection edits that are undoable as Blender's are (A, Alt+A, click, box).
@@ -134,8 +134,8 @@ class Sculpt final : public Document::Editor {
   bool readyForPointEdit();
   bool finishPointEdit(EditState before, const std::string& label);
   static constexpr const char* kSelectFirst = "select points first (click, B, A)";
-  void deltaChanged();    ///< the delta was edited in place
-  void backToTheRig();    ///< the next evaluate() takes the layer's blend again
+  void deltaChanged();           ///< the delta was edited in place
+  void backToTheRig();           ///< the next evaluate() takes the layer's blend again
   bool showStored(bool stored);  ///< after I / Shift+I: the re-solved layer's shape
 
   Document& document_;

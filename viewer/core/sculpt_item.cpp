@@ -96,9 +96,9 @@ bool Sculpt::storeNullInstance() {
   if (!document_.hasScene()) return false;
   if (tool_.active()) cancelTransform();
   const EditState undoState = document_.snapshot();
-  return showStored(document_.addInstance(undoState, activeLayer_, view_.frame(), "null", [](scene::Layer& l, int frame) {
-    return viewer::storeNullInstance(l, frame);
-  }));
+  return showStored(
+      document_.addInstance(undoState, activeLayer_, view_.frame(), "null",
+                            [](scene::Layer& l, int frame) { return viewer::storeNullInstance(l, frame); }));
 }
 
 bool Sculpt::showStored(bool stored) {

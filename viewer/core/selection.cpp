@@ -4,8 +4,7 @@
 
 namespace squashpose::viewer {
 
-int pickNearest(std::span<const PickablePoint> points, const Eigen::Vector2d& mouse,
-                double radiusPixels) {
+int pickNearest(std::span<const PickablePoint> points, const Eigen::Vector2d& mouse, double radiusPixels) {
   int best = -1;
   double bestDist = radiusPixels, bestDepth = 0.0;
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
@@ -14,8 +13,7 @@ int pickNearest(std::span<const PickablePoint> points, const Eigen::Vector2d& mo
     const double d = (p.pixel - mouse).norm();
     if (d > radiusPixels) continue;
     // Points drawn on top of each other: prefer the one in front.
-    const bool better = best < 0 || d < bestDist - 1.0 ||
-                        (std::abs(d - bestDist) <= 1.0 && p.depth < bestDepth);
+    const bool better = best < 0 || d < bestDist - 1.0 || (std::abs(d - bestDist) <= 1.0 && p.depth < bestDepth);
     if (better) {
       best = i;
       bestDist = d;
@@ -31,8 +29,7 @@ std::vector<int> pointsInBox(std::span<const PickablePoint> points, const Eigen:
   std::vector<int> out;
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
     const PickablePoint& p = points[i];
-    if (p.pickable && (p.pixel.array() >= lo.array()).all() && (p.pixel.array() <= hi.array()).all())
-      out.push_back(i);
+    if (p.pickable && (p.pixel.array() >= lo.array()).all() && (p.pixel.array() <= hi.array()).all()) out.push_back(i);
   }
   return out;
 }

@@ -22,8 +22,7 @@ struct PickablePoint {
 
 /// Index of the pickable point nearest to `mouse` within `radiusPixels`
 /// (ties within a pixel go to the nearer to the camera), or -1.
-int pickNearest(std::span<const PickablePoint> points, const Eigen::Vector2d& mouse,
-                double radiusPixels);
+int pickNearest(std::span<const PickablePoint> points, const Eigen::Vector2d& mouse, double radiusPixels);
 
 /// Indices of pickable points inside the box spanned by two corners (any order).
 std::vector<int> pointsInBox(std::span<const PickablePoint> points, const Eigen::Vector2d& cornerA,

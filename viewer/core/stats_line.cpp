@@ -20,8 +20,8 @@ std::vector<std::string> statsParts(FrameView& s, const ViewOptions& view, const
   return parts;
 }
 
-std::vector<std::string> wrapParts(const std::vector<std::string>& parts, const std::string& separator,
-                                   double width, const std::function<double(const std::string&)>& textWidth) {
+std::vector<std::string> wrapParts(const std::vector<std::string>& parts, const std::string& separator, double width,
+                                   const std::function<double(const std::string&)>& textWidth) {
   std::vector<std::string> lines;
   for (const std::string& part : parts) {
     if (!lines.empty() && textWidth(lines.back() + separator + part) <= width)

@@ -25,7 +25,7 @@ std::vector<std::string> statsParts(FrameView& frame, const ViewOptions& view, c
 /// Joins `parts` with `separator` into as few lines as fit in `width` (as
 /// `textWidth` measures text); a part wider than `width` alone is a line of its
 /// own. Never drops a part.
-std::vector<std::string> wrapParts(const std::vector<std::string>& parts, const std::string& separator,
-                                   double width, const std::function<double(const std::string&)>& textWidth);
+std::vector<std::string> wrapParts(const std::vector<std::string>& parts, const std::string& separator, double width,
+                                   const std::function<double(const std::string&)>& textWidth);
 
 }  // namespace squashpose::viewer

@@ -19,9 +19,8 @@ double proportionalWeight(double distance, double radius) {
 }
 
 void TransformTool::begin(TransformMode mode, const Selection& selection, const Points3d& world,
-                          const Eigen::Vector2d& mouse, const OrbitCamera& camera,
-                          const Viewport& viewport, const ProportionalSettings& proportional,
-                          const PivotContext& pivot) {
+                          const Eigen::Vector2d& mouse, const OrbitCamera& camera, const Viewport& viewport,
+                          const ProportionalSettings& proportional, const PivotContext& pivot) {
   active_ = false;
   selected_ = selection.indices();
   if (selected_.empty() || world.rows() == 0) return;
@@ -62,8 +61,7 @@ void TransformTool::begin(TransformMode mode, const Selection& selection, const 
 void TransformTool::computeWeights() {
   weights_.assign(start_.rows(), 0.0);
   if (proportional_.enabled)
-    for (int i = 0; i < start_.rows(); ++i)
-      weights_[i] = proportionalWeight(nearestSel_[i], proportional_.radius);
+    for (int i = 0; i < start_.rows(); ++i) weights_[i] = proportionalWeight(nearestSel_[i], proportional_.radius);
   for (int s : selected_) weights_[s] = 1.0;
 }
 
@@ -127,9 +125,15 @@ void TransformTool::update() {
   const Eigen::Vector2d d = mouse_ - mouseStart_;
   const int a = static_cast<int>(axis_);
   switch (mode_) {
-    case TransformMode::Grab: updateGrab(d, a); break;
-    case TransformMode::Scale: updateScale(d, a); break;
-    case TransformMode::Rotate: updateRotate(d); break;
+    case TransformMode::Grab:
+      updateGrab(d, a);
+      break;
+    case TransformMode::Scale:
+      updateScale(d, a);
+      break;
+    case TransformMode::Rotate:
+      updateRotate(d);
+      break;
   }
 }
 
@@ -229,12 +233,12 @@ std::string TransformTool::statusText() const {
       std::snprintf(buf, sizeof buf, "Grab  D %.4g%s along %s", amount_[a >= 0 ? a : 0],
                     hasTypedValue() ? " (typed)" : "", kAxis[a >= 0 ? a : 0]);
     else
-      std::snprintf(buf, sizeof buf, "Grab  D %.4g %.4g %.4g (%.4g)", amount_.x(), amount_.y(),
-                    amount_.z(), amount_.norm());
+      std::snprintf(buf, sizeof buf, "Grab  D %.4g %.4g %.4g (%.4g)", amount_.x(), amount_.y(), amount_.z(),
+                    amount_.norm());
   } else if (mode_ == TransformMode::Scale) {
     const double f = a >= 0 ? amount_[a] : amount_.x();
-    std::snprintf(buf, sizeof buf, "Scale  %.4g%s%s%s", f, hasTypedValue() ? " (typed)" : "",
-                  a >= 0 ? " along " : "", a >= 0 ? kAxis[a] : "");
+    std::snprintf(buf, sizeof buf, "Scale  %.4g%s%s%s", f, hasTypedValue() ? " (typed)" : "", a >= 0 ? " along " : "",
+                  a >= 0 ? kAxis[a] : "");
   } else {
     std::snprintf(buf, sizeof buf, "Rotate  %.4g deg%s about %s", amount_.x(), hasTypedValue() ? " (typed)" : "",
                   a >= 0 ? kAxis[a] : "the view");

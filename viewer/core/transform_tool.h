@@ -37,9 +37,9 @@ class TransformTool {
   /// (active() stays false) when the selection is empty. Scale and rotate turn
   /// about `pivot`'s points; a point moved by proportional editing turns about
   /// the pivot of its nearest selected point.
-  void begin(TransformMode mode, const Selection& selection, const Points3d& world,
-             const Eigen::Vector2d& mouse, const OrbitCamera& camera, const Viewport& viewport,
-             const ProportionalSettings& proportional, const PivotContext& pivot = {});
+  void begin(TransformMode mode, const Selection& selection, const Points3d& world, const Eigen::Vector2d& mouse,
+             const OrbitCamera& camera, const Viewport& viewport, const ProportionalSettings& proportional,
+             const PivotContext& pivot = {});
   bool active() const { return active_; }
   TransformMode mode() const { return mode_; }
 
@@ -94,10 +94,10 @@ class TransformTool {
   Axis axis_ = Axis::None;
   std::string typed_;
   std::vector<int> selected_;
-  std::vector<double> weights_;      // per point; 1 on the selection
-  std::vector<double> nearestSel_;   // per point: distance to the nearest selected point
+  std::vector<double> weights_;     // per point; 1 on the selection
+  std::vector<double> nearestSel_;  // per point: distance to the nearest selected point
   Points3d start_, current_;
-  Points3d pivots_;                  // per point: what it scales and turns about
+  Points3d pivots_;  // per point: what it scales and turns about
   Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d pivot_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d mouseStart_ = Eigen::Vector2d::Zero(), mouse_ = Eigen::Vector2d::Zero();

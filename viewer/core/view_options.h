@@ -11,15 +11,15 @@ enum class Comparison {
 };
 
 struct ViewOptions {
-  bool surface = true;          ///< shaded subdivision surface
-  bool surfaceWireframe = false;///< refined edges over the shading
-  bool cage = true;             ///< cage wireframe and vertices
-  bool grid = true;             ///< ground grid at y = 0
-  bool path = true;             ///< tracker motion path with instance frames
-  bool ghosts = false;          ///< transparent pose-instance sculpts (paper Fig. 5)
-  int ghostCount = 3;           ///< only the k nearest in pose space; <= 0 all
-  bool xray = false;            ///< pick and show cage vertices behind the surface (Alt+Z)
-  bool itemPanel = false;       ///< the viewport's sidebar with the selection's median (N)
+  bool surface = true;            ///< shaded subdivision surface
+  bool surfaceWireframe = false;  ///< refined edges over the shading
+  bool cage = true;               ///< cage wireframe and vertices
+  bool grid = true;               ///< ground grid at y = 0
+  bool path = true;               ///< tracker motion path with instance frames
+  bool ghosts = false;            ///< transparent pose-instance sculpts (paper Fig. 5)
+  int ghostCount = 3;             ///< only the k nearest in pose space; <= 0 all
+  bool xray = false;              ///< pick and show cage vertices behind the surface (Alt+Z)
+  bool itemPanel = false;         ///< the viewport's sidebar with the selection's median (N)
   Comparison comparison = Comparison::With;
 };
 

@@ -118,9 +118,9 @@ void ViewportPainter::paintPath(Renderer& r, Session& s) {
   for (const scene::PoseInstance& inst : layer.instances) {
     const int i = inst.frame - first;
     if (i < 0 || i >= static_cast<int>(path.size())) continue;
-    const Rgba c = !inst.enabled ? palette::kDisabledMark
+    const Rgba c = !inst.enabled                             ? palette::kDisabledMark
                    : inst.kind == scene::InstanceShape::Null ? palette::kNullMark
-                                                                : palette::kInstanceMark;
+                                                             : palette::kInstanceMark;
     points_.push_back(vertex(path[i], c));
   }
   r.drawPoints(points_, 10.0f, true);
@@ -134,7 +134,8 @@ void ViewportPainter::paintGhosts(Renderer& r, Session& s, const ViewOptions& o)
   int slot = kSlotGhostFirst;
   for (const Ghost& g : ghosts) {
     if (g.frame == s.view().frame()) continue;  // the instance at this frame is the surface itself
-    const std::uint64_t id = (s.document().rigRevision() << 24) ^ (s.view().surfaceRevision() << 12) ^ static_cast<std::uint64_t>(g.sceneIndex.value());
+    const std::uint64_t id = (s.document().rigRevision() << 24) ^ (s.view().surfaceRevision() << 12) ^
+                             static_cast<std::uint64_t>(g.sceneIndex.value());
     const auto t0 = std::chrono::steady_clock::now();
     r.setTopology(slot, s.view().triangles(), s.view().surfaceRevision());
     r.upload(slot, *g.positions, *g.normals, id);

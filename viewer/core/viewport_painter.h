@@ -18,7 +18,7 @@ namespace squashpose::viewer {
 
 /// The viewer's palette, in one place so the look stays consistent.
 namespace palette {
-inline constexpr Rgba kSurface{0.80f, 0.56f, 0.43f, 1.0f};   ///< warm clay
+inline constexpr Rgba kSurface{0.80f, 0.56f, 0.43f, 1.0f};  ///< warm clay
 inline constexpr Rgba kGhostSculpt{0.50f, 0.70f, 1.00f, 0.22f};
 inline constexpr Rgba kGhostNull{0.75f, 0.75f, 0.78f, 0.14f};
 inline constexpr Rgba kCageWire{0.92f, 0.92f, 0.96f, 0.70f};
@@ -40,8 +40,8 @@ class ViewportPainter {
   /// Draws one viewport. `deformed` false draws the undeformed animation
   /// (the "without" side of the comparison): surface, cage and lattice alike.
   /// `editable` draws the carrier with its selection.
-  void paint(Renderer& renderer, Session& session, const ViewOptions& options,
-             const OrbitCamera& camera, const Viewport& viewport, bool deformed, bool editable);
+  void paint(Renderer& renderer, Session& session, const ViewOptions& options, const OrbitCamera& camera,
+             const Viewport& viewport, bool deformed, bool editable);
 
   /// Milliseconds spent in Renderer::upload during the last paint.
   double lastUploadMs() const { return uploadMs_; }

@@ -32,8 +32,8 @@ std::string FrameTarget::resize(int width, int height, int samples) {
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH24_STENCIL8, width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, *depth);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      return "offscreen framebuffer incomplete (" + std::to_string(width) + "x" + std::to_string(height) +
-             ", " + std::to_string(s) + " samples)";
+      return "offscreen framebuffer incomplete (" + std::to_string(width) + "x" + std::to_string(height) + ", " +
+             std::to_string(s) + " samples)";
     return {};
   };
   std::string err = makeFbo(&fbo_, &colour_, &depth_, 0);
