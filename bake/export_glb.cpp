@@ -72,28 +72,40 @@ GlbPlan planGlb(const deformer::Rig& rig, scene::FrameRange frames, bool perVert
 
 namespace {
 
-// The GLB's bytes, in order, to `out`: the mesh and its targets, the
-// animation, the node and scene (export_glb_parts.h). Every array the binary
-// chunk is made of is held here until the end, so the chunk is never copied whole.
+/// The refined rest surface the morph targets are measured from, unit normals.
+struct RestSurface {
+  cage::Points3f positions, normals;
+};
+
+RestSurface refineRest(const subdiv::Refiner& refiner, const cage::Points3d& restCage) {
+  RestSurface rest{cage::Points3f(refiner.outputVertexCount(), 3), cage::Points3f(refiner.outputVertexCount(), 3)};
+  refiner.evaluate(restCage, rest.positions, rest.normals);
+  detail::normaliseRows(rest.normals);
+  return rest;
+}
+
+/// What every GLB the bake writes says of itself.
+void describeAsset(tinygltf::Model& model) {
+  model.asset.version = "2.0";
+  model.asset.generator = std::string("squashpose ") + kVersion;
+}
+
 /// A glTF character's GLB, which keeps its rig (export_glb.h, GlbOptions::character).
 void emitRiggedGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options,
                    const detail::GlbOutput& out) {
   const cage::GltfCharacter& character = *options.character;
   const GlbPlan plan = planGlb(rig, samples.frames, false, &character);
   const subdiv::Refiner& refiner = rig.refiner();
-  cage::Points3f basePositions(refiner.outputVertexCount(), 3), baseNormals(refiner.outputVertexCount(), 3);
-  refiner.evaluate(*options.restCage, basePositions, baseNormals);
-  detail::normaliseRows(baseNormals);
-  detail::MorphTargets targets(rig, detail::targetJobs(rig, samples, options), *options.restCage, basePositions,
-                               baseNormals, options.progress, &character);
+  const RestSurface rest = refineRest(refiner, *options.restCage);
+  detail::MorphTargets targets(rig, detail::targetJobs(rig, samples, options), *options.restCage, rest.positions,
+                               rest.normals, options.progress, &character);
   const detail::RefinedSkin skin = detail::refineSkin(refiner, character);
 
   tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = std::string("squashpose ") + kVersion;
+  describeAsset(model);
   detail::GlbBinary bin(model);
   tinygltf::Mesh mesh =
-      detail::glbMesh(bin, refiner, basePositions, baseNormals, plan.triangleCount, targets, options.name);
+      detail::glbMesh(bin, refiner, rest.positions, rest.normals, plan.triangleCount, targets, options.name);
   const std::vector<detail::MorphInstance> morphed = detail::morphInstances(rig);
   const detail::FrameTracks tracks = detail::frameTracks(samples, morphed, static_cast<int>(morphed.size()), -1);
   const detail::RigTracks rigTracks = detail::rigTracks(character, options.clip, samples, tracks);
@@ -104,24 +116,24 @@ void emitRiggedGlb(const deformer::Rig& rig, const deformer::ShotSamples& sample
   detail::writeGlb(bin, out);
 }
 
+// The GLB's bytes, in order, to `out`: the mesh and its targets, the
+// animation, the node and scene (export_glb_parts.h). Every array the binary
+// chunk is made of is held here until the end, so the chunk is never copied whole.
 void emitGlb(const deformer::Rig& rig, const deformer::ShotSamples& samples, const GlbOptions& options,
              const detail::GlbOutput& out) {
   if (!options.restCage) throw InputError("GLB export: no rest cage given");
   if (options.character) return emitRiggedGlb(rig, samples, options, out);
   const GlbPlan plan = planGlb(rig, samples.frames, options.perVertexFrames);
   const subdiv::Refiner& refiner = rig.refiner();
-  cage::Points3f basePositions(refiner.outputVertexCount(), 3), baseNormals(refiner.outputVertexCount(), 3);
-  refiner.evaluate(*options.restCage, basePositions, baseNormals);
-  detail::normaliseRows(baseNormals);
-  detail::MorphTargets targets(rig, detail::targetJobs(rig, samples, options), *options.restCage, basePositions,
-                               baseNormals, options.progress);
+  const RestSurface rest = refineRest(refiner, *options.restCage);
+  detail::MorphTargets targets(rig, detail::targetJobs(rig, samples, options), *options.restCage, rest.positions,
+                               rest.normals, options.progress);
 
   tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = std::string("squashpose ") + kVersion;
+  describeAsset(model);
   detail::GlbBinary bin(model);
   tinygltf::Mesh mesh =
-      detail::glbMesh(bin, refiner, basePositions, baseNormals, plan.triangleCount, targets, options.name);
+      detail::glbMesh(bin, refiner, rest.positions, rest.normals, plan.triangleCount, targets, options.name);
   const detail::FrameTracks tracks = detail::frameTracks(samples, detail::morphInstances(rig), targets.count(),
                                                          options.perVertexFrames ? plan.instanceTargets : -1);
   detail::addNodeAndScene(model, std::move(mesh), detail::glbAnimation(bin, tracks), tracks,
