@@ -8,8 +8,10 @@ squashpose_add_library(subdiv
     refiner_build.cpp
     refiner_corners.cpp
     refiner_grids.cpp
+    refiner_grids_avx512.cpp
     refiner_kernels.cpp
     refiner_memory.cpp
+    refiner_simd.cpp
     refiner_topology.cpp
     # private headers
     refiner_impl.h
@@ -20,5 +22,7 @@ squashpose_add_library(subdiv
   PUBLIC_LIBS squashpose::cage Eigen3::Eigen
   PRIVATE_LIBS OpenSubdiv::osdCPU Threads::Threads)
 # sqrt without errno, so that the grid kernels' square roots vectorise (the
-# results are the same: IEEE square roots either way).
-set_source_files_properties(refiner_grids.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# results are the same: IEEE square roots either way); no contraction into
+# fused multiply-adds, which AVX-512 has and the baseline has not, so that
+# every build of the kernels gives the same bytes.
+set_source_files_properties(refiner_grids.cpp refiner_grids_avx512.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")

@@ -436,43 +436,9 @@ bool Refiner::Impl::writeByGrid(OutputBuild& b, int v, const Far::PatchTable::Pa
   return true;
 }
 
-// Each grid's output indices as 16-bit codes over a few bases
-// (refiner_tables.h, kNotOwned): the bases are where the sorted indices jump
-// by more than 255. A grid that would need more than kMaxGridBases keeps its
-// indices as they are (wide).
+// Each grid's output indices as evaluate() reads them.
 void Refiner::Impl::packGridOwned(const OutputBuild& b) {
-  tables.gridOwned.clear();
-  tables.gridBases.clear();
-  tables.gridOwnedWide.clear();
-  std::vector<int> sorted;
-  for (detail::GridPatch& g : tables.grids) {
-    const int m = (1 << g.k) + 1;
-    const int* owned = b.gridOwned.data() + g.owned;
-    sorted.assign(owned, owned + m * m);
-    std::sort(sorted.begin(), sorted.end());
-    const std::size_t firstBase = tables.gridBases.size();
-    for (int o : sorted)
-      if (o >= 0 && (tables.gridBases.size() == firstBase || o - tables.gridBases.back() > 0xff))
-        tables.gridBases.push_back(o);
-    g.bases = static_cast<std::int32_t>(firstBase);
-    const auto bases = tables.gridBases.begin() + static_cast<std::ptrdiff_t>(firstBase);
-    if (tables.gridBases.size() - firstBase > static_cast<std::size_t>(detail::kMaxGridBases)) {
-      tables.gridBases.resize(firstBase);
-      g.wide = 1;
-      g.owned = static_cast<std::int32_t>(tables.gridOwnedWide.size());
-      tables.gridOwnedWide.insert(tables.gridOwnedWide.end(), owned, owned + m * m);
-      continue;
-    }
-    g.owned = static_cast<std::int32_t>(tables.gridOwned.size());
-    for (int x = 0; x < m * m; ++x) {
-      if (owned[x] < 0) {
-        tables.gridOwned.push_back(detail::kNotOwned);
-        continue;
-      }
-      const auto base = std::upper_bound(bases, tables.gridBases.end(), owned[x]) - 1;
-      tables.gridOwned.push_back(static_cast<std::uint16_t>(((base - bases) << 8) | (owned[x] - *base)));
-    }
-  }
+  tables.gridOwned.assign(b.gridOwned.begin(), b.gridOwned.end());
 }
 
 // A limit vertex from its own patch basis weights (value, d/du, d/dv).

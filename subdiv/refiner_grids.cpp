@@ -1,13 +1,12 @@
 // The grid kernels of Refiner::evaluate() (refiner_tables.h, step 2) and the
 // shared 1D tables they run on: every regular B-spline patch's output
 // vertices from two passes of a table shared by all patches of its depth and
-// boundary, float, no allocation. The kernels are built twice, for the
-// baseline x86-64 and for AVX2, and the CPU chooses (gridsUseAvx2).
+// boundary, float, no allocation. The kernels are built three times, for the
+// baseline x86-64, AVX2 and AVX-512, and the CPU chooses (gridKernel).
 #include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 
 #include "subdiv/refiner_tables.h"
@@ -83,6 +82,14 @@ void Basis1D::build() {
         double w[4] = {pts[i][0], pts[i][1], pts[i][2], pts[i][3]};
         push(ref, w, f);
       }
+      const std::size_t row = static_cast<std::size_t>(paddedRow(k));
+      auto& pl = planar[k][f];
+      pl.assign(8 * row, 0.0f);
+      for (int i = 0; i <= n; ++i)
+        for (int s = 0; s < 4; ++s) {
+          pl[s * row + static_cast<std::size_t>(i)] = val[static_cast<std::size_t>(4 * i + s)];
+          pl[(4 + s) * row + static_cast<std::size_t>(i)] = der[static_cast<std::size_t>(4 * i + s)];
+        }
     }
   }
 }
@@ -108,39 +115,6 @@ void Basis1D::buildSpread(int k) {
 
 namespace {
 
-// The 16 control points as float offsets from the first, which they are close to.
-[[gnu::always_inline]] inline void loadRelative(const GridPatch& g, const double* points, float P[16][3],
-                                                double origin[3]) {
-  const double* o = points + 3 * g.cv[0];
-  origin[0] = o[0];
-  origin[1] = o[1];
-  origin[2] = o[2];
-  for (int q = 0; q < 16; ++q) {
-    const double* p = points + 3 * g.cv[q];
-    P[q][0] = static_cast<float>(p[0] - origin[0]);
-    P[q][1] = static_cast<float>(p[1] - origin[1]);
-    P[q][2] = static_cast<float>(p[2] - origin[2]);
-  }
-}
-
-// A grid's points' output indices (-1: another writer owns the point), from
-// their 16-bit codes or, for a wide grid, as they are.
-struct Owned {
-  const std::uint16_t* narrow;
-  const std::int32_t* bases;
-  const std::int32_t* wide;
-  int operator[](int x) const {
-    if (wide) return wide[x];
-    const std::uint16_t c = narrow[x];
-    return c == kNotOwned ? -1 : bases[c >> 8] + (c & 0xff);
-  }
-};
-
-inline Owned ownedOf(const Tables& t, const GridPatch& g) {
-  if (g.wide) return {nullptr, nullptr, t.gridOwnedWide.data() + g.owned};
-  return {t.gridOwned.data() + g.owned, t.gridBases.data() + g.bases, nullptr};
-}
-
 inline float masked(float v, std::uint32_t keep) {
   return std::bit_cast<float>(std::bit_cast<std::uint32_t>(v) & keep);
 }
@@ -153,50 +127,53 @@ constexpr int kBlock = 128;  // limit grid points per block of whole rows
 template <int K>
 [[gnu::always_inline]] inline void gridLimit(const Tables& t, const GridPatch& g, const double* points,
                                              const OutView& out) {
-  constexpr int n = 1 << K, m = n + 1, all = m * m;
-  const float* bu = t.basis.value[g.k][g.ufold].data();
-  const float* du = t.basis.deriv[g.k][g.ufold].data();
-  const float* spread = t.basis.spread[g.k][g.vfold].data();
+  constexpr int n = 1 << K, m = n + 1, all = m * m, w = paddedRow(K);
+  const float* bu = t.basis.planar[K][g.ufold].data();
+  const float* du = bu + 4 * w;
+  const float* spread = t.basis.spread[K][g.vfold].data();
   float P[16][3];
   double origin[3];
   loadRelative(g, points, P, origin);
   // Basis weights sum to one, so offsets in, offsets out.
-  const float ox = static_cast<float>(origin[0]), oy = static_cast<float>(origin[1]),
-              oz = static_cast<float>(origin[2]);
-  // First pass along u for each of the 4 control rows: value Q and u-derivative
-  // dQ, in planes per coordinate.
-  float Q[3][4][m], dQ[3][4][m];
+  const float o[3] = {static_cast<float>(origin[0]), static_cast<float>(origin[1]), static_cast<float>(origin[2])};
+  // First pass along u for each of the 4 control rows: value Q and
+  // u-derivative dQ, in planes per coordinate, padded to whole vectors.
+  float Q[3][4][w], dQ[3][4][w];
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 4; ++r) {
       const float p0 = P[4 * r][c], p1 = P[4 * r + 1][c], p2 = P[4 * r + 2][c], p3 = P[4 * r + 3][c];
       float* q = Q[c][r];
       float* dq = dQ[c][r];
-      for (int i = 0; i < m; ++i) {
-        q[i] = bu[4 * i] * p0 + bu[4 * i + 1] * p1 + bu[4 * i + 2] * p2 + bu[4 * i + 3] * p3;
-        dq[i] = du[4 * i] * p0 + du[4 * i + 1] * p1 + du[4 * i + 2] * p2 + du[4 * i + 3] * p3;
+      for (int i = 0; i < w; ++i) {
+        q[i] = bu[i] * p0 + bu[w + i] * p1 + bu[2 * w + i] * p2 + bu[3 * w + i] * p3;
+        dq[i] = du[i] * p0 + du[w + i] * p1 + du[2 * w + i] * p2 + du[3 * w + i] * p3;
       }
     }
-  const Owned owned = ownedOf(t, g);
+  const std::int32_t* owned = t.gridOwned.data() + g.owned;
+  float* const pos = out.pos;
+  float* const nrmOut = out.nrm;
+  const std::ptrdiff_t posStride = out.posStride, nrmStride = out.nrmStride;
   constexpr int rowsPerBlock = std::max(1, kBlock / m);
-  float Qb[3][4][kBlock], dQb[3][4][kBlock];
+  // Each row copy writes w >= m floats, the next one overwrites the tail.
+  float Qb[3][4][kBlock + w], dQb[3][4][kBlock + w];
   float p[3][kBlock], pu[3][kBlock], pv[3][kBlock], nrm[3][kBlock];
   for (int j0 = 0; j0 < m; j0 += rowsPerBlock) {
     const int count = std::min(rowsPerBlock, m - j0) * m, first = j0 * m;
     for (int c = 0; c < 3; ++c)
       for (int r = 0; r < 4; ++r)
-        for (int at = 0; at < count; at += m)
-          for (int i = 0; i < m; ++i) {
-            Qb[c][r][at + i] = Q[c][r][i];
-            dQb[c][r][at + i] = dQ[c][r][i];
-          }
+        for (int at = 0; at < count; at += m) {
+          std::memcpy(&Qb[c][r][at], Q[c][r], sizeof(float) * w);
+          std::memcpy(&dQb[c][r][at], dQ[c][r], sizeof(float) * w);
+        }
     const float* b0 = spread + first;
     const float *b1 = b0 + all, *b2 = b1 + all, *b3 = b2 + all;
     const float *d0 = b3 + all, *d1 = d0 + all, *d2 = d1 + all, *d3 = d2 + all;
     for (int c = 0; c < 3; ++c) {
       const float *q0 = Qb[c][0], *q1 = Qb[c][1], *q2 = Qb[c][2], *q3 = Qb[c][3];
       const float *e0 = dQb[c][0], *e1 = dQb[c][1], *e2 = dQb[c][2], *e3 = dQb[c][3];
+      const float oc = o[c];
       for (int x = 0; x < count; ++x) {
-        p[c][x] = b0[x] * q0[x] + b1[x] * q1[x] + b2[x] * q2[x] + b3[x] * q3[x];
+        p[c][x] = (b0[x] * q0[x] + b1[x] * q1[x] + b2[x] * q2[x] + b3[x] * q3[x]) + oc;
         pu[c][x] = b0[x] * e0[x] + b1[x] * e1[x] + b2[x] * e2[x] + b3[x] * e3[x];
         pv[c][x] = d0[x] * q0[x] + d1[x] * q1[x] + d2[x] * q2[x] + d3[x] * q3[x];
       }
@@ -216,14 +193,15 @@ template <int K>
       nrm[1][x] = masked(ny * inv, keep);
       nrm[2][x] = masked(nz * inv, keep);
     }
+    const std::int32_t* own = owned + first;
     for (int x = 0; x < count; ++x) {
-      const int o = owned[first + x];
-      if (o < 0) continue;
-      float* dp = out.pos + o * out.posStride;
-      dp[0] = p[0][x] + ox;
-      dp[1] = p[1][x] + oy;
-      dp[2] = p[2][x] + oz;
-      float* dn = out.nrm + o * out.nrmStride;
+      const std::ptrdiff_t v = own[x];
+      if (v < 0) continue;
+      float* dp = pos + v * posStride;
+      dp[0] = p[0][x];
+      dp[1] = p[1][x];
+      dp[2] = p[2][x];
+      float* dn = nrmOut + v * nrmStride;
       dn[0] = nrm[0][x];
       dn[1] = nrm[1][x];
       dn[2] = nrm[2][x];
@@ -286,7 +264,7 @@ template <int K>
       cz[i] = d1x * d2y - d1y * d2x;
     }
   }
-  const Owned owned = ownedOf(t, g);
+  const std::int32_t* owned = t.gridOwned.data() + g.owned;
   for (int j = 0; j < m; ++j) {
     for (int i = 0; i < m; ++i) {
       const int o = owned[j * m + i];
@@ -309,15 +287,6 @@ template <int K>
 }
 
 }  // namespace
-
-bool gridsUseAvx2() {
-  static const bool avx2 = [] {
-    const char* simd = std::getenv("SQUASHPOSE_SIMD");
-    if (simd && std::strcmp(simd, "baseline") == 0) return false;
-    return __builtin_cpu_supports("avx2") != 0;
-  }();
-  return avx2;
-}
 
 namespace {
 
@@ -378,8 +347,9 @@ namespace {
   }
 }
 
-// One body, compiled twice: for the baseline x86-64 and for AVX2 (without FMA,
-// so that the two round alike), chosen at run time by gridsUseAvx2().
+// One body, compiled three times: for the baseline x86-64, for AVX2 and for
+// AVX-512 (all without fused multiply-add, so that they round alike), chosen
+// at run time by gridKernel().
 [[gnu::always_inline]] inline void gridsBody(const Tables& t, Range r, const double* points, const OutView& out,
                                              float* scratch) {
   if (t.limit) {
@@ -387,6 +357,16 @@ namespace {
   } else {
     for (int g = r.begin; g < r.end; ++g) refinedGrid(t, t.grids[g], points, out, scratch);
   }
+}
+
+// AVX-512 has its own limit kernel for the grids of up to 16 points a side.
+[[gnu::target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")]] void gridsAvx512(const Tables& t, Range r,
+                                                                                               const double* points,
+                                                                                               const OutView& out,
+                                                                                               float* scratch) {
+  if (!t.limit) return gridsBody(t, r, points, out, scratch);
+  for (int g = r.begin; g < r.end; ++g)
+    if (!limitGridAvx512(t, t.grids[g], points, out)) limitGrid(t, t.grids[g], points, out);
 }
 
 [[gnu::target("avx2")]] void gridsAvx2(const Tables& t, Range r, const double* points, const OutView& out,
@@ -401,10 +381,17 @@ void gridsBaseline(const Tables& t, Range r, const double* points, const OutView
 }  // namespace
 
 void runGrids(const Tables& t, Range r, const double* points, const OutView& out, float* scratch) {
-  if (gridsUseAvx2())
-    gridsAvx2(t, r, points, out, scratch);
-  else
-    gridsBaseline(t, r, points, out, scratch);
+  switch (gridKernel()) {
+    case GridKernel::Avx512:
+      gridsAvx512(t, r, points, out, scratch);
+      break;
+    case GridKernel::Avx2:
+      gridsAvx2(t, r, points, out, scratch);
+      break;
+    case GridKernel::Baseline:
+      gridsBaseline(t, r, points, out, scratch);
+      break;
+  }
 }
 
 }  // namespace squashpose::subdiv::detail

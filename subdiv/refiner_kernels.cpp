@@ -146,13 +146,14 @@ void runZeroNormals(const Tables& t, const OutView& out) {
 
 std::size_t Tables::bytes() const {
   auto vb = [](const auto& v) { return v.size() * sizeof(v[0]); };
-  std::size_t b = vb(cpDst) + vb(cpOffsets) + vb(cpIndices) + vb(cpWeights) + vb(grids) + vb(gridOwned) +
-                  vb(gridBases) + vb(gridOwnedWide) + vb(genOut) + vb(genOffsets) + vb(genIndices) + vb(genWeights) +
-                  vb(rowDst) + vb(rowOffsets) + vb(rowSrc) + vb(rowWeights) + vb(nrmOut) + vb(nrmOffsets) +
-                  vb(nrmFaces) + vb(zeroNormal);
+  std::size_t b = vb(cpDst) + vb(cpOffsets) + vb(cpIndices) + vb(cpWeights) + vb(grids) + vb(gridOwned) + vb(genOut) +
+                  vb(genOffsets) + vb(genIndices) + vb(genWeights) + vb(rowDst) + vb(rowOffsets) + vb(rowSrc) +
+                  vb(rowWeights) + vb(nrmOut) + vb(nrmOffsets) + vb(nrmFaces) + vb(zeroNormal);
   for (const auto& byK : basis.value)
     for (const auto& v : byK) b += vb(v);
   for (const auto& byK : basis.deriv)
+    for (const auto& v : byK) b += vb(v);
+  for (const auto& byK : basis.planar)
     for (const auto& v : byK) b += vb(v);
   for (const auto& byK : basis.spread)
     for (const auto& v : byK) b += vb(v);

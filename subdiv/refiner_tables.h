@@ -28,6 +28,10 @@ namespace squashpose::subdiv::detail {
 
 constexpr int kMaxGridDepth = 6;  // 2^6+1 vertices per side; matches the level limit
 
+/// Floats per row of the planar tables: 2^k + 1 rounded up to 16, so that a
+/// grid's first pass and its row copies are whole vectors of every width.
+constexpr int paddedRow(int k) { return ((1 << k) + 1 + 15) / 16 * 16; }
+
 /// 1D tables indexed [k][fold], fold bit 0: phantom before the first control
 /// point, bit 1: phantom after the last. Each row holds 4 weights.
 struct Basis1D {
@@ -35,6 +39,10 @@ struct Basis1D {
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> deriv;  ///< (2^k+1) rows, B'(i/2^k)
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1>
       refine;  ///< (2^k+3) rows: 1D subdivision, positions -1..2^k+1
+  /// value and deriv transposed for the limit grid's first pass: 8 planes of
+  /// paddedRow(k) floats, plane s < 4 the value weight of control point s at
+  /// i, plane 4 + s its derivative, zero past 2^k + 1.
+  std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> planar;
   /// The limit grid's v weights spread over its (2^k+1)^2 points, so that its
   /// second pass is one loop over all of them rather than 2^k+1 short ones:
   /// 8 planes of (2^k+1)^2, plane r < 4 the value weight of control row r at
@@ -46,20 +54,28 @@ struct Basis1D {
 
 struct GridPatch {
   std::int32_t cv[16];  ///< control point indices, row-major, row = v
-  std::int32_t owned;   ///< offset of its (2^k+1)^2 points in Tables::gridOwned (gridOwnedWide if wide)
-  std::int32_t bases;   ///< offset of its bases in Tables::gridBases
+  std::int32_t owned;   ///< offset of its (2^k+1)^2 points in Tables::gridOwned
   std::uint8_t k;       ///< L - patch depth
   std::uint8_t ufold;   ///< phantom folds along u
   std::uint8_t vfold;   ///< phantom folds along v
-  std::uint8_t wide;    ///< 1: its output indices did not fit 16 bits, they are in gridOwnedWide
 };
 
-/// A grid point's output vertex in 16 bits: the output indices of one grid
-/// fall in a few short runs (OpenSubdiv numbers a level's vertices by the
-/// kind of parent, face, edge or vertex, each in its parent's order), so each
-/// is one of the grid's bases (high byte) plus an offset below 256 (low byte).
-constexpr std::uint16_t kNotOwned = 0xffff;
-constexpr int kMaxGridBases = 255;  // base 255 would make kNotOwned ambiguous
+/// A grid's 16 control points as float offsets from the first, which they are
+/// close to; `origin` gets the first. Every build of the grid kernels starts
+/// from these same floats.
+[[gnu::always_inline]] inline void loadRelative(const GridPatch& g, const double* points, float P[16][3],
+                                                double origin[3]) {
+  const double* o = points + 3 * g.cv[0];
+  origin[0] = o[0];
+  origin[1] = o[1];
+  origin[2] = o[2];
+  for (int q = 0; q < 16; ++q) {
+    const double* p = points + 3 * g.cv[q];
+    P[q][0] = static_cast<float>(p[0] - origin[0]);
+    P[q][1] = static_cast<float>(p[1] - origin[1]);
+    P[q][2] = static_cast<float>(p[2] - origin[2]);
+  }
+}
 
 /// Half-open range per thread.
 struct Range {
@@ -83,9 +99,11 @@ struct Tables {
   // 2. grid patches
   Basis1D basis;
   std::vector<GridPatch> grids;
-  std::vector<std::uint16_t> gridOwned;     ///< per grid point: kNotOwned, or base << 8 | offset
-  std::vector<std::int32_t> gridBases;      ///< each grid's bases, sorted
-  std::vector<std::int32_t> gridOwnedWide;  ///< per point of a wide grid: its output index, -1 if not owned
+  /// Per grid point, its output vertex, or -1 where another writer owns it.
+  /// 32 bits: 16-bit codes over a few bases per grid (the indices of one grid
+  /// fall in short runs) read 1.2 MB less per frame on the reference workload,
+  /// but decoding them cost more time than the bytes saved (docs/design.md §6).
+  std::vector<std::int32_t> gridOwned;
 
   // 3a. generic limit points
   std::vector<int> genOut;         ///< output index per point
@@ -147,11 +165,34 @@ inline void normaliseInto(float x, float y, float z, float* dst) {
   }
 }
 
-/// Whether the grid kernels run their AVX2 build (chosen once per process from
-/// the CPU; SQUASHPOSE_SIMD=baseline forces the baseline build). Both builds
-/// give the same bytes: the same operations in the same order, no fused
-/// multiply-add in either.
-bool gridsUseAvx2();
+/// The builds of the grid kernels: the same source compiled for the baseline
+/// x86-64, for AVX2 and for AVX-512 (512-bit vectors). All give the same
+/// bytes: the same operations in the same order, no fused multiply-add in any
+/// (-ffp-contract=off), IEEE square roots and divisions.
+enum class GridKernel { Baseline, Avx2, Avx512 };
+
+struct GridKernelName {
+  GridKernel kernel;
+  const char* name;
+};
+inline constexpr GridKernelName kGridKernelNames[] = {
+    {GridKernel::Baseline, "baseline"}, {GridKernel::Avx2, "avx2"}, {GridKernel::Avx512, "avx512"}};
+const char* gridKernelName(GridKernel k);
+
+/// Whether this CPU runs build `k`.
+bool gridKernelRuns(GridKernel k);
+/// The build runGrids uses: the best this CPU runs, chosen once per process,
+/// unless SQUASHPOSE_SIMD names a lower one (baseline, avx2). In refiner_simd.cpp.
+GridKernel gridKernel();
+/// For tests and benchmarks: makes runGrids use `k` from now on, in every
+/// Refiner of the process. Throws std::invalid_argument if the CPU cannot run it.
+void useGridKernel(GridKernel k);
+
+/// The limit kernel of one grid with k <= 3 in AVX-512 intrinsics
+/// (refiner_grids_avx512.cpp); false, writing nothing, for a larger k. Only
+/// for a CPU that runs GridKernel::Avx512.
+[[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool limitGridAvx512(const Tables& t, const GridPatch& g,
+                                                                           const double* points, const OutView& out);
 
 /// Floats of per-thread scratch runGrids needs.
 std::size_t gridScratchFloats();

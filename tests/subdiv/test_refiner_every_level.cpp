@@ -2,7 +2,8 @@
 // on every regression shape small enough to refine six times, against
 // OpenSubdiv's own Far::PrimvarRefiner: Interpolate() for the level-L
 // vertices, Limit() for their limit positions. The other refiner suites stop
-// at level 3; level 0 (the cage itself) once went out unwritten.
+// at level 3; level 0 (the cage itself) once went out unwritten. And every
+// build of the grid kernels against the others, bit for bit.
 //
 // Limit() uses closed-form vertex masks, which are not the limit everywhere;
 // where they are not, the limit output is compared with Bfr instead (in
@@ -21,10 +22,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include "subdiv/refiner.h"
+#include "subdiv/refiner_tables.h"
 #include "test_refiner_support.h"
 
 namespace squashpose::test {
@@ -137,6 +140,50 @@ TEST_P(EveryLevel, BothModesMatchPrimvarRefiner) {
       EXPECT_LT(worst, 1e-5 * size);
     }
   }
+}
+
+/// Puts back the grid kernel build in use when it goes out of scope.
+struct KernelRestorer {
+  subdiv::detail::GridKernel saved = subdiv::detail::gridKernel();
+  ~KernelRestorer() { subdiv::detail::useGridKernel(saved); }
+};
+
+// The baseline, AVX2 and AVX-512 builds of the grid kernels (and AVX-512's
+// own limit kernel) promise the same bytes, so that a bake does not depend on
+// the machine it ran on: compared bit for bit on a moved cage, both modes,
+// every level.
+TEST_P(EveryLevel, EveryBuildOfTheGridKernelsGivesTheSameBytes) {
+  using subdiv::detail::GridKernel;
+  std::vector<GridKernel> builds;
+  for (const auto& k : subdiv::detail::kGridKernelNames)
+    if (subdiv::detail::gridKernelRuns(k.kernel)) builds.push_back(k.kernel);
+  if (builds.size() < 2) GTEST_SKIP() << "this CPU runs only the baseline build";
+  const KernelRestorer restore;
+  const cage::Cage c = GetParam().load();
+  Points3d moved = c.restPositions;
+  moved.col(0) *= 0.8;
+  moved.col(1) = moved.col(1) * 1.3 + moved.col(2) * 0.2;
+  moved.array() += 1000.25;  // far from the origin, where float offsets matter
+  for (int level = 0; level <= 6; ++level)
+    for (bool useLimit : {false, true}) {
+      SCOPED_TRACE("level " + std::to_string(level) + (useLimit ? " limit" : " refined"));
+      Refiner r(c, {.level = level, .limit = useLimit});
+      std::vector<Points3f> pos, nrm;
+      for (GridKernel k : builds) {
+        subdiv::detail::useGridKernel(k);
+        pos.emplace_back(r.outputVertexCount(), 3);
+        nrm.emplace_back(r.outputVertexCount(), 3);
+        pos.back().setConstant(NAN);
+        nrm.back().setConstant(NAN);
+        r.evaluate(moved, pos.back(), nrm.back());
+      }
+      const std::size_t bytes = sizeof(float) * static_cast<std::size_t>(pos[0].size());
+      for (std::size_t b = 1; b < builds.size(); ++b) {
+        SCOPED_TRACE(subdiv::detail::gridKernelName(builds[b]));
+        EXPECT_EQ(std::memcmp(pos[0].data(), pos[b].data(), bytes), 0);
+        EXPECT_EQ(std::memcmp(nrm[0].data(), nrm[b].data(), bytes), 0);
+      }
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, EveryLevel, ::testing::ValuesIn(smallRegressionCages()), shapeName);

@@ -1,0 +1,163 @@
+// The limit grid kernel of refiner_grids.cpp written out for AVX-512, for
+// grids of up to 16 points a side (k <= 3: every depth-0 patch at level 3).
+// The generic kernel copies each row of the first pass once per grid row, so
+// that its second pass is a flat loop; here a row fits one register, and a
+// permute puts each point's entry in its lane instead. The output goes out
+// with 3-lane masked stores instead of six scalar ones per point.
+//
+// The arithmetic is the generic kernel's, operation for operation and in the
+// same order (no fused multiply-add), so the bytes are the same.
+// GCC 12's _mm512_undefined_ps() (the pass-through of unmasked intrinsics)
+// trips -Wmaybe-uninitialized inside its own header (GCC bug 105593).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <utility>
+
+#include "subdiv/refiner_tables.h"
+
+namespace squashpose::subdiv::detail {
+
+namespace {
+
+#define SQUASHPOSE_AVX512 gnu::target("avx512f,avx512vl,avx512bw,avx512dq")
+
+// ((w0 a0 + w1 a1) + w2 a2) + w3 a3: the generic kernel's order.
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline __m512 dot4(__m512 w0, __m512 a0, __m512 w1, __m512 a1, __m512 w2,
+                                                             __m512 a2, __m512 w3, __m512 a3) {
+  return _mm512_add_ps(
+      _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(w0, a0), _mm512_mul_ps(w1, a1)), _mm512_mul_ps(w2, a2)),
+      _mm512_mul_ps(w3, a3));
+}
+
+/// 16 points' (x, y, z) as 4 registers: register k holds, in its 128-bit lane
+/// q, point 4q + k as (x, y, z, z).
+struct Transposed {
+  __m512 r[4];
+};
+
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline Transposed transpose(__m512 x, __m512 y, __m512 z) {
+  const __m512 xyLo = _mm512_unpacklo_ps(x, y), xyHi = _mm512_unpackhi_ps(x, y);  // x0 y0 x1 y1 | x2 y2 x3 y3
+  const __m512 zLo = _mm512_unpacklo_ps(z, z), zHi = _mm512_unpackhi_ps(z, z);    // z0 z0 z1 z1 | z2 z2 z3 z3
+  return {{_mm512_shuffle_ps(xyLo, zLo, _MM_SHUFFLE(1, 0, 1, 0)), _mm512_shuffle_ps(xyLo, zLo, _MM_SHUFFLE(3, 2, 3, 2)),
+           _mm512_shuffle_ps(xyHi, zHi, _MM_SHUFFLE(1, 0, 1, 0)),
+           _mm512_shuffle_ps(xyHi, zHi, _MM_SHUFFLE(3, 2, 3, 2))}};
+}
+
+template <int Lane>
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline __m128 pointOf(const Transposed& t) {
+  return _mm512_extractf32x4_ps(t.r[Lane % 4], Lane / 4);
+}
+
+/// Lane `Lane`'s position and normal into their output rows, if it owns one.
+template <int Lane>
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeLane(const std::int32_t* owner, const Transposed& p,
+                                                                const Transposed& n, const OutView& out) {
+  const std::ptrdiff_t v = owner[Lane];
+  if (v < 0) return;
+  _mm_mask_storeu_ps(out.pos + v * out.posStride, 0x7, pointOf<Lane>(p));
+  _mm_mask_storeu_ps(out.nrm + v * out.nrmStride, 0x7, pointOf<Lane>(n));
+}
+
+template <int... Lanes>
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeLanes(const std::int32_t* owner, const Transposed& p,
+                                                                 const Transposed& n, const OutView& out,
+                                                                 std::integer_sequence<int, Lanes...>) {
+  (storeLane<Lanes>(owner, p, n, out), ...);
+}
+
+template <int K>
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridLimit16(const Tables& t, const GridPatch& g,
+                                                                  const double* points, const OutView& out) {
+  constexpr int m = (1 << K) + 1, all = m * m, w = paddedRow(K);
+  static_assert(w == 16);
+  const float* bu = t.basis.planar[K][g.ufold].data();
+  const float* spread = t.basis.spread[K][g.vfold].data();
+  float P[16][3];
+  double origin[3];
+  loadRelative(g, points, P, origin);
+  // First pass: one register per control row and coordinate, lane i at u = i / 2^K.
+  const __m512 u0 = _mm512_loadu_ps(bu), u1 = _mm512_loadu_ps(bu + w), u2 = _mm512_loadu_ps(bu + 2 * w),
+               u3 = _mm512_loadu_ps(bu + 3 * w);
+  const __m512 du0 = _mm512_loadu_ps(bu + 4 * w), du1 = _mm512_loadu_ps(bu + 5 * w),
+               du2 = _mm512_loadu_ps(bu + 6 * w), du3 = _mm512_loadu_ps(bu + 7 * w);
+  __m512 Q[3][4], dQ[3][4];
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 4; ++r) {
+      const __m512 p0 = _mm512_set1_ps(P[4 * r][c]), p1 = _mm512_set1_ps(P[4 * r + 1][c]),
+                   p2 = _mm512_set1_ps(P[4 * r + 2][c]), p3 = _mm512_set1_ps(P[4 * r + 3][c]);
+      Q[c][r] = dot4(u0, p0, u1, p1, u2, p2, u3, p3);
+      dQ[c][r] = dot4(du0, p0, du1, p1, du2, p2, du3, p3);
+    }
+  const __m512 o[3] = {_mm512_set1_ps(static_cast<float>(origin[0])), _mm512_set1_ps(static_cast<float>(origin[1])),
+                       _mm512_set1_ps(static_cast<float>(origin[2]))};
+  const std::int32_t* owned = t.gridOwned.data() + g.owned;
+  // Lane l of the block at x0 is point x0 + l, whose u index is (x0 + l) mod m.
+  __m512i column = _mm512_set_epi32(15 % m, 14 % m, 13 % m, 12 % m, 11 % m, 10 % m, 9 % m, 8 % m, 7 % m, 6 % m,
+                                    5 % m, 4 % m, 3 % m, 2 % m, 1 % m, 0);
+  const __m512i step = _mm512_set1_epi32(16 % m), mVec = _mm512_set1_epi32(m);
+  for (int x0 = 0; x0 < all; x0 += 16) {
+    const int valid = std::min(16, all - x0);
+    const __mmask16 inside = static_cast<__mmask16>((1u << valid) - 1u);
+    const float* s = spread + x0;
+    const __m512 b0 = _mm512_maskz_loadu_ps(inside, s), b1 = _mm512_maskz_loadu_ps(inside, s + all),
+                 b2 = _mm512_maskz_loadu_ps(inside, s + 2 * all), b3 = _mm512_maskz_loadu_ps(inside, s + 3 * all);
+    const __m512 d0 = _mm512_maskz_loadu_ps(inside, s + 4 * all), d1 = _mm512_maskz_loadu_ps(inside, s + 5 * all),
+                 d2 = _mm512_maskz_loadu_ps(inside, s + 6 * all), d3 = _mm512_maskz_loadu_ps(inside, s + 7 * all);
+    __m512 p[3], pu[3], pv[3];
+    for (int c = 0; c < 3; ++c) {
+      const __m512 q0 = _mm512_permutexvar_ps(column, Q[c][0]), q1 = _mm512_permutexvar_ps(column, Q[c][1]),
+                   q2 = _mm512_permutexvar_ps(column, Q[c][2]), q3 = _mm512_permutexvar_ps(column, Q[c][3]);
+      const __m512 e0 = _mm512_permutexvar_ps(column, dQ[c][0]), e1 = _mm512_permutexvar_ps(column, dQ[c][1]),
+                   e2 = _mm512_permutexvar_ps(column, dQ[c][2]), e3 = _mm512_permutexvar_ps(column, dQ[c][3]);
+      p[c] = _mm512_add_ps(dot4(b0, q0, b1, q1, b2, q2, b3, q3), o[c]);
+      pu[c] = dot4(b0, e0, b1, e1, b2, e2, b3, e3);
+      pv[c] = dot4(d0, q0, d1, q1, d2, q2, d3, q3);
+    }
+    const __m512 nx = _mm512_sub_ps(_mm512_mul_ps(pu[1], pv[2]), _mm512_mul_ps(pu[2], pv[1]));
+    const __m512 ny = _mm512_sub_ps(_mm512_mul_ps(pu[2], pv[0]), _mm512_mul_ps(pu[0], pv[2]));
+    const __m512 nz = _mm512_sub_ps(_mm512_mul_ps(pu[0], pv[1]), _mm512_mul_ps(pu[1], pv[0]));
+    const __m512 len2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, nx), _mm512_mul_ps(ny, ny)), _mm512_mul_ps(nz, nz));
+    const __m512 inv = _mm512_div_ps(_mm512_set1_ps(1.0f), _mm512_sqrt_ps(len2));
+    // Positive finite floats are the bit patterns 1..0x7f7fffff; others get a zero normal.
+    const __mmask16 keep = _mm512_cmplt_epu32_mask(_mm512_sub_epi32(_mm512_castps_si512(len2), _mm512_set1_epi32(1)),
+                                                   _mm512_set1_epi32(0x7f7fffff));
+    const Transposed pt = transpose(p[0], p[1], p[2]);
+    const Transposed nt = transpose(_mm512_maskz_mul_ps(keep, nx, inv), _mm512_maskz_mul_ps(keep, ny, inv),
+                                    _mm512_maskz_mul_ps(keep, nz, inv));
+    alignas(64) std::int32_t owner[16];
+    _mm512_store_si512(owner, _mm512_mask_loadu_epi32(_mm512_set1_epi32(-1), inside, owned + x0));
+    storeLanes(owner, pt, nt, out, std::make_integer_sequence<int, 16>{});
+    column = _mm512_add_epi32(column, step);
+    column = _mm512_mask_sub_epi32(column, _mm512_cmpge_epi32_mask(column, mVec), column, mVec);
+  }
+}
+
+}  // namespace
+
+[[SQUASHPOSE_AVX512]] bool limitGridAvx512(const Tables& t, const GridPatch& g, const double* points,
+                                           const OutView& out) {
+  switch (g.k) {
+    case 0:
+      gridLimit16<0>(t, g, points, out);
+      return true;
+    case 1:
+      gridLimit16<1>(t, g, points, out);
+      return true;
+    case 2:
+      gridLimit16<2>(t, g, points, out);
+      return true;
+    case 3:
+      gridLimit16<3>(t, g, points, out);
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace squashpose::subdiv::detail
+
+#pragma GCC diagnostic pop
