@@ -42,6 +42,10 @@
 //     x_osd              ms / osd_ms (the goal: at most 2)
 //   Threads/limit, Threads/refined   the same evaluate() on a 1-thread and a
 //     2-thread Refiner, alternating: ms_1, ms_2 (best), speedup = ms_1 / ms_2
+//   Kernels/limit, Kernels/refined   the same evaluate() with each build of
+//     the grid kernels this CPU runs, alternating: ms_baseline, ms_avx2,
+//     ms_avx512 (best), and x_<build> = ms_baseline / ms_<build>. The label of
+//     every row names the build evaluate() uses by default.
 //   Baseline/*           the baselines on their own
 #include <benchmark/benchmark.h>
 
@@ -62,6 +66,7 @@
 #include <string>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "base/parallel.h"
@@ -69,6 +74,7 @@
 #include "bench/peak_memory.h"
 #include "bench/reference_cage.h"
 #include "subdiv/refiner.h"
+#include "subdiv/refiner_tables.h"
 
 namespace {
 
@@ -280,6 +286,7 @@ void Evaluate(benchmark::State& state, bool limit) {
   state.counters["setup_ms"] = limit ? w.limitSetupMs : w.refinedSetupMs;
   state.counters["table_MB"] = static_cast<double>(r.tableBytes()) / 1e6;
   state.counters["out_vertices"] = r.outputVertexCount();
+  state.SetLabel(subdiv::detail::gridKernelName(subdiv::detail::gridKernel()));
 }
 
 void EvaluateLimit(benchmark::State& s) { Evaluate(s, true); }
@@ -309,6 +316,35 @@ void Threads(benchmark::State& state, bool limit) {
 
 void ThreadsLimit(benchmark::State& s) { Threads(s, true); }
 void ThreadsRefined(benchmark::State& s) { Threads(s, false); }
+
+// Each build of the grid kernels in turn, frame by frame, so all meet the same load.
+void Kernels(benchmark::State& state, bool limit) {
+  namespace sd = subdiv::detail;
+  Workload& w = workload();
+  const subdiv::Refiner& r = limit ? *w.limit : *w.refined;
+  const sd::GridKernel chosen = sd::gridKernel();
+  std::vector<std::pair<sd::GridKernel, double>> best;
+  for (const sd::GridKernelName& k : sd::kGridKernelNames)
+    if (sd::gridKernelRuns(k.kernel)) best.emplace_back(k.kernel, 1e300);
+  int frame = 0;
+  for (auto _ : state)
+    for (auto& [kernel, ms] : best) {
+      sd::useGridKernel(kernel);
+      const auto t0 = Clock::now();
+      r.evaluate(w.frames[frame++ % kFrames], w.pos, w.nrm);
+      benchmark::ClobberMemory();
+      ms = std::min(ms, msSince(t0));
+    }
+  sd::useGridKernel(chosen);
+  for (const auto& [kernel, ms] : best) {
+    state.counters[std::string("ms_") + sd::gridKernelName(kernel)] = ms;
+    state.counters[std::string("x_") + sd::gridKernelName(kernel)] = best.front().second / ms;
+  }
+  state.SetLabel(sd::gridKernelName(chosen));
+}
+
+void KernelsLimit(benchmark::State& s) { Kernels(s, true); }
+void KernelsRefined(benchmark::State& s) { Kernels(s, false); }
 
 void BaselineMemcpy(benchmark::State& state) {
   Workload& w = workload();
@@ -411,6 +447,8 @@ BENCHMARK(EvaluateLimit)->Name("Evaluate/limit")->Unit(benchmark::kMillisecond)-
 BENCHMARK(EvaluateRefined)->Name("Evaluate/refined")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(ThreadsLimit)->Name("Threads/limit")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(ThreadsRefined)->Name("Threads/refined")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(KernelsLimit)->Name("Kernels/limit")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(KernelsRefined)->Name("Kernels/refined")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BaselineMemcpy)->Name("Baseline/memcpy")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BaselineEvalStencils)->Name("Baseline/EvalStencils")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BaselinePrimvarRefiner)->Name("Baseline/PrimvarRefiner")->Unit(benchmark::kMillisecond)->UseRealTime();

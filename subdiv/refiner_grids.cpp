@@ -359,11 +359,17 @@ namespace {
   }
 }
 
+// 512-bit vectors are asked for by name: GCC and Clang otherwise keep to 256
+// bits for AVX-512 code, and each asks in its own words.
+#if defined(__clang__)
+#define SQUASHPOSE_AVX512_WIDE gnu::target("avx512f,avx512vl,avx512bw,avx512dq"), clang::min_vector_width(512)
+#else
+#define SQUASHPOSE_AVX512_WIDE gnu::target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")
+#endif
+
 // AVX-512 has its own limit kernel for the grids of up to 16 points a side.
-[[gnu::target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")]] void gridsAvx512(const Tables& t, Range r,
-                                                                                               const double* points,
-                                                                                               const OutView& out,
-                                                                                               float* scratch) {
+[[SQUASHPOSE_AVX512_WIDE]] void gridsAvx512(const Tables& t, Range r, const double* points, const OutView& out,
+                                            float* scratch) {
   if (!t.limit) return gridsBody(t, r, points, out, scratch);
   for (int g = r.begin; g < r.end; ++g)
     if (!limitGridAvx512(t, t.grids[g], points, out)) limitGrid(t, t.grids[g], points, out);

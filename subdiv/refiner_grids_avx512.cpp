@@ -9,8 +9,10 @@
 // same order (no fused multiply-add), so the bytes are the same.
 // GCC 12's _mm512_undefined_ps() (the pass-through of unmasked intrinsics)
 // trips -Wmaybe-uninitialized inside its own header (GCC bug 105593).
+#if !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
 
 #include <algorithm>
@@ -82,8 +84,8 @@ template <int K>
   // First pass: one register per control row and coordinate, lane i at u = i / 2^K.
   const __m512 u0 = _mm512_loadu_ps(bu), u1 = _mm512_loadu_ps(bu + w), u2 = _mm512_loadu_ps(bu + 2 * w),
                u3 = _mm512_loadu_ps(bu + 3 * w);
-  const __m512 du0 = _mm512_loadu_ps(bu + 4 * w), du1 = _mm512_loadu_ps(bu + 5 * w),
-               du2 = _mm512_loadu_ps(bu + 6 * w), du3 = _mm512_loadu_ps(bu + 7 * w);
+  const __m512 du0 = _mm512_loadu_ps(bu + 4 * w), du1 = _mm512_loadu_ps(bu + 5 * w), du2 = _mm512_loadu_ps(bu + 6 * w),
+               du3 = _mm512_loadu_ps(bu + 7 * w);
   __m512 Q[3][4], dQ[3][4];
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 4; ++r) {
@@ -96,8 +98,8 @@ template <int K>
                        _mm512_set1_ps(static_cast<float>(origin[2]))};
   const std::int32_t* owned = t.gridOwned.data() + g.owned;
   // Lane l of the block at x0 is point x0 + l, whose u index is (x0 + l) mod m.
-  __m512i column = _mm512_set_epi32(15 % m, 14 % m, 13 % m, 12 % m, 11 % m, 10 % m, 9 % m, 8 % m, 7 % m, 6 % m,
-                                    5 % m, 4 % m, 3 % m, 2 % m, 1 % m, 0);
+  __m512i column = _mm512_set_epi32(15 % m, 14 % m, 13 % m, 12 % m, 11 % m, 10 % m, 9 % m, 8 % m, 7 % m, 6 % m, 5 % m,
+                                    4 % m, 3 % m, 2 % m, 1 % m, 0);
   const __m512i step = _mm512_set1_epi32(16 % m), mVec = _mm512_set1_epi32(m);
   for (int x0 = 0; x0 < all; x0 += 16) {
     const int valid = std::min(16, all - x0);
@@ -120,7 +122,8 @@ template <int K>
     const __m512 nx = _mm512_sub_ps(_mm512_mul_ps(pu[1], pv[2]), _mm512_mul_ps(pu[2], pv[1]));
     const __m512 ny = _mm512_sub_ps(_mm512_mul_ps(pu[2], pv[0]), _mm512_mul_ps(pu[0], pv[2]));
     const __m512 nz = _mm512_sub_ps(_mm512_mul_ps(pu[0], pv[1]), _mm512_mul_ps(pu[1], pv[0]));
-    const __m512 len2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, nx), _mm512_mul_ps(ny, ny)), _mm512_mul_ps(nz, nz));
+    const __m512 len2 =
+        _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, nx), _mm512_mul_ps(ny, ny)), _mm512_mul_ps(nz, nz));
     const __m512 inv = _mm512_div_ps(_mm512_set1_ps(1.0f), _mm512_sqrt_ps(len2));
     // Positive finite floats are the bit patterns 1..0x7f7fffff; others get a zero normal.
     const __mmask16 keep = _mm512_cmplt_epu32_mask(_mm512_sub_epi32(_mm512_castps_si512(len2), _mm512_set1_epi32(1)),
@@ -160,4 +163,6 @@ template <int K>
 
 }  // namespace squashpose::subdiv::detail
 
+#if !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
