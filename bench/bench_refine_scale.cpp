@@ -12,6 +12,12 @@
 //     estimate_over_peak  estimate / measured peak (the goal: within 0.9..1.1)
 //     ns_flat, peak_flat  ns_per_vertex and peak_B_per_vertex over those of the
 //                         10k-face cage at the same level (the goal: within 1.3)
+//     memcpy_ns_per_vertex  memcpy of the same output bytes (positions +
+//                         normals, one thread), per vertex, measured right after
+//     ratio_to_memcpy     ns_per_vertex / memcpy_ns_per_vertex
+//     memcpy_flat         memcpy_ns_per_vertex over the 10k-face cage's: how
+//                         much of ns_flat the memory system alone accounts for
+//                         once the output no longer fits the cache
 //
 // The peak is measured in a process of its own (this executable run again with
 // --peak-once k level), so that nothing an earlier case allocated counts.
@@ -26,6 +32,7 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "bench/peak_memory.h"
 #include "bench/reference_cage.h"
@@ -63,8 +70,23 @@ int peakOnce(int k, int level) {
 }
 
 struct PerVertex {
-  double ns = 0, peak = 0;
+  double ns = 0, peak = 0, memcpyNs = 0;
 };
+
+/// Best time of copying the outputs' bytes once (one thread).
+double memcpyMs(const cage::Points3f& pos, const cage::Points3f& nrm) {
+  std::vector<float> dst(static_cast<std::size_t>(pos.size() + nrm.size()), 1.0f);
+  double best = 1e300;
+  for (int rep = 0; rep < 10; ++rep) {
+    const auto t0 = Clock::now();
+    std::memcpy(dst.data(), pos.data(), sizeof(float) * static_cast<std::size_t>(pos.size()));
+    std::memcpy(dst.data() + pos.size(), nrm.data(), sizeof(float) * static_cast<std::size_t>(nrm.size()));
+    benchmark::DoNotOptimize(dst.data());
+    benchmark::ClobberMemory();
+    best = std::min(best, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  return best;
+}
 
 /// The reference cage's figures per level, for the flatness ratios.
 std::map<int, PerVertex>& reference() {
@@ -88,7 +110,7 @@ void Scale(benchmark::State& state) {
     benchmark::ClobberMemory();
     best = std::min(best, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
-  const PerVertex here{1e6 * best / vertices, peak.at(0) / vertices};
+  const PerVertex here{1e6 * best / vertices, peak.at(0) / vertices, 1e6 * memcpyMs(pos, nrm) / vertices};
   if (k == kReferenceK) reference()[level] = here;
   state.counters["faces"] = c.faceCount();
   state.counters["out_vertices"] = vertices;
@@ -97,9 +119,12 @@ void Scale(benchmark::State& state) {
   state.counters["peak_B_per_vertex"] = here.peak;
   state.counters["estimate_B_per_vertex"] = peak.at(1) / vertices;
   state.counters["estimate_over_peak"] = peak.at(1) / peak.at(0);
+  state.counters["memcpy_ns_per_vertex"] = here.memcpyNs;
+  state.counters["ratio_to_memcpy"] = here.ns / here.memcpyNs;
   if (const auto ref = reference().find(level); ref != reference().end()) {
     state.counters["ns_flat"] = here.ns / ref->second.ns;
     state.counters["peak_flat"] = here.peak / ref->second.peak;
+    state.counters["memcpy_flat"] = here.memcpyNs / ref->second.memcpyNs;
   }
 }
 

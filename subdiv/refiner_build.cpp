@@ -590,6 +590,8 @@ void Refiner::Impl::splitWork() {
   for (std::size_t g = 0; g < genCost.size(); ++g) genCost[g] = tables.genOffsets[g + 1] - tables.genOffsets[g];
   tables.genSplit = splitByCost(genCost, T, 0.0);
   tables.nrmSplit = splitEven(static_cast<int>(tables.nrmOut.size()), T);
+  tables.prefetchOutput =
+      2 * 3 * sizeof(float) * static_cast<std::size_t>(outputVertices) > detail::kPrefetchAboveBytes;
   tables.basis.build();
   if (limit) {
     std::array<bool, detail::kMaxGridDepth + 1> used{};

@@ -347,15 +347,31 @@ namespace {
   }
 }
 
+// The output rows of a sample of grid g's points, prefetched for writing
+// while the grid before it is computed (Tables::prefetchOutput).
+[[gnu::always_inline]] inline void prefetchGridOutput(const Tables& t, int g, const OutView& out) {
+  const GridPatch& grid = t.grids[g];
+  const int m = (1 << grid.k) + 1;
+  const std::int32_t* owned = t.gridOwned.data() + grid.owned;
+  for (int x = 0; x < m * m; x += kPrefetchStride) {
+    const std::ptrdiff_t v = owned[x];
+    if (v < 0) continue;
+    __builtin_prefetch(out.pos + v * out.posStride, 1);
+    __builtin_prefetch(out.nrm + v * out.nrmStride, 1);
+  }
+}
+
 // One body, compiled three times: for the baseline x86-64, for AVX2 and for
 // AVX-512 (all without fused multiply-add, so that they round alike), chosen
 // at run time by gridKernel().
 [[gnu::always_inline]] inline void gridsBody(const Tables& t, Range r, const double* points, const OutView& out,
                                              float* scratch) {
-  if (t.limit) {
-    for (int g = r.begin; g < r.end; ++g) limitGrid(t, t.grids[g], points, out);
-  } else {
-    for (int g = r.begin; g < r.end; ++g) refinedGrid(t, t.grids[g], points, out, scratch);
+  for (int g = r.begin; g < r.end; ++g) {
+    if (t.prefetchOutput && g + 1 < r.end) prefetchGridOutput(t, g + 1, out);
+    if (t.limit)
+      limitGrid(t, t.grids[g], points, out);
+    else
+      refinedGrid(t, t.grids[g], points, out, scratch);
   }
 }
 
@@ -371,8 +387,10 @@ namespace {
 [[SQUASHPOSE_AVX512_WIDE]] void gridsAvx512(const Tables& t, Range r, const double* points, const OutView& out,
                                             float* scratch) {
   if (!t.limit) return gridsBody(t, r, points, out, scratch);
-  for (int g = r.begin; g < r.end; ++g)
+  for (int g = r.begin; g < r.end; ++g) {
+    if (t.prefetchOutput && g + 1 < r.end) prefetchGridOutput(t, g + 1, out);
     if (!limitGridAvx512(t, t.grids[g], points, out)) limitGrid(t, t.grids[g], points, out);
+  }
 }
 
 [[gnu::target("avx2")]] void gridsAvx2(const Tables& t, Range r, const double* points, const OutView& out,

@@ -77,6 +77,9 @@ struct GridPatch {
   }
 }
 
+constexpr std::size_t kPrefetchAboveBytes = std::size_t{32} << 20;  // positions + normals
+constexpr int kPrefetchStride = 8;  // grid points; an output row is 12 bytes, a cache line 64
+
 /// Half-open range per thread.
 struct Range {
   int begin = 0;
@@ -124,6 +127,15 @@ struct Tables {
   std::vector<int> nrmOffsets;  ///< entries + 1, in faces
   std::vector<int> nrmFaces;    ///< facesPerNormal vertex indices per face
   std::vector<int> zeroNormal;  ///< vertices in no output face
+
+  /// Whether the grid kernels prefetch, for writing, a sample of the output
+  /// rows of the grid after the one they write (every kPrefetchStride-th of
+  /// its points). Only for outputs over kPrefetchAboveBytes: those no longer
+  /// stay in the cache from one frame to the next, so each grid's scattered
+  /// rows are read from memory before they are written, and the prefetch
+  /// overlaps that with the grid before. A smaller output pays for the
+  /// prefetch instructions and gains nothing (docs/design.md §6).
+  bool prefetchOutput = false;
 
   // Work split, one range per thread (chosen once; output does not depend on it).
   std::vector<Range> gridSplit, genSplit, nrmSplit;
