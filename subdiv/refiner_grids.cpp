@@ -90,6 +90,11 @@ void Basis1D::build() {
           pl[s * row + static_cast<std::size_t>(i)] = val[static_cast<std::size_t>(4 * i + s)];
           pl[(4 + s) * row + static_cast<std::size_t>(i)] = der[static_cast<std::size_t>(4 * i + s)];
         }
+      const std::size_t extRow = static_cast<std::size_t>(paddedRefineRow(k));
+      auto& pr = planarRefine[k][f];
+      pr.assign(4 * extRow, 0.0f);
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        for (std::size_t s = 0; s < 4; ++s) pr[s * extRow + i] = ref[4 * i + s];
     }
   }
 }
@@ -383,13 +388,17 @@ namespace {
 #define SQUASHPOSE_AVX512_WIDE gnu::target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")
 #endif
 
-// AVX-512 has its own limit kernel for the grids of up to 16 points a side.
+// AVX-512 has its own kernels for the grids of up to 16 points a side.
 [[SQUASHPOSE_AVX512_WIDE]] void gridsAvx512(const Tables& t, Range r, const double* points, const OutView& out,
                                             float* scratch) {
-  if (!t.limit) return gridsBody(t, r, points, out, scratch);
   for (int g = r.begin; g < r.end; ++g) {
     if (t.prefetchOutput && g + 1 < r.end) prefetchGridOutput(t, g + 1, out);
-    if (!limitGridAvx512(t, t.grids[g], points, out)) limitGrid(t, t.grids[g], points, out);
+    const GridPatch& grid = t.grids[g];
+    if (t.limit) {
+      if (!limitGridAvx512(t, grid, points, out)) limitGrid(t, grid, points, out);
+    } else {
+      if (!refinedGridAvx512(t, grid, points, out)) refinedGrid(t, grid, points, out, scratch);
+    }
   }
 }
 

@@ -1,9 +1,11 @@
-// The limit grid kernel of refiner_grids.cpp written out for AVX-512, for
-// grids of up to 16 points a side (k <= 3: every depth-0 patch at level 3).
-// The generic kernel copies each row of the first pass once per grid row, so
-// that its second pass is a flat loop; here a row fits one register, and a
-// permute puts each point's entry in its lane instead. The output goes out
-// with 3-lane masked stores instead of six scalar ones per point.
+// The grid kernels of refiner_grids.cpp written out for AVX-512, for grids
+// of up to 16 points a side (k <= 3: every depth-0 patch at level 3). The
+// generic limit kernel copies each row of the first pass once per grid row,
+// so that its second pass is a flat loop; here a row fits one register, and a
+// permute puts each point's entry in its lane instead. The refined kernel
+// keeps a row of the extended grid per register, and normalises 16 normals
+// at a time where the generic one does each alone. The output goes out with
+// 3-lane masked stores instead of six scalar ones per point.
 //
 // The arithmetic is the generic kernel's, operation for operation and in the
 // same order (no fused multiply-add), so the bytes are the same.
@@ -47,6 +49,18 @@ struct Transposed {
   return {{_mm512_shuffle_ps(xyLo, zLo, _MM_SHUFFLE(1, 0, 1, 0)), _mm512_shuffle_ps(xyLo, zLo, _MM_SHUFFLE(3, 2, 3, 2)),
            _mm512_shuffle_ps(xyHi, zHi, _MM_SHUFFLE(1, 0, 1, 0)),
            _mm512_shuffle_ps(xyHi, zHi, _MM_SHUFFLE(3, 2, 3, 2))}};
+}
+
+/// normaliseInto's arithmetic on 16 vectors, transposed: x, y, z / |(x, y, z)|,
+/// or zero where the length is zero or not finite.
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline Transposed normalised(__m512 x, __m512 y, __m512 z) {
+  const __m512 len2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(x, x), _mm512_mul_ps(y, y)), _mm512_mul_ps(z, z));
+  const __m512 inv = _mm512_div_ps(_mm512_set1_ps(1.0f), _mm512_sqrt_ps(len2));
+  // Positive finite floats are the bit patterns 1..0x7f7fffff.
+  const __mmask16 keep = _mm512_cmplt_epu32_mask(_mm512_sub_epi32(_mm512_castps_si512(len2), _mm512_set1_epi32(1)),
+                                                 _mm512_set1_epi32(0x7f7fffff));
+  return transpose(_mm512_maskz_mul_ps(keep, x, inv), _mm512_maskz_mul_ps(keep, y, inv),
+                   _mm512_maskz_mul_ps(keep, z, inv));
 }
 
 template <int Lane>
@@ -122,15 +136,8 @@ template <int K>
     const __m512 nx = _mm512_sub_ps(_mm512_mul_ps(pu[1], pv[2]), _mm512_mul_ps(pu[2], pv[1]));
     const __m512 ny = _mm512_sub_ps(_mm512_mul_ps(pu[2], pv[0]), _mm512_mul_ps(pu[0], pv[2]));
     const __m512 nz = _mm512_sub_ps(_mm512_mul_ps(pu[0], pv[1]), _mm512_mul_ps(pu[1], pv[0]));
-    const __m512 len2 =
-        _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(nx, nx), _mm512_mul_ps(ny, ny)), _mm512_mul_ps(nz, nz));
-    const __m512 inv = _mm512_div_ps(_mm512_set1_ps(1.0f), _mm512_sqrt_ps(len2));
-    // Positive finite floats are the bit patterns 1..0x7f7fffff; others get a zero normal.
-    const __mmask16 keep = _mm512_cmplt_epu32_mask(_mm512_sub_epi32(_mm512_castps_si512(len2), _mm512_set1_epi32(1)),
-                                                   _mm512_set1_epi32(0x7f7fffff));
     const Transposed pt = transpose(p[0], p[1], p[2]);
-    const Transposed nt = transpose(_mm512_maskz_mul_ps(keep, nx, inv), _mm512_maskz_mul_ps(keep, ny, inv),
-                                    _mm512_maskz_mul_ps(keep, nz, inv));
+    const Transposed nt = normalised(nx, ny, nz);
     alignas(64) std::int32_t owner[16];
     _mm512_store_si512(owner, _mm512_mask_loadu_epi32(_mm512_set1_epi32(-1), inside, owned + x0));
     storeLanes(owner, pt, nt, out, std::make_integer_sequence<int, 16>{});
@@ -139,7 +146,92 @@ template <int K>
   }
 }
 
+/// Lanes 1..15 of a row as lanes 0..14 (lane 15 zero): the row's next points.
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline __m512 shifted(const float* row) {
+  return _mm512_maskz_loadu_ps(0x7fff, row + 1);
+}
+
+// The refined kernel: the extended grid of level-L points (2^K + 3 a side) a
+// register per row, the area vectors of its cells, and for each output row
+// its points and the normalised sums of the four cells around each, in the
+// generic kernel's order of operations.
+template <int K>
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridRefined16(const Tables& t, const GridPatch& g,
+                                                                    const double* points, const OutView& out) {
+  constexpr int m = (1 << K) + 1, e = m + 2, ce = e - 1, w = paddedRefineRow(K);
+  static_assert(w == 16);
+  const float* mu = t.basis.planarRefine[K][g.ufold].data();
+  const float* mv = t.basis.refine[K][g.vfold].data();
+  float P[16][3];
+  double origin[3];
+  loadRelative(g, points, P, origin);
+  const __m512 w0 = _mm512_loadu_ps(mu), w1 = _mm512_loadu_ps(mu + w), w2 = _mm512_loadu_ps(mu + 2 * w),
+               w3 = _mm512_loadu_ps(mu + 3 * w);
+  // E[c][j]: extended row j, coordinate c; C[c][j]: the cells between rows j and j + 1.
+  alignas(64) float E[3][e][16];
+  alignas(64) float C[3][ce][16];
+  for (int c = 0; c < 3; ++c) {
+    __m512 R[4];
+    for (int r = 0; r < 4; ++r)
+      R[r] = dot4(w0, _mm512_set1_ps(P[4 * r][c]), w1, _mm512_set1_ps(P[4 * r + 1][c]), w2,
+                  _mm512_set1_ps(P[4 * r + 2][c]), w3, _mm512_set1_ps(P[4 * r + 3][c]));
+    for (int j = 0; j < e; ++j) {
+      const float* b = mv + 4 * j;
+      _mm512_store_ps(E[c][j], dot4(_mm512_set1_ps(b[0]), R[0], _mm512_set1_ps(b[1]), R[1], _mm512_set1_ps(b[2]), R[2],
+                                    _mm512_set1_ps(b[3]), R[3]));
+    }
+  }
+  // Area vector of each level-L quad: cross of its diagonals c - a and d - b.
+  for (int j = 0; j < ce; ++j) {
+    __m512 d1[3], d2[3];
+    for (int c = 0; c < 3; ++c) {
+      d1[c] = _mm512_sub_ps(shifted(E[c][j + 1]), _mm512_load_ps(E[c][j]));
+      d2[c] = _mm512_sub_ps(_mm512_load_ps(E[c][j + 1]), shifted(E[c][j]));
+    }
+    _mm512_store_ps(C[0][j], _mm512_sub_ps(_mm512_mul_ps(d1[1], d2[2]), _mm512_mul_ps(d1[2], d2[1])));
+    _mm512_store_ps(C[1][j], _mm512_sub_ps(_mm512_mul_ps(d1[2], d2[0]), _mm512_mul_ps(d1[0], d2[2])));
+    _mm512_store_ps(C[2][j], _mm512_sub_ps(_mm512_mul_ps(d1[0], d2[1]), _mm512_mul_ps(d1[1], d2[0])));
+  }
+  const std::int32_t* owned = t.gridOwned.data() + g.owned;
+  constexpr __mmask16 inRow = static_cast<__mmask16>((1u << m) - 1u);
+  for (int j = 0; j < m; ++j) {
+    __m512 p[3], s[3];
+    for (int c = 0; c < 3; ++c) {
+      p[c] = _mm512_add_ps(shifted(E[c][j + 1]), _mm512_set1_ps(static_cast<float>(origin[c])));
+      // The four cells around point (i, j), summed ((C[j][i] + C[j][i+1]) + C[j+1][i]) + C[j+1][i+1].
+      s[c] = _mm512_add_ps(
+          _mm512_add_ps(_mm512_add_ps(_mm512_load_ps(C[c][j]), shifted(C[c][j])), _mm512_load_ps(C[c][j + 1])),
+          shifted(C[c][j + 1]));
+    }
+    const Transposed pt = transpose(p[0], p[1], p[2]);
+    const Transposed nt = normalised(s[0], s[1], s[2]);
+    alignas(64) std::int32_t owner[16];
+    _mm512_store_si512(owner, _mm512_mask_loadu_epi32(_mm512_set1_epi32(-1), inRow, owned + j * m));
+    storeLanes(owner, pt, nt, out, std::make_integer_sequence<int, 16>{});
+  }
+}
+
 }  // namespace
+
+[[SQUASHPOSE_AVX512]] bool refinedGridAvx512(const Tables& t, const GridPatch& g, const double* points,
+                                             const OutView& out) {
+  switch (g.k) {
+    case 0:
+      gridRefined16<0>(t, g, points, out);
+      return true;
+    case 1:
+      gridRefined16<1>(t, g, points, out);
+      return true;
+    case 2:
+      gridRefined16<2>(t, g, points, out);
+      return true;
+    case 3:
+      gridRefined16<3>(t, g, points, out);
+      return true;
+    default:
+      return false;
+  }
+}
 
 [[SQUASHPOSE_AVX512]] bool limitGridAvx512(const Tables& t, const GridPatch& g, const double* points,
                                            const OutView& out) {

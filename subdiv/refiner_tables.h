@@ -28,9 +28,11 @@ namespace squashpose::subdiv::detail {
 
 constexpr int kMaxGridDepth = 6;  // 2^6+1 vertices per side; matches the level limit
 
-/// Floats per row of the planar tables: 2^k + 1 rounded up to 16, so that a
+/// Floats per row of the planar tables: `count` rounded up to 16, so that a
 /// grid's first pass and its row copies are whole vectors of every width.
-constexpr int paddedRow(int k) { return ((1 << k) + 1 + 15) / 16 * 16; }
+constexpr int padded(int count) { return (count + 15) / 16 * 16; }
+constexpr int paddedRow(int k) { return padded((1 << k) + 1); }        ///< a limit grid's row
+constexpr int paddedRefineRow(int k) { return padded((1 << k) + 3); }  ///< a refined grid's extended row
 
 /// 1D tables indexed [k][fold], fold bit 0: phantom before the first control
 /// point, bit 1: phantom after the last. Each row holds 4 weights.
@@ -43,6 +45,8 @@ struct Basis1D {
   /// paddedRow(k) floats, plane s < 4 the value weight of control point s at
   /// i, plane 4 + s its derivative, zero past 2^k + 1.
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> planar;
+  /// refine transposed likewise: 4 planes of paddedRefineRow(k) floats.
+  std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> planarRefine;
   /// The limit grid's v weights spread over its (2^k+1)^2 points, so that its
   /// second pass is one loop over all of them rather than 2^k+1 short ones:
   /// 8 planes of (2^k+1)^2, plane r < 4 the value weight of control row r at
@@ -200,11 +204,13 @@ GridKernel gridKernel();
 /// Refiner of the process. Throws std::invalid_argument if the CPU cannot run it.
 void useGridKernel(GridKernel k);
 
-/// The limit kernel of one grid with k <= 3 in AVX-512 intrinsics
-/// (refiner_grids_avx512.cpp); false, writing nothing, for a larger k. Only
-/// for a CPU that runs GridKernel::Avx512.
+/// The limit and the refined kernel of one grid with k <= 3 in AVX-512
+/// intrinsics (refiner_grids_avx512.cpp); false, writing nothing, for a
+/// larger k. Only for a CPU that runs GridKernel::Avx512.
 [[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool limitGridAvx512(const Tables& t, const GridPatch& g,
                                                                            const double* points, const OutView& out);
+[[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool refinedGridAvx512(const Tables& t, const GridPatch& g,
+                                                                             const double* points, const OutView& out);
 
 /// Floats of per-thread scratch runGrids needs.
 std::size_t gridScratchFloats();
