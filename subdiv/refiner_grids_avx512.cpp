@@ -68,21 +68,34 @@ template <int Lane>
   return _mm512_extractf32x4_ps(t.r[Lane % 4], Lane / 4);
 }
 
+/// Where the output rows go, as values: the masked stores take void*, so
+/// anything read through a pointer after one of them is read again.
+struct Rows {
+  float* pos;
+  std::ptrdiff_t posStride;
+  float* nrm;
+  std::ptrdiff_t nrmStride;
+};
+
 /// Lane `Lane`'s position and normal into their output rows, if it owns one.
 template <int Lane>
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeLane(const std::int32_t* owner, const Transposed& p,
-                                                                const Transposed& n, const OutView& out) {
-  const std::ptrdiff_t v = owner[Lane];
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeLane(__m512i owners, const Transposed& p,
+                                                                const Transposed& n, Rows rows) {
+  const std::ptrdiff_t v = _mm_extract_epi32(_mm512_extracti32x4_epi32(owners, Lane / 4), Lane % 4);
   if (v < 0) return;
-  _mm_mask_storeu_ps(out.pos + v * out.posStride, 0x7, pointOf<Lane>(p));
-  _mm_mask_storeu_ps(out.nrm + v * out.nrmStride, 0x7, pointOf<Lane>(n));
+  _mm_mask_storeu_ps(rows.pos + v * rows.posStride, 0x7, pointOf<Lane>(p));
+  _mm_mask_storeu_ps(rows.nrm + v * rows.nrmStride, 0x7, pointOf<Lane>(n));
 }
 
+/// The lanes of `inside` whose owner is not -1, written out.
 template <int... Lanes>
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeLanes(const std::int32_t* owner, const Transposed& p,
-                                                                 const Transposed& n, const OutView& out,
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeLanes(const std::int32_t* owned, __mmask16 inside,
+                                                                 const Transposed& p, const Transposed& n,
+                                                                 const OutView& out,
                                                                  std::integer_sequence<int, Lanes...>) {
-  (storeLane<Lanes>(owner, p, n, out), ...);
+  const __m512i owners = _mm512_mask_loadu_epi32(_mm512_set1_epi32(-1), inside, owned);
+  const Rows rows{out.pos, out.posStride, out.nrm, out.nrmStride};
+  (storeLane<Lanes>(owners, p, n, rows), ...);
 }
 
 template <int K>
@@ -138,9 +151,7 @@ template <int K>
     const __m512 nz = _mm512_sub_ps(_mm512_mul_ps(pu[0], pv[1]), _mm512_mul_ps(pu[1], pv[0]));
     const Transposed pt = transpose(p[0], p[1], p[2]);
     const Transposed nt = normalised(nx, ny, nz);
-    alignas(64) std::int32_t owner[16];
-    _mm512_store_si512(owner, _mm512_mask_loadu_epi32(_mm512_set1_epi32(-1), inside, owned + x0));
-    storeLanes(owner, pt, nt, out, std::make_integer_sequence<int, 16>{});
+    storeLanes(owned + x0, inside, pt, nt, out, std::make_integer_sequence<int, 16>{});
     column = _mm512_add_epi32(column, step);
     column = _mm512_mask_sub_epi32(column, _mm512_cmpge_epi32_mask(column, mVec), column, mVec);
   }
@@ -205,9 +216,7 @@ template <int K>
     }
     const Transposed pt = transpose(p[0], p[1], p[2]);
     const Transposed nt = normalised(s[0], s[1], s[2]);
-    alignas(64) std::int32_t owner[16];
-    _mm512_store_si512(owner, _mm512_mask_loadu_epi32(_mm512_set1_epi32(-1), inRow, owned + j * m));
-    storeLanes(owner, pt, nt, out, std::make_integer_sequence<int, 16>{});
+    storeLanes(owned + j * m, inRow, pt, nt, out, std::make_integer_sequence<int, 16>{});
   }
 }
 
