@@ -155,6 +155,8 @@ std::size_t Tables::bytes() const {
     for (const auto& v : byK) b += vb(v);
   for (const auto& byK : basis.planar)
     for (const auto& v : byK) b += vb(v);
+  for (const auto& byK : basis.planarRefine)
+    for (const auto& v : byK) b += vb(v);
   for (const auto& byK : basis.spread)
     for (const auto& v : byK) b += vb(v);
   for (const auto& byK : basis.refine)
