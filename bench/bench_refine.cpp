@@ -15,6 +15,11 @@
 //                        (Refiner::frameBytes()) and write the output once, on
 //                        the Refiner's threads, with no arithmetic
 //     ratio_to_floor     ms / floor_ms
+//     scatter_floor_ms   the same floor with the output written row by row in
+//                        the order the grids write it (by cage face, then along
+//                        the face: Refiner::outputVertexSamples() sorted), into
+//                        OpenSubdiv's vertex order, which the output keeps
+//     ratio_to_scatter_floor  ms / scatter_floor_ms
 //     frame_MB           Refiner::frameBytes(): what evaluate() reads per frame
 //                        besides the cage (table_MB also holds the output faces
 //                        and the limit patches, which evaluate() does not read)
@@ -136,6 +141,20 @@ struct FloatVertex {
   }
 };
 
+/// The output rows by cage face, then row by row along the face, as the grid
+/// kernels reach them.
+std::vector<int> orderOfTheGrids(const subdiv::Refiner& r) {
+  const std::vector<subdiv::SurfaceSample> samples = r.outputVertexSamples();
+  std::vector<int> order(samples.size());
+  for (std::size_t v = 0; v < order.size(); ++v) order[v] = static_cast<int>(v);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const subdiv::SurfaceSample &x = samples[static_cast<std::size_t>(a)], &y = samples[static_cast<std::size_t>(b)];
+    if (x.face != y.face) return static_cast<unsigned>(x.face) < static_cast<unsigned>(y.face);  // -1 last
+    return x.v != y.v ? x.v < y.v : x.u < y.u;
+  });
+  return order;
+}
+
 // Everything built once for the whole run.
 struct Workload {
   cage::Cage cage = bench::makeQuadSphere(kSphereK);
@@ -144,6 +163,7 @@ struct Workload {
   std::unique_ptr<subdiv::Refiner> limit, refined;
   std::unique_ptr<subdiv::Refiner> limitOneThread, refinedOneThread;
   std::vector<std::uint64_t> frameTables;  ///< as many bytes as the larger Refiner's frameBytes()
+  std::vector<int> gridOrder;              ///< output rows in the order the grid kernels write them
   ThreadPool floorPool{subdiv::RefinerOptions{}.threads};
   double limitSetupMs = 0, refinedSetupMs = 0;
   cage::Points3f pos, nrm;
@@ -172,6 +192,7 @@ struct Workload {
     refinedOneThread =
         std::make_unique<subdiv::Refiner>(cage, subdiv::RefinerOptions{.level = kLevel, .limit = false, .threads = 1});
     frameTables.assign(std::max(limit->frameBytes(), refined->frameBytes()) / sizeof(std::uint64_t), 1);
+    gridOrder = orderOfTheGrids(*limit);
     pos.resize(limit->outputVertexCount(), 3);
     nrm.resize(limit->outputVertexCount(), 3);
     pos.setZero();
@@ -209,6 +230,28 @@ struct Workload {
     };
     floorPool.run(share);
     benchmark::DoNotOptimize(copyDst.data());
+    benchmark::ClobberMemory();
+  }
+  // The floor above with the output's rows written one by one, in the order
+  // the grids write them.
+  void tablesAndScatteredOutput(std::size_t tableWords) {
+    auto share = [&](int t) {
+      const int n = floorPool.size();
+      const std::size_t w0 = tableWords * t / n, w1 = tableWords * (t + 1) / n;
+      std::uint64_t sum = 0;
+      for (std::size_t i = w0; i < w1; ++i) sum += frameTables[i];
+      const float value = static_cast<float>(sum & 1);
+      const std::size_t r0 = gridOrder.size() * t / n, r1 = gridOrder.size() * (t + 1) / n;
+      for (std::size_t i = r0; i < r1; ++i) {
+        float* p = pos.data() + 3 * static_cast<std::ptrdiff_t>(gridOrder[i]);
+        float* q = nrm.data() + 3 * static_cast<std::ptrdiff_t>(gridOrder[i]);
+        p[0] = p[1] = p[2] = value;
+        q[0] = q[1] = q[2] = value;
+      }
+    };
+    floorPool.run(share);
+    benchmark::DoNotOptimize(pos.data());
+    benchmark::DoNotOptimize(nrm.data());
     benchmark::ClobberMemory();
   }
   void evalStencils(int frame) {
@@ -265,6 +308,7 @@ void Evaluate(benchmark::State& state, bool limit) {
   const double memcpyMs = bestMs([&] { w.memcpyOutput(); }, 30);
   const std::size_t tableWords = r.frameBytes() / sizeof(std::uint64_t);
   const double floorMs = bestMs([&] { w.tablesAndOutput(tableWords); }, 30);
+  const double scatterFloorMs = bestMs([&] { w.tablesAndScatteredOutput(tableWords); }, 30);
   int f = 0;
   const double stencilMs = bestMs([&] { w.evalStencils(f++); }, 8);
   const double primvarMs = bestMs([&] { w.primvar(f++); }, 8);
@@ -274,6 +318,8 @@ void Evaluate(benchmark::State& state, bool limit) {
   state.counters["ratio_to_memcpy"] = best / memcpyMs;
   state.counters["floor_ms"] = floorMs;
   state.counters["ratio_to_floor"] = best / floorMs;
+  state.counters["scatter_floor_ms"] = scatterFloorMs;
+  state.counters["ratio_to_scatter_floor"] = best / scatterFloorMs;
   state.counters["frame_MB"] = static_cast<double>(r.frameBytes()) / 1e6;
   if (limit && blenderMs()) {
     state.counters["blender_ms"] = *blenderMs();
