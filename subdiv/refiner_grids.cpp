@@ -8,6 +8,9 @@
 #include <cstdint>
 #include <cmath>
 #include <cstring>
+#include <utility>
+
+#include <immintrin.h>
 
 #include "subdiv/refiner_tables.h"
 
@@ -126,10 +129,71 @@ inline float masked(float v, std::uint32_t keep) {
 
 constexpr int kBlock = 128;  // limit grid points per block of whole rows
 
+// The limit kernel's scatter for AVX2: 8 points' (x, y, z) transposed in
+// registers and each row written with an 8-byte and a 4-byte store, where the
+// scalar loop reads and writes each coordinate alone (a third of the AVX2
+// build's time went there). Data movement only, so the bytes are the same.
+struct Transposed8 {
+  __m256 r[4];  ///< register k, 128-bit lane h: point 4h + k as (x, y, z, z)
+};
+
+[[gnu::target("avx2"), gnu::always_inline]] inline Transposed8 transpose8(__m256 x, __m256 y, __m256 z) {
+  const __m256 xyLo = _mm256_unpacklo_ps(x, y), xyHi = _mm256_unpackhi_ps(x, y);
+  const __m256 zLo = _mm256_unpacklo_ps(z, z), zHi = _mm256_unpackhi_ps(z, z);
+  return {{_mm256_shuffle_ps(xyLo, zLo, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(xyLo, zLo, _MM_SHUFFLE(3, 2, 3, 2)),
+           _mm256_shuffle_ps(xyHi, zHi, _MM_SHUFFLE(1, 0, 1, 0)),
+           _mm256_shuffle_ps(xyHi, zHi, _MM_SHUFFLE(3, 2, 3, 2))}};
+}
+
+template <int Lane>
+[[gnu::target("avx2"), gnu::always_inline]] inline void storeRow(float* dst, const Transposed8& t) {
+  const __m128 v = Lane < 4 ? _mm256_castps256_ps128(t.r[Lane % 4]) : _mm256_extractf128_ps(t.r[Lane % 4], 1);
+  _mm_storel_pi(reinterpret_cast<__m64*>(dst), v);
+  _mm_store_ss(dst + 2, _mm_movehl_ps(v, v));
+}
+
+struct Rows {
+  float* pos;
+  std::ptrdiff_t posStride;
+  float* nrm;
+  std::ptrdiff_t nrmStride;
+};
+
+template <int Lane>
+[[gnu::target("avx2"), gnu::always_inline]] inline void storeLane8(const std::int32_t* own, int valid,
+                                                                   const Transposed8& p, const Transposed8& n,
+                                                                   Rows rows) {
+  if (Lane >= valid) return;
+  const std::ptrdiff_t v = own[Lane];
+  if (v < 0) return;
+  storeRow<Lane>(rows.pos + v * rows.posStride, p);
+  storeRow<Lane>(rows.nrm + v * rows.nrmStride, n);
+}
+
+template <int... Lanes>
+[[gnu::target("avx2"), gnu::always_inline]] inline void scatterLanes(int count, const float (*p)[kBlock],
+                                                                     const float (*n)[kBlock], const std::int32_t* own,
+                                                                     Rows rows, std::integer_sequence<int, Lanes...>) {
+  for (int x0 = 0; x0 < count; x0 += 8) {
+    const Transposed8 pt =
+        transpose8(_mm256_loadu_ps(p[0] + x0), _mm256_loadu_ps(p[1] + x0), _mm256_loadu_ps(p[2] + x0));
+    const Transposed8 nt =
+        transpose8(_mm256_loadu_ps(n[0] + x0), _mm256_loadu_ps(n[1] + x0), _mm256_loadu_ps(n[2] + x0));
+    (storeLane8<Lanes>(own + x0, count - x0, pt, nt, rows), ...);
+  }
+}
+
+// A call, not inlined: the kernel that calls it is compiled for every build,
+// and only the AVX2 and AVX-512 ones reach it.
+[[gnu::target("avx2"), gnu::noinline]] void scatterAvx2(int count, const float (*p)[kBlock], const float (*n)[kBlock],
+                                                        const std::int32_t* own, Rows rows) {
+  scatterLanes(count, p, n, own, rows, std::make_integer_sequence<int, 8>{});
+}
+
 // The grid's points one block of whole rows at a time, as flat loops over the
 // block's points (they vectorise; loops over one row of 2^k+1 points barely do).
 // K is the grid's k, a constant so that the loops' lengths are.
-template <int K>
+template <int K, bool Avx2>
 [[gnu::always_inline]] inline void gridLimit(const Tables& t, const GridPatch& g, const double* points,
                                              const OutView& out) {
   constexpr int n = 1 << K, m = n + 1, all = m * m, w = paddedRow(K);
@@ -199,6 +263,10 @@ template <int K>
       nrm[2][x] = masked(nz * inv, keep);
     }
     const std::int32_t* own = owned + first;
+    if constexpr (Avx2) {
+      scatterAvx2(count, p, nrm, own, Rows{pos, posStride, nrmOut, nrmStride});
+      continue;
+    }
     for (int x = 0; x < count; ++x) {
       const std::ptrdiff_t v = own[x];
       if (v < 0) continue;
@@ -297,30 +365,31 @@ namespace {
 
 // A grid's kernel with its k as a constant (no lambdas here: they would be
 // compiled for the baseline whatever calls them).
+template <bool Avx2>
 [[gnu::always_inline]] inline void limitGrid(const Tables& t, const GridPatch& g, const double* points,
                                              const OutView& out) {
   static_assert(kMaxGridDepth == 6);
   switch (g.k) {
     case 0:
-      gridLimit<0>(t, g, points, out);
+      gridLimit<0, Avx2>(t, g, points, out);
       break;
     case 1:
-      gridLimit<1>(t, g, points, out);
+      gridLimit<1, Avx2>(t, g, points, out);
       break;
     case 2:
-      gridLimit<2>(t, g, points, out);
+      gridLimit<2, Avx2>(t, g, points, out);
       break;
     case 3:
-      gridLimit<3>(t, g, points, out);
+      gridLimit<3, Avx2>(t, g, points, out);
       break;
     case 4:
-      gridLimit<4>(t, g, points, out);
+      gridLimit<4, Avx2>(t, g, points, out);
       break;
     case 5:
-      gridLimit<5>(t, g, points, out);
+      gridLimit<5, Avx2>(t, g, points, out);
       break;
     default:
-      gridLimit<6>(t, g, points, out);
+      gridLimit<6, Avx2>(t, g, points, out);
       break;
   }
 }
@@ -369,12 +438,13 @@ namespace {
 // One body, compiled three times: for the baseline x86-64, for AVX2 and for
 // AVX-512 (all without fused multiply-add, so that they round alike), chosen
 // at run time by gridKernel().
+template <bool Avx2>
 [[gnu::always_inline]] inline void gridsBody(const Tables& t, Range r, const double* points, const OutView& out,
                                              float* scratch) {
   for (int g = r.begin; g < r.end; ++g) {
     if (t.prefetchOutput && g + 1 < r.end) prefetchGridOutput(t, g + 1, out);
     if (t.limit)
-      limitGrid(t, t.grids[g], points, out);
+      limitGrid<Avx2>(t, t.grids[g], points, out);
     else
       refinedGrid(t, t.grids[g], points, out, scratch);
   }
@@ -395,7 +465,7 @@ namespace {
     if (t.prefetchOutput && g + 1 < r.end) prefetchGridOutput(t, g + 1, out);
     const GridPatch& grid = t.grids[g];
     if (t.limit) {
-      if (!limitGridAvx512(t, grid, points, out)) limitGrid(t, grid, points, out);
+      if (!limitGridAvx512(t, grid, points, out)) limitGrid<true>(t, grid, points, out);
     } else {
       if (!refinedGridAvx512(t, grid, points, out)) refinedGrid(t, grid, points, out, scratch);
     }
@@ -404,11 +474,11 @@ namespace {
 
 [[gnu::target("avx2")]] void gridsAvx2(const Tables& t, Range r, const double* points, const OutView& out,
                                        float* scratch) {
-  gridsBody(t, r, points, out, scratch);
+  gridsBody<true>(t, r, points, out, scratch);
 }
 
 void gridsBaseline(const Tables& t, Range r, const double* points, const OutView& out, float* scratch) {
-  gridsBody(t, r, points, out, scratch);
+  gridsBody<false>(t, r, points, out, scratch);
 }
 
 }  // namespace
