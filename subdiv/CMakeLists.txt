@@ -5,6 +5,7 @@
 squashpose_add_library(subdiv
   SOURCES
     refiner.cpp
+    refiner_basis.cpp
     refiner_build.cpp
     refiner_corners.cpp
     refiner_grids.cpp
