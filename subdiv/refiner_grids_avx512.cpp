@@ -9,6 +9,7 @@
 //
 // The arithmetic is the generic kernel's, operation for operation and in the
 // same order (no fused multiply-add), so the bytes are the same.
+
 // GCC 12's _mm512_undefined_ps() (the pass-through of unmasked intrinsics)
 // trips -Wmaybe-uninitialized inside its own header (GCC bug 105593).
 #if !defined(__clang__)
