@@ -1,11 +1,12 @@
-// The grid kernels of refiner_grids.cpp written out for AVX-512, for grids
-// of up to 16 points a side (k <= 3: every depth-0 patch at level 3). The
-// generic limit kernel copies each row of the first pass once per grid row,
-// so that its second pass is a flat loop; here a row fits one register, and a
-// permute puts each point's entry in its lane instead. The refined kernel
-// keeps a row of the extended grid per register, and normalises 16 normals
-// at a time where the generic one does each alone. The output goes out with
-// 3-lane masked stores instead of six scalar ones per point.
+// The grid kernels of refiner_grids.cpp written out for AVX-512: the limit
+// kernel for grids of up to 17 points a side (k <= 4: every depth-0 patch at
+// levels 3 and 4), the refined one for up to 9 (k <= 3). The generic limit
+// kernel copies each row of the first pass once per grid row, so that its
+// second pass is a flat loop; here a row fits one register (two for k = 4),
+// and a permute puts each point's entry in its lane instead. The refined
+// kernel keeps a row of the extended grid per register, and normalises 16
+// normals at a time where the generic one does each alone. The output goes
+// out with 3-lane masked stores instead of six scalar ones per point.
 //
 // The arithmetic is the generic kernel's, operation for operation and in the
 // same order (no fused multiply-add), so the bytes are the same.
@@ -99,28 +100,53 @@ template <int... Lanes>
   (storeLane<Lanes>(owners, p, n, rows), ...);
 }
 
+/// A first-pass row of a limit grid in registers: one for up to 16 points
+/// (k <= 3), two for up to 32 (k = 4).
+template <int Halves>
+struct Row {
+  __m512 half[Halves];
+};
+
+// ((w0 a0 + w1 a1) + w2 a2) + w3 a3 on each half, the planar table's rows
+// `w` floats apart.
+template <int Halves, int W>
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline Row<Halves> firstPass(const float* table, const float p[4]) {
+  Row<Halves> row;
+  for (int h = 0; h < Halves; ++h) {
+    const float* t = table + 16 * h;
+    row.half[h] =
+        dot4(_mm512_loadu_ps(t), _mm512_set1_ps(p[0]), _mm512_loadu_ps(t + W), _mm512_set1_ps(p[1]),
+             _mm512_loadu_ps(t + 2 * W), _mm512_set1_ps(p[2]), _mm512_loadu_ps(t + 3 * W), _mm512_set1_ps(p[3]));
+  }
+  return row;
+}
+
+/// Each lane's entry of `row`, lane l taking entry column[l].
+template <int Halves>
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline __m512 gather(__m512i column, const Row<Halves>& row) {
+  if constexpr (Halves == 1)
+    return _mm512_permutexvar_ps(column, row.half[0]);
+  else
+    return _mm512_permutex2var_ps(row.half[0], column, row.half[1]);
+}
+
 template <int K>
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridLimit16(const Tables& t, const GridPatch& g,
-                                                                  const double* points, const OutView& out) {
-  constexpr int m = (1 << K) + 1, all = m * m, w = paddedRow(K);
-  static_assert(w == 16);
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridLimitWide(const Tables& t, const GridPatch& g,
+                                                                    const double* points, const OutView& out) {
+  constexpr int m = (1 << K) + 1, all = m * m, w = paddedRow(K), halves = w / 16;
+  static_assert(halves == 1 || halves == 2);
   const float* bu = t.basis.planar[K][g.ufold].data();
   const float* spread = t.basis.spread[K][g.vfold].data();
   float P[16][3];
   double origin[3];
   loadRelative(g, points, P, origin);
-  // First pass: one register per control row and coordinate, lane i at u = i / 2^K.
-  const __m512 u0 = _mm512_loadu_ps(bu), u1 = _mm512_loadu_ps(bu + w), u2 = _mm512_loadu_ps(bu + 2 * w),
-               u3 = _mm512_loadu_ps(bu + 3 * w);
-  const __m512 du0 = _mm512_loadu_ps(bu + 4 * w), du1 = _mm512_loadu_ps(bu + 5 * w), du2 = _mm512_loadu_ps(bu + 6 * w),
-               du3 = _mm512_loadu_ps(bu + 7 * w);
-  __m512 Q[3][4], dQ[3][4];
+  // First pass: a row per control row and coordinate, lane i at u = i / 2^K.
+  Row<halves> Q[3][4], dQ[3][4];
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 4; ++r) {
-      const __m512 p0 = _mm512_set1_ps(P[4 * r][c]), p1 = _mm512_set1_ps(P[4 * r + 1][c]),
-                   p2 = _mm512_set1_ps(P[4 * r + 2][c]), p3 = _mm512_set1_ps(P[4 * r + 3][c]);
-      Q[c][r] = dot4(u0, p0, u1, p1, u2, p2, u3, p3);
-      dQ[c][r] = dot4(du0, p0, du1, p1, du2, p2, du3, p3);
+      const float p[4] = {P[4 * r][c], P[4 * r + 1][c], P[4 * r + 2][c], P[4 * r + 3][c]};
+      Q[c][r] = firstPass<halves, w>(bu, p);
+      dQ[c][r] = firstPass<halves, w>(bu + 4 * w, p);
     }
   const __m512 o[3] = {_mm512_set1_ps(static_cast<float>(origin[0])), _mm512_set1_ps(static_cast<float>(origin[1])),
                        _mm512_set1_ps(static_cast<float>(origin[2]))};
@@ -139,10 +165,10 @@ template <int K>
                  d2 = _mm512_maskz_loadu_ps(inside, s + 6 * all), d3 = _mm512_maskz_loadu_ps(inside, s + 7 * all);
     __m512 p[3], pu[3], pv[3];
     for (int c = 0; c < 3; ++c) {
-      const __m512 q0 = _mm512_permutexvar_ps(column, Q[c][0]), q1 = _mm512_permutexvar_ps(column, Q[c][1]),
-                   q2 = _mm512_permutexvar_ps(column, Q[c][2]), q3 = _mm512_permutexvar_ps(column, Q[c][3]);
-      const __m512 e0 = _mm512_permutexvar_ps(column, dQ[c][0]), e1 = _mm512_permutexvar_ps(column, dQ[c][1]),
-                   e2 = _mm512_permutexvar_ps(column, dQ[c][2]), e3 = _mm512_permutexvar_ps(column, dQ[c][3]);
+      const __m512 q0 = gather(column, Q[c][0]), q1 = gather(column, Q[c][1]), q2 = gather(column, Q[c][2]),
+                   q3 = gather(column, Q[c][3]);
+      const __m512 e0 = gather(column, dQ[c][0]), e1 = gather(column, dQ[c][1]), e2 = gather(column, dQ[c][2]),
+                   e3 = gather(column, dQ[c][3]);
       p[c] = _mm512_add_ps(dot4(b0, q0, b1, q1, b2, q2, b3, q3), o[c]);
       pu[c] = dot4(b0, e0, b1, e1, b2, e2, b3, e3);
       pv[c] = dot4(d0, q0, d1, q1, d2, q2, d3, q3);
@@ -247,16 +273,19 @@ template <int K>
                                            const OutView& out) {
   switch (g.k) {
     case 0:
-      gridLimit16<0>(t, g, points, out);
+      gridLimitWide<0>(t, g, points, out);
       return true;
     case 1:
-      gridLimit16<1>(t, g, points, out);
+      gridLimitWide<1>(t, g, points, out);
       return true;
     case 2:
-      gridLimit16<2>(t, g, points, out);
+      gridLimitWide<2>(t, g, points, out);
       return true;
     case 3:
-      gridLimit16<3>(t, g, points, out);
+      gridLimitWide<3>(t, g, points, out);
+      return true;
+    case 4:
+      gridLimitWide<4>(t, g, points, out);
       return true;
     default:
       return false;
