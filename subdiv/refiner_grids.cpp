@@ -58,17 +58,10 @@ template <int Lane>
   _mm_store_ss(dst + 2, _mm_movehl_ps(v, v));
 }
 
-struct Rows {
-  float* pos;
-  std::ptrdiff_t posStride;
-  float* nrm;
-  std::ptrdiff_t nrmStride;
-};
-
 template <int Lane>
 [[gnu::target("avx2"), gnu::always_inline]] inline void storeLane8(const std::int32_t* own, int valid,
                                                                    const Transposed8& p, const Transposed8& n,
-                                                                   Rows rows) {
+                                                                   OutView rows) {
   if (Lane >= valid) return;
   const std::ptrdiff_t v = own[Lane];
   if (v < 0) return;
@@ -79,7 +72,8 @@ template <int Lane>
 template <int... Lanes>
 [[gnu::target("avx2"), gnu::always_inline]] inline void scatterLanes(int count, const float (*p)[kBlock],
                                                                      const float (*n)[kBlock], const std::int32_t* own,
-                                                                     Rows rows, std::integer_sequence<int, Lanes...>) {
+                                                                     OutView rows,
+                                                                     std::integer_sequence<int, Lanes...>) {
   for (int x0 = 0; x0 < count; x0 += 8) {
     const Transposed8 pt =
         transpose8(_mm256_loadu_ps(p[0] + x0), _mm256_loadu_ps(p[1] + x0), _mm256_loadu_ps(p[2] + x0));
@@ -92,7 +86,7 @@ template <int... Lanes>
 // A call, not inlined: the kernel that calls it is compiled for every build,
 // and only the AVX2 and AVX-512 ones reach it.
 [[gnu::target("avx2"), gnu::noinline]] void scatterAvx2(int count, const float (*p)[kBlock], const float (*n)[kBlock],
-                                                        const std::int32_t* own, Rows rows) {
+                                                        const std::int32_t* own, OutView rows) {
   scatterLanes(count, p, n, own, rows, std::make_integer_sequence<int, 8>{});
 }
 
@@ -170,7 +164,7 @@ template <int K, bool Avx2>
     }
     const std::int32_t* own = owned + first;
     if constexpr (Avx2) {
-      scatterAvx2(count, p, nrm, own, Rows{pos, posStride, nrmOut, nrmStride});
+      scatterAvx2(count, p, nrm, own, out);
       continue;
     }
     for (int x = 0; x < count; ++x) {

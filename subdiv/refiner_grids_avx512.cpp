@@ -70,19 +70,12 @@ template <int Lane>
   return _mm512_extractf32x4_ps(t.r[Lane % 4], Lane / 4);
 }
 
-/// Where the output rows go, as values: the masked stores take void*, so
-/// anything read through a pointer after one of them is read again.
-struct Rows {
-  float* pos;
-  std::ptrdiff_t posStride;
-  float* nrm;
-  std::ptrdiff_t nrmStride;
-};
-
 /// Lane `Lane`'s position and normal into their output rows, if it owns one.
+/// The rows come by value: the masked stores take void*, so anything read
+/// through a pointer after one of them would be read again.
 template <int Lane>
 [[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeLane(__m512i owners, const Transposed& p,
-                                                                const Transposed& n, Rows rows) {
+                                                                const Transposed& n, OutView rows) {
   const std::ptrdiff_t v = _mm_extract_epi32(_mm512_extracti32x4_epi32(owners, Lane / 4), Lane % 4);
   if (v < 0) return;
   _mm_mask_storeu_ps(rows.pos + v * rows.posStride, 0x7, pointOf<Lane>(p));
@@ -96,7 +89,7 @@ template <int... Lanes>
                                                                  const OutView& out,
                                                                  std::integer_sequence<int, Lanes...>) {
   const __m512i owners = _mm512_mask_loadu_epi32(_mm512_set1_epi32(-1), inside, owned);
-  const Rows rows{out.pos, out.posStride, out.nrm, out.nrmStride};
+  const OutView rows = out;
   (storeLane<Lanes>(owners, p, n, rows), ...);
 }
 
