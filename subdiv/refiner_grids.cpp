@@ -358,7 +358,7 @@ template <bool Avx2>
 #define SQUASHPOSE_AVX512_WIDE gnu::target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")
 #endif
 
-// AVX-512 has its own kernels for the smaller grids (limit k <= 4, refined k <= 3).
+// AVX-512 has its own kernels for the grids with k <= 4.
 [[SQUASHPOSE_AVX512_WIDE]] void gridsAvx512(const Tables& t, Range r, const double* points, const OutView& out,
                                             float* scratch) {
   for (int g = r.begin; g < r.end; ++g) {

@@ -1,12 +1,12 @@
-// The grid kernels of refiner_grids.cpp written out for AVX-512: the limit
-// kernel for grids of up to 17 points a side (k <= 4: every depth-0 patch at
-// levels 3 and 4), the refined one for up to 9 (k <= 3). The generic limit
-// kernel copies each row of the first pass once per grid row, so that its
-// second pass is a flat loop; here a row fits one register (two for k = 4),
-// and a permute puts each point's entry in its lane instead. The refined
-// kernel keeps a row of the extended grid per register, and normalises 16
-// normals at a time where the generic one does each alone. The output goes
-// out with 3-lane masked stores instead of six scalar ones per point.
+// The grid kernels of refiner_grids.cpp written out for AVX-512, for grids
+// of up to 17 points a side (k <= 4: every depth-0 patch at levels 3 and 4).
+// The generic limit kernel copies each row of the first pass once per grid
+// row, so that its second pass is a flat loop; here a row fits one register
+// (two for k = 4), and a permute puts each point's entry in its lane instead.
+// The refined kernel keeps each row of the extended grid in a register or
+// two, and normalises 16 normals at a time where the generic one does each
+// alone. The output goes out with 3-lane masked stores instead of six scalar
+// ones per point.
 //
 // The arithmetic is the generic kernel's, operation for operation and in the
 // same order (no fused multiply-add), so the bytes are the same.
@@ -177,67 +177,76 @@ template <int K>
   }
 }
 
-/// Lanes 1..15 of a row as lanes 0..14 (lane 15 zero): the row's next points.
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline __m512 shifted(const float* row) {
-  return _mm512_maskz_loadu_ps(0x7fff, row + 1);
+/// Half h of a row of 16 H floats, moved by one point: lane l is the row's
+/// point 16 h + l + 1 (zero past the row's end).
+template <int H>
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline __m512 shifted(const float* row, int h) {
+  const float* from = row + 16 * h + 1;
+  return h + 1 < H ? _mm512_loadu_ps(from) : _mm512_maskz_loadu_ps(0x7fff, from);
 }
 
 // The refined kernel: the extended grid of level-L points (2^K + 3 a side) a
-// register per row, the area vectors of its cells, and for each output row
-// its points and the normalised sums of the four cells around each, in the
-// generic kernel's order of operations.
+// register per row (two for k = 4), the area vectors of its cells, and for
+// each output row its points and the normalised sums of the four cells around
+// each, in the generic kernel's order of operations.
 template <int K>
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridRefined16(const Tables& t, const GridPatch& g,
-                                                                    const double* points, const OutView& out) {
-  constexpr int m = (1 << K) + 1, e = m + 2, ce = e - 1, w = paddedRefineRow(K);
-  static_assert(w == 16);
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridRefinedWide(const Tables& t, const GridPatch& g,
+                                                                      const double* points, const OutView& out) {
+  constexpr int m = (1 << K) + 1, e = m + 2, ce = e - 1, w = paddedRefineRow(K), H = w / 16;
+  static_assert(H == 1 || H == 2);
   const float* mu = t.basis.planarRefine[K][g.ufold].data();
   const float* mv = t.basis.refine[K][g.vfold].data();
   float P[16][3];
   double origin[3];
   loadRelative(g, points, P, origin);
-  const __m512 w0 = _mm512_loadu_ps(mu), w1 = _mm512_loadu_ps(mu + w), w2 = _mm512_loadu_ps(mu + 2 * w),
-               w3 = _mm512_loadu_ps(mu + 3 * w);
   // E[c][j]: extended row j, coordinate c; C[c][j]: the cells between rows j and j + 1.
-  alignas(64) float E[3][e][16];
-  alignas(64) float C[3][ce][16];
+  alignas(64) float E[3][e][w];
+  alignas(64) float C[3][ce][w];
   for (int c = 0; c < 3; ++c) {
-    __m512 R[4];
+    __m512 R[4][H];
     for (int r = 0; r < 4; ++r)
-      R[r] = dot4(w0, _mm512_set1_ps(P[4 * r][c]), w1, _mm512_set1_ps(P[4 * r + 1][c]), w2,
-                  _mm512_set1_ps(P[4 * r + 2][c]), w3, _mm512_set1_ps(P[4 * r + 3][c]));
+      for (int h = 0; h < H; ++h) {
+        const float* u = mu + 16 * h;
+        R[r][h] = dot4(_mm512_loadu_ps(u), _mm512_set1_ps(P[4 * r][c]), _mm512_loadu_ps(u + w),
+                       _mm512_set1_ps(P[4 * r + 1][c]), _mm512_loadu_ps(u + 2 * w), _mm512_set1_ps(P[4 * r + 2][c]),
+                       _mm512_loadu_ps(u + 3 * w), _mm512_set1_ps(P[4 * r + 3][c]));
+      }
     for (int j = 0; j < e; ++j) {
       const float* b = mv + 4 * j;
-      _mm512_store_ps(E[c][j], dot4(_mm512_set1_ps(b[0]), R[0], _mm512_set1_ps(b[1]), R[1], _mm512_set1_ps(b[2]), R[2],
-                                    _mm512_set1_ps(b[3]), R[3]));
+      for (int h = 0; h < H; ++h)
+        _mm512_store_ps(E[c][j] + 16 * h, dot4(_mm512_set1_ps(b[0]), R[0][h], _mm512_set1_ps(b[1]), R[1][h],
+                                               _mm512_set1_ps(b[2]), R[2][h], _mm512_set1_ps(b[3]), R[3][h]));
     }
   }
   // Area vector of each level-L quad: cross of its diagonals c - a and d - b.
-  for (int j = 0; j < ce; ++j) {
-    __m512 d1[3], d2[3];
-    for (int c = 0; c < 3; ++c) {
-      d1[c] = _mm512_sub_ps(shifted(E[c][j + 1]), _mm512_load_ps(E[c][j]));
-      d2[c] = _mm512_sub_ps(_mm512_load_ps(E[c][j + 1]), shifted(E[c][j]));
+  for (int j = 0; j < ce; ++j)
+    for (int h = 0; h < H; ++h) {
+      __m512 d1[3], d2[3];
+      for (int c = 0; c < 3; ++c) {
+        d1[c] = _mm512_sub_ps(shifted<H>(E[c][j + 1], h), _mm512_load_ps(E[c][j] + 16 * h));
+        d2[c] = _mm512_sub_ps(_mm512_load_ps(E[c][j + 1] + 16 * h), shifted<H>(E[c][j], h));
+      }
+      _mm512_store_ps(C[0][j] + 16 * h, _mm512_sub_ps(_mm512_mul_ps(d1[1], d2[2]), _mm512_mul_ps(d1[2], d2[1])));
+      _mm512_store_ps(C[1][j] + 16 * h, _mm512_sub_ps(_mm512_mul_ps(d1[2], d2[0]), _mm512_mul_ps(d1[0], d2[2])));
+      _mm512_store_ps(C[2][j] + 16 * h, _mm512_sub_ps(_mm512_mul_ps(d1[0], d2[1]), _mm512_mul_ps(d1[1], d2[0])));
     }
-    _mm512_store_ps(C[0][j], _mm512_sub_ps(_mm512_mul_ps(d1[1], d2[2]), _mm512_mul_ps(d1[2], d2[1])));
-    _mm512_store_ps(C[1][j], _mm512_sub_ps(_mm512_mul_ps(d1[2], d2[0]), _mm512_mul_ps(d1[0], d2[2])));
-    _mm512_store_ps(C[2][j], _mm512_sub_ps(_mm512_mul_ps(d1[0], d2[1]), _mm512_mul_ps(d1[1], d2[0])));
-  }
   const std::int32_t* owned = t.gridOwned.data() + g.owned;
-  constexpr __mmask16 inRow = static_cast<__mmask16>((1u << m) - 1u);
-  for (int j = 0; j < m; ++j) {
-    __m512 p[3], s[3];
-    for (int c = 0; c < 3; ++c) {
-      p[c] = _mm512_add_ps(shifted(E[c][j + 1]), _mm512_set1_ps(static_cast<float>(origin[c])));
-      // The four cells around point (i, j), summed ((C[j][i] + C[j][i+1]) + C[j+1][i]) + C[j+1][i+1].
-      s[c] = _mm512_add_ps(
-          _mm512_add_ps(_mm512_add_ps(_mm512_load_ps(C[c][j]), shifted(C[c][j])), _mm512_load_ps(C[c][j + 1])),
-          shifted(C[c][j + 1]));
+  for (int j = 0; j < m; ++j)
+    for (int h = 0; h < H; ++h) {
+      __m512 p[3], s[3];
+      for (int c = 0; c < 3; ++c) {
+        p[c] = _mm512_add_ps(shifted<H>(E[c][j + 1], h), _mm512_set1_ps(static_cast<float>(origin[c])));
+        // The four cells around point (i, j), summed ((C[j][i] + C[j][i+1]) + C[j+1][i]) + C[j+1][i+1].
+        s[c] = _mm512_add_ps(_mm512_add_ps(_mm512_add_ps(_mm512_load_ps(C[c][j] + 16 * h), shifted<H>(C[c][j], h)),
+                                           _mm512_load_ps(C[c][j + 1] + 16 * h)),
+                             shifted<H>(C[c][j + 1], h));
+      }
+      const Transposed pt = transpose(p[0], p[1], p[2]);
+      const Transposed nt = normalised(s[0], s[1], s[2]);
+      const int inRow = std::min(16, m - 16 * h);
+      storeLanes(owned + j * m + 16 * h, static_cast<__mmask16>((1u << inRow) - 1u), pt, nt, out,
+                 std::make_integer_sequence<int, 16>{});
     }
-    const Transposed pt = transpose(p[0], p[1], p[2]);
-    const Transposed nt = normalised(s[0], s[1], s[2]);
-    storeLanes(owned + j * m, inRow, pt, nt, out, std::make_integer_sequence<int, 16>{});
-  }
 }
 
 }  // namespace
@@ -246,16 +255,19 @@ template <int K>
                                              const OutView& out) {
   switch (g.k) {
     case 0:
-      gridRefined16<0>(t, g, points, out);
+      gridRefinedWide<0>(t, g, points, out);
       return true;
     case 1:
-      gridRefined16<1>(t, g, points, out);
+      gridRefinedWide<1>(t, g, points, out);
       return true;
     case 2:
-      gridRefined16<2>(t, g, points, out);
+      gridRefinedWide<2>(t, g, points, out);
       return true;
     case 3:
-      gridRefined16<3>(t, g, points, out);
+      gridRefinedWide<3>(t, g, points, out);
+      return true;
+    case 4:
+      gridRefinedWide<4>(t, g, points, out);
       return true;
     default:
       return false;

@@ -204,9 +204,9 @@ GridKernel gridKernel();
 /// Refiner of the process. Throws std::invalid_argument if the CPU cannot run it.
 void useGridKernel(GridKernel k);
 
-/// The limit kernel of one grid with k <= 4 and the refined kernel of one
-/// with k <= 3 in AVX-512 intrinsics (refiner_grids_avx512.cpp); false,
-/// writing nothing, for a larger k. Only for a CPU that runs GridKernel::Avx512.
+/// The limit and the refined kernel of one grid with k <= 4 in AVX-512
+/// intrinsics (refiner_grids_avx512.cpp); false, writing nothing, for a
+/// larger k. Only for a CPU that runs GridKernel::Avx512.
 [[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool limitGridAvx512(const Tables& t, const GridPatch& g,
                                                                            const double* points, const OutView& out);
 [[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool refinedGridAvx512(const Tables& t, const GridPatch& g,
