@@ -58,11 +58,8 @@ void Basis1D::build() {
       pts = std::move(next);
     }
     for (int f = 0; f < 4; ++f) {
-      auto& val = value[k][f];
-      auto& der = deriv[k][f];
+      std::vector<float> val, der;  // 4 weights per row, transposed into planar below
       auto& ref = refine[k][f];
-      val.clear();
-      der.clear();
       ref.clear();
       for (int i = 0; i <= n; ++i) {
         const double t = static_cast<double>(i) / n, t2 = t * t, t3 = t2 * t, s = 1.0 - t;
@@ -94,15 +91,16 @@ void Basis1D::build() {
 }
 
 void Basis1D::buildSpread(int k) {
-  const int m = (1 << k) + 1, all = m * m;
+  const int m = (1 << k) + 1, all = m * m, row = paddedRow(k);
   for (int f = 0; f < 4; ++f) {
     std::vector<float>& s = spread[k][f];
     s.assign(static_cast<std::size_t>(8 * all), 0.0f);
     for (int j = 0; j < m; ++j)
       for (int i = 0; i < m; ++i)
         for (int r = 0; r < 4; ++r) {
-          s[static_cast<std::size_t>(r * all + j * m + i)] = value[k][f][static_cast<std::size_t>(4 * j + r)];
-          s[static_cast<std::size_t>((4 + r) * all + j * m + i)] = deriv[k][f][static_cast<std::size_t>(4 * j + r)];
+          s[static_cast<std::size_t>(r * all + j * m + i)] = planar[k][f][static_cast<std::size_t>(r * row + j)];
+          s[static_cast<std::size_t>((4 + r) * all + j * m + i)] =
+              planar[k][f][static_cast<std::size_t>((4 + r) * row + j)];
         }
   }
 }

@@ -119,9 +119,6 @@ template <int K, bool Avx2>
       }
     }
   const std::int32_t* owned = t.gridOwned.data() + g.owned;
-  float* const pos = out.pos;
-  float* const nrmOut = out.nrm;
-  const std::ptrdiff_t posStride = out.posStride, nrmStride = out.nrmStride;
   constexpr int rowsPerBlock = std::max(1, kBlock / m);
   // Each row copy writes w >= m floats, the next one overwrites the tail.
   float Qb[3][4][kBlock + w], dQb[3][4][kBlock + w];
@@ -165,19 +162,19 @@ template <int K, bool Avx2>
     const std::int32_t* own = owned + first;
     if constexpr (Avx2) {
       scatterAvx2(count, p, nrm, own, out);
-      continue;
-    }
-    for (int x = 0; x < count; ++x) {
-      const std::ptrdiff_t v = own[x];
-      if (v < 0) continue;
-      float* dp = pos + v * posStride;
-      dp[0] = p[0][x];
-      dp[1] = p[1][x];
-      dp[2] = p[2][x];
-      float* dn = nrmOut + v * nrmStride;
-      dn[0] = nrm[0][x];
-      dn[1] = nrm[1][x];
-      dn[2] = nrm[2][x];
+    } else {
+      for (int x = 0; x < count; ++x) {
+        const std::ptrdiff_t v = own[x];
+        if (v < 0) continue;
+        float* dp = out.pos + v * out.posStride;
+        dp[0] = p[0][x];
+        dp[1] = p[1][x];
+        dp[2] = p[2][x];
+        float* dn = out.nrm + v * out.nrmStride;
+        dn[0] = nrm[0][x];
+        dn[1] = nrm[1][x];
+        dn[2] = nrm[2][x];
+      }
     }
   }
 }
@@ -258,10 +255,6 @@ template <int K>
     }
   }
 }
-
-}  // namespace
-
-namespace {
 
 // A grid's kernel with its k as a constant (no lambdas here: they would be
 // compiled for the baseline whatever calls them).

@@ -2,6 +2,7 @@
 // (refiner_grids.cpp): control points, stencil rows, generic limit points and
 // face normals. Contiguous, no allocation.
 #include <cmath>
+#include <initializer_list>
 
 #include "subdiv/refiner_tables.h"
 
@@ -149,18 +150,9 @@ std::size_t Tables::bytes() const {
   std::size_t b = vb(cpDst) + vb(cpOffsets) + vb(cpIndices) + vb(cpWeights) + vb(grids) + vb(gridOwned) + vb(genOut) +
                   vb(genOffsets) + vb(genIndices) + vb(genWeights) + vb(rowDst) + vb(rowOffsets) + vb(rowSrc) +
                   vb(rowWeights) + vb(nrmOut) + vb(nrmOffsets) + vb(nrmFaces) + vb(zeroNormal);
-  for (const auto& byK : basis.value)
-    for (const auto& v : byK) b += vb(v);
-  for (const auto& byK : basis.deriv)
-    for (const auto& v : byK) b += vb(v);
-  for (const auto& byK : basis.planar)
-    for (const auto& v : byK) b += vb(v);
-  for (const auto& byK : basis.planarRefine)
-    for (const auto& v : byK) b += vb(v);
-  for (const auto& byK : basis.spread)
-    for (const auto& v : byK) b += vb(v);
-  for (const auto& byK : basis.refine)
-    for (const auto& v : byK) b += vb(v);
+  for (const auto* table : {&basis.refine, &basis.planar, &basis.planarRefine, &basis.spread})
+    for (const auto& byK : *table)
+      for (const auto& v : byK) b += vb(v);
   return b;
 }
 

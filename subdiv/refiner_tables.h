@@ -35,15 +35,14 @@ constexpr int paddedRow(int k) { return padded((1 << k) + 1); }        ///< a li
 constexpr int paddedRefineRow(int k) { return padded((1 << k) + 3); }  ///< a refined grid's extended row
 
 /// 1D tables indexed [k][fold], fold bit 0: phantom before the first control
-/// point, bit 1: phantom after the last. Each row holds 4 weights.
+/// point, bit 1: phantom after the last.
 struct Basis1D {
-  std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> value;  ///< (2^k+1) rows, B(i/2^k)
-  std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> deriv;  ///< (2^k+1) rows, B'(i/2^k)
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1>
-      refine;  ///< (2^k+3) rows: 1D subdivision, positions -1..2^k+1
-  /// value and deriv transposed for the limit grid's first pass: 8 planes of
-  /// paddedRow(k) floats, plane s < 4 the value weight of control point s at
-  /// i, plane 4 + s its derivative, zero past 2^k + 1.
+      refine;  ///< (2^k+3) rows of 4 weights: 1D subdivision, positions -1..2^k+1
+  /// The cubic B-spline basis B(i/2^k) and its derivative B'(i/2^k), i = 0..2^k,
+  /// as the limit grid's first pass reads them: 8 planes of paddedRow(k)
+  /// floats, plane s < 4 the value weight of control point s at i, plane
+  /// 4 + s its derivative, zero past 2^k + 1.
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> planar;
   /// refine transposed likewise: 4 planes of paddedRefineRow(k) floats.
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> planarRefine;
@@ -53,7 +52,7 @@ struct Basis1D {
   /// point j (2^k+1) + i, plane 4 + r its derivative. Empty for a k no grid has.
   std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1> spread;
   void build();
-  void buildSpread(int k);  ///< spread[k] from value[k] and deriv[k]
+  void buildSpread(int k);  ///< spread[k] from planar[k]
 };
 
 struct GridPatch {
