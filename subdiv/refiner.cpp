@@ -61,7 +61,9 @@ std::size_t Refiner::tableBytes() const {
   return b;
 }
 
-std::size_t Refiner::frameBytes() const { return impl_->tables.bytes() + impl_->points.size() * sizeof(double); }
+std::size_t Refiner::frameBytes() const {
+  return impl_->tables.frameBytes(detail::gridKernel()) + impl_->points.size() * sizeof(double);
+}
 
 void Refiner::evaluate(const Eigen::Ref<const cage::Points3d>& cagePositions, Eigen::Ref<cage::Points3f> positions,
                        Eigen::Ref<cage::Points3f> normals) const {

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "base/error.h"
 #include "subdiv/refiner_impl.h"
@@ -436,9 +438,29 @@ bool Refiner::Impl::writeByGrid(OutputBuild& b, int v, const Far::PatchTable::Pa
   return true;
 }
 
-// Each grid's output indices as evaluate() reads them.
+// Each grid's output indices as evaluate() reads them, and for the limit
+// grids the AVX-512 kernel takes, its owned points in output order.
 void Refiner::Impl::packGridOwned(const OutputBuild& b) {
   tables.gridOwned.assign(b.gridOwned.begin(), b.gridOwned.end());
+  if (!options.limit) return;
+  std::vector<std::pair<std::int32_t, std::uint16_t>> owned;
+  for (detail::GridPatch& g : tables.grids) {
+    if (g.k > detail::kMaxOrderedGridDepth) continue;
+    const int m = (1 << g.k) + 1;
+    owned.clear();
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i) {
+        const std::int32_t v = tables.gridOwned[static_cast<std::size_t>(g.owned + j * m + i)];
+        if (v >= 0) owned.emplace_back(v, static_cast<std::uint16_t>(i | (j << 8)));
+      }
+    std::sort(owned.begin(), owned.end());
+    g.order = static_cast<std::int32_t>(tables.gridOrderOut.size());
+    g.ordered = static_cast<std::uint16_t>(owned.size());
+    for (const auto& [v, at] : owned) {
+      tables.gridOrderOut.push_back(v);
+      tables.gridOrderPoint.push_back(at);
+    }
+  }
 }
 
 // A limit vertex from its own patch basis weights (value, d/du, d/dv).

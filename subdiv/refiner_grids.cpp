@@ -351,11 +351,28 @@ template <bool Avx2>
 #define SQUASHPOSE_AVX512_WIDE gnu::target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")
 #endif
 
+// The same for a grid whose points the AVX-512 kernel takes in output order:
+// a sample of the list (consecutive rows are 12 bytes apart there).
+[[gnu::always_inline]] inline void prefetchOrderedOutput(const Tables& t, int g, const OutView& out) {
+  const GridPatch& grid = t.grids[g];
+  const std::int32_t* vertex = t.gridOrderOut.data() + grid.order;
+  for (int x = 0; x < grid.ordered; x += kPrefetchOrderedStride) {
+    const std::ptrdiff_t v = vertex[x];
+    __builtin_prefetch(out.pos + v * out.posStride, 1);
+    __builtin_prefetch(out.nrm + v * out.nrmStride, 1);
+  }
+}
+
 // AVX-512 has its own kernels for the grids with k <= 4.
 [[SQUASHPOSE_AVX512_WIDE]] void gridsAvx512(const Tables& t, Range r, const double* points, const OutView& out,
                                             float* scratch) {
   for (int g = r.begin; g < r.end; ++g) {
-    if (t.prefetchOutput && g + 1 < r.end) prefetchGridOutput(t, g + 1, out);
+    if (t.prefetchOutput && g + 1 < r.end) {
+      if (t.grids[g + 1].ordered > 0)
+        prefetchOrderedOutput(t, g + 1, out);
+      else
+        prefetchGridOutput(t, g + 1, out);
+    }
     const GridPatch& grid = t.grids[g];
     if (t.limit) {
       if (!limitGridAvx512(t, grid, points, out)) limitGrid<true>(t, grid, points, out);

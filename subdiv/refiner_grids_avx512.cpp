@@ -3,10 +3,12 @@
 // The generic limit kernel copies each row of the first pass once per grid
 // row, so that its second pass is a flat loop; here a row fits one register
 // (two for k = 4), and a permute puts each point's entry in its lane instead.
-// The refined kernel keeps each row of the extended grid in a register or
-// two, and normalises 16 normals at a time where the generic one does each
-// alone. The output goes out with 3-lane masked stores instead of six scalar
-// ones per point.
+// The limit kernel takes the grid's owned points in output order, so that
+// each run of consecutive output rows goes out in whole-vector stores and the
+// points another grid owns are not evaluated. The refined kernel keeps each
+// row of the extended grid in a register or two, and normalises 16 normals at
+// a time where the generic one does each alone; its output goes out with
+// 3-lane masked stores instead of six scalar ones per point.
 //
 // The arithmetic is the generic kernel's, operation for operation and in the
 // same order (no fused multiply-add), so the bytes are the same.
@@ -53,16 +55,24 @@ struct Transposed {
            _mm512_shuffle_ps(xyHi, zHi, _MM_SHUFFLE(3, 2, 3, 2))}};
 }
 
-/// normaliseInto's arithmetic on 16 vectors, transposed: x, y, z / |(x, y, z)|,
-/// or zero where the length is zero or not finite.
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline Transposed normalised(__m512 x, __m512 y, __m512 z) {
+/// 16 points' x, y and z, a register each.
+struct Planes {
+  __m512 c[3];
+};
+
+/// normaliseInto's arithmetic on 16 vectors: x, y, z / |(x, y, z)|, or zero
+/// where the length is zero or not finite.
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline Planes normalised(__m512 x, __m512 y, __m512 z) {
   const __m512 len2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(x, x), _mm512_mul_ps(y, y)), _mm512_mul_ps(z, z));
   const __m512 inv = _mm512_div_ps(_mm512_set1_ps(1.0f), _mm512_sqrt_ps(len2));
   // Positive finite floats are the bit patterns 1..0x7f7fffff.
   const __mmask16 keep = _mm512_cmplt_epu32_mask(_mm512_sub_epi32(_mm512_castps_si512(len2), _mm512_set1_epi32(1)),
                                                  _mm512_set1_epi32(0x7f7fffff));
-  return transpose(_mm512_maskz_mul_ps(keep, x, inv), _mm512_maskz_mul_ps(keep, y, inv),
-                   _mm512_maskz_mul_ps(keep, z, inv));
+  return {{_mm512_maskz_mul_ps(keep, x, inv), _mm512_maskz_mul_ps(keep, y, inv), _mm512_maskz_mul_ps(keep, z, inv)}};
+}
+
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline Transposed transpose(const Planes& p) {
+  return transpose(p.c[0], p.c[1], p.c[2]);
 }
 
 template <int Lane>
@@ -123,17 +133,98 @@ template <int Halves>
     return _mm512_permutex2var_ps(row.half[0], column, row.half[1]);
 }
 
+template <int Halves>
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline Row<Halves> loadRow(const float* from) {
+  Row<Halves> row;
+  for (int h = 0; h < Halves; ++h) row.half[h] = _mm512_loadu_ps(from + 16 * h);
+  return row;
+}
+
+/// Where each of the 48 floats x0 y0 z0 x1 ... z15 comes from: register q of
+/// the interleaved points is x and y permuted (xy[q]), then z let in (z[q]).
+struct InterleaveIndex {
+  std::int32_t xy[3][16];
+  std::int32_t z[3][16];
+};
+
+constexpr InterleaveIndex makeInterleaveIndex() {
+  InterleaveIndex t{};
+  for (int q = 0; q < 3; ++q)
+    for (int l = 0; l < 16; ++l) {
+      const int f = 16 * q + l, point = f / 3, coordinate = f % 3;
+      t.xy[q][l] = coordinate == 1 ? 16 + point : point;
+      t.z[q][l] = coordinate == 2 ? 16 + point : l;
+    }
+  return t;
+}
+
+alignas(64) constexpr InterleaveIndex kInterleave = makeInterleaveIndex();
+
+/// 16 points as 48 floats x0 y0 z0 x1 ... z15: the layout of 16 consecutive output rows.
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void interleave(const Planes& p, float* to) {
+  for (int q = 0; q < 3; ++q) {
+    const __m512 xy = _mm512_permutex2var_ps(p.c[0], _mm512_load_si512(kInterleave.xy[q]), p.c[1]);
+    _mm512_store_ps(to + 16 * q, _mm512_permutex2var_ps(xy, _mm512_load_si512(kInterleave.z[q]), p.c[2]));
+  }
+}
+
+/// `count` floats of the 48 in `from` (aligned), starting at float `first`,
+/// to `to`: each 16 out of the two aligned registers they straddle, put in
+/// place by a permute. Whole aligned loads, so that they are forwarded from
+/// the stores that wrote `from` (a load that straddles two of them waits).
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void moveFloats(float* to, const float* from, int first, int count) {
+  const int q = first >> 4, shift = first & 15;
+  const __m512i index = _mm512_add_epi32(_mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0),
+                                         _mm512_set1_epi32(shift));
+  for (int at = 0; at < count; at += 16) {
+    const int left = count - at, lo = q + at / 16;
+    const __mmask16 mask = left >= 16 ? __mmask16{0xffff} : static_cast<__mmask16>((1u << left) - 1u);
+    const __m512 a = _mm512_load_ps(from + 16 * lo);
+    const __m512 v = shift == 0 ? a : _mm512_permutex2var_ps(a, index, _mm512_load_ps(from + 16 * std::min(lo + 1, 2)));
+    _mm512_mask_storeu_ps(to + at, mask, v);
+  }
+}
+
+/// A block of points sorted by output vertex, written as runs of consecutive
+/// vertices: each run's rows are consecutive floats (rows 3 floats apart), so
+/// a run of 16 goes out in three stores where one row at a time takes 32.
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeRuns(const std::int32_t* vertex, int valid, __mmask16 inside,
+                                                                const Planes& p, const Planes& n, OutView rows) {
+  alignas(64) float pos[48], nrm[48];
+  interleave(p, pos);
+  interleave(n, nrm);
+  const __m512i v = _mm512_maskz_loadu_epi32(inside, vertex);
+  const __m512i before = _mm512_alignr_epi32(v, v, 15);  // lane l: v[l - 1]
+  auto starts = static_cast<unsigned>(
+      (_mm512_cmpneq_epi32_mask(v, _mm512_add_epi32(before, _mm512_set1_epi32(1))) | __mmask16{1}) & inside);
+  alignas(64) std::int32_t first[16];
+  _mm512_store_si512(first, v);
+  while (starts != 0) {
+    const int a = __builtin_ctz(starts);
+    starts &= starts - 1;
+    const int b = starts != 0 ? __builtin_ctz(starts) : valid;
+    const std::ptrdiff_t at = 3 * static_cast<std::ptrdiff_t>(first[a]);
+    moveFloats(rows.pos + at, pos, 3 * a, 3 * (b - a));
+    moveFloats(rows.nrm + at, nrm, 3 * a, 3 * (b - a));
+  }
+}
+
+// The limit kernel evaluates a grid's owned points in output order
+// (Tables::gridOrderOut), 16 at a time: lane l is grid point (u, v) of the
+// list. The first pass makes each control row's value and u-derivative along
+// the grid's u, a register a row; a permute gives each lane its u entry of
+// those rows and its v weights (the same table along v), and the second pass
+// sums them in the generic kernel's order.
 template <int K>
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridLimitWide(const Tables& t, const GridPatch& g,
-                                                                    const double* points, const OutView& out) {
-  constexpr int m = (1 << K) + 1, all = m * m, w = paddedRow(K), halves = w / 16;
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridLimitOrdered(const Tables& t, const GridPatch& g,
+                                                                       const double* points, const OutView& out) {
+  constexpr int w = paddedRow(K), halves = w / 16;
   static_assert(halves == 1 || halves == 2);
   const float* bu = t.basis.planar[K][g.ufold].data();
-  const float* spread = t.basis.spread[K][g.vfold].data();
+  const float* bv = t.basis.planar[K][g.vfold].data();
   float P[16][3];
   double origin[3];
   loadRelative(g, points, P, origin);
-  // First pass: a row per control row and coordinate, lane i at u = i / 2^K.
   Row<halves> Q[3][4], dQ[3][4];
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 4; ++r) {
@@ -141,39 +232,40 @@ template <int K>
       Q[c][r] = firstPass<halves, w>(bu, p);
       dQ[c][r] = firstPass<halves, w>(bu + 4 * w, p);
     }
+  Row<halves> B[4], D[4];  // the weights of control row r along v, value and derivative
+  for (int r = 0; r < 4; ++r) {
+    B[r] = loadRow<halves>(bv + r * w);
+    D[r] = loadRow<halves>(bv + (4 + r) * w);
+  }
   const __m512 o[3] = {_mm512_set1_ps(static_cast<float>(origin[0])), _mm512_set1_ps(static_cast<float>(origin[1])),
                        _mm512_set1_ps(static_cast<float>(origin[2]))};
-  const std::int32_t* owned = t.gridOwned.data() + g.owned;
-  // Lane l of the block at x0 is point x0 + l, whose u index is (x0 + l) mod m.
-  __m512i column = _mm512_set_epi32(15 % m, 14 % m, 13 % m, 12 % m, 11 % m, 10 % m, 9 % m, 8 % m, 7 % m, 6 % m, 5 % m,
-                                    4 % m, 3 % m, 2 % m, 1 % m, 0);
-  const __m512i step = _mm512_set1_epi32(16 % m), mVec = _mm512_set1_epi32(m);
-  for (int x0 = 0; x0 < all; x0 += 16) {
-    const int valid = std::min(16, all - x0);
+  const std::int32_t* vertex = t.gridOrderOut.data() + g.order;
+  const std::uint16_t* at = t.gridOrderPoint.data() + g.order;
+  const bool rowsOf3 = out.posStride == 3 && out.nrmStride == 3;
+  for (int x0 = 0; x0 < g.ordered; x0 += 16) {
+    const int valid = std::min(16, g.ordered - x0);
     const __mmask16 inside = static_cast<__mmask16>((1u << valid) - 1u);
-    const float* s = spread + x0;
-    const __m512 b0 = _mm512_maskz_loadu_ps(inside, s), b1 = _mm512_maskz_loadu_ps(inside, s + all),
-                 b2 = _mm512_maskz_loadu_ps(inside, s + 2 * all), b3 = _mm512_maskz_loadu_ps(inside, s + 3 * all);
-    const __m512 d0 = _mm512_maskz_loadu_ps(inside, s + 4 * all), d1 = _mm512_maskz_loadu_ps(inside, s + 5 * all),
-                 d2 = _mm512_maskz_loadu_ps(inside, s + 6 * all), d3 = _mm512_maskz_loadu_ps(inside, s + 7 * all);
-    __m512 p[3], pu[3], pv[3];
+    const __m512i uv = _mm512_cvtepu16_epi32(_mm256_maskz_loadu_epi16(inside, at + x0));
+    const __m512i column = _mm512_and_si512(uv, _mm512_set1_epi32(0xff)), row = _mm512_srli_epi32(uv, 8);
+    const __m512 b0 = gather(row, B[0]), b1 = gather(row, B[1]), b2 = gather(row, B[2]), b3 = gather(row, B[3]);
+    const __m512 d0 = gather(row, D[0]), d1 = gather(row, D[1]), d2 = gather(row, D[2]), d3 = gather(row, D[3]);
+    Planes p, pu, pv;
     for (int c = 0; c < 3; ++c) {
       const __m512 q0 = gather(column, Q[c][0]), q1 = gather(column, Q[c][1]), q2 = gather(column, Q[c][2]),
                    q3 = gather(column, Q[c][3]);
       const __m512 e0 = gather(column, dQ[c][0]), e1 = gather(column, dQ[c][1]), e2 = gather(column, dQ[c][2]),
                    e3 = gather(column, dQ[c][3]);
-      p[c] = _mm512_add_ps(dot4(b0, q0, b1, q1, b2, q2, b3, q3), o[c]);
-      pu[c] = dot4(b0, e0, b1, e1, b2, e2, b3, e3);
-      pv[c] = dot4(d0, q0, d1, q1, d2, q2, d3, q3);
+      p.c[c] = _mm512_add_ps(dot4(b0, q0, b1, q1, b2, q2, b3, q3), o[c]);
+      pu.c[c] = dot4(b0, e0, b1, e1, b2, e2, b3, e3);
+      pv.c[c] = dot4(d0, q0, d1, q1, d2, q2, d3, q3);
     }
-    const __m512 nx = _mm512_sub_ps(_mm512_mul_ps(pu[1], pv[2]), _mm512_mul_ps(pu[2], pv[1]));
-    const __m512 ny = _mm512_sub_ps(_mm512_mul_ps(pu[2], pv[0]), _mm512_mul_ps(pu[0], pv[2]));
-    const __m512 nz = _mm512_sub_ps(_mm512_mul_ps(pu[0], pv[1]), _mm512_mul_ps(pu[1], pv[0]));
-    const Transposed pt = transpose(p[0], p[1], p[2]);
-    const Transposed nt = normalised(nx, ny, nz);
-    storeLanes(owned + x0, inside, pt, nt, out, std::make_integer_sequence<int, 16>{});
-    column = _mm512_add_epi32(column, step);
-    column = _mm512_mask_sub_epi32(column, _mm512_cmpge_epi32_mask(column, mVec), column, mVec);
+    const Planes n = normalised(_mm512_sub_ps(_mm512_mul_ps(pu.c[1], pv.c[2]), _mm512_mul_ps(pu.c[2], pv.c[1])),
+                                _mm512_sub_ps(_mm512_mul_ps(pu.c[2], pv.c[0]), _mm512_mul_ps(pu.c[0], pv.c[2])),
+                                _mm512_sub_ps(_mm512_mul_ps(pu.c[0], pv.c[1]), _mm512_mul_ps(pu.c[1], pv.c[0])));
+    if (rowsOf3)
+      storeRuns(vertex + x0, valid, inside, p, n, out);
+    else
+      storeLanes(vertex + x0, inside, transpose(p), transpose(n), out, std::make_integer_sequence<int, 16>{});
   }
 }
 
@@ -242,7 +334,7 @@ template <int K>
                              shifted<H>(C[c][j + 1], h));
       }
       const Transposed pt = transpose(p[0], p[1], p[2]);
-      const Transposed nt = normalised(s[0], s[1], s[2]);
+      const Transposed nt = transpose(normalised(s[0], s[1], s[2]));
       const int inRow = std::min(16, m - 16 * h);
       storeLanes(owned + j * m + 16 * h, static_cast<__mmask16>((1u << inRow) - 1u), pt, nt, out,
                  std::make_integer_sequence<int, 16>{});
@@ -276,21 +368,22 @@ template <int K>
 
 [[SQUASHPOSE_AVX512]] bool limitGridAvx512(const Tables& t, const GridPatch& g, const double* points,
                                            const OutView& out) {
+  static_assert(kMaxOrderedGridDepth == 4, "the ordered lists are the limit kernel's, for the k it takes");
   switch (g.k) {
     case 0:
-      gridLimitWide<0>(t, g, points, out);
+      gridLimitOrdered<0>(t, g, points, out);
       return true;
     case 1:
-      gridLimitWide<1>(t, g, points, out);
+      gridLimitOrdered<1>(t, g, points, out);
       return true;
     case 2:
-      gridLimitWide<2>(t, g, points, out);
+      gridLimitOrdered<2>(t, g, points, out);
       return true;
     case 3:
-      gridLimitWide<3>(t, g, points, out);
+      gridLimitOrdered<3>(t, g, points, out);
       return true;
     case 4:
-      gridLimitWide<4>(t, g, points, out);
+      gridLimitOrdered<4>(t, g, points, out);
       return true;
     default:
       return false;

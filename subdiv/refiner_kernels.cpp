@@ -150,10 +150,22 @@ std::size_t Tables::bytes() const {
   std::size_t b = vb(cpDst) + vb(cpOffsets) + vb(cpIndices) + vb(cpWeights) + vb(grids) + vb(gridOwned) + vb(genOut) +
                   vb(genOffsets) + vb(genIndices) + vb(genWeights) + vb(rowDst) + vb(rowOffsets) + vb(rowSrc) +
                   vb(rowWeights) + vb(nrmOut) + vb(nrmOffsets) + vb(nrmFaces) + vb(zeroNormal);
+  b += vb(gridOrderOut) + vb(gridOrderPoint);
   for (const auto* table : {&basis.refine, &basis.planar, &basis.planarRefine, &basis.spread})
     for (const auto& byK : *table)
       for (const auto& v : byK) b += vb(v);
   return b;
+}
+
+std::size_t Tables::frameBytes(GridKernel kernel) const {
+  const std::size_t ordered =
+      gridOrderOut.size() * sizeof(gridOrderOut[0]) + gridOrderPoint.size() * sizeof(gridOrderPoint[0]);
+  if (kernel != GridKernel::Avx512) return bytes() - ordered;
+  // The AVX-512 kernel reads the ordered lists instead of gridOwned where it has them.
+  std::size_t unread = 0;
+  for (const GridPatch& g : grids)
+    if (g.ordered > 0) unread += static_cast<std::size_t>(((1 << g.k) + 1) * ((1 << g.k) + 1)) * sizeof(gridOwned[0]);
+  return bytes() - unread;
 }
 
 }  // namespace squashpose::subdiv::detail

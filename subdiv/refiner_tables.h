@@ -55,12 +55,18 @@ struct Basis1D {
   void buildSpread(int k);  ///< spread[k] from planar[k]
 };
 
+/// Grids with k up to this have their owned points listed in output order as
+/// well (Tables::gridOrderOut): the AVX-512 limit kernel's, for k <= 4.
+constexpr int kMaxOrderedGridDepth = 4;
+
 struct GridPatch {
-  std::int32_t cv[16];  ///< control point indices, row-major, row = v
-  std::int32_t owned;   ///< offset of its (2^k+1)^2 points in Tables::gridOwned
-  std::uint8_t k;       ///< L - patch depth
-  std::uint8_t ufold;   ///< phantom folds along u
-  std::uint8_t vfold;   ///< phantom folds along v
+  std::int32_t cv[16];    ///< control point indices, row-major, row = v
+  std::int32_t owned;     ///< offset of its (2^k+1)^2 points in Tables::gridOwned
+  std::int32_t order;     ///< offset of its owned points in Tables::gridOrderOut / gridOrderPoint
+  std::uint16_t ordered;  ///< how many: its owned points (0 for a refined grid or k > kMaxOrderedGridDepth)
+  std::uint8_t k;         ///< L - patch depth
+  std::uint8_t ufold;     ///< phantom folds along u
+  std::uint8_t vfold;     ///< phantom folds along v
 };
 
 /// A grid's 16 control points as float offsets from the first, which they are
@@ -81,7 +87,22 @@ struct GridPatch {
 }
 
 constexpr std::size_t kPrefetchAboveBytes = std::size_t{32} << 20;  // positions + normals
-constexpr int kPrefetchStride = 8;  // grid points; an output row is 12 bytes, a cache line 64
+constexpr int kPrefetchStride = 8;         // grid points; an output row is 12 bytes, a cache line 64
+constexpr int kPrefetchOrderedStride = 5;  // points of an ordered list, mostly consecutive rows
+
+/// The builds of the grid kernels: the same source compiled for the baseline
+/// x86-64, for AVX2 and for AVX-512 (512-bit vectors). All give the same
+/// bytes: the same operations in the same order, no fused multiply-add in any
+/// (-ffp-contract=off), IEEE square roots and divisions.
+enum class GridKernel { Baseline, Avx2, Avx512 };
+
+struct GridKernelName {
+  GridKernel kernel;
+  const char* name;
+};
+inline constexpr GridKernelName kGridKernelNames[] = {
+    {GridKernel::Baseline, "baseline"}, {GridKernel::Avx2, "avx2"}, {GridKernel::Avx512, "avx512"}};
+const char* gridKernelName(GridKernel k);
 
 /// Half-open range per thread.
 struct Range {
@@ -110,6 +131,15 @@ struct Tables {
   /// fall in short runs) read 1.2 MB less per frame on the reference workload,
   /// but decoding them cost more time than the bytes saved (docs/design.md §6).
   std::vector<std::int32_t> gridOwned;
+  /// A limit grid's owned points once more, sorted by output vertex, for the
+  /// AVX-512 kernel, which evaluates them in that order: the output comes in
+  /// runs of consecutive vertices (OpenSubdiv numbers the children of a face,
+  /// of an edge, of a vertex together), each written with whole-vector
+  /// stores, and the points other grids own are not evaluated at all.
+  /// gridOrderOut: the vertex; gridOrderPoint: the grid point, u in the low
+  /// byte, v in the high one. Only for grids with k <= kMaxOrderedGridDepth.
+  std::vector<std::int32_t> gridOrderOut;
+  std::vector<std::uint16_t> gridOrderPoint;
 
   // 3a. generic limit points
   std::vector<int> genOut;         ///< output index per point
@@ -144,6 +174,9 @@ struct Tables {
   std::vector<Range> gridSplit, genSplit, nrmSplit;
 
   std::size_t bytes() const;
+  /// What evaluate() reads of these per frame when the grids run build
+  /// `kernel`: bytes() but the grid table that build does not read.
+  std::size_t frameBytes(GridKernel kernel) const;
 };
 
 /// Raw output views: row i at data + i * stride.
@@ -179,20 +212,6 @@ inline void normaliseInto(float x, float y, float z, float* dst) {
     dst[0] = dst[1] = dst[2] = 0.0f;
   }
 }
-
-/// The builds of the grid kernels: the same source compiled for the baseline
-/// x86-64, for AVX2 and for AVX-512 (512-bit vectors). All give the same
-/// bytes: the same operations in the same order, no fused multiply-add in any
-/// (-ffp-contract=off), IEEE square roots and divisions.
-enum class GridKernel { Baseline, Avx2, Avx512 };
-
-struct GridKernelName {
-  GridKernel kernel;
-  const char* name;
-};
-inline constexpr GridKernelName kGridKernelNames[] = {
-    {GridKernel::Baseline, "baseline"}, {GridKernel::Avx2, "avx2"}, {GridKernel::Avx512, "avx512"}};
-const char* gridKernelName(GridKernel k);
 
 /// Whether this CPU runs build `k`.
 bool gridKernelRuns(GridKernel k);

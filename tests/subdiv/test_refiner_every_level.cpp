@@ -186,6 +186,32 @@ TEST_P(EveryLevel, EveryBuildOfTheGridKernelsGivesTheSameBytes) {
     }
 }
 
+// Output rows farther apart than 3 floats (a view of wider rows) take the
+// kernels' row-at-a-time stores instead of AVX-512's whole-run ones: the
+// same bytes either way, and nothing written between the rows.
+TEST_P(EveryLevel, RowsFartherApartGetTheSameBytes) {
+  using Wide = Eigen::Matrix<float, Eigen::Dynamic, 5, Eigen::RowMajor>;
+  const cage::Cage c = GetParam().load();
+  Points3d moved = c.restPositions;
+  moved.col(2) = moved.col(2) * 0.7 + moved.col(0) * 0.1;
+  for (int level = 0; level <= 6; ++level)
+    for (bool useLimit : {false, true}) {
+      SCOPED_TRACE("level " + std::to_string(level) + (useLimit ? " limit" : " refined"));
+      Refiner r(c, {.level = level, .limit = useLimit});
+      const Eigen::Index n = r.outputVertexCount();
+      Points3f pos(n, 3), nrm(n, 3);
+      r.evaluate(moved, pos, nrm);
+      // Positions 5 floats apart, normals 3: one of the two strided is enough to leave the run stores.
+      Wide widePos = Wide::Constant(n, 5, -7.0f);
+      Points3f nrm3(n, 3);
+      r.evaluate(moved, widePos.leftCols(3), nrm3);
+      const Points3f narrowed = widePos.leftCols(3);
+      EXPECT_EQ(std::memcmp(pos.data(), narrowed.data(), sizeof(float) * static_cast<std::size_t>(pos.size())), 0);
+      EXPECT_EQ(std::memcmp(nrm.data(), nrm3.data(), sizeof(float) * static_cast<std::size_t>(nrm.size())), 0);
+      EXPECT_TRUE((widePos.rightCols(2).array() == -7.0f).all()) << "a write between the rows";
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Shapes, EveryLevel, ::testing::ValuesIn(smallRegressionCages()), shapeName);
 
 }  // namespace
