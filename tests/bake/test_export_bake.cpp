@@ -8,6 +8,7 @@
 #include "bake/bake.h"
 #include "deformer/rig.h"
 #include "bake/test_export_scene.h"
+#include "support/scratch_dir.h"
 
 namespace sp = squashpose;
 using namespace squashpose::deformer;
@@ -171,8 +172,7 @@ TEST(Bake, ParsesFrameRangesAndFormats) {
 // (docs/design.md 3.8): the shot's own ends bake, one frame beyond either end
 // is refused before anything is written.
 TEST(Bake, FramesAtTheShotsEdges) {
-  const fs::path dir = fs::temp_directory_path() / "squashpose_bake_edges";
-  fs::remove_all(dir);
+  const fs::path dir = sp::test::scratchDir("bake-edges");
   const sp::scene::Scene scene = sp::test::makeExportScene(30);
   BakeOptions options;
   options.outDir = dir.string();

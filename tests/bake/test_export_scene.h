@@ -13,6 +13,7 @@
 
 #include "deformer/rig.h"
 #include "scene/scene.h"
+#include "support/scratch_dir.h"
 
 namespace squashpose::test {
 
@@ -120,13 +121,8 @@ inline deformer::RigOptions cageOnly() {
   return o;
 }
 
-/// A fresh empty folder under the system temp folder, named for the test.
-inline std::filesystem::path freshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("squashpose-test-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+/// A fresh empty folder of the process's own, named for the test.
+inline std::filesystem::path freshDir(const std::string& name) { return scratchDir(name); }
 
 inline std::string fileBytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -17,18 +17,14 @@
 #include "base/error.h"
 #include "base/file_io.h"
 #include "support/fifo_reader.h"
+#include "support/scratch_dir.h"
 
 namespace sp = squashpose;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("squashpose-test-atomic-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path freshDir(const std::string& name) { return sp::test::scratchDir("atomic-" + name); }
 
 std::string bytesOf(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -15,18 +15,14 @@
 #include "base/file_io.h"
 #include "base/memory_limit.h"
 #include "base/stale_files.h"
+#include "support/scratch_dir.h"
 
 namespace squashpose {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("squashpose-test-file-io-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return test::scratchDir("file-io-" + name); }
 
 std::string refusal(const std::string& path, std::uint64_t maxBytes = kMaxInputFileBytes) {
   try {

@@ -18,6 +18,7 @@
 
 #include "base/error.h"
 #include "base/png_file.h"
+#include "support/scratch_dir.h"
 
 namespace squashpose {
 namespace {
@@ -55,12 +56,7 @@ std::string readFile(const fs::path& path) {
   return s.str();
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("squashpose-test-png-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return test::scratchDir("png-" + name); }
 
 std::string refusal(int width, int height, const std::vector<std::uint8_t>& rgb) {
   try {

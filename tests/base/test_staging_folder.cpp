@@ -18,6 +18,7 @@
 #include "base/stale_files.h"
 #include "base/staging_folder.h"
 #include "support/fifo_reader.h"
+#include "support/scratch_dir.h"
 
 namespace squashpose {
 namespace {
@@ -27,12 +28,7 @@ namespace fs = std::filesystem;
 // A pid no process has: above any pid_max Linux allows (2^22).
 const std::string kDeadPid = "2147483000";
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("squashpose-test-staging-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return test::scratchDir("staging-" + name); }
 
 void put(const fs::path& file, const std::string& text) {
   fs::create_directories(file.parent_path());

@@ -8,6 +8,7 @@
 #include "deformer/per_vertex.h"
 #include "scene/per_vertex_files.h"
 #include "fixtures.h"
+#include "support/scratch_dir.h"
 
 using namespace squashpose;
 using namespace squashpose::deformer;
@@ -19,10 +20,8 @@ namespace {
 class PerVertex : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("squashpose_pv_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
+    dir =
+        test::scratchDir(std::string("per-vertex-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir / "walk");
     cage = test::makeCube();
     for (int f = 1; f <= 3; ++f) {

@@ -8,6 +8,7 @@
 #include "session_fixtures.h"
 #include "viewer/core/cached.h"
 #include "viewer/core/session.h"
+#include "support/scratch_dir.h"
 
 using namespace squashpose;
 using namespace squashpose::viewer;
@@ -49,7 +50,7 @@ TEST(ViewerSession, BrokenSceneIsAnErrorAndKeepsWhatWasOpen) {
   EXPECT_NE(s.error().find("scene.json"), std::string::npos) << s.error();
   ASSERT_TRUE(s.setScene(fixtures::bounceScene())) << s.error();
   EXPECT_TRUE(s.error().empty());
-  const std::string broken = (std::filesystem::temp_directory_path() / "squashpose-broken.json").string();
+  const std::string broken = (squashpose::test::scratchDir("session-broken") / "squashpose-broken.json").string();
   squashpose::writeFileAtomically(broken, "{\"squashpose\": 1, \"cage\": 12");
   EXPECT_FALSE(s.open(broken));
   EXPECT_NE(s.error().find("squashpose-broken.json"), std::string::npos) << s.error();
