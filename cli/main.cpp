@@ -15,6 +15,7 @@
 #include "cli/args.h"
 #include "cli/cage_options.h"
 #include "cli/command.h"
+#include "subdiv/refiner.h"
 #include "base/did_you_mean.h"
 
 namespace {
@@ -98,6 +99,8 @@ int run(const std::vector<std::string>& argv) {
 int main(int argc, char** argv) {
   try {
     squashpose::cli::applyMemoryEnvironment();
+    const std::string kernelProblem = squashpose::subdiv::kernelBuildRequestProblem();
+    if (!kernelProblem.empty()) std::cerr << "squashpose: warning: " << kernelProblem << "\n";
     return run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const squashpose::MemoryLimitError& e) {
     std::cout.flush();

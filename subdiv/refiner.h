@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "cage/cage.h"
@@ -48,6 +49,15 @@ RefinementCounts countRefinement(const cage::Cage& cage, int level);
 /// faces, vertices and the level, known before anything is allocated. The
 /// constructor refuses (MemoryLimitError) an estimate over memoryLimit().
 std::uint64_t estimateRefinerBytes(const cage::Cage& cage, const RefinerOptions& options);
+
+/// The build of the refinement's vector kernels this process runs: "baseline",
+/// "avx2" or "avx512", the best the CPU runs unless SQUASHPOSE_SIMD names a
+/// lower one (all give the same bytes).
+const char* kernelBuild();
+/// Why SQUASHPOSE_SIMD was not followed — it names no build, or one this CPU
+/// does not run — for a program to warn of; empty when it was followed or is
+/// not set.
+std::string kernelBuildRequestProblem();
 
 class Refiner {
  public:

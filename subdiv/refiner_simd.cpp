@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "subdiv/refiner.h"
 #include "subdiv/refiner_tables.h"
 
 namespace squashpose::subdiv::detail {
@@ -19,14 +20,36 @@ GridKernel bestThatRuns() {
   return GridKernel::Baseline;
 }
 
-GridKernel chosenAtStart() {
-  const GridKernel best = bestThatRuns();
-  const char* asked = std::getenv("SQUASHPOSE_SIMD");
-  if (!asked) return best;
-  for (const GridKernelName& n : kGridKernelNames)
-    if (std::strcmp(asked, n.name) == 0 && n.kernel <= best) return n.kernel;
-  return best;
+/// The build SQUASHPOSE_SIMD names, and why it cannot be followed (empty if it can).
+struct Request {
+  GridKernel kernel;
+  std::string problem;
+};
+
+Request requested(const char* asked, GridKernel best) {
+  std::string names;
+  for (const GridKernelName& n : kGridKernelNames) {
+    if (std::strcmp(asked, n.name) == 0) {
+      if (n.kernel <= best) return {n.kernel, ""};
+      return {best, std::string("SQUASHPOSE_SIMD=") + asked + ": this CPU does not run that build; using " +
+                        gridKernelName(best)};
+    }
+    names += names.empty() ? n.name : std::string(", ") + n.name;
+  }
+  return {best, std::string("SQUASHPOSE_SIMD=") + asked + " names no kernel build (" + names + "); using " +
+                    gridKernelName(best)};
 }
+
+const Request& atStart() {
+  static const Request r = [] {
+    const GridKernel best = bestThatRuns();
+    const char* asked = std::getenv("SQUASHPOSE_SIMD");
+    return asked && *asked ? requested(asked, best) : Request{best, ""};
+  }();
+  return r;
+}
+
+GridKernel chosenAtStart() { return atStart().kernel; }
 
 std::atomic<GridKernel>& current() {
   static std::atomic<GridKernel> k{chosenAtStart()};
@@ -63,3 +86,11 @@ void useGridKernel(GridKernel k) {
 }
 
 }  // namespace squashpose::subdiv::detail
+
+namespace squashpose::subdiv {
+
+const char* kernelBuild() { return detail::gridKernelName(detail::gridKernel()); }
+
+std::string kernelBuildRequestProblem() { return detail::atStart().problem; }
+
+}  // namespace squashpose::subdiv

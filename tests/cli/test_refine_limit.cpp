@@ -331,6 +331,43 @@ TEST(Help, EveryCommandAnswersHelp) {
   EXPECT_TRUE(dir.entries().empty());
 }
 
+// SQUASHPOSE_SIMD asks for a lower build of the refinement's kernels: one it
+// names is followed without a word and gives the same bytes; a name that is
+// no build is warned of on stderr, and the command still runs with the best.
+TEST(KernelBuild, SquashposeSimdIsFollowedOrWarnedOf) {
+  ScratchFolder dir("kernel_build");
+  const std::string cage = (kCages / "ball.obj").string();
+  const std::vector<std::string> args = {"refine", cage, "--level", "3", "--limit", "-o", "out.obj"};
+  ::unsetenv("SQUASHPOSE_SIMD");
+  const auto usual = runSquashpose(args, dir.path());
+  ASSERT_EQ(usual.exitCode, 0) << usual.err;
+  EXPECT_EQ(usual.err, "");
+  const std::string usualObj = slurp(dir / "out.obj");
+  struct Case {
+    const char* value;
+    std::string warning;
+  };
+  const std::string best = subdiv::kernelBuild();  // this process did not set the variable
+  const Case cases[] = {
+      {"baseline", ""},
+      {"", ""},
+      {"avx3", "squashpose: warning: SQUASHPOSE_SIMD=avx3 names no kernel build (baseline, avx2, avx512); using " +
+                   best + "\n"},
+      {"AVX2", "squashpose: warning: SQUASHPOSE_SIMD=AVX2 names no kernel build (baseline, avx2, avx512); using " +
+                   best + "\n"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(std::string("SQUASHPOSE_SIMD=") + c.value);
+    ::setenv("SQUASHPOSE_SIMD", c.value, 1);
+    fs::remove(dir / "out.obj");
+    const auto r = runSquashpose(args, dir.path());
+    ::unsetenv("SQUASHPOSE_SIMD");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, c.warning);
+    EXPECT_EQ(slurp(dir / "out.obj"), usualObj);
+  }
+}
+
 TEST(Help, VersionUnknownCommandAndNoArguments) {
   ScratchFolder dir("help_misc");
   const auto version = runSquashpose({"--version"}, dir.path());

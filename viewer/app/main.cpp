@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "base/version.h"
+#include "subdiv/refiner.h"
 
 #include "viewer/app/app_options.h"
 #include "viewer/app/viewer_app.h"
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "squashpose-viewer: error: %s\n", err.c_str());
     return 2;
   }
+  const std::string kernelProblem = squashpose::subdiv::kernelBuildRequestProblem();
+  if (!kernelProblem.empty()) std::fprintf(stderr, "squashpose-viewer: warning: %s\n", kernelProblem.c_str());
   squashpose::viewer::ViewerApp app(options);
   return app.run();
 }
