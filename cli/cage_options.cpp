@@ -32,13 +32,16 @@ cage::Cage loadCageWithScheme(const ArgParser& parser, const ParsedArgs& args, c
   return cage;
 }
 
-void writeOutputFile(const std::string& path, std::string_view bytes) {
+void makeParentFolders(const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(parent, ec);
-    if (ec) throw InputError(path + ": cannot create folder " + parent.string() + ": " + ec.message());
-  }
+  if (parent.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);
+  if (ec) throw InputError(path + ": cannot create folder " + parent.string() + ": " + ec.message());
+}
+
+void writeOutputFile(const std::string& path, std::string_view bytes) {
+  makeParentFolders(path);
   writeFileAtomically(path, bytes);
 }
 

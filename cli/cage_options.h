@@ -35,5 +35,8 @@ inline constexpr const char* kRaiseMemoryLimit =
 /// Every output of the CLI goes through writeFileAtomically, creating missing
 /// parent folders first (so `-o out/ball.obj` works in a fresh checkout).
 void writeOutputFile(const std::string& path, std::string_view bytes);
+/// The missing parent folders of `path`, for an output written in pieces
+/// (AtomicFile). Throws InputError naming the folder.
+void makeParentFolders(const std::string& path);
 
 }  // namespace squashpose::cli

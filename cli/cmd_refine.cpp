@@ -3,7 +3,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <string_view>
 
+#include "base/atomic_file.h"
 #include "bake/export_obj_sequence.h"
 #include "subdiv/refiner.h"
 #include "cli/args.h"
@@ -55,9 +57,13 @@ int runRefine(Args args) {
   const std::string comment = "squashpose refine " + cagePath + " --scheme " +
                               std::string(cage::schemeName(cage.scheme)) + " --level " + std::to_string(options.level) +
                               (options.limit ? " --limit" : "") + (options.triangulate ? " --triangulate" : "");
-  std::string text;
-  bake::objFrameText(positions, normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(), comment, text);
-  writeOutputFile(output, text);
+  // In pieces through one small buffer: the text is about as large as the
+  // refinement itself, and the memory estimate (the Refiner's) does not count it.
+  makeParentFolders(output);
+  AtomicFile file(output);
+  bake::ObjFrameWriter().write(positions, normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(),
+                               comment, [&file](std::string_view piece) { file.write(piece); });
+  file.commit();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   const size_t faces =
