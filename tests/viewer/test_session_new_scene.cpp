@@ -95,6 +95,28 @@ TEST(ViewerNewScene, AGltfCharacterOpensOnItsClipAndShowsTheOthers) {
   EXPECT_EQ(s.document().scene().animation.gltf.clip, "Run");
   ASSERT_TRUE(s.showClip("Walk")) << s.error();
   EXPECT_EQ(s.view().timeline().last(), 18);
+  // Showing a clip is an undo step: undo shows the one before, with its frames
+  // and the frame the timeline was on; redo shows it again.
+  s.view().timeline().setFrame(17);
+  ASSERT_TRUE(s.document().undo());
+  EXPECT_EQ(s.document().scene().animation.gltf.clip, "Run");
+  EXPECT_EQ(s.document().scene().animation.gltf.scalesClip, "Walk");
+  EXPECT_EQ(s.document().rig().frames().last, 29);
+  EXPECT_EQ(s.view().timeline().last(), 29);
+  EXPECT_EQ(s.view().timeline().frame(), 12);  // where it was when Walk was shown
+  ASSERT_TRUE(s.document().undo());
+  EXPECT_EQ(s.document().scene().animation.gltf.clip, "Walk");
+  EXPECT_EQ(s.document().rig().frames().last, 18);
+  EXPECT_EQ(s.view().timeline().last(), 18);
+  EXPECT_EQ(s.view().timeline().frame(), 12);
+  EXPECT_FALSE(s.document().canUndo());
+  ASSERT_TRUE(s.document().redo());
+  EXPECT_EQ(s.document().scene().animation.gltf.clip, "Run");
+  EXPECT_EQ(s.view().timeline().last(), 29);
+  ASSERT_TRUE(s.document().redo());
+  EXPECT_EQ(s.document().scene().animation.gltf.clip, "Walk");
+  EXPECT_EQ(s.view().timeline().last(), 18);
+  EXPECT_EQ(s.view().timeline().frame(), 17);
 
   // The tracker's joint: another of the skin's is taken, a name it lacks refused.
   EXPECT_TRUE(s.document().editLayer(

@@ -259,7 +259,8 @@ TEST(ViewerWindowPanels, BareCageToSavedSceneAndBackThroughEveryUndo) {
 
 // A glTF character in the window: the Fox's scene opens on its Walk; the Clip
 // menu shows it on the Run (the shot becomes the Run's 29 frames, as bake
-// --clip Run) and back; the tracker's joint is picked from the skin's joints.
+// --clip Run) and back; the tracker's joint is picked from the skin's joints;
+// undo takes back the joint and both clips.
 // Then the .gltf itself opens as a new scene, as init makes it.
 TEST(ViewerWindowPanels, AGltfCharactersClipMenuAndJoints) {
   const fs::path dir = fixtures::copyAsset("fox", "panels-gltf");
@@ -279,7 +280,15 @@ TEST(ViewerWindowPanels, AGltfCharactersClipMenuAndJoints) {
 
   ASSERT_TRUE(w.click("tracker.joint"));
   ASSERT_TRUE(w.click("tracker.joint.b_Spine01_02"));
-  ASSERT_FALSE(viewer.waitFor({"joint=b_Spine01_02", "undo=1 "}).empty()) << viewer.last();
+  ASSERT_FALSE(viewer.waitFor({"joint=b_Spine01_02", "undo=3 "}).empty()) << viewer.last();
+  // Each clip shown is an undo step: Ctrl+Z walks back through the joint, the
+  // Walk and the Run, the timeline following the clip's frames.
+  w.keys("ctrl+z");
+  ASSERT_FALSE(viewer.waitFor({"joint=b_Hip_01", "clip=Walk ", "undo=2 "}).empty()) << viewer.last();
+  w.keys("ctrl+z");
+  ASSERT_FALSE(viewer.waitFor({"clip=Run ", "shotLast=29 ", "undo=1 "}).empty()) << viewer.last();
+  w.keys("ctrl+z");
+  ASSERT_FALSE(viewer.waitFor({"clip=Walk ", "shotLast=18 ", "undo=0 "}).empty()) << viewer.last();
 
   window::ViewerProcess fresh;
   ASSERT_TRUE(fresh.start({kViewer, (dir / "Fox.gltf").string(), "--size", "900x700", "--test-hooks"}));

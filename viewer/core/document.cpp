@@ -63,6 +63,8 @@ bool Document::showClip(const std::string& clip) {
   if (!rig_ || scene_.animation.gltf.empty()) return false;
   if (clip == scene_.animation.gltf.clip) return true;
   editor_->cancelTransform();
+  endContinuousEdit();
+  const EditState before = snapshot();
   scene::Scene shown = scene_;
   std::unique_ptr<deformer::Rig> rig;
   try {
@@ -75,9 +77,9 @@ bool Document::showClip(const std::string& clip) {
   scene_ = std::move(shown);
   rig_ = std::move(rig);
   ++rigRevision_;
-  undo_.clear();
-  continuousBefore_.reset();
+  undo_.push(before, "show clip " + quotedToken(clip));
   markChanged();
+  editor_->shotChanged();
   status_.error.clear();
   status_.message = "showing clip " + quotedToken(clip) + ", frames " + std::to_string(scene_.animation.range.first) +
                     ".." + std::to_string(scene_.animation.range.last);
@@ -243,26 +245,38 @@ EditState Document::snapshot() const {
   s.layers = scene_.layers;
   s.channels = scene_.animation.channels;
   s.structureId = structureId_;
+  s.clip = snapshotClip();
   if (editor_) s.sculpt = editor_->state();
   return s;
+}
+
+ClipState Document::snapshotClip() const {
+  return {scene_.animation.gltf.clip, scene_.animation.gltf.scalesClip, scene_.animation.range};
 }
 
 void Document::pushUndo(EditState before, const std::string& label) { undo_.push(std::move(before), label); }
 
 void Document::restore(EditState state) {
-  // Another order of layers or other channels: the rig is compiled again.
+  // Another order of layers, other channels or another clip: the rig is compiled again.
   const bool structureChanged = state.structureId != structureId_;
+  const bool clipChanged = !(state.clip == snapshotClip());
   scene_.layers = std::move(state.layers);
   scene_.animation.channels = std::move(state.channels);
   structureId_ = state.structureId;
+  if (clipChanged) {
+    scene_.animation.gltf.clip = std::move(state.clip.clip);
+    scene_.animation.gltf.scalesClip = std::move(state.clip.scalesClip);
+    scene_.animation.range = state.clip.range;
+  }
   std::string err;
   bool ok = true;
-  if (structureChanged) {
+  if (structureChanged || clipChanged) {
     ok = compileAll(&err);
   } else {
     for (int l = 0; l < static_cast<int>(scene_.layers.size()) && ok; ++l) ok = resolveLayer(l, nullptr, &err);
   }
   if (!ok) status_.error = "undo: " + err;  // cannot happen for states that solved before
+  if (clipChanged) editor_->shotChanged();
   editor_->restore(std::move(state.sculpt));
   markChanged();
 }

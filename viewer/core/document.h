@@ -43,6 +43,9 @@ class Document {
     /// After an edit (or a refused one): `activeLayer` is active; the sculpt
     /// in progress stays unless `keepSculpt` is false. Shows the scene as it is.
     virtual void edited(int activeLayer, bool keepSculpt) = 0;
+    /// After the shot's frames changed (another clip shown, or that undone),
+    /// before restore(): the timeline spans them.
+    virtual void shotChanged() = 0;
     /// After undo or redo restored the scene and compiled it.
     virtual void restore(SculptState state) = 0;
   };
@@ -103,7 +106,7 @@ class Document {
   /// A glTF scene shown on another clip of its skeleton, as `bake --clip`
   /// shows it (scene::showGltfClip: the instances keep the clip they were
   /// sculpted on): the shot becomes the frames that clip spans. An unsaved
-  /// edit; the undo steps, made on the other clip's frames, are dropped.
+  /// edit and an undo step: undo shows the clip before, with its frames.
   /// Refused (the status says why, nothing changes) when the scene does not
   /// compile on it.
   bool showClip(const std::string& clip);
@@ -178,6 +181,7 @@ class Document {
  private:
   bool stepHistory(bool forward);  ///< undo (false) or redo (true)
   void restore(EditState state);
+  ClipState snapshotClip() const;
   bool editStructure(const std::function<void(scene::Scene&)>& change, const std::string& label, int activeAfter,
                      bool keepSculpt);
   bool editChannel(const std::string& name, const std::function<void(scene::ScalarCurve&)>& change,

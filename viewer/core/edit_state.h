@@ -1,6 +1,7 @@
 #pragma once
 // What one undo step restores: the authoring data the viewer edits (the layers,
-// with their pose spaces and instances, and the custom channels), and the
+// with their pose spaces and instances, the custom channels and the glTF clip
+// shown), and the
 // Sculpt's part: where the artist was (active layer, frame) and the unstored
 // sculpt in progress with its selection. The cage and the rest of the
 // animation are never edited in the viewer, so they are not part of it.
@@ -25,6 +26,18 @@ struct SculptState {
   Selection selection;
 };
 
+/// The glTF clip a scene is shown on, with what showing it sets
+/// (scene::showGltfClip): the clip the scales are measured on and the shot's
+/// frames. Empty names for a scene without a glTF cage.
+struct ClipState {
+  std::string clip;
+  std::string scalesClip;
+  scene::FrameRange range;
+  bool operator==(const ClipState& o) const {
+    return clip == o.clip && scalesClip == o.scalesClip && range.first == o.range.first && range.last == o.range.last;
+  }
+};
+
 struct EditState {
   std::vector<scene::Layer> layers;
   /// The custom channels (animation.channels): the one part of the animation
@@ -32,6 +45,9 @@ struct EditState {
   std::map<std::string, scene::ScalarCurve> channels;
   /// Document::structureId_ of this state: equal ids, same layer order and channels.
   std::uint64_t structureId = 0;
+  /// Showing another clip is an undo step too: the steps before it were made
+  /// on its frames, and go back to them.
+  ClipState clip;
   SculptState sculpt;
 };
 

@@ -241,6 +241,8 @@ void Sculpt::edited(int activeLayer, bool keepSculpt) {
   evaluate();
 }
 
+void Sculpt::shotChanged() { view_.followShotRange(); }
+
 void Sculpt::restore(SculptState state) {
   const int layers = static_cast<int>(document_.scene().layers.size());
   activeLayer_ = std::clamp(state.activeLayer, 0, std::max(0, layers - 1));

@@ -126,6 +126,7 @@ class Sculpt final : public Document::Editor {
   SculptState state() const override;
   bool sculptPending() const override { return editPending_; }
   void edited(int activeLayer, bool keepSculpt) override;
+  void shotChanged() override;
   void restore(SculptState state) override;
 
  private:

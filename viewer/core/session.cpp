@@ -58,11 +58,7 @@ bool Session::openCage(const std::string& cagePath) {
   return true;
 }
 
-bool Session::showClip(const std::string& clip) {
-  if (!document_.showClip(clip)) return false;
-  view_.followShotRange();
-  return true;
-}
+bool Session::showClip(const std::string& clip) { return document_.showClip(clip); }
 
 bool Session::setScene(scene::Scene scene) {
   // Build everything aside first, so a failure leaves the session as it was.
