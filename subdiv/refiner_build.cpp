@@ -443,6 +443,16 @@ bool Refiner::Impl::writeByGrid(OutputBuild& b, int v, const Far::PatchTable::Pa
 void Refiner::Impl::packGridOwned(const OutputBuild& b) {
   tables.gridOwned.assign(b.gridOwned.begin(), b.gridOwned.end());
   if (!options.limit) return;
+  // Sized once: the lists are built while the build's large arrays are alive.
+  std::size_t listed = 0;
+  for (const detail::GridPatch& g : tables.grids)
+    if (g.k <= detail::kMaxOrderedGridDepth) {
+      const auto first = tables.gridOwned.begin() + g.owned;
+      listed += static_cast<std::size_t>(
+          std::count_if(first, first + ((1 << g.k) + 1) * ((1 << g.k) + 1), [](std::int32_t v) { return v >= 0; }));
+    }
+  tables.gridOrderOut.reserve(listed);
+  tables.gridOrderPoint.reserve(listed);
   std::vector<std::pair<std::int32_t, std::uint16_t>> owned;
   for (detail::GridPatch& g : tables.grids) {
     if (g.k > detail::kMaxOrderedGridDepth) continue;
