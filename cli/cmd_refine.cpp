@@ -57,8 +57,9 @@ int runRefine(Args args) {
   const std::string comment = "squashpose refine " + cagePath + " --scheme " +
                               std::string(cage::schemeName(cage.scheme)) + " --level " + std::to_string(options.level) +
                               (options.limit ? " --limit" : "") + (options.triangulate ? " --triangulate" : "");
-  // In pieces through one small buffer: the text is about as large as the
-  // refinement itself, and the memory estimate (the Refiner's) does not count it.
+  // In pieces through one small buffer: the text grows with the output (214 MB
+  // at level 6 of the bundled ball), and the memory estimate, the Refiner's,
+  // does not count it.
   makeParentFolders(output);
   AtomicFile file(output);
   bake::ObjFrameWriter().write(positions, normals, refiner.outputVerticesPerFace(), refiner.outputFaceIndices(),
