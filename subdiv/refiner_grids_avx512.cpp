@@ -197,13 +197,11 @@ alignas(64) constexpr InterleaveIndex kInterleave = makeInterleaveIndex();
   const __m512i before = _mm512_alignr_epi32(v, v, 15);  // lane l: v[l - 1]
   auto starts = static_cast<unsigned>(
       (_mm512_cmpneq_epi32_mask(v, _mm512_add_epi32(before, _mm512_set1_epi32(1))) | __mmask16{1}) & inside);
-  alignas(64) std::int32_t first[16];
-  _mm512_store_si512(first, v);
   while (starts != 0) {
     const int a = __builtin_ctz(starts);
     starts &= starts - 1;
     const int b = starts != 0 ? __builtin_ctz(starts) : valid;
-    const std::ptrdiff_t at = 3 * static_cast<std::ptrdiff_t>(first[a]);
+    const std::ptrdiff_t at = 3 * static_cast<std::ptrdiff_t>(vertex[a]);
     moveFloats(rows.pos + at, pos, 3 * a, 3 * (b - a));
     moveFloats(rows.nrm + at, nrm, 3 * a, 3 * (b - a));
   }

@@ -20,13 +20,9 @@ GridKernel bestThatRuns() {
   return GridKernel::Baseline;
 }
 
-/// The build SQUASHPOSE_SIMD names, and why it cannot be followed (empty if it can).
-struct Request {
-  GridKernel kernel;
-  std::string problem;
-};
+}  // namespace
 
-Request requested(const char* asked, GridKernel best) {
+GridKernelRequest readGridKernelRequest(const char* asked, GridKernel best) {
   std::string names;
   for (const GridKernelName& n : kGridKernelNames) {
     if (std::strcmp(asked, n.name) == 0) {
@@ -40,11 +36,13 @@ Request requested(const char* asked, GridKernel best) {
                     gridKernelName(best)};
 }
 
-const Request& atStart() {
-  static const Request r = [] {
+namespace {
+
+const GridKernelRequest& atStart() {
+  static const GridKernelRequest r = [] {
     const GridKernel best = bestThatRuns();
     const char* asked = std::getenv("SQUASHPOSE_SIMD");
-    return asked && *asked ? requested(asked, best) : Request{best, ""};
+    return asked && *asked ? readGridKernelRequest(asked, best) : GridKernelRequest{best, ""};
   }();
   return r;
 }

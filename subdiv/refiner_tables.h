@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace squashpose::subdiv::detail {
@@ -215,6 +216,13 @@ inline void normaliseInto(float x, float y, float z, float* dst) {
 
 /// Whether this CPU runs build `k`.
 bool gridKernelRuns(GridKernel k);
+/// What SQUASHPOSE_SIMD=`asked` (not empty) makes of a CPU whose best build is
+/// `best`: the build to run, and why the request is not followed (empty when it is).
+struct GridKernelRequest {
+  GridKernel kernel;
+  std::string problem;
+};
+GridKernelRequest readGridKernelRequest(const char* asked, GridKernel best);
 /// The build runGrids uses: the best this CPU runs, chosen once per process,
 /// unless SQUASHPOSE_SIMD names a lower one (baseline, avx2). In refiner_simd.cpp.
 GridKernel gridKernel();

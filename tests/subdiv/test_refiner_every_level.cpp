@@ -212,6 +212,35 @@ TEST_P(EveryLevel, RowsFartherApartGetTheSameBytes) {
     }
 }
 
+// SQUASHPOSE_SIMD on CPUs this one may not be: a build the CPU runs is
+// followed; a higher one, or a name that is no build, is not, and says why.
+TEST(GridKernelRequest, FollowedWhereTheCpuRunsItAndExplainedWhereNot) {
+  using subdiv::detail::GridKernel;
+  using subdiv::detail::readGridKernelRequest;
+  struct Case {
+    const char* asked;
+    GridKernel best, kernel;
+    std::string problem;
+  };
+  const Case cases[] = {
+      {"baseline", GridKernel::Avx2, GridKernel::Baseline, ""},
+      {"avx2", GridKernel::Avx2, GridKernel::Avx2, ""},
+      {"avx2", GridKernel::Avx512, GridKernel::Avx2, ""},
+      {"avx512", GridKernel::Avx2, GridKernel::Avx2,
+       "SQUASHPOSE_SIMD=avx512: this CPU does not run that build; using avx2"},
+      {"avx2", GridKernel::Baseline, GridKernel::Baseline,
+       "SQUASHPOSE_SIMD=avx2: this CPU does not run that build; using baseline"},
+      {"sse4", GridKernel::Avx512, GridKernel::Avx512,
+       "SQUASHPOSE_SIMD=sse4 names no kernel build (baseline, avx2, avx512); using avx512"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(std::string(c.asked) + " on " + subdiv::detail::gridKernelName(c.best));
+    const auto r = readGridKernelRequest(c.asked, c.best);
+    EXPECT_EQ(r.kernel, c.kernel);
+    EXPECT_EQ(r.problem, c.problem);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Shapes, EveryLevel, ::testing::ValuesIn(smallRegressionCages()), shapeName);
 
 }  // namespace

@@ -1,9 +1,10 @@
 #pragma once
-// A test's scratch folder, one way for every test folder: under the system
-// temp folder, named for the test and for the process, so that two suites
-// running at once on one machine (two checkouts, two build types) never share
-// one. Emptied when made; removed when the process ends, unless a test of the
-// process failed, so that its files are there to look at.
+// A test's scratch folder, for a test whose folder outlives a scope (a
+// fixture's, a helper's return value; tests/cli's ScratchFolder is the scoped
+// one): under the system temp folder, named for the test and for the process,
+// so that two suites running at once on one machine (two checkouts, two build
+// types) never share one. Emptied when made; removed when the process ends,
+// unless a test of the process failed, so that its files are there to look at.
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -259,7 +259,7 @@ void Document::pushUndo(EditState before, const std::string& label) { undo_.push
 void Document::restore(EditState state) {
   // Another order of layers, other channels or another clip: the rig is compiled again.
   const bool structureChanged = state.structureId != structureId_;
-  const bool clipChanged = !(state.clip == snapshotClip());
+  const bool clipChanged = state.clip != snapshotClip();
   scene_.layers = std::move(state.layers);
   scene_.animation.channels = std::move(state.channels);
   structureId_ = state.structureId;
