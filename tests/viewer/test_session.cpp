@@ -376,6 +376,47 @@ TEST(ViewerSession, TheDisplayLevelIsTheScenesViewportLevelAndIsSaved) {
   EXPECT_EQ(again.document().scene().output.viewportLevel, viewport);
 }
 
+// Undo back to the state on disk is unmodified again, as in Blender and Maya;
+// an edit undo does not take back (the viewport level) keeps it modified.
+TEST(ViewerSession, UndoBackToTheSavedStateIsUnmodified) {
+  const std::filesystem::path dir = fixtures::copyAsset("ball", "undo-saved");
+  const std::string path = (dir / "ball.json").string();
+  Session s;
+  ASSERT_TRUE(s.open(path)) << s.error();
+  s.sculpt().setFrame(40);
+  const int v = topVertex(s);
+  s.sculpt().changeSelection([&](Selection& sel) { sel.selectOnly(v); });
+  grab(s, Axis::Y, "0.25");
+  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
+  ASSERT_TRUE(s.document().save()) << s.error();
+  ASSERT_FALSE(s.document().modified());
+
+  ASSERT_TRUE(s.document().undo());  // the store
+  EXPECT_TRUE(s.document().modified());
+  ASSERT_TRUE(s.document().redo());
+  EXPECT_FALSE(s.document().modified());
+
+  // Another edit, undone: back on disk's state.
+  s.sculpt().setFrame(20);
+  s.sculpt().changeSelection([&](Selection& sel) { sel.selectOnly(v); });
+  grab(s, Axis::X, "0.1");
+  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
+  EXPECT_TRUE(s.document().modified());
+  while (s.document().modified() && s.document().canUndo()) ASSERT_TRUE(s.document().undo());
+  EXPECT_FALSE(s.document().modified());
+  Session onDisk;
+  ASSERT_TRUE(onDisk.open(path)) << onDisk.error();
+  EXPECT_EQ(s.document().scene().layers[0].instances.size(), onDisk.document().scene().layers[0].instances.size());
+
+  // The viewport level has no undo step: undoing the edits after it leaves it unsaved.
+  grab(s, Axis::X, "0.1");
+  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
+  const int level = s.view().display().level == 1 ? 2 : 1;
+  ASSERT_TRUE(s.view().setDisplay({level, s.view().display().limit})) << s.error();
+  ASSERT_TRUE(s.document().undo());
+  EXPECT_TRUE(s.document().modified());
+}
+
 // The one cache-validity rule of the session's parts: a value is rebuilt when,
 // and only when, it is asked for with another key than it was built for.
 TEST(ViewerCached, RebuildsOnlyForAnotherKey) {

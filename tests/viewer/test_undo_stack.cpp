@@ -53,3 +53,29 @@ TEST(ViewerUndoStack, BoundedDropsOldest) {
   while (u.canUndo()) u.undo(s);
   EXPECT_EQ(s, 2);
 }
+
+// The id follows the state: undo and redo give back the id each state had,
+// and a state reached by a new edit has an id no other state had.
+TEST(ViewerUndoStack, IdsFollowTheStates) {
+  UndoStack<int> u;
+  int s = 0;
+  const auto at0 = u.currentId();
+  u.push(s, "1");
+  s = 1;
+  const auto at1 = u.currentId();
+  EXPECT_NE(at1, at0);
+  u.undo(s);
+  EXPECT_EQ(u.currentId(), at0);
+  u.redo(s);
+  EXPECT_EQ(u.currentId(), at1);
+  u.undo(s);
+  u.push(s, "2");  // another state after 0, where 1 was
+  s = 2;
+  EXPECT_NE(u.currentId(), at1);
+  EXPECT_NE(u.currentId(), at0);
+  u.undo(s);
+  EXPECT_EQ(u.currentId(), at0);
+  u.clear();
+  EXPECT_NE(u.currentId(), at0);
+  EXPECT_NE(u.currentId(), at1);
+}

@@ -31,8 +31,8 @@ void Document::adopt(scene::Scene scene, std::unique_ptr<deformer::Rig> rig) {
   ++rigRevision_;
   undo_.clear();
   continuousBefore_.reset();
-  modified_ = false;
   untitled_ = false;
+  markSaved();
   autosaved_ = true;
 }
 
@@ -48,14 +48,24 @@ void Document::markChanged() {
   autosaved_ = false;
 }
 
+void Document::markSaved() {
+  modified_ = false;
+  // A drag's undo step is pushed when it ends: the state saved in the middle
+  // of one has no id yet, and nothing is taken for it.
+  savedId_.reset();
+  if (!continuousBefore_) savedId_ = undo_.currentId();
+}
+
 void Document::markUntitled() {
   untitled_ = true;
+  savedId_.reset();
   markChanged();
 }
 
 void Document::setViewportLevel(int level) {
   if (level == scene_.output.viewportLevel.value_or(scene_.output.level)) return;
   scene_.output.viewportLevel = level;
+  savedId_.reset();  // no undo step takes it back
   markChanged();
 }
 
@@ -279,6 +289,7 @@ void Document::restore(EditState state) {
   if (clipChanged) editor_->shotChanged();
   editor_->restore(std::move(state.sculpt));
   markChanged();
+  if (undo_.currentId() == savedId_) modified_ = false;  // back to the state on disk
 }
 
 bool Document::undo() { return stepHistory(/*forward=*/false); }

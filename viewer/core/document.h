@@ -193,6 +193,8 @@ class Document {
   bool validLayer(int layer) const;
   bool validInstance(int layer, deformer::SceneInstanceIndex instance) const;
   void avoidForeignFiles(scene::Scene& copy) const;
+  /// The scene as it is now is the one on disk.
+  void markSaved();
 
   Status& status_;
   Editor* editor_ = nullptr;
@@ -206,6 +208,10 @@ class Document {
   std::optional<EditState> continuousBefore_;
   std::string continuousLabel_;
   bool modified_ = false;
+  /// The undo history's id of the state on disk (UndoStack::currentId), so
+  /// that undo or redo back to it is unmodified again; none while an edit
+  /// outside the history (the viewport level, an untitled scene) is unsaved.
+  std::optional<std::uint64_t> savedId_;
   bool untitled_ = false;
   bool autosaved_ = true;
   std::map<std::string, std::string> ownSculptFiles_;

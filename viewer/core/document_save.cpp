@@ -144,7 +144,7 @@ bool Document::saveAs(const std::string& path) {
       ++it;
     }
   }
-  modified_ = false;
+  markSaved();
   status_.message = "saved " + path + (editor_->sculptPending() ? " (the unstored sculpt is not in it: press I)" : "");
   return true;
 }

@@ -4,7 +4,10 @@
 // current state with the previous one, redo swaps it back. The authoring data of
 // a shot is small (a cage's worth of deltas per instance), so whole snapshots are
 // simpler and safer than inverse operations. Bounded: the oldest steps go first.
+// Each state has an id, so that the document knows when undo or redo brings
+// back the state it saved.
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <string>
 #include <utility>
@@ -18,7 +21,8 @@ class UndoStack {
 
   /// Records `before` (the state just before an edit named `label`); clears redo.
   void push(State before, std::string label) {
-    undo_.push_back({std::move(before), std::move(label)});
+    undo_.push_back({std::move(before), std::move(label), current_});
+    current_ = ++last_;
     if (undo_.size() > limit_) undo_.pop_front();
     redo_.clear();
   }
@@ -28,6 +32,10 @@ class UndoStack {
   const std::string& undoLabel() const { return undo_.back().label; }
   const std::string& redoLabel() const { return redo_.back().label; }
   std::size_t undoCount() const { return undo_.size(); }
+  /// The id of the current state: a new one after every push (ids are never
+  /// reused, clear() included); undo and redo bring back the id of the state
+  /// they restore.
+  std::uint64_t currentId() const { return current_; }
 
   /// Replaces `current` with the previous state; returns the undone step's label
   /// (empty if there was nothing to undo).
@@ -37,18 +45,21 @@ class UndoStack {
   void clear() {
     undo_.clear();
     redo_.clear();
+    current_ = ++last_;
   }
 
  private:
   struct Step {
     State state;
     std::string label;
+    std::uint64_t id;
   };
-  static std::string swapTop(std::deque<Step>& from, std::deque<Step>& to, State& current) {
+  std::string swapTop(std::deque<Step>& from, std::deque<Step>& to, State& current) {
     if (from.empty()) return {};
     Step step = std::move(from.back());
     from.pop_back();
     std::swap(step.state, current);
+    std::swap(step.id, current_);
     std::string label = step.label;
     to.push_back(std::move(step));
     return label;
@@ -56,6 +67,7 @@ class UndoStack {
 
   std::size_t limit_;
   std::deque<Step> undo_, redo_;
+  std::uint64_t current_ = 0, last_ = 0;
 };
 
 }  // namespace squashpose::viewer
