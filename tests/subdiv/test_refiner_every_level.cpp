@@ -186,6 +186,43 @@ TEST_P(EveryLevel, EveryBuildOfTheGridKernelsGivesTheSameBytes) {
     }
 }
 
+// Outputs over Tables::prefetchOutput's threshold have the kernels prefetch
+// a sample of the next grid's rows (from the ordered lists for AVX-512's limit
+// kernel): level 6 of the bundled ball, every build, both modes, the same
+// bytes, under the sanitizers too.
+TEST(EveryLevelLarge, OutputsThatPrefetchGiveTheSameBytesInEveryBuild) {
+  using subdiv::detail::GridKernel;
+  std::vector<GridKernel> builds;
+  for (const auto& k : subdiv::detail::kGridKernelNames)
+    if (subdiv::detail::gridKernelRuns(k.kernel)) builds.push_back(k.kernel);
+  const KernelRestorer restore;
+  const cage::Cage c = assetCages().front().load();  // ball
+  Points3d moved = c.restPositions;
+  moved.col(1) = moved.col(1) * 1.2 + moved.col(0) * 0.1;
+  for (bool useLimit : {false, true}) {
+    SCOPED_TRACE(useLimit ? "limit" : "refined");
+    Refiner r(c, {.level = 6, .limit = useLimit});
+    ASSERT_GT(2 * 3 * sizeof(float) * static_cast<std::size_t>(r.outputVertexCount()),
+              subdiv::detail::kPrefetchAboveBytes);
+    std::vector<Points3f> pos, nrm;
+    for (GridKernel k : builds) {
+      subdiv::detail::useGridKernel(k);
+      pos.emplace_back(r.outputVertexCount(), 3);
+      nrm.emplace_back(r.outputVertexCount(), 3);
+      pos.back().setConstant(NAN);
+      nrm.back().setConstant(NAN);
+      r.evaluate(moved, pos.back(), nrm.back());
+      EXPECT_TRUE(pos.back().allFinite() && nrm.back().allFinite()) << subdiv::detail::gridKernelName(k);
+    }
+    const std::size_t bytes = sizeof(float) * static_cast<std::size_t>(pos[0].size());
+    for (std::size_t b = 1; b < builds.size(); ++b) {
+      SCOPED_TRACE(subdiv::detail::gridKernelName(builds[b]));
+      EXPECT_EQ(std::memcmp(pos[0].data(), pos[b].data(), bytes), 0);
+      EXPECT_EQ(std::memcmp(nrm[0].data(), nrm[b].data(), bytes), 0);
+    }
+  }
+}
+
 // Output rows farther apart than 3 floats (a view of wider rows) take the
 // kernels' row-at-a-time stores instead of AVX-512's whole-run ones: the
 // same bytes either way, and nothing written between the rows.
