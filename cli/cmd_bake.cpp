@@ -142,7 +142,8 @@ int runBake(Args args) {
   char seconds[32];
   std::snprintf(seconds, sizeof seconds, "%.2f", result.seconds);
   std::cout << "bake: " << result.files.size() << " files (" << megabytes(result.bytes) << ") for " << result.frames
-            << " frames in " << seconds << " s (" << rate << " frames/s) in " << options.outDir << "\n";
+            << (result.frames == 1 ? " frame in " : " frames in ") << seconds << " s (" << rate << " frames/s) in "
+            << options.outDir << "\n";
   return 0;
 }
 

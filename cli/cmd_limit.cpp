@@ -96,7 +96,7 @@ regression::ShotCheck shotCheck(const ArgParser& parser, const ParsedArgs& parse
 }
 
 std::string countText(const regression::LimitRun& run) {
-  std::string text = std::to_string(run.samples.size()) + " samples";
+  std::string text = std::to_string(run.samples.size()) + (run.samples.size() == 1 ? " sample" : " samples");
   if (!run.table.empty() && run.table.front().frame)
     text += " x " + std::to_string(run.table.size()) + (run.table.size() == 1 ? " frame" : " frames");
   return text;

@@ -60,6 +60,15 @@ TEST(BakeCommand, WritesTheFilesAndOneSummaryLine) {
   EXPECT_NE(r.out.find("12 frames"), std::string::npos) << r.out;
 }
 
+TEST(BakeCommand, ASingleFrameIsOneFrameInTheSummary) {
+  const fs::path dir = sp::test::freshDir("cli-bake-one-frame");
+  const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(12));
+  const sp::test::RunResult r =
+      sp::test::runCli({"bake", scene.string(), "--frames", "3:3", "-o", (dir / "out").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find(" for 1 frame in "), std::string::npos) << r.out;
+}
+
 TEST(BakeCommand, QuietPrintsNothingAndOptionsOverrideTheScene) {
   const fs::path dir = sp::test::freshDir("cli-bake-quiet");
   const fs::path scene = sp::test::writeCubeScene(dir, sp::test::cubeFrames(12));

@@ -396,6 +396,14 @@ TEST(LimitSamples, GeneratedSetsAreDeterministicAndWritten) {
   EXPECT_NE(slurp(dir / "c.csv"), slurp(dir / "a.csv"));
 }
 
+TEST(LimitSamples, OneSampleIsCountedAsOne) {
+  ScratchFolder dir("limit_one_sample");
+  const std::string ball = (kAssets / "cages" / "ball.obj").string();
+  const auto one = runSquashpose({"limit", ball, "--samples", "random:1:7", "-o", "one.csv"}, dir.path());
+  EXPECT_EQ(one.exitCode, 0) << one.err;
+  EXPECT_EQ(one.out, "limit: wrote one.csv: 1 sample\n");
+}
+
 TEST(LimitSamples, HolesAreLeftOutOfGeneratedSetsAndRefusedInFiles) {
   ScratchFolder dir("limit_holes");
   const std::string holed = (kShapes / "catmark_hole_test1.obj").string();
