@@ -415,6 +415,20 @@ TEST(ViewerSession, UndoBackToTheSavedStateIsUnmodified) {
   ASSERT_TRUE(s.view().setDisplay({level, s.view().display().limit})) << s.error();
   ASSERT_TRUE(s.document().undo());
   EXPECT_TRUE(s.document().modified());
+
+  // Saved in the middle of a drag: neither the state before it nor the one after is on disk.
+  ASSERT_TRUE(s.document().save()) << s.error();
+  s.document().beginContinuousEdit("sigma");
+  ASSERT_TRUE(s.document().editLayer(
+      0, [](scene::Layer& l) { l.sigma = 0.5; }, "sigma"));
+  ASSERT_TRUE(s.document().save()) << s.error();
+  ASSERT_TRUE(s.document().editLayer(
+      0, [](scene::Layer& l) { l.sigma = 0.7; }, "sigma"));
+  s.document().endContinuousEdit();
+  ASSERT_TRUE(s.document().undo());
+  EXPECT_TRUE(s.document().modified());
+  ASSERT_TRUE(s.document().redo());
+  EXPECT_TRUE(s.document().modified());
 }
 
 // The one cache-validity rule of the session's parts: a value is rebuilt when,

@@ -50,8 +50,8 @@ void Document::markChanged() {
 
 void Document::markSaved() {
   modified_ = false;
-  // A drag's undo step is pushed when it ends: the state saved in the middle
-  // of one has no id yet, and nothing is taken for it.
+  // A drag's undo step is pushed when it ends: a state saved in the middle of
+  // one has no id of its own yet, so none is kept (undo cannot come back to it).
   savedId_.reset();
   if (!continuousBefore_) savedId_ = undo_.currentId();
 }
