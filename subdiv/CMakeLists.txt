@@ -13,6 +13,7 @@ squashpose_add_library(subdiv
     refiner_kernels.cpp
     refiner_memory.cpp
     refiner_simd.cpp
+    refiner_store_pieces.cpp
     refiner_topology.cpp
     # private headers
     refiner_impl.h

@@ -454,6 +454,7 @@ void Refiner::Impl::packGridOwned(const OutputBuild& b) {
   tables.gridOrderOut.reserve(listed);
   tables.gridOrderPoint.reserve(listed);
   std::vector<std::pair<std::int32_t, std::uint16_t>> owned;
+  detail::StorePieceTable pieces(tables.storePieces);
   for (detail::GridPatch& g : tables.grids) {
     if (g.k > detail::kMaxOrderedGridDepth) continue;
     const int m = (1 << g.k) + 1;
@@ -470,6 +471,7 @@ void Refiner::Impl::packGridOwned(const OutputBuild& b) {
       tables.gridOrderOut.push_back(v);
       tables.gridOrderPoint.push_back(at);
     }
+    pieces.add(g, tables.gridOrderOut.data() + g.order);
   }
 }
 

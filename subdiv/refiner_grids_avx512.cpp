@@ -168,42 +168,26 @@ alignas(64) constexpr InterleaveIndex kInterleave = makeInterleaveIndex();
   }
 }
 
-/// `count` floats of the 48 in `from` (aligned), starting at float `first`,
-/// to `to`: each 16 out of the two aligned registers they straddle, put in
-/// place by a permute. Whole aligned loads, so that they are forwarded from
-/// the stores that wrote `from` (a load that straddles two of them waits).
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void moveFloats(float* to, const float* from, int first, int count) {
-  const int q = first >> 4, shift = first & 15;
-  const __m512i index = _mm512_add_epi32(_mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0),
-                                         _mm512_set1_epi32(shift));
-  for (int at = 0; at < count; at += 16) {
-    const int left = count - at, lo = q + at / 16;
-    const __mmask16 mask = left >= 16 ? __mmask16{0xffff} : static_cast<__mmask16>((1u << left) - 1u);
-    const __m512 a = _mm512_load_ps(from + 16 * lo);
-    const __m512 v = shift == 0 ? a : _mm512_permutex2var_ps(a, index, _mm512_load_ps(from + 16 * std::min(lo + 1, 2)));
-    _mm512_mask_storeu_ps(to + at, mask, v);
-  }
-}
-
-/// A block of points sorted by output vertex, written as runs of consecutive
-/// vertices: each run's rows are consecutive floats (rows 3 floats apart), so
-/// a run of 16 goes out in three stores where one row at a time takes 32.
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeRuns(const std::int32_t* vertex, int valid, __mmask16 inside,
-                                                                const Planes& p, const Planes& n, OutView rows) {
+/// A block of points sorted by output vertex, written as its pieces
+/// (StorePiece: each run's floats within one register, one masked store of
+/// that register at a shifted address; rows 3 floats apart). Returns the
+/// next block's first piece.
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline const StorePiece* storePieces(const std::int32_t* vertex,
+                                                                               const StorePiece* piece, const Planes& p,
+                                                                               const Planes& n, OutView rows) {
   alignas(64) float pos[48], nrm[48];
   interleave(p, pos);
   interleave(n, nrm);
-  const __m512i v = _mm512_maskz_loadu_epi32(inside, vertex);
-  const __m512i before = _mm512_alignr_epi32(v, v, 15);  // lane l: v[l - 1]
-  auto starts = static_cast<unsigned>(
-      (_mm512_cmpneq_epi32_mask(v, _mm512_add_epi32(before, _mm512_set1_epi32(1))) | __mmask16{1}) & inside);
-  while (starts != 0) {
-    const int a = __builtin_ctz(starts);
-    starts &= starts - 1;
-    const int b = starts != 0 ? __builtin_ctz(starts) : valid;
-    const std::ptrdiff_t at = 3 * static_cast<std::ptrdiff_t>(vertex[a]);
-    moveFloats(rows.pos + at, pos, 3 * a, 3 * (b - a));
-    moveFloats(rows.nrm + at, nrm, 3 * a, 3 * (b - a));
+  // Addresses as integers: a store's first lane may lie before the output's first row.
+  const auto posAt = reinterpret_cast<std::uintptr_t>(rows.pos), nrmAt = reinterpret_cast<std::uintptr_t>(rows.nrm);
+  for (;; ++piece) {
+    const int point = piece->point, q = piece->q;
+    const std::uintptr_t shift =
+        sizeof(float) * (3 * static_cast<std::uintptr_t>(static_cast<std::uint32_t>(vertex[point])) -
+                         static_cast<std::uintptr_t>(3 * point - 16 * q));
+    _mm512_mask_storeu_ps(reinterpret_cast<float*>(posAt + shift), piece->mask, _mm512_load_ps(pos + 16 * q));
+    _mm512_mask_storeu_ps(reinterpret_cast<float*>(nrmAt + shift), piece->mask, _mm512_load_ps(nrm + 16 * q));
+    if (piece->last) return piece + 1;
   }
 }
 
@@ -240,6 +224,7 @@ template <int K>
   const std::int32_t* vertex = t.gridOrderOut.data() + g.order;
   const std::uint16_t* at = t.gridOrderPoint.data() + g.order;
   const bool rowsOf3 = out.posStride == 3 && out.nrmStride == 3;
+  const StorePiece* piece = t.storePieces.data() + g.pieces;
   for (int x0 = 0; x0 < g.ordered; x0 += 16) {
     const int valid = std::min(16, g.ordered - x0);
     const __mmask16 inside = static_cast<__mmask16>((1u << valid) - 1u);
@@ -261,7 +246,7 @@ template <int K>
                                 _mm512_sub_ps(_mm512_mul_ps(pu.c[2], pv.c[0]), _mm512_mul_ps(pu.c[0], pv.c[2])),
                                 _mm512_sub_ps(_mm512_mul_ps(pu.c[0], pv.c[1]), _mm512_mul_ps(pu.c[1], pv.c[0])));
     if (rowsOf3)
-      storeRuns(vertex + x0, valid, inside, p, n, out);
+      piece = storePieces(vertex + x0, piece, p, n, out);
     else
       storeLanes(vertex + x0, inside, transpose(p), transpose(n), out, std::make_integer_sequence<int, 16>{});
   }

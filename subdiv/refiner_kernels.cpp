@@ -150,7 +150,7 @@ std::size_t Tables::bytes() const {
   std::size_t b = vb(cpDst) + vb(cpOffsets) + vb(cpIndices) + vb(cpWeights) + vb(grids) + vb(gridOwned) + vb(genOut) +
                   vb(genOffsets) + vb(genIndices) + vb(genWeights) + vb(rowDst) + vb(rowOffsets) + vb(rowSrc) +
                   vb(rowWeights) + vb(nrmOut) + vb(nrmOffsets) + vb(nrmFaces) + vb(zeroNormal);
-  b += vb(gridOrderOut) + vb(gridOrderPoint);
+  b += vb(gridOrderOut) + vb(gridOrderPoint) + vb(storePieces);
   for (const auto* table : {&basis.refine, &basis.planar, &basis.planarRefine, &basis.spread})
     for (const auto& byK : *table)
       for (const auto& v : byK) b += vb(v);
@@ -158,8 +158,9 @@ std::size_t Tables::bytes() const {
 }
 
 std::size_t Tables::frameBytes(GridKernel kernel) const {
-  const std::size_t ordered =
-      gridOrderOut.size() * sizeof(gridOrderOut[0]) + gridOrderPoint.size() * sizeof(gridOrderPoint[0]);
+  const std::size_t ordered = gridOrderOut.size() * sizeof(gridOrderOut[0]) +
+                              gridOrderPoint.size() * sizeof(gridOrderPoint[0]) +
+                              storePieces.size() * sizeof(storePieces[0]);
   if (kernel != GridKernel::Avx512) return bytes() - ordered;
   // The AVX-512 kernel reads the ordered lists instead of gridOwned where it
   // has them, and the planar table instead of the spread one for those k.

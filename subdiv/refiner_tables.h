@@ -19,6 +19,7 @@
 // Every output vertex has exactly one writer per quantity, so the output does not
 // depend on how the work is split between threads.
 #include <array>
+#include <map>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -60,10 +61,25 @@ struct Basis1D {
 /// well (Tables::gridOrderOut): the AVX-512 limit kernel's, for k <= 4.
 constexpr int kMaxOrderedGridDepth = 4;
 
+/// One store of the AVX-512 limit kernel's output: the lanes `mask` of
+/// register q (0..2) of a block's 16 points interleaved as 48 floats, to the
+/// rows of the run that block entry `point` belongs to, shifted so that each
+/// float lands on its row. A block's pieces cover its floats in order, each
+/// within one run and one register; `last` ends the block's list. They depend
+/// only on where the block's runs start, so grids with the same runs share
+/// them (Tables::storePieces).
+struct StorePiece {
+  std::uint16_t mask;
+  std::uint8_t point;
+  std::uint8_t q : 2;
+  std::uint8_t last : 1;
+};
+
 struct GridPatch {
   std::int32_t cv[16];    ///< control point indices, row-major, row = v
   std::int32_t owned;     ///< offset of its (2^k+1)^2 points in Tables::gridOwned
   std::int32_t order;     ///< offset of its owned points in Tables::gridOrderOut / gridOrderPoint
+  std::int32_t pieces;    ///< offset of its blocks' StorePieces in Tables::storePieces
   std::uint16_t ordered;  ///< how many: its owned points (0 for a refined grid or k > kMaxOrderedGridDepth)
   std::uint8_t k;         ///< L - patch depth
   std::uint8_t ufold;     ///< phantom folds along u
@@ -141,6 +157,10 @@ struct Tables {
   /// byte, v in the high one. Only for grids with k <= kMaxOrderedGridDepth.
   std::vector<std::int32_t> gridOrderOut;
   std::vector<std::uint16_t> gridOrderPoint;
+  /// The stores of the ordered grids' blocks, once for each distinct run
+  /// pattern (three at level 3 of the reference workload): computing them
+  /// per block in the kernel took as long as all its arithmetic (docs/design.md §6.2).
+  std::vector<StorePiece> storePieces;
 
   // 3a. generic limit points
   std::vector<int> genOut;         ///< output index per point
@@ -237,6 +257,20 @@ void useGridKernel(GridKernel k);
                                                                            const double* points, const OutView& out);
 [[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool refinedGridAvx512(const Tables& t, const GridPatch& g,
                                                                              const double* points, const OutView& out);
+
+/// Builds Tables::storePieces: each ordered grid's pieces, shared by the
+/// grids whose runs start at the same entries (refiner_store_pieces.cpp).
+class StorePieceTable {
+ public:
+  explicit StorePieceTable(std::vector<StorePiece>& pieces) : pieces_(pieces) {}
+  /// Sets g.pieces for its ordered list `vertex` (g.ordered entries).
+  void add(GridPatch& g, const std::int32_t* vertex);
+
+ private:
+  std::vector<StorePiece>& pieces_;
+  std::map<std::vector<std::uint32_t>, std::int32_t> known_;
+  std::vector<StorePiece> scratch_;
+};
 
 /// Floats of per-thread scratch runGrids needs.
 std::size_t gridScratchFloats();

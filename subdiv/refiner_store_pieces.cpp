@@ -1,0 +1,57 @@
+// The stores of the AVX-512 limit kernel (refiner_tables.h, StorePiece),
+// made once per distinct run pattern when the tables are built. Float f of a
+// block's 48 interleaved ones goes to 3 vertex[f / 3] + f % 3, which is f
+// plus a shift that is the same along a run of consecutive vertices; a piece
+// is a run's floats within one of the three registers, one masked store.
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "subdiv/refiner_tables.h"
+
+namespace squashpose::subdiv::detail {
+
+namespace {
+
+/// The pieces of the block of `valid` (1..16) entries at `vertex`, appended.
+void appendBlockPieces(const std::int32_t* vertex, int valid, std::vector<StorePiece>& pieces) {
+  // A piece starts at every run's first float and at each register's first.
+  std::uint64_t cuts = (std::uint64_t{1} << 16) | (std::uint64_t{1} << 32) | 1u;
+  for (int a = 1; a < valid; ++a)
+    if (vertex[a] != vertex[a - 1] + 1) cuts |= std::uint64_t{1} << (3 * a);
+  const std::uint64_t end = std::uint64_t{1} << (3 * valid);
+  cuts &= end - 1;
+  while (cuts != 0) {
+    const int f = __builtin_ctzll(cuts);
+    cuts &= cuts - 1;
+    const int g = __builtin_ctzll(cuts | end), q = f / 16;
+    StorePiece piece{};
+    piece.mask =
+        static_cast<std::uint16_t>((((std::uint64_t{1} << g) - 1) ^ ((std::uint64_t{1} << f) - 1)) >> (16 * q));
+    piece.point = static_cast<std::uint8_t>(f / 3);
+    piece.q = static_cast<std::uint8_t>(q);
+    piece.last = cuts == 0;
+    pieces.push_back(piece);
+  }
+}
+
+std::uint32_t key(const StorePiece& p) {
+  return p.mask | static_cast<std::uint32_t>(p.point) << 16 | static_cast<std::uint32_t>(p.q) << 24 |
+         static_cast<std::uint32_t>(p.last) << 26;
+}
+
+}  // namespace
+
+void StorePieceTable::add(GridPatch& g, const std::int32_t* vertex) {
+  scratch_.clear();
+  for (int x0 = 0; x0 < g.ordered; x0 += 16) appendBlockPieces(vertex + x0, std::min(16, g.ordered - x0), scratch_);
+  std::vector<std::uint32_t> pattern;
+  pattern.reserve(scratch_.size());
+  for (const StorePiece& p : scratch_) pattern.push_back(key(p));
+  const auto [at, added] = known_.try_emplace(std::move(pattern), static_cast<std::int32_t>(pieces_.size()));
+  if (added) pieces_.insert(pieces_.end(), scratch_.begin(), scratch_.end());
+  g.pieces = at->second;
+}
+
+}  // namespace squashpose::subdiv::detail
