@@ -148,15 +148,44 @@ struct KernelRestorer {
   ~KernelRestorer() { subdiv::detail::useGridKernel(saved); }
 };
 
+/// The builds of the grid kernels this CPU runs.
+std::vector<subdiv::detail::GridKernel> runnableBuilds() {
+  std::vector<subdiv::detail::GridKernel> builds;
+  for (const auto& k : subdiv::detail::kGridKernelNames)
+    if (subdiv::detail::gridKernelRuns(k.kernel)) builds.push_back(k.kernel);
+  return builds;
+}
+
+struct Output {
+  Points3f pos, nrm;
+};
+
+/// `r` evaluated at `moved` by each of `builds`, into rows filled with NaN
+/// first, compared bit for bit with the first build's, which is returned.
+Output expectTheSameBytesInEveryBuild(const Refiner& r, const Points3d& moved,
+                                      const std::vector<subdiv::detail::GridKernel>& builds) {
+  std::vector<Output> out;
+  for (subdiv::detail::GridKernel k : builds) {
+    subdiv::detail::useGridKernel(k);
+    out.push_back(
+        {Points3f::Constant(r.outputVertexCount(), 3, NAN), Points3f::Constant(r.outputVertexCount(), 3, NAN)});
+    r.evaluate(moved, out.back().pos, out.back().nrm);
+  }
+  const std::size_t bytes = sizeof(float) * static_cast<std::size_t>(out[0].pos.size());
+  for (std::size_t b = 1; b < builds.size(); ++b) {
+    SCOPED_TRACE(subdiv::detail::gridKernelName(builds[b]));
+    EXPECT_EQ(std::memcmp(out[0].pos.data(), out[b].pos.data(), bytes), 0);
+    EXPECT_EQ(std::memcmp(out[0].nrm.data(), out[b].nrm.data(), bytes), 0);
+  }
+  return std::move(out[0]);
+}
+
 // The baseline, AVX2 and AVX-512 builds of the grid kernels (and AVX-512's
 // own limit kernel) promise the same bytes, so that a bake does not depend on
 // the machine it ran on: compared bit for bit on a moved cage, both modes,
 // every level.
 TEST_P(EveryLevel, EveryBuildOfTheGridKernelsGivesTheSameBytes) {
-  using subdiv::detail::GridKernel;
-  std::vector<GridKernel> builds;
-  for (const auto& k : subdiv::detail::kGridKernelNames)
-    if (subdiv::detail::gridKernelRuns(k.kernel)) builds.push_back(k.kernel);
+  const std::vector<subdiv::detail::GridKernel> builds = runnableBuilds();
   if (builds.size() < 2) GTEST_SKIP() << "this CPU runs only the baseline build";
   const KernelRestorer restore;
   const cage::Cage c = GetParam().load();
@@ -167,22 +196,7 @@ TEST_P(EveryLevel, EveryBuildOfTheGridKernelsGivesTheSameBytes) {
   for (int level = 0; level <= 6; ++level)
     for (bool useLimit : {false, true}) {
       SCOPED_TRACE("level " + std::to_string(level) + (useLimit ? " limit" : " refined"));
-      Refiner r(c, {.level = level, .limit = useLimit});
-      std::vector<Points3f> pos, nrm;
-      for (GridKernel k : builds) {
-        subdiv::detail::useGridKernel(k);
-        pos.emplace_back(r.outputVertexCount(), 3);
-        nrm.emplace_back(r.outputVertexCount(), 3);
-        pos.back().setConstant(NAN);
-        nrm.back().setConstant(NAN);
-        r.evaluate(moved, pos.back(), nrm.back());
-      }
-      const std::size_t bytes = sizeof(float) * static_cast<std::size_t>(pos[0].size());
-      for (std::size_t b = 1; b < builds.size(); ++b) {
-        SCOPED_TRACE(subdiv::detail::gridKernelName(builds[b]));
-        EXPECT_EQ(std::memcmp(pos[0].data(), pos[b].data(), bytes), 0);
-        EXPECT_EQ(std::memcmp(nrm[0].data(), nrm[b].data(), bytes), 0);
-      }
+      expectTheSameBytesInEveryBuild(Refiner(c, {.level = level, .limit = useLimit}), moved, builds);
     }
 }
 
@@ -191,35 +205,17 @@ TEST_P(EveryLevel, EveryBuildOfTheGridKernelsGivesTheSameBytes) {
 // kernel): level 6 of the bundled ball, every build, both modes, the same
 // bytes, under the sanitizers too.
 TEST(EveryLevelLarge, OutputsThatPrefetchGiveTheSameBytesInEveryBuild) {
-  using subdiv::detail::GridKernel;
-  std::vector<GridKernel> builds;
-  for (const auto& k : subdiv::detail::kGridKernelNames)
-    if (subdiv::detail::gridKernelRuns(k.kernel)) builds.push_back(k.kernel);
   const KernelRestorer restore;
   const cage::Cage c = assetCages().front().load();  // ball
   Points3d moved = c.restPositions;
   moved.col(1) = moved.col(1) * 1.2 + moved.col(0) * 0.1;
   for (bool useLimit : {false, true}) {
     SCOPED_TRACE(useLimit ? "limit" : "refined");
-    Refiner r(c, {.level = 6, .limit = useLimit});
+    const Refiner r(c, {.level = 6, .limit = useLimit});
     ASSERT_GT(2 * 3 * sizeof(float) * static_cast<std::size_t>(r.outputVertexCount()),
               subdiv::detail::kPrefetchAboveBytes);
-    std::vector<Points3f> pos, nrm;
-    for (GridKernel k : builds) {
-      subdiv::detail::useGridKernel(k);
-      pos.emplace_back(r.outputVertexCount(), 3);
-      nrm.emplace_back(r.outputVertexCount(), 3);
-      pos.back().setConstant(NAN);
-      nrm.back().setConstant(NAN);
-      r.evaluate(moved, pos.back(), nrm.back());
-      EXPECT_TRUE(pos.back().allFinite() && nrm.back().allFinite()) << subdiv::detail::gridKernelName(k);
-    }
-    const std::size_t bytes = sizeof(float) * static_cast<std::size_t>(pos[0].size());
-    for (std::size_t b = 1; b < builds.size(); ++b) {
-      SCOPED_TRACE(subdiv::detail::gridKernelName(builds[b]));
-      EXPECT_EQ(std::memcmp(pos[0].data(), pos[b].data(), bytes), 0);
-      EXPECT_EQ(std::memcmp(nrm[0].data(), nrm[b].data(), bytes), 0);
-    }
+    const Output out = expectTheSameBytesInEveryBuild(r, moved, runnableBuilds());
+    EXPECT_TRUE(out.pos.allFinite() && out.nrm.allFinite()) << "a row left unwritten";
   }
 }
 

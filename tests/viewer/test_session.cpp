@@ -35,6 +35,14 @@ void grab(Session& s, Axis axis, const std::string& typed) {
   s.sculpt().confirmTransform();
 }
 
+// Selects vertex v at `frame`, grabs it by a typed distance and stores the sculpt.
+void storeGrab(Session& s, int frame, int v, Axis axis, const std::string& typed) {
+  s.sculpt().setFrame(frame);
+  s.sculpt().changeSelection([&](Selection& sel) { sel.selectOnly(v); });
+  grab(s, axis, typed);
+  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
+}
+
 int topVertex(const Session& s) {
   int best = 0;
   for (int i = 0; i < s.view().carrierWorld().rows(); ++i)
@@ -383,11 +391,8 @@ TEST(ViewerSession, UndoBackToTheSavedStateIsUnmodified) {
   const std::string path = (dir / "ball.json").string();
   Session s;
   ASSERT_TRUE(s.open(path)) << s.error();
-  s.sculpt().setFrame(40);
   const int v = topVertex(s);
-  s.sculpt().changeSelection([&](Selection& sel) { sel.selectOnly(v); });
-  grab(s, Axis::Y, "0.25");
-  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
+  storeGrab(s, 40, v, Axis::Y, "0.25");
   ASSERT_TRUE(s.document().save()) << s.error();
   ASSERT_FALSE(s.document().modified());
 
@@ -397,10 +402,7 @@ TEST(ViewerSession, UndoBackToTheSavedStateIsUnmodified) {
   EXPECT_FALSE(s.document().modified());
 
   // Another edit, undone: back on disk's state.
-  s.sculpt().setFrame(20);
-  s.sculpt().changeSelection([&](Selection& sel) { sel.selectOnly(v); });
-  grab(s, Axis::X, "0.1");
-  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
+  storeGrab(s, 20, v, Axis::X, "0.1");
   EXPECT_TRUE(s.document().modified());
   while (s.document().modified() && s.document().canUndo()) ASSERT_TRUE(s.document().undo());
   EXPECT_FALSE(s.document().modified());
@@ -409,8 +411,7 @@ TEST(ViewerSession, UndoBackToTheSavedStateIsUnmodified) {
   EXPECT_EQ(s.document().scene().layers[0].instances.size(), onDisk.document().scene().layers[0].instances.size());
 
   // The viewport level has no undo step: undoing the edits after it leaves it unsaved.
-  grab(s, Axis::X, "0.1");
-  ASSERT_TRUE(s.sculpt().storeInstance()) << s.error();
+  storeGrab(s, 20, v, Axis::X, "0.1");
   const int level = s.view().display().level == 1 ? 2 : 1;
   ASSERT_TRUE(s.view().setDisplay({level, s.view().display().limit})) << s.error();
   ASSERT_TRUE(s.document().undo());
