@@ -19,10 +19,10 @@
 // Every output vertex has exactly one writer per quantity, so the output does not
 // depend on how the work is split between threads.
 #include <array>
-#include <map>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
