@@ -46,7 +46,8 @@
 //                        StencilTableFactory
 //     x_osd              ms / osd_ms (the goal: at most 2)
 //   Threads/limit, Threads/refined   the same evaluate() on a 1-thread and a
-//     2-thread Refiner, alternating: ms_1, ms_2 (best), speedup = ms_1 / ms_2
+//     2-thread Refiner, alternating four frames at a time: ms_1, ms_2
+//     (best), speedup = ms_1 / ms_2
 //   Kernels/limit, Kernels/refined   the same evaluate() with each build of
 //     the grid kernels this CPU runs, alternating: ms_baseline, ms_avx2,
 //     ms_avx512 (best), and x_<build> = ms_baseline / ms_<build>. The label of
@@ -338,22 +339,27 @@ void Evaluate(benchmark::State& state, bool limit) {
 void EvaluateLimit(benchmark::State& s) { Evaluate(s, true); }
 void EvaluateRefined(benchmark::State& s) { Evaluate(s, false); }
 
-// One thread against two, alternating frame by frame so both meet the same load.
+// One thread against two, alternating so both meet the same load: a few
+// frames of each in turn, for a two-thread frame right after a one-thread
+// one took 0.4 ms longer than back to back (docs/design.md §6.2).
 void Threads(benchmark::State& state, bool limit) {
   Workload& w = workload();
   const subdiv::Refiner& one = limit ? *w.limitOneThread : *w.refinedOneThread;
   const subdiv::Refiner& two = limit ? *w.limit : *w.refined;
+  constexpr int kTurn = 4;  // frames of one refiner before the other's
   int frame = 0;
   double best1 = 1e300, best2 = 1e300;
+  auto turn = [&](const subdiv::Refiner& r, double& best) {
+    for (int i = 0; i < kTurn; ++i) {
+      const auto t0 = Clock::now();
+      r.evaluate(w.frames[frame++ % kFrames], w.pos, w.nrm);
+      benchmark::ClobberMemory();
+      best = std::min(best, msSince(t0));
+    }
+  };
   for (auto _ : state) {
-    auto t0 = Clock::now();
-    one.evaluate(w.frames[frame % kFrames], w.pos, w.nrm);
-    benchmark::ClobberMemory();
-    best1 = std::min(best1, msSince(t0));
-    t0 = Clock::now();
-    two.evaluate(w.frames[frame++ % kFrames], w.pos, w.nrm);
-    benchmark::ClobberMemory();
-    best2 = std::min(best2, msSince(t0));
+    turn(one, best1);
+    turn(two, best2);
   }
   state.counters["ms_1"] = best1;
   state.counters["ms_2"] = best2;
