@@ -49,9 +49,10 @@
 //     2-thread Refiner, alternating four frames at a time: ms_1, ms_2
 //     (best), speedup = ms_1 / ms_2
 //   Kernels/limit, Kernels/refined   the same evaluate() with each build of
-//     the grid kernels this CPU runs, alternating: ms_baseline, ms_avx2,
-//     ms_avx512 (best), and x_<build> = ms_baseline / ms_<build>. The label of
-//     every row names the build evaluate() uses by default.
+//     the grid kernels this CPU runs, alternating four frames at a time:
+//     ms_baseline, ms_avx2, ms_avx512 (best), and x_<build> = ms_baseline /
+//     ms_<build>. The label of every row names the build evaluate() uses by
+//     default.
 //   Baseline/*           the baselines on their own
 #include <benchmark/benchmark.h>
 
@@ -339,27 +340,31 @@ void Evaluate(benchmark::State& state, bool limit) {
 void EvaluateLimit(benchmark::State& s) { Evaluate(s, true); }
 void EvaluateRefined(benchmark::State& s) { Evaluate(s, false); }
 
-// One thread against two, alternating so both meet the same load: a few
-// frames of each in turn, for a two-thread frame right after a one-thread
+// The pairs below alternate so that each side meets the same load, a few
+// frames of one side at a time: a two-thread frame right after a one-thread
 // one took 0.4 ms longer than back to back (docs/design.md §6.2).
+constexpr int kTurn = 4;
+
+/// kTurn frames of `r`, the best of them into `best`.
+void takeTurn(const subdiv::Refiner& r, Workload& w, int& frame, double& best) {
+  for (int i = 0; i < kTurn; ++i) {
+    const auto t0 = Clock::now();
+    r.evaluate(w.frames[frame++ % kFrames], w.pos, w.nrm);
+    benchmark::ClobberMemory();
+    best = std::min(best, msSince(t0));
+  }
+}
+
+// One thread against two.
 void Threads(benchmark::State& state, bool limit) {
   Workload& w = workload();
   const subdiv::Refiner& one = limit ? *w.limitOneThread : *w.refinedOneThread;
   const subdiv::Refiner& two = limit ? *w.limit : *w.refined;
-  constexpr int kTurn = 4;  // frames of one refiner before the other's
   int frame = 0;
   double best1 = 1e300, best2 = 1e300;
-  auto turn = [&](const subdiv::Refiner& r, double& best) {
-    for (int i = 0; i < kTurn; ++i) {
-      const auto t0 = Clock::now();
-      r.evaluate(w.frames[frame++ % kFrames], w.pos, w.nrm);
-      benchmark::ClobberMemory();
-      best = std::min(best, msSince(t0));
-    }
-  };
   for (auto _ : state) {
-    turn(one, best1);
-    turn(two, best2);
+    takeTurn(one, w, frame, best1);
+    takeTurn(two, w, frame, best2);
   }
   state.counters["ms_1"] = best1;
   state.counters["ms_2"] = best2;
@@ -369,7 +374,7 @@ void Threads(benchmark::State& state, bool limit) {
 void ThreadsLimit(benchmark::State& s) { Threads(s, true); }
 void ThreadsRefined(benchmark::State& s) { Threads(s, false); }
 
-// Each build of the grid kernels in turn, frame by frame, so all meet the same load.
+// Each build of the grid kernels in turn.
 void Kernels(benchmark::State& state, bool limit) {
   namespace sd = subdiv::detail;
   Workload& w = workload();
@@ -382,10 +387,7 @@ void Kernels(benchmark::State& state, bool limit) {
   for (auto _ : state)
     for (auto& [kernel, ms] : best) {
       sd::useGridKernel(kernel);
-      const auto t0 = Clock::now();
-      r.evaluate(w.frames[frame++ % kFrames], w.pos, w.nrm);
-      benchmark::ClobberMemory();
-      ms = std::min(ms, msSince(t0));
+      takeTurn(r, w, frame, ms);
     }
   sd::useGridKernel(chosen);
   for (const auto& [kernel, ms] : best) {
