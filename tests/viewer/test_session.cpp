@@ -417,6 +417,12 @@ TEST(ViewerSession, UndoBackToTheSavedStateIsUnmodified) {
   ASSERT_TRUE(s.document().undo());
   EXPECT_TRUE(s.document().modified());
 
+  // A selection leaves the scene as it is: saved after one, undoing it is still the file's scene.
+  s.sculpt().changeSelection([&](Selection& sel) { sel.selectOnly(topVertex(s) == 0 ? 1 : 0); });
+  ASSERT_TRUE(s.document().save()) << s.error();
+  ASSERT_TRUE(s.document().undo());  // the selection
+  EXPECT_FALSE(s.document().modified());
+
   // Saved in the middle of a drag: neither the state before it nor the one after is on disk.
   ASSERT_TRUE(s.document().save()) << s.error();
   s.document().beginContinuousEdit("sigma");

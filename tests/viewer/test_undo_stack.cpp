@@ -79,3 +79,24 @@ TEST(ViewerUndoStack, IdsFollowTheStates) {
   EXPECT_NE(u.currentId(), at0);
   EXPECT_NE(u.currentId(), at1);
 }
+
+// An edit that keeps the content keeps the id, on the way back too.
+TEST(ViewerUndoStack, AnEditThatKeepsTheContentKeepsTheId) {
+  UndoStack<int> u;
+  int s = 0;
+  const auto at0 = u.currentId();
+  u.push(s, "select", /*keepsContent=*/true);
+  s = 1;
+  EXPECT_EQ(u.currentId(), at0);
+  u.push(s, "move");
+  s = 2;
+  const auto at2 = u.currentId();
+  EXPECT_NE(at2, at0);
+  u.undo(s);
+  EXPECT_EQ(u.currentId(), at0);
+  u.undo(s);
+  EXPECT_EQ(u.currentId(), at0);
+  u.redo(s);
+  u.redo(s);
+  EXPECT_EQ(u.currentId(), at2);
+}

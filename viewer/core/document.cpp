@@ -264,7 +264,9 @@ ClipState Document::snapshotClip() const {
   return {scene_.animation.gltf.clip, scene_.animation.gltf.scalesClip, scene_.animation.range};
 }
 
-void Document::pushUndo(EditState before, const std::string& label) { undo_.push(std::move(before), label); }
+void Document::pushUndo(EditState before, const std::string& label, bool keepsScene) {
+  undo_.push(std::move(before), label, keepsScene);
+}
 
 void Document::restore(EditState state) {
   // Another order of layers, other channels or another clip: the rig is compiled again.

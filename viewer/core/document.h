@@ -152,7 +152,9 @@ class Document {
   /// The state an edit made now would go back to (the editor's part included).
   EditState snapshot() const;
   /// Records `before` as the undo step of an edit named `label`.
-  void pushUndo(EditState before, const std::string& label);
+  /// `keepsScene`: the edit leaves the scene as it was (a selection), so undo
+  /// and redo across it do not make a saved scene modified.
+  void pushUndo(EditState before, const std::string& label, bool keepsScene = false);
   bool canUndo() const { return undo_.canUndo(); }
   bool canRedo() const { return undo_.canRedo(); }
   /// Steps there are to undo.

@@ -141,7 +141,7 @@ void Sculpt::changeSelection(const std::function<void(Selection&)>& change) {
   Selection after = selection_;
   change(after);
   if (after == selection_) return;
-  document_.pushUndo(document_.snapshot(), "select");
+  document_.pushUndo(document_.snapshot(), "select", /*keepsScene=*/true);
   selection_ = std::move(after);
 }
 

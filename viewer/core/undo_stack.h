@@ -19,10 +19,12 @@ class UndoStack {
  public:
   explicit UndoStack(std::size_t limit = 128) : limit_(limit < 1 ? 1 : limit) {}
 
-  /// Records `before` (the state just before an edit named `label`); clears redo.
-  void push(State before, std::string label) {
+  /// Records `before` (the state just before an edit named `label`); clears
+  /// redo. `keepsContent`: the edit changes nothing the id stands for (a
+  /// selection, for a document), so the state after it keeps the id.
+  void push(State before, std::string label, bool keepsContent = false) {
     undo_.push_back({std::move(before), std::move(label), current_});
-    current_ = ++last_;
+    if (!keepsContent) current_ = ++last_;
     if (undo_.size() > limit_) undo_.pop_front();
     redo_.clear();
   }
@@ -32,9 +34,9 @@ class UndoStack {
   const std::string& undoLabel() const { return undo_.back().label; }
   const std::string& redoLabel() const { return redo_.back().label; }
   std::size_t undoCount() const { return undo_.size(); }
-  /// The id of the current state: a new one after every push (ids are never
-  /// reused, clear() included); undo and redo bring back the id of the state
-  /// they restore.
+  /// The id of the current state: a new one after every push that does not
+  /// keep the content (ids are never reused, clear() included); undo and
+  /// redo bring back the id of the state they restore.
   std::uint64_t currentId() const { return current_; }
 
   /// Replaces `current` with the previous state; returns the undone step's label
