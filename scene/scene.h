@@ -95,6 +95,7 @@ struct FrameRange {
   int first = 1;  ///< inclusive
   int last = 1;   ///< inclusive
   int count() const { return last - first + 1; }
+  bool operator==(const FrameRange&) const = default;
 };
 
 /// The most frames one shot may span (11.5 hours at 24 fps): every frame is

@@ -33,9 +33,7 @@ struct ClipState {
   std::string clip;
   std::string scalesClip;
   scene::FrameRange range;
-  bool operator==(const ClipState& o) const {
-    return clip == o.clip && scalesClip == o.scalesClip && range.first == o.range.first && range.last == o.range.last;
-  }
+  bool operator==(const ClipState&) const = default;
 };
 
 struct EditState {
