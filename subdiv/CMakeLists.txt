@@ -9,6 +9,7 @@ squashpose_add_library(subdiv
     refiner_build.cpp
     refiner_corners.cpp
     refiner_grids.cpp
+    refiner_grids_avx2.cpp
     refiner_grids_avx512.cpp
     refiner_kernels.cpp
     refiner_memory.cpp
@@ -27,4 +28,4 @@ squashpose_add_library(subdiv
 # results are the same: IEEE square roots either way); no contraction into
 # fused multiply-adds, which AVX-512 has and the baseline has not, so that
 # every build of the kernels gives the same bytes.
-set_source_files_properties(refiner_grids.cpp refiner_grids_avx512.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
+set_source_files_properties(refiner_grids.cpp refiner_grids_avx2.cpp refiner_grids_avx512.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")

@@ -439,7 +439,7 @@ bool Refiner::Impl::writeByGrid(OutputBuild& b, int v, const Far::PatchTable::Pa
 }
 
 // Each grid's output indices as evaluate() reads them, and for the limit
-// grids the AVX-512 kernel takes, its owned points in output order.
+// grids the AVX2 and AVX-512 kernels take, its owned points in output order.
 void Refiner::Impl::packGridOwned(const OutputBuild& b) {
   tables.gridOwned.assign(b.gridOwned.begin(), b.gridOwned.end());
   if (!options.limit) return;

@@ -35,10 +35,11 @@ inline float masked(float v, std::uint32_t keep) {
 
 constexpr int kBlock = 128;  // limit grid points per block of whole rows
 
-// The limit kernel's scatter for AVX2: 8 points' (x, y, z) transposed in
-// registers and each row written with an 8-byte and a 4-byte store, where the
-// scalar loop reads and writes each coordinate alone (a third of the AVX2
-// build's time went there). Data movement only, so the bytes are the same.
+// The generic limit kernel's scatter for AVX2 (the grids with k > 4, which
+// the AVX2 and AVX-512 builds' own kernels do not take): 8 points' (x, y, z)
+// transposed in registers and each row written with an 8-byte and a 4-byte
+// store, where the scalar loop reads and writes each coordinate alone (a
+// third of its time went there). Data movement only, so the bytes are the same.
 struct Transposed8 {
   __m256 r[4];  ///< register k, 128-bit lane h: point 4h + k as (x, y, z, z)
 };
@@ -328,16 +329,15 @@ template <bool Avx2>
   }
 }
 
-// One body, compiled three times: for the baseline x86-64, for AVX2 and for
-// AVX-512 (all without fused multiply-add, so that they round alike), chosen
-// at run time by gridKernel().
-template <bool Avx2>
-[[gnu::always_inline]] inline void gridsBody(const Tables& t, Range r, const double* points, const OutView& out,
-                                             float* scratch) {
+// The generic kernels, as the baseline x86-64 build runs them. The AVX2 and
+// AVX-512 builds (gridsWithOwnKernels below) run them too, compiled for their
+// targets, for the grids their own kernels do not take; all without fused
+// multiply-add, so that they round alike. gridKernel() chooses at run time.
+void gridsBaseline(const Tables& t, Range r, const double* points, const OutView& out, float* scratch) {
   for (int g = r.begin; g < r.end; ++g) {
     if (t.prefetchOutput && g + 1 < r.end) prefetchGridOutput(t, g + 1, out);
     if (t.limit)
-      limitGrid<Avx2>(t, t.grids[g], points, out);
+      limitGrid<false>(t, t.grids[g], points, out);
     else
       refinedGrid(t, t.grids[g], points, out, scratch);
   }
@@ -351,7 +351,7 @@ template <bool Avx2>
 #define SQUASHPOSE_AVX512_WIDE gnu::target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")
 #endif
 
-// The same for a grid whose points the AVX-512 kernel takes in output order:
+// The same for a grid whose points the AVX2 and AVX-512 kernels take in output order:
 // a sample of the list (consecutive rows are 12 bytes apart there).
 [[gnu::always_inline]] inline void prefetchOrderedOutput(const Tables& t, int g, const OutView& out) {
   const GridPatch& grid = t.grids[g];
@@ -363,9 +363,14 @@ template <bool Avx2>
   }
 }
 
-// AVX-512 has its own kernels for the grids with k <= 4.
-[[SQUASHPOSE_AVX512_WIDE]] void gridsAvx512(const Tables& t, Range r, const double* points, const OutView& out,
-                                            float* scratch) {
+using OwnKernel = bool (*)(const Tables&, const GridPatch&, const double*, const OutView&);
+
+// The grid loop of a build with kernels of its own for the grids with
+// k <= 4, the generic ones (compiled for that build) for the rest: AVX2 has
+// its own limit kernel, AVX-512 both.
+template <OwnKernel OwnLimit, OwnKernel OwnRefined>
+[[gnu::always_inline]] inline void gridsWithOwnKernels(const Tables& t, Range r, const double* points,
+                                                       const OutView& out, float* scratch) {
   for (int g = r.begin; g < r.end; ++g) {
     if (t.prefetchOutput && g + 1 < r.end) {
       if (t.grids[g + 1].ordered > 0)
@@ -375,20 +380,23 @@ template <bool Avx2>
     }
     const GridPatch& grid = t.grids[g];
     if (t.limit) {
-      if (!limitGridAvx512(t, grid, points, out)) limitGrid<true>(t, grid, points, out);
+      if (!OwnLimit(t, grid, points, out)) limitGrid<true>(t, grid, points, out);
     } else {
-      if (!refinedGridAvx512(t, grid, points, out)) refinedGrid(t, grid, points, out, scratch);
+      if constexpr (OwnRefined != nullptr)
+        if (OwnRefined(t, grid, points, out)) continue;
+      refinedGrid(t, grid, points, out, scratch);
     }
   }
 }
 
-[[gnu::target("avx2")]] void gridsAvx2(const Tables& t, Range r, const double* points, const OutView& out,
-                                       float* scratch) {
-  gridsBody<true>(t, r, points, out, scratch);
+[[SQUASHPOSE_AVX512_WIDE]] void gridsAvx512(const Tables& t, Range r, const double* points, const OutView& out,
+                                            float* scratch) {
+  gridsWithOwnKernels<limitGridAvx512, refinedGridAvx512>(t, r, points, out, scratch);
 }
 
-void gridsBaseline(const Tables& t, Range r, const double* points, const OutView& out, float* scratch) {
-  gridsBody<false>(t, r, points, out, scratch);
+[[gnu::target("avx2")]] void gridsAvx2(const Tables& t, Range r, const double* points, const OutView& out,
+                                       float* scratch) {
+  gridsWithOwnKernels<limitGridAvx2, nullptr>(t, r, points, out, scratch);
 }
 
 }  // namespace

@@ -140,32 +140,41 @@ template <int Halves>
   return row;
 }
 
-/// Where each of the 48 floats x0 y0 z0 x1 ... z15 comes from: register q of
-/// the interleaved points is x and y permuted (xy[q]), then z let in (z[q]).
+/// Where float f of 16 interleaved points x0 y0 z0 x1 ... z15 comes from: it
+/// is coordinate f % 3 of point f / 3, and since 3 and 16 are coprime each
+/// coordinate's 16 floats fall on 16 different lanes (f % 16). So one permute
+/// of each plane puts its floats on their lanes, and two blends per register
+/// pick the coordinate.
 struct InterleaveIndex {
-  std::int32_t xy[3][16];
-  std::int32_t z[3][16];
+  std::int32_t lane[3][16];  ///< plane c's permute: the point whose coordinate c lands on lane l
 };
 
 constexpr InterleaveIndex makeInterleaveIndex() {
   InterleaveIndex t{};
-  for (int q = 0; q < 3; ++q)
-    for (int l = 0; l < 16; ++l) {
-      const int f = 16 * q + l, point = f / 3, coordinate = f % 3;
-      t.xy[q][l] = coordinate == 1 ? 16 + point : point;
-      t.z[q][l] = coordinate == 2 ? 16 + point : l;
-    }
+  for (int point = 0; point < 16; ++point)
+    for (int c = 0; c < 3; ++c) t.lane[c][(3 * point + c) % 16] = point;
   return t;
 }
 
 alignas(64) constexpr InterleaveIndex kInterleave = makeInterleaveIndex();
 
+/// Register q's lanes that hold coordinate `coordinate`.
+constexpr __mmask16 lanesOfCoordinate(int q, int coordinate) {
+  unsigned mask = 0;
+  for (int l = 0; l < 16; ++l)
+    if ((16 * q + l) % 3 == coordinate) mask |= 1u << l;
+  return static_cast<__mmask16>(mask);
+}
+
 /// 16 points as 48 floats x0 y0 z0 x1 ... z15: the layout of 16 consecutive output rows.
 [[SQUASHPOSE_AVX512, gnu::always_inline]] inline void interleave(const Planes& p, float* to) {
-  for (int q = 0; q < 3; ++q) {
-    const __m512 xy = _mm512_permutex2var_ps(p.c[0], _mm512_load_si512(kInterleave.xy[q]), p.c[1]);
-    _mm512_store_ps(to + 16 * q, _mm512_permutex2var_ps(xy, _mm512_load_si512(kInterleave.z[q]), p.c[2]));
-  }
+  __m512 c[3];
+  for (int k = 0; k < 3; ++k) c[k] = _mm512_permutexvar_ps(_mm512_load_si512(kInterleave.lane[k]), p.c[k]);
+  constexpr __mmask16 y0 = lanesOfCoordinate(0, 1), z0 = lanesOfCoordinate(0, 2), y1 = lanesOfCoordinate(1, 1),
+                      z1 = lanesOfCoordinate(1, 2), y2 = lanesOfCoordinate(2, 1), z2 = lanesOfCoordinate(2, 2);
+  _mm512_store_ps(to, _mm512_mask_blend_ps(z0, _mm512_mask_blend_ps(y0, c[0], c[1]), c[2]));
+  _mm512_store_ps(to + 16, _mm512_mask_blend_ps(z1, _mm512_mask_blend_ps(y1, c[0], c[1]), c[2]));
+  _mm512_store_ps(to + 32, _mm512_mask_blend_ps(z2, _mm512_mask_blend_ps(y2, c[0], c[1]), c[2]));
 }
 
 /// A block of points sorted by output vertex, written as its pieces

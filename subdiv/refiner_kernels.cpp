@@ -161,9 +161,10 @@ std::size_t Tables::frameBytes(GridKernel kernel) const {
   const std::size_t ordered = gridOrderOut.size() * sizeof(gridOrderOut[0]) +
                               gridOrderPoint.size() * sizeof(gridOrderPoint[0]) +
                               storePieces.size() * sizeof(storePieces[0]);
-  if (kernel != GridKernel::Avx512) return bytes() - ordered;
-  // The AVX-512 kernel reads the ordered lists instead of gridOwned where it
-  // has them, and the planar table instead of the spread one for those k.
+  if (kernel == GridKernel::Baseline) return bytes() - ordered;
+  // The AVX2 and AVX-512 limit kernels read the ordered lists instead of
+  // gridOwned where they have them, and the planar table instead of the
+  // spread one for those k.
   std::size_t unread = 0;
   for (const GridPatch& g : grids)
     if (g.ordered > 0) unread += static_cast<std::size_t>(((1 << g.k) + 1) * ((1 << g.k) + 1)) * sizeof(gridOwned[0]);

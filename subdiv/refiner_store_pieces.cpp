@@ -1,4 +1,4 @@
-// The stores of the AVX-512 limit kernel (refiner_tables.h, StorePiece),
+// The stores of the AVX2 and AVX-512 limit kernels (refiner_tables.h, StorePiece),
 // made once per distinct run pattern when the tables are built. Float f of a
 // block's 48 interleaved ones goes to 3 vertex[f / 3] + f % 3, which is f
 // plus a shift that is the same along a run of consecutive vertices; a piece

@@ -58,13 +58,13 @@ struct Basis1D {
 };
 
 /// Grids with k up to this have their owned points listed in output order as
-/// well (Tables::gridOrderOut): the AVX-512 limit kernel's, for k <= 4.
+/// well (Tables::gridOrderOut): the AVX2 and AVX-512 limit kernels', for k <= 4.
 constexpr int kMaxOrderedGridDepth = 4;
 
-/// One store of the AVX-512 limit kernel's output: the lanes `mask` of
-/// register q (0..2) of a block's 16 points interleaved as 48 floats, to the
-/// rows of the run that block entry `point` belongs to, shifted so that each
-/// float lands on its row. A block's pieces cover its floats in order, each
+/// One store of the AVX-512 limit kernel's output (two for AVX2's, a half
+/// register each): the lanes `mask` of register q (0..2) of a block's 16
+/// points interleaved as 48 floats, to the rows of the run that block entry
+/// `point` belongs to, shifted so that each float lands on its row. A block's pieces cover its floats in order, each
 /// within one run and one register; `last` ends the block's list. They depend
 /// only on where the block's runs start, so grids with the same runs share
 /// them (Tables::storePieces).
@@ -149,7 +149,7 @@ struct Tables {
   /// but decoding them cost more time than the bytes saved (docs/design.md §6).
   std::vector<std::int32_t> gridOwned;
   /// A limit grid's owned points once more, sorted by output vertex, for the
-  /// AVX-512 kernel, which evaluates them in that order: the output comes in
+  /// AVX2 and AVX-512 kernels, which evaluate them in that order: the output comes in
   /// runs of consecutive vertices (OpenSubdiv numbers the children of a face,
   /// of an edge, of a vertex together), each written with whole-vector
   /// stores, and the points other grids own are not evaluated at all.
@@ -257,6 +257,12 @@ void useGridKernel(GridKernel k);
                                                                            const double* points, const OutView& out);
 [[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool refinedGridAvx512(const Tables& t, const GridPatch& g,
                                                                              const double* points, const OutView& out);
+
+/// The limit kernel of one grid with k <= 4 in AVX2 intrinsics
+/// (refiner_grids_avx2.cpp); false, writing nothing, for a larger k. Only for
+/// a CPU that runs GridKernel::Avx2.
+[[gnu::target("avx2")]] bool limitGridAvx2(const Tables& t, const GridPatch& g, const double* points,
+                                           const OutView& out);
 
 /// Builds Tables::storePieces: each ordered grid's pieces, shared by the
 /// grids whose runs start at the same entries (refiner_store_pieces.cpp).

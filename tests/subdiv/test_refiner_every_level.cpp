@@ -180,8 +180,8 @@ Output expectTheSameBytesInEveryBuild(const Refiner& r, const Points3d& moved,
   return std::move(out[0]);
 }
 
-// The baseline, AVX2 and AVX-512 builds of the grid kernels (and AVX-512's
-// own limit kernel) promise the same bytes, so that a bake does not depend on
+// The baseline, AVX2 and AVX-512 builds of the grid kernels (and the AVX2
+// and AVX-512 builds' own kernels) promise the same bytes, so that a bake does not depend on
 // the machine it ran on: compared bit for bit on a moved cage, both modes,
 // every level.
 TEST_P(EveryLevel, EveryBuildOfTheGridKernelsGivesTheSameBytes) {
@@ -201,8 +201,8 @@ TEST_P(EveryLevel, EveryBuildOfTheGridKernelsGivesTheSameBytes) {
 }
 
 // Outputs over Tables::prefetchOutput's threshold have the kernels prefetch
-// a sample of the next grid's rows (from the ordered lists for AVX-512's limit
-// kernel): level 6 of the bundled ball, every build, both modes, the same
+// a sample of the next grid's rows (from the ordered lists for the AVX2 and
+// AVX-512 limit kernels): level 6 of the bundled ball, every build, both modes, the same
 // bytes, under the sanitizers too.
 TEST(EveryLevelLarge, OutputsThatPrefetchGiveTheSameBytesInEveryBuild) {
   const KernelRestorer restore;
@@ -220,10 +220,12 @@ TEST(EveryLevelLarge, OutputsThatPrefetchGiveTheSameBytesInEveryBuild) {
 }
 
 // Output rows farther apart than 3 floats (a view of wider rows) take the
-// kernels' row-at-a-time stores instead of AVX-512's whole-run ones: the
-// same bytes either way, and nothing written between the rows.
+// kernels' row-at-a-time stores instead of the AVX2 and AVX-512 limit
+// kernels' whole-run ones: in every build the same bytes either way, and
+// nothing written between the rows.
 TEST_P(EveryLevel, RowsFartherApartGetTheSameBytes) {
   using Wide = Eigen::Matrix<float, Eigen::Dynamic, 5, Eigen::RowMajor>;
+  const KernelRestorer restore;
   const cage::Cage c = GetParam().load();
   Points3d moved = c.restPositions;
   moved.col(2) = moved.col(2) * 0.7 + moved.col(0) * 0.1;
@@ -234,14 +236,18 @@ TEST_P(EveryLevel, RowsFartherApartGetTheSameBytes) {
       const Eigen::Index n = r.outputVertexCount();
       Points3f pos(n, 3), nrm(n, 3);
       r.evaluate(moved, pos, nrm);
-      // Positions 5 floats apart, normals 3: one of the two strided is enough to leave the run stores.
-      Wide widePos = Wide::Constant(n, 5, -7.0f);
-      Points3f nrm3(n, 3);
-      r.evaluate(moved, widePos.leftCols(3), nrm3);
-      const Points3f narrowed = widePos.leftCols(3);
-      EXPECT_EQ(std::memcmp(pos.data(), narrowed.data(), sizeof(float) * static_cast<std::size_t>(pos.size())), 0);
-      EXPECT_EQ(std::memcmp(nrm.data(), nrm3.data(), sizeof(float) * static_cast<std::size_t>(nrm.size())), 0);
-      EXPECT_TRUE((widePos.rightCols(2).array() == -7.0f).all()) << "a write between the rows";
+      for (subdiv::detail::GridKernel k : runnableBuilds()) {
+        SCOPED_TRACE(subdiv::detail::gridKernelName(k));
+        subdiv::detail::useGridKernel(k);
+        // Positions 5 floats apart, normals 3: one of the two strided is enough to leave the run stores.
+        Wide widePos = Wide::Constant(n, 5, -7.0f);
+        Points3f nrm3(n, 3);
+        r.evaluate(moved, widePos.leftCols(3), nrm3);
+        const Points3f narrowed = widePos.leftCols(3);
+        EXPECT_EQ(std::memcmp(pos.data(), narrowed.data(), sizeof(float) * static_cast<std::size_t>(pos.size())), 0);
+        EXPECT_EQ(std::memcmp(nrm.data(), nrm3.data(), sizeof(float) * static_cast<std::size_t>(nrm.size())), 0);
+        EXPECT_TRUE((widePos.rightCols(2).array() == -7.0f).all()) << "a write between the rows";
+      }
     }
 }
 

@@ -1,0 +1,325 @@
+// The limit kernel of refiner_grids_avx512.cpp for AVX2: a grid's owned
+// points evaluated in output order (Tables::gridOrderOut), so that the output
+// goes out as the planned stores (Tables::storePieces) rather than as 4
+// stores per point, and the points other grids own are not evaluated. A block
+// of 16 list entries is two registers of 8 here; each of its 16-float pieces
+// is two 8-float masked stores. AVX2 has no two-register permute, so a
+// first-pass row of 2^k + 1 points (k <= 4) is its first 8 entries in one
+// register, the next 8 in another (k = 4), and the last entry broadcast; a
+// lane's entry is a permute of each and a blend.
+//
+// The arithmetic is the generic kernel's, operation for operation and in the
+// same order (no fused multiply-add), so the bytes are the same.
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+
+#include "subdiv/refiner_tables.h"
+
+namespace squashpose::subdiv::detail {
+
+namespace {
+
+#define SQUASHPOSE_AVX2 gnu::target("avx2")
+
+// ((w0 a0 + w1 a1) + w2 a2) + w3 a3: the generic kernel's order.
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline __m256 dot4(__m256 w0, __m256 a0, __m256 w1, __m256 a1, __m256 w2,
+                                                           __m256 a2, __m256 w3, __m256 a3) {
+  return _mm256_add_ps(
+      _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w0, a0), _mm256_mul_ps(w1, a1)), _mm256_mul_ps(w2, a2)),
+      _mm256_mul_ps(w3, a3));
+}
+
+/// A row of a limit grid's first pass, or of its v weights, as the permutes
+/// read it: entries 0-7, for k = 4 entries 8-15, and the last entry
+/// (2^k, for k >= 3) in every lane.
+template <int K>
+struct Row {
+  static constexpr int kRegisters = K <= 2 ? 1 : K == 3 ? 2 : 3;
+  __m256 r[kRegisters];
+};
+
+/// Entries at..at + 7 of a planar table's 4 planes (`W` floats apart) times the control row p.
+template <int W>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline __m256 eightOf(const float* t, int at, const float p[4]) {
+  return dot4(_mm256_loadu_ps(t + at), _mm256_set1_ps(p[0]), _mm256_loadu_ps(t + W + at), _mm256_set1_ps(p[1]),
+              _mm256_loadu_ps(t + 2 * W + at), _mm256_set1_ps(p[2]), _mm256_loadu_ps(t + 3 * W + at),
+              _mm256_set1_ps(p[3]));
+}
+
+/// A planar table's 4 planes (`W` floats apart) times the control row p:
+/// entry i is ((t0[i] p0 + t1[i] p1) + t2[i] p2) + t3[i] p3.
+template <int K, int W>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline Row<K> firstPass(const float* t, const float p[4]) {
+  Row<K> row;
+  row.r[0] = eightOf<W>(t, 0, p);
+  if constexpr (K == 4) row.r[1] = eightOf<W>(t, 8, p);
+  if constexpr (K >= 3) {
+    constexpr int last = 1 << K;
+    const float v = ((t[last] * p[0] + t[W + last] * p[1]) + t[2 * W + last] * p[2]) + t[3 * W + last] * p[3];
+    row.r[Row<K>::kRegisters - 1] = _mm256_set1_ps(v);
+  }
+  return row;
+}
+
+template <int K>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline Row<K> loadRow(const float* from) {
+  Row<K> row;
+  row.r[0] = _mm256_loadu_ps(from);
+  if constexpr (K == 4) row.r[1] = _mm256_loadu_ps(from + 8);
+  if constexpr (K >= 3) row.r[Row<K>::kRegisters - 1] = _mm256_set1_ps(from[1 << K]);
+  return row;
+}
+
+/// Which of a row's registers each lane reads: past entry 7, past entry 15.
+struct Lanes {
+  __m256i index;
+  __m256 past7, past15;
+};
+
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline Lanes lanesOf(__m256i index) {
+  return {index, _mm256_castsi256_ps(_mm256_cmpgt_epi32(index, _mm256_set1_epi32(7))),
+          _mm256_castsi256_ps(_mm256_cmpgt_epi32(index, _mm256_set1_epi32(15)))};
+}
+
+/// Each lane's entry of `row`, lane l taking entry index[l]. `PastFirst`:
+/// whether a lane may take an entry past the first register's (most blocks
+/// of a k = 3 grid take none, and then need no blend).
+template <int K, bool PastFirst>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline __m256 gather(const Lanes& at, const Row<K>& row) {
+  // The permute reads the index's low 3 bits: entry 8 + i of the second register is its lane i.
+  __m256 v = _mm256_permutevar8x32_ps(row.r[0], at.index);
+  if constexpr (K == 3 && PastFirst) v = _mm256_blendv_ps(v, row.r[1], at.past7);
+  if constexpr (K == 4) {
+    v = _mm256_blendv_ps(v, _mm256_permutevar8x32_ps(row.r[1], at.index), at.past7);
+    v = _mm256_blendv_ps(v, row.r[2], at.past15);
+  }
+  return v;
+}
+
+/// 8 points' x, y and z, a register each.
+struct Planes {
+  __m256 c[3];
+};
+
+/// normaliseInto's arithmetic on 8 vectors: x, y, z / |(x, y, z)|, or zero
+/// where the length is zero or not finite.
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline Planes normalised(__m256 x, __m256 y, __m256 z) {
+  const __m256 len2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(x, x), _mm256_mul_ps(y, y)), _mm256_mul_ps(z, z));
+  const __m256 inv = _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_sqrt_ps(len2));
+  // Positive finite floats are the bit patterns 1..0x7f7fffff: an unsigned
+  // compare, made signed by flipping the top bit of both sides.
+  const __m256i flip = _mm256_set1_epi32(static_cast<int>(0x80000000u));
+  const __m256i below = _mm256_xor_si256(_mm256_sub_epi32(_mm256_castps_si256(len2), _mm256_set1_epi32(1)), flip);
+  const __m256 keep =
+      _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_xor_si256(_mm256_set1_epi32(0x7f7fffff), flip), below));
+  return {{_mm256_and_ps(_mm256_mul_ps(x, inv), keep), _mm256_and_ps(_mm256_mul_ps(y, inv), keep),
+           _mm256_and_ps(_mm256_mul_ps(z, inv), keep)}};
+}
+
+/// Where float f of 8 interleaved points x0 y0 z0 x1 ... z7 comes from: it
+/// is coordinate f % 3 of point f / 3, and since 3 and 8 are coprime each
+/// coordinate's 8 floats fall on 8 different lanes (f % 8). So one permute
+/// of each plane puts its floats on their lanes, and two blends per register
+/// pick the coordinate.
+struct InterleaveIndex {
+  std::int32_t lane[3][8];  ///< plane c's permute: the point whose coordinate c lands on lane l
+};
+
+constexpr InterleaveIndex makeInterleaveIndex() {
+  InterleaveIndex t{};
+  for (int point = 0; point < 8; ++point)
+    for (int c = 0; c < 3; ++c) t.lane[c][(3 * point + c) % 8] = point;
+  return t;
+}
+
+alignas(32) constexpr InterleaveIndex kInterleave = makeInterleaveIndex();
+
+/// Register q's blends: bit l set where lane l holds coordinate 1 (y), and
+/// where it holds coordinate 2 (z).
+constexpr int blendMask(int q, int coordinate) {
+  int mask = 0;
+  for (int l = 0; l < 8; ++l)
+    if ((8 * q + l) % 3 == coordinate) mask |= 1 << l;
+  return mask;
+}
+
+/// 8 points as 24 floats x0 y0 z0 x1 ... z7: the layout of 8 consecutive output rows.
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void interleave(const Planes& p, float* to) {
+  __m256 c[3];
+  for (int k = 0; k < 3; ++k)
+    c[k] = _mm256_permutevar8x32_ps(p.c[k], _mm256_load_si256(reinterpret_cast<const __m256i*>(kInterleave.lane[k])));
+  constexpr int y0 = blendMask(0, 1), z0 = blendMask(0, 2), y1 = blendMask(1, 1), z1 = blendMask(1, 2),
+                y2 = blendMask(2, 1), z2 = blendMask(2, 2);
+  _mm256_store_ps(to, _mm256_blend_ps(_mm256_blend_ps(c[0], c[1], y0), c[2], z0));
+  _mm256_store_ps(to + 8, _mm256_blend_ps(_mm256_blend_ps(c[0], c[1], y1), c[2], z1));
+  _mm256_store_ps(to + 16, _mm256_blend_ps(_mm256_blend_ps(c[0], c[1], y2), c[2], z2));
+}
+
+/// The 8 lanes of `bits` (bit l for lane l) as a maskstore's mask.
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline __m256i laneMask(unsigned bits) {
+  const __m256i lane = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  return _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(static_cast<int>(bits)), lane), lane);
+}
+
+/// A block's 48 interleaved floats written as its pieces (StorePiece), each
+/// piece's 16 floats as two 8-float masked stores. Returns the next block's
+/// first piece.
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline const StorePiece* storePieces(const std::int32_t* vertex,
+                                                                             const StorePiece* piece, const float* pos,
+                                                                             const float* nrm, const OutView& rows) {
+  // Addresses as integers: a store's first lane may lie before the output's first row.
+  const auto posAt = reinterpret_cast<std::uintptr_t>(rows.pos), nrmAt = reinterpret_cast<std::uintptr_t>(rows.nrm);
+  for (;; ++piece) {
+    const int point = piece->point, q = piece->q;
+    const std::uintptr_t shift =
+        sizeof(float) * (3 * static_cast<std::uintptr_t>(static_cast<std::uint32_t>(vertex[point])) -
+                         static_cast<std::uintptr_t>(3 * point - 16 * q));
+    for (int half = 0; half < 2; ++half) {
+      const unsigned bits = (piece->mask >> (8 * half)) & 0xffu;
+      if (bits == 0) continue;
+      const __m256i mask = laneMask(bits);
+      const std::uintptr_t at = shift + sizeof(float) * 8 * static_cast<std::uintptr_t>(half);
+      const int from = 16 * q + 8 * half;
+      _mm256_maskstore_ps(reinterpret_cast<float*>(posAt + at), mask, _mm256_load_ps(pos + from));
+      _mm256_maskstore_ps(reinterpret_cast<float*>(nrmAt + at), mask, _mm256_load_ps(nrm + from));
+    }
+    if (piece->last) return piece + 1;
+  }
+}
+
+/// A block's `valid` points row by row, for outputs whose rows are not 3 floats apart.
+inline void storeRows(const std::int32_t* vertex, int valid, const float* pos, const float* nrm, const OutView& rows) {
+  for (int a = 0; a < valid; ++a) {
+    const std::ptrdiff_t v = vertex[a];
+    std::memcpy(rows.pos + v * rows.posStride, pos + 3 * a, 3 * sizeof(float));
+    std::memcpy(rows.nrm + v * rows.nrmStride, nrm + 3 * a, 3 * sizeof(float));
+  }
+}
+
+/// Up to 8 list entries' grid points (u in the low byte, v in the high one), zero past `count`.
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline __m256i loadPoints(const std::uint16_t* at, int count) {
+  if (count >= 8) return _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(at)));
+  alignas(16) std::uint16_t some[8] = {};
+  std::memcpy(some, at, sizeof(std::uint16_t) * static_cast<std::size_t>(count));
+  return _mm256_cvtepu16_epi32(_mm_load_si128(reinterpret_cast<const __m128i*>(some)));
+}
+
+/// A grid's first pass: each control row's value Q and u-derivative dQ
+/// along the grid's u, per coordinate, and the weights of control row r
+/// along v, value B and derivative D.
+template <int K>
+struct GridRows {
+  Row<K> Q[3][4], dQ[3][4], B[4], D[4];
+};
+
+/// The second pass for 8 list entries, lane l at grid point (column[l],
+/// row[l]): position p (plus the grid's origin o) and normal n.
+template <int K, bool ColumnsPast, bool RowsPast>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void evaluateEight(const Lanes& column, const Lanes& row,
+                                                                  const GridRows<K>& g, const __m256 o[3], Planes& p,
+                                                                  Planes& n) {
+  const __m256 b0 = gather<K, RowsPast>(row, g.B[0]), b1 = gather<K, RowsPast>(row, g.B[1]),
+               b2 = gather<K, RowsPast>(row, g.B[2]), b3 = gather<K, RowsPast>(row, g.B[3]);
+  const __m256 d0 = gather<K, RowsPast>(row, g.D[0]), d1 = gather<K, RowsPast>(row, g.D[1]),
+               d2 = gather<K, RowsPast>(row, g.D[2]), d3 = gather<K, RowsPast>(row, g.D[3]);
+  Planes pu, pv;
+  for (int c = 0; c < 3; ++c) {
+    const __m256 q0 = gather<K, ColumnsPast>(column, g.Q[c][0]), q1 = gather<K, ColumnsPast>(column, g.Q[c][1]),
+                 q2 = gather<K, ColumnsPast>(column, g.Q[c][2]), q3 = gather<K, ColumnsPast>(column, g.Q[c][3]);
+    const __m256 e0 = gather<K, ColumnsPast>(column, g.dQ[c][0]), e1 = gather<K, ColumnsPast>(column, g.dQ[c][1]),
+                 e2 = gather<K, ColumnsPast>(column, g.dQ[c][2]), e3 = gather<K, ColumnsPast>(column, g.dQ[c][3]);
+    p.c[c] = _mm256_add_ps(dot4(b0, q0, b1, q1, b2, q2, b3, q3), o[c]);
+    pu.c[c] = dot4(b0, e0, b1, e1, b2, e2, b3, e3);
+    pv.c[c] = dot4(d0, q0, d1, q1, d2, q2, d3, q3);
+  }
+  n = normalised(_mm256_sub_ps(_mm256_mul_ps(pu.c[1], pv.c[2]), _mm256_mul_ps(pu.c[2], pv.c[1])),
+                 _mm256_sub_ps(_mm256_mul_ps(pu.c[2], pv.c[0]), _mm256_mul_ps(pu.c[0], pv.c[2])),
+                 _mm256_sub_ps(_mm256_mul_ps(pu.c[0], pv.c[1]), _mm256_mul_ps(pu.c[1], pv.c[0])));
+}
+
+// The AVX-512 kernel's scheme (gridLimitOrdered there): the first pass makes
+// each control row's value and u-derivative along the grid's u; lane l of a
+// block takes list entry l's u entry of those rows and its v weights, and the
+// second pass sums them in the generic kernel's order.
+template <int K>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void gridLimitOrdered(const Tables& t, const GridPatch& g,
+                                                                     const double* points, const OutView& out) {
+  constexpr int w = paddedRow(K);
+  const float* bu = t.basis.planar[K][g.ufold].data();
+  const float* bv = t.basis.planar[K][g.vfold].data();
+  float P[16][3];
+  double origin[3];
+  loadRelative(g, points, P, origin);
+  GridRows<K> first;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 4; ++r) {
+      const float p[4] = {P[4 * r][c], P[4 * r + 1][c], P[4 * r + 2][c], P[4 * r + 3][c]};
+      first.Q[c][r] = firstPass<K, w>(bu, p);
+      first.dQ[c][r] = firstPass<K, w>(bu + 4 * w, p);
+    }
+  for (int r = 0; r < 4; ++r) {
+    first.B[r] = loadRow<K>(bv + r * w);
+    first.D[r] = loadRow<K>(bv + (4 + r) * w);
+  }
+  const __m256 o[3] = {_mm256_set1_ps(static_cast<float>(origin[0])), _mm256_set1_ps(static_cast<float>(origin[1])),
+                       _mm256_set1_ps(static_cast<float>(origin[2]))};
+  const std::int32_t* vertex = t.gridOrderOut.data() + g.order;
+  const std::uint16_t* at = t.gridOrderPoint.data() + g.order;
+  const bool rowsOf3 = out.posStride == 3 && out.nrmStride == 3;
+  const StorePiece* piece = t.storePieces.data() + g.pieces;
+  alignas(32) float pos[48], nrm[48];
+  for (int x0 = 0; x0 < g.ordered; x0 += 16) {
+    const int valid = std::min(16, g.ordered - x0);
+    for (int half = 0; 8 * half < valid; ++half) {
+      const __m256i uv = loadPoints(at + x0 + 8 * half, valid - 8 * half);
+      const Lanes column = lanesOf(_mm256_and_si256(uv, _mm256_set1_epi32(0xff)));
+      const Lanes row = lanesOf(_mm256_srli_epi32(uv, 8));
+      Planes p, n;
+      const bool columnsPast = _mm256_movemask_ps(column.past7) != 0, rowsPast = _mm256_movemask_ps(row.past7) != 0;
+      if (columnsPast && rowsPast)
+        evaluateEight<K, true, true>(column, row, first, o, p, n);
+      else if (columnsPast)
+        evaluateEight<K, true, false>(column, row, first, o, p, n);
+      else if (rowsPast)
+        evaluateEight<K, false, true>(column, row, first, o, p, n);
+      else
+        evaluateEight<K, false, false>(column, row, first, o, p, n);
+      interleave(p, pos + 24 * half);
+      interleave(n, nrm + 24 * half);
+    }
+    if (rowsOf3)
+      piece = storePieces(vertex + x0, piece, pos, nrm, out);
+    else
+      storeRows(vertex + x0, valid, pos, nrm, out);
+  }
+}
+
+}  // namespace
+
+[[SQUASHPOSE_AVX2]] bool limitGridAvx2(const Tables& t, const GridPatch& g, const double* points, const OutView& out) {
+  static_assert(kMaxOrderedGridDepth == 4, "the ordered lists are the limit kernels', for the k they take");
+  switch (g.k) {
+    case 0:
+      gridLimitOrdered<0>(t, g, points, out);
+      return true;
+    case 1:
+      gridLimitOrdered<1>(t, g, points, out);
+      return true;
+    case 2:
+      gridLimitOrdered<2>(t, g, points, out);
+      return true;
+    case 3:
+      gridLimitOrdered<3>(t, g, points, out);
+      return true;
+    case 4:
+      gridLimitOrdered<4>(t, g, points, out);
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace squashpose::subdiv::detail
