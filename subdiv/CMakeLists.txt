@@ -17,6 +17,7 @@ squashpose_add_library(subdiv
     refiner_store_pieces.cpp
     refiner_topology.cpp
     # private headers
+    refiner_avx2_rows.h
     refiner_impl.h
     refiner_tables.h
     refiner_topology.h

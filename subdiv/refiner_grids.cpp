@@ -12,6 +12,7 @@
 
 #include <immintrin.h>
 
+#include "subdiv/refiner_avx2_rows.h"
 #include "subdiv/refiner_tables.h"
 
 namespace squashpose::subdiv::detail {
@@ -36,40 +37,11 @@ inline float masked(float v, std::uint32_t keep) {
 constexpr int kBlock = 128;  // limit grid points per block of whole rows
 
 // The generic limit kernel's scatter for AVX2 (the grids with k > 4, which
-// the AVX2 and AVX-512 builds' own kernels do not take): 8 points' (x, y, z)
-// transposed in registers and each row written with an 8-byte and a 4-byte
-// store, where the scalar loop reads and writes each coordinate alone (a
-// third of its time went there). Data movement only, so the bytes are the same.
-struct Transposed8 {
-  __m256 r[4];  ///< register k, 128-bit lane h: point 4h + k as (x, y, z, z)
-};
-
-[[gnu::target("avx2"), gnu::always_inline]] inline Transposed8 transpose8(__m256 x, __m256 y, __m256 z) {
-  const __m256 xyLo = _mm256_unpacklo_ps(x, y), xyHi = _mm256_unpackhi_ps(x, y);
-  const __m256 zLo = _mm256_unpacklo_ps(z, z), zHi = _mm256_unpackhi_ps(z, z);
-  return {{_mm256_shuffle_ps(xyLo, zLo, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(xyLo, zLo, _MM_SHUFFLE(3, 2, 3, 2)),
-           _mm256_shuffle_ps(xyHi, zHi, _MM_SHUFFLE(1, 0, 1, 0)),
-           _mm256_shuffle_ps(xyHi, zHi, _MM_SHUFFLE(3, 2, 3, 2))}};
-}
-
-template <int Lane>
-[[gnu::target("avx2"), gnu::always_inline]] inline void storeRow(float* dst, const Transposed8& t) {
-  const __m128 v = Lane < 4 ? _mm256_castps256_ps128(t.r[Lane % 4]) : _mm256_extractf128_ps(t.r[Lane % 4], 1);
-  _mm_storel_pi(reinterpret_cast<__m64*>(dst), v);
-  _mm_store_ss(dst + 2, _mm_movehl_ps(v, v));
-}
-
-template <int Lane>
-[[gnu::target("avx2"), gnu::always_inline]] inline void storeLane8(const std::int32_t* own, int valid,
-                                                                   const Transposed8& p, const Transposed8& n,
-                                                                   OutView rows) {
-  if (Lane >= valid) return;
-  const std::ptrdiff_t v = own[Lane];
-  if (v < 0) return;
-  storeRow<Lane>(rows.pos + v * rows.posStride, p);
-  storeRow<Lane>(rows.nrm + v * rows.nrmStride, n);
-}
-
+// the AVX2 and AVX-512 builds' own kernels do not take): 8 points transposed
+// in registers and each row written with an 8-byte and a 4-byte store
+// (refiner_avx2_rows.h), where the scalar loop reads and writes each
+// coordinate alone (a third of its time went there). Data movement only, so
+// the bytes are the same.
 template <int... Lanes>
 [[gnu::target("avx2"), gnu::always_inline]] inline void scatterLanes(int count, const float (*p)[kBlock],
                                                                      const float (*n)[kBlock], const std::int32_t* own,
@@ -366,8 +338,8 @@ void gridsBaseline(const Tables& t, Range r, const double* points, const OutView
 using OwnKernel = bool (*)(const Tables&, const GridPatch&, const double*, const OutView&);
 
 // The grid loop of a build with kernels of its own for the grids with
-// k <= 4, the generic ones (compiled for that build) for the rest: AVX2 has
-// its own limit kernel, AVX-512 both.
+// k <= 4 (AVX2 and AVX-512), the generic ones, compiled for that build, for
+// the rest.
 template <OwnKernel OwnLimit, OwnKernel OwnRefined>
 [[gnu::always_inline]] inline void gridsWithOwnKernels(const Tables& t, Range r, const double* points,
                                                        const OutView& out, float* scratch) {
@@ -382,9 +354,7 @@ template <OwnKernel OwnLimit, OwnKernel OwnRefined>
     if (t.limit) {
       if (!OwnLimit(t, grid, points, out)) limitGrid<true>(t, grid, points, out);
     } else {
-      if constexpr (OwnRefined != nullptr)
-        if (OwnRefined(t, grid, points, out)) continue;
-      refinedGrid(t, grid, points, out, scratch);
+      if (!OwnRefined(t, grid, points, out)) refinedGrid(t, grid, points, out, scratch);
     }
   }
 }
@@ -396,7 +366,7 @@ template <OwnKernel OwnLimit, OwnKernel OwnRefined>
 
 [[gnu::target("avx2")]] void gridsAvx2(const Tables& t, Range r, const double* points, const OutView& out,
                                        float* scratch) {
-  gridsWithOwnKernels<limitGridAvx2, nullptr>(t, r, points, out, scratch);
+  gridsWithOwnKernels<limitGridAvx2, refinedGridAvx2>(t, r, points, out, scratch);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The limit kernel of refiner_grids_avx512.cpp for AVX2: a grid's owned
+// The kernels of refiner_grids_avx512.cpp for AVX2. The limit one: a grid's owned
 // points evaluated in output order (Tables::gridOrderOut), so that the output
 // goes out as the planned stores (Tables::storePieces) rather than as 4
 // stores per point, and the points other grids own are not evaluated. A block
@@ -15,7 +15,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
+#include "subdiv/refiner_avx2_rows.h"
 #include "subdiv/refiner_tables.h"
 
 namespace squashpose::subdiv::detail {
@@ -297,6 +299,83 @@ template <int K>
   }
 }
 
+/// Half h of a row of 8 H floats, moved by one point: lane l is the row's
+/// point 8 h + l + 1 (zero past the row's end).
+template <int H>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline __m256 shifted(const float* row, int h) {
+  const float* from = row + 8 * h + 1;
+  if (h + 1 < H) return _mm256_loadu_ps(from);
+  return _mm256_maskload_ps(from, _mm256_setr_epi32(-1, -1, -1, -1, -1, -1, -1, 0));
+}
+
+/// The `valid` first of 8 points into the rows `own` gives (-1: another grid's).
+template <int... Lanes>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void storeLanes(const std::int32_t* own, int valid, const Transposed8& p,
+                                                               const Transposed8& n, const OutView& out,
+                                                               std::integer_sequence<int, Lanes...>) {
+  (storeLane8<Lanes>(own, valid, p, n, out), ...);
+}
+
+// The refined kernel of refiner_grids_avx512.cpp (gridRefinedWide there), 8
+// lanes wide: the extended grid of level-L points (2^K + 3 a side) as rows of
+// registers, the area vectors of its cells, and for each output row its
+// points and the normalised sums of the four cells around each, in the
+// generic kernel's order of operations; each row written alone
+// (refiner_avx2_rows.h), as the grid's points are in grid order.
+template <int K>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void gridRefined(const Tables& t, const GridPatch& g,
+                                                                const double* points, const OutView& out) {
+  constexpr int m = (1 << K) + 1, e = m + 2, ce = e - 1, w = paddedRefineRow(K), H = w / 8;
+  const float* mu = t.basis.planarRefine[K][g.ufold].data();
+  const float* mv = t.basis.refine[K][g.vfold].data();
+  float P[16][3];
+  double origin[3];
+  loadRelative(g, points, P, origin);
+  // E[c][j]: extended row j, coordinate c; C[c][j]: the cells between rows j and j + 1.
+  alignas(32) float E[3][e][w];
+  alignas(32) float C[3][ce][w];
+  for (int c = 0; c < 3; ++c) {
+    __m256 R[4][H];
+    for (int r = 0; r < 4; ++r) {
+      const float p[4] = {P[4 * r][c], P[4 * r + 1][c], P[4 * r + 2][c], P[4 * r + 3][c]};
+      for (int h = 0; h < H; ++h) R[r][h] = eightOf<w>(mu, 8 * h, p);
+    }
+    for (int j = 0; j < e; ++j) {
+      const float* b = mv + 4 * j;
+      for (int h = 0; h < H; ++h)
+        _mm256_store_ps(E[c][j] + 8 * h, dot4(_mm256_set1_ps(b[0]), R[0][h], _mm256_set1_ps(b[1]), R[1][h],
+                                              _mm256_set1_ps(b[2]), R[2][h], _mm256_set1_ps(b[3]), R[3][h]));
+    }
+  }
+  // Area vector of each level-L quad: cross of its diagonals c - a and d - b.
+  for (int j = 0; j < ce; ++j)
+    for (int h = 0; h < H; ++h) {
+      __m256 d1[3], d2[3];
+      for (int c = 0; c < 3; ++c) {
+        d1[c] = _mm256_sub_ps(shifted<H>(E[c][j + 1], h), _mm256_load_ps(E[c][j] + 8 * h));
+        d2[c] = _mm256_sub_ps(_mm256_load_ps(E[c][j + 1] + 8 * h), shifted<H>(E[c][j], h));
+      }
+      _mm256_store_ps(C[0][j] + 8 * h, _mm256_sub_ps(_mm256_mul_ps(d1[1], d2[2]), _mm256_mul_ps(d1[2], d2[1])));
+      _mm256_store_ps(C[1][j] + 8 * h, _mm256_sub_ps(_mm256_mul_ps(d1[2], d2[0]), _mm256_mul_ps(d1[0], d2[2])));
+      _mm256_store_ps(C[2][j] + 8 * h, _mm256_sub_ps(_mm256_mul_ps(d1[0], d2[1]), _mm256_mul_ps(d1[1], d2[0])));
+    }
+  const std::int32_t* owned = t.gridOwned.data() + g.owned;
+  for (int j = 0; j < m; ++j)
+    for (int h = 0; 8 * h < m; ++h) {
+      __m256 p[3], s[3];
+      for (int c = 0; c < 3; ++c) {
+        p[c] = _mm256_add_ps(shifted<H>(E[c][j + 1], h), _mm256_set1_ps(static_cast<float>(origin[c])));
+        // The four cells around point (i, j), summed ((C[j][i] + C[j][i+1]) + C[j+1][i]) + C[j+1][i+1].
+        s[c] = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_load_ps(C[c][j] + 8 * h), shifted<H>(C[c][j], h)),
+                                           _mm256_load_ps(C[c][j + 1] + 8 * h)),
+                             shifted<H>(C[c][j + 1], h));
+      }
+      const Planes n = normalised(s[0], s[1], s[2]);
+      storeLanes(owned + j * m + 8 * h, std::min(8, m - 8 * h), transpose8(p[0], p[1], p[2]),
+                 transpose8(n.c[0], n.c[1], n.c[2]), out, std::make_integer_sequence<int, 8>{});
+    }
+}
+
 }  // namespace
 
 [[SQUASHPOSE_AVX2]] bool limitGridAvx2(const Tables& t, const GridPatch& g, const double* points, const OutView& out) {
@@ -316,6 +395,29 @@ template <int K>
       return true;
     case 4:
       gridLimitOrdered<4>(t, g, points, out);
+      return true;
+    default:
+      return false;
+  }
+}
+
+[[SQUASHPOSE_AVX2]] bool refinedGridAvx2(const Tables& t, const GridPatch& g, const double* points,
+                                         const OutView& out) {
+  switch (g.k) {
+    case 0:
+      gridRefined<0>(t, g, points, out);
+      return true;
+    case 1:
+      gridRefined<1>(t, g, points, out);
+      return true;
+    case 2:
+      gridRefined<2>(t, g, points, out);
+      return true;
+    case 3:
+      gridRefined<3>(t, g, points, out);
+      return true;
+    case 4:
+      gridRefined<4>(t, g, points, out);
       return true;
     default:
       return false;

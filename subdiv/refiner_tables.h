@@ -258,11 +258,12 @@ void useGridKernel(GridKernel k);
 [[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool refinedGridAvx512(const Tables& t, const GridPatch& g,
                                                                              const double* points, const OutView& out);
 
-/// The limit kernel of one grid with k <= 4 in AVX2 intrinsics
-/// (refiner_grids_avx2.cpp); false, writing nothing, for a larger k. Only for
-/// a CPU that runs GridKernel::Avx2.
+/// The same two in AVX2 intrinsics (refiner_grids_avx2.cpp); only for a CPU
+/// that runs GridKernel::Avx2.
 [[gnu::target("avx2")]] bool limitGridAvx2(const Tables& t, const GridPatch& g, const double* points,
                                            const OutView& out);
+[[gnu::target("avx2")]] bool refinedGridAvx2(const Tables& t, const GridPatch& g, const double* points,
+                                             const OutView& out);
 
 /// Builds Tables::storePieces: each ordered grid's pieces, shared by the
 /// grids whose runs start at the same entries (refiner_store_pieces.cpp).
