@@ -1,14 +1,16 @@
-// The kernels of refiner_grids_avx512.cpp for AVX2. The limit one: a grid's owned
-// points evaluated in output order (Tables::gridOrderOut), so that the output
-// goes out as the planned stores (Tables::storePieces) rather than as 4
-// stores per point, and the points other grids own are not evaluated. A block
-// of 16 list entries is two registers of 8 here; each of its 16-float pieces
-// is two 8-float masked stores. AVX2 has no two-register permute, so a
-// first-pass row of 2^k + 1 points (k <= 4) is its first 8 entries in one
-// register, the next 8 in another (k = 4), and the last entry broadcast; a
-// lane's entry is a permute of each and a blend.
+// The kernels of refiner_grids_avx512.cpp for AVX2, for the grids with
+// k <= 4. The limit one evaluates a grid's owned points in output order
+// (Tables::gridOrderOut), so that the output goes out as the planned stores
+// (Tables::storePieces) rather than as 4 stores per point, and the points
+// other grids own are not evaluated. A block of 16 list entries is two
+// registers of 8 here; each of its 16-float pieces is two 8-float masked
+// stores. AVX2 has no two-register permute, so a first-pass row of 2^k + 1
+// points is its first 8 entries in one register, the next 8 in another
+// (k = 4), and the last entry broadcast; a lane's entry is a permute of each
+// and a blend. The refined one keeps each row of the extended grid in
+// registers and normalises 8 normals at a time.
 //
-// The arithmetic is the generic kernel's, operation for operation and in the
+// The arithmetic is the generic kernels', operation for operation and in the
 // same order (no fused multiply-add), so the bytes are the same.
 #include <immintrin.h>
 
@@ -280,7 +282,9 @@ template <int K>
       const Lanes column = lanesOf(_mm256_and_si256(uv, _mm256_set1_epi32(0xff)));
       const Lanes row = lanesOf(_mm256_srli_epi32(uv, 8));
       Planes p, n;
-      const bool columnsPast = _mm256_movemask_ps(column.past7) != 0, rowsPast = _mm256_movemask_ps(row.past7) != 0;
+      // Only k = 3 has blends to skip (k <= 2 needs none, k = 4 always takes them).
+      const bool columnsPast = K != 3 || _mm256_movemask_ps(column.past7) != 0,
+                 rowsPast = K != 3 || _mm256_movemask_ps(row.past7) != 0;
       if (columnsPast && rowsPast)
         evaluateEight<K, true, true>(column, row, first, o, p, n);
       else if (columnsPast)
