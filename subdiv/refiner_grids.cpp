@@ -24,8 +24,11 @@ constexpr int kMaxExt = (1 << kMaxGridDepth) + 3;
 }  // namespace
 
 std::size_t gridScratchFloats() {
-  // R: 3 x 4 x kMaxExt, E: 3 x kMaxExt^2, cell area vectors: 3 x (kMaxExt-1)^2
-  return static_cast<std::size_t>(3 * 4 * kMaxExt + 3 * kMaxExt * kMaxExt + 3 * (kMaxExt - 1) * (kMaxExt - 1));
+  // The generic refined kernel's R: 3 x 4 x kMaxExt, E: 3 x kMaxExt^2, cell
+  // area vectors: 3 x (kMaxExt-1)^2; the wide ones' planes, padded rows.
+  const auto generic =
+      static_cast<std::size_t>(3 * 4 * kMaxExt + 3 * kMaxExt * kMaxExt + 3 * (kMaxExt - 1) * (kMaxExt - 1));
+  return std::max(generic, RefinePlanes<kMaxGridDepth>::kFloats);
 }
 
 namespace {
@@ -335,12 +338,13 @@ void gridsBaseline(const Tables& t, Range r, const double* points, const OutView
   }
 }
 
-using OwnKernel = bool (*)(const Tables&, const GridPatch&, const double*, const OutView&);
+using OwnLimitKernel = bool (*)(const Tables&, const GridPatch&, const double*, const OutView&);
+using OwnRefinedKernel = void (*)(const Tables&, const GridPatch&, const double*, const OutView&, float*);
 
-// The grid loop of a build with kernels of its own for the grids with
-// k <= 4 (AVX2 and AVX-512), the generic ones, compiled for that build, for
-// the rest.
-template <OwnKernel OwnLimit, OwnKernel OwnRefined>
+// The grid loop of a build with kernels of its own (AVX2 and AVX-512): the
+// refined one for every grid, the limit one for the grids with k <= 4 and the
+// generic one, compiled for that build, for the rest.
+template <OwnLimitKernel OwnLimit, OwnRefinedKernel OwnRefined>
 [[gnu::always_inline]] inline void gridsWithOwnKernels(const Tables& t, Range r, const double* points,
                                                        const OutView& out, float* scratch) {
   for (int g = r.begin; g < r.end; ++g) {
@@ -354,7 +358,7 @@ template <OwnKernel OwnLimit, OwnKernel OwnRefined>
     if (t.limit) {
       if (!OwnLimit(t, grid, points, out)) limitGrid<true>(t, grid, points, out);
     } else {
-      if (!OwnRefined(t, grid, points, out)) refinedGrid(t, grid, points, out, scratch);
+      OwnRefined(t, grid, points, out, scratch);
     }
   }
 }

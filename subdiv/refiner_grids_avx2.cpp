@@ -1,5 +1,5 @@
-// The kernels of refiner_grids_avx512.cpp for AVX2, for the grids with
-// k <= 4. The limit one evaluates a grid's owned points in output order
+// The kernels of refiner_grids_avx512.cpp for AVX2: the limit one for the
+// grids with k <= 4, the refined one for every grid. The limit one evaluates a grid's owned points in output order
 // (Tables::gridOrderOut), so that the output goes out as the planned stores
 // (Tables::storePieces) rather than as 4 stores per point, and the points
 // other grids own are not evaluated. A block of 16 list entries is two
@@ -7,8 +7,8 @@
 // stores. AVX2 has no two-register permute, so a first-pass row of 2^k + 1
 // points is its first 8 entries in one register, the next 8 in another
 // (k = 4), and the last entry broadcast; a lane's entry is a permute of each
-// and a blend. The refined one keeps each row of the extended grid in
-// registers and normalises 8 normals at a time.
+// and a blend. The refined one keeps each row of the extended grid in 2 to
+// 10 registers and normalises 8 normals at a time.
 //
 // The arithmetic is the generic kernels', operation for operation and in the
 // same order (no fused multiply-add), so the bytes are the same.
@@ -328,16 +328,17 @@ template <int... Lanes>
 // (refiner_avx2_rows.h), as the grid's points are in grid order.
 template <int K>
 [[SQUASHPOSE_AVX2, gnu::always_inline]] inline void gridRefined(const Tables& t, const GridPatch& g,
-                                                                const double* points, const OutView& out) {
+                                                                const double* points, const OutView& out,
+                                                                float* scratch) {
   constexpr int m = (1 << K) + 1, e = m + 2, ce = e - 1, w = paddedRefineRow(K), H = w / 8;
   const float* mu = t.basis.planarRefine[K][g.ufold].data();
   const float* mv = t.basis.refine[K][g.vfold].data();
   float P[16][3];
   double origin[3];
   loadRelative(g, points, P, origin);
-  // E[c][j]: extended row j, coordinate c; C[c][j]: the cells between rows j and j + 1.
-  alignas(32) float E[3][e][w];
-  alignas(32) float C[3][ce][w];
+  const RefinePlanes<K> planes(scratch);
+  const auto E = planes.E;
+  const auto C = planes.C;
   for (int c = 0; c < 3; ++c) {
     __m256 R[4][H];
     for (int r = 0; r < 4; ++r) {
@@ -405,26 +406,31 @@ template <int K>
   }
 }
 
-[[SQUASHPOSE_AVX2]] bool refinedGridAvx2(const Tables& t, const GridPatch& g, const double* points,
-                                         const OutView& out) {
+[[SQUASHPOSE_AVX2]] void refinedGridAvx2(const Tables& t, const GridPatch& g, const double* points, const OutView& out,
+                                         float* scratch) {
+  static_assert(kMaxGridDepth == 6);
   switch (g.k) {
     case 0:
-      gridRefined<0>(t, g, points, out);
-      return true;
+      gridRefined<0>(t, g, points, out, scratch);
+      break;
     case 1:
-      gridRefined<1>(t, g, points, out);
-      return true;
+      gridRefined<1>(t, g, points, out, scratch);
+      break;
     case 2:
-      gridRefined<2>(t, g, points, out);
-      return true;
+      gridRefined<2>(t, g, points, out, scratch);
+      break;
     case 3:
-      gridRefined<3>(t, g, points, out);
-      return true;
+      gridRefined<3>(t, g, points, out, scratch);
+      break;
     case 4:
-      gridRefined<4>(t, g, points, out);
-      return true;
+      gridRefined<4>(t, g, points, out, scratch);
+      break;
+    case 5:
+      gridRefined<5>(t, g, points, out, scratch);
+      break;
     default:
-      return false;
+      gridRefined<6>(t, g, points, out, scratch);
+      break;
   }
 }
 

@@ -1,14 +1,11 @@
-// The grid kernels of refiner_grids.cpp written out for AVX-512, for grids
-// of up to 17 points a side (k <= 4: every depth-0 patch at levels 3 and 4).
-// The generic limit kernel copies each row of the first pass once per grid
-// row, so that its second pass is a flat loop; here a row fits one register
-// (two for k = 4), and a permute puts each point's entry in its lane instead.
-// The limit kernel takes the grid's owned points in output order, so that
-// each run of consecutive output rows goes out in whole-vector stores and the
-// points another grid owns are not evaluated. The refined kernel keeps each
-// row of the extended grid in a register or two, and normalises 16 normals at
-// a time where the generic one does each alone; its output goes out with
-// 3-lane masked stores instead of six scalar ones per point.
+// The grid kernels of refiner_grids.cpp written out for AVX-512: the limit
+// one for grids of up to 17 points a side (k <= 4: every depth-0 patch at
+// levels 3 and 4), the refined one for every grid. The generic limit kernel copies each row of the first pass once per
+// grid row, so that its second pass is a flat loop; here a row fits one register (two for k = 4), and a permute puts
+// each point's entry in its lane instead. The limit kernel takes the grid's owned points in output order, so that each
+// run of consecutive output rows goes out in whole-vector stores and the points another grid owns are not evaluated.
+// The refined kernel keeps each row of the extended grid in 1 to 5 registers, and normalises 16 normals at a time where
+// the generic one does each alone; its output goes out with 3-lane masked stores instead of six scalar ones per point.
 //
 // The arithmetic is the generic kernel's, operation for operation and in the
 // same order (no fused multiply-add), so the bytes are the same.
@@ -269,23 +266,23 @@ template <int H>
   return h + 1 < H ? _mm512_loadu_ps(from) : _mm512_maskz_loadu_ps(0x7fff, from);
 }
 
-// The refined kernel: the extended grid of level-L points (2^K + 3 a side) a
-// register per row (two for k = 4), the area vectors of its cells, and for
+// The refined kernel: the extended grid of level-L points (2^K + 3 a side)
+// in rows of registers (one up to k = 3, then two, three, five), the area vectors of its cells, and for
 // each output row its points and the normalised sums of the four cells around
 // each, in the generic kernel's order of operations.
 template <int K>
 [[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridRefinedWide(const Tables& t, const GridPatch& g,
-                                                                      const double* points, const OutView& out) {
+                                                                      const double* points, const OutView& out,
+                                                                      float* scratch) {
   constexpr int m = (1 << K) + 1, e = m + 2, ce = e - 1, w = paddedRefineRow(K), H = w / 16;
-  static_assert(H == 1 || H == 2);
   const float* mu = t.basis.planarRefine[K][g.ufold].data();
   const float* mv = t.basis.refine[K][g.vfold].data();
   float P[16][3];
   double origin[3];
   loadRelative(g, points, P, origin);
-  // E[c][j]: extended row j, coordinate c; C[c][j]: the cells between rows j and j + 1.
-  alignas(64) float E[3][e][w];
-  alignas(64) float C[3][ce][w];
+  const RefinePlanes<K> planes(scratch);
+  const auto E = planes.E;
+  const auto C = planes.C;
   for (int c = 0; c < 3; ++c) {
     __m512 R[4][H];
     for (int r = 0; r < 4; ++r)
@@ -335,26 +332,31 @@ template <int K>
 
 }  // namespace
 
-[[SQUASHPOSE_AVX512]] bool refinedGridAvx512(const Tables& t, const GridPatch& g, const double* points,
-                                             const OutView& out) {
+[[SQUASHPOSE_AVX512]] void refinedGridAvx512(const Tables& t, const GridPatch& g, const double* points,
+                                             const OutView& out, float* scratch) {
+  static_assert(kMaxGridDepth == 6);
   switch (g.k) {
     case 0:
-      gridRefinedWide<0>(t, g, points, out);
-      return true;
+      gridRefinedWide<0>(t, g, points, out, scratch);
+      break;
     case 1:
-      gridRefinedWide<1>(t, g, points, out);
-      return true;
+      gridRefinedWide<1>(t, g, points, out, scratch);
+      break;
     case 2:
-      gridRefinedWide<2>(t, g, points, out);
-      return true;
+      gridRefinedWide<2>(t, g, points, out, scratch);
+      break;
     case 3:
-      gridRefinedWide<3>(t, g, points, out);
-      return true;
+      gridRefinedWide<3>(t, g, points, out, scratch);
+      break;
     case 4:
-      gridRefinedWide<4>(t, g, points, out);
-      return true;
+      gridRefinedWide<4>(t, g, points, out, scratch);
+      break;
+    case 5:
+      gridRefinedWide<5>(t, g, points, out, scratch);
+      break;
     default:
-      return false;
+      gridRefinedWide<6>(t, g, points, out, scratch);
+      break;
   }
 }
 

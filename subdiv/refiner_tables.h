@@ -250,20 +250,22 @@ GridKernel gridKernel();
 /// Refiner of the process. Throws std::invalid_argument if the CPU cannot run it.
 void useGridKernel(GridKernel k);
 
-/// The limit and the refined kernel of one grid with k <= 4 in AVX-512
-/// intrinsics (refiner_grids_avx512.cpp); false, writing nothing, for a
-/// larger k. Only for a CPU that runs GridKernel::Avx512.
+/// The limit kernel of one grid with k <= 4 and the refined kernel of any
+/// grid in AVX-512 intrinsics (refiner_grids_avx512.cpp); the limit one
+/// returns false, writing nothing, for a larger k; the refined one keeps the
+/// grid in `scratch` (RefinePlanes). Only for a CPU that runs GridKernel::Avx512.
 [[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool limitGridAvx512(const Tables& t, const GridPatch& g,
                                                                            const double* points, const OutView& out);
-[[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool refinedGridAvx512(const Tables& t, const GridPatch& g,
-                                                                             const double* points, const OutView& out);
+[[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] void refinedGridAvx512(const Tables& t, const GridPatch& g,
+                                                                             const double* points, const OutView& out,
+                                                                             float* scratch);
 
 /// The same two in AVX2 intrinsics (refiner_grids_avx2.cpp); only for a CPU
 /// that runs GridKernel::Avx2.
 [[gnu::target("avx2")]] bool limitGridAvx2(const Tables& t, const GridPatch& g, const double* points,
                                            const OutView& out);
-[[gnu::target("avx2")]] bool refinedGridAvx2(const Tables& t, const GridPatch& g, const double* points,
-                                             const OutView& out);
+[[gnu::target("avx2")]] void refinedGridAvx2(const Tables& t, const GridPatch& g, const double* points,
+                                             const OutView& out, float* scratch);
 
 /// Builds Tables::storePieces: each ordered grid's pieces, shared by the
 /// grids whose runs start at the same entries (refiner_store_pieces.cpp).
@@ -281,5 +283,23 @@ class StorePieceTable {
 
 /// Floats of per-thread scratch runGrids needs.
 std::size_t gridScratchFloats();
+
+/// The planes the AVX2 and AVX-512 refined kernels keep a grid in, in the
+/// per-thread scratch: the extended grid, E[c][j] its row j of coordinate c,
+/// and the area vectors of its cells, C[c][j] those between rows j and
+/// j + 1; rows of paddedRefineRow(K) floats, 64-byte aligned. (On the stack
+/// they would take 128 KB at k = 6.)
+template <int K>
+struct RefinePlanes {
+  static constexpr int kRows = (1 << K) + 3, kWidth = paddedRefineRow(K);
+  static constexpr std::size_t kFloats = 3 * static_cast<std::size_t>(2 * kRows - 1) * kWidth + 16;
+  float (*E)[kRows][kWidth];
+  float (*C)[kRows - 1][kWidth];
+  explicit RefinePlanes(float* scratch) {
+    auto* at = reinterpret_cast<float*>((reinterpret_cast<std::uintptr_t>(scratch) + 63) & ~std::uintptr_t{63});
+    E = reinterpret_cast<float(*)[kRows][kWidth]>(at);
+    C = reinterpret_cast<float(*)[kRows - 1][kWidth]>(at + 3 * kRows * kWidth);
+  }
+};
 
 }  // namespace squashpose::subdiv::detail
