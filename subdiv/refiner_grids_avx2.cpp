@@ -1,14 +1,14 @@
 // The kernels of refiner_grids_avx512.cpp for AVX2: the limit one for the
-// grids with k <= 4, the refined one for every grid. The limit one evaluates a grid's owned points in output order
-// (Tables::gridOrderOut), so that the output goes out as the planned stores
-// (Tables::storePieces) rather than as 4 stores per point, and the points
-// other grids own are not evaluated. A block of 16 list entries is two
-// registers of 8 here; each of its 16-float pieces is two 8-float masked
-// stores. AVX2 has no two-register permute, so a first-pass row of 2^k + 1
-// points is its first 8 entries in one register, the next 8 in another
-// (k = 4), and the last entry broadcast; a lane's entry is a permute of each
-// and a blend. The refined one keeps each row of the extended grid in 2 to
-// 10 registers and normalises 8 normals at a time.
+// grids with k <= 4, the refined one for every grid. The limit one evaluates
+// a grid's owned points in output order (Tables::gridOrderOut), so that the
+// output goes out as the planned stores (Tables::storePieces) rather than as
+// 4 stores per point, and the points other grids own are not evaluated. A
+// block of 16 list entries is two registers of 8 here; each of its 16-float
+// pieces is two 8-float masked stores. AVX2 has no two-register permute, so a
+// first-pass row of 2^k + 1 points is its first 8 entries in one register,
+// the next 8 in another (k = 4), and the last entry broadcast; a lane's entry
+// is a permute of each and a blend. The refined one keeps each row of the
+// extended grid in 2 to 10 registers and normalises 8 normals at a time.
 //
 // The arithmetic is the generic kernels', operation for operation and in the
 // same order (no fused multiply-add), so the bytes are the same.

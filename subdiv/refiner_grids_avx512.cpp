@@ -1,11 +1,15 @@
 // The grid kernels of refiner_grids.cpp written out for AVX-512: the limit
 // one for grids of up to 17 points a side (k <= 4: every depth-0 patch at
-// levels 3 and 4), the refined one for every grid. The generic limit kernel copies each row of the first pass once per
-// grid row, so that its second pass is a flat loop; here a row fits one register (two for k = 4), and a permute puts
-// each point's entry in its lane instead. The limit kernel takes the grid's owned points in output order, so that each
-// run of consecutive output rows goes out in whole-vector stores and the points another grid owns are not evaluated.
-// The refined kernel keeps each row of the extended grid in 1 to 5 registers, and normalises 16 normals at a time where
-// the generic one does each alone; its output goes out with 3-lane masked stores instead of six scalar ones per point.
+// levels 3 and 4), the refined one for every grid. The generic limit kernel
+// copies each row of the first pass once per grid row, so that its second
+// pass is a flat loop; here a row fits one register (two for k = 4), and a
+// permute puts each point's entry in its lane instead. The limit kernel takes
+// the grid's owned points in output order, so that each run of consecutive
+// output rows goes out in whole-vector stores and the points another grid
+// owns are not evaluated. The refined kernel keeps each row of the extended
+// grid in 1 to 5 registers, and normalises 16 normals at a time where the
+// generic one does each alone; its output goes out with 3-lane masked stores
+// instead of six scalar ones per point.
 //
 // The arithmetic is the generic kernel's, operation for operation and in the
 // same order (no fused multiply-add), so the bytes are the same.
@@ -266,10 +270,11 @@ template <int H>
   return h + 1 < H ? _mm512_loadu_ps(from) : _mm512_maskz_loadu_ps(0x7fff, from);
 }
 
-// The refined kernel: the extended grid of level-L points (2^K + 3 a side)
-// in rows of registers (one up to k = 3, then two, three, five), the area vectors of its cells, and for
-// each output row its points and the normalised sums of the four cells around
-// each, in the generic kernel's order of operations.
+// The refined kernel: the extended grid of level-L points (2^K + 3 a side) in
+// rows of registers (one up to k = 3, then two, three, five), the area
+// vectors of its cells, and for each output row its points and the normalised
+// sums of the four cells around each, in the generic kernel's order of
+// operations.
 template <int K>
 [[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridRefinedWide(const Tables& t, const GridPatch& g,
                                                                       const double* points, const OutView& out,

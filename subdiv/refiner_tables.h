@@ -64,10 +64,11 @@ constexpr int kMaxOrderedGridDepth = 4;
 /// One store of the AVX-512 limit kernel's output (two for AVX2's, a half
 /// register each): the lanes `mask` of register q (0..2) of a block's 16
 /// points interleaved as 48 floats, to the rows of the run that block entry
-/// `point` belongs to, shifted so that each float lands on its row. A block's pieces cover its floats in order, each
-/// within one run and one register; `last` ends the block's list. They depend
-/// only on where the block's runs start, so grids with the same runs share
-/// them (Tables::storePieces).
+/// `point` belongs to, shifted so that each float lands on its row. A
+/// block's pieces cover its floats in order, each within one run and one
+/// register; `last` ends the block's list. They depend only on where the
+/// block's runs start, so grids with the same runs share them
+/// (Tables::storePieces).
 struct StorePiece {
   std::uint16_t mask;
   std::uint8_t point;
@@ -260,8 +261,8 @@ void useGridKernel(GridKernel k);
                                                                              const double* points, const OutView& out,
                                                                              float* scratch);
 
-/// The same two in AVX2 intrinsics (refiner_grids_avx2.cpp); only for a CPU
-/// that runs GridKernel::Avx2.
+/// The same two in AVX2 intrinsics (refiner_grids_avx2.cpp), for the same
+/// grids; only for a CPU that runs GridKernel::Avx2.
 [[gnu::target("avx2")]] bool limitGridAvx2(const Tables& t, const GridPatch& g, const double* points,
                                            const OutView& out);
 [[gnu::target("avx2")]] void refinedGridAvx2(const Tables& t, const GridPatch& g, const double* points,
@@ -292,6 +293,7 @@ std::size_t gridScratchFloats();
 template <int K>
 struct RefinePlanes {
   static constexpr int kRows = (1 << K) + 3, kWidth = paddedRefineRow(K);
+  /// E and C, and 16 floats to align them.
   static constexpr std::size_t kFloats = 3 * static_cast<std::size_t>(2 * kRows - 1) * kWidth + 16;
   float (*E)[kRows][kWidth];
   float (*C)[kRows - 1][kWidth];
