@@ -88,19 +88,26 @@ struct Lanes {
           _mm256_castsi256_ps(_mm256_cmpgt_epi32(index, _mm256_set1_epi32(15)))};
 }
 
-/// Each lane's entry of `row`, lane l taking entry index[l]. `PastFirst`:
-/// whether a lane may take an entry past the first register's (most blocks
-/// of a k = 3 grid take none, and then need no blend).
-template <int K, bool PastFirst>
+/// Each lane's entry of `row`, lane l taking entry index[l]. `TakesLast`:
+/// whether a lane may take the row's last entry, 2^k (most blocks of 8 take
+/// none, and then need no blend for it).
+template <int K, bool TakesLast>
 [[SQUASHPOSE_AVX2, gnu::always_inline]] inline __m256 gather(const Lanes& at, const Row<K>& row) {
   // The permute reads the index's low 3 bits: entry 8 + i of the second register is its lane i.
   __m256 v = _mm256_permutevar8x32_ps(row.r[0], at.index);
-  if constexpr (K == 3 && PastFirst) v = _mm256_blendv_ps(v, row.r[1], at.past7);
+  if constexpr (K == 3 && TakesLast) v = _mm256_blendv_ps(v, row.r[1], at.past7);
   if constexpr (K == 4) {
     v = _mm256_blendv_ps(v, _mm256_permutevar8x32_ps(row.r[1], at.index), at.past7);
-    v = _mm256_blendv_ps(v, row.r[2], at.past15);
+    if constexpr (TakesLast) v = _mm256_blendv_ps(v, row.r[2], at.past15);
   }
   return v;
+}
+
+/// Whether any lane takes a row's last entry, 2^k.
+template <int K>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline bool takesLast(const Lanes& at) {
+  if constexpr (K <= 2) return false;
+  return _mm256_movemask_ps(K == 3 ? at.past7 : at.past15) != 0;
 }
 
 /// 8 points' x, y and z, a register each.
@@ -221,20 +228,22 @@ struct GridRows {
 
 /// The second pass for 8 list entries, lane l at grid point (column[l],
 /// row[l]): position p (plus the grid's origin o) and normal n.
-template <int K, bool ColumnsPast, bool RowsPast>
+template <int K, bool ColumnsTakeLast, bool RowsTakeLast>
 [[SQUASHPOSE_AVX2, gnu::always_inline]] inline void evaluateEight(const Lanes& column, const Lanes& row,
                                                                   const GridRows<K>& g, const __m256 o[3], Planes& p,
                                                                   Planes& n) {
-  const __m256 b0 = gather<K, RowsPast>(row, g.B[0]), b1 = gather<K, RowsPast>(row, g.B[1]),
-               b2 = gather<K, RowsPast>(row, g.B[2]), b3 = gather<K, RowsPast>(row, g.B[3]);
-  const __m256 d0 = gather<K, RowsPast>(row, g.D[0]), d1 = gather<K, RowsPast>(row, g.D[1]),
-               d2 = gather<K, RowsPast>(row, g.D[2]), d3 = gather<K, RowsPast>(row, g.D[3]);
+  const __m256 b0 = gather<K, RowsTakeLast>(row, g.B[0]), b1 = gather<K, RowsTakeLast>(row, g.B[1]),
+               b2 = gather<K, RowsTakeLast>(row, g.B[2]), b3 = gather<K, RowsTakeLast>(row, g.B[3]);
+  const __m256 d0 = gather<K, RowsTakeLast>(row, g.D[0]), d1 = gather<K, RowsTakeLast>(row, g.D[1]),
+               d2 = gather<K, RowsTakeLast>(row, g.D[2]), d3 = gather<K, RowsTakeLast>(row, g.D[3]);
   Planes pu, pv;
   for (int c = 0; c < 3; ++c) {
-    const __m256 q0 = gather<K, ColumnsPast>(column, g.Q[c][0]), q1 = gather<K, ColumnsPast>(column, g.Q[c][1]),
-                 q2 = gather<K, ColumnsPast>(column, g.Q[c][2]), q3 = gather<K, ColumnsPast>(column, g.Q[c][3]);
-    const __m256 e0 = gather<K, ColumnsPast>(column, g.dQ[c][0]), e1 = gather<K, ColumnsPast>(column, g.dQ[c][1]),
-                 e2 = gather<K, ColumnsPast>(column, g.dQ[c][2]), e3 = gather<K, ColumnsPast>(column, g.dQ[c][3]);
+    const __m256 q0 = gather<K, ColumnsTakeLast>(column, g.Q[c][0]), q1 = gather<K, ColumnsTakeLast>(column, g.Q[c][1]),
+                 q2 = gather<K, ColumnsTakeLast>(column, g.Q[c][2]), q3 = gather<K, ColumnsTakeLast>(column, g.Q[c][3]);
+    const __m256 e0 = gather<K, ColumnsTakeLast>(column, g.dQ[c][0]),
+                 e1 = gather<K, ColumnsTakeLast>(column, g.dQ[c][1]),
+                 e2 = gather<K, ColumnsTakeLast>(column, g.dQ[c][2]),
+                 e3 = gather<K, ColumnsTakeLast>(column, g.dQ[c][3]);
     p.c[c] = _mm256_add_ps(dot4(b0, q0, b1, q1, b2, q2, b3, q3), o[c]);
     pu.c[c] = dot4(b0, e0, b1, e1, b2, e2, b3, e3);
     pv.c[c] = dot4(d0, q0, d1, q1, d2, q2, d3, q3);
@@ -282,14 +291,12 @@ template <int K>
       const Lanes column = lanesOf(_mm256_and_si256(uv, _mm256_set1_epi32(0xff)));
       const Lanes row = lanesOf(_mm256_srli_epi32(uv, 8));
       Planes p, n;
-      // Only k = 3 has blends to skip (k <= 2 needs none, k = 4 always takes them).
-      const bool columnsPast = K != 3 || _mm256_movemask_ps(column.past7) != 0,
-                 rowsPast = K != 3 || _mm256_movemask_ps(row.past7) != 0;
-      if (columnsPast && rowsPast)
+      const bool columnsTakeLast = takesLast<K>(column), rowsTakeLast = takesLast<K>(row);
+      if (columnsTakeLast && rowsTakeLast)
         evaluateEight<K, true, true>(column, row, first, o, p, n);
-      else if (columnsPast)
+      else if (columnsTakeLast)
         evaluateEight<K, true, false>(column, row, first, o, p, n);
-      else if (rowsPast)
+      else if (rowsTakeLast)
         evaluateEight<K, false, true>(column, row, first, o, p, n);
       else
         evaluateEight<K, false, false>(column, row, first, o, p, n);
