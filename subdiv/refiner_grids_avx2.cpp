@@ -226,27 +226,30 @@ struct GridRows {
   Row<K> Q[3][4], dQ[3][4], B[4], D[4];
 };
 
+/// Each lane's entry of four rows.
+template <int K, bool TakesLast>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void gatherFour(const Lanes& at, const Row<K> (&rows)[4],
+                                                               __m256 (&to)[4]) {
+  for (int r = 0; r < 4; ++r) to[r] = gather<K, TakesLast>(at, rows[r]);
+}
+
 /// The second pass for 8 list entries, lane l at grid point (column[l],
 /// row[l]): position p (plus the grid's origin o) and normal n.
 template <int K, bool ColumnsTakeLast, bool RowsTakeLast>
 [[SQUASHPOSE_AVX2, gnu::always_inline]] inline void evaluateEight(const Lanes& column, const Lanes& row,
                                                                   const GridRows<K>& g, const __m256 o[3], Planes& p,
                                                                   Planes& n) {
-  const __m256 b0 = gather<K, RowsTakeLast>(row, g.B[0]), b1 = gather<K, RowsTakeLast>(row, g.B[1]),
-               b2 = gather<K, RowsTakeLast>(row, g.B[2]), b3 = gather<K, RowsTakeLast>(row, g.B[3]);
-  const __m256 d0 = gather<K, RowsTakeLast>(row, g.D[0]), d1 = gather<K, RowsTakeLast>(row, g.D[1]),
-               d2 = gather<K, RowsTakeLast>(row, g.D[2]), d3 = gather<K, RowsTakeLast>(row, g.D[3]);
+  __m256 b[4], d[4];
+  gatherFour<K, RowsTakeLast>(row, g.B, b);
+  gatherFour<K, RowsTakeLast>(row, g.D, d);
   Planes pu, pv;
   for (int c = 0; c < 3; ++c) {
-    const __m256 q0 = gather<K, ColumnsTakeLast>(column, g.Q[c][0]), q1 = gather<K, ColumnsTakeLast>(column, g.Q[c][1]),
-                 q2 = gather<K, ColumnsTakeLast>(column, g.Q[c][2]), q3 = gather<K, ColumnsTakeLast>(column, g.Q[c][3]);
-    const __m256 e0 = gather<K, ColumnsTakeLast>(column, g.dQ[c][0]),
-                 e1 = gather<K, ColumnsTakeLast>(column, g.dQ[c][1]),
-                 e2 = gather<K, ColumnsTakeLast>(column, g.dQ[c][2]),
-                 e3 = gather<K, ColumnsTakeLast>(column, g.dQ[c][3]);
-    p.c[c] = _mm256_add_ps(dot4(b0, q0, b1, q1, b2, q2, b3, q3), o[c]);
-    pu.c[c] = dot4(b0, e0, b1, e1, b2, e2, b3, e3);
-    pv.c[c] = dot4(d0, q0, d1, q1, d2, q2, d3, q3);
+    __m256 q[4], e[4];
+    gatherFour<K, ColumnsTakeLast>(column, g.Q[c], q);
+    gatherFour<K, ColumnsTakeLast>(column, g.dQ[c], e);
+    p.c[c] = _mm256_add_ps(dot4(b[0], q[0], b[1], q[1], b[2], q[2], b[3], q[3]), o[c]);
+    pu.c[c] = dot4(b[0], e[0], b[1], e[1], b[2], e[2], b[3], e[3]);
+    pv.c[c] = dot4(d[0], q[0], d[1], q[1], d[2], q[2], d[3], q[3]);
   }
   n = normalised(_mm256_sub_ps(_mm256_mul_ps(pu.c[1], pv.c[2]), _mm256_mul_ps(pu.c[2], pv.c[1])),
                  _mm256_sub_ps(_mm256_mul_ps(pu.c[2], pv.c[0]), _mm256_mul_ps(pu.c[0], pv.c[2])),
