@@ -181,9 +181,9 @@ Output expectTheSameBytesInEveryBuild(const Refiner& r, const Points3d& moved,
 }
 
 // The baseline, AVX2 and AVX-512 builds of the grid kernels (and the AVX2
-// and AVX-512 builds' own kernels) promise the same bytes, so that a bake does not depend on
-// the machine it ran on: compared bit for bit on a moved cage, both modes,
-// every level.
+// and AVX-512 builds' own kernels) promise the same bytes, so that a bake
+// does not depend on the machine it ran on: compared bit for bit on a moved
+// cage, both modes, every level.
 TEST_P(EveryLevel, EveryBuildOfTheGridKernelsGivesTheSameBytes) {
   const std::vector<subdiv::detail::GridKernel> builds = runnableBuilds();
   if (builds.size() < 2) GTEST_SKIP() << "this CPU runs only the baseline build";
@@ -202,8 +202,8 @@ TEST_P(EveryLevel, EveryBuildOfTheGridKernelsGivesTheSameBytes) {
 
 // Outputs over Tables::prefetchOutput's threshold have the kernels prefetch
 // a sample of the next grid's rows (from the ordered lists for the AVX2 and
-// AVX-512 limit kernels): level 6 of the bundled ball, every build, both modes, the same
-// bytes, under the sanitizers too.
+// AVX-512 limit kernels): level 6 of the bundled ball, every build, both
+// modes, the same bytes, under the sanitizers too.
 TEST(EveryLevelLarge, OutputsThatPrefetchGiveTheSameBytesInEveryBuild) {
   const KernelRestorer restore;
   const cage::Cage c = assetCages().front().load();  // ball

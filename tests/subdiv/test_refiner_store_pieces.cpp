@@ -1,9 +1,9 @@
-// The AVX-512 limit kernel's stores (StorePiece), as the tables are built:
-// each block's 48 interleaved floats covered once, in order, by pieces that
-// stay within one register and one run of consecutive vertices, each placed
-// where its floats' rows are; and grids whose runs start at the same entries
-// share their pieces. Checked against the rule itself (float f of a block
-// goes to 3 vertex[f / 3] + f % 3), not against the kernel.
+// The AVX2 and AVX-512 limit kernels' stores (StorePiece), as the tables are
+// built: each block's 48 interleaved floats covered once, in order, by pieces
+// that stay within one register and one run of consecutive vertices, each
+// placed where its floats' rows are; and grids whose runs start at the same
+// entries share their pieces. Checked against the rule itself (float f of a
+// block goes to 3 vertex[f / 3] + f % 3), not against the kernel.
 #include <gtest/gtest.h>
 
 #include <cstdint>
