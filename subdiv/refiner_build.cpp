@@ -438,25 +438,19 @@ bool Refiner::Impl::writeByGrid(OutputBuild& b, int v, const Far::PatchTable::Pa
   return true;
 }
 
-// Each grid's output indices as evaluate() reads them, and for the limit
-// grids the AVX2 and AVX-512 kernels take, its owned points in output order.
+// Each grid's output indices as evaluate() reads them, and for a limit grid
+// its owned points in output order, for the AVX2 and AVX-512 kernels.
 void Refiner::Impl::packGridOwned(const OutputBuild& b) {
   tables.gridOwned.assign(b.gridOwned.begin(), b.gridOwned.end());
   if (!options.limit) return;
   // Sized once: the lists are built while the build's large arrays are alive.
-  std::size_t listed = 0;
-  for (const detail::GridPatch& g : tables.grids)
-    if (g.k <= detail::kMaxOrderedGridDepth) {
-      const auto first = tables.gridOwned.begin() + g.owned;
-      listed += static_cast<std::size_t>(
-          std::count_if(first, first + ((1 << g.k) + 1) * ((1 << g.k) + 1), [](std::int32_t v) { return v >= 0; }));
-    }
+  const auto listed = static_cast<std::size_t>(
+      std::count_if(tables.gridOwned.begin(), tables.gridOwned.end(), [](std::int32_t v) { return v >= 0; }));
   tables.gridOrderOut.reserve(listed);
   tables.gridOrderPoint.reserve(listed);
   std::vector<std::pair<std::int32_t, std::uint16_t>> owned;
   detail::StorePieceTable pieces(tables.storePieces);
   for (detail::GridPatch& g : tables.grids) {
-    if (g.k > detail::kMaxOrderedGridDepth) continue;
     const int m = (1 << g.k) + 1;
     owned.clear();
     for (int j = 0; j < m; ++j)

@@ -342,8 +342,9 @@ using OwnLimitKernel = bool (*)(const Tables&, const GridPatch&, const double*, 
 using OwnRefinedKernel = void (*)(const Tables&, const GridPatch&, const double*, const OutView&, float*);
 
 // The grid loop of a build with kernels of its own (AVX2 and AVX-512): the
-// refined one for every grid, the limit one for the grids with k <= 4 and the
-// generic one, compiled for that build, for the rest.
+// refined one for every grid, the limit one for the grids it takes (AVX2's
+// up to kMaxAvx2LimitGridDepth) and the generic one, compiled for that build,
+// for the rest.
 template <OwnLimitKernel OwnLimit, OwnRefinedKernel OwnRefined>
 [[gnu::always_inline]] inline void gridsWithOwnKernels(const Tables& t, Range r, const double* points,
                                                        const OutView& out, float* scratch) {

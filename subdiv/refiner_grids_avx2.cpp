@@ -394,7 +394,7 @@ template <int K>
 }  // namespace
 
 [[SQUASHPOSE_AVX2]] bool limitGridAvx2(const Tables& t, const GridPatch& g, const double* points, const OutView& out) {
-  static_assert(kMaxOrderedGridDepth == 4, "the ordered lists are the limit kernels', for the k they take");
+  static_assert(kMaxAvx2LimitGridDepth == 4);
   switch (g.k) {
     case 0:
       gridLimitOrdered<0>(t, g, points, out);

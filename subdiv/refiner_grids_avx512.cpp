@@ -1,9 +1,8 @@
-// The grid kernels of refiner_grids.cpp written out for AVX-512: the limit
-// one for grids of up to 17 points a side (k <= 4: every depth-0 patch at
-// levels 3 and 4), the refined one for every grid. The generic limit kernel
-// copies each row of the first pass once per grid row, so that its second
-// pass is a flat loop; here a row fits one register (two for k = 4), and a
-// permute puts each point's entry in its lane instead. The limit kernel takes
+// The grid kernels of refiner_grids.cpp written out for AVX-512, for every
+// grid. The generic limit kernel copies each row of the first pass once per
+// grid row, so that its second pass is a flat loop; here a row is in
+// registers (one up to k = 3, two for k = 4, three and five for k = 5 and 6),
+// and a permute of each puts each point's entry in its lane instead. The limit kernel takes
 // the grid's owned points in output order, so that each run of consecutive
 // output rows goes out in whole-vector stores and the points another grid
 // owns are not evaluated. The refined kernel keeps each row of the extended
@@ -105,7 +104,7 @@ template <int... Lanes>
 }
 
 /// A first-pass row of a limit grid in registers: one for up to 16 points
-/// (k <= 3), two for up to 32 (k = 4).
+/// (k <= 3), two for 17 (k = 4), three for 33 and five for 65.
 template <int Halves>
 struct Row {
   __m512 half[Halves];
@@ -128,10 +127,22 @@ template <int Halves, int W>
 /// Each lane's entry of `row`, lane l taking entry column[l].
 template <int Halves>
 [[SQUASHPOSE_AVX512, gnu::always_inline]] inline __m512 gather(__m512i column, const Row<Halves>& row) {
-  if constexpr (Halves == 1)
+  static_assert(Halves == 1 || Halves == 2 || Halves == 3 || Halves == 5);
+  if constexpr (Halves == 1) {
     return _mm512_permutexvar_ps(column, row.half[0]);
-  else
+  } else if constexpr (Halves == 2) {
     return _mm512_permutex2var_ps(row.half[0], column, row.half[1]);
+  } else {
+    // Each permute reads the low bits of the entry; the blends pick the one
+    // its registers hold (the masks are the same for every row of a block).
+    const __m512 low = _mm512_permutex2var_ps(row.half[0], column, row.half[1]);
+    const __mmask16 from32 = _mm512_cmpge_epi32_mask(column, _mm512_set1_epi32(32));
+    if constexpr (Halves == 3) return _mm512_mask_blend_ps(from32, low, _mm512_permutexvar_ps(column, row.half[2]));
+    const __m512 middle = _mm512_permutex2var_ps(row.half[2], column, row.half[3]);
+    const __mmask16 from64 = _mm512_cmpge_epi32_mask(column, _mm512_set1_epi32(64));
+    return _mm512_mask_blend_ps(from64, _mm512_mask_blend_ps(from32, low, middle),
+                                _mm512_permutexvar_ps(column, row.half[4]));
+  }
 }
 
 template <int Halves>
@@ -211,7 +222,6 @@ template <int K>
 [[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridLimitOrdered(const Tables& t, const GridPatch& g,
                                                                        const double* points, const OutView& out) {
   constexpr int w = paddedRow(K), halves = w / 16;
-  static_assert(halves == 1 || halves == 2);
   const float* bu = t.basis.planar[K][g.ufold].data();
   const float* bv = t.basis.planar[K][g.vfold].data();
   float P[16][3];
@@ -367,7 +377,7 @@ template <int K>
 
 [[SQUASHPOSE_AVX512]] bool limitGridAvx512(const Tables& t, const GridPatch& g, const double* points,
                                            const OutView& out) {
-  static_assert(kMaxOrderedGridDepth == 4, "the ordered lists are the limit kernel's, for the k it takes");
+  static_assert(kMaxGridDepth == 6);
   switch (g.k) {
     case 0:
       gridLimitOrdered<0>(t, g, points, out);
@@ -384,8 +394,12 @@ template <int K>
     case 4:
       gridLimitOrdered<4>(t, g, points, out);
       return true;
+    case 5:
+      gridLimitOrdered<5>(t, g, points, out);
+      return true;
     default:
-      return false;
+      gridLimitOrdered<6>(t, g, points, out);
+      return true;
   }
 }
 

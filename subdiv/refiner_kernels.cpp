@@ -1,8 +1,11 @@
 // Per-frame kernels of Refiner::evaluate() other than the grids'
 // (refiner_grids.cpp): control points, stencil rows, generic limit points and
 // face normals. Contiguous, no allocation.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <initializer_list>
+#include <vector>
 
 #include "subdiv/refiner_tables.h"
 
@@ -145,33 +148,93 @@ void runZeroNormals(const Tables& t, const OutView& out) {
   }
 }
 
+namespace {
+
+template <class Vector>
+std::size_t bytesOf(const Vector& v) {
+  return v.size() * sizeof(v[0]);
+}
+
+// The basis tables by name, for counting which of them a frame reads.
+enum BasisTable { kRefine, kPlanar, kPlanarRefine, kSpread, kBasisTables };
+using BasisByK = std::array<std::array<std::vector<float>, 4>, kMaxGridDepth + 1>;  // [k][fold]
+std::array<const BasisByK*, kBasisTables> basisTables(const Basis1D& b) {
+  return {&b.refine, &b.planar, &b.planarRefine, &b.spread};
+}
+
+// The largest k a build's own limit kernel takes (-1: it has none).
+int ownLimitGridDepth(GridKernel kernel) {
+  switch (kernel) {
+    case GridKernel::Avx512:
+      return kMaxGridDepth;
+    case GridKernel::Avx2:
+      return kMaxAvx2LimitGridDepth;
+    case GridKernel::Baseline:
+      break;
+  }
+  return -1;
+}
+
+}  // namespace
+
 std::size_t Tables::bytes() const {
-  auto vb = [](const auto& v) { return v.size() * sizeof(v[0]); };
-  std::size_t b = vb(cpDst) + vb(cpOffsets) + vb(cpIndices) + vb(cpWeights) + vb(grids) + vb(gridOwned) + vb(genOut) +
-                  vb(genOffsets) + vb(genIndices) + vb(genWeights) + vb(rowDst) + vb(rowOffsets) + vb(rowSrc) +
-                  vb(rowWeights) + vb(nrmOut) + vb(nrmOffsets) + vb(nrmFaces) + vb(zeroNormal);
-  b += vb(gridOrderOut) + vb(gridOrderPoint) + vb(storePieces);
-  for (const auto* table : {&basis.refine, &basis.planar, &basis.planarRefine, &basis.spread})
+  std::size_t b = bytesOf(cpDst) + bytesOf(cpOffsets) + bytesOf(cpIndices) + bytesOf(cpWeights) + bytesOf(grids) +
+                  bytesOf(gridOwned) + bytesOf(genOut) + bytesOf(genOffsets) + bytesOf(genIndices) +
+                  bytesOf(genWeights) + bytesOf(rowDst) + bytesOf(rowOffsets) + bytesOf(rowSrc) + bytesOf(rowWeights) +
+                  bytesOf(nrmOut) + bytesOf(nrmOffsets) + bytesOf(nrmFaces) + bytesOf(zeroNormal);
+  b += bytesOf(gridOrderOut) + bytesOf(gridOrderPoint) + bytesOf(storePieces);
+  for (const BasisByK* table : basisTables(basis))
     for (const auto& byK : *table)
-      for (const auto& v : byK) b += vb(v);
+      for (const auto& v : byK) b += bytesOf(v);
   return b;
 }
 
 std::size_t Tables::frameBytes(GridKernel kernel) const {
-  const std::size_t ordered = gridOrderOut.size() * sizeof(gridOrderOut[0]) +
-                              gridOrderPoint.size() * sizeof(gridOrderPoint[0]) +
-                              storePieces.size() * sizeof(storePieces[0]);
-  if (kernel == GridKernel::Baseline) return bytes() - ordered;
-  // The AVX2 and AVX-512 limit kernels read the ordered lists instead of
-  // gridOwned where they have them, and the planar table instead of the
-  // spread one for those k.
-  std::size_t unread = 0;
-  for (const GridPatch& g : grids)
-    if (g.ordered > 0) unread += static_cast<std::size_t>(((1 << g.k) + 1) * ((1 << g.k) + 1)) * sizeof(gridOwned[0]);
-  if (!gridOrderOut.empty())
-    for (int k = 0; k <= kMaxOrderedGridDepth; ++k)
-      for (const auto& table : basis.spread[k]) unread += table.size() * sizeof(table[0]);
-  return bytes() - unread;
+  // Each grid reads, by the kernel that takes it, its points' output rows
+  // (gridOwned, or for a limit kernel of the build's own its ordered list and
+  // store pieces) and the basis tables of its k and folds.
+  const int ownDepth = ownLimitGridDepth(kernel);
+  const bool ownRefined = kernel != GridKernel::Baseline;
+  std::size_t rows = 0;
+  std::vector<char> pieceRead(storePieces.size(), 0);  // grids with the same runs share pieces
+  std::array<std::array<std::array<char, 4>, kMaxGridDepth + 1>, kBasisTables> basisRead{};
+  for (const GridPatch& g : grids) {
+    const bool own = limit ? g.ordered > 0 && g.k <= ownDepth : ownRefined;
+    if (limit && own) {
+      rows += g.ordered * (sizeof(gridOrderOut[0]) + sizeof(gridOrderPoint[0]));
+      std::size_t p = static_cast<std::size_t>(g.pieces);
+      for (int block = 0; block < (g.ordered + 15) / 16; ++block)
+        for (bool last = false; !last; ++p) {
+          pieceRead[p] = 1;
+          last = storePieces[p].last;
+        }
+    } else {
+      const int m = (1 << g.k) + 1;
+      rows += static_cast<std::size_t>(m * m) * sizeof(gridOwned[0]);
+    }
+    for (const int fold : {g.ufold, g.vfold}) {
+      if (limit) {
+        basisRead[kPlanar][g.k][fold] = 1;
+        if (!own) basisRead[kSpread][g.k][fold] = 1;
+      } else {
+        basisRead[kRefine][g.k][fold] = 1;
+        if (own) basisRead[kPlanarRefine][g.k][fold] = 1;
+      }
+    }
+  }
+  std::size_t basisAll = 0, basisUsed = 0;
+  const auto tables = basisTables(basis);
+  for (int table = 0; table < kBasisTables; ++table)
+    for (int k = 0; k <= kMaxGridDepth; ++k)
+      for (int fold = 0; fold < 4; ++fold) {
+        const std::size_t b = bytesOf((*tables[table])[k][fold]);
+        basisAll += b;
+        if (basisRead[table][k][fold]) basisUsed += b;
+      }
+  const std::size_t pieces = static_cast<std::size_t>(std::count(pieceRead.begin(), pieceRead.end(), 1));
+  const std::size_t gridTables =
+      bytesOf(gridOwned) + bytesOf(gridOrderOut) + bytesOf(gridOrderPoint) + bytesOf(storePieces);
+  return bytes() - basisAll - gridTables + basisUsed + rows + pieces * sizeof(StorePiece);
 }
 
 }  // namespace squashpose::subdiv::detail

@@ -57,9 +57,10 @@ struct Basis1D {
   void buildSpread(int k);  ///< spread[k] from planar[k]
 };
 
-/// Grids with k up to this have their owned points listed in output order as
-/// well (Tables::gridOrderOut): the AVX2 and AVX-512 limit kernels', for k <= 4.
-constexpr int kMaxOrderedGridDepth = 4;
+/// The largest k the AVX2 limit kernel takes; the AVX-512 one takes every k.
+/// Beyond it a first-pass row is more than 2 registers of 8 and each lane's
+/// entry would cost a permute of each.
+constexpr int kMaxAvx2LimitGridDepth = 4;
 
 /// One store of the AVX-512 limit kernel's output (two for AVX2's, a half
 /// register each): the lanes `mask` of register q (0..2) of a block's 16
@@ -81,7 +82,7 @@ struct GridPatch {
   std::int32_t owned;     ///< offset of its (2^k+1)^2 points in Tables::gridOwned
   std::int32_t order;     ///< offset of its owned points in Tables::gridOrderOut / gridOrderPoint
   std::int32_t pieces;    ///< offset of its blocks' StorePieces in Tables::storePieces
-  std::uint16_t ordered;  ///< how many: its owned points (0 for a refined grid or k > kMaxOrderedGridDepth)
+  std::uint16_t ordered;  ///< how many: its owned points (0 for a refined grid)
   std::uint8_t k;         ///< L - patch depth
   std::uint8_t ufold;     ///< phantom folds along u
   std::uint8_t vfold;     ///< phantom folds along v
@@ -155,7 +156,7 @@ struct Tables {
   /// of an edge, of a vertex together), each written with whole-vector
   /// stores, and the points other grids own are not evaluated at all.
   /// gridOrderOut: the vertex; gridOrderPoint: the grid point, u in the low
-  /// byte, v in the high one. Only for grids with k <= kMaxOrderedGridDepth.
+  /// byte, v in the high one.
   std::vector<std::int32_t> gridOrderOut;
   std::vector<std::uint16_t> gridOrderPoint;
   /// The stores of the ordered grids' blocks, once for each distinct run
@@ -197,7 +198,8 @@ struct Tables {
 
   std::size_t bytes() const;
   /// What evaluate() reads of these per frame when the grids run build
-  /// `kernel`: bytes() but the grid table that build does not read.
+  /// `kernel`: bytes() but the grid and basis tables that build's kernels do
+  /// not read.
   std::size_t frameBytes(GridKernel kernel) const;
 };
 
@@ -251,10 +253,10 @@ GridKernel gridKernel();
 /// Refiner of the process. Throws std::invalid_argument if the CPU cannot run it.
 void useGridKernel(GridKernel k);
 
-/// The limit kernel of one grid with k <= 4 and the refined kernel of any
-/// grid in AVX-512 intrinsics (refiner_grids_avx512.cpp); the limit one
-/// returns false, writing nothing, for a larger k; the refined one keeps the
-/// grid in `scratch` (RefinePlanes). Only for a CPU that runs GridKernel::Avx512.
+/// The limit and refined kernels of one grid in AVX-512 intrinsics
+/// (refiner_grids_avx512.cpp), for every grid (the limit one returns true);
+/// the refined one keeps the grid in `scratch` (RefinePlanes). Only for a
+/// CPU that runs GridKernel::Avx512.
 [[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool limitGridAvx512(const Tables& t, const GridPatch& g,
                                                                            const double* points, const OutView& out);
 [[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] void refinedGridAvx512(const Tables& t, const GridPatch& g,
