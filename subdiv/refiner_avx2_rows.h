@@ -1,9 +1,8 @@
 #pragma once
-// 8 points' output rows written one at a time with AVX2, for the kernels
-// whose points are in grid order (the AVX2 build's generic limit kernel and
-// its own refined one): the points transposed in registers and each row
-// written with an 8-byte and a 4-byte store. Data movement only, so the
-// bytes are those of the scalar loop it replaces.
+// 8 points' output rows written one at a time with AVX2, for the AVX2
+// refined kernel, whose points are in grid order: the points transposed in
+// registers and each row written with an 8-byte and a 4-byte store. Data
+// movement only, so the bytes are those of the scalar loop it replaces.
 #include <immintrin.h>
 
 #include <cstddef>

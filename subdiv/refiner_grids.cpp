@@ -8,11 +8,7 @@
 #include <cstdint>
 #include <cmath>
 #include <cstring>
-#include <utility>
 
-#include <immintrin.h>
-
-#include "subdiv/refiner_avx2_rows.h"
 #include "subdiv/refiner_tables.h"
 
 namespace squashpose::subdiv::detail {
@@ -39,37 +35,10 @@ inline float masked(float v, std::uint32_t keep) {
 
 constexpr int kBlock = 128;  // limit grid points per block of whole rows
 
-// The generic limit kernel's scatter for AVX2 (the grids with k > 4, which
-// the AVX2 and AVX-512 builds' own kernels do not take): 8 points transposed
-// in registers and each row written with an 8-byte and a 4-byte store
-// (refiner_avx2_rows.h), where the scalar loop reads and writes each
-// coordinate alone (a third of its time went there). Data movement only, so
-// the bytes are the same.
-template <int... Lanes>
-[[gnu::target("avx2"), gnu::always_inline]] inline void scatterLanes(int count, const float (*p)[kBlock],
-                                                                     const float (*n)[kBlock], const std::int32_t* own,
-                                                                     OutView rows,
-                                                                     std::integer_sequence<int, Lanes...>) {
-  for (int x0 = 0; x0 < count; x0 += 8) {
-    const Transposed8 pt =
-        transpose8(_mm256_loadu_ps(p[0] + x0), _mm256_loadu_ps(p[1] + x0), _mm256_loadu_ps(p[2] + x0));
-    const Transposed8 nt =
-        transpose8(_mm256_loadu_ps(n[0] + x0), _mm256_loadu_ps(n[1] + x0), _mm256_loadu_ps(n[2] + x0));
-    (storeLane8<Lanes>(own + x0, count - x0, pt, nt, rows), ...);
-  }
-}
-
-// A call, not inlined: the kernel that calls it is compiled for every build,
-// and only the AVX2 and AVX-512 ones reach it.
-[[gnu::target("avx2"), gnu::noinline]] void scatterAvx2(int count, const float (*p)[kBlock], const float (*n)[kBlock],
-                                                        const std::int32_t* own, OutView rows) {
-  scatterLanes(count, p, n, own, rows, std::make_integer_sequence<int, 8>{});
-}
-
 // The grid's points one block of whole rows at a time, as flat loops over the
 // block's points (they vectorise; loops over one row of 2^k+1 points barely do).
 // K is the grid's k, a constant so that the loops' lengths are.
-template <int K, bool Avx2>
+template <int K>
 [[gnu::always_inline]] inline void gridLimit(const Tables& t, const GridPatch& g, const double* points,
                                              const OutView& out) {
   constexpr int n = 1 << K, m = n + 1, all = m * m, w = paddedRow(K);
@@ -136,21 +105,17 @@ template <int K, bool Avx2>
       nrm[2][x] = masked(nz * inv, keep);
     }
     const std::int32_t* own = owned + first;
-    if constexpr (Avx2) {
-      scatterAvx2(count, p, nrm, own, out);
-    } else {
-      for (int x = 0; x < count; ++x) {
-        const std::ptrdiff_t v = own[x];
-        if (v < 0) continue;
-        float* dp = out.pos + v * out.posStride;
-        dp[0] = p[0][x];
-        dp[1] = p[1][x];
-        dp[2] = p[2][x];
-        float* dn = out.nrm + v * out.nrmStride;
-        dn[0] = nrm[0][x];
-        dn[1] = nrm[1][x];
-        dn[2] = nrm[2][x];
-      }
+    for (int x = 0; x < count; ++x) {
+      const std::ptrdiff_t v = own[x];
+      if (v < 0) continue;
+      float* dp = out.pos + v * out.posStride;
+      dp[0] = p[0][x];
+      dp[1] = p[1][x];
+      dp[2] = p[2][x];
+      float* dn = out.nrm + v * out.nrmStride;
+      dn[0] = nrm[0][x];
+      dn[1] = nrm[1][x];
+      dn[2] = nrm[2][x];
     }
   }
 }
@@ -234,31 +199,30 @@ template <int K>
 
 // A grid's kernel with its k as a constant (no lambdas here: they would be
 // compiled for the baseline whatever calls them).
-template <bool Avx2>
 [[gnu::always_inline]] inline void limitGrid(const Tables& t, const GridPatch& g, const double* points,
                                              const OutView& out) {
   static_assert(kMaxGridDepth == 6);
   switch (g.k) {
     case 0:
-      gridLimit<0, Avx2>(t, g, points, out);
+      gridLimit<0>(t, g, points, out);
       break;
     case 1:
-      gridLimit<1, Avx2>(t, g, points, out);
+      gridLimit<1>(t, g, points, out);
       break;
     case 2:
-      gridLimit<2, Avx2>(t, g, points, out);
+      gridLimit<2>(t, g, points, out);
       break;
     case 3:
-      gridLimit<3, Avx2>(t, g, points, out);
+      gridLimit<3>(t, g, points, out);
       break;
     case 4:
-      gridLimit<4, Avx2>(t, g, points, out);
+      gridLimit<4>(t, g, points, out);
       break;
     case 5:
-      gridLimit<5, Avx2>(t, g, points, out);
+      gridLimit<5>(t, g, points, out);
       break;
     default:
-      gridLimit<6, Avx2>(t, g, points, out);
+      gridLimit<6>(t, g, points, out);
       break;
   }
 }
@@ -304,30 +268,23 @@ template <bool Avx2>
   }
 }
 
-// The generic kernels, as the baseline x86-64 build runs them. The AVX2 and
-// AVX-512 builds (gridsWithOwnKernels below) run them too, compiled for their
-// targets, for the grids their own kernels do not take; all without fused
-// multiply-add, so that they round alike. gridKernel() chooses at run time.
+// The generic kernels, as the baseline x86-64 build runs them; the AVX2 and
+// AVX-512 builds have kernels of their own for every grid (gridsWithOwnKernels
+// below), none with fused multiply-add, so that all round alike.
+// gridKernel() chooses at run time.
 void gridsBaseline(const Tables& t, Range r, const double* points, const OutView& out, float* scratch) {
   for (int g = r.begin; g < r.end; ++g) {
     if (t.prefetchOutput && g + 1 < r.end) prefetchGridOutput(t, g + 1, out);
     if (t.limit)
-      limitGrid<false>(t, t.grids[g], points, out);
+      limitGrid(t, t.grids[g], points, out);
     else
       refinedGrid(t, t.grids[g], points, out, scratch);
   }
 }
 
-// 512-bit vectors are asked for by name: GCC and Clang otherwise keep to 256
-// bits for AVX-512 code, and each asks in its own words.
-#if defined(__clang__)
-#define SQUASHPOSE_AVX512_WIDE gnu::target("avx512f,avx512vl,avx512bw,avx512dq"), clang::min_vector_width(512)
-#else
-#define SQUASHPOSE_AVX512_WIDE gnu::target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")
-#endif
-
-// The same for a grid whose points the AVX2 and AVX-512 kernels take in output order:
-// a sample of the list (consecutive rows are 12 bytes apart there).
+// The same for a limit grid, whose points the AVX2 and AVX-512 kernels take
+// in output order: a sample of the list (consecutive rows are 12 bytes apart
+// there).
 [[gnu::always_inline]] inline void prefetchOrderedOutput(const Tables& t, int g, const OutView& out) {
   const GridPatch& grid = t.grids[g];
   const std::int32_t* vertex = t.gridOrderOut.data() + grid.order;
@@ -338,13 +295,10 @@ void gridsBaseline(const Tables& t, Range r, const double* points, const OutView
   }
 }
 
-using OwnLimitKernel = bool (*)(const Tables&, const GridPatch&, const double*, const OutView&);
+using OwnLimitKernel = void (*)(const Tables&, const GridPatch&, const double*, const OutView&);
 using OwnRefinedKernel = void (*)(const Tables&, const GridPatch&, const double*, const OutView&, float*);
 
-// The grid loop of a build with kernels of its own (AVX2 and AVX-512): the
-// refined one for every grid, the limit one for the grids it takes (AVX2's
-// up to kMaxAvx2LimitGridDepth) and the generic one, compiled for that build,
-// for the rest.
+// The grid loop of a build with kernels of its own (AVX2 and AVX-512).
 template <OwnLimitKernel OwnLimit, OwnRefinedKernel OwnRefined>
 [[gnu::always_inline]] inline void gridsWithOwnKernels(const Tables& t, Range r, const double* points,
                                                        const OutView& out, float* scratch) {
@@ -356,16 +310,15 @@ template <OwnLimitKernel OwnLimit, OwnRefinedKernel OwnRefined>
         prefetchGridOutput(t, g + 1, out);
     }
     const GridPatch& grid = t.grids[g];
-    if (t.limit) {
-      if (!OwnLimit(t, grid, points, out)) limitGrid<true>(t, grid, points, out);
-    } else {
+    if (t.limit)
+      OwnLimit(t, grid, points, out);
+    else
       OwnRefined(t, grid, points, out, scratch);
-    }
   }
 }
 
-[[SQUASHPOSE_AVX512_WIDE]] void gridsAvx512(const Tables& t, Range r, const double* points, const OutView& out,
-                                            float* scratch) {
+[[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] void gridsAvx512(const Tables& t, Range r, const double* points,
+                                                                       const OutView& out, float* scratch) {
   gridsWithOwnKernels<limitGridAvx512, refinedGridAvx512>(t, r, points, out, scratch);
 }
 

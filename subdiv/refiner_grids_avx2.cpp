@@ -1,14 +1,16 @@
-// The kernels of refiner_grids_avx512.cpp for AVX2: the limit one for the
-// grids with k <= 4, the refined one for every grid. The limit one evaluates
-// a grid's owned points in output order (Tables::gridOrderOut), so that the
-// output goes out as the planned stores (Tables::storePieces) rather than as
-// 4 stores per point, and the points other grids own are not evaluated. A
-// block of 16 list entries is two registers of 8 here; each of its 16-float
-// pieces is two 8-float masked stores. AVX2 has no two-register permute, so a
-// first-pass row of 2^k + 1 points is its first 8 entries in one register,
-// the next 8 in another (k = 4), and the last entry broadcast; a lane's entry
-// is a permute of each and a blend. The refined one keeps each row of the
-// extended grid in 2 to 10 registers and normalises 8 normals at a time.
+// The kernels of refiner_grids_avx512.cpp for AVX2, for every grid. The
+// limit one evaluates a grid's owned points in output order
+// (Tables::gridOrderOut), so that the output goes out as the planned stores
+// (Tables::storePieces) rather than as 4 stores per point, and the points
+// other grids own are not evaluated. A block of 16 list entries is two
+// registers of 8 here; each of its 16-float pieces is two 8-float masked
+// stores. AVX2 has no two-register permute, so a first-pass row of 2^k + 1
+// points is its entries in registers of 8 and the last entry broadcast in
+// one more; a lane's entry is a permute of each and a blend. Up to k = 4 (one
+// to three registers) the sequence is fixed; rows of 33 and 65 (k = 5, 6) are
+// 5 and 9 registers, and a block permutes only those its lanes read. The
+// refined one keeps each row of the extended grid in 2 to 10 registers and
+// normalises 8 normals at a time.
 //
 // The arithmetic is the generic kernels', operation for operation and in the
 // same order (no fused multiply-add), so the bytes are the same.
@@ -37,11 +39,12 @@ namespace {
 }
 
 /// A row of a limit grid's first pass, or of its v weights, as the permutes
-/// read it: entries 0-7, for k = 4 entries 8-15, and the last entry
-/// (2^k, for k >= 3) in every lane.
+/// read it: entries 0-7, 8-15, ... in registers of 8 (one up to k = 3, 2^k / 8
+/// from k = 3), and for k >= 3 the last entry, 2^k, in every lane of one more.
 template <int K>
 struct Row {
-  static constexpr int kRegisters = K <= 2 ? 1 : K == 3 ? 2 : 3;
+  static constexpr int kFull = K <= 2 ? 1 : (1 << K) / 8;
+  static constexpr int kRegisters = K <= 2 ? 1 : kFull + 1;
   __m256 r[kRegisters];
 };
 
@@ -58,12 +61,11 @@ template <int W>
 template <int K, int W>
 [[SQUASHPOSE_AVX2, gnu::always_inline]] inline Row<K> firstPass(const float* t, const float p[4]) {
   Row<K> row;
-  row.r[0] = eightOf<W>(t, 0, p);
-  if constexpr (K == 4) row.r[1] = eightOf<W>(t, 8, p);
+  for (int a = 0; a < Row<K>::kFull; ++a) row.r[a] = eightOf<W>(t, 8 * a, p);
   if constexpr (K >= 3) {
     constexpr int last = 1 << K;
     const float v = ((t[last] * p[0] + t[W + last] * p[1]) + t[2 * W + last] * p[2]) + t[3 * W + last] * p[3];
-    row.r[Row<K>::kRegisters - 1] = _mm256_set1_ps(v);
+    row.r[Row<K>::kFull] = _mm256_set1_ps(v);
   }
   return row;
 }
@@ -71,11 +73,14 @@ template <int K, int W>
 template <int K>
 [[SQUASHPOSE_AVX2, gnu::always_inline]] inline Row<K> loadRow(const float* from) {
   Row<K> row;
-  row.r[0] = _mm256_loadu_ps(from);
-  if constexpr (K == 4) row.r[1] = _mm256_loadu_ps(from + 8);
-  if constexpr (K >= 3) row.r[Row<K>::kRegisters - 1] = _mm256_set1_ps(from[1 << K]);
+  for (int a = 0; a < Row<K>::kFull; ++a) row.r[a] = _mm256_loadu_ps(from + 8 * a);
+  if constexpr (K >= 3) row.r[Row<K>::kFull] = _mm256_set1_ps(from[1 << K]);
   return row;
 }
+
+/// Up to this k a row's entries are gathered by a fixed sequence of permutes
+/// and blends (EntriesOf), beyond it over the registers a block reads (WindowOf).
+constexpr int kMaxFixedGatherDepth = 4;
 
 /// Which of a row's registers each lane reads: past entry 7, past entry 15.
 struct Lanes {
@@ -88,20 +93,60 @@ struct Lanes {
           _mm256_castsi256_ps(_mm256_cmpgt_epi32(index, _mm256_set1_epi32(15)))};
 }
 
-/// Each lane's entry of `row`, lane l taking entry index[l]. `TakesLast`:
-/// whether a lane may take the row's last entry, 2^k (most blocks of 8 take
-/// none, and then need no blend for it).
+/// Each lane's entry of a row, lane l taking entry index[l], for k <= 4.
+/// `TakesLast`: whether a lane may take the row's last entry, 2^k (most
+/// blocks of 8 take none, and then need no blend for it).
 template <int K, bool TakesLast>
-[[SQUASHPOSE_AVX2, gnu::always_inline]] inline __m256 gather(const Lanes& at, const Row<K>& row) {
-  // The permute reads the index's low 3 bits: entry 8 + i of the second register is its lane i.
-  __m256 v = _mm256_permutevar8x32_ps(row.r[0], at.index);
-  if constexpr (K == 3 && TakesLast) v = _mm256_blendv_ps(v, row.r[1], at.past7);
-  if constexpr (K == 4) {
-    v = _mm256_blendv_ps(v, _mm256_permutevar8x32_ps(row.r[1], at.index), at.past7);
-    if constexpr (TakesLast) v = _mm256_blendv_ps(v, row.r[2], at.past15);
+struct EntriesOf {
+  static_assert(K <= kMaxFixedGatherDepth);
+  Lanes at;
+  [[SQUASHPOSE_AVX2, gnu::always_inline]] __m256 of(const Row<K>& row) const {
+    // The permute reads the index's low 3 bits: entry 8 + i of the second register is its lane i.
+    __m256 v = _mm256_permutevar8x32_ps(row.r[0], at.index);
+    if constexpr (K == 3 && TakesLast) v = _mm256_blendv_ps(v, row.r[1], at.past7);
+    if constexpr (K == 4) {
+      v = _mm256_blendv_ps(v, _mm256_permutevar8x32_ps(row.r[1], at.index), at.past7);
+      if constexpr (TakesLast) v = _mm256_blendv_ps(v, row.r[2], at.past15);
+    }
+    return v;
   }
-  return v;
+};
+
+/// The least of 8 integers.
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline int leastOf(__m256i x) {
+  __m256i m = _mm256_min_epi32(x, _mm256_permute2x128_si256(x, x, 1));
+  m = _mm256_min_epi32(m, _mm256_shuffle_epi32(m, _MM_SHUFFLE(1, 0, 3, 2)));
+  return _mm256_cvtsi256_si32(_mm256_min_epi32(m, _mm256_shuffle_epi32(m, _MM_SHUFFLE(2, 3, 0, 1))));
 }
+
+/// The greatest of 8 integers.
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline int greatestOf(__m256i x) {
+  __m256i m = _mm256_max_epi32(x, _mm256_permute2x128_si256(x, x, 1));
+  m = _mm256_max_epi32(m, _mm256_shuffle_epi32(m, _MM_SHUFFLE(1, 0, 3, 2)));
+  return _mm256_cvtsi256_si32(_mm256_max_epi32(m, _mm256_shuffle_epi32(m, _MM_SHUFFLE(2, 3, 0, 1))));
+}
+
+/// Each lane's entry of a row, for k = 5 and 6, whose rows are 5 and 9
+/// registers: only the registers from the lowest lane's to the highest's
+/// are permuted and blended (a block's 8 points are close together in the
+/// grid, so most blocks read one or two).
+template <int K>
+struct WindowOf {
+  static_assert(K > kMaxFixedGatherDepth);
+  __m256i index;
+  int lo, hi;
+  __m256 from[Row<K>::kRegisters];  ///< from[a], lo < a <= hi: the lanes whose entry is in register a or above
+  [[SQUASHPOSE_AVX2, gnu::always_inline]] explicit WindowOf(__m256i entry)
+      : index(entry), lo(leastOf(entry) / 8), hi(greatestOf(entry) / 8) {
+    for (int a = lo + 1; a <= hi; ++a)
+      from[a] = _mm256_castsi256_ps(_mm256_cmpgt_epi32(entry, _mm256_set1_epi32(8 * a - 1)));
+  }
+  [[SQUASHPOSE_AVX2, gnu::always_inline]] __m256 of(const Row<K>& row) const {
+    __m256 v = _mm256_permutevar8x32_ps(row.r[lo], index);
+    for (int a = lo + 1; a <= hi; ++a) v = _mm256_blendv_ps(v, _mm256_permutevar8x32_ps(row.r[a], index), from[a]);
+    return v;
+  }
+};
 
 /// Whether any lane takes a row's last entry, 2^k.
 template <int K>
@@ -227,26 +272,26 @@ struct GridRows {
 };
 
 /// Each lane's entry of four rows.
-template <int K, bool TakesLast>
-[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void gatherFour(const Lanes& at, const Row<K> (&rows)[4],
+template <int K, class Entries>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void gatherFour(const Entries& at, const Row<K> (&rows)[4],
                                                                __m256 (&to)[4]) {
-  for (int r = 0; r < 4; ++r) to[r] = gather<K, TakesLast>(at, rows[r]);
+  for (int r = 0; r < 4; ++r) to[r] = at.of(rows[r]);
 }
 
 /// The second pass for 8 list entries, lane l at grid point (column[l],
 /// row[l]): position p (plus the grid's origin o) and normal n.
-template <int K, bool ColumnsTakeLast, bool RowsTakeLast>
-[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void evaluateEight(const Lanes& column, const Lanes& row,
+template <int K, class Columns, class Rows>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void evaluateEight(const Columns& column, const Rows& row,
                                                                   const GridRows<K>& g, const __m256 o[3], Planes& p,
                                                                   Planes& n) {
   __m256 b[4], d[4];
-  gatherFour<K, RowsTakeLast>(row, g.B, b);
-  gatherFour<K, RowsTakeLast>(row, g.D, d);
+  gatherFour<K>(row, g.B, b);
+  gatherFour<K>(row, g.D, d);
   Planes pu, pv;
   for (int c = 0; c < 3; ++c) {
     __m256 q[4], e[4];
-    gatherFour<K, ColumnsTakeLast>(column, g.Q[c], q);
-    gatherFour<K, ColumnsTakeLast>(column, g.dQ[c], e);
+    gatherFour<K>(column, g.Q[c], q);
+    gatherFour<K>(column, g.dQ[c], e);
     p.c[c] = _mm256_add_ps(dot4(b[0], q[0], b[1], q[1], b[2], q[2], b[3], q[3]), o[c]);
     pu.c[c] = dot4(b[0], e[0], b[1], e[1], b[2], e[2], b[3], e[3]);
     pv.c[c] = dot4(d[0], q[0], d[1], q[1], d[2], q[2], d[3], q[3]);
@@ -260,9 +305,12 @@ template <int K, bool ColumnsTakeLast, bool RowsTakeLast>
 // each control row's value and u-derivative along the grid's u; lane l of a
 // block takes list entry l's u entry of those rows and its v weights, and the
 // second pass sums them in the generic kernel's order.
+// A function of its own for each k: inlined into one switch, the large
+// grids' kernels took registers from the small ones' (2.4% more instructions
+// at level 3).
 template <int K>
-[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void gridLimitOrdered(const Tables& t, const GridPatch& g,
-                                                                     const double* points, const OutView& out) {
+[[SQUASHPOSE_AVX2, gnu::noinline]] void gridLimitOrdered(const Tables& t, const GridPatch& g, const double* points,
+                                                         const OutView& out) {
   constexpr int w = paddedRow(K);
   const float* bu = t.basis.planar[K][g.ufold].data();
   const float* bv = t.basis.planar[K][g.vfold].data();
@@ -291,18 +339,22 @@ template <int K>
     const int valid = std::min(16, g.ordered - x0);
     for (int half = 0; 8 * half < valid; ++half) {
       const __m256i uv = loadPoints(at + x0 + 8 * half, valid - 8 * half);
-      const Lanes column = lanesOf(_mm256_and_si256(uv, _mm256_set1_epi32(0xff)));
-      const Lanes row = lanesOf(_mm256_srli_epi32(uv, 8));
+      const __m256i u = _mm256_and_si256(uv, _mm256_set1_epi32(0xff)), v = _mm256_srli_epi32(uv, 8);
       Planes p, n;
-      const bool columnsTakeLast = takesLast<K>(column), rowsTakeLast = takesLast<K>(row);
-      if (columnsTakeLast && rowsTakeLast)
-        evaluateEight<K, true, true>(column, row, first, o, p, n);
-      else if (columnsTakeLast)
-        evaluateEight<K, true, false>(column, row, first, o, p, n);
-      else if (rowsTakeLast)
-        evaluateEight<K, false, true>(column, row, first, o, p, n);
-      else
-        evaluateEight<K, false, false>(column, row, first, o, p, n);
+      if constexpr (K <= kMaxFixedGatherDepth) {
+        const Lanes column = lanesOf(u), row = lanesOf(v);
+        const bool columnsTakeLast = takesLast<K>(column), rowsTakeLast = takesLast<K>(row);
+        if (columnsTakeLast && rowsTakeLast)
+          evaluateEight<K>(EntriesOf<K, true>{column}, EntriesOf<K, true>{row}, first, o, p, n);
+        else if (columnsTakeLast)
+          evaluateEight<K>(EntriesOf<K, true>{column}, EntriesOf<K, false>{row}, first, o, p, n);
+        else if (rowsTakeLast)
+          evaluateEight<K>(EntriesOf<K, false>{column}, EntriesOf<K, true>{row}, first, o, p, n);
+        else
+          evaluateEight<K>(EntriesOf<K, false>{column}, EntriesOf<K, false>{row}, first, o, p, n);
+      } else {
+        evaluateEight<K>(WindowOf<K>(u), WindowOf<K>(v), first, o, p, n);
+      }
       interleave(p, pos + 24 * half);
       interleave(n, nrm + 24 * half);
     }
@@ -393,26 +445,30 @@ template <int K>
 
 }  // namespace
 
-[[SQUASHPOSE_AVX2]] bool limitGridAvx2(const Tables& t, const GridPatch& g, const double* points, const OutView& out) {
-  static_assert(kMaxAvx2LimitGridDepth == 4);
+[[SQUASHPOSE_AVX2]] void limitGridAvx2(const Tables& t, const GridPatch& g, const double* points, const OutView& out) {
+  static_assert(kMaxGridDepth == 6);
   switch (g.k) {
     case 0:
       gridLimitOrdered<0>(t, g, points, out);
-      return true;
+      break;
     case 1:
       gridLimitOrdered<1>(t, g, points, out);
-      return true;
+      break;
     case 2:
       gridLimitOrdered<2>(t, g, points, out);
-      return true;
+      break;
     case 3:
       gridLimitOrdered<3>(t, g, points, out);
-      return true;
+      break;
     case 4:
       gridLimitOrdered<4>(t, g, points, out);
-      return true;
+      break;
+    case 5:
+      gridLimitOrdered<5>(t, g, points, out);
+      break;
     default:
-      return false;
+      gridLimitOrdered<6>(t, g, points, out);
+      break;
   }
 }
 

@@ -218,9 +218,12 @@ constexpr __mmask16 lanesOfCoordinate(int q, int coordinate) {
 // the grid's u, a register a row; a permute gives each lane its u entry of
 // those rows and its v weights (the same table along v), and the second pass
 // sums them in the generic kernel's order.
+// A function of its own for each k, as in the AVX2 kernel (inlined there
+// into one switch, the large grids' kernels took registers from the small
+// ones': 2.4% more instructions at level 3).
 template <int K>
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void gridLimitOrdered(const Tables& t, const GridPatch& g,
-                                                                       const double* points, const OutView& out) {
+[[SQUASHPOSE_AVX512, gnu::noinline]] void gridLimitOrdered(const Tables& t, const GridPatch& g, const double* points,
+                                                           const OutView& out) {
   constexpr int w = paddedRow(K), halves = w / 16;
   const float* bu = t.basis.planar[K][g.ufold].data();
   const float* bv = t.basis.planar[K][g.vfold].data();
@@ -375,31 +378,31 @@ template <int K>
   }
 }
 
-[[SQUASHPOSE_AVX512]] bool limitGridAvx512(const Tables& t, const GridPatch& g, const double* points,
+[[SQUASHPOSE_AVX512]] void limitGridAvx512(const Tables& t, const GridPatch& g, const double* points,
                                            const OutView& out) {
   static_assert(kMaxGridDepth == 6);
   switch (g.k) {
     case 0:
       gridLimitOrdered<0>(t, g, points, out);
-      return true;
+      break;
     case 1:
       gridLimitOrdered<1>(t, g, points, out);
-      return true;
+      break;
     case 2:
       gridLimitOrdered<2>(t, g, points, out);
-      return true;
+      break;
     case 3:
       gridLimitOrdered<3>(t, g, points, out);
-      return true;
+      break;
     case 4:
       gridLimitOrdered<4>(t, g, points, out);
-      return true;
+      break;
     case 5:
       gridLimitOrdered<5>(t, g, points, out);
-      return true;
+      break;
     default:
       gridLimitOrdered<6>(t, g, points, out);
-      return true;
+      break;
   }
 }
 

@@ -1,7 +1,6 @@
 // Per-frame kernels of Refiner::evaluate() other than the grids'
 // (refiner_grids.cpp): control points, stencil rows, generic limit points and
 // face normals. Contiguous, no allocation.
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <initializer_list>
@@ -162,19 +161,6 @@ std::array<const BasisByK*, kBasisTables> basisTables(const Basis1D& b) {
   return {&b.refine, &b.planar, &b.planarRefine, &b.spread};
 }
 
-// The largest k a build's own limit kernel takes (-1: it has none).
-int ownLimitGridDepth(GridKernel kernel) {
-  switch (kernel) {
-    case GridKernel::Avx512:
-      return kMaxGridDepth;
-    case GridKernel::Avx2:
-      return kMaxAvx2LimitGridDepth;
-    case GridKernel::Baseline:
-      break;
-  }
-  return -1;
-}
-
 }  // namespace
 
 std::size_t Tables::bytes() const {
@@ -190,51 +176,33 @@ std::size_t Tables::bytes() const {
 }
 
 std::size_t Tables::frameBytes(GridKernel kernel) const {
-  // Each grid reads, by the kernel that takes it, its points' output rows
-  // (gridOwned, or for a limit kernel of the build's own its ordered list and
-  // store pieces) and the basis tables of its k and folds.
-  const int ownDepth = ownLimitGridDepth(kernel);
-  const bool ownRefined = kernel != GridKernel::Baseline;
-  std::size_t rows = 0;
-  std::vector<char> pieceRead(storePieces.size(), 0);  // grids with the same runs share pieces
-  std::array<std::array<std::array<char, 4>, kMaxGridDepth + 1>, kBasisTables> basisRead{};
-  for (const GridPatch& g : grids) {
-    const bool own = limit ? g.ordered > 0 && g.k <= ownDepth : ownRefined;
-    if (limit && own) {
-      rows += g.ordered * (sizeof(gridOrderOut[0]) + sizeof(gridOrderPoint[0]));
-      std::size_t p = static_cast<std::size_t>(g.pieces);
-      for (int block = 0; block < (g.ordered + 15) / 16; ++block)
-        for (bool last = false; !last; ++p) {
-          pieceRead[p] = 1;
-          last = storePieces[p].last;
-        }
-    } else {
-      const int m = (1 << g.k) + 1;
-      rows += static_cast<std::size_t>(m * m) * sizeof(gridOwned[0]);
-    }
+  // Where the grids' points go: the AVX2 and AVX-512 limit kernels read the
+  // ordered lists and store pieces, every other grid kernel gridOwned.
+  const bool own = kernel != GridKernel::Baseline;
+  const std::size_t orderedBytes = bytesOf(gridOrderOut) + bytesOf(gridOrderPoint) + bytesOf(storePieces);
+  const std::size_t rowBytes = limit && own ? orderedBytes : bytesOf(gridOwned);
+  // And each grid the basis tables of its k and folds that its kernel reads.
+  std::array<std::array<std::array<char, 4>, kMaxGridDepth + 1>, kBasisTables> read{};
+  for (const GridPatch& g : grids)
     for (const int fold : {g.ufold, g.vfold}) {
       if (limit) {
-        basisRead[kPlanar][g.k][fold] = 1;
-        if (!own) basisRead[kSpread][g.k][fold] = 1;
+        read[kPlanar][g.k][fold] = 1;
+        if (!own) read[kSpread][g.k][fold] = 1;
       } else {
-        basisRead[kRefine][g.k][fold] = 1;
-        if (own) basisRead[kPlanarRefine][g.k][fold] = 1;
+        read[kRefine][g.k][fold] = 1;
+        if (own) read[kPlanarRefine][g.k][fold] = 1;
       }
     }
-  }
-  std::size_t basisAll = 0, basisUsed = 0;
+  std::size_t basisBytes = 0, basisRead = 0;
   const auto tables = basisTables(basis);
   for (int table = 0; table < kBasisTables; ++table)
     for (int k = 0; k <= kMaxGridDepth; ++k)
       for (int fold = 0; fold < 4; ++fold) {
         const std::size_t b = bytesOf((*tables[table])[k][fold]);
-        basisAll += b;
-        if (basisRead[table][k][fold]) basisUsed += b;
+        basisBytes += b;
+        if (read[table][k][fold]) basisRead += b;
       }
-  const std::size_t pieces = static_cast<std::size_t>(std::count(pieceRead.begin(), pieceRead.end(), 1));
-  const std::size_t gridTables =
-      bytesOf(gridOwned) + bytesOf(gridOrderOut) + bytesOf(gridOrderPoint) + bytesOf(storePieces);
-  return bytes() - basisAll - gridTables + basisUsed + rows + pieces * sizeof(StorePiece);
+  return bytes() - bytesOf(gridOwned) - orderedBytes - basisBytes + rowBytes + basisRead;
 }
 
 }  // namespace squashpose::subdiv::detail

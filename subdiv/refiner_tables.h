@@ -57,11 +57,6 @@ struct Basis1D {
   void buildSpread(int k);  ///< spread[k] from planar[k]
 };
 
-/// The largest k the AVX2 limit kernel takes; the AVX-512 one takes every k.
-/// Beyond it a first-pass row is more than 2 registers of 8 and each lane's
-/// entry would cost a permute of each.
-constexpr int kMaxAvx2LimitGridDepth = 4;
-
 /// One store of the AVX-512 limit kernel's output (two for AVX2's, a half
 /// register each): the lanes `mask` of register q (0..2) of a block's 16
 /// points interleaved as 48 floats, to the rows of the run that block entry
@@ -254,10 +249,9 @@ GridKernel gridKernel();
 void useGridKernel(GridKernel k);
 
 /// The limit and refined kernels of one grid in AVX-512 intrinsics
-/// (refiner_grids_avx512.cpp), for every grid (the limit one returns true);
-/// the refined one keeps the grid in `scratch` (RefinePlanes). Only for a
-/// CPU that runs GridKernel::Avx512.
-[[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] bool limitGridAvx512(const Tables& t, const GridPatch& g,
+/// (refiner_grids_avx512.cpp), for every grid; the refined one keeps the
+/// grid in `scratch` (RefinePlanes). Only for a CPU that runs GridKernel::Avx512.
+[[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] void limitGridAvx512(const Tables& t, const GridPatch& g,
                                                                            const double* points, const OutView& out);
 [[gnu::target("avx512f,avx512vl,avx512bw,avx512dq")]] void refinedGridAvx512(const Tables& t, const GridPatch& g,
                                                                              const double* points, const OutView& out,
@@ -265,7 +259,7 @@ void useGridKernel(GridKernel k);
 
 /// The same two in AVX2 intrinsics (refiner_grids_avx2.cpp), for the same
 /// grids; only for a CPU that runs GridKernel::Avx2.
-[[gnu::target("avx2")]] bool limitGridAvx2(const Tables& t, const GridPatch& g, const double* points,
+[[gnu::target("avx2")]] void limitGridAvx2(const Tables& t, const GridPatch& g, const double* points,
                                            const OutView& out);
 [[gnu::target("avx2")]] void refinedGridAvx2(const Tables& t, const GridPatch& g, const double* points,
                                              const OutView& out, float* scratch);
