@@ -206,8 +206,15 @@ constexpr __mmask16 lanesOfCoordinate(int q, int coordinate) {
     const std::uintptr_t shift =
         sizeof(float) * (3 * static_cast<std::uintptr_t>(static_cast<std::uint32_t>(vertex[point])) -
                          static_cast<std::uintptr_t>(3 * point - 16 * q));
-    _mm512_mask_storeu_ps(reinterpret_cast<float*>(posAt + shift), piece->mask, _mm512_load_ps(pos + 16 * q));
-    _mm512_mask_storeu_ps(reinterpret_cast<float*>(nrmAt + shift), piece->mask, _mm512_load_ps(nrm + 16 * q));
+    // A whole register is a plain store: masked ones are slower (level 3 of
+    // the reference workload 5% faster so on two cores).
+    if (piece->mask == 0xffff) {
+      _mm512_storeu_ps(reinterpret_cast<float*>(posAt + shift), _mm512_load_ps(pos + 16 * q));
+      _mm512_storeu_ps(reinterpret_cast<float*>(nrmAt + shift), _mm512_load_ps(nrm + 16 * q));
+    } else {
+      _mm512_mask_storeu_ps(reinterpret_cast<float*>(posAt + shift), piece->mask, _mm512_load_ps(pos + 16 * q));
+      _mm512_mask_storeu_ps(reinterpret_cast<float*>(nrmAt + shift), piece->mask, _mm512_load_ps(nrm + 16 * q));
+    }
     if (piece->last) return piece + 1;
   }
 }
