@@ -3,8 +3,8 @@
 // (Tables::gridOrderOut), so that the output goes out as the planned stores
 // (Tables::storePieces) rather than as 4 stores per point, and the points
 // other grids own are not evaluated. A block of 16 list entries is two
-// registers of 8 here; each of its 16-float pieces is two 8-float masked
-// stores. AVX2 has no two-register permute, so a first-pass row of 2^k + 1
+// registers of 8 here; each of its 16-float pieces is two 8-float stores,
+// masked unless whole. AVX2 has no two-register permute, so a first-pass row of 2^k + 1
 // points is its entries in registers of 8 and the last entry broadcast in
 // one more; a lane's entry is a permute of each and a blend. Up to k = 4 (one
 // to three registers) the sequence is fixed; rows of 33 and 65 (k = 5, 6) are
@@ -221,8 +221,8 @@ constexpr int blendMask(int q, int coordinate) {
 }
 
 /// A block's 48 interleaved floats written as its pieces (StorePiece), each
-/// piece's 16 floats as two 8-float masked stores. Returns the next block's
-/// first piece.
+/// piece's 16 floats as two 8-float stores. Returns the next block's first
+/// piece.
 [[SQUASHPOSE_AVX2, gnu::always_inline]] inline const StorePiece* storePieces(const std::int32_t* vertex,
                                                                              const StorePiece* piece, const float* pos,
                                                                              const float* nrm, const OutView& rows) {

@@ -190,8 +190,8 @@ constexpr __mmask16 lanesOfCoordinate(int q, int coordinate) {
 }
 
 /// A block of points sorted by output vertex, written as its pieces
-/// (StorePiece: each run's floats within one register, one masked store of
-/// that register at a shifted address; rows 3 floats apart). Returns the
+/// (StorePiece: each run's floats within one register, one store of that
+/// register at a shifted address, masked unless whole; rows 3 floats apart). Returns the
 /// next block's first piece.
 [[SQUASHPOSE_AVX512, gnu::always_inline]] inline const StorePiece* storePieces(const std::int32_t* vertex,
                                                                                const StorePiece* piece, const Planes& p,

@@ -3,7 +3,8 @@
 // Float f of a block's 48 interleaved ones goes to 3 vertex[f / 3] + f % 3,
 // which is f plus a shift that is the same along a run of consecutive
 // vertices; a piece is a run's floats within one of the three registers, one
-// masked store (two, of half a register each, for AVX2).
+// store, masked unless it is the whole register (two, of half a register
+// each, for AVX2).
 #include <algorithm>
 #include <cstdint>
 #include <map>
