@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -447,9 +448,11 @@ void Refiner::Impl::packGridOwned(const OutputBuild& b) {
   const auto listed = static_cast<std::size_t>(
       std::count_if(tables.gridOwned.begin(), tables.gridOwned.end(), [](std::int32_t v) { return v >= 0; }));
   tables.gridOrderOut.reserve(listed);
-  tables.gridOrderPoint.reserve(listed);
   std::vector<std::pair<std::int32_t, std::uint16_t>> owned;
   detail::StorePieceTable pieces(tables.storePieces);
+  // Grids share their lists of grid points: a few dozen distinct ones at a level.
+  std::map<std::vector<std::uint16_t>, std::int32_t> knownPoints;
+  std::vector<std::uint16_t> points;
   for (detail::GridPatch& g : tables.grids) {
     const int m = (1 << g.k) + 1;
     owned.clear();
@@ -461,10 +464,15 @@ void Refiner::Impl::packGridOwned(const OutputBuild& b) {
     std::sort(owned.begin(), owned.end());
     g.order = static_cast<std::int32_t>(tables.gridOrderOut.size());
     g.ordered = static_cast<std::uint16_t>(owned.size());
+    points.clear();
     for (const auto& [v, at] : owned) {
       tables.gridOrderOut.push_back(v);
-      tables.gridOrderPoint.push_back(at);
+      points.push_back(at);
     }
+    const auto [known, added] =
+        knownPoints.try_emplace(points, static_cast<std::int32_t>(tables.gridOrderPoint.size()));
+    if (added) tables.gridOrderPoint.insert(tables.gridOrderPoint.end(), points.begin(), points.end());
+    g.points = known->second;
     pieces.add(g, tables.gridOrderOut.data() + g.order);
   }
 }

@@ -338,7 +338,7 @@ template <int K>
   const __m256 o[3] = {_mm256_set1_ps(static_cast<float>(origin[0])), _mm256_set1_ps(static_cast<float>(origin[1])),
                        _mm256_set1_ps(static_cast<float>(origin[2]))};
   const std::int32_t* vertex = t.gridOrderOut.data() + g.order;
-  const std::uint16_t* at = t.gridOrderPoint.data() + g.order;
+  const std::uint16_t* at = t.gridOrderPoint.data() + g.points;
   const bool rowsOf3 = out.posStride == 3 && out.nrmStride == 3;
   const StorePiece* piece = t.storePieces.data() + g.pieces;
   alignas(32) float pos[48], nrm[48];

@@ -252,7 +252,7 @@ template <int K>
   const __m512 o[3] = {_mm512_set1_ps(static_cast<float>(origin[0])), _mm512_set1_ps(static_cast<float>(origin[1])),
                        _mm512_set1_ps(static_cast<float>(origin[2]))};
   const std::int32_t* vertex = t.gridOrderOut.data() + g.order;
-  const std::uint16_t* at = t.gridOrderPoint.data() + g.order;
+  const std::uint16_t* at = t.gridOrderPoint.data() + g.points;
   const bool rowsOf3 = out.posStride == 3 && out.nrmStride == 3;
   const StorePiece* piece = t.storePieces.data() + g.pieces;
   for (int x0 = 0; x0 < g.ordered; x0 += 16) {

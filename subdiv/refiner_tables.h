@@ -75,7 +75,8 @@ struct StorePiece {
 struct GridPatch {
   std::int32_t cv[16];    ///< control point indices, row-major, row = v
   std::int32_t owned;     ///< offset of its (2^k+1)^2 points in Tables::gridOwned
-  std::int32_t order;     ///< offset of its owned points in Tables::gridOrderOut / gridOrderPoint
+  std::int32_t order;     ///< offset of its owned points in Tables::gridOrderOut
+  std::int32_t points;    ///< offset of their grid points in Tables::gridOrderPoint (shared)
   std::int32_t pieces;    ///< offset of its blocks' StorePieces in Tables::storePieces
   std::uint16_t ordered;  ///< how many: its owned points (0 for a refined grid)
   std::uint8_t k;         ///< L - patch depth
@@ -151,7 +152,9 @@ struct Tables {
   /// of an edge, of a vertex together), each written with whole-vector
   /// stores, and the points other grids own are not evaluated at all.
   /// gridOrderOut: the vertex; gridOrderPoint: the grid point, u in the low
-  /// byte, v in the high one.
+  /// byte, v in the high one, once for all the grids with the same list (30
+  /// distinct lists for the 10,266 grids of level 3 of the reference
+  /// workload, and as many for 16 times the faces).
   std::vector<std::int32_t> gridOrderOut;
   std::vector<std::uint16_t> gridOrderPoint;
   /// The stores of the ordered grids' blocks, once for each distinct run
