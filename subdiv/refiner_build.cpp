@@ -440,19 +440,18 @@ bool Refiner::Impl::writeByGrid(OutputBuild& b, int v, const Far::PatchTable::Pa
 }
 
 // Each grid's output indices as evaluate() reads them, and for a limit grid
-// its owned points in output order, for the AVX2 and AVX-512 kernels.
+// its owned points in output order, for the AVX2 and AVX-512 kernels: the
+// runs' first vertices, the grid points and the store pieces (both shared by
+// the grids that have the same).
 void Refiner::Impl::packGridOwned(const OutputBuild& b) {
   tables.gridOwned.assign(b.gridOwned.begin(), b.gridOwned.end());
   if (!options.limit) return;
-  // Sized once: the lists are built while the build's large arrays are alive.
-  const auto listed = static_cast<std::size_t>(
-      std::count_if(tables.gridOwned.begin(), tables.gridOwned.end(), [](std::int32_t v) { return v >= 0; }));
-  tables.gridOrderOut.reserve(listed);
   std::vector<std::pair<std::int32_t, std::uint16_t>> owned;
-  detail::StorePieceTable pieces(tables.storePieces);
-  // Grids share their lists of grid points: a few dozen distinct ones at a level.
-  std::map<std::vector<std::uint16_t>, std::int32_t> knownPoints;
+  std::vector<std::int32_t> vertices;
   std::vector<std::uint16_t> points;
+  detail::StorePieceTable pieces(tables.storePieces, tables.gridRunVertex);
+  // A few dozen distinct lists of grid points at a level.
+  std::map<std::vector<std::uint16_t>, std::int32_t> knownPoints;
   for (detail::GridPatch& g : tables.grids) {
     const int m = (1 << g.k) + 1;
     owned.clear();
@@ -462,19 +461,20 @@ void Refiner::Impl::packGridOwned(const OutputBuild& b) {
         if (v >= 0) owned.emplace_back(v, static_cast<std::uint16_t>(i | (j << 8)));
       }
     std::sort(owned.begin(), owned.end());
-    g.order = static_cast<std::int32_t>(tables.gridOrderOut.size());
     g.ordered = static_cast<std::uint16_t>(owned.size());
+    vertices.clear();
     points.clear();
     for (const auto& [v, at] : owned) {
-      tables.gridOrderOut.push_back(v);
+      vertices.push_back(v);
       points.push_back(at);
     }
     const auto [known, added] =
         knownPoints.try_emplace(points, static_cast<std::int32_t>(tables.gridOrderPoint.size()));
     if (added) tables.gridOrderPoint.insert(tables.gridOrderPoint.end(), points.begin(), points.end());
     g.points = known->second;
-    pieces.add(g, tables.gridOrderOut.data() + g.order);
+    pieces.add(g, vertices.data());
   }
+  tables.gridRunVertex.shrink_to_fit();
 }
 
 // A limit vertex from its own patch basis weights (value, d/du, d/dv).

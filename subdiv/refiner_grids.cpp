@@ -283,15 +283,17 @@ void gridsBaseline(const Tables& t, Range r, const double* points, const OutView
 }
 
 // The same for a limit grid, whose points the AVX2 and AVX-512 kernels take
-// in output order: a sample of the list (consecutive rows are 12 bytes apart
-// there).
+// in output order: the first two cache lines of each run of consecutive rows
+// (6.4 rows of 12 bytes a run on average at level 3).
 [[gnu::always_inline]] inline void prefetchOrderedOutput(const Tables& t, int g, const OutView& out) {
   const GridPatch& grid = t.grids[g];
-  const std::int32_t* vertex = t.gridOrderOut.data() + grid.order;
-  for (int x = 0; x < grid.ordered; x += kPrefetchOrderedStride) {
-    const std::ptrdiff_t v = vertex[x];
-    __builtin_prefetch(out.pos + v * out.posStride, 1);
-    __builtin_prefetch(out.nrm + v * out.nrmStride, 1);
+  const std::int32_t* runVertex = t.gridRunVertex.data() + grid.runs;
+  for (int r = 0; r < grid.runCount; ++r) {
+    const std::ptrdiff_t v = runVertex[r];
+    for (const std::ptrdiff_t line : {0, 16}) {
+      __builtin_prefetch(out.pos + v * out.posStride + line, 1);
+      __builtin_prefetch(out.nrm + v * out.nrmStride + line, 1);
+    }
   }
 }
 

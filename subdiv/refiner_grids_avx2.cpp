@@ -223,16 +223,14 @@ constexpr int blendMask(int q, int coordinate) {
 /// A block's 48 interleaved floats written as its pieces (StorePiece), each
 /// piece's 16 floats as two 8-float stores. Returns the next block's first
 /// piece.
-[[SQUASHPOSE_AVX2, gnu::always_inline]] inline const StorePiece* storePieces(const std::int32_t* vertex,
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline const StorePiece* storePieces(const std::int32_t* runVertex,
                                                                              const StorePiece* piece, const float* pos,
                                                                              const float* nrm, const OutView& rows) {
   // Addresses as integers: a store's first lane may lie before the output's first row.
   const auto posAt = reinterpret_cast<std::uintptr_t>(rows.pos), nrmAt = reinterpret_cast<std::uintptr_t>(rows.nrm);
   for (;; ++piece) {
-    const int point = piece->point, q = piece->q;
-    const std::uintptr_t shift =
-        sizeof(float) * (3 * static_cast<std::uintptr_t>(static_cast<std::uint32_t>(vertex[point])) -
-                         static_cast<std::uintptr_t>(3 * point - 16 * q));
+    const int q = piece->q;
+    const std::uintptr_t shift = sizeof(float) * storeShift(runVertex, *piece);
     for (int half = 0; half < 2; ++half) {
       const unsigned bits = (piece->mask >> (8 * half)) & 0xffu;
       if (bits == 0) continue;
@@ -337,7 +335,7 @@ template <int K>
   }
   const __m256 o[3] = {_mm256_set1_ps(static_cast<float>(origin[0])), _mm256_set1_ps(static_cast<float>(origin[1])),
                        _mm256_set1_ps(static_cast<float>(origin[2]))};
-  const std::int32_t* vertex = t.gridOrderOut.data() + g.order;
+  const std::int32_t* runVertex = t.gridRunVertex.data() + g.runs;
   const std::uint16_t* at = t.gridOrderPoint.data() + g.points;
   const bool rowsOf3 = out.posStride == 3 && out.nrmStride == 3;
   const StorePiece* piece = t.storePieces.data() + g.pieces;
@@ -365,10 +363,13 @@ template <int K>
       interleave(p, pos + 24 * half);
       interleave(n, nrm + 24 * half);
     }
-    if (rowsOf3)
-      piece = storePieces(vertex + x0, piece, pos, nrm, out);
-    else
-      storeRows(vertex + x0, valid, pos, nrm, out);
+    if (rowsOf3) {
+      piece = storePieces(runVertex, piece, pos, nrm, out);
+    } else {
+      std::int32_t vertex[16];
+      piece = blockVertices(runVertex, piece, vertex);
+      storeRows(vertex, valid, pos, nrm, out);
+    }
   }
 }
 

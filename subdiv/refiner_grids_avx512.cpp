@@ -191,9 +191,10 @@ constexpr __mmask16 lanesOfCoordinate(int q, int coordinate) {
 
 /// A block of points sorted by output vertex, written as its pieces
 /// (StorePiece: each run's floats within one register, one store of that
-/// register at a shifted address, masked unless whole; rows 3 floats apart). Returns the
-/// next block's first piece.
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline const StorePiece* storePieces(const std::int32_t* vertex,
+/// register at a shifted address, masked unless whole; rows 3 floats
+/// apart). `runVertex`: the grid's runs' first vertices. Returns the next
+/// block's first piece.
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline const StorePiece* storePieces(const std::int32_t* runVertex,
                                                                                const StorePiece* piece, const Planes& p,
                                                                                const Planes& n, OutView rows) {
   alignas(64) float pos[48], nrm[48];
@@ -202,10 +203,8 @@ constexpr __mmask16 lanesOfCoordinate(int q, int coordinate) {
   // Addresses as integers: a store's first lane may lie before the output's first row.
   const auto posAt = reinterpret_cast<std::uintptr_t>(rows.pos), nrmAt = reinterpret_cast<std::uintptr_t>(rows.nrm);
   for (;; ++piece) {
-    const int point = piece->point, q = piece->q;
-    const std::uintptr_t shift =
-        sizeof(float) * (3 * static_cast<std::uintptr_t>(static_cast<std::uint32_t>(vertex[point])) -
-                         static_cast<std::uintptr_t>(3 * point - 16 * q));
+    const int q = piece->q;
+    const std::uintptr_t shift = sizeof(float) * storeShift(runVertex, *piece);
     // A whole register is a plain store: masked ones are slower (level 3 of
     // the reference workload 5% faster so on two cores).
     if (piece->mask == 0xffff) {
@@ -251,7 +250,7 @@ template <int K>
   }
   const __m512 o[3] = {_mm512_set1_ps(static_cast<float>(origin[0])), _mm512_set1_ps(static_cast<float>(origin[1])),
                        _mm512_set1_ps(static_cast<float>(origin[2]))};
-  const std::int32_t* vertex = t.gridOrderOut.data() + g.order;
+  const std::int32_t* runVertex = t.gridRunVertex.data() + g.runs;
   const std::uint16_t* at = t.gridOrderPoint.data() + g.points;
   const bool rowsOf3 = out.posStride == 3 && out.nrmStride == 3;
   const StorePiece* piece = t.storePieces.data() + g.pieces;
@@ -275,10 +274,13 @@ template <int K>
     const Planes n = normalised(_mm512_sub_ps(_mm512_mul_ps(pu.c[1], pv.c[2]), _mm512_mul_ps(pu.c[2], pv.c[1])),
                                 _mm512_sub_ps(_mm512_mul_ps(pu.c[2], pv.c[0]), _mm512_mul_ps(pu.c[0], pv.c[2])),
                                 _mm512_sub_ps(_mm512_mul_ps(pu.c[0], pv.c[1]), _mm512_mul_ps(pu.c[1], pv.c[0])));
-    if (rowsOf3)
-      piece = storePieces(vertex + x0, piece, p, n, out);
-    else
-      storeLanes(vertex + x0, inside, transpose(p), transpose(n), out, std::make_integer_sequence<int, 16>{});
+    if (rowsOf3) {
+      piece = storePieces(runVertex, piece, p, n, out);
+    } else {
+      std::int32_t vertex[16];
+      piece = blockVertices(runVertex, piece, vertex);
+      storeLanes(vertex, inside, transpose(p), transpose(n), out, std::make_integer_sequence<int, 16>{});
+    }
   }
 }
 

@@ -168,7 +168,7 @@ std::size_t Tables::bytes() const {
                   bytesOf(gridOwned) + bytesOf(genOut) + bytesOf(genOffsets) + bytesOf(genIndices) +
                   bytesOf(genWeights) + bytesOf(rowDst) + bytesOf(rowOffsets) + bytesOf(rowSrc) + bytesOf(rowWeights) +
                   bytesOf(nrmOut) + bytesOf(nrmOffsets) + bytesOf(nrmFaces) + bytesOf(zeroNormal);
-  b += bytesOf(gridOrderOut) + bytesOf(gridOrderPoint) + bytesOf(storePieces);
+  b += bytesOf(gridRunVertex) + bytesOf(gridOrderPoint) + bytesOf(storePieces);
   for (const BasisByK* table : basisTables(basis))
     for (const auto& byK : *table)
       for (const auto& v : byK) b += bytesOf(v);
@@ -179,7 +179,7 @@ std::size_t Tables::frameBytes(GridKernel kernel) const {
   // Where the grids' points go: the AVX2 and AVX-512 limit kernels read the
   // ordered lists and store pieces, every other grid kernel gridOwned.
   const bool own = kernel != GridKernel::Baseline;
-  const std::size_t orderedBytes = bytesOf(gridOrderOut) + bytesOf(gridOrderPoint) + bytesOf(storePieces);
+  const std::size_t orderedBytes = bytesOf(gridRunVertex) + bytesOf(gridOrderPoint) + bytesOf(storePieces);
   const std::size_t rowBytes = limit && own ? orderedBytes : bytesOf(gridOwned);
   // And each grid the basis tables of its k and folds that its kernel reads.
   std::array<std::array<std::array<char, 4>, kMaxGridDepth + 1>, kBasisTables> read{};

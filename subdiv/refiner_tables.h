@@ -59,29 +59,54 @@ struct Basis1D {
 
 /// One store of the AVX-512 limit kernel's output (two for AVX2's, a half
 /// register each): the lanes `mask` of register q (0..2) of a block's 16
-/// points interleaved as 48 floats, to the rows of the run that block entry
-/// `point` belongs to, shifted so that each float lands on its row. A
-/// block's pieces cover its floats in order, each within one run and one
-/// register; `last` ends the block's list. They depend only on where the
-/// block's runs start, so grids with the same runs share them
-/// (Tables::storePieces).
+/// points interleaved as 48 floats, to the rows of the grid's run `run`,
+/// shifted so that each float lands on its row: lane l goes to float
+/// 3 runVertex[run] + offset + l of the output (runVertex: the run's first
+/// vertex, Tables::gridRunVertex). A block's pieces cover its floats in
+/// order, each within one run and one register; `last` ends the block's
+/// list. They depend only on where the grid's runs start, so grids with the
+/// same runs share them (Tables::storePieces).
 struct StorePiece {
   std::uint16_t mask;
-  std::uint8_t point;
+  std::uint16_t run;
+  std::int16_t offset;
   std::uint8_t q : 2;
   std::uint8_t last : 1;
 };
 
+/// Where `piece`'s lane 0 goes, in floats from the output's first (it may
+/// lie before it: the address arithmetic wraps, as a store's does).
+[[gnu::always_inline]] inline std::uintptr_t storeShift(const std::int32_t* runVertex, const StorePiece& piece) {
+  return 3 * static_cast<std::uintptr_t>(static_cast<std::uint32_t>(runVertex[piece.run])) +
+         static_cast<std::uintptr_t>(static_cast<std::intptr_t>(piece.offset));
+}
+
+/// The output vertex of each of a block's entries, from its pieces (for the
+/// row-at-a-time stores of outputs whose rows are not 3 floats apart).
+/// Returns the next block's first piece.
+inline const StorePiece* blockVertices(const std::int32_t* runVertex, const StorePiece* piece,
+                                       std::int32_t vertex[16]) {
+  for (;; ++piece) {
+    const std::int64_t first = 3 * std::int64_t{runVertex[piece->run]} + piece->offset;
+    for (unsigned lanes = piece->mask; lanes != 0; lanes &= lanes - 1) {
+      const int lane = __builtin_ctz(lanes), f = 16 * piece->q + lane;
+      if (f % 3 == 0) vertex[f / 3] = static_cast<std::int32_t>((first + lane) / 3);  // its x
+    }
+    if (piece->last) return piece + 1;
+  }
+}
+
 struct GridPatch {
-  std::int32_t cv[16];    ///< control point indices, row-major, row = v
-  std::int32_t owned;     ///< offset of its (2^k+1)^2 points in Tables::gridOwned
-  std::int32_t order;     ///< offset of its owned points in Tables::gridOrderOut
-  std::int32_t points;    ///< offset of their grid points in Tables::gridOrderPoint (shared)
-  std::int32_t pieces;    ///< offset of its blocks' StorePieces in Tables::storePieces
-  std::uint16_t ordered;  ///< how many: its owned points (0 for a refined grid)
-  std::uint8_t k;         ///< L - patch depth
-  std::uint8_t ufold;     ///< phantom folds along u
-  std::uint8_t vfold;     ///< phantom folds along v
+  std::int32_t cv[16];     ///< control point indices, row-major, row = v
+  std::int32_t owned;      ///< offset of its (2^k+1)^2 points in Tables::gridOwned
+  std::int32_t runs;       ///< offset of its runs' first vertices in Tables::gridRunVertex
+  std::int32_t points;     ///< offset of its owned points' grid points in Tables::gridOrderPoint (shared)
+  std::int32_t pieces;     ///< offset of its blocks' StorePieces in Tables::storePieces (shared)
+  std::uint16_t ordered;   ///< how many owned points (0 for a refined grid)
+  std::uint16_t runCount;  ///< how many runs of consecutive output vertices they make
+  std::uint8_t k;          ///< L - patch depth
+  std::uint8_t ufold;      ///< phantom folds along u
+  std::uint8_t vfold;      ///< phantom folds along v
 };
 
 /// A grid's 16 control points as float offsets from the first, which they are
@@ -102,8 +127,7 @@ struct GridPatch {
 }
 
 constexpr std::size_t kPrefetchAboveBytes = std::size_t{32} << 20;  // positions + normals
-constexpr int kPrefetchStride = 8;         // grid points; an output row is 12 bytes, a cache line 64
-constexpr int kPrefetchOrderedStride = 5;  // points of an ordered list, mostly consecutive rows
+constexpr int kPrefetchStride = 8;  // grid points; an output row is 12 bytes, a cache line 64
 
 /// The builds of the grid kernels: the same source compiled for the baseline
 /// x86-64, for AVX2 and for AVX-512 (512-bit vectors). All give the same
@@ -151,11 +175,12 @@ struct Tables {
   /// runs of consecutive vertices (OpenSubdiv numbers the children of a face,
   /// of an edge, of a vertex together), each written with whole-vector
   /// stores, and the points other grids own are not evaluated at all.
-  /// gridOrderOut: the vertex; gridOrderPoint: the grid point, u in the low
+  /// gridRunVertex: the first vertex of each run (the store pieces give the
+  /// rest); gridOrderPoint: each point's place in the grid, u in the low
   /// byte, v in the high one, once for all the grids with the same list (30
   /// distinct lists for the 10,266 grids of level 3 of the reference
   /// workload, and as many for 16 times the faces).
-  std::vector<std::int32_t> gridOrderOut;
+  std::vector<std::int32_t> gridRunVertex;
   std::vector<std::uint16_t> gridOrderPoint;
   /// The stores of the ordered grids' blocks, once for each distinct run
   /// pattern (three at level 3 of the reference workload): computing them
@@ -271,14 +296,18 @@ void useGridKernel(GridKernel k);
 /// grids whose runs start at the same entries (refiner_store_pieces.cpp).
 class StorePieceTable {
  public:
-  explicit StorePieceTable(std::vector<StorePiece>& pieces) : pieces_(pieces) {}
-  /// Sets g.pieces for its ordered list `vertex` (g.ordered entries).
+  StorePieceTable(std::vector<StorePiece>& pieces, std::vector<std::int32_t>& runVertex)
+      : pieces_(pieces), runVertex_(runVertex) {}
+  /// Sets g.pieces, g.runs and g.runCount for its ordered list `vertex`
+  /// (g.ordered entries), appending its runs' first vertices to runVertex.
   void add(GridPatch& g, const std::int32_t* vertex);
 
  private:
   std::vector<StorePiece>& pieces_;
-  std::map<std::vector<std::uint32_t>, std::int32_t> known_;
+  std::vector<std::int32_t>& runVertex_;
+  std::map<std::vector<std::uint64_t>, std::int32_t> known_;
   std::vector<StorePiece> scratch_;
+  std::vector<int> runOf_, runStart_;
 };
 
 /// Floats of per-thread scratch runGrids needs.

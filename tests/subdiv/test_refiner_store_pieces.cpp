@@ -6,7 +6,9 @@
 // block goes to 3 vertex[f / 3] + f % 3), not against the kernel.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <vector>
 
 #include "subdiv/refiner_tables.h"
@@ -14,19 +16,21 @@
 namespace squashpose::subdiv::detail {
 namespace {
 
-/// Where each float of `g`'s blocks lands, by its pieces; -1 for none. Fails
-/// the test on a float placed twice or a piece that leaves its register.
+/// Where each float of `g`'s blocks lands, by its pieces and runs; -1 for
+/// none. Fails the test on a float placed twice or a piece that leaves its
+/// register or its grid's runs.
 std::vector<std::int64_t> placed(const GridPatch& g, const std::vector<StorePiece>& all,
-                                 const std::vector<std::int32_t>& vertex) {
+                                 const std::vector<std::int32_t>& runVertex) {
   std::vector<std::int64_t> to(3 * static_cast<std::size_t>(g.ordered), -1);
   const StorePiece* piece = all.data() + g.pieces;
   for (int x0 = 0; x0 < g.ordered; x0 += 16) {
     const int valid = std::min(16, g.ordered - x0);
     for (;; ++piece) {
       EXPECT_LT(piece->q, 3);
-      EXPECT_LT(piece->point, valid);
+      EXPECT_LT(piece->run, g.runCount);
       EXPECT_NE(piece->mask, 0);
-      const std::int64_t base = 3 * std::int64_t{vertex[x0 + piece->point]} - 3 * piece->point + 16 * piece->q;
+      const std::int64_t base =
+          3 * std::int64_t{runVertex[static_cast<std::size_t>(g.runs + piece->run)]} + piece->offset;
       for (int lane = 0; lane < 16; ++lane)
         if (piece->mask >> lane & 1) {
           const int f = 16 * piece->q + lane;
@@ -44,11 +48,20 @@ std::vector<std::int64_t> placed(const GridPatch& g, const std::vector<StorePiec
   return to;
 }
 
+/// Every float of the list `vertex` placed on its row by the pieces, and
+/// each block's vertices given back by blockVertices (the row-at-a-time stores').
 void expectEveryFloatOnItsRow(const GridPatch& g, const std::vector<StorePiece>& all,
-                              const std::vector<std::int32_t>& vertex) {
-  const std::vector<std::int64_t> to = placed(g, all, vertex);
+                              const std::vector<std::int32_t>& runVertex, const std::vector<std::int32_t>& vertex) {
+  const std::vector<std::int64_t> to = placed(g, all, runVertex);
   for (int e = 0; e < g.ordered; ++e)
     for (int c = 0; c < 3; ++c) EXPECT_EQ(to[3 * e + c], 3 * std::int64_t{vertex[e]} + c) << "entry " << e;
+  const StorePiece* piece = all.data() + g.pieces;
+  for (int x0 = 0; x0 < g.ordered; x0 += 16) {
+    std::int32_t block[16];
+    std::fill(std::begin(block), std::end(block), -1);
+    piece = blockVertices(runVertex.data() + g.runs, piece, block);
+    for (int a = 0; a < std::min(16, g.ordered - x0); ++a) EXPECT_EQ(block[a], vertex[x0 + a]) << "entry " << x0 + a;
+  }
 }
 
 GridPatch orderedGrid(int count) {
@@ -70,11 +83,12 @@ TEST(StorePieces, EveryFloatGoesToItsRowOnce) {
   for (int e = 0; e < 81; ++e) together.push_back(e);
   for (int e = 0; e < 21; ++e) partial.push_back(e < 7 ? e : 50 + e);
   std::vector<StorePiece> all;
-  StorePieceTable table(all);
+  std::vector<std::int32_t> runVertex;
+  StorePieceTable table(all, runVertex);
   for (const auto* list : {&level3, &apart, &together, &partial}) {
     GridPatch g = orderedGrid(static_cast<int>(list->size()));
     table.add(g, list->data());
-    expectEveryFloatOnItsRow(g, all, *list);
+    expectEveryFloatOnItsRow(g, all, runVertex, *list);
   }
 }
 
@@ -86,19 +100,25 @@ TEST(StorePieces, GridsWithTheSameRunsShareTheirPieces) {
     c.push_back(e < 11 ? e : 500 + e);        // one entry later
   }
   std::vector<StorePiece> all;
-  StorePieceTable table(all);
+  std::vector<std::int32_t> runVertex;
+  StorePieceTable table(all, runVertex);
   GridPatch ga = orderedGrid(64), gb = orderedGrid(64), gc = orderedGrid(64);
   table.add(ga, a.data());
   const std::size_t afterOne = all.size();
   table.add(gb, b.data());
   EXPECT_EQ(gb.pieces, ga.pieces);
   EXPECT_EQ(all.size(), afterOne);
+  // Each keeps its own runs' first vertices.
+  EXPECT_EQ(ga.runCount, 2);
+  EXPECT_EQ(gb.runCount, 2);
+  EXPECT_EQ(runVertex[static_cast<std::size_t>(gb.runs)], 7000);
+  EXPECT_EQ(runVertex[static_cast<std::size_t>(gb.runs) + 1], 100);
   table.add(gc, c.data());
   EXPECT_NE(gc.pieces, ga.pieces);
   EXPECT_GT(all.size(), afterOne);
-  expectEveryFloatOnItsRow(ga, all, a);
-  expectEveryFloatOnItsRow(gb, all, b);
-  expectEveryFloatOnItsRow(gc, all, c);
+  expectEveryFloatOnItsRow(ga, all, runVertex, a);
+  expectEveryFloatOnItsRow(gb, all, runVertex, b);
+  expectEveryFloatOnItsRow(gc, all, runVertex, c);
 }
 
 }  // namespace
