@@ -1,8 +1,9 @@
 // The grid kernels of Refiner::evaluate() (refiner_tables.h, step 2): every
 // regular B-spline patch's output vertices from two passes of a table shared
 // by all patches of its depth and boundary (refiner_basis.cpp), float, no
-// allocation. The kernels are built three times, for the baseline x86-64,
-// AVX2 and AVX-512, and the CPU chooses (gridKernel).
+// allocation. The generic kernels here are the baseline x86-64 build; the
+// AVX2 and AVX-512 builds have their own (refiner_grids_avx2.cpp,
+// refiner_grids_avx512.cpp), and the CPU chooses (gridKernel).
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -197,8 +198,7 @@ template <int K>
   }
 }
 
-// A grid's kernel with its k as a constant (no lambdas here: they would be
-// compiled for the baseline whatever calls them).
+// A grid's kernel with its k as a constant.
 [[gnu::always_inline]] inline void limitGrid(const Tables& t, const GridPatch& g, const double* points,
                                              const OutView& out) {
   static_assert(kMaxGridDepth == 6);

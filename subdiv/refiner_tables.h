@@ -129,10 +129,11 @@ struct GridPatch {
 constexpr std::size_t kPrefetchAboveBytes = std::size_t{32} << 20;  // positions + normals
 constexpr int kPrefetchStride = 8;  // grid points; an output row is 12 bytes, a cache line 64
 
-/// The builds of the grid kernels: the same source compiled for the baseline
-/// x86-64, for AVX2 and for AVX-512 (512-bit vectors). All give the same
-/// bytes: the same operations in the same order, no fused multiply-add in any
-/// (-ffp-contract=off), IEEE square roots and divisions.
+/// The builds of the grid kernels: the generic kernels compiled for the
+/// baseline x86-64, and the AVX2 and AVX-512 kernels written with their
+/// intrinsics (refiner_grids_avx2.cpp, refiner_grids_avx512.cpp). All give
+/// the same bytes: the same operations in the same order, no fused
+/// multiply-add in any (-ffp-contract=off), IEEE square roots and divisions.
 enum class GridKernel { Baseline, Avx2, Avx512 };
 
 struct GridKernelName {
