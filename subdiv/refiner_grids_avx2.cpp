@@ -1,6 +1,6 @@
 // The kernels of refiner_grids_avx512.cpp for AVX2, for every grid. The
 // limit one evaluates a grid's owned points in output order
-// (Tables::gridOrderOut), so that the output goes out as the planned stores
+// (Tables::gridOrderPoint), so that the output goes out as the planned stores
 // (Tables::storePieces) rather than as 4 stores per point, and the points
 // other grids own are not evaluated. A block of 16 list entries is two
 // registers of 8 here; each of its 16-float pieces is two 8-float stores,

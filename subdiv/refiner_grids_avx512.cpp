@@ -219,7 +219,7 @@ constexpr __mmask16 lanesOfCoordinate(int q, int coordinate) {
 }
 
 // The limit kernel evaluates a grid's owned points in output order
-// (Tables::gridOrderOut), 16 at a time: lane l is grid point (u, v) of the
+// (Tables::gridOrderPoint), 16 at a time: lane l is grid point (u, v) of the
 // list. The first pass makes each control row's value and u-derivative along
 // the grid's u, a register a row; a permute gives each lane its u entry of
 // those rows and its v weights (the same table along v), and the second pass
