@@ -475,6 +475,7 @@ void Refiner::Impl::packGridOwned(const OutputBuild& b) {
     pieces.add(g, vertices.data());
   }
   tables.gridRunVertex.shrink_to_fit();
+  tables.commonPieces = pieces.commonPieces();
 }
 
 // A limit vertex from its own patch basis weights (value, d/du, d/dv).

@@ -178,15 +178,73 @@ constexpr __mmask16 lanesOfCoordinate(int q, int coordinate) {
   return static_cast<__mmask16>(mask);
 }
 
-/// 16 points as 48 floats x0 y0 z0 x1 ... z15: the layout of 16 consecutive output rows.
-[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void interleave(const Planes& p, float* to) {
+/// 16 points as 48 floats x0 y0 z0 x1 ... z15, three registers: the layout
+/// of 16 consecutive output rows.
+struct Interleaved {
+  __m512 r[3];
+};
+
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline Interleaved interleaved(const Planes& p) {
   __m512 c[3];
   for (int k = 0; k < 3; ++k) c[k] = _mm512_permutexvar_ps(_mm512_load_si512(kInterleave.lane[k]), p.c[k]);
   constexpr __mmask16 y0 = lanesOfCoordinate(0, 1), z0 = lanesOfCoordinate(0, 2), y1 = lanesOfCoordinate(1, 1),
                       z1 = lanesOfCoordinate(1, 2), y2 = lanesOfCoordinate(2, 1), z2 = lanesOfCoordinate(2, 2);
-  _mm512_store_ps(to, _mm512_mask_blend_ps(z0, _mm512_mask_blend_ps(y0, c[0], c[1]), c[2]));
-  _mm512_store_ps(to + 16, _mm512_mask_blend_ps(z1, _mm512_mask_blend_ps(y1, c[0], c[1]), c[2]));
-  _mm512_store_ps(to + 32, _mm512_mask_blend_ps(z2, _mm512_mask_blend_ps(y2, c[0], c[1]), c[2]));
+  return {{_mm512_mask_blend_ps(z0, _mm512_mask_blend_ps(y0, c[0], c[1]), c[2]),
+           _mm512_mask_blend_ps(z1, _mm512_mask_blend_ps(y1, c[0], c[1]), c[2]),
+           _mm512_mask_blend_ps(z2, _mm512_mask_blend_ps(y2, c[0], c[1]), c[2])}};
+}
+
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void interleave(const Planes& p, float* to) {
+  const Interleaved v = interleaved(p);
+  for (int q = 0; q < 3; ++q) _mm512_store_ps(to + 16 * q, v.r[q]);
+}
+
+/// Piece I of kCommonPieces: its mask, register and offset constants.
+template <int I>
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeCommonPiece(const std::int32_t* runVertex,
+                                                                       const Interleaved& p, const Interleaved& n,
+                                                                       std::uintptr_t posAt, std::uintptr_t nrmAt) {
+  constexpr StorePiece piece = kCommonPieces.piece[I];
+  const std::uintptr_t shift = sizeof(float) * storeShift(runVertex, piece);
+  if constexpr (piece.mask == 0xffff) {
+    _mm512_storeu_ps(reinterpret_cast<float*>(posAt + shift), p.r[piece.q]);
+    _mm512_storeu_ps(reinterpret_cast<float*>(nrmAt + shift), n.r[piece.q]);
+  } else {
+    _mm512_mask_storeu_ps(reinterpret_cast<float*>(posAt + shift), piece.mask, p.r[piece.q]);
+    _mm512_mask_storeu_ps(reinterpret_cast<float*>(nrmAt + shift), piece.mask, n.r[piece.q]);
+  }
+}
+
+template <int Block, int... I>
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeCommonPieces(const std::int32_t* runVertex,
+                                                                        const Interleaved& p, const Interleaved& n,
+                                                                        const OutView& rows,
+                                                                        std::integer_sequence<int, I...>) {
+  const auto posAt = reinterpret_cast<std::uintptr_t>(rows.pos), nrmAt = reinterpret_cast<std::uintptr_t>(rows.nrm);
+  (storeCommonPiece<kCommonPieces.blockBegin[Block] + I>(runVertex, p, n, posAt, nrmAt), ...);
+}
+
+/// Block `block` of a grid with the common run pattern, its pieces as
+/// constants: no piece to read, no mask to load, no branch.
+[[SQUASHPOSE_AVX512, gnu::always_inline]] inline void storeCommonBlock(int block, const std::int32_t* runVertex,
+                                                                       const Planes& p, const Planes& n,
+                                                                       const OutView& rows) {
+  const Interleaved ip = interleaved(p), in = interleaved(n);
+  constexpr auto& b = kCommonPieces.blockBegin;
+  switch (block) {
+    case 0:
+      storeCommonPieces<0>(runVertex, ip, in, rows, std::make_integer_sequence<int, b[1] - b[0]>{});
+      break;
+    case 1:
+      storeCommonPieces<1>(runVertex, ip, in, rows, std::make_integer_sequence<int, b[2] - b[1]>{});
+      break;
+    case 2:
+      storeCommonPieces<2>(runVertex, ip, in, rows, std::make_integer_sequence<int, b[3] - b[2]>{});
+      break;
+    default:
+      storeCommonPieces<3>(runVertex, ip, in, rows, std::make_integer_sequence<int, b[4] - b[3]>{});
+      break;
+  }
 }
 
 /// A block of points sorted by output vertex, written as its pieces
@@ -253,6 +311,7 @@ template <int K>
   const std::int32_t* runVertex = t.gridRunVertex.data() + g.runs;
   const std::uint16_t* at = t.gridOrderPoint.data() + g.points;
   const bool rowsOf3 = out.posStride == 3 && out.nrmStride == 3;
+  const bool common = K == kCommonDepth && rowsOf3 && g.pieces == t.commonPieces;
   const StorePiece* piece = t.storePieces.data() + g.pieces;
   for (int x0 = 0; x0 < g.ordered; x0 += 16) {
     const int valid = std::min(16, g.ordered - x0);
@@ -274,7 +333,9 @@ template <int K>
     const Planes n = normalised(_mm512_sub_ps(_mm512_mul_ps(pu.c[1], pv.c[2]), _mm512_mul_ps(pu.c[2], pv.c[1])),
                                 _mm512_sub_ps(_mm512_mul_ps(pu.c[2], pv.c[0]), _mm512_mul_ps(pu.c[0], pv.c[2])),
                                 _mm512_sub_ps(_mm512_mul_ps(pu.c[0], pv.c[1]), _mm512_mul_ps(pu.c[1], pv.c[0])));
-    if (rowsOf3) {
+    if (common) {
+      storeCommonBlock(x0 / 16, runVertex, p, n, out);
+    } else if (rowsOf3) {
       piece = storePieces(runVertex, piece, p, n, out);
     } else {
       std::int32_t vertex[16];

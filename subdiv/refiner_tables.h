@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
@@ -73,6 +74,65 @@ struct StorePiece {
   std::uint8_t q : 2;
   std::uint8_t last : 1;
 };
+
+/// The pieces of the block of `valid` (1..16) entries from entry x0 of a
+/// list whose entry e is in run runOf[e], which starts at entry
+/// runStart[r], passed to `put` in order. Float f of the block is
+/// 3 vertex[x0 + f / 3] + f % 3, and along run r vertex[e] = runVertex[r] + e
+/// - runStart[r]. constexpr: the common pattern's pieces are made at compile
+/// time too (kCommonPieces).
+template <class RunOf, class RunStart, class Put>
+constexpr void blockPieces(int x0, int valid, const RunOf& runOf, const RunStart& runStart, Put put) {
+  // A piece starts at every run's first float and at each register's first.
+  std::uint64_t cuts = (std::uint64_t{1} << 16) | (std::uint64_t{1} << 32) | 1u;
+  for (int a = 1; a < valid; ++a)
+    if (runOf[x0 + a] != runOf[x0 + a - 1]) cuts |= std::uint64_t{1} << (3 * a);
+  const std::uint64_t end = std::uint64_t{1} << (3 * valid);
+  cuts &= end - 1;
+  while (cuts != 0) {
+    const int f = __builtin_ctzll(cuts);
+    cuts &= cuts - 1;
+    const int g = __builtin_ctzll(cuts | end), q = f / 16, run = runOf[x0 + f / 3];
+    StorePiece piece{};
+    piece.mask =
+        static_cast<std::uint16_t>((((std::uint64_t{1} << g) - 1) ^ ((std::uint64_t{1} << f) - 1)) >> (16 * q));
+    piece.run = static_cast<std::uint16_t>(run);
+    piece.offset = static_cast<std::int16_t>(3 * (x0 - runStart[run]) + 16 * q);
+    piece.q = static_cast<std::uint8_t>(q & 3);
+    piece.last = cuts == 0;
+    put(piece);
+  }
+}
+
+/// The run pattern of nearly every whole-face grid at level 3 (k = 3, 64
+/// owned points: 9,594 of the 10,062 of the reference workload), whose
+/// pieces the AVX-512 kernel stores with constant masks, registers and
+/// offsets: runs start at these entries.
+inline constexpr int kCommonRunStarts[] = {0, 1, 2, 4, 8, 12, 16, 32, 48, 56};
+inline constexpr int kCommonOrdered = 64, kCommonDepth = 3;
+
+struct CommonPieces {
+  StorePiece piece[32];
+  int blockBegin[kCommonOrdered / 16 + 1];  ///< block b's pieces: blockBegin[b] .. blockBegin[b + 1]
+};
+
+constexpr CommonPieces makeCommonPieces() {
+  int runOf[kCommonOrdered] = {};
+  for (int e = 0, r = 0; e < kCommonOrdered; ++e) {
+    if (r + 1 < static_cast<int>(std::size(kCommonRunStarts)) && kCommonRunStarts[r + 1] == e) ++r;
+    runOf[e] = r;
+  }
+  CommonPieces c{};
+  int n = 0;
+  for (int b = 0; b < kCommonOrdered / 16; ++b) {
+    c.blockBegin[b] = n;
+    blockPieces(16 * b, 16, runOf, kCommonRunStarts, [&](const StorePiece& p) { c.piece[n++] = p; });
+  }
+  c.blockBegin[kCommonOrdered / 16] = n;
+  return c;
+}
+
+inline constexpr CommonPieces kCommonPieces = makeCommonPieces();
 
 /// Where `piece`'s lane 0 goes, in floats from the output's first (it may
 /// lie before it: the address arithmetic wraps, as a store's does).
@@ -187,6 +247,9 @@ struct Tables {
   /// pattern (three at level 3 of the reference workload): computing them
   /// per block in the kernel took as long as all its arithmetic (docs/design.md §6.2).
   std::vector<StorePiece> storePieces;
+  /// Where the common pattern's pieces (kCommonPieces) are in storePieces,
+  /// -1 if no grid has it: the grids whose `pieces` is this have it.
+  std::int32_t commonPieces = -1;
 
   // 3a. generic limit points
   std::vector<int> genOut;         ///< output index per point
@@ -299,6 +362,8 @@ class StorePieceTable {
  public:
   StorePieceTable(std::vector<StorePiece>& pieces, std::vector<std::int32_t>& runVertex)
       : pieces_(pieces), runVertex_(runVertex) {}
+  /// Where the pieces of the common pattern are (-1: no grid had it).
+  std::int32_t commonPieces() const { return common_; }
   /// Sets g.pieces, g.runs and g.runCount for its ordered list `vertex`
   /// (g.ordered entries), appending its runs' first vertices to runVertex.
   void add(GridPatch& g, const std::int32_t* vertex);
@@ -309,6 +374,7 @@ class StorePieceTable {
   std::map<std::vector<std::uint64_t>, std::int32_t> known_;
   std::vector<StorePiece> scratch_;
   std::vector<int> runOf_, runStart_;
+  std::int32_t common_ = -1;
 };
 
 /// Floats of per-thread scratch runGrids needs.

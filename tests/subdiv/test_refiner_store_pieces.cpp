@@ -121,5 +121,40 @@ TEST(StorePieces, GridsWithTheSameRunsShareTheirPieces) {
   expectEveryFloatOnItsRow(gc, all, runVertex, c);
 }
 
+TEST(StorePieces, TheCommonPatternIsFoundAndItsConstantPiecesAreTheTables) {
+  // Runs starting at kCommonRunStarts, far apart in the output.
+  std::vector<std::int32_t> common;
+  for (int e = 0, r = -1; e < kCommonOrdered; ++e) {
+    if (r + 1 < static_cast<int>(std::size(kCommonRunStarts)) && kCommonRunStarts[r + 1] == e) ++r;
+    common.push_back(1000 * r + e);
+  }
+  std::vector<StorePiece> all;
+  std::vector<std::int32_t> runVertex;
+  StorePieceTable table(all, runVertex);
+  GridPatch other = orderedGrid(kCommonOrdered), g = orderedGrid(kCommonOrdered);
+  other.k = g.k = kCommonDepth;
+  std::vector<std::int32_t> together(kCommonOrdered);
+  for (int e = 0; e < kCommonOrdered; ++e) together[static_cast<std::size_t>(e)] = e;
+  table.add(other, together.data());
+  EXPECT_EQ(table.commonPieces(), -1);
+  table.add(g, common.data());
+  EXPECT_EQ(table.commonPieces(), g.pieces);
+  EXPECT_EQ(g.runCount, static_cast<int>(std::size(kCommonRunStarts)));
+  expectEveryFloatOnItsRow(g, all, runVertex, common);
+  // The kernel's constants are the pieces the tables hold, block by block.
+  const int n = kCommonPieces.blockBegin[kCommonOrdered / 16];
+  for (int i = 0; i < n; ++i) {
+    const StorePiece& a = kCommonPieces.piece[i];
+    const StorePiece& b = all[static_cast<std::size_t>(g.pieces + i)];
+    EXPECT_EQ(a.mask, b.mask) << "piece " << i;
+    EXPECT_EQ(a.run, b.run) << "piece " << i;
+    EXPECT_EQ(a.offset, b.offset) << "piece " << i;
+    EXPECT_EQ(a.q, b.q) << "piece " << i;
+    EXPECT_EQ(a.last, b.last) << "piece " << i;
+  }
+  for (int b = 0; b < kCommonOrdered / 16; ++b)
+    EXPECT_TRUE(kCommonPieces.piece[kCommonPieces.blockBegin[b + 1] - 1].last);
+}
+
 }  // namespace
 }  // namespace squashpose::subdiv::detail
