@@ -251,6 +251,59 @@ constexpr int blendMask(int q, int coordinate) {
   }
 }
 
+/// Piece I of kCommonPieces, its halves' masks, registers and offsets constants.
+template <int I>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void storeCommonPiece(const std::int32_t* runVertex, const float* pos,
+                                                                     const float* nrm, std::uintptr_t posAt,
+                                                                     std::uintptr_t nrmAt) {
+  constexpr StorePiece piece = kCommonPieces.piece[I];
+  const std::uintptr_t shift = sizeof(float) * storeShift(runVertex, piece);
+  for (int half = 0; half < 2; ++half) {
+    const unsigned bits = (piece.mask >> (8 * half)) & 0xffu;
+    if (bits == 0) continue;
+    const std::uintptr_t at = shift + sizeof(float) * 8 * static_cast<std::uintptr_t>(half);
+    const int from = 16 * piece.q + 8 * half;
+    if (bits == 0xffu) {
+      _mm256_storeu_ps(reinterpret_cast<float*>(posAt + at), _mm256_load_ps(pos + from));
+      _mm256_storeu_ps(reinterpret_cast<float*>(nrmAt + at), _mm256_load_ps(nrm + from));
+    } else {
+      const __m256i mask = laneMask(bits);
+      _mm256_maskstore_ps(reinterpret_cast<float*>(posAt + at), mask, _mm256_load_ps(pos + from));
+      _mm256_maskstore_ps(reinterpret_cast<float*>(nrmAt + at), mask, _mm256_load_ps(nrm + from));
+    }
+  }
+}
+
+template <int Block, int... I>
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void storeCommonPieces(const std::int32_t* runVertex, const float* pos,
+                                                                      const float* nrm, const OutView& rows,
+                                                                      std::integer_sequence<int, I...>) {
+  const auto posAt = reinterpret_cast<std::uintptr_t>(rows.pos), nrmAt = reinterpret_cast<std::uintptr_t>(rows.nrm);
+  (storeCommonPiece<kCommonPieces.blockBegin[Block] + I>(runVertex, pos, nrm, posAt, nrmAt), ...);
+}
+
+/// Block `block` of a grid with the common run pattern, its pieces as
+/// constants (the AVX-512 kernel's storeCommonBlock).
+[[SQUASHPOSE_AVX2, gnu::always_inline]] inline void storeCommonBlock(int block, const std::int32_t* runVertex,
+                                                                     const float* pos, const float* nrm,
+                                                                     const OutView& rows) {
+  constexpr auto& b = kCommonPieces.blockBegin;
+  switch (block) {
+    case 0:
+      storeCommonPieces<0>(runVertex, pos, nrm, rows, std::make_integer_sequence<int, b[1] - b[0]>{});
+      break;
+    case 1:
+      storeCommonPieces<1>(runVertex, pos, nrm, rows, std::make_integer_sequence<int, b[2] - b[1]>{});
+      break;
+    case 2:
+      storeCommonPieces<2>(runVertex, pos, nrm, rows, std::make_integer_sequence<int, b[3] - b[2]>{});
+      break;
+    default:
+      storeCommonPieces<3>(runVertex, pos, nrm, rows, std::make_integer_sequence<int, b[4] - b[3]>{});
+      break;
+  }
+}
+
 /// A block's `valid` points row by row, for outputs whose rows are not 3 floats apart.
 inline void storeRows(const std::int32_t* vertex, int valid, const float* pos, const float* nrm, const OutView& rows) {
   for (int a = 0; a < valid; ++a) {
@@ -338,6 +391,7 @@ template <int K>
   const std::int32_t* runVertex = t.gridRunVertex.data() + g.runs;
   const std::uint16_t* at = t.gridOrderPoint.data() + g.points;
   const bool rowsOf3 = out.posStride == 3 && out.nrmStride == 3;
+  const bool common = K == kCommonDepth && rowsOf3 && g.pieces == t.commonPieces;
   const StorePiece* piece = t.storePieces.data() + g.pieces;
   alignas(32) float pos[48], nrm[48];
   for (int x0 = 0; x0 < g.ordered; x0 += 16) {
@@ -363,7 +417,9 @@ template <int K>
       interleave(p, pos + 24 * half);
       interleave(n, nrm + 24 * half);
     }
-    if (rowsOf3) {
+    if (common) {
+      storeCommonBlock(x0 / 16, runVertex, pos, nrm, out);
+    } else if (rowsOf3) {
       piece = storePieces(runVertex, piece, pos, nrm, out);
     } else {
       std::int32_t vertex[16];
