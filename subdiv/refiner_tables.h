@@ -106,8 +106,8 @@ constexpr void blockPieces(int x0, int valid, const RunOf& runOf, const RunStart
 
 /// The run pattern of nearly every whole-face grid at level 3 (k = 3, 64
 /// owned points: 9,594 of the 10,062 of the reference workload), whose
-/// pieces the AVX-512 kernel stores with constant masks, registers and
-/// offsets: runs start at these entries.
+/// pieces the AVX2 and AVX-512 kernels store with constant masks, registers
+/// and offsets: runs start at these entries.
 inline constexpr int kCommonRunStarts[] = {0, 1, 2, 4, 8, 12, 16, 32, 48, 56};
 inline constexpr int kCommonOrdered = 64, kCommonDepth = 3;
 
