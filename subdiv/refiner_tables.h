@@ -244,7 +244,7 @@ struct Tables {
   std::vector<std::int32_t> gridRunVertex;
   std::vector<std::uint16_t> gridOrderPoint;
   /// The stores of the ordered grids' blocks, once for each distinct run
-  /// pattern (three at level 3 of the reference workload): computing them
+  /// pattern (15 at level 3 of the reference workload, 140 pieces): computing them
   /// per block in the kernel took as long as all its arithmetic (docs/design.md §6.2).
   std::vector<StorePiece> storePieces;
   /// Where the common pattern's pieces (kCommonPieces) are in storePieces,
